@@ -1,0 +1,1 @@
+# command-line tool and editor come here

@@ -1,0 +1,12 @@
+# The VTK module PointDetail::Filters: one vtkPolyDataAlgorithm per stage, each a thin layer
+# that reads arrays, calls the core (Filters/Core) and writes arrays, errors and progress.
+set(classes
+  vtkGeometricDetailExtraction
+  vtkGeometricDetailMapping
+  vtkMultilevelBSplineSurface)
+
+vtk_module_add_module(PointDetail::Filters
+  CLASSES ${classes}
+  SOURCES vtkPointDetailData.cxx
+  PRIVATE_HEADERS vtkPointDetailData.h)
+vtk_module_link(PointDetail::Filters PRIVATE PointDetail::Core)

@@ -1,0 +1,93 @@
+// PointDetail core: a bicubic uniform B-spline surface f(u,v) in R^3, given by its control
+// lattice over a rectangular parameter domain.
+//
+// A lattice of m x n spans has (m+3) x (n+3) control points phi(i,j), i = -1..m+1 along u and
+// j = -1..n+1 along v (Lee, Wolberg & Shin 1997); control point (i,j) is stored at
+// (i+1) + (j+1) * (m+3). The base surface is linear in these points, which is what lets every
+// editing operator work on the lattice alone.
+#pragma once
+
+#include "Types.h"
+
+#include <array>
+
+namespace pointdetail
+{
+
+/// Value and first derivatives of the surface at one parameter.
+struct SurfaceSample
+{
+  Vector3 Position;
+  Vector3 Du;
+  Vector3 Dv;
+
+  /// Unit normal (f_u x f_v normalised); zero when the tangents are parallel.
+  Vector3 Normal() const;
+};
+
+/// Where a parameter falls in the lattice: the first of the 4 x 4 control points that carry it
+/// (storage indices) and the local coordinates in that span.
+struct LatticeSpan
+{
+  int I; // storage index along u of the first supporting control point
+  int J;
+  double S; // local coordinate in the span, in [0, 1] inside the domain
+  double T;
+};
+
+class BSplineLattice
+{
+public:
+  BSplineLattice() = default;
+
+  /// A lattice of spansU x spansV spans over bounds = (umin, umax, vmin, vmax), all control
+  /// points at `fill`.
+  BSplineLattice(int spansU, int spansV, const std::array<double, 4>& bounds,
+    const Vector3& fill = Vector3::Zero());
+
+  int SpansU() const { return this->NumberOfSpansU; }
+  int SpansV() const { return this->NumberOfSpansV; }
+  int SizeU() const { return this->NumberOfSpansU + 3; }
+  int SizeV() const { return this->NumberOfSpansV + 3; }
+  std::size_t Size() const { return this->ControlPoints.size(); }
+  const std::array<double, 4>& Bounds() const { return this->ParameterBounds; }
+  double SpanWidthU() const;
+  double SpanWidthV() const;
+
+  Vector3& operator()(int i, int j) { return this->ControlPoints[i + j * this->SizeU()]; }
+  const Vector3& operator()(int i, int j) const
+  {
+    return this->ControlPoints[i + j * this->SizeU()];
+  }
+  std::vector<Vector3>& Points() { return this->ControlPoints; }
+  const std::vector<Vector3>& Points() const { return this->ControlPoints; }
+
+  /// The span carrying (u,v). Parameters outside the domain fall in the border spans, with local
+  /// coordinates outside [0, 1]: the border polynomials extend the surface smoothly.
+  LatticeSpan Locate(double u, double v) const;
+
+  Vector3 Evaluate(double u, double v) const;
+  SurfaceSample Sample(double u, double v) const;
+
+  /// The 16 control points (storage indices) and basis weights of the surface at (u,v).
+  void Weights(double u, double v, std::array<int, 16>& indices, std::array<double, 16>& weights) const;
+
+  /// The same surface on twice the spans in each direction (B-spline subdivision).
+  BSplineLattice Refined() const;
+
+  /// Adds the control points of a lattice of the same size (the surfaces add).
+  BSplineLattice& operator+=(const BSplineLattice& other);
+
+  bool SameShape(const BSplineLattice& other) const;
+
+  /// False when a control point or bound is NaN or infinite, or the domain is empty.
+  bool IsValid() const;
+
+private:
+  int NumberOfSpansU = 0;
+  int NumberOfSpansV = 0;
+  std::array<double, 4> ParameterBounds{ 0.0, 1.0, 0.0, 1.0 };
+  std::vector<Vector3> ControlPoints;
+};
+
+} // namespace pointdetail

@@ -1,0 +1,33 @@
+// PointDetail core: the exceptions the algorithms throw.
+//
+// Core code reports bad input by throwing; the VTK filters catch, print the message with
+// vtkErrorMacro and fail the pipeline update.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace pointdetail
+{
+
+/// Input the algorithm cannot work with, or a computation that cannot succeed.
+class Error : public std::runtime_error
+{
+public:
+  explicit Error(const std::string& message)
+    : std::runtime_error(message)
+  {
+  }
+};
+
+/// Thrown through an algorithm when its progress callback asks it to stop.
+class Cancelled : public std::runtime_error
+{
+public:
+  Cancelled()
+    : std::runtime_error("cancelled")
+  {
+  }
+};
+
+} // namespace pointdetail

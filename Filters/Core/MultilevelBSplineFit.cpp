@@ -1,0 +1,236 @@
+#include "MultilevelBSplineFit.h"
+
+#include "CubicBSpline.h"
+#include "Error.h"
+#include "Parallel.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+namespace pointdetail
+{
+
+namespace
+{
+
+// delta (3 coordinates) and omega per control point; plain sums, so threads (and, later, MPI
+// ranks) accumulate their own and add them up.
+struct Accumulator
+{
+  std::vector<Vector3> Delta;
+  std::vector<double> Omega;
+
+  explicit Accumulator(std::size_t size)
+    : Delta(size, Vector3::Zero())
+    , Omega(size, 0.0)
+  {
+  }
+};
+
+// The affine least-squares fit of the points, as a lattice: control point (i,j) of a uniform
+// cubic B-spline sits at parameter (umin + i hu, vmin + j hv) for a linear function.
+BSplineLattice FitAffine(const Points2& uv, const Points3& xyz, int spansU, int spansV,
+  const std::array<double, 4>& bounds)
+{
+  const double n = static_cast<double>(uv.size());
+  Vector2 meanUV = Vector2::Zero();
+  Vector3 meanXYZ = Vector3::Zero();
+  for (std::size_t c = 0; c < uv.size(); ++c)
+  {
+    meanUV += uv[c];
+    meanXYZ += xyz[c];
+  }
+  meanUV /= n;
+  meanXYZ /= n;
+  Eigen::Matrix2d gram = Eigen::Matrix2d::Zero();
+  Eigen::Matrix<double, 2, 3> moments = Eigen::Matrix<double, 2, 3>::Zero();
+  for (std::size_t c = 0; c < uv.size(); ++c)
+  {
+    const Vector2 du = uv[c] - meanUV;
+    gram += du * du.transpose();
+    moments += du * (xyz[c] - meanXYZ).transpose();
+  }
+  // slopes (rows: d/du, d/dv); a degenerate parameter spread gives the constant fit
+  Eigen::Matrix<double, 2, 3> slopes = Eigen::Matrix<double, 2, 3>::Zero();
+  const double scale = gram.trace();
+  if (scale > 0.0 && std::abs(gram.determinant()) > 1e-12 * scale * scale)
+  {
+    slopes = gram.ldlt().solve(moments);
+  }
+  BSplineLattice lattice(spansU, spansV, bounds);
+  const double hu = lattice.SpanWidthU();
+  const double hv = lattice.SpanWidthV();
+  for (int j = 0; j < lattice.SizeV(); ++j)
+  {
+    for (int i = 0; i < lattice.SizeU(); ++i)
+    {
+      const Vector2 at(bounds[0] + (i - 1) * hu - meanUV.x(), bounds[2] + (j - 1) * hv - meanUV.y());
+      lattice(i, j) = meanXYZ + slopes.transpose() * at;
+    }
+  }
+  return lattice;
+}
+
+} // namespace
+
+BSplineLattice ApproximateLevel(const Points2& uv, const Points3& values, int spansU, int spansV,
+  const std::array<double, 4>& bounds)
+{
+  BSplineLattice lattice(spansU, spansV, bounds);
+  const std::size_t size = lattice.Size();
+  const int nu = lattice.SizeU();
+  Accumulator total(size);
+  std::mutex totalMutex;
+  ParallelFor(0, uv.size(), [&](std::size_t begin, std::size_t end) {
+    Accumulator local(size);
+    for (std::size_t c = begin; c < end; ++c)
+    {
+      const LatticeSpan span = lattice.Locate(uv[c].x(), uv[c].y());
+      double bu[4], bv[4];
+      CubicBSpline::Values(span.S, bu);
+      CubicBSpline::Values(span.T, bv);
+      double w[16];
+      double sum2 = 0.0;
+      for (int l = 0; l < 4; ++l)
+      {
+        for (int k = 0; k < 4; ++k)
+        {
+          w[k + 4 * l] = bu[k] * bv[l];
+          sum2 += w[k + 4 * l] * w[k + 4 * l];
+        }
+      }
+      // phi_c = w z / sum w^2 ; delta += w^2 phi_c ; omega += w^2
+      const Vector3 scaled = values[c] / sum2;
+      for (int l = 0; l < 4; ++l)
+      {
+        const int row = span.I + (span.J + l) * nu;
+        for (int k = 0; k < 4; ++k)
+        {
+          const double wk = w[k + 4 * l];
+          const double w2 = wk * wk;
+          local.Delta[row + k] += (w2 * wk) * scaled;
+          local.Omega[row + k] += w2;
+        }
+      }
+    }
+    std::lock_guard<std::mutex> lock(totalMutex);
+    for (std::size_t i = 0; i < size; ++i)
+    {
+      total.Delta[i] += local.Delta[i];
+      total.Omega[i] += local.Omega[i];
+    }
+  });
+  auto& phi = lattice.Points();
+  for (std::size_t i = 0; i < size; ++i)
+  {
+    phi[i] = total.Omega[i] > 0.0 ? Vector3(total.Delta[i] / total.Omega[i]) : Vector3::Zero();
+  }
+  return lattice;
+}
+
+MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xyzAll,
+  const IndexList& subset, const MultilevelFitOptions& options, const ProgressFunction& progress)
+{
+  if (uvAll.size() != xyzAll.size())
+  {
+    throw Error("the numbers of parameters and points differ");
+  }
+  if (options.NumberOfLevels < 1)
+  {
+    throw Error("the number of levels must be at least 1");
+  }
+  if (options.InitialSpansU < 1 || options.InitialSpansV < 1)
+  {
+    throw Error("the initial lattice needs at least one span along u and v");
+  }
+  if (options.NumberOfLevels > 16 ||
+    (static_cast<double>(options.InitialSpansU) * std::pow(2.0, options.NumberOfLevels - 1)) *
+        (static_cast<double>(options.InitialSpansV) * std::pow(2.0, options.NumberOfLevels - 1)) >
+      6.4e7)
+  {
+    throw Error("the finest lattice would have more than 64 million spans: use fewer levels or "
+                "a smaller initial lattice");
+  }
+  const auto& b = options.Bounds;
+  if (!(b[1] > b[0]) || !(b[3] > b[2]) || !std::isfinite(b[0]) || !std::isfinite(b[1]) ||
+    !std::isfinite(b[2]) || !std::isfinite(b[3]))
+  {
+    throw Error("the parameter bounds are empty or not finite");
+  }
+
+  // the points to fit, with parameters clamped into the domain
+  const std::size_t n = subset.empty() ? uvAll.size() : subset.size();
+  if (n == 0)
+  {
+    throw Error("no points to fit");
+  }
+  Points2 uv(n);
+  Points3 residual(n);
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    const std::size_t source = subset.empty() ? c : static_cast<std::size_t>(subset[c]);
+    if (source >= uvAll.size())
+    {
+      throw Error("a fitting subset index is out of range");
+    }
+    uv[c] = Vector2(std::clamp(uvAll[source].x(), b[0], b[1]), std::clamp(uvAll[source].y(), b[2], b[3]));
+    residual[c] = xyzAll[source];
+  }
+
+  // Start from the least-squares affine map a + b u + c v, which a cubic B-spline reproduces
+  // exactly: the levels then fit only what is not affine, a plane stays exactly a plane, and
+  // coarse bases are not pulled towards the origin where the data is sparse.
+  MultilevelFitResult result;
+  result.Lattice = FitAffine(uv, residual, options.InitialSpansU, options.InitialSpansV, b);
+  ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c)
+    {
+      residual[c] -= result.Lattice.Evaluate(uv[c].x(), uv[c].y());
+    }
+  });
+  int spansU = options.InitialSpansU;
+  int spansV = options.InitialSpansV;
+  for (int level = 0; level < options.NumberOfLevels; ++level)
+  {
+    BSplineLattice levelLattice = ApproximateLevel(uv, residual, spansU, spansV, b);
+    double sum2 = 0.0;
+    std::mutex sumMutex;
+    ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
+      double local = 0.0;
+      for (std::size_t c = begin; c < end; ++c)
+      {
+        residual[c] -= levelLattice.Evaluate(uv[c].x(), uv[c].y());
+        local += residual[c].squaredNorm();
+      }
+      std::lock_guard<std::mutex> lock(sumMutex);
+      sum2 += local;
+    });
+    result.LevelResiduals.push_back(std::sqrt(sum2 / static_cast<double>(n)));
+
+    if (level > 0)
+    {
+      result.Lattice = result.Lattice.Refined();
+    }
+    result.Lattice += levelLattice;
+    if (options.KeepLevels)
+    {
+      for (auto& coarser : result.CumulativeLevels)
+      {
+        coarser = coarser.Refined();
+      }
+      result.CumulativeLevels.push_back(result.Lattice);
+    }
+    spansU *= 2;
+    spansV *= 2;
+    if (progress)
+    {
+      progress(static_cast<double>(level + 1) / options.NumberOfLevels);
+    }
+  }
+  return result;
+}
+
+} // namespace pointdetail

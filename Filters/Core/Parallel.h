@@ -1,0 +1,79 @@
+// PointDetail core: a minimal parallel-for over index ranges with std::thread.
+//
+// The core has no VTK, so it cannot use vtkSMPTools; this splits a range into one contiguous
+// chunk per hardware thread, which is all the data-parallel loops here need.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace pointdetail
+{
+
+/// Number of threads ParallelFor uses: hardware concurrency unless set with SetThreadCount.
+std::size_t GetThreadCount();
+
+/// 0 restores the default (hardware concurrency).
+void SetThreadCount(std::size_t count);
+
+/// Calls body(begin, end) on disjoint chunks covering [first, last), concurrently.
+/// Ranges smaller than grainSize run on the calling thread. The first exception a chunk throws
+/// is rethrown on the calling thread after all chunks have finished.
+template <typename Body>
+void ParallelFor(std::size_t first, std::size_t last, Body&& body, std::size_t grainSize = 4096)
+{
+  if (last <= first)
+  {
+    return;
+  }
+  const std::size_t count = last - first;
+  const std::size_t threads = std::min(GetThreadCount(), (count + grainSize - 1) / grainSize);
+  if (threads <= 1)
+  {
+    body(first, last);
+    return;
+  }
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  auto run = [&](std::size_t b, std::size_t e) {
+    try
+    {
+      body(b, e);
+    }
+    catch (...)
+    {
+      std::lock_guard<std::mutex> lock(failureMutex);
+      if (!failure)
+      {
+        failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> workers;
+  workers.reserve(threads - 1);
+  const std::size_t chunk = (count + threads - 1) / threads;
+  for (std::size_t t = 1; t < threads; ++t)
+  {
+    const std::size_t b = first + t * chunk;
+    const std::size_t e = std::min(last, b + chunk);
+    if (b < e)
+    {
+      workers.emplace_back(run, b, e);
+    }
+  }
+  run(first, std::min(last, first + chunk));
+  for (auto& worker : workers)
+  {
+    worker.join();
+  }
+  if (failure)
+  {
+    std::rethrow_exception(failure);
+  }
+}
+
+} // namespace pointdetail

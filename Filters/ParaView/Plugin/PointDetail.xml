@@ -1,0 +1,94 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+
+    <SourceProxy name="MultilevelBSplineSurface" class="vtkMultilevelBSplineSurface"
+                 label="Multilevel B-Spline Surface">
+      <Documentation short_help="Fit a multilevel B-spline base surface over UV.">
+        Approximates the points by a bicubic B-spline surface f(u,v) over their UV parameters
+        (Lee, Wolberg and Shin 1997). Output 0 is the lattice (control points, control net,
+        LatticeDimensions and ParameterBounds); output 1 the base surface at every point.
+      </Documentation>
+      <OutputPort name="Lattice" index="0"/>
+      <OutputPort name="Base Surface" index="1"/>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="2"/>
+        <Documentation>Parameterized points (point array UV).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NumberOfLevels" command="SetNumberOfLevels" number_of_elements="1" default_values="5">
+        <IntRangeDomain name="range" min="1" max="12"/>
+        <Documentation>Levels of the hierarchy: fewer give a smoother base surface.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="InitialLatticeSize" command="SetInitialLatticeSize" number_of_elements="2" default_values="2 2">
+        <IntRangeDomain name="range" min="1 1" max="64 64"/>
+        <Documentation>Spans of the coarsest lattice along u and v.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FitOnSimplifiedSubset" command="SetFitOnSimplifiedSubset" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Fit only the points marked in the Simplified array.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AutomaticBounds" command="SetAutomaticBounds" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Use the bounding rectangle of UV as the parameter domain.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ParameterBounds" command="SetParameterBounds" number_of_elements="4" default_values="0 1 0 1">
+        <Documentation>Parameter domain (umin, umax, vmin, vmax) when AutomaticBounds is off.</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="PointDetail"/></Hints>
+    </SourceProxy>
+
+    <SourceProxy name="GeometricDetailExtraction" class="vtkGeometricDetailExtraction"
+                 label="Geometric Detail Extraction">
+      <Documentation short_help="Detail (r,s,t) of points over a base surface.">
+        Writes Detail = (r,s,t) with p = f(u,v) + r f_u + s f_v + t n for every point.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>Points with UV.</Documentation>
+      </InputProperty>
+      <InputProperty name="Lattice" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The base surface lattice.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="ProjectToBaseSurface" command="SetProjectToBaseSurface" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Refer each point's detail to its foot point on the base surface.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DomainMargin" command="SetDomainMargin" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="4"/>
+        <Documentation>How far (in spans) a foot point may leave the parameter domain.</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="PointDetail"/></Hints>
+    </SourceProxy>
+
+    <SourceProxy name="GeometricDetailMapping" class="vtkGeometricDetailMapping"
+                 label="Geometric Detail Mapping">
+      <Documentation short_help="Put detail back onto a (deformed or other) base surface.">
+        Moves every point to f'(u,v) + w (r f'_u + s f'_v + t n') on the lattice of input 1.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>Points with UV and Detail.</Documentation>
+      </InputProperty>
+      <InputProperty name="Lattice" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The base surface lattice to map onto.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="DetailScale" command="SetDetailScale" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="4"/>
+        <Documentation>Scale of the detail (0: base surface, 1: as extracted).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="IncrementalUpdate" command="SetIncrementalUpdate" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Recompute only the points moved control points carry.</Documentation>
+      </IntVectorProperty>
+      <Hints><ShowInMenu category="PointDetail"/></Hints>
+    </SourceProxy>
+
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,105 @@
+#include "vtkGeometricDetailExtraction.h"
+
+#include "DetailExtraction.h"
+#include "Error.h"
+#include "vtkPointDetailData.h"
+
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkGeometricDetailExtraction);
+
+vtkGeometricDetailExtraction::vtkGeometricDetailExtraction()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkGeometricDetailExtraction::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkGeometricDetailExtraction::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* latticeInput = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+
+  using namespace vtkPointDetailData;
+  std::string error;
+  pointdetail::Points3 points, normals;
+  pointdetail::Points2 uv;
+  pointdetail::BSplineLattice lattice;
+  if (!ReadPoints(input, points, error) ||
+    !ReadVectors(input->GetPointData(), UVName, input->GetNumberOfPoints(), uv, error) ||
+    !ReadNormals(input, normals, error) || !ReadLattice(latticeInput, lattice, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+
+  pointdetail::DetailExtractionOptions options;
+  options.ProjectToBaseSurface = this->ProjectToBaseSurface;
+  options.DomainMargin = this->DomainMargin;
+  pointdetail::DetailExtractionResult result;
+  try
+  {
+    result = pointdetail::ExtractDetail(lattice, uv, points, normals, options, MakeProgress(this));
+  }
+  catch (const pointdetail::Cancelled&)
+  {
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  if (result.DegenerateFrames > 0)
+  {
+    vtkWarningMacro(<< result.DegenerateFrames
+                    << " points sit where the base surface's tangents are parallel; their detail "
+                       "is only approximate");
+  }
+
+  output->ShallowCopy(input);
+  vtkPointData* pd = output->GetPointData();
+  vtkDataArray* parameterUV = input->GetPointData()->GetArray(UVName);
+  vtkSmartPointer<vtkDataArray> kept = vtkSmartPointer<vtkDataArray>::Take(parameterUV->NewInstance());
+  kept->DeepCopy(parameterUV);
+  kept->SetName(ParameterUVName);
+  pd->AddArray(kept);
+  vtkSmartPointer<vtkDataArray> newUV = MakeArray(UVName, result.UV);
+  pd->AddArray(newUV);
+  pd->SetTCoords(newUV);
+  pd->AddArray(MakeArray(DetailName, result.Detail));
+  if (!result.NormalCoefficients.empty())
+  {
+    pd->AddArray(MakeArray(DetailNormalName, result.NormalCoefficients));
+  }
+  vtkNew<vtkDoubleArray> tangential;
+  tangential->SetName("MaximumTangentialOffset");
+  tangential->InsertNextValue(result.MaximumTangentialOffset);
+  output->GetFieldData()->AddArray(tangential);
+  vtkNew<vtkIdTypeArray> degenerate;
+  degenerate->SetName("DegenerateFrames");
+  degenerate->InsertNextValue(static_cast<vtkIdType>(result.DegenerateFrames));
+  output->GetFieldData()->AddArray(degenerate);
+  return 1;
+}
+
+void vtkGeometricDetailExtraction::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ProjectToBaseSurface: " << this->ProjectToBaseSurface << "\n";
+  os << indent << "DomainMargin: " << this->DomainMargin << "\n";
+}

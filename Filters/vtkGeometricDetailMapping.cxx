@@ -1,0 +1,140 @@
+#include "vtkGeometricDetailMapping.h"
+
+#include "DetailMapping.h"
+#include "Error.h"
+#include "vtkPointDetailData.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+// What an incremental update needs from the previous one: the inputs it came from (by
+// modification time), the lattice it mapped onto, and its result.
+struct vtkGeometricDetailMapping::Cache
+{
+  vtkMTimeType PointsTime = 0;
+  vtkPolyData* PointsInput = nullptr;
+  double Scale = 0.0;
+  pointdetail::Points2 UV;
+  pointdetail::Points3 Detail;
+  pointdetail::Points3 NormalCoefficients;
+  pointdetail::BSplineLattice Lattice;
+  pointdetail::Points3 Points;
+  pointdetail::Points3 Normals;
+  std::unique_ptr<pointdetail::DetailMapping> Mapping;
+};
+
+vtkStandardNewMacro(vtkGeometricDetailMapping);
+
+vtkGeometricDetailMapping::vtkGeometricDetailMapping()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+vtkGeometricDetailMapping::~vtkGeometricDetailMapping() = default;
+
+int vtkGeometricDetailMapping::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkGeometricDetailMapping::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* latticeInput = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+
+  using namespace vtkPointDetailData;
+  std::string error;
+  pointdetail::BSplineLattice lattice;
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro(<< "the input has no points");
+    return 0;
+  }
+  if (!ReadLattice(latticeInput, lattice, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+
+  // the point data is read again only when input 0 changed
+  const bool samePoints = this->Cached && this->Cached->PointsInput == input &&
+    this->Cached->PointsTime == input->GetMTime();
+  if (!samePoints)
+  {
+    auto cache = std::make_unique<Cache>();
+    const vtkIdType n = input->GetNumberOfPoints();
+    if (!ReadVectors(input->GetPointData(), UVName, n, cache->UV, error) ||
+      !ReadVectors(input->GetPointData(), DetailName, n, cache->Detail, error))
+    {
+      vtkErrorMacro(<< error);
+      this->Cached.reset();
+      return 0;
+    }
+    if (input->GetPointData()->GetArray(DetailNormalName) &&
+      !ReadVectors(input->GetPointData(), DetailNormalName, n, cache->NormalCoefficients, error))
+    {
+      vtkErrorMacro(<< error);
+      this->Cached.reset();
+      return 0;
+    }
+    cache->PointsInput = input;
+    cache->PointsTime = input->GetMTime();
+    this->Cached = std::move(cache);
+  }
+  Cache& cache = *this->Cached;
+
+  std::size_t updated = 0;
+  try
+  {
+    if (!cache.Mapping)
+    {
+      cache.Mapping =
+        std::make_unique<pointdetail::DetailMapping>(cache.UV, cache.Detail, cache.NormalCoefficients);
+    }
+    const bool incremental = this->IncrementalUpdate && samePoints && cache.Scale == this->DetailScale &&
+      cache.Lattice.SameShape(lattice) && cache.Points.size() == cache.UV.size();
+    if (incremental)
+    {
+      updated = cache.Mapping->Update(cache.Lattice, lattice, this->DetailScale, cache.Points, &cache.Normals);
+    }
+    else
+    {
+      cache.Mapping->Map(lattice, this->DetailScale, cache.Points, &cache.Normals);
+      updated = cache.Points.size();
+    }
+    cache.Lattice = lattice;
+    cache.Scale = this->DetailScale;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    this->Cached.reset();
+    return 0;
+  }
+
+  output->ShallowCopy(input);
+  WritePoints(output, cache.Points);
+  output->GetPointData()->SetNormals(MakeFloatArray(NormalsName, cache.Normals));
+  vtkNew<vtkIdTypeArray> count;
+  count->SetName("UpdatedPointCount");
+  count->InsertNextValue(static_cast<vtkIdType>(updated));
+  output->GetFieldData()->AddArray(count);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkGeometricDetailMapping::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DetailScale: " << this->DetailScale << "\n";
+  os << indent << "IncrementalUpdate: " << this->IncrementalUpdate << "\n";
+}

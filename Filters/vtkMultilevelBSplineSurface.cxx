@@ -1,0 +1,157 @@
+#include "vtkMultilevelBSplineSurface.h"
+
+#include "Error.h"
+#include "MultilevelBSplineFit.h"
+#include "Parallel.h"
+#include "vtkPointDetailData.h"
+
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkMultilevelBSplineSurface);
+
+vtkMultilevelBSplineSurface::vtkMultilevelBSplineSurface()
+{
+  this->SetNumberOfOutputPorts(2);
+  this->SetUVArrayName(vtkPointDetailData::UVName);
+}
+
+vtkMultilevelBSplineSurface::~vtkMultilevelBSplineSurface()
+{
+  this->SetUVArrayName(nullptr);
+}
+
+int vtkMultilevelBSplineSurface::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkMultilevelBSplineSurface::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* lattice = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
+
+  using namespace vtkPointDetailData;
+  std::string error;
+  pointdetail::Points3 points;
+  pointdetail::Points2 uv;
+  if (!ReadPoints(input, points, error) ||
+    !ReadVectors(input->GetPointData(), this->UVArrayName, input->GetNumberOfPoints(), uv, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+
+  pointdetail::IndexList subset;
+  if (this->FitOnSimplifiedSubset)
+  {
+    if (vtkDataArray* mask = input->GetPointData()->GetArray(SimplifiedName))
+    {
+      for (vtkIdType i = 0; i < mask->GetNumberOfTuples(); ++i)
+      {
+        if (mask->GetComponent(i, 0) != 0)
+        {
+          subset.push_back(i);
+        }
+      }
+      if (subset.empty())
+      {
+        vtkErrorMacro(<< "FitOnSimplifiedSubset is on but no point is marked in \"" << SimplifiedName << "\"");
+        return 0;
+      }
+    }
+  }
+
+  pointdetail::MultilevelFitOptions options;
+  options.NumberOfLevels = this->NumberOfLevels;
+  options.InitialSpansU = this->InitialLatticeSize[0];
+  options.InitialSpansV = this->InitialLatticeSize[1];
+  if (this->AutomaticBounds)
+  {
+    double b[4] = { uv[0].x(), uv[0].x(), uv[0].y(), uv[0].y() };
+    for (const auto& p : uv)
+    {
+      b[0] = std::min(b[0], p.x());
+      b[1] = std::max(b[1], p.x());
+      b[2] = std::min(b[2], p.y());
+      b[3] = std::max(b[3], p.y());
+    }
+    if (!(b[1] > b[0]) || !(b[3] > b[2]))
+    {
+      vtkErrorMacro(<< "the parameters \"" << this->UVArrayName
+                    << "\" span no area (all points have the same u or the same v)");
+      return 0;
+    }
+    options.Bounds = { b[0], b[1], b[2], b[3] };
+  }
+  else
+  {
+    std::copy(this->ParameterBounds, this->ParameterBounds + 4, options.Bounds.begin());
+  }
+
+  pointdetail::MultilevelFitResult fit;
+  pointdetail::Points3 base;
+  pointdetail::Points3 normals(points.size());
+  try
+  {
+    fit = pointdetail::FitMultilevelBSpline(uv, points, subset, options, MakeProgress(this, 0.0, 0.9));
+    base.resize(points.size());
+    pointdetail::ParallelFor(0, points.size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        const pointdetail::SurfaceSample sample = fit.Lattice.Sample(uv[i].x(), uv[i].y());
+        base[i] = sample.Position;
+        normals[i] = sample.Normal();
+      }
+    });
+  }
+  catch (const pointdetail::Cancelled&)
+  {
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+
+  WriteLattice(fit.Lattice, lattice);
+  vtkNew<vtkDoubleArray> residuals;
+  residuals->SetName("LevelResiduals");
+  for (double r : fit.LevelResiduals)
+  {
+    residuals->InsertNextValue(r);
+  }
+  lattice->GetFieldData()->AddArray(residuals);
+
+  surface->ShallowCopy(input);
+  WritePoints(surface, base);
+  vtkSmartPointer<vtkDataArray> normalArray = MakeFloatArray(NormalsName, normals);
+  surface->GetPointData()->SetNormals(normalArray);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkMultilevelBSplineSurface::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfLevels: " << this->NumberOfLevels << "\n";
+  os << indent << "InitialLatticeSize: " << this->InitialLatticeSize[0] << " "
+     << this->InitialLatticeSize[1] << "\n";
+  os << indent << "FitOnSimplifiedSubset: " << this->FitOnSimplifiedSubset << "\n";
+  os << indent << "AutomaticBounds: " << this->AutomaticBounds << "\n";
+  os << indent << "ParameterBounds: " << this->ParameterBounds[0] << " " << this->ParameterBounds[1]
+     << " " << this->ParameterBounds[2] << " " << this->ParameterBounds[3] << "\n";
+  os << indent << "UVArrayName: " << (this->UVArrayName ? this->UVArrayName : "(none)") << "\n";
+}

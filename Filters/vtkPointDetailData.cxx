@@ -1,0 +1,292 @@
+#include "vtkPointDetailData.h"
+
+#include "Error.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkCellArray.h>
+#include <vtkDataSetAttributes.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPointSet.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+
+namespace vtkPointDetailData
+{
+
+bool ReadPoints(vtkPointSet* input, pointdetail::Points3& points, std::string& error)
+{
+  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
+  if (n == 0)
+  {
+    error = "the input has no points";
+    return false;
+  }
+  points.resize(static_cast<std::size_t>(n));
+  vtkPoints* source = input->GetPoints();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    source->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      error = "point " + std::to_string(i) + " has a NaN or infinite coordinate";
+      return false;
+    }
+    points[static_cast<std::size_t>(i)] = pointdetail::Vector3(p[0], p[1], p[2]);
+  }
+  return true;
+}
+
+namespace
+{
+template <int Components, typename Vectors>
+bool ReadVectorsImpl(vtkDataSetAttributes* data, const char* name, vtkIdType count,
+  Vectors& values, std::string& error)
+{
+  vtkDataArray* array = data ? data->GetArray(name) : nullptr;
+  if (!array)
+  {
+    error = std::string("the input has no point array \"") + name + "\"";
+    return false;
+  }
+  if (array->GetNumberOfComponents() != Components)
+  {
+    error = std::string("the point array \"") + name + "\" has " +
+      std::to_string(array->GetNumberOfComponents()) + " components, " +
+      std::to_string(Components) + " expected";
+    return false;
+  }
+  if (array->GetNumberOfTuples() != count)
+  {
+    error = std::string("the point array \"") + name + "\" has " +
+      std::to_string(array->GetNumberOfTuples()) + " values for " + std::to_string(count) + " points";
+    return false;
+  }
+  values.resize(static_cast<std::size_t>(count));
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    double t[3] = { 0, 0, 0 };
+    array->GetTuple(i, t);
+    for (int c = 0; c < Components; ++c)
+    {
+      if (!std::isfinite(t[c]))
+      {
+        error = std::string("the point array \"") + name + "\" has a NaN or infinite value at point " +
+          std::to_string(i);
+        return false;
+      }
+      values[static_cast<std::size_t>(i)][c] = t[c];
+    }
+  }
+  return true;
+}
+
+template <typename Vectors>
+vtkSmartPointer<vtkDataArray> MakeArrayImpl(vtkDataArray* array, const char* name, const Vectors& values, int components)
+{
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    for (int c = 0; c < components; ++c)
+    {
+      array->SetComponent(static_cast<vtkIdType>(i), c, values[i][c]);
+    }
+  }
+  return array;
+}
+} // namespace
+
+bool ReadVectors(vtkDataSetAttributes* data, const char* name, vtkIdType count,
+  pointdetail::Points2& values, std::string& error)
+{
+  return ReadVectorsImpl<2>(data, name, count, values, error);
+}
+
+bool ReadVectors(vtkDataSetAttributes* data, const char* name, vtkIdType count,
+  pointdetail::Points3& values, std::string& error)
+{
+  return ReadVectorsImpl<3>(data, name, count, values, error);
+}
+
+bool ReadNormals(vtkPointSet* input, pointdetail::Points3& normals, std::string& error)
+{
+  normals.clear();
+  vtkPointData* pd = input->GetPointData();
+  vtkDataArray* array = pd->GetNormals();
+  if (!array)
+  {
+    array = pd->GetArray(NormalsName);
+  }
+  if (!array || array->GetNumberOfComponents() != 3)
+  {
+    return true;
+  }
+  if (!ReadVectors(pd, array->GetName() ? array->GetName() : NormalsName, input->GetNumberOfPoints(), normals, error))
+  {
+    return false;
+  }
+  for (auto& n : normals)
+  {
+    const double length = n.norm();
+    if (length > 0)
+    {
+      n /= length;
+    }
+  }
+  return true;
+}
+
+vtkSmartPointer<vtkDataArray> MakeArray(const char* name, const pointdetail::Points2& values)
+{
+  return MakeArrayImpl(vtkSmartPointer<vtkDoubleArray>::New(), name, values, 2);
+}
+
+vtkSmartPointer<vtkDataArray> MakeArray(const char* name, const pointdetail::Points3& values)
+{
+  return MakeArrayImpl(vtkSmartPointer<vtkDoubleArray>::New(), name, values, 3);
+}
+
+vtkSmartPointer<vtkDataArray> MakeFloatArray(const char* name, const pointdetail::Points3& values)
+{
+  return MakeArrayImpl(vtkSmartPointer<vtkFloatArray>::New(), name, values, 3);
+}
+
+void WritePoints(vtkPointSet* output, const pointdetail::Points3& points)
+{
+  vtkNew<vtkPoints> result;
+  result->SetDataTypeToDouble();
+  result->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+  auto* data = vtkDoubleArray::SafeDownCast(result->GetData());
+  double* raw = data->GetPointer(0);
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    raw[3 * i] = points[i].x();
+    raw[3 * i + 1] = points[i].y();
+    raw[3 * i + 2] = points[i].z();
+  }
+  output->SetPoints(result);
+}
+
+bool ReadLattice(vtkPolyData* input, pointdetail::BSplineLattice& lattice, std::string& error)
+{
+  vtkFieldData* fd = input ? input->GetFieldData() : nullptr;
+  vtkDataArray* dims = fd ? fd->GetArray(LatticeDimensionsName) : nullptr;
+  vtkDataArray* bounds = fd ? fd->GetArray(ParameterBoundsName) : nullptr;
+  if (!dims || !bounds || dims->GetNumberOfValues() != 2 || bounds->GetNumberOfValues() != 4)
+  {
+    error = "the lattice input is not a base surface lattice: it needs field data "
+            "LatticeDimensions (2 values) and ParameterBounds (4 values)";
+    return false;
+  }
+  // stored as one tuple of 2 (4) components or as 2 (4) single values: accept both
+  auto valueAt = [](vtkDataArray* array, int k) {
+    const int components = array->GetNumberOfComponents();
+    return array->GetComponent(k / components, k % components);
+  };
+  const double nuValue = valueAt(dims, 0);
+  const double nvValue = valueAt(dims, 1);
+  if (!(nuValue >= 4) || !(nvValue >= 4) || nuValue > 1e6 || nvValue > 1e6)
+  {
+    error = "the lattice dimensions must be at least 4 x 4 control points (one span)";
+    return false;
+  }
+  const int sizeU = static_cast<int>(nuValue);
+  const int sizeV = static_cast<int>(nvValue);
+  if (input->GetNumberOfPoints() != static_cast<vtkIdType>(sizeU) * sizeV)
+  {
+    error = "the lattice has " + std::to_string(input->GetNumberOfPoints()) +
+      " control points, but its LatticeDimensions say " + std::to_string(sizeU) + " x " +
+      std::to_string(sizeV);
+    return false;
+  }
+  std::array<double, 4> b;
+  for (int c = 0; c < 4; ++c)
+  {
+    b[c] = valueAt(bounds, c);
+  }
+  if (!std::isfinite(b[0]) || !std::isfinite(b[1]) || !std::isfinite(b[2]) || !std::isfinite(b[3]) ||
+    !(b[1] > b[0]) || !(b[3] > b[2]))
+  {
+    error = "the lattice's ParameterBounds are empty or not finite";
+    return false;
+  }
+  lattice = pointdetail::BSplineLattice(sizeU - 3, sizeV - 3, b);
+  pointdetail::Points3 points;
+  if (!ReadPoints(input, points, error))
+  {
+    error = "lattice: " + error;
+    return false;
+  }
+  lattice.Points() = std::move(points);
+  return true;
+}
+
+void WriteLattice(const pointdetail::BSplineLattice& lattice, vtkPolyData* output)
+{
+  WritePoints(output, lattice.Points());
+  const int nu = lattice.SizeU();
+  const int nv = lattice.SizeV();
+  vtkNew<vtkCellArray> quads;
+  quads->AllocateEstimate((nu - 1) * (nv - 1), 4);
+  for (int j = 0; j + 1 < nv; ++j)
+  {
+    for (int i = 0; i + 1 < nu; ++i)
+    {
+      const vtkIdType quad[4] = { i + j * nu, i + 1 + j * nu, i + 1 + (j + 1) * nu, i + (j + 1) * nu };
+      quads->InsertNextCell(4, quad);
+    }
+  }
+  output->SetPolys(quads);
+
+  vtkNew<vtkIntArray> dims;
+  dims->SetName(LatticeDimensionsName);
+  dims->SetNumberOfComponents(2);
+  dims->InsertNextTuple2(nu, nv);
+  vtkNew<vtkDoubleArray> bounds;
+  bounds->SetName(ParameterBoundsName);
+  bounds->SetNumberOfComponents(4);
+  const auto& b = lattice.Bounds();
+  bounds->InsertNextTuple4(b[0], b[1], b[2], b[3]);
+  output->GetFieldData()->AddArray(dims);
+  output->GetFieldData()->AddArray(bounds);
+
+  // (i, j) of every control point, so that widgets and scripts can address it
+  vtkNew<vtkIntArray> ij;
+  ij->SetName("LatticeIndex");
+  ij->SetNumberOfComponents(2);
+  ij->SetNumberOfTuples(static_cast<vtkIdType>(nu) * nv);
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      ij->SetTypedTuple(i + j * nu, std::array<int, 2>{ i, j }.data());
+    }
+  }
+  output->GetPointData()->AddArray(ij);
+}
+
+void UpdateLatticePoints(const pointdetail::BSplineLattice& lattice, vtkPolyData* output)
+{
+  WritePoints(output, lattice.Points());
+}
+
+pointdetail::ProgressFunction MakeProgress(vtkAlgorithm* algorithm, double begin, double end)
+{
+  return [algorithm, begin, end](double fraction) {
+    algorithm->UpdateProgress(begin + (end - begin) * fraction);
+    if (algorithm->GetAbortExecute())
+    {
+      throw pointdetail::Cancelled();
+    }
+  };
+}
+
+} // namespace vtkPointDetailData

@@ -1,0 +1,74 @@
+// PointDetail filters: the translation between VTK data and the core's plain arrays, shared by
+// all the stage filters (private to the module).
+//
+// Also defines the data contract between stages: array names and the lattice polydata.
+#ifndef vtkPointDetailData_h
+#define vtkPointDetailData_h
+
+#include "BSplineLattice.h"
+#include "Progress.h"
+#include "Types.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+class vtkAlgorithm;
+class vtkDataArray;
+class vtkDataSetAttributes;
+class vtkPointSet;
+class vtkPolyData;
+
+namespace vtkPointDetailData
+{
+
+// arrays on point data
+constexpr const char* UVName = "UV";
+constexpr const char* ParameterUVName = "ParameterUV";
+constexpr const char* DetailName = "Detail";
+constexpr const char* DetailNormalName = "DetailNormal";
+constexpr const char* BoundaryIndexName = "BoundaryIndex";
+constexpr const char* OriginalIdsName = "OriginalIds";
+constexpr const char* SimplifiedName = "Simplified";
+constexpr const char* NormalsName = "Normals";
+// field data of a lattice
+constexpr const char* LatticeDimensionsName = "LatticeDimensions";
+constexpr const char* ParameterBoundsName = "ParameterBounds";
+
+/// Copies the points into `points`; false with a message when there are none or one is NaN
+/// or infinite.
+bool ReadPoints(vtkPointSet* input, pointdetail::Points3& points, std::string& error);
+
+/// Reads a point-data array of `components` components (2 or 3) by name; false with a message
+/// when it is missing, has the wrong size, or holds a non-finite value.
+bool ReadVectors(vtkDataSetAttributes* data, const char* name, vtkIdType count,
+  pointdetail::Points2& values, std::string& error);
+bool ReadVectors(vtkDataSetAttributes* data, const char* name, vtkIdType count,
+  pointdetail::Points3& values, std::string& error);
+
+/// The point normals of a data set ("Normals" or the active normals), empty if none.
+bool ReadNormals(vtkPointSet* input, pointdetail::Points3& normals, std::string& error);
+
+vtkSmartPointer<vtkDataArray> MakeArray(const char* name, const pointdetail::Points2& values);
+vtkSmartPointer<vtkDataArray> MakeArray(const char* name, const pointdetail::Points3& values);
+vtkSmartPointer<vtkDataArray> MakeFloatArray(const char* name, const pointdetail::Points3& values);
+
+/// Replaces the points of `output` by `points` (double precision).
+void WritePoints(vtkPointSet* output, const pointdetail::Points3& points);
+
+/// Reads a lattice polydata (control points, field data LatticeDimensions and ParameterBounds).
+bool ReadLattice(vtkPolyData* input, pointdetail::BSplineLattice& lattice, std::string& error);
+
+/// Writes `lattice` as polydata: control point (i,j) is point i + j nu, the control net as quads.
+void WriteLattice(const pointdetail::BSplineLattice& lattice, vtkPolyData* output);
+
+/// Writes only the control points of `lattice` into an existing lattice polydata of its shape.
+void UpdateLatticePoints(const pointdetail::BSplineLattice& lattice, vtkPolyData* output);
+
+/// A core progress function that forwards to the algorithm's progress events and stops the
+/// computation (by throwing pointdetail::Cancelled) when the algorithm's AbortExecute is set.
+pointdetail::ProgressFunction MakeProgress(vtkAlgorithm* algorithm, double begin = 0.0, double end = 1.0);
+
+} // namespace vtkPointDetailData
+
+#endif
