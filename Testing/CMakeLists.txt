@@ -1,1 +1,24 @@
+# ctest runs every test here: core unit tests, filter tests in C++, the Python and pvpython
+# tests against the build tree. Benchmarks are built, not run.
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+set(POINTDETAIL_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data"
+  CACHE PATH "The real scans the tests read (../shared/data beside the checkout)")
+set(POINTDETAIL_CGAL_DATA_DIR "${CMAKE_BINARY_DIR}/cgal-data"
+  CACHE PATH "Where the CGAL sample data (package libcgal-demo) is unpacked for tests")
+
+add_library(PointDetailTestingCommon INTERFACE)
+target_include_directories(PointDetailTestingCommon INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/Common")
+target_compile_definitions(PointDetailTestingCommon INTERFACE
+  "POINTDETAIL_SHARED_DATA_DIR=\"${POINTDETAIL_SHARED_DATA_DIR}\"")
+
+add_subdirectory(Core)
+add_subdirectory(Filters)
+add_subdirectory(Python)
+if(POINTDETAIL_WITH_PARAVIEW)
+  add_subdirectory(ParaView)
+endif()
+if(POINTDETAIL_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif()

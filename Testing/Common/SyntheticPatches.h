@@ -1,0 +1,105 @@
+// PointDetail tests: synthetic patches with known geometry, shared by tests and benchmarks.
+#pragma once
+
+#include "Types.h"
+
+#include <cmath>
+#include <random>
+
+namespace pointdetail::synthetic
+{
+
+/// A bump of height h and radius a at (cx, cy): h (1 - (r/a)^2)^3 inside, 0 outside (C2).
+struct Bump
+{
+  double X;
+  double Y;
+  double Radius;
+  double Height;
+
+  double operator()(double x, double y) const
+  {
+    const double r2 = ((x - this->X) * (x - this->X) + (y - this->Y) * (y - this->Y)) /
+      (this->Radius * this->Radius);
+    return r2 < 1.0 ? this->Height * std::pow(1.0 - r2, 3) : 0.0;
+  }
+};
+
+/// A square grid of n x n points over [0,1]^2 in the z = 0 plane, jittered in x and y by up to
+/// `jitter` of the spacing, with z = sum of bumps. The parameters are the exact (x, y).
+struct GridPatch
+{
+  Points3 Points;
+  Points2 UV;
+  Points3 Normals;
+};
+
+inline GridPatch MakeBumpyGrid(int n, const std::vector<Bump>& bumps, double jitter = 0.3,
+  unsigned seed = 7)
+{
+  GridPatch patch;
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> offset(-jitter, jitter);
+  const double h = 1.0 / (n - 1);
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      double x = i * h;
+      double y = j * h;
+      if (i > 0 && i < n - 1)
+      {
+        x += offset(random) * h;
+      }
+      if (j > 0 && j < n - 1)
+      {
+        y += offset(random) * h;
+      }
+      double z = 0.0;
+      double gx = 0.0;
+      double gy = 0.0;
+      const double e = 1e-6;
+      for (const auto& b : bumps)
+      {
+        z += b(x, y);
+        gx += (b(x + e, y) - b(x - e, y)) / (2 * e);
+        gy += (b(x, y + e) - b(x, y - e)) / (2 * e);
+      }
+      patch.Points.emplace_back(x, y, z);
+      patch.UV.emplace_back(x, y);
+      patch.Normals.push_back(Vector3(-gx, -gy, 1.0).normalized());
+    }
+  }
+  return patch;
+}
+
+} // namespace pointdetail::synthetic
+
+namespace pointdetail::synthetic
+{
+
+/// Wraps the z = 0 plane around a cylinder of radius R whose axis is parallel to y through
+/// (cx, *, -R); a point at height z over the plane lands at distance R + z from the axis, so
+/// heights along the normal are exactly kept.
+struct CylinderBend
+{
+  double Radius;
+  double CenterX = 0.5;
+
+  Vector3 operator()(const Vector3& p) const
+  {
+    const double angle = (p.x() - this->CenterX) / this->Radius;
+    const double r = this->Radius + p.z();
+    return Vector3(this->CenterX + r * std::sin(angle), p.y(), r * std::cos(angle) - this->Radius);
+  }
+
+  /// Height of a point over the cylinder (its distance from the axis minus the radius).
+  double Height(const Vector3& q) const
+  {
+    const double dx = q.x() - this->CenterX;
+    const double dz = q.z() + this->Radius;
+    return std::sqrt(dx * dx + dz * dz) - this->Radius;
+  }
+};
+
+} // namespace pointdetail::synthetic

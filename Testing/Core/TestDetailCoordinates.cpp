@@ -1,0 +1,161 @@
+#include "DetailExtraction.h"
+#include "DetailMapping.h"
+#include "MultilevelBSplineFit.h"
+#include "SyntheticPatches.h"
+
+#include <gtest/gtest.h>
+
+using namespace pointdetail;
+
+namespace
+{
+const std::vector<synthetic::Bump> Bumps = { { 0.3, 0.3, 0.12, 0.02 }, { 0.7, 0.35, 0.12, 0.02 },
+  { 0.5, 0.7, 0.15, 0.02 }, { 0.08, 0.9, 0.07, 0.02 } };
+
+MultilevelFitResult Fit(const synthetic::GridPatch& patch, int levels)
+{
+  MultilevelFitOptions options;
+  options.NumberOfLevels = levels;
+  options.InitialSpansU = options.InitialSpansV = 1;
+  return FitMultilevelBSpline(patch.UV, patch.Points, {}, options);
+}
+} // namespace
+
+TEST(DetailCoordinates, RoundTripIsExact)
+{
+  const auto patch = synthetic::MakeBumpyGrid(50, Bumps);
+  for (int levels : { 1, 3, 6 })
+  {
+    for (bool project : { false, true })
+    {
+      const auto fit = Fit(patch, levels);
+      DetailExtractionOptions options;
+      options.ProjectToBaseSurface = project;
+      const auto detail = ExtractDetail(fit.Lattice, patch.UV, patch.Points, patch.Normals, options);
+      DetailMapping mapping(detail.UV, detail.Detail, detail.NormalCoefficients);
+      Points3 mapped, normals;
+      mapping.Map(fit.Lattice, 1.0, mapped, &normals);
+      for (std::size_t i = 0; i < mapped.size(); ++i)
+      {
+        ASSERT_LT((mapped[i] - patch.Points[i]).norm(), 1e-12) << "levels " << levels;
+        ASSERT_LT((normals[i] - patch.Normals[i]).norm(), 1e-10);
+        // the detail really is the affine coordinates of the contract
+        EXPECT_LT((ReconstructPoint(fit.Lattice, detail.UV[i], detail.Detail[i]) - patch.Points[i]).norm(), 1e-12);
+      }
+    }
+  }
+}
+
+TEST(DetailCoordinates, FootPointMakesTheDetailAHeight)
+{
+  const auto patch = synthetic::MakeBumpyGrid(50, Bumps);
+  const auto fit = Fit(patch, 2);
+  const auto detail = ExtractDetail(fit.Lattice, patch.UV, patch.Points, {}, {});
+  std::size_t interior = 0;
+  for (std::size_t i = 0; i < patch.Points.size(); ++i)
+  {
+    const Vector2& q = detail.UV[i];
+    if (q.x() > 0.0 && q.x() < 1.0 && q.y() > 0.0 && q.y() < 1.0)
+    {
+      ++interior;
+      const SurfaceSample s = fit.Lattice.Sample(q.x(), q.y());
+      const Vector3 tangential = detail.Detail[i].x() * s.Du + detail.Detail[i].y() * s.Dv;
+      EXPECT_LT(tangential.norm(), 1e-9);
+    }
+  }
+  EXPECT_GT(interior, patch.Points.size() / 2);
+}
+
+// A plane with bumps whose lattice is bent around a cylinder: every bump keeps its height along
+// the new normal, at every level, rim and corners included; moving the points by the lattice's
+// displacement alone (classic FFD) distorts them more.
+TEST(DetailCoordinates, BumpsKeepTheirHeightWhenTheBaseIsBent)
+{
+  const auto patch = synthetic::MakeBumpyGrid(80, Bumps, 0.3);
+  const synthetic::CylinderBend bend{ 0.6 };
+  for (int levels = 2; levels <= 6; ++levels)
+  {
+    const auto fit = Fit(patch, levels);
+    const auto detail = ExtractDetail(fit.Lattice, patch.UV, patch.Points, patch.Normals, {});
+    BSplineLattice bent = fit.Lattice;
+    for (auto& c : bent.Points())
+    {
+      c = bend(c);
+    }
+    DetailMapping mapping(detail.UV, detail.Detail, detail.NormalCoefficients);
+    Points3 mapped, normals;
+    mapping.Map(bent, 1.0, mapped, &normals);
+
+    double worstDistance = 0.0;
+    double worstFFD = 0.0;
+    for (std::size_t i = 0; i < mapped.size(); ++i)
+    {
+      // how far each point is from where the exact bend puts it, relative to the bent base
+      // surface's own departure from the cylinder at that point
+      const Vector3 base = bent.Evaluate(detail.UV[i].x(), detail.UV[i].y());
+      const double baseHeight = bend.Height(base);
+      const double original = patch.Points[i].z() - fit.Lattice.Evaluate(detail.UV[i].x(), detail.UV[i].y()).z();
+      worstDistance = std::max(worstDistance, std::abs(bend.Height(mapped[i]) - baseHeight - original));
+      const Vector3 ffd = patch.Points[i] + (base - fit.Lattice.Evaluate(detail.UV[i].x(), detail.UV[i].y()));
+      worstFFD = std::max(worstFFD, std::abs(bend.Height(ffd) - baseHeight - original));
+    }
+    for (const auto& bump : Bumps)
+    {
+      double before = 0.0, after = 0.0;
+      for (std::size_t i = 0; i < mapped.size(); ++i)
+      {
+        const Vector3& p = patch.Points[i];
+        if ((p.head<2>() - Vector2(bump.X, bump.Y)).norm() < bump.Radius)
+        {
+          const Vector2& q = detail.UV[i];
+          before = std::max(before, p.z() - fit.Lattice.Evaluate(q.x(), q.y()).z());
+          after = std::max(after, bend.Height(mapped[i]) - bend.Height(bent.Evaluate(q.x(), q.y())));
+        }
+      }
+      EXPECT_NEAR(after, before, 0.02 * bump.Height) << "levels " << levels << " bump at " << bump.X << "," << bump.Y;
+    }
+    EXPECT_LT(worstDistance, 0.1 * 0.02) << "levels " << levels;
+    EXPECT_GT(worstFFD, 2.0 * worstDistance) << "levels " << levels;
+    double worstAbsolute = 0.0;
+    for (std::size_t i = 0; i < mapped.size(); ++i)
+    {
+      worstAbsolute = std::max(worstAbsolute, (mapped[i] - bend(patch.Points[i])).norm());
+    }
+    DetailExtractionOptions plain;
+    plain.ProjectToBaseSurface = false;
+    const auto plainDetail = ExtractDetail(fit.Lattice, patch.UV, patch.Points, {}, plain);
+    double worstPlain = 0.0;
+    for (std::size_t i = 0; i < mapped.size(); ++i)
+    {
+      worstPlain = std::max(worstPlain,
+        (ReconstructPoint(bent, plainDetail.UV[i], plainDetail.Detail[i]) - bend(patch.Points[i])).norm());
+    }
+    std::cout << "levels " << levels << ": distance to the exact bend " << worstAbsolute / 0.02
+              << " bump heights (without foot points " << worstPlain / 0.02 << ")\n";
+    std::cout << "levels " << levels << ": worst height error " << worstDistance / 0.02
+              << " bump heights (classic FFD " << worstFFD / 0.02 << ")\n";
+  }
+}
+
+TEST(DetailCoordinates, IncrementalUpdateEqualsFullMapping)
+{
+  const auto patch = synthetic::MakeBumpyGrid(60, Bumps);
+  const auto fit = Fit(patch, 6);
+  const auto detail = ExtractDetail(fit.Lattice, patch.UV, patch.Points, patch.Normals, {});
+  DetailMapping mapping(detail.UV, detail.Detail, detail.NormalCoefficients);
+  Points3 points, normals;
+  mapping.Map(fit.Lattice, 1.0, points, &normals);
+  BSplineLattice edited = fit.Lattice;
+  edited(15, 17) += Vector3(0.01, -0.02, 0.1);
+  edited(16, 17) += Vector3(0.0, 0.0, 0.05);
+  const std::size_t updated = mapping.Update(fit.Lattice, edited, 1.0, points, &normals);
+  EXPECT_GT(updated, 0u);
+  EXPECT_LT(updated, patch.Points.size() / 20);
+  Points3 full, fullNormals;
+  mapping.Map(edited, 1.0, full, &fullNormals);
+  for (std::size_t i = 0; i < full.size(); ++i)
+  {
+    EXPECT_EQ(points[i], full[i]);
+    EXPECT_EQ(normals[i], fullNormals[i]);
+  }
+}

@@ -1,0 +1,190 @@
+// The fit / extract / map stages through their VTK interface.
+#include "FilterTestUtilities.h"
+
+#include "vtkGeometricDetailExtraction.h"
+#include "vtkGeometricDetailMapping.h"
+#include "vtkMultilevelBSplineSurface.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+using namespace pointdetail;
+using namespace pointdetail::testing_vtk;
+
+namespace
+{
+const std::vector<synthetic::Bump> Bumps = { { 0.3, 0.3, 0.12, 0.02 }, { 0.7, 0.6, 0.15, -0.02 } };
+}
+
+TEST(DetailPipeline, FitExtractMapRoundTrip)
+{
+  const auto patch = synthetic::MakeBumpyGrid(40, Bumps);
+  auto input = MakePolyData(patch.Points, &patch.UV, &patch.Normals);
+
+  vtkNew<vtkMultilevelBSplineSurface> fit;
+  fit->SetInputData(input);
+  fit->SetNumberOfLevels(4);
+  fit->SetInitialLatticeSize(1, 2);
+  vtkNew<vtkGeometricDetailExtraction> extract;
+  extract->SetInputData(input);
+  extract->SetLatticeConnection(fit->GetOutputPort(0));
+  vtkNew<vtkGeometricDetailMapping> map;
+  map->SetInputConnection(extract->GetOutputPort());
+  map->SetLatticeConnection(fit->GetOutputPort(0));
+  map->Update();
+
+  vtkPolyData* lattice = fit->GetOutput(0);
+  vtkDataArray* dims = lattice->GetFieldData()->GetArray("LatticeDimensions");
+  ASSERT_NE(dims, nullptr);
+  EXPECT_EQ(dims->GetComponent(0, 0), 1 * 8 + 3);
+  EXPECT_EQ(dims->GetComponent(0, 1), 2 * 8 + 3);
+  EXPECT_EQ(lattice->GetNumberOfPoints(), 11 * 19);
+  EXPECT_EQ(lattice->GetNumberOfPolys(), 10 * 18);
+  ASSERT_NE(lattice->GetFieldData()->GetArray("ParameterBounds"), nullptr);
+  EXPECT_EQ(lattice->GetFieldData()->GetArray("LevelResiduals")->GetNumberOfTuples(), 4);
+  EXPECT_EQ(fit->GetOutput(1)->GetNumberOfPoints(), input->GetNumberOfPoints());
+
+  vtkPolyData* detail = extract->GetOutput();
+  ASSERT_NE(detail->GetPointData()->GetArray("Detail"), nullptr);
+  ASSERT_NE(detail->GetPointData()->GetArray("ParameterUV"), nullptr);
+  ASSERT_NE(detail->GetPointData()->GetArray("DetailNormal"), nullptr);
+
+  const Points3 original = GetPoints(input);
+  const Points3 mapped = GetPoints(map->GetOutput());
+  double diagonal = std::sqrt(input->GetLength2());
+  for (std::size_t i = 0; i < original.size(); ++i)
+  {
+    ASSERT_LT((mapped[i] - original[i]).norm(), 1e-9 * diagonal);
+  }
+  const Points3 normals = GetVectors(map->GetOutput(), "Normals");
+  for (std::size_t i = 0; i < original.size(); ++i)
+  {
+    ASSERT_LT((normals[i] - patch.Normals[i]).norm(), 1e-5); // float normals
+  }
+}
+
+TEST(DetailPipeline, IncrementalMappingFollowsAnEditedLattice)
+{
+  const auto patch = synthetic::MakeBumpyGrid(60, Bumps);
+  auto input = MakePolyData(patch.Points, &patch.UV, &patch.Normals);
+  vtkNew<vtkMultilevelBSplineSurface> fit;
+  fit->SetInputData(input);
+  fit->SetNumberOfLevels(5);
+  fit->Update();
+  auto lattice = vtkSmartPointer<vtkPolyData>::New();
+  lattice->DeepCopy(fit->GetOutput(0));
+
+  vtkNew<vtkGeometricDetailExtraction> extract;
+  extract->SetInputData(input);
+  extract->SetLatticeData(lattice);
+  extract->Update();
+  auto detail = vtkSmartPointer<vtkPolyData>::New();
+  detail->ShallowCopy(extract->GetOutput());
+
+  vtkNew<vtkGeometricDetailMapping> map;
+  map->SetInputData(detail);
+  map->SetLatticeData(lattice);
+  map->Update();
+  EXPECT_EQ(map->GetOutput()->GetFieldData()->GetArray("UpdatedPointCount")->GetComponent(0, 0),
+    input->GetNumberOfPoints());
+
+  // move one control point, as a widget would
+  double p[3];
+  lattice->GetPoints()->GetPoint(200, p);
+  p[2] += 0.2;
+  lattice->GetPoints()->SetPoint(200, p);
+  lattice->Modified();
+  map->Update();
+  const double updated = map->GetOutput()->GetFieldData()->GetArray("UpdatedPointCount")->GetComponent(0, 0);
+  EXPECT_GT(updated, 0);
+  EXPECT_LT(updated, input->GetNumberOfPoints() / 10);
+  const Points3 incremental = GetPoints(map->GetOutput());
+
+  vtkNew<vtkGeometricDetailMapping> full;
+  full->SetInputData(detail);
+  full->SetLatticeData(lattice);
+  full->IncrementalUpdateOff();
+  full->Update();
+  const Points3 expected = GetPoints(full->GetOutput());
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < expected.size(); ++i)
+  {
+    ASSERT_EQ(incremental[i], expected[i]);
+    moved += (expected[i] - patch.Points[i]).norm() > 1e-12;
+  }
+  EXPECT_EQ(static_cast<double>(moved) <= updated, true);
+  EXPECT_GT(moved, 0u);
+}
+
+TEST(DetailPipeline, BadInputFailsWithAClearError)
+{
+  vtkNew<vtkMultilevelBSplineSurface> fit;
+  // empty input
+  fit->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  auto [ok, message] = UpdateCapturingErrors(fit);
+  EXPECT_FALSE(ok);
+  EXPECT_NE(message.find("no points"), std::string::npos) << message;
+
+  // missing UV
+  const auto patch = synthetic::MakeBumpyGrid(10, {});
+  fit->SetInputData(MakePolyData(patch.Points));
+  std::tie(ok, message) = UpdateCapturingErrors(fit);
+  EXPECT_FALSE(ok);
+  EXPECT_NE(message.find("UV"), std::string::npos) << message;
+
+  // NaN coordinate
+  Points3 bad = patch.Points;
+  bad[5].y() = std::numeric_limits<double>::quiet_NaN();
+  fit->SetInputData(MakePolyData(bad, &patch.UV));
+  std::tie(ok, message) = UpdateCapturingErrors(fit);
+  EXPECT_FALSE(ok);
+  EXPECT_NE(message.find("NaN"), std::string::npos) << message;
+
+  // infinite parameter
+  Points2 badUV = patch.UV;
+  badUV[3].x() = std::numeric_limits<double>::infinity();
+  fit->SetInputData(MakePolyData(patch.Points, &badUV));
+  std::tie(ok, message) = UpdateCapturingErrors(fit);
+  EXPECT_FALSE(ok);
+
+  // one point: its parameters span no area
+  const Points2 single{ Vector2(0.5, 0.5) };
+  fit->SetInputData(MakePolyData({ Vector3(0, 0, 0) }, &single));
+  std::tie(ok, message) = UpdateCapturingErrors(fit);
+  EXPECT_FALSE(ok);
+  EXPECT_NE(message.find("no area"), std::string::npos) << message;
+
+  // a lattice input that is not a lattice, and a lattice of the wrong point count
+  auto points = MakePolyData(patch.Points, &patch.UV);
+  vtkNew<vtkGeometricDetailExtraction> extract;
+  extract->SetInputData(points);
+  extract->SetLatticeData(points);
+  std::tie(ok, message) = UpdateCapturingErrors(extract);
+  EXPECT_FALSE(ok);
+  EXPECT_NE(message.find("LatticeDimensions"), std::string::npos) << message;
+
+  fit->SetInputData(points);
+  fit->Update();
+  auto lattice = vtkSmartPointer<vtkPolyData>::New();
+  lattice->DeepCopy(fit->GetOutput(0));
+  lattice->GetPoints()->SetNumberOfPoints(lattice->GetNumberOfPoints() - 1);
+  extract->SetLatticeData(lattice);
+  std::tie(ok, message) = UpdateCapturingErrors(extract);
+  EXPECT_FALSE(ok);
+  EXPECT_NE(message.find("control points"), std::string::npos) << message;
+
+  // mapping without Detail
+  vtkNew<vtkGeometricDetailMapping> map;
+  map->SetInputData(points);
+  map->SetLatticeConnection(fit->GetOutputPort(0));
+  std::tie(ok, message) = UpdateCapturingErrors(map);
+  EXPECT_FALSE(ok);
+  EXPECT_NE(message.find("Detail"), std::string::npos) << message;
+}
