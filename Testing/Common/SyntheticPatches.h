@@ -103,3 +103,80 @@ struct CylinderBend
 };
 
 } // namespace pointdetail::synthetic
+
+namespace pointdetail::synthetic
+{
+
+/// A disk-like patch: points of a disk of radius 0.5 around (0.5, 0.5), jittered grid inside
+/// and `boundaryCount` points evenly on the rim (the boundary loop, counter-clockwise seen from
+/// +z, listed in Boundary), lifted onto a surface by `lift` (x, y) -> (point, normal).
+struct DiskPatch
+{
+  Points3 Points;
+  Points3 Normals;
+  IndexList Boundary;
+};
+
+template <typename Lift>
+DiskPatch MakeDisk(int n, int boundaryCount, Lift lift, double jitter = 0.3, unsigned seed = 3)
+{
+  DiskPatch patch;
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> offset(-jitter, jitter);
+  const double h = 1.0 / (n - 1);
+  const double rim = 0.5;
+  for (int k = 0; k < boundaryCount; ++k)
+  {
+    const double a = 2.0 * M_PI * k / boundaryCount;
+    const auto [p, normal] = lift(0.5 + rim * std::cos(a), 0.5 + rim * std::sin(a));
+    patch.Boundary.push_back(static_cast<Index>(patch.Points.size()));
+    patch.Points.push_back(p);
+    patch.Normals.push_back(normal);
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double x = i * h + offset(random) * h;
+      const double y = j * h + offset(random) * h;
+      const double r = std::hypot(x - 0.5, y - 0.5);
+      if (r < rim - 0.5 * h)
+      {
+        const auto [p, normal] = lift(x, y);
+        patch.Points.push_back(p);
+        patch.Normals.push_back(normal);
+      }
+    }
+  }
+  return patch;
+}
+
+/// The plane z = sum of bumps.
+inline auto BumpyPlane(std::vector<Bump> bumps)
+{
+  return [bumps](double x, double y) {
+    double z = 0.0, gx = 0.0, gy = 0.0;
+    const double e = 1e-6;
+    for (const auto& b : bumps)
+    {
+      z += b(x, y);
+      gx += (b(x + e, y) - b(x - e, y)) / (2 * e);
+      gy += (b(x, y + e) - b(x, y - e)) / (2 * e);
+    }
+    return std::make_pair(Vector3(x, y, z), Vector3(-gx, -gy, 1.0).normalized());
+  };
+}
+
+/// A cap of the sphere of radius R centred at (0.5, 0.5, -R'), the disk projected onto it.
+inline auto SphereCap(double radius)
+{
+  return [radius](double x, double y) {
+    const Vector3 d(x - 0.5, y - 0.5, 0.0);
+    const double z = std::sqrt(std::max(0.0, radius * radius - d.squaredNorm()));
+    const Vector3 p(x, y, z - radius);
+    const Vector3 normal = Vector3(d.x(), d.y(), z).normalized();
+    return std::make_pair(p, normal);
+  };
+}
+
+} // namespace pointdetail::synthetic

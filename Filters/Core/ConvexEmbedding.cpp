@@ -1,0 +1,159 @@
+#include "ConvexEmbedding.h"
+
+#include "Error.h"
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <limits>
+
+namespace pointdetail
+{
+
+namespace
+{
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<Index, Kernel>;
+using DataStructure = CGAL::Triangulation_data_structure_2<VertexBase>;
+using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, DataStructure>;
+
+// Closest point of triangle (a, b, c) to p, as barycentric coordinates (Ericson, Real-Time
+// Collision Detection, 5.1.5: by Voronoi regions of the vertices, edges and face).
+Vector3 ClosestBarycentric(const Vector3& p, const Vector3& a, const Vector3& b, const Vector3& c)
+{
+  const Vector3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0)
+  {
+    return { 1, 0, 0 };
+  }
+  const Vector3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3)
+  {
+    return { 0, 1, 0 };
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0)
+  {
+    const double v = d1 / (d1 - d3);
+    return { 1 - v, v, 0 };
+  }
+  const Vector3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6)
+  {
+    return { 0, 0, 1 };
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0)
+  {
+    const double w = d2 / (d2 - d6);
+    return { 1 - w, 0, w };
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+  {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return { 0, 1 - w, w };
+  }
+  const double denominator = va + vb + vc;
+  if (!(std::abs(denominator) > 0))
+  {
+    return { 1, 0, 0 }; // degenerate triangle: its first vertex
+  }
+  const double v = vb / denominator, w = vc / denominator;
+  return { 1 - v - w, v, w };
+}
+
+} // namespace
+
+ConvexEmbedding::ConvexEmbedding(const Points3& subsetPoints, const Points2& subsetUV)
+  : Points(subsetPoints)
+  , UV(subsetUV)
+{
+  const Index m = static_cast<Index>(subsetPoints.size());
+  if (m < 3 || subsetUV.size() != subsetPoints.size())
+  {
+    throw Error("a convex embedding needs at least 3 parameterized points");
+  }
+  std::vector<std::pair<Kernel::Point_2, Index>> sites;
+  sites.reserve(static_cast<std::size_t>(m));
+  for (Index k = 0; k < m; ++k)
+  {
+    sites.emplace_back(Kernel::Point_2(subsetUV[k].x(), subsetUV[k].y()), k);
+  }
+  const Delaunay triangulation(sites.begin(), sites.end());
+  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face)
+  {
+    const std::array<Index, 3> t{ face->vertex(0)->info(), face->vertex(1)->info(), face->vertex(2)->info() };
+    // a triangle of nearly collinear samples has no interior to interpolate in: projecting onto
+    // it would spread points along a fat UV triangle; leave it out unless nothing else is near
+    const Vector3 e = subsetPoints[t[1]] - subsetPoints[t[0]];
+    const Vector3 f = subsetPoints[t[2]] - subsetPoints[t[0]];
+    const bool thin = e.cross(f).norm() < 0.05 * (e.squaredNorm() + f.squaredNorm());
+    this->Triangles.push_back(t);
+    this->Thin.push_back(thin);
+  }
+  if (this->Triangles.empty())
+  {
+    throw Error("the parameters of the subset are collinear: nothing to embed into");
+  }
+  this->VertexTriangleOffsets.assign(static_cast<std::size_t>(m) + 1, 0);
+  for (const auto& t : this->Triangles)
+  {
+    for (Index v : t)
+    {
+      this->VertexTriangleOffsets[v + 1]++;
+    }
+  }
+  for (Index k = 0; k < m; ++k)
+  {
+    this->VertexTriangleOffsets[k + 1] += this->VertexTriangleOffsets[k];
+  }
+  this->VertexTriangles.resize(this->Triangles.size() * 3);
+  std::vector<Index> fill(this->VertexTriangleOffsets.begin(), this->VertexTriangleOffsets.end() - 1);
+  for (std::size_t t = 0; t < this->Triangles.size(); ++t)
+  {
+    for (Index v : this->Triangles[t])
+    {
+      this->VertexTriangles[fill[v]++] = static_cast<Index>(t);
+    }
+  }
+  this->Tree.Build(subsetPoints);
+}
+
+Vector2 ConvexEmbedding::Embed(const Vector3& p) const
+{
+  // the nearest triangle is almost always around one of the nearest subset points
+  std::vector<KdTree3::Neighbor> nearest;
+  this->Tree.KNearest(p, 3, nearest);
+  double best = std::numeric_limits<double>::infinity();
+  Vector2 result = this->UV[nearest.front().Index];
+  for (int pass = 0; pass < 2 && best == std::numeric_limits<double>::infinity(); ++pass)
+  for (const auto& vertex : nearest)
+  {
+    for (Index e = this->VertexTriangleOffsets[vertex.Index]; e < this->VertexTriangleOffsets[vertex.Index + 1]; ++e)
+    {
+      if (pass == 0 && this->Thin[this->VertexTriangles[e]])
+      {
+        continue;
+      }
+      const auto& t = this->Triangles[this->VertexTriangles[e]];
+      const Vector3 w = ClosestBarycentric(p, this->Points[t[0]], this->Points[t[1]], this->Points[t[2]]);
+      const Vector3 q = w[0] * this->Points[t[0]] + w[1] * this->Points[t[1]] + w[2] * this->Points[t[2]];
+      const double d = (p - q).squaredNorm();
+      if (d < best)
+      {
+        best = d;
+        result = w[0] * this->UV[t[0]] + w[1] * this->UV[t[1]] + w[2] * this->UV[t[2]];
+      }
+    }
+  }
+  return result;
+}
+
+} // namespace pointdetail

@@ -1,0 +1,97 @@
+#include "FoldOverCount.h"
+
+#include "Error.h"
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+namespace pointdetail
+{
+
+namespace
+{
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<Index, Kernel>;
+using DataStructure = CGAL::Triangulation_data_structure_2<VertexBase>;
+using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, DataStructure>;
+
+// +1 when the 3D triangle (a, b, c) faces the normals' side, -1 when it faces away, 0 when it
+// is too close to collinear to say
+int Orientation(const Points3& points, const Points3& normals, Index a, Index b, Index c)
+{
+  const Vector3 e = points[b] - points[a];
+  const Vector3 f = points[c] - points[a];
+  const Vector3 reference = (normals[a] + normals[b] + normals[c]).normalized();
+  const double projected = e.cross(f).dot(reference);
+  const double scale = e.squaredNorm() + f.squaredNorm();
+  if (!(std::abs(projected) > DegenerateTriangleRatio * scale))
+  {
+    return 0;
+  }
+  return projected > 0 ? 1 : -1;
+}
+
+bool CounterClockwise(const Points2& uv, Index a, Index b, Index c)
+{
+  const Vector2 e = uv[b] - uv[a];
+  const Vector2 f = uv[c] - uv[a];
+  return e.x() * f.y() - e.y() * f.x() > 0;
+}
+
+} // namespace
+
+FoldOverReport CountFoldOvers(
+  const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge)
+{
+  if (points.size() != normals.size() || points.size() != uv.size())
+  {
+    throw Error("points, normals and parameters must have the same count");
+  }
+  std::vector<std::pair<Kernel::Point_2, Index>> sites;
+  sites.reserve(uv.size());
+  for (std::size_t i = 0; i < uv.size(); ++i)
+  {
+    sites.emplace_back(Kernel::Point_2(uv[i].x(), uv[i].y()), static_cast<Index>(i));
+  }
+  Delaunay triangulation(sites.begin(), sites.end());
+  FoldOverReport report;
+  const double limit2 = maximumEdge * maximumEdge;
+  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face)
+  {
+    const Index a = face->vertex(0)->info();
+    const Index b = face->vertex(1)->info();
+    const Index c = face->vertex(2)->info();
+    if (maximumEdge > 0 &&
+      ((points[a] - points[b]).squaredNorm() > limit2 || (points[b] - points[c]).squaredNorm() > limit2 ||
+        (points[c] - points[a]).squaredNorm() > limit2))
+    {
+      continue;
+    }
+    ++report.Triangles;
+    // CGAL's faces are counter-clockwise in the plane
+    const int facing = Orientation(points, normals, a, b, c);
+    report.Flipped += facing < 0;
+    report.Degenerate += facing == 0;
+  }
+  return report;
+}
+
+FoldOverReport CountFoldOvers(const Points3& points, const Points3& normals, const Points2& uv,
+  const std::vector<std::array<Index, 3>>& triangles)
+{
+  FoldOverReport report;
+  for (const auto& t : triangles)
+  {
+    const bool ccw = CounterClockwise(uv, t[0], t[1], t[2]);
+    const int facing = Orientation(points, normals, t[0], t[1], t[2]);
+    ++report.Triangles;
+    // counter-clockwise in UV and facing the normals, or clockwise and facing away: no flip
+    report.Flipped += (ccw ? 1 : -1) * facing < 0;
+    report.Degenerate += facing == 0;
+  }
+  return report;
+}
+
+} // namespace pointdetail

@@ -1,0 +1,39 @@
+// PointDetail core: how far a parameterization is from being one-to-one.
+//
+// A point cloud has no triangles to check, so the check builds them: the Delaunay triangulation
+// of the parameters (CGAL). A parameterization without fold-overs maps every such triangle to a
+// 3D triangle on the same side as the surface normals; a fold-over flips some of them.
+#pragma once
+
+#include "Types.h"
+
+#include <array>
+
+namespace pointdetail
+{
+
+struct FoldOverReport
+{
+  Index Triangles = 0;  // triangles checked
+  Index Flipped = 0;    // 3D triangles whose normal opposes the point normals
+  Index Degenerate = 0; // nearly collinear in 3D: no orientation to check (not counted above)
+};
+
+/// A 3D triangle whose area, projected on the tangent plane, is below this fraction of the
+/// sum of the squares of its two edges from the first vertex (about a 3 degree angle) has
+/// no orientation that sampling noise could not flip: three nearly collinear samples on a
+/// curved surface. Such triangles are reported as degenerate, not as fold-overs.
+constexpr double DegenerateTriangleRatio = 0.05;
+
+/// Triangulates `uv` (Delaunay) and checks each triangle's 3D orientation against `normals`.
+/// Triangles with an edge longer than `maximumEdge` in 3D (0: no limit) are skipped: across
+/// the rectangle's corners the Delaunay triangulation joins points that are far apart on the
+/// surface, and such triangles say nothing about the map.
+FoldOverReport CountFoldOvers(
+  const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge = 0.0);
+
+/// The same check on given triangles (a mesh's faces, as triples of point indices).
+FoldOverReport CountFoldOvers(const Points3& points, const Points3& normals, const Points2& uv,
+  const std::vector<std::array<Index, 3>>& triangles);
+
+} // namespace pointdetail

@@ -1,0 +1,133 @@
+#include "LocalDelaunayGraph.h"
+
+#include "Error.h"
+#include "KdTree.h"
+#include "Parallel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pointdetail
+{
+
+std::vector<int> DelaunayNeighborsOfOrigin(const Points2& q)
+{
+  // Edge (0, p) is Delaunay when some circle through 0 and p has no other point inside. The
+  // centres of those circles are c(t) = p/2 + t perp(p); point q stays outside when
+  // |q|^2 - 2 c(t).q >= 0, a half-line of t. The edge exists when the half-lines intersect.
+  std::vector<int> ring;
+  const int n = static_cast<int>(q.size());
+  for (int j = 0; j < n; ++j)
+  {
+    const Vector2& p = q[j];
+    const double p2 = p.squaredNorm();
+    if (!(p2 > 0))
+    {
+      continue;
+    }
+    const Vector2 mid = 0.5 * p;
+    const Vector2 perp(-p.y(), p.x());
+    double lower = -std::numeric_limits<double>::infinity();
+    double upper = std::numeric_limits<double>::infinity();
+    bool blocked = false;
+    for (int i = 0; i < n && !blocked; ++i)
+    {
+      if (i == j)
+      {
+        continue;
+      }
+      const double a = 2.0 * perp.dot(q[i]);
+      const double b = q[i].squaredNorm() - 2.0 * mid.dot(q[i]);
+      // constraint: t * a <= b
+      const double scale = 1e-12 * p2;
+      if (std::abs(a) <= scale)
+      {
+        blocked = b < -scale; // q on the line through 0 and p, between them
+      }
+      else if (a > 0)
+      {
+        upper = std::min(upper, b / a);
+      }
+      else
+      {
+        lower = std::max(lower, b / a);
+      }
+      blocked = blocked || lower > upper;
+    }
+    if (!blocked)
+    {
+      ring.push_back(j);
+    }
+  }
+  return ring;
+}
+
+NeighborGraph LocalDelaunayGraph(const Points3& points, const Points3& normals, int k)
+{
+  const std::size_t n = points.size();
+  if (normals.size() != n)
+  {
+    throw Error("the local Delaunay graph needs a normal per point");
+  }
+  const std::size_t kk = static_cast<std::size_t>(std::max(3, k));
+  const KdTree3 tree(points);
+  std::vector<std::vector<Index>> rings(n);
+  ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
+    std::vector<KdTree3::Neighbor> found;
+    Points2 projected;
+    std::vector<Index> ids;
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      tree.KNearest(points[i], kk + 1, found);
+      const Vector3& normal = normals[i];
+      Vector3 e1 = normal.unitOrthogonal();
+      Vector3 e2 = normal.cross(e1);
+      projected.clear();
+      ids.clear();
+      for (const auto& nb : found)
+      {
+        if (nb.Index == static_cast<Index>(i))
+        {
+          continue;
+        }
+        const Vector3 d = points[nb.Index] - points[i];
+        projected.emplace_back(d.dot(e1), d.dot(e2));
+        ids.push_back(nb.Index);
+      }
+      for (int r : DelaunayNeighborsOfOrigin(projected))
+      {
+        rings[i].push_back(ids[r]);
+      }
+    }
+  });
+
+  std::vector<std::pair<Index, Index>> edges;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (Index j : rings[i])
+    {
+      edges.emplace_back(static_cast<Index>(i), j);
+      edges.emplace_back(j, static_cast<Index>(i));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  NeighborGraph graph;
+  graph.Offsets.assign(n + 1, 0);
+  graph.Targets.resize(edges.size());
+  graph.Lengths.resize(edges.size());
+  for (std::size_t e = 0; e < edges.size(); ++e)
+  {
+    graph.Offsets[edges[e].first + 1]++;
+    graph.Targets[e] = edges[e].second;
+    graph.Lengths[e] = (points[edges[e].first] - points[edges[e].second]).norm();
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    graph.Offsets[i + 1] += graph.Offsets[i];
+  }
+  return graph;
+}
+
+} // namespace pointdetail

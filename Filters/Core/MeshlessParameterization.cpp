@@ -1,0 +1,327 @@
+#include "MeshlessParameterization.h"
+
+#include "Error.h"
+#include "LocalDelaunayGraph.h"
+#include "NeighborGraph.h"
+#include "NormalEstimation.h"
+#include "ConvexEmbedding.h"
+#include "Parallel.h"
+#include "PointSimplification.h"
+#include "RectangleBoundaryMap.h"
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pointdetail
+{
+
+namespace
+{
+
+// Mean normal of the patch, or the normal of the boundary loop's best-fit plane.
+Vector3 PatchNormal(const Points3& points, const Points3& normals, const IndexList& boundary)
+{
+  Vector3 sum = Vector3::Zero();
+  for (const auto& n : normals)
+  {
+    sum += n;
+  }
+  if (sum.norm() > 0)
+  {
+    return sum.normalized();
+  }
+  // Newell's formula on the loop
+  Vector3 area = Vector3::Zero();
+  for (std::size_t k = 0; k < boundary.size(); ++k)
+  {
+    const Vector3& a = points[boundary[k]];
+    const Vector3& b = points[boundary[(k + 1) % boundary.size()]];
+    area += a.cross(b);
+  }
+  return area.norm() > 0 ? Vector3(area.normalized()) : Vector3::UnitZ();
+}
+
+// Twice the signed area of the loop projected along `normal`.
+double SignedArea(const Points3& points, const IndexList& loop, const Vector3& normal)
+{
+  Vector3 area = Vector3::Zero();
+  for (std::size_t k = 0; k < loop.size(); ++k)
+  {
+    area += points[loop[k]].cross(points[loop[(k + 1) % loop.size()]]);
+  }
+  return area.dot(normal);
+}
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+} // namespace
+
+MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const Points3& normals,
+  const IndexList& boundaryIn, const MeshlessParameterizationOptions& options,
+  const ProgressFunction& progress)
+{
+  const Index n = static_cast<Index>(points.size());
+  ProgressRange report(progress, 0.0, 1.0);
+  if (n < 4)
+  {
+    throw Error("a patch needs at least 4 points to be parameterized");
+  }
+  if (!normals.empty() && static_cast<Index>(normals.size()) != n)
+  {
+    throw Error("the numbers of normals and points differ");
+  }
+  if (options.NumberOfNeighbors < 3)
+  {
+    throw Error("the number of neighbours must be at least 3");
+  }
+  if (boundaryIn.size() < 4)
+  {
+    throw Error("the boundary loop needs at least 4 points; is the patch disk-like?");
+  }
+  const auto& b = options.Bounds;
+  if (!(b[1] > b[0]) || !(b[3] > b[2]))
+  {
+    throw Error("the parameter rectangle is empty");
+  }
+  std::vector<char> onBoundary(static_cast<std::size_t>(n), 0);
+  for (Index i : boundaryIn)
+  {
+    if (i < 0 || i >= n)
+    {
+      throw Error("a boundary index is out of range");
+    }
+    if (onBoundary[i])
+    {
+      throw Error("the boundary loop visits a point twice: it is not a simple closed loop");
+    }
+    onBoundary[i] = 1;
+  }
+  if (static_cast<Index>(boundaryIn.size()) == n)
+  {
+    throw Error("every point is on the boundary: there is no interior to parameterize");
+  }
+
+  MeshlessParameterizationResult result;
+  // counter-clockwise seen from the normals, so that the UV orientation matches them
+  IndexList boundary = boundaryIn;
+  const Vector3 normal = PatchNormal(points, normals, boundary);
+  std::array<Index, 4> corners = options.Corners;
+  if (!normals.empty() && SignedArea(points, boundary, normal) < 0)
+  {
+    std::reverse(boundary.begin(), boundary.end());
+    result.LoopReversed = true;
+    const Index m = static_cast<Index>(boundary.size());
+    for (auto& c : corners)
+    {
+      c = c >= 0 ? m - 1 - c : c;
+    }
+    std::sort(corners.begin(), corners.end());
+  }
+  Points3 loopPoints;
+  for (Index i : boundary)
+  {
+    loopPoints.push_back(points[i]);
+  }
+  const bool automatic = std::all_of(corners.begin(), corners.end(), [](Index c) { return c < 0; });
+  if (automatic)
+  {
+    corners = ChooseCorners(loopPoints, normal);
+  }
+  else if (std::any_of(corners.begin(), corners.end(), [](Index c) { return c < 0; }))
+  {
+    throw Error("give all four corners, or none");
+  }
+  const RectangleBoundary rectangle = MapBoundaryToRectangle(loopPoints, corners, b);
+  result.Corners = corners;
+  if (result.LoopReversed)
+  {
+    // report corners as positions in the caller's loop
+    const Index m = static_cast<Index>(boundary.size());
+    for (auto& c : result.Corners)
+    {
+      c = m - 1 - c;
+    }
+  }
+  report(0.05);
+
+  // the solved subset: simplified points plus the whole boundary
+  IndexList subset;
+  if (options.SimplifiedPointCount > 0 && options.SimplifiedPointCount < n)
+  {
+    subset = SimplifyPoints(points, options.SimplifiedPointCount, boundary);
+  }
+  else
+  {
+    subset.resize(static_cast<std::size_t>(n));
+    for (Index i = 0; i < n; ++i)
+    {
+      subset[i] = i;
+    }
+  }
+  const Index m = static_cast<Index>(subset.size());
+  result.SolvedPointCount = m;
+  result.Simplified.assign(static_cast<std::size_t>(n), 0);
+  Points3 subsetPoints(static_cast<std::size_t>(m));
+  for (Index k = 0; k < m; ++k)
+  {
+    result.Simplified[subset[k]] = 1;
+    subsetPoints[k] = points[subset[k]];
+  }
+  report(0.15);
+
+  // unknowns: the interior points of the subset
+  std::vector<Index> unknown(static_cast<std::size_t>(m), -1);
+  Index unknowns = 0;
+  for (Index k = 0; k < m; ++k)
+  {
+    if (!onBoundary[subset[k]])
+    {
+      unknown[k] = unknowns++;
+    }
+  }
+  Points2 uv(static_cast<std::size_t>(n), Vector2::Zero());
+  for (std::size_t k = 0; k < boundary.size(); ++k)
+  {
+    uv[boundary[k]] = rectangle.UV[k];
+  }
+
+  // tangent planes for the local Delaunay rings: the given normals, else estimated
+  Points3 subsetNormals(static_cast<std::size_t>(m));
+  if (!normals.empty())
+  {
+    for (Index k = 0; k < m; ++k)
+    {
+      subsetNormals[k] = normals[subset[k]];
+    }
+  }
+  else
+  {
+    subsetNormals = EstimateNormals(
+      subsetPoints, options.NumberOfNeighbors, NeighborGraph::KNearest(subsetPoints, options.NumberOfNeighbors));
+  }
+  const NeighborGraph graph = LocalDelaunayGraph(subsetPoints, subsetNormals, options.NumberOfNeighbors);
+  {
+    // every solved point must reach the boundary, or the system is singular
+    std::vector<Index> labels;
+    const Index components = graph.ConnectedComponents(labels);
+    std::vector<char> anchored(static_cast<std::size_t>(components), 0);
+    for (Index k = 0; k < m; ++k)
+    {
+      if (onBoundary[subset[k]])
+      {
+        anchored[labels[k]] = 1;
+      }
+    }
+    Index floating = 0;
+    for (Index k = 0; k < m; ++k)
+    {
+      floating += !anchored[labels[k]];
+    }
+    if (floating > 0)
+    {
+      throw Error(std::to_string(floating) + " points are not connected to the boundary through " +
+        "their neighbourhoods (the patch falls apart): increase NumberOfNeighbors or check " +
+        "that the patch is one piece");
+    }
+  }
+  report(0.3);
+
+  // sum_j w_ij (u_i - u_j) = 0 with w_ij = 1 / |p_i - p_j|, symmetric in i and j
+  const double tiny = 1e-12 * std::max(1.0, (subsetPoints.front() - subsetPoints.back()).norm());
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(graph.NumberOfEdges() + unknowns));
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(unknowns, 2);
+  for (Index k = 0; k < m; ++k)
+  {
+    const Index row = unknown[k];
+    if (row < 0)
+    {
+      continue;
+    }
+    double diagonal = 0.0;
+    for (Index e = graph.Offsets[k]; e < graph.Offsets[k + 1]; ++e)
+    {
+      const Index j = graph.Targets[e];
+      const double w = 1.0 / std::max(graph.Lengths[e], tiny);
+      diagonal += w;
+      if (unknown[j] >= 0)
+      {
+        entries.emplace_back(row, unknown[j], -w);
+      }
+      else
+      {
+        rhs.row(row) += w * uv[subset[j]].transpose();
+      }
+    }
+    entries.emplace_back(row, row, diagonal);
+  }
+  SparseMatrix matrix(unknowns, unknowns);
+  matrix.setFromTriplets(entries.begin(), entries.end());
+  entries.clear();
+  entries.shrink_to_fit();
+  report(0.4);
+
+  Eigen::MatrixX2d solution;
+  if (unknowns <= 300000)
+  {
+    Eigen::SimplicialLDLT<SparseMatrix> solver(matrix);
+    if (solver.info() != Eigen::Success)
+    {
+      throw Error("the parameterization system could not be factored");
+    }
+    solution = solver.solve(rhs);
+  }
+  else
+  {
+    // too large for a direct factorisation in little memory: preconditioned CG, started at
+    // the centre of the rectangle
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> solver;
+    solver.setTolerance(1e-10);
+    solver.setMaxIterations(5000);
+    solver.compute(matrix);
+    Eigen::MatrixX2d guess(unknowns, 2);
+    guess.col(0).setConstant(0.5 * (b[0] + b[1]));
+    guess.col(1).setConstant(0.5 * (b[2] + b[3]));
+    solution = solver.solveWithGuess(rhs, guess);
+  }
+  if (!solution.allFinite())
+  {
+    throw Error("the parameterization system has no finite solution");
+  }
+  for (Index k = 0; k < m; ++k)
+  {
+    if (unknown[k] >= 0)
+    {
+      uv[subset[k]] = solution.row(unknown[k]).transpose();
+    }
+  }
+  report(0.7);
+
+  // embed the rest: barycentric coordinates in the nearest triangle of the subset's mesh
+  if (m < n)
+  {
+    Points2 subsetUV(static_cast<std::size_t>(m));
+    for (Index k = 0; k < m; ++k)
+    {
+      subsetUV[k] = uv[subset[k]];
+    }
+    const ConvexEmbedding embedding(subsetPoints, subsetUV);
+    ParallelFor(0, static_cast<std::size_t>(n), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        if (!result.Simplified[i])
+        {
+          uv[i] = embedding.Embed(points[i]);
+        }
+      }
+    });
+  }
+  report(1.0);
+  result.UV = std::move(uv);
+  return result;
+}
+
+} // namespace pointdetail

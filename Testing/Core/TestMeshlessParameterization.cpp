@@ -1,0 +1,143 @@
+#include "FoldOverCount.h"
+#include "MeshlessParameterization.h"
+#include "PointSimplification.h"
+#include "SyntheticPatches.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace pointdetail;
+
+namespace
+{
+
+// every boundary point on the rectangle's sides, every interior point strictly inside
+void ExpectBoundaryOnTheRectangle(const synthetic::DiskPatch& patch, const Points2& uv)
+{
+  std::vector<char> onBoundary(patch.Points.size(), 0);
+  for (Index i : patch.Boundary)
+  {
+    onBoundary[i] = 1;
+    const Vector2& q = uv[i];
+    const double toSide = std::min({ std::abs(q.x()), std::abs(q.x() - 1), std::abs(q.y()), std::abs(q.y() - 1) });
+    EXPECT_LT(toSide, 1e-14);
+    EXPECT_GE(q.minCoeff(), -1e-14);
+    EXPECT_LE(q.maxCoeff(), 1 + 1e-14);
+  }
+  for (std::size_t i = 0; i < uv.size(); ++i)
+  {
+    if (!onBoundary[i])
+    {
+      EXPECT_GT(uv[i].minCoeff(), 0.0);
+      EXPECT_LT(uv[i].maxCoeff(), 1.0);
+    }
+  }
+}
+
+} // namespace
+
+TEST(MeshlessParameterization, PlanarDiskWithoutFoldOvers)
+{
+  const auto patch = synthetic::MakeDisk(60, 160, synthetic::BumpyPlane({ { 0.4, 0.5, 0.15, 0.05 } }));
+  MeshlessParameterizationOptions options;
+  const auto result = ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options);
+  ExpectBoundaryOnTheRectangle(patch, result.UV);
+  EXPECT_FALSE(result.LoopReversed);
+  const auto report = CountFoldOvers(patch.Points, patch.Normals, result.UV, 4.0 / 60);
+  EXPECT_GT(report.Triangles, static_cast<Index>(patch.Points.size()));
+  EXPECT_EQ(report.Flipped, 0);
+}
+
+TEST(MeshlessParameterization, ClockwiseLoopIsReoriented)
+{
+  auto patch = synthetic::MakeDisk(40, 100, synthetic::BumpyPlane({}));
+  std::reverse(patch.Boundary.begin(), patch.Boundary.end());
+  const auto result = ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, {});
+  EXPECT_TRUE(result.LoopReversed);
+  const auto report = CountFoldOvers(patch.Points, patch.Normals, result.UV, 4.0 / 40);
+  EXPECT_EQ(report.Flipped, 0);
+}
+
+TEST(MeshlessParameterization, HybridSchemeMatchesTheFullSolve)
+{
+  const auto patch = synthetic::MakeDisk(150, 300, synthetic::SphereCap(0.8));
+  MeshlessParameterizationOptions options;
+  const auto full = ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options);
+  options.SimplifiedPointCount = 2000;
+  const auto hybrid = ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options);
+  EXPECT_LT(hybrid.SolvedPointCount, static_cast<Index>(patch.Points.size()) / 4);
+  EXPECT_GT(hybrid.SolvedPointCount, 1500);
+  ExpectBoundaryOnTheRectangle(patch, hybrid.UV);
+  double worst = 0.0, sum = 0.0;
+  for (std::size_t i = 0; i < patch.Points.size(); ++i)
+  {
+    worst = std::max(worst, (full.UV[i] - hybrid.UV[i]).norm());
+    sum += (full.UV[i] - hybrid.UV[i]).norm();
+  }
+  EXPECT_LT(worst, 0.04);  // near the corners, where the map is most distorted
+  EXPECT_LT(sum / patch.Points.size(), 0.01);
+  const auto fullReport = CountFoldOvers(patch.Points, patch.Normals, full.UV, 4.0 / 150);
+  EXPECT_EQ(fullReport.Flipped, 0);
+  EXPECT_LT(fullReport.Degenerate, fullReport.Triangles / 100);
+  // the embedding of a strongly curved cap still flips a few triangles next to the boundary
+  // (3 of 34000 here): measured, kept below one in ten thousand
+  const auto hybridReport = CountFoldOvers(patch.Points, patch.Normals, hybrid.UV, 4.0 / 150);
+  EXPECT_LE(hybridReport.Flipped * 10000, hybridReport.Triangles);
+  EXPECT_LT(hybridReport.Degenerate, hybridReport.Triangles / 100);
+}
+
+TEST(MeshlessParameterization, GivenCornersAreUsed)
+{
+  const auto patch = synthetic::MakeDisk(30, 80, synthetic::BumpyPlane({}));
+  MeshlessParameterizationOptions options;
+  options.Corners = { 10, 30, 50, 70 };
+  const auto result = ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options);
+  EXPECT_EQ(result.UV[patch.Boundary[10]], Vector2(0, 0));
+  EXPECT_EQ(result.UV[patch.Boundary[30]], Vector2(1, 0));
+  EXPECT_EQ(result.UV[patch.Boundary[50]], Vector2(1, 1));
+  EXPECT_EQ(result.UV[patch.Boundary[70]], Vector2(0, 1));
+  options.Corners = { 10, 10, 50, 70 };
+  EXPECT_THROW(ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options), std::exception);
+  options.Corners = { 10, -1, 50, 70 };
+  EXPECT_THROW(ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options), std::exception);
+}
+
+TEST(MeshlessParameterization, RejectsBadInput)
+{
+  const auto patch = synthetic::MakeDisk(20, 40, synthetic::BumpyPlane({}));
+  MeshlessParameterizationOptions options;
+  EXPECT_THROW(ParameterizeMeshless({}, {}, {}, options), std::exception);
+  EXPECT_THROW(ParameterizeMeshless(patch.Points, patch.Normals, { 0, 1, 2 }, options), std::exception);
+  IndexList twice = patch.Boundary;
+  twice[5] = twice[4];
+  EXPECT_THROW(ParameterizeMeshless(patch.Points, patch.Normals, twice, options), std::exception);
+  // a far-away cluster the neighbourhoods cannot reach
+  auto split = patch;
+  for (int k = 0; k < 20; ++k)
+  {
+    split.Points.emplace_back(10.0 + 0.01 * k, 10.0, 0.0);
+    split.Normals.emplace_back(0, 0, 1);
+  }
+  try
+  {
+    ParameterizeMeshless(split.Points, split.Normals, split.Boundary, options);
+    FAIL() << "a patch in two pieces must be rejected";
+  }
+  catch (const std::exception& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("not connected"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PointSimplification, HitsTheTargetAndKeepsTheBoundary)
+{
+  const auto patch = synthetic::MakeDisk(200, 400, synthetic::SphereCap(1.0));
+  const IndexList kept = SimplifyPoints(patch.Points, 3000, patch.Boundary);
+  EXPECT_GT(kept.size(), 2400u);
+  EXPECT_LT(kept.size(), 3600u);
+  for (Index b : patch.Boundary)
+  {
+    EXPECT_TRUE(std::binary_search(kept.begin(), kept.end(), b));
+  }
+}
