@@ -90,5 +90,85 @@
       <Hints><ShowInMenu category="PointDetail"/></Hints>
     </SourceProxy>
 
+    <SourceProxy name="MeshlessParameterization" class="vtkMeshlessParameterization"
+                 label="Meshless Parameterization">
+      <Documentation short_help="Map a disk-like point patch onto a rectangle.">
+        Floater and Reimers meshless parameterization of a patch with a BoundaryIndex loop onto
+        a rectangle, with the hybrid acceleration (solve a simplified subset, embed the rest).
+        Writes UV and Simplified.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>A patch with the point array BoundaryIndex (from Point Patch Selection).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NumberOfNeighbors" command="SetNumberOfNeighbors" number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="3" max="64"/>
+        <Documentation>Candidate neighbours of each solved point.</Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="SimplifiedPointCount" command="SetSimplifiedPointCount" number_of_elements="1" default_values="0">
+        <Documentation>Points solved by the hybrid scheme (0: all).</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="ParameterBounds" command="SetParameterBounds" number_of_elements="4" default_values="0 1 0 1">
+        <Documentation>The rectangle (umin, umax, vmin, vmax).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Corners" command="SetCorners" number_of_elements="4" default_values="-1 -1 -1 -1">
+        <Documentation>BoundaryIndex of the four corners, or -1 to choose them.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeFoldOvers" command="SetComputeFoldOvers" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Measure fold-overs into the field data.</Documentation>
+      </IntVectorProperty>
+      <Hints><ShowInMenu category="PointDetail"/></Hints>
+    </SourceProxy>
+
+    <SourceProxy name="GeometricDetailBlend" class="vtkGeometricDetailBlend"
+                 label="Geometric Detail Blend">
+      <Documentation short_help="Blend a mapped detail into a target across a C1 belt.">
+        N' = N~ + (1 - F) D_N + F D_M with a C1 blending function F over the parameter domain.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The target points with UV and Detail.</Documentation>
+      </InputProperty>
+      <InputProperty name="SourceDetail" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The detail to blend in: points with UV and Detail.</Documentation>
+      </InputProperty>
+      <InputProperty name="Lattice" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The target's base surface lattice.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="RegionShape" command="SetRegionShape" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Rectangle"/>
+          <Entry value="1" text="Disk"/>
+        </EnumerationDomain>
+        <Documentation>Shape of the effective and filter regions.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="EffectiveRegion" command="SetEffectiveRegion" number_of_elements="4" default_values="0.3 0.7 0.3 0.7">
+        <Documentation>Rectangle where F = 1.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FilterRegion" command="SetFilterRegion" number_of_elements="4" default_values="0.1 0.9 0.1 0.9">
+        <Documentation>Rectangle outside which F = 0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Center" command="SetCenter" number_of_elements="2" default_values="0.5 0.5">
+        <Documentation>Centre of the disks.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EffectiveRadius" command="SetEffectiveRadius" number_of_elements="1" default_values="0.2">
+        <Documentation>Radius where F = 1.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FilterRadius" command="SetFilterRadius" number_of_elements="1" default_values="0.4">
+        <Documentation>Radius outside which F = 0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SourceDetailScale" command="SetSourceDetailScale" number_of_elements="1" default_values="1">
+        <Documentation>Scale of the blended-in detail.</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="PointDetail"/></Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -1,0 +1,16 @@
+# pointdetail, the command-line tool.
+add_executable(pointdetail
+  CommandLineArguments.cxx
+  CommandSupport.cxx
+  ConciseOutputWindow.cxx
+  MainJob.cxx
+  StageCommands.cxx
+  StageReporter.cxx
+  main.cxx)
+target_link_libraries(pointdetail PRIVATE
+  PointDetail::Filters PointDetailSupport VTK::CommonCore VTK::CommonDataModel
+  VTK::CommonExecutionModel VTK::FiltersSources)
+target_compile_definitions(pointdetail PRIVATE
+  "POINTDETAIL_INSTALLED_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/pointdetail/data\""
+  "POINTDETAIL_BUILD_DATA_DIR=\"${POINTDETAIL_BUILD_DATA_DIR}\"")
+install(TARGETS pointdetail RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

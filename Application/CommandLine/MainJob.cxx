@@ -1,0 +1,354 @@
+// `pointdetail run`: the whole pipeline on one model, with results, renderings and timings.
+#include "CommandLineArguments.h"
+#include "CommandSupport.h"
+#include "Commands.h"
+#include "OffscreenRendering.h"
+#include "StageReporter.h"
+
+#include "vtkGeometricDetailBlend.h"
+#include "vtkGeometricDetailExtraction.h"
+#include "vtkGeometricDetailMapping.h"
+#include "vtkMeshlessParameterization.h"
+#include "vtkMultilevelBSplineSurface.h"
+#include "vtkPointPatchSelection.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSphereSource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace pointdetail::cli
+{
+
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The default model: the Stanford bunny of CGAL's sample data (package libcgal-demo), which
+// the build unpacks into PointDetail's data directory.
+std::string DefaultModel()
+{
+  std::vector<std::string> directories;
+  if (const char* dir = std::getenv("POINTDETAIL_DATA_DIR"))
+  {
+    directories.emplace_back(dir);
+  }
+  directories.emplace_back(POINTDETAIL_INSTALLED_DATA_DIR);
+  directories.emplace_back(POINTDETAIL_BUILD_DATA_DIR);
+  for (const auto& dir : directories)
+  {
+    const std::string path = dir + "/bunny00.off";
+    if (std::filesystem::exists(path))
+    {
+      return path;
+    }
+  }
+  throw CommandError("the default model bunny00.off is not installed (it comes from the Debian "
+                     "package libcgal-demo; run setup.sh) and no --input was given");
+}
+
+// A seed on the model's most prominent side: the point farthest from the centroid along the
+// direction of the bounding box's largest extent, then moved half-way back to the centre, so
+// that the patch sits on the surface's flank rather than on a tip.
+std::array<double, 3> DefaultSeed(vtkPolyData* model)
+{
+  double b[6];
+  model->GetBounds(b);
+  const double center[3] = { (b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2 };
+  // the side view of the second-largest extent: for upright scans, the front or the back
+  int order[3] = { 0, 1, 2 };
+  std::sort(order, order + 3, [&](int x, int y) { return b[2 * x + 1] - b[2 * x] > b[2 * y + 1] - b[2 * y]; });
+  const int axis = order[2]; // the thinnest direction: looking along it shows the widest side
+  vtkIdType best = 0;
+  double bestValue = -1e300;
+  for (vtkIdType i = 0; i < model->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    model->GetPoint(i, p);
+    // most extreme along the thin axis, near the centre of the other two
+    const double off = std::hypot(p[order[0]] - center[order[0]], p[order[1]] - center[order[1]]);
+    const double value = p[axis] - center[axis] - 0.5 * off;
+    if (value > bestValue)
+    {
+      bestValue = value;
+      best = i;
+    }
+  }
+  double p[3];
+  model->GetPoint(best, p);
+  return { p[0], p[1], p[2] };
+}
+
+// The average unit normal of a data set's "Normals" array.
+std::array<double, 3> MeanNormal(vtkPolyData* data)
+{
+  std::array<double, 3> sum{ 0, 0, 0 };
+  if (vtkDataArray* normals = data->GetPointData()->GetNormals())
+  {
+    for (vtkIdType i = 0; i < normals->GetNumberOfTuples(); ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        sum[c] += normals->GetComponent(i, c);
+      }
+    }
+  }
+  const double length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
+  if (length == 0)
+  {
+    return { 0, 0, 1 };
+  }
+  return { sum[0] / length, sum[1] / length, sum[2] / length };
+}
+
+// An edit of the base surface: the control points near the middle of the parameter domain
+// pushed out along the patch normal by a smooth (Gaussian) bump.
+vtkSmartPointer<vtkPolyData> EditLattice(vtkPolyData* lattice, const std::array<double, 3>& normal, double amplitude)
+{
+  auto edited = vtkSmartPointer<vtkPolyData>::New();
+  edited->DeepCopy(lattice);
+  vtkDataArray* dims = edited->GetFieldData()->GetArray("LatticeDimensions");
+  const int nu = static_cast<int>(dims->GetComponent(0, 0));
+  const int nv = static_cast<int>(dims->GetComponent(0, 1));
+  vtkPoints* points = edited->GetPoints();
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      // control point (i, j) sits at lattice parameter ((i - 1) / (nu - 3), (j - 1) / (nv - 3))
+      const double u = (i - 1.0) / (nu - 3) - 0.5;
+      const double v = (j - 1.0) / (nv - 3) - 0.5;
+      const double g = amplitude * std::exp(-(u * u + v * v) / (2 * 0.18 * 0.18));
+      double p[3];
+      points->GetPoint(i + j * nu, p);
+      points->SetPoint(i + j * nu, p[0] + g * normal[0], p[1] + g * normal[1], p[2] + g * normal[2]);
+    }
+  }
+  return edited;
+}
+
+// The model with the patch's points replaced by `patch` (matched by OriginalIds).
+vtkSmartPointer<vtkPolyData> ReplacePatch(vtkPolyData* model, vtkPolyData* patch)
+{
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->DeepCopy(model);
+  vtkDataArray* ids = patch->GetPointData()->GetArray("OriginalIds");
+  if (!ids)
+  {
+    throw CommandError("the patch has no OriginalIds");
+  }
+  for (vtkIdType i = 0; i < patch->GetNumberOfPoints(); ++i)
+  {
+    result->GetPoints()->SetPoint(static_cast<vtkIdType>(ids->GetComponent(i, 0)), patch->GetPoint(i));
+  }
+  result->GetPointData()->SetNormals(nullptr); // stale for the moved points
+  return result;
+}
+
+struct Stage
+{
+  StageReporter& Reporter;
+
+  void operator()(const std::string& name, vtkAlgorithm* algorithm, vtkIdType points) const
+  {
+    if (!this->Reporter.Run(name, algorithm, points))
+    {
+      throw CommandError("the " + name + " stage failed (see the error above)");
+    }
+  }
+};
+
+} // namespace
+
+int RunMainJob(const Arguments& arguments)
+{
+  const CommandLineArguments args(arguments,
+    { "input", "output", "seed", "radius", "levels", "simplified" }, { "no-render", "quiet" });
+  const std::string inputPath = args.Has("input") ? args.String("input") : DefaultModel();
+  const std::filesystem::path out = args.String("output", "pointdetail-run");
+  std::filesystem::create_directories(out);
+  StageReporter reporter(args.Has("quiet"));
+  const Stage run{ reporter };
+  auto path = [&](const char* name) { return (out / name).string(); };
+
+  auto start = Clock::now();
+  const auto model = ReadInput(inputPath);
+  reporter.Record("read " + std::filesystem::path(inputPath).filename().string(), SecondsSince(start), model->GetNumberOfPoints());
+
+  // 1. the patch
+  vtkNew<vtkPointPatchSelection> selection;
+  selection->SetInputData(model);
+  const auto seed = args.Has("seed") ? [&] {
+    const auto s = args.Numbers("seed", 3);
+    return std::array<double, 3>{ s[0], s[1], s[2] };
+  }() : DefaultSeed(model);
+  selection->SetSeedPoint(seed[0], seed[1], seed[2]);
+  selection->SetRadius(args.Number("radius", 0.25 * Diagonal(model)));
+  run("select patch", selection, model->GetNumberOfPoints());
+  vtkPolyData* patch = selection->GetOutput();
+  const vtkIdType n = patch->GetNumberOfPoints();
+
+  // 2. parameterization, hybrid
+  vtkNew<vtkMeshlessParameterization> parameterization;
+  parameterization->SetInputConnection(selection->GetOutputPort());
+  const vtkIdType defaultSubset = n >= 5000 ? std::min<vtkIdType>(20000, n / 5) : 0;
+  parameterization->SetSimplifiedPointCount(args.Integer("simplified", static_cast<int>(defaultSubset)));
+  run("parameterize", parameterization, n);
+
+  // 3. base surface, 4. detail
+  vtkNew<vtkMultilevelBSplineSurface> fit;
+  fit->SetInputConnection(parameterization->GetOutputPort());
+  fit->SetNumberOfLevels(args.Integer("levels", 4));
+  run("fit base surface", fit, n);
+  vtkNew<vtkGeometricDetailExtraction> extraction;
+  extraction->SetInputConnection(parameterization->GetOutputPort());
+  extraction->SetLatticeConnection(fit->GetOutputPort(0));
+  run("extract detail", extraction, n);
+
+  // 5. an edit of the base surface, the detail carried along
+  const std::array<double, 3> normal = MeanNormal(patch);
+  const auto edited = EditLattice(fit->GetOutput(0), normal, 0.15 * Diagonal(patch));
+  vtkNew<vtkGeometricDetailMapping> mapping;
+  mapping->SetInputConnection(extraction->GetOutputPort());
+  mapping->SetLatticeData(edited);
+  run("map onto edited base", mapping, n);
+  vtkNew<vtkGeometricDetailMapping> editedBase;
+  editedBase->SetInputConnection(extraction->GetOutputPort());
+  editedBase->SetLatticeData(edited);
+  editedBase->SetDetailScale(0.0);
+  run("edited base surface", editedBase, n);
+  const auto editedModel = ReplacePatch(model, mapping->GetOutput());
+
+  // 6. transfer the patch's detail onto a smooth second surface: a sphere cap
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(Diagonal(patch));
+  sphere->SetThetaResolution(360);
+  sphere->SetPhiResolution(360);
+  start = Clock::now();
+  sphere->Update();
+  reporter.Record("make target sphere", SecondsSince(start), sphere->GetOutput()->GetNumberOfPoints());
+  vtkNew<vtkPointPatchSelection> targetSelection;
+  targetSelection->SetInputConnection(sphere->GetOutputPort());
+  targetSelection->SetSeedPoint(0, 0, Diagonal(patch));
+  targetSelection->SetRadius(0.8 * Diagonal(patch));
+  run("select target patch", targetSelection, sphere->GetOutput()->GetNumberOfPoints());
+  const vtkIdType targetCount = targetSelection->GetOutput()->GetNumberOfPoints();
+  vtkNew<vtkMeshlessParameterization> targetParameterization;
+  targetParameterization->SetInputConnection(targetSelection->GetOutputPort());
+  targetParameterization->SetSimplifiedPointCount(targetCount >= 5000 ? targetCount / 5 : 0);
+  run("parameterize target", targetParameterization, targetCount);
+  vtkNew<vtkMultilevelBSplineSurface> targetFit;
+  targetFit->SetInputConnection(targetParameterization->GetOutputPort());
+  targetFit->SetNumberOfLevels(4);
+  run("fit target base", targetFit, targetCount);
+  vtkNew<vtkGeometricDetailExtraction> targetExtraction;
+  targetExtraction->SetInputConnection(targetParameterization->GetOutputPort());
+  targetExtraction->SetLatticeConnection(targetFit->GetOutputPort(0));
+  run("extract target detail", targetExtraction, targetCount);
+  vtkNew<vtkGeometricDetailBlend> blend;
+  blend->SetInputConnection(targetExtraction->GetOutputPort());
+  blend->SetSourceDetailConnection(extraction->GetOutputPort());
+  blend->SetLatticeConnection(targetFit->GetOutputPort(0));
+  blend->SetSourceDetailScale(Diagonal(targetSelection->GetOutput()) / Diagonal(patch));
+  blend->SetRegionShapeToDisk();
+  blend->SetCenter(0.5, 0.5);
+  blend->SetEffectiveRadius(0.3);
+  blend->SetFilterRadius(0.45);
+  run("transfer and blend", blend, targetCount);
+
+  // results
+  start = Clock::now();
+  WriteOutput(patch, path("patch.vtp"));
+  WriteOutput(parameterization->GetOutput(), path("parameterized.vtp"));
+  WriteOutput(fit->GetOutput(0), path("lattice.vtp"));
+  WriteOutput(fit->GetOutput(1), path("base-surface.vtp"));
+  WriteOutput(extraction->GetOutput(), path("detail.vtp"));
+  WriteOutput(edited, path("edited-lattice.vtp"));
+  WriteOutput(mapping->GetOutput(), path("edited-patch.vtp"));
+  WriteOutput(editedModel, path("edited-model.ply"));
+  WriteOutput(blend->GetOutput(), path("transferred.vtp"));
+  WriteOutput(blend->GetOutput(), path("transferred.ply"));
+  reporter.Record("write results", SecondsSince(start), -1);
+
+  if (!args.Has("no-render"))
+  {
+    start = Clock::now();
+    std::string error;
+    if (!render::EnsureDisplay(error))
+    {
+      throw CommandError("cannot render the PNG images: " + error + " (use --no-render to skip them)");
+    }
+    render::RenderView view;
+    view.ViewDirection = std::array<double, 3>{ -normal[0], -normal[1], -normal[2] };
+    auto png = [&](const char* name, std::vector<render::RenderItem> items, const render::RenderView& v) {
+      if (!render::RenderToPNG(items, path(name), 800, 800, error, v))
+      {
+        throw CommandError("rendering " + std::string(name) + ": " + error);
+      }
+    };
+    render::RenderItem whole{ model };
+    whole.Style = render::Representation::Splats;
+    render::RenderItem patchItem{ patch };
+    patchItem.Style = render::Representation::Splats;
+    patchItem.Color = { 0.9, 0.45, 0.2 };
+    png("1-model-and-patch.png", { whole, patchItem }, view);
+    render::RenderItem uvItem{ parameterization->GetOutput() };
+    uvItem.Style = render::Representation::Splats;
+    uvItem.ScalarArray = "UV";
+    uvItem.ScalarComponent = 0;
+    uvItem.Map = render::ColorMap::Viridis;
+    png("2-parameterization-u.png", { uvItem }, view);
+    render::RenderItem baseItem{ fit->GetOutput(1) };
+    baseItem.Style = render::Representation::Splats;
+    render::RenderItem net{ fit->GetOutput(0) };
+    net.Style = render::Representation::Wireframe;
+    net.Color = { 0.1, 0.2, 0.7 };
+    png("3-base-surface.png", { baseItem, net }, view);
+    render::RenderItem detailItem{ extraction->GetOutput() };
+    detailItem.Style = render::Representation::Splats;
+    detailItem.ScalarArray = "Detail";
+    detailItem.ScalarComponent = 2;
+    png("4-detail-height.png", { detailItem }, view);
+    render::RenderItem editedItem{ editedModel };
+    editedItem.Style = render::Representation::Splats;
+    render::RenderItem editedNet{ edited };
+    editedNet.Style = render::Representation::Wireframe;
+    editedNet.Color = { 0.1, 0.2, 0.7 };
+    png("5-edited.png", { editedItem, editedNet }, view);
+    render::RenderView top;
+    top.ViewDirection = std::array<double, 3>{ 0, 0, -1 };
+    render::RenderItem transferred{ blend->GetOutput() };
+    transferred.Style = render::Representation::Splats;
+    transferred.ScalarArray = "BlendWeight";
+    transferred.Map = render::ColorMap::Viridis;
+    png("6-transferred.png", { transferred }, top);
+    reporter.Record("render PNG images", SecondsSince(start), -1);
+  }
+
+  const std::string table = reporter.Table();
+  std::ofstream(path("timings.txt")) << table;
+  std::cout << "PointDetail main job on " << inputPath << "\n"
+            << "patch: " << n << " points; base surface: " << fit->GetNumberOfLevels()
+            << " levels; transfer target: " << targetCount << " points\n\n"
+            << table << "\nresults in " << out.string() << "\n";
+  return 0;
+}
+
+} // namespace pointdetail::cli

@@ -1,0 +1,39 @@
+// PointDetail command line: runs pipeline stages with their progress on stderr and their
+// time recorded, and prints the per-stage timing table at the end.
+#pragma once
+
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+
+namespace pointdetail::cli
+{
+
+class StageReporter
+{
+public:
+  explicit StageReporter(bool quiet = false);
+
+  /// Updates `algorithm`, showing its progress events as "stage: 42%" on stderr. Returns false
+  /// when the update failed (the filter has printed why).
+  bool Run(const std::string& stage, vtkAlgorithm* algorithm, long long points);
+
+  /// Times a step that is not a VTK algorithm (reading, writing, rendering).
+  void Record(const std::string& stage, double seconds, long long points);
+
+  /// "stage | points | seconds" rows, and the total.
+  std::string Table() const;
+
+private:
+  struct Row
+  {
+    std::string Stage;
+    long long Points;
+    double Seconds;
+  };
+  std::vector<Row> Rows;
+  bool Quiet;
+};
+
+} // namespace pointdetail::cli

@@ -1,0 +1,104 @@
+/**
+ * @class   vtkMeshlessParameterization
+ * @brief   maps a disk-like point patch onto a rectangle (Floater & Reimers)
+ *
+ * vtkMeshlessParameterization computes a parameter (u,v) for every point of a disk-like patch,
+ * without a mesh (Floater & Reimers, "Meshless parameterization and surface reconstruction",
+ * 2001). The boundary loop is mapped onto the sides of the rectangle ParameterBounds by chord
+ * length between four corners (chosen where the loop turns most, or given). Every interior
+ * point becomes a convex combination of its neighbours, with strictly positive
+ * reciprocal-distance weights over the Delaunay ring of its NumberOfNeighbors nearest points in
+ * its tangent plane, and the sparse symmetric positive definite system is solved.
+ *
+ * Hybrid acceleration (Xiao et al. 2007): with SimplifiedPointCount > 0, only about that many
+ * points (an even grid-clustered subset, plus the whole boundary) are solved; every other
+ * point is embedded by convex interpolation: the barycentric coordinates of its projection on
+ * the subset's triangulation, applied to the subset's parameters.
+ *
+ * Input: vtkPolyData with the point array `BoundaryIndex` (position along the ordered boundary
+ * loop, -1 for interior points), as vtkPointPatchSelection writes it, and preferably point
+ * normals, which orient the result (u to v counter-clockwise seen from the normals).
+ *
+ * Output: the input with point arrays `UV` (2 doubles, also the texture coordinates) and
+ * `Simplified` (1 for the solved subset), and field data `Corners` (the point ids of the four
+ * corners, for (umin,vmin), (umax,vmin), (umax,vmax), (umin,vmax)), `SolvedPointCount` and,
+ * with ComputeFoldOvers, `FoldOverCount` and `FoldOverTriangles` (see CountFoldOvers).
+ *
+ * @sa vtkPointPatchSelection vtkMultilevelBSplineSurface
+ */
+#ifndef vtkMeshlessParameterization_h
+#define vtkMeshlessParameterization_h
+
+#include "PointDetailFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class POINTDETAILFILTERS_EXPORT vtkMeshlessParameterization : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMeshlessParameterization* New();
+  vtkTypeMacro(vtkMeshlessParameterization, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Candidate neighbours of each solved point (its ring is chosen among them). Default 10.
+   */
+  vtkSetClampMacro(NumberOfNeighbors, int, 3, 64);
+  vtkGetMacro(NumberOfNeighbors, int);
+  ///@}
+
+  ///@{
+  /**
+   * Size of the solved subset of the hybrid scheme; 0 solves every point. Default 0.
+   */
+  vtkSetClampMacro(SimplifiedPointCount, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(SimplifiedPointCount, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * The rectangle (umin, umax, vmin, vmax). Default the unit square.
+   */
+  vtkSetVector4Macro(ParameterBounds, double);
+  vtkGetVector4Macro(ParameterBounds, double);
+  ///@}
+
+  ///@{
+  /**
+   * BoundaryIndex values of the points mapped to the corners (umin,vmin), (umax,vmin),
+   * (umax,vmax), (umin,vmax), increasing along the loop; all -1 (the default) chooses them.
+   */
+  vtkSetVector4Macro(Corners, int);
+  vtkGetVector4Macro(Corners, int);
+  ///@}
+
+  ///@{
+  /**
+   * Also measure fold-overs (a Delaunay triangulation of the parameters checked against the
+   * normals) into the field data. Default off: it costs about as much as the solve.
+   */
+  vtkSetMacro(ComputeFoldOvers, bool);
+  vtkGetMacro(ComputeFoldOvers, bool);
+  vtkBooleanMacro(ComputeFoldOvers, bool);
+  ///@}
+
+protected:
+  vtkMeshlessParameterization();
+  ~vtkMeshlessParameterization() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NumberOfNeighbors = 10;
+  vtkIdType SimplifiedPointCount = 0;
+  double ParameterBounds[4] = { 0.0, 1.0, 0.0, 1.0 };
+  int Corners[4] = { -1, -1, -1, -1 };
+  bool ComputeFoldOvers = false;
+
+private:
+  vtkMeshlessParameterization(const vtkMeshlessParameterization&) = delete;
+  void operator=(const vtkMeshlessParameterization&) = delete;
+};
+
+#endif

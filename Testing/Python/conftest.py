@@ -1,0 +1,72 @@
+"""Shared helpers for the PointDetail Python tests: synthetic patches as VTK data."""
+
+import os
+
+import numpy as np
+import pytest
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+
+def make_polydata(points, normals=None):
+    """Polydata of the given (n, 3) points, one vertex cell each, with optional normals."""
+    data = vtkPolyData()
+    vtk_points = vtkPoints()
+    vtk_points.SetData(numpy_to_vtk(np.ascontiguousarray(points, dtype=np.float64), deep=True))
+    data.SetPoints(vtk_points)
+    cells = vtkCellArray()
+    for i in range(len(points)):
+        cells.InsertNextCell(1)
+        cells.InsertCellPoint(i)
+    data.SetVerts(cells)
+    if normals is not None:
+        array = numpy_to_vtk(np.ascontiguousarray(normals, dtype=np.float64), deep=True)
+        array.SetName("Normals")
+        data.GetPointData().SetNormals(array)
+    return data
+
+
+def points_of(data):
+    return vtk_to_numpy(data.GetPoints().GetData()).astype(np.float64)
+
+
+def array_of(data, name):
+    array = data.GetPointData().GetArray(name)
+    assert array is not None, f"missing point array {name}"
+    return vtk_to_numpy(array).astype(np.float64)
+
+
+def bumps(x, y, centers, radius, height):
+    z = np.zeros_like(x)
+    for cx, cy in centers:
+        r2 = ((x - cx) ** 2 + (y - cy) ** 2) / radius**2
+        z += np.where(r2 < 1.0, height * (1.0 - r2) ** 3, 0.0)
+    return z
+
+
+@pytest.fixture
+def bumpy_plane():
+    """A jittered 90 x 90 grid on [0,1]^2 with four bumps of height 0.02, and its normals."""
+    rng = np.random.default_rng(4)
+    n = 90
+    x, y = np.meshgrid(np.linspace(0, 1, n), np.linspace(0, 1, n))
+    x = x.ravel() + rng.uniform(-0.3, 0.3, n * n) / n
+    y = y.ravel() + rng.uniform(-0.3, 0.3, n * n) / n
+    centers = [(0.35, 0.35), (0.65, 0.35), (0.5, 0.65), (0.5, 0.5)]
+    z = bumps(x, y, centers, 0.08, 0.02)
+    e = 1e-6
+    gx = (bumps(x + e, y, centers, 0.08, 0.02) - bumps(x - e, y, centers, 0.08, 0.02)) / (2 * e)
+    gy = (bumps(x, y + e, centers, 0.08, 0.02) - bumps(x, y - e, centers, 0.08, 0.02)) / (2 * e)
+    normals = np.stack([-gx, -gy, np.ones_like(x)], axis=1)
+    normals /= np.linalg.norm(normals, axis=1)[:, None]
+    points = np.stack([x, y, z], axis=1)
+    return make_polydata(points, normals), centers
+
+
+def shared_data(name):
+    directory = os.environ.get("POINTDETAIL_SHARED_DATA_DIR", "")
+    path = os.path.join(directory, name)
+    if not os.path.exists(path):
+        pytest.fail(f"missing test model {path}: ../shared/data must be beside the checkout")
+    return path
