@@ -91,6 +91,43 @@ SurfaceSample BSplineLattice::Sample(double u, double v) const
   return sample;
 }
 
+SurfaceSample2 BSplineLattice::SampleWithCurvature(double u, double v) const
+{
+  const LatticeSpan span = this->Locate(u, v);
+  double bu[4], bv[4], du[4], dv[4], ddu[4], ddv[4];
+  CubicBSpline::Values(span.S, bu);
+  CubicBSpline::Values(span.T, bv);
+  CubicBSpline::Derivatives(span.S, du);
+  CubicBSpline::Derivatives(span.T, dv);
+  CubicBSpline::SecondDerivatives(span.S, ddu);
+  CubicBSpline::SecondDerivatives(span.T, ddv);
+  SurfaceSample2 sample;
+  sample.Position = sample.Du = sample.Dv = Vector3::Zero();
+  sample.Duu = sample.Duv = sample.Dvv = Vector3::Zero();
+  const int nu = this->SizeU();
+  for (int l = 0; l < 4; ++l)
+  {
+    const Vector3* row = &this->ControlPoints[span.I + (span.J + l) * nu];
+    const Vector3 value = bu[0] * row[0] + bu[1] * row[1] + bu[2] * row[2] + bu[3] * row[3];
+    const Vector3 slope = du[0] * row[0] + du[1] * row[1] + du[2] * row[2] + du[3] * row[3];
+    const Vector3 bend = ddu[0] * row[0] + ddu[1] * row[1] + ddu[2] * row[2] + ddu[3] * row[3];
+    sample.Position += bv[l] * value;
+    sample.Du += bv[l] * slope;
+    sample.Dv += dv[l] * value;
+    sample.Duu += bv[l] * bend;
+    sample.Duv += dv[l] * slope;
+    sample.Dvv += ddv[l] * value;
+  }
+  const double hu = this->SpanWidthU();
+  const double hv = this->SpanWidthV();
+  sample.Du /= hu;
+  sample.Dv /= hv;
+  sample.Duu /= hu * hu;
+  sample.Duv /= hu * hv;
+  sample.Dvv /= hv * hv;
+  return sample;
+}
+
 void BSplineLattice::Weights(
   double u, double v, std::array<int, 16>& indices, std::array<double, 16>& weights) const
 {

@@ -25,6 +25,14 @@ struct SurfaceSample
   Vector3 Normal() const;
 };
 
+/// Value, first and second derivatives at one parameter.
+struct SurfaceSample2 : SurfaceSample
+{
+  Vector3 Duu;
+  Vector3 Duv;
+  Vector3 Dvv;
+};
+
 /// Where a parameter falls in the lattice: the first of the 4 x 4 control points that carry it
 /// (storage indices) and the local coordinates in that span.
 struct LatticeSpan
@@ -68,6 +76,7 @@ public:
 
   Vector3 Evaluate(double u, double v) const;
   SurfaceSample Sample(double u, double v) const;
+  SurfaceSample2 SampleWithCurvature(double u, double v) const;
 
   /// The 16 control points (storage indices) and basis weights of the surface at (u,v).
   void Weights(double u, double v, std::array<int, 16>& indices, std::array<double, 16>& weights) const;

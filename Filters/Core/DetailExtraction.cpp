@@ -13,23 +13,14 @@
 namespace pointdetail
 {
 
-namespace
-{
-
-Eigen::Matrix3d Frame(const SurfaceSample& sample)
-{
-  Eigen::Matrix3d frame;
-  frame.col(0) = sample.Du;
-  frame.col(1) = sample.Dv;
-  frame.col(2) = sample.Normal();
-  return frame;
-}
-
-} // namespace
 
 Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, const Vector2& start,
   double margin, int maximumIterations)
 {
+  // Newton's method on |f(u,v) - p|^2, with the curvature terms: Gauss-Newton alone converges
+  // only linearly for points off the surface, which detail points are by definition. A step
+  // that does not reduce the distance is halved; the iteration stops when the offset is
+  // normal to the surface to 1e-9 of its length.
   const auto& b = lattice.Bounds();
   const double mu = margin * lattice.SpanWidthU();
   const double mv = margin * lattice.SpanWidthV();
@@ -37,49 +28,51 @@ Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, cons
     return Vector2(std::clamp(x.x(), b[0] - mu, b[1] + mu), std::clamp(x.y(), b[2] - mv, b[3] + mv));
   };
   Vector2 x = clampToDomain(start);
-  SurfaceSample sample = lattice.Sample(x.x(), x.y());
+  SurfaceSample2 sample = lattice.SampleWithCurvature(x.x(), x.y());
   double error = (p - sample.Position).squaredNorm();
-  double damping = 1e-6;
-  const double tolerance = 1e-13 * std::max(lattice.SpanWidthU(), lattice.SpanWidthV());
   for (int iteration = 0; iteration < maximumIterations && error > 0.0; ++iteration)
   {
     const Vector3 d = p - sample.Position;
-    Eigen::Matrix<double, 3, 2> jacobian;
-    jacobian.col(0) = sample.Du;
-    jacobian.col(1) = sample.Dv;
-    Eigen::Matrix2d normal = jacobian.transpose() * jacobian;
-    const Vector2 gradient = jacobian.transpose() * d;
-    const double scale = std::max(normal.trace(), 1e-300);
-    bool improved = false;
-    for (int attempt = 0; attempt < 8 && !improved; ++attempt)
+    const Vector2 gradient(sample.Du.dot(d), sample.Dv.dot(d));
+    const double du2 = sample.Du.squaredNorm();
+    const double dv2 = sample.Dv.squaredNorm();
+    if (gradient.squaredNorm() <= 1e-18 * error * (du2 + dv2))
     {
-      Eigen::Matrix2d damped = normal;
-      damped.diagonal().array() += damping * scale;
-      const Vector2 step = damped.ldlt().solve(gradient);
-      if (!step.allFinite())
-      {
-        damping *= 100.0;
-        continue;
-      }
+      break; // d is normal to the surface
+    }
+    Eigen::Matrix2d hessian;
+    hessian << du2 - d.dot(sample.Duu), sample.Du.dot(sample.Dv) - d.dot(sample.Duv),
+      sample.Du.dot(sample.Dv) - d.dot(sample.Duv), dv2 - d.dot(sample.Dvv);
+    Vector2 step;
+    if (hessian.determinant() > 1e-12 * (du2 + dv2) * (du2 + dv2) && hessian(0, 0) > 0)
+    {
+      step = hessian.inverse() * gradient;
+    }
+    else
+    {
+      // not a minimum nearby (or parallel tangents): damped Gauss-Newton
+      Eigen::Matrix2d normal;
+      normal << du2, sample.Du.dot(sample.Dv), sample.Du.dot(sample.Dv), dv2;
+      normal.diagonal().array() += 1e-6 * (du2 + dv2) + 1e-300;
+      step = normal.ldlt().solve(gradient);
+    }
+    bool improved = false;
+    for (int halving = 0; halving < 10 && !improved && step.allFinite(); ++halving, step *= 0.5)
+    {
       const Vector2 candidate = clampToDomain(x + step);
-      const SurfaceSample trial = lattice.Sample(candidate.x(), candidate.y());
+      const SurfaceSample2 trial = lattice.SampleWithCurvature(candidate.x(), candidate.y());
       const double trialError = (p - trial.Position).squaredNorm();
       if (trialError <= error)
       {
-        const double moved = (candidate - x).norm();
+        const bool moved = candidate != x;
         x = candidate;
         sample = trial;
         error = trialError;
-        damping = std::max(damping * 0.1, 1e-12);
-        improved = true;
-        if (moved < tolerance)
+        improved = moved;
+        if (!moved)
         {
-          return x;
+          return x; // held at the domain's edge
         }
-      }
-      else
-      {
-        damping *= 10.0;
       }
     }
     if (!improved)
@@ -128,30 +121,35 @@ DetailExtractionResult ExtractDetail(const BSplineLattice& lattice, const Points
         x = ProjectOntoSurface(lattice, xyz[i], x, options.DomainMargin, options.MaximumIterations);
       }
       const SurfaceSample sample = lattice.Sample(x.x(), x.y());
-      const Eigen::Matrix3d frame = Frame(sample);
       const Vector3 d = xyz[i] - sample.Position;
-      Eigen::FullPivLU<Eigen::Matrix3d> lu(frame);
-      Vector3 detail;
-      if (lu.rank() == 3)
+      Vector3 detail = Vector3::Zero();
+      // n is normal to f_u and f_v: t = d.n, and (r, s) solve the 2 x 2 Gram system
+      const Vector3 n = sample.Normal();
+      const double a = sample.Du.squaredNorm();
+      const double b = sample.Du.dot(sample.Dv);
+      const double c = sample.Dv.squaredNorm();
+      const double determinant = a * c - b * b;
+      if (n.squaredNorm() > 0.0 && determinant > 1e-24 * (a + c) * (a + c))
       {
-        detail = lu.solve(d);
+        const double gu = sample.Du.dot(d);
+        const double gv = sample.Dv.dot(d);
+        detail = Vector3((c * gu - b * gv) / determinant, (a * gv - b * gu) / determinant, d.dot(n));
       }
       else
       {
         // parallel tangents: no affine frame; keep the whole offset as r along f_u if it exists
         ++localDegenerate;
-        detail = Vector3::Zero();
-        const double du2 = sample.Du.squaredNorm();
-        if (du2 > 0.0)
+        if (a > 0.0)
         {
-          detail.x() = d.dot(sample.Du) / du2;
+          detail.x() = d.dot(sample.Du) / a;
         }
       }
       result.UV[i] = x;
       result.Detail[i] = detail;
       if (!normals.empty())
       {
-        result.NormalCoefficients[i] = frame.transpose() * normals[i];
+        const Vector3& m = normals[i];
+        result.NormalCoefficients[i] = Vector3(sample.Du.dot(m), sample.Dv.dot(m), n.dot(m));
       }
       localTangential = std::max(localTangential, (detail.x() * sample.Du + detail.y() * sample.Dv).norm());
     }

@@ -1,1 +1,5 @@
-
+# Google Benchmark programs (built, not run by ctest): the stages on synthetic 100k and 1M
+# point patches. Run them by hand, e.g. build/bin/PointDetailBenchmarks --benchmark_filter=1000000
+find_package(benchmark REQUIRED)
+add_executable(PointDetailBenchmarks BenchmarkStages.cpp)
+target_link_libraries(PointDetailBenchmarks PRIVATE PointDetail::Core PointDetailTestingCommon benchmark::benchmark)

@@ -1,0 +1,177 @@
+// The stages of the detail pipeline on synthetic disk patches of 100k and 1M points (a bumpy
+// plane lifted onto a sphere cap), as the speed targets state them.
+#include "DetailExtraction.h"
+#include "DetailMapping.h"
+#include "MeshlessParameterization.h"
+#include "MultilevelBSplineFit.h"
+#include "SyntheticPatches.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+
+using namespace pointdetail;
+
+namespace
+{
+
+// Everything a stage needs, computed once per size.
+struct Fixture
+{
+  synthetic::DiskPatch Patch;
+  MeshlessParameterizationResult Parameters;
+  MultilevelFitResult Fit;
+  DetailExtractionResult Detail;
+  IndexList Subset;
+};
+
+const Fixture& Get(std::int64_t points)
+{
+  static std::map<std::int64_t, std::unique_ptr<Fixture>> cache;
+  auto& entry = cache[points];
+  if (!entry)
+  {
+    entry = std::make_unique<Fixture>();
+    // a grid of n x n keeps pi/4 of its points inside the disk
+    const int n = static_cast<int>(std::sqrt(points / (M_PI / 4.0)));
+    const int rim = static_cast<int>(M_PI * n);
+    const auto lift = [](double x, double y) {
+      auto [p, normal] = synthetic::SphereCap(1.5)(x, y);
+      const double bump = 0.003 * std::sin(40 * x) * std::sin(40 * y);
+      return std::make_pair(Vector3(p + bump * normal), normal);
+    };
+    entry->Patch = synthetic::MakeDisk(n, rim, lift);
+    MeshlessParameterizationOptions options;
+    options.SimplifiedPointCount = 10000;
+    entry->Parameters = ParameterizeMeshless(entry->Patch.Points, entry->Patch.Normals, entry->Patch.Boundary, options);
+    for (std::size_t i = 0; i < entry->Parameters.Simplified.size(); ++i)
+    {
+      if (entry->Parameters.Simplified[i])
+      {
+        entry->Subset.push_back(static_cast<Index>(i));
+      }
+    }
+    MultilevelFitOptions fit;
+    fit.NumberOfLevels = 8;
+    fit.InitialSpansU = fit.InitialSpansV = 1;
+    entry->Fit = FitMultilevelBSpline(entry->Parameters.UV, entry->Patch.Points, {}, fit);
+    entry->Detail = ExtractDetail(entry->Fit.Lattice, entry->Parameters.UV, entry->Patch.Points, {}, {});
+  }
+  return *entry;
+}
+
+void Counters(benchmark::State& state, std::size_t points)
+{
+  state.counters["points"] = static_cast<double>(points);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * points));
+}
+
+void ParameterizeHybrid(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  MeshlessParameterizationOptions options;
+  options.SimplifiedPointCount = 10000;
+  for (auto _ : state)
+  {
+    benchmark::DoNotOptimize(ParameterizeMeshless(f.Patch.Points, f.Patch.Normals, f.Patch.Boundary, options));
+  }
+  Counters(state, f.Patch.Points.size());
+}
+
+void ParameterizeEveryPoint(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  for (auto _ : state)
+  {
+    benchmark::DoNotOptimize(ParameterizeMeshless(f.Patch.Points, f.Patch.Normals, f.Patch.Boundary, {}));
+  }
+  Counters(state, f.Patch.Points.size());
+}
+
+void FitEightLevels(benchmark::State& state, bool subset)
+{
+  const Fixture& f = Get(state.range(0));
+  MultilevelFitOptions options;
+  options.NumberOfLevels = 8;
+  options.InitialSpansU = options.InitialSpansV = 1;
+  for (auto _ : state)
+  {
+    benchmark::DoNotOptimize(FitMultilevelBSpline(f.Parameters.UV, f.Patch.Points, subset ? f.Subset : IndexList{}, options));
+  }
+  Counters(state, subset ? f.Subset.size() : f.Patch.Points.size());
+}
+
+void FitAllPoints(benchmark::State& state)
+{
+  FitEightLevels(state, false);
+}
+
+void FitSimplifiedSubset(benchmark::State& state)
+{
+  FitEightLevels(state, true);
+}
+
+void Extract(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  for (auto _ : state)
+  {
+    benchmark::DoNotOptimize(ExtractDetail(f.Fit.Lattice, f.Parameters.UV, f.Patch.Points, {}, {}));
+  }
+  Counters(state, f.Patch.Points.size());
+}
+
+void MapAll(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  const DetailMapping mapping(f.Detail.UV, f.Detail.Detail, f.Detail.NormalCoefficients);
+  Points3 points, normals;
+  for (auto _ : state)
+  {
+    mapping.Map(f.Fit.Lattice, 1.0, points, &normals);
+    benchmark::DoNotOptimize(points.data());
+  }
+  Counters(state, f.Patch.Points.size());
+}
+
+// an interactive edit: four neighbouring control points of the finest lattice move
+void MapAfterLocalEdit(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  DetailMapping mapping(f.Detail.UV, f.Detail.Detail, f.Detail.NormalCoefficients);
+  Points3 points, normals;
+  mapping.Map(f.Fit.Lattice, 1.0, points, &normals);
+  BSplineLattice edited = f.Fit.Lattice;
+  const int c = edited.SizeU() / 2;
+  std::size_t updated = 0;
+  double offset = 0.0;
+  for (auto _ : state)
+  {
+    const BSplineLattice previous = edited;
+    offset += 1e-3;
+    for (int dj = 0; dj < 2; ++dj)
+    {
+      for (int di = 0; di < 2; ++di)
+      {
+        edited(c + di, c + dj).z() += offset;
+      }
+    }
+    updated = mapping.Update(previous, edited, 1.0, points, &normals);
+  }
+  state.counters["updated points"] = static_cast<double>(updated);
+  Counters(state, updated);
+}
+
+} // namespace
+
+BENCHMARK(ParameterizeHybrid)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(ParameterizeEveryPoint)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(FitAllPoints)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(FitSimplifiedSubset)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(Extract)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(MapAll)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(MapAfterLocalEdit)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
