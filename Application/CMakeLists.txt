@@ -1,1 +1,3 @@
-# command-line tool and editor come here
+# Command-line tool and editor, on the shared support library (files, offscreen rendering).
+add_subdirectory(Support)
+add_subdirectory(CommandLine)

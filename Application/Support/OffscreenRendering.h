@@ -1,0 +1,87 @@
+// PointDetail application support: rendering point sets and meshes to PNG without a screen.
+//
+// This VTK renders through GLX only, so even an offscreen render window needs an X server;
+// EnsureDisplay starts a private Xvfb when there is none, RenderToPNG then draws into an
+// offscreen window and saves a screenshot.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace pointdetail::render
+{
+
+/// Makes sure this process can open an X display.
+///
+/// With DISPLAY set, checks that the X server there accepts a connection (and fails with a
+/// message if not, rather than overriding the user's choice). With DISPLAY unset or empty,
+/// starts `Xvfb -displayfd <fd> -screen 0 1280x1024x24 -nolisten tcp -noreset` (found on PATH),
+/// which picks a free display number itself, and sets DISPLAY for this process (-noreset: the
+/// server would otherwise reset, and briefly refuse connections, each time its last client
+/// leaves). That Xvfb is stopped
+/// when the program exits normally (atexit), and receives SIGTERM when the calling thread dies
+/// otherwise (crash, kill); so call this from the main thread. Fails with a clear message when
+/// Xvfb is not installed or does not start.
+bool EnsureDisplay(std::string& error);
+
+/// How an item is drawn.
+enum class Representation
+{
+  Points,          ///< one round point per vertex, PointSize pixels across (spheres)
+  Splats,          ///< one shaded disc per point (vtkPointGaussianMapper), SplatRadius across
+  Surface,         ///< polygons shaded (smooth normals are computed when there are none)
+  Wireframe,       ///< the edges of the polygons, LineWidth pixels wide
+  SurfaceWithEdges ///< Surface with its edges in dark grey
+};
+
+/// How scalars are turned into colours.
+enum class ColorMap
+{
+  CoolToWarm, ///< diverging blue - white - red: signed values such as detail heights
+  Viridis,    ///< perceptually uniform dark blue - green - yellow
+  Grayscale,  ///< black - white
+  Rainbow,    ///< blue - cyan - green - yellow - red
+  Direct      ///< the array holds unsigned char RGB or RGBA colours, used as they are
+};
+
+/// One thing to draw. The data is not owned: it must live until RenderToPNG returns.
+struct RenderItem
+{
+  vtkPolyData* Data = nullptr;
+  Representation Style = Representation::Surface;
+  std::array<double, 3> Color{ { 0.75, 0.75, 0.75 } }; ///< RGB in [0, 1], without scalars
+  double Opacity = 1.0;
+  double PointSize = 4.0;   ///< pixels, for Points
+  double SplatRadius = 0.0; ///< world units, for Splats; 0 picks one from the point density
+  double LineWidth = 1.0;   ///< pixels, for Wireframe
+
+  /// Colour by this array (point data first, then cell data); empty: the solid Color.
+  std::string ScalarArray;
+  int ScalarComponent = -1; ///< -1: the magnitude of a vector array
+  ColorMap Map = ColorMap::CoolToWarm;
+  /// The values mapped to the two ends of the colour map; default: the array's range.
+  std::optional<std::array<double, 2>> ScalarRange;
+};
+
+/// Camera and background. The camera always fits the whole scene.
+struct RenderView
+{
+  /// The direction the camera looks in (from the camera to the scene); default: VTK's, -z.
+  std::optional<std::array<double, 3>> ViewDirection;
+  /// Up in the image; default: +y, or +z when looking along y.
+  std::optional<std::array<double, 3>> ViewUp;
+  std::array<double, 3> Background{ { 1.0, 1.0, 1.0 } };
+};
+
+/// Renders the items into an offscreen window of width x height pixels and saves it as an RGB
+/// PNG at `path` (through a temporary file, so an existing file survives a failure). Needs an
+/// X display (see EnsureDisplay); fails with a message, never aborts, when there is none, when
+/// an item has no data or names an array it does not have, or when the file cannot be written.
+bool RenderToPNG(const std::vector<RenderItem>& items, const std::string& path, int width,
+  int height, std::string& error, const RenderView& view = RenderView());
+
+} // namespace pointdetail::render
