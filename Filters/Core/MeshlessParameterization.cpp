@@ -59,7 +59,10 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 
 } // namespace
 
-MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const Points3& normals,
+namespace
+{
+
+MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const Points3& normals,
   const IndexList& boundaryIn, const MeshlessParameterizationOptions& options,
   const ProgressFunction& progress)
 {
@@ -321,6 +324,114 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
   }
   report(1.0);
   result.UV = std::move(uv);
+  return result;
+}
+
+// For each point, the first point at exactly the same position (itself when unique).
+std::vector<Index> FirstAtSamePosition(const Points3& points)
+{
+  std::vector<Index> order(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    order[i] = static_cast<Index>(i);
+  }
+  auto less = [&](Index a, Index b) {
+    const Vector3& p = points[a];
+    const Vector3& q = points[b];
+    return p.x() != q.x() ? p.x() < q.x() : (p.y() != q.y() ? p.y() < q.y() : (p.z() != q.z() ? p.z() < q.z() : a < b));
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<Index> first(points.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    first[order[k]] = (k > 0 && points[order[k]] == points[order[k - 1]]) ? first[order[k - 1]] : order[k];
+  }
+  return first;
+}
+
+} // namespace
+
+MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const Points3& normals,
+  const IndexList& boundary, const MeshlessParameterizationOptions& options,
+  const ProgressFunction& progress)
+{
+  // Coincident samples (a mesh read with a vertex per face corner, merged scans) would be
+  // neighbours at distance zero with no direction between them: parameterize the distinct
+  // positions and give every copy its original's parameter.
+  const std::vector<Index> first = FirstAtSamePosition(points);
+  std::vector<Index> compact(points.size(), -1);
+  Points3 distinct, distinctNormals;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    if (first[i] == static_cast<Index>(i))
+    {
+      compact[i] = static_cast<Index>(distinct.size());
+      distinct.push_back(points[i]);
+      if (!normals.empty())
+      {
+        distinctNormals.push_back(normals[i]);
+      }
+    }
+  }
+  if (distinct.size() == points.size())
+  {
+    return ParameterizeDistinct(points, normals, boundary, options, progress);
+  }
+  if (!normals.empty() && normals.size() != points.size())
+  {
+    throw Error("the numbers of normals and points differ");
+  }
+  IndexList distinctBoundary;
+  for (Index b : boundary)
+  {
+    if (b < 0 || b >= static_cast<Index>(points.size()))
+    {
+      throw Error("a boundary index is out of range");
+    }
+    const Index c = compact[first[b]];
+    // copies next to each other on the loop are one boundary point
+    if (distinctBoundary.empty() || distinctBoundary.back() != c)
+    {
+      distinctBoundary.push_back(c);
+    }
+  }
+  if (distinctBoundary.size() > 1 && distinctBoundary.front() == distinctBoundary.back())
+  {
+    distinctBoundary.pop_back();
+  }
+  MeshlessParameterizationOptions distinctOptions = options;
+  if (std::any_of(options.Corners.begin(), options.Corners.end(), [](Index c) { return c >= 0; }))
+  {
+    // corners are loop positions: map them through the merge
+    for (auto& corner : distinctOptions.Corners)
+    {
+      if (corner < 0 || corner >= static_cast<Index>(boundary.size()))
+      {
+        throw Error("a corner is not a position in the boundary loop");
+      }
+      const Index c = compact[first[boundary[corner]]];
+      corner = std::find(distinctBoundary.begin(), distinctBoundary.end(), c) - distinctBoundary.begin();
+    }
+  }
+  const MeshlessParameterizationResult merged =
+    ParameterizeDistinct(distinct, distinctNormals, distinctBoundary, distinctOptions, progress);
+  MeshlessParameterizationResult result;
+  result.UV.resize(points.size());
+  result.Simplified.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Index c = compact[first[i]];
+    result.UV[i] = merged.UV[c];
+    result.Simplified[i] = first[i] == static_cast<Index>(i) ? merged.Simplified[c] : 0;
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    const Index b = distinctBoundary[merged.Corners[k]];
+    const auto at = std::find_if(boundary.begin(), boundary.end(), [&](Index i) { return compact[first[i]] == b; });
+    result.Corners[k] = at - boundary.begin();
+  }
+  result.LoopReversed = merged.LoopReversed;
+  result.SolvedPointCount = merged.SolvedPointCount;
   return result;
 }
 

@@ -141,3 +141,29 @@ TEST(PointSimplification, HitsTheTargetAndKeepsTheBoundary)
     EXPECT_TRUE(std::binary_search(kept.begin(), kept.end(), b));
   }
 }
+
+TEST(MeshlessParameterization, CoincidentPointsShareTheirParameter)
+{
+  // a mesh read with one vertex per face corner has many copies of each position
+  auto patch = synthetic::MakeDisk(40, 100, synthetic::BumpyPlane({ { 0.5, 0.5, 0.2, 0.05 } }));
+  const std::size_t original = patch.Points.size();
+  for (std::size_t i = 0; i < original; i += 3)
+  {
+    patch.Points.push_back(patch.Points[i]);
+    patch.Normals.push_back(patch.Normals[i]);
+  }
+  // the loop visits a boundary point and its copy one after the other
+  const Index copyOfFirst = static_cast<Index>(original); // copy of point 0, a boundary point
+  patch.Boundary.insert(patch.Boundary.begin() + 1, copyOfFirst);
+  MeshlessParameterizationOptions options;
+  options.SimplifiedPointCount = 500;
+  const auto result = ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options);
+  for (std::size_t k = original, i = 0; k < patch.Points.size(); ++k, i += 3)
+  {
+    EXPECT_EQ(result.UV[k], result.UV[i]);
+  }
+  Points3 points(patch.Points.begin(), patch.Points.begin() + original);
+  Points3 normals(patch.Normals.begin(), patch.Normals.begin() + original);
+  Points2 uv(result.UV.begin(), result.UV.begin() + original);
+  EXPECT_EQ(CountFoldOvers(points, normals, uv, 4.0 / 40).Flipped, 0);
+}
