@@ -33,11 +33,19 @@ int Orientation(const Points3& points, const Points3& normals, Index a, Index b,
   return projected > 0 ? 1 : -1;
 }
 
-bool CounterClockwise(const Points2& uv, Index a, Index b, Index c)
+// +1 counter-clockwise in UV, -1 clockwise, 0 collinear (three boundary points on one side of
+// the rectangle, a triangle the rectangle's straight sides flatten)
+int UVOrientation(const Points2& uv, Index a, Index b, Index c)
 {
   const Vector2 e = uv[b] - uv[a];
   const Vector2 f = uv[c] - uv[a];
-  return e.x() * f.y() - e.y() * f.x() > 0;
+  const double area = e.x() * f.y() - e.y() * f.x();
+  const double scale = e.squaredNorm() + f.squaredNorm();
+  if (!(std::abs(area) > 1e-12 * scale))
+  {
+    return 0;
+  }
+  return area > 0 ? 1 : -1;
 }
 
 } // namespace
@@ -84,12 +92,12 @@ FoldOverReport CountFoldOvers(const Points3& points, const Points3& normals, con
   FoldOverReport report;
   for (const auto& t : triangles)
   {
-    const bool ccw = CounterClockwise(uv, t[0], t[1], t[2]);
+    const int inPlane = UVOrientation(uv, t[0], t[1], t[2]);
     const int facing = Orientation(points, normals, t[0], t[1], t[2]);
     ++report.Triangles;
     // counter-clockwise in UV and facing the normals, or clockwise and facing away: no flip
-    report.Flipped += (ccw ? 1 : -1) * facing < 0;
-    report.Degenerate += facing == 0;
+    report.Flipped += inPlane * facing < 0;
+    report.Degenerate += inPlane * facing == 0;
   }
   return report;
 }

@@ -87,7 +87,9 @@ NeighborGraph LocalDelaunayGraph(const Points3& points, const Points3& normals, 
       ids.clear();
       for (const auto& nb : found)
       {
-        if (nb.Index == static_cast<Index>(i))
+        // a neighbour facing away lies on another sheet of the surface (the other lip of a
+        // mouth, the far side of a thin part): joining them would fold the map across the gap
+        if (nb.Index == static_cast<Index>(i) || normals[nb.Index].dot(normal) <= 0.0)
         {
           continue;
         }
@@ -128,6 +130,93 @@ NeighborGraph LocalDelaunayGraph(const Points3& points, const Points3& normals, 
     graph.Offsets[i + 1] += graph.Offsets[i];
   }
   return graph;
+}
+
+ConvexWeights MeanValueRingWeights(const Points3& points, const Points3& normals, int k)
+{
+  const std::size_t n = points.size();
+  if (normals.size() != n)
+  {
+    throw Error("the ring weights need a normal per point");
+  }
+  const std::size_t kk = static_cast<std::size_t>(std::max(3, k));
+  const KdTree3 tree(points);
+  std::vector<std::vector<std::pair<Index, double>>> rows(n);
+  ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
+    std::vector<KdTree3::Neighbor> found;
+    Points2 projected;
+    std::vector<Index> ids;
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      tree.KNearest(points[i], kk + 1, found);
+      const Vector3& normal = normals[i];
+      const Vector3 e1 = normal.unitOrthogonal();
+      const Vector3 e2 = normal.cross(e1);
+      projected.clear();
+      ids.clear();
+      for (const auto& nb : found)
+      {
+        // a neighbour facing away lies on another sheet of the surface (the other lip of a
+        // mouth, the far side of a thin part): joining them would fold the map across the gap
+        if (nb.Index == static_cast<Index>(i) || normals[nb.Index].dot(normal) <= 0.0)
+        {
+          continue;
+        }
+        const Vector3 d = points[nb.Index] - points[i];
+        projected.emplace_back(d.dot(e1), d.dot(e2));
+        ids.push_back(nb.Index);
+      }
+      std::vector<int> ring = DelaunayNeighborsOfOrigin(projected);
+      std::sort(ring.begin(), ring.end(), [&](int a, int b) {
+        return std::atan2(projected[a].y(), projected[a].x()) < std::atan2(projected[b].y(), projected[b].x());
+      });
+      const std::size_t r = ring.size();
+      std::vector<double> angle(r), weight(r, 0.0);
+      double largest = 0.0;
+      for (std::size_t a = 0; a < r; ++a)
+      {
+        const Vector2& p = projected[ring[a]];
+        const Vector2& q = projected[ring[(a + 1) % r]];
+        angle[a] = std::atan2(p.x() * q.y() - p.y() * q.x(), p.dot(q));
+        if (angle[a] < 0)
+        {
+          angle[a] += 2 * M_PI;
+        }
+        largest = std::max(largest, angle[a]);
+      }
+      const bool surrounded = r >= 3 && largest < M_PI * (1.0 - 1e-6);
+      double total = 0.0;
+      for (std::size_t a = 0; a < r; ++a)
+      {
+        if (surrounded)
+        {
+          const double before = angle[(a + r - 1) % r];
+          weight[a] = (std::tan(before / 2) + std::tan(angle[a] / 2)) / std::max(projected[ring[a]].norm(), 1e-300);
+        }
+        else
+        {
+          weight[a] = 1.0 / std::max((points[ids[ring[a]]] - points[i]).norm(), 1e-300);
+        }
+        total += weight[a];
+      }
+      for (std::size_t a = 0; a < r; ++a)
+      {
+        rows[i].emplace_back(ids[ring[a]], weight[a] / total);
+      }
+    }
+  });
+  ConvexWeights result;
+  result.Offsets.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (const auto& [j, w] : rows[i])
+    {
+      result.Targets.push_back(j);
+      result.Weights.push_back(w);
+    }
+    result.Offsets[i + 1] = static_cast<Index>(result.Targets.size());
+  }
+  return result;
 }
 
 } // namespace pointdetail

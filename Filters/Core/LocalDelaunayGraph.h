@@ -19,6 +19,23 @@ namespace pointdetail
 /// are the candidates for the ring. The result is symmetric (j in ring(i) or i in ring(j)).
 NeighborGraph LocalDelaunayGraph(const Points3& points, const Points3& normals, int k);
 
+/// Convex-combination weights of each point over its local Delaunay ring: row i holds
+/// Targets[Offsets[i] .. Offsets[i+1]) with Weights summing to 1.
+struct ConvexWeights
+{
+  std::vector<Index> Offsets{ 0 };
+  std::vector<Index> Targets;
+  std::vector<double> Weights;
+};
+
+/// Mean value coordinates (Floater 2003) of every point with respect to its ring, ordered by
+/// angle in its tangent plane: strictly positive, and they reproduce the point from its
+/// neighbours in that plane, which keeps the parameterization close to the surface's local
+/// shape (reciprocal-distance weights do not, and distort irregular scans until triangles
+/// flip). Points whose ring does not surround them (a gap of half a turn or more) get
+/// reciprocal-distance weights over the ring instead.
+ConvexWeights MeanValueRingWeights(const Points3& points, const Points3& normals, int k);
+
 /// The positions in `candidates` of the Delaunay neighbours of the origin among them (2D,
 /// the origin not included in `candidates`). Exposed for tests.
 std::vector<int> DelaunayNeighborsOfOrigin(const Points2& candidates);

@@ -11,6 +11,7 @@
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
 
 #include <algorithm>
 #include <cmath>
@@ -61,6 +62,150 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 
 namespace
 {
+
+// Solves sum_j w_ij (u_i - u_j) = 0, w_ij = 1 / |p_i - p_j| over the graph's edges (symmetric),
+// for the unknown points of the subset; the others (the boundary) are fixed in `uv`.
+void SolveConvexCombinations(const NeighborGraph& graph, const IndexList& subset,
+  const std::vector<Index>& unknown, Index unknowns, const std::array<double, 4>& b, Points2& uv)
+{
+  const Index m = static_cast<Index>(subset.size());
+  const double longest = graph.Lengths.empty() ? 1.0 : *std::max_element(graph.Lengths.begin(), graph.Lengths.end());
+  const double tiny = 1e-12 * std::max(longest, 1e-300);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(graph.NumberOfEdges() + unknowns));
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(unknowns, 2);
+  for (Index k = 0; k < m; ++k)
+  {
+    const Index row = unknown[k];
+    if (row < 0)
+    {
+      continue;
+    }
+    double diagonal = 0.0;
+    for (Index e = graph.Offsets[k]; e < graph.Offsets[k + 1]; ++e)
+    {
+      const Index j = graph.Targets[e];
+      const double w = 1.0 / std::max(graph.Lengths[e], tiny);
+      diagonal += w;
+      if (unknown[j] >= 0)
+      {
+        entries.emplace_back(row, unknown[j], -w);
+      }
+      else
+      {
+        rhs.row(row) += w * uv[subset[j]].transpose();
+      }
+    }
+    entries.emplace_back(row, row, diagonal);
+  }
+  SparseMatrix matrix(unknowns, unknowns);
+  matrix.setFromTriplets(entries.begin(), entries.end());
+  entries.clear();
+  entries.shrink_to_fit();
+
+  Eigen::MatrixX2d solution;
+  if (unknowns <= 300000)
+  {
+    Eigen::SimplicialLDLT<SparseMatrix> solver(matrix);
+    if (solver.info() != Eigen::Success)
+    {
+      throw Error("the parameterization system could not be factored");
+    }
+    solution = solver.solve(rhs);
+  }
+  else
+  {
+    // too large for a direct factorisation in little memory: preconditioned CG, started at
+    // the centre of the rectangle
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> solver;
+    solver.setTolerance(1e-10);
+    solver.setMaxIterations(5000);
+    solver.compute(matrix);
+    Eigen::MatrixX2d guess(unknowns, 2);
+    guess.col(0).setConstant(0.5 * (b[0] + b[1]));
+    guess.col(1).setConstant(0.5 * (b[2] + b[3]));
+    solution = solver.solveWithGuess(rhs, guess);
+  }
+  if (!solution.allFinite())
+  {
+    throw Error("the parameterization system has no finite solution");
+  }
+  for (Index k = 0; k < m; ++k)
+  {
+    if (unknown[k] >= 0)
+    {
+      uv[subset[k]] = solution.row(unknown[k]).transpose();
+    }
+  }
+}
+
+// Solves u_i = sum_j lambda_ij u_j (one row of convex weights per point, not symmetric) for the
+// unknown points of the subset.
+void SolveConvexWeights(const ConvexWeights& weights, const IndexList& subset,
+  const std::vector<Index>& unknown, Index unknowns, const std::array<double, 4>& b, Points2& uv)
+{
+  const Index m = static_cast<Index>(subset.size());
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(weights.Targets.size() + static_cast<std::size_t>(unknowns));
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(unknowns, 2);
+  for (Index k = 0; k < m; ++k)
+  {
+    const Index row = unknown[k];
+    if (row < 0)
+    {
+      continue;
+    }
+    entries.emplace_back(row, row, 1.0);
+    for (Index e = weights.Offsets[k]; e < weights.Offsets[k + 1]; ++e)
+    {
+      const Index j = weights.Targets[e];
+      if (unknown[j] >= 0)
+      {
+        entries.emplace_back(row, unknown[j], -weights.Weights[e]);
+      }
+      else
+      {
+        rhs.row(row) += weights.Weights[e] * uv[subset[j]].transpose();
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> matrix(unknowns, unknowns);
+  matrix.setFromTriplets(entries.begin(), entries.end());
+  matrix.makeCompressed();
+  Eigen::MatrixX2d solution;
+  if (unknowns <= 300000)
+  {
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> solver;
+    solver.compute(matrix);
+    if (solver.info() != Eigen::Success)
+    {
+      throw Error("the parameterization system could not be factored");
+    }
+    solution = solver.solve(rhs);
+  }
+  else
+  {
+    Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::IncompleteLUT<double>> solver;
+    solver.setTolerance(1e-10);
+    solver.setMaxIterations(5000);
+    solver.compute(matrix);
+    Eigen::MatrixX2d guess(unknowns, 2);
+    guess.col(0).setConstant(0.5 * (b[0] + b[1]));
+    guess.col(1).setConstant(0.5 * (b[2] + b[3]));
+    solution = solver.solveWithGuess(rhs, guess);
+  }
+  if (!solution.allFinite())
+  {
+    throw Error("the parameterization system has no finite solution");
+  }
+  for (Index k = 0; k < m; ++k)
+  {
+    if (unknown[k] >= 0)
+    {
+      uv[subset[k]] = solution.row(unknown[k]).transpose();
+    }
+  }
+}
 
 MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const Points3& normals,
   const IndexList& boundaryIn, const MeshlessParameterizationOptions& options,
@@ -232,75 +377,16 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   }
   report(0.3);
 
-  // sum_j w_ij (u_i - u_j) = 0 with w_ij = 1 / |p_i - p_j|, symmetric in i and j
-  const double tiny = 1e-12 * std::max(1.0, (subsetPoints.front() - subsetPoints.back()).norm());
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<std::size_t>(graph.NumberOfEdges() + unknowns));
-  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(unknowns, 2);
-  for (Index k = 0; k < m; ++k)
+  if (options.Weights == MeshlessWeights::MeanValue)
   {
-    const Index row = unknown[k];
-    if (row < 0)
-    {
-      continue;
-    }
-    double diagonal = 0.0;
-    for (Index e = graph.Offsets[k]; e < graph.Offsets[k + 1]; ++e)
-    {
-      const Index j = graph.Targets[e];
-      const double w = 1.0 / std::max(graph.Lengths[e], tiny);
-      diagonal += w;
-      if (unknown[j] >= 0)
-      {
-        entries.emplace_back(row, unknown[j], -w);
-      }
-      else
-      {
-        rhs.row(row) += w * uv[subset[j]].transpose();
-      }
-    }
-    entries.emplace_back(row, row, diagonal);
-  }
-  SparseMatrix matrix(unknowns, unknowns);
-  matrix.setFromTriplets(entries.begin(), entries.end());
-  entries.clear();
-  entries.shrink_to_fit();
-  report(0.4);
-
-  Eigen::MatrixX2d solution;
-  if (unknowns <= 300000)
-  {
-    Eigen::SimplicialLDLT<SparseMatrix> solver(matrix);
-    if (solver.info() != Eigen::Success)
-    {
-      throw Error("the parameterization system could not be factored");
-    }
-    solution = solver.solve(rhs);
+    SolveConvexWeights(MeanValueRingWeights(subsetPoints, subsetNormals, options.NumberOfNeighbors), subset,
+      unknown, unknowns, options.Bounds, uv);
   }
   else
   {
-    // too large for a direct factorisation in little memory: preconditioned CG, started at
-    // the centre of the rectangle
-    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> solver;
-    solver.setTolerance(1e-10);
-    solver.setMaxIterations(5000);
-    solver.compute(matrix);
-    Eigen::MatrixX2d guess(unknowns, 2);
-    guess.col(0).setConstant(0.5 * (b[0] + b[1]));
-    guess.col(1).setConstant(0.5 * (b[2] + b[3]));
-    solution = solver.solveWithGuess(rhs, guess);
+    SolveConvexCombinations(graph, subset, unknown, unknowns, options.Bounds, uv);
   }
-  if (!solution.allFinite())
-  {
-    throw Error("the parameterization system has no finite solution");
-  }
-  for (Index k = 0; k < m; ++k)
-  {
-    if (unknown[k] >= 0)
-    {
-      uv[subset[k]] = solution.row(unknown[k]).transpose();
-    }
-  }
+  report(0.55);
   report(0.7);
 
   // embed the rest: barycentric coordinates in the nearest triangle of the subset's mesh

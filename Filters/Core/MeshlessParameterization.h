@@ -3,8 +3,10 @@
 // hybrid acceleration of Xiao et al. 2007.
 //
 // The boundary loop goes onto the rectangle's sides by chord length. Every interior point is
-// made a convex combination of its neighbours (k nearest, reciprocal-distance weights,
-// symmetrised so the system is symmetric positive definite) and the sparse system is solved.
+// made a convex combination of its neighbours, the Delaunay ring of its k nearest points in its
+// tangent plane, and the sparse system is solved. The weights are mean value coordinates
+// (shape-preserving: fewest fold-overs on irregular scans) or reciprocal distances (the simple
+// choice of Floater & Reimers; symmetric, so the system is positive definite and solves faster).
 // Hybrid scheme: only a simplified subset (boundary included) is solved; every other point is
 // then a convex combination of the parameters of subset points: the barycentric coordinates of
 // its projection onto the subset's triangulation (see ConvexEmbedding).
@@ -18,8 +20,15 @@
 namespace pointdetail
 {
 
+enum class MeshlessWeights
+{
+  MeanValue,
+  ReciprocalDistance
+};
+
 struct MeshlessParameterizationOptions
 {
+  MeshlessWeights Weights = MeshlessWeights::MeanValue;
   int NumberOfNeighbors = 10;     // neighbourhood of the solved points
   Index SimplifiedPointCount = 0; // size of the solved subset; 0 = solve every point
   std::array<double, 4> Bounds{ 0.0, 1.0, 0.0, 1.0 }; // the rectangle (umin, umax, vmin, vmax)
