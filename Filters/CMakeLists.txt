@@ -1,9 +1,12 @@
 # The VTK module PointDetail::Filters: one vtkPolyDataAlgorithm per stage, each a thin layer
 # that reads arrays, calls the core (Filters/Core) and writes arrays, errors and progress.
 set(classes
+  vtkGeometricDetailBlend
   vtkGeometricDetailExtraction
   vtkGeometricDetailMapping
-  vtkMultilevelBSplineSurface)
+  vtkMeshlessParameterization
+  vtkMultilevelBSplineSurface
+  vtkPointPatchSelection)
 
 vtk_module_add_module(PointDetail::Filters
   CLASSES ${classes}

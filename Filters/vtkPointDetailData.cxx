@@ -4,6 +4,8 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkIdList.h>
 #include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -173,6 +175,112 @@ void WritePoints(vtkPointSet* output, const pointdetail::Points3& points)
     raw[3 * i + 2] = points[i].z();
   }
   output->SetPoints(result);
+}
+
+bool ReadMask(vtkDataSetAttributes* data, const char* name, vtkIdType count, std::vector<char>& mask,
+  std::string& error)
+{
+  vtkDataArray* array = data && name ? data->GetArray(name) : nullptr;
+  if (!array)
+  {
+    error = std::string("the input has no numeric point array \"") + (name ? name : "") + "\"";
+    return false;
+  }
+  if (array->GetNumberOfTuples() != count)
+  {
+    error = std::string("the point array \"") + name + "\" has " +
+      std::to_string(array->GetNumberOfTuples()) + " values for " + std::to_string(count) + " points";
+    return false;
+  }
+  const int components = array->GetNumberOfComponents();
+  mask.assign(static_cast<std::size_t>(count), 0);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    for (int c = 0; c < components; ++c)
+    {
+      const double value = array->GetComponent(i, c);
+      if (std::isnan(value))
+      {
+        error = std::string("the point array \"") + name + "\" has a NaN at point " + std::to_string(i);
+        return false;
+      }
+      if (value != 0)
+      {
+        mask[static_cast<std::size_t>(i)] = 1;
+      }
+    }
+  }
+  return true;
+}
+
+vtkIdType ExtractPoints(vtkPolyData* input, const pointdetail::IndexList& ids, vtkPolyData* output)
+{
+  const vtkIdType kept = static_cast<vtkIdType>(ids.size());
+  vtkNew<vtkIdList> from;
+  from->SetNumberOfIds(kept);
+  std::vector<vtkIdType> renumbered(static_cast<std::size_t>(input->GetNumberOfPoints()), -1);
+  for (vtkIdType k = 0; k < kept; ++k)
+  {
+    from->SetId(k, static_cast<vtkIdType>(ids[static_cast<std::size_t>(k)]));
+    renumbered[static_cast<std::size_t>(ids[static_cast<std::size_t>(k)])] = k;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataType(input->GetPoints()->GetDataType());
+  input->GetPoints()->GetPoints(from, points);
+  output->SetPoints(points);
+  output->GetPointData()->CopyAllocate(input->GetPointData(), kept);
+  output->GetPointData()->CopyData(input->GetPointData(), from, vtkIdType(0));
+
+  // cell ids run through verts, lines, polys and strips in this order, in both data sets
+  output->GetCellData()->CopyAllocate(input->GetCellData());
+  vtkIdType inputCell = 0;
+  vtkIdType outputCell = 0;
+  vtkCellArray* sources[4] = { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() };
+  vtkSmartPointer<vtkCellArray> results[4];
+  std::vector<vtkIdType> cell;
+  for (int type = 0; type < 4; ++type)
+  {
+    results[type] = vtkSmartPointer<vtkCellArray>::New();
+    vtkCellArray* cells = sources[type];
+    if (!cells)
+    {
+      continue;
+    }
+    vtkIdType count = 0;
+    const vtkIdType* pts = nullptr;
+    for (cells->InitTraversal(); cells->GetNextCell(count, pts); ++inputCell)
+    {
+      cell.resize(static_cast<std::size_t>(count));
+      bool inside = count > 0;
+      for (vtkIdType j = 0; j < count && inside; ++j)
+      {
+        cell[static_cast<std::size_t>(j)] = renumbered[static_cast<std::size_t>(pts[j])];
+        inside = cell[static_cast<std::size_t>(j)] >= 0;
+      }
+      if (inside)
+      {
+        results[type]->InsertNextCell(count, cell.data());
+        output->GetCellData()->CopyData(input->GetCellData(), inputCell, outputCell++);
+      }
+    }
+  }
+  output->SetVerts(results[0]);
+  output->SetLines(results[1]);
+  output->SetPolys(results[2]);
+  output->SetStrips(results[3]);
+  return outputCell;
+}
+
+void AddVertexCells(vtkPolyData* output)
+{
+  const vtkIdType count = output->GetNumberOfPoints();
+  vtkNew<vtkCellArray> verts;
+  verts->AllocateExact(count, count);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    verts->InsertNextCell(1, &i);
+  }
+  output->SetVerts(verts);
 }
 
 bool ReadLattice(vtkPolyData* input, pointdetail::BSplineLattice& lattice, std::string& error)

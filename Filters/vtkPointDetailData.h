@@ -56,6 +56,19 @@ vtkSmartPointer<vtkDataArray> MakeFloatArray(const char* name, const pointdetail
 /// Replaces the points of `output` by `points` (double precision).
 void WritePoints(vtkPointSet* output, const pointdetail::Points3& points);
 
+/// Reads a point array as a mask (1 where any component is non-zero); false with a message when
+/// it is missing, has the wrong size, or holds a NaN.
+bool ReadMask(vtkDataSetAttributes* data, const char* name, vtkIdType count, std::vector<char>& mask,
+  std::string& error);
+
+/// Copies the points `ids` of `input`, in that order, into `output` with all their point data,
+/// and the cells (verts, lines, polys, strips) whose points are all among them, renumbered,
+/// with their cell data. Returns the number of cells kept.
+vtkIdType ExtractPoints(vtkPolyData* input, const pointdetail::IndexList& ids, vtkPolyData* output);
+
+/// Replaces the vertex cells of `output` by one vertex per point (to render a point cloud).
+void AddVertexCells(vtkPolyData* output);
+
 /// Reads a lattice polydata (control points, field data LatticeDimensions and ParameterBounds).
 bool ReadLattice(vtkPolyData* input, pointdetail::BSplineLattice& lattice, std::string& error);
 

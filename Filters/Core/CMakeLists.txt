@@ -1,15 +1,25 @@
-# The VTK-free algorithm core: plain arrays, Eigen and CGAL. Linked into the VTK module and
-# used directly by the core tests and benchmarks.
-add_library(PointDetailCore STATIC
+# The VTK-free algorithm core: plain arrays, Eigen and CGAL. A shared library: the VTK module,
+# the tests and the benchmarks all link the one copy.
+add_library(PointDetailCore SHARED
+  BlendingFunction.cpp
   BSplineLattice.cpp
+  ConvexEmbedding.cpp
   DetailExtraction.cpp
   DetailMapping.cpp
+  FoldOverCount.cpp
+  GeodesicPatchSelection.cpp
+  LocalDelaunayGraph.cpp
+  MeshlessParameterization.cpp
   MultilevelBSplineFit.cpp
   NeighborGraph.cpp
   NormalEstimation.cpp
+  ParameterDomainInterpolator.cpp
+  PointSimplification.cpp
+  RectangleBoundaryMap.cpp
   Parallel.cpp)
 add_library(PointDetail::Core ALIAS PointDetailCore)
-set_target_properties(PointDetailCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(PointDetailCore PROPERTIES VERSION "${PROJECT_VERSION}" SOVERSION "${PROJECT_VERSION_MAJOR}")
 target_include_directories(PointDetailCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(PointDetailCore PUBLIC Eigen3::Eigen CGAL::CGAL Threads::Threads)
 target_compile_options(PointDetailCore PRIVATE -Wall -Wextra)
+install(TARGETS PointDetailCore LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")

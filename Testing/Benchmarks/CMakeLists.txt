@@ -3,3 +3,7 @@
 find_package(benchmark REQUIRED)
 add_executable(PointDetailBenchmarks BenchmarkStages.cpp)
 target_link_libraries(PointDetailBenchmarks PRIVATE PointDetail::Core PointDetailTestingCommon benchmark::benchmark)
+
+add_executable(PointDetailMemoryReport MemoryReport.cxx)
+target_link_libraries(PointDetailMemoryReport PRIVATE PointDetail::Filters PointDetail::Core
+  PointDetailTestingCommon VTK::CommonCore VTK::CommonDataModel)

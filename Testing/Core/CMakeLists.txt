@@ -1,7 +1,10 @@
 add_executable(PointDetailCoreTests
+  TestBlendingFunction.cpp
   TestBSplineLattice.cpp
   TestDetailCoordinates.cpp
+  TestGeodesicPatchSelection.cpp
   TestKdTree.cpp
+  TestMeshlessParameterization.cpp
   TestMultilevelBSplineFit.cpp)
 target_link_libraries(PointDetailCoreTests PRIVATE PointDetail::Core PointDetailTestingCommon GTest::gtest_main)
 gtest_discover_tests(PointDetailCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

@@ -1,12 +1,13 @@
 # Filter tests in C++: the stages through their VTK interface, pipelines and bad input.
 add_executable(PointDetailFilterTests
   FilterTestUtilities.cxx
-  TestDetailPipeline.cxx)
+  TestDetailPipeline.cxx
+  TestParameterizationAndBlend.cxx
+  TestPointPatchSelection.cxx
+  TestRealScans.cxx)
 target_link_libraries(PointDetailFilterTests PRIVATE
   PointDetail::Filters PointDetailTestingCommon GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore VTK::IOGeometry
-  Eigen3::Eigen)
-# the core's plain types (header only: the core itself lives inside the filters library)
-target_include_directories(PointDetailFilterTests PRIVATE "${CMAKE_SOURCE_DIR}/Filters/Core")
+  PointDetail::Core)
 gtest_discover_tests(PointDetailFilterTests TEST_PREFIX "filters." DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "POINTDETAIL_SHARED_DATA_DIR=${POINTDETAIL_SHARED_DATA_DIR}")

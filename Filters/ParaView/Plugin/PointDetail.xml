@@ -1,6 +1,37 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
 
+    <SourceProxy name="PointPatchSelection" class="vtkPointPatchSelection"
+                 label="Point Patch Selection">
+      <Documentation short_help="Cut a disk-like patch with an ordered boundary out of points.">
+        Selects the geodesic disk of Radius around the point nearest to SeedPoint (or, with a
+        SelectionArrayName, the points marked non-zero in that point array) and orders its rim
+        into a closed counter-clockwise loop. Writes OriginalIds, BoundaryIndex (-1 inside),
+        Normals, GeodesicDistance and the field data SeedId; fails with a message when the
+        patch is not disk-like.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>A point cloud or a mesh (normals are used when present).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="SeedPoint" command="SetSeedPoint" number_of_elements="3" default_values="0 0 0">
+        <Documentation>The input point nearest to this position is the seed.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Geodesic radius of the patch around the seed.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfNeighbors" command="SetNumberOfNeighbors" number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="3" max="100"/>
+        <Documentation>Nearest neighbours each point is connected to in the geodesic graph.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="SelectionArrayName" command="SetSelectionArrayName" number_of_elements="1" default_values="">
+        <Documentation>A point array marking the patch (non-zero); empty for the geodesic disk.</Documentation>
+      </StringVectorProperty>
+      <Hints><ShowInMenu category="PointDetail"/></Hints>
+    </SourceProxy>
+
     <SourceProxy name="MultilevelBSplineSurface" class="vtkMultilevelBSplineSurface"
                  label="Multilevel B-Spline Surface">
       <Documentation short_help="Fit a multilevel B-spline base surface over UV.">

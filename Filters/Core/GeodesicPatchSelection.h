@@ -1,0 +1,84 @@
+// PointDetail core: selection of a disk-like patch of a point cloud with an ordered boundary
+// (stage 1 of the pipeline).
+//
+// The patch is either the geodesic disk of a radius around a seed point, or a set of points
+// the caller marked. Everything after this stage (the parameterization onto a rectangle) needs
+// a topological disk with its boundary as one closed loop, so this stage either delivers that
+// or says why it cannot.
+#pragma once
+
+#include "Progress.h"
+#include "Types.h"
+
+#include <vector>
+
+namespace pointdetail
+{
+
+struct PatchSelectionOptions
+{
+  /// The seed point by index; when negative, the point nearest to SeedPoint is the seed.
+  Index SeedId = -1;
+  Vector3 SeedPoint = Vector3::Zero();
+  /// Geodesic radius of the disk around the seed (unused when Marked is given).
+  double Radius = 1.0;
+  /// k of the k-nearest-neighbour graph the geodesics walk on, at least 3.
+  int NumberOfNeighbors = 10;
+  /// When not empty (one entry per point), the patch is the marked (non-zero) points instead of
+  /// a geodesic disk, and the seed is the marked point farthest from the patch's rim.
+  std::vector<char> Marked;
+};
+
+struct PatchSelection
+{
+  /// Indices of the patch points in the input, ascending.
+  IndexList PatchIds;
+  /// Positions into PatchIds of the boundary loop, in order; the last connects to the first.
+  /// Counter-clockwise seen from the side the normals point to.
+  IndexList BoundaryLoop;
+  /// Unit normal of every patch point, oriented consistently with the seed's normal.
+  Points3 Normals;
+  /// Input index of the seed.
+  Index SeedId = -1;
+  /// Geodesic distance (along the neighbour graph) of every patch point from the seed.
+  std::vector<double> GeodesicDistance;
+  /// The 2D coordinates of every patch point the boundary loop was ordered in, centred on the
+  /// polar centre (the seed, or the point farthest from the rim when the seed lies on the rim):
+  /// the projection onto the patch's mean tangent plane when the patch is a height field over
+  /// it, else the discrete exponential map (Schmidt et al. 2006). The loop turns
+  /// counter-clockwise in them; every patch point lies inside the loop's polygon in them.
+  Points2 TangentCoordinates;
+  /// Mean distance of a patch point to its k nearest neighbours (the local sampling scale).
+  double MeanSpacing = 0.0;
+};
+
+/// Selects the patch. `normals` may be empty or hold one normal per point, right at least up to
+/// sign. Missing (or zero) normals are estimated by principal component analysis of the k
+/// nearest neighbours, for the patch points only; the seed's then points away from the cloud's
+/// centroid when the seed lies clearly off it along its normal (outwards on a closed surface),
+/// else along its largest component (up for a horizontal sheet). Either way all patch normals
+/// are then oriented like the seed's, along the shortest-path tree, or along a
+/// maximum-agreement tree where that leaves neighbours disagreeing.
+///
+/// Geodesic distances are shortest paths along the symmetric k-nearest-neighbour graph with
+/// short any-angle shortcuts (on a plane about 1% long on average and at most 4%, where plain
+/// graph paths are up to 8% long). The rim (points with a graph neighbour outside the
+/// patch, and points on an edge of the sampled surface) is ordered by polar angle around the
+/// seed in a planar map of the patch: its projection onto its mean tangent plane when it is a
+/// height field over it, else its discrete exponential map; the other map is tried when the
+/// loop fails in the first. A boundary step may bridge the mouth of a narrow notch of
+/// unselected surface, never empty space.
+///
+/// Coincident input points (a mesh with a point per triangle corner) are merged while
+/// selecting and all returned. Only the points within a Euclidean ball of the radius (or the
+/// bounding box of the marked points), plus a margin for their neighbour lists, are looked at,
+/// so a small patch of a large cloud is cheap.
+///
+/// Throws Error when the input is unusable (fewer than 10 points, non-finite values, a radius
+/// that is not positive and finite, fewer than 3 neighbours, coincident or collinear points, a
+/// marked set that is empty or not connected) or when the patch is not disk-like (it covers a
+/// closed component, its rim does not go round the seed, or its boundary jumps across a gap).
+PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals,
+  const PatchSelectionOptions& options, const ProgressFunction& progress = nullptr);
+
+} // namespace pointdetail

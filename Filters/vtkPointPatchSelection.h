@@ -1,0 +1,108 @@
+/**
+ * @class   vtkPointPatchSelection
+ * @brief   cuts a disk-like patch with an ordered boundary loop out of a point cloud or mesh
+ *
+ * vtkPointPatchSelection is the first stage of multiresolution editing: it selects the region
+ * of the input that will be parameterized onto a rectangle, which must be a topological disk
+ * whose boundary is one closed loop. By default the patch is the geodesic disk of Radius
+ * around the input point nearest to SeedPoint, geodesic distances being measured along the
+ * symmetric NumberOfNeighbors-nearest-neighbour graph. With SelectionArrayName set, the patch
+ * is instead the points whose point array of that name is non-zero (e.g. painted by a brush),
+ * and the seed is the marked point farthest from the patch's rim.
+ *
+ * The rim (points with a neighbour outside the patch, and points on an edge of the sampled
+ * surface) is ordered by its polar angle around the seed, in the patch's mean tangent plane or,
+ * for patches more curved than a hemisphere, in a discrete exponential map; patch points outside
+ * the loop are dropped, so that the loop bounds the patch. The update fails with a message that
+ * says why when the patch is not disk-like: the radius covers a whole closed surface, the
+ * disk wraps around a thin part so that its rim does not go round the seed, or its boundary
+ * jumps across a gap. It also fails on fewer than 10 points, NaN coordinates, a radius that is
+ * not positive, and coincident or collinear points.
+ *
+ * Input: a vtkPolyData, a point cloud (with or without vertex cells) or a mesh. Point normals
+ * (the active normals or an array `Normals`) are used when present, up to sign; otherwise they
+ * are estimated from the neighbours.
+ *
+ * Output: the patch as a vtkPolyData: its points in input order with all input point arrays,
+ * the input cells (verts, lines, polys, strips) whose points are all in the patch, renumbered,
+ * with their cell data (or one vertex per point when the input has no cells), and the arrays
+ * - `OriginalIds` (vtkIdType): index of each point in the input;
+ * - `BoundaryIndex` (int): position along the boundary loop, -1 for interior points; the loop
+ *   runs counter-clockwise seen from the side the normals point to, closing from the last
+ *   position back to 0;
+ * - `Normals` (3 floats, the active normals): unit normals, all oriented like the seed's (the
+ *   input's, flipped where they disagree, or estimated);
+ * - `GeodesicDistance` (double): distance from the seed along the neighbour graph;
+ * - field data `SeedId` (vtkIdType): the input index of the seed.
+ *
+ * @sa vtkMeshlessParameterization
+ */
+#ifndef vtkPointPatchSelection_h
+#define vtkPointPatchSelection_h
+
+#include "PointDetailFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class POINTDETAILFILTERS_EXPORT vtkPointPatchSelection : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkPointPatchSelection* New();
+  vtkTypeMacro(vtkPointPatchSelection, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Where the patch is centred: the input point nearest to this position is the seed.
+   * Default (0, 0, 0). Unused with a SelectionArrayName.
+   */
+  vtkSetVector3Macro(SeedPoint, double);
+  vtkGetVector3Macro(SeedPoint, double);
+  ///@}
+
+  ///@{
+  /**
+   * Geodesic radius of the patch around the seed, in the units of the input; must be positive.
+   * Default 1. Unused with a SelectionArrayName.
+   */
+  vtkSetMacro(Radius, double);
+  vtkGetMacro(Radius, double);
+  ///@}
+
+  ///@{
+  /**
+   * Number of nearest neighbours each point is connected to in the graph the geodesics walk
+   * on (and normals are estimated from), 3 to 100. Default 10. More make the graph robust to
+   * uneven sampling and noise; fewer keep it from bridging nearby sheets.
+   */
+  vtkSetClampMacro(NumberOfNeighbors, int, 3, 100);
+  vtkGetMacro(NumberOfNeighbors, int);
+  ///@}
+
+  ///@{
+  /**
+   * Name of a point array marking the patch (non-zero in any component). When set and not
+   * empty, the marked points are selected instead of a geodesic disk. Default none.
+   */
+  vtkSetStringMacro(SelectionArrayName);
+  vtkGetStringMacro(SelectionArrayName);
+  ///@}
+
+protected:
+  vtkPointPatchSelection();
+  ~vtkPointPatchSelection() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double SeedPoint[3] = { 0.0, 0.0, 0.0 };
+  double Radius = 1.0;
+  int NumberOfNeighbors = 10;
+  char* SelectionArrayName = nullptr;
+
+private:
+  vtkPointPatchSelection(const vtkPointPatchSelection&) = delete;
+  void operator=(const vtkPointPatchSelection&) = delete;
+};
+
+#endif

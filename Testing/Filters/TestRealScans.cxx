@@ -1,0 +1,113 @@
+// The whole detail pipeline on the real scans of ../shared/data: every point comes back through
+// extraction and mapping, and the fold-overs of the scan's own triangles in UV are counted.
+#include "FilterTestUtilities.h"
+
+#include "FoldOverCount.h"
+#include "vtkGeometricDetailExtraction.h"
+#include "vtkGeometricDetailMapping.h"
+#include "vtkMeshlessParameterization.h"
+#include "vtkMultilevelBSplineSurface.h"
+#include "vtkPointPatchSelection.h"
+
+#include <vtkCellArray.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+
+#include <gtest/gtest.h>
+
+using namespace pointdetail;
+using namespace pointdetail::testing_vtk;
+
+namespace
+{
+
+struct ScanCase
+{
+  const char* File;
+  double SeedFraction;   // the seed is the point at this fraction of the point list
+  double RadiusFraction; // of the bounding box diagonal
+  double FlippedFraction; // the fold-overs measured so far (see below), as a regression bound
+};
+
+std::vector<std::array<Index, 3>> Triangles(vtkPolyData* data)
+{
+  std::vector<std::array<Index, 3>> triangles;
+  vtkCellArray* polys = data->GetPolys();
+  vtkNew<vtkIdList> cell;
+  for (polys->InitTraversal(); polys->GetNextCell(cell);)
+  {
+    for (vtkIdType k = 1; k + 1 < cell->GetNumberOfIds(); ++k)
+    {
+      triangles.push_back({ cell->GetId(0), cell->GetId(k), cell->GetId(k + 1) });
+    }
+  }
+  return triangles;
+}
+
+class RealScan : public ::testing::TestWithParam<ScanCase>
+{
+};
+
+} // namespace
+
+TEST_P(RealScan, RoundTripAndFoldOvers)
+{
+  const ScanCase scan = GetParam();
+  auto model = ReadSharedModel(scan.File);
+  ASSERT_TRUE(model) << "missing " << SharedDataPath(scan.File) << ": ../shared/data must be beside the checkout";
+  const double diagonal = std::sqrt(model->GetLength2());
+  const vtkIdType seedId = static_cast<vtkIdType>(scan.SeedFraction * (model->GetNumberOfPoints() - 1));
+
+  vtkNew<vtkPointPatchSelection> selection;
+  selection->SetInputData(model);
+  selection->SetSeedPoint(model->GetPoint(seedId));
+  selection->SetRadius(scan.RadiusFraction * diagonal);
+  vtkNew<vtkMeshlessParameterization> parameterization;
+  parameterization->SetInputConnection(selection->GetOutputPort());
+  parameterization->SetSimplifiedPointCount(2000);
+  vtkNew<vtkMultilevelBSplineSurface> fit;
+  fit->SetInputConnection(parameterization->GetOutputPort());
+  fit->SetNumberOfLevels(4);
+  vtkNew<vtkGeometricDetailExtraction> extraction;
+  extraction->SetInputConnection(parameterization->GetOutputPort());
+  extraction->SetLatticeConnection(fit->GetOutputPort(0));
+  vtkNew<vtkGeometricDetailMapping> mapping;
+  mapping->SetInputConnection(extraction->GetOutputPort());
+  mapping->SetLatticeConnection(fit->GetOutputPort(0));
+  const auto [ok, message] = UpdateCapturingErrors(mapping);
+  ASSERT_TRUE(ok) << message;
+
+  vtkPolyData* patch = selection->GetOutput();
+  ASSERT_GT(patch->GetNumberOfPoints(), 200);
+  const Points3 original = GetPoints(patch);
+  const Points3 mapped = GetPoints(mapping->GetOutput());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < original.size(); ++i)
+  {
+    worst = std::max(worst, (mapped[i] - original[i]).norm());
+  }
+  EXPECT_LT(worst, 1e-9 * diagonal) << scan.File;
+
+  // the scan's own triangles, all kept in UV orientation
+  const Points2 uv = GetVectors2(parameterization->GetOutput(), "UV");
+  const Points3 normals = GetVectors(patch, "Normals");
+  const auto triangles = Triangles(patch);
+  ASSERT_GT(triangles.size(), original.size() / 4);
+  const FoldOverReport report = CountFoldOvers(original, normals, uv, triangles);
+  std::cout << scan.File << ": " << original.size() << " points, " << report.Flipped << " of "
+            << report.Triangles << " triangles flipped (" << report.Degenerate << " degenerate)\n";
+  // Not yet zero on real scans: a few triangles next to the boundary loop, and on the small
+  // low-poly models (homer, spot) some in strongly compressed regions. Bounded at what is
+  // measured, so that a regression shows; the goal is zero.
+  EXPECT_LE(report.Flipped, scan.FlippedFraction * report.Triangles) << scan.File;
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, RealScan,
+  ::testing::Values(ScanCase{ "stanford-bunny.obj", 0.3, 0.15, 0.001 },
+    ScanCase{ "nefertiti.obj", 0.5, 0.15, 0.002 }, ScanCase{ "ogre.obj", 0.6, 0.12, 0.012 },
+    ScanCase{ "homer.obj", 0.8, 0.12, 0.02 }, ScanCase{ "spot.obj", 0.8, 0.15, 0.002 }),
+  [](const ::testing::TestParamInfo<ScanCase>& info) {
+    std::string name = info.param.File;
+    return name.substr(0, name.find('.')) == "stanford-bunny" ? std::string("bunny") : name.substr(0, name.find('.'));
+  });
