@@ -9,7 +9,7 @@ add_executable(pointdetail
   main.cxx)
 target_link_libraries(pointdetail PRIVATE
   PointDetail::Filters PointDetailSupport VTK::CommonCore VTK::CommonDataModel
-  VTK::CommonExecutionModel VTK::FiltersSources)
+  VTK::CommonExecutionModel)
 target_compile_definitions(pointdetail PRIVATE
   "POINTDETAIL_INSTALLED_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/pointdetail/data\""
   "POINTDETAIL_BUILD_DATA_DIR=\"${POINTDETAIL_BUILD_DATA_DIR}\"")

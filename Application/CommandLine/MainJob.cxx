@@ -18,7 +18,6 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkSphereSource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -162,6 +161,27 @@ vtkSmartPointer<vtkPolyData> ReplacePatch(vtkPolyData* model, vtkPolyData* patch
   return result;
 }
 
+// A smooth second surface for the transfer: the dome z = h (1 - r^2 / R^2) over a square of
+// side `size`, sampled on an n x n grid (even sampling, no detail of its own).
+vtkSmartPointer<vtkPolyData> MakeDome(double size, int n)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  const double half = 0.5 * size;
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double x = -half + size * i / (n - 1);
+      const double y = -half + size * j / (n - 1);
+      points->InsertNextPoint(x, y, 0.25 * size * (1.0 - (x * x + y * y) / (2 * half * half)));
+    }
+  }
+  auto dome = vtkSmartPointer<vtkPolyData>::New();
+  dome->SetPoints(points);
+  return dome;
+}
+
 struct Stage
 {
   StageReporter& Reporter;
@@ -236,19 +256,16 @@ int RunMainJob(const Arguments& arguments)
   run("edited base surface", editedBase, n);
   const auto editedModel = ReplacePatch(model, mapping->GetOutput());
 
-  // 6. transfer the patch's detail onto a smooth second surface: a sphere cap
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetRadius(Diagonal(patch));
-  sphere->SetThetaResolution(360);
-  sphere->SetPhiResolution(360);
+  // 6. transfer the patch's detail onto a smooth second surface: a dome
   start = Clock::now();
-  sphere->Update();
-  reporter.Record("make target sphere", SecondsSince(start), sphere->GetOutput()->GetNumberOfPoints());
+  const double size = Diagonal(patch);
+  const auto dome = MakeDome(size, 300);
+  reporter.Record("make target dome", SecondsSince(start), dome->GetNumberOfPoints());
   vtkNew<vtkPointPatchSelection> targetSelection;
-  targetSelection->SetInputConnection(sphere->GetOutputPort());
-  targetSelection->SetSeedPoint(0, 0, Diagonal(patch));
-  targetSelection->SetRadius(0.8 * Diagonal(patch));
-  run("select target patch", targetSelection, sphere->GetOutput()->GetNumberOfPoints());
+  targetSelection->SetInputData(dome);
+  targetSelection->SetSeedPoint(0, 0, 0.25 * size);
+  targetSelection->SetRadius(0.45 * size);
+  run("select target patch", targetSelection, dome->GetNumberOfPoints());
   const vtkIdType targetCount = targetSelection->GetOutput()->GetNumberOfPoints();
   vtkNew<vtkMeshlessParameterization> targetParameterization;
   targetParameterization->SetInputConnection(targetSelection->GetOutputPort());
@@ -331,14 +348,29 @@ int RunMainJob(const Arguments& arguments)
     render::RenderItem editedNet{ edited };
     editedNet.Style = render::Representation::Wireframe;
     editedNet.Color = { 0.1, 0.2, 0.7 };
-    png("5-edited.png", { editedItem, editedNet }, view);
-    render::RenderView top;
-    top.ViewDirection = std::array<double, 3>{ 0, 0, -1 };
+    // from the side, where the edit's bulge shows
+    render::RenderView side = view;
+    const double up[3] = { std::abs(normal[2]) < 0.9 ? 0.0 : 1.0, 0.0, std::abs(normal[2]) < 0.9 ? 1.0 : 0.0 };
+    side.ViewDirection = std::array<double, 3>{ normal[1] * up[2] - normal[2] * up[1],
+      normal[2] * up[0] - normal[0] * up[2], normal[0] * up[1] - normal[1] * up[0] };
+    png("5-edited.png", { editedItem, editedNet }, side);
+    render::RenderItem originalItem{ model };
+    originalItem.Style = render::Representation::Splats;
+    png("5-original-side.png", { originalItem }, side);
+    render::RenderView oblique;
+    oblique.ViewDirection = std::array<double, 3>{ 0.35, -0.55, -0.75 };
     render::RenderItem transferred{ blend->GetOutput() };
     transferred.Style = render::Representation::Splats;
-    transferred.ScalarArray = "BlendWeight";
-    transferred.Map = render::ColorMap::Viridis;
-    png("6-transferred.png", { transferred }, top);
+    transferred.ScalarArray = "Detail";
+    transferred.ScalarComponent = 2;
+    png("6-transferred.png", { transferred }, oblique);
+    render::RenderView top;
+    top.ViewDirection = std::array<double, 3>{ 0, 0, -1 };
+    render::RenderItem weight{ blend->GetOutput() };
+    weight.Style = render::Representation::Splats;
+    weight.ScalarArray = "BlendWeight";
+    weight.Map = render::ColorMap::Viridis;
+    png("7-blend-weight.png", { weight }, top);
     reporter.Record("render PNG images", SecondsSince(start), -1);
   }
 
