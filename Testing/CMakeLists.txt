@@ -25,3 +25,6 @@ endif()
 if(POINTDETAIL_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif()
+
+# the README's promises about the installed tool, package and plugin (setup.sh installs first)
+add_test(NAME install.promises COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Install/test-installed.sh")

@@ -1,8 +1,48 @@
 # Support shared by the command-line tool and the editor: point set files by extension, and
 # offscreen rendering to PNG (with a private Xvfb when there is no X server).
+#
+# The public API of the point set files is PointSetIO.h; the other headers listed with it are its
+# private parts (namespace pointdetail::io::detail), one topic a file.
 add_library(PointDetailSupport STATIC
   PointSetIO.cxx
   PointSetIO.h
+  SafeFileReplacement.cxx
+  # the formats
+  PlyFormat.cxx
+  PlyFormat.h
+  ObjFormat.cxx
+  ObjFormat.h
+  OffFormat.cxx
+  OffFormat.h
+  XyzFormat.cxx
+  XyzFormat.h
+  VtpFormat.cxx
+  VtpFormat.h
+  # checks of the files before VTK's readers see them, and of the data read and to be written
+  PlyFileCheck.cxx
+  PlyFileCheck.h
+  ObjFileCheck.cxx
+  ObjFileCheck.h
+  ObjVertexRestoration.cxx
+  ObjVertexRestoration.h
+  PointSetChecks.cxx
+  PointSetChecks.h
+  # VTK's readers and writers, and the arrays they take
+  VtkReaderWriter.h
+  VtkMessageCapture.cxx
+  VtkMessageCapture.h
+  PointArrays.cxx
+  PointArrays.h
+  # text and files
+  TextParsing.cxx
+  TextParsing.h
+  WholeFileReading.cxx
+  WholeFileReading.h
+  TextFileWriting.cxx
+  TextFileWriting.h
+  FileNames.cxx
+  FileNames.h
+  # offscreen rendering
   OffscreenRendering.cxx
   OffscreenRendering.h)
 # static, but linked into the editor's and the Python-side shared objects later

@@ -2,8 +2,13 @@
 #include "PointSetIO.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -11,12 +16,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -170,6 +178,63 @@ void ExpectSamePolygons(vtkPolyData* expected, vtkPolyData* actual)
   }
 }
 
+// `data` as the pipeline's filters leave it: double normals, the 2-component double array "UV"
+// as the texture coordinates, and arrays no format but VTP knows (vtkIdType, int, double).
+vtkSmartPointer<vtkPolyData> WithPipelineArrays(vtkPolyData* data)
+{
+  const vtkIdType n = data->GetNumberOfPoints();
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName("Normals");
+  normals->DeepCopy(data->GetPointData()->GetNormals());
+  vtkNew<vtkDoubleArray> uv;
+  uv->SetName("UV");
+  uv->SetNumberOfComponents(2);
+  vtkNew<vtkIdTypeArray> originalIds;
+  originalIds->SetName("OriginalIds");
+  vtkNew<vtkIntArray> boundary;
+  boundary->SetName("BoundaryIndex");
+  vtkNew<vtkDoubleArray> detail;
+  detail->SetName("Detail");
+  detail->SetNumberOfComponents(3);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    data->GetPoint(i, p);
+    uv->InsertNextTuple2(0.25 * p[0] + 0.5, 0.125 * p[1] + 0.5);
+    originalIds->InsertNextValue(3 * i + 1);
+    boundary->InsertNextValue(static_cast<int>(i % 5) - 1);
+    detail->InsertNextTuple3(0.1 * i, -0.01 * i, 1e-3 * p[2]);
+  }
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->DeepCopy(data);
+  vtkPointData* pd = result->GetPointData();
+  pd->SetNormals(normals);
+  pd->SetTCoords(uv);
+  pd->AddArray(originalIds);
+  pd->AddArray(boundary);
+  pd->AddArray(detail);
+  return result;
+}
+
+// The largest difference between two arrays of the same shape.
+double LargestDifference(vtkDataArray* expected, vtkDataArray* actual)
+{
+  EXPECT_EQ(actual->GetNumberOfTuples(), expected->GetNumberOfTuples());
+  EXPECT_EQ(actual->GetNumberOfComponents(), expected->GetNumberOfComponents());
+  double largest = 0;
+  for (vtkIdType i = 0; i < std::min(expected->GetNumberOfTuples(), actual->GetNumberOfTuples());
+       ++i)
+  {
+    for (int c = 0;
+         c < std::min(expected->GetNumberOfComponents(), actual->GetNumberOfComponents()); ++c)
+    {
+      largest =
+        std::max(largest, std::abs(expected->GetComponent(i, c) - actual->GetComponent(i, c)));
+    }
+  }
+  return largest;
+}
+
 // What each format promises to keep.
 struct FormatCase
 {
@@ -178,6 +243,7 @@ struct FormatCase
   bool KeepsNormals;
   bool KeepsColors;
   bool KeepsFaces;
+  bool KeepsTextureCoordinates; // of a mesh
 };
 
 // names the case in test listings (gtest would print the bytes)
@@ -187,11 +253,11 @@ void PrintTo(const FormatCase& format, std::ostream* out)
 }
 
 const FormatCase Formats[] = {
-  { ".ply", 0.0, true, true, true },
-  { ".obj", 1e-6, true, false, true },
-  { ".off", 1e-6, true, true, true },
-  { ".xyz", 1e-6, true, false, false },
-  { ".vtp", 0.0, true, true, true },
+  { ".ply", 0.0, true, true, true, true },
+  { ".obj", 1e-6, true, false, true, true },
+  { ".off", 1e-6, true, true, true, false },
+  { ".xyz", 1e-6, true, false, false, false },
+  { ".vtp", 0.0, true, true, true, true },
 };
 
 // A fresh directory for each test, removed afterwards.
@@ -303,6 +369,148 @@ TEST_P(PointSetRoundTrip, UpperCaseExtension)
   auto read = io::ReadPointSet(path, error);
   ASSERT_NE(read, nullptr) << error;
   EXPECT_EQ(read->GetNumberOfPoints(), 20);
+}
+
+// The pipeline's filters give double normals and double texture coordinates ("UV"), which made
+// vtkPLYWriter crash (it takes them for float arrays), and arrays of types no format but VTP
+// knows. Every format writes such data and reads it back, keeping what it promises.
+TEST_P(PointSetRoundTrip, DoubleNormalsTextureCoordinatesAndExtraArrays)
+{
+  const FormatCase format = GetParam();
+  for (const bool isMesh : { false, true })
+  {
+    SCOPED_TRACE(isMesh ? "mesh" : "point cloud");
+    auto data = WithPipelineArrays(isMesh ? MakeTriangleMesh(6) : MakePointCloud(200));
+    const std::string path =
+      this->Path(std::string(isMesh ? "mesh" : "cloud") + "-pipeline" + format.Extension);
+    std::string error;
+    ASSERT_TRUE(io::WritePointSet(data, path, error)) << error;
+    auto read = io::ReadPointSet(path, error);
+    ASSERT_NE(read, nullptr) << error;
+    ExpectSamePoints(data, read, format.PointTolerance);
+    if (format.KeepsNormals)
+    {
+      // double normals go through float in PLY, OBJ keeps them in full
+      ExpectSameNormals(data, read, 1e-6);
+    }
+    if (isMesh && format.KeepsFaces)
+    {
+      ExpectSamePolygons(data, read);
+    }
+    if (isMesh && format.KeepsTextureCoordinates)
+    {
+      vtkDataArray* uv = read->GetPointData()->GetTCoords();
+      ASSERT_NE(uv, nullptr) << "the texture coordinates were not kept";
+      EXPECT_LE(LargestDifference(data->GetPointData()->GetTCoords(), uv), 1e-6);
+    }
+    // the data written from is left as it was
+    EXPECT_EQ(data->GetPointData()->GetTCoords()->GetDataType(), VTK_DOUBLE);
+    EXPECT_EQ(data->GetPointData()->GetNormals()->GetDataType(), VTK_DOUBLE);
+    if (std::string(format.Extension) == ".vtp")
+    {
+      // VTP keeps every array with its type
+      for (const char* name : { "UV", "OriginalIds", "BoundaryIndex", "Detail" })
+      {
+        SCOPED_TRACE(name);
+        vtkDataArray* original = data->GetPointData()->GetArray(name);
+        vtkDataArray* kept = read->GetPointData()->GetArray(name);
+        ASSERT_NE(kept, nullptr);
+        EXPECT_EQ(kept->GetDataType(), original->GetDataType());
+        EXPECT_EQ(LargestDifference(original, kept), 0.0);
+      }
+      EXPECT_NE(
+        vtkIdTypeArray::SafeDownCast(read->GetPointData()->GetArray("OriginalIds")), nullptr);
+    }
+  }
+}
+
+// Texture coordinates of other than 2 components (3D textures, or a single coordinate) are left
+// out where the writers cannot take them (VTK's OBJ writer wrote past its buffer) rather than
+// written wrong; the rest is kept.
+TEST_P(PointSetRoundTrip, TextureCoordinatesOfOtherThanTwoComponents)
+{
+  const FormatCase format = GetParam();
+  for (const int components : { 1, 3 })
+  {
+    SCOPED_TRACE(std::to_string(components) + " texture coordinate components");
+    auto data = WithPipelineArrays(MakeTriangleMesh(5));
+    vtkNew<vtkDoubleArray> tcoords;
+    tcoords->SetName("UVW");
+    tcoords->SetNumberOfComponents(components);
+    tcoords->SetNumberOfTuples(data->GetNumberOfPoints());
+    tcoords->Fill(0.5);
+    data->GetPointData()->SetTCoords(tcoords);
+
+    const std::string path = this->Path("uvw" + std::to_string(components) + format.Extension);
+    std::string error;
+    ASSERT_TRUE(io::WritePointSet(data, path, error)) << error;
+    auto read = io::ReadPointSet(path, error);
+    ASSERT_NE(read, nullptr) << error;
+    ExpectSamePoints(data, read, format.PointTolerance);
+    ExpectSameNormals(data, read, 1e-6);
+    if (format.KeepsFaces)
+    {
+      ExpectSamePolygons(data, read);
+    }
+    vtkDataArray* kept = read->GetPointData()->GetTCoords();
+    if (std::string(format.Extension) == ".vtp")
+    {
+      ASSERT_NE(kept, nullptr);
+      EXPECT_EQ(kept->GetNumberOfComponents(), components);
+    }
+    else
+    {
+      EXPECT_EQ(kept, nullptr);
+    }
+  }
+}
+
+// Arrays with fewer tuples than there are points (or cells): the normals and texture coordinates
+// are left out (VTK's OBJ writer read past them), and so are such arrays in VTP (the reader refused
+// the whole file); the points, the faces and the other arrays are kept.
+TEST_P(PointSetRoundTrip, ArraysShorterThanThePoints)
+{
+  const FormatCase format = GetParam();
+  auto data = WithPipelineArrays(MakeTriangleMesh(5));
+  const vtkIdType n = data->GetNumberOfPoints();
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(n - 1);
+  normals->Fill(0.5);
+  data->GetPointData()->SetNormals(normals);
+  vtkNew<vtkDoubleArray> uv;
+  uv->SetName("UV");
+  uv->SetNumberOfComponents(2);
+  uv->SetNumberOfTuples(n / 2);
+  uv->Fill(0.5);
+  data->GetPointData()->SetTCoords(uv);
+  vtkNew<vtkIntArray> shortCells;
+  shortCells->SetName("ShortCellArray");
+  shortCells->SetNumberOfTuples(data->GetNumberOfCells() - 1);
+  shortCells->Fill(7);
+  data->GetCellData()->AddArray(shortCells);
+
+  const std::string path = this->Path(std::string("short") + format.Extension);
+  std::string error;
+  ASSERT_TRUE(io::WritePointSet(data, path, error)) << error;
+  auto read = io::ReadPointSet(path, error);
+  ASSERT_NE(read, nullptr) << error;
+  ExpectSamePoints(data, read, format.PointTolerance);
+  if (format.KeepsFaces)
+  {
+    ExpectSamePolygons(data, read);
+  }
+  EXPECT_EQ(read->GetPointData()->GetNormals(), nullptr);
+  EXPECT_EQ(read->GetPointData()->GetTCoords(), nullptr);
+  if (std::string(format.Extension) == ".vtp")
+  {
+    EXPECT_EQ(read->GetCellData()->GetArray("ShortCellArray"), nullptr);
+    ASSERT_NE(read->GetPointData()->GetArray("OriginalIds"), nullptr);
+    EXPECT_EQ(LargestDifference(data->GetPointData()->GetArray("OriginalIds"),
+                read->GetPointData()->GetArray("OriginalIds")),
+      0.0);
+  }
 }
 
 // A real I/O error in the middle of the write (the file size limit, as on a full disk) must
@@ -596,6 +804,74 @@ TEST_F(PointSetIOTest, ObjCornersWithTheirOwnTextureIndicesKeepTheVertices)
   ASSERT_NE(uv, nullptr);
   EXPECT_EQ(uv->GetComponent(1, 0), 1.0);
   EXPECT_EQ(uv->GetComponent(1, 1), 0.0);
+}
+
+// vtkOBJWriter takes a u of exactly -1 for "no texture coordinates" and left the 'vt' out, which
+// misnumbered the texture indices of the faces after it (the write then failed as incomplete).
+TEST_F(PointSetIOTest, ObjTextureCoordinateOfMinusOne)
+{
+  auto data = WithPipelineArrays(MakeTriangleMesh(4));
+  vtkDataArray* uv = data->GetPointData()->GetTCoords();
+  uv->SetComponent(5, 0, -1.0);
+  uv->SetComponent(6, 1, -1.0);
+  std::string error;
+  ASSERT_TRUE(io::WritePointSet(data, this->Path("minus.obj"), error)) << error;
+  auto read = io::ReadPointSet(this->Path("minus.obj"), error);
+  ASSERT_NE(read, nullptr) << error;
+  ExpectSamePolygons(data, read);
+  ASSERT_NE(read->GetPointData()->GetTCoords(), nullptr);
+  EXPECT_LE(LargestDifference(uv, read->GetPointData()->GetTCoords()), 1e-6);
+  EXPECT_EQ(read->GetPointData()->GetTCoords()->GetComponent(5, 0), -1.0);
+  EXPECT_EQ(uv->GetComponent(5, 0), -1.0) << "the data written from was changed";
+}
+
+// An OBJ file with materials comes back with the field array "MaterialNames" and the cell array
+// "MaterialIds", and vtkOBJWriter then writes the faces material by material. Once a filter has
+// dropped or converted the cell array (field data passes through filters), that crashed it; with
+// the materials out of order it lost faces.
+TEST_F(PointSetIOTest, ObjMaterials)
+{
+  const std::string header = "mtllib materials.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 2 1 0\n"
+                             "vt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\nvt 1 0.5\n";
+  WriteText(this->Path("materials.mtl"), "newmtl red\nKd 1 0 0\nnewmtl blue\nKd 0 0 1\n");
+  WriteText(this->Path("in-order.obj"),
+    header + "usemtl red\nf 1/1 2/2 3/3\nusemtl blue\nf 2/2 4/4 3/3\nf 2/2 5/5 4/4\n");
+  WriteText(this->Path("out-of-order.obj"),
+    header + "usemtl red\nf 1/1 2/2 3/3\nusemtl blue\nf 2/2 4/4 3/3\nusemtl red\nf 2/2 5/5 4/4\n");
+  std::string error;
+  for (const char* name : { "in-order.obj", "out-of-order.obj" })
+  {
+    SCOPED_TRACE(name);
+    auto data = io::ReadPointSet(this->Path(name), error);
+    ASSERT_NE(data, nullptr) << error;
+    ASSERT_EQ(data->GetNumberOfPolys(), 3);
+    ASSERT_NE(data->GetFieldData()->GetAbstractArray("MaterialNames"), nullptr)
+      << "the reader no longer leaves the materials: this test needs another way to make them";
+    ASSERT_NE(data->GetCellData()->GetArray("MaterialIds"), nullptr);
+
+    // as read; without the material of each face; with it as vtkIdType
+    auto dropped = vtkSmartPointer<vtkPolyData>::New();
+    dropped->DeepCopy(data);
+    dropped->GetCellData()->RemoveArray("MaterialIds");
+    auto converted = vtkSmartPointer<vtkPolyData>::New();
+    converted->DeepCopy(data);
+    vtkNew<vtkIdTypeArray> ids;
+    ids->DeepCopy(data->GetCellData()->GetArray("MaterialIds"));
+    ids->SetName("MaterialIds");
+    converted->GetCellData()->AddArray(ids);
+    const std::pair<const char*, vtkPolyData*> cases[] = { { "as read", data },
+      { "without MaterialIds", dropped }, { "with vtkIdType MaterialIds", converted } };
+    for (const auto& [what, input] : cases)
+    {
+      SCOPED_TRACE(what);
+      const std::string path = this->Path("written.obj");
+      ASSERT_TRUE(io::WritePointSet(input, path, error)) << error;
+      auto read = io::ReadPointSet(path, error);
+      ASSERT_NE(read, nullptr) << error;
+      ExpectSamePoints(data, read, 1e-6);
+      ExpectSamePolygons(data, read);
+    }
+  }
 }
 
 TEST_F(PointSetIOTest, MalformedObjAndVtp)

@@ -1,0 +1,451 @@
+// PointDetail application support: the check of a PLY file (see PlyFileCheck.h).
+#include "PlyFileCheck.h"
+
+#include "TextParsing.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace pointdetail::io::detail
+{
+namespace
+{
+
+enum class PlyType
+{
+  Int8,
+  UInt8,
+  Int16,
+  UInt16,
+  Int32,
+  UInt32,
+  Float32,
+  Float64
+};
+
+bool PlyTypeFromName(std::string_view name, PlyType& type)
+{
+  static const std::pair<const char*, PlyType> names[] = { { "char", PlyType::Int8 },
+    { "int8", PlyType::Int8 }, { "uchar", PlyType::UInt8 }, { "uint8", PlyType::UInt8 },
+    { "short", PlyType::Int16 }, { "int16", PlyType::Int16 }, { "ushort", PlyType::UInt16 },
+    { "uint16", PlyType::UInt16 }, { "int", PlyType::Int32 }, { "int32", PlyType::Int32 },
+    { "uint", PlyType::UInt32 }, { "uint32", PlyType::UInt32 }, { "float", PlyType::Float32 },
+    { "float32", PlyType::Float32 }, { "double", PlyType::Float64 },
+    { "float64", PlyType::Float64 } };
+  for (const auto& [typeName, value] : names)
+  {
+    if (name == typeName)
+    {
+      type = value;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::size_t PlyTypeSize(PlyType type)
+{
+  switch (type)
+  {
+    case PlyType::Int8:
+    case PlyType::UInt8:
+      return 1;
+    case PlyType::Int16:
+    case PlyType::UInt16:
+      return 2;
+    case PlyType::Int32:
+    case PlyType::UInt32:
+    case PlyType::Float32:
+      return 4;
+    case PlyType::Float64:
+      return 8;
+  }
+  return 0;
+}
+
+bool PlyTypeIsInteger(PlyType type)
+{
+  return type != PlyType::Float32 && type != PlyType::Float64;
+}
+
+double ReadPlyBinaryValue(const unsigned char* bytes, PlyType type, bool bigEndian)
+{
+  unsigned char buffer[8];
+  const std::size_t size = PlyTypeSize(type);
+  static const bool hostIsBig = [] {
+    const std::uint16_t probe = 1;
+    unsigned char first;
+    std::memcpy(&first, &probe, 1);
+    return first == 0;
+  }();
+  for (std::size_t i = 0; i < size; ++i)
+  {
+    buffer[i] = bigEndian != hostIsBig ? bytes[size - 1 - i] : bytes[i];
+  }
+  switch (type)
+  {
+    case PlyType::Int8:
+    {
+      std::int8_t v;
+      std::memcpy(&v, buffer, 1);
+      return v;
+    }
+    case PlyType::UInt8:
+      return buffer[0];
+    case PlyType::Int16:
+    {
+      std::int16_t v;
+      std::memcpy(&v, buffer, 2);
+      return v;
+    }
+    case PlyType::UInt16:
+    {
+      std::uint16_t v;
+      std::memcpy(&v, buffer, 2);
+      return v;
+    }
+    case PlyType::Int32:
+    {
+      std::int32_t v;
+      std::memcpy(&v, buffer, 4);
+      return v;
+    }
+    case PlyType::UInt32:
+    {
+      std::uint32_t v;
+      std::memcpy(&v, buffer, 4);
+      return v;
+    }
+    case PlyType::Float32:
+    {
+      float v;
+      std::memcpy(&v, buffer, 4);
+      return v;
+    }
+    case PlyType::Float64:
+    {
+      double v;
+      std::memcpy(&v, buffer, 8);
+      return v;
+    }
+  }
+  return 0;
+}
+
+struct PlyProperty
+{
+  std::string Name;
+  bool IsList = false;
+  PlyType CountType = PlyType::UInt8;
+  PlyType ValueType = PlyType::Float32;
+  // what the walk checks: a finite coordinate, or face indices in range
+  bool IsCoordinate = false;
+  bool IsFaceIndices = false;
+};
+
+struct PlyElement
+{
+  std::string Name;
+  long long Count = 0;
+  std::vector<PlyProperty> Properties;
+};
+
+} // namespace
+
+bool CheckPlyFile(const std::string& contents, const std::string& path, long long& vertexCount,
+  long long& faceCount, std::string& error)
+{
+  LineCursor cursor{ contents };
+  std::string_view line;
+  std::vector<std::string_view> tokens;
+  if (!NextLine(cursor, line) || Trim(line) != "ply")
+  {
+    error = path + ": not a PLY file (it does not start with 'ply')";
+    return false;
+  }
+  enum class Encoding
+  {
+    None,
+    Ascii,
+    Little,
+    Big
+  } encoding = Encoding::None;
+  std::vector<PlyElement> elements;
+  bool ended = false;
+  while (!ended && NextLine(cursor, line))
+  {
+    Split(line, tokens);
+    const std::string where = AtLine(path, cursor.LineNumber);
+    if (tokens.empty() || tokens[0] == "comment" || tokens[0] == "obj_info")
+    {
+      continue;
+    }
+    if (tokens[0] == "format")
+    {
+      if (tokens.size() != 3 || tokens[2] != "1.0")
+      {
+        error = where + "expected 'format <ascii|binary_little_endian|binary_big_endian> 1.0'";
+        return false;
+      }
+      if (tokens[1] == "ascii")
+      {
+        encoding = Encoding::Ascii;
+      }
+      else if (tokens[1] == "binary_little_endian")
+      {
+        encoding = Encoding::Little;
+      }
+      else if (tokens[1] == "binary_big_endian")
+      {
+        encoding = Encoding::Big;
+      }
+      else
+      {
+        error = where + "unknown PLY format " + Quote(tokens[1]);
+        return false;
+      }
+    }
+    else if (tokens[0] == "element")
+    {
+      PlyElement element;
+      if (tokens.size() != 3 || !ParseInteger(tokens[2], element.Count) || element.Count < 0)
+      {
+        error = where + "expected 'element <name> <count>'";
+        return false;
+      }
+      element.Name = std::string(tokens[1]);
+      elements.push_back(element);
+    }
+    else if (tokens[0] == "property")
+    {
+      if (elements.empty())
+      {
+        error = where + "a property before any element";
+        return false;
+      }
+      PlyProperty property;
+      bool ok = false;
+      if (tokens.size() == 5 && tokens[1] == "list")
+      {
+        property.IsList = true;
+        property.Name = std::string(tokens[4]);
+        ok = PlyTypeFromName(tokens[2], property.CountType) &&
+          PlyTypeFromName(tokens[3], property.ValueType) && PlyTypeIsInteger(property.CountType);
+      }
+      else if (tokens.size() == 3)
+      {
+        property.Name = std::string(tokens[2]);
+        ok = PlyTypeFromName(tokens[1], property.ValueType);
+      }
+      if (!ok)
+      {
+        error = where + "expected 'property <type> <name>' or 'property list <integer type> " +
+          "<type> <name>' with a known type";
+        return false;
+      }
+      PlyElement& element = elements.back();
+      property.IsCoordinate = element.Name == "vertex" && !property.IsList &&
+        (property.Name == "x" || property.Name == "y" || property.Name == "z");
+      property.IsFaceIndices = element.Name == "face" && property.IsList &&
+        (property.Name == "vertex_indices" || property.Name == "vertex_index");
+      if (property.IsFaceIndices && !PlyTypeIsInteger(property.ValueType))
+      {
+        error = where + "the face indices must have an integer type";
+        return false;
+      }
+      element.Properties.push_back(property);
+    }
+    else if (tokens[0] == "end_header")
+    {
+      ended = true;
+    }
+    else
+    {
+      error = where + "unexpected " + Quote(tokens[0]) + " in the PLY header";
+      return false;
+    }
+  }
+  if (!ended)
+  {
+    error = path + ": the PLY header has no 'end_header' (truncated file?)";
+    return false;
+  }
+  if (encoding == Encoding::None)
+  {
+    error = path + ": the PLY header has no 'format' line";
+    return false;
+  }
+  vertexCount = -1;
+  faceCount = 0;
+  for (const PlyElement& element : elements)
+  {
+    if (element.Name == "vertex")
+    {
+      int coordinates = 0;
+      for (const PlyProperty& property : element.Properties)
+      {
+        coordinates += property.IsCoordinate ? 1 : 0;
+      }
+      if (coordinates != 3)
+      {
+        error = path + ": the PLY vertices need the properties x, y and z";
+        return false;
+      }
+      vertexCount = element.Count;
+    }
+    else if (element.Name == "face")
+    {
+      faceCount = element.Count;
+    }
+  }
+  if (vertexCount < 0)
+  {
+    error = path + ": the PLY file has no 'vertex' element";
+    return false;
+  }
+
+  // the body, element by element
+  if (encoding == Encoding::Ascii)
+  {
+    for (const PlyElement& element : elements)
+    {
+      for (long long item = 0; item < element.Count; ++item)
+      {
+        if (!NextLine(cursor, line))
+        {
+          error = path + ": truncated: the file ends at " + element.Name + " " +
+            std::to_string(item) + " of " + std::to_string(element.Count);
+          return false;
+        }
+        Split(line, tokens);
+        const std::string where = AtLine(path, cursor.LineNumber);
+        std::size_t t = 0;
+        for (const PlyProperty& property : element.Properties)
+        {
+          long long listSize = 1;
+          if (property.IsList)
+          {
+            if (t >= tokens.size() || !ParseInteger(tokens[t], listSize) || listSize < 0)
+            {
+              error = where + "expected the size of the list '" + property.Name + "'";
+              return false;
+            }
+            ++t;
+          }
+          for (long long k = 0; k < listSize; ++k, ++t)
+          {
+            if (t >= tokens.size())
+            {
+              error = where + "too few values for a " + element.Name + " (" +
+                std::to_string(tokens.size()) + ")";
+              return false;
+            }
+            const bool isInteger = PlyTypeIsInteger(property.ValueType);
+            double value = 0;
+            long long index = 0;
+            if (isInteger ? !ParseInteger(tokens[t], index) : !ParseNumber(tokens[t], value))
+            {
+              error =
+                where + Quote(tokens[t]) + " is not a valid " + (isInteger ? "integer" : "number");
+              return false;
+            }
+            if (isInteger)
+            {
+              value = static_cast<double>(index);
+            }
+            if (property.IsCoordinate && !std::isfinite(value))
+            {
+              error = where + "the coordinate " + Quote(tokens[t]) + " is not finite";
+              return false;
+            }
+            if (property.IsFaceIndices && (index < 0 || index >= vertexCount))
+            {
+              error = where + "vertex index " + std::to_string(index) + " out of range (" +
+                std::to_string(vertexCount) + " vertices)";
+              return false;
+            }
+          }
+        }
+        if (t != tokens.size())
+        {
+          error = where + "expected " + std::to_string(t) + " values for a " + element.Name +
+            ", found " + std::to_string(tokens.size());
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  const bool bigEndian = encoding == Encoding::Big;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(contents.data());
+  const std::size_t size = contents.size();
+  std::size_t position = cursor.Position;
+  for (const PlyElement& element : elements)
+  {
+    for (long long item = 0; item < element.Count; ++item)
+    {
+      auto truncated = [&]() {
+        error = path + ": truncated: the file ends inside " + element.Name + " " +
+          std::to_string(item) + " of " + std::to_string(element.Count);
+        return false;
+      };
+      for (const PlyProperty& property : element.Properties)
+      {
+        double listSize = 1;
+        if (property.IsList)
+        {
+          const std::size_t countSize = PlyTypeSize(property.CountType);
+          if (size - position < countSize)
+          {
+            return truncated();
+          }
+          listSize = ReadPlyBinaryValue(bytes + position, property.CountType, bigEndian);
+          position += countSize;
+          if (listSize < 0)
+          {
+            error = path + ": " + element.Name + " " + std::to_string(item) +
+              " has a list of negative size";
+            return false;
+          }
+        }
+        const std::size_t valueSize = PlyTypeSize(property.ValueType);
+        // listSize is below 2^32, so this does not overflow
+        const double needed = listSize * static_cast<double>(valueSize);
+        if (static_cast<double>(size - position) < needed)
+        {
+          return truncated();
+        }
+        if (property.IsCoordinate || property.IsFaceIndices)
+        {
+          for (long long k = 0; k < static_cast<long long>(listSize); ++k)
+          {
+            const double value =
+              ReadPlyBinaryValue(bytes + position + k * valueSize, property.ValueType, bigEndian);
+            if (property.IsCoordinate && !std::isfinite(value))
+            {
+              error = path + ": vertex " + std::to_string(item) + " has a coordinate that is " +
+                "not finite";
+              return false;
+            }
+            if (property.IsFaceIndices && (value < 0 || value >= static_cast<double>(vertexCount)))
+            {
+              error = path + ": face " + std::to_string(item) + " refers to vertex " +
+                std::to_string(static_cast<long long>(value)) + " out of range (" +
+                std::to_string(vertexCount) + " vertices)";
+              return false;
+            }
+          }
+        }
+        position += static_cast<std::size_t>(needed);
+      }
+    }
+  }
+  return true;
+}
+
+} // namespace pointdetail::io::detail

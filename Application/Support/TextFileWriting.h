@@ -1,0 +1,25 @@
+// PointDetail application support: writing text files (the OFF and XYZ writers): numbers as
+// their shortest exact text, and a buffer written in blocks with every I/O error reported.
+// Private to the point set files (PointSetIO.h): not part of the public API.
+#pragma once
+
+#include <functional>
+#include <string>
+
+namespace pointdetail::io::detail
+{
+
+// Shortest text that reads back to the same value. Normals (float arrays) are printed as float,
+// "0.1" rather than a 17-digit expansion, as they are read back into float. Points are always
+// printed as double: they are read back as double, and a float's shortest text can be off by
+// half a float step (3e-5 at 1000).
+void AppendNumber(std::string& out, double value, bool asFloat);
+
+// Writes the text `produce` appends to its buffer into the new file `temporaryPath`; messages name
+// `path`, the file the caller means. `produce` calls `flush` now and then, which writes the
+// buffer once it holds a block, and returns false (stopping) when `flush` does.
+bool WriteTextFile(const std::string& temporaryPath, const std::string& path,
+  const std::function<bool(std::string& buffer, const std::function<bool()>& flush)>& produce,
+  std::string& error);
+
+} // namespace pointdetail::io::detail

@@ -1,0 +1,62 @@
+// PointDetail application support: running one of VTK's readers or writers with its messages
+// caught, so that a failure comes back as a message naming the file.
+// Private to the point set files (PointSetIO.h): not part of the public API.
+#pragma once
+
+#include "TextParsing.h"
+#include "VtkMessageCapture.h"
+
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLReader.h>
+
+#include <string>
+#include <type_traits>
+
+namespace pointdetail::io::detail
+{
+
+// Reads `path` with a new `Reader` (vtkPLYReader, vtkOBJReader, vtkXMLPolyDataReader...). Returns
+// a copy of its output, or nullptr with `error` set ("path: what the reader said").
+template <typename Reader>
+vtkSmartPointer<vtkPolyData> RunVtkReader(const std::string& path, std::string& error)
+{
+  VtkMessages messages;
+  vtkNew<Reader> reader;
+  auto catcher = CatchMessages(reader, messages);
+  if constexpr (std::is_base_of_v<vtkXMLReader, Reader>)
+  {
+    // the XML parser reports syntax errors itself, not through the reader
+    reader->SetParserErrorObserver(catcher);
+    reader->SetReaderErrorObserver(catcher);
+  }
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  if (Failed(messages, reader))
+  {
+    error = path + ": " + Describe(messages, "the reader failed");
+    return nullptr;
+  }
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->ShallowCopy(reader->GetOutput());
+  return output;
+}
+
+// Writes `data` with `writer`, its file name already set. False with `error` set ("cannot write
+// 'path': what the writer said") when the writer fails or reports an error.
+template <typename Writer>
+bool RunVtkWriter(Writer* writer, vtkPolyData* data, const std::string& path, std::string& error)
+{
+  VtkMessages messages;
+  auto catcher = CatchMessages(writer, messages);
+  writer->SetInputData(data);
+  if (writer->Write() != 1 || Failed(messages, writer))
+  {
+    error = "cannot write '" + path + "': " + Describe(messages, SystemError());
+    return false;
+  }
+  return true;
+}
+
+} // namespace pointdetail::io::detail

@@ -1,0 +1,62 @@
+// PointDetail application support: VTP files (see VtpFormat.h).
+#include "VtpFormat.h"
+
+#include "VtkReaderWriter.h"
+
+#include <vtkAbstractArray.h>
+#include <vtkCellData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <utility>
+
+namespace pointdetail::io::detail
+{
+namespace
+{
+
+// vtkXMLPolyDataWriter writes every array as it is, but vtkXMLPolyDataReader refuses a file with a
+// point array shorter than the points or a cell array shorter than the cells ("the data array in
+// the element may be too short"): the copy of `data` the writer is given leaves such arrays out,
+// so that the file reads back.
+vtkSmartPointer<vtkPolyData> VtpWriterInput(vtkPolyData* data)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(data);
+  const std::pair<vtkDataSetAttributes*, vtkIdType> attributes[] = {
+    { copy->GetPointData(), copy->GetNumberOfPoints() },
+    { copy->GetCellData(), copy->GetNumberOfCells() },
+  };
+  for (const auto& [arrays, count] : attributes)
+  {
+    for (int a = arrays->GetNumberOfArrays() - 1; a >= 0; --a)
+    {
+      if (arrays->GetAbstractArray(a)->GetNumberOfTuples() < count)
+      {
+        arrays->RemoveArray(a);
+      }
+    }
+  }
+  return copy;
+}
+
+} // namespace
+
+vtkSmartPointer<vtkPolyData> ReadVtp(const std::string& path, std::string& error)
+{
+  return RunVtkReader<vtkXMLPolyDataReader>(path, error);
+}
+
+bool WriteVtp(
+  vtkPolyData* data, const std::string& temporaryPath, const std::string& path, std::string& error)
+{
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(temporaryPath.c_str());
+  writer->SetDataModeToAppended();
+  // the XML writer checks its stream and reports a short write itself
+  return RunVtkWriter(writer.Get(), VtpWriterInput(data).Get(), path, error);
+}
+
+} // namespace pointdetail::io::detail
