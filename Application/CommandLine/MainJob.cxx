@@ -200,7 +200,12 @@ struct Stage
 int RunMainJob(const Arguments& arguments)
 {
   const CommandLineArguments args(arguments,
-    { "input", "output", "seed", "radius", "levels", "simplified" }, { "no-render", "quiet" });
+    { "input", "output", "seed", "radius", "levels", "simplified", "image-size" }, { "no-render", "quiet" });
+  const int imageSize = args.Integer("image-size", 800);
+  if (imageSize < 16 || imageSize > 8192)
+  {
+    throw UsageError("--image-size must be between 16 and 8192 pixels");
+  }
   const std::string inputPath = args.Has("input") ? args.String("input") : DefaultModel();
   const std::filesystem::path out = args.String("output", "pointdetail-run");
   std::filesystem::create_directories(out);
@@ -315,7 +320,7 @@ int RunMainJob(const Arguments& arguments)
     render::RenderView view;
     view.ViewDirection = std::array<double, 3>{ -normal[0], -normal[1], -normal[2] };
     auto png = [&](const char* name, std::vector<render::RenderItem> items, const render::RenderView& v) {
-      if (!render::RenderToPNG(items, path(name), 800, 800, error, v))
+      if (!render::RenderToPNG(items, path(name), imageSize, imageSize, error, v))
       {
         throw CommandError("rendering " + std::string(name) + ": " + error);
       }

@@ -199,6 +199,7 @@ const std::vector<Command>& AllCommands()
       "  --levels N          levels of the base surface (default 4)\n"
       "  --simplified N      points solved by the hybrid parameterization (default: a fifth, at most 20000)\n"
       "  --no-render         skip the PNG renderings\n"
+      "  --image-size N      width and height of the renderings in pixels (default 800)\n"
       "  --quiet             no progress on stderr\n",
       RunMainJob },
     { "select", "cut a disk-like patch around a seed point (geodesic radius)",
