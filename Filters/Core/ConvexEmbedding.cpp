@@ -1,10 +1,7 @@
 #include "ConvexEmbedding.h"
 
+#include "DelaunayTriangulation2.h"
 #include "Error.h"
-
-#include <CGAL/Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
 #include <limits>
@@ -14,11 +11,6 @@ namespace pointdetail
 
 namespace
 {
-
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<Index, Kernel>;
-using DataStructure = CGAL::Triangulation_data_structure_2<VertexBase>;
-using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, DataStructure>;
 
 // Closest point of triangle (a, b, c) to p, as barycentric coordinates (Ericson, Real-Time
 // Collision Detection, 5.1.5: by Voronoi regions of the vertices, edges and face).
@@ -80,13 +72,8 @@ ConvexEmbedding::ConvexEmbedding(const Points3& subsetPoints, const Points2& sub
   {
     throw Error("a convex embedding needs at least 3 parameterized points");
   }
-  std::vector<std::pair<Kernel::Point_2, Index>> sites;
-  sites.reserve(static_cast<std::size_t>(m));
-  for (Index k = 0; k < m; ++k)
-  {
-    sites.emplace_back(Kernel::Point_2(subsetUV[k].x(), subsetUV[k].y()), k);
-  }
-  const Delaunay triangulation(sites.begin(), sites.end());
+  DelaunayTriangulation2 triangulation;
+  TriangulateParameters(subsetUV, triangulation);
   for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face)
   {
     const std::array<Index, 3> t{ face->vertex(0)->info(), face->vertex(1)->info(), face->vertex(2)->info() };

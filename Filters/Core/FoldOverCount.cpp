@@ -1,21 +1,13 @@
 #include "FoldOverCount.h"
 
+#include "DelaunayTriangulation2.h"
 #include "Error.h"
-
-#include <CGAL/Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 namespace pointdetail
 {
 
 namespace
 {
-
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<Index, Kernel>;
-using DataStructure = CGAL::Triangulation_data_structure_2<VertexBase>;
-using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, DataStructure>;
 
 // +1 when the 3D triangle (a, b, c) faces the normals' side, -1 when it faces away, 0 when it
 // is too close to collinear to say
@@ -57,13 +49,8 @@ FoldOverReport CountFoldOvers(
   {
     throw Error("points, normals and parameters must have the same count");
   }
-  std::vector<std::pair<Kernel::Point_2, Index>> sites;
-  sites.reserve(uv.size());
-  for (std::size_t i = 0; i < uv.size(); ++i)
-  {
-    sites.emplace_back(Kernel::Point_2(uv[i].x(), uv[i].y()), static_cast<Index>(i));
-  }
-  Delaunay triangulation(sites.begin(), sites.end());
+  DelaunayTriangulation2 triangulation;
+  TriangulateParameters(uv, triangulation);
   FoldOverReport report;
   const double limit2 = maximumEdge * maximumEdge;
   for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face)

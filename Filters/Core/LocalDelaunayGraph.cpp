@@ -63,6 +63,56 @@ std::vector<int> DelaunayNeighborsOfOrigin(const Points2& q)
   return ring;
 }
 
+namespace
+{
+
+// The k nearest points of a point projected into its tangent plane, and its Delaunay ring
+// among them. One per thread: it keeps its buffers.
+struct RingBuilder
+{
+  RingBuilder(const Points3& points, const Points3& normals, const KdTree3& tree, std::size_t k)
+    : Points(points)
+    , Normals(normals)
+    , Tree(tree)
+    , K(k)
+  {
+  }
+
+  /// Positions in Ids / Projected of the ring of point i.
+  std::vector<int> Ring(std::size_t i)
+  {
+    this->Tree.KNearest(this->Points[i], this->K + 1, this->Found);
+    const Vector3& normal = this->Normals[i];
+    const Vector3 e1 = normal.unitOrthogonal();
+    const Vector3 e2 = normal.cross(e1);
+    this->Projected.clear();
+    this->Ids.clear();
+    for (const auto& nb : this->Found)
+    {
+      // a neighbour facing away lies on another sheet of the surface (the other lip of a
+      // mouth, the far side of a thin part): joining them would fold the map across the gap
+      if (nb.Index == static_cast<Index>(i) || this->Normals[nb.Index].dot(normal) <= 0.0)
+      {
+        continue;
+      }
+      const Vector3 d = this->Points[nb.Index] - this->Points[i];
+      this->Projected.emplace_back(d.dot(e1), d.dot(e2));
+      this->Ids.push_back(nb.Index);
+    }
+    return DelaunayNeighborsOfOrigin(this->Projected);
+  }
+
+  const Points3& Points;
+  const Points3& Normals;
+  const KdTree3& Tree;
+  const std::size_t K;
+  std::vector<KdTree3::Neighbor> Found;
+  Points2 Projected;
+  std::vector<Index> Ids;
+};
+
+} // namespace
+
 NeighborGraph LocalDelaunayGraph(const Points3& points, const Points3& normals, int k)
 {
   const std::size_t n = points.size();
@@ -74,32 +124,12 @@ NeighborGraph LocalDelaunayGraph(const Points3& points, const Points3& normals, 
   const KdTree3 tree(points);
   std::vector<std::vector<Index>> rings(n);
   ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
-    std::vector<KdTree3::Neighbor> found;
-    Points2 projected;
-    std::vector<Index> ids;
+    RingBuilder builder(points, normals, tree, kk);
     for (std::size_t i = begin; i < end; ++i)
     {
-      tree.KNearest(points[i], kk + 1, found);
-      const Vector3& normal = normals[i];
-      Vector3 e1 = normal.unitOrthogonal();
-      Vector3 e2 = normal.cross(e1);
-      projected.clear();
-      ids.clear();
-      for (const auto& nb : found)
+      for (int r : builder.Ring(i))
       {
-        // a neighbour facing away lies on another sheet of the surface (the other lip of a
-        // mouth, the far side of a thin part): joining them would fold the map across the gap
-        if (nb.Index == static_cast<Index>(i) || normals[nb.Index].dot(normal) <= 0.0)
-        {
-          continue;
-        }
-        const Vector3 d = points[nb.Index] - points[i];
-        projected.emplace_back(d.dot(e1), d.dot(e2));
-        ids.push_back(nb.Index);
-      }
-      for (int r : DelaunayNeighborsOfOrigin(projected))
-      {
-        rings[i].push_back(ids[r]);
+        rings[i].push_back(builder.Ids[r]);
       }
     }
   });
@@ -110,26 +140,9 @@ NeighborGraph LocalDelaunayGraph(const Points3& points, const Points3& normals, 
     for (Index j : rings[i])
     {
       edges.emplace_back(static_cast<Index>(i), j);
-      edges.emplace_back(j, static_cast<Index>(i));
     }
   }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  NeighborGraph graph;
-  graph.Offsets.assign(n + 1, 0);
-  graph.Targets.resize(edges.size());
-  graph.Lengths.resize(edges.size());
-  for (std::size_t e = 0; e < edges.size(); ++e)
-  {
-    graph.Offsets[edges[e].first + 1]++;
-    graph.Targets[e] = edges[e].second;
-    graph.Lengths[e] = (points[edges[e].first] - points[edges[e].second]).norm();
-  }
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    graph.Offsets[i + 1] += graph.Offsets[i];
-  }
-  return graph;
+  return NeighborGraph::FromEdges(points, std::move(edges));
 }
 
 ConvexWeights MeanValueRingWeights(const Points3& points, const Points3& normals, int k)
@@ -143,30 +156,12 @@ ConvexWeights MeanValueRingWeights(const Points3& points, const Points3& normals
   const KdTree3 tree(points);
   std::vector<std::vector<std::pair<Index, double>>> rows(n);
   ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
-    std::vector<KdTree3::Neighbor> found;
-    Points2 projected;
-    std::vector<Index> ids;
+    RingBuilder builder(points, normals, tree, kk);
     for (std::size_t i = begin; i < end; ++i)
     {
-      tree.KNearest(points[i], kk + 1, found);
-      const Vector3& normal = normals[i];
-      const Vector3 e1 = normal.unitOrthogonal();
-      const Vector3 e2 = normal.cross(e1);
-      projected.clear();
-      ids.clear();
-      for (const auto& nb : found)
-      {
-        // a neighbour facing away lies on another sheet of the surface (the other lip of a
-        // mouth, the far side of a thin part): joining them would fold the map across the gap
-        if (nb.Index == static_cast<Index>(i) || normals[nb.Index].dot(normal) <= 0.0)
-        {
-          continue;
-        }
-        const Vector3 d = points[nb.Index] - points[i];
-        projected.emplace_back(d.dot(e1), d.dot(e2));
-        ids.push_back(nb.Index);
-      }
-      std::vector<int> ring = DelaunayNeighborsOfOrigin(projected);
+      std::vector<int> ring = builder.Ring(i);
+      const Points2& projected = builder.Projected;
+      const std::vector<Index>& ids = builder.Ids;
       std::sort(ring.begin(), ring.end(), [&](int a, int b) {
         return std::atan2(projected[a].y(), projected[a].x()) < std::atan2(projected[b].y(), projected[b].x());
       });

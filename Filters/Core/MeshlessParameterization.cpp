@@ -63,6 +63,48 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 namespace
 {
 
+// Solves matrix x = rhs for the unknowns and stores them in `uv`: a direct factorisation up to
+// 300k unknowns, beyond that (too much fill for little memory) a preconditioned iterative
+// solver started at the centre of the rectangle.
+template <typename Direct, typename Iterative>
+void SolveInto(const SparseMatrix& matrix, const Eigen::MatrixX2d& rhs, const IndexList& subset,
+  const std::vector<Index>& unknown, const std::array<double, 4>& b, Points2& uv)
+{
+  Eigen::MatrixX2d solution;
+  if (matrix.rows() <= 300000)
+  {
+    Direct solver;
+    solver.compute(matrix);
+    if (solver.info() != Eigen::Success)
+    {
+      throw Error("the parameterization system could not be factored");
+    }
+    solution = solver.solve(rhs);
+  }
+  else
+  {
+    Iterative solver;
+    solver.setTolerance(1e-10);
+    solver.setMaxIterations(5000);
+    solver.compute(matrix);
+    Eigen::MatrixX2d guess(matrix.rows(), 2);
+    guess.col(0).setConstant(0.5 * (b[0] + b[1]));
+    guess.col(1).setConstant(0.5 * (b[2] + b[3]));
+    solution = solver.solveWithGuess(rhs, guess);
+  }
+  if (!solution.allFinite())
+  {
+    throw Error("the parameterization system has no finite solution");
+  }
+  for (std::size_t k = 0; k < subset.size(); ++k)
+  {
+    if (unknown[k] >= 0)
+    {
+      uv[subset[k]] = solution.row(unknown[k]).transpose();
+    }
+  }
+}
+
 // Solves sum_j w_ij (u_i - u_j) = 0, w_ij = 1 / |p_i - p_j| over the graph's edges (symmetric),
 // for the unknown points of the subset; the others (the boundary) are fixed in `uv`.
 void SolveConvexCombinations(const NeighborGraph& graph, const IndexList& subset,
@@ -103,40 +145,9 @@ void SolveConvexCombinations(const NeighborGraph& graph, const IndexList& subset
   entries.clear();
   entries.shrink_to_fit();
 
-  Eigen::MatrixX2d solution;
-  if (unknowns <= 300000)
-  {
-    Eigen::SimplicialLDLT<SparseMatrix> solver(matrix);
-    if (solver.info() != Eigen::Success)
-    {
-      throw Error("the parameterization system could not be factored");
-    }
-    solution = solver.solve(rhs);
-  }
-  else
-  {
-    // too large for a direct factorisation in little memory: preconditioned CG, started at
-    // the centre of the rectangle
-    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> solver;
-    solver.setTolerance(1e-10);
-    solver.setMaxIterations(5000);
-    solver.compute(matrix);
-    Eigen::MatrixX2d guess(unknowns, 2);
-    guess.col(0).setConstant(0.5 * (b[0] + b[1]));
-    guess.col(1).setConstant(0.5 * (b[2] + b[3]));
-    solution = solver.solveWithGuess(rhs, guess);
-  }
-  if (!solution.allFinite())
-  {
-    throw Error("the parameterization system has no finite solution");
-  }
-  for (Index k = 0; k < m; ++k)
-  {
-    if (unknown[k] >= 0)
-    {
-      uv[subset[k]] = solution.row(unknown[k]).transpose();
-    }
-  }
+  SolveInto<Eigen::SimplicialLDLT<SparseMatrix>,
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>>>(
+    matrix, rhs, subset, unknown, b, uv);
 }
 
 // Solves u_i = sum_j lambda_ij u_j (one row of convex weights per point, not symmetric) for the
@@ -169,42 +180,11 @@ void SolveConvexWeights(const ConvexWeights& weights, const IndexList& subset,
       }
     }
   }
-  Eigen::SparseMatrix<double> matrix(unknowns, unknowns);
+  SparseMatrix matrix(unknowns, unknowns);
   matrix.setFromTriplets(entries.begin(), entries.end());
   matrix.makeCompressed();
-  Eigen::MatrixX2d solution;
-  if (unknowns <= 300000)
-  {
-    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> solver;
-    solver.compute(matrix);
-    if (solver.info() != Eigen::Success)
-    {
-      throw Error("the parameterization system could not be factored");
-    }
-    solution = solver.solve(rhs);
-  }
-  else
-  {
-    Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::IncompleteLUT<double>> solver;
-    solver.setTolerance(1e-10);
-    solver.setMaxIterations(5000);
-    solver.compute(matrix);
-    Eigen::MatrixX2d guess(unknowns, 2);
-    guess.col(0).setConstant(0.5 * (b[0] + b[1]));
-    guess.col(1).setConstant(0.5 * (b[2] + b[3]));
-    solution = solver.solveWithGuess(rhs, guess);
-  }
-  if (!solution.allFinite())
-  {
-    throw Error("the parameterization system has no finite solution");
-  }
-  for (Index k = 0; k < m; ++k)
-  {
-    if (unknown[k] >= 0)
-    {
-      uv[subset[k]] = solution.row(unknown[k]).transpose();
-    }
-  }
+  SolveInto<Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>,
+    Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double>>>(matrix, rhs, subset, unknown, b, uv);
 }
 
 MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const Points3& normals,

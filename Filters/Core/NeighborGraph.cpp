@@ -35,7 +35,7 @@ NeighborGraph NeighborGraph::KNearest(const Points3& points, int k)
   });
 
   std::vector<std::pair<Index, Index>> edges;
-  edges.reserve(directed.size() * 2);
+  edges.reserve(directed.size());
   for (Index i = 0; i < n; ++i)
   {
     for (std::size_t a = 0; a < kk; ++a)
@@ -44,28 +44,34 @@ NeighborGraph NeighborGraph::KNearest(const Points3& points, int k)
       if (j >= 0)
       {
         edges.emplace_back(i, j);
-        edges.emplace_back(j, i);
       }
     }
   }
+  return FromEdges(points, std::move(edges));
+}
+
+NeighborGraph NeighborGraph::FromEdges(const Points3& points, std::vector<std::pair<Index, Index>> edges)
+{
+  const std::size_t count = edges.size();
+  for (std::size_t e = 0; e < count; ++e)
+  {
+    edges.emplace_back(edges[e].second, edges[e].first);
+  }
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-
   NeighborGraph graph;
-  graph.Offsets.assign(static_cast<std::size_t>(n) + 1, 0);
+  graph.Offsets.assign(points.size() + 1, 0);
   graph.Targets.resize(edges.size());
   graph.Lengths.resize(edges.size());
   for (std::size_t e = 0; e < edges.size(); ++e)
   {
-    graph.Offsets[static_cast<std::size_t>(edges[e].first) + 1]++;
+    graph.Offsets[edges[e].first + 1]++;
     graph.Targets[e] = edges[e].second;
-    graph.Lengths[e] = (points[static_cast<std::size_t>(edges[e].first)] -
-      points[static_cast<std::size_t>(edges[e].second)])
-                         .norm();
+    graph.Lengths[e] = (points[edges[e].first] - points[edges[e].second]).norm();
   }
-  for (Index i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < points.size(); ++i)
   {
-    graph.Offsets[static_cast<std::size_t>(i) + 1] += graph.Offsets[static_cast<std::size_t>(i)];
+    graph.Offsets[i + 1] += graph.Offsets[i];
   }
   return graph;
 }

@@ -17,6 +17,10 @@ public:
   /// neighbours at distance zero.
   static NeighborGraph KNearest(const Points3& points, int k);
 
+  /// The graph of the given directed edges (i, j), made symmetric, duplicates removed, with
+  /// the Euclidean length of each edge.
+  static NeighborGraph FromEdges(const Points3& points, std::vector<std::pair<Index, Index>> edges);
+
   Index NumberOfVertices() const { return static_cast<Index>(this->Offsets.size()) - 1; }
   Index NumberOfEdges() const { return static_cast<Index>(this->Targets.size()); }
 

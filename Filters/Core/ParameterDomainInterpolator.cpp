@@ -1,26 +1,14 @@
 #include "ParameterDomainInterpolator.h"
 
+#include "DelaunayTriangulation2.h"
 #include "Error.h"
-
-#include <CGAL/Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
-
 
 namespace pointdetail
 {
 
-namespace
-{
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<Index, Kernel>;
-using DataStructure = CGAL::Triangulation_data_structure_2<VertexBase>;
-using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, DataStructure>;
-} // namespace
-
 struct ParameterDomainInterpolator::Triangulation
 {
-  Delaunay Mesh;
+  DelaunayTriangulation2 Mesh;
 };
 
 ParameterDomainInterpolator::ParameterDomainInterpolator(const Points2& uv)
@@ -30,13 +18,7 @@ ParameterDomainInterpolator::ParameterDomainInterpolator(const Points2& uv)
   {
     throw Error("nothing to interpolate from: no parameters");
   }
-  std::vector<std::pair<Kernel::Point_2, Index>> sites;
-  sites.reserve(uv.size());
-  for (std::size_t i = 0; i < uv.size(); ++i)
-  {
-    sites.emplace_back(Kernel::Point_2(uv[i].x(), uv[i].y()), static_cast<Index>(i));
-  }
-  this->Impl->Mesh.insert(sites.begin(), sites.end());
+  TriangulateParameters(uv, this->Impl->Mesh);
 }
 
 ParameterDomainInterpolator::~ParameterDomainInterpolator() = default;
@@ -44,12 +26,12 @@ ParameterDomainInterpolator::~ParameterDomainInterpolator() = default;
 void ParameterDomainInterpolator::Weights(
   const Vector2& uv, std::array<Index, 3>& sites, std::array<double, 3>& weights) const
 {
-  const Delaunay& mesh = this->Impl->Mesh;
-  const Kernel::Point_2 q(uv.x(), uv.y());
-  Delaunay::Locate_type type;
+  const DelaunayTriangulation2& mesh = this->Impl->Mesh;
+  const DelaunayKernel::Point_2 q(uv.x(), uv.y());
+  DelaunayTriangulation2::Locate_type type;
   int li;
-  const Delaunay::Face_handle face = mesh.locate(q, type, li);
-  if (type == Delaunay::FACE || type == Delaunay::EDGE || type == Delaunay::VERTEX)
+  const DelaunayTriangulation2::Face_handle face = mesh.locate(q, type, li);
+  if (type == DelaunayTriangulation2::FACE || type == DelaunayTriangulation2::EDGE || type == DelaunayTriangulation2::VERTEX)
   {
     if (!mesh.is_infinite(face))
     {
