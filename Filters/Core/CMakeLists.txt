@@ -19,7 +19,9 @@ add_library(PointDetailCore SHARED
   Parallel.cpp)
 add_library(PointDetail::Core ALIAS PointDetailCore)
 set_target_properties(PointDetailCore PROPERTIES VERSION "${PROJECT_VERSION}" SOVERSION "${PROJECT_VERSION_MAJOR}")
-target_include_directories(PointDetailCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# in the build tree only: the core headers are not installed
+target_include_directories(PointDetailCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(PointDetailCore PUBLIC Eigen3::Eigen CGAL::CGAL Threads::Threads)
 target_compile_options(PointDetailCore PRIVATE -Wall -Wextra)
-install(TARGETS PointDetailCore LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+# in the export set of the VTK module, which links it
+install(TARGETS PointDetailCore EXPORT PointDetail LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
