@@ -15,7 +15,7 @@ namespace pointdetail
 
 
 Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, const Vector2& start,
-  double margin, int maximumIterations)
+  double margin, int maximumIterations, SurfaceSample* result)
 {
   // Newton's method on |f(u,v) - p|^2, with the curvature terms: Gauss-Newton alone converges
   // only linearly for points off the surface, which detail points are by definition. A step
@@ -71,7 +71,7 @@ Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, cons
         improved = moved;
         if (!moved)
         {
-          return x; // held at the domain's edge
+          break; // held at the domain's edge
         }
       }
     }
@@ -79,6 +79,10 @@ Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, cons
     {
       break;
     }
+  }
+  if (result)
+  {
+    *result = sample;
   }
   return x;
 }
@@ -116,11 +120,15 @@ DetailExtractionResult ExtractDetail(const BSplineLattice& lattice, const Points
     for (std::size_t i = begin; i < end; ++i)
     {
       Vector2 x = uv[i];
+      SurfaceSample sample;
       if (options.ProjectToBaseSurface)
       {
-        x = ProjectOntoSurface(lattice, xyz[i], x, options.DomainMargin, options.MaximumIterations);
+        x = ProjectOntoSurface(lattice, xyz[i], x, options.DomainMargin, options.MaximumIterations, &sample);
       }
-      const SurfaceSample sample = lattice.Sample(x.x(), x.y());
+      else
+      {
+        sample = lattice.Sample(x.x(), x.y());
+      }
       const Vector3 d = xyz[i] - sample.Position;
       Vector3 detail = Vector3::Zero();
       // n is normal to f_u and f_v: t = d.n, and (r, s) solve the 2 x 2 Gram system

@@ -50,9 +50,9 @@ DetailExtractionResult ExtractDetail(const BSplineLattice& lattice, const Points
 Vector3 ReconstructPoint(
   const BSplineLattice& lattice, const Vector2& uv, const Vector3& detail, double scale = 1.0);
 
-/// Gauss-Newton / Levenberg-Marquardt foot point of p on the lattice, from `start`, kept within
-/// the domain grown by `margin` spans.
+/// Foot point of p on the lattice by Newton's method from `start`, kept within the domain grown
+/// by `margin` spans. `sample`, when given, receives the surface there.
 Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, const Vector2& start,
-  double margin, int maximumIterations);
+  double margin, int maximumIterations, SurfaceSample* sample = nullptr);
 
 } // namespace pointdetail
