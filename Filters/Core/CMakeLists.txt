@@ -2,21 +2,33 @@
 # the tests and the benchmarks all link the one copy.
 add_library(PointDetailCore SHARED
   BlendingFunction.cpp
+  BoundaryLoop.cpp
+  BoundaryLoopRefinement.cpp
   BSplineLattice.cpp
   ConvexEmbedding.cpp
   DetailExtraction.cpp
   DetailMapping.cpp
+  DiskLikeness.cpp
   FoldOverCount.cpp
+  GeodesicDistance.cpp
   GeodesicPatchSelection.cpp
   LocalDelaunayGraph.cpp
   MeshlessParameterization.cpp
   MultilevelBSplineFit.cpp
   NeighborGraph.cpp
   NormalEstimation.cpp
+  Parallel.cpp
   ParameterDomainInterpolator.cpp
+  PatchGraph.cpp
+  PatchMembership.cpp
+  PatchNeighbourhood.cpp
+  PatchNormals.cpp
+  PatchPlanarMap.cpp
+  PatchSelectionInput.cpp
   PointSimplification.cpp
   RectangleBoundaryMap.cpp
-  Parallel.cpp)
+  RimDetection.cpp
+  TangentFrame.cpp)
 add_library(PointDetail::Core ALIAS PointDetailCore)
 set_target_properties(PointDetailCore PROPERTIES VERSION "${PROJECT_VERSION}" SOVERSION "${PROJECT_VERSION_MAJOR}")
 # in the build tree only: the core headers are not installed

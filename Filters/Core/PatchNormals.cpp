@@ -1,0 +1,230 @@
+#include "PatchNormals.h"
+
+#include "Parallel.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <queue>
+#include <utility>
+
+namespace pointdetail::patch
+{
+
+namespace
+{
+
+// Share of the patch's graph edges whose normals may disagree after orienting them along the
+// shortest-path tree before the slower, more careful orientation runs.
+constexpr double TolerableDisagreement = 0.005;
+
+Vector3 EstimateNormal(const Neighbourhood& hood, std::size_t i)
+{
+  Vector3 mean = hood.Points[i];
+  int count = 1;
+  for (int j = 0; j < hood.K; ++j)
+  {
+    const LocalIndex t = hood.Neighbor(i, j);
+    if (t >= 0)
+    {
+      mean += hood.Points[static_cast<std::size_t>(t)];
+      ++count;
+    }
+  }
+  mean /= count;
+  Eigen::Matrix3d covariance = (hood.Points[i] - mean) * (hood.Points[i] - mean).transpose();
+  for (int j = 0; j < hood.K; ++j)
+  {
+    const LocalIndex t = hood.Neighbor(i, j);
+    if (t >= 0)
+    {
+      const Vector3 d = hood.Points[static_cast<std::size_t>(t)] - mean;
+      covariance += d * d.transpose();
+    }
+  }
+  if (count < 3 || !(covariance.trace() > 0))
+  {
+    return Vector3::Zero();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  return solver.eigenvectors().col(0).normalized();
+}
+
+// True when so few neighbours in the patch disagree that the slower orientation is not worth
+// running.
+bool MostlyAgree(const Graph& graph, const std::vector<char>& inPatch, const Points3& normals)
+{
+  std::atomic<std::int64_t> edges{ 0 };
+  std::atomic<std::int64_t> disagreeing{ 0 };
+  ParallelFor(0, graph.Size(), [&](std::size_t begin, std::size_t end) {
+    std::int64_t all = 0;
+    std::int64_t bad = 0;
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      if (!inPatch[i])
+      {
+        continue;
+      }
+      for (std::int64_t e = graph.Offsets[i]; e < graph.Offsets[i + 1]; ++e)
+      {
+        const std::size_t j = static_cast<std::size_t>(graph.Targets[static_cast<std::size_t>(e)]);
+        if (inPatch[j])
+        {
+          ++all;
+          bad += normals[i].dot(normals[j]) < 0;
+        }
+      }
+    }
+    edges += all;
+    disagreeing += bad;
+  });
+  return static_cast<double>(disagreeing.load()) <=
+    TolerableDisagreement * static_cast<double>(edges.load());
+}
+
+// Prim's algorithm from the centre with the cost 1 - |cos| of the angle between neighbours'
+// normals, each vertex flipped to agree with its parent as it joins the tree.
+void OrientAlongMaximumAgreement(
+  const Graph& graph, const std::vector<char>& inPatch, LocalIndex centre, Points3& normals)
+{
+  std::vector<char> done(graph.Size(), 0);
+  using Item = std::pair<double, std::pair<LocalIndex, LocalIndex>>; // cost, (vertex, parent)
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  queue.push({ 0.0, { centre, -1 } });
+  while (!queue.empty())
+  {
+    const auto [cost, edge] = queue.top();
+    queue.pop();
+    const auto [v, up] = edge;
+    const std::size_t vi = static_cast<std::size_t>(v);
+    if (done[vi])
+    {
+      continue;
+    }
+    done[vi] = 1;
+    if (up >= 0 && normals[vi].dot(normals[static_cast<std::size_t>(up)]) < 0)
+    {
+      normals[vi] = -normals[vi];
+    }
+    for (std::int64_t e = graph.Offsets[vi]; e < graph.Offsets[vi + 1]; ++e)
+    {
+      const LocalIndex w = graph.Targets[static_cast<std::size_t>(e)];
+      if (inPatch[static_cast<std::size_t>(w)] && !done[static_cast<std::size_t>(w)])
+      {
+        queue.push(
+          { 1.0 - std::abs(normals[vi].dot(normals[static_cast<std::size_t>(w)])), { w, v } });
+      }
+    }
+  }
+}
+
+// The centroid of the points and their root-mean-square distance from it.
+std::pair<Vector3, double> CentroidAndSpread(const Points3& points)
+{
+  Vector3 sum = Vector3::Zero();
+  double squares = 0.0;
+  std::mutex mutex;
+  ParallelFor(0, points.size(), [&](std::size_t begin, std::size_t end) {
+    Vector3 local = Vector3::Zero();
+    double localSquares = 0.0;
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      local += points[i];
+      localSquares += points[i].squaredNorm();
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    sum += local;
+    squares += localSquares;
+  });
+  const double count = static_cast<double>(points.size());
+  const Vector3 centroid = sum / count;
+  return { centroid, std::sqrt(std::max(0.0, squares / count - centroid.squaredNorm())) };
+}
+
+} // namespace
+
+Points3 UnorientedNormals(
+  const Neighbourhood& hood, const std::vector<char>& inPatch, const Points3& normals)
+{
+  const std::size_t active = hood.ActiveCount;
+  Points3 patchNormals(active, Vector3::Zero());
+  ParallelFor(
+    0, active,
+    [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        if (!inPatch[i])
+        {
+          continue;
+        }
+        Vector3 given = Vector3::Zero();
+        if (!normals.empty())
+        {
+          given = normals[static_cast<std::size_t>(hood.Ids[i])];
+        }
+        const double length = given.norm();
+        patchNormals[i] = length > 0 ? Vector3(given / length) : EstimateNormal(hood, i);
+      }
+    },
+    1024);
+  return patchNormals;
+}
+
+void OrientConsistently(const Graph& graph, const std::vector<char>& inPatch,
+  const ShortestPaths& tree, LocalIndex centre, Points3& patchNormals)
+{
+  for (const LocalIndex v : tree.Order)
+  {
+    const LocalIndex up = tree.Parent[static_cast<std::size_t>(v)];
+    Vector3& nv = patchNormals[static_cast<std::size_t>(v)];
+    if (nv.squaredNorm() == 0)
+    {
+      nv = up >= 0 ? patchNormals[static_cast<std::size_t>(up)] : Vector3::UnitZ();
+    }
+    else if (up >= 0 && nv.dot(patchNormals[static_cast<std::size_t>(up)]) < 0)
+    {
+      nv = -nv;
+    }
+  }
+  if (!MostlyAgree(graph, inPatch, patchNormals))
+  {
+    OrientAlongMaximumAgreement(graph, inPatch, centre, patchNormals);
+  }
+}
+
+void OrientLikeSeed(const Points3& points, const Points3& normals, Index seedId, LocalIndex seed,
+  Points3& patchNormals)
+{
+  const Vector3& ns = patchNormals[static_cast<std::size_t>(seed)];
+  Vector3 reference = normals.empty() ? Vector3::Zero() : normals[static_cast<std::size_t>(seedId)];
+  if (!(reference.squaredNorm() > 0))
+  {
+    // a sheet's heights over its centroid are small against its extent, a closed surface's not
+    const auto [centroid, spread] = CentroidAndSpread(points);
+    const Vector3 away = points[static_cast<std::size_t>(seedId)] - centroid;
+    if (std::abs(ns.dot(away)) > 0.25 * spread)
+    {
+      reference = away;
+    }
+    else
+    {
+      Index axis = 0;
+      ns.cwiseAbs().maxCoeff(&axis);
+      reference = Vector3::Unit(axis);
+    }
+  }
+  if (ns.dot(reference) < 0)
+  {
+    for (Vector3& normal : patchNormals)
+    {
+      normal = -normal;
+    }
+  }
+}
+
+} // namespace pointdetail::patch
