@@ -10,3 +10,12 @@ vtk_module_autoinit(TARGETS PointDetailApplicationTests
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 gtest_discover_tests(PointDetailApplicationTests TEST_PREFIX "application." DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "POINTDETAIL_SHARED_DATA_DIR=${POINTDETAIL_SHARED_DATA_DIR}")
+
+# the command-line tool, run as a user would (pytest drives it)
+if(TARGET pointdetail)
+  add_test(NAME application.command_line
+    COMMAND "${POINTDETAIL_TEST_PYTHON}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/test_command_line.py"
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(application.command_line PROPERTIES TIMEOUT 900
+    ENVIRONMENT "POINTDETAIL_TOOL=$<TARGET_FILE:pointdetail>;PYTHONPATH=${POINTDETAIL_PYTHON_BUILD_PACKAGE}/..;LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY};POINTDETAIL_SHARED_DATA_DIR=${POINTDETAIL_SHARED_DATA_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -1,0 +1,79 @@
+"""The pointdetail command-line tool: the main job on the default model, the stage subcommands
+chained on files, and clear failures on bad input."""
+
+import os
+import subprocess
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+TOOL = os.environ["POINTDETAIL_TOOL"]
+DATA = os.environ["POINTDETAIL_SHARED_DATA_DIR"]
+
+
+def run(*arguments, expect=0):
+    result = subprocess.run([TOOL, *arguments], capture_output=True, text=True, timeout=600)
+    assert result.returncode == expect, (arguments, result.returncode, result.stdout, result.stderr)
+    return result
+
+
+def read(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    return reader.GetOutput()
+
+
+def points(data):
+    return vtk_to_numpy(data.GetPoints().GetData()).astype(np.float64)
+
+
+def test_main_job_writes_results_renderings_and_timings(tmp_path):
+    result = run("run", "--output", str(tmp_path), "--image-size", "200")
+    for name in ["patch.vtp", "lattice.vtp", "detail.vtp", "edited-model.ply", "transferred.ply",
+                 "1-model-and-patch.png", "6-transferred.png", "timings.txt"]:
+        assert (tmp_path / name).stat().st_size > 0, name
+    assert "select patch" in result.stdout and "total" in result.stdout
+    assert "%" in result.stderr  # progress of the long stages
+    # the edit moved the patch and nothing else
+    patch = read(tmp_path / "patch.vtp")
+    edited = read(tmp_path / "edited-patch.vtp")
+    moved = np.linalg.norm(points(edited) - points(patch), axis=1)
+    assert moved.max() > 0
+
+
+def test_stages_chain_on_files_and_round_trip(tmp_path):
+    model = os.path.join(DATA, "spot.obj")
+    run("select", "--input", model, "--output", str(tmp_path / "patch.vtp"),
+        "--seed", "0,0,0", "--radius", "0.4", "--quiet")
+    run("parameterize", "--input", str(tmp_path / "patch.vtp"), "--output", str(tmp_path / "uv.vtp"), "--quiet")
+    run("fit", "--input", str(tmp_path / "uv.vtp"), "--lattice", str(tmp_path / "lattice.vtp"),
+        "--levels", "3", "--quiet")
+    run("extract", "--input", str(tmp_path / "uv.vtp"), "--lattice", str(tmp_path / "lattice.vtp"),
+        "--output", str(tmp_path / "detail.vtp"), "--quiet")
+    run("map", "--input", str(tmp_path / "detail.vtp"), "--lattice", str(tmp_path / "lattice.vtp"),
+        "--output", str(tmp_path / "mapped.vtp"), "--quiet")
+    patch = points(read(tmp_path / "patch.vtp"))
+    mapped = points(read(tmp_path / "mapped.vtp"))
+    diagonal = np.linalg.norm(patch.max(axis=0) - patch.min(axis=0))
+    assert np.abs(mapped - patch).max() < 1e-9 * diagonal
+
+
+def test_bad_input_gives_a_message_and_an_exit_code(tmp_path):
+    result = run("select", "--input", str(tmp_path / "missing.ply"), "--output", str(tmp_path / "x.vtp"),
+                 "--seed", "0,0,0", "--radius", "1", expect=1)
+    assert "missing.ply" in result.stderr
+    result = run("select", "--input", os.path.join(DATA, "spot.obj"), "--output", str(tmp_path / "x.vtp"),
+                 "--seed", "0,0", "--radius", "1", expect=2)
+    assert "--seed" in result.stderr
+    result = run("fit", "--input", os.path.join(DATA, "spot.obj"), "--lattice", str(tmp_path / "l.vtp"), expect=1)
+    assert "UV" in result.stderr
+    result = run("frobnicate", expect=2)
+    assert "unknown command" in result.stderr
+    # a radius covering the whole closed model: not disk-like
+    result = run("select", "--input", os.path.join(DATA, "spot.obj"), "--output", str(tmp_path / "x.vtp"),
+                 "--seed", "0,0,0", "--radius", "100", expect=1)
+    assert "disk" in result.stderr
+    assert not (tmp_path / "x.vtp").exists()
