@@ -54,7 +54,11 @@ bool WriteVtp(
 {
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetFileName(temporaryPath.c_str());
-  writer->SetDataModeToAppended();
+  // Inline base64, not an appended block: expat 2.5.0-1+deb12u5 and later (Debian 12's
+  // security updates) defer the parsing of large tokens, and ParaView 5.11's XML reader then
+  // fails on an appended block ("not well-formed (invalid token)"): such files would not read
+  // back on an up-to-date machine.
+  writer->SetDataModeToBinary();
   // the XML writer checks its stream and reports a short write itself
   return RunVtkWriter(writer.Get(), VtpWriterInput(data).Get(), path, error);
 }
