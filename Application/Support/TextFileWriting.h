@@ -1,4 +1,4 @@
-// PointDetail application support: writing text files (the OFF and XYZ writers): numbers as
+// PointDetail application support: writing text files (OFF, XYZ, and VTP from memory): numbers as
 // their shortest exact text, and a buffer written in blocks with every I/O error reported.
 // Private to the point set files (PointSetIO.h): not part of the public API.
 #pragma once

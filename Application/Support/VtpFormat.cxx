@@ -1,6 +1,7 @@
 // PointDetail application support: VTP files (see VtpFormat.h).
 #include "VtpFormat.h"
 
+#include "TextFileWriting.h"
 #include "VtkReaderWriter.h"
 
 #include <vtkAbstractArray.h>
@@ -53,14 +54,25 @@ bool WriteVtp(
   vtkPolyData* data, const std::string& temporaryPath, const std::string& path, std::string& error)
 {
   vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(temporaryPath.c_str());
   // Inline base64, not an appended block: expat 2.5.0-1+deb12u5 and later (Debian 12's
   // security updates) defer the parsing of large tokens, and ParaView 5.11's XML reader then
   // fails on an appended block ("not well-formed (invalid token)"): such files would not read
   // back on an up-to-date machine.
   writer->SetDataModeToBinary();
-  // the XML writer checks its stream and reports a short write itself
-  return RunVtkWriter(writer.Get(), VtpWriterInput(data).Get(), path, error);
+  // Into memory first: in this mode the writer frees a pointer twice when its file stream
+  // fails (a full disk); the file is then written here, every error checked.
+  writer->WriteToOutputStringOn();
+  if (!RunVtkWriter(writer.Get(), VtpWriterInput(data).Get(), path, error))
+  {
+    return false;
+  }
+  const std::string contents = writer->GetOutputString();
+  return WriteTextFile(temporaryPath, path,
+    [&contents](std::string& buffer, const std::function<bool()>&) {
+      buffer = contents;
+      return true;
+    },
+    error);
 }
 
 } // namespace pointdetail::io::detail
