@@ -167,7 +167,8 @@ void MapAfterLocalEdit(benchmark::State& state)
 } // namespace
 
 BENCHMARK(ParameterizeHybrid)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(ParameterizeEveryPoint)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(1);
+// the baseline of the hybrid scheme: every point solved (one run each, it is slow)
+BENCHMARK(ParameterizeEveryPoint)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(FitAllPoints)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(FitSimplifiedSubset)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(Extract)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
