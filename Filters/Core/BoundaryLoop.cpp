@@ -1,6 +1,7 @@
 #include "BoundaryLoop.h"
 
 #include "BoundaryLoopRefinement.h"
+#include "BoundaryLoopRepair.h"
 #include "DiskLikeness.h"
 #include "Error.h"
 #include "Parallel.h"
@@ -206,8 +207,11 @@ LoopResult BuildLoopInMap(const LoopInput& in, PolarMap map)
   CheckRimGoesAround(loop, result.Tangent);
   loop = Refine(in.Hood, result.Tangent, result.InPatch, candidates, loop);
   DropPointsOutside(in.Hood, result.Tangent, in.Centre, loop, result.InPatch);
-  CheckBoundaryStaysOnSurface(in.Hood, loop);
   OrientCounterClockwise(in.Hood, in.Normals, result.InPatch, loop);
+  // the map is one plane for the whole patch: mend the loop where the surface's own tangent
+  // planes order the rim differently (it needs to know the inside, so after orienting)
+  RepairBoundaryLoop(in.Hood, in.Normals, loop, result.InPatch);
+  CheckBoundaryStaysOnSurface(in.Hood, loop);
   result.Loop = std::move(loop);
   return result;
 }

@@ -4,6 +4,7 @@ add_library(PointDetailCore SHARED
   BlendingFunction.cpp
   BoundaryLoop.cpp
   BoundaryLoopRefinement.cpp
+  BoundaryLoopRepair.cpp
   BSplineLattice.cpp
   ConvexEmbedding.cpp
   DetailExtraction.cpp

@@ -26,7 +26,8 @@
 //   PatchNormals         the normals of the patch points and their orientation
 //   RimDetection         the rim, and the point farthest from it
 //   PatchPlanarMap       the planar maps the rim is ordered in
-//   BoundaryLoop         the boundary loop (BoundaryLoopRefinement: splitting its steps)
+//   BoundaryLoop         the boundary loop (BoundaryLoopRefinement: splitting its steps;
+//                        BoundaryLoopRepair: mending it in local tangent planes)
 //   DiskLikeness         the checks that the patch is a topological disk
 
 namespace pointdetail

@@ -46,7 +46,8 @@ struct PatchSelection
   /// polar centre (the seed, or the point farthest from the rim when the seed lies on the rim):
   /// the projection onto the patch's mean tangent plane when the patch is a height field over
   /// it, else the discrete exponential map (Schmidt et al. 2006). The loop turns
-  /// counter-clockwise in them; every patch point lies inside the loop's polygon in them.
+  /// counter-clockwise in them and the patch points lie inside its polygon in them, up to the
+  /// local repair of the loop afterwards, which follows the surface's own tangent planes.
   Points2 TangentCoordinates;
   /// Mean distance of a patch point to its k nearest neighbours (the local sampling scale).
   double MeanSpacing = 0.0;
@@ -66,7 +67,9 @@ struct PatchSelection
 /// patch, and points on an edge of the sampled surface) is ordered by polar angle around the
 /// seed in a planar map of the patch: its projection onto its mean tangent plane when it is a
 /// height field over it, else its discrete exponential map; the other map is tried when the
-/// loop fails in the first. A boundary step may bridge the mouth of a narrow notch of
+/// loop fails in the first. The loop is then mended in the local tangent planes: zigzags put
+/// in order, shallow dips filled, patch points just outside a step taken into the loop or
+/// dropped (see BoundaryLoopRepair). A boundary step may bridge the mouth of a narrow notch of
 /// unselected surface, never empty space.
 ///
 /// Coincident input points (a mesh with a point per triangle corner) are merged while

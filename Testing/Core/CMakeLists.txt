@@ -1,5 +1,6 @@
 add_executable(PointDetailCoreTests
   TestBlendingFunction.cpp
+  TestBoundaryLoopRepair.cpp
   TestBSplineLattice.cpp
   TestDetailCoordinates.cpp
   TestGeodesicPatchSelection.cpp

@@ -104,9 +104,9 @@ TEST_P(RealScan, RoundTripAndFoldOvers)
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealScan,
-  ::testing::Values(ScanCase{ "stanford-bunny.obj", 0.3, 0.15, 0.001 },
-    ScanCase{ "nefertiti.obj", 0.5, 0.15, 0.002 }, ScanCase{ "ogre.obj", 0.6, 0.12, 0.012 },
-    ScanCase{ "homer.obj", 0.8, 0.12, 0.02 }, ScanCase{ "spot.obj", 0.8, 0.15, 0.002 }),
+  ::testing::Values(ScanCase{ "stanford-bunny.obj", 0.3, 0.15, 0.0003 },
+    ScanCase{ "nefertiti.obj", 0.5, 0.15, 0.0002 }, ScanCase{ "ogre.obj", 0.6, 0.12, 0.0 },
+    ScanCase{ "homer.obj", 0.8, 0.12, 0.015 }, ScanCase{ "spot.obj", 0.8, 0.15, 0.0 }),
   [](const ::testing::TestParamInfo<ScanCase>& info) {
     std::string name = info.param.File;
     return name.substr(0, name.find('.')) == "stanford-bunny" ? std::string("bunny") : name.substr(0, name.find('.'));
