@@ -213,6 +213,10 @@ bool Reachable(const std::string& display)
     waitpid(child, nullptr, 0);
     return ::testing::AssertionFailure() << "the child could not start Xvfb: " << display;
   }
+  // The server's process, from its lock file: whether the display answers is not enough, as
+  // another Xvfb (a test running beside this one) may take the freed display number.
+  pid_t server = 0;
+  std::ifstream(std::string("/tmp/.X") + display.substr(1) + "-lock") >> server;
   if (killed)
   {
     if (!Reachable(display))
@@ -226,16 +230,27 @@ bool Reachable(const std::string& display)
   }
   int status = 0;
   waitpid(child, &status, 0);
+  auto running = [&]() {
+    if (server <= 0)
+    {
+      return Reachable(display);
+    }
+    // a zombie waiting for a reaper has stopped
+    std::string stat;
+    std::getline(std::ifstream("/proc/" + std::to_string(server) + "/stat"), stat);
+    const auto close = stat.rfind(')');
+    return kill(server, 0) == 0 && !(close != std::string::npos && close + 2 < stat.size() && stat[close + 2] == 'Z');
+  };
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (Reachable(display) && std::chrono::steady_clock::now() < deadline)
+  while (running() && std::chrono::steady_clock::now() < deadline)
   {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   // and give it time to remove its sockets, so the next test's Xvfb does not race with it
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  if (Reachable(display))
+  if (running())
   {
-    return ::testing::AssertionFailure() << "Xvfb on " << display << " still runs";
+    return ::testing::AssertionFailure() << "Xvfb on " << display << " (process " << server << ") still runs";
   }
   return ::testing::AssertionSuccess() << "Xvfb on " << display << " stopped";
 }
