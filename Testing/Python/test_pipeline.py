@@ -17,6 +17,32 @@ def select_patch(data, seed, radius):
     return selection
 
 
+class Pipeline:
+    """select -> parameterize -> fit -> extract -> map, every filter kept alive."""
+
+    def __init__(self, data, seed, radius, simplified=0, levels=5):
+        self.selection = select_patch(data, seed, radius)
+        self.parameterization = pointdetail.vtkMeshlessParameterization()
+        self.parameterization.SetInputConnection(self.selection.GetOutputPort())
+        self.parameterization.SetSimplifiedPointCount(simplified)
+        self.fit = pointdetail.vtkMultilevelBSplineSurface()
+        self.fit.SetInputConnection(self.parameterization.GetOutputPort())
+        self.fit.SetNumberOfLevels(levels)
+        self.extraction = pointdetail.vtkGeometricDetailExtraction()
+        self.extraction.SetInputConnection(self.parameterization.GetOutputPort())
+        self.extraction.SetLatticeConnection(self.fit.GetOutputPort(0))
+        self.mapping = pointdetail.vtkGeometricDetailMapping()
+        self.mapping.SetInputConnection(self.extraction.GetOutputPort())
+        self.mapping.SetLatticeConnection(self.fit.GetOutputPort(0))
+        self.mapping.Update()
+
+    def round_trip_error(self):
+        """Largest distance between a patch point and its mapped copy, over the diagonal."""
+        patch = points_of(self.selection.GetOutput())
+        diagonal = np.linalg.norm(patch.max(axis=0) - patch.min(axis=0))
+        return np.abs(points_of(self.mapping.GetOutput()) - patch).max() / diagonal
+
+
 def test_every_stage_is_wrapped():
     for name in [
         "vtkPointPatchSelection",
@@ -37,24 +63,11 @@ def test_plugin_path_names_the_plugin():
 
 def test_round_trip_and_bending(bumpy_plane):
     data, centers = bumpy_plane
-    selection = select_patch(data, (0.5, 0.5, 0.0), 0.45)
-    parameterization = pointdetail.vtkMeshlessParameterization()
-    parameterization.SetInputConnection(selection.GetOutputPort())
-    parameterization.SetSimplifiedPointCount(1500)
-    fit = pointdetail.vtkMultilevelBSplineSurface()
-    fit.SetInputConnection(parameterization.GetOutputPort())
-    fit.SetNumberOfLevels(2)
-    extraction = pointdetail.vtkGeometricDetailExtraction()
-    extraction.SetInputConnection(parameterization.GetOutputPort())
-    extraction.SetLatticeConnection(fit.GetOutputPort(0))
-    mapping = pointdetail.vtkGeometricDetailMapping()
-    mapping.SetInputConnection(extraction.GetOutputPort())
-    mapping.SetLatticeConnection(fit.GetOutputPort(0))
-    mapping.Update()
-
+    pipeline = Pipeline(data, (0.5, 0.5, 0.0), 0.45, simplified=1500, levels=2)
+    selection, parameterization, fit = pipeline.selection, pipeline.parameterization, pipeline.fit
+    extraction, mapping = pipeline.extraction, pipeline.mapping
+    assert pipeline.round_trip_error() < 1e-9
     patch = points_of(selection.GetOutput())
-    diagonal = np.linalg.norm(patch.max(axis=0) - patch.min(axis=0))
-    assert np.abs(points_of(mapping.GetOutput()) - patch).max() < 1e-9 * diagonal
     uv = array_of(parameterization.GetOutput(), "UV")
     assert uv.min() >= 0.0 and uv.max() <= 1.0
 
@@ -113,19 +126,6 @@ def test_real_scan_round_trip():
     seed = model.GetPoint(0)
     bounds = np.array(model.GetBounds())
     radius = 0.25 * np.linalg.norm(bounds[1::2] - bounds[::2])
-    selection = select_patch(model, seed, radius)
-    parameterization = pointdetail.vtkMeshlessParameterization()
-    parameterization.SetInputConnection(selection.GetOutputPort())
-    fit = pointdetail.vtkMultilevelBSplineSurface()
-    fit.SetInputConnection(parameterization.GetOutputPort())
-    extraction = pointdetail.vtkGeometricDetailExtraction()
-    extraction.SetInputConnection(parameterization.GetOutputPort())
-    extraction.SetLatticeConnection(fit.GetOutputPort(0))
-    mapping = pointdetail.vtkGeometricDetailMapping()
-    mapping.SetInputConnection(extraction.GetOutputPort())
-    mapping.SetLatticeConnection(fit.GetOutputPort(0))
-    mapping.Update()
-    patch = points_of(selection.GetOutput())
-    assert len(patch) > 100
-    diagonal = np.linalg.norm(patch.max(axis=0) - patch.min(axis=0))
-    assert np.abs(points_of(mapping.GetOutput()) - patch).max() < 1e-9 * diagonal
+    pipeline = Pipeline(model, seed, radius)
+    assert pipeline.selection.GetOutput().GetNumberOfPoints() > 100
+    assert pipeline.round_trip_error() < 1e-9
