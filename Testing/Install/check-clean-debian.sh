@@ -37,17 +37,17 @@ for fs in proc sys dev dev/pts; do
 done
 
 # a fresh copy of the committed tree, as CI gets it, and the shared data beside it
-rm -rf "$root/work/main"
-mkdir -p "$root/work"
-git -C "$repo" archive --format=tar --prefix=main/ HEAD | tar -x -C "$root/work"
-rm -rf "$root/work/shared"
-cp -r "$shared" "$root/work/shared"
+inside=srv/pointdetail
+rm -rf "${root:?}/$inside/main" "${root:?}/$inside/shared"
+mkdir -p "$root/$inside"
+git -C "$repo" archive --format=tar --prefix=main/ HEAD | tar -x -C "$root/$inside"
+cp -r "$shared" "$root/$inside/shared"
 
 chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin /bin/bash -c "
   set -e
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq && apt-get install -y -qq --no-install-recommends git ca-certificates
-  cd /work/main
+  cd /$inside/main
   ./setup.sh $mode
   # the promises of the README, in a login shell with no environment of ours
   bash -lc 'pointdetail --help >/dev/null && /usr/bin/python3 -c \"import pointdetail; print(pointdetail.paraview_plugin_path())\" && pvpython -c \"import pointdetail\" && pvpython -c \"from paraview.simple import LoadDistributedPlugin; LoadDistributedPlugin(\\\"PointDetail\\\", remote=False)\"'
