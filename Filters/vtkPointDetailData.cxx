@@ -89,17 +89,21 @@ bool ReadVectorsImpl(vtkDataSetAttributes* data, const char* name, vtkIdType cou
   return true;
 }
 
-template <typename Vectors>
-vtkSmartPointer<vtkDataArray> MakeArrayImpl(vtkDataArray* array, const char* name, const Vectors& values, int components)
+// Fills a typed array straight through its pointer: the generic SetComponent costs a virtual
+// call per value, which shows when the mapping writes a million normals per frame.
+template <typename ArrayType, typename Vectors>
+vtkSmartPointer<vtkDataArray> MakeArrayImpl(const char* name, const Vectors& values, int components)
 {
+  auto array = vtkSmartPointer<ArrayType>::New();
   array->SetName(name);
   array->SetNumberOfComponents(components);
   array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  auto* out = array->GetPointer(0);
   for (std::size_t i = 0; i < values.size(); ++i)
   {
     for (int c = 0; c < components; ++c)
     {
-      array->SetComponent(static_cast<vtkIdType>(i), c, values[i][c]);
+      out[i * components + c] = static_cast<typename ArrayType::ValueType>(values[i][c]);
     }
   }
   return array;
@@ -148,17 +152,17 @@ bool ReadNormals(vtkPointSet* input, pointdetail::Points3& normals, std::string&
 
 vtkSmartPointer<vtkDataArray> MakeArray(const char* name, const pointdetail::Points2& values)
 {
-  return MakeArrayImpl(vtkSmartPointer<vtkDoubleArray>::New(), name, values, 2);
+  return MakeArrayImpl<vtkDoubleArray>(name, values, 2);
 }
 
 vtkSmartPointer<vtkDataArray> MakeArray(const char* name, const pointdetail::Points3& values)
 {
-  return MakeArrayImpl(vtkSmartPointer<vtkDoubleArray>::New(), name, values, 3);
+  return MakeArrayImpl<vtkDoubleArray>(name, values, 3);
 }
 
 vtkSmartPointer<vtkDataArray> MakeFloatArray(const char* name, const pointdetail::Points3& values)
 {
-  return MakeArrayImpl(vtkSmartPointer<vtkFloatArray>::New(), name, values, 3);
+  return MakeArrayImpl<vtkFloatArray>(name, values, 3);
 }
 
 void WritePoints(vtkPointSet* output, const pointdetail::Points3& points)
