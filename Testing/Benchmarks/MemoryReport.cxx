@@ -90,11 +90,34 @@ int main(int argc, char* argv[])
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double after = PeakMegabytes();
+
+  // an interactive edit through the filter: one control point moved, the mapping re-run
+  vtkNew<vtkPolyData> lattice;
+  lattice->DeepCopy(fit->GetOutput(0));
+  mapping->SetLatticeData(lattice);
+  mapping->Update();
+  double edit = 0.0;
+  const int edits = 10;
+  for (int k = 0; k < edits; ++k)
+  {
+    double p[3];
+    const vtkIdType c = lattice->GetNumberOfPoints() / 2 + k;
+    lattice->GetPoints()->GetPoint(c, p);
+    p[2] += 0.01;
+    lattice->GetPoints()->SetPoint(c, p);
+    lattice->GetPoints()->Modified();
+    lattice->Modified();
+    const auto begin = std::chrono::steady_clock::now();
+    mapping->Update();
+    edit += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  }
   std::cout << "points: " << count << "\n"
             << "input (points, normals, boundary index): " << before << " MB peak before the pipeline\n"
             << "pipeline peak: " << after << " MB, growth " << (after - before) << " MB = "
             << (after - before) * 1024.0 * 1024.0 / count << " bytes per point\n"
             << "whole process: " << after * 1024.0 * 1024.0 / count << " bytes per point\n"
-            << "time (parameterize, fit 8 levels, extract, map): " << seconds << " s\n";
+            << "time (parameterize, fit 8 levels, extract, map): " << seconds << " s\n"
+            << "one control point moved, vtkGeometricDetailMapping updated: " << 1000.0 * edit / edits
+            << " ms per edit\n";
   return 0;
 }
