@@ -174,6 +174,37 @@ bool Reachable(const std::string& display)
 
 // Runs EnsureDisplay in a child process that then exits (or is killed), and returns whether
 // the Xvfb it started went away with it.
+// The process id of a child of `parent` whose command is `name`, 0 if none.
+pid_t ChildNamed(pid_t parent, const std::string& name)
+{
+  for (const auto& entry : std::filesystem::directory_iterator("/proc"))
+  {
+    const std::string pid = entry.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos)
+    {
+      continue;
+    }
+    // /proc/<pid>/stat: "pid (comm) state ppid ..."
+    std::string stat;
+    std::getline(std::ifstream(entry.path() / "stat"), stat);
+    const auto open = stat.find('(');
+    const auto close = stat.rfind(')');
+    if (open == std::string::npos || close == std::string::npos || close + 4 >= stat.size())
+    {
+      continue;
+    }
+    std::istringstream rest(stat.substr(close + 2));
+    char state = 0;
+    pid_t ppid = 0;
+    rest >> state >> ppid;
+    if (ppid == parent && stat.substr(open + 1, close - open - 1) == name)
+    {
+      return static_cast<pid_t>(std::stol(pid));
+    }
+  }
+  return 0;
+}
+
 ::testing::AssertionResult XvfbStopsWithItsProcess(bool killed)
 {
   int channel[2];
@@ -213,10 +244,15 @@ bool Reachable(const std::string& display)
     waitpid(child, nullptr, 0);
     return ::testing::AssertionFailure() << "the child could not start Xvfb: " << display;
   }
-  // The server's process, from its lock file: whether the display answers is not enough, as
-  // another Xvfb (a test running beside this one) may take the freed display number.
-  pid_t server = 0;
-  std::ifstream(std::string("/tmp/.X") + display.substr(1) + "-lock") >> server;
+  // The server's process (the child's Xvfb child): whether the display answers is not enough,
+  // as another Xvfb (a test running beside this one) may take the freed display number.
+  const pid_t server = ChildNamed(child, "Xvfb");
+  if (server == 0)
+  {
+    kill(child, SIGKILL);
+    waitpid(child, nullptr, 0);
+    return ::testing::AssertionFailure() << "the child's Xvfb on " << display << " is not its child process";
+  }
   if (killed)
   {
     if (!Reachable(display))
@@ -231,10 +267,6 @@ bool Reachable(const std::string& display)
   int status = 0;
   waitpid(child, &status, 0);
   auto running = [&]() {
-    if (server <= 0)
-    {
-      return Reachable(display);
-    }
     // a zombie waiting for a reaper has stopped
     std::string stat;
     std::getline(std::ifstream("/proc/" + std::to_string(server) + "/stat"), stat);
