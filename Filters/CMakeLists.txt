@@ -1,6 +1,7 @@
 # The VTK module PointDetail::Filters: one vtkPolyDataAlgorithm per stage, each a thin layer
 # that reads arrays, calls the core (Filters/Core) and writes arrays, errors and progress.
 set(classes
+  vtkBaseSurfaceDirectFFD
   vtkGeometricDetailBlend
   vtkGeometricDetailExtraction
   vtkGeometricDetailMapping

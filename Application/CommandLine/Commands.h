@@ -28,5 +28,6 @@ int RunFit(const Arguments& arguments);
 int RunExtract(const Arguments& arguments);
 int RunMap(const Arguments& arguments);
 int RunBlend(const Arguments& arguments);
+int RunDirectFFD(const Arguments& arguments);
 
 } // namespace pointdetail::cli

@@ -4,6 +4,7 @@
 #include "Commands.h"
 #include "StageReporter.h"
 
+#include "vtkBaseSurfaceDirectFFD.h"
 #include "vtkGeometricDetailBlend.h"
 #include "vtkGeometricDetailExtraction.h"
 #include "vtkGeometricDetailMapping.h"
@@ -188,6 +189,21 @@ int RunBlend(const Arguments& arguments)
   return 0;
 }
 
+int RunDirectFFD(const Arguments& arguments)
+{
+  const CommandLineArguments args(arguments, { "lattice", "constraints", "output" }, { "quiet" });
+  const auto lattice = ReadInput(args.Required("lattice"));
+  const auto constraints = ReadInput(args.Required("constraints"));
+  const std::string output = args.Required("output");
+  vtkNew<vtkBaseSurfaceDirectFFD> ffd;
+  ffd->SetInputData(lattice);
+  ffd->SetConstraintsData(constraints);
+  StageReporter reporter(args.Has("quiet"));
+  RunStage(reporter, "direct FFD", ffd, lattice);
+  WriteOutput(ffd->GetOutput(), output);
+  return 0;
+}
+
 const std::vector<Command>& AllCommands()
 {
   static const std::vector<Command> commands = {
@@ -238,6 +254,11 @@ const std::vector<Command>& AllCommands()
       "  --filter U0,U1,V0,V1     rectangle outside which the target is unchanged\n"
       "  --disk CU,CV,A,F         disks instead: centre, effective and filter radii\n",
       RunBlend },
+    { "ffd", "direct FFD: move base surface points (by UV) exactly to targets",
+      "  --lattice FILE  --constraints FILE  --output FILE\n"
+      "  constraints: points = targets, point array UV = the surface points to move,\n"
+      "  optional point array Pinned (non-zero: the surface point stays)\n",
+      RunDirectFFD },
   };
   return commands;
 }

@@ -3,6 +3,7 @@ add_executable(PointDetailCoreTests
   TestBoundaryLoopRepair.cpp
   TestBSplineLattice.cpp
   TestDetailCoordinates.cpp
+  TestDirectFFD.cpp
   TestGeodesicPatchSelection.cpp
   TestKdTree.cpp
   TestMeshlessParameterization.cpp

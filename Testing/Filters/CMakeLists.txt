@@ -1,6 +1,7 @@
 # Filter tests in C++: the stages through their VTK interface, pipelines and bad input.
 add_executable(PointDetailFilterTests
   FilterTestUtilities.cxx
+  TestBaseSurfaceDirectFFD.cxx
   TestDetailPipeline.cxx
   TestParameterizationAndBlend.cxx
   TestPointPatchSelection.cxx

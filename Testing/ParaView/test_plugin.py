@@ -6,11 +6,13 @@ import sys
 
 from paraview import servermanager
 from paraview.simple import (
+    BaseSurfaceDirectFFD,
     GeometricDetailBlend,
     GeometricDetailExtraction,
     GeometricDetailMapping,
     LoadDistributedPlugin,
     LoadPlugin,
+    MaskPoints,
     MeshlessParameterization,
     MultilevelBSplineSurface,
     OpenDataFile,
@@ -41,7 +43,14 @@ extraction = GeometricDetailExtraction(Input=parameterization, Lattice=serverman
 mapping = GeometricDetailMapping(Input=extraction, Lattice=servermanager.OutputPort(fit, 0))
 blend = GeometricDetailBlend(Input=extraction, SourceDetail=extraction, Lattice=servermanager.OutputPort(fit, 0))
 
-for proxy in (selection, parameterization, fit, extraction, mapping, blend):
+# a few patch points as direct FFD targets: each surface point at its UV sent to the scan point
+targets = MaskPoints(Input=parameterization)
+targets.OnRatio = 97
+targets.MaximumNumberofPoints = 8
+targets.GenerateVertices = 1
+ffd = BaseSurfaceDirectFFD(Input=servermanager.OutputPort(fit, 0), Constraints=targets)
+
+for proxy in (selection, parameterization, fit, extraction, mapping, blend, ffd):
     proxy.UpdatePipeline()
 
 patch = servermanager.Fetch(selection)
@@ -61,4 +70,6 @@ worst_blend = max(
 assert worst_blend < 1e-9 * diagonal, worst_blend
 for name in ("UV", "Detail", "OriginalIds", "BoundaryIndex"):
     assert mapped.GetPointData().GetArray(name) is not None, name
+ffd_error = servermanager.Fetch(ffd).GetFieldData().GetArray("MaximumConstraintError").GetValue(0)
+assert ffd_error < 1e-9 * diagonal, ffd_error
 print("plugin OK:", n, "points, round trip", worst / diagonal)

@@ -51,6 +51,7 @@ def test_every_stage_is_wrapped():
         "vtkGeometricDetailExtraction",
         "vtkGeometricDetailMapping",
         "vtkGeometricDetailBlend",
+        "vtkBaseSurfaceDirectFFD",
     ]:
         algorithm = getattr(pointdetail, name)()
         assert algorithm.IsA("vtkPolyDataAlgorithm"), name

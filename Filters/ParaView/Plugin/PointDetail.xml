@@ -201,5 +201,24 @@
       <Hints><ShowInMenu category="PointDetail"/></Hints>
     </SourceProxy>
 
+    <SourceProxy name="BaseSurfaceDirectFFD" class="vtkBaseSurfaceDirectFFD"
+                 label="Base Surface Direct FFD">
+      <Documentation short_help="Move base surface points exactly to targets (minimum-norm lattice change).">
+        Direct manipulation of free-form deformation (Hsu, Hughes and Kaufman 1992) on a lattice.
+        Input 1: target points with the UV of the surface points to move (and an optional Pinned array).
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The base surface lattice.</Documentation>
+      </InputProperty>
+      <InputProperty name="Constraints" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>Targets: points with UV (and optionally Pinned).</Documentation>
+      </InputProperty>
+      <Hints><ShowInMenu category="PointDetail"/></Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>
