@@ -2,6 +2,7 @@
 // plane lifted onto a sphere cap), as the speed targets state them.
 #include "DetailExtraction.h"
 #include "DetailMapping.h"
+#include "DirectFFD.h"
 #include "MeshlessParameterization.h"
 #include "MultilevelBSplineFit.h"
 #include "SyntheticPatches.h"
@@ -164,8 +165,36 @@ void MapAfterLocalEdit(benchmark::State& state)
   Counters(state, updated);
 }
 
+// an interactive direct FFD: three surface points dragged, then the points they carry remapped
+void DirectFFDAndMap(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  DetailMapping mapping(f.Detail.UV, f.Detail.Detail, f.Detail.NormalCoefficients);
+  Points3 points, normals;
+  mapping.Map(f.Fit.Lattice, 1.0, points, &normals);
+  BSplineLattice current = f.Fit.Lattice;
+  std::size_t updated = 0;
+  double lift = 0.0;
+  for (auto _ : state)
+  {
+    lift += 1e-3;
+    std::vector<SurfaceConstraint> constraints;
+    for (const Vector2 uv : { Vector2(0.5, 0.5), Vector2(0.52, 0.5), Vector2(0.5, 0.53) })
+    {
+      const SurfaceSample s = current.Sample(uv.x(), uv.y());
+      constraints.push_back({ uv, s.Position + lift * s.Normal() });
+    }
+    const BSplineLattice edited = ApplyDirectFFD(current, constraints);
+    updated = mapping.Update(current, edited, 1.0, points, &normals);
+    current = edited;
+  }
+  state.counters["updated points"] = static_cast<double>(updated);
+  Counters(state, updated);
+}
+
 } // namespace
 
+BENCHMARK(DirectFFDAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(ParameterizeHybrid)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 // the baseline of the hybrid scheme: every point solved (one run each, it is slow)
 BENCHMARK(ParameterizeEveryPoint)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(1);
