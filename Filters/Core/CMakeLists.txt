@@ -30,6 +30,7 @@ add_library(PointDetailCore SHARED
   PointSimplification.cpp
   RectangleBoundaryMap.cpp
   RimDetection.cpp
+  StrokeSculpt.cpp
   TangentFrame.cpp)
 add_library(PointDetail::Core ALIAS PointDetailCore)
 set_target_properties(PointDetailCore PROPERTIES VERSION "${PROJECT_VERSION}" SOVERSION "${PROJECT_VERSION_MAJOR}")

@@ -7,6 +7,7 @@ add_executable(PointDetailCoreTests
   TestGeodesicPatchSelection.cpp
   TestKdTree.cpp
   TestMeshlessParameterization.cpp
-  TestMultilevelBSplineFit.cpp)
+  TestMultilevelBSplineFit.cpp
+  TestStrokeSculpt.cpp)
 target_link_libraries(PointDetailCoreTests PRIVATE PointDetail::Core PointDetailTestingCommon GTest::gtest_main)
 gtest_discover_tests(PointDetailCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
