@@ -2,6 +2,7 @@
 # that reads arrays, calls the core (Filters/Core) and writes arrays, errors and progress.
 set(classes
   vtkBaseSurfaceDirectFFD
+  vtkBaseSurfaceSculpt
   vtkGeometricDetailBlend
   vtkGeometricDetailExtraction
   vtkGeometricDetailMapping

@@ -29,5 +29,6 @@ int RunExtract(const Arguments& arguments);
 int RunMap(const Arguments& arguments);
 int RunBlend(const Arguments& arguments);
 int RunDirectFFD(const Arguments& arguments);
+int RunSculpt(const Arguments& arguments);
 
 } // namespace pointdetail::cli

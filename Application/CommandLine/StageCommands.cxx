@@ -5,6 +5,7 @@
 #include "StageReporter.h"
 
 #include "vtkBaseSurfaceDirectFFD.h"
+#include "vtkBaseSurfaceSculpt.h"
 #include "vtkGeometricDetailBlend.h"
 #include "vtkGeometricDetailExtraction.h"
 #include "vtkGeometricDetailMapping.h"
@@ -204,6 +205,26 @@ int RunDirectFFD(const Arguments& arguments)
   return 0;
 }
 
+int RunSculpt(const Arguments& arguments)
+{
+  const CommandLineArguments args(
+    arguments, { "lattice", "stroke", "output", "strength", "width", "level", "end-falloff" }, { "quiet" });
+  const auto lattice = ReadInput(args.Required("lattice"));
+  const auto stroke = ReadInput(args.Required("stroke"));
+  const std::string output = args.Required("output");
+  vtkNew<vtkBaseSurfaceSculpt> sculpt;
+  sculpt->SetInputData(lattice);
+  sculpt->SetStrokeData(stroke);
+  sculpt->SetStrength(args.Number("strength", sculpt->GetStrength()));
+  sculpt->SetWidth(args.Number("width", sculpt->GetWidth()));
+  sculpt->SetLevel(args.Integer("level", sculpt->GetLevel()));
+  sculpt->SetEndFalloff(args.Number("end-falloff", sculpt->GetEndFalloff()));
+  StageReporter reporter(args.Has("quiet"));
+  RunStage(reporter, "sculpt", sculpt, lattice);
+  WriteOutput(sculpt->GetOutput(), output);
+  return 0;
+}
+
 const std::vector<Command>& AllCommands()
 {
   static const std::vector<Command> commands = {
@@ -259,6 +280,13 @@ const std::vector<Command>& AllCommands()
       "  constraints: points = targets, point array UV = the surface points to move,\n"
       "  optional point array Pinned (non-zero: the surface point stays)\n",
       RunDirectFFD },
+    { "sculpt", "bend the base surface along a stroke (hierarchical, width picks the level)",
+      "  --lattice FILE  --stroke FILE  --output FILE\n"
+      "  --strength S     push along the normal (default 0.1; or a Displacement point array)\n"
+      "  --width W        width of the bent swath (default 0.2), chooses the level\n"
+      "  --level L        halvings of the lattice to act on (default -1: from --width)\n"
+      "  --end-falloff F  fraction of the stroke over which each end ramps up (default 0.2)\n",
+      RunSculpt },
   };
   return commands;
 }

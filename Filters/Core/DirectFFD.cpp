@@ -4,7 +4,6 @@
 
 #include <Eigen/Dense>
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -12,8 +11,7 @@
 namespace pointdetail
 {
 
-BSplineLattice ApplyDirectFFD(
-  const BSplineLattice& lattice, const std::vector<SurfaceConstraint>& constraints, bool exact)
+BSplineLattice ApplyDirectFFD(const BSplineLattice& lattice, const std::vector<SurfaceConstraint>& constraints)
 {
   if (!lattice.IsValid())
   {
@@ -77,10 +75,6 @@ BSplineLattice ApplyDirectFFD(
       control[indices[c][i]] += weights[c][i] * multipliers.row(c).transpose();
     }
   }
-  if (!exact)
-  {
-    return result;
-  }
   // rank-deficient B B^T: consistent only when the least-squares change meets every target
   double scale = 0.0;
   for (const auto& p : lattice.Points())
@@ -98,27 +92,6 @@ BSplineLattice ApplyDirectFFD(
         "for the lattice to tell apart, sent to different places");
     }
   }
-  return result;
-}
-
-BSplineLattice ApplyDisplacementAtLevel(const BSplineLattice& lattice,
-  const std::vector<SurfaceConstraint>& displacements, int coarsening, bool exact)
-{
-  const int factor = 1 << std::max(0, coarsening);
-  if (coarsening < 0 || lattice.SpansU() % factor != 0 || lattice.SpansV() % factor != 0)
-  {
-    throw Error("the lattice's " + std::to_string(lattice.SpansU()) + " x " + std::to_string(lattice.SpansV()) +
-      " spans cannot be coarsened " + std::to_string(coarsening) + " times");
-  }
-  // the displacement as a surface of its own on the coarse lattice, from zero
-  const BSplineLattice zero(lattice.SpansU() / factor, lattice.SpansV() / factor, lattice.Bounds());
-  BSplineLattice displacement = ApplyDirectFFD(zero, displacements, exact);
-  for (int k = 0; k < coarsening; ++k)
-  {
-    displacement = displacement.Refined();
-  }
-  BSplineLattice result = lattice;
-  result += displacement;
   return result;
 }
 

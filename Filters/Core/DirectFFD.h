@@ -21,17 +21,8 @@ struct SurfaceConstraint
 };
 
 /// The deformed lattice. Throws Error when there is no constraint, a constraint is not finite
-/// or lies outside the parameter domain, or, with `exact`, when the constraints contradict each
-/// other (one surface point sent to two places). Without `exact` they are met in the
-/// least-squares sense (a sculpting stroke asks more of a coarse lattice than it can give).
-BSplineLattice ApplyDirectFFD(
-  const BSplineLattice& lattice, const std::vector<SurfaceConstraint>& constraints, bool exact = true);
-
-/// Hierarchical editing (Forsey & Bartels): the surface points move by `displacements` (UV,
-/// Target = the displacement vector), solved on the lattice `coarsening` halvings coarser than
-/// `lattice` (wider support, smoother change) and refined exactly back onto it. The spans of
-/// `lattice` must be divisible by 2^coarsening.
-BSplineLattice ApplyDisplacementAtLevel(const BSplineLattice& lattice,
-  const std::vector<SurfaceConstraint>& displacements, int coarsening, bool exact = false);
+/// or lies outside the parameter domain, or the constraints contradict each other (one surface
+/// point sent to two places).
+BSplineLattice ApplyDirectFFD(const BSplineLattice& lattice, const std::vector<SurfaceConstraint>& constraints);
 
 } // namespace pointdetail

@@ -1,10 +1,12 @@
 // PointDetail core: sculpting a base surface along a stroke.
 //
-// The stroke is a polyline in the parameter domain with a displacement at each vertex. It is
-// sampled densely, and the displacement is imposed in the least-squares sense on a lattice
-// coarser than the base surface's: the coarser the level, the wider the swath the stroke bends
-// (Xiao et al. choose the level whose spacing matches the stroke's width). The change is then
-// refined exactly onto the base lattice, so it is smooth and exactly zero beyond its support.
+// The stroke is a polyline in the parameter domain with a displacement at each vertex. The
+// change is built on a lattice coarser than the base surface's (hierarchical editing, Forsey &
+// Bartels): each coarse control point moves by the displacement of its nearest stroke point,
+// faded out over two coarse spans, so the coarser the level, the wider the swath the stroke
+// bends (Xiao et al. choose the level whose spacing matches the stroke's width). The change is
+// refined exactly onto the base lattice: smooth, without ripples, and exactly zero beyond its
+// support; it is scaled so that the stroke's middle moves by exactly its displacement.
 #pragma once
 
 #include "BSplineLattice.h"

@@ -2,6 +2,7 @@
 add_executable(PointDetailFilterTests
   FilterTestUtilities.cxx
   TestBaseSurfaceDirectFFD.cxx
+  TestBaseSurfaceSculpt.cxx
   TestDetailPipeline.cxx
   TestParameterizationAndBlend.cxx
   TestPointPatchSelection.cxx

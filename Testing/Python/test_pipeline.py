@@ -52,6 +52,7 @@ def test_every_stage_is_wrapped():
         "vtkGeometricDetailMapping",
         "vtkGeometricDetailBlend",
         "vtkBaseSurfaceDirectFFD",
+        "vtkBaseSurfaceSculpt",
     ]:
         algorithm = getattr(pointdetail, name)()
         assert algorithm.IsA("vtkPolyDataAlgorithm"), name

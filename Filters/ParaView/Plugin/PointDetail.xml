@@ -220,5 +220,37 @@
       <Hints><ShowInMenu category="PointDetail"/></Hints>
     </SourceProxy>
 
+    <SourceProxy name="BaseSurfaceSculpt" class="vtkBaseSurfaceSculpt" label="Base Surface Sculpt">
+      <Documentation short_help="Bend a base surface along a stroke at the level that matches its width.">
+        Hierarchical sculpting: the stroke's displacement is built on a coarser lattice and refined
+        exactly onto the base lattice. Input 1: the stroke points in order (optional UV, Displacement).
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The base surface lattice.</Documentation>
+      </InputProperty>
+      <InputProperty name="Stroke" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The stroke: points in order along it.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Strength" command="SetStrength" number_of_elements="1" default_values="0.1">
+        <Documentation>Push along the normal (surface units).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Width" command="SetWidth" number_of_elements="1" default_values="0.2">
+        <Documentation>Width of the bent swath; chooses the level when Level is -1.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="-1">
+        <IntRangeDomain name="range" min="-1" max="16"/>
+        <Documentation>Halvings of the lattice the stroke acts on (-1: from Width).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="EndFalloff" command="SetEndFalloff" number_of_elements="1" default_values="0.2">
+        <DoubleRangeDomain name="range" min="0" max="0.5"/>
+        <Documentation>Fraction of the stroke over which each end ramps up.</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="PointDetail"/></Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -1,0 +1,143 @@
+#include "vtkBaseSurfaceSculpt.h"
+
+#include "DetailExtraction.h"
+#include "StrokeSculpt.h"
+#include "vtkPointDetailData.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+#include <limits>
+
+vtkStandardNewMacro(vtkBaseSurfaceSculpt);
+
+namespace
+{
+// The parameter of the base surface point nearest to p: the nearest of a grid of samples,
+// then refined by projection.
+pointdetail::Vector2 ParameterOf(const pointdetail::BSplineLattice& lattice, const pointdetail::Vector3& p)
+{
+  const auto& b = lattice.Bounds();
+  const int n = 48;
+  pointdetail::Vector2 best(b[0], b[2]);
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      const pointdetail::Vector2 uv(b[0] + (b[1] - b[0]) * i / n, b[2] + (b[3] - b[2]) * j / n);
+      const double d = (lattice.Evaluate(uv.x(), uv.y()) - p).squaredNorm();
+      if (d < bestDistance)
+      {
+        bestDistance = d;
+        best = uv;
+      }
+    }
+  }
+  return pointdetail::ProjectOntoSurface(lattice, p, best, 0.0, 20);
+}
+} // namespace
+
+vtkBaseSurfaceSculpt::vtkBaseSurfaceSculpt()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkBaseSurfaceSculpt::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkBaseSurfaceSculpt::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* latticeInput = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* strokeInput = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+
+  using namespace vtkPointDetailData;
+  std::string error;
+  pointdetail::BSplineLattice lattice;
+  pointdetail::Points3 points, vectors;
+  pointdetail::Points2 uv;
+  if (!ReadLattice(latticeInput, lattice, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  if (!strokeInput || strokeInput->GetNumberOfPoints() < 2)
+  {
+    vtkErrorMacro(<< "the stroke (input 1) needs at least two points");
+    return 0;
+  }
+  const vtkIdType count = strokeInput->GetNumberOfPoints();
+  vtkPointData* pd = strokeInput->GetPointData();
+  if (!ReadPoints(strokeInput, points, error) ||
+    (pd->GetArray(UVName) && !ReadVectors(pd, UVName, count, uv, error)) ||
+    (pd->GetArray("Displacement") && !ReadVectors(pd, "Displacement", count, vectors, error)))
+  {
+    vtkErrorMacro(<< "stroke: " << error);
+    return 0;
+  }
+  if (!std::isfinite(this->Strength) || (this->Level < 0 && !(this->Width > 0.0 && std::isfinite(this->Width))))
+  {
+    vtkErrorMacro(<< "the stroke needs a finite Strength and, without a Level, a positive Width");
+    return 0;
+  }
+  pointdetail::BSplineLattice sculpted;
+  int level = this->Level;
+  try
+  {
+    if (uv.empty())
+    {
+      for (const auto& p : points)
+      {
+        uv.push_back(ParameterOf(lattice, p));
+      }
+    }
+    if (vectors.empty())
+    {
+      for (const auto& q : uv)
+      {
+        vectors.push_back(this->Strength * lattice.Sample(q.x(), q.y()).Normal());
+      }
+    }
+    if (level < 0)
+    {
+      level = pointdetail::CoarseningForWidth(lattice, this->Width);
+    }
+    pointdetail::StrokeOptions options;
+    options.Coarsening = level;
+    options.EndFalloff = this->EndFalloff;
+    sculpted = pointdetail::SculptAlongStroke(lattice, uv, vectors, options);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  output->ShallowCopy(latticeInput);
+  UpdateLatticePoints(sculpted, output);
+  vtkNew<vtkIntArray> used;
+  used->SetName("SculptLevel");
+  used->InsertNextValue(level);
+  output->GetFieldData()->AddArray(used);
+  return 1;
+}
+
+void vtkBaseSurfaceSculpt::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Strength: " << this->Strength << "\n";
+  os << indent << "Width: " << this->Width << "\n";
+  os << indent << "Level: " << this->Level << "\n";
+  os << indent << "EndFalloff: " << this->EndFalloff << "\n";
+}
