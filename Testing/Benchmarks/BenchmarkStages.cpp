@@ -3,6 +3,7 @@
 #include "DetailExtraction.h"
 #include "DetailMapping.h"
 #include "DirectFFD.h"
+#include "StrokeSculpt.h"
 #include "MeshlessParameterization.h"
 #include "MultilevelBSplineFit.h"
 #include "SyntheticPatches.h"
@@ -192,8 +193,31 @@ void DirectFFDAndMap(benchmark::State& state)
   Counters(state, updated);
 }
 
+// a sculpting stroke across the middle at the level two halvings coarser, then the remapping
+void SculptAndMap(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  DetailMapping mapping(f.Detail.UV, f.Detail.Detail, f.Detail.NormalCoefficients);
+  Points3 points, normals;
+  mapping.Map(f.Fit.Lattice, 1.0, points, &normals);
+  BSplineLattice current = f.Fit.Lattice;
+  StrokeOptions options;
+  options.Coarsening = 2;
+  std::size_t updated = 0;
+  for (auto _ : state)
+  {
+    const BSplineLattice edited = SculptAlongStroke(current, { Vector2(0.4, 0.5), Vector2(0.6, 0.52) },
+      { Vector3(0, 0, 1e-3), Vector3(0, 0, 1e-3) }, options);
+    updated = mapping.Update(current, edited, 1.0, points, &normals);
+    current = edited;
+  }
+  state.counters["updated points"] = static_cast<double>(updated);
+  Counters(state, updated);
+}
+
 } // namespace
 
+BENCHMARK(SculptAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(DirectFFDAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(ParameterizeHybrid)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 // the baseline of the hybrid scheme: every point solved (one run each, it is slow)
