@@ -5,6 +5,7 @@ add_executable(PointDetailCoreTests
   TestDetailCoordinates.cpp
   TestDirectFFD.cpp
   TestGeodesicPatchSelection.cpp
+  TestHandleTwist.cpp
   TestKdTree.cpp
   TestMeshlessParameterization.cpp
   TestMultilevelBSplineFit.cpp
