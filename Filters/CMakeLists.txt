@@ -3,6 +3,7 @@
 set(classes
   vtkBaseSurfaceDirectFFD
   vtkBaseSurfaceSculpt
+  vtkBaseSurfaceTwist
   vtkGeometricDetailBlend
   vtkGeometricDetailExtraction
   vtkGeometricDetailMapping

@@ -18,32 +18,6 @@
 
 vtkStandardNewMacro(vtkBaseSurfaceSculpt);
 
-namespace
-{
-// The parameter of the base surface point nearest to p: the nearest of a grid of samples,
-// then refined by projection.
-pointdetail::Vector2 ParameterOf(const pointdetail::BSplineLattice& lattice, const pointdetail::Vector3& p)
-{
-  const auto& b = lattice.Bounds();
-  const int n = 48;
-  pointdetail::Vector2 best(b[0], b[2]);
-  double bestDistance = std::numeric_limits<double>::infinity();
-  for (int j = 0; j <= n; ++j)
-  {
-    for (int i = 0; i <= n; ++i)
-    {
-      const pointdetail::Vector2 uv(b[0] + (b[1] - b[0]) * i / n, b[2] + (b[3] - b[2]) * j / n);
-      const double d = (lattice.Evaluate(uv.x(), uv.y()) - p).squaredNorm();
-      if (d < bestDistance)
-      {
-        bestDistance = d;
-        best = uv;
-      }
-    }
-  }
-  return pointdetail::ProjectOntoSurface(lattice, p, best, 0.0, 20);
-}
-} // namespace
 
 vtkBaseSurfaceSculpt::vtkBaseSurfaceSculpt()
 {
@@ -100,7 +74,7 @@ int vtkBaseSurfaceSculpt::RequestData(
     {
       for (const auto& p : points)
       {
-        uv.push_back(ParameterOf(lattice, p));
+        uv.push_back(pointdetail::NearestParameter(lattice, p));
       }
     }
     if (vectors.empty())

@@ -30,5 +30,6 @@ int RunMap(const Arguments& arguments);
 int RunBlend(const Arguments& arguments);
 int RunDirectFFD(const Arguments& arguments);
 int RunSculpt(const Arguments& arguments);
+int RunTwist(const Arguments& arguments);
 
 } // namespace pointdetail::cli

@@ -6,6 +6,7 @@
 
 #include "vtkBaseSurfaceDirectFFD.h"
 #include "vtkBaseSurfaceSculpt.h"
+#include "vtkBaseSurfaceTwist.h"
 #include "vtkGeometricDetailBlend.h"
 #include "vtkGeometricDetailExtraction.h"
 #include "vtkGeometricDetailMapping.h"
@@ -225,6 +226,30 @@ int RunSculpt(const Arguments& arguments)
   return 0;
 }
 
+int RunTwist(const Arguments& arguments)
+{
+  const CommandLineArguments args(
+    arguments, { "lattice", "output", "handle", "angle", "radius", "falloff", "axis" }, { "quiet" });
+  const auto lattice = ReadInput(args.Required("lattice"));
+  const std::string output = args.Required("output");
+  vtkNew<vtkBaseSurfaceTwist> twist;
+  twist->SetInputData(lattice);
+  const auto handle = args.Numbers("handle", 3);
+  twist->SetHandlePoint(handle[0], handle[1], handle[2]);
+  twist->SetAngle(args.Number("angle", 0.0));
+  twist->SetRadius(args.Number("radius", twist->GetRadius()));
+  twist->SetFalloff(args.Number("falloff", twist->GetFalloff()));
+  if (args.Has("axis"))
+  {
+    const auto axis = args.Numbers("axis", 3);
+    twist->SetAxis(axis[0], axis[1], axis[2]);
+  }
+  StageReporter reporter(args.Has("quiet"));
+  RunStage(reporter, "twist", twist, lattice);
+  WriteOutput(twist->GetOutput(), output);
+  return 0;
+}
+
 const std::vector<Command>& AllCommands()
 {
   static const std::vector<Command> commands = {
@@ -287,6 +312,10 @@ const std::vector<Command>& AllCommands()
       "  --level L        halvings of the lattice to act on (default -1: from --width)\n"
       "  --end-falloff F  fraction of the stroke over which each end ramps up (default 0.2)\n",
       RunSculpt },
+    { "twist", "twist the base surface around a handle point",
+      "  --lattice FILE  --output FILE  --handle X,Y,Z\n"
+      "  --angle DEGREES  --radius R  [--falloff F (default 0.7)]  [--axis X,Y,Z (default: the normal)]\n",
+      RunTwist },
   };
   return commands;
 }

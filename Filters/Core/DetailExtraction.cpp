@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <mutex>
 
 namespace pointdetail
@@ -85,6 +86,28 @@ Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, cons
     *result = sample;
   }
   return x;
+}
+
+Vector2 NearestParameter(const BSplineLattice& lattice, const Vector3& p)
+{
+  const auto& b = lattice.Bounds();
+  const int n = 48;
+  Vector2 best(b[0], b[2]);
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      const Vector2 uv(b[0] + (b[1] - b[0]) * i / n, b[2] + (b[3] - b[2]) * j / n);
+      const double d = (lattice.Evaluate(uv.x(), uv.y()) - p).squaredNorm();
+      if (d < bestDistance)
+      {
+        bestDistance = d;
+        best = uv;
+      }
+    }
+  }
+  return ProjectOntoSurface(lattice, p, best, 0.0, 20);
 }
 
 DetailExtractionResult ExtractDetail(const BSplineLattice& lattice, const Points2& uv,

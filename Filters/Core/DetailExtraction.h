@@ -55,4 +55,8 @@ Vector3 ReconstructPoint(
 Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, const Vector2& start,
   double margin, int maximumIterations, SurfaceSample* sample = nullptr);
 
+/// The parameter of the base surface point nearest to p (within the domain): the nearest of a
+/// grid of samples, refined by projection.
+Vector2 NearestParameter(const BSplineLattice& lattice, const Vector3& p);
+
 } // namespace pointdetail

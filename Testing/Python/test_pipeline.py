@@ -53,6 +53,7 @@ def test_every_stage_is_wrapped():
         "vtkGeometricDetailBlend",
         "vtkBaseSurfaceDirectFFD",
         "vtkBaseSurfaceSculpt",
+        "vtkBaseSurfaceTwist",
     ]:
         algorithm = getattr(pointdetail, name)()
         assert algorithm.IsA("vtkPolyDataAlgorithm"), name

@@ -252,5 +252,35 @@
       <Hints><ShowInMenu category="PointDetail"/></Hints>
     </SourceProxy>
 
+    <SourceProxy name="BaseSurfaceTwist" class="vtkBaseSurfaceTwist" label="Base Surface Twist">
+      <Documentation short_help="Twist a base surface around a handle point.">
+        Rotates the lattice around an axis through the handle (the normal there, or Axis) by Angle,
+        falling to zero at Radius with a C1 profile.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The base surface lattice.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="HandlePoint" command="SetHandlePoint" number_of_elements="3" default_values="0 0 0">
+        <Documentation>The handle (projected onto the surface).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Angle" command="SetAngle" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="-360" max="360"/>
+        <Documentation>Angle in degrees.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1" default_values="1">
+        <Documentation>Radius of the region that turns.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Falloff" command="SetFalloff" number_of_elements="1" default_values="0.7">
+        <DoubleRangeDomain name="range" min="0.01" max="1"/>
+        <Documentation>Fraction of the radius over which the angle falls to zero.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Axis" command="SetAxis" number_of_elements="3" default_values="0 0 0">
+        <Documentation>Rotation axis; 0 0 0 = the normal at the handle.</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="PointDetail"/></Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>
