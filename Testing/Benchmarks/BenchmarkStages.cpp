@@ -3,6 +3,7 @@
 #include "DetailExtraction.h"
 #include "DetailMapping.h"
 #include "DirectFFD.h"
+#include "HandleTwist.h"
 #include "StrokeSculpt.h"
 #include "MeshlessParameterization.h"
 #include "MultilevelBSplineFit.h"
@@ -215,8 +216,32 @@ void SculptAndMap(benchmark::State& state)
   Counters(state, updated);
 }
 
+// a twist of a small region around the middle, then the remapping
+void TwistAndMap(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  DetailMapping mapping(f.Detail.UV, f.Detail.Detail, f.Detail.NormalCoefficients);
+  Points3 points, normals;
+  mapping.Map(f.Fit.Lattice, 1.0, points, &normals);
+  BSplineLattice current = f.Fit.Lattice;
+  TwistOptions options;
+  options.Handle = Vector2(0.5, 0.5);
+  options.Angle = 0.01;
+  options.Radius = 0.05;
+  std::size_t updated = 0;
+  for (auto _ : state)
+  {
+    const BSplineLattice edited = TwistAroundHandle(current, options);
+    updated = mapping.Update(current, edited, 1.0, points, &normals);
+    current = edited;
+  }
+  state.counters["updated points"] = static_cast<double>(updated);
+  Counters(state, updated);
+}
+
 } // namespace
 
+BENCHMARK(TwistAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(SculptAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(DirectFFDAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(ParameterizeHybrid)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
