@@ -14,6 +14,7 @@ add_library(PointDetailCore SHARED
   FoldOverCount.cpp
   GeodesicDistance.cpp
   GeodesicPatchSelection.cpp
+  HandleStretch.cpp
   HandleTwist.cpp
   LocalDelaunayGraph.cpp
   MeshlessParameterization.cpp

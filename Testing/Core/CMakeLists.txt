@@ -5,6 +5,7 @@ add_executable(PointDetailCoreTests
   TestDetailCoordinates.cpp
   TestDirectFFD.cpp
   TestGeodesicPatchSelection.cpp
+  TestHandleStretch.cpp
   TestHandleTwist.cpp
   TestKdTree.cpp
   TestMeshlessParameterization.cpp

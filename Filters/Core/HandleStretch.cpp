@@ -1,0 +1,83 @@
+#include "HandleStretch.h"
+
+#include "BlendingFunction.h"
+#include "Error.h"
+
+#include <cmath>
+
+namespace pointdetail
+{
+
+namespace
+{
+void Check(const BSplineLattice& lattice, const StretchOptions& options)
+{
+  if (!lattice.IsValid())
+  {
+    throw Error("the base surface lattice is invalid (empty domain or non-finite control points)");
+  }
+  const auto& b = lattice.Bounds();
+  const Vector2& h = options.Handle;
+  if (!h.allFinite() || h.x() < b[0] || h.x() > b[1] || h.y() < b[2] || h.y() > b[3])
+  {
+    throw Error("the handle is not on the patch: its parameter lies outside the parameter domain");
+  }
+  if (!(options.Radius > 0.0) || !std::isfinite(options.Radius))
+  {
+    throw Error("a stretch needs a positive radius");
+  }
+  if (!(options.Falloff > 0.0) || options.Falloff > 1.0)
+  {
+    throw Error("the stretch's falloff must be a fraction of its radius in (0, 1]");
+  }
+}
+
+// one step, the falloff measured from `centre`
+void Translate(BSplineLattice& lattice, const StretchOptions& options, const Vector3& centre, const Vector3& move)
+{
+  const double inner = (1.0 - options.Falloff) * options.Radius;
+  for (auto& c : lattice.Points())
+  {
+    const double weight = 1.0 - SmoothStep(((c - centre).norm() - inner) / (options.Falloff * options.Radius));
+    if (weight > 0.0)
+    {
+      c += weight * move;
+    }
+  }
+}
+} // namespace
+
+BSplineLattice StretchAtHandle(const BSplineLattice& lattice, const StretchOptions& options, const Vector3& move)
+{
+  Check(lattice, options);
+  if (!move.allFinite())
+  {
+    throw Error("the stretch vector is not finite");
+  }
+  BSplineLattice result = lattice;
+  Translate(result, options, lattice.Evaluate(options.Handle.x(), options.Handle.y()), move);
+  return result;
+}
+
+BSplineLattice StretchAlongPath(const BSplineLattice& lattice, const StretchOptions& options, const Points3& path)
+{
+  Check(lattice, options);
+  if (path.size() < 2)
+  {
+    throw Error("a stretch path needs at least two points");
+  }
+  BSplineLattice result = lattice;
+  // the handle is dragged: each step starts where the previous one left the handle
+  for (std::size_t k = 1; k < path.size(); ++k)
+  {
+    if (!path[k].allFinite() || !path[k - 1].allFinite())
+    {
+      throw Error("the stretch path has a NaN or infinite point");
+    }
+    const Vector3 here = result.Evaluate(options.Handle.x(), options.Handle.y());
+    Translate(result, options, here, path[k] - path[k - 1]);
+  }
+  return result;
+}
+
+} // namespace pointdetail
