@@ -3,6 +3,7 @@
 set(classes
   vtkBaseSurfaceDirectFFD
   vtkBaseSurfaceSculpt
+  vtkBaseSurfaceStretch
   vtkBaseSurfaceTwist
   vtkGeometricDetailBlend
   vtkGeometricDetailExtraction

@@ -31,5 +31,6 @@ int RunBlend(const Arguments& arguments);
 int RunDirectFFD(const Arguments& arguments);
 int RunSculpt(const Arguments& arguments);
 int RunTwist(const Arguments& arguments);
+int RunStretch(const Arguments& arguments);
 
 } // namespace pointdetail::cli

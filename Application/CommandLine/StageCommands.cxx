@@ -6,6 +6,7 @@
 
 #include "vtkBaseSurfaceDirectFFD.h"
 #include "vtkBaseSurfaceSculpt.h"
+#include "vtkBaseSurfaceStretch.h"
 #include "vtkBaseSurfaceTwist.h"
 #include "vtkGeometricDetailBlend.h"
 #include "vtkGeometricDetailExtraction.h"
@@ -250,6 +251,33 @@ int RunTwist(const Arguments& arguments)
   return 0;
 }
 
+int RunStretch(const Arguments& arguments)
+{
+  const CommandLineArguments args(
+    arguments, { "lattice", "output", "handle", "move", "path", "radius", "falloff" }, { "quiet" });
+  const auto lattice = ReadInput(args.Required("lattice"));
+  const std::string output = args.Required("output");
+  vtkNew<vtkBaseSurfaceStretch> stretch;
+  stretch->SetInputData(lattice);
+  const auto handle = args.Numbers("handle", 3);
+  stretch->SetHandlePoint(handle[0], handle[1], handle[2]);
+  if (args.Has("path"))
+  {
+    stretch->SetPathData(ReadInput(args.String("path")));
+  }
+  else
+  {
+    const auto move = args.Numbers("move", 3);
+    stretch->SetMove(move[0], move[1], move[2]);
+  }
+  stretch->SetRadius(args.Number("radius", stretch->GetRadius()));
+  stretch->SetFalloff(args.Number("falloff", stretch->GetFalloff()));
+  StageReporter reporter(args.Has("quiet"));
+  RunStage(reporter, "stretch", stretch, lattice);
+  WriteOutput(stretch->GetOutput(), output);
+  return 0;
+}
+
 const std::vector<Command>& AllCommands()
 {
   static const std::vector<Command> commands = {
@@ -316,6 +344,10 @@ const std::vector<Command>& AllCommands()
       "  --lattice FILE  --output FILE  --handle X,Y,Z\n"
       "  --angle DEGREES  --radius R  [--falloff F (default 0.7)]  [--axis X,Y,Z (default: the normal)]\n",
       RunTwist },
+    { "stretch", "move a handle on the base surface, by a vector or along a path",
+      "  --lattice FILE  --output FILE  --handle X,Y,Z\n"
+      "  --move DX,DY,DZ | --path FILE (points in order)  --radius R  [--falloff F (default 0.7)]\n",
+      RunStretch },
   };
   return commands;
 }

@@ -3,6 +3,7 @@ add_executable(PointDetailFilterTests
   FilterTestUtilities.cxx
   TestBaseSurfaceDirectFFD.cxx
   TestBaseSurfaceSculpt.cxx
+  TestBaseSurfaceStretch.cxx
   TestBaseSurfaceTwist.cxx
   TestDetailPipeline.cxx
   TestParameterizationAndBlend.cxx

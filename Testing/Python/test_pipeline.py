@@ -54,6 +54,7 @@ def test_every_stage_is_wrapped():
         "vtkBaseSurfaceDirectFFD",
         "vtkBaseSurfaceSculpt",
         "vtkBaseSurfaceTwist",
+        "vtkBaseSurfaceStretch",
     ]:
         algorithm = getattr(pointdetail, name)()
         assert algorithm.IsA("vtkPolyDataAlgorithm"), name

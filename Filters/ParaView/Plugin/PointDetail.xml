@@ -282,5 +282,37 @@
       <Hints><ShowInMenu category="PointDetail"/></Hints>
     </SourceProxy>
 
+    <SourceProxy name="BaseSurfaceStretch" class="vtkBaseSurfaceStretch" label="Base Surface Stretch">
+      <Documentation short_help="Move a handle on a base surface; the surrounding surface follows.">
+        Translates the lattice at the handle by Move (or drags it along a path, input 1), fading out
+        to Radius with a C1 profile.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The base surface lattice.</Documentation>
+      </InputProperty>
+      <InputProperty name="Path" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Hints><Optional/></Hints>
+        <Documentation>Optional path: points in order, the first where the handle starts.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="HandlePoint" command="SetHandlePoint" number_of_elements="3" default_values="0 0 0">
+        <Documentation>The handle (projected onto the surface).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Move" command="SetMove" number_of_elements="3" default_values="0 0 0">
+        <Documentation>How the handle moves (without a path).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1" default_values="1">
+        <Documentation>Radius of the region that follows.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Falloff" command="SetFalloff" number_of_elements="1" default_values="0.7">
+        <DoubleRangeDomain name="range" min="0.01" max="1"/>
+        <Documentation>Fraction of the radius over which the motion fades.</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="PointDetail"/></Hints>
+    </SourceProxy>
+
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -1,0 +1,92 @@
+#include "vtkBaseSurfaceStretch.h"
+
+#include "DetailExtraction.h"
+#include "HandleStretch.h"
+#include "vtkPointDetailData.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkBaseSurfaceStretch);
+
+vtkBaseSurfaceStretch::vtkBaseSurfaceStretch()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkBaseSurfaceStretch::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkBaseSurfaceStretch::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* latticeInput = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* pathInput = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  using namespace vtkPointDetailData;
+  std::string error;
+  pointdetail::BSplineLattice lattice;
+  pointdetail::Points3 path;
+  if (!ReadLattice(latticeInput, lattice, error) || (pathInput && !ReadPoints(pathInput, path, error)))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  const pointdetail::Vector3 handle(this->HandlePoint[0], this->HandlePoint[1], this->HandlePoint[2]);
+  pointdetail::StretchOptions options;
+  pointdetail::BSplineLattice stretched;
+  try
+  {
+    if (!handle.allFinite())
+    {
+      throw std::runtime_error("the handle point is not finite");
+    }
+    options.Handle = pointdetail::NearestParameter(lattice, handle);
+    const double distance = (lattice.Evaluate(options.Handle.x(), options.Handle.y()) - handle).norm();
+    if (distance > this->Radius)
+    {
+      vtkErrorMacro(<< "the handle is not on the patch: it is " << distance
+                    << " from the base surface, more than the stretch's radius " << this->Radius);
+      return 0;
+    }
+    options.Radius = this->Radius;
+    options.Falloff = this->Falloff;
+    stretched = path.empty()
+      ? pointdetail::StretchAtHandle(lattice, options, pointdetail::Vector3(this->Move[0], this->Move[1], this->Move[2]))
+      : pointdetail::StretchAlongPath(lattice, options, path);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  output->ShallowCopy(latticeInput);
+  UpdateLatticePoints(stretched, output);
+  vtkNew<vtkDoubleArray> uv;
+  uv->SetName("HandleUV");
+  uv->SetNumberOfComponents(2);
+  uv->InsertNextTuple2(options.Handle.x(), options.Handle.y());
+  output->GetFieldData()->AddArray(uv);
+  return 1;
+}
+
+void vtkBaseSurfaceStretch::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "HandlePoint: " << this->HandlePoint[0] << " " << this->HandlePoint[1] << " "
+     << this->HandlePoint[2] << "\n";
+  os << indent << "Move: " << this->Move[0] << " " << this->Move[1] << " " << this->Move[2] << "\n";
+  os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "Falloff: " << this->Falloff << "\n";
+}
