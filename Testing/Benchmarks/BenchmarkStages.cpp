@@ -3,6 +3,7 @@
 #include "DetailExtraction.h"
 #include "DetailMapping.h"
 #include "DirectFFD.h"
+#include "HandleStretch.h"
 #include "HandleTwist.h"
 #include "StrokeSculpt.h"
 #include "MeshlessParameterization.h"
@@ -239,8 +240,31 @@ void TwistAndMap(benchmark::State& state)
   Counters(state, updated);
 }
 
+// a handle dragged a little, then the remapping
+void StretchAndMap(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  DetailMapping mapping(f.Detail.UV, f.Detail.Detail, f.Detail.NormalCoefficients);
+  Points3 points, normals;
+  mapping.Map(f.Fit.Lattice, 1.0, points, &normals);
+  BSplineLattice current = f.Fit.Lattice;
+  StretchOptions options;
+  options.Handle = Vector2(0.5, 0.5);
+  options.Radius = 0.05;
+  std::size_t updated = 0;
+  for (auto _ : state)
+  {
+    const BSplineLattice edited = StretchAtHandle(current, options, Vector3(0, 0, 1e-4));
+    updated = mapping.Update(current, edited, 1.0, points, &normals);
+    current = edited;
+  }
+  state.counters["updated points"] = static_cast<double>(updated);
+  Counters(state, updated);
+}
+
 } // namespace
 
+BENCHMARK(StretchAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(TwistAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(SculptAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(DirectFFDAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
