@@ -1,11 +1,8 @@
 #include "vtkBaseSurfaceStretch.h"
 
-#include "DetailExtraction.h"
 #include "HandleStretch.h"
 #include "vtkPointDetailData.h"
 
-#include <vtkDoubleArray.h>
-#include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
@@ -43,23 +40,15 @@ int vtkBaseSurfaceStretch::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  const pointdetail::Vector3 handle(this->HandlePoint[0], this->HandlePoint[1], this->HandlePoint[2]);
   pointdetail::StretchOptions options;
+  if (!FindHandle(lattice, this->HandlePoint, this->Radius, options.Handle, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
   pointdetail::BSplineLattice stretched;
   try
   {
-    if (!handle.allFinite())
-    {
-      throw std::runtime_error("the handle point is not finite");
-    }
-    options.Handle = pointdetail::NearestParameter(lattice, handle);
-    const double distance = (lattice.Evaluate(options.Handle.x(), options.Handle.y()) - handle).norm();
-    if (distance > this->Radius)
-    {
-      vtkErrorMacro(<< "the handle is not on the patch: it is " << distance
-                    << " from the base surface, more than the stretch's radius " << this->Radius);
-      return 0;
-    }
     options.Radius = this->Radius;
     options.Falloff = this->Falloff;
     stretched = path.empty()
@@ -71,13 +60,7 @@ int vtkBaseSurfaceStretch::RequestData(
     vtkErrorMacro(<< e.what());
     return 0;
   }
-  output->ShallowCopy(latticeInput);
-  UpdateLatticePoints(stretched, output);
-  vtkNew<vtkDoubleArray> uv;
-  uv->SetName("HandleUV");
-  uv->SetNumberOfComponents(2);
-  uv->InsertNextTuple2(options.Handle.x(), options.Handle.y());
-  output->GetFieldData()->AddArray(uv);
+  WriteEditedLattice(latticeInput, stretched, options.Handle, output);
   return 1;
 }
 

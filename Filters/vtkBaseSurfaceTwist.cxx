@@ -1,11 +1,8 @@
 #include "vtkBaseSurfaceTwist.h"
 
-#include "DetailExtraction.h"
 #include "HandleTwist.h"
 #include "vtkPointDetailData.h"
 
-#include <vtkDoubleArray.h>
-#include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
@@ -34,24 +31,15 @@ int vtkBaseSurfaceTwist::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  const pointdetail::Vector3 handle(this->HandlePoint[0], this->HandlePoint[1], this->HandlePoint[2]);
-  if (!handle.allFinite())
+  pointdetail::TwistOptions options;
+  if (!FindHandle(lattice, this->HandlePoint, this->Radius, options.Handle, error))
   {
-    vtkErrorMacro(<< "the handle point is not finite");
+    vtkErrorMacro(<< error);
     return 0;
   }
   pointdetail::BSplineLattice twisted;
-  pointdetail::TwistOptions options;
   try
   {
-    options.Handle = pointdetail::NearestParameter(lattice, handle);
-    const double distance = (lattice.Evaluate(options.Handle.x(), options.Handle.y()) - handle).norm();
-    if (distance > this->Radius)
-    {
-      vtkErrorMacro(<< "the handle is not on the patch: it is " << distance
-                    << " from the base surface, more than the twist's radius " << this->Radius);
-      return 0;
-    }
     options.Angle = this->Angle * M_PI / 180.0;
     options.Radius = this->Radius;
     options.Falloff = this->Falloff;
@@ -63,13 +51,7 @@ int vtkBaseSurfaceTwist::RequestData(
     vtkErrorMacro(<< e.what());
     return 0;
   }
-  output->ShallowCopy(latticeInput);
-  UpdateLatticePoints(twisted, output);
-  vtkNew<vtkDoubleArray> uv;
-  uv->SetName("HandleUV");
-  uv->SetNumberOfComponents(2);
-  uv->InsertNextTuple2(options.Handle.x(), options.Handle.y());
-  output->GetFieldData()->AddArray(uv);
+  WriteEditedLattice(latticeInput, twisted, options.Handle, output);
   return 1;
 }
 

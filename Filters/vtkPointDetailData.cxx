@@ -1,5 +1,6 @@
 #include "vtkPointDetailData.h"
 
+#include "DetailExtraction.h"
 #include "Error.h"
 
 #include <vtkAlgorithm.h>
@@ -388,6 +389,38 @@ void WriteLattice(const pointdetail::BSplineLattice& lattice, vtkPolyData* outpu
 void UpdateLatticePoints(const pointdetail::BSplineLattice& lattice, vtkPolyData* output)
 {
   WritePoints(output, lattice.Points());
+}
+
+bool FindHandle(const pointdetail::BSplineLattice& lattice, const double handle[3], double radius,
+  pointdetail::Vector2& uv, std::string& error)
+{
+  const pointdetail::Vector3 p(handle[0], handle[1], handle[2]);
+  if (!p.allFinite())
+  {
+    error = "the handle point is not finite";
+    return false;
+  }
+  uv = pointdetail::NearestParameter(lattice, p);
+  const double distance = (lattice.Evaluate(uv.x(), uv.y()) - p).norm();
+  if (!(distance <= radius))
+  {
+    error = "the handle is not on the patch: it is " + std::to_string(distance) +
+      " from the base surface, more than the radius " + std::to_string(radius);
+    return false;
+  }
+  return true;
+}
+
+void WriteEditedLattice(vtkPolyData* input, const pointdetail::BSplineLattice& edited,
+  const pointdetail::Vector2& handle, vtkPolyData* output)
+{
+  output->ShallowCopy(input);
+  UpdateLatticePoints(edited, output);
+  vtkNew<vtkDoubleArray> uv;
+  uv->SetName("HandleUV");
+  uv->SetNumberOfComponents(2);
+  uv->InsertNextTuple2(handle.x(), handle.y());
+  output->GetFieldData()->AddArray(uv);
 }
 
 pointdetail::ProgressFunction MakeProgress(vtkAlgorithm* algorithm, double begin, double end)

@@ -78,6 +78,17 @@ void WriteLattice(const pointdetail::BSplineLattice& lattice, vtkPolyData* outpu
 /// Writes only the control points of `lattice` into an existing lattice polydata of its shape.
 void UpdateLatticePoints(const pointdetail::BSplineLattice& lattice, vtkPolyData* output);
 
+/// The parameter of the base surface point nearest to `handle` (an editing operator's handle);
+/// false with a message when the handle is not finite or lies farther than `radius` from the
+/// base surface (it is not on the patch).
+bool FindHandle(const pointdetail::BSplineLattice& lattice, const double handle[3], double radius,
+  pointdetail::Vector2& uv, std::string& error);
+
+/// The output of an operator that edits a lattice at a handle: `input` with the control points
+/// of `edited` and field data `HandleUV`.
+void WriteEditedLattice(vtkPolyData* input, const pointdetail::BSplineLattice& edited,
+  const pointdetail::Vector2& handle, vtkPolyData* output);
+
 /// A core progress function that forwards to the algorithm's progress events and stops the
 /// computation (by throwing pointdetail::Cancelled) when the algorithm's AbortExecute is set.
 pointdetail::ProgressFunction MakeProgress(vtkAlgorithm* algorithm, double begin = 0.0, double end = 1.0);
