@@ -140,126 +140,88 @@ void MapAll(benchmark::State& state)
   Counters(state, f.Patch.Points.size());
 }
 
-// an interactive edit: four neighbouring control points of the finest lattice move
-void MapAfterLocalEdit(benchmark::State& state)
+// An interactive editing loop: each iteration edits the lattice and remaps only the points the
+// edit moved. `edit` returns the edited copy of the current lattice.
+template <typename Edit>
+void EditAndMap(benchmark::State& state, Edit edit)
 {
   const Fixture& f = Get(state.range(0));
   DetailMapping mapping(f.Detail.UV, f.Detail.Detail, f.Detail.NormalCoefficients);
   Points3 points, normals;
   mapping.Map(f.Fit.Lattice, 1.0, points, &normals);
-  BSplineLattice edited = f.Fit.Lattice;
-  const int c = edited.SizeU() / 2;
+  BSplineLattice current = f.Fit.Lattice;
   std::size_t updated = 0;
-  double offset = 0.0;
   for (auto _ : state)
   {
-    const BSplineLattice previous = edited;
-    offset += 1e-3;
+    const BSplineLattice edited = edit(current);
+    updated = mapping.Update(current, edited, 1.0, points, &normals);
+    current = edited;
+  }
+  state.counters["updated points"] = static_cast<double>(updated);
+  Counters(state, updated);
+}
+
+// four neighbouring control points of the finest lattice move
+void MapAfterLocalEdit(benchmark::State& state)
+{
+  EditAndMap(state, [](const BSplineLattice& current) {
+    BSplineLattice edited = current;
+    const int c = edited.SizeU() / 2;
     for (int dj = 0; dj < 2; ++dj)
     {
       for (int di = 0; di < 2; ++di)
       {
-        edited(c + di, c + dj).z() += offset;
+        edited(c + di, c + dj).z() += 1e-3;
       }
     }
-    updated = mapping.Update(previous, edited, 1.0, points, &normals);
-  }
-  state.counters["updated points"] = static_cast<double>(updated);
-  Counters(state, updated);
+    return edited;
+  });
 }
 
-// an interactive direct FFD: three surface points dragged, then the points they carry remapped
+// direct FFD: three surface points dragged along their normals
 void DirectFFDAndMap(benchmark::State& state)
 {
-  const Fixture& f = Get(state.range(0));
-  DetailMapping mapping(f.Detail.UV, f.Detail.Detail, f.Detail.NormalCoefficients);
-  Points3 points, normals;
-  mapping.Map(f.Fit.Lattice, 1.0, points, &normals);
-  BSplineLattice current = f.Fit.Lattice;
-  std::size_t updated = 0;
-  double lift = 0.0;
-  for (auto _ : state)
-  {
-    lift += 1e-3;
+  EditAndMap(state, [](const BSplineLattice& current) {
     std::vector<SurfaceConstraint> constraints;
     for (const Vector2 uv : { Vector2(0.5, 0.5), Vector2(0.52, 0.5), Vector2(0.5, 0.53) })
     {
       const SurfaceSample s = current.Sample(uv.x(), uv.y());
-      constraints.push_back({ uv, s.Position + lift * s.Normal() });
+      constraints.push_back({ uv, s.Position + 1e-3 * s.Normal() });
     }
-    const BSplineLattice edited = ApplyDirectFFD(current, constraints);
-    updated = mapping.Update(current, edited, 1.0, points, &normals);
-    current = edited;
-  }
-  state.counters["updated points"] = static_cast<double>(updated);
-  Counters(state, updated);
+    return ApplyDirectFFD(current, constraints);
+  });
 }
 
-// a sculpting stroke across the middle at the level two halvings coarser, then the remapping
+// a sculpting stroke across the middle, two halvings coarser than the base lattice
 void SculptAndMap(benchmark::State& state)
 {
-  const Fixture& f = Get(state.range(0));
-  DetailMapping mapping(f.Detail.UV, f.Detail.Detail, f.Detail.NormalCoefficients);
-  Points3 points, normals;
-  mapping.Map(f.Fit.Lattice, 1.0, points, &normals);
-  BSplineLattice current = f.Fit.Lattice;
   StrokeOptions options;
   options.Coarsening = 2;
-  std::size_t updated = 0;
-  for (auto _ : state)
-  {
-    const BSplineLattice edited = SculptAlongStroke(current, { Vector2(0.4, 0.5), Vector2(0.6, 0.52) },
+  EditAndMap(state, [&](const BSplineLattice& current) {
+    return SculptAlongStroke(current, { Vector2(0.4, 0.5), Vector2(0.6, 0.52) },
       { Vector3(0, 0, 1e-3), Vector3(0, 0, 1e-3) }, options);
-    updated = mapping.Update(current, edited, 1.0, points, &normals);
-    current = edited;
-  }
-  state.counters["updated points"] = static_cast<double>(updated);
-  Counters(state, updated);
+  });
 }
 
-// a twist of a small region around the middle, then the remapping
+// a twist of a small region around the middle
 void TwistAndMap(benchmark::State& state)
 {
-  const Fixture& f = Get(state.range(0));
-  DetailMapping mapping(f.Detail.UV, f.Detail.Detail, f.Detail.NormalCoefficients);
-  Points3 points, normals;
-  mapping.Map(f.Fit.Lattice, 1.0, points, &normals);
-  BSplineLattice current = f.Fit.Lattice;
   TwistOptions options;
   options.Handle = Vector2(0.5, 0.5);
   options.Angle = 0.01;
   options.Radius = 0.05;
-  std::size_t updated = 0;
-  for (auto _ : state)
-  {
-    const BSplineLattice edited = TwistAroundHandle(current, options);
-    updated = mapping.Update(current, edited, 1.0, points, &normals);
-    current = edited;
-  }
-  state.counters["updated points"] = static_cast<double>(updated);
-  Counters(state, updated);
+  EditAndMap(state, [&](const BSplineLattice& current) { return TwistAroundHandle(current, options); });
 }
 
-// a handle dragged a little, then the remapping
+// a handle dragged a little
 void StretchAndMap(benchmark::State& state)
 {
-  const Fixture& f = Get(state.range(0));
-  DetailMapping mapping(f.Detail.UV, f.Detail.Detail, f.Detail.NormalCoefficients);
-  Points3 points, normals;
-  mapping.Map(f.Fit.Lattice, 1.0, points, &normals);
-  BSplineLattice current = f.Fit.Lattice;
   StretchOptions options;
   options.Handle = Vector2(0.5, 0.5);
   options.Radius = 0.05;
-  std::size_t updated = 0;
-  for (auto _ : state)
-  {
-    const BSplineLattice edited = StretchAtHandle(current, options, Vector3(0, 0, 1e-4));
-    updated = mapping.Update(current, edited, 1.0, points, &normals);
-    current = edited;
-  }
-  state.counters["updated points"] = static_cast<double>(updated);
-  Counters(state, updated);
+  EditAndMap(state, [&](const BSplineLattice& current) {
+    return StretchAtHandle(current, options, Vector3(0, 0, 1e-4));
+  });
 }
 
 } // namespace
