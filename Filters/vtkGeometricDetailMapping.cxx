@@ -5,12 +5,15 @@
 #include "vtkPointDetailData.h"
 
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
 // What an incremental update needs from the previous one: the inputs it came from (by
@@ -27,6 +30,9 @@ struct vtkGeometricDetailMapping::Cache
   pointdetail::Points3 Points;
   pointdetail::Points3 Normals;
   std::unique_ptr<pointdetail::DetailMapping> Mapping;
+  // the output arrays, kept so that an incremental update writes only the points it moved
+  vtkSmartPointer<vtkPoints> OutputPoints;
+  vtkSmartPointer<vtkDataArray> OutputNormals;
 };
 
 vtkStandardNewMacro(vtkGeometricDetailMapping);
@@ -93,6 +99,8 @@ int vtkGeometricDetailMapping::RequestData(
   Cache& cache = *this->Cached;
 
   std::size_t updated = 0;
+  std::vector<pointdetail::Index> moved;
+  bool incremental = false;
   try
   {
     if (!cache.Mapping)
@@ -100,11 +108,12 @@ int vtkGeometricDetailMapping::RequestData(
       cache.Mapping =
         std::make_unique<pointdetail::DetailMapping>(cache.UV, cache.Detail, cache.NormalCoefficients);
     }
-    const bool incremental = this->IncrementalUpdate && samePoints && cache.Scale == this->DetailScale &&
-      cache.Lattice.SameShape(lattice) && cache.Points.size() == cache.UV.size();
+    incremental = this->IncrementalUpdate && samePoints && cache.Scale == this->DetailScale &&
+      cache.Lattice.SameShape(lattice) && cache.Points.size() == cache.UV.size() && cache.OutputPoints;
     if (incremental)
     {
-      updated = cache.Mapping->Update(cache.Lattice, lattice, this->DetailScale, cache.Points, &cache.Normals);
+      updated = cache.Mapping->Update(
+        cache.Lattice, lattice, this->DetailScale, cache.Points, &cache.Normals, &moved);
     }
     else
     {
@@ -121,9 +130,30 @@ int vtkGeometricDetailMapping::RequestData(
     return 0;
   }
 
+  if (incremental)
+  {
+    // in place: copying a million points and normals per edit would cost more than the edit
+    double* points = vtkDoubleArray::SafeDownCast(cache.OutputPoints->GetData())->GetPointer(0);
+    float* normals = vtkFloatArray::SafeDownCast(cache.OutputNormals)->GetPointer(0);
+    for (pointdetail::Index i : moved)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        points[3 * i + c] = cache.Points[i][c];
+        normals[3 * i + c] = static_cast<float>(cache.Normals[i][c]);
+      }
+    }
+    cache.OutputPoints->Modified();
+    cache.OutputNormals->Modified();
+  }
+  else
+  {
+    cache.OutputPoints = MakePoints(cache.Points);
+    cache.OutputNormals = MakeFloatArray(NormalsName, cache.Normals);
+  }
   output->ShallowCopy(input);
-  WritePoints(output, cache.Points);
-  output->GetPointData()->SetNormals(MakeFloatArray(NormalsName, cache.Normals));
+  output->SetPoints(cache.OutputPoints);
+  output->GetPointData()->SetNormals(cache.OutputNormals);
   vtkNew<vtkIdTypeArray> count;
   count->SetName("UpdatedPointCount");
   count->InsertNextValue(static_cast<vtkIdType>(updated));

@@ -18,8 +18,9 @@
  *
  * Incremental update: an interactive edit moves a few control points. When only the lattice's
  * points changed since the last update (same shape, same input 0), only the points whose 4 x 4
- * support contains a moved control point are recomputed; the field data `UpdatedPointCount`
- * says how many were.
+ * support contains a moved control point are recomputed, and written in place into the output
+ * arrays of the previous update (which are kept); the field data `UpdatedPointCount` says how
+ * many were.
  *
  * Input port 0: vtkPolyData with point arrays `UV` (2 components) and `Detail` (3).
  * Input port 1: a base surface lattice.

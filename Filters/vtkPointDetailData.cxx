@@ -168,7 +168,12 @@ vtkSmartPointer<vtkDataArray> MakeFloatArray(const char* name, const pointdetail
 
 void WritePoints(vtkPointSet* output, const pointdetail::Points3& points)
 {
-  vtkNew<vtkPoints> result;
+  output->SetPoints(MakePoints(points));
+}
+
+vtkSmartPointer<vtkPoints> MakePoints(const pointdetail::Points3& points)
+{
+  auto result = vtkSmartPointer<vtkPoints>::New();
   result->SetDataTypeToDouble();
   result->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
   auto* data = vtkDoubleArray::SafeDownCast(result->GetData());
@@ -179,7 +184,7 @@ void WritePoints(vtkPointSet* output, const pointdetail::Points3& points)
     raw[3 * i + 1] = points[i].y();
     raw[3 * i + 2] = points[i].z();
   }
-  output->SetPoints(result);
+  return result;
 }
 
 bool ReadMask(vtkDataSetAttributes* data, const char* name, vtkIdType count, std::vector<char>& mask,

@@ -17,6 +17,7 @@ class vtkAlgorithm;
 class vtkDataArray;
 class vtkDataSetAttributes;
 class vtkPointSet;
+class vtkPoints;
 class vtkPolyData;
 
 namespace vtkPointDetailData
@@ -52,6 +53,9 @@ bool ReadNormals(vtkPointSet* input, pointdetail::Points3& normals, std::string&
 vtkSmartPointer<vtkDataArray> MakeArray(const char* name, const pointdetail::Points2& values);
 vtkSmartPointer<vtkDataArray> MakeArray(const char* name, const pointdetail::Points3& values);
 vtkSmartPointer<vtkDataArray> MakeFloatArray(const char* name, const pointdetail::Points3& values);
+
+/// `points` as vtkPoints (double precision).
+vtkSmartPointer<vtkPoints> MakePoints(const pointdetail::Points3& points);
 
 /// Replaces the points of `output` by `points` (double precision).
 void WritePoints(vtkPointSet* output, const pointdetail::Points3& points);

@@ -107,7 +107,7 @@ void DetailMapping::BuildBuckets(const BSplineLattice& lattice)
 }
 
 std::size_t DetailMapping::Update(const BSplineLattice& previous, const BSplineLattice& current,
-  double scale, Points3& points, Points3* normals)
+  double scale, Points3& points, Points3* normals, std::vector<Index>* updatedPoints)
 {
   if (!previous.SameShape(current))
   {
@@ -121,11 +121,12 @@ std::size_t DetailMapping::Update(const BSplineLattice& previous, const BSplineL
       changed.push_back(static_cast<int>(c));
     }
   }
-  return this->UpdateControlPoints(current, changed, scale, points, normals);
+  return this->UpdateControlPoints(current, changed, scale, points, normals, updatedPoints);
 }
 
 std::size_t DetailMapping::UpdateControlPoints(const BSplineLattice& current,
-  const std::vector<int>& changed, double scale, Points3& points, Points3* normals)
+  const std::vector<int>& changed, double scale, Points3& points, Points3* normals,
+  std::vector<Index>* updatedPoints)
 {
   if (!current.IsValid())
   {
@@ -162,9 +163,18 @@ std::size_t DetailMapping::UpdateControlPoints(const BSplineLattice& current,
     }
   }
   std::size_t updated = 0;
+  if (updatedPoints)
+  {
+    updatedPoints->clear();
+  }
   for (Index k : spans)
   {
     updated += static_cast<std::size_t>(this->BucketOffsets[k + 1] - this->BucketOffsets[k]);
+    if (updatedPoints)
+    {
+      updatedPoints->insert(updatedPoints->end(), this->BucketPoints.begin() + this->BucketOffsets[k],
+        this->BucketPoints.begin() + this->BucketOffsets[k + 1]);
+    }
   }
   ParallelFor(0, spans.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t s = begin; s < end; ++s)

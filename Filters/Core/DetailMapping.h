@@ -24,13 +24,14 @@ public:
   void Map(const BSplineLattice& lattice, double scale, Points3& points, Points3* normals) const;
 
   /// Re-maps only the points carried by control points that differ between `previous` and
-  /// `current` (same lattice shape required); returns how many points were updated.
+  /// `current` (same lattice shape required); returns how many points were updated, and lists
+  /// them in `updatedPoints` when given (so a caller can copy just those on).
   std::size_t Update(const BSplineLattice& previous, const BSplineLattice& current, double scale,
-    Points3& points, Points3* normals);
+    Points3& points, Points3* normals, std::vector<Index>* updatedPoints = nullptr);
 
   /// Re-maps the points carried by the given control points (storage indices).
   std::size_t UpdateControlPoints(const BSplineLattice& current, const std::vector<int>& changed,
-    double scale, Points3& points, Points3* normals);
+    double scale, Points3& points, Points3* normals, std::vector<Index>* updatedPoints = nullptr);
 
 private:
   void MapOne(const BSplineLattice& lattice, std::size_t i, double scale, Points3& points,
