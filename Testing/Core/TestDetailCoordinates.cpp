@@ -159,3 +159,19 @@ TEST(DetailCoordinates, IncrementalUpdateEqualsFullMapping)
     EXPECT_EQ(normals[i], fullNormals[i]);
   }
 }
+
+TEST(DetailCoordinates, DetailScaleScalesTheOffsetFromTheBase)
+{
+  const auto patch = synthetic::MakeBumpyGrid(30, Bumps);
+  const auto fit = Fit(patch, 2);
+  const auto detail = ExtractDetail(fit.Lattice, patch.UV, patch.Points, {}, {});
+  DetailMapping mapping(detail.UV, detail.Detail, detail.NormalCoefficients);
+  Points3 twice, base;
+  mapping.Map(fit.Lattice, 2.0, twice, nullptr);
+  mapping.Map(fit.Lattice, 0.0, base, nullptr);
+  for (std::size_t i = 0; i < twice.size(); ++i)
+  {
+    EXPECT_LT((base[i] - fit.Lattice.Evaluate(detail.UV[i].x(), detail.UV[i].y())).norm(), 1e-14);
+    EXPECT_LT(((twice[i] - base[i]) - 2.0 * (patch.Points[i] - base[i])).norm(), 1e-12);
+  }
+}

@@ -166,6 +166,23 @@ TEST(GeometricDetailBlendFilter, TakesTheSourceInsideAndTheTargetOutside)
   }
   // the source's big bump arrived: its detail top is most of its 0.05 height
   EXPECT_GT(topInside, 0.03);
+
+  // SourceDetailScale scales what is blended in, nothing else
+  blend->SetSourceDetailScale(2.0);
+  blend->Update();
+  const Points3 doubled = GetVectors(blend->GetOutput(), "Detail");
+  for (std::size_t i = 0; i < doubled.size(); ++i)
+  {
+    const double r = (target.UV[i] - Vector2(0.5, 0.5)).norm();
+    if (r < 0.25)
+    {
+      EXPECT_LT((doubled[i] - 2.0 * blended[i]).norm(), 1e-12);
+    }
+    if (r > 0.4)
+    {
+      EXPECT_EQ(doubled[i], blended[i]);
+    }
+  }
 }
 
 TEST(GeometricDetailBlendFilter, BadRegionsFailWithAClearError)
