@@ -208,7 +208,8 @@ pid_t ChildNamed(pid_t parent, const std::string& name)
 ::testing::AssertionResult XvfbStopsWithItsProcess(bool killed)
 {
   int channel[2];
-  if (pipe(channel) != 0)
+  int goAhead[2]; // the child exits only once the parent has found its Xvfb
+  if (pipe(channel) != 0 || pipe(goAhead) != 0)
   {
     return ::testing::AssertionFailure() << "pipe failed";
   }
@@ -216,6 +217,7 @@ pid_t ChildNamed(pid_t parent, const std::string& name)
   if (child == 0)
   {
     close(channel[0]);
+    close(goAhead[1]);
     unsetenv("DISPLAY");
     std::string error;
     const bool ok = render::EnsureDisplay(error);
@@ -226,9 +228,12 @@ pid_t ChildNamed(pid_t parent, const std::string& name)
     {
       pause(); // until the parent kills us: no atexit handler runs
     }
+    char unused;
+    (void)!read(goAhead[0], &unused, 1); // returns at EOF, when the parent closes its end
     std::exit(ok ? 0 : 1);
   }
   close(channel[1]);
+  close(goAhead[0]);
   std::string display;
   char buffer[256];
   ssize_t n;
@@ -240,6 +245,7 @@ pid_t ChildNamed(pid_t parent, const std::string& name)
   close(channel[0]);
   if (display.empty() || display[0] != ':')
   {
+    close(goAhead[1]);
     kill(child, SIGKILL);
     waitpid(child, nullptr, 0);
     return ::testing::AssertionFailure() << "the child could not start Xvfb: " << display;
@@ -249,10 +255,12 @@ pid_t ChildNamed(pid_t parent, const std::string& name)
   const pid_t server = ChildNamed(child, "Xvfb");
   if (server == 0)
   {
+    close(goAhead[1]);
     kill(child, SIGKILL);
     waitpid(child, nullptr, 0);
     return ::testing::AssertionFailure() << "the child's Xvfb on " << display << " is not its child process";
   }
+  close(goAhead[1]); // lets a child that exits by itself go on
   if (killed)
   {
     if (!Reachable(display))
