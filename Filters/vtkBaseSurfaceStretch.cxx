@@ -1,12 +1,15 @@
 #include "vtkBaseSurfaceStretch.h"
 
 #include "HandleStretch.h"
+#include "HierarchicalEdit.h"
 #include "vtkPointDetailData.h"
 
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
+
+#include <cmath>
 
 vtkStandardNewMacro(vtkBaseSurfaceStretch);
 
@@ -51,6 +54,10 @@ int vtkBaseSurfaceStretch::RequestData(
   {
     options.Radius = this->Radius;
     options.Falloff = this->Falloff;
+    const double band = this->Falloff * this->Radius; // invalid values are reported below
+    options.Coarsening = this->Level >= 0 ? this->Level
+      : band > 0.0 && std::isfinite(band) ? pointdetail::CoarseningForWidth(lattice, band)
+                                          : 0;
     stretched = path.empty()
       ? pointdetail::StretchAtHandle(lattice, options, pointdetail::Vector3(this->Move[0], this->Move[1], this->Move[2]))
       : pointdetail::StretchAlongPath(lattice, options, path);
@@ -60,7 +67,7 @@ int vtkBaseSurfaceStretch::RequestData(
     vtkErrorMacro(<< e.what());
     return 0;
   }
-  WriteEditedLattice(latticeInput, stretched, options.Handle, output);
+  WriteEditedLattice(latticeInput, stretched, options.Handle, options.Coarsening, output);
   return 1;
 }
 
@@ -72,4 +79,5 @@ void vtkBaseSurfaceStretch::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Move: " << this->Move[0] << " " << this->Move[1] << " " << this->Move[2] << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "Falloff: " << this->Falloff << "\n";
+  os << indent << "Level: " << this->Level << "\n";
 }

@@ -9,7 +9,8 @@
  * vtkGeometricDetailMapping.
  *
  * Input port 0: a base surface lattice. Input port 1 (optional): the path.
- * Output: the stretched lattice (same shape), field data `HandleUV`.
+ * Output: the stretched lattice (same shape), field data `HandleUV` and `EditLevel` (the level
+ * used). Nothing beyond Radius plus two spans of that level moves.
  *
  * @sa vtkBaseSurfaceTwist vtkGeometricDetailMapping
  */
@@ -60,6 +61,17 @@ public:
   vtkGetMacro(Falloff, double);
   ///@}
 
+  ///@{
+  /**
+   * Halvings of the base lattice the edit is made on (hierarchical editing, Forsey & Bartels):
+   * a coarser level moves a wide region smoothly, level 0 the base lattice's own control
+   * points. -1 (the default) chooses the level whose spacing matches the falloff band
+   * (Falloff x Radius), as vtkBaseSurfaceSculpt does for a stroke's width.
+   */
+  vtkSetClampMacro(Level, int, -1, 16);
+  vtkGetMacro(Level, int);
+  ///@}
+
 protected:
   vtkBaseSurfaceStretch();
   ~vtkBaseSurfaceStretch() override = default;
@@ -71,6 +83,7 @@ protected:
   double Move[3] = { 0.0, 0.0, 0.0 };
   double Radius = 1.0;
   double Falloff = 0.7;
+  int Level = -1;
 
 private:
   vtkBaseSurfaceStretch(const vtkBaseSurfaceStretch&) = delete;

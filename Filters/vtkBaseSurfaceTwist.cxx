@@ -1,6 +1,7 @@
 #include "vtkBaseSurfaceTwist.h"
 
 #include "HandleTwist.h"
+#include "HierarchicalEdit.h"
 #include "vtkPointDetailData.h"
 
 #include <vtkInformation.h>
@@ -43,6 +44,10 @@ int vtkBaseSurfaceTwist::RequestData(
     options.Angle = this->Angle * M_PI / 180.0;
     options.Radius = this->Radius;
     options.Falloff = this->Falloff;
+    const double band = this->Falloff * this->Radius; // invalid values are reported below
+    options.Coarsening = this->Level >= 0 ? this->Level
+      : band > 0.0 && std::isfinite(band) ? pointdetail::CoarseningForWidth(lattice, band)
+                                          : 0;
     options.Axis = pointdetail::Vector3(this->Axis[0], this->Axis[1], this->Axis[2]);
     twisted = pointdetail::TwistAroundHandle(lattice, options);
   }
@@ -51,7 +56,7 @@ int vtkBaseSurfaceTwist::RequestData(
     vtkErrorMacro(<< e.what());
     return 0;
   }
-  WriteEditedLattice(latticeInput, twisted, options.Handle, output);
+  WriteEditedLattice(latticeInput, twisted, options.Handle, options.Coarsening, output);
   return 1;
 }
 
@@ -63,5 +68,6 @@ void vtkBaseSurfaceTwist::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Angle: " << this->Angle << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "Falloff: " << this->Falloff << "\n";
+  os << indent << "Level: " << this->Level << "\n";
   os << indent << "Axis: " << this->Axis[0] << " " << this->Axis[1] << " " << this->Axis[2] << "\n";
 }

@@ -10,7 +10,8 @@
  *
  * Input: a base surface lattice. The handle is HandlePoint, projected onto the base surface
  * (the nearest surface point is the handle); it must lie on the patch.
- * Output: the twisted lattice (same shape), field data `HandleUV`.
+ * Output: the twisted lattice (same shape), field data `HandleUV` and `EditLevel` (the level
+ * used). Nothing beyond Radius plus two spans of that level moves.
  *
  * @sa vtkBaseSurfaceSculpt vtkBaseSurfaceDirectFFD vtkGeometricDetailMapping
  */
@@ -63,6 +64,17 @@ public:
   vtkGetVector3Macro(Axis, double);
   ///@}
 
+  ///@{
+  /**
+   * Halvings of the base lattice the edit is made on (hierarchical editing, Forsey & Bartels):
+   * a coarser level moves a wide region smoothly, level 0 the base lattice's own control
+   * points. -1 (the default) chooses the level whose spacing matches the falloff band
+   * (Falloff x Radius), as vtkBaseSurfaceSculpt does for a stroke's width.
+   */
+  vtkSetClampMacro(Level, int, -1, 16);
+  vtkGetMacro(Level, int);
+  ///@}
+
 protected:
   vtkBaseSurfaceTwist() = default;
   ~vtkBaseSurfaceTwist() override = default;
@@ -74,6 +86,7 @@ protected:
   double Angle = 0.0;
   double Radius = 1.0;
   double Falloff = 0.7;
+  int Level = -1;
   double Axis[3] = { 0.0, 0.0, 0.0 };
 
 private:

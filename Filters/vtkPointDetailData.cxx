@@ -417,7 +417,7 @@ bool FindHandle(const pointdetail::BSplineLattice& lattice, const double handle[
 }
 
 void WriteEditedLattice(vtkPolyData* input, const pointdetail::BSplineLattice& edited,
-  const pointdetail::Vector2& handle, vtkPolyData* output)
+  const pointdetail::Vector2& handle, int level, vtkPolyData* output)
 {
   output->ShallowCopy(input);
   UpdateLatticePoints(edited, output);
@@ -426,6 +426,10 @@ void WriteEditedLattice(vtkPolyData* input, const pointdetail::BSplineLattice& e
   uv->SetNumberOfComponents(2);
   uv->InsertNextTuple2(handle.x(), handle.y());
   output->GetFieldData()->AddArray(uv);
+  vtkNew<vtkIntArray> used;
+  used->SetName("EditLevel");
+  used->InsertNextValue(level);
+  output->GetFieldData()->AddArray(used);
 }
 
 pointdetail::ProgressFunction MakeProgress(vtkAlgorithm* algorithm, double begin, double end)

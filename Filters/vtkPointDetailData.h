@@ -89,9 +89,9 @@ bool FindHandle(const pointdetail::BSplineLattice& lattice, const double handle[
   pointdetail::Vector2& uv, std::string& error);
 
 /// The output of an operator that edits a lattice at a handle: `input` with the control points
-/// of `edited` and field data `HandleUV`.
+/// of `edited` and field data `HandleUV` and `EditLevel` (the coarsening the edit was made at).
 void WriteEditedLattice(vtkPolyData* input, const pointdetail::BSplineLattice& edited,
-  const pointdetail::Vector2& handle, vtkPolyData* output);
+  const pointdetail::Vector2& handle, int level, vtkPolyData* output);
 
 /// A core progress function that forwards to the algorithm's progress events and stops the
 /// computation (by throwing pointdetail::Cancelled) when the algorithm's AbortExecute is set.

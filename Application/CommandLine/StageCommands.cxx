@@ -230,7 +230,7 @@ int RunSculpt(const Arguments& arguments)
 int RunTwist(const Arguments& arguments)
 {
   const CommandLineArguments args(
-    arguments, { "lattice", "output", "handle", "angle", "radius", "falloff", "axis" }, { "quiet" });
+    arguments, { "lattice", "output", "handle", "angle", "radius", "falloff", "axis", "level" }, { "quiet" });
   const auto lattice = ReadInput(args.Required("lattice"));
   const std::string output = args.Required("output");
   vtkNew<vtkBaseSurfaceTwist> twist;
@@ -240,6 +240,7 @@ int RunTwist(const Arguments& arguments)
   twist->SetAngle(args.Number("angle", 0.0));
   twist->SetRadius(args.Number("radius", twist->GetRadius()));
   twist->SetFalloff(args.Number("falloff", twist->GetFalloff()));
+  twist->SetLevel(args.Integer("level", twist->GetLevel()));
   if (args.Has("axis"))
   {
     const auto axis = args.Numbers("axis", 3);
@@ -254,7 +255,7 @@ int RunTwist(const Arguments& arguments)
 int RunStretch(const Arguments& arguments)
 {
   const CommandLineArguments args(
-    arguments, { "lattice", "output", "handle", "move", "path", "radius", "falloff" }, { "quiet" });
+    arguments, { "lattice", "output", "handle", "move", "path", "radius", "falloff", "level" }, { "quiet" });
   const auto lattice = ReadInput(args.Required("lattice"));
   const std::string output = args.Required("output");
   vtkNew<vtkBaseSurfaceStretch> stretch;
@@ -272,6 +273,7 @@ int RunStretch(const Arguments& arguments)
   }
   stretch->SetRadius(args.Number("radius", stretch->GetRadius()));
   stretch->SetFalloff(args.Number("falloff", stretch->GetFalloff()));
+  stretch->SetLevel(args.Integer("level", stretch->GetLevel()));
   StageReporter reporter(args.Has("quiet"));
   RunStage(reporter, "stretch", stretch, lattice);
   WriteOutput(stretch->GetOutput(), output);
@@ -342,11 +344,13 @@ const std::vector<Command>& AllCommands()
       RunSculpt },
     { "twist", "twist the base surface around a handle point",
       "  --lattice FILE  --output FILE  --handle X,Y,Z\n"
-      "  --angle DEGREES  --radius R  [--falloff F (default 0.7)]  [--axis X,Y,Z (default: the normal)]\n",
+      "  --angle DEGREES  --radius R  [--falloff F (default 0.7)]  [--axis X,Y,Z (default: the normal)]\n"
+      "  --level L        halvings of the lattice to act on (default -1: from the falloff band)\n",
       RunTwist },
     { "stretch", "move a handle on the base surface, by a vector or along a path",
       "  --lattice FILE  --output FILE  --handle X,Y,Z\n"
-      "  --move DX,DY,DZ | --path FILE (points in order)  --radius R  [--falloff F (default 0.7)]\n",
+      "  --move DX,DY,DZ | --path FILE (points in order)  --radius R  [--falloff F (default 0.7)]\n"
+      "  --level L        halvings of the lattice to act on (default -1: from the falloff band)\n",
       RunStretch },
   };
   return commands;

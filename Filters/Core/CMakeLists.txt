@@ -16,6 +16,7 @@ add_library(PointDetailCore SHARED
   GeodesicPatchSelection.cpp
   HandleStretch.cpp
   HandleTwist.cpp
+  HierarchicalEdit.cpp
   LocalDelaunayGraph.cpp
   MeshlessParameterization.cpp
   MultilevelBSplineFit.cpp

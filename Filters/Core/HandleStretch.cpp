@@ -2,6 +2,7 @@
 
 #include "BlendingFunction.h"
 #include "Error.h"
+#include "HierarchicalEdit.h"
 
 #include <cmath>
 
@@ -33,17 +34,27 @@ void Check(const BSplineLattice& lattice, const StretchOptions& options)
 }
 
 // one step, the falloff measured from `centre`
-void Translate(BSplineLattice& lattice, const StretchOptions& options, const Vector3& centre, const Vector3& move)
+BSplineLattice Translate(const BSplineLattice& lattice, const StretchOptions& options, const Vector3& centre, const Vector3& move)
 {
   const double inner = (1.0 - options.Falloff) * options.Radius;
-  for (auto& c : lattice.Points())
+  auto follow = [&](const Vector3& x) -> Vector3 {
+    const double weight = 1.0 - SmoothStep(((x - centre).norm() - inner) / (options.Falloff * options.Radius));
+    return weight > 0.0 ? Vector3(weight * move) : Vector3::Zero();
+  };
+  BSplineLattice result = EditAtLevel(lattice, options.Coarsening, follow);
+  // on a coarse level the blur of the B-splines leaves the handle short of the full move: scale
+  // the change so that the handle moves exactly as asked
+  const Vector3 got = result.Evaluate(options.Handle.x(), options.Handle.y()) -
+    lattice.Evaluate(options.Handle.x(), options.Handle.y());
+  if (options.Coarsening > 0 && got.squaredNorm() > 0.0)
   {
-    const double weight = 1.0 - SmoothStep(((c - centre).norm() - inner) / (options.Falloff * options.Radius));
-    if (weight > 0.0)
+    const double scale = move.dot(got) / got.squaredNorm();
+    for (std::size_t c = 0; c < result.Size(); ++c)
     {
-      c += weight * move;
+      result.Points()[c] = lattice.Points()[c] + scale * (result.Points()[c] - lattice.Points()[c]);
     }
   }
+  return result;
 }
 } // namespace
 
@@ -54,9 +65,7 @@ BSplineLattice StretchAtHandle(const BSplineLattice& lattice, const StretchOptio
   {
     throw Error("the stretch vector is not finite");
   }
-  BSplineLattice result = lattice;
-  Translate(result, options, lattice.Evaluate(options.Handle.x(), options.Handle.y()), move);
-  return result;
+  return Translate(lattice, options, lattice.Evaluate(options.Handle.x(), options.Handle.y()), move);
 }
 
 BSplineLattice StretchAlongPath(const BSplineLattice& lattice, const StretchOptions& options, const Points3& path)
@@ -75,7 +84,7 @@ BSplineLattice StretchAlongPath(const BSplineLattice& lattice, const StretchOpti
       throw Error("the stretch path has a NaN or infinite point");
     }
     const Vector3 here = result.Evaluate(options.Handle.x(), options.Handle.y());
-    Translate(result, options, here, path[k] - path[k - 1]);
+    result = Translate(result, options, here, path[k] - path[k - 1]);
   }
   return result;
 }

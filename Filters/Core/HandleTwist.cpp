@@ -2,6 +2,7 @@
 
 #include "BlendingFunction.h"
 #include "Error.h"
+#include "HierarchicalEdit.h"
 
 #include <Eigen/Geometry>
 
@@ -37,18 +38,16 @@ BSplineLattice TwistAroundHandle(const BSplineLattice& lattice, const TwistOptio
     throw Error("the twist axis is undefined (the surface has no normal at the handle)");
   }
   axis.normalize();
-  BSplineLattice result = lattice;
-  for (auto& c : result.Points())
-  {
-    const double r = (c - at.Position).norm();
-    const double inner = (1.0 - options.Falloff) * options.Radius;
-    const double weight = 1.0 - SmoothStep((r - inner) / (options.Falloff * options.Radius));
-    if (weight > 0.0)
+  const double inner = (1.0 - options.Falloff) * options.Radius;
+  auto turn = [&](const Vector3& x) -> Vector3 {
+    const double weight = 1.0 - SmoothStep(((x - at.Position).norm() - inner) / (options.Falloff * options.Radius));
+    if (!(weight > 0.0))
     {
-      c = at.Position + Eigen::AngleAxisd(weight * options.Angle, axis) * (c - at.Position);
+      return Vector3::Zero();
     }
-  }
-  return result;
+    return at.Position + Eigen::AngleAxisd(weight * options.Angle, axis) * (x - at.Position) - x;
+  };
+  return EditAtLevel(lattice, options.Coarsening, turn);
 }
 
 } // namespace pointdetail

@@ -2,6 +2,7 @@
 
 #include "BlendingFunction.h"
 #include "Error.h"
+#include "HierarchicalEdit.h"
 
 #include <algorithm>
 #include <cmath>
@@ -28,7 +29,7 @@ BSplineLattice SculptAlongStroke(const BSplineLattice& lattice, const Points2& s
   }
   const int coarsening = std::max(0, options.Coarsening);
   const int factor = 1 << coarsening;
-  if (lattice.SpansU() % factor != 0 || lattice.SpansV() % factor != 0)
+  if (coarsening > MaximumCoarsening(lattice))
   {
     throw Error("the lattice's " + std::to_string(lattice.SpansU()) + " x " + std::to_string(lattice.SpansV()) +
       " spans cannot be coarsened " + std::to_string(coarsening) + " times");
@@ -96,44 +97,6 @@ BSplineLattice SculptAlongStroke(const BSplineLattice& lattice, const Points2& s
     result.Points()[c] += scale * change.Points()[c];
   }
   return result;
-}
-
-int CoarseningForWidth(const BSplineLattice& lattice, double width)
-{
-  if (!(width > 0.0) || !std::isfinite(width))
-  {
-    throw Error("the stroke width must be positive");
-  }
-  // the size of one span on the surface, averaged over a grid of samples
-  double sum = 0.0;
-  int count = 0;
-  const auto& b = lattice.Bounds();
-  for (int j = 0; j < 8; ++j)
-  {
-    for (int i = 0; i < 8; ++i)
-    {
-      const SurfaceSample s = lattice.Sample(b[0] + (i + 0.5) / 8 * (b[1] - b[0]), b[2] + (j + 0.5) / 8 * (b[3] - b[2]));
-      sum += 0.5 * (s.Du.norm() * lattice.SpanWidthU() + s.Dv.norm() * lattice.SpanWidthV());
-      ++count;
-    }
-  }
-  const double span = sum / count;
-  int best = 0;
-  double bestError = 1e300;
-  for (int c = 0; (lattice.SpansU() % (1 << c)) == 0 && (lattice.SpansV() % (1 << c)) == 0; ++c)
-  {
-    const double error = std::abs(std::log(4.0 * span * (1 << c) / width));
-    if (error < bestError)
-    {
-      bestError = error;
-      best = c;
-    }
-    if ((1 << c) >= std::min(lattice.SpansU(), lattice.SpansV()))
-    {
-      break;
-    }
-  }
-  return best;
 }
 
 } // namespace pointdetail

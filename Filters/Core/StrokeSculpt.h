@@ -10,6 +10,7 @@
 #pragma once
 
 #include "BSplineLattice.h"
+#include "HierarchicalEdit.h" // CoarseningForWidth
 #include "Types.h"
 
 namespace pointdetail
@@ -24,9 +25,5 @@ struct StrokeOptions
 /// `strokeUV` (at least 2 vertices, inside the domain) with one displacement vector per vertex.
 BSplineLattice SculptAlongStroke(const BSplineLattice& lattice, const Points2& strokeUV,
   const Points3& displacement, const StrokeOptions& options);
-
-/// The coarsening whose lattice spacing best matches a stroke of `width` (in the surface's
-/// units) on `lattice`: a change on a lattice of span h is about 4 h wide.
-int CoarseningForWidth(const BSplineLattice& lattice, double width);
 
 } // namespace pointdetail

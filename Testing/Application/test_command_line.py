@@ -44,21 +44,52 @@ def test_main_job_writes_results_renderings_and_timings(tmp_path):
     assert moved.max() > 0
 
 
-def test_stages_chain_on_files_and_round_trip(tmp_path):
+def detail_of_spot(tmp_path, levels):
+    """select, parameterize, fit and extract on spot.obj: patch.vtp, lattice.vtp, detail.vtp"""
     model = os.path.join(DATA, "spot.obj")
     run("select", "--input", model, "--output", str(tmp_path / "patch.vtp"),
         "--seed", "0,0,0", "--radius", "0.4", "--quiet")
     run("parameterize", "--input", str(tmp_path / "patch.vtp"), "--output", str(tmp_path / "uv.vtp"), "--quiet")
     run("fit", "--input", str(tmp_path / "uv.vtp"), "--lattice", str(tmp_path / "lattice.vtp"),
-        "--levels", "3", "--quiet")
+        "--levels", str(levels), "--quiet")
     run("extract", "--input", str(tmp_path / "uv.vtp"), "--lattice", str(tmp_path / "lattice.vtp"),
         "--output", str(tmp_path / "detail.vtp"), "--quiet")
+
+
+def test_stages_chain_on_files_and_round_trip(tmp_path):
+    detail_of_spot(tmp_path, 3)
     run("map", "--input", str(tmp_path / "detail.vtp"), "--lattice", str(tmp_path / "lattice.vtp"),
         "--output", str(tmp_path / "mapped.vtp"), "--quiet")
     patch = points(read(tmp_path / "patch.vtp"))
     mapped = points(read(tmp_path / "mapped.vtp"))
     diagonal = np.linalg.norm(patch.max(axis=0) - patch.min(axis=0))
     assert np.abs(mapped - patch).max() < 1e-9 * diagonal
+
+
+def test_editing_commands_chain_and_the_detail_follows(tmp_path):
+    detail_of_spot(tmp_path, 4)
+    patch = points(read(tmp_path / "patch.vtp"))
+    diagonal = np.linalg.norm(patch.max(axis=0) - patch.min(axis=0))
+    centre = patch[np.argmin(np.linalg.norm(patch - patch.mean(axis=0), axis=1))]
+    handle = ",".join(str(x) for x in centre)
+    radius = str(0.15 * diagonal)
+    run("twist", "--lattice", str(tmp_path / "lattice.vtp"), "--output", str(tmp_path / "twisted.vtp"),
+        "--handle", handle, "--angle", "30", "--radius", radius, "--level", "1", "--quiet")
+    twisted = read(tmp_path / "twisted.vtp")
+    assert twisted.GetFieldData().GetArray("EditLevel").GetValue(0) == 1
+    run("stretch", "--lattice", str(tmp_path / "twisted.vtp"), "--output", str(tmp_path / "stretched.vtp"),
+        "--handle", handle, "--move", "0,0,%g" % (0.05 * diagonal), "--radius", radius, "--quiet")
+    stroke = tmp_path / "stroke.xyz"
+    far = patch[np.argmax(np.linalg.norm(patch - centre, axis=1))]
+    stroke.write_text("".join("%r %r %r\n" % tuple(centre + t * (far - centre)) for t in (0.1, 0.25, 0.4)))
+    run("sculpt", "--lattice", str(tmp_path / "stretched.vtp"), "--stroke", str(stroke),
+        "--output", str(tmp_path / "sculpted.vtp"), "--strength", str(0.02 * diagonal),
+        "--width", str(0.1 * diagonal), "--quiet")
+    run("map", "--input", str(tmp_path / "detail.vtp"), "--lattice", str(tmp_path / "sculpted.vtp"),
+        "--output", str(tmp_path / "edited.vtp"), "--quiet")
+    moved = np.linalg.norm(points(read(tmp_path / "edited.vtp")) - patch, axis=1)
+    assert moved.max() > 0.03 * diagonal  # the stretch alone lifts the handle by 0.05
+    assert (moved < 1e-9 * diagonal).sum() > 0.1 * len(moved)  # outside every region nothing moves
 
 
 def test_bad_input_gives_a_message_and_an_exit_code(tmp_path):

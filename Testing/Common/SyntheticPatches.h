@@ -1,6 +1,7 @@
 // PointDetail tests: synthetic patches with known geometry, shared by tests and benchmarks.
 #pragma once
 
+#include "BSplineLattice.h"
 #include "Types.h"
 
 #include <cmath>
@@ -24,6 +25,28 @@ struct Bump
     return r2 < 1.0 ? this->Height * std::pow(1.0 - r2, 3) : 0.0;
   }
 };
+
+/// A lattice of spans x spans over [0,1]^2 whose control point over (x, y) is (x, y, z(x, y)):
+/// the plane z = 0 by default, reproduced exactly (an affine map is).
+template <typename Height>
+BSplineLattice GraphLattice(int spans, Height z)
+{
+  BSplineLattice lattice(spans, spans, { 0.0, 1.0, 0.0, 1.0 });
+  for (int j = 0; j < lattice.SizeV(); ++j)
+  {
+    for (int i = 0; i < lattice.SizeU(); ++i)
+    {
+      const double x = (i - 1.0) / spans, y = (j - 1.0) / spans;
+      lattice(i, j) = Vector3(x, y, z(x, y));
+    }
+  }
+  return lattice;
+}
+
+inline BSplineLattice PlaneLattice(int spans)
+{
+  return GraphLattice(spans, [](double, double) { return 0.0; });
+}
 
 /// A square grid of n x n points over [0,1]^2 in the z = 0 plane, jittered in x and y by up to
 /// `jitter` of the spacing, with z = sum of bumps. The parameters are the exact (x, y).

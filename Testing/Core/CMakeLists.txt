@@ -7,6 +7,7 @@ add_executable(PointDetailCoreTests
   TestGeodesicPatchSelection.cpp
   TestHandleStretch.cpp
   TestHandleTwist.cpp
+  TestHierarchicalEdit.cpp
   TestKdTree.cpp
   TestMeshlessParameterization.cpp
   TestMultilevelBSplineFit.cpp

@@ -1,4 +1,5 @@
 #include "DirectFFD.h"
+#include "SyntheticPatches.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -11,16 +12,7 @@ namespace
 {
 BSplineLattice WavyLattice(int spans)
 {
-  BSplineLattice lattice(spans, spans, { 0.0, 1.0, 0.0, 1.0 });
-  for (int j = 0; j < lattice.SizeV(); ++j)
-  {
-    for (int i = 0; i < lattice.SizeU(); ++i)
-    {
-      const double u = (i - 1.0) / spans, v = (j - 1.0) / spans;
-      lattice(i, j) = Vector3(u, v, 0.1 * std::sin(3 * u) * std::cos(2 * v));
-    }
-  }
-  return lattice;
+  return synthetic::GraphLattice(spans, [](double u, double v) { return 0.1 * std::sin(3 * u) * std::cos(2 * v); });
 }
 } // namespace
 

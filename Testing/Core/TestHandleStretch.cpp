@@ -8,7 +8,11 @@
 
 using namespace pointdetail;
 
-TEST(HandleStretch, TheHandleMovesAsAskedTheDetailRidesAndNothingOutside)
+class HandleStretchAtLevel : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(HandleStretchAtLevel, TheHandleMovesAsAskedTheDetailRidesAndNothingOutside)
 {
   const std::vector<synthetic::Bump> bumps = { { 0.5, 0.5, 0.04, 0.01 } };
   const auto patch = synthetic::MakeBumpyGrid(100, bumps, 0.0);
@@ -20,6 +24,7 @@ TEST(HandleStretch, TheHandleMovesAsAskedTheDetailRidesAndNothingOutside)
   StretchOptions options;
   options.Handle = Vector2(0.5, 0.5);
   options.Radius = 0.3;
+  options.Coarsening = GetParam();
   const Vector3 move(0.0, 0.0, 0.2);
   const BSplineLattice stretched = StretchAtHandle(fit.Lattice, options, move);
   // the handle moved by the vector (the inner region translates rigidly)
@@ -36,8 +41,10 @@ TEST(HandleStretch, TheHandleMovesAsAskedTheDetailRidesAndNothingOutside)
       top = std::max(top, after[i].z());
       was = std::max(was, before[i].z());
     }
-    // outside the radius plus the B-spline support (2 spans of 1/16 each way) nothing moves
-    if ((patch.Points[i].head<2>() - Vector2(0.5, 0.5)).norm() > options.Radius + 2.0 * std::sqrt(2.0) / 16)
+    // outside the radius plus the B-spline support (2 spans of the level edited, each way;
+    // the base lattice has 16 x 16 spans) nothing moves
+    const double span = (1 << options.Coarsening) / 16.0;
+    if ((patch.Points[i].head<2>() - Vector2(0.5, 0.5)).norm() > options.Radius + 2.0 * std::sqrt(2.0) * span)
     {
       ASSERT_LT((after[i] - before[i]).norm(), 1e-12);
     }
@@ -45,16 +52,13 @@ TEST(HandleStretch, TheHandleMovesAsAskedTheDetailRidesAndNothingOutside)
   EXPECT_NEAR(top - 0.2, was, 0.02 * 0.01); // the bump rode up with its height kept
 }
 
+// levels fine enough for the falloff band (0.7 x 0.3): on a coarser one the translation blurs
+// across the bump and tilts it
+INSTANTIATE_TEST_SUITE_P(Levels, HandleStretchAtLevel, ::testing::Values(0, 1));
+
 TEST(HandleStretch, APathDragsTheHandleStepByStep)
 {
-  BSplineLattice flat(16, 16, { 0, 1, 0, 1 });
-  for (int j = 0; j < flat.SizeV(); ++j)
-  {
-    for (int i = 0; i < flat.SizeU(); ++i)
-    {
-      flat(i, j) = Vector3((i - 1) / 16.0, (j - 1) / 16.0, 0.0);
-    }
-  }
+  const BSplineLattice flat = synthetic::PlaneLattice(16);
   StretchOptions options;
   options.Radius = 0.3;
   const Points3 path = { Vector3(0.5, 0.5, 0), Vector3(0.5, 0.5, 0.1), Vector3(0.5, 0.5, 0.2) };

@@ -27,14 +27,18 @@ Vector3 TopNear(const Points3& points, const synthetic::GridPatch& patch, const 
 }
 } // namespace
 
-TEST(HandleTwist, TurnsALineOfBumpsAtTheHandleAndNothingOutside)
+class HandleTwistAtLevel : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(HandleTwistAtLevel, TurnsALineOfBumpsAtTheHandleAndNothingOutside)
 {
   // a line of bumps along x through the handle (0.5, 0.5)
   const std::vector<synthetic::Bump> bumps = { { 0.44, 0.5, 0.025, 0.01 }, { 0.5, 0.5, 0.025, 0.01 },
     { 0.56, 0.5, 0.025, 0.01 } };
   const auto patch = synthetic::MakeBumpyGrid(120, bumps, 0.0);
   MultilevelFitOptions fitOptions;
-  fitOptions.NumberOfLevels = 3;
+  fitOptions.NumberOfLevels = 4; // 32 x 32 spans
   fitOptions.InitialSpansU = fitOptions.InitialSpansV = 4;
   const auto fit = FitMultilevelBSpline(patch.UV, patch.Points, {}, fitOptions);
   const auto detail = ExtractDetail(fit.Lattice, patch.UV, patch.Points, patch.Normals, {});
@@ -42,6 +46,7 @@ TEST(HandleTwist, TurnsALineOfBumpsAtTheHandleAndNothingOutside)
   options.Handle = Vector2(0.5, 0.5);
   options.Angle = M_PI / 2;
   options.Radius = 0.35;
+  options.Coarsening = GetParam();
   const BSplineLattice twisted = TwistAroundHandle(fit.Lattice, options);
   DetailMapping mapping(detail.UV, detail.Detail, detail.NormalCoefficients);
   Points3 before, after;
@@ -55,8 +60,10 @@ TEST(HandleTwist, TurnsALineOfBumpsAtTheHandleAndNothingOutside)
   EXPECT_NEAR(std::abs(direction.y()), 1.0, 1 - std::cos(5 * M_PI / 180)) << direction.transpose();
   // bumps keep their height over the (flat) base
   EXPECT_NEAR(left.z(), TopNear(before, patch, Vector2(0.44, 0.5), 0.02).z(), 0.02 * 0.01);
-  // outside the region (radius plus two finest spans of B-spline support) nothing moves
-  const double reach = options.Radius + 2.0 * std::sqrt(2.0) / 16; // 2 spans of 1/16 each way
+  // outside the region (radius plus two spans of B-spline support at the level edited) nothing
+  // moves
+  const double span = (1 << options.Coarsening) / 32.0;
+  const double reach = options.Radius + 2.0 * std::sqrt(2.0) * span;
   for (std::size_t i = 0; i < before.size(); ++i)
   {
     if ((patch.Points[i].head<2>() - Vector2(0.5, 0.5)).norm() > reach)
@@ -66,16 +73,13 @@ TEST(HandleTwist, TurnsALineOfBumpsAtTheHandleAndNothingOutside)
   }
 }
 
+// a level fine enough for the falloff band (0.7 x 0.35; the automatic choice is level 1): on a
+// coarser one the angle blurs across the bumps
+INSTANTIATE_TEST_SUITE_P(Levels, HandleTwistAtLevel, ::testing::Values(0, 1));
+
 TEST(HandleTwist, RejectsAHandleOffThePatchAndBadParameters)
 {
-  BSplineLattice lattice(4, 4, { 0, 1, 0, 1 });
-  for (int j = 0; j < lattice.SizeV(); ++j)
-  {
-    for (int i = 0; i < lattice.SizeU(); ++i)
-    {
-      lattice(i, j) = Vector3((i - 1) / 4.0, (j - 1) / 4.0, 0.0);
-    }
-  }
+  const BSplineLattice lattice = synthetic::PlaneLattice(4);
   TwistOptions options;
   options.Angle = 1.0;
   options.Radius = 0.2;

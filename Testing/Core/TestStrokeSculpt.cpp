@@ -10,19 +10,6 @@ using namespace pointdetail;
 
 namespace
 {
-// the plane z = 0 over [0,1]^2 as a lattice of `spans` spans (an affine map is exact)
-BSplineLattice FlatLattice(int spans)
-{
-  BSplineLattice lattice(spans, spans, { 0.0, 1.0, 0.0, 1.0 });
-  for (int j = 0; j < lattice.SizeV(); ++j)
-  {
-    for (int i = 0; i < lattice.SizeU(); ++i)
-    {
-      lattice(i, j) = Vector3((i - 1.0) / spans, (j - 1.0) / spans, 0.0);
-    }
-  }
-  return lattice;
-}
 
 // how far from the stroke line v = 0.5 the raise stays above half its peak
 double HalfWidth(const BSplineLattice& lattice)
@@ -39,7 +26,7 @@ double HalfWidth(const BSplineLattice& lattice)
 
 TEST(StrokeSculpt, RaisesTheStrokeAndNothingBeyondItsSupport)
 {
-  const BSplineLattice flat = FlatLattice(32);
+  const BSplineLattice flat = synthetic::PlaneLattice(32);
   const Points2 stroke = { Vector2(0.2, 0.5), Vector2(0.5, 0.5), Vector2(0.8, 0.5) };
   const Points3 lift(3, Vector3(0, 0, 0.05));
   StrokeOptions options;
@@ -105,7 +92,7 @@ TEST(StrokeSculpt, TheDetailKeepsItsHeightOverTheSculptedBase)
 
 TEST(StrokeSculpt, RejectsBadStrokes)
 {
-  const BSplineLattice flat = FlatLattice(16);
+  const BSplineLattice flat = synthetic::PlaneLattice(16);
   StrokeOptions options;
   EXPECT_THROW(SculptAlongStroke(flat, { Vector2(0.5, 0.5) }, { Vector3(0, 0, 1) }, options), std::exception);
   EXPECT_THROW(SculptAlongStroke(flat, { Vector2(0.5, 0.5), Vector2(0.5, 0.5) }, { Vector3(0, 0, 1), Vector3(0, 0, 1) }, options),
@@ -115,7 +102,4 @@ TEST(StrokeSculpt, RejectsBadStrokes)
   options.Coarsening = 5; // 16 spans cannot be halved 5 times
   EXPECT_THROW(SculptAlongStroke(flat, { Vector2(0.2, 0.5), Vector2(0.8, 0.5) }, { Vector3(0, 0, 1), Vector3(0, 0, 1) }, options),
     std::exception);
-  EXPECT_THROW(CoarseningForWidth(flat, 0.0), std::exception);
-  EXPECT_EQ(CoarseningForWidth(flat, 4.0 / 16), 0);
-  EXPECT_EQ(CoarseningForWidth(flat, 4.0 / 4), 2);
 }

@@ -7,6 +7,7 @@
 #include "vtkGeometricDetailMapping.h"
 #include "vtkMultilevelBSplineSurface.h"
 
+#include <vtkFieldData.h>
 #include <vtkNew.h>
 
 #include <gtest/gtest.h>
@@ -61,6 +62,10 @@ TEST(BaseSurfaceTwist, TheDetailTurnsWithTheBase)
   {
     EXPECT_NEAR(after[b], before[b], 0.02 * before[b]); // the flat base: heights are z
   }
+  // the level was chosen for the falloff band (0.7 x 0.35 = 0.245: 4 spans of 1/16) and reported
+  vtkDataArray* level = twist->GetOutput()->GetFieldData()->GetArray("EditLevel");
+  ASSERT_NE(level, nullptr);
+  EXPECT_EQ(level->GetTuple1(0), 0);
 }
 
 TEST(BaseSurfaceTwist, AHandleOffThePatchIsAnError)

@@ -1,5 +1,6 @@
 """Loads the PointDetail plugin in pvpython and runs every filter through ParaView's proxies
-on a real scan: select, parameterize, fit, extract, map (onto an edited lattice), blend."""
+on a real scan: select, parameterize, fit, extract, map, blend, and the editing operators
+(direct FFD, twist, stretch, sculpt) with the detail mapped onto their result."""
 
 import os
 import sys
@@ -7,10 +8,14 @@ import sys
 from paraview import servermanager
 from paraview.simple import (
     BaseSurfaceDirectFFD,
+    BaseSurfaceSculpt,
+    BaseSurfaceStretch,
+    BaseSurfaceTwist,
     GeometricDetailBlend,
     GeometricDetailExtraction,
     GeometricDetailMapping,
     LoadDistributedPlugin,
+    Line,
     LoadPlugin,
     MaskPoints,
     MeshlessParameterization,
@@ -50,7 +55,25 @@ targets.MaximumNumberofPoints = 8
 targets.GenerateVertices = 1
 ffd = BaseSurfaceDirectFFD(Input=servermanager.OutputPort(fit, 0), Constraints=targets)
 
-for proxy in (selection, parameterization, fit, extraction, mapping, blend, ffd):
+# twist, then stretch, then sculpt at the middle of the patch, and the detail mapped onto the result
+patch_points = servermanager.Fetch(selection)
+handle = patch_points.GetPoint(patch_points.GetNumberOfPoints() // 2)
+twist = BaseSurfaceTwist(Input=servermanager.OutputPort(fit, 0))
+twist.HandlePoint = list(handle)
+twist.Angle = 20
+twist.Radius = 0.05 * diagonal
+twist.Level = 1
+stretch = BaseSurfaceStretch(Input=twist)
+stretch.HandlePoint = list(handle)
+stretch.Move = [0, 0, 0.01 * diagonal]
+stretch.Radius = 0.05 * diagonal
+stroke = Line(Point1=list(handle), Point2=list(patch_points.GetPoint(0)), Resolution=4)
+sculpt = BaseSurfaceSculpt(Input=stretch, Stroke=stroke)
+sculpt.Strength = 0.005 * diagonal
+sculpt.Width = 0.03 * diagonal
+edited = GeometricDetailMapping(Input=extraction, Lattice=sculpt)
+
+for proxy in (selection, parameterization, fit, extraction, mapping, blend, ffd, twist, stretch, sculpt, edited):
     proxy.UpdatePipeline()
 
 patch = servermanager.Fetch(selection)
@@ -72,4 +95,10 @@ for name in ("UV", "Detail", "OriginalIds", "BoundaryIndex"):
     assert mapped.GetPointData().GetArray(name) is not None, name
 ffd_error = servermanager.Fetch(ffd).GetFieldData().GetArray("MaximumConstraintError").GetValue(0)
 assert ffd_error < 1e-9 * diagonal, ffd_error
+assert servermanager.Fetch(twist).GetFieldData().GetArray("EditLevel").GetValue(0) == 1
+assert servermanager.Fetch(stretch).GetFieldData().GetArray("EditLevel").GetValue(0) >= 0
+edited_points = servermanager.Fetch(edited)
+moved = [sum((a - b) ** 2 for a, b in zip(patch.GetPoint(i), edited_points.GetPoint(i))) ** 0.5 for i in range(n)]
+assert max(moved) > 0.005 * diagonal, max(moved)  # the stretch alone lifts the handle by 0.01
+assert sum(m < 1e-9 * diagonal for m in moved) > n // 4  # far from the edits nothing moves
 print("plugin OK:", n, "points, round trip", worst / diagonal)

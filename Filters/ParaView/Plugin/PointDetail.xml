@@ -276,6 +276,10 @@
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>Fraction of the radius over which the angle falls to zero.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="-1">
+        <IntRangeDomain name="range" min="-1" max="16"/>
+        <Documentation>Halvings of the lattice the edit is made on (-1: from the falloff band).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Axis" command="SetAxis" number_of_elements="3" default_values="0 0 0">
         <Documentation>Rotation axis; 0 0 0 = the normal at the handle.</Documentation>
       </DoubleVectorProperty>
@@ -311,6 +315,10 @@
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>Fraction of the radius over which the motion fades.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="-1">
+        <IntRangeDomain name="range" min="-1" max="16"/>
+        <Documentation>Halvings of the lattice the edit is made on (-1: from the falloff band).</Documentation>
+      </IntVectorProperty>
       <Hints><ShowInMenu category="PointDetail"/></Hints>
     </SourceProxy>
 
