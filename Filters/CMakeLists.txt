@@ -10,6 +10,7 @@ set(classes
   vtkGeometricDetailMapping
   vtkMeshlessParameterization
   vtkMultilevelBSplineSurface
+  vtkPatchPaste
   vtkPointPatchSelection)
 
 vtk_module_add_module(PointDetail::Filters

@@ -2,7 +2,9 @@
 add_executable(pointdetail
   CommandLineArguments.cxx
   CommandSupport.cxx
+  CommandTable.cxx
   ConciseOutputWindow.cxx
+  EditCommands.cxx
   MainJob.cxx
   StageCommands.cxx
   StageReporter.cxx

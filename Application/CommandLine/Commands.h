@@ -32,5 +32,6 @@ int RunDirectFFD(const Arguments& arguments);
 int RunSculpt(const Arguments& arguments);
 int RunTwist(const Arguments& arguments);
 int RunStretch(const Arguments& arguments);
+int RunPaste(const Arguments& arguments);
 
 } // namespace pointdetail::cli

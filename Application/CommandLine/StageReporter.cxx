@@ -1,10 +1,13 @@
 #include "StageReporter.h"
 
+#include "CommandSupport.h"
+
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
 #include <vtkNew.h>
+#include <vtkPolyData.h>
 
 #include <chrono>
 #include <cstdio>
@@ -93,6 +96,14 @@ std::string StageReporter::Table() const
       << " | " << std::setw(9) << "" << " | " << std::right << std::setw(9) << std::fixed
       << std::setprecision(3) << total << "\n";
   return out.str();
+}
+
+void RunStage(StageReporter& reporter, const std::string& stage, vtkAlgorithm* algorithm, vtkPolyData* input)
+{
+  if (!reporter.Run(stage, algorithm, input->GetNumberOfPoints()))
+  {
+    throw CommandError("the " + stage + " stage failed (see the error above)");
+  }
 }
 
 } // namespace pointdetail::cli

@@ -6,6 +6,7 @@
 #include <vector>
 
 class vtkAlgorithm;
+class vtkPolyData;
 
 namespace pointdetail::cli
 {
@@ -35,5 +36,8 @@ private:
   std::vector<Row> Rows;
   bool Quiet;
 };
+
+/// Runs one stage on `input` through `reporter`; throws CommandError when it fails.
+void RunStage(StageReporter& reporter, const std::string& stage, vtkAlgorithm* algorithm, vtkPolyData* input);
 
 } // namespace pointdetail::cli

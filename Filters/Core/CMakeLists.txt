@@ -28,10 +28,12 @@ add_library(PointDetailCore SHARED
   PatchMembership.cpp
   PatchNeighbourhood.cpp
   PatchNormals.cpp
+  PatchPaste.cpp
   PatchPlanarMap.cpp
   PatchSelectionInput.cpp
   PointSimplification.cpp
   RectangleBoundaryMap.cpp
+  ReferencePlane.cpp
   RimDetection.cpp
   StrokeSculpt.cpp
   TangentFrame.cpp)

@@ -90,6 +90,19 @@ def test_editing_commands_chain_and_the_detail_follows(tmp_path):
     moved = np.linalg.norm(points(read(tmp_path / "edited.vtp")) - patch, axis=1)
     assert moved.max() > 0.03 * diagonal  # the stretch alone lifts the handle by 0.05
     assert (moved < 1e-9 * diagonal).sum() > 0.1 * len(moved)  # outside every region nothing moves
+    # a small piece of the model pasted back onto the patch rides on the edits too
+    run("select", "--input", os.path.join(DATA, "spot.obj"), "--output", str(tmp_path / "piece.vtp"),
+        "--seed", handle, "--radius", str(0.1 * diagonal), "--quiet")
+    run("paste", "--patch", str(tmp_path / "piece.vtp"), "--host", str(tmp_path / "detail.vtp"),
+        "--lattice", str(tmp_path / "lattice.vtp"), "--output", str(tmp_path / "pasted.vtp"),
+        "--host-output", str(tmp_path / "rest.vtp"), "--quiet")
+    pasted = read(tmp_path / "pasted.vtp")
+    covered = pasted.GetFieldData().GetArray("CoveredHostPoints").GetValue(0)
+    assert covered > 0 and read(tmp_path / "rest.vtp").GetNumberOfPoints() == len(patch) - covered
+    run("map", "--input", str(tmp_path / "pasted.vtp"), "--lattice", str(tmp_path / "lattice.vtp"),
+        "--output", str(tmp_path / "pasted-back.vtp"), "--quiet")
+    # mapped onto the lattice it was pasted on, the piece is where it was
+    assert np.abs(points(read(tmp_path / "pasted-back.vtp")) - points(pasted)).max() < 1e-6 * diagonal
 
 
 def test_bad_input_gives_a_message_and_an_exit_code(tmp_path):

@@ -11,6 +11,7 @@ add_executable(PointDetailCoreTests
   TestKdTree.cpp
   TestMeshlessParameterization.cpp
   TestMultilevelBSplineFit.cpp
+  TestPatchPaste.cpp
   TestStrokeSculpt.cpp)
 target_link_libraries(PointDetailCoreTests PRIVATE PointDetail::Core PointDetailTestingCommon GTest::gtest_main)
 gtest_discover_tests(PointDetailCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

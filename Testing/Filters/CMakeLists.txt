@@ -7,6 +7,7 @@ add_executable(PointDetailFilterTests
   TestBaseSurfaceTwist.cxx
   TestDetailPipeline.cxx
   TestParameterizationAndBlend.cxx
+  TestPatchPaste.cxx
   TestPointPatchSelection.cxx
   TestRealScans.cxx)
 target_link_libraries(PointDetailFilterTests PRIVATE

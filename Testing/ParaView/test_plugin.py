@@ -1,6 +1,6 @@
 """Loads the PointDetail plugin in pvpython and runs every filter through ParaView's proxies
 on a real scan: select, parameterize, fit, extract, map, blend, and the editing operators
-(direct FFD, twist, stretch, sculpt) with the detail mapped onto their result."""
+(direct FFD, twist, stretch, sculpt, paste) with the detail mapped onto their result."""
 
 import os
 import sys
@@ -17,6 +17,7 @@ from paraview.simple import (
     LoadDistributedPlugin,
     Line,
     LoadPlugin,
+    PatchPaste,
     MaskPoints,
     MeshlessParameterization,
     MultilevelBSplineSurface,
@@ -72,8 +73,15 @@ sculpt = BaseSurfaceSculpt(Input=stretch, Stroke=stroke)
 sculpt.Strength = 0.005 * diagonal
 sculpt.Width = 0.03 * diagonal
 edited = GeometricDetailMapping(Input=extraction, Lattice=sculpt)
+# a small piece of the scan itself pasted back onto the patch
+piece = PointPatchSelection(Input=model)
+piece.SeedPoint = list(handle)
+piece.Radius = 0.03 * diagonal
+paste = PatchPaste(Input=piece, Host=extraction, Lattice=servermanager.OutputPort(fit, 0))
+pasted_edited = GeometricDetailMapping(Input=servermanager.OutputPort(paste, 0), Lattice=sculpt)
 
-for proxy in (selection, parameterization, fit, extraction, mapping, blend, ffd, twist, stretch, sculpt, edited):
+for proxy in (selection, parameterization, fit, extraction, mapping, blend, ffd, twist, stretch, sculpt, edited,
+              paste, pasted_edited):
     proxy.UpdatePipeline()
 
 patch = servermanager.Fetch(selection)
@@ -101,4 +109,9 @@ edited_points = servermanager.Fetch(edited)
 moved = [sum((a - b) ** 2 for a, b in zip(patch.GetPoint(i), edited_points.GetPoint(i))) ** 0.5 for i in range(n)]
 assert max(moved) > 0.005 * diagonal, max(moved)  # the stretch alone lifts the handle by 0.01
 assert sum(m < 1e-9 * diagonal for m in moved) > n // 4  # far from the edits nothing moves
+covered = servermanager.Fetch(paste).GetFieldData().GetArray("CoveredHostPoints").GetValue(0)
+uncovered = servermanager.Fetch(paste, idx=1).GetNumberOfPoints()
+assert covered > 0 and uncovered == n - covered, (covered, uncovered, n)
+assert servermanager.Fetch(pasted_edited).GetPointData().GetArray("Detail") is not None
+print("pasted", servermanager.Fetch(piece).GetNumberOfPoints(), "covering", covered)
 print("plugin OK:", n, "points, round trip", worst / diagonal)

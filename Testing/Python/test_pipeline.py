@@ -55,6 +55,7 @@ def test_every_stage_is_wrapped():
         "vtkBaseSurfaceSculpt",
         "vtkBaseSurfaceTwist",
         "vtkBaseSurfaceStretch",
+        "vtkPatchPaste",
     ]:
         algorithm = getattr(pointdetail, name)()
         assert algorithm.IsA("vtkPolyDataAlgorithm"), name

@@ -322,5 +322,51 @@
       <Hints><ShowInMenu category="PointDetail"/></Hints>
     </SourceProxy>
 
+    <SourceProxy name="PatchPaste" class="vtkPatchPaste" label="Patch Paste">
+      <Documentation short_help="Paste a patch onto a host so that it rides on the host's base surface.">
+        Expresses the patch (placed on the host) as detail (u, v, r, s, t) over the host's base
+        surface: the region it covers is found by a k-d tree and a coverage test in the reference
+        plane of that region, the correspondence by projection onto that plane. Output 0 is the
+        patch with UV and Detail, output 1 the host without the points the patch covers.
+      </Documentation>
+      <OutputPort name="Pasted Patch" index="0"/>
+      <OutputPort name="Uncovered Host" index="1"/>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The patch to paste, placed where it should land.</Documentation>
+      </InputProperty>
+      <InputProperty name="Host" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The host points with UV (and Detail).</Documentation>
+      </InputProperty>
+      <InputProperty name="Lattice" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The host's base surface lattice.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="SearchRadiusFactor" command="SetSearchRadiusFactor" number_of_elements="1" default_values="1.5">
+        <DoubleRangeDomain name="range" min="1" max="100"/>
+        <Documentation>Host points searched within this multiple of the patch's radius.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CoverageRadius" command="SetCoverageRadius" number_of_elements="1" default_values="2.5">
+        <DoubleRangeDomain name="range" min="1" max="100"/>
+        <Documentation>Patch spacings around a host point the coverage test looks at.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CoverageGap" command="SetCoverageGap" number_of_elements="1" default_values="135">
+        <DoubleRangeDomain name="range" min="10" max="359"/>
+        <Documentation>Widest angular gap (degrees) that still counts as covered.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CoverageAngle" command="SetCoverageAngle" number_of_elements="1" default_values="60">
+        <DoubleRangeDomain name="range" min="1" max="180"/>
+        <Documentation>Largest angle (degrees) between a covered host point's base normal and the plane's.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DomainMargin" command="SetDomainMargin" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>How far (in spans) a foot point may leave the host's domain.</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="PointDetail"/></Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

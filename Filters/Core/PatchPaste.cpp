@@ -1,0 +1,233 @@
+#include "PatchPaste.h"
+
+#include "Error.h"
+#include "KdTree.h"
+#include "Parallel.h"
+#include "ParameterDomainInterpolator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace pointdetail
+{
+
+namespace
+{
+// median distance from each point to its nearest other point
+double MedianSpacing(const Points2& points, const KdTree<2>& tree)
+{
+  std::vector<double> nearest(points.size());
+  ParallelFor(0, points.size(), [&](std::size_t begin, std::size_t end) {
+    std::vector<KdTree<2>::Neighbor> found;
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      tree.KNearest(points[i], 2, found);
+      nearest[i] = found.size() == 2 ? std::sqrt(std::max(found[0].SquaredDistance, found[1].SquaredDistance)) : 0.0;
+    }
+  });
+  std::nth_element(nearest.begin(), nearest.begin() + nearest.size() / 2, nearest.end());
+  return nearest[nearest.size() / 2];
+}
+
+// whether the projections around q surround it (no angular gap wider than `gap`)
+bool Surrounded(const Vector2& q, const Points2& projections, const KdTree<2>& tree, double radius, double gap,
+  std::vector<KdTree<2>::Neighbor>& found, std::vector<double>& angles)
+{
+  tree.Radius(q, radius, found);
+  if (found.size() < 3)
+  {
+    return false;
+  }
+  angles.clear();
+  for (const auto& f : found)
+  {
+    const Vector2 d = projections[static_cast<std::size_t>(f.Index)] - q;
+    if (d.squaredNorm() > 0.0)
+    {
+      angles.push_back(std::atan2(d.y(), d.x()));
+    }
+    else
+    {
+      return true; // on a patch point
+    }
+  }
+  std::sort(angles.begin(), angles.end());
+  double widest = angles.front() + 2.0 * M_PI - angles.back();
+  for (std::size_t k = 1; k < angles.size(); ++k)
+  {
+    widest = std::max(widest, angles[k] - angles[k - 1]);
+  }
+  return widest < gap;
+}
+
+// Marks the candidates covered by the patch as seen in `plane`; returns how many. Host points
+// of another part of the surface that projects into the footprint (the far side of a thin
+// part, a fold curling under the patch) pass the projection test too; they are told apart by
+// their base surface normal, which turns away from the plane's.
+std::size_t Cover(const ReferencePlane& plane, const BSplineLattice& lattice, const Points3& host,
+  const Points2& hostUV, const IndexList& candidates, const Points3& patch, const PatchPasteOptions& options,
+  PatchPasteResult& result)
+{
+  Points2 projections(patch.size());
+  for (std::size_t i = 0; i < patch.size(); ++i)
+  {
+    projections[i] = plane.Project(patch[i]);
+  }
+  const KdTree<2> tree(projections);
+  result.PatchSpacing = MedianSpacing(projections, tree);
+  if (!(result.PatchSpacing > 0.0))
+  {
+    throw Error("the patch's points coincide in its reference plane: it has no extent to paste");
+  }
+  const double radius = options.CoverageRadius * result.PatchSpacing;
+  std::vector<double> facing(host.size(), 0.0); // base normal . plane normal, for the surrounded
+  ParallelFor(0, candidates.size(), [&](std::size_t begin, std::size_t end) {
+    std::vector<KdTree<2>::Neighbor> found;
+    std::vector<double> angles;
+    for (std::size_t k = begin; k < end; ++k)
+    {
+      const auto i = static_cast<std::size_t>(candidates[k]);
+      if (Surrounded(plane.Project(host[i]), projections, tree, radius, options.CoverageGap, found, angles))
+      {
+        facing[i] = lattice.Sample(hostUV[i].x(), hostUV[i].y()).Normal().dot(plane.Normal);
+      }
+    }
+  });
+  // the plane's normal has no sign of its own: take the side most surrounded points face
+  double sum = 0.0;
+  for (double f : facing)
+  {
+    sum += f;
+  }
+  const double side = sum < 0.0 ? -1.0 : 1.0;
+  const double least = std::cos(options.CoverageAngle);
+  for (std::size_t i = 0; i < host.size(); ++i)
+  {
+    result.Covered[i] = side * facing[i] >= least && facing[i] != 0.0;
+  }
+  return static_cast<std::size_t>(std::count(result.Covered.begin(), result.Covered.end(), 1));
+}
+
+IndexList CoveredIds(const std::vector<char>& covered)
+{
+  IndexList ids;
+  for (std::size_t i = 0; i < covered.size(); ++i)
+  {
+    if (covered[i])
+    {
+      ids.push_back(static_cast<Index>(i));
+    }
+  }
+  return ids;
+}
+} // namespace
+
+PatchPasteResult PastePatch(const BSplineLattice& hostLattice, const Points3& host, const Points2& hostUV,
+  const Points3& patch, const Points3& patchNormals, const PatchPasteOptions& options,
+  const ProgressFunction& progress)
+{
+  if (!hostLattice.IsValid())
+  {
+    throw Error("the host's base surface lattice is invalid (empty domain or non-finite control points)");
+  }
+  if (host.size() != hostUV.size())
+  {
+    throw Error("the host has " + std::to_string(host.size()) + " points but " + std::to_string(hostUV.size()) +
+      " parameters");
+  }
+  if (patch.size() < 3)
+  {
+    throw Error("the patch to paste has " + std::to_string(patch.size()) + " points; it needs at least three");
+  }
+  if (!patchNormals.empty() && patchNormals.size() != patch.size())
+  {
+    throw Error("the patch has " + std::to_string(patch.size()) + " points but " +
+      std::to_string(patchNormals.size()) + " normals");
+  }
+  // the host points around the patch: the spatial search
+  Vector3 centre = Vector3::Zero();
+  for (const auto& p : patch)
+  {
+    if (!p.allFinite())
+    {
+      throw Error("the patch has a NaN or infinite point");
+    }
+    centre += p;
+  }
+  centre /= static_cast<double>(patch.size());
+  double reach = 0.0;
+  for (const auto& p : patch)
+  {
+    reach = std::max(reach, (p - centre).norm());
+  }
+  const KdTree<3> hostTree(host);
+  std::vector<KdTree<3>::Neighbor> near;
+  hostTree.Radius(centre, options.SearchRadiusFactor * reach, near);
+  if (near.size() < 3)
+  {
+    throw Error("the patch does not lie over the host: fewer than three host points within " +
+      std::to_string(options.SearchRadiusFactor) + " times its radius of its centre");
+  }
+  IndexList candidates;
+  candidates.reserve(near.size());
+  for (const auto& n : near)
+  {
+    candidates.push_back(n.Index);
+  }
+  std::sort(candidates.begin(), candidates.end());
+
+  PatchPasteResult result;
+  result.Covered.assign(host.size(), 0);
+  // the plane of the candidates first, then of the region the patch covers in it
+  result.Plane = FitReferencePlane(host, candidates);
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    result.CoveredCount = Cover(result.Plane, hostLattice, host, hostUV, candidates, patch, options, result);
+    if (result.CoveredCount < 3)
+    {
+      throw Error("the patch covers " + std::to_string(result.CoveredCount) +
+        " host points: place it on the host surface (its projection onto the host's plane must "
+        "overlap the host's points)");
+    }
+    if (pass == 0)
+    {
+      result.Plane = FitReferencePlane(host, CoveredIds(result.Covered));
+    }
+  }
+  if (progress)
+  {
+    progress(0.3);
+  }
+
+  // the correspondence: the host's parameter at each patch point's projection
+  const IndexList covered = CoveredIds(result.Covered);
+  Points2 sites(covered.size());
+  Points3 siteUV(covered.size());
+  for (std::size_t k = 0; k < covered.size(); ++k)
+  {
+    const auto i = static_cast<std::size_t>(covered[k]);
+    sites[k] = result.Plane.Project(host[i]);
+    siteUV[k] = Vector3(hostUV[i].x(), hostUV[i].y(), 0.0);
+  }
+  const ParameterDomainInterpolator interpolator(sites);
+  Points2 start(patch.size());
+  ParallelFor(0, patch.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      start[i] = interpolator.Interpolate(siteUV, result.Plane.Project(patch[i])).head<2>();
+    }
+  });
+  if (progress)
+  {
+    progress(0.5);
+  }
+  DetailExtractionOptions extraction = options.Extraction;
+  extraction.ProjectToBaseSurface = true;
+  result.Detail = ExtractDetail(hostLattice, start, patch, patchNormals, extraction,
+    progress ? ProgressFunction([&](double f) { progress(0.5 + 0.5 * f); }) : ProgressFunction());
+  return result;
+}
+
+} // namespace pointdetail
