@@ -5,6 +5,7 @@ set(classes
   vtkBaseSurfaceSculpt
   vtkBaseSurfaceStretch
   vtkBaseSurfaceTwist
+  vtkDetailResample
   vtkGeometricDetailBlend
   vtkGeometricDetailExtraction
   vtkGeometricDetailMapping

@@ -84,6 +84,12 @@ const std::vector<Command>& AllCommands()
       "  --coverage-gap DEG     widest angular gap that still counts as covered (default 135)\n"
       "  --coverage-angle DEG   largest angle of a covered point's base normal to the plane's (default 60)\n",
       RunPaste },
+    { "resample", "fill the holes an edit opened, thin where it piled points up (on the deformed lattice)",
+      "  --input FILE (UV, Detail)  --original FILE (lattice)  --deformed FILE (lattice)  --output FILE\n"
+      "  --insertion-ratio R    split edges longer than R times the original local length (default 1)\n"
+      "  --thinning-ratio R     thin points closer than R times their original spacing (default 0.6)\n"
+      "  --passes N             refinement passes (default 8)\n",
+      RunResample },
   };
   return commands;
 }

@@ -33,5 +33,6 @@ int RunSculpt(const Arguments& arguments);
 int RunTwist(const Arguments& arguments);
 int RunStretch(const Arguments& arguments);
 int RunPaste(const Arguments& arguments);
+int RunResample(const Arguments& arguments);
 
 } // namespace pointdetail::cli

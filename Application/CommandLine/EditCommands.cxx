@@ -9,6 +9,7 @@
 #include "vtkBaseSurfaceSculpt.h"
 #include "vtkBaseSurfaceStretch.h"
 #include "vtkBaseSurfaceTwist.h"
+#include "vtkDetailResample.h"
 #include "vtkPatchPaste.h"
 
 #include <vtkNew.h>
@@ -129,6 +130,27 @@ int RunPaste(const Arguments& arguments)
   {
     WriteOutput(paste->GetOutput(1), args.String("host-output"));
   }
+  return 0;
+}
+
+int RunResample(const Arguments& arguments)
+{
+  const CommandLineArguments args(arguments,
+    { "input", "original", "deformed", "output", "insertion-ratio", "thinning-ratio", "passes" }, { "quiet" });
+  const auto input = ReadInput(args.Required("input"));
+  const auto original = ReadInput(args.Required("original"));
+  const auto deformed = ReadInput(args.Required("deformed"));
+  const std::string output = args.Required("output");
+  vtkNew<vtkDetailResample> resample;
+  resample->SetInputData(input);
+  resample->SetOriginalLatticeData(original);
+  resample->SetDeformedLatticeData(deformed);
+  resample->SetInsertionRatio(args.Number("insertion-ratio", resample->GetInsertionRatio()));
+  resample->SetThinningRatio(args.Number("thinning-ratio", resample->GetThinningRatio()));
+  resample->SetMaximumPasses(args.Integer("passes", resample->GetMaximumPasses()));
+  StageReporter reporter(args.Has("quiet"));
+  RunStage(reporter, "resample", resample, input);
+  WriteOutput(resample->GetOutput(), output);
   return 0;
 }
 

@@ -9,6 +9,7 @@ add_library(PointDetailCore SHARED
   ConvexEmbedding.cpp
   DetailExtraction.cpp
   DetailMapping.cpp
+  DetailResampling.cpp
   DirectFFD.cpp
   DiskLikeness.cpp
   FoldOverCount.cpp

@@ -87,6 +87,13 @@ def test_editing_commands_chain_and_the_detail_follows(tmp_path):
         "--width", str(0.1 * diagonal), "--quiet")
     run("map", "--input", str(tmp_path / "detail.vtp"), "--lattice", str(tmp_path / "sculpted.vtp"),
         "--output", str(tmp_path / "edited.vtp"), "--quiet")
+    run("resample", "--input", str(tmp_path / "detail.vtp"), "--original", str(tmp_path / "lattice.vtp"),
+        "--deformed", str(tmp_path / "sculpted.vtp"), "--output", str(tmp_path / "resampled.vtp"), "--quiet")
+    resampled = read(tmp_path / "resampled.vtp")
+    inserted = resampled.GetFieldData().GetArray("InsertedPoints").GetValue(0)
+    thinned = resampled.GetFieldData().GetArray("ThinnedPoints").GetValue(0)
+    assert resampled.GetNumberOfPoints() == len(patch) + inserted - thinned
+    assert resampled.GetPointData().GetArray("InputIds") is not None
     moved = np.linalg.norm(points(read(tmp_path / "edited.vtp")) - patch, axis=1)
     assert moved.max() > 0.03 * diagonal  # the stretch alone lifts the handle by 0.05
     assert (moved < 1e-9 * diagonal).sum() > 0.1 * len(moved)  # outside every region nothing moves

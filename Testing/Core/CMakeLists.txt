@@ -3,6 +3,7 @@ add_executable(PointDetailCoreTests
   TestBoundaryLoopRepair.cpp
   TestBSplineLattice.cpp
   TestDetailCoordinates.cpp
+  TestDetailResampling.cpp
   TestDirectFFD.cpp
   TestGeodesicPatchSelection.cpp
   TestHandleStretch.cpp

@@ -6,6 +6,7 @@ add_executable(PointDetailFilterTests
   TestBaseSurfaceStretch.cxx
   TestBaseSurfaceTwist.cxx
   TestDetailPipeline.cxx
+  TestDetailResample.cxx
   TestParameterizationAndBlend.cxx
   TestPatchPaste.cxx
   TestPointPatchSelection.cxx

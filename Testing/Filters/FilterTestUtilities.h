@@ -3,8 +3,12 @@
 
 #include "SyntheticPatches.h"
 
+#include "vtkGeometricDetailExtraction.h"
+#include "vtkMultilevelBSplineSurface.h"
+
 #include <vtkAlgorithm.h>
 #include <vtkCommand.h>
+#include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
@@ -24,6 +28,23 @@ Points2 GetVectors2(vtkPolyData* data, const char* name);
 /// A real scan from ../shared/data, its vertices as a point cloud (empty when missing).
 vtkSmartPointer<vtkPolyData> ReadSharedModel(const std::string& file);
 std::string SharedDataPath(const std::string& file);
+
+/// The base surface of a patch with UV and the detail over it, as a pipeline: Fit's output 0
+/// is the lattice, Extraction's output the detailed points.
+struct FittedDetail
+{
+  vtkNew<vtkMultilevelBSplineSurface> Fit;
+  vtkNew<vtkGeometricDetailExtraction> Extraction;
+
+  explicit FittedDetail(vtkPolyData* input, int levels = 3, int initialLatticeSize = 4)
+  {
+    this->Fit->SetInputData(input);
+    this->Fit->SetNumberOfLevels(levels);
+    this->Fit->SetInitialLatticeSize(initialLatticeSize);
+    this->Extraction->SetInputData(input);
+    this->Extraction->SetLatticeConnection(this->Fit->GetOutputPort(0));
+  }
+};
 
 /// Collects the error messages an algorithm emits during an update, instead of printing them.
 class ErrorObserver : public vtkCommand

@@ -17,13 +17,9 @@ TEST(BaseSurfaceStretch, TheHandleAndItsDetailMove)
 {
   const auto patch = synthetic::MakeBumpyGrid(60, { { 0.5, 0.5, 0.05, 0.01 } });
   auto input = MakePolyData(patch.Points, &patch.UV, &patch.Normals);
-  vtkNew<vtkMultilevelBSplineSurface> fit;
-  fit->SetInputData(input);
-  fit->SetNumberOfLevels(3);
-  fit->SetInitialLatticeSize(4);
-  vtkNew<vtkGeometricDetailExtraction> extraction;
-  extraction->SetInputData(input);
-  extraction->SetLatticeConnection(fit->GetOutputPort(0));
+  FittedDetail detail(input);
+  auto& fit = detail.Fit;
+  auto& extraction = detail.Extraction;
   vtkNew<vtkBaseSurfaceStretch> stretch;
   stretch->SetInputConnection(fit->GetOutputPort(0));
   stretch->SetHandlePoint(0.5, 0.5, 0.0);

@@ -20,13 +20,9 @@ TEST(BaseSurfaceTwist, TheDetailTurnsWithTheBase)
   const std::vector<synthetic::Bump> bumps = { { 0.45, 0.5, 0.03, 0.01 }, { 0.55, 0.5, 0.03, 0.01 } };
   const auto patch = synthetic::MakeBumpyGrid(100, bumps, 0.0);
   auto input = MakePolyData(patch.Points, &patch.UV, &patch.Normals);
-  vtkNew<vtkMultilevelBSplineSurface> fit;
-  fit->SetInputData(input);
-  fit->SetNumberOfLevels(3);
-  fit->SetInitialLatticeSize(4);
-  vtkNew<vtkGeometricDetailExtraction> extraction;
-  extraction->SetInputData(input);
-  extraction->SetLatticeConnection(fit->GetOutputPort(0));
+  FittedDetail detail(input);
+  auto& fit = detail.Fit;
+  auto& extraction = detail.Extraction;
   vtkNew<vtkBaseSurfaceTwist> twist;
   twist->SetInputConnection(fit->GetOutputPort(0));
   twist->SetHandlePoint(0.5, 0.5, 0.02);

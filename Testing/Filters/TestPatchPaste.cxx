@@ -40,13 +40,9 @@ Points3 BumpyDisk(const synthetic::Bump& bump)
 TEST(PatchPaste, ThePastedPatchRidesOnAStretchOfTheHost)
 {
   const auto host = synthetic::MakeBumpyGrid(80, {});
-  vtkNew<vtkMultilevelBSplineSurface> fit;
-  fit->SetInputData(MakePolyData(host.Points, &host.UV, &host.Normals));
-  fit->SetNumberOfLevels(3);
-  fit->SetInitialLatticeSize(4);
-  vtkNew<vtkGeometricDetailExtraction> hostDetail;
-  hostDetail->SetInputData(MakePolyData(host.Points, &host.UV, &host.Normals));
-  hostDetail->SetLatticeConnection(fit->GetOutputPort(0));
+  FittedDetail detail(MakePolyData(host.Points, &host.UV, &host.Normals));
+  auto& fit = detail.Fit;
+  auto& hostDetail = detail.Extraction;
   const synthetic::Bump bump{ 0.5, 0.5, 0.06, 0.02 };
   const Points3 disk = BumpyDisk(bump);
   vtkNew<vtkPatchPaste> paste;

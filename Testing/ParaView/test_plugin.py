@@ -1,6 +1,6 @@
 """Loads the PointDetail plugin in pvpython and runs every filter through ParaView's proxies
 on a real scan: select, parameterize, fit, extract, map, blend, and the editing operators
-(direct FFD, twist, stretch, sculpt, paste) with the detail mapped onto their result."""
+(direct FFD, twist, stretch, sculpt, paste, resample) with the detail mapped onto their result."""
 
 import os
 import sys
@@ -11,6 +11,7 @@ from paraview.simple import (
     BaseSurfaceSculpt,
     BaseSurfaceStretch,
     BaseSurfaceTwist,
+    DetailResample,
     GeometricDetailBlend,
     GeometricDetailExtraction,
     GeometricDetailMapping,
@@ -79,9 +80,10 @@ piece.SeedPoint = list(handle)
 piece.Radius = 0.03 * diagonal
 paste = PatchPaste(Input=piece, Host=extraction, Lattice=servermanager.OutputPort(fit, 0))
 pasted_edited = GeometricDetailMapping(Input=servermanager.OutputPort(paste, 0), Lattice=sculpt)
+resampled = DetailResample(Input=extraction, OriginalLattice=servermanager.OutputPort(fit, 0), DeformedLattice=sculpt)
 
 for proxy in (selection, parameterization, fit, extraction, mapping, blend, ffd, twist, stretch, sculpt, edited,
-              paste, pasted_edited):
+              paste, pasted_edited, resampled):
     proxy.UpdatePipeline()
 
 patch = servermanager.Fetch(selection)
@@ -113,5 +115,9 @@ covered = servermanager.Fetch(paste).GetFieldData().GetArray("CoveredHostPoints"
 uncovered = servermanager.Fetch(paste, idx=1).GetNumberOfPoints()
 assert covered > 0 and uncovered == n - covered, (covered, uncovered, n)
 assert servermanager.Fetch(pasted_edited).GetPointData().GetArray("Detail") is not None
-print("pasted", servermanager.Fetch(piece).GetNumberOfPoints(), "covering", covered)
+resampled_data = servermanager.Fetch(resampled)
+inserted = resampled_data.GetFieldData().GetArray("InsertedPoints").GetValue(0)
+thinned = resampled_data.GetFieldData().GetArray("ThinnedPoints").GetValue(0)
+assert resampled_data.GetNumberOfPoints() == n + inserted - thinned
+assert resampled_data.GetPointData().GetArray("InputIds") is not None
 print("plugin OK:", n, "points, round trip", worst / diagonal)

@@ -56,6 +56,7 @@ def test_every_stage_is_wrapped():
         "vtkBaseSurfaceTwist",
         "vtkBaseSurfaceStretch",
         "vtkPatchPaste",
+        "vtkDetailResample",
     ]:
         algorithm = getattr(pointdetail, name)()
         assert algorithm.IsA("vtkPolyDataAlgorithm"), name

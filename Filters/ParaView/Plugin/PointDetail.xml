@@ -368,5 +368,42 @@
       </DoubleVectorProperty>
       <Hints><ShowInMenu category="PointDetail"/></Hints>
     </SourceProxy>
+
+    <SourceProxy name="DetailResample" class="vtkDetailResample" label="Detail Resample">
+      <Documentation short_help="Fill the holes a stretching edit opens; thin where it piles samples up.">
+        Resamples a detailed patch after an edit of its base surface, in the parameter domain and
+        only where the surface changed: stretched edges get new samples (their detail and arrays
+        interpolated), piled-up points are thinned. InputIds and Inserted keep the original
+        points' identity, so the edit can be undone exactly.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The patch with UV and Detail.</Documentation>
+      </InputProperty>
+      <InputProperty name="OriginalLattice" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The lattice before the edit.</Documentation>
+      </InputProperty>
+      <InputProperty name="DeformedLattice" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The lattice after the edit.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="InsertionRatio" command="SetInsertionRatio" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0.5" max="100"/>
+        <Documentation>Split edges longer than this times the original local edge length.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ThinningRatio" command="SetThinningRatio" number_of_elements="1" default_values="0.6">
+        <DoubleRangeDomain name="range" min="0" max="0.95"/>
+        <Documentation>Thin points closer than this times their original spacing (0: keep all).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumPasses" command="SetMaximumPasses" number_of_elements="1" default_values="8">
+        <IntRangeDomain name="range" min="1" max="32"/>
+        <Documentation>Refinement passes.</Documentation>
+      </IntVectorProperty>
+      <Hints><ShowInMenu category="PointDetail"/></Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

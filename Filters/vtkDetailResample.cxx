@@ -1,0 +1,188 @@
+#include "vtkDetailResample.h"
+
+#include "DetailMapping.h"
+#include "DetailResampling.h"
+#include "Error.h"
+#include "vtkPointDetailData.h"
+
+#include <vtkAbstractArray.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkDetailResample);
+
+vtkDetailResample::vtkDetailResample()
+{
+  this->SetNumberOfInputPorts(3);
+}
+
+int vtkDetailResample::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+namespace
+{
+vtkSmartPointer<vtkIdTypeArray> MakeIdArray(const char* name, vtkIdType count)
+{
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName(name);
+  ids->SetNumberOfValues(count);
+  return ids;
+}
+
+void AddCount(vtkFieldData* fd, const char* name, std::size_t value)
+{
+  vtkNew<vtkIdTypeArray> count;
+  count->SetName(name);
+  count->InsertNextValue(static_cast<vtkIdType>(value));
+  fd->AddArray(count);
+}
+} // namespace
+
+int vtkDetailResample::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* originalInput = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* deformedInput = vtkPolyData::GetData(inputVector[2]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+
+  using namespace vtkPointDetailData;
+  std::string error;
+  const vtkIdType n = input->GetNumberOfPoints();
+  vtkPointData* inPd = input->GetPointData();
+  pointdetail::Points2 uv;
+  pointdetail::Points3 detail, coefficients;
+  pointdetail::BSplineLattice original, deformed;
+  if (!ReadVectors(inPd, UVName, n, uv, error) || !ReadVectors(inPd, DetailName, n, detail, error) ||
+    (inPd->GetArray(DetailNormalName) && !ReadVectors(inPd, DetailNormalName, n, coefficients, error)) ||
+    !ReadLattice(originalInput, original, error) || !ReadLattice(deformedInput, deformed, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+
+  pointdetail::DetailResamplingOptions options;
+  options.InsertionRatio = this->InsertionRatio;
+  options.ThinningRatio = this->ThinningRatio;
+  options.MaximumPasses = this->MaximumPasses;
+  pointdetail::DetailResamplingResult result;
+  try
+  {
+    result = pointdetail::ResampleDetail(
+      original, deformed, uv, detail, coefficients, options, MakeProgress(this, 0.0, 0.8));
+  }
+  catch (const pointdetail::Cancelled&)
+  {
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+
+  // every input array, interpolated as each output point's combination of input points
+  const auto count = static_cast<vtkIdType>(result.UV.size());
+  vtkPointData* outPd = output->GetPointData();
+  outPd->InterpolateAllocate(inPd, count);
+  vtkNew<vtkIdList> ids;
+  std::vector<double> weights;
+  for (vtkIdType k = 0; k < count; ++k)
+  {
+    const std::size_t begin = result.TermOffsets[static_cast<std::size_t>(k)];
+    const std::size_t end = result.TermOffsets[static_cast<std::size_t>(k) + 1];
+    ids->SetNumberOfIds(static_cast<vtkIdType>(end - begin));
+    weights.assign(result.TermWeights.begin() + static_cast<std::ptrdiff_t>(begin),
+      result.TermWeights.begin() + static_cast<std::ptrdiff_t>(end));
+    for (std::size_t t = begin; t < end; ++t)
+    {
+      ids->SetId(static_cast<vtkIdType>(t - begin), result.TermPoints[t]);
+    }
+    outPd->InterpolatePoint(inPd, k, ids, weights.data()); // a kept point: weight 1, exact
+  }
+  // arrays VTK does not interpolate (ids): a kept point's own value, an inserted sample's from
+  // the input point that weighs most in it
+  for (int a = 0; a < inPd->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* from = inPd->GetAbstractArray(a);
+    if (!from || !from->GetName() || outPd->GetAbstractArray(from->GetName()))
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkAbstractArray> to = vtkSmartPointer<vtkAbstractArray>::Take(from->NewInstance());
+    to->SetName(from->GetName());
+    to->SetNumberOfComponents(from->GetNumberOfComponents());
+    to->SetNumberOfTuples(count);
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      const std::size_t begin = result.TermOffsets[static_cast<std::size_t>(k)];
+      const std::size_t end = result.TermOffsets[static_cast<std::size_t>(k) + 1];
+      const auto heaviest = std::max_element(result.TermWeights.begin() + static_cast<std::ptrdiff_t>(begin),
+        result.TermWeights.begin() + static_cast<std::ptrdiff_t>(end));
+      to->SetTuple(k, result.TermPoints[static_cast<std::size_t>(heaviest - result.TermWeights.begin())], from);
+    }
+    outPd->AddArray(to);
+  }
+  // the arrays the resampling computed, exactly, and the identities
+  vtkSmartPointer<vtkDataArray> uvArray = MakeArray(UVName, result.UV);
+  outPd->AddArray(uvArray);
+  outPd->SetTCoords(uvArray);
+  outPd->AddArray(MakeArray(DetailName, result.Detail));
+  if (!result.NormalCoefficients.empty())
+  {
+    outPd->AddArray(MakeArray(DetailNormalName, result.NormalCoefficients));
+  }
+  vtkSmartPointer<vtkIdTypeArray> inputIds = MakeIdArray("InputIds", count);
+  vtkNew<vtkUnsignedCharArray> inserted;
+  inserted->SetName("Inserted");
+  inserted->SetNumberOfValues(count);
+  vtkDataArray* originalIds = outPd->GetArray(OriginalIdsName); // the model's ids: none for a new sample
+  for (vtkIdType k = 0; k < count; ++k)
+  {
+    const pointdetail::Index id = result.InputIds[static_cast<std::size_t>(k)];
+    inputIds->SetValue(k, static_cast<vtkIdType>(id));
+    inserted->SetValue(k, id < 0 ? 1 : 0);
+    if (id < 0 && originalIds)
+    {
+      originalIds->SetTuple1(k, -1);
+    }
+  }
+  outPd->AddArray(inputIds);
+  outPd->AddArray(inserted);
+
+  // the points on the deformed base surface
+  pointdetail::Points3 points, normals;
+  pointdetail::DetailMapping mapping(result.UV, result.Detail, result.NormalCoefficients);
+  mapping.Map(deformed, 1.0, points, &normals);
+  output->SetPoints(MakePoints(points));
+  outPd->SetNormals(MakeFloatArray(NormalsName, normals));
+  AddVertexCells(output);
+  vtkFieldData* fd = output->GetFieldData();
+  AddCount(fd, "InsertedPoints", result.Inserted);
+  AddCount(fd, "ThinnedPoints", result.Thinned);
+  AddCount(fd, "DeformedRegionPoints", result.DeformedPoints);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkDetailResample::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "InsertionRatio: " << this->InsertionRatio << "\n";
+  os << indent << "ThinningRatio: " << this->ThinningRatio << "\n";
+  os << indent << "MaximumPasses: " << this->MaximumPasses << "\n";
+}

@@ -1,0 +1,153 @@
+// vtkDetailResample through its VTK interface: after a stretch the holes are filled and the
+// piles thinned, every input array comes along, and mapping the kept points back onto the
+// original lattice undoes the edit exactly; bad input is a clear error.
+#include "FilterTestUtilities.h"
+
+#include "KdTree.h"
+#include "vtkBaseSurfaceStretch.h"
+#include "vtkDetailResample.h"
+#include "vtkGeometricDetailExtraction.h"
+#include "vtkGeometricDetailMapping.h"
+#include "vtkMultilevelBSplineSurface.h"
+#include "vtkPointDetailData.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+
+#include <gtest/gtest.h>
+
+using namespace pointdetail;
+using namespace pointdetail::testing_vtk;
+
+namespace
+{
+double LargestNearestSpacing(const Points3& points)
+{
+  const KdTree<3> tree(points);
+  std::vector<KdTree<3>::Neighbor> found;
+  double largest = 0.0;
+  for (const auto& p : points)
+  {
+    tree.KNearest(p, 2, found);
+    largest = std::max(largest, std::sqrt(found[1].SquaredDistance));
+  }
+  return largest;
+}
+
+// the widest hole: the largest distance from a point of the base surface to the nearest sample
+double WidestHole(const Points3& samples, vtkPolyData* lattice)
+{
+  BSplineLattice base;
+  std::string error;
+  EXPECT_TRUE(vtkPointDetailData::ReadLattice(lattice, base, error)) << error;
+  const KdTree<3> tree(samples);
+  double widest = 0.0;
+  for (int j = 0; j <= 100; ++j)
+  {
+    for (int i = 0; i <= 100; ++i)
+    {
+      const Vector3 p = base.Evaluate(0.1 + 0.8 * i / 100, 0.1 + 0.8 * j / 100);
+      widest = std::max(widest, std::sqrt(tree.Nearest(p).SquaredDistance));
+    }
+  }
+  return widest;
+}
+} // namespace
+
+TEST(DetailResample, AStretchIsResampledAndUndoneExactly)
+{
+  const auto patch = synthetic::MakeBumpyGrid(60, { { 0.5, 0.5, 0.08, 0.01 } }, 0.2);
+  auto input = MakePolyData(patch.Points, &patch.UV, &patch.Normals);
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("OriginalIds");
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    ids->InsertNextValue(1000 + i);
+  }
+  input->GetPointData()->AddArray(ids);
+  FittedDetail detail(input);
+  auto& fit = detail.Fit;
+  auto& extraction = detail.Extraction;
+  vtkNew<vtkBaseSurfaceStretch> stretch; // pulls the middle up: its flanks twice as long
+  stretch->SetInputConnection(fit->GetOutputPort(0));
+  stretch->SetHandlePoint(0.5, 0.5, 0.0);
+  stretch->SetMove(0.0, 0.0, 0.3);
+  stretch->SetRadius(0.3);
+  vtkNew<vtkDetailResample> resample;
+  resample->SetInputConnection(extraction->GetOutputPort());
+  resample->SetOriginalLatticeConnection(fit->GetOutputPort(0));
+  resample->SetDeformedLatticeConnection(stretch->GetOutputPort());
+  vtkNew<vtkGeometricDetailMapping> stretched;
+  stretched->SetInputConnection(extraction->GetOutputPort());
+  stretched->SetLatticeConnection(stretch->GetOutputPort());
+  vtkNew<vtkGeometricDetailMapping> undo;
+  undo->SetInputConnection(resample->GetOutputPort());
+  undo->SetLatticeConnection(fit->GetOutputPort(0));
+  undo->Update();
+  stretched->Update();
+
+  vtkPolyData* out = resample->GetOutput();
+  vtkFieldData* fd = out->GetFieldData();
+  const double inserted = fd->GetArray("InsertedPoints")->GetTuple1(0);
+  const double thinned = fd->GetArray("ThinnedPoints")->GetTuple1(0);
+  EXPECT_GT(inserted, 0);
+  EXPECT_GE(thinned, 0); // nothing is compressed: thinning is checked in the core's tests
+  EXPECT_EQ(out->GetNumberOfPoints(), input->GetNumberOfPoints() + static_cast<vtkIdType>(inserted - thinned));
+  // the flanks, stretched one way only, open holes between rows of samples (which still have
+  // near neighbours along the rows); the resampled surface has none wider than the original's
+  const double spacing = LargestNearestSpacing(patch.Points);
+  const double before = WidestHole(GetPoints(stretched->GetOutput()), stretch->GetOutput());
+  const double after = WidestHole(GetPoints(out), stretch->GetOutput());
+  EXPECT_GT(before, spacing);
+  EXPECT_LT(after, spacing) << "before " << before / spacing << " spacings";
+  EXPECT_LE(LargestNearestSpacing(GetPoints(out)), 1.5 * spacing);
+
+  vtkDataArray* inputIds = out->GetPointData()->GetArray("InputIds");
+  vtkDataArray* insertedMask = out->GetPointData()->GetArray("Inserted");
+  vtkDataArray* originalIds = out->GetPointData()->GetArray("OriginalIds");
+  ASSERT_NE(inputIds, nullptr);
+  ASSERT_NE(insertedMask, nullptr);
+  ASSERT_NE(originalIds, nullptr);
+  ASSERT_NE(out->GetPointData()->GetArray("Detail"), nullptr);
+  const Points3 back = GetPoints(undo->GetOutput());
+  for (vtkIdType k = 0; k < out->GetNumberOfPoints(); ++k)
+  {
+    const auto id = static_cast<vtkIdType>(inputIds->GetTuple1(k));
+    ASSERT_EQ(insertedMask->GetTuple1(k), id < 0 ? 1 : 0);
+    ASSERT_EQ(originalIds->GetTuple1(k), id < 0 ? -1 : 1000 + id);
+    if (id >= 0)
+    {
+      ASSERT_LT((back[static_cast<std::size_t>(k)] - patch.Points[static_cast<std::size_t>(id)]).norm(), 1e-12);
+    }
+  }
+}
+
+TEST(DetailResample, BadInputIsAClearError)
+{
+  const auto patch = synthetic::MakeBumpyGrid(20, {});
+  auto input = MakePolyData(patch.Points, &patch.UV);
+  vtkNew<vtkMultilevelBSplineSurface> coarse;
+  coarse->SetInputData(input);
+  coarse->SetNumberOfLevels(1);
+  vtkNew<vtkMultilevelBSplineSurface> fine;
+  fine->SetInputData(input);
+  fine->SetNumberOfLevels(3);
+  vtkNew<vtkGeometricDetailExtraction> extraction;
+  extraction->SetInputData(input);
+  extraction->SetLatticeConnection(fine->GetOutputPort(0));
+  vtkNew<vtkDetailResample> resample;
+  resample->SetInputConnection(extraction->GetOutputPort());
+  resample->SetOriginalLatticeConnection(coarse->GetOutputPort(0));
+  resample->SetDeformedLatticeConnection(fine->GetOutputPort(0));
+  auto [ok, message] = UpdateCapturingErrors(resample);
+  EXPECT_FALSE(ok);
+  EXPECT_NE(message.find("differ in shape"), std::string::npos) << message;
+  resample->SetInputData(input); // no Detail
+  resample->SetOriginalLatticeConnection(fine->GetOutputPort(0));
+  std::tie(ok, message) = UpdateCapturingErrors(resample);
+  EXPECT_FALSE(ok);
+  EXPECT_NE(message.find("Detail"), std::string::npos) << message;
+}
