@@ -7,6 +7,7 @@ add_executable(PointDetailFilterTests
   TestBaseSurfaceTwist.cxx
   TestDetailPipeline.cxx
   TestDetailResample.cxx
+  TestEditComposition.cxx
   TestParameterizationAndBlend.cxx
   TestPatchPaste.cxx
   TestPointPatchSelection.cxx
