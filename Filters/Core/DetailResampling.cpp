@@ -239,6 +239,28 @@ DetailResamplingResult ResampleDetail(const BSplineLattice& original, const BSpl
       nodes[a].Target = std::max(nodes[a].Target, length);
       nodes[b].Target = std::max(nodes[b].Target, length);
     }
+    // a point at the parameter of another (a duplicated scan vertex) is no vertex of its own:
+    // it takes the length of the one it coincides with
+    std::vector<double> targets;
+    for (auto& m : nodes)
+    {
+      if (m.Target == 0.0)
+      {
+        const auto v = mesh.nearest_vertex(DelaunayKernel::Point_2(m.UV.x(), m.UV.y()));
+        m.Target = v == nullptr ? 0.0 : nodes[static_cast<std::size_t>(v->info())].Target;
+      }
+      targets.push_back(m.Target);
+    }
+    // and no length is let fall far below the typical one, so that refinement ends
+    if (!targets.empty())
+    {
+      std::nth_element(targets.begin(), targets.begin() + targets.size() / 2, targets.end());
+      const double floor = 0.25 * targets[targets.size() / 2];
+      for (auto& m : nodes)
+      {
+        m.Target = std::max(m.Target, floor);
+      }
+    }
   }
 
   // thinning, greedily in input order: a kept point drops the points piled up around it
@@ -258,13 +280,25 @@ DetailResamplingResult ResampleDetail(const BSplineLattice& original, const BSpl
       {
         continue;
       }
-      originalTree.KNearest(before[k], 2, found);
-      const double spacing = found.size() == 2 ? std::sqrt(found[1].SquaredDistance) : 0.0;
+      // the nearest distinct point (a scan's duplicated vertices sit at one place)
+      originalTree.KNearest(before[k], 16, found);
+      double spacing = 0.0;
+      for (const auto& f : found)
+      {
+        if (f.SquaredDistance > 0.0)
+        {
+          spacing = std::sqrt(f.SquaredDistance);
+          break;
+        }
+      }
       deformedTree.Radius(deformedPoints[k], options.ThinningRatio * spacing, found);
       for (const auto& f : found)
       {
         const auto m = static_cast<std::size_t>(f.Index);
-        if (m != k && nodes[m].InRegion && !dropped[m])
+        // only what the edit pushed together: duplicates of the input stay
+        const bool pushedTogether =
+          std::sqrt(f.SquaredDistance) < options.ThinningRatio * (before[m] - before[k]).norm();
+        if (m != k && nodes[m].InRegion && !dropped[m] && pushedTogether)
         {
           dropped[m] = 1;
           ++result.Thinned;

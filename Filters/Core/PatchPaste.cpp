@@ -15,7 +15,8 @@ namespace pointdetail
 
 namespace
 {
-// median distance from each point to its nearest other point
+// median distance from each point to its nearest other point (a scan's duplicated vertices,
+// at one place, do not count as neighbours)
 double MedianSpacing(const Points2& points, const KdTree<2>& tree)
 {
   std::vector<double> nearest(points.size());
@@ -23,10 +24,23 @@ double MedianSpacing(const Points2& points, const KdTree<2>& tree)
     std::vector<KdTree<2>::Neighbor> found;
     for (std::size_t i = begin; i < end; ++i)
     {
-      tree.KNearest(points[i], 2, found);
-      nearest[i] = found.size() == 2 ? std::sqrt(std::max(found[0].SquaredDistance, found[1].SquaredDistance)) : 0.0;
+      tree.KNearest(points[i], 16, found);
+      nearest[i] = 0.0;
+      for (const auto& f : found)
+      {
+        if (f.SquaredDistance > 0.0)
+        {
+          nearest[i] = std::sqrt(f.SquaredDistance);
+          break;
+        }
+      }
     }
   });
+  nearest.erase(std::remove(nearest.begin(), nearest.end(), 0.0), nearest.end());
+  if (nearest.empty())
+  {
+    return 0.0;
+  }
   std::nth_element(nearest.begin(), nearest.begin() + nearest.size() / 2, nearest.end());
   return nearest[nearest.size() / 2];
 }

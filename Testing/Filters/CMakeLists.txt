@@ -11,6 +11,7 @@ add_executable(PointDetailFilterTests
   TestParameterizationAndBlend.cxx
   TestPatchPaste.cxx
   TestPointPatchSelection.cxx
+  TestRealScanEditing.cxx
   TestRealScans.cxx)
 target_link_libraries(PointDetailFilterTests PRIVATE
   PointDetail::Filters PointDetailTestingCommon GTest::gtest_main

@@ -1,0 +1,282 @@
+// Every editing operator on a patch of each real scan in ../shared/data: the edit runs, adds no
+// fold-over to the scan's own triangles, and keeps the detail's magnitude (re-extracted over
+// the edited base surface).
+#include "FilterTestUtilities.h"
+
+#include "DetailExtraction.h"
+#include "FoldOverCount.h"
+#include "vtkBaseSurfaceDirectFFD.h"
+#include "vtkBaseSurfaceSculpt.h"
+#include "vtkBaseSurfaceStretch.h"
+#include "vtkBaseSurfaceTwist.h"
+#include "vtkDetailResample.h"
+#include "vtkGeometricDetailExtraction.h"
+#include "vtkGeometricDetailMapping.h"
+#include "vtkMeshlessParameterization.h"
+#include "vtkMultilevelBSplineSurface.h"
+#include "vtkPatchPaste.h"
+#include "vtkPointDetailData.h"
+#include "vtkPointPatchSelection.h"
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+using namespace pointdetail;
+using namespace pointdetail::testing_vtk;
+
+namespace
+{
+struct Scan
+{
+  const char* File;
+  double SeedFraction;
+  double RadiusFraction;
+};
+
+// a patch of the scan through the detail pipeline
+struct DetailedPatch
+{
+  vtkSmartPointer<vtkPolyData> Model;
+  double Diagonal = 0.0;
+  vtkNew<vtkPointPatchSelection> Selection;
+  vtkNew<vtkMeshlessParameterization> Parameterization;
+  vtkNew<vtkMultilevelBSplineSurface> Fit;
+  vtkNew<vtkGeometricDetailExtraction> Extraction;
+  BSplineLattice Lattice;
+  Points3 Points;
+  Points2 UV;
+  Points3 Detail;
+  Vector3 Centre;   // the base surface at the middle of the domain
+  Vector3 Normal;   // and its normal there
+  Vector2 Middle;
+
+  explicit DetailedPatch(const Scan& scan)
+  {
+    this->Model = ReadSharedModel(scan.File);
+    if (!this->Model)
+    {
+      return;
+    }
+    this->Diagonal = std::sqrt(this->Model->GetLength2());
+    const auto seed = static_cast<vtkIdType>(scan.SeedFraction * (this->Model->GetNumberOfPoints() - 1));
+    this->Selection->SetInputData(this->Model);
+    this->Selection->SetSeedPoint(this->Model->GetPoint(seed));
+    this->Selection->SetRadius(scan.RadiusFraction * this->Diagonal);
+    this->Parameterization->SetInputConnection(this->Selection->GetOutputPort());
+    this->Parameterization->SetSimplifiedPointCount(2000);
+    this->Fit->SetInputConnection(this->Parameterization->GetOutputPort());
+    this->Fit->SetNumberOfLevels(4);
+    this->Extraction->SetInputConnection(this->Parameterization->GetOutputPort());
+    this->Extraction->SetLatticeConnection(this->Fit->GetOutputPort(0));
+    this->Extraction->Update();
+    std::string error;
+    vtkPointDetailData::ReadLattice(this->Fit->GetOutput(0), this->Lattice, error);
+    this->Points = GetPoints(this->Extraction->GetOutput());
+    this->UV = GetVectors2(this->Extraction->GetOutput(), "UV");
+    this->Detail = GetVectors(this->Extraction->GetOutput(), "Detail");
+    const auto& b = this->Lattice.Bounds();
+    this->Middle = Vector2(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]));
+    const SurfaceSample at = this->Lattice.Sample(this->Middle.x(), this->Middle.y());
+    this->Centre = at.Position;
+    this->Normal = at.Normal();
+  }
+};
+
+std::vector<std::array<Index, 3>> Triangles(vtkPolyData* data)
+{
+  std::vector<std::array<Index, 3>> triangles;
+  vtkNew<vtkIdList> cell;
+  vtkCellArray* polys = data->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(cell);)
+  {
+    for (vtkIdType k = 1; k + 1 < cell->GetNumberOfIds(); ++k)
+    {
+      triangles.push_back({ cell->GetId(0), cell->GetId(k), cell->GetId(k + 1) });
+    }
+  }
+  return triangles;
+}
+
+struct EditCheck
+{
+  Index FlippedBefore = 0;
+  Index FlippedAfter = 0;
+  double DetailBefore = 0.0; // root mean square of the normal detail t
+  double DetailAfter = 0.0;  // re-extracted over the edited base surface
+  double Moved = 0.0;        // largest distance a point moved
+};
+
+// maps the patch's detail onto `edited` and measures
+EditCheck Check(DetailedPatch& patch, vtkAlgorithm* edit)
+{
+  vtkNew<vtkGeometricDetailMapping> mapping;
+  mapping->SetInputConnection(patch.Extraction->GetOutputPort());
+  mapping->SetLatticeConnection(edit->GetOutputPort(0));
+  const auto [ok, message] = UpdateCapturingErrors(mapping);
+  EXPECT_TRUE(ok) << message;
+  EditCheck check;
+  if (!ok)
+  {
+    return check;
+  }
+  BSplineLattice edited;
+  std::string error;
+  EXPECT_TRUE(vtkPointDetailData::ReadLattice(vtkPolyData::SafeDownCast(edit->GetOutputDataObject(0)), edited, error));
+  const Points3 mapped = GetPoints(mapping->GetOutput());
+  const Points3 mappedNormals = GetVectors(mapping->GetOutput(), "Normals");
+  const auto triangles = Triangles(patch.Selection->GetOutput());
+  const Points2 parameterUV = GetVectors2(patch.Parameterization->GetOutput(), "UV");
+  check.FlippedBefore =
+    CountFoldOvers(patch.Points, GetVectors(patch.Selection->GetOutput(), "Normals"), parameterUV, triangles).Flipped;
+  check.FlippedAfter = CountFoldOvers(mapped, mappedNormals, parameterUV, triangles).Flipped;
+  const auto again = ExtractDetail(edited, patch.UV, mapped, {}, {});
+  for (std::size_t i = 0; i < mapped.size(); ++i)
+  {
+    check.DetailBefore += patch.Detail[i].z() * patch.Detail[i].z();
+    check.DetailAfter += again.Detail[i].z() * again.Detail[i].z();
+    check.Moved = std::max(check.Moved, (mapped[i] - patch.Points[i]).norm());
+  }
+  check.DetailBefore = std::sqrt(check.DetailBefore / static_cast<double>(mapped.size()));
+  check.DetailAfter = std::sqrt(check.DetailAfter / static_cast<double>(mapped.size()));
+  return check;
+}
+
+void ExpectKept(const EditCheck& check, const char* what, const DetailedPatch& patch)
+{
+  EXPECT_GT(check.Moved, 0.01 * patch.Diagonal) << what << ": the edit did nothing";
+  EXPECT_LE(check.FlippedAfter, check.FlippedBefore) << what << ": the edit folded triangles over";
+  EXPECT_NEAR(check.DetailAfter, check.DetailBefore, 0.02 * check.DetailBefore) << what;
+  std::cout << what << ": moved " << check.Moved / patch.Diagonal << " diagonals, detail rms " << check.DetailBefore
+            << " -> " << check.DetailAfter << ", flipped " << check.FlippedBefore << " -> " << check.FlippedAfter << "\n";
+}
+
+class RealScanEditing : public ::testing::TestWithParam<Scan>
+{
+};
+} // namespace
+
+TEST_P(RealScanEditing, EveryOperatorKeepsTheDetailWithoutFoldOvers)
+{
+  DetailedPatch patch(GetParam());
+  ASSERT_TRUE(patch.Model) << "missing " << SharedDataPath(GetParam().File);
+  const double d = patch.Diagonal;
+  const Vector3 lift = patch.Centre + 0.04 * d * patch.Normal;
+
+  // direct FFD: the middle of the patch lifted along its normal
+  const Points2 where = { patch.Middle };
+  vtkNew<vtkBaseSurfaceDirectFFD> ffd;
+  ffd->SetInputConnection(patch.Fit->GetOutputPort(0));
+  ffd->SetConstraintsData(MakePolyData({ lift }, &where));
+  ExpectKept(Check(patch, ffd), "direct FFD", patch);
+
+  // sculpt: a stroke across the middle
+  const auto& b = patch.Lattice.Bounds();
+  const Points2 strokeUV = { Vector2(b[0] + 0.3 * (b[1] - b[0]), patch.Middle.y()), patch.Middle,
+    Vector2(b[0] + 0.7 * (b[1] - b[0]), patch.Middle.y()) };
+  Points3 strokePoints;
+  for (const auto& q : strokeUV)
+  {
+    strokePoints.push_back(patch.Lattice.Evaluate(q.x(), q.y()));
+  }
+  vtkNew<vtkBaseSurfaceSculpt> sculpt;
+  sculpt->SetInputConnection(patch.Fit->GetOutputPort(0));
+  sculpt->SetStrokeData(MakePolyData(strokePoints, &strokeUV));
+  sculpt->SetStrength(0.02 * d);
+  sculpt->SetWidth(0.1 * d);
+  ExpectKept(Check(patch, sculpt), "sculpt", patch);
+
+  // twist: 45 degrees about the normal at the middle
+  vtkNew<vtkBaseSurfaceTwist> twist;
+  twist->SetInputConnection(patch.Fit->GetOutputPort(0));
+  twist->SetHandlePoint(patch.Centre.data());
+  twist->SetAngle(45);
+  twist->SetRadius(0.1 * d);
+  ExpectKept(Check(patch, twist), "twist", patch);
+
+  // stretch: the middle pulled out along the normal
+  vtkNew<vtkBaseSurfaceStretch> stretch;
+  stretch->SetInputConnection(patch.Fit->GetOutputPort(0));
+  stretch->SetHandlePoint(patch.Centre.data());
+  const Vector3 move = 0.04 * d * patch.Normal;
+  stretch->SetMove(move.data());
+  stretch->SetRadius(0.1 * d);
+  ExpectKept(Check(patch, stretch), "stretch", patch);
+
+  // resample after the stretch: an exact undo of the kept points
+  vtkNew<vtkDetailResample> resample;
+  resample->SetInputConnection(patch.Extraction->GetOutputPort());
+  resample->SetOriginalLatticeConnection(patch.Fit->GetOutputPort(0));
+  resample->SetDeformedLatticeConnection(stretch->GetOutputPort());
+  vtkNew<vtkGeometricDetailMapping> undo;
+  undo->SetInputConnection(resample->GetOutputPort());
+  undo->SetLatticeConnection(patch.Fit->GetOutputPort(0));
+  auto [ok, message] = UpdateCapturingErrors(undo);
+  ASSERT_TRUE(ok) << message;
+  const Points3 back = GetPoints(undo->GetOutput());
+  vtkDataArray* ids = resample->GetOutput()->GetPointData()->GetArray("InputIds");
+  double worst = 0.0;
+  for (vtkIdType k = 0; k < resample->GetOutput()->GetNumberOfPoints(); ++k)
+  {
+    const auto id = static_cast<vtkIdType>(ids->GetTuple1(k));
+    if (id >= 0)
+    {
+      worst = std::max(worst, (back[static_cast<std::size_t>(k)] - patch.Points[static_cast<std::size_t>(id)]).norm());
+    }
+  }
+  EXPECT_LT(worst, 1e-9 * d);
+  std::cout << "resample: " << resample->GetOutput()->GetFieldData()->GetArray("InsertedPoints")->GetTuple1(0)
+            << " inserted, " << resample->GetOutput()->GetFieldData()->GetArray("ThinnedPoints")->GetTuple1(0)
+            << " thinned\n";
+
+  // paste: a piece of the scan (its points near the middle, lifted off the surface a little)
+  // pasted onto the patch rides on the twist
+  Points3 piecePoints;
+  for (const auto& p : patch.Points)
+  {
+    if ((p - patch.Centre).norm() < 0.05 * d)
+    {
+      piecePoints.push_back(p + 0.002 * d * patch.Normal);
+    }
+  }
+  ASSERT_GT(piecePoints.size(), 10u);
+  auto piece = MakePolyData(piecePoints);
+  vtkNew<vtkPatchPaste> paste;
+  paste->SetInputData(piece);
+  paste->SetHostConnection(patch.Extraction->GetOutputPort());
+  paste->SetLatticeConnection(patch.Fit->GetOutputPort(0));
+  vtkNew<vtkGeometricDetailMapping> pasted;
+  pasted->SetInputConnection(paste->GetOutputPort(0));
+  pasted->SetLatticeConnection(twist->GetOutputPort());
+  std::tie(ok, message) = UpdateCapturingErrors(pasted);
+  ASSERT_TRUE(ok) << message;
+  EXPECT_GT(paste->GetOutput(0)->GetFieldData()->GetArray("CoveredHostPoints")->GetTuple1(0), 0);
+  BSplineLattice twisted;
+  std::string error;
+  ASSERT_TRUE(vtkPointDetailData::ReadLattice(twist->GetOutput(), twisted, error));
+  const Points3 pieceDetail = GetVectors(paste->GetOutput(0), "Detail");
+  const auto again = ExtractDetail(twisted, GetVectors2(paste->GetOutput(0), "UV"), GetPoints(pasted->GetOutput()), {}, {});
+  double before = 0.0, after = 0.0;
+  for (std::size_t i = 0; i < pieceDetail.size(); ++i)
+  {
+    before += pieceDetail[i].z() * pieceDetail[i].z();
+    after += again.Detail[i].z() * again.Detail[i].z();
+  }
+  EXPECT_NEAR(std::sqrt(after), std::sqrt(before), 0.02 * std::sqrt(before)) << "the pasted piece's detail";
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, RealScanEditing,
+  ::testing::Values(Scan{ "stanford-bunny.obj", 0.3, 0.15 }, Scan{ "nefertiti.obj", 0.5, 0.15 },
+    Scan{ "ogre.obj", 0.6, 0.12 }, Scan{ "homer.obj", 0.8, 0.12 }, Scan{ "spot.obj", 0.8, 0.15 }),
+  [](const ::testing::TestParamInfo<Scan>& info) {
+    std::string name = info.param.File;
+    return name.substr(0, name.find('.')) == "stanford-bunny" ? std::string("bunny") : name.substr(0, name.find('.'));
+  });
