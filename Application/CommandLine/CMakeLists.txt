@@ -5,7 +5,9 @@ add_executable(pointdetail
   CommandTable.cxx
   ConciseOutputWindow.cxx
   EditCommands.cxx
+  GalleryCommand.cxx
   MainJob.cxx
+  ModelHelpers.cxx
   StageCommands.cxx
   StageReporter.cxx
   main.cxx)

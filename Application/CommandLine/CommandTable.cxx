@@ -18,6 +18,14 @@ const std::vector<Command>& AllCommands()
       "  --image-size N      width and height of the renderings in pixels (default 800)\n"
       "  --quiet             no progress on stderr\n",
       RunMainJob },
+    { "gallery", "every editing operator on a patch of a model, rendered to PNG",
+      "  --input FILE        the model (default: the Stanford bunny from CGAL's sample data)\n"
+      "  --output DIR        where the images go (default: pointdetail-gallery)\n"
+      "  --seed X,Y,Z        centre of the patch (default: chosen on the model)\n"
+      "  --radius R          geodesic radius of the patch (default: 0.25 of the model's diagonal)\n"
+      "  --image-size N      width and height of the images in pixels (default 600)\n"
+      "  --quiet             no progress on stderr\n",
+      RunGallery },
     { "select", "cut a disk-like patch around a seed point (geodesic radius)",
       "  --input FILE  --output FILE\n"
       "  --seed X,Y,Z            the nearest point is the seed\n"

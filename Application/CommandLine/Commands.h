@@ -22,6 +22,7 @@ struct Command
 const std::vector<Command>& AllCommands();
 
 int RunMainJob(const Arguments& arguments);
+int RunGallery(const Arguments& arguments);
 int RunSelect(const Arguments& arguments);
 int RunParameterize(const Arguments& arguments);
 int RunFit(const Arguments& arguments);

@@ -112,6 +112,15 @@ def test_editing_commands_chain_and_the_detail_follows(tmp_path):
     assert np.abs(points(read(tmp_path / "pasted-back.vtp")) - points(pasted)).max() < 1e-6 * diagonal
 
 
+def test_gallery_renders_every_operator(tmp_path):
+    result = run("gallery", "--input", os.path.join(DATA, "spot.obj"), "--seed", "0,0,0", "--radius", "0.4",
+                 "--output", str(tmp_path), "--image-size", "64", "--quiet")
+    for name in ["model-and-patch", "original-front", "original-side", "ffd", "sculpt", "twist", "stretch",
+                 "resample", "paste"]:
+        assert (tmp_path / (name + ".png")).stat().st_size > 0, name
+    assert "inserted" in result.stdout and "covers" in result.stdout
+
+
 def test_bad_input_gives_a_message_and_an_exit_code(tmp_path):
     result = run("select", "--input", str(tmp_path / "missing.ply"), "--output", str(tmp_path / "x.vtp"),
                  "--seed", "0,0,0", "--radius", "1", expect=1)

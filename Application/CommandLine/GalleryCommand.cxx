@@ -1,0 +1,278 @@
+// `pointdetail gallery`: every editing operator on a patch of one model, rendered to PNG (the
+// pictures of the README's editing section).
+#include "CommandLineArguments.h"
+#include "CommandSupport.h"
+#include "Commands.h"
+#include "ModelHelpers.h"
+#include "OffscreenRendering.h"
+#include "StageReporter.h"
+
+#include "vtkBaseSurfaceDirectFFD.h"
+#include "vtkBaseSurfaceSculpt.h"
+#include "vtkBaseSurfaceStretch.h"
+#include "vtkBaseSurfaceTwist.h"
+#include "vtkDetailResample.h"
+#include "vtkGeometricDetailExtraction.h"
+#include "vtkGeometricDetailMapping.h"
+#include "vtkMeshlessParameterization.h"
+#include "vtkMultilevelBSplineSurface.h"
+#include "vtkPatchPaste.h"
+#include "vtkPointPatchSelection.h"
+
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+namespace pointdetail::cli
+{
+
+namespace
+{
+using Vec = std::array<double, 3>;
+
+Vec Add(const Vec& a, const Vec& b, double s = 1.0)
+{
+  return { a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2] };
+}
+
+// the edited patch with a point array `Moved`: how far each point went
+vtkSmartPointer<vtkPolyData> WithDisplacement(vtkPolyData* patch, vtkPolyData* mapped)
+{
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->ShallowCopy(mapped);
+  vtkNew<vtkDoubleArray> moved;
+  moved->SetName("Moved");
+  moved->SetNumberOfValues(patch->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < patch->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    patch->GetPoint(i, a);
+    mapped->GetPoint(i, b);
+    moved->SetValue(i, std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])));
+  }
+  result->GetPointData()->AddArray(moved);
+  return result;
+}
+
+// the base surface point at the middle of the parameter domain
+Vec MiddleOfTheSurface(vtkPolyData* baseAtPoints, vtkPolyData* parameterized)
+{
+  vtkDataArray* uv = parameterized->GetPointData()->GetArray("UV");
+  vtkIdType best = 0;
+  double bestDistance = 1e300;
+  for (vtkIdType i = 0; i < uv->GetNumberOfTuples(); ++i)
+  {
+    const double du = uv->GetComponent(i, 0) - 0.5, dv = uv->GetComponent(i, 1) - 0.5;
+    if (du * du + dv * dv < bestDistance)
+    {
+      bestDistance = du * du + dv * dv;
+      best = i;
+    }
+  }
+  double p[3];
+  baseAtPoints->GetPoint(best, p);
+  return { p[0], p[1], p[2] };
+}
+} // namespace
+
+int RunGallery(const Arguments& arguments)
+{
+  const CommandLineArguments args(arguments, { "input", "output", "seed", "radius", "image-size" }, { "quiet" });
+  const int imageSize = args.Integer("image-size", 600);
+  if (imageSize < 16 || imageSize > 8192)
+  {
+    throw UsageError("--image-size must be between 16 and 8192 pixels");
+  }
+  const std::string inputPath = args.Has("input") ? args.String("input") : DefaultModel();
+  const std::filesystem::path out = args.String("output", "pointdetail-gallery");
+  std::filesystem::create_directories(out);
+  StageReporter reporter(args.Has("quiet"));
+  const auto model = ReadInput(inputPath);
+  const double diagonal = Diagonal(model);
+
+  vtkNew<vtkPointPatchSelection> selection;
+  selection->SetInputData(model);
+  const Vec seed = args.Has("seed") ? [&] {
+    const auto s = args.Numbers("seed", 3);
+    return Vec{ s[0], s[1], s[2] };
+  }() : DefaultSeed(model);
+  selection->SetSeedPoint(seed.data());
+  selection->SetRadius(args.Number("radius", 0.25 * diagonal));
+  RunStage(reporter, "select patch", selection, model);
+  vtkPolyData* patch = selection->GetOutput();
+  const double size = Diagonal(patch);
+  vtkNew<vtkMeshlessParameterization> parameterization;
+  parameterization->SetInputConnection(selection->GetOutputPort());
+  parameterization->SetSimplifiedPointCount(patch->GetNumberOfPoints() >= 5000 ? patch->GetNumberOfPoints() / 5 : 0);
+  RunStage(reporter, "parameterize", parameterization, patch);
+  vtkNew<vtkMultilevelBSplineSurface> fit;
+  fit->SetInputConnection(parameterization->GetOutputPort());
+  fit->SetNumberOfLevels(4);
+  RunStage(reporter, "fit base surface", fit, patch);
+  vtkNew<vtkGeometricDetailExtraction> extraction;
+  extraction->SetInputConnection(parameterization->GetOutputPort());
+  extraction->SetLatticeConnection(fit->GetOutputPort(0));
+  RunStage(reporter, "extract detail", extraction, patch);
+  const Vec normal = MeanNormal(patch);
+  const Vec middle = MiddleOfTheSurface(fit->GetOutput(1), parameterization->GetOutput());
+
+  // the operators, each on the fitted lattice
+  vtkNew<vtkPoints> target;
+  target->InsertNextPoint(Add(middle, normal, 0.2 * size).data());
+  vtkNew<vtkPolyData> constraints;
+  constraints->SetPoints(target);
+  vtkNew<vtkDoubleArray> where;
+  where->SetName("UV");
+  where->SetNumberOfComponents(2);
+  where->InsertNextTuple2(0.5, 0.5);
+  constraints->GetPointData()->AddArray(where);
+  vtkNew<vtkBaseSurfaceDirectFFD> ffd;
+  ffd->SetInputConnection(fit->GetOutputPort(0));
+  ffd->SetConstraintsData(constraints);
+
+  vtkNew<vtkPoints> strokePoints;
+  vtkNew<vtkDoubleArray> strokeUV;
+  strokeUV->SetName("UV");
+  strokeUV->SetNumberOfComponents(2);
+  for (double u : { 0.2, 0.5, 0.8 })
+  {
+    strokePoints->InsertNextPoint(middle.data()); // placed by UV
+    strokeUV->InsertNextTuple2(u, 0.5);
+  }
+  vtkNew<vtkPolyData> stroke;
+  stroke->SetPoints(strokePoints);
+  stroke->GetPointData()->AddArray(strokeUV);
+  vtkNew<vtkBaseSurfaceSculpt> sculpt;
+  sculpt->SetInputConnection(fit->GetOutputPort(0));
+  sculpt->SetStrokeData(stroke);
+  sculpt->SetStrength(0.1 * size);
+  sculpt->SetWidth(0.25 * size);
+
+  vtkNew<vtkBaseSurfaceTwist> twist;
+  twist->SetInputConnection(fit->GetOutputPort(0));
+  twist->SetHandlePoint(middle.data());
+  twist->SetAngle(60);
+  twist->SetRadius(0.35 * size);
+
+  vtkNew<vtkBaseSurfaceStretch> stretch;
+  stretch->SetInputConnection(fit->GetOutputPort(0));
+  stretch->SetHandlePoint(middle.data());
+  const Vec move = Add({ 0, 0, 0 }, normal, 0.25 * size);
+  stretch->SetMove(move.data());
+  stretch->SetRadius(0.35 * size);
+
+  vtkNew<vtkDetailResample> resample;
+  resample->SetInputConnection(extraction->GetOutputPort());
+  resample->SetOriginalLatticeConnection(fit->GetOutputPort(0));
+  resample->SetDeformedLatticeConnection(stretch->GetOutputPort());
+
+  // paste: a piece of the patch's own rim region, moved onto its middle, rides on the twist
+  vtkNew<vtkPointPatchSelection> pieceSelection;
+  pieceSelection->SetInputData(model);
+  pieceSelection->SetSeedPoint(middle.data());
+  pieceSelection->SetRadius(0.12 * size);
+  vtkNew<vtkPatchPaste> paste;
+  paste->SetInputConnection(pieceSelection->GetOutputPort());
+  paste->SetHostConnection(extraction->GetOutputPort());
+  paste->SetLatticeConnection(fit->GetOutputPort(0));
+  vtkNew<vtkGeometricDetailMapping> pastedOnTwist;
+  pastedOnTwist->SetInputConnection(paste->GetOutputPort(0));
+  pastedOnTwist->SetLatticeConnection(twist->GetOutputPort());
+  vtkNew<vtkGeometricDetailMapping> hostOnTwist;
+  hostOnTwist->SetInputConnection(paste->GetOutputPort(1));
+  hostOnTwist->SetLatticeConnection(twist->GetOutputPort());
+
+  struct Edit
+  {
+    const char* Name;
+    vtkAlgorithm* Lattice;
+    bool FromTheSide;
+  };
+  const Edit edits[] = { { "ffd", ffd, true }, { "sculpt", sculpt, true }, { "twist", twist, false },
+    { "stretch", stretch, true } };
+  std::vector<vtkSmartPointer<vtkPolyData>> editedPatches;
+  std::vector<vtkSmartPointer<vtkGeometricDetailMapping>> mappings;
+  for (const auto& edit : edits)
+  {
+    auto mapping = vtkSmartPointer<vtkGeometricDetailMapping>::New();
+    mapping->SetInputConnection(extraction->GetOutputPort());
+    mapping->SetLatticeConnection(edit.Lattice->GetOutputPort(0));
+    RunStage(reporter, edit.Name, mapping, patch);
+    mappings.push_back(mapping);
+    editedPatches.push_back(WithDisplacement(patch, mapping->GetOutput()));
+  }
+  RunStage(reporter, "resample after stretch", resample, patch);
+  RunStage(reporter, "paste, then twist", pastedOnTwist, patch);
+  RunStage(reporter, "host, then twist", hostOnTwist, patch);
+
+  std::string error;
+  if (!render::EnsureDisplay(error))
+  {
+    throw CommandError("cannot render the PNG images: " + error);
+  }
+  render::RenderView front;
+  front.ViewDirection = Vec{ -normal[0], -normal[1], -normal[2] };
+  render::RenderView side;
+  side.ViewDirection = SideDirection(normal);
+  side.ViewUp = normal; // what is pulled out goes up
+  auto png = [&](const std::string& name, const std::vector<render::RenderItem>& items, const render::RenderView& view) {
+    if (!render::RenderToPNG(items, (out / name).string(), imageSize, imageSize, error, view))
+    {
+      throw CommandError("rendering " + name + ": " + error);
+    }
+  };
+  render::RenderItem whole{ model };
+  whole.Style = render::Representation::Splats;
+  render::RenderItem patchOnModel{ patch };
+  patchOnModel.Style = render::Representation::Splats;
+  patchOnModel.Color = { 0.9, 0.45, 0.2 };
+  png("model-and-patch.png", { whole, patchOnModel }, front);
+  render::RenderItem original{ patch };
+  original.Style = render::Representation::Splats;
+  png("original-front.png", { original }, front);
+  png("original-side.png", { original }, side);
+  for (std::size_t k = 0; k < editedPatches.size(); ++k)
+  {
+    render::RenderItem item{ editedPatches[k] };
+    item.Style = render::Representation::Splats;
+    item.ScalarArray = "Moved";
+    item.Map = render::ColorMap::Viridis;
+    render::RenderItem net{ vtkPolyData::SafeDownCast(edits[k].Lattice->GetOutputDataObject(0)) };
+    net.Style = render::Representation::Wireframe;
+    net.Color = { 0.1, 0.2, 0.7 };
+    net.Opacity = 0.35;
+    png(std::string(edits[k].Name) + ".png", { item, net }, edits[k].FromTheSide ? side : front);
+  }
+  render::RenderItem resampled{ resample->GetOutput() };
+  resampled.Style = render::Representation::Points;
+  resampled.PointSize = 6.0;
+  resampled.ScalarArray = "Inserted";
+  resampled.Map = render::ColorMap::CoolToWarm;
+  resampled.ScalarRange = std::array<double, 2>{ 0.0, 1.0 };
+  png("resample.png", { resampled }, side);
+  render::RenderItem host{ hostOnTwist->GetOutput() };
+  host.Style = render::Representation::Splats;
+  render::RenderItem piece{ pastedOnTwist->GetOutput() };
+  piece.Style = render::Representation::Splats;
+  piece.Color = { 0.9, 0.45, 0.2 };
+  png("paste.png", { host, piece }, front);
+
+  vtkFieldData* fd = resample->GetOutput()->GetFieldData();
+  std::cout << "PointDetail gallery on " << inputPath << ": patch of " << patch->GetNumberOfPoints()
+            << " points; resampling after the stretch inserted " << fd->GetArray("InsertedPoints")->GetTuple1(0)
+            << " and thinned " << fd->GetArray("ThinnedPoints")->GetTuple1(0) << "; the pasted piece covers "
+            << paste->GetOutput(0)->GetFieldData()->GetArray("CoveredHostPoints")->GetTuple1(0)
+            << " host points\n\n"
+            << reporter.Table() << "\nimages in " << out.string() << "\n";
+  return 0;
+}
+
+} // namespace pointdetail::cli
