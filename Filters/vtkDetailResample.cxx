@@ -100,17 +100,15 @@ int vtkDetailResample::RequestData(
   vtkPointData* outPd = output->GetPointData();
   outPd->InterpolateAllocate(inPd, count);
   vtkNew<vtkIdList> ids;
+  pointdetail::IndexList terms;
   std::vector<double> weights;
   for (vtkIdType k = 0; k < count; ++k)
   {
-    const std::size_t begin = result.TermOffsets[static_cast<std::size_t>(k)];
-    const std::size_t end = result.TermOffsets[static_cast<std::size_t>(k) + 1];
-    ids->SetNumberOfIds(static_cast<vtkIdType>(end - begin));
-    weights.assign(result.TermWeights.begin() + static_cast<std::ptrdiff_t>(begin),
-      result.TermWeights.begin() + static_cast<std::ptrdiff_t>(end));
-    for (std::size_t t = begin; t < end; ++t)
+    result.Terms(static_cast<std::size_t>(k), terms, weights);
+    ids->SetNumberOfIds(static_cast<vtkIdType>(terms.size()));
+    for (std::size_t t = 0; t < terms.size(); ++t)
     {
-      ids->SetId(static_cast<vtkIdType>(t - begin), result.TermPoints[t]);
+      ids->SetId(static_cast<vtkIdType>(t), terms[t]);
     }
     outPd->InterpolatePoint(inPd, k, ids, weights.data()); // a kept point: weight 1, exact
   }
@@ -129,11 +127,9 @@ int vtkDetailResample::RequestData(
     to->SetNumberOfTuples(count);
     for (vtkIdType k = 0; k < count; ++k)
     {
-      const std::size_t begin = result.TermOffsets[static_cast<std::size_t>(k)];
-      const std::size_t end = result.TermOffsets[static_cast<std::size_t>(k) + 1];
-      const auto heaviest = std::max_element(result.TermWeights.begin() + static_cast<std::ptrdiff_t>(begin),
-        result.TermWeights.begin() + static_cast<std::ptrdiff_t>(end));
-      to->SetTuple(k, result.TermPoints[static_cast<std::size_t>(heaviest - result.TermWeights.begin())], from);
+      result.Terms(static_cast<std::size_t>(k), terms, weights);
+      const auto heaviest = std::max_element(weights.begin(), weights.end()) - weights.begin();
+      to->SetTuple(k, terms[static_cast<std::size_t>(heaviest)], from);
     }
     outPd->AddArray(to);
   }

@@ -7,14 +7,15 @@
  * host's base surface, so that vtkGeometricDetailMapping carries it along with every edit of
  * that surface, its own detail kept.
  *
- * The region X_s of the host that Y covers is found with a k-d tree (host points within
- * SearchRadiusFactor times Y's radius of its centroid) and a coverage test in the reference
- * plane H of X_s (covariance analysis): a host point is covered when the projections of Y
- * around it (within CoverageRadius times Y's spacing) leave no angular gap wider than
- * CoverageGap and its base surface normal lies within CoverageAngle of H's (which leaves out a
- * fold curling under Y, or the far side of a thin part). Each point of Y takes the host's parameter at its projection onto H (from the
- * nearest projections of X_s, blended linearly over their triangulation), refined to its foot
- * point on the base surface.
+ * The region X_s of the host that Y covers is found by spatial subdivision: the host points
+ * within SearchRadiusFactor times Y's radius of its centroid, then a k-d tree over Y's
+ * projections onto the reference plane H of X_s (covariance analysis) for a coverage test: a
+ * host point is covered when the projections of Y around it (within CoverageRadius times Y's
+ * spacing) leave no angular gap wider than CoverageGap and its base surface normal lies within
+ * CoverageAngle of H's (which leaves out a fold curling under Y, or the far side of a thin
+ * part). Each point of Y takes the host's parameter at its projection onto H (from the nearest
+ * projections of X_s, blended linearly over their triangulation), refined to its foot point on
+ * the base surface.
  *
  * Input port 0: the patch Y; optional point normals, then carried through mapping.
  * Input port 1: the host X with its point array `UV` (from vtkMeshlessParameterization or

@@ -5,15 +5,35 @@
 #include "Error.h"
 #include "KdTree.h"
 #include "Parallel.h"
+#include "SpatialHash.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <string>
-#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 namespace pointdetail
 {
+
+void DetailResamplingResult::Terms(std::size_t k, IndexList& points, std::vector<double>& weights) const
+{
+  points.clear();
+  weights.clear();
+  if (k < this->Kept)
+  {
+    points.push_back(this->InputIds[k]);
+    weights.push_back(1.0);
+    return;
+  }
+  for (std::size_t t = this->TermOffsets[k - this->Kept]; t < this->TermOffsets[k - this->Kept + 1]; ++t)
+  {
+    points.push_back(this->TermPoints[t]);
+    weights.push_back(this->TermWeights[t]);
+  }
+}
 
 namespace
 {
@@ -27,6 +47,7 @@ struct Node
   Vector3 NormalCoefficients;
   Vector3 Deformed; // the point on the deformed surface
   double Target;    // the original sampling's local edge length here
+  double Spacing;   // and its shortest edge (its distance to the nearest other point)
   bool InRegion;    // in the deformed region (inserted points always are)
   Terms From;       // as input points
 };
@@ -77,93 +98,55 @@ void Check(const BSplineLattice& original, const BSplineLattice& deformed, const
   }
 }
 
-// the input points carried by a control point that differs between the lattices
-std::vector<char> DeformedRegion(const BSplineLattice& original, const BSplineLattice& deformed, const Points2& uv)
+// Which points the edit moves (carried by a control point that changed: the spans whose 4 x 4
+// support holds one) and which the resampling looks at (those and one span around them, for
+// the triangles across the region's border).
+struct Regions
 {
-  std::vector<char> moved(original.Size(), 0);
-  for (std::size_t c = 0; c < original.Size(); ++c)
+  std::vector<char> Deformed;
+  std::vector<char> Working;
+};
+
+Regions FindRegions(const BSplineLattice& original, const BSplineLattice& deformed, const Points2& uv)
+{
+  const int m = original.SpansU(), n = original.SpansV();
+  auto at = [m](int a, int b) { return static_cast<std::size_t>(a) + static_cast<std::size_t>(b) * static_cast<std::size_t>(m); };
+  std::vector<char> moved(at(0, n), 0), near(at(0, n), 0);
+  for (int j = 0; j < original.SizeV(); ++j)
   {
-    moved[c] = original.Points()[c] != deformed.Points()[c];
+    for (int i = 0; i < original.SizeU(); ++i)
+    {
+      if (original(i, j) == deformed(i, j))
+      {
+        continue;
+      }
+      // control point (i, j) (storage indices) carries the spans (i - 3 .. i, j - 3 .. j)
+      for (int b = std::max(0, j - 4); b <= std::min(n - 1, j + 1); ++b)
+      {
+        for (int a = std::max(0, i - 4); a <= std::min(m - 1, i + 1); ++a)
+        {
+          near[at(a, b)] = 1;
+          if (a >= i - 3 && a <= i && b >= j - 3 && b <= j)
+          {
+            moved[at(a, b)] = 1;
+          }
+        }
+      }
+    }
   }
-  std::vector<char> region(uv.size(), 0);
+  Regions regions;
+  regions.Deformed.assign(uv.size(), 0);
+  regions.Working.assign(uv.size(), 0);
   ParallelFor(0, uv.size(), [&](std::size_t begin, std::size_t end) {
-    std::array<int, 16> indices;
-    std::array<double, 16> weights;
     for (std::size_t i = begin; i < end; ++i)
     {
-      original.Weights(uv[i].x(), uv[i].y(), indices, weights);
-      for (int k = 0; k < 16; ++k)
-      {
-        if (weights[k] != 0.0 && moved[static_cast<std::size_t>(indices[k])])
-        {
-          region[i] = 1;
-          break;
-        }
-      }
+      const LatticeSpan span = original.Locate(uv[i].x(), uv[i].y());
+      regions.Deformed[i] = moved[at(span.I, span.J)];
+      regions.Working[i] = near[at(span.I, span.J)];
     }
   });
-  return region;
+  return regions;
 }
-
-double LargestTarget(const std::vector<Node>& nodes)
-{
-  double largest = 0.0;
-  for (const auto& m : nodes)
-  {
-    largest = std::max(largest, m.Target);
-  }
-  return largest;
-}
-
-// points in cubic cells, for "is any within r" with r at most the cell size
-class SpatialHash
-{
-public:
-  explicit SpatialHash(double cell)
-    : Cell(cell > 0.0 ? cell : 1.0)
-  {
-  }
-
-  void Add(const Vector3& p) { this->Cells[this->Key(this->CellOf(p))].push_back(p); }
-
-  bool AnyWithin(const Vector3& p, double radius) const
-  {
-    const Eigen::Vector3i c = this->CellOf(p);
-    for (int dz = -1; dz <= 1; ++dz)
-    {
-      for (int dy = -1; dy <= 1; ++dy)
-      {
-        for (int dx = -1; dx <= 1; ++dx)
-        {
-          const auto found = this->Cells.find(this->Key(c + Eigen::Vector3i(dx, dy, dz)));
-          if (found == this->Cells.end())
-          {
-            continue;
-          }
-          for (const auto& q : found->second)
-          {
-            if ((q - p).squaredNorm() < radius * radius)
-            {
-              return true;
-            }
-          }
-        }
-      }
-    }
-    return false;
-  }
-
-private:
-  Eigen::Vector3i CellOf(const Vector3& p) const { return (p / this->Cell).array().floor().cast<int>(); }
-  static std::int64_t Key(const Eigen::Vector3i& c)
-  {
-    return (static_cast<std::int64_t>(c.x()) * 73856093) ^ (static_cast<std::int64_t>(c.y()) * 19349663) ^
-      (static_cast<std::int64_t>(c.z()) * 83492791);
-  }
-
-  double Cell;
-  std::unordered_map<std::int64_t, Points3> Cells;
-};
 
 void Triangulate(const std::vector<Node>& nodes, const IndexList& which, DelaunayTriangulation2& mesh)
 {
@@ -176,193 +159,221 @@ void Triangulate(const std::vector<Node>& nodes, const IndexList& which, Delauna
   }
   mesh.insert(sites.begin(), sites.end());
 }
-} // namespace
 
-DetailResamplingResult ResampleDetail(const BSplineLattice& original, const BSplineLattice& deformed,
-  const Points2& uv, const Points3& detail, const Points3& normalCoefficients,
-  const DetailResamplingOptions& options, const ProgressFunction& progress)
+// The original sampling's local edge length at every node: its longest Delaunay edge on the
+// original surface (`before`), and its spacing: its shortest (zero-length edges, between a
+// scan's duplicated vertices, do not count). A node at the parameter of another (a duplicated
+// scan vertex) is no vertex of its own and takes the lengths of the one it coincides with; no
+// length is let fall far below the typical one, so that refinement ends.
+void SetTargets(std::vector<Node>& nodes, const Points3& before, const DelaunayTriangulation2& mesh)
 {
-  Check(original, deformed, uv, detail, normalCoefficients);
-  const std::size_t n = uv.size();
-  const std::vector<char> region = DeformedRegion(original, deformed, uv);
-  DetailResamplingResult result;
-  result.DeformedPoints = static_cast<std::size_t>(std::count(region.begin(), region.end(), 1));
-
-  // the working set: the deformed region and a margin of two spans around it
-  std::array<double, 4> box{ 1e300, -1e300, 1e300, -1e300 };
-  for (std::size_t i = 0; i < n; ++i)
+  for (auto& m : nodes)
   {
-    if (region[i])
+    m.Spacing = std::numeric_limits<double>::infinity();
+  }
+  for (auto e = mesh.finite_edges_begin(); e != mesh.finite_edges_end(); ++e)
+  {
+    const auto a = static_cast<std::size_t>(e->first->vertex(mesh.cw(e->second))->info());
+    const auto b = static_cast<std::size_t>(e->first->vertex(mesh.ccw(e->second))->info());
+    const double length = (before[a] - before[b]).norm();
+    for (const std::size_t k : { a, b })
     {
-      box = { std::min(box[0], uv[i].x()), std::max(box[1], uv[i].x()), std::min(box[2], uv[i].y()),
-        std::max(box[3], uv[i].y()) };
+      nodes[k].Target = std::max(nodes[k].Target, length);
+      if (length > 0.0)
+      {
+        nodes[k].Spacing = std::min(nodes[k].Spacing, length);
+      }
     }
   }
-  const double mu = 2.0 * original.SpanWidthU(), mv = 2.0 * original.SpanWidthV();
-  std::vector<Node> nodes;
-  IndexList active; // input index of each of the first nodes
-  for (std::size_t i = 0; i < n && result.DeformedPoints > 0; ++i)
+  std::vector<double> targets;
+  targets.reserve(nodes.size());
+  for (auto& m : nodes)
   {
-    if (uv[i].x() >= box[0] - mu && uv[i].x() <= box[1] + mu && uv[i].y() >= box[2] - mv && uv[i].y() <= box[3] + mv)
+    if (m.Target == 0.0)
     {
-      const Vector3 c = normalCoefficients.empty() ? Vector3::Zero() : normalCoefficients[i];
-      nodes.push_back({ uv[i], detail[i], c, ReconstructPoint(deformed, uv[i], detail[i]), 0.0, region[i] != 0,
-        { { static_cast<Index>(i), 1.0 } } });
-      active.push_back(static_cast<Index>(i));
+      const auto v = mesh.nearest_vertex(DelaunayKernel::Point_2(m.UV.x(), m.UV.y()));
+      if (v != nullptr)
+      {
+        m.Target = nodes[static_cast<std::size_t>(v->info())].Target;
+        m.Spacing = nodes[static_cast<std::size_t>(v->info())].Spacing;
+      }
     }
-  }
-  if (progress)
-  {
-    progress(0.1);
-  }
-
-  // the original sampling: each point's longest Delaunay edge and nearest neighbour, as
-  // sampled on the original surface
-  Points3 before(nodes.size());
-  for (std::size_t k = 0; k < nodes.size(); ++k)
-  {
-    before[k] = ReconstructPoint(original, nodes[k].UV, nodes[k].Detail);
-  }
-  IndexList all(nodes.size());
-  for (std::size_t k = 0; k < nodes.size(); ++k)
-  {
-    all[k] = static_cast<Index>(k);
-  }
-  {
-    DelaunayTriangulation2 mesh;
-    Triangulate(nodes, all, mesh);
-    for (auto e = mesh.finite_edges_begin(); e != mesh.finite_edges_end(); ++e)
+    if (!std::isfinite(m.Spacing))
     {
-      const auto a = static_cast<std::size_t>(e->first->vertex(mesh.cw(e->second))->info());
-      const auto b = static_cast<std::size_t>(e->first->vertex(mesh.ccw(e->second))->info());
-      const double length = (before[a] - before[b]).norm();
-      nodes[a].Target = std::max(nodes[a].Target, length);
-      nodes[b].Target = std::max(nodes[b].Target, length);
+      m.Spacing = 0.0;
     }
-    // a point at the parameter of another (a duplicated scan vertex) is no vertex of its own:
-    // it takes the length of the one it coincides with
-    std::vector<double> targets;
+    targets.push_back(m.Target);
+  }
+  if (!targets.empty())
+  {
+    std::nth_element(targets.begin(), targets.begin() + targets.size() / 2, targets.end());
+    const double floor = 0.25 * targets[targets.size() / 2];
     for (auto& m : nodes)
     {
-      if (m.Target == 0.0)
-      {
-        const auto v = mesh.nearest_vertex(DelaunayKernel::Point_2(m.UV.x(), m.UV.y()));
-        m.Target = v == nullptr ? 0.0 : nodes[static_cast<std::size_t>(v->info())].Target;
-      }
-      targets.push_back(m.Target);
-    }
-    // and no length is let fall far below the typical one, so that refinement ends
-    if (!targets.empty())
-    {
-      std::nth_element(targets.begin(), targets.begin() + targets.size() / 2, targets.end());
-      const double floor = 0.25 * targets[targets.size() / 2];
-      for (auto& m : nodes)
-      {
-        m.Target = std::max(m.Target, floor);
-      }
+      m.Target = std::max(m.Target, floor);
     }
   }
+}
 
-  // thinning, greedily in input order: a kept point drops the points piled up around it
+// Thinning, greedily in input order: a kept point of the deformed region drops the region's
+// points the edit pushed closer to it than ThinningRatio times its original spacing (the
+// input's own duplicates stay). Returns the dropped flags.
+std::vector<char> Thin(const std::vector<Node>& nodes, const Points3& before, double ratio, std::size_t& thinned)
+{
   std::vector<char> dropped(nodes.size(), 0);
-  {
-    const KdTree<3> originalTree(before);
-    Points3 deformedPoints(nodes.size());
-    for (std::size_t k = 0; k < nodes.size(); ++k)
-    {
-      deformedPoints[k] = nodes[k].Deformed;
-    }
-    const KdTree<3> deformedTree(deformedPoints);
-    std::vector<KdTree<3>::Neighbor> found;
-    for (std::size_t k = 0; k < nodes.size(); ++k)
-    {
-      if (!nodes[k].InRegion || dropped[k])
-      {
-        continue;
-      }
-      // the nearest distinct point (a scan's duplicated vertices sit at one place)
-      originalTree.KNearest(before[k], 16, found);
-      double spacing = 0.0;
-      for (const auto& f : found)
-      {
-        if (f.SquaredDistance > 0.0)
-        {
-          spacing = std::sqrt(f.SquaredDistance);
-          break;
-        }
-      }
-      deformedTree.Radius(deformedPoints[k], options.ThinningRatio * spacing, found);
-      for (const auto& f : found)
-      {
-        const auto m = static_cast<std::size_t>(f.Index);
-        // only what the edit pushed together: duplicates of the input stay
-        const bool pushedTogether =
-          std::sqrt(f.SquaredDistance) < options.ThinningRatio * (before[m] - before[k]).norm();
-        if (m != k && nodes[m].InRegion && !dropped[m] && pushedTogether)
-        {
-          dropped[m] = 1;
-          ++result.Thinned;
-        }
-      }
-    }
-  }
-  if (progress)
-  {
-    progress(0.3);
-  }
-
-  // insertion: split the edges the deformation stretched beyond the original sampling
-  IndexList kept;
+  IndexList inRegion;
+  Points3 deformed;
   for (std::size_t k = 0; k < nodes.size(); ++k)
   {
-    if (!dropped[k])
+    if (nodes[k].InRegion)
     {
-      kept.push_back(static_cast<Index>(k));
+      inRegion.push_back(static_cast<Index>(k));
+      deformed.push_back(nodes[k].Deformed);
     }
   }
-  DelaunayTriangulation2 mesh;
-  Triangulate(nodes, kept, mesh);
-  const std::size_t firstInserted = nodes.size();
-  const auto limit = static_cast<std::size_t>(options.MaximumGrowth * static_cast<double>(result.DeformedPoints));
+  if (!(ratio > 0.0) || inRegion.empty())
+  {
+    return dropped;
+  }
+  const KdTree<3> deformedTree(deformed);
+  std::vector<KdTree<3>::Neighbor> found;
+  for (std::size_t r = 0; r < inRegion.size(); ++r)
+  {
+    const auto k = static_cast<std::size_t>(inRegion[r]);
+    if (dropped[k])
+    {
+      continue;
+    }
+    deformedTree.Radius(deformed[r], ratio * nodes[k].Spacing, found);
+    for (const auto& f : found)
+    {
+      const auto m = static_cast<std::size_t>(inRegion[static_cast<std::size_t>(f.Index)]);
+      const bool pushedTogether = std::sqrt(f.SquaredDistance) < ratio * (before[m] - before[k]).norm();
+      if (m != k && !dropped[m] && pushedTogether)
+      {
+        dropped[m] = 1;
+        ++thinned;
+      }
+    }
+  }
+  return dropped;
+}
+
+// whether a sample of `mesh` near `uv` lies within `clearance` of `p` on the deformed surface:
+// the vertex nearest in the parameter domain and its ring
+bool Crowded(const DelaunayTriangulation2& mesh, DelaunayTriangulation2::Face_handle hint,
+  const std::vector<Node>& nodes, const Vector2& uv, const Vector3& p, double clearance)
+{
+  const auto nearest = mesh.nearest_vertex(DelaunayKernel::Point_2(uv.x(), uv.y()), hint);
+  if (nearest == nullptr)
+  {
+    return false;
+  }
+  auto close = [&](DelaunayTriangulation2::Vertex_handle v) {
+    return !mesh.is_infinite(v) &&
+      (nodes[static_cast<std::size_t>(v->info())].Deformed - p).squaredNorm() < clearance * clearance;
+  };
+  if (close(nearest))
+  {
+    return true;
+  }
+  auto ring = mesh.incident_vertices(nearest);
+  const auto first = ring;
+  if (ring != nullptr)
+  {
+    do
+    {
+      if (close(ring))
+      {
+        return true;
+      }
+    } while (++ring != first);
+  }
+  return false;
+}
+
+// Insertion: the midpoint of every edge the deformation stretched beyond the original local
+// length, pass after pass. Where the surface is stretched one way and compressed the other,
+// the points beside an edge already fill it, and two midpoints of one triangle may fall close
+// together: a midpoint is inserted only if no sample, old or new, lies within the thinning
+// distance.
+void Refine(std::vector<Node>& nodes, DelaunayTriangulation2& mesh, const BSplineLattice& deformed,
+  const DetailResamplingOptions& options, std::size_t limit, const ProgressFunction& progress)
+{
+  const std::size_t first = nodes.size();
+  double largest = 0.0;
+  for (const auto& m : nodes)
+  {
+    largest = std::max(largest, m.Target);
+  }
+  const double ratio = std::max(options.ThinningRatio, 0.3); // some clearance even without thinning
+  // After the first pass only the edges at the new vertices can change: elsewhere an edge
+  // that was not stretched still is not, and one that was crowded still is.
+  std::vector<DelaunayTriangulation2::Vertex_handle> fresh;
   for (int pass = 0; pass < options.MaximumPasses; ++pass)
   {
-    // the stretched edges, as candidate midpoints
-    std::vector<std::pair<std::size_t, std::size_t>> stretched;
-    for (auto e = mesh.finite_edges_begin(); e != mesh.finite_edges_end(); ++e)
+    struct Edge
     {
-      const auto a = static_cast<std::size_t>(e->first->vertex(mesh.cw(e->second))->info());
-      const auto b = static_cast<std::size_t>(e->first->vertex(mesh.ccw(e->second))->info());
+      std::size_t A, B;
+      DelaunayTriangulation2::Face_handle Face; // where to start looking for its neighbours
+    };
+    std::vector<Edge> stretched;
+    auto consider = [&](DelaunayTriangulation2::Face_handle face, int i) {
+      const auto va = face->vertex(mesh.cw(i)), vb = face->vertex(mesh.ccw(i));
+      if (mesh.is_infinite(va) || mesh.is_infinite(vb))
+      {
+        return;
+      }
+      const auto a = static_cast<std::size_t>(va->info());
+      const auto b = static_cast<std::size_t>(vb->info());
       if ((nodes[a].InRegion || nodes[b].InRegion) &&
         (nodes[a].Deformed - nodes[b].Deformed).norm() >
           options.InsertionRatio * std::max(nodes[a].Target, nodes[b].Target))
       {
-        stretched.emplace_back(a, b);
+        stretched.push_back({ a, b, face });
+      }
+    };
+    if (pass == 0)
+    {
+      for (auto e = mesh.finite_edges_begin(); e != mesh.finite_edges_end(); ++e)
+      {
+        consider(e->first, e->second);
       }
     }
-    // Where the surface is stretched one way and compressed the other, the points beside an
-    // edge already fill it, and two midpoints of one triangle may fall close together: a
-    // midpoint is inserted only if no sample, old or new, lies closer than the thinning
-    // distance.
-    Points3 current(nodes.size());
-    for (std::size_t k = 0; k < nodes.size(); ++k)
+    else
     {
-      current[k] = nodes[k].Deformed;
+      // an edge between two fresh vertices is met from both: count it once
+      std::unordered_set<std::uint64_t> seen;
+      for (const auto& v : fresh)
+      {
+        auto e = mesh.incident_edges(v);
+        const auto stop = e;
+        do
+        {
+          const auto a = static_cast<std::uint64_t>(e->first->vertex(mesh.cw(e->second))->info());
+          const auto b = static_cast<std::uint64_t>(e->first->vertex(mesh.ccw(e->second))->info());
+          if (seen.insert(std::min(a, b) * (std::uint64_t(1) << 32) + std::max(a, b)).second)
+          {
+            consider(e->first, e->second);
+          }
+        } while (++e != stop);
+      }
     }
-    const KdTree<3> tree(current);
-    SpatialHash accepted(result.DeformedPoints > 0 ? options.ThinningRatio * LargestTarget(nodes) : 1.0);
+    SpatialHash accepted(ratio * largest);
     std::vector<Node> added;
-    for (const auto& [a, b] : stretched)
+    for (const auto& edge : stretched)
     {
+      const std::size_t a = edge.A, b = edge.B;
       Node m;
       m.UV = 0.5 * (nodes[a].UV + nodes[b].UV);
       m.Detail = 0.5 * (nodes[a].Detail + nodes[b].Detail);
       m.NormalCoefficients = 0.5 * (nodes[a].NormalCoefficients + nodes[b].NormalCoefficients);
       m.Deformed = ReconstructPoint(deformed, m.UV, m.Detail);
       m.Target = 0.5 * (nodes[a].Target + nodes[b].Target);
+      m.Spacing = 0.5 * (nodes[a].Spacing + nodes[b].Spacing);
       m.InRegion = true;
-      const double clearance = options.ThinningRatio * m.Target;
-      if (tree.Nearest(m.Deformed).SquaredDistance < clearance * clearance ||
-        accepted.AnyWithin(m.Deformed, clearance))
+      const double clearance = ratio * m.Target;
+      if (Crowded(mesh, edge.Face, nodes, m.UV, m.Deformed, clearance) || accepted.AnyWithin(m.Deformed, clearance))
       {
         continue;
       }
@@ -374,57 +385,137 @@ DetailResamplingResult ResampleDetail(const BSplineLattice& original, const BSpl
     {
       break;
     }
-    if (nodes.size() - firstInserted + added.size() > limit)
+    if (nodes.size() - first + added.size() > limit)
     {
       throw Error("resampling would insert more than " + std::to_string(limit) +
         " points: the edit stretches the surface far beyond its sampling (raise MaximumGrowth if meant)");
     }
+    fresh.clear();
     for (auto& m : added)
     {
+      const std::size_t vertices = mesh.number_of_vertices();
       const auto vertex = mesh.insert(DelaunayKernel::Point_2(m.UV.x(), m.UV.y()));
+      if (mesh.number_of_vertices() == vertices)
+      {
+        continue; // at the parameter of a sample already there
+      }
       vertex->info() = static_cast<Index>(nodes.size());
       nodes.push_back(std::move(m));
+      fresh.push_back(vertex);
     }
     if (progress)
     {
-      progress(0.3 + 0.7 * (pass + 1) / options.MaximumPasses);
+      progress(0.3 + 0.6 * (pass + 1) / options.MaximumPasses);
     }
   }
+}
+} // namespace
+
+DetailResamplingResult ResampleDetail(const BSplineLattice& original, const BSplineLattice& deformed,
+  const Points2& uv, const Points3& detail, const Points3& normalCoefficients,
+  const DetailResamplingOptions& options, const ProgressFunction& progress)
+{
+  Check(original, deformed, uv, detail, normalCoefficients);
+  const std::size_t n = uv.size();
+  const Regions regions = FindRegions(original, deformed, uv);
+  DetailResamplingResult result;
+  result.DeformedPoints = static_cast<std::size_t>(std::count(regions.Deformed.begin(), regions.Deformed.end(), 1));
+
+  // the working set, as sampled before and after the edit
+  std::vector<Node> nodes;
+  IndexList working; // the input index of each of the first nodes
+  Points3 before;
+  for (std::size_t i = 0; i < n && result.DeformedPoints > 0; ++i)
+  {
+    if (regions.Working[i])
+    {
+      const Vector3 c = normalCoefficients.empty() ? Vector3::Zero() : normalCoefficients[i];
+      nodes.push_back({ uv[i], detail[i], c, ReconstructPoint(deformed, uv[i], detail[i]), 0.0, 0.0,
+        regions.Deformed[i] != 0, { { static_cast<Index>(i), 1.0 } } });
+      working.push_back(static_cast<Index>(i));
+      before.push_back(ReconstructPoint(original, uv[i], detail[i]));
+    }
+  }
+  if (progress)
+  {
+    progress(0.1);
+  }
+  // one triangulation of the working set: the original sampling's lengths, then (without the
+  // thinned points) the mesh the refinement splits
+  IndexList all(nodes.size());
+  for (std::size_t k = 0; k < nodes.size(); ++k)
+  {
+    all[k] = static_cast<Index>(k);
+  }
+  DelaunayTriangulation2 mesh;
+  Triangulate(nodes, all, mesh);
+  SetTargets(nodes, before, mesh);
+  const std::vector<char> dropped = Thin(nodes, before, options.ThinningRatio, result.Thinned);
+  if (result.Thinned > 0)
+  {
+    std::vector<DelaunayTriangulation2::Vertex_handle> gone;
+    for (auto v = mesh.finite_vertices_begin(); v != mesh.finite_vertices_end(); ++v)
+    {
+      if (dropped[static_cast<std::size_t>(v->info())])
+      {
+        gone.push_back(v);
+      }
+    }
+    for (auto v : gone)
+    {
+      mesh.remove(v);
+    }
+  }
+  if (progress)
+  {
+    progress(0.3);
+  }
+  const std::size_t firstInserted = nodes.size();
+  Refine(nodes, mesh, deformed, options,
+    static_cast<std::size_t>(options.MaximumGrowth * static_cast<double>(result.DeformedPoints)), progress);
   result.Inserted = nodes.size() - firstInserted;
 
   // the output: the kept input points in their order, then the inserted ones
   std::vector<char> removed(n, 0);
   for (std::size_t k = 0; k < firstInserted; ++k)
   {
-    removed[static_cast<std::size_t>(active[k])] = dropped[k];
+    removed[static_cast<std::size_t>(working[k])] = dropped[k];
   }
-  auto add = [&](const Vector2& p, const Vector3& d, const Vector3& c, Index input, const Terms& from) {
-    result.UV.push_back(p);
-    result.Detail.push_back(d);
+  result.Kept = n - result.Thinned;
+  const std::size_t total = result.Kept + result.Inserted;
+  result.UV.reserve(total);
+  result.Detail.reserve(total);
+  result.NormalCoefficients.reserve(normalCoefficients.empty() ? 0 : total);
+  result.InputIds.reserve(total);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (!removed[i])
+    {
+      result.UV.push_back(uv[i]);
+      result.Detail.push_back(detail[i]);
+      if (!normalCoefficients.empty())
+      {
+        result.NormalCoefficients.push_back(normalCoefficients[i]);
+      }
+      result.InputIds.push_back(static_cast<Index>(i));
+    }
+  }
+  result.TermOffsets.push_back(0);
+  for (std::size_t k = firstInserted; k < nodes.size(); ++k)
+  {
+    result.UV.push_back(nodes[k].UV);
+    result.Detail.push_back(nodes[k].Detail);
     if (!normalCoefficients.empty())
     {
-      result.NormalCoefficients.push_back(c);
+      result.NormalCoefficients.push_back(nodes[k].NormalCoefficients);
     }
-    result.InputIds.push_back(input);
-    for (const auto& t : from)
+    result.InputIds.push_back(-1);
+    for (const auto& t : nodes[k].From)
     {
       result.TermPoints.push_back(t.first);
       result.TermWeights.push_back(t.second);
     }
     result.TermOffsets.push_back(result.TermPoints.size());
-  };
-  result.TermOffsets.push_back(0);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    if (!removed[i])
-    {
-      add(uv[i], detail[i], normalCoefficients.empty() ? Vector3::Zero() : normalCoefficients[i],
-        static_cast<Index>(i), { { static_cast<Index>(i), 1.0 } });
-    }
-  }
-  for (std::size_t k = firstInserted; k < nodes.size(); ++k)
-  {
-    add(nodes[k].UV, nodes[k].Detail, nodes[k].NormalCoefficients, -1, nodes[k].From);
   }
   if (progress)
   {

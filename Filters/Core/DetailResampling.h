@@ -41,13 +41,19 @@ struct DetailResamplingResult
   Points3 Detail;
   Points3 NormalCoefficients; // when given
   IndexList InputIds;         // index of the kept input point; -1 for an inserted one
-  // each output point as a weighted sum of input points: terms [Offsets[k], Offsets[k+1])
+  std::size_t Kept = 0;       // output points [0, Kept) are input points, the rest inserted
+  // each inserted point as a weighted sum of input points: inserted point k (output point
+  // Kept + k) has the terms [TermOffsets[k], TermOffsets[k + 1])
   std::vector<std::size_t> TermOffsets;
   IndexList TermPoints;
   std::vector<double> TermWeights;
   std::size_t DeformedPoints = 0; // input points in the deformed region
   std::size_t Inserted = 0;
   std::size_t Thinned = 0;
+
+  /// The input points output point k is made of, with their weights (summing to one); a kept
+  /// point is itself, with weight one.
+  void Terms(std::size_t k, IndexList& points, std::vector<double>& weights) const;
 };
 
 /// Resamples the points (uv, detail, optional normal coefficients) for the edit `original` ->

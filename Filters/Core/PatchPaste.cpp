@@ -176,21 +176,28 @@ PatchPasteResult PastePatch(const BSplineLattice& hostLattice, const Points3& ho
   {
     reach = std::max(reach, (p - centre).norm());
   }
-  const KdTree<3> hostTree(host);
-  std::vector<KdTree<3>::Neighbor> near;
-  hostTree.Radius(centre, options.SearchRadiusFactor * reach, near);
-  if (near.size() < 3)
+  // one pass over the host (a tree over all of it would cost more than the whole paste)
+  const double search = options.SearchRadiusFactor * reach;
+  std::vector<char> near(host.size(), 0);
+  ParallelFor(0, host.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      near[i] = (host[i] - centre).squaredNorm() <= search * search;
+    }
+  });
+  IndexList candidates;
+  for (std::size_t i = 0; i < host.size(); ++i)
+  {
+    if (near[i])
+    {
+      candidates.push_back(static_cast<Index>(i));
+    }
+  }
+  if (candidates.size() < 3)
   {
     throw Error("the patch does not lie over the host: fewer than three host points within " +
       std::to_string(options.SearchRadiusFactor) + " times its radius of its centre");
   }
-  IndexList candidates;
-  candidates.reserve(near.size());
-  for (const auto& n : near)
-  {
-    candidates.push_back(n.Index);
-  }
-  std::sort(candidates.begin(), candidates.end());
 
   PatchPasteResult result;
   result.Covered.assign(host.size(), 0);

@@ -1,14 +1,15 @@
 // PointDetail core: cut and paste of a patch onto a host surface (Xiao et al. 2007, section 4).
 //
 // The patch Y is placed where it should land on the host X (a parameterized point set with its
-// base surface). The region X_s of X that Y covers is found by spatial subdivision (a k-d tree
-// around Y) and a coverage test in the reference plane H of X_s (covariance analysis): a host
-// point is covered when the projections of Y surround it and its base surface normal faces
-// like H's (which leaves out a fold curling under Y, or the far side of a thin part). Y's points take the parameter of the
-// host interpolated at their projection onto H (the nearest projections of X_s, blended
-// linearly over their Delaunay triangulation) and are then expressed as local affine
-// coordinates (u, v, r, s, t) over X's base surface, the parameter refined to the foot point:
-// Y then rides on the base surface like the host's own detail, whatever edit the base takes.
+// base surface). The region X_s of X that Y covers is found by spatial subdivision: the host
+// points within reach of Y, then a k-d tree over Y's projections onto the reference plane H of
+// X_s (covariance analysis) for a coverage test: a host point is covered when the projections
+// of Y surround it and its base surface normal faces like H's (which leaves out a fold curling
+// under Y, or the far side of a thin part). Y's points take the parameter of the host
+// interpolated at their projection onto H (the nearest projections of X_s, blended linearly
+// over their Delaunay triangulation) and are then expressed as local affine coordinates
+// (u, v, r, s, t) over X's base surface, the parameter refined to the foot point: Y then rides
+// on the base surface like the host's own detail, whatever edit the base takes.
 #pragma once
 
 #include "BSplineLattice.h"

@@ -2,12 +2,14 @@
 // plane lifted onto a sphere cap), as the speed targets state them.
 #include "DetailExtraction.h"
 #include "DetailMapping.h"
+#include "DetailResampling.h"
 #include "DirectFFD.h"
 #include "HandleStretch.h"
 #include "HandleTwist.h"
 #include "StrokeSculpt.h"
 #include "MeshlessParameterization.h"
 #include "MultilevelBSplineFit.h"
+#include "PatchPaste.h"
 #include "SyntheticPatches.h"
 
 #include <benchmark/benchmark.h>
@@ -224,8 +226,70 @@ void StretchAndMap(benchmark::State& state)
   });
 }
 
+// the same twist over a region four times wider, made two levels coarser (hierarchical)
+void TwistCoarseAndMap(benchmark::State& state)
+{
+  TwistOptions options;
+  options.Handle = Vector2(0.5, 0.5);
+  options.Angle = 0.01;
+  options.Radius = 0.2;
+  options.Coarsening = 2;
+  EditAndMap(state, [&](const BSplineLattice& current) { return TwistAroundHandle(current, options); });
+}
+
+// pasting a piece of about 1% of the patch (its own points near the middle, lifted a little)
+// onto the patch, then mapping the piece onto the base surface
+void PasteAndMap(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  Points3 piece;
+  for (std::size_t i = 0; i < f.Patch.Points.size(); ++i)
+  {
+    if ((f.Parameters.UV[i] - Vector2(0.5, 0.5)).norm() < 0.05)
+    {
+      piece.push_back(f.Patch.Points[i] + 1e-3 * f.Patch.Normals[i]);
+    }
+  }
+  std::size_t covered = 0;
+  for (auto _ : state)
+  {
+    const PatchPasteResult pasted = PastePatch(f.Fit.Lattice, f.Patch.Points, f.Parameters.UV, piece, {}, {});
+    DetailMapping mapping(pasted.Detail.UV, pasted.Detail.Detail, pasted.Detail.NormalCoefficients);
+    Points3 points;
+    mapping.Map(f.Fit.Lattice, 1.0, points, nullptr);
+    benchmark::DoNotOptimize(points.data());
+    covered = pasted.CoveredCount;
+  }
+  state.counters["piece points"] = static_cast<double>(piece.size());
+  state.counters["covered host points"] = static_cast<double>(covered);
+  Counters(state, f.Patch.Points.size());
+}
+
+// resampling after a local stretch that pulls a small region out to about twice its area
+void ResampleAfterStretch(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  StretchOptions options;
+  options.Handle = Vector2(0.5, 0.5);
+  options.Radius = 0.05;
+  const BSplineLattice stretched = StretchAtHandle(f.Fit.Lattice, options, Vector3(0, 0, 0.05));
+  DetailResamplingResult result;
+  for (auto _ : state)
+  {
+    result = ResampleDetail(f.Fit.Lattice, stretched, f.Detail.UV, f.Detail.Detail, f.Detail.NormalCoefficients, {});
+    benchmark::DoNotOptimize(result.UV.data());
+  }
+  state.counters["deformed region points"] = static_cast<double>(result.DeformedPoints);
+  state.counters["inserted"] = static_cast<double>(result.Inserted);
+  state.counters["thinned"] = static_cast<double>(result.Thinned);
+  Counters(state, f.Patch.Points.size());
+}
+
 } // namespace
 
+BENCHMARK(TwistCoarseAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(PasteAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(ResampleAfterStretch)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(StretchAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(TwistAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(SculptAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);

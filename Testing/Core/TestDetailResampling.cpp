@@ -109,7 +109,7 @@ TEST(DetailResampling, OutsideTheRegionNothingChangesAndUndoIsExact)
     present[static_cast<std::size_t>(i)] = 1;
     // undo: the kept points on the original lattice are the input points
     ASSERT_LT((back[k] - scene.Patch.Points[static_cast<std::size_t>(i)]).norm(), 1e-12);
-    ASSERT_EQ(result.TermOffsets[k + 1] - result.TermOffsets[k], 1u);
+    ASSERT_LT(k, result.Kept);
   }
   // every point beyond the edit (radius 0.4 plus two spans of support) is kept, unmoved
   for (std::size_t i = 0; i < d.UV.size(); ++i)
@@ -128,17 +128,20 @@ TEST(DetailResampling, OutsideTheRegionNothingChangesAndUndoIsExact)
   }
   // inserted points are combinations of nearby input points, weights summing to one, and
   // their parameter and detail are those combinations
+  IndexList terms;
+  std::vector<double> weights;
   for (std::size_t k = 0; k < result.InputIds.size(); ++k)
   {
     double sum = 0.0;
     Vector2 uv = Vector2::Zero();
     Vector3 detail = Vector3::Zero();
-    for (std::size_t t = result.TermOffsets[k]; t < result.TermOffsets[k + 1]; ++t)
+    result.Terms(k, terms, weights);
+    for (std::size_t t = 0; t < terms.size(); ++t)
     {
-      const auto i = static_cast<std::size_t>(result.TermPoints[t]);
-      sum += result.TermWeights[t];
-      uv += result.TermWeights[t] * d.UV[i];
-      detail += result.TermWeights[t] * d.Detail[i];
+      const auto i = static_cast<std::size_t>(terms[t]);
+      sum += weights[t];
+      uv += weights[t] * d.UV[i];
+      detail += weights[t] * d.Detail[i];
       ASSERT_LT((d.UV[i] - result.UV[k]).norm(), 6.0 / 79); // a few spacings away at most
     }
     ASSERT_NEAR(sum, 1.0, 1e-12);

@@ -325,7 +325,7 @@
     <SourceProxy name="PatchPaste" class="vtkPatchPaste" label="Patch Paste">
       <Documentation short_help="Paste a patch onto a host so that it rides on the host's base surface.">
         Expresses the patch (placed on the host) as detail (u, v, r, s, t) over the host's base
-        surface: the region it covers is found by a k-d tree and a coverage test in the reference
+        surface: the region it covers is found by a search around it and a coverage test in the reference
         plane of that region, the correspondence by projection onto that plane. Output 0 is the
         patch with UV and Detail, output 1 the host without the points the patch covers.
       </Documentation>
