@@ -10,6 +10,7 @@ add_library(PointDetailCore SHARED
   DetailExtraction.cpp
   DetailMapping.cpp
   DetailResampling.cpp
+  DetailTransfer.cpp
   DirectFFD.cpp
   DiskLikeness.cpp
   FoldOverCount.cpp
@@ -25,6 +26,7 @@ add_library(PointDetailCore SHARED
   NormalEstimation.cpp
   Parallel.cpp
   ParameterDomainInterpolator.cpp
+  ParameterWarp.cpp
   PatchGraph.cpp
   PatchMembership.cpp
   PatchNeighbourhood.cpp

@@ -4,6 +4,7 @@ add_executable(PointDetailCoreTests
   TestBSplineLattice.cpp
   TestDetailCoordinates.cpp
   TestDetailResampling.cpp
+  TestDetailTransfer.cpp
   TestDirectFFD.cpp
   TestGeodesicPatchSelection.cpp
   TestHandleStretch.cpp

@@ -1,0 +1,275 @@
+#include "DelaunayTriangulation2.h"
+#include "DetailExtraction.h"
+#include "DetailTransfer.h"
+#include "ParameterWarp.h"
+#include "SyntheticPatches.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+using namespace pointdetail;
+
+namespace
+{
+const std::vector<synthetic::Bump> Bumps = { { 0.3, 0.3, 0.06, 0.01 }, { 0.7, 0.6, 0.06, 0.01 } };
+
+// a grid over the unit square (parameters = (x, y)) lifted by `lift` (x, y) -> point
+template <typename Lift>
+std::pair<Points3, Points2> Surface(int n, Lift lift, double jitter = 0.3, unsigned seed = 2)
+{
+  const auto grid = synthetic::MakeBumpyGrid(n, {}, jitter, seed);
+  Points3 points;
+  for (const auto& q : grid.UV)
+  {
+    points.push_back(lift(q.x(), q.y()));
+  }
+  return { points, grid.UV };
+}
+
+// height of p over the base surface: its offset along the normal at its foot point
+double HeightOver(const BSplineLattice& lattice, const Vector3& p, const Vector2& start)
+{
+  SurfaceSample at;
+  ProjectOntoSurface(lattice, p, start, 0.5, 30, &at);
+  return (p - at.Position).dot(at.Normal());
+}
+
+void ExpectBumpsKeptAndInPlace(const DetailTransferResult& result)
+{
+  // every point's height over the target's base is the source's detail height (w = 1)
+  double largest = 0.0;
+  for (std::size_t i = 0; i < result.Points.size(); ++i)
+  {
+    const double height = HeightOver(result.TargetBase, result.Points[i], result.UV[i]);
+    largest = std::max(largest, std::abs(height - result.SourceDetail[i].z()));
+  }
+  EXPECT_LT(largest, 0.02 * 0.01);
+  // and each bump's top is where it was in the parameter domain
+  for (const auto& bump : Bumps)
+  {
+    std::size_t top = 0;
+    double best = -1.0;
+    for (std::size_t i = 0; i < result.Points.size(); ++i)
+    {
+      if ((result.UV[i] - Vector2(bump.X, bump.Y)).norm() < bump.Radius && result.SourceDetail[i].z() > best)
+      {
+        best = result.SourceDetail[i].z();
+        top = i;
+      }
+    }
+    EXPECT_LT((result.UV[top] - Vector2(bump.X, bump.Y)).norm(), 0.015);
+    EXPECT_GT(best, 0.8 * bump.Height); // the coarse base takes little of the bump
+  }
+}
+
+DetailTransferOptions Coarse()
+{
+  DetailTransferOptions options;
+  options.Levels = 1; // 2 x 2 spans: the bumps are detail, the cap's curvature base
+  options.Scale = 1.0;
+  return options;
+}
+} // namespace
+
+TEST(DetailTransfer, BumpsOnAPlaneKeepTheirHeightsOnASphereCap)
+{
+  const auto source = synthetic::MakeBumpyGrid(100, Bumps);
+  const auto [cap, capUV] = Surface(80, [](double x, double y) { return synthetic::SphereCap(1.5)(x, y).first; });
+  const auto result = TransferDetail(source.Points, source.UV, source.Normals, cap, capUV, Coarse());
+  ExpectBumpsKeptAndInPlace(result);
+}
+
+TEST(DetailTransfer, BumpsOnAPlaneKeepTheirHeightsOnACylinder)
+{
+  const auto source = synthetic::MakeBumpyGrid(100, Bumps);
+  const synthetic::CylinderBend roll{ 0.8 };
+  const auto [tube, tubeUV] = Surface(80, [&](double x, double y) { return roll(Vector3(x, y, 0.0)); });
+  const auto result = TransferDetail(source.Points, source.UV, source.Normals, tube, tubeUV, Coarse());
+  ExpectBumpsKeptAndInPlace(result);
+}
+
+TEST(DetailTransfer, TheScaleFollowsTheSizesOfTheBaseSurfaces)
+{
+  const auto source = synthetic::MakeBumpyGrid(60, Bumps);
+  const auto [big, bigUV] = Surface(60, [](double x, double y) { return Vector3(3 * x, 3 * y, 0.0); });
+  DetailTransferOptions options = Coarse();
+  options.Scale = 0.0;
+  const auto result = TransferDetail(source.Points, source.UV, {}, big, bigUV, options);
+  EXPECT_NEAR(result.Scale, 3.0, 0.01);
+}
+
+TEST(DetailTransfer, OnlyTheFineBandMovesWhenTheBaseKeepsTheWaves)
+{
+  // the source: large waves plus small bumps; the target: a plane
+  const std::vector<synthetic::Bump> small = { { 0.5, 0.5, 0.03, 0.004 } };
+  auto waves = [](double x, double y) { return 0.05 * std::sin(2 * M_PI * x) * std::sin(2 * M_PI * y); };
+  const auto grid = synthetic::MakeBumpyGrid(120, small, 0.3, 4);
+  Points3 source = grid.Points;
+  for (std::size_t i = 0; i < source.size(); ++i)
+  {
+    source[i].z() += waves(grid.UV[i].x(), grid.UV[i].y());
+  }
+  const auto [plane, planeUV] = Surface(60, [](double x, double y) { return Vector3(x, y, 0.0); });
+  auto transferred = [&](int levels) {
+    DetailTransferOptions options;
+    options.Levels = levels;
+    options.Scale = 1.0;
+    return TransferDetail(source, grid.UV, {}, plane, planeUV, options);
+  };
+  // fine band only: the base (3 levels, 8 spans) keeps the waves, the bump moves
+  const auto fine = transferred(3);
+  double wave = 0.0, bump = 0.0;
+  for (std::size_t i = 0; i < fine.Points.size(); ++i)
+  {
+    const double height = fine.Points[i].z();
+    if ((fine.UV[i] - Vector2(0.5, 0.5)).norm() < 0.005)
+    {
+      bump = std::max(bump, height);
+    }
+    if ((fine.UV[i] - Vector2(0.5, 0.5)).norm() > 0.1 && fine.UV[i].minCoeff() > 0.1 && fine.UV[i].maxCoeff() < 0.9)
+    {
+      wave = std::max(wave, std::abs(height));
+    }
+  }
+  EXPECT_NEAR(bump, 0.004, 0.1 * 0.004);
+  EXPECT_LT(wave, 0.05 * 0.1); // less than a tenth of the waves came along
+  // all bands: one level (2 spans) cannot hold the waves, so they move too
+  const auto all = transferred(1);
+  double allWave = 0.0;
+  for (std::size_t i = 0; i < all.Points.size(); ++i)
+  {
+    allWave = std::max(allWave, std::abs(all.Points[i].z()));
+  }
+  EXPECT_GT(allWave, 0.03);
+}
+
+TEST(DetailTransfer, FeaturesLandOnTheirPartners)
+{
+  // the source's bump at (0.3, 0.3) is a feature whose partner on the target is (0.45, 0.4)
+  const auto source = synthetic::MakeBumpyGrid(100, Bumps);
+  const auto [plane, planeUV] = Surface(60, [](double x, double y) { return Vector3(x, y, 0.0); });
+  DetailTransferOptions options = Coarse();
+  options.SourceFeatures = { Vector2(0.3, 0.3), Vector2(0.7, 0.6) };
+  options.TargetFeatures = { Vector2(0.45, 0.4), Vector2(0.7, 0.6) };
+  const auto result = TransferDetail(source.Points, source.UV, source.Normals, plane, planeUV, options);
+  EXPECT_GT(result.SmallestWarpJacobian, 0.0);
+  std::size_t top = 0;
+  for (std::size_t i = 0; i < result.Points.size(); ++i)
+  {
+    if ((source.UV[i] - Vector2(0.3, 0.3)).norm() < 0.06 && result.Points[i].z() > result.Points[top].z())
+    {
+      top = i;
+    }
+  }
+  EXPECT_LT((result.UV[top] - Vector2(0.45, 0.4)).norm(), 0.015);
+}
+
+TEST(ParameterWarp, PairsCoincideAndTheWarpIsOneToOne)
+{
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> where(0.15, 0.85), shift(-0.06, 0.06);
+  Points2 from, to;
+  for (int k = 0; k < 6; ++k)
+  {
+    from.emplace_back(where(random), where(random));
+    to.push_back(from.back() + Vector2(shift(random), shift(random)));
+  }
+  const ParameterWarp warp(from, to);
+  for (std::size_t k = 0; k < from.size(); ++k)
+  {
+    EXPECT_LT((warp(from[k]) - to[k]).norm(), 1e-9);
+  }
+  EXPECT_GT(warp.SmallestJacobian(), 0.0);
+  // the border stays, and a fine grid's triangles keep their orientation
+  EXPECT_LT((warp(Vector2(0.0, 0.37)) - Vector2(0.0, 0.37)).norm(), 1e-15);
+  EXPECT_LT((warp(Vector2(0.81, 1.0)) - Vector2(0.81, 1.0)).norm(), 1e-15);
+  const int n = 120;
+  auto cross = [](const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); };
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const Vector2 a = warp(Vector2(double(i) / n, double(j) / n));
+      const Vector2 b = warp(Vector2(double(i + 1) / n, double(j) / n));
+      const Vector2 c = warp(Vector2(double(i) / n, double(j + 1) / n));
+      ASSERT_GT(cross(b - a, c - a), 0.0) << i << " " << j;
+    }
+  }
+}
+
+TEST(ParameterWarp, ImpossibleOrBadPairsAreRefused)
+{
+  // two pairs that cross each other over a long way fold the domain
+  EXPECT_THROW(ParameterWarp({ Vector2(0.3, 0.5), Vector2(0.7, 0.5) }, { Vector2(0.7, 0.5), Vector2(0.3, 0.5) }),
+    std::exception);
+  EXPECT_THROW(ParameterWarp({ Vector2(0.3, 0.5) }, {}), std::exception);                       // counts
+  EXPECT_THROW(ParameterWarp({ Vector2(1.3, 0.5) }, { Vector2(0.5, 0.5) }), std::exception);    // outside
+  EXPECT_THROW(ParameterWarp({ Vector2(0.3, 0.5), Vector2(0.3, 0.5) }, { Vector2(0.4, 0.5), Vector2(0.2, 0.5) }),
+    std::exception); // one source feature sent two ways
+}
+
+TEST(DetailTransfer, ABeltRemovesTheSeam)
+{
+  // the source's detail: waves of wavelength 0.2 (finer than the 4-span base), at a crest on
+  // the transferred region's left side u = 0.3; the target: a plane, no detail of its own
+  const double amplitude = 0.005;
+  const auto [source, sourceUV] = Surface(
+    100, [&](double x, double y) { return Vector3(x, y, amplitude * std::cos(2 * M_PI * (x - 0.3) / 0.2)); },
+    0.0); // a regular grid: the row below has every sample
+
+  const auto [target, targetUV] = Surface(100, [](double x, double y) { return Vector3(x, y, 0.0); });
+  auto jump = [&](const std::array<double, 4>& effective, const std::array<double, 4>& filter) {
+    DetailTransferOptions options;
+    options.Levels = 2;
+    options.Scale = 1.0;
+    options.Belt = BlendingFunction::Rectangle(effective, filter);
+    const auto result = TransferDetail(source, sourceUV, {}, target, targetUV, options);
+    // the largest change of the placed height between neighbouring samples along v = 0.5,
+    // across the region's left side
+    std::vector<std::pair<double, double>> row; // (u, height)
+    for (std::size_t i = 0; i < result.UV.size(); ++i)
+    {
+      if (std::abs(result.UV[i].y() - 0.505) < 0.004 && result.UV[i].x() > 0.15 && result.UV[i].x() < 0.45)
+      {
+        row.emplace_back(result.UV[i].x(), result.Points[i].z());
+      }
+    }
+    std::sort(row.begin(), row.end());
+    double largest = 0.0;
+    for (std::size_t k = 1; k < row.size(); ++k)
+    {
+      largest = std::max(largest, std::abs(row[k].second - row[k - 1].second));
+    }
+    return largest;
+  };
+  const double withBelt = jump({ 0.3, 0.7, 0.3, 0.7 }, { 0.2, 0.8, 0.2, 0.8 });
+  const double withoutBelt = jump({ 0.3, 0.7, 0.3, 0.7 }, { 0.3 - 1e-9, 0.7 + 1e-9, 0.3 - 1e-9, 0.7 + 1e-9 });
+  // without a belt the crest starts at once (a jump of about the amplitude); with one the
+  // change between samples is bounded by the waves' own slope plus amplitude times the belt's
+  // slope (1.5 / 0.1 per unit of u), over the sample spacing
+  const double spacing = 1.0 / 99;
+  EXPECT_GT(withoutBelt, 0.7 * amplitude);
+  EXPECT_LT(withBelt, spacing * (2 * M_PI / 0.2 * amplitude + 1.5 / 0.1 * amplitude)) << withoutBelt;
+  EXPECT_LT(withBelt, 0.6 * withoutBelt);
+}
+
+TEST(DetailTransfer, BadInputIsRefused)
+{
+  const auto source = synthetic::MakeBumpyGrid(20, Bumps);
+  Points2 outside = source.UV;
+  outside[3] = Vector2(1.5, 0.5);
+  EXPECT_THROW(TransferDetail(source.Points, outside, {}, source.Points, source.UV, {}), std::exception);
+  EXPECT_THROW(TransferDetail(source.Points, source.UV, {}, { Vector3::Zero() }, { Vector2::Zero() }, {}), std::exception);
+  EXPECT_THROW(TransferDetail(source.Points, source.UV, { Vector3::UnitZ() }, source.Points, source.UV, {}),
+    std::exception);
+  DetailTransferOptions options;
+  options.SourceFeatures = { Vector2(0.5, 0.5) };
+  EXPECT_THROW(TransferDetail(source.Points, source.UV, {}, source.Points, source.UV, options), std::exception);
+  options.SourceFeatures.clear();
+  options.Scale = -1.0;
+  EXPECT_THROW(TransferDetail(source.Points, source.UV, {}, source.Points, source.UV, options), std::exception);
+}
