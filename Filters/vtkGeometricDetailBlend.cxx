@@ -87,12 +87,8 @@ int vtkGeometricDetailBlend::RequestData(
   pointdetail::Points3 points, normals;
   try
   {
-    const pointdetail::BlendingFunction blend = this->RegionShape == Disk
-      ? pointdetail::BlendingFunction::Disk(
-          pointdetail::Vector2(this->Center[0], this->Center[1]), this->EffectiveRadius, this->FilterRadius)
-      : pointdetail::BlendingFunction::Rectangle(
-          { this->EffectiveRegion[0], this->EffectiveRegion[1], this->EffectiveRegion[2], this->EffectiveRegion[3] },
-          { this->FilterRegion[0], this->FilterRegion[1], this->FilterRegion[2], this->FilterRegion[3] });
+    const pointdetail::BlendingFunction blend = MakeBlendingFunction(this->RegionShape == Disk, this->EffectiveRegion,
+      this->FilterRegion, this->Center, this->EffectiveRadius, this->FilterRadius);
     const pointdetail::ParameterDomainInterpolator interpolator(sourceUV);
     this->UpdateProgress(0.3);
     pointdetail::ParallelFor(0, static_cast<std::size_t>(n), [&](std::size_t begin, std::size_t end) {

@@ -432,6 +432,17 @@ void WriteEditedLattice(vtkPolyData* input, const pointdetail::BSplineLattice& e
   output->GetFieldData()->AddArray(used);
 }
 
+pointdetail::BlendingFunction MakeBlendingFunction(bool disk, const double effective[4], const double filter[4],
+  const double center[2], double effectiveRadius, double filterRadius)
+{
+  if (disk)
+  {
+    return pointdetail::BlendingFunction::Disk(pointdetail::Vector2(center[0], center[1]), effectiveRadius, filterRadius);
+  }
+  return pointdetail::BlendingFunction::Rectangle(
+    { effective[0], effective[1], effective[2], effective[3] }, { filter[0], filter[1], filter[2], filter[3] });
+}
+
 pointdetail::ProgressFunction MakeProgress(vtkAlgorithm* algorithm, double begin, double end)
 {
   return [algorithm, begin, end](double fraction) {

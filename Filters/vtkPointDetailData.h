@@ -6,6 +6,7 @@
 #define vtkPointDetailData_h
 
 #include "BSplineLattice.h"
+#include "BlendingFunction.h"
 #include "Progress.h"
 #include "Types.h"
 
@@ -92,6 +93,12 @@ bool FindHandle(const pointdetail::BSplineLattice& lattice, const double handle[
 /// of `edited` and field data `HandleUV` and `EditLevel` (the coarsening the edit was made at).
 void WriteEditedLattice(vtkPolyData* input, const pointdetail::BSplineLattice& edited,
   const pointdetail::Vector2& handle, int level, vtkPolyData* output);
+
+/// The blending function of a transition belt from a filter's region parameters: disks
+/// (`disk` true) of the two radii around `center`, else the two rectangles. Throws Error on
+/// regions without a belt between them.
+pointdetail::BlendingFunction MakeBlendingFunction(bool disk, const double effective[4], const double filter[4],
+  const double center[2], double effectiveRadius, double filterRadius);
 
 /// A core progress function that forwards to the algorithm's progress events and stops the
 /// computation (by throwing pointdetail::Cancelled) when the algorithm's AbortExecute is set.

@@ -62,6 +62,14 @@ const std::vector<Command>& AllCommands()
       "  --filter U0,U1,V0,V1     rectangle outside which the target is unchanged\n"
       "  --disk CU,CV,A,F         disks instead: centre, effective and filter radii\n",
       RunBlend },
+    { "transfer", "transfer the detail of a source patch onto a target patch (both with UV)",
+      "  --source FILE  --target FILE  --output FILE  [--lattice FILE (the target's base)]\n"
+      "  --levels N               levels of both base surfaces: finer detail moves (default 4)\n"
+      "  --scale W                detail scale (default 0: from the base surfaces' sizes)\n"
+      "  --source-features FILE --target-features FILE   feature points, paired in order\n"
+      "  --belt                   blend into the target's detail across the default belt, or\n"
+      "  --effective U0,U1,V0,V1 --filter U0,U1,V0,V1 | --disk CU,CV,A,F   the belt's regions\n",
+      RunTransfer },
     { "ffd", "direct FFD: move base surface points (by UV) exactly to targets",
       "  --lattice FILE  --constraints FILE  --output FILE\n"
       "  constraints: points = targets, point array UV = the surface points to move,\n"

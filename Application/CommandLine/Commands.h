@@ -29,6 +29,7 @@ int RunFit(const Arguments& arguments);
 int RunExtract(const Arguments& arguments);
 int RunMap(const Arguments& arguments);
 int RunBlend(const Arguments& arguments);
+int RunTransfer(const Arguments& arguments);
 int RunDirectFFD(const Arguments& arguments);
 int RunSculpt(const Arguments& arguments);
 int RunTwist(const Arguments& arguments);

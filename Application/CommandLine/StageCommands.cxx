@@ -7,6 +7,7 @@
 #include "vtkGeometricDetailBlend.h"
 #include "vtkGeometricDetailExtraction.h"
 #include "vtkGeometricDetailMapping.h"
+#include "vtkGeometricDetailTransfer.h"
 #include "vtkMeshlessParameterization.h"
 #include "vtkMultilevelBSplineSurface.h"
 #include "vtkPointPatchSelection.h"
@@ -19,6 +20,34 @@
 namespace pointdetail::cli
 {
 
+
+namespace
+{
+// --disk CU,CV,A,F or --effective / --filter rectangles, on a filter with a blending belt
+template <typename Filter>
+void SetBeltRegions(const CommandLineArguments& args, Filter* filter)
+{
+  if (args.Has("disk"))
+  {
+    const auto d = args.Numbers("disk", 4);
+    filter->SetRegionShapeToDisk();
+    filter->SetCenter(d[0], d[1]);
+    filter->SetEffectiveRadius(d[2]);
+    filter->SetFilterRadius(d[3]);
+    return;
+  }
+  if (args.Has("effective"))
+  {
+    const auto e = args.Numbers("effective", 4);
+    filter->SetEffectiveRegion(e[0], e[1], e[2], e[3]);
+  }
+  if (args.Has("filter"))
+  {
+    const auto f = args.Numbers("filter", 4);
+    filter->SetFilterRegion(f[0], f[1], f[2], f[3]);
+  }
+}
+} // namespace
 
 int RunSelect(const Arguments& arguments)
 {
@@ -151,30 +180,44 @@ int RunBlend(const Arguments& arguments)
   blend->SetInputData(target);
   blend->SetSourceDetailData(source);
   blend->SetLatticeData(lattice);
-  if (args.Has("disk"))
-  {
-    const auto d = args.Numbers("disk", 4);
-    blend->SetRegionShapeToDisk();
-    blend->SetCenter(d[0], d[1]);
-    blend->SetEffectiveRadius(d[2]);
-    blend->SetFilterRadius(d[3]);
-  }
-  else
-  {
-    if (args.Has("effective"))
-    {
-      const auto e = args.Numbers("effective", 4);
-      blend->SetEffectiveRegion(e[0], e[1], e[2], e[3]);
-    }
-    if (args.Has("filter"))
-    {
-      const auto f = args.Numbers("filter", 4);
-      blend->SetFilterRegion(f[0], f[1], f[2], f[3]);
-    }
-  }
+  SetBeltRegions(args, blend.GetPointer());
   StageReporter reporter(args.Has("quiet"));
   RunStage(reporter, "blend", blend, target);
   WriteOutput(blend->GetOutput(), output);
+  return 0;
+}
+
+int RunTransfer(const Arguments& arguments)
+{
+  const CommandLineArguments args(arguments,
+    { "source", "target", "output", "lattice", "levels", "scale", "source-features", "target-features", "effective",
+      "filter", "disk" },
+    { "belt", "quiet" });
+  const auto source = ReadInput(args.Required("source"));
+  const auto target = ReadInput(args.Required("target"));
+  const std::string output = args.Required("output");
+  vtkNew<vtkGeometricDetailTransfer> transfer;
+  transfer->SetInputData(source);
+  transfer->SetTargetData(target);
+  transfer->SetNumberOfLevels(args.Integer("levels", transfer->GetNumberOfLevels()));
+  transfer->SetDetailScale(args.Number("scale", transfer->GetDetailScale()));
+  if (args.Has("source-features") || args.Has("target-features"))
+  {
+    transfer->SetSourceFeaturesData(ReadInput(args.Required("source-features")));
+    transfer->SetTargetFeaturesData(ReadInput(args.Required("target-features")));
+  }
+  if (args.Has("belt") || args.Has("disk") || args.Has("effective") || args.Has("filter"))
+  {
+    transfer->UseBeltOn();
+    SetBeltRegions(args, transfer.GetPointer());
+  }
+  StageReporter reporter(args.Has("quiet"));
+  RunStage(reporter, "transfer", transfer, source);
+  WriteOutput(transfer->GetOutput(0), output);
+  if (args.Has("lattice"))
+  {
+    WriteOutput(transfer->GetOutput(1), args.String("lattice"));
+  }
   return 0;
 }
 

@@ -123,7 +123,8 @@ DetailTransferResult TransferDetail(const Points3& source, const Points2& source
 
   // the detail to place: the source's, scaled, blended across the belt into the target's own
   const std::size_t n = source.size();
-  Points3 placed(n);
+  Points3& placed = result.Detail;
+  placed.resize(n);
   result.BlendWeight.assign(n, 1.0);
   result.TargetDetail.assign(n, Vector3::Zero());
   if (options.Belt)

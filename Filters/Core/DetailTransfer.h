@@ -48,6 +48,7 @@ struct DetailTransferResult
   Points3 Normals;      // carried from the source's normals (when given), else N~'s
   Points3 SourceDetail; // (r, s, t) over M~, before scaling
   Points3 TargetDetail; // the target's own detail at UV (zero without a belt)
+  Points3 Detail;       // as placed on N~: (1 - F) TargetDetail + F w SourceDetail
   std::vector<double> BlendWeight; // F (1 without a belt)
   double Scale = 1.0;
   double SmallestWarpJacobian = 1.0; // of the feature warp (1 without features)

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace pointdetail
@@ -46,71 +47,44 @@ ParameterWarp::ParameterWarp(const Points2& source, const Points2& target)
         " lies on or outside the border of the parameter domain (features must be inside the patch)");
     }
   }
-  // Gaussians about as wide as the features are apart (a third of the domain at most)
-  double nearest = 1.0;
   for (std::size_t i = 0; i < n; ++i)
   {
     for (std::size_t j = i + 1; j < n; ++j)
     {
-      const double d = (source[i] - source[j]).norm();
-      if (d < 1e-12)
+      if ((source[i] - source[j]).norm() < 1e-12)
       {
         throw Error("source features " + std::to_string(i) + " and " + std::to_string(j) +
           " are at the same place of the patch");
       }
-      nearest = std::min(nearest, d);
     }
   }
-  this->Width = std::clamp(nearest, 0.05, 0.35);
-  this->Weights.assign(n, Vector2::Zero());
-  if (n > 0)
+  // The Gaussians' width trades smoothness (wide) against conditioning and locality (narrow):
+  // of a few widths, the warp that stays farthest from folding over is kept.
+  double best = -std::numeric_limits<double>::infinity();
+  std::vector<Vector2> bestWeights;
+  double bestWidth = 0.0;
+  for (const double width : { 0.5, 0.35, 0.25, 0.18, 0.12, 0.08 })
   {
-    // psi_i = (target_i - source_i) / b(source_i); Gaussian kernel plus affine part
-    const Eigen::Index m = static_cast<Eigen::Index>(n);
-    Eigen::MatrixXd system = Eigen::MatrixXd::Zero(m + 3, m + 3);
-    Eigen::MatrixXd right = Eigen::MatrixXd::Zero(m + 3, 2);
-    for (Eigen::Index i = 0; i < m; ++i)
+    this->Width = width;
+    if (!this->Solve(source, target))
     {
-      const Vector2& x = source[static_cast<std::size_t>(i)];
-      for (Eigen::Index j = 0; j < m; ++j)
-      {
-        const double r = (x - source[static_cast<std::size_t>(j)]).norm() / this->Width;
-        system(i, j) = std::exp(-r * r);
-      }
-      system(i, m) = system(m, i) = 1.0;
-      system(i, m + 1) = system(m + 1, i) = x.x();
-      system(i, m + 2) = system(m + 2, i) = x.y();
-      right.row(i) = (target[static_cast<std::size_t>(i)] - x).transpose() / Bubble(x, nullptr);
+      continue;
     }
-    // with fewer than three features the affine part is underdetermined: the smallest one
-    const Eigen::MatrixXd solution = system.completeOrthogonalDecomposition().solve(right);
-    for (Eigen::Index i = 0; i < m; ++i)
+    const double smallest = this->SmallestOnGrid(source);
+    if (smallest > best)
     {
-      this->Weights[static_cast<std::size_t>(i)] = solution.row(i).transpose();
-    }
-    this->Affine = solution.bottomRows(3);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      if (((*this)(source[i]) - target[i]).norm() > 1e-9)
-      {
-        throw Error("the feature pairs cannot be met by one smooth warp (pair " + std::to_string(i) +
-          " is missed by " + std::to_string(((*this)(source[i]) - target[i]).norm()) + ")");
-      }
+      best = smallest;
+      bestWeights = this->Weights;
+      bestWidth = width;
     }
   }
-  // one-to-one: the Jacobian must stay positive everywhere (a dense grid, and the features)
-  constexpr int grid = 200;
-  for (int j = 0; j <= grid; ++j)
+  if (bestWeights.size() != n)
   {
-    for (int i = 0; i <= grid; ++i)
-    {
-      this->Smallest = std::min(this->Smallest, this->Jacobian(Vector2(double(i) / grid, double(j) / grid)));
-    }
+    throw Error("the feature pairs cannot be met by one smooth warp (the interpolation is singular)");
   }
-  for (const auto& x : source)
-  {
-    this->Smallest = std::min(this->Smallest, this->Jacobian(x));
-  }
+  this->Weights = bestWeights;
+  this->Width = bestWidth;
+  this->Smallest = best;
   if (!(this->Smallest > 0.0))
   {
     throw Error("the feature pairs fold the parameter domain over (the warp's Jacobian falls to " +
@@ -119,14 +93,69 @@ ParameterWarp::ParameterWarp(const Points2& source, const Points2& target)
   }
 }
 
+bool ParameterWarp::Solve(const Points2& source, const Points2& target)
+{
+  // psi_i = (target_i - source_i) / b(source_i), interpolated by Gaussians alone: psi then
+  // fades away from the features, so that near the border, where b is steep, b psi stays flat
+  // (an affine part would not fade, and fold the domain there)
+  const auto m = static_cast<Eigen::Index>(source.size());
+  this->Weights.assign(source.size(), Vector2::Zero());
+  if (m == 0)
+  {
+    return true;
+  }
+  Eigen::MatrixXd system(m, m);
+  Eigen::MatrixXd right(m, 2);
+  for (Eigen::Index i = 0; i < m; ++i)
+  {
+    const Vector2& x = source[static_cast<std::size_t>(i)];
+    for (Eigen::Index j = 0; j < m; ++j)
+    {
+      const double r = (x - source[static_cast<std::size_t>(j)]).norm() / this->Width;
+      system(i, j) = std::exp(-r * r);
+    }
+    right.row(i) = (target[static_cast<std::size_t>(i)] - x).transpose() / Bubble(x, nullptr);
+  }
+  const Eigen::MatrixXd solution = system.ldlt().solve(right);
+  for (Eigen::Index i = 0; i < m; ++i)
+  {
+    this->Weights[static_cast<std::size_t>(i)] = solution.row(i).transpose();
+  }
+  for (std::size_t i = 0; i < source.size(); ++i)
+  {
+    if (!(((*this)(source[i]) - target[i]).norm() <= 1e-9))
+    {
+      return false; // too ill-conditioned at this width to meet the pairs exactly
+    }
+  }
+  return true;
+}
+
+double ParameterWarp::SmallestOnGrid(const Points2& source) const
+{
+  // one-to-one: the Jacobian must stay positive everywhere (a dense grid, and the features)
+  constexpr int grid = 200;
+  double smallest = std::numeric_limits<double>::infinity();
+  for (int j = 0; j <= grid; ++j)
+  {
+    for (int i = 0; i <= grid; ++i)
+    {
+      smallest = std::min(smallest, this->Jacobian(Vector2(double(i) / grid, double(j) / grid)));
+    }
+  }
+  for (const auto& x : source)
+  {
+    smallest = std::min(smallest, this->Jacobian(x));
+  }
+  return smallest;
+}
+
 Vector2 ParameterWarp::Psi(const Vector2& uv, Eigen::Matrix2d* gradient) const
 {
-  Vector2 value = this->Affine.row(0).transpose() + uv.x() * this->Affine.row(1).transpose() +
-    uv.y() * this->Affine.row(2).transpose();
+  Vector2 value = Vector2::Zero();
   if (gradient)
   {
-    gradient->col(0) = this->Affine.row(1).transpose();
-    gradient->col(1) = this->Affine.row(2).transpose();
+    gradient->setZero();
   }
   for (std::size_t i = 0; i < this->Centers.size(); ++i)
   {

@@ -58,6 +58,12 @@ def detail_of_spot(tmp_path, levels):
 
 def test_stages_chain_on_files_and_round_trip(tmp_path):
     detail_of_spot(tmp_path, 3)
+    # the patch's detail transferred onto itself, blended across a belt into its own: unchanged
+    run("transfer", "--source", str(tmp_path / "uv.vtp"), "--target", str(tmp_path / "uv.vtp"),
+        "--output", str(tmp_path / "self.vtp"), "--lattice", str(tmp_path / "self-lattice.vtp"), "--belt", "--quiet")
+    transferred = read(tmp_path / "self.vtp")
+    assert transferred.GetFieldData().GetArray("DetailScale").GetValue(0) == 1.0
+    assert (tmp_path / "self-lattice.vtp").stat().st_size > 0
     run("map", "--input", str(tmp_path / "detail.vtp"), "--lattice", str(tmp_path / "lattice.vtp"),
         "--output", str(tmp_path / "mapped.vtp"), "--quiet")
     patch = points(read(tmp_path / "patch.vtp"))
@@ -130,6 +136,17 @@ def test_bad_input_gives_a_message_and_an_exit_code(tmp_path):
     assert "--seed" in result.stderr
     result = run("fit", "--input", os.path.join(DATA, "spot.obj"), "--lattice", str(tmp_path / "l.vtp"), expect=1)
     assert "UV" in result.stderr
+    one = tmp_path / "one.xyz"
+    one.write_text("0 0 0\n")
+    two = tmp_path / "two.xyz"
+    two.write_text("0 0 0\n0.1 0 0\n")
+    run("select", "--input", os.path.join(DATA, "spot.obj"), "--output", str(tmp_path / "p.vtp"),
+        "--seed", "0,0,0", "--radius", "0.4", "--quiet")
+    run("parameterize", "--input", str(tmp_path / "p.vtp"), "--output", str(tmp_path / "uv.vtp"), "--quiet")
+    result = run("transfer", "--source", str(tmp_path / "uv.vtp"), "--target", str(tmp_path / "uv.vtp"),
+                 "--output", str(tmp_path / "t.vtp"), "--source-features", str(one), "--target-features", str(two),
+                 "--quiet", expect=1)
+    assert "feature" in result.stderr
     result = run("frobnicate", expect=2)
     assert "unknown command" in result.stderr
     # a radius covering the whole closed model: not disk-like

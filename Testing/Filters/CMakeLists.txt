@@ -8,6 +8,7 @@ add_executable(PointDetailFilterTests
   TestDetailPipeline.cxx
   TestDetailResample.cxx
   TestEditComposition.cxx
+  TestGeometricDetailTransfer.cxx
   TestParameterizationAndBlend.cxx
   TestPatchPaste.cxx
   TestPointPatchSelection.cxx

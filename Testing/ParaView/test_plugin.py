@@ -15,6 +15,7 @@ from paraview.simple import (
     GeometricDetailBlend,
     GeometricDetailExtraction,
     GeometricDetailMapping,
+    GeometricDetailTransfer,
     LoadDistributedPlugin,
     Line,
     LoadPlugin,
@@ -80,10 +81,12 @@ piece.SeedPoint = list(handle)
 piece.Radius = 0.03 * diagonal
 paste = PatchPaste(Input=piece, Host=extraction, Lattice=servermanager.OutputPort(fit, 0))
 pasted_edited = GeometricDetailMapping(Input=servermanager.OutputPort(paste, 0), Lattice=sculpt)
+# the patch's detail transferred onto itself: every point comes back
+self_transfer = GeometricDetailTransfer(Input=parameterization, Target=parameterization)
 resampled = DetailResample(Input=extraction, OriginalLattice=servermanager.OutputPort(fit, 0), DeformedLattice=sculpt)
 
 for proxy in (selection, parameterization, fit, extraction, mapping, blend, ffd, twist, stretch, sculpt, edited,
-              paste, pasted_edited, resampled):
+              paste, pasted_edited, resampled, self_transfer):
     proxy.UpdatePipeline()
 
 patch = servermanager.Fetch(selection)
@@ -120,4 +123,11 @@ inserted = resampled_data.GetFieldData().GetArray("InsertedPoints").GetValue(0)
 thinned = resampled_data.GetFieldData().GetArray("ThinnedPoints").GetValue(0)
 assert resampled_data.GetNumberOfPoints() == n + inserted - thinned
 assert resampled_data.GetPointData().GetArray("InputIds") is not None
+transferred = servermanager.Fetch(self_transfer)
+assert transferred.GetNumberOfPoints() == n
+assert abs(transferred.GetFieldData().GetArray("DetailScale").GetValue(0) - 1.0) < 1e-9
+worst_transfer = max(
+    sum((a - b) ** 2 for a, b in zip(patch.GetPoint(i), transferred.GetPoint(i))) ** 0.5 for i in range(n)
+)
+assert worst_transfer < 1e-6 * diagonal, worst_transfer
 print("plugin OK:", n, "points, round trip", worst / diagonal)

@@ -57,6 +57,7 @@ def test_every_stage_is_wrapped():
         "vtkBaseSurfaceStretch",
         "vtkPatchPaste",
         "vtkDetailResample",
+        "vtkGeometricDetailTransfer",
     ]:
         algorithm = getattr(pointdetail, name)()
         assert algorithm.IsA("vtkPolyDataAlgorithm"), name

@@ -405,5 +405,82 @@
       </IntVectorProperty>
       <Hints><ShowInMenu category="PointDetail"/></Hints>
     </SourceProxy>
+
+    <SourceProxy name="GeometricDetailTransfer" class="vtkGeometricDetailTransfer"
+                 label="Geometric Detail Transfer">
+      <Documentation short_help="Transfer the detail of a source patch onto a target patch.">
+        Both patches parameterized onto the unit square; base surfaces of NumberOfLevels levels;
+        every source point's detail placed on the target's base at the same (u, v), scaled by
+        DetailScale (0: the ratio of the base surfaces' sizes). Optional feature pairs warp where
+        the detail lands; an optional C1 belt blends it into the target's own detail.
+      </Documentation>
+      <OutputPort name="Transferred" index="0"/>
+      <OutputPort name="Target Base Lattice" index="1"/>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The source patch with UV.</Documentation>
+      </InputProperty>
+      <InputProperty name="Target" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The target patch with UV.</Documentation>
+      </InputProperty>
+      <InputProperty name="SourceFeatures" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
+        <Hints><Optional/></Hints>
+        <Documentation>Feature points on the source, paired in order with TargetFeatures.</Documentation>
+      </InputProperty>
+      <InputProperty name="TargetFeatures" port_index="3" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
+        <Hints><Optional/></Hints>
+        <Documentation>Their partners on the target.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NumberOfLevels" command="SetNumberOfLevels" number_of_elements="1" default_values="4">
+        <IntRangeDomain name="range" min="1" max="12"/>
+        <Documentation>Levels of both base surfaces: the detail finer than them moves.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="InitialLatticeSize" command="SetInitialLatticeSize" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="1" max="64"/>
+        <Documentation>Spans of the coarsest level.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DetailScale" command="SetDetailScale" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>w; 0 = sqrt(area of the target's base / area of the source's).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FeatureTolerance" command="SetFeatureTolerance" number_of_elements="1" default_values="0.05">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>How far (a fraction of the patch's diagonal) a feature point may lie from its patch.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseBelt" command="SetUseBelt" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Blend into the target's own detail across a C1 belt.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RegionShape" command="SetRegionShape" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Rectangle"/>
+          <Entry value="1" text="Disk"/>
+        </EnumerationDomain>
+        <Documentation>Shape of the effective and filter regions.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="EffectiveRegion" command="SetEffectiveRegion" number_of_elements="4" default_values="0.3 0.7 0.3 0.7">
+        <Documentation>Rectangle where F = 1.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FilterRegion" command="SetFilterRegion" number_of_elements="4" default_values="0.1 0.9 0.1 0.9">
+        <Documentation>Rectangle outside which F = 0.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Center" command="SetCenter" number_of_elements="2" default_values="0.5 0.5">
+        <Documentation>Centre of the disks.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EffectiveRadius" command="SetEffectiveRadius" number_of_elements="1" default_values="0.2">
+        <Documentation>Radius where F = 1.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FilterRadius" command="SetFilterRadius" number_of_elements="1" default_values="0.4">
+        <Documentation>Radius outside which F = 0.</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="PointDetail"/></Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -1,0 +1,184 @@
+#include "vtkGeometricDetailTransfer.h"
+
+#include "DetailTransfer.h"
+#include "Error.h"
+#include "KdTree.h"
+#include "vtkPointDetailData.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkGeometricDetailTransfer);
+
+vtkGeometricDetailTransfer::vtkGeometricDetailTransfer()
+{
+  this->SetNumberOfInputPorts(4);
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkGeometricDetailTransfer::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port < 2 ? "vtkPolyData" : "vtkPointSet");
+  if (port >= 2)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+namespace
+{
+// the parameters of feature points: those of the nearest patch points, within `tolerance`
+bool FeatureParameters(vtkPointSet* features, const char* which, const pointdetail::Points3& patch,
+  const pointdetail::Points2& uv, double tolerance, pointdetail::Points2& result, std::string& error)
+{
+  result.clear();
+  if (!features)
+  {
+    return true;
+  }
+  pointdetail::Points3 points;
+  if (features->GetNumberOfPoints() > 0 && !vtkPointDetailData::ReadPoints(features, points, error))
+  {
+    error = std::string(which) + " features: " + error;
+    return false;
+  }
+  const pointdetail::KdTree<3> tree(patch);
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    const auto nearest = tree.Nearest(points[k]);
+    const double distance = std::sqrt(nearest.SquaredDistance);
+    if (!(distance <= tolerance))
+    {
+      error = std::string(which) + " feature point " + std::to_string(k) + " is not on the " + which + " patch: it is " +
+        std::to_string(distance) + " from it (more than FeatureTolerance allows, " + std::to_string(tolerance) + ")";
+      return false;
+    }
+    result.push_back(uv[static_cast<std::size_t>(nearest.Index)]);
+  }
+  return true;
+}
+
+double DiagonalOf(const pointdetail::Points3& points)
+{
+  pointdetail::Vector3 low = pointdetail::Vector3::Constant(1e300), high = -low;
+  for (const auto& p : points)
+  {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  return (high - low).norm();
+}
+} // namespace
+
+int vtkGeometricDetailTransfer::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* sourceInput = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* targetInput = vtkPolyData::GetData(inputVector[1]);
+  vtkPointSet* sourceFeatures = vtkPointSet::GetData(inputVector[2]);
+  vtkPointSet* targetFeatures = vtkPointSet::GetData(inputVector[3]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* latticeOutput = vtkPolyData::GetData(outputVector, 1);
+
+  using namespace vtkPointDetailData;
+  std::string error;
+  pointdetail::Points3 source, sourceNormals, target;
+  pointdetail::Points2 sourceUV, targetUV;
+  if (!sourceInput || !targetInput)
+  {
+    vtkErrorMacro(<< "vtkGeometricDetailTransfer needs a source (input 0) and a target patch (input 1)");
+    return 0;
+  }
+  if (!ReadPoints(sourceInput, source, error) || !ReadNormals(sourceInput, sourceNormals, error) ||
+    !ReadVectors(sourceInput->GetPointData(), UVName, sourceInput->GetNumberOfPoints(), sourceUV, error))
+  {
+    vtkErrorMacro(<< "source: " << error);
+    return 0;
+  }
+  if (!ReadPoints(targetInput, target, error) ||
+    !ReadVectors(targetInput->GetPointData(), UVName, targetInput->GetNumberOfPoints(), targetUV, error))
+  {
+    vtkErrorMacro(<< "target: " << error);
+    return 0;
+  }
+  pointdetail::DetailTransferOptions options;
+  if (!FeatureParameters(sourceFeatures, "source", source, sourceUV, this->FeatureTolerance * DiagonalOf(source),
+        options.SourceFeatures, error) ||
+    !FeatureParameters(targetFeatures, "target", target, targetUV, this->FeatureTolerance * DiagonalOf(target),
+      options.TargetFeatures, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+
+  options.Levels = this->NumberOfLevels;
+  options.InitialSpans = this->InitialLatticeSize;
+  options.Scale = this->DetailScale;
+  pointdetail::DetailTransferResult result;
+  try
+  {
+    if (this->UseBelt)
+    {
+      options.Belt = MakeBlendingFunction(this->RegionShape == Disk, this->EffectiveRegion, this->FilterRegion,
+        this->Center, this->EffectiveRadius, this->FilterRadius);
+    }
+    result = pointdetail::TransferDetail(source, sourceUV, sourceNormals, target, targetUV, options, MakeProgress(this));
+  }
+  catch (const pointdetail::Cancelled&)
+  {
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+
+  output->SetPoints(MakePoints(result.Points));
+  AddVertexCells(output);
+  vtkPointData* pd = output->GetPointData();
+  vtkSmartPointer<vtkDataArray> uv = MakeArray(UVName, result.UV);
+  pd->AddArray(uv);
+  pd->SetTCoords(uv);
+  pd->AddArray(MakeArray(DetailName, result.Detail));
+  pd->AddArray(MakeArray("SourceDetail", result.SourceDetail));
+  pd->AddArray(MakeArray("TargetDetail", result.TargetDetail));
+  vtkNew<vtkDoubleArray> weight;
+  weight->SetName("BlendWeight");
+  weight->SetNumberOfValues(static_cast<vtkIdType>(result.BlendWeight.size()));
+  for (std::size_t i = 0; i < result.BlendWeight.size(); ++i)
+  {
+    weight->SetValue(static_cast<vtkIdType>(i), result.BlendWeight[i]);
+  }
+  pd->AddArray(weight);
+  pd->SetNormals(MakeFloatArray(NormalsName, result.Normals));
+  for (const auto& [name, value] :
+    { std::pair<const char*, double>{ "DetailScale", result.Scale }, { "SmallestWarpJacobian", result.SmallestWarpJacobian } })
+  {
+    vtkNew<vtkDoubleArray> field;
+    field->SetName(name);
+    field->InsertNextValue(value);
+    output->GetFieldData()->AddArray(field);
+  }
+  WriteLattice(result.TargetBase, latticeOutput);
+  return 1;
+}
+
+void vtkGeometricDetailTransfer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfLevels: " << this->NumberOfLevels << "\n";
+  os << indent << "InitialLatticeSize: " << this->InitialLatticeSize << "\n";
+  os << indent << "DetailScale: " << this->DetailScale << "\n";
+  os << indent << "FeatureTolerance: " << this->FeatureTolerance << "\n";
+  os << indent << "UseBelt: " << this->UseBelt << "\n";
+  os << indent << "RegionShape: " << this->RegionShape << "\n";
+}
