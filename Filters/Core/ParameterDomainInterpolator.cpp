@@ -3,13 +3,32 @@
 #include "DelaunayTriangulation2.h"
 #include "Error.h"
 
+#include <atomic>
+#include <cstdint>
+
 namespace pointdetail
 {
 
 struct ParameterDomainInterpolator::Triangulation
 {
   DelaunayTriangulation2 Mesh;
+  std::uint64_t Generation = 0; // tells this triangulation's faces from another's
 };
+
+namespace
+{
+std::atomic<std::uint64_t> Generations{ 0 };
+
+// Where the last query of this thread ended: queries come in runs of nearby parameters (a
+// patch's points in order), and a walk from there takes a few steps where one from an
+// arbitrary face crosses the whole triangulation.
+struct LastFace
+{
+  std::uint64_t Generation = 0;
+  DelaunayTriangulation2::Face_handle Face;
+};
+thread_local LastFace Last;
+} // namespace
 
 ParameterDomainInterpolator::ParameterDomainInterpolator(const Points2& uv)
   : Impl(std::make_unique<Triangulation>())
@@ -19,6 +38,7 @@ ParameterDomainInterpolator::ParameterDomainInterpolator(const Points2& uv)
     throw Error("nothing to interpolate from: no parameters");
   }
   TriangulateParameters(uv, this->Impl->Mesh);
+  this->Impl->Generation = ++Generations;
 }
 
 ParameterDomainInterpolator::~ParameterDomainInterpolator() = default;
@@ -30,7 +50,10 @@ void ParameterDomainInterpolator::Weights(
   const DelaunayKernel::Point_2 q(uv.x(), uv.y());
   DelaunayTriangulation2::Locate_type type;
   int li;
-  const DelaunayTriangulation2::Face_handle face = mesh.locate(q, type, li);
+  const DelaunayTriangulation2::Face_handle hint =
+    Last.Generation == this->Impl->Generation ? Last.Face : DelaunayTriangulation2::Face_handle();
+  const DelaunayTriangulation2::Face_handle face = mesh.locate(q, type, li, hint);
+  Last = { this->Impl->Generation, face };
   if (type == DelaunayTriangulation2::FACE || type == DelaunayTriangulation2::EDGE || type == DelaunayTriangulation2::VERTEX)
   {
     if (!mesh.is_infinite(face))

@@ -3,6 +3,7 @@
 #include "DetailExtraction.h"
 #include "DetailMapping.h"
 #include "DetailResampling.h"
+#include "DetailTransfer.h"
 #include "DirectFFD.h"
 #include "HandleStretch.h"
 #include "HandleTwist.h"
@@ -13,6 +14,8 @@
 #include "SyntheticPatches.h"
 
 #include <benchmark/benchmark.h>
+
+#include <chrono>
 
 #include <cmath>
 #include <map>
@@ -285,8 +288,43 @@ void ResampleAfterStretch(benchmark::State& state)
   Counters(state, f.Patch.Points.size());
 }
 
+// A transfer between two patches of the same size end to end: both parameterized (hybrid, 10k
+// points solved), both base surfaces fitted (4 levels), the source's detail extracted, the
+// target's too (for the belt), mapped and blended. The split by stage goes into the counters.
+void TransferBetweenTwoPatches(benchmark::State& state)
+{
+  const auto n = static_cast<int>(std::sqrt(state.range(0) / (M_PI / 4.0)));
+  const auto source = synthetic::MakeDisk(n, static_cast<int>(M_PI * n), [](double x, double y) {
+    const double bump = 0.004 * std::sin(50 * x) * std::sin(50 * y);
+    return std::make_pair(Vector3(x, y, bump), Vector3(0, 0, 1));
+  });
+  const auto target = synthetic::MakeDisk(n, static_cast<int>(M_PI * n), synthetic::SphereCap(1.5), 0.3, 11);
+  MeshlessParameterizationOptions parameterization;
+  parameterization.SimplifiedPointCount = 10000;
+  DetailTransferOptions options;
+  options.Belt = BlendingFunction::Disk(Vector2(0.5, 0.5), 0.3, 0.45);
+  using Clock = std::chrono::steady_clock;
+  double parameterize = 0.0, transfer = 0.0;
+  for (auto _ : state)
+  {
+    const auto start = Clock::now();
+    const auto sourceUV = ParameterizeMeshless(source.Points, source.Normals, source.Boundary, parameterization);
+    const auto targetUV = ParameterizeMeshless(target.Points, target.Normals, target.Boundary, parameterization);
+    const auto middle = Clock::now();
+    const auto result = TransferDetail(source.Points, sourceUV.UV, source.Normals, target.Points, targetUV.UV, options);
+    benchmark::DoNotOptimize(result.Points.data());
+    parameterize += std::chrono::duration<double>(middle - start).count();
+    transfer += std::chrono::duration<double>(Clock::now() - middle).count();
+  }
+  const double runs = static_cast<double>(state.iterations());
+  state.counters["parameterize both s"] = parameterize / runs;
+  state.counters["fit, extract, map, blend s"] = transfer / runs;
+  Counters(state, source.Points.size() + target.Points.size());
+}
+
 } // namespace
 
+BENCHMARK(TransferBetweenTwoPatches)->Arg(100000)->Arg(500000)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(TwistCoarseAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(PasteAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(ResampleAfterStretch)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
