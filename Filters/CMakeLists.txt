@@ -9,6 +9,7 @@ set(classes
   vtkGeometricDetailBlend
   vtkGeometricDetailExtraction
   vtkGeometricDetailMapping
+  vtkGeometricDetailMix
   vtkGeometricDetailTransfer
   vtkMeshlessParameterization
   vtkMultilevelBSplineSurface

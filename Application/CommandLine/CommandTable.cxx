@@ -70,6 +70,12 @@ const std::vector<Command>& AllCommands()
       "  --belt                   blend into the target's detail across the default belt, or\n"
       "  --effective U0,U1,V0,V1 --filter U0,U1,V0,V1 | --disk CU,CV,A,F   the belt's regions\n",
       RunTransfer },
+    { "mix", "a weighted combination of two sources' details on one target (all with UV)",
+      "  --target FILE  --first FILE  --second FILE  --output FILE\n"
+      "  --weight A               share of the first source's detail (default 0.5)\n"
+      "  --levels N               levels of the base surfaces (default 4)\n"
+      "  --first-scale W1 --second-scale W2   detail scales (default 0: from the sizes)\n",
+      RunMix },
     { "ffd", "direct FFD: move base surface points (by UV) exactly to targets",
       "  --lattice FILE  --constraints FILE  --output FILE\n"
       "  constraints: points = targets, point array UV = the surface points to move,\n"

@@ -30,6 +30,7 @@ int RunExtract(const Arguments& arguments);
 int RunMap(const Arguments& arguments);
 int RunBlend(const Arguments& arguments);
 int RunTransfer(const Arguments& arguments);
+int RunMix(const Arguments& arguments);
 int RunDirectFFD(const Arguments& arguments);
 int RunSculpt(const Arguments& arguments);
 int RunTwist(const Arguments& arguments);

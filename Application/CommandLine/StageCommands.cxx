@@ -7,6 +7,7 @@
 #include "vtkGeometricDetailBlend.h"
 #include "vtkGeometricDetailExtraction.h"
 #include "vtkGeometricDetailMapping.h"
+#include "vtkGeometricDetailMix.h"
 #include "vtkGeometricDetailTransfer.h"
 #include "vtkMeshlessParameterization.h"
 #include "vtkMultilevelBSplineSurface.h"
@@ -218,6 +219,28 @@ int RunTransfer(const Arguments& arguments)
   {
     WriteOutput(transfer->GetOutput(1), args.String("lattice"));
   }
+  return 0;
+}
+
+int RunMix(const Arguments& arguments)
+{
+  const CommandLineArguments args(
+    arguments, { "target", "first", "second", "output", "weight", "levels", "first-scale", "second-scale" }, { "quiet" });
+  const auto target = ReadInput(args.Required("target"));
+  const auto first = ReadInput(args.Required("first"));
+  const auto second = ReadInput(args.Required("second"));
+  const std::string output = args.Required("output");
+  vtkNew<vtkGeometricDetailMix> mix;
+  mix->SetInputData(target);
+  mix->SetFirstSourceData(first);
+  mix->SetSecondSourceData(second);
+  mix->SetWeight(args.Number("weight", mix->GetWeight()));
+  mix->SetNumberOfLevels(args.Integer("levels", mix->GetNumberOfLevels()));
+  mix->SetFirstDetailScale(args.Number("first-scale", mix->GetFirstDetailScale()));
+  mix->SetSecondDetailScale(args.Number("second-scale", mix->GetSecondDetailScale()));
+  StageReporter reporter(args.Has("quiet"));
+  RunStage(reporter, "mix", mix, target);
+  WriteOutput(mix->GetOutput(0), output);
   return 0;
 }
 

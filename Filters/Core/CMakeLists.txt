@@ -9,6 +9,7 @@ add_library(PointDetailCore SHARED
   ConvexEmbedding.cpp
   DetailExtraction.cpp
   DetailMapping.cpp
+  DetailMixing.cpp
   DetailResampling.cpp
   DetailTransfer.cpp
   DirectFFD.cpp
@@ -39,7 +40,8 @@ add_library(PointDetailCore SHARED
   ReferencePlane.cpp
   RimDetection.cpp
   StrokeSculpt.cpp
-  TangentFrame.cpp)
+  TangentFrame.cpp
+  TransferSupport.cpp)
 add_library(PointDetail::Core ALIAS PointDetailCore)
 set_target_properties(PointDetailCore PROPERTIES VERSION "${PROJECT_VERSION}" SOVERSION "${PROJECT_VERSION_MAJOR}")
 # in the build tree only: the core headers are not installed

@@ -7,6 +7,7 @@
 #include "Parallel.h"
 #include "ParameterDomainInterpolator.h"
 #include "ParameterWarp.h"
+#include "TransferSupport.h"
 
 #include <cmath>
 #include <string>
@@ -14,66 +15,13 @@
 namespace pointdetail
 {
 
-namespace
-{
-void CheckPatch(const char* which, const Points3& points, const Points2& uv)
-{
-  if (points.size() < 3)
-  {
-    throw Error(std::string("the ") + which + " patch has " + std::to_string(points.size()) +
-      " points; a transfer needs at least three");
-  }
-  if (uv.size() != points.size())
-  {
-    throw Error(std::string("the ") + which + " patch has " + std::to_string(points.size()) + " points but " +
-      std::to_string(uv.size()) + " parameters");
-  }
-  for (const auto& q : uv)
-  {
-    if (!q.allFinite() || q.x() < -1e-9 || q.x() > 1 + 1e-9 || q.y() < -1e-9 || q.y() > 1 + 1e-9)
-    {
-      throw Error(std::string("the ") + which +
-        " patch's parameters leave the unit square: parameterize both patches onto it first");
-    }
-  }
-}
-
-MultilevelFitOptions FitOptions(const DetailTransferOptions& options)
-{
-  if (options.Levels < 1 || options.Levels > 12 || options.InitialSpans < 1)
-  {
-    throw Error("a transfer needs 1 to 12 levels of base surface and at least one initial span");
-  }
-  MultilevelFitOptions fit;
-  fit.NumberOfLevels = options.Levels;
-  fit.InitialSpansU = fit.InitialSpansV = options.InitialSpans;
-  return fit;
-}
-} // namespace
-
-double SurfaceArea(const BSplineLattice& lattice)
-{
-  const auto& b = lattice.Bounds();
-  constexpr int n = 64;
-  const double du = (b[1] - b[0]) / n, dv = (b[3] - b[2]) / n;
-  double area = 0.0;
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      const SurfaceSample s = lattice.Sample(b[0] + (i + 0.5) * du, b[2] + (j + 0.5) * dv);
-      area += s.Du.cross(s.Dv).norm() * du * dv;
-    }
-  }
-  return area;
-}
 
 DetailTransferResult TransferDetail(const Points3& source, const Points2& sourceUV, const Points3& sourceNormals,
   const Points3& target, const Points2& targetUV, const DetailTransferOptions& options,
   const ProgressFunction& progress)
 {
-  CheckPatch("source", source, sourceUV);
-  CheckPatch("target", target, targetUV);
+  CheckTransferPatch("source", source, sourceUV);
+  CheckTransferPatch("target", target, targetUV);
   if (!sourceNormals.empty() && sourceNormals.size() != source.size())
   {
     throw Error("the source patch has " + std::to_string(source.size()) + " points but " +
@@ -83,7 +31,7 @@ DetailTransferResult TransferDetail(const Points3& source, const Points2& source
   {
     throw Error("the detail scale must be positive (or 0 to choose it from the base surfaces' sizes)");
   }
-  const MultilevelFitOptions fit = FitOptions(options);
+  const MultilevelFitOptions fit = TransferFitOptions(options.Levels, options.InitialSpans);
   auto step = [&](double begin, double end) -> ProgressFunction {
     if (!progress)
     {
@@ -114,12 +62,7 @@ DetailTransferResult TransferDetail(const Points3& source, const Points2& source
       }
     });
   }
-  result.Scale = options.Scale > 0.0 ? options.Scale
-                                     : std::sqrt(SurfaceArea(result.TargetBase) / SurfaceArea(result.SourceBase));
-  if (!std::isfinite(result.Scale) || !(result.Scale > 0.0))
-  {
-    throw Error("the source's base surface has no area: the source patch is degenerate");
-  }
+  result.Scale = options.Scale > 0.0 ? options.Scale : AutomaticDetailScale(result.TargetBase, result.SourceBase);
 
   // the detail to place: the source's, scaled, blended across the belt into the target's own
   const std::size_t n = source.size();

@@ -62,7 +62,4 @@ DetailTransferResult TransferDetail(const Points3& source, const Points2& source
   const Points3& target, const Points2& targetUV, const DetailTransferOptions& options,
   const ProgressFunction& progress = nullptr);
 
-/// The area of a base surface, by the midpoint rule on a 64 x 64 grid of its domain.
-double SurfaceArea(const BSplineLattice& lattice);
-
 } // namespace pointdetail

@@ -3,6 +3,8 @@
 #include "DelaunayTriangulation2.h"
 #include "Error.h"
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdint>
 
@@ -19,15 +21,29 @@ namespace
 {
 std::atomic<std::uint64_t> Generations{ 0 };
 
-// Where the last query of this thread ended: queries come in runs of nearby parameters (a
-// patch's points in order), and a walk from there takes a few steps where one from an
-// arbitrary face crosses the whole triangulation.
+// Where the last query of this thread ended, for the last few interpolators it used: queries
+// come in runs of nearby parameters (a patch's points in order), and a walk from there takes a
+// few steps where one from an arbitrary face crosses the whole triangulation.
 struct LastFace
 {
   std::uint64_t Generation = 0;
   DelaunayTriangulation2::Face_handle Face;
 };
-thread_local LastFace Last;
+thread_local std::array<LastFace, 4> Last;
+
+LastFace& LastOf(std::uint64_t generation)
+{
+  for (auto& last : Last)
+  {
+    if (last.Generation == generation)
+    {
+      return last;
+    }
+  }
+  // a new one takes the slot of the oldest generation
+  return *std::min_element(
+    Last.begin(), Last.end(), [](const LastFace& a, const LastFace& b) { return a.Generation < b.Generation; });
+}
 } // namespace
 
 ParameterDomainInterpolator::ParameterDomainInterpolator(const Points2& uv)
@@ -50,10 +66,11 @@ void ParameterDomainInterpolator::Weights(
   const DelaunayKernel::Point_2 q(uv.x(), uv.y());
   DelaunayTriangulation2::Locate_type type;
   int li;
+  LastFace& last = LastOf(this->Impl->Generation);
   const DelaunayTriangulation2::Face_handle hint =
-    Last.Generation == this->Impl->Generation ? Last.Face : DelaunayTriangulation2::Face_handle();
+    last.Generation == this->Impl->Generation ? last.Face : DelaunayTriangulation2::Face_handle();
   const DelaunayTriangulation2::Face_handle face = mesh.locate(q, type, li, hint);
-  Last = { this->Impl->Generation, face };
+  last = { this->Impl->Generation, face };
   if (type == DelaunayTriangulation2::FACE || type == DelaunayTriangulation2::EDGE || type == DelaunayTriangulation2::VERTEX)
   {
     if (!mesh.is_infinite(face))

@@ -64,6 +64,11 @@ def test_stages_chain_on_files_and_round_trip(tmp_path):
     transferred = read(tmp_path / "self.vtp")
     assert transferred.GetFieldData().GetArray("DetailScale").GetValue(0) == 1.0
     assert (tmp_path / "self-lattice.vtp").stat().st_size > 0
+    run("mix", "--target", str(tmp_path / "uv.vtp"), "--first", str(tmp_path / "uv.vtp"),
+        "--second", str(tmp_path / "uv.vtp"), "--weight", "0.3", "--output", str(tmp_path / "mixed.vtp"), "--quiet")
+    mixed = points(read(tmp_path / "mixed.vtp"))
+    patch = points(read(tmp_path / "patch.vtp"))
+    assert np.abs(mixed - patch).max() < 1e-6 * np.linalg.norm(patch.max(axis=0) - patch.min(axis=0))
     run("map", "--input", str(tmp_path / "detail.vtp"), "--lattice", str(tmp_path / "lattice.vtp"),
         "--output", str(tmp_path / "mapped.vtp"), "--quiet")
     patch = points(read(tmp_path / "patch.vtp"))

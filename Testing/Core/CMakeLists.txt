@@ -3,6 +3,7 @@ add_executable(PointDetailCoreTests
   TestBoundaryLoopRepair.cpp
   TestBSplineLattice.cpp
   TestDetailCoordinates.cpp
+  TestDetailMixing.cpp
   TestDetailResampling.cpp
   TestDetailTransfer.cpp
   TestDirectFFD.cpp

@@ -1,9 +1,11 @@
-// vtkGeometricDetailTransfer through its VTK interface: bumps of a plane onto a sphere cap with
-// a feature pair, the scale chosen from the base surfaces, and bad input; and the detail of a
-// real face (nefertiti) onto a smooth patch of another scan (spot), its magnitude kept.
+// vtkGeometricDetailTransfer and vtkGeometricDetailMix through their VTK interface: bumps of a
+// plane onto a sphere cap with a feature pair, the scale chosen from the base surfaces, bad
+// input; the detail of a real face (nefertiti) onto a smooth patch of another scan (spot), its
+// magnitude kept; two sources' details mixed on one target.
 #include "FilterTestUtilities.h"
 
 #include "DetailExtraction.h"
+#include "vtkGeometricDetailMix.h"
 #include "vtkGeometricDetailTransfer.h"
 #include "vtkMeshlessParameterization.h"
 #include "vtkPointDetailData.h"
@@ -155,4 +157,40 @@ TEST(GeometricDetailTransfer, AFaceOntoAnotherScanKeepsItsDetail)
   EXPECT_NEAR(after, before, 0.02 * before);
   std::cout << "face onto cow: " << out->GetNumberOfPoints() << " points, w = " << w << ", detail rms " << before
             << " -> " << after << "\n";
+}
+
+TEST(GeometricDetailMix, TwoDetailsShareOneTarget)
+{
+  const auto first = synthetic::MakeBumpyGrid(80, { { 0.3, 0.3, 0.08, 0.01 } }, 0.3, 1);
+  const auto second = synthetic::MakeBumpyGrid(60, { { 0.7, 0.65, 0.08, 0.01 } }, 0.3, 2);
+  vtkNew<vtkGeometricDetailMix> mix;
+  mix->SetInputData(Cap());
+  mix->SetFirstSourceData(MakePolyData(first.Points, &first.UV));
+  mix->SetSecondSourceData(MakePolyData(second.Points, &second.UV));
+  mix->SetNumberOfLevels(1);
+  mix->SetWeight(0.75);
+  const auto [ok, message] = UpdateCapturingErrors(mix);
+  ASSERT_TRUE(ok) << message;
+  vtkPolyData* out = mix->GetOutput(0);
+  EXPECT_NEAR(out->GetFieldData()->GetArray("FirstDetailScale")->GetTuple1(0), 2.0, 0.05);
+  const Points3 detail = GetVectors(out, "Detail");
+  const Points3 a = GetVectors(out, "FirstDetail");
+  const Points3 b = GetVectors(out, "SecondDetail");
+  double peakA = 0.0, peakB = 0.0;
+  const Points2 uv = GetVectors2(out, "UV");
+  for (std::size_t i = 0; i < detail.size(); ++i)
+  {
+    ASSERT_LT((detail[i] - (0.75 * a[i] + 0.25 * b[i])).norm(), 1e-12);
+    if ((uv[i] - Vector2(0.3, 0.3)).norm() < 0.03)
+    {
+      peakA = std::max(peakA, detail[i].z());
+    }
+    if ((uv[i] - Vector2(0.7, 0.65)).norm() < 0.03)
+    {
+      peakB = std::max(peakB, detail[i].z());
+    }
+  }
+  // both bumps, at 3/4 and 1/4 of their (doubled) heights
+  EXPECT_NEAR(peakA / peakB, 3.0, 0.6);
+  EXPECT_EQ(out->GetNumberOfPoints(), Cap()->GetNumberOfPoints());
 }

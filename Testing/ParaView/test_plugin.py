@@ -15,6 +15,7 @@ from paraview.simple import (
     GeometricDetailBlend,
     GeometricDetailExtraction,
     GeometricDetailMapping,
+    GeometricDetailMix,
     GeometricDetailTransfer,
     LoadDistributedPlugin,
     Line,
@@ -83,10 +84,12 @@ paste = PatchPaste(Input=piece, Host=extraction, Lattice=servermanager.OutputPor
 pasted_edited = GeometricDetailMapping(Input=servermanager.OutputPort(paste, 0), Lattice=sculpt)
 # the patch's detail transferred onto itself: every point comes back
 self_transfer = GeometricDetailTransfer(Input=parameterization, Target=parameterization)
+# the patch's own detail mixed with itself: unchanged
+self_mix = GeometricDetailMix(Input=parameterization, FirstSource=parameterization, SecondSource=parameterization)
 resampled = DetailResample(Input=extraction, OriginalLattice=servermanager.OutputPort(fit, 0), DeformedLattice=sculpt)
 
 for proxy in (selection, parameterization, fit, extraction, mapping, blend, ffd, twist, stretch, sculpt, edited,
-              paste, pasted_edited, resampled, self_transfer):
+              paste, pasted_edited, resampled, self_transfer, self_mix):
     proxy.UpdatePipeline()
 
 patch = servermanager.Fetch(selection)
@@ -130,4 +133,7 @@ worst_transfer = max(
     sum((a - b) ** 2 for a, b in zip(patch.GetPoint(i), transferred.GetPoint(i))) ** 0.5 for i in range(n)
 )
 assert worst_transfer < 1e-6 * diagonal, worst_transfer
+mixed = servermanager.Fetch(self_mix)
+worst_mix = max(sum((a - b) ** 2 for a, b in zip(patch.GetPoint(i), mixed.GetPoint(i))) ** 0.5 for i in range(n))
+assert worst_mix < 1e-6 * diagonal, worst_mix
 print("plugin OK:", n, "points, round trip", worst / diagonal)

@@ -58,6 +58,7 @@ def test_every_stage_is_wrapped():
         "vtkPatchPaste",
         "vtkDetailResample",
         "vtkGeometricDetailTransfer",
+        "vtkGeometricDetailMix",
     ]:
         algorithm = getattr(pointdetail, name)()
         assert algorithm.IsA("vtkPolyDataAlgorithm"), name

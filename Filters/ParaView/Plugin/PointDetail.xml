@@ -482,5 +482,50 @@
       </DoubleVectorProperty>
       <Hints><ShowInMenu category="PointDetail"/></Hints>
     </SourceProxy>
+
+    <SourceProxy name="GeometricDetailMix" class="vtkGeometricDetailMix" label="Geometric Detail Mix">
+      <Documentation short_help="Place a weighted combination of two sources' details on one target.">
+        All three patches parameterized onto the unit square; the target keeps its sampling and
+        shape, its detail replaced by Weight w1 D1 + (1 - Weight) w2 D2.
+      </Documentation>
+      <OutputPort name="Mixed" index="0"/>
+      <OutputPort name="Target Base Lattice" index="1"/>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The target patch with UV.</Documentation>
+      </InputProperty>
+      <InputProperty name="FirstSource" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The first source patch with UV.</Documentation>
+      </InputProperty>
+      <InputProperty name="SecondSource" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The second source patch with UV.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NumberOfLevels" command="SetNumberOfLevels" number_of_elements="1" default_values="4">
+        <IntRangeDomain name="range" min="1" max="12"/>
+        <Documentation>Levels of the base surfaces.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="InitialLatticeSize" command="SetInitialLatticeSize" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="1" max="64"/>
+        <Documentation>Spans of the coarsest level.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Weight" command="SetWeight" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>The share of the first source's detail.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FirstDetailScale" command="SetFirstDetailScale" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>w1; 0 = from the base surfaces' sizes.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SecondDetailScale" command="SetSecondDetailScale" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>w2; 0 = from the base surfaces' sizes.</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="PointDetail"/></Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>
