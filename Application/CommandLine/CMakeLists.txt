@@ -10,6 +10,7 @@ add_executable(pointdetail
   ModelHelpers.cxx
   StageCommands.cxx
   StageReporter.cxx
+  TransplantCommand.cxx
   main.cxx)
 target_link_libraries(pointdetail PRIVATE
   PointDetail::Filters PointDetailSupport VTK::CommonCore VTK::CommonDataModel

@@ -26,6 +26,14 @@ const std::vector<Command>& AllCommands()
       "  --image-size N      width and height of the images in pixels (default 600)\n"
       "  --quiet             no progress on stderr\n",
       RunGallery },
+    { "transplant", "a patch of one model replaces a region of another, blended at the rim; rendered",
+      "  --model FILE  --seed X,Y,Z  [--radius R]        the region to replace\n"
+      "  --donor FILE  --donor-seed X,Y,Z  [--donor-radius R]   the patch that replaces it\n"
+      "  --output DIR        results and renderings (default: pointdetail-transplant)\n"
+      "  --levels N          levels of the base surfaces (default 3): finer detail moves\n"
+      "  --belt B            width of the blending belt in the parameter domain (default 0.15)\n"
+      "  --image-size N      (default 500)   --no-render   --quiet\n",
+      RunTransplant },
     { "select", "cut a disk-like patch around a seed point (geodesic radius)",
       "  --input FILE  --output FILE\n"
       "  --seed X,Y,Z            the nearest point is the seed\n"

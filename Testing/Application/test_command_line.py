@@ -132,6 +132,18 @@ def test_gallery_renders_every_operator(tmp_path):
     assert "inserted" in result.stdout and "covers" in result.stdout
 
 
+def test_transplant_puts_a_donor_patch_into_a_model(tmp_path):
+    model = os.path.join(DATA, "spot.obj")
+    result = run("transplant", "--model", model, "--seed", "0,0,0", "--radius", "0.4", "--donor", model,
+                 "--donor-seed", "0,0,0", "--donor-radius", "0.4", "--output", str(tmp_path), "--image-size", "64",
+                 "--quiet")
+    for name in ["region-before", "donor-patch", "transplanted", "transplanted-region", "blend-weight"]:
+        assert (tmp_path / (name + ".png")).stat().st_size > 0, name
+    transplanted = read(tmp_path / "transplanted-region.vtp")
+    assert transplanted.GetPointData().GetArray("BlendWeight") is not None
+    assert "donor points" in result.stdout
+
+
 def test_bad_input_gives_a_message_and_an_exit_code(tmp_path):
     result = run("select", "--input", str(tmp_path / "missing.ply"), "--output", str(tmp_path / "x.vtp"),
                  "--seed", "0,0,0", "--radius", "1", expect=1)
