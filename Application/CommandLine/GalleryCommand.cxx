@@ -2,6 +2,7 @@
 // pictures of the README's editing section).
 #include "CommandLineArguments.h"
 #include "CommandSupport.h"
+#include "ImageWriter.h"
 #include "Commands.h"
 #include "ModelHelpers.h"
 #include "OffscreenRendering.h"
@@ -223,12 +224,7 @@ int RunGallery(const Arguments& arguments)
   render::RenderView side;
   side.ViewDirection = SideDirection(normal);
   side.ViewUp = normal; // what is pulled out goes up
-  auto png = [&](const std::string& name, const std::vector<render::RenderItem>& items, const render::RenderView& view) {
-    if (!render::RenderToPNG(items, (out / name).string(), imageSize, imageSize, error, view))
-    {
-      throw CommandError("rendering " + name + ": " + error);
-    }
-  };
+  const ImageWriter png{ out, imageSize };
   render::RenderItem whole{ model };
   whole.Style = render::Representation::Splats;
   render::RenderItem patchOnModel{ patch };

@@ -1,6 +1,7 @@
 // `pointdetail run`: the whole pipeline on one model, with results, renderings and timings.
 #include "CommandLineArguments.h"
 #include "CommandSupport.h"
+#include "ImageWriter.h"
 #include "Commands.h"
 #include "ModelHelpers.h"
 #include "OffscreenRendering.h"
@@ -225,12 +226,7 @@ int RunMainJob(const Arguments& arguments)
     }
     render::RenderView view;
     view.ViewDirection = std::array<double, 3>{ -normal[0], -normal[1], -normal[2] };
-    auto png = [&](const char* name, std::vector<render::RenderItem> items, const render::RenderView& v) {
-      if (!render::RenderToPNG(items, path(name), imageSize, imageSize, error, v))
-      {
-        throw CommandError("rendering " + std::string(name) + ": " + error);
-      }
-    };
+    const ImageWriter png{ out, imageSize };
     render::RenderItem whole{ model };
     whole.Style = render::Representation::Splats;
     render::RenderItem patchItem{ patch };

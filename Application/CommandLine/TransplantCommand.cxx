@@ -3,6 +3,7 @@
 // README's transfer pictures are its output.
 #include "CommandLineArguments.h"
 #include "CommandSupport.h"
+#include "ImageWriter.h"
 #include "Commands.h"
 #include "ModelHelpers.h"
 #include "OffscreenRendering.h"
@@ -135,12 +136,7 @@ int RunTransplant(const Arguments& arguments)
     const Vec donorNormal = MeanNormal(piece);
     render::RenderView donorView;
     donorView.ViewDirection = Vec{ -donorNormal[0], -donorNormal[1], -donorNormal[2] };
-    auto png = [&](const char* name, const std::vector<render::RenderItem>& items, const render::RenderView& v) {
-      if (!render::RenderToPNG(items, (out / name).string(), imageSize, imageSize, error, v))
-      {
-        throw CommandError("rendering " + std::string(name) + ": " + error);
-      }
-    };
+    const ImageWriter png{ out, imageSize };
     render::RenderItem restItem{ rest };
     restItem.Style = render::Representation::Splats;
     render::RenderItem regionItem{ region };
