@@ -47,6 +47,56 @@ BSplineLattice EditAtLevel(const BSplineLattice& lattice, int coarsening, const 
   return result;
 }
 
+namespace
+{
+void CheckHandle(const BSplineLattice& lattice, int coarsening, int i, int j)
+{
+  if (coarsening < 0 || coarsening > MaximumCoarsening(lattice))
+  {
+    throw Error("no such level of handles: the lattice halves " + std::to_string(MaximumCoarsening(lattice)) +
+      " times at most");
+  }
+  const auto count = CoarseHandleCount(lattice, coarsening);
+  if (i < 0 || j < 0 || i >= count[0] || j >= count[1])
+  {
+    throw Error("no handle (" + std::to_string(i) + ", " + std::to_string(j) + ") at this level");
+  }
+}
+} // namespace
+
+std::array<int, 2> CoarseHandleCount(const BSplineLattice& lattice, int coarsening)
+{
+  const int factor = 1 << std::max(0, coarsening);
+  return { lattice.SpansU() / factor + 3, lattice.SpansV() / factor + 3 };
+}
+
+Vector3 CoarseHandlePosition(const BSplineLattice& lattice, int coarsening, int i, int j)
+{
+  CheckHandle(lattice, coarsening, i, j);
+  const int factor = 1 << coarsening;
+  const auto& b = lattice.Bounds();
+  return lattice.Evaluate(b[0] + (i - 1) * lattice.SpanWidthU() * factor, b[2] + (j - 1) * lattice.SpanWidthV() * factor);
+}
+
+BSplineLattice MoveCoarseHandle(const BSplineLattice& lattice, int coarsening, int i, int j, const Vector3& move)
+{
+  CheckHandle(lattice, coarsening, i, j);
+  if (!move.allFinite())
+  {
+    throw Error("the handle's move is not finite");
+  }
+  const int factor = 1 << coarsening;
+  BSplineLattice change(lattice.SpansU() / factor, lattice.SpansV() / factor, lattice.Bounds());
+  change(i, j) = 9.0 / 4.0 * move;
+  for (int k = 0; k < coarsening; ++k)
+  {
+    change = change.Refined();
+  }
+  BSplineLattice result = lattice;
+  result += change;
+  return result;
+}
+
 int MaximumCoarsening(const BSplineLattice& lattice)
 {
   int c = 0;

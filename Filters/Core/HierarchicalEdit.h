@@ -9,6 +9,7 @@
 #include "BSplineLattice.h"
 #include "Types.h"
 
+#include <array>
 #include <functional>
 
 namespace pointdetail
@@ -21,6 +22,19 @@ using DisplacementField = std::function<Vector3(const Vector3& position)>;
 /// coarsening 0 the field is sampled at the control points themselves (so an affine motion is
 /// exact); at coarser levels at the surface points over the coarse control points (the knots).
 BSplineLattice EditAtLevel(const BSplineLattice& lattice, int coarsening, const DisplacementField& displacement);
+
+/// A handle of the coarser lattice `coarsening` halvings up: the surface point over its control
+/// point (i, j) (storage indices of that lattice, whose border control points lie one span
+/// outside the domain).
+Vector3 CoarseHandlePosition(const BSplineLattice& lattice, int coarsening, int i, int j);
+
+/// The lattice whose surface point under handle (i, j) has moved by `move`: that one coarse
+/// control point moves (by 9/4 of `move`, its weight at its own knot being 4/9) and the change
+/// is refined exactly onto the base lattice.
+BSplineLattice MoveCoarseHandle(const BSplineLattice& lattice, int coarsening, int i, int j, const Vector3& move);
+
+/// The number of handles along u and v at a coarsening (the coarse lattice's control points).
+std::array<int, 2> CoarseHandleCount(const BSplineLattice& lattice, int coarsening);
 
 /// The most halvings the lattice's spans allow (both directions divisible).
 int MaximumCoarsening(const BSplineLattice& lattice);

@@ -67,3 +67,29 @@ TEST(HierarchicalEdit, TheLevelForAWidthMatchesItsSpacing)
   EXPECT_EQ(CoarseningForWidth(plane, 100.0), 4); // no coarser level than the lattice has
   EXPECT_THROW(CoarseningForWidth(plane, 0.0), std::exception);
 }
+
+TEST(HierarchicalEdit, ACoarseHandleDragsTheSurfaceUnderItExactly)
+{
+  const BSplineLattice plane = synthetic::GraphLattice(16, [](double x, double y) { return 0.1 * x * y; });
+  for (int level = 0; level <= 3; ++level)
+  {
+    const auto count = CoarseHandleCount(plane, level);
+    EXPECT_EQ(count[0], (16 >> level) + 3);
+    const int i = count[0] / 2, j = count[1] / 2 - 1;
+    const Vector3 before = CoarseHandlePosition(plane, level, i, j);
+    const Vector3 move(0.01, -0.02, 0.05);
+    const BSplineLattice moved = MoveCoarseHandle(plane, level, i, j, move);
+    EXPECT_LT((CoarseHandlePosition(moved, level, i, j) - before - move).norm(), 1e-12) << level;
+    // a coarser handle moves a wider region: the surface two fine spans beyond the next knot
+    const double reach = 2.0 * (1 << level) / 16.0;
+    const Vector2 knot((i - 1) * reach / 2, (j - 1) * reach / 2);
+    if (knot.x() + reach < 1.0) // inside the domain (beyond it the border polynomials continue)
+    {
+      const double u = knot.x() + reach + 1e-9;
+      EXPECT_LT((moved.Evaluate(u, knot.y()) - plane.Evaluate(u, knot.y())).norm(), 1e-12) << level;
+      EXPECT_GT((moved.Evaluate(u - 0.5 * reach, knot.y()) - plane.Evaluate(u - 0.5 * reach, knot.y())).norm(), 1e-4);
+    }
+  }
+  EXPECT_THROW(MoveCoarseHandle(plane, 5, 0, 0, Vector3::Zero()), std::exception);
+  EXPECT_THROW(CoarseHandlePosition(plane, 1, 99, 0), std::exception);
+}
