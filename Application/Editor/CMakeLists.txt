@@ -1,0 +1,21 @@
+# pointdetail-editor, the Qt application: the document (the detail pipeline and the undo
+# stack, no GUI) and the window (render view, handle widgets, tool panel) in a library that the
+# tests drive too.
+find_package(Qt5 REQUIRED COMPONENTS Widgets)
+add_library(PointDetailEditor STATIC
+  EditorDocument.cxx
+  EditorDocument.h
+  EditorWindow.cxx
+  EditorWindow.h)
+set_target_properties(PointDetailEditor PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
+target_include_directories(PointDetailEditor PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(PointDetailEditor PUBLIC
+  PointDetail::Filters PointDetail::Core PointDetailSupport Qt5::Widgets
+  VTK::GUISupportQt VTK::InteractionWidgets VTK::InteractionStyle VTK::RenderingOpenGL2
+  VTK::RenderingFreeType VTK::IOImage VTK::RenderingCore)
+vtk_module_autoinit(TARGETS PointDetailEditor
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+
+add_executable(pointdetail-editor main.cxx)
+target_link_libraries(pointdetail-editor PRIVATE PointDetailEditor)
+install(TARGETS pointdetail-editor RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,0 +1,273 @@
+#include "EditorDocument.h"
+
+#include "HierarchicalEdit.h"
+#include "PointSetIO.h"
+#include "vtkGeometricDetailExtraction.h"
+#include "vtkGeometricDetailMapping.h"
+#include "vtkMeshlessParameterization.h"
+#include "vtkMultilevelBSplineSurface.h"
+#include "vtkPointDetailData.h"
+#include "vtkPointPatchSelection.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+
+namespace pointdetail::editor
+{
+
+namespace
+{
+// Updates `algorithm`, its error messages (vtkErrorMacro) into `error` instead of the output
+// window; false when it failed.
+bool Run(vtkAlgorithm* algorithm, std::string& error)
+{
+  std::string messages;
+  vtkNew<vtkCallbackCommand> catcher;
+  catcher->SetClientData(&messages);
+  catcher->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
+    auto* text = static_cast<std::string*>(client);
+    if (call)
+    {
+      *text += (text->empty() ? "" : "\n") + std::string(static_cast<const char*>(call));
+    }
+  });
+  const unsigned long tag = algorithm->AddObserver(vtkCommand::ErrorEvent, catcher);
+  const int ok = algorithm->GetExecutive() ? (algorithm->Update(), algorithm->GetErrorCode() == 0) : 0;
+  algorithm->RemoveObserver(tag);
+  if (!messages.empty() || !ok)
+  {
+    // "ERROR: In file, line N\nvtkClass (0x...): message": keep the message
+    const auto colon = messages.find("): ");
+    error = colon == std::string::npos ? messages : messages.substr(colon + 3);
+    while (!error.empty() && (error.back() == '\n' || error.back() == ' '))
+    {
+      error.pop_back();
+    }
+    if (error.empty())
+    {
+      error = std::string(algorithm->GetClassName()) + " failed";
+    }
+    return false;
+  }
+  return true;
+}
+} // namespace
+
+EditorDocument::EditorDocument()
+{
+  this->Parameterization->SetInputConnection(this->Selection->GetOutputPort());
+  this->Fit->SetInputConnection(this->Parameterization->GetOutputPort());
+  this->Extraction->SetInputConnection(this->Parameterization->GetOutputPort());
+  this->Extraction->SetLatticeConnection(this->Fit->GetOutputPort(0));
+  this->Mapping->SetInputConnection(this->Extraction->GetOutputPort());
+  // the mapping keeps its arrays and remaps only what an edit moves
+  this->LatticeData = vtkSmartPointer<vtkPolyData>::New();
+  this->Mapping->SetLatticeData(this->LatticeData);
+}
+
+EditorDocument::~EditorDocument() = default;
+
+bool EditorDocument::Open(const std::string& path, std::string& error)
+{
+  auto data = io::ReadPointSet(path, error);
+  if (!data)
+  {
+    return false;
+  }
+  this->Loaded = data;
+  this->FilePath = path;
+  this->Selection->SetInputData(this->Loaded);
+  this->PatchReady = this->BaseReady = this->Unsaved = false;
+  this->UndoStack.clear();
+  this->RedoStack.clear();
+  return true;
+}
+
+bool EditorDocument::SelectPatch(const std::array<double, 3>& seed, double radius, std::string& error)
+{
+  if (!this->Loaded)
+  {
+    error = "open a model first";
+    return false;
+  }
+  this->Selection->SetSeedPoint(seed.data());
+  this->Selection->SetRadius(radius);
+  this->PatchReady = Run(this->Selection, error);
+  this->BaseReady = false;
+  this->UndoStack.clear();
+  this->RedoStack.clear();
+  return this->PatchReady;
+}
+
+vtkPolyData* EditorDocument::Patch() const
+{
+  return this->Selection->GetOutput();
+}
+
+bool EditorDocument::BuildBaseSurface(int levels, std::string& error)
+{
+  if (!this->PatchReady)
+  {
+    error = "select a patch first";
+    return false;
+  }
+  const vtkIdType n = this->Patch()->GetNumberOfPoints();
+  this->Parameterization->SetSimplifiedPointCount(n >= 5000 ? static_cast<int>(std::min<vtkIdType>(20000, n / 5)) : 0);
+  this->Fit->SetNumberOfLevels(levels);
+  if (!Run(this->Parameterization, error) || !Run(this->Fit, error) || !Run(this->Extraction, error))
+  {
+    this->BaseReady = false;
+    return false;
+  }
+  if (!vtkPointDetailData::ReadLattice(this->Fit->GetOutput(0), this->Current, error))
+  {
+    return false;
+  }
+  this->LatticeData->DeepCopy(this->Fit->GetOutput(0));
+  this->Mapping->Modified();
+  this->BaseReady = Run(this->Mapping, error);
+  this->UndoStack.clear();
+  this->RedoStack.clear();
+  return this->BaseReady;
+}
+
+vtkPolyData* EditorDocument::EditedPatch() const
+{
+  return this->Mapping->GetOutput();
+}
+
+vtkPolyData* EditorDocument::Detail() const
+{
+  return this->Extraction->GetOutput();
+}
+
+vtkSmartPointer<vtkPolyData> EditorDocument::EditedModel() const
+{
+  auto model = vtkSmartPointer<vtkPolyData>::New();
+  model->DeepCopy(this->Loaded);
+  if (!this->BaseReady)
+  {
+    return model;
+  }
+  vtkPolyData* patch = this->EditedPatch();
+  vtkDataArray* ids = patch->GetPointData()->GetArray("OriginalIds");
+  for (vtkIdType i = 0; ids && i < patch->GetNumberOfPoints(); ++i)
+  {
+    model->GetPoints()->SetPoint(static_cast<vtkIdType>(ids->GetTuple1(i)), patch->GetPoint(i));
+  }
+  model->GetPoints()->Modified();
+  return model;
+}
+
+int EditorDocument::HandleLevels() const
+{
+  return this->BaseReady ? MaximumCoarsening(this->Current) + 1 : 0;
+}
+
+std::array<int, 2> EditorDocument::HandleCount(int level) const
+{
+  // the coarse control points over the domain's knots (the border ones lie a span outside)
+  const auto count = CoarseHandleCount(this->Current, level);
+  return { count[0] - 2, count[1] - 2 };
+}
+
+std::vector<std::array<double, 3>> EditorDocument::HandlePositions(int level) const
+{
+  std::vector<std::array<double, 3>> positions;
+  if (!this->BaseReady || level < 0 || level >= this->HandleLevels())
+  {
+    return positions;
+  }
+  const auto count = this->HandleCount(level);
+  for (int j = 0; j < count[1]; ++j)
+  {
+    for (int i = 0; i < count[0]; ++i)
+    {
+      const Vector3 p = CoarseHandlePosition(this->Current, level, i + 1, j + 1);
+      positions.push_back({ p.x(), p.y(), p.z() });
+    }
+  }
+  return positions;
+}
+
+void EditorDocument::BeginDrag()
+{
+  this->DragStart = this->Current;
+}
+
+void EditorDocument::DragHandle(int level, int k, const std::array<double, 3>& position)
+{
+  if (!this->BaseReady || level < 0 || level >= this->HandleLevels())
+  {
+    return;
+  }
+  const auto count = this->HandleCount(level);
+  const int i = k % count[0] + 1, j = k / count[0] + 1;
+  const Vector3 start = CoarseHandlePosition(this->DragStart, level, i, j);
+  const Vector3 to(position[0], position[1], position[2]);
+  this->SetLattice(MoveCoarseHandle(this->DragStart, level, i, j, to - start));
+}
+
+void EditorDocument::EndDrag()
+{
+  if (this->Current.Points() != this->DragStart.Points())
+  {
+    this->UndoStack.push_back(this->DragStart);
+    this->RedoStack.clear();
+    this->Unsaved = true;
+  }
+}
+
+void EditorDocument::Undo()
+{
+  if (this->UndoStack.empty())
+  {
+    return;
+  }
+  this->RedoStack.push_back(this->Current);
+  const BSplineLattice previous = this->UndoStack.back();
+  this->UndoStack.pop_back();
+  this->SetLattice(previous);
+}
+
+void EditorDocument::Redo()
+{
+  if (this->RedoStack.empty())
+  {
+    return;
+  }
+  this->UndoStack.push_back(this->Current);
+  const BSplineLattice next = this->RedoStack.back();
+  this->RedoStack.pop_back();
+  this->SetLattice(next);
+}
+
+void EditorDocument::SetLattice(const BSplineLattice& lattice)
+{
+  this->Current = lattice;
+  vtkPointDetailData::UpdateLatticePoints(lattice, this->LatticeData);
+  this->Mapping->Update(); // incremental: only the points the changed control points carry
+}
+
+bool EditorDocument::Save(const std::string& path, std::string& error)
+{
+  if (!this->Loaded)
+  {
+    error = "nothing to save";
+    return false;
+  }
+  if (!io::WritePointSet(this->EditedModel(), path, error))
+  {
+    return false;
+  }
+  this->Unsaved = false;
+  return true;
+}
+
+} // namespace pointdetail::editor

@@ -1,0 +1,96 @@
+// PointDetail editor: the document, without any GUI. It holds the model, the patch being
+// edited and the detail pipeline on it (the same filters as everywhere: selection,
+// parameterization, base surface, extraction, mapping), the current lattice, and the undo and
+// redo stacks of lattice edits.
+#pragma once
+
+#include "BSplineLattice.h"
+
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+class vtkPointPatchSelection;
+class vtkMeshlessParameterization;
+class vtkMultilevelBSplineSurface;
+class vtkGeometricDetailExtraction;
+class vtkGeometricDetailMapping;
+
+namespace pointdetail::editor
+{
+
+class EditorDocument
+{
+public:
+  EditorDocument();
+  ~EditorDocument();
+
+  /// Reads a model (PLY, OBJ, OFF, XYZ, VTP); normals are estimated by the selection later.
+  bool Open(const std::string& path, std::string& error);
+  vtkPolyData* Model() const { return this->Loaded; }
+  const std::string& Path() const { return this->FilePath; }
+
+  /// Cuts the patch: a geodesic disk of `radius` around the model point nearest `seed`.
+  bool SelectPatch(const std::array<double, 3>& seed, double radius, std::string& error);
+  vtkPolyData* Patch() const;
+  bool HasPatch() const { return this->PatchReady; }
+
+  /// Parameterizes the patch, fits a base surface of `levels` levels and extracts the detail.
+  bool BuildBaseSurface(int levels, std::string& error);
+  bool HasBaseSurface() const { return this->BaseReady; }
+  const BSplineLattice& Lattice() const { return this->Current; }
+
+  /// The patch with its detail on the current lattice (the mapping's output).
+  vtkPolyData* EditedPatch() const;
+  /// The model with the patch's points where the current lattice puts them.
+  vtkSmartPointer<vtkPolyData> EditedModel() const;
+  /// The detail (extraction's output: UV, Detail, DetailNormal).
+  vtkPolyData* Detail() const;
+
+  /// The handles of a hierarchy level (0: the base lattice's control points; each level up
+  /// halves them), where they sit on the base surface: one over each knot of that level's
+  /// lattice, row by row (u fastest).
+  int HandleLevels() const;
+  std::vector<std::array<double, 3>> HandlePositions(int level) const;
+  std::array<int, 2> HandleCount(int level) const;
+
+  /// Live drag of handle k of `level` to `position`, from where it was when the drag began.
+  /// EndDrag records the edit for undo.
+  void BeginDrag();
+  void DragHandle(int level, int k, const std::array<double, 3>& position);
+  void EndDrag();
+
+  bool CanUndo() const { return !this->UndoStack.empty(); }
+  bool CanRedo() const { return !this->RedoStack.empty(); }
+  void Undo();
+  void Redo();
+  bool Modified() const { return this->Unsaved; }
+
+  /// Writes the edited model (temporary file, then renamed).
+  bool Save(const std::string& path, std::string& error);
+
+private:
+  void SetLattice(const BSplineLattice& lattice);
+
+  vtkSmartPointer<vtkPolyData> Loaded;
+  std::string FilePath;
+  vtkNew<vtkPointPatchSelection> Selection;
+  vtkNew<vtkMeshlessParameterization> Parameterization;
+  vtkNew<vtkMultilevelBSplineSurface> Fit;
+  vtkNew<vtkGeometricDetailExtraction> Extraction;
+  vtkNew<vtkGeometricDetailMapping> Mapping;
+  vtkSmartPointer<vtkPolyData> LatticeData; // the mapping's lattice input
+  BSplineLattice Current;
+  BSplineLattice DragStart;
+  std::vector<BSplineLattice> UndoStack;
+  std::vector<BSplineLattice> RedoStack;
+  bool PatchReady = false;
+  bool BaseReady = false;
+  bool Unsaved = false;
+};
+
+} // namespace pointdetail::editor

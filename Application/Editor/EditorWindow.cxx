@@ -1,0 +1,493 @@
+#include "EditorWindow.h"
+
+#include <QAction>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QToolButton>
+#include <QUrl>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkHandleWidget.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkPointHandleRepresentation3D.h>
+#include <vtkPointPicker.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pointdetail::editor
+{
+
+EditorWindow::EditorWindow(QWidget* parent)
+  : QMainWindow(parent)
+{
+  this->setWindowTitle("PointDetail editor");
+  this->setAcceptDrops(true);
+  this->Widget = new QVTKOpenGLNativeWidget(this);
+  this->Widget->setObjectName("view");
+  this->Widget->setRenderWindow(this->Window);
+  this->Window->AddRenderer(this->Scene);
+  this->Scene->SetBackground(1.0, 1.0, 1.0);
+  this->setCentralWidget(this->Widget);
+
+  this->ModelActor->SetMapper(this->ModelMapper);
+  this->ModelActor->GetProperty()->SetRepresentationToPoints(); // meshes too: points are what is edited
+  this->ModelActor->GetProperty()->SetRenderPointsAsSpheres(true);
+  this->ModelActor->GetProperty()->SetPointSize(4.0);
+  this->ModelActor->GetProperty()->SetColor(0.75, 0.75, 0.75);
+  this->PatchActor->SetMapper(this->PatchMapper);
+  this->PatchActor->GetProperty()->SetRepresentationToPoints();
+  this->PatchActor->GetProperty()->SetRenderPointsAsSpheres(true);
+  this->PatchActor->GetProperty()->SetPointSize(5.0);
+  this->PatchActor->GetProperty()->SetColor(0.9, 0.45, 0.2);
+  this->PatchActor->VisibilityOff();
+  this->Scene->AddActor(this->ModelActor);
+  this->Scene->AddActor(this->PatchActor);
+
+  // a click picks the seed while "Pick seed" is on (the camera does not turn then)
+  this->ClickCallback->SetClientData(this);
+  this->ClickCallback->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    static_cast<EditorWindow*>(self)->OnLeftButton();
+  });
+  this->Window->GetInteractor()->AddObserver(vtkCommand::LeftButtonPressEvent, this->ClickCallback, 10.0);
+  this->HandleCallback->SetClientData(this);
+  this->HandleCallback->SetCallback([](vtkObject* caller, unsigned long event, void* self, void*) {
+    static_cast<EditorWindow*>(self)->OnHandleMoved(caller, event);
+  });
+
+  this->BuildPanel();
+  this->BuildMenus();
+  this->Status = new QLabel(this);
+  this->statusBar()->addWidget(this->Status, 1);
+  this->UpdateStatus();
+  this->resize(1000, 700);
+}
+
+EditorWindow::~EditorWindow()
+{
+  this->ClearHandles();
+}
+
+void EditorWindow::BuildPanel()
+{
+  auto* panel = new QWidget(this);
+  auto* form = new QFormLayout(panel);
+  this->PickSeed = new QToolButton(panel);
+  this->PickSeed->setObjectName("pickSeed");
+  this->PickSeed->setText("Pick seed");
+  this->PickSeed->setCheckable(true);
+  this->PickSeed->setToolTip("Click on the model to put the patch's centre there");
+  form->addRow("Patch", this->PickSeed);
+  this->Radius = new QDoubleSpinBox(panel);
+  this->Radius->setObjectName("radius");
+  this->Radius->setDecimals(4);
+  this->Radius->setRange(0.0001, 1e6);
+  this->Radius->setToolTip("Geodesic radius of the patch; the patch updates as it changes");
+  form->addRow("Radius", this->Radius);
+  this->Levels = new QSpinBox(panel);
+  this->Levels->setObjectName("levels");
+  this->Levels->setRange(1, 8);
+  this->Levels->setValue(4);
+  this->Levels->setToolTip("Levels of the base surface: the detail is what is finer");
+  form->addRow("Levels", this->Levels);
+  this->Build = new QPushButton("Build base surface", panel);
+  this->Build->setObjectName("build");
+  form->addRow(this->Build);
+  this->HandleLevel = new QSpinBox(panel);
+  this->HandleLevel->setObjectName("handleLevel");
+  this->HandleLevel->setRange(0, 8);
+  this->HandleLevel->setValue(2);
+  this->HandleLevel->setToolTip("The hierarchy level of the handles: higher is coarser, for wide edits");
+  form->addRow("Handle level", this->HandleLevel);
+  this->Coloring = new QComboBox(panel);
+  this->Coloring->setObjectName("coloring");
+  this->Coloring->addItems({ "Patch", "Detail height t" });
+  form->addRow("Colour", this->Coloring);
+  auto* dock = new QDockWidget("Tools", this);
+  dock->setObjectName("tools");
+  dock->setWidget(panel);
+  this->addDockWidget(Qt::LeftDockWidgetArea, dock);
+
+  connect(this->Radius, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { this->Reselect(); });
+  connect(this->Build, &QPushButton::clicked, this, [this] { this->BuildBaseSurface(); });
+  connect(this->HandleLevel, qOverload<int>(&QSpinBox::valueChanged), this, [this] { this->ShowHandles(); });
+  connect(this->Coloring, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { this->Refresh(); });
+}
+
+void EditorWindow::BuildMenus()
+{
+  QMenu* file = this->menuBar()->addMenu("&File");
+  QAction* open = file->addAction("&Open...", this, [this] {
+    const QString path = QFileDialog::getOpenFileName(
+      this, "Open a point set", QString(), "Point sets (*.ply *.obj *.off *.xyz *.vtp);;All files (*)");
+    if (!path.isEmpty())
+    {
+      this->OpenFile(path);
+    }
+  });
+  open->setShortcut(QKeySequence::Open);
+  QAction* save = file->addAction("&Save as...", this, [this] {
+    const QString path =
+      QFileDialog::getSaveFileName(this, "Save the edited model", QString(), "PLY (*.ply);;VTP (*.vtp)");
+    if (!path.isEmpty())
+    {
+      this->SaveTo(path);
+    }
+  });
+  save->setShortcut(QKeySequence::Save);
+  file->addAction("Save screens&hot...", this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, "Save a screenshot", QString(), "PNG (*.png)");
+    if (!path.isEmpty())
+    {
+      this->Screenshot(path);
+    }
+  });
+  file->addAction("&Quit", this, &QWidget::close)->setShortcut(QKeySequence::Quit);
+  QMenu* edit = this->menuBar()->addMenu("&Edit");
+  this->UndoAction = edit->addAction("&Undo", this, [this] {
+    this->Doc.Undo();
+    this->ShowHandles();
+    this->Refresh();
+  });
+  this->UndoAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
+  this->RedoAction = edit->addAction("&Redo", this, [this] {
+    this->Doc.Redo();
+    this->ShowHandles();
+    this->Refresh();
+  });
+  this->RedoAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
+  QMenu* view = this->menuBar()->addMenu("&View");
+  view->addAction("&Reset view", this, [this] {
+    this->Scene->ResetCamera();
+    this->Window->Render();
+  })->setShortcut(QKeySequence(Qt::Key_R));
+}
+
+bool EditorWindow::OpenFile(const QString& path, bool quiet)
+{
+  std::string error;
+  if (!this->Doc.Open(path.toStdString(), error))
+  {
+    this->Fail("Cannot open " + path, error, quiet);
+    return false;
+  }
+  this->ClearHandles();
+  this->HasSeed = false;
+  const double diagonal = std::sqrt(this->Doc.Model()->GetLength2());
+  {
+    const QSignalBlocker block(this->Radius);
+    this->Radius->setValue(0.2 * diagonal);
+    this->Radius->setSingleStep(0.01 * diagonal);
+  }
+  this->setWindowTitle("PointDetail editor - " + QFileInfo(path).fileName());
+  this->Refresh();
+  this->Scene->ResetCamera();
+  this->Window->Render();
+  return true;
+}
+
+bool EditorWindow::SaveTo(const QString& path, bool quiet)
+{
+  std::string error;
+  if (!this->Doc.Save(path.toStdString(), error))
+  {
+    this->Fail("Cannot save " + path, error, quiet);
+    return false;
+  }
+  this->statusBar()->showMessage("saved " + path, 5000);
+  return true;
+}
+
+bool EditorWindow::Screenshot(const QString& path)
+{
+  this->Window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(this->Window);
+  grab->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->SetFileName(path.toStdString().c_str());
+  writer->Write();
+  return QFileInfo(path).size() > 0;
+}
+
+vtkRenderer* EditorWindow::Renderer() const
+{
+  return this->Scene;
+}
+
+QPoint EditorWindow::ScreenPosition(const std::array<double, 3>& world) const
+{
+  this->Scene->SetWorldPoint(world[0], world[1], world[2], 1.0);
+  this->Scene->WorldToDisplay();
+  double display[3];
+  this->Scene->GetDisplayPoint(display);
+  const double ratio = this->Widget->devicePixelRatioF();
+  return QPoint(static_cast<int>(std::lround(display[0] / ratio)),
+    static_cast<int>(std::lround(this->Widget->height() - display[1] / ratio)));
+}
+
+std::vector<QPoint> EditorWindow::HandleScreenPositions() const
+{
+  std::vector<QPoint> screen;
+  for (const auto& handle : this->Handles)
+  {
+    double p[3];
+    static_cast<vtkPointHandleRepresentation3D*>(handle->GetRepresentation())->GetWorldPosition(p);
+    screen.push_back(this->ScreenPosition({ p[0], p[1], p[2] }));
+  }
+  return screen;
+}
+
+void EditorWindow::OnLeftButton()
+{
+  if (!this->PickSeed->isChecked() || !this->Doc.Model())
+  {
+    return;
+  }
+  vtkRenderWindowInteractor* interactor = this->Window->GetInteractor();
+  const int* at = interactor->GetEventPosition();
+  vtkNew<vtkPointPicker> picker;
+  picker->SetTolerance(0.01);
+  picker->PickFromListOn();
+  picker->AddPickList(this->ModelActor);
+  if (picker->Pick(at[0], at[1], 0, this->Scene) && picker->GetPointId() >= 0)
+  {
+    this->Doc.Model()->GetPoint(picker->GetPointId(), this->Seed.data());
+    this->HasSeed = true;
+    this->PickSeed->setChecked(false); // one click, one seed: the next drags handles or turns
+    this->Reselect();
+  }
+  this->ClickCallback->SetAbortFlag(1); // no camera turn for this click
+}
+
+void EditorWindow::Reselect()
+{
+  if (!this->HasSeed)
+  {
+    return;
+  }
+  this->ClearHandles();
+  std::string error;
+  if (!this->Doc.SelectPatch(this->Seed, this->Radius->value(), error))
+  {
+    this->statusBar()->showMessage(QString::fromStdString(error), 8000);
+  }
+  this->Refresh();
+}
+
+void EditorWindow::BuildBaseSurface()
+{
+  std::string error;
+  if (!this->Doc.BuildBaseSurface(this->Levels->value(), error))
+  {
+    this->Fail("Cannot build the base surface", error, false);
+    return;
+  }
+  this->HandleLevel->setMaximum(std::max(0, this->Doc.HandleLevels() - 1));
+  this->ShowHandles();
+  this->Refresh();
+}
+
+void EditorWindow::ClearHandles()
+{
+  for (auto& handle : this->Handles)
+  {
+    handle->Off();
+    handle->SetInteractor(nullptr);
+  }
+  this->Handles.clear();
+}
+
+void EditorWindow::ShowHandles()
+{
+  this->ClearHandles();
+  if (!this->Doc.HasBaseSurface())
+  {
+    return;
+  }
+  const int level = std::min(this->HandleLevel->value(), this->Doc.HandleLevels() - 1);
+  const double size = 0.015 * std::sqrt(this->Doc.Patch()->GetLength2());
+  for (const auto& p : this->Doc.HandlePositions(level))
+  {
+    vtkNew<vtkPointHandleRepresentation3D> representation;
+    representation->SetHandleSize(12);
+    representation->AllOff();
+    representation->SetWorldPosition(const_cast<double*>(p.data()));
+    representation->GetProperty()->SetColor(0.1, 0.2, 0.8);
+    representation->GetSelectedProperty()->SetColor(0.9, 0.1, 0.1);
+    representation->SetPlaceFactor(1.0);
+    (void)size;
+    auto handle = vtkSmartPointer<vtkHandleWidget>::New();
+    handle->SetInteractor(this->Window->GetInteractor());
+    handle->SetRepresentation(representation);
+    handle->AddObserver(vtkCommand::StartInteractionEvent, this->HandleCallback);
+    handle->AddObserver(vtkCommand::InteractionEvent, this->HandleCallback);
+    handle->AddObserver(vtkCommand::EndInteractionEvent, this->HandleCallback);
+    handle->On();
+    this->Handles.push_back(handle);
+  }
+  this->Window->Render();
+}
+
+void EditorWindow::OnHandleMoved(vtkObject* caller, unsigned long event)
+{
+  const auto found = std::find_if(this->Handles.begin(), this->Handles.end(),
+    [caller](const vtkSmartPointer<vtkHandleWidget>& h) { return h.GetPointer() == caller; });
+  if (found == this->Handles.end())
+  {
+    return;
+  }
+  const int k = static_cast<int>(found - this->Handles.begin());
+  const int level = std::min(this->HandleLevel->value(), this->Doc.HandleLevels() - 1);
+  if (event == vtkCommand::StartInteractionEvent)
+  {
+    this->Doc.BeginDrag();
+    return;
+  }
+  double p[3];
+  static_cast<vtkPointHandleRepresentation3D*>((*found)->GetRepresentation())->GetWorldPosition(p);
+  this->Doc.DragHandle(level, k, { p[0], p[1], p[2] });
+  // the other handles sit on the surface, which moved under some of them
+  const auto positions = this->Doc.HandlePositions(level);
+  for (std::size_t h = 0; h < this->Handles.size() && h < positions.size(); ++h)
+  {
+    if (static_cast<int>(h) != k)
+    {
+      static_cast<vtkPointHandleRepresentation3D*>(this->Handles[h]->GetRepresentation())
+        ->SetWorldPosition(const_cast<double*>(positions[h].data()));
+    }
+  }
+  if (event == vtkCommand::EndInteractionEvent)
+  {
+    this->Doc.EndDrag();
+  }
+  this->Refresh();
+}
+
+void EditorWindow::Refresh()
+{
+  vtkPolyData* model = this->Doc.Model();
+  if (!model)
+  {
+    this->UpdateStatus();
+    return;
+  }
+  const bool edited = this->Doc.HasBaseSurface();
+  this->ModelMapper->SetInputData(edited ? this->Doc.EditedModel().GetPointer() : model);
+  this->ModelMapper->ScalarVisibilityOff();
+  if (this->Doc.HasPatch())
+  {
+    this->PatchMapper->SetInputData(edited ? this->Doc.EditedPatch() : this->Doc.Patch());
+    const bool byDetail = edited && this->Coloring->currentIndex() == 1;
+    this->PatchMapper->SetScalarVisibility(byDetail);
+    if (byDetail)
+    {
+      this->PatchMapper->SetScalarModeToUsePointFieldData();
+      this->PatchMapper->ColorByArrayComponent("Detail", 2);
+      double range[2];
+      this->Doc.EditedPatch()->GetPointData()->GetArray("Detail")->GetRange(range, 2);
+      const double extent = std::max(std::abs(range[0]), std::abs(range[1]));
+      this->PatchMapper->SetScalarRange(-extent, extent);
+    }
+    this->PatchActor->VisibilityOn();
+  }
+  else
+  {
+    this->PatchActor->VisibilityOff();
+  }
+  this->UndoAction->setEnabled(this->Doc.CanUndo());
+  this->RedoAction->setEnabled(this->Doc.CanRedo());
+  this->UpdateStatus();
+  this->Window->Render();
+}
+
+void EditorWindow::UpdateStatus()
+{
+  vtkPolyData* model = this->Doc.Model();
+  if (!model)
+  {
+    this->Status->setText("no model: File > Open, or drop a file here");
+    return;
+  }
+  double b[6];
+  model->GetBounds(b);
+  QString text = QString("%1 points, bounds [%2, %3] x [%4, %5] x [%6, %7]")
+                   .arg(model->GetNumberOfPoints())
+                   .arg(b[0], 0, 'g', 4).arg(b[1], 0, 'g', 4).arg(b[2], 0, 'g', 4)
+                   .arg(b[3], 0, 'g', 4).arg(b[4], 0, 'g', 4).arg(b[5], 0, 'g', 4);
+  if (this->Doc.HasPatch())
+  {
+    text += QString("; patch %1 points").arg(this->Doc.Patch()->GetNumberOfPoints());
+  }
+  if (this->Doc.Modified())
+  {
+    text += " (edited)";
+  }
+  this->Status->setText(text);
+}
+
+void EditorWindow::Fail(const QString& what, const std::string& error, bool quiet)
+{
+  this->statusBar()->showMessage(what + ": " + QString::fromStdString(error), 10000);
+  if (!quiet)
+  {
+    QMessageBox::warning(this, "PointDetail editor", what + ":\n" + QString::fromStdString(error));
+  }
+}
+
+void EditorWindow::closeEvent(QCloseEvent* event)
+{
+  if (this->Doc.Modified() &&
+    QMessageBox::question(this, "PointDetail editor", "The model has unsaved edits. Close anyway?",
+      QMessageBox::Close | QMessageBox::Cancel, QMessageBox::Cancel) != QMessageBox::Close)
+  {
+    event->ignore();
+    return;
+  }
+  event->accept();
+}
+
+void EditorWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+  if (event->mimeData()->hasUrls())
+  {
+    event->acceptProposedAction();
+  }
+}
+
+void EditorWindow::dropEvent(QDropEvent* event)
+{
+  const auto urls = event->mimeData()->urls();
+  if (!urls.isEmpty() && urls.front().isLocalFile())
+  {
+    this->OpenFile(urls.front().toLocalFile());
+  }
+}
+
+} // namespace pointdetail::editor

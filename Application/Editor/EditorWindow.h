@@ -1,0 +1,104 @@
+// PointDetail editor: the main window. A QVTKOpenGLNativeWidget shows the model (points as
+// shaded spheres) and, once a base surface is built, the handles of one level of its lattice
+// hierarchy as VTK handle widgets: dragging one edits the lattice (the surface under the
+// handle follows it exactly) and the patch follows live with its detail. A tool panel picks the
+// seed (click on the model), the geodesic radius, the levels and the handle level.
+#pragma once
+
+#include "EditorDocument.h"
+
+#include <QMainWindow>
+
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <vector>
+
+class QAction;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+class QToolButton;
+class QVTKOpenGLNativeWidget;
+class vtkActor;
+class vtkCallbackCommand;
+class vtkGenericOpenGLRenderWindow;
+class vtkHandleWidget;
+class vtkObject;
+class vtkPolyDataMapper;
+class vtkRenderer;
+
+namespace pointdetail::editor
+{
+
+class EditorWindow : public QMainWindow
+{
+  Q_OBJECT
+
+public:
+  explicit EditorWindow(QWidget* parent = nullptr);
+  ~EditorWindow() override;
+
+  /// Opens a model (as File > Open, the command line and drag and drop do); false with a
+  /// message box on failure (no box when `quiet`).
+  bool OpenFile(const QString& path, bool quiet = false);
+  /// Saves the edited model (as File > Save As does after its dialog).
+  bool SaveTo(const QString& path, bool quiet = false);
+  /// Writes the view to a PNG.
+  bool Screenshot(const QString& path);
+
+  const EditorDocument& Document() const { return this->Doc; }
+  QVTKOpenGLNativeWidget* View() const { return this->Widget; }
+  vtkRenderer* Renderer() const;
+  /// Where the handles of the shown level are, on the screen (widget pixels, y down).
+  std::vector<QPoint> HandleScreenPositions() const;
+  /// The widget pixel where a world point is drawn.
+  QPoint ScreenPosition(const std::array<double, 3>& world) const;
+
+protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+private:
+  void BuildPanel();
+  void BuildMenus();
+  void OnLeftButton();
+  void Reselect();
+  void BuildBaseSurface();
+  void ShowHandles();
+  void ClearHandles();
+  void OnHandleMoved(vtkObject* caller, unsigned long event);
+  void Refresh();
+  void UpdateStatus();
+  void Fail(const QString& what, const std::string& error, bool quiet);
+
+  EditorDocument Doc;
+  QVTKOpenGLNativeWidget* Widget = nullptr;
+  vtkNew<vtkGenericOpenGLRenderWindow> Window;
+  vtkNew<vtkRenderer> Scene;
+  vtkNew<vtkActor> ModelActor;
+  vtkNew<vtkPolyDataMapper> ModelMapper;
+  vtkNew<vtkActor> PatchActor;
+  vtkNew<vtkPolyDataMapper> PatchMapper;
+  vtkNew<vtkCallbackCommand> ClickCallback;
+  vtkNew<vtkCallbackCommand> HandleCallback;
+  std::vector<vtkSmartPointer<vtkHandleWidget>> Handles;
+  std::array<double, 3> Seed{ { 0, 0, 0 } };
+  bool HasSeed = false;
+
+  QToolButton* PickSeed = nullptr;
+  QDoubleSpinBox* Radius = nullptr;
+  QSpinBox* Levels = nullptr;
+  QPushButton* Build = nullptr;
+  QSpinBox* HandleLevel = nullptr;
+  QComboBox* Coloring = nullptr;
+  QLabel* Status = nullptr;
+  QAction* UndoAction = nullptr;
+  QAction* RedoAction = nullptr;
+};
+
+} // namespace pointdetail::editor

@@ -1,0 +1,208 @@
+// The editor driven through its widgets with QTest under Xvfb: open a real scan, pick a seed by
+// clicking the model, build the base surface, drag a handle of the control net and check the
+// points against the mapping filter on the same lattice, undo and redo with the keyboard, save
+// and read back. A screenshot of each step goes to the test's folder.
+#include "EditorWindow.h"
+#include "OffscreenRendering.h"
+#include "PointSetIO.h"
+#include "vtkGeometricDetailMapping.h"
+#include "vtkPointDetailData.h"
+
+#include <QApplication>
+#include <QDoubleSpinBox>
+#include <QImage>
+#include <QPushButton>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QToolButton>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <vtkCamera.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+
+using pointdetail::editor::EditorWindow;
+
+namespace
+{
+std::vector<std::array<double, 3>> PointsOf(vtkPolyData* data)
+{
+  std::vector<std::array<double, 3>> points(static_cast<std::size_t>(data->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  {
+    data->GetPoint(i, points[static_cast<std::size_t>(i)].data());
+  }
+  return points;
+}
+
+double LargestDifference(const std::vector<std::array<double, 3>>& a, const std::vector<std::array<double, 3>>& b)
+{
+  double largest = a.size() == b.size() ? 0.0 : 1e300;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+  {
+    largest = std::max(largest, std::hypot(a[i][0] - b[i][0], a[i][1] - b[i][1], a[i][2] - b[i][2]));
+  }
+  return largest;
+}
+
+// the share of the screenshot's pixels that are not the white background
+double Covered(const QString& path)
+{
+  const QImage image(path);
+  if (image.isNull())
+  {
+    return 0.0;
+  }
+  long long drawn = 0;
+  for (int y = 0; y < image.height(); ++y)
+  {
+    for (int x = 0; x < image.width(); ++x)
+    {
+      drawn += QColor(image.pixel(x, y)).lightness() < 245 ? 1 : 0;
+    }
+  }
+  return static_cast<double>(drawn) / (image.width() * image.height());
+}
+
+void SendMove(QWidget* widget, const QPoint& at)
+{
+  QMouseEvent move(QEvent::MouseMove, at, widget->mapToGlobal(at), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(widget, &move);
+}
+} // namespace
+
+class EditorTest : public QObject
+{
+  Q_OBJECT
+
+private slots:
+  void EditsAScanThroughItsWidgets();
+  void BadFilesGiveAMessage();
+};
+
+void EditorTest::EditsAScanThroughItsWidgets()
+{
+  const QString shots = QString::fromLocal8Bit(std::getenv("POINTDETAIL_SCREENSHOT_DIR"));
+  const QString model = QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/spot.obj";
+  EditorWindow window;
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  QApplication::setActiveWindow(&window);
+  QVERIFY(window.OpenFile(model, true));
+  const double diagonal = std::sqrt(window.Document().Model()->GetLength2());
+  QVERIFY(window.Screenshot(shots + "/1-opened.png"));
+  QVERIFY(Covered(shots + "/1-opened.png") > 0.02);
+
+  // the patch: radius typed into its box, then "Pick seed" and a click on the model's point
+  // nearest to the camera (in front, so the click lands on it)
+  auto* radius = window.findChild<QDoubleSpinBox*>("radius");
+  QVERIFY(radius);
+  radius->selectAll();
+  QTest::keyClicks(radius, QString::number(0.4));
+  QTest::keyClick(radius, Qt::Key_Return);
+  QCOMPARE(radius->value(), 0.4);
+  QTest::mouseClick(window.findChild<QToolButton*>("pickSeed"), Qt::LeftButton);
+  double eye[3];
+  window.Renderer()->GetActiveCamera()->GetPosition(eye);
+  vtkPolyData* cloud = window.Document().Model();
+  vtkIdType front = 0;
+  double nearest = 1e300;
+  for (vtkIdType i = 0; i < cloud->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    cloud->GetPoint(i, p);
+    const double d = std::hypot(p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]);
+    if (d < nearest)
+    {
+      nearest = d;
+      front = i;
+    }
+  }
+  std::array<double, 3> target;
+  cloud->GetPoint(front, target.data());
+  QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(target));
+  QVERIFY2(window.Document().HasPatch(), "the click did not select a patch");
+  QVERIFY(window.Document().Patch()->GetNumberOfPoints() > 100);
+  QVERIFY(window.Screenshot(shots + "/2-patch.png"));
+
+  // the base surface
+  QTest::mouseClick(window.findChild<QPushButton*>("build"), Qt::LeftButton);
+  QVERIFY(window.Document().HasBaseSurface());
+  const auto original = PointsOf(window.Document().EditedPatch());
+  QVERIFY(window.Screenshot(shots + "/3-base-surface.png"));
+
+  // drag the handle nearest the middle of the view
+  const auto handles = window.HandleScreenPositions();
+  QVERIFY(!handles.empty());
+  const QPoint middle(window.View()->width() / 2, window.View()->height() / 2);
+  const QPoint grab = *std::min_element(handles.begin(), handles.end(), [&](const QPoint& a, const QPoint& b) {
+    return (a - middle).manhattanLength() < (b - middle).manhattanLength();
+  });
+  SendMove(window.View(), grab);
+  QTest::mousePress(window.View(), Qt::LeftButton, Qt::NoModifier, grab);
+  for (int step = 1; step <= 10; ++step)
+  {
+    SendMove(window.View(), grab + QPoint(4 * step, -3 * step));
+  }
+  QTest::mouseRelease(window.View(), Qt::LeftButton, Qt::NoModifier, grab + QPoint(40, -30));
+  QVERIFY2(window.Document().CanUndo(), "the drag did not edit the lattice");
+  const auto dragged = PointsOf(window.Document().EditedPatch());
+  QVERIFY(LargestDifference(dragged, original) > 1e-3 * diagonal);
+  // the points are where the mapping filter puts the detail on the same lattice
+  auto lattice = vtkSmartPointer<vtkPolyData>::New();
+  vtkPointDetailData::WriteLattice(window.Document().Lattice(), lattice);
+  vtkNew<vtkGeometricDetailMapping> mapping;
+  mapping->SetInputData(window.Document().Detail());
+  mapping->SetLatticeData(lattice);
+  mapping->Update();
+  QVERIFY(LargestDifference(PointsOf(mapping->GetOutput()), dragged) < 1e-9 * diagonal);
+  QVERIFY(window.Screenshot(shots + "/4-dragged.png"));
+
+  // undo and redo with the keyboard: back exactly, forward exactly
+  QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
+  QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), original) < 1e-12 * diagonal);
+  QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), dragged) < 1e-12 * diagonal);
+  QVERIFY(window.Screenshot(shots + "/5-redone.png"));
+
+  // save, read back
+  QTemporaryDir folder;
+  const QString saved = folder.path() + "/edited.vtp";
+  QVERIFY(window.SaveTo(saved, true));
+  QVERIFY(!window.Document().Modified());
+  std::string error;
+  auto back = pointdetail::io::ReadPointSet(saved.toStdString(), error);
+  QVERIFY2(back, error.c_str());
+  QVERIFY(LargestDifference(PointsOf(back), PointsOf(window.Document().EditedModel())) < 1e-12 * diagonal);
+}
+
+void EditorTest::BadFilesGiveAMessage()
+{
+  EditorWindow window;
+  QVERIFY(!window.OpenFile("/nonexistent/model.ply", true));
+  QVERIFY(!window.Document().Model());
+  QVERIFY(!window.SaveTo("/nonexistent/folder/out.ply", true));
+}
+
+int main(int argc, char* argv[])
+{
+  std::string error;
+  if (!pointdetail::render::EnsureDisplay(error))
+  {
+    std::cerr << error << "\n";
+    return 1;
+  }
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication application(argc, argv);
+  EditorTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "TestEditor.moc"
