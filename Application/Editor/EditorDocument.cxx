@@ -2,6 +2,7 @@
 
 #include "HierarchicalEdit.h"
 #include "PointSetIO.h"
+#include "vtkBaseSurfaceSculpt.h"
 #include "vtkGeometricDetailExtraction.h"
 #include "vtkGeometricDetailMapping.h"
 #include "vtkMeshlessParameterization.h"
@@ -10,6 +11,7 @@
 #include "vtkPointPatchSelection.h"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkPointData.h>
@@ -69,6 +71,9 @@ EditorDocument::EditorDocument()
   // the mapping keeps its arrays and remaps only what an edit moves
   this->LatticeData = vtkSmartPointer<vtkPolyData>::New();
   this->Mapping->SetLatticeData(this->LatticeData);
+  this->BaseMapping->SetInputConnection(this->Extraction->GetOutputPort());
+  this->BaseMapping->SetLatticeData(this->LatticeData);
+  this->BaseMapping->SetDetailScale(0.0);
 }
 
 EditorDocument::~EditorDocument() = default;
@@ -147,6 +152,53 @@ vtkPolyData* EditorDocument::Detail() const
   return this->Extraction->GetOutput();
 }
 
+vtkPolyData* EditorDocument::BaseSurface() const
+{
+  if (this->BaseReady)
+  {
+    this->BaseMapping->Update();
+  }
+  return this->BaseMapping->GetOutput();
+}
+
+vtkSmartPointer<vtkPolyData> EditorDocument::Boundary() const
+{
+  auto loop = vtkSmartPointer<vtkPolyData>::New();
+  if (!this->PatchReady)
+  {
+    return loop;
+  }
+  vtkPolyData* patch = this->BaseReady ? this->EditedPatch() : this->Patch();
+  vtkDataArray* order = patch->GetPointData()->GetArray("BoundaryIndex");
+  if (!order)
+  {
+    return loop;
+  }
+  std::vector<std::pair<double, vtkIdType>> rim;
+  for (vtkIdType i = 0; i < patch->GetNumberOfPoints(); ++i)
+  {
+    if (order->GetTuple1(i) >= 0)
+    {
+      rim.emplace_back(order->GetTuple1(i), i);
+    }
+  }
+  std::sort(rim.begin(), rim.end());
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> line;
+  line->InsertNextCell(static_cast<vtkIdType>(rim.size() + (rim.empty() ? 0 : 1)));
+  for (const auto& r : rim)
+  {
+    line->InsertCellPoint(points->InsertNextPoint(patch->GetPoint(r.second)));
+  }
+  if (!rim.empty())
+  {
+    line->InsertCellPoint(0);
+  }
+  loop->SetPoints(points);
+  loop->SetLines(line);
+  return loop;
+}
+
 vtkSmartPointer<vtkPolyData> EditorDocument::EditedModel() const
 {
   auto model = vtkSmartPointer<vtkPolyData>::New();
@@ -218,10 +270,46 @@ void EditorDocument::EndDrag()
 {
   if (this->Current.Points() != this->DragStart.Points())
   {
-    this->UndoStack.push_back(this->DragStart);
-    this->RedoStack.clear();
-    this->Unsaved = true;
+    this->Record(this->DragStart);
   }
+}
+
+void EditorDocument::Record(const BSplineLattice& before)
+{
+  this->UndoStack.push_back(before);
+  this->RedoStack.clear();
+  this->Unsaved = true;
+}
+
+bool EditorDocument::Sculpt(
+  const std::vector<std::array<double, 3>>& stroke, double strength, double width, std::string& error)
+{
+  if (!this->BaseReady)
+  {
+    error = "build the base surface first";
+    return false;
+  }
+  vtkNew<vtkPoints> points;
+  for (const auto& p : stroke)
+  {
+    points->InsertNextPoint(p.data());
+  }
+  vtkNew<vtkPolyData> polyline;
+  polyline->SetPoints(points);
+  vtkNew<vtkBaseSurfaceSculpt> sculpt;
+  sculpt->SetInputData(this->LatticeData);
+  sculpt->SetStrokeData(polyline);
+  sculpt->SetStrength(strength);
+  sculpt->SetWidth(width);
+  BSplineLattice sculpted;
+  if (!Run(sculpt, error) || !vtkPointDetailData::ReadLattice(sculpt->GetOutput(), sculpted, error))
+  {
+    return false;
+  }
+  const BSplineLattice before = this->Current;
+  this->SetLattice(sculpted);
+  this->Record(before);
+  return true;
 }
 
 void EditorDocument::Undo()

@@ -50,6 +50,10 @@ public:
   vtkSmartPointer<vtkPolyData> EditedModel() const;
   /// The detail (extraction's output: UV, Detail, DetailNormal).
   vtkPolyData* Detail() const;
+  /// The patch's points on the current base surface, without their detail.
+  vtkPolyData* BaseSurface() const;
+  /// The patch's boundary loop (a closed polyline through the edited patch's points).
+  vtkSmartPointer<vtkPolyData> Boundary() const;
 
   /// The handles of a hierarchy level (0: the base lattice's control points; each level up
   /// halves them), where they sit on the base surface: one over each knot of that level's
@@ -64,6 +68,10 @@ public:
   void DragHandle(int level, int k, const std::array<double, 3>& position);
   void EndDrag();
 
+  /// Bends the base surface along a stroke drawn on the model (points in order), by `strength`
+  /// along the normal over a swath `width` wide (vtkBaseSurfaceSculpt); one undoable edit.
+  bool Sculpt(const std::vector<std::array<double, 3>>& stroke, double strength, double width, std::string& error);
+
   bool CanUndo() const { return !this->UndoStack.empty(); }
   bool CanRedo() const { return !this->RedoStack.empty(); }
   void Undo();
@@ -75,6 +83,7 @@ public:
 
 private:
   void SetLattice(const BSplineLattice& lattice);
+  void Record(const BSplineLattice& before);
 
   vtkSmartPointer<vtkPolyData> Loaded;
   std::string FilePath;
@@ -83,6 +92,7 @@ private:
   vtkNew<vtkMultilevelBSplineSurface> Fit;
   vtkNew<vtkGeometricDetailExtraction> Extraction;
   vtkNew<vtkGeometricDetailMapping> Mapping;
+  vtkNew<vtkGeometricDetailMapping> BaseMapping; // the same with no detail
   vtkSmartPointer<vtkPolyData> LatticeData; // the mapping's lattice input
   BSplineLattice Current;
   BSplineLattice DragStart;

@@ -66,8 +66,13 @@ EditorWindow::EditorWindow(QWidget* parent)
   this->PatchActor->GetProperty()->SetPointSize(5.0);
   this->PatchActor->GetProperty()->SetColor(0.9, 0.45, 0.2);
   this->PatchActor->VisibilityOff();
+  this->BoundaryActor->SetMapper(this->BoundaryMapper);
+  this->BoundaryActor->GetProperty()->SetColor(0.1, 0.6, 0.2);
+  this->BoundaryActor->GetProperty()->SetLineWidth(3.0);
+  this->BoundaryActor->GetProperty()->SetRenderLinesAsTubes(true);
   this->Scene->AddActor(this->ModelActor);
   this->Scene->AddActor(this->PatchActor);
+  this->Scene->AddActor(this->BoundaryActor);
 
   // a click picks the seed while "Pick seed" is on (the camera does not turn then)
   this->ClickCallback->SetClientData(this);
@@ -75,6 +80,16 @@ EditorWindow::EditorWindow(QWidget* parent)
     static_cast<EditorWindow*>(self)->OnLeftButton();
   });
   this->Window->GetInteractor()->AddObserver(vtkCommand::LeftButtonPressEvent, this->ClickCallback, 10.0);
+  this->MoveCallback->SetClientData(this);
+  this->MoveCallback->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    static_cast<EditorWindow*>(self)->OnMouseMove();
+  });
+  this->Window->GetInteractor()->AddObserver(vtkCommand::MouseMoveEvent, this->MoveCallback, 10.0);
+  this->ReleaseCallback->SetClientData(this);
+  this->ReleaseCallback->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    static_cast<EditorWindow*>(self)->OnLeftButtonUp();
+  });
+  this->Window->GetInteractor()->AddObserver(vtkCommand::LeftButtonReleaseEvent, this->ReleaseCallback, 10.0);
   this->HandleCallback->SetClientData(this);
   this->HandleCallback->SetCallback([](vtkObject* caller, unsigned long event, void* self, void*) {
     static_cast<EditorWindow*>(self)->OnHandleMoved(caller, event);
@@ -124,10 +139,34 @@ void EditorWindow::BuildPanel()
   this->HandleLevel->setValue(2);
   this->HandleLevel->setToolTip("The hierarchy level of the handles: higher is coarser, for wide edits");
   form->addRow("Handle level", this->HandleLevel);
+  this->SculptTool = new QToolButton(panel);
+  this->SculptTool->setObjectName("sculpt");
+  this->SculptTool->setText("Sculpt stroke");
+  this->SculptTool->setCheckable(true);
+  this->SculptTool->setToolTip("Drag across the model: the base surface bends along the stroke");
+  form->addRow("Sculpt", this->SculptTool);
+  this->Strength = new QDoubleSpinBox(panel);
+  this->Strength->setObjectName("strength");
+  this->Strength->setDecimals(4);
+  this->Strength->setRange(-1.0, 1.0);
+  this->Strength->setValue(0.03);
+  this->Strength->setSingleStep(0.01);
+  this->Strength->setToolTip("How far the stroke pushes along the normal, as a fraction of the patch's size");
+  form->addRow("Strength", this->Strength);
+  this->Width = new QDoubleSpinBox(panel);
+  this->Width->setObjectName("width");
+  this->Width->setDecimals(3);
+  this->Width->setRange(0.01, 1.0);
+  this->Width->setValue(0.2);
+  this->Width->setSingleStep(0.05);
+  this->Width->setToolTip("Width of the bent swath, as a fraction of the patch's size (chooses the level)");
+  form->addRow("Width", this->Width);
   this->Coloring = new QComboBox(panel);
   this->Coloring->setObjectName("coloring");
-  this->Coloring->addItems({ "Patch", "Detail height t" });
-  form->addRow("Colour", this->Coloring);
+  this->Coloring->addItems({ "Edited", "Original", "Base surface", "Detail height t" });
+  this->Coloring->setToolTip("What the patch shows: the edited points, the original ones, the base "
+                             "surface alone, or the edited points coloured by their detail height");
+  form->addRow("Show", this->Coloring);
   auto* dock = new QDockWidget("Tools", this);
   dock->setObjectName("tools");
   dock->setWidget(panel);
@@ -264,26 +303,87 @@ std::vector<QPoint> EditorWindow::HandleScreenPositions() const
   return screen;
 }
 
-void EditorWindow::OnLeftButton()
+bool EditorWindow::PickOnModel(std::array<double, 3>& point) const
 {
-  if (!this->PickSeed->isChecked() || !this->Doc.Model())
-  {
-    return;
-  }
   vtkRenderWindowInteractor* interactor = this->Window->GetInteractor();
   const int* at = interactor->GetEventPosition();
   vtkNew<vtkPointPicker> picker;
   picker->SetTolerance(0.01);
   picker->PickFromListOn();
   picker->AddPickList(this->ModelActor);
-  if (picker->Pick(at[0], at[1], 0, this->Scene) && picker->GetPointId() >= 0)
+  if (!picker->Pick(at[0], at[1], 0, this->Scene) || picker->GetPointId() < 0)
   {
-    this->Doc.Model()->GetPoint(picker->GetPointId(), this->Seed.data());
+    return false;
+  }
+  // the point as drawn (edited), not as read
+  vtkPolyData* drawn = vtkPolyData::SafeDownCast(this->ModelMapper->GetInput());
+  drawn->GetPoint(picker->GetPointId(), point.data());
+  return true;
+}
+
+void EditorWindow::OnLeftButton()
+{
+  if (this->SculptTool->isChecked() && this->Doc.HasBaseSurface())
+  {
+    this->Stroke.clear();
+    std::array<double, 3> p;
+    if (this->PickOnModel(p))
+    {
+      this->Stroke.push_back(p);
+    }
+    this->Stroking = true;
+    this->ClickCallback->SetAbortFlag(1);
+    return;
+  }
+  if (!this->PickSeed->isChecked() || !this->Doc.Model())
+  {
+    return;
+  }
+  if (this->PickOnModel(this->Seed))
+  {
     this->HasSeed = true;
     this->PickSeed->setChecked(false); // one click, one seed: the next drags handles or turns
     this->Reselect();
   }
   this->ClickCallback->SetAbortFlag(1); // no camera turn for this click
+}
+
+void EditorWindow::OnMouseMove()
+{
+  if (!this->Stroking)
+  {
+    return;
+  }
+  std::array<double, 3> p;
+  if (this->PickOnModel(p))
+  {
+    this->Stroke.push_back(p);
+  }
+  this->MoveCallback->SetAbortFlag(1);
+}
+
+void EditorWindow::OnLeftButtonUp()
+{
+  if (!this->Stroking)
+  {
+    return;
+  }
+  this->Stroking = false;
+  this->ReleaseCallback->SetAbortFlag(1);
+  if (this->Stroke.size() < 2)
+  {
+    this->statusBar()->showMessage("a stroke needs a drag across the model", 5000);
+    return;
+  }
+  const double size = std::sqrt(this->Doc.Patch()->GetLength2());
+  std::string error;
+  if (!this->Doc.Sculpt(this->Stroke, this->Strength->value() * size, this->Width->value() * size, error))
+  {
+    this->statusBar()->showMessage(QString::fromStdString(error), 8000);
+    return;
+  }
+  this->ShowHandles();
+  this->Refresh();
 }
 
 void EditorWindow::Reselect()
@@ -399,12 +499,17 @@ void EditorWindow::Refresh()
     return;
   }
   const bool edited = this->Doc.HasBaseSurface();
-  this->ModelMapper->SetInputData(edited ? this->Doc.EditedModel().GetPointer() : model);
+  const int show = this->Coloring->currentIndex(); // edited, original, base surface, detail height
+  this->ModelMapper->SetInputData(edited && show != 1 ? this->Doc.EditedModel().GetPointer() : model);
   this->ModelMapper->ScalarVisibilityOff();
   if (this->Doc.HasPatch())
   {
-    this->PatchMapper->SetInputData(edited ? this->Doc.EditedPatch() : this->Doc.Patch());
-    const bool byDetail = edited && this->Coloring->currentIndex() == 1;
+    vtkPolyData* shown = !edited ? this->Doc.Patch()
+      : show == 1                ? this->Doc.Patch()
+      : show == 2                ? this->Doc.BaseSurface()
+                                 : this->Doc.EditedPatch();
+    this->PatchMapper->SetInputData(shown);
+    const bool byDetail = edited && show == 3;
     this->PatchMapper->SetScalarVisibility(byDetail);
     if (byDetail)
     {
@@ -416,10 +521,13 @@ void EditorWindow::Refresh()
       this->PatchMapper->SetScalarRange(-extent, extent);
     }
     this->PatchActor->VisibilityOn();
+    this->BoundaryMapper->SetInputData(this->Doc.Boundary());
+    this->BoundaryActor->VisibilityOn();
   }
   else
   {
     this->PatchActor->VisibilityOff();
+    this->BoundaryActor->VisibilityOff();
   }
   this->UndoAction->setEnabled(this->Doc.CanUndo());
   this->RedoAction->setEnabled(this->Doc.CanRedo());

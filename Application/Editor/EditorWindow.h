@@ -67,6 +67,9 @@ private:
   void BuildPanel();
   void BuildMenus();
   void OnLeftButton();
+  void OnMouseMove();
+  void OnLeftButtonUp();
+  bool PickOnModel(std::array<double, 3>& point) const;
   void Reselect();
   void BuildBaseSurface();
   void ShowHandles();
@@ -84,13 +87,22 @@ private:
   vtkNew<vtkPolyDataMapper> ModelMapper;
   vtkNew<vtkActor> PatchActor;
   vtkNew<vtkPolyDataMapper> PatchMapper;
+  vtkNew<vtkActor> BoundaryActor;
+  vtkNew<vtkPolyDataMapper> BoundaryMapper;
   vtkNew<vtkCallbackCommand> ClickCallback;
+  vtkNew<vtkCallbackCommand> MoveCallback;
+  vtkNew<vtkCallbackCommand> ReleaseCallback;
+  std::vector<std::array<double, 3>> Stroke; // being drawn
+  bool Stroking = false;
   vtkNew<vtkCallbackCommand> HandleCallback;
   std::vector<vtkSmartPointer<vtkHandleWidget>> Handles;
   std::array<double, 3> Seed{ { 0, 0, 0 } };
   bool HasSeed = false;
 
   QToolButton* PickSeed = nullptr;
+  QToolButton* SculptTool = nullptr;
+  QDoubleSpinBox* Strength = nullptr;
+  QDoubleSpinBox* Width = nullptr;
   QDoubleSpinBox* Radius = nullptr;
   QSpinBox* Levels = nullptr;
   QPushButton* Build = nullptr;

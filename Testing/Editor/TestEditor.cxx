@@ -1,7 +1,7 @@
 // The editor driven through its widgets with QTest under Xvfb: open a real scan, pick a seed by
 // clicking the model, build the base surface, drag a handle of the control net and check the
-// points against the mapping filter on the same lattice, undo and redo with the keyboard, save
-// and read back. A screenshot of each step goes to the test's folder.
+// points against the mapping filter on the same lattice, undo and redo with the keyboard,
+// sculpt a stroke, save and read back. A screenshot of each step goes to the test's folder.
 #include "EditorWindow.h"
 #include "OffscreenRendering.h"
 #include "PointSetIO.h"
@@ -171,6 +171,26 @@ void EditorTest::EditsAScanThroughItsWidgets()
   QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
   QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), dragged) < 1e-12 * diagonal);
   QVERIFY(window.Screenshot(shots + "/5-redone.png"));
+
+  // a sculpting stroke across the patch, through the seed
+  QTest::mouseClick(window.findChild<QToolButton*>("sculpt"), Qt::LeftButton);
+  const QPoint from = window.ScreenPosition(target) - QPoint(40, 0);
+  QTest::mousePress(window.View(), Qt::LeftButton, Qt::NoModifier, from);
+  for (int step = 1; step <= 16; ++step)
+  {
+    SendMove(window.View(), from + QPoint(5 * step, 0));
+  }
+  QTest::mouseRelease(window.View(), Qt::LeftButton, Qt::NoModifier, from + QPoint(80, 0));
+  const auto sculpted = PointsOf(window.Document().EditedPatch());
+  QVERIFY2(LargestDifference(sculpted, dragged) > 1e-3 * diagonal, "the stroke did not bend the surface");
+  vtkPointDetailData::WriteLattice(window.Document().Lattice(), lattice);
+  mapping->SetLatticeData(lattice);
+  mapping->Update();
+  QVERIFY(LargestDifference(PointsOf(mapping->GetOutput()), sculpted) < 1e-9 * diagonal);
+  QVERIFY(window.Screenshot(shots + "/6-sculpted.png"));
+  QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
+  QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), dragged) < 1e-12 * diagonal);
+  QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
 
   // save, read back
   QTemporaryDir folder;
