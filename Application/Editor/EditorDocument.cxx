@@ -14,6 +14,7 @@
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
+#include <vtkExecutive.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -23,30 +24,51 @@
 namespace pointdetail::editor
 {
 
-namespace
+
+// Updates `algorithm` with its error messages (vtkErrorMacro) caught into `error` instead of
+// the output window, and its progress reported (and cancellable) through Progress; false when
+// it failed.
+bool EditorDocument::Run(vtkAlgorithm* algorithm, const std::string& stage, std::string& error) const
 {
-// Updates `algorithm`, its error messages (vtkErrorMacro) into `error` instead of the output
-// window; false when it failed.
-bool Run(vtkAlgorithm* algorithm, std::string& error)
-{
-  std::string messages;
+  struct Watch
+  {
+    std::string Messages;
+    const EditorDocument* Document;
+    std::string Stage;
+    bool Cancelled = false;
+  } watch{ {}, this, stage };
   vtkNew<vtkCallbackCommand> catcher;
-  catcher->SetClientData(&messages);
-  catcher->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-    auto* text = static_cast<std::string*>(client);
-    if (call)
+  catcher->SetClientData(&watch);
+  catcher->SetCallback([](vtkObject* caller, unsigned long event, void* client, void* call) {
+    auto* w = static_cast<Watch*>(client);
+    if (event == vtkCommand::ErrorEvent && call)
     {
-      *text += (text->empty() ? "" : "\n") + std::string(static_cast<const char*>(call));
+      w->Messages += (w->Messages.empty() ? "" : "\n") + std::string(static_cast<const char*>(call));
+    }
+    else if (event == vtkCommand::ProgressEvent && call && w->Document->Progress &&
+      !w->Document->Progress(w->Stage, *static_cast<double*>(call)))
+    {
+      w->Cancelled = true;
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
     }
   });
-  const unsigned long tag = algorithm->AddObserver(vtkCommand::ErrorEvent, catcher);
-  const int ok = algorithm->GetExecutive() ? (algorithm->Update(), algorithm->GetErrorCode() == 0) : 0;
-  algorithm->RemoveObserver(tag);
-  if (!messages.empty() || !ok)
+  const unsigned long errors = algorithm->AddObserver(vtkCommand::ErrorEvent, catcher);
+  const unsigned long progress = algorithm->AddObserver(vtkCommand::ProgressEvent, catcher);
+  const bool ok = algorithm->GetExecutive()->Update() != 0;
+  algorithm->RemoveObserver(errors);
+  algorithm->RemoveObserver(progress);
+  algorithm->SetAbortExecute(0);
+  if (watch.Cancelled)
+  {
+    error = "cancelled";
+    algorithm->Modified(); // run again next time
+    return false;
+  }
+  if (!watch.Messages.empty() || !ok)
   {
     // "ERROR: In file, line N\nvtkClass (0x...): message": keep the message
-    const auto colon = messages.find("): ");
-    error = colon == std::string::npos ? messages : messages.substr(colon + 3);
+    const auto colon = watch.Messages.find("): ");
+    error = colon == std::string::npos ? watch.Messages : watch.Messages.substr(colon + 3);
     while (!error.empty() && (error.back() == '\n' || error.back() == ' '))
     {
       error.pop_back();
@@ -59,7 +81,6 @@ bool Run(vtkAlgorithm* algorithm, std::string& error)
   }
   return true;
 }
-} // namespace
 
 EditorDocument::EditorDocument()
 {
@@ -103,7 +124,7 @@ bool EditorDocument::SelectPatch(const std::array<double, 3>& seed, double radiu
   }
   this->Selection->SetSeedPoint(seed.data());
   this->Selection->SetRadius(radius);
-  this->PatchReady = Run(this->Selection, error);
+  this->PatchReady = this->Run(this->Selection, "selecting the patch", error);
   this->BaseReady = false;
   this->UndoStack.clear();
   this->RedoStack.clear();
@@ -125,7 +146,8 @@ bool EditorDocument::BuildBaseSurface(int levels, std::string& error)
   const vtkIdType n = this->Patch()->GetNumberOfPoints();
   this->Parameterization->SetSimplifiedPointCount(n >= 5000 ? static_cast<int>(std::min<vtkIdType>(20000, n / 5)) : 0);
   this->Fit->SetNumberOfLevels(levels);
-  if (!Run(this->Parameterization, error) || !Run(this->Fit, error) || !Run(this->Extraction, error))
+  if (!this->Run(this->Parameterization, "parameterizing", error) || !this->Run(this->Fit, "fitting", error) ||
+    !this->Run(this->Extraction, "extracting the detail", error))
   {
     this->BaseReady = false;
     return false;
@@ -136,7 +158,7 @@ bool EditorDocument::BuildBaseSurface(int levels, std::string& error)
   }
   this->LatticeData->DeepCopy(this->Fit->GetOutput(0));
   this->Mapping->Modified();
-  this->BaseReady = Run(this->Mapping, error);
+  this->BaseReady = this->Run(this->Mapping, "mapping", error);
   this->UndoStack.clear();
   this->RedoStack.clear();
   return this->BaseReady;
@@ -302,7 +324,7 @@ bool EditorDocument::Sculpt(
   sculpt->SetStrength(strength);
   sculpt->SetWidth(width);
   BSplineLattice sculpted;
-  if (!Run(sculpt, error) || !vtkPointDetailData::ReadLattice(sculpt->GetOutput(), sculpted, error))
+  if (!this->Run(sculpt, "sculpting", error) || !vtkPointDetailData::ReadLattice(sculpt->GetOutput(), sculpted, error))
   {
     return false;
   }

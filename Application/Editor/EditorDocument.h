@@ -11,9 +11,11 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkPointPatchSelection;
 class vtkMeshlessParameterization;
 class vtkMultilevelBSplineSurface;
@@ -28,6 +30,10 @@ class EditorDocument
 public:
   EditorDocument();
   ~EditorDocument();
+
+  /// Called during long stages with the fraction done; returning false cancels the stage,
+  /// which then fails with "cancelled".
+  std::function<bool(const std::string& stage, double fraction)> Progress;
 
   /// Reads a model (PLY, OBJ, OFF, XYZ, VTP); normals are estimated by the selection later.
   bool Open(const std::string& path, std::string& error);
@@ -84,6 +90,7 @@ public:
 private:
   void SetLattice(const BSplineLattice& lattice);
   void Record(const BSplineLattice& before);
+  bool Run(vtkAlgorithm* algorithm, const std::string& stage, std::string& error) const;
 
   vtkSmartPointer<vtkPolyData> Loaded;
   std::string FilePath;

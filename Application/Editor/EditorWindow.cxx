@@ -14,6 +14,8 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QApplication>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -99,6 +101,19 @@ EditorWindow::EditorWindow(QWidget* parent)
   this->BuildMenus();
   this->Status = new QLabel(this);
   this->statusBar()->addWidget(this->Status, 1);
+  // long stages report here and can be cancelled; the window keeps answering meanwhile
+  this->ProgressBar = new QProgressBar(this);
+  this->ProgressBar->setObjectName("progress");
+  this->ProgressBar->setRange(0, 100);
+  this->ProgressBar->setMaximumWidth(220);
+  this->ProgressBar->hide();
+  this->statusBar()->addPermanentWidget(this->ProgressBar);
+  this->Cancel = new QPushButton("Cancel", this);
+  this->Cancel->setObjectName("cancel");
+  this->Cancel->hide();
+  this->statusBar()->addPermanentWidget(this->Cancel);
+  connect(this->Cancel, &QPushButton::clicked, this, [this] { this->CancelRequested = true; });
+  this->Doc.Progress = [this](const std::string& stage, double fraction) { return this->OnProgress(stage, fraction); };
   this->UpdateStatus();
   this->resize(1000, 700);
 }
@@ -394,7 +409,10 @@ void EditorWindow::Reselect()
   }
   this->ClearHandles();
   std::string error;
-  if (!this->Doc.SelectPatch(this->Seed, this->Radius->value(), error))
+  this->SetBusy(true);
+  const bool ok = this->Doc.SelectPatch(this->Seed, this->Radius->value(), error);
+  this->SetBusy(false);
+  if (!ok)
   {
     this->statusBar()->showMessage(QString::fromStdString(error), 8000);
   }
@@ -404,9 +422,12 @@ void EditorWindow::Reselect()
 void EditorWindow::BuildBaseSurface()
 {
   std::string error;
-  if (!this->Doc.BuildBaseSurface(this->Levels->value(), error))
+  this->SetBusy(true);
+  const bool ok = this->Doc.BuildBaseSurface(this->Levels->value(), error);
+  this->SetBusy(false);
+  if (!ok)
   {
-    this->Fail("Cannot build the base surface", error, false);
+    this->Fail("Cannot build the base surface", error, error == "cancelled");
     return;
   }
   this->HandleLevel->setMaximum(std::max(0, this->Doc.HandleLevels() - 1));
@@ -558,6 +579,28 @@ void EditorWindow::UpdateStatus()
     text += " (edited)";
   }
   this->Status->setText(text);
+}
+
+bool EditorWindow::OnProgress(const std::string& stage, double fraction)
+{
+  this->ProgressBar->setFormat(QString::fromStdString(stage) + " %p%");
+  this->ProgressBar->setValue(static_cast<int>(100.0 * fraction));
+  QApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
+  QApplication::processEvents(); // the Cancel button (the panel is disabled meanwhile)
+  return !this->CancelRequested;
+}
+
+void EditorWindow::SetBusy(bool busy)
+{
+  this->CancelRequested = false;
+  this->ProgressBar->setVisible(busy);
+  this->Cancel->setVisible(busy);
+  this->ProgressBar->setValue(0);
+  if (auto* tools = this->findChild<QDockWidget*>("tools"))
+  {
+    tools->setEnabled(!busy);
+  }
+  this->menuBar()->setEnabled(!busy);
 }
 
 void EditorWindow::Fail(const QString& what, const std::string& error, bool quiet)

@@ -19,6 +19,7 @@ class QAction;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QToolButton;
@@ -78,6 +79,8 @@ private:
   void Refresh();
   void UpdateStatus();
   void Fail(const QString& what, const std::string& error, bool quiet);
+  bool OnProgress(const std::string& stage, double fraction);
+  void SetBusy(bool busy);
 
   EditorDocument Doc;
   QVTKOpenGLNativeWidget* Widget = nullptr;
@@ -109,6 +112,9 @@ private:
   QSpinBox* HandleLevel = nullptr;
   QComboBox* Coloring = nullptr;
   QLabel* Status = nullptr;
+  QProgressBar* ProgressBar = nullptr;
+  QPushButton* Cancel = nullptr;
+  bool CancelRequested = false;
   QAction* UndoAction = nullptr;
   QAction* RedoAction = nullptr;
 };

@@ -85,6 +85,7 @@ class EditorTest : public QObject
 private slots:
   void EditsAScanThroughItsWidgets();
   void BadFilesGiveAMessage();
+  void ALongStageCanBeCancelled();
 };
 
 void EditorTest::EditsAScanThroughItsWidgets()
@@ -209,6 +210,22 @@ void EditorTest::BadFilesGiveAMessage()
   QVERIFY(!window.OpenFile("/nonexistent/model.ply", true));
   QVERIFY(!window.Document().Model());
   QVERIFY(!window.SaveTo("/nonexistent/folder/out.ply", true));
+}
+
+void EditorTest::ALongStageCanBeCancelled()
+{
+  pointdetail::editor::EditorDocument document;
+  std::string error;
+  const std::string model = std::string(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/spot.obj";
+  QVERIFY2(document.Open(model, error), error.c_str());
+  QVERIFY2(document.SelectPatch({ 0, 0, 0 }, 0.4, error), error.c_str());
+  int reports = 0;
+  document.Progress = [&](const std::string&, double) { return ++reports < 2; }; // cancel at the second
+  QVERIFY(!document.BuildBaseSurface(4, error));
+  QCOMPARE(QString::fromStdString(error), QString("cancelled"));
+  QVERIFY(!document.HasBaseSurface());
+  document.Progress = nullptr;
+  QVERIFY2(document.BuildBaseSurface(4, error), error.c_str()); // and runs again afterwards
 }
 
 int main(int argc, char* argv[])
