@@ -14,6 +14,8 @@
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkExecutive.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -106,13 +108,20 @@ bool EditorDocument::Open(const std::string& path, std::string& error)
   {
     return false;
   }
-  this->Loaded = data;
+  this->SetModel(data, path);
+  return true;
+}
+
+void EditorDocument::SetModel(vtkPolyData* model, const std::string& path)
+{
+  this->Loaded = model;
   this->FilePath = path;
   this->Selection->SetInputData(this->Loaded);
   this->PatchReady = this->BaseReady = this->Unsaved = false;
+  this->Edited = nullptr;
+  this->UpdateEditedModel();
   this->UndoStack.clear();
   this->RedoStack.clear();
-  return true;
 }
 
 bool EditorDocument::SelectPatch(const std::array<double, 3>& seed, double radius, std::string& error)
@@ -126,6 +135,7 @@ bool EditorDocument::SelectPatch(const std::array<double, 3>& seed, double radiu
   this->Selection->SetRadius(radius);
   this->PatchReady = this->Run(this->Selection, "selecting the patch", error);
   this->BaseReady = false;
+  this->UpdateEditedModel();
   this->UndoStack.clear();
   this->RedoStack.clear();
   return this->PatchReady;
@@ -159,6 +169,7 @@ bool EditorDocument::BuildBaseSurface(int levels, std::string& error)
   this->LatticeData->DeepCopy(this->Fit->GetOutput(0));
   this->Mapping->Modified();
   this->BaseReady = this->Run(this->Mapping, "mapping", error);
+  this->UpdateEditedModel();
   this->UndoStack.clear();
   this->RedoStack.clear();
   return this->BaseReady;
@@ -221,22 +232,53 @@ vtkSmartPointer<vtkPolyData> EditorDocument::Boundary() const
   return loop;
 }
 
-vtkSmartPointer<vtkPolyData> EditorDocument::EditedModel() const
+vtkPolyData* EditorDocument::EditedModel() const
 {
-  auto model = vtkSmartPointer<vtkPolyData>::New();
-  model->DeepCopy(this->Loaded);
-  if (!this->BaseReady)
+  return this->Edited;
+}
+
+void EditorDocument::UpdateEditedModel()
+{
+  if (!this->Loaded)
   {
-    return model;
+    return;
   }
-  vtkPolyData* patch = this->EditedPatch();
-  vtkDataArray* ids = patch->GetPointData()->GetArray("OriginalIds");
-  for (vtkIdType i = 0; ids && i < patch->GetNumberOfPoints(); ++i)
+  if (!this->Edited || this->Edited->GetNumberOfPoints() != this->Loaded->GetNumberOfPoints())
   {
-    model->GetPoints()->SetPoint(static_cast<vtkIdType>(ids->GetTuple1(i)), patch->GetPoint(i));
+    this->Edited = vtkSmartPointer<vtkPolyData>::New();
+    this->Edited->ShallowCopy(this->Loaded);
+    vtkNew<vtkPoints> points; // its own, in double precision, written in place by every edit
+    points->SetDataTypeToDouble();
+    points->DeepCopy(this->Loaded->GetPoints());
+    this->Edited->SetPoints(points);
   }
-  model->GetPoints()->Modified();
-  return model;
+  auto* to = vtkDoubleArray::SafeDownCast(this->Edited->GetPoints()->GetData());
+  vtkPolyData* patch = this->BaseReady ? this->EditedPatch() : nullptr;
+  auto* from = patch ? vtkDoubleArray::SafeDownCast(patch->GetPoints()->GetData()) : nullptr;
+  auto* ids = patch ? vtkIdTypeArray::SafeDownCast(patch->GetPointData()->GetArray("OriginalIds")) : nullptr;
+  if (to && from && ids)
+  {
+    double* out = to->GetPointer(0);
+    const double* in = from->GetPointer(0);
+    const vtkIdType* id = ids->GetPointer(0);
+    for (vtkIdType i = 0; i < patch->GetNumberOfPoints(); ++i)
+    {
+      std::copy(in + 3 * i, in + 3 * i + 3, out + 3 * id[i]);
+    }
+  }
+  else if (patch)
+  {
+    vtkDataArray* anyIds = patch->GetPointData()->GetArray("OriginalIds");
+    for (vtkIdType i = 0; anyIds && i < patch->GetNumberOfPoints(); ++i)
+    {
+      this->Edited->GetPoints()->SetPoint(static_cast<vtkIdType>(anyIds->GetTuple1(i)), patch->GetPoint(i));
+    }
+  }
+  else
+  {
+    this->Edited->GetPoints()->DeepCopy(this->Loaded->GetPoints());
+  }
+  this->Edited->GetPoints()->Modified();
 }
 
 int EditorDocument::HandleLevels() const
@@ -363,6 +405,7 @@ void EditorDocument::SetLattice(const BSplineLattice& lattice)
   this->Current = lattice;
   vtkPointDetailData::UpdateLatticePoints(lattice, this->LatticeData);
   this->Mapping->Update(); // incremental: only the points the changed control points carry
+  this->UpdateEditedModel();
 }
 
 bool EditorDocument::Save(const std::string& path, std::string& error)

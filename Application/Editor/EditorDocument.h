@@ -37,6 +37,8 @@ public:
 
   /// Reads a model (PLY, OBJ, OFF, XYZ, VTP); normals are estimated by the selection later.
   bool Open(const std::string& path, std::string& error);
+  /// Takes a model already in memory (as Open does after reading), named `path`.
+  void SetModel(vtkPolyData* model, const std::string& path);
   vtkPolyData* Model() const { return this->Loaded; }
   const std::string& Path() const { return this->FilePath; }
 
@@ -52,8 +54,9 @@ public:
 
   /// The patch with its detail on the current lattice (the mapping's output).
   vtkPolyData* EditedPatch() const;
-  /// The model with the patch's points where the current lattice puts them.
-  vtkSmartPointer<vtkPolyData> EditedModel() const;
+  /// The model with the patch's points where the current lattice puts them (kept up to date
+  /// by every edit: the patch's points are written into a copy of the model made once).
+  vtkPolyData* EditedModel() const;
   /// The detail (extraction's output: UV, Detail, DetailNormal).
   vtkPolyData* Detail() const;
   /// The patch's points on the current base surface, without their detail.
@@ -101,6 +104,8 @@ private:
   vtkNew<vtkGeometricDetailMapping> Mapping;
   vtkNew<vtkGeometricDetailMapping> BaseMapping; // the same with no detail
   vtkSmartPointer<vtkPolyData> LatticeData; // the mapping's lattice input
+  vtkSmartPointer<vtkPolyData> Edited;      // the model with the edited patch
+  void UpdateEditedModel();
   BSplineLattice Current;
   BSplineLattice DragStart;
   std::vector<BSplineLattice> UndoStack;

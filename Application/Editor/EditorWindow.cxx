@@ -521,7 +521,7 @@ void EditorWindow::Refresh()
   }
   const bool edited = this->Doc.HasBaseSurface();
   const int show = this->Coloring->currentIndex(); // edited, original, base surface, detail height
-  this->ModelMapper->SetInputData(edited && show != 1 ? this->Doc.EditedModel().GetPointer() : model);
+  this->ModelMapper->SetInputData(edited && show != 1 ? this->Doc.EditedModel() : model);
   this->ModelMapper->ScalarVisibilityOff();
   if (this->Doc.HasPatch())
   {

@@ -7,3 +7,11 @@ target_link_libraries(PointDetailBenchmarks PRIVATE PointDetail::Core PointDetai
 add_executable(PointDetailMemoryReport MemoryReport.cxx)
 target_link_libraries(PointDetailMemoryReport PRIVATE PointDetail::Filters PointDetail::Core
   PointDetailTestingCommon VTK::CommonCore VTK::CommonDataModel)
+
+if(TARGET PointDetailEditor)
+  add_executable(PointDetailEditorBenchmarks EditorBenchmark.cxx)
+  target_link_libraries(PointDetailEditorBenchmarks PRIVATE PointDetailEditor PointDetailTestingCommon
+    benchmark::benchmark)
+  vtk_module_autoinit(TARGETS PointDetailEditorBenchmarks
+    MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+endif()

@@ -19,6 +19,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkCamera.h>
+#include <vtkDataArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -164,6 +165,15 @@ void EditorTest::EditsAScanThroughItsWidgets()
   mapping->SetLatticeData(lattice);
   mapping->Update();
   QVERIFY(LargestDifference(PointsOf(mapping->GetOutput()), dragged) < 1e-9 * diagonal);
+  // and the model the view draws has them in place of the patch's original points
+  vtkPolyData* edited = window.Document().EditedModel();
+  vtkDataArray* ids = window.Document().EditedPatch()->GetPointData()->GetArray("OriginalIds");
+  for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
+  {
+    std::array<double, 3> p;
+    edited->GetPoint(static_cast<vtkIdType>(ids->GetTuple1(i)), p.data());
+    QVERIFY(LargestDifference({ p }, { dragged[static_cast<std::size_t>(i)] }) == 0.0);
+  }
   QVERIFY(window.Screenshot(shots + "/4-dragged.png"));
 
   // undo and redo with the keyboard: back exactly, forward exactly
