@@ -3,6 +3,7 @@
 #include "HierarchicalEdit.h"
 #include "PointSetIO.h"
 #include "vtkBaseSurfaceSculpt.h"
+#include "vtkBaseSurfaceTwist.h"
 #include "vtkGeometricDetailExtraction.h"
 #include "vtkGeometricDetailMapping.h"
 #include "vtkMeshlessParameterization.h"
@@ -343,6 +344,29 @@ void EditorDocument::Record(const BSplineLattice& before)
   this->UndoStack.push_back(before);
   this->RedoStack.clear();
   this->Unsaved = true;
+}
+
+bool EditorDocument::Twist(const std::array<double, 3>& at, double degrees, double radius, std::string& error)
+{
+  if (!this->BaseReady)
+  {
+    error = "build the base surface first";
+    return false;
+  }
+  vtkNew<vtkBaseSurfaceTwist> twist;
+  twist->SetInputData(this->LatticeData);
+  twist->SetHandlePoint(at.data());
+  twist->SetAngle(degrees);
+  twist->SetRadius(radius);
+  BSplineLattice twisted;
+  if (!this->Run(twist, "twisting", error) || !vtkPointDetailData::ReadLattice(twist->GetOutput(), twisted, error))
+  {
+    return false;
+  }
+  const BSplineLattice before = this->Current;
+  this->SetLattice(twisted);
+  this->Record(before);
+  return true;
 }
 
 bool EditorDocument::Sculpt(

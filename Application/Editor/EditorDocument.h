@@ -81,6 +81,10 @@ public:
   /// along the normal over a swath `width` wide (vtkBaseSurfaceSculpt); one undoable edit.
   bool Sculpt(const std::vector<std::array<double, 3>>& stroke, double strength, double width, std::string& error);
 
+  /// Twists the base surface by `degrees` about its normal at the handle point `at`, over a
+  /// region of `radius` (vtkBaseSurfaceTwist, hierarchical); one undoable edit.
+  bool Twist(const std::array<double, 3>& at, double degrees, double radius, std::string& error);
+
   bool CanUndo() const { return !this->UndoStack.empty(); }
   bool CanRedo() const { return !this->RedoStack.empty(); }
   void Undo();

@@ -176,6 +176,44 @@ void EditorWindow::BuildPanel()
   this->Width->setSingleStep(0.05);
   this->Width->setToolTip("Width of the bent swath, as a fraction of the patch's size (chooses the level)");
   form->addRow("Width", this->Width);
+  this->TwistAngle = new QDoubleSpinBox(panel);
+  this->TwistAngle->setObjectName("twistAngle");
+  this->TwistAngle->setRange(-360.0, 360.0);
+  this->TwistAngle->setValue(30.0);
+  this->TwistAngle->setSuffix(" deg");
+  form->addRow("Twist angle", this->TwistAngle);
+  this->TwistRadius = new QDoubleSpinBox(panel);
+  this->TwistRadius->setObjectName("twistRadius");
+  this->TwistRadius->setDecimals(3);
+  this->TwistRadius->setRange(0.01, 2.0);
+  this->TwistRadius->setValue(0.3);
+  this->TwistRadius->setToolTip("Radius of the region that turns, as a fraction of the patch's size");
+  form->addRow("Twist radius", this->TwistRadius);
+  this->TwistButton = new QPushButton("Twist at the last handle", panel);
+  this->TwistButton->setObjectName("twist");
+  this->TwistButton->setToolTip("Turn the surface about its normal at the handle dragged last (or the middle)");
+  form->addRow(this->TwistButton);
+  connect(this->TwistButton, &QPushButton::clicked, this, [this] {
+    if (!this->Doc.HasBaseSurface())
+    {
+      return;
+    }
+    const int level = std::min(this->HandleLevel->value(), this->Doc.HandleLevels() - 1);
+    const auto positions = this->Doc.HandlePositions(level);
+    const int k = this->LastHandle >= 0 && this->LastHandle < static_cast<int>(positions.size())
+      ? this->LastHandle
+      : static_cast<int>(positions.size() / 2);
+    const double size = std::sqrt(this->Doc.Patch()->GetLength2());
+    std::string error;
+    if (!this->Doc.Twist(positions[static_cast<std::size_t>(k)], this->TwistAngle->value(),
+          this->TwistRadius->value() * size, error))
+    {
+      this->statusBar()->showMessage(QString::fromStdString(error), 8000);
+      return;
+    }
+    this->ShowHandles();
+    this->Refresh();
+  });
   this->Coloring = new QComboBox(panel);
   this->Coloring->setObjectName("coloring");
   this->Coloring->addItems({ "Edited", "Original", "Base surface", "Detail height t" });
@@ -448,6 +486,7 @@ void EditorWindow::ClearHandles()
 void EditorWindow::ShowHandles()
 {
   this->ClearHandles();
+  this->LastHandle = std::max(-1, this->LastHandle);
   if (!this->Doc.HasBaseSurface())
   {
     return;
@@ -489,6 +528,7 @@ void EditorWindow::OnHandleMoved(vtkObject* caller, unsigned long event)
   if (event == vtkCommand::StartInteractionEvent)
   {
     this->Doc.BeginDrag();
+    this->LastHandle = k;
     return;
   }
   double p[3];

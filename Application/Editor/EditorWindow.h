@@ -106,6 +106,10 @@ private:
   QToolButton* SculptTool = nullptr;
   QDoubleSpinBox* Strength = nullptr;
   QDoubleSpinBox* Width = nullptr;
+  QDoubleSpinBox* TwistAngle = nullptr;
+  QDoubleSpinBox* TwistRadius = nullptr;
+  QPushButton* TwistButton = nullptr;
+  int LastHandle = -1; // the handle dragged last: where a twist turns
   QDoubleSpinBox* Radius = nullptr;
   QSpinBox* Levels = nullptr;
   QPushButton* Build = nullptr;

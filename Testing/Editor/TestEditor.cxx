@@ -201,7 +201,19 @@ void EditorTest::EditsAScanThroughItsWidgets()
   QVERIFY(window.Screenshot(shots + "/6-sculpted.png"));
   QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
   QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), dragged) < 1e-12 * diagonal);
-  QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier); // the stroke again
+
+  // a twist at the handle dragged last, by the angle typed into its box
+  auto* angle = window.findChild<QDoubleSpinBox*>("twistAngle");
+  angle->selectAll();
+  QTest::keyClicks(angle, "45");
+  QTest::keyClick(angle, Qt::Key_Return);
+  QTest::mouseClick(window.findChild<QPushButton*>("twist"), Qt::LeftButton);
+  const auto twisted = PointsOf(window.Document().EditedPatch());
+  QVERIFY2(LargestDifference(twisted, sculpted) > 1e-3 * diagonal, "the twist did not turn the surface");
+  QVERIFY(window.Screenshot(shots + "/7-twisted.png"));
+  QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
+  QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), sculpted) < 1e-12 * diagonal);
 
   // save, read back
   QTemporaryDir folder;
