@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # What README.md promises after setup, checked on the installed PointDetail with a clean
-# environment: the tool on PATH, the Python package in Debian's python3 and in pvpython, the
+# environment: the tool and the editor on PATH, the Python package in Debian's python3 and in pvpython, the
 # plugin file, and, in a new login shell, the plugin known to ParaView by name.
 set -euo pipefail
 clean=(env -i "PATH=/usr/local/bin:/usr/bin:/bin" "HOME=${HOME:-/root}")
 
 "${clean[@]}" pointdetail --help > /dev/null
+"${clean[@]}" bash -c 'command -v pointdetail-editor' > /dev/null \
+  || { echo "pointdetail-editor is not on PATH" >&2; exit 1; }
 plugin=$("${clean[@]}" /usr/bin/python3 -c "import pointdetail; print(pointdetail.paraview_plugin_path())")
 [[ -f "$plugin" ]] || { echo "paraview_plugin_path() names a missing file: '$plugin'" >&2; exit 1; }
 "${clean[@]}" pvpython -c "import pointdetail; pointdetail.vtkGeometricDetailMapping()" > /dev/null
