@@ -19,6 +19,10 @@ public:
   /// `normalCoefficients` (from extraction) may be empty: mapped normals are then the base
   /// surface's. The mapper keeps references: the arrays must outlive it.
   DetailMapping(const Points2& uv, const Points3& detail, const Points3& normalCoefficients);
+  // temporaries would dangle
+  DetailMapping(const Points2& uv, const Points3& detail, Points3&& normalCoefficients) = delete;
+  DetailMapping(const Points2& uv, Points3&& detail, const Points3& normalCoefficients) = delete;
+  DetailMapping(Points2&& uv, const Points3& detail, const Points3& normalCoefficients) = delete;
 
   /// Maps every point. `normals` is filled when not null.
   void Map(const BSplineLattice& lattice, double scale, Points3& points, Points3* normals) const;

@@ -79,7 +79,8 @@ DetailMixResult MixDetails(const Points3& target, const Points2& targetUV, const
       result.Detail[i] = options.Weight * result.FirstDetail[i] + (1.0 - options.Weight) * result.SecondDetail[i];
     }
   });
-  const DetailMapping mapping(result.UV, result.Detail, {});
+  const Points3 noNormals;
+  const DetailMapping mapping(result.UV, result.Detail, noNormals);
   mapping.Map(result.TargetBase, 1.0, result.Points, &result.Normals);
   if (progress)
   {

@@ -47,7 +47,8 @@ BSplineLattice Magnified(const BSplineLattice& lattice)
 
 Points3 Mapped(const BSplineLattice& lattice, const Points2& uv, const Points3& detail)
 {
-  DetailMapping mapping(uv, detail, {});
+  const Points3 noNormals;
+  DetailMapping mapping(uv, detail, noNormals);
   Points3 points;
   mapping.Map(lattice, 1.0, points, nullptr);
   return points;
