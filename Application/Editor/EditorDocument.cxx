@@ -21,6 +21,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 
@@ -132,9 +133,38 @@ bool EditorDocument::SelectPatch(const std::array<double, 3>& seed, double radiu
     error = "open a model first";
     return false;
   }
+  this->Selection->SetInputData(this->Loaded);
+  this->Selection->SetSelectionArrayName(nullptr);
   this->Selection->SetSeedPoint(seed.data());
   this->Selection->SetRadius(radius);
   this->PatchReady = this->Run(this->Selection, "selecting the patch", error);
+  this->BaseReady = false;
+  this->UpdateEditedModel();
+  this->UndoStack.clear();
+  this->RedoStack.clear();
+  return this->PatchReady;
+}
+
+bool EditorDocument::SelectPainted(const std::vector<char>& painted, std::string& error)
+{
+  if (!this->Loaded || painted.size() != static_cast<std::size_t>(this->Loaded->GetNumberOfPoints()))
+  {
+    error = "paint on an opened model";
+    return false;
+  }
+  auto marked = vtkSmartPointer<vtkPolyData>::New();
+  marked->ShallowCopy(this->Loaded);
+  vtkNew<vtkUnsignedCharArray> mask;
+  mask->SetName("Painted");
+  mask->SetNumberOfValues(static_cast<vtkIdType>(painted.size()));
+  for (std::size_t i = 0; i < painted.size(); ++i)
+  {
+    mask->SetValue(static_cast<vtkIdType>(i), painted[i] ? 1 : 0);
+  }
+  marked->GetPointData()->AddArray(mask);
+  this->Selection->SetInputData(marked);
+  this->Selection->SetSelectionArrayName("Painted");
+  this->PatchReady = this->Run(this->Selection, "selecting the painted patch", error);
   this->BaseReady = false;
   this->UpdateEditedModel();
   this->UndoStack.clear();

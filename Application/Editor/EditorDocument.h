@@ -44,6 +44,8 @@ public:
 
   /// Cuts the patch: a geodesic disk of `radius` around the model point nearest `seed`.
   bool SelectPatch(const std::array<double, 3>& seed, double radius, std::string& error);
+  /// Cuts the patch from painted points instead (`painted`: one flag per model point).
+  bool SelectPainted(const std::vector<char>& painted, std::string& error);
   vtkPolyData* Patch() const;
   bool HasPatch() const { return this->PatchReady; }
 

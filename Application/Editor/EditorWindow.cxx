@@ -24,6 +24,8 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -31,7 +33,7 @@
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPointHandleRepresentation3D.h>
-#include <vtkPointPicker.h>
+#include <vtkWorldPointPicker.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -41,6 +43,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pointdetail::editor
 {
@@ -75,6 +78,14 @@ EditorWindow::EditorWindow(QWidget* parent)
   this->Scene->AddActor(this->ModelActor);
   this->Scene->AddActor(this->PatchActor);
   this->Scene->AddActor(this->BoundaryActor);
+  this->PaintActor->SetMapper(this->PaintMapper);
+  this->PaintActor->GetProperty()->SetRepresentationToPoints();
+  this->PaintActor->GetProperty()->SetRenderPointsAsSpheres(true);
+  this->PaintActor->GetProperty()->SetPointSize(6.0);
+  this->PaintActor->GetProperty()->SetColor(0.2, 0.7, 0.3);
+  this->PaintActor->VisibilityOff();
+  this->PaintActor->PickableOff();
+  this->Scene->AddActor(this->PaintActor);
 
   // a click picks the seed while "Pick seed" is on (the camera does not turn then)
   this->ClickCallback->SetClientData(this);
@@ -139,6 +150,20 @@ void EditorWindow::BuildPanel()
   this->Radius->setRange(0.0001, 1e6);
   this->Radius->setToolTip("Geodesic radius of the patch; the patch updates as it changes");
   form->addRow("Radius", this->Radius);
+  this->PaintTool = new QToolButton(panel);
+  this->PaintTool->setObjectName("paint");
+  this->PaintTool->setText("Paint patch");
+  this->PaintTool->setCheckable(true);
+  this->PaintTool->setToolTip("Drag over the model to paint the patch with a brush");
+  form->addRow("Or", this->PaintTool);
+  this->Brush = new QDoubleSpinBox(panel);
+  this->Brush->setObjectName("brush");
+  this->Brush->setDecimals(3);
+  this->Brush->setRange(0.001, 0.5);
+  this->Brush->setValue(0.05);
+  this->Brush->setSingleStep(0.01);
+  this->Brush->setToolTip("Radius of the brush, as a fraction of the model's size");
+  form->addRow("Brush", this->Brush);
   this->Levels = new QSpinBox(panel);
   this->Levels->setObjectName("levels");
   this->Levels->setRange(1, 8);
@@ -356,26 +381,88 @@ std::vector<QPoint> EditorWindow::HandleScreenPositions() const
   return screen;
 }
 
+void EditorWindow::PaintAt(const std::array<double, 3>& centre)
+{
+  vtkPolyData* model = this->Doc.Model();
+  const double radius = this->Brush->value() * std::sqrt(model->GetLength2());
+  vtkNew<vtkPoints> shown;
+  for (vtkIdType i = 0; i < model->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    model->GetPoint(i, p);
+    if (std::hypot(p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]) <= radius)
+    {
+      this->Painted[static_cast<std::size_t>(i)] = 1;
+    }
+    if (this->Painted[static_cast<std::size_t>(i)])
+    {
+      shown->InsertNextPoint(p);
+    }
+  }
+  vtkNew<vtkPolyData> paint;
+  paint->SetPoints(shown);
+  vtkNew<vtkCellArray> verts;
+  for (vtkIdType i = 0; i < shown->GetNumberOfPoints(); ++i)
+  {
+    verts->InsertNextCell(1, &i);
+  }
+  paint->SetVerts(verts);
+  this->PaintMapper->SetInputData(paint);
+  this->PaintActor->VisibilityOn();
+  this->Window->Render();
+}
+
 bool EditorWindow::PickOnModel(std::array<double, 3>& point) const
 {
+  // the visible surface under the cursor (the depth buffer: a point behind the model's front
+  // is never picked), then the model point drawn nearest to it
   vtkRenderWindowInteractor* interactor = this->Window->GetInteractor();
   const int* at = interactor->GetEventPosition();
-  vtkNew<vtkPointPicker> picker;
-  picker->SetTolerance(0.01);
-  picker->PickFromListOn();
-  picker->AddPickList(this->ModelActor);
-  if (!picker->Pick(at[0], at[1], 0, this->Scene) || picker->GetPointId() < 0)
+  vtkNew<vtkWorldPointPicker> picker;
+  picker->Pick(at[0], at[1], 0, this->Scene);
+  double hit[3];
+  picker->GetPickPosition(hit);
+  vtkPolyData* drawn = vtkPolyData::SafeDownCast(this->ModelMapper->GetInput());
+  if (!drawn || drawn->GetNumberOfPoints() == 0)
   {
     return false;
   }
-  // the point as drawn (edited), not as read
-  vtkPolyData* drawn = vtkPolyData::SafeDownCast(this->ModelMapper->GetInput());
-  drawn->GetPoint(picker->GetPointId(), point.data());
+  vtkIdType best = -1;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (vtkIdType i = 0; i < drawn->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    drawn->GetPoint(i, p);
+    const double d = std::hypot(p[0] - hit[0], p[1] - hit[1], p[2] - hit[2]);
+    if (d < nearest)
+    {
+      nearest = d;
+      best = i;
+    }
+  }
+  // on the background the depth is the far plane's: nothing there
+  if (best < 0 || nearest > 0.02 * std::sqrt(drawn->GetLength2()))
+  {
+    return false;
+  }
+  drawn->GetPoint(best, point.data());
   return true;
 }
 
 void EditorWindow::OnLeftButton()
 {
+  if (this->PaintTool->isChecked() && this->Doc.Model())
+  {
+    this->Painted.assign(static_cast<std::size_t>(this->Doc.Model()->GetNumberOfPoints()), 0);
+    this->Painting = true;
+    std::array<double, 3> p;
+    if (this->PickOnModel(p))
+    {
+      this->PaintAt(p);
+    }
+    this->ClickCallback->SetAbortFlag(1);
+    return;
+  }
   if (this->SculptTool->isChecked() && this->Doc.HasBaseSurface())
   {
     this->Stroke.clear();
@@ -403,6 +490,16 @@ void EditorWindow::OnLeftButton()
 
 void EditorWindow::OnMouseMove()
 {
+  if (this->Painting)
+  {
+    std::array<double, 3> p;
+    if (this->PickOnModel(p))
+    {
+      this->PaintAt(p);
+    }
+    this->MoveCallback->SetAbortFlag(1);
+    return;
+  }
   if (!this->Stroking)
   {
     return;
@@ -417,6 +514,24 @@ void EditorWindow::OnMouseMove()
 
 void EditorWindow::OnLeftButtonUp()
 {
+  if (this->Painting)
+  {
+    this->Painting = false;
+    this->ReleaseCallback->SetAbortFlag(1);
+    this->PaintTool->setChecked(false);
+    this->PaintActor->VisibilityOff();
+    this->ClearHandles();
+    std::string error;
+    this->SetBusy(true);
+    const bool ok = this->Doc.SelectPainted(this->Painted, error);
+    this->SetBusy(false);
+    if (!ok)
+    {
+      this->statusBar()->showMessage(QString::fromStdString(error), 8000);
+    }
+    this->Refresh();
+    return;
+  }
   if (!this->Stroking)
   {
     return;

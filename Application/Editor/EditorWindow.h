@@ -97,6 +97,11 @@ private:
   vtkNew<vtkCallbackCommand> ReleaseCallback;
   std::vector<std::array<double, 3>> Stroke; // being drawn
   bool Stroking = false;
+  std::vector<char> Painted; // per model point, while painting
+  bool Painting = false;
+  vtkNew<vtkActor> PaintActor;
+  vtkNew<vtkPolyDataMapper> PaintMapper;
+  void PaintAt(const std::array<double, 3>& centre);
   vtkNew<vtkCallbackCommand> HandleCallback;
   std::vector<vtkSmartPointer<vtkHandleWidget>> Handles;
   std::array<double, 3> Seed{ { 0, 0, 0 } };
@@ -104,6 +109,8 @@ private:
 
   QToolButton* PickSeed = nullptr;
   QToolButton* SculptTool = nullptr;
+  QToolButton* PaintTool = nullptr;
+  QDoubleSpinBox* Brush = nullptr;
   QDoubleSpinBox* Strength = nullptr;
   QDoubleSpinBox* Width = nullptr;
   QDoubleSpinBox* TwistAngle = nullptr;

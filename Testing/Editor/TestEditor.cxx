@@ -12,6 +12,7 @@
 #include <QDoubleSpinBox>
 #include <QImage>
 #include <QPushButton>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
@@ -72,6 +73,28 @@ double Covered(const QString& path)
   return static_cast<double>(drawn) / (image.width() * image.height());
 }
 
+// the model's point nearest to the camera: in front, so a click there lands on the model
+std::array<double, 3> FrontPoint(const EditorWindow& window)
+{
+  double eye[3];
+  window.Renderer()->GetActiveCamera()->GetPosition(eye);
+  vtkPolyData* cloud = window.Document().Model();
+  std::array<double, 3> front{};
+  double nearest = 1e300;
+  for (vtkIdType i = 0; i < cloud->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    cloud->GetPoint(i, p);
+    const double d = std::hypot(p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]);
+    if (d < nearest)
+    {
+      nearest = d;
+      front = { p[0], p[1], p[2] };
+    }
+  }
+  return front;
+}
+
 void SendMove(QWidget* widget, const QPoint& at)
 {
   QMouseEvent move(QEvent::MouseMove, at, widget->mapToGlobal(at), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
@@ -87,6 +110,7 @@ private slots:
   void EditsAScanThroughItsWidgets();
   void BadFilesGiveAMessage();
   void ALongStageCanBeCancelled();
+  void APatchCanBePainted();
 };
 
 void EditorTest::EditsAScanThroughItsWidgets()
@@ -102,8 +126,7 @@ void EditorTest::EditsAScanThroughItsWidgets()
   QVERIFY(window.Screenshot(shots + "/1-opened.png"));
   QVERIFY(Covered(shots + "/1-opened.png") > 0.02);
 
-  // the patch: radius typed into its box, then "Pick seed" and a click on the model's point
-  // nearest to the camera (in front, so the click lands on it)
+  // the patch: radius typed into its box, then "Pick seed" and a click on the model's front
   auto* radius = window.findChild<QDoubleSpinBox*>("radius");
   QVERIFY(radius);
   radius->selectAll();
@@ -111,24 +134,7 @@ void EditorTest::EditsAScanThroughItsWidgets()
   QTest::keyClick(radius, Qt::Key_Return);
   QCOMPARE(radius->value(), 0.4);
   QTest::mouseClick(window.findChild<QToolButton*>("pickSeed"), Qt::LeftButton);
-  double eye[3];
-  window.Renderer()->GetActiveCamera()->GetPosition(eye);
-  vtkPolyData* cloud = window.Document().Model();
-  vtkIdType front = 0;
-  double nearest = 1e300;
-  for (vtkIdType i = 0; i < cloud->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    cloud->GetPoint(i, p);
-    const double d = std::hypot(p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]);
-    if (d < nearest)
-    {
-      nearest = d;
-      front = i;
-    }
-  }
-  std::array<double, 3> target;
-  cloud->GetPoint(front, target.data());
+  const std::array<double, 3> target = FrontPoint(window);
   QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(target));
   QVERIFY2(window.Document().HasPatch(), "the click did not select a patch");
   QVERIFY(window.Document().Patch()->GetNumberOfPoints() > 100);
@@ -232,6 +238,36 @@ void EditorTest::BadFilesGiveAMessage()
   QVERIFY(!window.OpenFile("/nonexistent/model.ply", true));
   QVERIFY(!window.Document().Model());
   QVERIFY(!window.SaveTo("/nonexistent/folder/out.ply", true));
+}
+
+void EditorTest::APatchCanBePainted()
+{
+  const QString shots = QString::fromLocal8Bit(std::getenv("POINTDETAIL_SCREENSHOT_DIR"));
+  EditorWindow window;
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  QVERIFY(window.OpenFile(QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/spot.obj", true));
+  auto* brush = window.findChild<QDoubleSpinBox*>("brush");
+  brush->selectAll();
+  QTest::keyClicks(brush, "0.04");
+  QTest::keyClick(brush, Qt::Key_Return);
+  QTest::mouseClick(window.findChild<QToolButton*>("paint"), Qt::LeftButton);
+  // a brush stroke over the model's front (its point nearest to the camera)
+  const QPoint middle = window.ScreenPosition(FrontPoint(window));
+  QTest::mousePress(window.View(), Qt::LeftButton, Qt::NoModifier, middle - QPoint(20, 0));
+  for (int step = 1; step <= 8; ++step)
+  {
+    SendMove(window.View(), middle + QPoint(-20 + 5 * step, 0));
+  }
+  QTest::mouseRelease(window.View(), Qt::LeftButton, Qt::NoModifier, middle + QPoint(20, 0));
+  QVERIFY2(window.Document().HasPatch(), qPrintable("painting did not select a patch: " + window.statusBar()->currentMessage()));
+  const vtkIdType n = window.Document().Patch()->GetNumberOfPoints();
+  QVERIFY(n > 20);
+  QVERIFY(n < window.Document().Model()->GetNumberOfPoints() / 2);
+  QVERIFY(window.Screenshot(shots + "/8-painted.png"));
+  // and it is a patch to edit like any other
+  QTest::mouseClick(window.findChild<QPushButton*>("build"), Qt::LeftButton);
+  QVERIFY(window.Document().HasBaseSurface());
 }
 
 void EditorTest::ALongStageCanBeCancelled()
