@@ -1,5 +1,6 @@
 #include "EditorDocument.h"
 
+#include "DirectFFD.h"
 #include "HierarchicalEdit.h"
 #include "PointSetIO.h"
 #include "vtkBaseSurfaceSculpt.h"
@@ -24,6 +25,8 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace pointdetail::editor
 {
@@ -199,6 +202,7 @@ bool EditorDocument::BuildBaseSurface(int levels, std::string& error)
   }
   this->LatticeData->DeepCopy(this->Fit->GetOutput(0));
   this->Mapping->Modified();
+  this->SurfaceHandles.clear();
   this->BaseReady = this->Run(this->Mapping, "mapping", error);
   this->UpdateEditedModel();
   this->UndoStack.clear();
@@ -341,6 +345,72 @@ std::vector<std::array<double, 3>> EditorDocument::HandlePositions(int level) co
     }
   }
   return positions;
+}
+
+bool EditorDocument::AddSurfaceHandle(const std::array<double, 3>& near, std::string& error)
+{
+  if (!this->BaseReady)
+  {
+    error = "build the base surface first";
+    return false;
+  }
+  vtkPolyData* patch = this->EditedPatch();
+  vtkDataArray* uv = patch->GetPointData()->GetArray("UV");
+  vtkIdType best = -1;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (vtkIdType i = 0; i < patch->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    patch->GetPoint(i, p);
+    const double d = std::hypot(p[0] - near[0], p[1] - near[1], p[2] - near[2]);
+    if (d < nearest)
+    {
+      nearest = d;
+      best = i;
+    }
+  }
+  if (best < 0 || !uv || nearest > 0.05 * std::sqrt(patch->GetLength2()))
+  {
+    error = "a surface handle goes on the patch: pick a point of it";
+    return false;
+  }
+  this->SurfaceHandles.emplace_back(uv->GetComponent(best, 0), uv->GetComponent(best, 1));
+  return true;
+}
+
+std::vector<std::array<double, 3>> EditorDocument::SurfaceHandlePositions() const
+{
+  std::vector<std::array<double, 3>> positions;
+  for (const auto& q : this->SurfaceHandles)
+  {
+    const Vector3 p = this->Current.Evaluate(q.x(), q.y());
+    positions.push_back({ p.x(), p.y(), p.z() });
+  }
+  return positions;
+}
+
+void EditorDocument::DragSurfaceHandle(int k, const std::array<double, 3>& position)
+{
+  if (!this->BaseReady || k < 0 || k >= static_cast<int>(this->SurfaceHandles.size()))
+  {
+    return;
+  }
+  std::vector<SurfaceConstraint> constraints;
+  for (std::size_t h = 0; h < this->SurfaceHandles.size(); ++h)
+  {
+    const Vector2& q = this->SurfaceHandles[h];
+    const Vector3 target = static_cast<int>(h) == k ? Vector3(position[0], position[1], position[2])
+                                                    : this->DragStart.Evaluate(q.x(), q.y()); // pinned
+    constraints.push_back({ q, target });
+  }
+  try
+  {
+    this->SetLattice(ApplyDirectFFD(this->DragStart, constraints));
+  }
+  catch (const std::exception&)
+  {
+    // two handles on one surface point: the drag has no solution; the surface stays
+  }
 }
 
 void EditorDocument::BeginDrag()

@@ -87,6 +87,14 @@ public:
   /// region of `radius` (vtkBaseSurfaceTwist, hierarchical); one undoable edit.
   bool Twist(const std::array<double, 3>& at, double degrees, double radius, std::string& error);
 
+  /// Handles picked on the surface (direct FFD): a handle at the patch point nearest to
+  /// `near`, at that point's parameter. Dragging one moves the base surface exactly through its
+  /// new place by the minimum change of the lattice, the other surface handles pinned.
+  bool AddSurfaceHandle(const std::array<double, 3>& near, std::string& error);
+  std::vector<std::array<double, 3>> SurfaceHandlePositions() const;
+  void DragSurfaceHandle(int k, const std::array<double, 3>& position);
+  void ClearSurfaceHandles() { this->SurfaceHandles.clear(); }
+
   bool CanUndo() const { return !this->UndoStack.empty(); }
   bool CanRedo() const { return !this->RedoStack.empty(); }
   void Undo();
@@ -114,6 +122,7 @@ private:
   void UpdateEditedModel();
   BSplineLattice Current;
   BSplineLattice DragStart;
+  std::vector<Vector2> SurfaceHandles; // their parameters
   std::vector<BSplineLattice> UndoStack;
   std::vector<BSplineLattice> RedoStack;
   bool PatchReady = false;

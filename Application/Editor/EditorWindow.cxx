@@ -173,6 +173,13 @@ void EditorWindow::BuildPanel()
   this->Build = new QPushButton("Build base surface", panel);
   this->Build->setObjectName("build");
   form->addRow(this->Build);
+  this->SurfaceHandleTool = new QToolButton(panel);
+  this->SurfaceHandleTool->setObjectName("surfaceHandle");
+  this->SurfaceHandleTool->setText("Add surface handle");
+  this->SurfaceHandleTool->setCheckable(true);
+  this->SurfaceHandleTool->setToolTip("Click the patch: a handle there drags the surface exactly through "
+                                      "it (direct FFD), the other surface handles pinned");
+  form->addRow("FFD", this->SurfaceHandleTool);
   this->HandleLevel = new QSpinBox(panel);
   this->HandleLevel->setObjectName("handleLevel");
   this->HandleLevel->setRange(0, 8);
@@ -250,6 +257,21 @@ void EditorWindow::BuildPanel()
   dock->setWidget(panel);
   this->addDockWidget(Qt::LeftDockWidgetArea, dock);
 
+  // the tools that take the mouse exclude each other (none checked: the mouse turns the camera
+  // and drags handles)
+  const std::vector<QToolButton*> tools = { this->PickSeed, this->PaintTool, this->SculptTool, this->SurfaceHandleTool };
+  for (QToolButton* tool : tools)
+  {
+    connect(tool, &QToolButton::toggled, this, [tool, tools](bool on) {
+      for (QToolButton* other : tools)
+      {
+        if (on && other != tool)
+        {
+          other->setChecked(false);
+        }
+      }
+    });
+  }
   connect(this->Radius, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { this->Reselect(); });
   connect(this->Build, &QPushButton::clicked, this, [this] { this->BuildBaseSurface(); });
   connect(this->HandleLevel, qOverload<int>(&QSpinBox::valueChanged), this, [this] { this->ShowHandles(); });
@@ -369,6 +391,16 @@ QPoint EditorWindow::ScreenPosition(const std::array<double, 3>& world) const
     static_cast<int>(std::lround(this->Widget->height() - display[1] / ratio)));
 }
 
+std::vector<QPoint> EditorWindow::SurfaceHandleScreenPositions() const
+{
+  std::vector<QPoint> screen;
+  for (const auto& p : this->Doc.SurfaceHandlePositions())
+  {
+    screen.push_back(this->ScreenPosition(p));
+  }
+  return screen;
+}
+
 std::vector<QPoint> EditorWindow::HandleScreenPositions() const
 {
   std::vector<QPoint> screen;
@@ -451,6 +483,22 @@ bool EditorWindow::PickOnModel(std::array<double, 3>& point) const
 
 void EditorWindow::OnLeftButton()
 {
+  if (this->SurfaceHandleTool->isChecked() && this->Doc.HasBaseSurface())
+  {
+    std::array<double, 3> p;
+    std::string error;
+    if (this->PickOnModel(p) && this->Doc.AddSurfaceHandle(p, error))
+    {
+      this->SurfaceHandleTool->setChecked(false);
+      this->ShowHandles();
+    }
+    else if (!error.empty())
+    {
+      this->statusBar()->showMessage(QString::fromStdString(error), 8000);
+    }
+    this->ClickCallback->SetAbortFlag(1);
+    return;
+  }
   if (this->PaintTool->isChecked() && this->Doc.Model())
   {
     this->Painted.assign(static_cast<std::size_t>(this->Doc.Model()->GetNumberOfPoints()), 0);
@@ -590,75 +638,104 @@ void EditorWindow::BuildBaseSurface()
 
 void EditorWindow::ClearHandles()
 {
-  for (auto& handle : this->Handles)
+  for (auto* list : { &this->Handles, &this->SurfaceHandles })
   {
-    handle->Off();
-    handle->SetInteractor(nullptr);
+    for (auto& handle : *list)
+    {
+      handle->Off();
+      handle->SetInteractor(nullptr);
+    }
+    list->clear();
   }
-  this->Handles.clear();
+}
+
+vtkSmartPointer<vtkHandleWidget> EditorWindow::MakeHandle(
+  const std::array<double, 3>& at, double r, double g, double b, float priority)
+{
+  vtkNew<vtkPointHandleRepresentation3D> representation;
+  representation->SetHandleSize(12);
+  representation->AllOff();
+  representation->SetWorldPosition(const_cast<double*>(at.data()));
+  representation->GetProperty()->SetColor(r, g, b);
+  representation->GetSelectedProperty()->SetColor(0.9, 0.1, 0.1);
+  auto handle = vtkSmartPointer<vtkHandleWidget>::New();
+  handle->SetPriority(priority); // where two handles overlap, the higher takes the drag
+  handle->SetInteractor(this->Window->GetInteractor());
+  handle->SetRepresentation(representation);
+  handle->AddObserver(vtkCommand::StartInteractionEvent, this->HandleCallback);
+  handle->AddObserver(vtkCommand::InteractionEvent, this->HandleCallback);
+  handle->AddObserver(vtkCommand::EndInteractionEvent, this->HandleCallback);
+  handle->On();
+  return handle;
 }
 
 void EditorWindow::ShowHandles()
 {
   this->ClearHandles();
-  this->LastHandle = std::max(-1, this->LastHandle);
   if (!this->Doc.HasBaseSurface())
   {
     return;
   }
   const int level = std::min(this->HandleLevel->value(), this->Doc.HandleLevels() - 1);
-  const double size = 0.015 * std::sqrt(this->Doc.Patch()->GetLength2());
   for (const auto& p : this->Doc.HandlePositions(level))
   {
-    vtkNew<vtkPointHandleRepresentation3D> representation;
-    representation->SetHandleSize(12);
-    representation->AllOff();
-    representation->SetWorldPosition(const_cast<double*>(p.data()));
-    representation->GetProperty()->SetColor(0.1, 0.2, 0.8);
-    representation->GetSelectedProperty()->SetColor(0.9, 0.1, 0.1);
-    representation->SetPlaceFactor(1.0);
-    (void)size;
-    auto handle = vtkSmartPointer<vtkHandleWidget>::New();
-    handle->SetInteractor(this->Window->GetInteractor());
-    handle->SetRepresentation(representation);
-    handle->AddObserver(vtkCommand::StartInteractionEvent, this->HandleCallback);
-    handle->AddObserver(vtkCommand::InteractionEvent, this->HandleCallback);
-    handle->AddObserver(vtkCommand::EndInteractionEvent, this->HandleCallback);
-    handle->On();
-    this->Handles.push_back(handle);
+    this->Handles.push_back(this->MakeHandle(p, 0.1, 0.2, 0.8, 0.5f));
+  }
+  for (const auto& p : this->Doc.SurfaceHandlePositions())
+  {
+    this->SurfaceHandles.push_back(this->MakeHandle(p, 0.8, 0.1, 0.6, 0.6f));
   }
   this->Window->Render();
 }
 
 void EditorWindow::OnHandleMoved(vtkObject* caller, unsigned long event)
 {
-  const auto found = std::find_if(this->Handles.begin(), this->Handles.end(),
-    [caller](const vtkSmartPointer<vtkHandleWidget>& h) { return h.GetPointer() == caller; });
-  if (found == this->Handles.end())
+  auto indexIn = [caller](const std::vector<vtkSmartPointer<vtkHandleWidget>>& list) {
+    const auto found = std::find_if(list.begin(), list.end(),
+      [caller](const vtkSmartPointer<vtkHandleWidget>& h) { return h.GetPointer() == caller; });
+    return found == list.end() ? -1 : static_cast<int>(found - list.begin());
+  };
+  const int k = indexIn(this->Handles);
+  const int s = indexIn(this->SurfaceHandles);
+  if (k < 0 && s < 0)
   {
     return;
   }
-  const int k = static_cast<int>(found - this->Handles.begin());
   const int level = std::min(this->HandleLevel->value(), this->Doc.HandleLevels() - 1);
   if (event == vtkCommand::StartInteractionEvent)
   {
     this->Doc.BeginDrag();
-    this->LastHandle = k;
+    if (k >= 0)
+    {
+      this->LastHandle = k;
+    }
     return;
   }
+  vtkHandleWidget* moved = k >= 0 ? this->Handles[static_cast<std::size_t>(k)] : this->SurfaceHandles[static_cast<std::size_t>(s)];
   double p[3];
-  static_cast<vtkPointHandleRepresentation3D*>((*found)->GetRepresentation())->GetWorldPosition(p);
-  this->Doc.DragHandle(level, k, { p[0], p[1], p[2] });
-  // the other handles sit on the surface, which moved under some of them
-  const auto positions = this->Doc.HandlePositions(level);
-  for (std::size_t h = 0; h < this->Handles.size() && h < positions.size(); ++h)
+  static_cast<vtkPointHandleRepresentation3D*>(moved->GetRepresentation())->GetWorldPosition(p);
+  if (k >= 0)
   {
-    if (static_cast<int>(h) != k)
-    {
-      static_cast<vtkPointHandleRepresentation3D*>(this->Handles[h]->GetRepresentation())
-        ->SetWorldPosition(const_cast<double*>(positions[h].data()));
-    }
+    this->Doc.DragHandle(level, k, { p[0], p[1], p[2] });
   }
+  else
+  {
+    this->Doc.DragSurfaceHandle(s, { p[0], p[1], p[2] });
+  }
+  // the other handles sit on the surface, which moved under some of them
+  auto follow = [moved](const std::vector<vtkSmartPointer<vtkHandleWidget>>& list,
+                  const std::vector<std::array<double, 3>>& positions) {
+    for (std::size_t h = 0; h < list.size() && h < positions.size(); ++h)
+    {
+      if (list[h].GetPointer() != moved)
+      {
+        static_cast<vtkPointHandleRepresentation3D*>(list[h]->GetRepresentation())
+          ->SetWorldPosition(const_cast<double*>(positions[h].data()));
+      }
+    }
+  };
+  follow(this->Handles, this->Doc.HandlePositions(level));
+  follow(this->SurfaceHandles, this->Doc.SurfaceHandlePositions());
   if (event == vtkCommand::EndInteractionEvent)
   {
     this->Doc.EndDrag();

@@ -54,8 +54,10 @@ public:
   const EditorDocument& Document() const { return this->Doc; }
   QVTKOpenGLNativeWidget* View() const { return this->Widget; }
   vtkRenderer* Renderer() const;
-  /// Where the handles of the shown level are, on the screen (widget pixels, y down).
+  /// Where the handles of the shown level are, on the screen (widget pixels, y down), and
+  /// those picked on the surface.
   std::vector<QPoint> HandleScreenPositions() const;
+  std::vector<QPoint> SurfaceHandleScreenPositions() const;
   /// The widget pixel where a world point is drawn.
   QPoint ScreenPosition(const std::array<double, 3>& world) const;
 
@@ -103,13 +105,17 @@ private:
   vtkNew<vtkPolyDataMapper> PaintMapper;
   void PaintAt(const std::array<double, 3>& centre);
   vtkNew<vtkCallbackCommand> HandleCallback;
-  std::vector<vtkSmartPointer<vtkHandleWidget>> Handles;
+  std::vector<vtkSmartPointer<vtkHandleWidget>> Handles;        // of the lattice level
+  std::vector<vtkSmartPointer<vtkHandleWidget>> SurfaceHandles; // picked on the surface (FFD)
+  vtkSmartPointer<vtkHandleWidget> MakeHandle(
+    const std::array<double, 3>& at, double r, double g, double b, float priority);
   std::array<double, 3> Seed{ { 0, 0, 0 } };
   bool HasSeed = false;
 
   QToolButton* PickSeed = nullptr;
   QToolButton* SculptTool = nullptr;
   QToolButton* PaintTool = nullptr;
+  QToolButton* SurfaceHandleTool = nullptr;
   QDoubleSpinBox* Brush = nullptr;
   QDoubleSpinBox* Strength = nullptr;
   QDoubleSpinBox* Width = nullptr;

@@ -221,6 +221,32 @@ void EditorTest::EditsAScanThroughItsWidgets()
   QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
   QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), sculpted) < 1e-12 * diagonal);
 
+  // a handle picked on the surface: dragging it moves the base surface exactly through it
+  QTest::mouseClick(window.findChild<QToolButton*>("surfaceHandle"), Qt::LeftButton);
+  QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(target));
+  QCOMPARE(window.Document().SurfaceHandlePositions().size(), std::size_t(1));
+  const QPoint on = window.SurfaceHandleScreenPositions().front();
+  SendMove(window.View(), on);
+  QTest::mousePress(window.View(), Qt::LeftButton, Qt::NoModifier, on);
+  for (int step = 1; step <= 6; ++step)
+  {
+    SendMove(window.View(), on + QPoint(0, -5 * step));
+  }
+  QTest::mouseRelease(window.View(), Qt::LeftButton, Qt::NoModifier, on + QPoint(0, -30));
+  const auto pulled = PointsOf(window.Document().EditedPatch());
+  QVERIFY2(LargestDifference(pulled, sculpted) > 1e-3 * diagonal, "the surface handle did not move the surface");
+  // the surface point under the handle is where the mouse left it
+  const QPoint landed = window.ScreenPosition(window.Document().SurfaceHandlePositions().front());
+  QVERIFY2((landed - (on + QPoint(0, -30))).manhattanLength() <= 2,
+    qPrintable(QString("the surface point is at (%1, %2), the handle was taken at (%3, %4)").arg(landed.x()).arg(landed.y()).arg(on.x()).arg(on.y())));
+  vtkPointDetailData::WriteLattice(window.Document().Lattice(), lattice);
+  mapping->SetLatticeData(lattice);
+  mapping->Update();
+  QVERIFY(LargestDifference(PointsOf(mapping->GetOutput()), pulled) < 1e-9 * diagonal);
+  QVERIFY(window.Screenshot(shots + "/8-surface-handle.png"));
+  QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
+  QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), sculpted) < 1e-12 * diagonal);
+
   // save, read back
   QTemporaryDir folder;
   const QString saved = folder.path() + "/edited.vtp";
@@ -264,7 +290,7 @@ void EditorTest::APatchCanBePainted()
   const vtkIdType n = window.Document().Patch()->GetNumberOfPoints();
   QVERIFY(n > 20);
   QVERIFY(n < window.Document().Model()->GetNumberOfPoints() / 2);
-  QVERIFY(window.Screenshot(shots + "/8-painted.png"));
+  QVERIFY(window.Screenshot(shots + "/9-painted.png"));
   // and it is a patch to edit like any other
   QTest::mouseClick(window.findChild<QPushButton*>("build"), Qt::LeftButton);
   QVERIFY(window.Document().HasBaseSurface());
