@@ -3,6 +3,8 @@
 #include "DelaunayTriangulation2.h"
 #include "Error.h"
 
+#include <algorithm>
+
 namespace pointdetail
 {
 
@@ -86,6 +88,22 @@ FoldOverReport CountFoldOvers(const Points3& points, const Points3& normals, con
     report.Flipped += inPlane * facing < 0;
     report.Degenerate += inPlane * facing == 0;
   }
+  return report;
+}
+
+FoldOverReport CountUVOrientationFlips(const Points2& uv, const std::vector<std::array<Index, 3>>& triangles)
+{
+  FoldOverReport report;
+  Index counterClockwise = 0, clockwise = 0;
+  for (const auto& t : triangles)
+  {
+    const int turn = UVOrientation(uv, t[0], t[1], t[2]);
+    ++report.Triangles;
+    counterClockwise += turn > 0;
+    clockwise += turn < 0;
+    report.Degenerate += turn == 0;
+  }
+  report.Flipped = std::min(counterClockwise, clockwise);
   return report;
 }
 

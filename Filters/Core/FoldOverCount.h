@@ -36,4 +36,10 @@ FoldOverReport CountFoldOvers(
 FoldOverReport CountFoldOvers(const Points3& points, const Points3& normals, const Points2& uv,
   const std::vector<std::array<Index, 3>>& triangles);
 
+/// The check without normals, for the faces of a consistently wound mesh: all of them must turn
+/// the same way in UV, and those that turn against the majority are the fold-overs (exact
+/// where estimated normals are unreliable: thin, sharp or low-poly parts). Triangles that are
+/// collinear in UV count as degenerate.
+FoldOverReport CountUVOrientationFlips(const Points2& uv, const std::vector<std::array<Index, 3>>& triangles);
+
 } // namespace pointdetail
