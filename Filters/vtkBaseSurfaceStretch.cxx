@@ -1,7 +1,6 @@
 #include "vtkBaseSurfaceStretch.h"
 
 #include "HandleStretch.h"
-#include "HierarchicalEdit.h"
 #include "vtkPointDetailData.h"
 
 #include <vtkInformation.h>
@@ -54,10 +53,7 @@ int vtkBaseSurfaceStretch::RequestData(
   {
     options.Radius = this->Radius;
     options.Falloff = this->Falloff;
-    const double band = this->Falloff * this->Radius; // invalid values are reported below
-    options.Coarsening = this->Level >= 0 ? this->Level
-      : band > 0.0 && std::isfinite(band) ? pointdetail::CoarseningForWidth(lattice, band)
-                                          : 0;
+    options.Coarsening = EditLevel(lattice, this->Level, this->Falloff * this->Radius);
     stretched = path.empty()
       ? pointdetail::StretchAtHandle(lattice, options, pointdetail::Vector3(this->Move[0], this->Move[1], this->Move[2]))
       : pointdetail::StretchAlongPath(lattice, options, path);

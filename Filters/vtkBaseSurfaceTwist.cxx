@@ -1,7 +1,6 @@
 #include "vtkBaseSurfaceTwist.h"
 
 #include "HandleTwist.h"
-#include "HierarchicalEdit.h"
 #include "vtkPointDetailData.h"
 
 #include <vtkInformation.h>
@@ -44,10 +43,7 @@ int vtkBaseSurfaceTwist::RequestData(
     options.Angle = this->Angle * M_PI / 180.0;
     options.Radius = this->Radius;
     options.Falloff = this->Falloff;
-    const double band = this->Falloff * this->Radius; // invalid values are reported below
-    options.Coarsening = this->Level >= 0 ? this->Level
-      : band > 0.0 && std::isfinite(band) ? pointdetail::CoarseningForWidth(lattice, band)
-                                          : 0;
+    options.Coarsening = EditLevel(lattice, this->Level, this->Falloff * this->Radius);
     options.Axis = pointdetail::Vector3(this->Axis[0], this->Axis[1], this->Axis[2]);
     twisted = pointdetail::TwistAroundHandle(lattice, options);
   }

@@ -2,6 +2,7 @@
 
 #include "DetailExtraction.h"
 #include "Error.h"
+#include "HierarchicalEdit.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
@@ -414,6 +415,15 @@ bool FindHandle(const pointdetail::BSplineLattice& lattice, const double handle[
     return false;
   }
   return true;
+}
+
+int EditLevel(const pointdetail::BSplineLattice& lattice, int level, double band)
+{
+  if (level >= 0)
+  {
+    return level;
+  }
+  return band > 0.0 && std::isfinite(band) ? pointdetail::CoarseningForWidth(lattice, band) : 0;
 }
 
 void WriteEditedLattice(vtkPolyData* input, const pointdetail::BSplineLattice& edited,

@@ -89,6 +89,11 @@ void UpdateLatticePoints(const pointdetail::BSplineLattice& lattice, vtkPolyData
 bool FindHandle(const pointdetail::BSplineLattice& lattice, const double handle[3], double radius,
   pointdetail::Vector2& uv, std::string& error);
 
+/// The hierarchy level an operator edits at: `level` when set (>= 0), else the one whose spacing
+/// matches `band` (the falloff band or stroke width; 0 when that is not a positive number, whose
+/// error the operator reports).
+int EditLevel(const pointdetail::BSplineLattice& lattice, int level, double band);
+
 /// The output of an operator that edits a lattice at a handle: `input` with the control points
 /// of `edited` and field data `HandleUV` and `EditLevel` (the coarsening the edit was made at).
 void WriteEditedLattice(vtkPolyData* input, const pointdetail::BSplineLattice& edited,
