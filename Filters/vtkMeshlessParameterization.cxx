@@ -2,6 +2,7 @@
 
 #include "Error.h"
 #include "FoldOverCount.h"
+#include "MeshUntangling.h"
 #include "MeshlessParameterization.h"
 #include "NeighborGraph.h"
 #include "NormalEstimation.h"
@@ -100,6 +101,7 @@ int vtkMeshlessParameterization::RequestData(
 
   pointdetail::MeshlessParameterizationResult result;
   pointdetail::FoldOverReport folds;
+  pointdetail::UntanglingReport untangled;
   try
   {
     if (normals.empty())
@@ -111,6 +113,19 @@ int vtkMeshlessParameterization::RequestData(
     }
     result = pointdetail::ParameterizeMeshless(
       points, normals, boundary, options, MakeProgress(this, 0.0, this->ComputeFoldOvers ? 0.6 : 1.0));
+    if (this->UntangleMeshFaces && input->GetNumberOfPolys() > 0)
+    {
+      std::vector<char> fixed(points.size(), 0);
+      for (pointdetail::Index b : boundary)
+      {
+        fixed[static_cast<std::size_t>(b)] = 1;
+      }
+      untangled = pointdetail::UntangleOverMesh(result.UV, points, FaceTriangles(input), fixed);
+      if (untangled.After > 0)
+      {
+        vtkWarningMacro(<< untangled.After << " of the mesh's faces stay folded over in UV");
+      }
+    }
     if (this->ComputeFoldOvers)
     {
       folds = pointdetail::CountFoldOvers(points, normals, result.UV);
@@ -152,6 +167,14 @@ int vtkMeshlessParameterization::RequestData(
   solved->SetName("SolvedPointCount");
   solved->InsertNextValue(result.SolvedPointCount);
   fd->AddArray(solved);
+  for (const auto& [name, value] : { std::pair<const char*, pointdetail::Index>{ "FoldedFacesBefore", untangled.Before },
+         { "FoldedFacesAfter", untangled.After } })
+  {
+    vtkNew<vtkIdTypeArray> faces;
+    faces->SetName(name);
+    faces->InsertNextValue(static_cast<vtkIdType>(value));
+    fd->AddArray(faces);
+  }
   if (this->ComputeFoldOvers)
   {
     vtkNew<vtkIdTypeArray> count;

@@ -75,6 +75,19 @@ public:
 
   ///@{
   /**
+   * When the input has faces (a scan's mesh), remove the fold-overs the solve leaves in them:
+   * around every face turning against the others in UV, the free vertices move to the
+   * inverse-distance average of their mesh neighbours until none is folded (see
+   * MeshUntangling.h). Field data `FoldedFacesBefore` and `FoldedFacesAfter` count them.
+   * Default on.
+   */
+  vtkSetMacro(UntangleMeshFaces, bool);
+  vtkGetMacro(UntangleMeshFaces, bool);
+  vtkBooleanMacro(UntangleMeshFaces, bool);
+  ///@}
+
+  ///@{
+  /**
    * Also measure fold-overs (a Delaunay triangulation of the parameters checked against the
    * normals) into the field data. Default off: it costs about as much as the solve.
    */
@@ -95,6 +108,7 @@ protected:
   double ParameterBounds[4] = { 0.0, 1.0, 0.0, 1.0 };
   int Corners[4] = { -1, -1, -1, -1 };
   bool ComputeFoldOvers = false;
+  bool UntangleMeshFaces = true;
 
 private:
   vtkMeshlessParameterization(const vtkMeshlessParameterization&) = delete;

@@ -282,6 +282,21 @@ vtkIdType ExtractPoints(vtkPolyData* input, const pointdetail::IndexList& ids, v
   return outputCell;
 }
 
+std::vector<std::array<pointdetail::Index, 3>> FaceTriangles(vtkPolyData* data)
+{
+  std::vector<std::array<pointdetail::Index, 3>> triangles;
+  vtkCellArray* polys = data->GetPolys();
+  vtkNew<vtkIdList> cell;
+  for (polys->InitTraversal(); polys->GetNextCell(cell);)
+  {
+    for (vtkIdType k = 1; k + 1 < cell->GetNumberOfIds(); ++k)
+    {
+      triangles.push_back({ cell->GetId(0), cell->GetId(k), cell->GetId(k + 1) });
+    }
+  }
+  return triangles;
+}
+
 void AddVertexCells(vtkPolyData* output)
 {
   const vtkIdType count = output->GetNumberOfPoints();

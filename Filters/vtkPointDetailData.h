@@ -12,7 +12,9 @@
 
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <string>
+#include <vector>
 
 class vtkAlgorithm;
 class vtkDataArray;
@@ -70,6 +72,9 @@ bool ReadMask(vtkDataSetAttributes* data, const char* name, vtkIdType count, std
 /// and the cells (verts, lines, polys, strips) whose points are all among them, renumbered,
 /// with their cell data. Returns the number of cells kept.
 vtkIdType ExtractPoints(vtkPolyData* input, const pointdetail::IndexList& ids, vtkPolyData* output);
+
+/// The polygons of `data` as triangles (fans of each polygon).
+std::vector<std::array<pointdetail::Index, 3>> FaceTriangles(vtkPolyData* data);
 
 /// Replaces the vertex cells of `output` by one vertex per point (to render a point cloud).
 void AddVertexCells(vtkPolyData* output);

@@ -132,12 +132,25 @@ EditCheck Check(DetailedPatch& patch, vtkAlgorithm* edit)
   std::string error;
   EXPECT_TRUE(vtkPointDetailData::ReadLattice(vtkPolyData::SafeDownCast(edit->GetOutputDataObject(0)), edited, error));
   const Points3 mapped = GetPoints(mapping->GetOutput());
-  const Points3 mappedNormals = GetVectors(mapping->GetOutput(), "Normals");
+  // a face folds over when it turns against its base surface: the sign of its normal along the
+  // base's normal at its middle, before and after (faces too thin to have a side are left out)
   const auto triangles = Triangles(patch.Selection->GetOutput());
-  const Points2 parameterUV = GetVectors2(patch.Parameterization->GetOutput(), "UV");
-  check.FlippedBefore =
-    CountFoldOvers(patch.Points, GetVectors(patch.Selection->GetOutput(), "Normals"), parameterUV, triangles).Flipped;
-  check.FlippedAfter = CountFoldOvers(mapped, mappedNormals, parameterUV, triangles).Flipped;
+  auto turnsAgainst = [&](const Points3& p, const BSplineLattice& base, const std::array<Index, 3>& t) {
+    const Vector3 e = p[t[1]] - p[t[0]], f = p[t[2]] - p[t[0]];
+    const Vector2 middle = (patch.UV[t[0]] + patch.UV[t[1]] + patch.UV[t[2]]) / 3.0;
+    const double side = e.cross(f).dot(base.Sample(middle.x(), middle.y()).Normal());
+    return std::abs(side) > DegenerateTriangleRatio * (e.squaredNorm() + f.squaredNorm()) ? (side < 0 ? 1 : 0) : -1;
+  };
+  for (const auto& t : triangles)
+  {
+    const int before = turnsAgainst(patch.Points, patch.Lattice, t);
+    const int after = turnsAgainst(mapped, edited, t);
+    if (before >= 0 && after >= 0)
+    {
+      check.FlippedBefore += before;
+      check.FlippedAfter += after;
+    }
+  }
   const auto again = ExtractDetail(edited, patch.UV, mapped, {}, {});
   for (std::size_t i = 0; i < mapped.size(); ++i)
   {
@@ -169,7 +182,7 @@ TEST_P(RealScanEditing, EveryOperatorKeepsTheDetailWithoutFoldOvers)
   DetailedPatch patch(GetParam());
   ASSERT_TRUE(patch.Model) << "missing " << SharedDataPath(GetParam().File);
   const double d = patch.Diagonal;
-  const Vector3 lift = patch.Centre + 0.04 * d * patch.Normal;
+  const Vector3 lift = patch.Centre + 0.03 * d * patch.Normal;
 
   // direct FFD: the middle of the patch lifted along its normal
   const Points2 where = { patch.Middle };

@@ -27,8 +27,7 @@ struct ScanCase
   const char* File;
   double SeedFraction;   // the seed is the point at this fraction of the point list
   double RadiusFraction; // of the bounding box diagonal
-  double FlippedFraction; // the fold-overs measured so far (see below), as a regression bound
-  double TurnedFraction;  // the same, counted by the faces' turning in UV
+  double FlippedFraction; // the fold-overs against the estimated normals measured so far (see below)
 };
 
 std::vector<std::array<Index, 3>> Triangles(vtkPolyData* data)
@@ -102,17 +101,17 @@ TEST_P(RealScan, RoundTripAndFoldOvers)
   std::cout << scan.File << ": " << original.size() << " points, " << report.Flipped << " of "
             << report.Triangles << " triangles flipped against the normals (" << report.Degenerate
             << " degenerate), " << turns.Flipped << " turning against the others in UV\n";
-  // Not yet zero on real scans: a few triangles next to the boundary loop, and on the small
-  // low-poly models (homer, spot) some in strongly compressed regions. Bounded at what is
-  // measured, so that a regression shows; the goal is zero.
+  // Against the estimated normals a triangle or two of the denser scans still counts as flipped
+  // where the faces turn consistently in UV: slivers whose estimated normals disagree with the
+  // mesh's winding (a limit of the normals, not a fold of the map). Bounded at what is measured.
   EXPECT_LE(report.Flipped, scan.FlippedFraction * report.Triangles) << scan.File;
-  EXPECT_LE(turns.Flipped, scan.TurnedFraction * turns.Triangles) << scan.File;
+  EXPECT_EQ(turns.Flipped, 0) << scan.File << ": faces folded over in UV";
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealScan,
-  ::testing::Values(ScanCase{ "stanford-bunny.obj", 0.3, 0.15, 0.0003, 0.0 },
-    ScanCase{ "nefertiti.obj", 0.5, 0.15, 0.0002, 0.0012 }, ScanCase{ "ogre.obj", 0.6, 0.12, 0.0, 0.0 },
-    ScanCase{ "homer.obj", 0.8, 0.12, 0.015, 0.015 }, ScanCase{ "spot.obj", 0.8, 0.15, 0.0, 0.0 }),
+  ::testing::Values(ScanCase{ "stanford-bunny.obj", 0.3, 0.15, 0.0003 },
+    ScanCase{ "nefertiti.obj", 0.5, 0.15, 0.0002 }, ScanCase{ "ogre.obj", 0.6, 0.12, 0.0 },
+    ScanCase{ "homer.obj", 0.8, 0.12, 0.0 }, ScanCase{ "spot.obj", 0.8, 0.15, 0.0 }),
   [](const ::testing::TestParamInfo<ScanCase>& info) {
     std::string name = info.param.File;
     return name.substr(0, name.find('.')) == "stanford-bunny" ? std::string("bunny") : name.substr(0, name.find('.'));
