@@ -18,10 +18,8 @@
 #include "vtkPointDetailData.h"
 #include "vtkPointPatchSelection.h"
 
-#include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
-#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 
@@ -91,21 +89,6 @@ struct DetailedPatch
   }
 };
 
-std::vector<std::array<Index, 3>> Triangles(vtkPolyData* data)
-{
-  std::vector<std::array<Index, 3>> triangles;
-  vtkNew<vtkIdList> cell;
-  vtkCellArray* polys = data->GetPolys();
-  for (polys->InitTraversal(); polys->GetNextCell(cell);)
-  {
-    for (vtkIdType k = 1; k + 1 < cell->GetNumberOfIds(); ++k)
-    {
-      triangles.push_back({ cell->GetId(0), cell->GetId(k), cell->GetId(k + 1) });
-    }
-  }
-  return triangles;
-}
-
 struct EditCheck
 {
   Index FlippedBefore = 0;
@@ -134,7 +117,7 @@ EditCheck Check(DetailedPatch& patch, vtkAlgorithm* edit)
   const Points3 mapped = GetPoints(mapping->GetOutput());
   // a face folds over when it turns against its base surface: the sign of its normal along the
   // base's normal at its middle, before and after (faces too thin to have a side are left out)
-  const auto triangles = Triangles(patch.Selection->GetOutput());
+  const auto triangles = vtkPointDetailData::FaceTriangles(patch.Selection->GetOutput());
   auto turnsAgainst = [&](const Points3& p, const BSplineLattice& base, const std::array<Index, 3>& t) {
     const Vector3 e = p[t[1]] - p[t[0]], f = p[t[2]] - p[t[0]];
     const Vector2 middle = (patch.UV[t[0]] + patch.UV[t[1]] + patch.UV[t[2]]) / 3.0;

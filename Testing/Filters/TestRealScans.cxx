@@ -7,10 +7,9 @@
 #include "vtkGeometricDetailMapping.h"
 #include "vtkMeshlessParameterization.h"
 #include "vtkMultilevelBSplineSurface.h"
+#include "vtkPointDetailData.h"
 #include "vtkPointPatchSelection.h"
 
-#include <vtkCellArray.h>
-#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 
@@ -29,21 +28,6 @@ struct ScanCase
   double RadiusFraction; // of the bounding box diagonal
   double FlippedFraction; // the fold-overs against the estimated normals measured so far (see below)
 };
-
-std::vector<std::array<Index, 3>> Triangles(vtkPolyData* data)
-{
-  std::vector<std::array<Index, 3>> triangles;
-  vtkCellArray* polys = data->GetPolys();
-  vtkNew<vtkIdList> cell;
-  for (polys->InitTraversal(); polys->GetNextCell(cell);)
-  {
-    for (vtkIdType k = 1; k + 1 < cell->GetNumberOfIds(); ++k)
-    {
-      triangles.push_back({ cell->GetId(0), cell->GetId(k), cell->GetId(k + 1) });
-    }
-  }
-  return triangles;
-}
 
 class RealScan : public ::testing::TestWithParam<ScanCase>
 {
@@ -92,7 +76,7 @@ TEST_P(RealScan, RoundTripAndFoldOvers)
   // the scan's own triangles, all kept in UV orientation
   const Points2 uv = GetVectors2(parameterization->GetOutput(), "UV");
   const Points3 normals = GetVectors(patch, "Normals");
-  const auto triangles = Triangles(patch);
+  const auto triangles = vtkPointDetailData::FaceTriangles(patch);
   ASSERT_GT(triangles.size(), original.size() / 4);
   const FoldOverReport report = CountFoldOvers(original, normals, uv, triangles);
   // the scans' meshes are wound consistently: their faces must all turn one way in UV, which
