@@ -133,4 +133,100 @@ void CheckBoundaryStaysOnSurface(const Neighbourhood& hood, const std::vector<Lo
   }
 }
 
+namespace
+{
+// whether the points go round their centroid in their own plane (no angular gap over 90 degrees)
+bool GoesRound(const Neighbourhood& hood, const std::vector<LocalIndex>& group)
+{
+  Vector3 centre = Vector3::Zero();
+  for (LocalIndex v : group)
+  {
+    centre += hood.Points[static_cast<std::size_t>(v)];
+  }
+  centre /= static_cast<double>(group.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (LocalIndex v : group)
+  {
+    const Vector3 d = hood.Points[static_cast<std::size_t>(v)] - centre;
+    covariance += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  const Vector3 a = solver.eigenvectors().col(2), b = solver.eigenvectors().col(1);
+  std::vector<double> angles;
+  for (LocalIndex v : group)
+  {
+    const Vector3 d = hood.Points[static_cast<std::size_t>(v)] - centre;
+    angles.push_back(std::atan2(d.dot(b), d.dot(a)));
+  }
+  std::sort(angles.begin(), angles.end());
+  double widest = angles.front() + 2.0 * M_PI - angles.back();
+  for (std::size_t k = 1; k < angles.size(); ++k)
+  {
+    widest = std::max(widest, angles[k] - angles[k - 1]);
+  }
+  return widest < 0.5 * M_PI;
+}
+} // namespace
+
+void CheckNoInteriorBoundary(const Neighbourhood& hood, const Graph& graph, const std::vector<char>& inPatch,
+  const std::vector<char>& isRim, const std::vector<LocalIndex>& loop)
+{
+  // the loop and what lies within two steps of it: the outer rim, several points deep
+  const std::size_t n = graph.Size();
+  std::vector<int> hops(n, -1);
+  std::vector<LocalIndex> front(loop.begin(), loop.end());
+  for (LocalIndex v : loop)
+  {
+    hops[static_cast<std::size_t>(v)] = 0;
+  }
+  for (int step = 1; step <= 2; ++step)
+  {
+    std::vector<LocalIndex> next;
+    for (LocalIndex v : front)
+    {
+      for (auto e = graph.Offsets[v]; e < graph.Offsets[v + 1]; ++e)
+      {
+        const LocalIndex w = graph.Targets[static_cast<std::size_t>(e)];
+        if (inPatch[static_cast<std::size_t>(w)] && hops[static_cast<std::size_t>(w)] < 0)
+        {
+          hops[static_cast<std::size_t>(w)] = step;
+          next.push_back(w);
+        }
+      }
+    }
+    front = std::move(next);
+  }
+  // the other rim points, in groups connected through rim points
+  constexpr std::size_t ringSize = 8; // fewer is noise; a hole's rim goes round it
+  std::vector<char> seen(n, 0);
+  for (std::size_t start = 0; start < n; ++start)
+  {
+    if (!inPatch[start] || !isRim[start] || hops[start] >= 0 || seen[start])
+    {
+      continue;
+    }
+    std::vector<LocalIndex> group = { static_cast<LocalIndex>(start) };
+    seen[start] = 1;
+    for (std::size_t g = 0; g < group.size(); ++g)
+    {
+      const LocalIndex v = group[g];
+      for (auto e = graph.Offsets[v]; e < graph.Offsets[v + 1]; ++e)
+      {
+        const auto w = static_cast<std::size_t>(graph.Targets[static_cast<std::size_t>(e)]);
+        if (inPatch[w] && isRim[w] && hops[w] < 0 && !seen[w])
+        {
+          seen[w] = 1;
+          group.push_back(static_cast<LocalIndex>(w));
+        }
+      }
+    }
+    if (group.size() >= ringSize && GoesRound(hood, group))
+    {
+      throw Error("the patch is not disk-like: it has a hole (" + std::to_string(group.size()) +
+        " points on an edge of the surface inside it, away from its boundary): choose a patch around "
+        "the hole or fill it first");
+    }
+  }
+}
+
 } // namespace pointdetail::patch

@@ -3,6 +3,7 @@
 // a message for the user.
 #pragma once
 
+#include "PatchGraph.h"
 #include "PatchNeighbourhood.h"
 #include "Types.h"
 
@@ -31,5 +32,12 @@ void CheckRimGoesAround(const std::vector<LocalIndex>& loop, const Points2& tang
 /// thin part and met itself or a rim across a gap in the sampling: such a step must stay near
 /// the sampled surface all along. And no step may be much longer than the spacing.
 void CheckBoundaryStaysOnSurface(const Neighbourhood& hood, const std::vector<LocalIndex>& loop);
+
+/// Rejects a patch with a hole: rim points (on an edge of the sampled surface) that gather, away
+/// from the boundary loop, into a ring of their own (going round their centre, no gap wider than
+/// a right angle), an interior boundary the parameterization onto a rectangle cannot take. Rim
+/// points that do not go round anything (sampling noise, a sparse stretch) pass.
+void CheckNoInteriorBoundary(const Neighbourhood& hood, const Graph& graph, const std::vector<char>& inPatch,
+  const std::vector<char>& isRim, const std::vector<LocalIndex>& loop);
 
 } // namespace pointdetail::patch

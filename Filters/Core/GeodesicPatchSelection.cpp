@@ -198,6 +198,7 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
 
   const LoopResult boundary =
     BuildBoundaryLoop({ hood, inPatch, patchNormals, rim.Points, *polar, centre });
+  CheckNoInteriorBoundary(hood, graph, boundary.InPatch, rim.IsRim, boundary.Loop);
   report(0.95);
 
   PatchSelection result = MakeSelection(hood, boundary, patchNormals, fromSeed, options.Marked);

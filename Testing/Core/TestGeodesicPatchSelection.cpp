@@ -551,3 +551,26 @@ TEST(GeodesicPatchSelection, ReportsProgress)
                  }),
     Cancelled);
 }
+
+TEST(GeodesicPatchSelection, APatchWithAHoleIsRefused)
+{
+  // a sampled plane with a round hole of radius 0.08 at (0.5, 0.5): a disk of radius 0.3 around
+  // a point beside the hole holds it, an annulus the rectangle cannot take
+  Points3 points;
+  for (const auto& p : synthetic::MakeBumpyGrid(81, {}).Points)
+  {
+    if ((p.head<2>() - Vector2(0.5, 0.5)).norm() > 0.08)
+    {
+      points.push_back(p);
+    }
+  }
+  PatchSelectionOptions options;
+  options.SeedPoint = Vector3(0.4, 0.5, 0.0);
+  options.Radius = 0.3;
+  const std::string message = FailureOf(points, {}, options);
+  EXPECT_NE(message.find("hole"), std::string::npos) << message;
+  // beside the hole, not round it, the same surface gives a patch
+  options.SeedPoint = Vector3(0.2, 0.2, 0.0);
+  options.Radius = 0.12;
+  EXPECT_EQ(FailureOf(points, {}, options), "");
+}
