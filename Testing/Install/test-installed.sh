@@ -19,10 +19,12 @@ LoadDistributedPlugin(\"ArrowGlyph\", remote=False)
 PointPatchSelection
 "' > /dev/null 2>&1 || { echo "a login shell's pvpython does not find the PointDetail plugin by name" >&2; exit 1; }
 # the GUI (under a private X server) lists it under Tools > Manage Plugins
+# (a fresh HOME: the GUI remembers plugins it has seen in its settings there)
 listing=$(mktemp)
-trap 'rm -f "$listing"' EXIT
+fresh=$(mktemp -d)
+trap 'rm -rf "$listing" "$fresh"' EXIT
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-"${clean[@]}" POINTDETAIL_GUI_PLUGINS="$listing" bash -lc \
+env -i "PATH=/usr/local/bin:/usr/bin:/bin" "HOME=$fresh" POINTDETAIL_GUI_PLUGINS="$listing" bash -lc \
   "xvfb-run -a paraview --script='$here/gui-plugins.py' --exit" > /dev/null 2>&1 || true
 grep -qx PointDetail "$listing" \
   || { echo "ParaView's GUI in a login shell does not list the PointDetail plugin" >&2; exit 1; }
