@@ -147,6 +147,7 @@ int vtkDetailResample::RequestData(
   inserted->SetName("Inserted");
   inserted->SetNumberOfValues(count);
   vtkDataArray* originalIds = outPd->GetArray(OriginalIdsName); // the model's ids: none for a new sample
+  vtkDataArray* boundaryIndex = outPd->GetArray(BoundaryIndexName); // a new sample is never on the loop
   for (vtkIdType k = 0; k < count; ++k)
   {
     const pointdetail::Index id = result.InputIds[static_cast<std::size_t>(k)];
@@ -155,6 +156,10 @@ int vtkDetailResample::RequestData(
     if (id < 0 && originalIds)
     {
       originalIds->SetTuple1(k, -1);
+    }
+    if (id < 0 && boundaryIndex)
+    {
+      boundaryIndex->SetTuple1(k, -1);
     }
   }
   outPd->AddArray(inputIds);

@@ -21,7 +21,7 @@
  *
  * Output: the resampled patch on the deformed base surface (points and `Normals`), with all the
  * input's point arrays (interpolated for inserted samples; those VTK does not interpolate, ids,
- * taken from the input point that weighs most; `OriginalIds` is -1 there), point
+ * taken from the input point that weighs most; `OriginalIds` and `BoundaryIndex` are -1 there), point
  * arrays `InputIds` and `Inserted` (1 for inserted samples), and field data `InsertedPoints`,
  * `ThinnedPoints` and `DeformedRegionPoints`.
  *

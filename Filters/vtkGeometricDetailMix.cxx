@@ -79,6 +79,7 @@ int vtkGeometricDetailMix::RequestData(
   pd->AddArray(foot);
   pd->SetTCoords(foot);
   pd->AddArray(MakeArray(DetailName, result.Detail));
+  pd->RemoveArray(DetailNormalName); // the target's own: its detail gave way to the mix
   pd->AddArray(MakeArray("FirstDetail", result.FirstDetail));
   pd->AddArray(MakeArray("SecondDetail", result.SecondDetail));
   pd->SetNormals(MakeFloatArray(NormalsName, result.Normals));

@@ -35,9 +35,9 @@ int vtkGeometricDetailTransfer::FillInputPortInformation(int port, vtkInformatio
 
 namespace
 {
-// the parameters of feature points: those of the nearest patch points, within `tolerance`
-bool FeatureParameters(vtkPointSet* features, const char* which, const pointdetail::Points3& patch,
-  const pointdetail::Points2& uv, double tolerance, pointdetail::Points2& result, std::string& error)
+// the patch points nearest to feature points, each within `tolerance`
+bool FeaturePoints(vtkPointSet* features, const char* which, const pointdetail::Points3& patch, double tolerance,
+  pointdetail::IndexList& result, std::string& error)
 {
   result.clear();
   if (!features)
@@ -61,7 +61,7 @@ bool FeatureParameters(vtkPointSet* features, const char* which, const pointdeta
         std::to_string(distance) + " from it (more than FeatureTolerance allows, " + std::to_string(tolerance) + ")";
       return false;
     }
-    result.push_back(uv[static_cast<std::size_t>(nearest.Index)]);
+    result.push_back(nearest.Index);
   }
   return true;
 }
@@ -110,13 +110,19 @@ int vtkGeometricDetailTransfer::RequestData(
     return 0;
   }
   pointdetail::DetailTransferOptions options;
-  if (!FeatureParameters(sourceFeatures, "source", source, sourceUV, this->FeatureTolerance * DiagonalOf(source),
-        options.SourceFeatures, error) ||
-    !FeatureParameters(targetFeatures, "target", target, targetUV, this->FeatureTolerance * DiagonalOf(target),
-      options.TargetFeatures, error))
+  // a source feature is the foot point of the nearest source point (where its detail lies), a
+  // target feature the parameter of the nearest target point
+  pointdetail::IndexList targetPoints;
+  if (!FeaturePoints(sourceFeatures, "source", source, this->FeatureTolerance * DiagonalOf(source),
+        options.SourceFeaturePoints, error) ||
+    !FeaturePoints(targetFeatures, "target", target, this->FeatureTolerance * DiagonalOf(target), targetPoints, error))
   {
     vtkErrorMacro(<< error);
     return 0;
+  }
+  for (pointdetail::Index k : targetPoints)
+  {
+    options.TargetFeatures.push_back(targetUV[static_cast<std::size_t>(k)]);
   }
 
   options.Levels = this->NumberOfLevels;

@@ -18,8 +18,9 @@
  * Feature pairs (input ports 2 and 3, the same number of points, paired in order) warp where
  * the detail lands so that each source feature lands on its target feature's (u, v), smoothly
  * elsewhere and keeping the square's border; a warp that would fold the domain over fails with
- * a message. A feature point is taken at the parameter of the nearest patch point and must lie
- * within FeatureTolerance (a fraction of the patch's diagonal) of the patch.
+ * a message. A feature point stands for the nearest patch point (on the source, for that point's
+ * foot point on its base surface, where its detail lies) and must lie within FeatureTolerance
+ * (a fraction of the patch's diagonal) of the patch.
  *
  * With UseBelt, the detail placed is (1 - F) D_N + F w D_M, D_N the target's own detail and F
  * the C1 blending function of the regions (as vtkGeometricDetailBlend: rectangles or disks),

@@ -88,6 +88,10 @@ int vtkPatchPaste::RequestData(
   {
     pd->AddArray(MakeArray(DetailNormalName, result.Detail.NormalCoefficients));
   }
+  else
+  {
+    pd->RemoveArray(DetailNormalName); // one over another surface would be wrong here
+  }
   vtkNew<vtkDoubleArray> plane;
   plane->SetName("ReferencePlane");
   plane->SetNumberOfComponents(6);

@@ -129,6 +129,18 @@ void EditorDocument::SetModel(vtkPolyData* model, const std::string& path)
   this->RedoStack.clear();
 }
 
+void EditorDocument::KeepEdits()
+{
+  // the model the next patch is cut from is the edited one: edits made on earlier patches stay
+  if (this->BaseReady && this->Edited && (this->Unsaved || this->CanUndo()))
+  {
+    auto working = vtkSmartPointer<vtkPolyData>::New();
+    working->DeepCopy(this->Edited);
+    this->Loaded = working;
+    this->Selection->SetInputData(this->Loaded);
+  }
+}
+
 bool EditorDocument::SelectPatch(const std::array<double, 3>& seed, double radius, std::string& error)
 {
   if (!this->Loaded)
@@ -136,6 +148,7 @@ bool EditorDocument::SelectPatch(const std::array<double, 3>& seed, double radiu
     error = "open a model first";
     return false;
   }
+  this->KeepEdits();
   this->Selection->SetInputData(this->Loaded);
   this->Selection->SetSelectionArrayName(nullptr);
   this->Selection->SetSeedPoint(seed.data());
@@ -155,6 +168,7 @@ bool EditorDocument::SelectPainted(const std::vector<char>& painted, std::string
     error = "paint on an opened model";
     return false;
   }
+  this->KeepEdits();
   auto marked = vtkSmartPointer<vtkPolyData>::New();
   marked->ShallowCopy(this->Loaded);
   vtkNew<vtkUnsignedCharArray> mask;
@@ -198,6 +212,7 @@ bool EditorDocument::BuildBaseSurface(int levels, std::string& error)
   }
   if (!vtkPointDetailData::ReadLattice(this->Fit->GetOutput(0), this->Current, error))
   {
+    this->BaseReady = false;
     return false;
   }
   this->LatticeData->DeepCopy(this->Fit->GetOutput(0));
@@ -251,17 +266,18 @@ vtkSmartPointer<vtkPolyData> EditorDocument::Boundary() const
     }
   }
   std::sort(rim.begin(), rim.end());
+  if (rim.empty())
+  {
+    return loop;
+  }
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> line;
-  line->InsertNextCell(static_cast<vtkIdType>(rim.size() + (rim.empty() ? 0 : 1)));
+  line->InsertNextCell(static_cast<vtkIdType>(rim.size() + 1));
   for (const auto& r : rim)
   {
     line->InsertCellPoint(points->InsertNextPoint(patch->GetPoint(r.second)));
   }
-  if (!rim.empty())
-  {
-    line->InsertCellPoint(0);
-  }
+  line->InsertCellPoint(0);
   loop->SetPoints(points);
   loop->SetLines(line);
   return loop;

@@ -42,7 +42,8 @@ public:
   vtkPolyData* Model() const { return this->Loaded; }
   const std::string& Path() const { return this->FilePath; }
 
-  /// Cuts the patch: a geodesic disk of `radius` around the model point nearest `seed`.
+  /// Cuts the patch: a geodesic disk of `radius` around the model point nearest `seed`. Edits of
+  /// the previous patch stay in the model (they can no longer be undone then).
   bool SelectPatch(const std::array<double, 3>& seed, double radius, std::string& error);
   /// Cuts the patch from painted points instead (`painted`: one flag per model point).
   bool SelectPainted(const std::vector<char>& painted, std::string& error);
@@ -107,6 +108,7 @@ public:
 private:
   void SetLattice(const BSplineLattice& lattice);
   void Record(const BSplineLattice& before);
+  void KeepEdits();
   bool Run(vtkAlgorithm* algorithm, const std::string& stage, std::string& error) const;
 
   vtkSmartPointer<vtkPolyData> Loaded;

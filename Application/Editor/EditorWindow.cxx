@@ -329,6 +329,12 @@ void EditorWindow::BuildMenus()
 
 bool EditorWindow::OpenFile(const QString& path, bool quiet)
 {
+  if (!quiet && this->Doc.Modified() &&
+    QMessageBox::question(this, "PointDetail editor", "The model has unsaved edits. Open another anyway?",
+      QMessageBox::Open | QMessageBox::Cancel, QMessageBox::Cancel) != QMessageBox::Open)
+  {
+    return false;
+  }
   std::string error;
   if (!this->Doc.Open(path.toStdString(), error))
   {
@@ -623,6 +629,7 @@ void EditorWindow::Reselect()
 void EditorWindow::BuildBaseSurface()
 {
   std::string error;
+  this->ClearHandles();
   this->SetBusy(true);
   const bool ok = this->Doc.BuildBaseSurface(this->Levels->value(), error);
   this->SetBusy(false);
@@ -833,6 +840,11 @@ void EditorWindow::SetBusy(bool busy)
     tools->setEnabled(!busy);
   }
   this->menuBar()->setEnabled(!busy);
+  // nothing but Cancel takes input meanwhile: no handle drag, stroke or drop into a running stage
+  this->Widget->setEnabled(!busy);
+  this->setAcceptDrops(!busy);
+  this->UndoAction->setEnabled(!busy && this->Doc.CanUndo());
+  this->RedoAction->setEnabled(!busy && this->Doc.CanRedo());
 }
 
 void EditorWindow::Fail(const QString& what, const std::string& error, bool quiet)

@@ -96,6 +96,13 @@ void Check(const BSplineLattice& original, const BSplineLattice& deformed, const
     throw Error("the points have " + std::to_string(uv.size()) + " parameters but " + std::to_string(detail.size()) +
       " details");
   }
+  for (std::size_t i = 0; i < uv.size(); ++i)
+  {
+    if (!uv[i].allFinite() || !detail[i].allFinite())
+    {
+      throw Error("point " + std::to_string(i) + " has a NaN or infinite parameter or detail");
+    }
+  }
 }
 
 // Which points the edit moves (carried by a control point that changed: the spans whose 4 x 4
@@ -350,6 +357,10 @@ void Refine(std::vector<Node>& nodes, DelaunayTriangulation2& mesh, const BSplin
         const auto stop = e;
         do
         {
+          if (mesh.is_infinite(*e))
+          {
+            continue;
+          }
           const auto a = static_cast<std::uint64_t>(e->first->vertex(mesh.cw(e->second))->info());
           const auto b = static_cast<std::uint64_t>(e->first->vertex(mesh.ccw(e->second))->info());
           if (seen.insert(std::min(a, b) * (std::uint64_t(1) << 32) + std::max(a, b)).second)

@@ -51,9 +51,22 @@ DetailTransferResult TransferDetail(const Points3& source, const Points2& source
   // the feature warp moves where the detail lands. The detail being a height over M~ at its
   // foot point, this is what fitting M~ over the warped parameters gives, without asking a
   // coarse base surface to follow the warp (which it cannot: its foot points would slide back).
-  if (!options.SourceFeatures.empty() || !options.TargetFeatures.empty())
+  Points2 sourceFeatures = options.SourceFeatures;
+  if (!options.SourceFeaturePoints.empty())
   {
-    const ParameterWarp warp(options.SourceFeatures, options.TargetFeatures);
+    sourceFeatures.clear();
+    for (Index k : options.SourceFeaturePoints)
+    {
+      if (k < 0 || static_cast<std::size_t>(k) >= result.UV.size())
+      {
+        throw Error("source feature point " + std::to_string(k) + " is not a point of the source patch");
+      }
+      sourceFeatures.push_back(result.UV[static_cast<std::size_t>(k)]);
+    }
+  }
+  if (!sourceFeatures.empty() || !options.TargetFeatures.empty())
+  {
+    const ParameterWarp warp(sourceFeatures, options.TargetFeatures);
     result.SmallestWarpJacobian = warp.SmallestJacobian();
     ParallelFor(0, result.UV.size(), [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)

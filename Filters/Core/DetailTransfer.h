@@ -38,6 +38,9 @@ struct DetailTransferOptions
   std::optional<BlendingFunction> Belt; // none: the source's detail everywhere
   Points2 SourceFeatures; // parameters of feature points on the source ...
   Points2 TargetFeatures; // ... and of their partners on the target (same count)
+  /// Or the source features as source points: their foot points on M~, where their detail
+  /// lies, are the parameters (used when not empty, instead of SourceFeatures).
+  IndexList SourceFeaturePoints;
 };
 
 struct DetailTransferResult

@@ -99,6 +99,10 @@ BSplineLattice MoveCoarseHandle(const BSplineLattice& lattice, int coarsening, i
 
 int MaximumCoarsening(const BSplineLattice& lattice)
 {
+  if (lattice.SpansU() <= 0 || lattice.SpansV() <= 0)
+  {
+    return 0;
+  }
   int c = 0;
   while ((lattice.SpansU() % (2 << c)) == 0 && (lattice.SpansV() % (2 << c)) == 0)
   {

@@ -172,6 +172,12 @@ Vector2 ParameterWarp::Psi(const Vector2& uv, Eigen::Matrix2d* gradient) const
 
 Vector2 ParameterWarp::operator()(const Vector2& uv) const
 {
+  // outside the square (foot points may leave it by a little) the bubble changes sign: the
+  // warp is the identity there, as on the border
+  if (!(uv.x() > 0.0 && uv.x() < 1.0 && uv.y() > 0.0 && uv.y() < 1.0))
+  {
+    return uv;
+  }
   return uv + Bubble(uv, nullptr) * this->Psi(uv, nullptr);
 }
 

@@ -187,4 +187,7 @@ TEST(DetailResampling, LatticesOfDifferentShapesAreAnError)
   const auto& d = scene.Detail;
   EXPECT_THROW(ResampleDetail(scene.Lattice, scene.Lattice.Refined(), d.UV, d.Detail, {}, {}), std::exception);
   EXPECT_THROW(ResampleDetail(scene.Lattice, scene.Lattice, d.UV, {}, {}, {}), std::exception);
+  Points2 uv = d.UV;
+  uv[7] = Vector2(std::nan(""), 0.5);
+  EXPECT_THROW(ResampleDetail(scene.Lattice, Magnified(scene.Lattice), uv, d.Detail, {}, {}), std::exception);
 }

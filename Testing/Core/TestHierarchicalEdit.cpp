@@ -93,3 +93,8 @@ TEST(HierarchicalEdit, ACoarseHandleDragsTheSurfaceUnderItExactly)
   EXPECT_THROW(MoveCoarseHandle(plane, 5, 0, 0, Vector3::Zero()), std::exception);
   EXPECT_THROW(CoarseHandlePosition(plane, 1, 99, 0), std::exception);
 }
+
+TEST(HierarchicalEdit, AnEmptyLatticeHasNoLevels)
+{
+  EXPECT_EQ(MaximumCoarsening(BSplineLattice()), 0);
+}

@@ -256,6 +256,13 @@ void EditorTest::EditsAScanThroughItsWidgets()
   auto back = pointdetail::io::ReadPointSet(saved.toStdString(), error);
   QVERIFY2(back, error.c_str());
   QVERIFY(LargestDifference(PointsOf(back), PointsOf(window.Document().EditedModel())) < 1e-12 * diagonal);
+
+  // a new patch (the radius changed) is cut from the edited model: the edits stay
+  radius->selectAll();
+  QTest::keyClicks(radius, QString::number(0.3));
+  QTest::keyClick(radius, Qt::Key_Return);
+  QVERIFY(window.Document().HasPatch() && !window.Document().HasBaseSurface());
+  QVERIFY(LargestDifference(PointsOf(back), PointsOf(window.Document().EditedModel())) < 1e-12 * diagonal);
 }
 
 void EditorTest::BadFilesGiveAMessage()
