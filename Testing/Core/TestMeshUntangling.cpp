@@ -1,0 +1,78 @@
+#include "FoldOverCount.h"
+#include "MeshUntangling.h"
+
+#include <gtest/gtest.h>
+
+using namespace pointdetail;
+
+namespace
+{
+// a regular n x n grid over the unit square, its cells split into two triangles each
+struct GridMesh
+{
+  Points3 Points;
+  Points2 UV;
+  std::vector<std::array<Index, 3>> Triangles;
+  std::vector<char> Border;
+};
+
+GridMesh MakeGridMesh(int n)
+{
+  GridMesh mesh;
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double u = double(i) / (n - 1), v = double(j) / (n - 1);
+      mesh.Points.emplace_back(u, v, 0.1 * u * v);
+      mesh.UV.emplace_back(u, v);
+      mesh.Border.push_back(i == 0 || j == 0 || i == n - 1 || j == n - 1);
+    }
+  }
+  for (int j = 0; j + 1 < n; ++j)
+  {
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      const Index a = i + j * n, b = a + 1, c = a + n, d = c + 1;
+      mesh.Triangles.push_back({ a, b, d });
+      mesh.Triangles.push_back({ a, d, c });
+    }
+  }
+  return mesh;
+}
+} // namespace
+
+TEST(MeshUntangling, FoldedFacesAreUnfoldedAndTheBorderStays)
+{
+  GridMesh mesh = MakeGridMesh(12);
+  // two interior vertices pushed across their neighbours: several faces fold
+  mesh.UV[5 + 5 * 12] += Vector2(0.2, 0.13);
+  mesh.UV[7 + 3 * 12] -= Vector2(0.15, 0.0);
+  ASSERT_GT(CountUVOrientationFlips(mesh.UV, mesh.Triangles).Flipped, 0);
+  const Points2 before = mesh.UV;
+  const UntanglingReport report = UntangleOverMesh(mesh.UV, mesh.Points, mesh.Triangles, mesh.Border);
+  EXPECT_GT(report.Before, 0);
+  EXPECT_EQ(report.After, 0);
+  EXPECT_EQ(CountUVOrientationFlips(mesh.UV, mesh.Triangles).Flipped, 0);
+  for (std::size_t v = 0; v < mesh.UV.size(); ++v)
+  {
+    if (mesh.Border[v])
+    {
+      ASSERT_EQ(mesh.UV[v], before[v]);
+    }
+  }
+  // far from the folds (beyond two rings) nothing moved
+  EXPECT_EQ(mesh.UV[10 + 10 * 12], before[10 + 10 * 12]);
+}
+
+TEST(MeshUntangling, AnUnfoldedMeshIsLeftAlone)
+{
+  GridMesh mesh = MakeGridMesh(8);
+  const Points2 before = mesh.UV;
+  const UntanglingReport report = UntangleOverMesh(mesh.UV, mesh.Points, mesh.Triangles, mesh.Border);
+  EXPECT_EQ(report.Before, 0);
+  EXPECT_EQ(report.Passes, 0);
+  EXPECT_EQ(mesh.UV, before);
+  mesh.Triangles.push_back({ 0, 1, 999 });
+  EXPECT_THROW(UntangleOverMesh(mesh.UV, mesh.Points, mesh.Triangles, mesh.Border), std::exception);
+}
