@@ -166,6 +166,34 @@ bool GoesRound(const Neighbourhood& hood, const std::vector<LocalIndex>& group)
   }
   return widest < 0.5 * M_PI;
 }
+// whether no patch point lies near the middle of the ring (a hole), rather than interior points
+// of a sparse, stretched sampling that only look like an edge from where they are
+bool EmptyInside(const Neighbourhood& hood, const std::vector<char>& inPatch, const std::vector<LocalIndex>& group)
+{
+  Vector3 centre = Vector3::Zero();
+  for (LocalIndex v : group)
+  {
+    centre += hood.Points[static_cast<std::size_t>(v)];
+  }
+  centre /= static_cast<double>(group.size());
+  double radius = 0.0;
+  for (LocalIndex v : group)
+  {
+    radius += (hood.Points[static_cast<std::size_t>(v)] - centre).norm();
+  }
+  radius /= static_cast<double>(group.size());
+  std::vector<KdTree3::Neighbor> found;
+  hood.Tree.Radius(centre, 0.5 * radius, found);
+  for (const auto& f : found)
+  {
+    const auto i = static_cast<std::size_t>(f.Index);
+    if (i < inPatch.size() && inPatch[i])
+    {
+      return false;
+    }
+  }
+  return true;
+}
 } // namespace
 
 void CheckNoInteriorBoundary(const Neighbourhood& hood, const Graph& graph, const std::vector<char>& inPatch,
@@ -220,7 +248,7 @@ void CheckNoInteriorBoundary(const Neighbourhood& hood, const Graph& graph, cons
         }
       }
     }
-    if (group.size() >= ringSize && GoesRound(hood, group))
+    if (group.size() >= ringSize && GoesRound(hood, group) && EmptyInside(hood, inPatch, group))
     {
       throw Error("the patch is not disk-like: it has a hole (" + std::to_string(group.size()) +
         " points on an edge of the surface inside it, away from its boundary): choose a patch around "

@@ -35,8 +35,9 @@ void CheckBoundaryStaysOnSurface(const Neighbourhood& hood, const std::vector<Lo
 
 /// Rejects a patch with a hole: rim points (on an edge of the sampled surface) that gather, away
 /// from the boundary loop, into a ring of their own (going round their centre, no gap wider than
-/// a right angle), an interior boundary the parameterization onto a rectangle cannot take. Rim
-/// points that do not go round anything (sampling noise, a sparse stretch) pass.
+/// a right angle, and no patch point in its middle), an interior boundary the parameterization
+/// onto a rectangle cannot take. Rim points that do not go round an empty middle (sampling
+/// noise, a sparse stretched sampling) pass.
 void CheckNoInteriorBoundary(const Neighbourhood& hood, const Graph& graph, const std::vector<char>& inPatch,
   const std::vector<char>& isRim, const std::vector<LocalIndex>& loop);
 
