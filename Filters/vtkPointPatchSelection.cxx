@@ -70,19 +70,43 @@ int vtkPointPatchSelection::RequestData(
   }
 
   pointdetail::PatchSelection patch;
-  try
+  std::string firstFailure;
+  for (int attempt = 0;; ++attempt)
   {
-    patch =
-      pointdetail::SelectGeodesicPatch(points, normals, options, MakeProgress(this, 0.0, 0.9));
+    try
+    {
+      patch = pointdetail::SelectGeodesicPatch(points, normals, options, MakeProgress(this, 0.0, 0.9));
+      break;
+    }
+    catch (const pointdetail::Cancelled&)
+    {
+      return 0;
+    }
+    catch (const pointdetail::RimNotClosed& e)
+    {
+      // a sparse or stretched sampling: a wider neighbourhood may see the rim close
+      if (firstFailure.empty())
+      {
+        firstFailure = e.what();
+      }
+      const int wider = std::min(100, options.NumberOfNeighbors * 8 / 5);
+      if (!this->WidenNeighborhood || attempt == 2 || wider == options.NumberOfNeighbors)
+      {
+        vtkErrorMacro(<< firstFailure);
+        return 0;
+      }
+      options.NumberOfNeighbors = wider;
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< e.what());
+      return 0;
+    }
   }
-  catch (const pointdetail::Cancelled&)
+  if (options.NumberOfNeighbors != this->NumberOfNeighbors)
   {
-    return 0;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    vtkWarningMacro(<< "with " << this->NumberOfNeighbors << " neighbours " << firstFailure << "; with "
+                    << options.NumberOfNeighbors << " the patch is disk-like");
   }
 
   ExtractPoints(input, patch.PatchIds, output);
@@ -122,6 +146,10 @@ int vtkPointPatchSelection::RequestData(
   seed->SetName("SeedId");
   seed->InsertNextValue(static_cast<vtkIdType>(patch.SeedId));
   output->GetFieldData()->AddArray(seed);
+  vtkNew<vtkIntArray> neighbours;
+  neighbours->SetName("NumberOfNeighborsUsed");
+  neighbours->InsertNextValue(options.NumberOfNeighbors);
+  output->GetFieldData()->AddArray(neighbours);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -133,6 +161,7 @@ void vtkPointPatchSelection::PrintSelf(ostream& os, vtkIndent indent)
      << this->SeedPoint[2] << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
+  os << indent << "WidenNeighborhood: " << this->WidenNeighborhood << "\n";
   os << indent
      << "SelectionArrayName: " << (this->SelectionArrayName ? this->SelectionArrayName : "(none)")
      << "\n";

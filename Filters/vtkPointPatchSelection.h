@@ -81,6 +81,18 @@ public:
 
   ///@{
   /**
+   * When the rim does not close round the patch as the neighbour graph sees it (a sparse or
+   * stretched sampling), try again with up to two wider neighbourhoods (1.6 times as many
+   * neighbours each), with a warning naming the number that worked; field data
+   * `NumberOfNeighborsUsed`. Default on.
+   */
+  vtkSetMacro(WidenNeighborhood, bool);
+  vtkGetMacro(WidenNeighborhood, bool);
+  vtkBooleanMacro(WidenNeighborhood, bool);
+  ///@}
+
+  ///@{
+  /**
    * Name of a point array marking the patch (non-zero in any component). When set and not
    * empty, the marked points are selected instead of a geodesic disk. Default none.
    */
@@ -98,6 +110,7 @@ protected:
   double SeedPoint[3] = { 0.0, 0.0, 0.0 };
   double Radius = 1.0;
   int NumberOfNeighbors = 10;
+  bool WidenNeighborhood = true;
   char* SelectionArrayName = nullptr;
 
 private:

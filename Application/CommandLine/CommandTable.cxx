@@ -39,6 +39,7 @@ const std::vector<Command>& AllCommands()
       "  --seed X,Y,Z            the nearest point is the seed\n"
       "  --radius R              geodesic radius\n"
       "  --neighbors K           k-nearest-neighbour graph (default 10)\n"
+      "  --no-widen              fail rather than try wider neighbourhoods when the rim does not close\n"
       "  --selection-array NAME  select the points marked in this array instead\n",
       RunSelect },
     { "parameterize", "meshless parameterization of a patch onto a rectangle (UV)",

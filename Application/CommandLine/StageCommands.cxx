@@ -53,11 +53,12 @@ void SetBeltRegions(const CommandLineArguments& args, Filter* filter)
 int RunSelect(const Arguments& arguments)
 {
   const CommandLineArguments args(arguments,
-    { "input", "output", "seed", "radius", "neighbors", "selection-array" }, { "quiet" });
+    { "input", "output", "seed", "radius", "neighbors", "selection-array" }, { "quiet", "no-widen" });
   const auto input = ReadInput(args.Required("input"));
   const std::string output = args.Required("output");
   vtkNew<vtkPointPatchSelection> selection;
   selection->SetInputData(input);
+  selection->SetWidenNeighborhood(!args.Has("no-widen"));
   if (args.Has("selection-array"))
   {
     selection->SetSelectionArrayName(args.String("selection-array").c_str());

@@ -222,6 +222,7 @@ LoopResult BuildBoundaryLoop(const LoopInput& in)
 {
   LoopResult boundary;
   std::string firstFailure;
+  bool rimNotClosed = false;
   for (const PolarMap map : MapsByFit(in.InPatch, in.Normals))
   {
     try
@@ -234,11 +235,16 @@ LoopResult BuildBoundaryLoop(const LoopInput& in)
       if (firstFailure.empty())
       {
         firstFailure = e.what();
+        rimNotClosed = dynamic_cast<const RimNotClosed*>(&e) != nullptr;
       }
     }
   }
   if (boundary.Loop.empty())
   {
+    if (rimNotClosed)
+    {
+      throw RimNotClosed(firstFailure);
+    }
     throw Error(firstFailure);
   }
   return boundary;

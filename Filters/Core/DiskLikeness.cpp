@@ -95,7 +95,7 @@ void CheckRimGoesAround(const std::vector<LocalIndex>& loop, const Points2& tang
   }
   if (loop.size() < 3 || widest > MaximumRimGap)
   {
-    throw Error(Message("the patch is not disk-like: its rim does not go all the way around the "
+    throw RimNotClosed(Message("the patch is not disk-like: its rim does not go all the way around the "
                         "seed (no rim point in a sector of ",
       std::lround(widest * 180.0 / Pi),
       " degrees); the selection may wrap around a thin part of the surface: reduce the radius or "
@@ -125,7 +125,7 @@ void CheckBoundaryStaysOnSurface(const Neighbourhood& hood, const std::vector<Lo
     }
     if (!nearSurface)
     {
-      throw Error(Message("the patch is not disk-like: its boundary jumps by ", step,
+      throw RimNotClosed(Message("the patch is not disk-like: its boundary jumps by ", step,
         " between the points ", hood.Ids[i], " and ", hood.Ids[j], " (", step / local,
         " times the local point spacing); the selection may reach around a thin part of the "
         "surface or across a gap: reduce the radius or move the seed"));

@@ -21,6 +21,14 @@ public:
 };
 
 /// Thrown through an algorithm when its progress callback asks it to stop.
+/// A patch that is not disk-like because its rim, as the neighbour graph sees it, does not close
+/// round it: a wider neighbourhood may see it close (a sparse or stretched sampling).
+class RimNotClosed : public Error
+{
+public:
+  using Error::Error;
+};
+
 class Cancelled : public std::runtime_error
 {
 public:

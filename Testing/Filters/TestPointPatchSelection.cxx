@@ -580,3 +580,25 @@ TEST(PointPatchSelection, BadInputFailsWithAClearError)
   EXPECT_TRUE(ok) << message;
   EXPECT_GT(select->GetOutput()->GetNumberOfPoints(), 10);
 }
+
+TEST(PointPatchSelection, AWiderNeighbourhoodClosesTheRimOfAStretchedSampling)
+{
+  // ogre.obj is meshed adaptively: around this seed its 10 nearest neighbours do not see the rim
+  // close; 16 do
+  auto ogre = ReadSharedModel("ogre.obj");
+  ASSERT_TRUE(ogre) << "missing " << SharedDataPath("ogre.obj");
+  const double diagonal = std::sqrt(ogre->GetLength2());
+  vtkNew<vtkPointPatchSelection> selection;
+  selection->SetInputData(ogre);
+  selection->SetSeedPoint(ogre->GetPoint(static_cast<vtkIdType>(0.15 * (ogre->GetNumberOfPoints() - 1))));
+  selection->SetRadius(0.12 * diagonal);
+  selection->WidenNeighborhoodOff();
+  auto [ok, message] = UpdateCapturingErrors(selection);
+  EXPECT_FALSE(ok);
+  EXPECT_NE(message.find("not disk-like"), std::string::npos) << message;
+  selection->WidenNeighborhoodOn();
+  std::tie(ok, message) = UpdateCapturingErrors(selection);
+  ASSERT_TRUE(ok) << message;
+  EXPECT_GT(selection->GetOutput()->GetNumberOfPoints(), 100);
+  EXPECT_GT(selection->GetOutput()->GetFieldData()->GetArray("NumberOfNeighborsUsed")->GetTuple1(0), 10);
+}

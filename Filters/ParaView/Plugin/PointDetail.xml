@@ -26,6 +26,10 @@
         <IntRangeDomain name="range" min="3" max="100"/>
         <Documentation>Nearest neighbours each point is connected to in the geodesic graph.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="WidenNeighborhood" command="SetWidenNeighborhood" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>When the rim does not close with NumberOfNeighbors (a sparse or stretched sampling), try up to two wider neighbourhoods.</Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="SelectionArrayName" command="SetSelectionArrayName" number_of_elements="1" default_values="">
         <Documentation>A point array marking the patch (non-zero); empty for the geodesic disk.</Documentation>
       </StringVectorProperty>
