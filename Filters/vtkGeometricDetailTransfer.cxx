@@ -66,16 +66,6 @@ bool FeaturePoints(vtkPointSet* features, const char* which, const pointdetail::
   return true;
 }
 
-double DiagonalOf(const pointdetail::Points3& points)
-{
-  pointdetail::Vector3 low = pointdetail::Vector3::Constant(1e300), high = -low;
-  for (const auto& p : points)
-  {
-    low = low.cwiseMin(p);
-    high = high.cwiseMax(p);
-  }
-  return (high - low).norm();
-}
 } // namespace
 
 int vtkGeometricDetailTransfer::RequestData(
@@ -113,9 +103,9 @@ int vtkGeometricDetailTransfer::RequestData(
   // a source feature is the foot point of the nearest source point (where its detail lies), a
   // target feature the parameter of the nearest target point
   pointdetail::IndexList targetPoints;
-  if (!FeaturePoints(sourceFeatures, "source", source, this->FeatureTolerance * DiagonalOf(source),
+  if (!FeaturePoints(sourceFeatures, "source", source, this->FeatureTolerance * sourceInput->GetLength(),
         options.SourceFeaturePoints, error) ||
-    !FeaturePoints(targetFeatures, "target", target, this->FeatureTolerance * DiagonalOf(target), targetPoints, error))
+    !FeaturePoints(targetFeatures, "target", target, this->FeatureTolerance * targetInput->GetLength(), targetPoints, error))
   {
     vtkErrorMacro(<< error);
     return 0;
