@@ -154,6 +154,7 @@ bool EditorDocument::SelectPatch(const std::array<double, 3>& seed, double radiu
   this->Selection->SetSeedPoint(seed.data());
   this->Selection->SetRadius(radius);
   this->PatchReady = this->Run(this->Selection, "selecting the patch", error);
+  this->OrderRim();
   this->BaseReady = false;
   this->UpdateEditedModel();
   this->UndoStack.clear();
@@ -182,6 +183,7 @@ bool EditorDocument::SelectPainted(const std::vector<char>& painted, std::string
   this->Selection->SetInputData(marked);
   this->Selection->SetSelectionArrayName("Painted");
   this->PatchReady = this->Run(this->Selection, "selecting the painted patch", error);
+  this->OrderRim();
   this->BaseReady = false;
   this->UpdateEditedModel();
   this->UndoStack.clear();
@@ -244,21 +246,13 @@ vtkPolyData* EditorDocument::BaseSurface() const
   return this->BaseMapping->GetOutput();
 }
 
-vtkSmartPointer<vtkPolyData> EditorDocument::Boundary() const
+void EditorDocument::OrderRim()
 {
-  auto loop = vtkSmartPointer<vtkPolyData>::New();
-  if (!this->PatchReady)
-  {
-    return loop;
-  }
-  vtkPolyData* patch = this->BaseReady ? this->EditedPatch() : this->Patch();
-  vtkDataArray* order = patch->GetPointData()->GetArray("BoundaryIndex");
-  if (!order)
-  {
-    return loop;
-  }
+  // once per patch: the boundary is drawn at every step of a drag
+  this->RimOrder.clear();
+  vtkDataArray* order = this->PatchReady ? this->Patch()->GetPointData()->GetArray("BoundaryIndex") : nullptr;
   std::vector<std::pair<double, vtkIdType>> rim;
-  for (vtkIdType i = 0; i < patch->GetNumberOfPoints(); ++i)
+  for (vtkIdType i = 0; order && i < order->GetNumberOfTuples(); ++i)
   {
     if (order->GetTuple1(i) >= 0)
     {
@@ -266,16 +260,26 @@ vtkSmartPointer<vtkPolyData> EditorDocument::Boundary() const
     }
   }
   std::sort(rim.begin(), rim.end());
-  if (rim.empty())
+  for (const auto& r : rim)
+  {
+    this->RimOrder.push_back(r.second);
+  }
+}
+
+vtkSmartPointer<vtkPolyData> EditorDocument::Boundary() const
+{
+  auto loop = vtkSmartPointer<vtkPolyData>::New();
+  if (!this->PatchReady || this->RimOrder.empty())
   {
     return loop;
   }
+  vtkPolyData* patch = this->BaseReady ? this->EditedPatch() : this->Patch();
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> line;
-  line->InsertNextCell(static_cast<vtkIdType>(rim.size() + 1));
-  for (const auto& r : rim)
+  line->InsertNextCell(static_cast<vtkIdType>(this->RimOrder.size() + 1));
+  for (vtkIdType i : this->RimOrder)
   {
-    line->InsertCellPoint(points->InsertNextPoint(patch->GetPoint(r.second)));
+    line->InsertCellPoint(points->InsertNextPoint(patch->GetPoint(i)));
   }
   line->InsertCellPoint(0);
   loop->SetPoints(points);

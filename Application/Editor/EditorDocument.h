@@ -109,6 +109,7 @@ private:
   void SetLattice(const BSplineLattice& lattice);
   void Record(const BSplineLattice& before);
   void KeepEdits();
+  void OrderRim();
   bool Run(vtkAlgorithm* algorithm, const std::string& stage, std::string& error) const;
 
   vtkSmartPointer<vtkPolyData> Loaded;
@@ -125,6 +126,7 @@ private:
   BSplineLattice Current;
   BSplineLattice DragStart;
   std::vector<Vector2> SurfaceHandles; // their parameters
+  std::vector<vtkIdType> RimOrder;     // the patch points of the boundary loop, in its order
   std::vector<BSplineLattice> UndoStack;
   std::vector<BSplineLattice> RedoStack;
   bool PatchReady = false;

@@ -30,6 +30,7 @@
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkHandleWidget.h>
+#include <vtkIdList.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPointHandleRepresentation3D.h>
@@ -43,7 +44,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace pointdetail::editor
 {
@@ -419,31 +419,44 @@ std::vector<QPoint> EditorWindow::HandleScreenPositions() const
   return screen;
 }
 
+vtkStaticPointLocator* EditorWindow::DrawnLocator() const
+{
+  auto* drawn = vtkPolyData::SafeDownCast(this->ModelMapper->GetInput());
+  if (drawn && (drawn != this->Located || drawn->GetPoints()->GetMTime() > this->LocatedTime))
+  {
+    this->Locator->SetDataSet(drawn);
+    this->Locator->BuildLocator();
+    this->Located = drawn;
+    this->LocatedTime = drawn->GetPoints()->GetMTime();
+  }
+  return drawn ? this->Locator.GetPointer() : nullptr;
+}
+
 void EditorWindow::PaintAt(const std::array<double, 3>& centre)
 {
-  vtkPolyData* model = this->Doc.Model();
-  const double radius = this->Brush->value() * std::sqrt(model->GetLength2());
-  vtkNew<vtkPoints> shown;
-  for (vtkIdType i = 0; i < model->GetNumberOfPoints(); ++i)
+  vtkStaticPointLocator* locator = this->DrawnLocator();
+  vtkPolyData* drawn = vtkPolyData::SafeDownCast(this->ModelMapper->GetInput());
+  const double radius = this->Brush->value() * drawn->GetLength();
+  vtkNew<vtkIdList> brushed;
+  locator->FindPointsWithinRadius(radius, centre.data(), brushed);
+  for (vtkIdType k = 0; k < brushed->GetNumberOfIds(); ++k)
   {
-    double p[3];
-    model->GetPoint(i, p);
-    if (std::hypot(p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]) <= radius)
+    const vtkIdType i = brushed->GetId(k);
+    if (!this->Painted[static_cast<std::size_t>(i)])
     {
       this->Painted[static_cast<std::size_t>(i)] = 1;
+      this->PaintedIds.push_back(i);
     }
-    if (this->Painted[static_cast<std::size_t>(i)])
-    {
-      shown->InsertNextPoint(p);
-    }
+  }
+  vtkNew<vtkPoints> shown;
+  vtkNew<vtkCellArray> verts;
+  for (vtkIdType i : this->PaintedIds)
+  {
+    const vtkIdType id = shown->InsertNextPoint(drawn->GetPoint(i));
+    verts->InsertNextCell(1, &id);
   }
   vtkNew<vtkPolyData> paint;
   paint->SetPoints(shown);
-  vtkNew<vtkCellArray> verts;
-  for (vtkIdType i = 0; i < shown->GetNumberOfPoints(); ++i)
-  {
-    verts->InsertNextCell(1, &i);
-  }
   paint->SetVerts(verts);
   this->PaintMapper->SetInputData(paint);
   this->PaintActor->VisibilityOn();
@@ -465,21 +478,11 @@ bool EditorWindow::PickOnModel(std::array<double, 3>& point) const
   {
     return false;
   }
-  vtkIdType best = -1;
-  double nearest = std::numeric_limits<double>::infinity();
-  for (vtkIdType i = 0; i < drawn->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    drawn->GetPoint(i, p);
-    const double d = std::hypot(p[0] - hit[0], p[1] - hit[1], p[2] - hit[2]);
-    if (d < nearest)
-    {
-      nearest = d;
-      best = i;
-    }
-  }
+  const vtkIdType best = this->DrawnLocator()->FindClosestPoint(hit);
+  double p[3];
+  drawn->GetPoint(best, p);
   // on the background the depth is the far plane's: nothing there
-  if (best < 0 || nearest > 0.02 * std::sqrt(drawn->GetLength2()))
+  if (best < 0 || std::hypot(p[0] - hit[0], p[1] - hit[1], p[2] - hit[2]) > 0.02 * drawn->GetLength())
   {
     return false;
   }
@@ -508,6 +511,7 @@ void EditorWindow::OnLeftButton()
   if (this->PaintTool->isChecked() && this->Doc.Model())
   {
     this->Painted.assign(static_cast<std::size_t>(this->Doc.Model()->GetNumberOfPoints()), 0);
+    this->PaintedIds.clear();
     this->Painting = true;
     std::array<double, 3> p;
     if (this->PickOnModel(p))

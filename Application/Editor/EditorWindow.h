@@ -11,6 +11,7 @@
 
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
+#include <vtkStaticPointLocator.h>
 
 #include <array>
 #include <vector>
@@ -73,6 +74,8 @@ private:
   void OnMouseMove();
   void OnLeftButtonUp();
   bool PickOnModel(std::array<double, 3>& point) const;
+  /// A point locator over the model as drawn, built again only when its points change.
+  vtkStaticPointLocator* DrawnLocator() const;
   void Reselect();
   void BuildBaseSurface();
   void ShowHandles();
@@ -94,12 +97,16 @@ private:
   vtkNew<vtkPolyDataMapper> PatchMapper;
   vtkNew<vtkActor> BoundaryActor;
   vtkNew<vtkPolyDataMapper> BoundaryMapper;
+  mutable vtkNew<vtkStaticPointLocator> Locator;
+  mutable vtkPolyData* Located = nullptr;
+  mutable vtkMTimeType LocatedTime = 0;
   vtkNew<vtkCallbackCommand> ClickCallback;
   vtkNew<vtkCallbackCommand> MoveCallback;
   vtkNew<vtkCallbackCommand> ReleaseCallback;
   std::vector<std::array<double, 3>> Stroke; // being drawn
   bool Stroking = false;
   std::vector<char> Painted; // per model point, while painting
+  std::vector<vtkIdType> PaintedIds;
   bool Painting = false;
   vtkNew<vtkActor> PaintActor;
   vtkNew<vtkPolyDataMapper> PaintMapper;
