@@ -187,6 +187,11 @@ TEST(ParameterWarp, PairsCoincideAndTheWarpIsOneToOne)
   // the border stays, and a fine grid's triangles keep their orientation
   EXPECT_LT((warp(Vector2(0.0, 0.37)) - Vector2(0.0, 0.37)).norm(), 1e-15);
   EXPECT_LT((warp(Vector2(0.81, 1.0)) - Vector2(0.81, 1.0)).norm(), 1e-15);
+  // and so is what lies outside (foot points may leave the square by a little)
+  for (const Vector2 outside : { Vector2(1.03, 0.5), Vector2(0.4, -0.02), Vector2(-0.1, 1.1) })
+  {
+    EXPECT_EQ(warp(outside), outside);
+  }
   const int n = 120;
   auto cross = [](const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); };
   for (int j = 0; j < n; ++j)

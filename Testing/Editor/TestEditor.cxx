@@ -11,6 +11,8 @@
 #include <QApplication>
 #include <QDoubleSpinBox>
 #include <QImage>
+#include <QMimeData>
+#include <QUrl>
 #include <QPushButton>
 #include <QStatusBar>
 #include <QSurfaceFormat>
@@ -268,8 +270,19 @@ void EditorTest::EditsAScanThroughItsWidgets()
 void EditorTest::BadFilesGiveAMessage()
 {
   EditorWindow window;
+  // a file dropped on the window opens
+  const QString model = QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/spot.obj";
+  QMimeData data;
+  data.setUrls({ QUrl::fromLocalFile(model) });
+  QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&window, &enter);
+  QVERIFY(enter.isAccepted());
+  QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&window, &drop);
+  QVERIFY(window.Document().Model() && window.Document().Model()->GetNumberOfPoints() > 0);
+  QCOMPARE(QString::fromStdString(window.Document().Path()), model);
   QVERIFY(!window.OpenFile("/nonexistent/model.ply", true));
-  QVERIFY(!window.Document().Model());
+  QCOMPARE(QString::fromStdString(window.Document().Path()), model); // the model stays
   QVERIFY(!window.SaveTo("/nonexistent/folder/out.ply", true));
 }
 

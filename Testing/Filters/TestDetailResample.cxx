@@ -14,6 +14,7 @@
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 
@@ -68,6 +69,16 @@ TEST(DetailResample, AStretchIsResampledAndUndoneExactly)
     ids->InsertNextValue(1000 + i);
   }
   input->GetPointData()->AddArray(ids);
+  // loop positions along the grid's middle row, through the stretched region (the array as a
+  // selection writes it): samples inserted beside them must not take interpolated positions
+  vtkNew<vtkIntArray> boundaryIndex;
+  boundaryIndex->SetName("BoundaryIndex");
+  auto onRow = [](vtkIdType i) { return i >= 30 * 60 && i < 31 * 60; };
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    boundaryIndex->InsertNextValue(onRow(i) ? static_cast<int>(i - 30 * 60) : -1);
+  }
+  input->GetPointData()->AddArray(boundaryIndex);
   FittedDetail detail(input);
   auto& fit = detail.Fit;
   auto& extraction = detail.Extraction;
@@ -118,6 +129,8 @@ TEST(DetailResample, AStretchIsResampledAndUndoneExactly)
     const auto id = static_cast<vtkIdType>(inputIds->GetTuple1(k));
     ASSERT_EQ(insertedMask->GetTuple1(k), id < 0 ? 1 : 0);
     ASSERT_EQ(originalIds->GetTuple1(k), id < 0 ? -1 : 1000 + id);
+    // a new sample is never on the loop: no interpolated, duplicated loop positions
+    ASSERT_EQ(out->GetPointData()->GetArray("BoundaryIndex")->GetTuple1(k), id < 0 ? -1 : (onRow(id) ? id - 30 * 60 : -1));
     if (id >= 0)
     {
       ASSERT_LT((back[static_cast<std::size_t>(k)] - patch.Points[static_cast<std::size_t>(id)]).norm(), 1e-12);

@@ -12,6 +12,7 @@
 #include "vtkPointPatchSelection.h"
 
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -163,8 +164,16 @@ TEST(GeometricDetailMix, TwoDetailsShareOneTarget)
 {
   const auto first = synthetic::MakeBumpyGrid(80, { { 0.3, 0.3, 0.08, 0.01 } }, 0.3, 1);
   const auto second = synthetic::MakeBumpyGrid(60, { { 0.7, 0.65, 0.08, 0.01 } }, 0.3, 2);
+  // the target carries a DetailNormal of its own detail, which the mix replaces
+  auto target = Cap();
+  vtkNew<vtkDoubleArray> stale;
+  stale->SetName("DetailNormal");
+  stale->SetNumberOfComponents(3);
+  stale->SetNumberOfTuples(target->GetNumberOfPoints());
+  stale->Fill(1.0);
+  target->GetPointData()->AddArray(stale);
   vtkNew<vtkGeometricDetailMix> mix;
-  mix->SetInputData(Cap());
+  mix->SetInputData(target);
   mix->SetFirstSourceData(MakePolyData(first.Points, &first.UV));
   mix->SetSecondSourceData(MakePolyData(second.Points, &second.UV));
   mix->SetNumberOfLevels(1);
@@ -193,4 +202,5 @@ TEST(GeometricDetailMix, TwoDetailsShareOneTarget)
   // both bumps, at 3/4 and 1/4 of their (doubled) heights
   EXPECT_NEAR(peakA / peakB, 3.0, 0.6);
   EXPECT_EQ(out->GetNumberOfPoints(), Cap()->GetNumberOfPoints());
+  EXPECT_EQ(out->GetPointData()->GetArray("DetailNormal"), nullptr) << "a stale DetailNormal came through";
 }

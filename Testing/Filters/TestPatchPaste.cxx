@@ -10,6 +10,7 @@
 #include "vtkPatchPaste.h"
 
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -46,7 +47,15 @@ TEST(PatchPaste, ThePastedPatchRidesOnAStretchOfTheHost)
   const synthetic::Bump bump{ 0.5, 0.5, 0.06, 0.02 };
   const Points3 disk = BumpyDisk(bump);
   vtkNew<vtkPatchPaste> paste;
-  paste->SetInputData(MakePolyData(disk));
+  // the piece comes with a DetailNormal over its own old base (it has no normals now): not passed on
+  auto piece = MakePolyData(disk);
+  vtkNew<vtkDoubleArray> stale;
+  stale->SetName("DetailNormal");
+  stale->SetNumberOfComponents(3);
+  stale->SetNumberOfTuples(piece->GetNumberOfPoints());
+  stale->Fill(1.0);
+  piece->GetPointData()->AddArray(stale);
+  paste->SetInputData(piece);
   paste->SetHostConnection(hostDetail->GetOutputPort());
   paste->SetLatticeConnection(fit->GetOutputPort(0));
   vtkNew<vtkBaseSurfaceStretch> stretch;
@@ -69,6 +78,7 @@ TEST(PatchPaste, ThePastedPatchRidesOnAStretchOfTheHost)
   EXPECT_NEAR(static_cast<double>(covered), M_PI * 0.15 * 0.15 * 79 * 79, 2 * M_PI * 0.15 * 79);
   EXPECT_EQ(paste->GetOutput(1)->GetNumberOfPoints(), static_cast<vtkIdType>(host.Points.size()) - covered);
   ASSERT_NE(pasted->GetPointData()->GetArray("Detail"), nullptr);
+  EXPECT_EQ(pasted->GetPointData()->GetArray("DetailNormal"), nullptr);
 
   // the bump's top went up with the handle, its height kept (the normal there stays z)
   const Points3 after = GetPoints(patchMapping->GetOutput());
