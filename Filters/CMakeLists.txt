@@ -5,6 +5,7 @@ set(classes
   vtkBaseSurfaceSculpt
   vtkBaseSurfaceStretch
   vtkBaseSurfaceTwist
+  vtkDetailBeltAlgorithm
   vtkDetailResample
   vtkGeometricDetailBlend
   vtkGeometricDetailExtraction

@@ -87,8 +87,7 @@ int vtkGeometricDetailBlend::RequestData(
   pointdetail::Points3 points, normals;
   try
   {
-    const pointdetail::BlendingFunction blend = MakeBlendingFunction(this->RegionShape == Disk, this->EffectiveRegion,
-      this->FilterRegion, this->Center, this->EffectiveRadius, this->FilterRadius);
+    const pointdetail::BlendingFunction blend = MakeBelt(this);
     const pointdetail::ParameterDomainInterpolator interpolator(sourceUV);
     this->UpdateProgress(0.3);
     pointdetail::ParallelFor(0, static_cast<std::size_t>(n), [&](std::size_t begin, std::size_t end) {
@@ -163,13 +162,5 @@ int vtkGeometricDetailBlend::RequestData(
 void vtkGeometricDetailBlend::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "RegionShape: " << (this->RegionShape == Disk ? "Disk" : "Rectangle") << "\n";
-  os << indent << "EffectiveRegion: " << this->EffectiveRegion[0] << " " << this->EffectiveRegion[1]
-     << " " << this->EffectiveRegion[2] << " " << this->EffectiveRegion[3] << "\n";
-  os << indent << "FilterRegion: " << this->FilterRegion[0] << " " << this->FilterRegion[1] << " "
-     << this->FilterRegion[2] << " " << this->FilterRegion[3] << "\n";
-  os << indent << "Center: " << this->Center[0] << " " << this->Center[1] << "\n";
-  os << indent << "EffectiveRadius: " << this->EffectiveRadius << "\n";
-  os << indent << "FilterRadius: " << this->FilterRadius << "\n";
   os << indent << "SourceDetailScale: " << this->SourceDetailScale << "\n";
 }

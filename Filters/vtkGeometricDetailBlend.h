@@ -15,9 +15,7 @@
  * effective region the result carries D_M, outside the filter region it is the target
  * unchanged, and the belt joins them without a seam.
  *
- * Regions: with RegionShape Rectangle, EffectiveRegion and FilterRegion are (umin, umax, vmin,
- * vmax) rectangles, F = F(u) F(v); with Disk, disks of EffectiveRadius and FilterRadius around
- * Center.
+ * Regions: see vtkDetailBeltAlgorithm (rectangles or disks).
  *
  * Input port 0: the target points with `UV` and `Detail` (and `DetailNormal` to carry normals).
  * Input port 1: the detail to blend in, points with `UV` and `Detail` over the same domain.
@@ -32,20 +30,15 @@
 
 #include "PointDetailFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkDetailBeltAlgorithm.h"
 
-class POINTDETAILFILTERS_EXPORT vtkGeometricDetailBlend : public vtkPolyDataAlgorithm
+class POINTDETAILFILTERS_EXPORT vtkGeometricDetailBlend : public vtkDetailBeltAlgorithm
 {
 public:
   static vtkGeometricDetailBlend* New();
-  vtkTypeMacro(vtkGeometricDetailBlend, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkGeometricDetailBlend, vtkDetailBeltAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum RegionShapes
-  {
-    Rectangle = 0,
-    Disk = 1
-  };
 
   /**
    * The detail to blend in (input port 1) and the target's lattice (input port 2).
@@ -54,39 +47,6 @@ public:
   void SetSourceDetailData(vtkDataObject* data) { this->SetInputData(1, data); }
   void SetLatticeConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
   void SetLatticeData(vtkDataObject* lattice) { this->SetInputData(2, lattice); }
-
-  ///@{
-  /**
-   * Shape of the regions: Rectangle (default) or Disk.
-   */
-  vtkSetClampMacro(RegionShape, int, Rectangle, Disk);
-  vtkGetMacro(RegionShape, int);
-  void SetRegionShapeToRectangle() { this->SetRegionShape(Rectangle); }
-  void SetRegionShapeToDisk() { this->SetRegionShape(Disk); }
-  ///@}
-
-  ///@{
-  /**
-   * Rectangles (umin, umax, vmin, vmax): F = 1 inside EffectiveRegion, 0 outside FilterRegion.
-   * Defaults (0.3, 0.7, 0.3, 0.7) and (0.1, 0.9, 0.1, 0.9).
-   */
-  vtkSetVector4Macro(EffectiveRegion, double);
-  vtkGetVector4Macro(EffectiveRegion, double);
-  vtkSetVector4Macro(FilterRegion, double);
-  vtkGetVector4Macro(FilterRegion, double);
-  ///@}
-
-  ///@{
-  /**
-   * Disks: centre (default (0.5, 0.5)) and radii (defaults 0.2 and 0.4).
-   */
-  vtkSetVector2Macro(Center, double);
-  vtkGetVector2Macro(Center, double);
-  vtkSetMacro(EffectiveRadius, double);
-  vtkGetMacro(EffectiveRadius, double);
-  vtkSetMacro(FilterRadius, double);
-  vtkGetMacro(FilterRadius, double);
-  ///@}
 
   ///@{
   /**
@@ -104,12 +64,6 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int RegionShape = Rectangle;
-  double EffectiveRegion[4] = { 0.3, 0.7, 0.3, 0.7 };
-  double FilterRegion[4] = { 0.1, 0.9, 0.1, 0.9 };
-  double Center[2] = { 0.5, 0.5 };
-  double EffectiveRadius = 0.2;
-  double FilterRadius = 0.4;
   double SourceDetailScale = 1.0;
 
 private:

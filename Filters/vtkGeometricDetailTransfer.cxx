@@ -123,8 +123,7 @@ int vtkGeometricDetailTransfer::RequestData(
   {
     if (this->UseBelt)
     {
-      options.Belt = MakeBlendingFunction(this->RegionShape == Disk, this->EffectiveRegion, this->FilterRegion,
-        this->Center, this->EffectiveRadius, this->FilterRadius);
+      options.Belt = MakeBelt(this);
     }
     result = pointdetail::TransferDetail(source, sourceUV, sourceNormals, target, targetUV, options, MakeProgress(this));
   }
@@ -176,5 +175,4 @@ void vtkGeometricDetailTransfer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DetailScale: " << this->DetailScale << "\n";
   os << indent << "FeatureTolerance: " << this->FeatureTolerance << "\n";
   os << indent << "UseBelt: " << this->UseBelt << "\n";
-  os << indent << "RegionShape: " << this->RegionShape << "\n";
 }

@@ -23,7 +23,7 @@
  * (a fraction of the patch's diagonal) of the patch.
  *
  * With UseBelt, the detail placed is (1 - F) D_N + F w D_M, D_N the target's own detail and F
- * the C1 blending function of the regions (as vtkGeometricDetailBlend: rectangles or disks),
+ * the C1 blending function of the regions (vtkDetailBeltAlgorithm: rectangles or disks),
  * so that the transferred region meets the rest of the target without a seam.
  *
  * Input port 0: the source patch with `UV` (and normals, then carried). Input port 1: the
@@ -41,20 +41,15 @@
 
 #include "PointDetailFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkDetailBeltAlgorithm.h"
 
-class POINTDETAILFILTERS_EXPORT vtkGeometricDetailTransfer : public vtkPolyDataAlgorithm
+class POINTDETAILFILTERS_EXPORT vtkGeometricDetailTransfer : public vtkDetailBeltAlgorithm
 {
 public:
   static vtkGeometricDetailTransfer* New();
-  vtkTypeMacro(vtkGeometricDetailTransfer, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkGeometricDetailTransfer, vtkDetailBeltAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum RegionShapes
-  {
-    Rectangle = 0,
-    Disk = 1
-  };
 
   /**
    * The target patch (input port 1) and the optional feature points (ports 2 and 3).
@@ -103,28 +98,6 @@ public:
   vtkBooleanMacro(UseBelt, bool);
   ///@}
 
-  ///@{
-  /**
-   * The belt's regions, as in vtkGeometricDetailBlend: Rectangle (default) or Disk; rectangles
-   * (umin, umax, vmin, vmax), defaults (0.3, 0.7, 0.3, 0.7) and (0.1, 0.9, 0.1, 0.9); disks
-   * around Center (default (0.5, 0.5)) of EffectiveRadius (0.2) and FilterRadius (0.4).
-   */
-  vtkSetClampMacro(RegionShape, int, Rectangle, Disk);
-  vtkGetMacro(RegionShape, int);
-  void SetRegionShapeToRectangle() { this->SetRegionShape(Rectangle); }
-  void SetRegionShapeToDisk() { this->SetRegionShape(Disk); }
-  vtkSetVector4Macro(EffectiveRegion, double);
-  vtkGetVector4Macro(EffectiveRegion, double);
-  vtkSetVector4Macro(FilterRegion, double);
-  vtkGetVector4Macro(FilterRegion, double);
-  vtkSetVector2Macro(Center, double);
-  vtkGetVector2Macro(Center, double);
-  vtkSetMacro(EffectiveRadius, double);
-  vtkGetMacro(EffectiveRadius, double);
-  vtkSetMacro(FilterRadius, double);
-  vtkGetMacro(FilterRadius, double);
-  ///@}
-
 protected:
   vtkGeometricDetailTransfer();
   ~vtkGeometricDetailTransfer() override = default;
@@ -137,12 +110,6 @@ protected:
   double DetailScale = 0.0;
   double FeatureTolerance = 0.05;
   bool UseBelt = false;
-  int RegionShape = Rectangle;
-  double EffectiveRegion[4] = { 0.3, 0.7, 0.3, 0.7 };
-  double FilterRegion[4] = { 0.1, 0.9, 0.1, 0.9 };
-  double Center[2] = { 0.5, 0.5 };
-  double EffectiveRadius = 0.2;
-  double FilterRadius = 0.4;
 
 private:
   vtkGeometricDetailTransfer(const vtkGeometricDetailTransfer&) = delete;

@@ -3,6 +3,7 @@
 #include "DetailExtraction.h"
 #include "Error.h"
 #include "HierarchicalEdit.h"
+#include "vtkDetailBeltAlgorithm.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
@@ -457,15 +458,17 @@ void WriteEditedLattice(vtkPolyData* input, const pointdetail::BSplineLattice& e
   output->GetFieldData()->AddArray(used);
 }
 
-pointdetail::BlendingFunction MakeBlendingFunction(bool disk, const double effective[4], const double filter[4],
-  const double center[2], double effectiveRadius, double filterRadius)
+pointdetail::BlendingFunction MakeBelt(vtkDetailBeltAlgorithm* filter)
 {
-  if (disk)
+  if (filter->GetRegionShape() == vtkDetailBeltAlgorithm::Disk)
   {
-    return pointdetail::BlendingFunction::Disk(pointdetail::Vector2(center[0], center[1]), effectiveRadius, filterRadius);
+    const double* c = filter->GetCenter();
+    return pointdetail::BlendingFunction::Disk(
+      pointdetail::Vector2(c[0], c[1]), filter->GetEffectiveRadius(), filter->GetFilterRadius());
   }
-  return pointdetail::BlendingFunction::Rectangle(
-    { effective[0], effective[1], effective[2], effective[3] }, { filter[0], filter[1], filter[2], filter[3] });
+  const double* e = filter->GetEffectiveRegion();
+  const double* f = filter->GetFilterRegion();
+  return pointdetail::BlendingFunction::Rectangle({ e[0], e[1], e[2], e[3] }, { f[0], f[1], f[2], f[3] });
 }
 
 pointdetail::ProgressFunction MakeProgress(vtkAlgorithm* algorithm, double begin, double end)

@@ -17,6 +17,7 @@
 #include <vector>
 
 class vtkAlgorithm;
+class vtkDetailBeltAlgorithm;
 class vtkDataArray;
 class vtkDataSetAttributes;
 class vtkPointSet;
@@ -104,11 +105,9 @@ int EditLevel(const pointdetail::BSplineLattice& lattice, int level, double band
 void WriteEditedLattice(vtkPolyData* input, const pointdetail::BSplineLattice& edited,
   const pointdetail::Vector2& handle, int level, vtkPolyData* output);
 
-/// The blending function of a transition belt from a filter's region parameters: disks
-/// (`disk` true) of the two radii around `center`, else the two rectangles. Throws Error on
-/// regions without a belt between them.
-pointdetail::BlendingFunction MakeBlendingFunction(bool disk, const double effective[4], const double filter[4],
-  const double center[2], double effectiveRadius, double filterRadius);
+/// The blending function of a filter's transition belt (its regions). Throws Error on regions
+/// without a belt between them.
+pointdetail::BlendingFunction MakeBelt(vtkDetailBeltAlgorithm* filter);
 
 /// A core progress function that forwards to the algorithm's progress events and stops the
 /// computation (by throwing pointdetail::Cancelled) when the algorithm's AbortExecute is set.
