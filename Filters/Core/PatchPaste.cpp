@@ -96,7 +96,7 @@ std::size_t Cover(const ReferencePlane& plane, const BSplineLattice& lattice, co
     throw Error("the patch's points coincide in its reference plane: it has no extent to paste");
   }
   const double radius = options.CoverageRadius * result.PatchSpacing;
-  std::vector<double> facing(host.size(), 0.0); // base normal . plane normal, for the surrounded
+  std::vector<double> facing(candidates.size(), 0.0); // base normal . plane normal, for the surrounded
   ParallelFor(0, candidates.size(), [&](std::size_t begin, std::size_t end) {
     std::vector<KdTree<2>::Neighbor> found;
     std::vector<double> angles;
@@ -105,7 +105,7 @@ std::size_t Cover(const ReferencePlane& plane, const BSplineLattice& lattice, co
       const auto i = static_cast<std::size_t>(candidates[k]);
       if (Surrounded(plane.Project(host[i]), projections, tree, radius, options.CoverageGap, found, angles))
       {
-        facing[i] = lattice.Sample(hostUV[i].x(), hostUV[i].y()).Normal().dot(plane.Normal);
+        facing[k] = lattice.Sample(hostUV[i].x(), hostUV[i].y()).Normal().dot(plane.Normal);
       }
     }
   });
@@ -117,11 +117,15 @@ std::size_t Cover(const ReferencePlane& plane, const BSplineLattice& lattice, co
   }
   const double side = sum < 0.0 ? -1.0 : 1.0;
   const double least = std::cos(options.CoverageAngle);
-  for (std::size_t i = 0; i < host.size(); ++i)
+  // only candidates can be covered: the rest of the host is left as it is (not covered)
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < candidates.size(); ++k)
   {
-    result.Covered[i] = side * facing[i] >= least && facing[i] != 0.0;
+    const bool covered = side * facing[k] >= least && facing[k] != 0.0;
+    result.Covered[static_cast<std::size_t>(candidates[k])] = covered;
+    count += covered;
   }
-  return static_cast<std::size_t>(std::count(result.Covered.begin(), result.Covered.end(), 1));
+  return count;
 }
 
 IndexList CoveredIds(const std::vector<char>& covered)
