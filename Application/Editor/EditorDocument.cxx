@@ -3,6 +3,7 @@
 #include "DirectFFD.h"
 #include "HierarchicalEdit.h"
 #include "PointSetIO.h"
+#include "VtkMessageCapture.h"
 #include "vtkBaseSurfaceSculpt.h"
 #include "vtkBaseSurfaceTwist.h"
 #include "vtkGeometricDetailExtraction.h"
@@ -39,31 +40,28 @@ bool EditorDocument::Run(vtkAlgorithm* algorithm, const std::string& stage, std:
 {
   struct Watch
   {
-    std::string Messages;
     const EditorDocument* Document;
     std::string Stage;
     bool Cancelled = false;
-  } watch{ {}, this, stage };
-  vtkNew<vtkCallbackCommand> catcher;
-  catcher->SetClientData(&watch);
-  catcher->SetCallback([](vtkObject* caller, unsigned long event, void* client, void* call) {
+  } watch{ this, stage };
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetClientData(&watch);
+  progress->SetCallback([](vtkObject* caller, unsigned long, void* client, void* call) {
     auto* w = static_cast<Watch*>(client);
-    if (event == vtkCommand::ErrorEvent && call)
-    {
-      w->Messages += (w->Messages.empty() ? "" : "\n") + std::string(static_cast<const char*>(call));
-    }
-    else if (event == vtkCommand::ProgressEvent && call && w->Document->Progress &&
-      !w->Document->Progress(w->Stage, *static_cast<double*>(call)))
+    if (call && w->Document->Progress && !w->Document->Progress(w->Stage, *static_cast<double*>(call)))
     {
       w->Cancelled = true;
       static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
     }
   });
-  const unsigned long errors = algorithm->AddObserver(vtkCommand::ErrorEvent, catcher);
-  const unsigned long progress = algorithm->AddObserver(vtkCommand::ProgressEvent, catcher);
-  const bool ok = algorithm->GetExecutive()->Update() != 0;
-  algorithm->RemoveObserver(errors);
-  algorithm->RemoveObserver(progress);
+  const unsigned long tag = algorithm->AddObserver(vtkCommand::ProgressEvent, progress);
+  io::detail::VtkMessages messages;
+  bool ok = false;
+  {
+    const io::detail::MessageScope scope(algorithm, messages);
+    ok = algorithm->GetExecutive()->Update() != 0;
+  }
+  algorithm->RemoveObserver(tag);
   algorithm->SetAbortExecute(0);
   if (watch.Cancelled)
   {
@@ -71,19 +69,9 @@ bool EditorDocument::Run(vtkAlgorithm* algorithm, const std::string& stage, std:
     algorithm->Modified(); // run again next time
     return false;
   }
-  if (!watch.Messages.empty() || !ok)
+  if (!ok || io::detail::Failed(messages, algorithm))
   {
-    // "ERROR: In file, line N\nvtkClass (0x...): message": keep the message
-    const auto colon = watch.Messages.find("): ");
-    error = colon == std::string::npos ? watch.Messages : watch.Messages.substr(colon + 3);
-    while (!error.empty() && (error.back() == '\n' || error.back() == ' '))
-    {
-      error.pop_back();
-    }
-    if (error.empty())
-    {
-      error = std::string(algorithm->GetClassName()) + " failed";
-    }
+    error = io::detail::Describe(messages, std::string(algorithm->GetClassName()) + " failed");
     return false;
   }
   return true;

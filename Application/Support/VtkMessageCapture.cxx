@@ -59,6 +59,21 @@ vtkSmartPointer<vtkCallbackCommand> CatchMessages(vtkAlgorithm* algorithm, VtkMe
   return callback;
 }
 
+MessageScope::MessageScope(vtkAlgorithm* algorithm, VtkMessages& messages)
+  : Algorithm(algorithm)
+  , Callback(CatchMessages(algorithm, messages))
+{
+}
+
+MessageScope::~MessageScope()
+{
+  this->Algorithm->RemoveObserver(this->Callback);
+  if (vtkExecutive* executive = this->Algorithm->GetExecutive())
+  {
+    executive->RemoveObserver(this->Callback);
+  }
+}
+
 bool Failed(const VtkMessages& messages, vtkAlgorithm* algorithm)
 {
   return messages.Failed || !messages.Errors.empty() || algorithm->GetErrorCode() != 0;

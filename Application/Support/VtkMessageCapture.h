@@ -1,6 +1,6 @@
-// PointDetail application support: catching what VTK's readers and writers say (errors and
-// warnings) instead of letting it go to VTK's output window, to report it as our own message.
-// Private to the point set files (PointSetIO.h): not part of the public API.
+// PointDetail application support: catching what VTK's algorithms say (errors and warnings)
+// instead of letting it go to VTK's output window, to report it as our own message. Used by the
+// point set files (PointSetIO.h) and the editor's document.
 #pragma once
 
 #include <vtkCallbackCommand.h>
@@ -24,6 +24,21 @@ struct VtkMessages
 // From now on, collects the errors and warnings of `algorithm` and of its executive into
 // `messages`, which must outlive the algorithm's run (the algorithm keeps the callback).
 vtkSmartPointer<vtkCallbackCommand> CatchMessages(vtkAlgorithm* algorithm, VtkMessages& messages);
+
+// The same for an algorithm that outlives the catching (a pipeline stage run again and again):
+// the observers go when the scope ends.
+class MessageScope
+{
+public:
+  MessageScope(vtkAlgorithm* algorithm, VtkMessages& messages);
+  ~MessageScope();
+  MessageScope(const MessageScope&) = delete;
+  MessageScope& operator=(const MessageScope&) = delete;
+
+private:
+  vtkAlgorithm* Algorithm;
+  vtkSmartPointer<vtkCallbackCommand> Callback;
+};
 
 // Warnings alone do not fail a read or write (vtkPLYReader warns "Could not open PLY file" and
 // then fails its request), but they explain a failure.
