@@ -95,14 +95,25 @@ int vtkDetailResample::RequestData(
     return 0;
   }
 
-  // every input array, interpolated as each output point's combination of input points
+  // every input array: the kept points' tuples copied in one go, each inserted sample's
+  // interpolated as its combination of input points
   const auto count = static_cast<vtkIdType>(result.UV.size());
+  const auto kept = static_cast<vtkIdType>(result.Kept);
+  vtkNew<vtkIdList> from, to;
+  from->SetNumberOfIds(kept);
+  to->SetNumberOfIds(kept);
+  for (vtkIdType k = 0; k < kept; ++k)
+  {
+    from->SetId(k, result.InputIds[static_cast<std::size_t>(k)]);
+    to->SetId(k, k);
+  }
   vtkPointData* outPd = output->GetPointData();
   outPd->InterpolateAllocate(inPd, count);
+  outPd->CopyData(inPd, from, to);
   vtkNew<vtkIdList> ids;
   pointdetail::IndexList terms;
   std::vector<double> weights;
-  for (vtkIdType k = 0; k < count; ++k)
+  for (vtkIdType k = kept; k < count; ++k)
   {
     result.Terms(static_cast<std::size_t>(k), terms, weights);
     ids->SetNumberOfIds(static_cast<vtkIdType>(terms.size()));
@@ -110,28 +121,29 @@ int vtkDetailResample::RequestData(
     {
       ids->SetId(static_cast<vtkIdType>(t), terms[t]);
     }
-    outPd->InterpolatePoint(inPd, k, ids, weights.data()); // a kept point: weight 1, exact
+    outPd->InterpolatePoint(inPd, k, ids, weights.data());
   }
   // arrays VTK does not interpolate (ids): a kept point's own value, an inserted sample's from
   // the input point that weighs most in it
   for (int a = 0; a < inPd->GetNumberOfArrays(); ++a)
   {
-    vtkAbstractArray* from = inPd->GetAbstractArray(a);
-    if (!from || !from->GetName() || outPd->GetAbstractArray(from->GetName()))
+    vtkAbstractArray* source = inPd->GetAbstractArray(a);
+    if (!source || !source->GetName() || outPd->GetAbstractArray(source->GetName()))
     {
       continue;
     }
-    vtkSmartPointer<vtkAbstractArray> to = vtkSmartPointer<vtkAbstractArray>::Take(from->NewInstance());
-    to->SetName(from->GetName());
-    to->SetNumberOfComponents(from->GetNumberOfComponents());
-    to->SetNumberOfTuples(count);
-    for (vtkIdType k = 0; k < count; ++k)
+    vtkSmartPointer<vtkAbstractArray> copy = vtkSmartPointer<vtkAbstractArray>::Take(source->NewInstance());
+    copy->SetName(source->GetName());
+    copy->SetNumberOfComponents(source->GetNumberOfComponents());
+    copy->SetNumberOfTuples(count);
+    copy->InsertTuples(to, from, source);
+    for (vtkIdType k = kept; k < count; ++k)
     {
       result.Terms(static_cast<std::size_t>(k), terms, weights);
       const auto heaviest = std::max_element(weights.begin(), weights.end()) - weights.begin();
-      to->SetTuple(k, terms[static_cast<std::size_t>(heaviest)], from);
+      copy->SetTuple(k, terms[static_cast<std::size_t>(heaviest)], source);
     }
-    outPd->AddArray(to);
+    outPd->AddArray(copy);
   }
   // the arrays the resampling computed, exactly, and the identities
   vtkSmartPointer<vtkDataArray> uvArray = MakeArray(UVName, result.UV);
