@@ -4,15 +4,22 @@
 #include "HierarchicalEdit.h"
 #include "PointSetIO.h"
 #include "VtkMessageCapture.h"
+#include "ReferencePlane.h"
 #include "vtkBaseSurfaceSculpt.h"
+#include "vtkBaseSurfaceStretch.h"
 #include "vtkBaseSurfaceTwist.h"
 #include "vtkGeometricDetailExtraction.h"
 #include "vtkGeometricDetailMapping.h"
+#include "vtkGeometricDetailTransfer.h"
 #include "vtkMeshlessParameterization.h"
 #include "vtkMultilevelBSplineSurface.h"
+#include "vtkPatchPaste.h"
 #include "vtkPointDetailData.h"
 #include "vtkPointPatchSelection.h"
 
+#include <Eigen/Geometry>
+
+#include <vtkAppendPolyData.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
@@ -31,6 +38,53 @@
 
 namespace pointdetail::editor
 {
+
+namespace
+{
+// the paper's acceleration on large patches: a fifth of the points (at most 20000) solved, the
+// rest embedded
+void SimplifyLargePatches(vtkMeshlessParameterization* parameterization, vtkIdType n)
+{
+  parameterization->SetSimplifiedPointCount(n >= 5000 ? static_cast<int>(std::min<vtkIdType>(20000, n / 5)) : 0);
+}
+
+vtkSmartPointer<vtkPolyData> PointSet(const std::vector<std::array<double, 3>>& points)
+{
+  vtkNew<vtkPoints> coordinates;
+  for (const auto& p : points)
+  {
+    coordinates->InsertNextPoint(p.data());
+  }
+  auto set = vtkSmartPointer<vtkPolyData>::New();
+  set->SetPoints(coordinates);
+  return set;
+}
+
+vtkIdType NearestPoint(vtkPolyData* points, const std::array<double, 3>& to)
+{
+  vtkIdType best = -1;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    const double d = std::hypot(p[0] - to[0], p[1] - to[1], p[2] - to[2]);
+    if (d < nearest)
+    {
+      nearest = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+Vector3 PointOf(vtkPolyData* points, vtkIdType i)
+{
+  double p[3];
+  points->GetPoint(i, p);
+  return Vector3(p[0], p[1], p[2]);
+}
+} // namespace
 
 
 // Updates `algorithm` with its error messages (vtkErrorMacro) caught into `error` instead of
@@ -77,19 +131,101 @@ bool EditorDocument::Run(vtkAlgorithm* algorithm, const std::string& stage, std:
   return true;
 }
 
+struct EditorDocument::State
+{
+  vtkSmartPointer<vtkPolyData> Model;
+  vtkSmartPointer<vtkPolyData> Patch;
+  vtkSmartPointer<vtkPolyData> Detail;
+  BSplineLattice Lattice;
+  std::vector<Vector2> SurfaceHandles;
+  bool PatchReady;
+  bool BaseReady;
+};
+
 EditorDocument::EditorDocument()
 {
-  this->Parameterization->SetInputConnection(this->Selection->GetOutputPort());
+  // the stages hand over data sets, not connections: a state taken back from the history
+  // starts the pipeline where it was
+  this->PatchData = vtkSmartPointer<vtkPolyData>::New();
+  this->Parameterization->SetInputData(this->PatchData);
   this->Fit->SetInputConnection(this->Parameterization->GetOutputPort());
   this->Extraction->SetInputConnection(this->Parameterization->GetOutputPort());
   this->Extraction->SetLatticeConnection(this->Fit->GetOutputPort(0));
-  this->Mapping->SetInputConnection(this->Extraction->GetOutputPort());
   // the mapping keeps its arrays and remaps only what an edit moves
   this->LatticeData = vtkSmartPointer<vtkPolyData>::New();
   this->Mapping->SetLatticeData(this->LatticeData);
-  this->BaseMapping->SetInputConnection(this->Extraction->GetOutputPort());
   this->BaseMapping->SetLatticeData(this->LatticeData);
   this->BaseMapping->SetDetailScale(0.0);
+}
+
+std::shared_ptr<const EditorDocument::State> EditorDocument::Capture() const
+{
+  return std::make_shared<const State>(State{ this->Loaded, this->PatchData, this->DetailData, this->Current,
+    this->SurfaceHandles, this->PatchReady, this->BaseReady });
+}
+
+void EditorDocument::Restore(const State& state)
+{
+  this->Loaded = state.Model;
+  this->Selection->SetInputData(this->Loaded);
+  this->SetPatch(state.PatchReady ? state.Patch.Get() : nullptr, state.BaseReady ? state.Detail.Get() : nullptr,
+    &state.Lattice);
+  this->SurfaceHandles = state.SurfaceHandles;
+}
+
+EditorDocument::Step EditorDocument::Inverse(const Step& step) const
+{
+  if (std::holds_alternative<BSplineLattice>(step))
+  {
+    return this->Current;
+  }
+  return this->Capture();
+}
+
+void EditorDocument::Apply(const Step& step)
+{
+  if (const auto* lattice = std::get_if<BSplineLattice>(&step))
+  {
+    this->SetLattice(*lattice);
+  }
+  else
+  {
+    this->Restore(*std::get<std::shared_ptr<const State>>(step));
+  }
+}
+
+bool EditorDocument::PatchEdited() const
+{
+  // lattice edits are of the current patch only: another patch, a paste or a transfer records
+  // the state first
+  return !this->UndoStack.empty() && std::holds_alternative<BSplineLattice>(this->UndoStack.back());
+}
+
+void EditorDocument::RecordState()
+{
+  this->UndoStack.emplace_back(this->Capture());
+  this->RedoStack.clear();
+}
+
+void EditorDocument::SetPatch(vtkPolyData* patch, vtkPolyData* detail, const BSplineLattice* lattice)
+{
+  this->PatchReady = patch != nullptr;
+  this->PatchData = patch ? patch : vtkSmartPointer<vtkPolyData>::New().Get();
+  this->Parameterization->SetInputData(this->PatchData);
+  this->OrderRim();
+  this->SurfaceHandles.clear();
+  this->BaseReady = patch && detail && lattice;
+  this->DetailData = this->BaseReady ? detail : nullptr;
+  if (this->BaseReady)
+  {
+    this->Current = *lattice;
+    this->LatticeData->Initialize();
+    vtkPointDetailData::WriteLattice(this->Current, this->LatticeData);
+    this->Mapping->SetInputData(this->DetailData);
+    this->BaseMapping->SetInputData(this->DetailData);
+    this->Mapping->Update();
+  }
+  this->UpdateEditedModel();
 }
 
 EditorDocument::~EditorDocument() = default;
@@ -110,18 +246,21 @@ void EditorDocument::SetModel(vtkPolyData* model, const std::string& path)
   this->Loaded = model;
   this->FilePath = path;
   this->Selection->SetInputData(this->Loaded);
-  this->PatchReady = this->BaseReady = this->Unsaved = false;
+  this->Unsaved = false;
   this->Edited = nullptr;
-  this->UpdateEditedModel();
+  this->SetPatch(nullptr, nullptr, nullptr);
   this->UndoStack.clear();
   this->RedoStack.clear();
 }
 
 void EditorDocument::KeepEdits()
 {
-  // the model the next patch is cut from is the edited one: edits made on earlier patches stay
-  if (this->BaseReady && this->Edited && (this->Unsaved || this->CanUndo()))
+  // the model the next patch is cut from is the edited one: edits made on earlier patches stay,
+  // and stay undoable (the state goes into the history)
+  this->RedoStack.clear(); // its lattice edits were of this patch
+  if (this->PatchEdited() && this->Edited)
   {
+    this->RecordState();
     auto working = vtkSmartPointer<vtkPolyData>::New();
     working->DeepCopy(this->Edited);
     this->Loaded = working;
@@ -141,13 +280,20 @@ bool EditorDocument::SelectPatch(const std::array<double, 3>& seed, double radiu
   this->Selection->SetSelectionArrayName(nullptr);
   this->Selection->SetSeedPoint(seed.data());
   this->Selection->SetRadius(radius);
-  this->PatchReady = this->Run(this->Selection, "selecting the patch", error);
-  this->OrderRim();
-  this->BaseReady = false;
-  this->UpdateEditedModel();
-  this->UndoStack.clear();
-  this->RedoStack.clear();
-  return this->PatchReady;
+  return this->TakeSelection("selecting the patch", error);
+}
+
+bool EditorDocument::TakeSelection(const std::string& stage, std::string& error)
+{
+  if (!this->Run(this->Selection, stage, error))
+  {
+    this->SetPatch(nullptr, nullptr, nullptr);
+    return false;
+  }
+  auto patch = vtkSmartPointer<vtkPolyData>::New();
+  patch->ShallowCopy(this->Selection->GetOutput()); // the selection's output is made anew next time
+  this->SetPatch(patch, nullptr, nullptr);
+  return true;
 }
 
 bool EditorDocument::SelectPainted(const std::vector<char>& painted, std::string& error)
@@ -170,18 +316,12 @@ bool EditorDocument::SelectPainted(const std::vector<char>& painted, std::string
   marked->GetPointData()->AddArray(mask);
   this->Selection->SetInputData(marked);
   this->Selection->SetSelectionArrayName("Painted");
-  this->PatchReady = this->Run(this->Selection, "selecting the painted patch", error);
-  this->OrderRim();
-  this->BaseReady = false;
-  this->UpdateEditedModel();
-  this->UndoStack.clear();
-  this->RedoStack.clear();
-  return this->PatchReady;
+  return this->TakeSelection("selecting the painted patch", error);
 }
 
 vtkPolyData* EditorDocument::Patch() const
 {
-  return this->Selection->GetOutput();
+  return this->PatchData;
 }
 
 bool EditorDocument::BuildBaseSurface(int levels, std::string& error)
@@ -191,28 +331,24 @@ bool EditorDocument::BuildBaseSurface(int levels, std::string& error)
     error = "select a patch first";
     return false;
   }
-  const vtkIdType n = this->Patch()->GetNumberOfPoints();
-  this->Parameterization->SetSimplifiedPointCount(n >= 5000 ? static_cast<int>(std::min<vtkIdType>(20000, n / 5)) : 0);
+  SimplifyLargePatches(this->Parameterization, this->Patch()->GetNumberOfPoints());
   this->Fit->SetNumberOfLevels(levels);
+  BSplineLattice lattice;
   if (!this->Run(this->Parameterization, "parameterizing", error) || !this->Run(this->Fit, "fitting", error) ||
-    !this->Run(this->Extraction, "extracting the detail", error))
+    !this->Run(this->Extraction, "extracting the detail", error) ||
+    !vtkPointDetailData::ReadLattice(this->Fit->GetOutput(0), lattice, error))
   {
-    this->BaseReady = false;
     return false;
   }
-  if (!vtkPointDetailData::ReadLattice(this->Fit->GetOutput(0), this->Current, error))
-  {
-    this->BaseReady = false;
-    return false;
-  }
-  this->LatticeData->DeepCopy(this->Fit->GetOutput(0));
-  this->Mapping->Modified();
-  this->SurfaceHandles.clear();
-  this->BaseReady = this->Run(this->Mapping, "mapping", error);
-  this->UpdateEditedModel();
-  this->UndoStack.clear();
   this->RedoStack.clear();
-  return this->BaseReady;
+  if (this->PatchEdited())
+  {
+    this->RecordState(); // the edits of the previous base surface stay undoable
+  }
+  auto detail = vtkSmartPointer<vtkPolyData>::New();
+  detail->ShallowCopy(this->Extraction->GetOutput());
+  this->SetPatch(this->PatchData, detail, &lattice);
+  return true;
 }
 
 vtkPolyData* EditorDocument::EditedPatch() const
@@ -222,7 +358,7 @@ vtkPolyData* EditorDocument::EditedPatch() const
 
 vtkPolyData* EditorDocument::Detail() const
 {
-  return this->Extraction->GetOutput();
+  return this->BaseReady ? this->DetailData.Get() : this->Extraction->GetOutput();
 }
 
 vtkPolyData* EditorDocument::BaseSurface() const
@@ -286,8 +422,9 @@ void EditorDocument::UpdateEditedModel()
   {
     return;
   }
-  if (!this->Edited || this->Edited->GetNumberOfPoints() != this->Loaded->GetNumberOfPoints())
+  if (!this->Edited || this->EditedFrom != this->Loaded)
   {
+    this->EditedFrom = this->Loaded;
     this->Edited = vtkSmartPointer<vtkPolyData>::New();
     this->Edited->ShallowCopy(this->Loaded);
     vtkNew<vtkPoints> points; // its own, in double precision, written in place by every edit
@@ -364,19 +501,8 @@ bool EditorDocument::AddSurfaceHandle(const std::array<double, 3>& near, std::st
   }
   vtkPolyData* patch = this->EditedPatch();
   vtkDataArray* uv = patch->GetPointData()->GetArray("UV");
-  vtkIdType best = -1;
-  double nearest = std::numeric_limits<double>::infinity();
-  for (vtkIdType i = 0; i < patch->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    patch->GetPoint(i, p);
-    const double d = std::hypot(p[0] - near[0], p[1] - near[1], p[2] - near[2]);
-    if (d < nearest)
-    {
-      nearest = d;
-      best = i;
-    }
-  }
+  const vtkIdType best = NearestPoint(patch, near);
+  const double nearest = best < 0 ? 0.0 : (PointOf(patch, best) - Vector3(near[0], near[1], near[2])).norm();
   if (best < 0 || !uv || nearest > 0.05 * std::sqrt(patch->GetLength2()))
   {
     error = "a surface handle goes on the patch: pick a point of it";
@@ -424,6 +550,11 @@ void EditorDocument::DragSurfaceHandle(int k, const std::array<double, 3>& posit
 void EditorDocument::BeginDrag()
 {
   this->DragStart = this->Current;
+  if (this->BaseReady)
+  {
+    this->StretchStart = vtkSmartPointer<vtkPolyData>::New();
+    this->StretchStart->DeepCopy(this->LatticeData);
+  }
 }
 
 void EditorDocument::DragHandle(int level, int k, const std::array<double, 3>& position)
@@ -449,7 +580,7 @@ void EditorDocument::EndDrag()
 
 void EditorDocument::Record(const BSplineLattice& before)
 {
-  this->UndoStack.push_back(before);
+  this->UndoStack.emplace_back(before);
   this->RedoStack.clear();
   this->Unsaved = true;
 }
@@ -514,10 +645,10 @@ void EditorDocument::Undo()
   {
     return;
   }
-  this->RedoStack.push_back(this->Current);
-  const BSplineLattice previous = this->UndoStack.back();
+  const Step previous = this->UndoStack.back();
   this->UndoStack.pop_back();
-  this->SetLattice(previous);
+  this->RedoStack.push_back(this->Inverse(previous));
+  this->Apply(previous);
 }
 
 void EditorDocument::Redo()
@@ -526,10 +657,10 @@ void EditorDocument::Redo()
   {
     return;
   }
-  this->UndoStack.push_back(this->Current);
-  const BSplineLattice next = this->RedoStack.back();
+  const Step next = this->RedoStack.back();
   this->RedoStack.pop_back();
-  this->SetLattice(next);
+  this->UndoStack.push_back(this->Inverse(next));
+  this->Apply(next);
 }
 
 void EditorDocument::SetLattice(const BSplineLattice& lattice)
@@ -538,6 +669,334 @@ void EditorDocument::SetLattice(const BSplineLattice& lattice)
   vtkPointDetailData::UpdateLatticePoints(lattice, this->LatticeData);
   this->Mapping->Update(); // incremental: only the points the changed control points carry
   this->UpdateEditedModel();
+}
+
+bool EditorDocument::DragStretch(
+  const std::array<double, 3>& from, const std::array<double, 3>& to, double radius, std::string& error)
+{
+  if (!this->BaseReady || !this->StretchStart)
+  {
+    error = "build the base surface first";
+    return false;
+  }
+  vtkNew<vtkBaseSurfaceStretch> stretch;
+  stretch->SetInputData(this->StretchStart);
+  stretch->SetHandlePoint(from.data());
+  stretch->SetMove(to[0] - from[0], to[1] - from[1], to[2] - from[2]);
+  stretch->SetRadius(radius);
+  BSplineLattice stretched;
+  if (!this->Run(stretch, "stretching", error) ||
+    !vtkPointDetailData::ReadLattice(stretch->GetOutput(), stretched, error))
+  {
+    return false;
+  }
+  this->SetLattice(stretched);
+  return true;
+}
+
+vtkSmartPointer<vtkPolyData> EditorDocument::Parameterized(
+  vtkPolyData* patch, const std::string& stage, std::string& error) const
+{
+  vtkNew<vtkMeshlessParameterization> parameterization;
+  parameterization->SetInputData(patch);
+  SimplifyLargePatches(parameterization, patch->GetNumberOfPoints());
+  if (!this->Run(parameterization, stage, error))
+  {
+    return nullptr;
+  }
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->ShallowCopy(parameterization->GetOutput());
+  return result;
+}
+
+vtkSmartPointer<vtkPolyData> EditorDocument::Recompose(
+  vtkPolyData* added, const std::vector<char>& dropped, std::vector<vtkIdType>& newIds) const
+{
+  vtkPolyData* model = this->Edited;
+  const vtkIdType n = model->GetNumberOfPoints();
+  vtkDataArray* normals = model->GetPointData()->GetNormals();
+  vtkDataArray* addedNormals = added->GetPointData()->GetArray("Normals");
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> outNormals;
+  outNormals->SetName("Normals");
+  outNormals->SetNumberOfComponents(3);
+  newIds.assign(static_cast<std::size_t>(n), -1);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (!dropped[static_cast<std::size_t>(i)])
+    {
+      newIds[static_cast<std::size_t>(i)] = points->InsertNextPoint(model->GetPoint(i));
+      if (normals && addedNormals)
+      {
+        outNormals->InsertNextTuple(normals->GetTuple(i));
+      }
+    }
+  }
+  vtkNew<vtkIdTypeArray> addedIds;
+  addedIds->SetName("OriginalIds");
+  for (vtkIdType i = 0; i < added->GetNumberOfPoints(); ++i)
+  {
+    addedIds->InsertNextValue(points->InsertNextPoint(added->GetPoint(i)));
+    if (normals && addedNormals)
+    {
+      outNormals->InsertNextTuple(addedNormals->GetTuple(i));
+    }
+  }
+  added->GetPointData()->AddArray(addedIds);
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->SetPoints(points);
+  if (normals && addedNormals)
+  {
+    result->GetPointData()->SetNormals(outNormals);
+  }
+  vtkNew<vtkCellArray> verts;
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    verts->InsertNextCell(1, &i);
+  }
+  result->SetVerts(verts);
+  // the faces of the points that stay (a mesh stays a mesh away from the change)
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIdList> face;
+  for (vtkIdType c = 0; model->GetPolys() && c < model->GetPolys()->GetNumberOfCells(); ++c)
+  {
+    model->GetPolys()->GetCellAtId(c, face);
+    bool kept = true;
+    for (vtkIdType k = 0; k < face->GetNumberOfIds() && kept; ++k)
+    {
+      const vtkIdType to = newIds[static_cast<std::size_t>(face->GetId(k))];
+      kept = to >= 0;
+      face->SetId(k, to);
+    }
+    if (kept)
+    {
+      polys->InsertNextCell(face);
+    }
+  }
+  if (polys->GetNumberOfCells() > 0)
+  {
+    result->SetPolys(polys);
+  }
+  return result;
+}
+
+void EditorDocument::ReplaceModel(vtkPolyData* model, vtkPolyData* patch, const BSplineLattice& lattice)
+{
+  this->RecordState();
+  this->Loaded = model;
+  this->Selection->SetInputData(this->Loaded);
+  this->SetPatch(patch, patch, &lattice);
+  this->Unsaved = true;
+}
+
+bool EditorDocument::Paste(
+  const EditorDocument& source, const std::array<double, 3>& at, double degrees, double scale, std::string& error)
+{
+  if (!this->BaseReady)
+  {
+    error = "build the base surface of the patch to paste onto first";
+    return false;
+  }
+  if (!source.HasPatch() || source.RimOrder.size() < 3)
+  {
+    error = "select the patch to paste first (on the source model)";
+    return false;
+  }
+  if (!(scale > 0.0))
+  {
+    error = "the paste's scale must be positive";
+    return false;
+  }
+  vtkPolyData* host = this->EditedPatch();
+  vtkPolyData* piece = source.BaseReady ? source.EditedPatch() : source.Patch();
+  // where the piece comes from: the plane of its rim, where it met the rest of its model, the
+  // normal on the side its points face
+  Points3 rim;
+  for (vtkIdType i : source.RimOrder)
+  {
+    rim.push_back(PointOf(piece, i));
+  }
+  ReferencePlane plane;
+  try
+  {
+    plane = FitReferencePlane(rim);
+  }
+  catch (const std::exception&)
+  {
+    error = "the patch to paste has a degenerate rim (all on a line)";
+    return false;
+  }
+  Vector3 facing = Vector3::Zero();
+  vtkDataArray* normals = piece->GetPointData()->GetNormals();
+  for (vtkIdType i = 0; normals && i < piece->GetNumberOfPoints(); ++i)
+  {
+    facing += Vector3(normals->GetComponent(i, 0), normals->GetComponent(i, 1), normals->GetComponent(i, 2));
+  }
+  const Vector3 fromNormal = facing.dot(plane.Normal) < 0.0 ? Vector3(-plane.Normal) : plane.Normal;
+  // where it goes: the edited surface at the host point nearest `at`, the base surface's normal
+  // turned to the side of the host's
+  const vtkIdType spot = NearestPoint(host, at);
+  vtkDataArray* uv = host->GetPointData()->GetArray("UV");
+  const SurfaceSample base = this->Current.Sample(uv->GetComponent(spot, 0), uv->GetComponent(spot, 1));
+  Vector3 toNormal = base.Normal();
+  if (vtkDataArray* hostNormals = host->GetPointData()->GetNormals())
+  {
+    const Vector3 h(hostNormals->GetComponent(spot, 0), hostNormals->GetComponent(spot, 1), hostNormals->GetComponent(spot, 2));
+    toNormal = h.dot(toNormal) < 0.0 ? Vector3(-toNormal) : toNormal;
+  }
+  const Eigen::Matrix3d turn =
+    (Eigen::AngleAxisd(degrees * M_PI / 180.0, toNormal) * Eigen::Quaterniond::FromTwoVectors(fromNormal, toNormal))
+      .toRotationMatrix();
+  const Vector3 to = PointOf(host, spot);
+  vtkNew<vtkPoints> placedPoints;
+  placedPoints->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> placedNormals;
+  placedNormals->SetName("Normals");
+  placedNormals->SetNumberOfComponents(3);
+  for (vtkIdType i = 0; i < piece->GetNumberOfPoints(); ++i)
+  {
+    const Vector3 p = to + scale * (turn * (PointOf(piece, i) - plane.Origin));
+    placedPoints->InsertNextPoint(p.data());
+    if (normals)
+    {
+      const Vector3 n = turn * Vector3(normals->GetComponent(i, 0), normals->GetComponent(i, 1), normals->GetComponent(i, 2));
+      placedNormals->InsertNextTuple(n.data());
+    }
+  }
+  vtkNew<vtkPolyData> placed;
+  placed->SetPoints(placedPoints);
+  if (normals)
+  {
+    placed->GetPointData()->SetNormals(placedNormals);
+  }
+  auto hostCopy = vtkSmartPointer<vtkPolyData>::New();
+  hostCopy->DeepCopy(host); // the mapping's output changes with the next edit
+  vtkNew<vtkPatchPaste> paste;
+  paste->SetInputData(placed);
+  paste->SetHostData(hostCopy);
+  paste->SetLatticeData(this->LatticeData);
+  if (!this->Run(paste, "pasting", error))
+  {
+    return false;
+  }
+  // the model: the covered host points leave, the pasted ones join; the patch: the rest of the
+  // host (its rim the patch's rim) and the pasted piece, both over the current base surface
+  auto pasted = vtkSmartPointer<vtkPolyData>::New();
+  pasted->DeepCopy(paste->GetOutput(0));
+  auto rest = vtkSmartPointer<vtkPolyData>::New();
+  rest->DeepCopy(paste->GetOutput(1));
+  auto* restIds = vtkIdTypeArray::SafeDownCast(rest->GetPointData()->GetArray("OriginalIds"));
+  auto* hostIds = vtkIdTypeArray::SafeDownCast(host->GetPointData()->GetArray("OriginalIds"));
+  vtkDataArray* rimIndex = rest->GetPointData()->GetArray("BoundaryIndex");
+  if (!restIds || !hostIds || !rimIndex)
+  {
+    error = "the patch lost its OriginalIds or BoundaryIndex";
+    return false;
+  }
+  std::vector<char> dropped(static_cast<std::size_t>(this->Edited->GetNumberOfPoints()), 0);
+  for (vtkIdType i = 0; i < hostIds->GetNumberOfTuples(); ++i)
+  {
+    dropped[static_cast<std::size_t>(hostIds->GetValue(i))] = 1;
+  }
+  for (vtkIdType i = 0; i < restIds->GetNumberOfTuples(); ++i)
+  {
+    dropped[static_cast<std::size_t>(restIds->GetValue(i))] = 0;
+  }
+  pasted->GetPointData()->RemoveArray("OriginalIds");
+  std::vector<vtkIdType> newIds;
+  auto model = this->Recompose(pasted, dropped, newIds);
+  for (vtkIdType i = 0; i < restIds->GetNumberOfTuples(); ++i)
+  {
+    restIds->SetValue(i, newIds[static_cast<std::size_t>(restIds->GetValue(i))]);
+  }
+  vtkSmartPointer<vtkDataArray> pastedRim = vtk::TakeSmartPointer(rimIndex->NewInstance());
+  pastedRim->SetName("BoundaryIndex");
+  pastedRim->SetNumberOfTuples(pasted->GetNumberOfPoints());
+  pastedRim->Fill(-1);
+  pasted->GetPointData()->RemoveArray("BoundaryIndex");
+  pasted->GetPointData()->AddArray(pastedRim);
+  vtkNew<vtkAppendPolyData> append; // the arrays both have: UV, Detail, DetailNormal, ids, rim
+  append->AddInputData(rest);
+  append->AddInputData(pasted);
+  append->Update();
+  auto patch = vtkSmartPointer<vtkPolyData>::New();
+  patch->ShallowCopy(append->GetOutput());
+  const BSplineLattice lattice = this->Current;
+  this->ReplaceModel(model, patch, lattice);
+  return true;
+}
+
+bool EditorDocument::Transfer(const EditorDocument& source, const std::vector<std::array<double, 3>>& sourceFeatures,
+  const std::vector<std::array<double, 3>>& targetFeatures, int levels, double belt, std::string& error)
+{
+  if (!this->PatchReady)
+  {
+    error = "select the target patch first";
+    return false;
+  }
+  if (!source.HasPatch())
+  {
+    error = "select the source patch first (on the source model)";
+    return false;
+  }
+  if (sourceFeatures.size() != targetFeatures.size())
+  {
+    error = "feature points come in pairs: " + std::to_string(sourceFeatures.size()) + " on the source, " +
+      std::to_string(targetFeatures.size()) + " on the target";
+    return false;
+  }
+  if (!(belt >= 0.0 && belt < 0.5))
+  {
+    error = "the belt is a width in the parameter domain, from 0 to 0.5";
+    return false;
+  }
+  vtkPolyData* target = this->BaseReady ? this->EditedPatch() : this->Patch();
+  auto sourceUV = this->Parameterized(
+    source.BaseReady ? source.EditedPatch() : source.Patch(), "parameterizing the source patch", error);
+  auto targetUV = sourceUV ? this->Parameterized(target, "parameterizing the target patch", error) : nullptr;
+  if (!targetUV)
+  {
+    return false;
+  }
+  vtkNew<vtkGeometricDetailTransfer> transfer;
+  transfer->SetInputData(sourceUV);
+  transfer->SetTargetData(targetUV);
+  transfer->SetNumberOfLevels(levels);
+  if (!sourceFeatures.empty())
+  {
+    transfer->SetSourceFeaturesData(PointSet(sourceFeatures));
+    transfer->SetTargetFeaturesData(PointSet(targetFeatures));
+  }
+  transfer->SetUseBelt(belt > 0.0);
+  if (belt > 0.0)
+  {
+    transfer->SetEffectiveRegion(belt, 1 - belt, belt, 1 - belt);
+    transfer->SetFilterRegion(0.02, 0.98, 0.02, 0.98);
+  }
+  BSplineLattice lattice;
+  if (!this->Run(transfer, "transferring the detail", error) ||
+    !vtkPointDetailData::ReadLattice(transfer->GetOutput(1), lattice, error))
+  {
+    return false;
+  }
+  // the transferred points take the target patch's place; they are the patch now, ready to edit
+  // on the target's base surface, the source's rim their rim
+  auto moved = vtkSmartPointer<vtkPolyData>::New();
+  moved->DeepCopy(transfer->GetOutput(0));
+  if (vtkDataArray* rim = sourceUV->GetPointData()->GetArray("BoundaryIndex"))
+  {
+    moved->GetPointData()->AddArray(rim);
+  }
+  std::vector<char> dropped(static_cast<std::size_t>(this->Edited->GetNumberOfPoints()), 0);
+  vtkDataArray* ids = target->GetPointData()->GetArray("OriginalIds");
+  for (vtkIdType i = 0; ids && i < ids->GetNumberOfTuples(); ++i)
+  {
+    dropped[static_cast<std::size_t>(ids->GetTuple1(i))] = 1;
+  }
+  std::vector<vtkIdType> newIds;
+  this->ReplaceModel(this->Recompose(moved, dropped, newIds), moved, lattice);
+  return true;
 }
 
 bool EditorDocument::Save(const std::string& path, std::string& error)

@@ -1,7 +1,8 @@
 // PointDetail editor: the document, without any GUI. It holds the model, the patch being
 // edited and the detail pipeline on it (the same filters as everywhere: selection,
-// parameterization, base surface, extraction, mapping), the current lattice, and the undo and
-// redo stacks of lattice edits.
+// parameterization, base surface, extraction, mapping, paste, transfer), the current lattice,
+// and the undo and redo history: lattice edits, and whole states where the model itself changed
+// (another patch, a paste, a transfer), so that every edit is undone exactly.
 #pragma once
 
 #include "BSplineLattice.h"
@@ -12,7 +13,9 @@
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 class vtkAlgorithm;
@@ -88,6 +91,28 @@ public:
   /// region of `radius` (vtkBaseSurfaceTwist, hierarchical); one undoable edit.
   bool Twist(const std::array<double, 3>& at, double degrees, double radius, std::string& error);
 
+  /// Stretches the base surface at the handle point `from` (vtkBaseSurfaceStretch): the surface
+  /// there moves to `to`, the region of `radius` around it following; live while dragging
+  /// (between BeginDrag and EndDrag, each call from where the drag began).
+  bool DragStretch(const std::array<double, 3>& from, const std::array<double, 3>& to, double radius,
+    std::string& error);
+
+  /// Cut and paste: the patch of `source` (another document, or this one) is moved so that its
+  /// rim's plane lies on the tangent plane of the edited surface at `at` (a model point), turned
+  /// by `degrees` about the normal there and scaled by `scale`, and pasted (vtkPatchPaste): the
+  /// host points it covers leave the model, its points join the patch and ride on every later
+  /// edit of the base surface with their own detail. One undoable edit.
+  bool Paste(const EditorDocument& source, const std::array<double, 3>& at, double degrees, double scale,
+    std::string& error);
+
+  /// Detail transfer (vtkGeometricDetailTransfer): the detail of the patch of `source` replaces
+  /// this patch's, over base surfaces of `levels` levels, with a C1 belt of `belt` (a width in
+  /// the parameter domain; 0: none) and optional feature pairs (source points, target points,
+  /// paired in order). The transferred points take the patch's place in the model, and the
+  /// target's base surface is ready to edit them. One undoable edit.
+  bool Transfer(const EditorDocument& source, const std::vector<std::array<double, 3>>& sourceFeatures,
+    const std::vector<std::array<double, 3>>& targetFeatures, int levels, double belt, std::string& error);
+
   /// Handles picked on the surface (direct FFD): a handle at the patch point nearest to
   /// `near`, at that point's parameter. Dragging one moves the base surface exactly through its
   /// new place by the minimum change of the lattice, the other surface handles pinned.
@@ -106,11 +131,36 @@ public:
   bool Save(const std::string& path, std::string& error);
 
 private:
+  /// What an edit that is not a lattice edit changes; the data sets in it are never modified
+  /// in place, so a state shares them with the document.
+  struct State;
+  using Step = std::variant<BSplineLattice, std::shared_ptr<const State>>;
+  std::shared_ptr<const State> Capture() const;
+  void Restore(const State& state);
+  Step Inverse(const Step& step) const;
+  void Apply(const Step& step);
+  /// Before the model or the patch changes: the state goes into the history, so that the edits
+  /// made so far stay undoable.
+  void RecordState();
+  bool PatchEdited() const;
+  bool TakeSelection(const std::string& stage, std::string& error);
+  /// Starts editing `patch` (with its detail when `detail`, on `lattice`).
+  void SetPatch(vtkPolyData* patch, vtkPolyData* detail, const BSplineLattice* lattice);
   void SetLattice(const BSplineLattice& lattice);
   void Record(const BSplineLattice& before);
   void KeepEdits();
   void OrderRim();
   bool Run(vtkAlgorithm* algorithm, const std::string& stage, std::string& error) const;
+  /// The edited model without the `dropped` points (a flag per model point) and with the points
+  /// of `added` appended, its OriginalIds set to their ids there; `newIds` gives each model point
+  /// its id in the result (-1 when dropped). Faces of kept points stay; normals are carried.
+  vtkSmartPointer<vtkPolyData> Recompose(vtkPolyData* added, const std::vector<char>& dropped,
+    std::vector<vtkIdType>& newIds) const;
+  /// After a paste or a transfer: the new model, and its patch (with its detail) on `lattice`;
+  /// one undoable edit.
+  void ReplaceModel(vtkPolyData* model, vtkPolyData* patch, const BSplineLattice& lattice);
+  /// The patch parameterized (UV), as a copy.
+  vtkSmartPointer<vtkPolyData> Parameterized(vtkPolyData* patch, const std::string& stage, std::string& error) const;
 
   vtkSmartPointer<vtkPolyData> Loaded;
   std::string FilePath;
@@ -120,15 +170,19 @@ private:
   vtkNew<vtkGeometricDetailExtraction> Extraction;
   vtkNew<vtkGeometricDetailMapping> Mapping;
   vtkNew<vtkGeometricDetailMapping> BaseMapping; // the same with no detail
+  vtkSmartPointer<vtkPolyData> PatchData;   // the patch (selection's output, or after a paste or transfer)
+  vtkSmartPointer<vtkPolyData> DetailData;  // the patch with UV and Detail: the mapping's input
   vtkSmartPointer<vtkPolyData> LatticeData; // the mapping's lattice input
   vtkSmartPointer<vtkPolyData> Edited;      // the model with the edited patch
+  vtkSmartPointer<vtkPolyData> EditedFrom;  // the model Edited was made from
+  vtkSmartPointer<vtkPolyData> StretchStart; // the lattice where a stretch drag began
   void UpdateEditedModel();
   BSplineLattice Current;
   BSplineLattice DragStart;
   std::vector<Vector2> SurfaceHandles; // their parameters
   std::vector<vtkIdType> RimOrder;     // the patch points of the boundary loop, in its order
-  std::vector<BSplineLattice> UndoStack;
-  std::vector<BSplineLattice> RedoStack;
+  std::vector<Step> UndoStack;
+  std::vector<Step> RedoStack;
   bool PatchReady = false;
   bool BaseReady = false;
   bool Unsaved = false;
