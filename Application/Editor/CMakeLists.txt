@@ -6,7 +6,12 @@ add_library(PointDetailEditor STATIC
   EditorDocument.cxx
   EditorDocument.h
   EditorWindow.cxx
-  EditorWindow.h)
+  EditorWindow.h
+  EditorWindowTwoModels.cxx
+  ModelView.cxx
+  ModelView.h
+  TwoModelPanel.cxx
+  TwoModelPanel.h)
 set_target_properties(PointDetailEditor PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(PointDetailEditor PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(PointDetailEditor PUBLIC

@@ -1,6 +1,9 @@
 #include "EditorWindow.h"
 
+#include "TwoModelPanel.h"
+
 #include <QAction>
+#include <QCheckBox>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDockWidget>
@@ -56,28 +59,10 @@ EditorWindow::EditorWindow(QWidget* parent)
   this->Widget = new QVTKOpenGLNativeWidget(this);
   this->Widget->setObjectName("view");
   this->Widget->setRenderWindow(this->Window);
-  this->Window->AddRenderer(this->Scene);
-  this->Scene->SetBackground(1.0, 1.0, 1.0);
+  this->Window->AddRenderer(this->Target.Renderer());
+  this->SourceView.Renderer()->SetBackground(0.94, 0.95, 0.97);
   this->setCentralWidget(this->Widget);
 
-  this->ModelActor->SetMapper(this->ModelMapper);
-  this->ModelActor->GetProperty()->SetRepresentationToPoints(); // meshes too: points are what is edited
-  this->ModelActor->GetProperty()->SetRenderPointsAsSpheres(true);
-  this->ModelActor->GetProperty()->SetPointSize(4.0);
-  this->ModelActor->GetProperty()->SetColor(0.75, 0.75, 0.75);
-  this->PatchActor->SetMapper(this->PatchMapper);
-  this->PatchActor->GetProperty()->SetRepresentationToPoints();
-  this->PatchActor->GetProperty()->SetRenderPointsAsSpheres(true);
-  this->PatchActor->GetProperty()->SetPointSize(5.0);
-  this->PatchActor->GetProperty()->SetColor(0.9, 0.45, 0.2);
-  this->PatchActor->VisibilityOff();
-  this->BoundaryActor->SetMapper(this->BoundaryMapper);
-  this->BoundaryActor->GetProperty()->SetColor(0.1, 0.6, 0.2);
-  this->BoundaryActor->GetProperty()->SetLineWidth(3.0);
-  this->BoundaryActor->GetProperty()->SetRenderLinesAsTubes(true);
-  this->Scene->AddActor(this->ModelActor);
-  this->Scene->AddActor(this->PatchActor);
-  this->Scene->AddActor(this->BoundaryActor);
   this->PaintActor->SetMapper(this->PaintMapper);
   this->PaintActor->GetProperty()->SetRepresentationToPoints();
   this->PaintActor->GetProperty()->SetRenderPointsAsSpheres(true);
@@ -85,7 +70,7 @@ EditorWindow::EditorWindow(QWidget* parent)
   this->PaintActor->GetProperty()->SetColor(0.2, 0.7, 0.3);
   this->PaintActor->VisibilityOff();
   this->PaintActor->PickableOff();
-  this->Scene->AddActor(this->PaintActor);
+  this->Target.Renderer()->AddActor(this->PaintActor);
 
   // a click picks the seed while "Pick seed" is on (the camera does not turn then)
   this->ClickCallback->SetClientData(this);
@@ -109,6 +94,7 @@ EditorWindow::EditorWindow(QWidget* parent)
   });
 
   this->BuildPanel();
+  this->BuildTwoModelPanel();
   this->BuildMenus();
   this->Status = new QLabel(this);
   this->statusBar()->addWidget(this->Status, 1);
@@ -125,6 +111,7 @@ EditorWindow::EditorWindow(QWidget* parent)
   this->statusBar()->addPermanentWidget(this->Cancel);
   connect(this->Cancel, &QPushButton::clicked, this, [this] { this->CancelRequested = true; });
   this->Doc.Progress = [this](const std::string& stage, double fraction) { return this->OnProgress(stage, fraction); };
+  this->Source.Progress = this->Doc.Progress;
   this->UpdateStatus();
   this->resize(1000, 700);
 }
@@ -214,13 +201,18 @@ void EditorWindow::BuildPanel()
   this->TwistAngle->setValue(30.0);
   this->TwistAngle->setSuffix(" deg");
   form->addRow("Twist angle", this->TwistAngle);
+  this->StretchMode = new QCheckBox("Dragging a handle stretches", panel);
+  this->StretchMode->setObjectName("stretch");
+  this->StretchMode->setToolTip("A dragged handle pulls the surface at its place, the region of the radius "
+                                "below following smoothly (vtkBaseSurfaceStretch), instead of moving its control point");
+  form->addRow("Stretch", this->StretchMode);
   this->TwistRadius = new QDoubleSpinBox(panel);
   this->TwistRadius->setObjectName("twistRadius");
   this->TwistRadius->setDecimals(3);
   this->TwistRadius->setRange(0.01, 2.0);
   this->TwistRadius->setValue(0.3);
-  this->TwistRadius->setToolTip("Radius of the region that turns, as a fraction of the patch's size");
-  form->addRow("Twist radius", this->TwistRadius);
+  this->TwistRadius->setToolTip("Radius of the region that turns or stretches, as a fraction of the patch's size");
+  form->addRow("Region radius", this->TwistRadius);
   this->TwistButton = new QPushButton("Twist at the last handle", panel);
   this->TwistButton->setObjectName("twist");
   this->TwistButton->setToolTip("Turn the surface about its normal at the handle dragged last (or the middle)");
@@ -257,21 +249,7 @@ void EditorWindow::BuildPanel()
   dock->setWidget(panel);
   this->addDockWidget(Qt::LeftDockWidgetArea, dock);
 
-  // the tools that take the mouse exclude each other (none checked: the mouse turns the camera
-  // and drags handles)
-  const std::vector<QToolButton*> tools = { this->PickSeed, this->PaintTool, this->SculptTool, this->SurfaceHandleTool };
-  for (QToolButton* tool : tools)
-  {
-    connect(tool, &QToolButton::toggled, this, [tool, tools](bool on) {
-      for (QToolButton* other : tools)
-      {
-        if (on && other != tool)
-        {
-          other->setChecked(false);
-        }
-      }
-    });
-  }
+  // (the tools that take the mouse exclude each other: BuildTwoModelPanel, which has more)
   connect(this->Radius, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { this->Reselect(); });
   connect(this->Build, &QPushButton::clicked, this, [this] { this->BuildBaseSurface(); });
   connect(this->HandleLevel, qOverload<int>(&QSpinBox::valueChanged), this, [this] { this->ShowHandles(); });
@@ -299,6 +277,14 @@ void EditorWindow::BuildMenus()
     }
   });
   save->setShortcut(QKeySequence::Save);
+  file->addAction("Open so&urce model...", this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open the source model of paste and transfer",
+      QString(), "Point sets (*.ply *.obj *.off *.xyz *.vtp);;All files (*)");
+    if (!path.isEmpty())
+    {
+      this->OpenSourceFile(path);
+    }
+  });
   file->addAction("Save screens&hot...", this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, "Save a screenshot", QString(), "PNG (*.png)");
     if (!path.isEmpty())
@@ -322,7 +308,8 @@ void EditorWindow::BuildMenus()
   this->RedoAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
   QMenu* view = this->menuBar()->addMenu("&View");
   view->addAction("&Reset view", this, [this] {
-    this->Scene->ResetCamera();
+    this->Target.Renderer()->ResetCamera();
+    this->SourceView.Renderer()->ResetCamera();
     this->Window->Render();
   })->setShortcut(QKeySequence(Qt::Key_R));
 }
@@ -351,7 +338,7 @@ bool EditorWindow::OpenFile(const QString& path, bool quiet)
   }
   this->setWindowTitle("PointDetail editor - " + QFileInfo(path).fileName());
   this->Refresh();
-  this->Scene->ResetCamera();
+  this->Target.Renderer()->ResetCamera();
   this->Window->Render();
   return true;
 }
@@ -383,18 +370,36 @@ bool EditorWindow::Screenshot(const QString& path)
 
 vtkRenderer* EditorWindow::Renderer() const
 {
-  return this->Scene;
+  return this->Target.Renderer();
 }
+
+vtkRenderer* EditorWindow::SourceRenderer() const
+{
+  return this->SourceView.Renderer();
+}
+
+namespace
+{
+QPoint WidgetPixel(QWidget* widget, vtkRenderer* renderer, const std::array<double, 3>& world)
+{
+  renderer->SetWorldPoint(world[0], world[1], world[2], 1.0);
+  renderer->WorldToDisplay();
+  double display[3];
+  renderer->GetDisplayPoint(display);
+  const double ratio = widget->devicePixelRatioF();
+  return QPoint(static_cast<int>(std::lround(display[0] / ratio)),
+    static_cast<int>(std::lround(widget->height() - display[1] / ratio)));
+}
+} // namespace
 
 QPoint EditorWindow::ScreenPosition(const std::array<double, 3>& world) const
 {
-  this->Scene->SetWorldPoint(world[0], world[1], world[2], 1.0);
-  this->Scene->WorldToDisplay();
-  double display[3];
-  this->Scene->GetDisplayPoint(display);
-  const double ratio = this->Widget->devicePixelRatioF();
-  return QPoint(static_cast<int>(std::lround(display[0] / ratio)),
-    static_cast<int>(std::lround(this->Widget->height() - display[1] / ratio)));
+  return WidgetPixel(this->Widget, this->Target.Renderer(), world);
+}
+
+QPoint EditorWindow::SourceScreenPosition(const std::array<double, 3>& world) const
+{
+  return WidgetPixel(this->Widget, this->SourceView.Renderer(), world);
 }
 
 std::vector<QPoint> EditorWindow::SurfaceHandleScreenPositions() const
@@ -419,35 +424,37 @@ std::vector<QPoint> EditorWindow::HandleScreenPositions() const
   return screen;
 }
 
-vtkStaticPointLocator* EditorWindow::DrawnLocator() const
-{
-  auto* drawn = vtkPolyData::SafeDownCast(this->ModelMapper->GetInput());
-  if (drawn && (drawn != this->Located || drawn->GetPoints()->GetMTime() > this->LocatedTime))
-  {
-    this->Locator->SetDataSet(drawn);
-    this->Locator->BuildLocator();
-    this->Located = drawn;
-    this->LocatedTime = drawn->GetPoints()->GetMTime();
-  }
-  return drawn ? this->Locator.GetPointer() : nullptr;
-}
-
 void EditorWindow::PaintAt(const std::array<double, 3>& centre)
 {
-  vtkStaticPointLocator* locator = this->DrawnLocator();
-  vtkPolyData* drawn = vtkPolyData::SafeDownCast(this->ModelMapper->GetInput());
+  vtkStaticPointLocator* locator = this->Target.Locator();
+  vtkPolyData* drawn = this->Target.Drawn();
   const double radius = this->Brush->value() * drawn->GetLength();
+  // dabs along the way from the last one, so that a fast stroke paints no dotted line
+  const double gap = this->PaintedIds.empty()
+    ? 0.0
+    : std::hypot(centre[0] - this->LastDab[0], centre[1] - this->LastDab[1], centre[2] - this->LastDab[2]);
+  const int dabs = gap < 10.0 * radius ? 1 + static_cast<int>(2.0 * gap / radius) : 1;
   vtkNew<vtkIdList> brushed;
-  locator->FindPointsWithinRadius(radius, centre.data(), brushed);
-  for (vtkIdType k = 0; k < brushed->GetNumberOfIds(); ++k)
+  for (int d = 1; d <= dabs; ++d)
   {
-    const vtkIdType i = brushed->GetId(k);
-    if (!this->Painted[static_cast<std::size_t>(i)])
+    const double t = static_cast<double>(d) / dabs;
+    double at[3];
+    for (int c = 0; c < 3; ++c)
     {
-      this->Painted[static_cast<std::size_t>(i)] = 1;
-      this->PaintedIds.push_back(i);
+      at[c] = dabs == 1 ? centre[c] : this->LastDab[c] + t * (centre[c] - this->LastDab[c]);
+    }
+    locator->FindPointsWithinRadius(radius, at, brushed);
+    for (vtkIdType k = 0; k < brushed->GetNumberOfIds(); ++k)
+    {
+      const vtkIdType i = brushed->GetId(k);
+      if (!this->Painted[static_cast<std::size_t>(i)])
+      {
+        this->Painted[static_cast<std::size_t>(i)] = 1;
+        this->PaintedIds.push_back(i);
+      }
     }
   }
+  this->LastDab = centre;
   vtkNew<vtkPoints> shown;
   vtkNew<vtkCellArray> verts;
   for (vtkIdType i : this->PaintedIds)
@@ -465,33 +472,23 @@ void EditorWindow::PaintAt(const std::array<double, 3>& centre)
 
 bool EditorWindow::PickOnModel(std::array<double, 3>& point) const
 {
-  // the visible surface under the cursor (the depth buffer: a point behind the model's front
-  // is never picked), then the model point drawn nearest to it
-  vtkRenderWindowInteractor* interactor = this->Window->GetInteractor();
-  const int* at = interactor->GetEventPosition();
-  vtkNew<vtkWorldPointPicker> picker;
-  picker->Pick(at[0], at[1], 0, this->Scene);
-  double hit[3];
-  picker->GetPickPosition(hit);
-  vtkPolyData* drawn = vtkPolyData::SafeDownCast(this->ModelMapper->GetInput());
-  if (!drawn || drawn->GetNumberOfPoints() == 0)
-  {
-    return false;
-  }
-  const vtkIdType best = this->DrawnLocator()->FindClosestPoint(hit);
-  double p[3];
-  drawn->GetPoint(best, p);
-  // on the background the depth is the far plane's: nothing there
-  if (best < 0 || std::hypot(p[0] - hit[0], p[1] - hit[1], p[2] - hit[2]) > 0.02 * drawn->GetLength())
-  {
-    return false;
-  }
-  drawn->GetPoint(best, point.data());
-  return true;
+  const int* at = this->Window->GetInteractor()->GetEventPosition();
+  return !this->OverSource() && this->Target.Pick(at[0], at[1], point);
+}
+
+bool EditorWindow::OverSource() const
+{
+  const int* at = this->Window->GetInteractor()->GetEventPosition();
+  return this->Source.Model() && this->SourceView.Renderer()->IsInViewport(at[0], at[1]);
 }
 
 void EditorWindow::OnLeftButton()
 {
+  if (this->OnTwoModelClick())
+  {
+    this->ClickCallback->SetAbortFlag(1); // no camera turn for this click
+    return;
+  }
   if (this->SurfaceHandleTool->isChecked() && this->Doc.HasBaseSurface())
   {
     std::array<double, 3> p;
@@ -672,6 +669,7 @@ vtkSmartPointer<vtkHandleWidget> EditorWindow::MakeHandle(
   auto handle = vtkSmartPointer<vtkHandleWidget>::New();
   handle->SetPriority(priority); // where two handles overlap, the higher takes the drag
   handle->SetInteractor(this->Window->GetInteractor());
+  handle->SetDefaultRenderer(this->Target.Renderer()); // not the source's, beside it
   handle->SetRepresentation(representation);
   handle->AddObserver(vtkCommand::StartInteractionEvent, this->HandleCallback);
   handle->AddObserver(vtkCommand::InteractionEvent, this->HandleCallback);
@@ -713,6 +711,10 @@ void EditorWindow::OnHandleMoved(vtkObject* caller, unsigned long event)
     return;
   }
   const int level = std::min(this->HandleLevel->value(), this->Doc.HandleLevels() - 1);
+  vtkHandleWidget* moved = k >= 0 ? this->Handles[static_cast<std::size_t>(k)] : this->SurfaceHandles[static_cast<std::size_t>(s)];
+  double p[3];
+  static_cast<vtkPointHandleRepresentation3D*>(moved->GetRepresentation())->GetWorldPosition(p);
+  const bool stretching = k >= 0 && this->StretchMode->isChecked();
   if (event == vtkCommand::StartInteractionEvent)
   {
     this->Doc.BeginDrag();
@@ -720,12 +722,19 @@ void EditorWindow::OnHandleMoved(vtkObject* caller, unsigned long event)
     {
       this->LastHandle = k;
     }
+    this->DragFrom = { p[0], p[1], p[2] };
     return;
   }
-  vtkHandleWidget* moved = k >= 0 ? this->Handles[static_cast<std::size_t>(k)] : this->SurfaceHandles[static_cast<std::size_t>(s)];
-  double p[3];
-  static_cast<vtkPointHandleRepresentation3D*>(moved->GetRepresentation())->GetWorldPosition(p);
-  if (k >= 0)
+  if (stretching)
+  {
+    std::string error;
+    const double radius = this->TwistRadius->value() * std::sqrt(this->Doc.Patch()->GetLength2());
+    if (!this->Doc.DragStretch(this->DragFrom, { p[0], p[1], p[2] }, radius, error))
+    {
+      this->statusBar()->showMessage(QString::fromStdString(error), 5000);
+    }
+  }
+  else if (k >= 0)
   {
     this->Doc.DragHandle(level, k, { p[0], p[1], p[2] });
   }
@@ -756,43 +765,11 @@ void EditorWindow::OnHandleMoved(vtkObject* caller, unsigned long event)
 
 void EditorWindow::Refresh()
 {
-  vtkPolyData* model = this->Doc.Model();
-  if (!model)
-  {
-    this->UpdateStatus();
-    return;
-  }
-  const bool edited = this->Doc.HasBaseSurface();
-  const int show = this->Coloring->currentIndex(); // edited, original, base surface, detail height
-  this->ModelMapper->SetInputData(edited && show != 1 ? this->Doc.EditedModel() : model);
-  this->ModelMapper->ScalarVisibilityOff();
-  if (this->Doc.HasPatch())
-  {
-    vtkPolyData* shown = !edited ? this->Doc.Patch()
-      : show == 1                ? this->Doc.Patch()
-      : show == 2                ? this->Doc.BaseSurface()
-                                 : this->Doc.EditedPatch();
-    this->PatchMapper->SetInputData(shown);
-    const bool byDetail = edited && show == 3;
-    this->PatchMapper->SetScalarVisibility(byDetail);
-    if (byDetail)
-    {
-      this->PatchMapper->SetScalarModeToUsePointFieldData();
-      this->PatchMapper->ColorByArrayComponent("Detail", 2);
-      double range[2];
-      this->Doc.EditedPatch()->GetPointData()->GetArray("Detail")->GetRange(range, 2);
-      const double extent = std::max(std::abs(range[0]), std::abs(range[1]));
-      this->PatchMapper->SetScalarRange(-extent, extent);
-    }
-    this->PatchActor->VisibilityOn();
-    this->BoundaryMapper->SetInputData(this->Doc.Boundary());
-    this->BoundaryActor->VisibilityOn();
-  }
-  else
-  {
-    this->PatchActor->VisibilityOff();
-    this->BoundaryActor->VisibilityOff();
-  }
+  const auto show = static_cast<ModelView::Show>(this->Coloring->currentIndex());
+  this->Target.Update(this->Doc, show);
+  this->Target.SetMarks(this->TargetPairs);
+  this->SourceView.Update(this->Source, ModelView::Show::Edited);
+  this->SourceView.SetMarks(this->SourcePairs);
   this->UndoAction->setEnabled(this->Doc.CanUndo());
   this->RedoAction->setEnabled(this->Doc.CanRedo());
   this->UpdateStatus();
@@ -839,9 +816,12 @@ void EditorWindow::SetBusy(bool busy)
   this->ProgressBar->setVisible(busy);
   this->Cancel->setVisible(busy);
   this->ProgressBar->setValue(0);
-  if (auto* tools = this->findChild<QDockWidget*>("tools"))
+  for (const char* name : { "tools", "twoModels" })
   {
-    tools->setEnabled(!busy);
+    if (auto* tools = this->findChild<QDockWidget*>(name))
+    {
+      tools->setEnabled(!busy);
+    }
   }
   this->menuBar()->setEnabled(!busy);
   // nothing but Cancel takes input meanwhile: no handle drag, stroke or drop into a running stage

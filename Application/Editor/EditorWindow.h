@@ -1,22 +1,25 @@
 // PointDetail editor: the main window. A QVTKOpenGLNativeWidget shows the model (points as
 // shaded spheres) and, once a base surface is built, the handles of one level of its lattice
 // hierarchy as VTK handle widgets: dragging one edits the lattice (the surface under the
-// handle follows it exactly) and the patch follows live with its detail. A tool panel picks the
-// seed (click on the model), the geodesic radius, the levels and the handle level.
+// handle follows it exactly, or with "stretch" the surface is stretched there) and the patch
+// follows live with its detail. A tool panel picks the seed (click on the model), the geodesic
+// radius, the levels and the handle level; a second one works with a source model drawn
+// beside the edited one (paste its patch, transfer its detail).
 #pragma once
 
 #include "EditorDocument.h"
+#include "ModelView.h"
 
 #include <QMainWindow>
 
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
-#include <vtkStaticPointLocator.h>
 
 #include <array>
 #include <vector>
 
 class QAction;
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -32,9 +35,12 @@ class vtkHandleWidget;
 class vtkObject;
 class vtkPolyDataMapper;
 class vtkRenderer;
+class vtkRenderWindowInteractor;
 
 namespace pointdetail::editor
 {
+
+class TwoModelPanel;
 
 class EditorWindow : public QMainWindow
 {
@@ -47,20 +53,28 @@ public:
   /// Opens a model (as File > Open, the command line and drag and drop do); false with a
   /// message box on failure (no box when `quiet`).
   bool OpenFile(const QString& path, bool quiet = false);
+  /// Opens the source model of paste and transfer, drawn beside the edited one.
+  bool OpenSourceFile(const QString& path, bool quiet = false);
   /// Saves the edited model (as File > Save As does after its dialog).
   bool SaveTo(const QString& path, bool quiet = false);
   /// Writes the view to a PNG.
   bool Screenshot(const QString& path);
 
   const EditorDocument& Document() const { return this->Doc; }
+  const EditorDocument& SourceDocument() const { return this->Source; }
   QVTKOpenGLNativeWidget* View() const { return this->Widget; }
   vtkRenderer* Renderer() const;
+  vtkRenderer* SourceRenderer() const;
+  /// The feature pairs clicked so far (source points, target points).
+  const std::vector<std::array<double, 3>>& SourceFeatures() const { return this->SourcePairs; }
+  const std::vector<std::array<double, 3>>& TargetFeatures() const { return this->TargetPairs; }
   /// Where the handles of the shown level are, on the screen (widget pixels, y down), and
   /// those picked on the surface.
   std::vector<QPoint> HandleScreenPositions() const;
   std::vector<QPoint> SurfaceHandleScreenPositions() const;
-  /// The widget pixel where a world point is drawn.
+  /// The widget pixel where a world point is drawn (in the edited model's view, or the source's).
   QPoint ScreenPosition(const std::array<double, 3>& world) const;
+  QPoint SourceScreenPosition(const std::array<double, 3>& world) const;
 
 protected:
   void closeEvent(QCloseEvent* event) override;
@@ -69,13 +83,20 @@ protected:
 
 private:
   void BuildPanel();
+  void BuildTwoModelPanel();
   void BuildMenus();
   void OnLeftButton();
   void OnMouseMove();
   void OnLeftButtonUp();
+  /// The edited model's point under the mouse.
   bool PickOnModel(std::array<double, 3>& point) const;
-  /// A point locator over the model as drawn, built again only when its points change.
-  vtkStaticPointLocator* DrawnLocator() const;
+  /// Whether the mouse is over the source model's view.
+  bool OverSource() const;
+  /// A click with one of the two-model tools; false when none is on.
+  bool OnTwoModelClick();
+  void Transfer();
+  /// Cuts the source patch around `seed` with the source radius.
+  void PickSource(const std::array<double, 3>& seed);
   void Reselect();
   void BuildBaseSurface();
   void ShowHandles();
@@ -88,18 +109,16 @@ private:
   void SetBusy(bool busy);
 
   EditorDocument Doc;
+  EditorDocument Source; // of paste and transfer
   QVTKOpenGLNativeWidget* Widget = nullptr;
   vtkNew<vtkGenericOpenGLRenderWindow> Window;
-  vtkNew<vtkRenderer> Scene;
-  vtkNew<vtkActor> ModelActor;
-  vtkNew<vtkPolyDataMapper> ModelMapper;
-  vtkNew<vtkActor> PatchActor;
-  vtkNew<vtkPolyDataMapper> PatchMapper;
-  vtkNew<vtkActor> BoundaryActor;
-  vtkNew<vtkPolyDataMapper> BoundaryMapper;
-  mutable vtkNew<vtkStaticPointLocator> Locator;
-  mutable vtkPolyData* Located = nullptr;
-  mutable vtkMTimeType LocatedTime = 0;
+  ModelView Target;     // the edited model
+  ModelView SourceView; // beside it once a source model is open
+  TwoModelPanel* Pair = nullptr;
+  std::vector<std::array<double, 3>> SourcePairs;
+  std::vector<std::array<double, 3>> TargetPairs;
+  QCheckBox* StretchMode = nullptr;
+  std::array<double, 3> DragFrom{ { 0, 0, 0 } }; // where a stretching handle began
   vtkNew<vtkCallbackCommand> ClickCallback;
   vtkNew<vtkCallbackCommand> MoveCallback;
   vtkNew<vtkCallbackCommand> ReleaseCallback;
@@ -111,6 +130,7 @@ private:
   vtkNew<vtkActor> PaintActor;
   vtkNew<vtkPolyDataMapper> PaintMapper;
   void PaintAt(const std::array<double, 3>& centre);
+  std::array<double, 3> LastDab{ { 0, 0, 0 } };
   vtkNew<vtkCallbackCommand> HandleCallback;
   std::vector<vtkSmartPointer<vtkHandleWidget>> Handles;        // of the lattice level
   std::vector<vtkSmartPointer<vtkHandleWidget>> SurfaceHandles; // picked on the surface (FFD)
@@ -118,6 +138,8 @@ private:
     const std::array<double, 3>& at, double r, double g, double b, float priority);
   std::array<double, 3> Seed{ { 0, 0, 0 } };
   bool HasSeed = false;
+  std::array<double, 3> SourceSeed{ { 0, 0, 0 } };
+  bool HasSourceSeed = false;
 
   QToolButton* PickSeed = nullptr;
   QToolButton* SculptTool = nullptr;

@@ -1,14 +1,19 @@
 // The editor driven through its widgets with QTest under Xvfb: open a real scan, pick a seed by
 // clicking the model, build the base surface, drag a handle of the control net and check the
 // points against the mapping filter on the same lattice, undo and redo with the keyboard,
-// sculpt a stroke, save and read back. A screenshot of each step goes to the test's folder.
+// sculpt a stroke, twist, stretch, save and read back; with a second model, paste its patch and
+// transfer its detail, undone exactly. A screenshot of each step goes to the test's folder.
 #include "EditorWindow.h"
 #include "OffscreenRendering.h"
 #include "PointSetIO.h"
+#include "vtkBaseSurfaceStretch.h"
 #include "vtkGeometricDetailMapping.h"
 #include "vtkPointDetailData.h"
 
 #include <QApplication>
+#include <QCheckBox>
+#include <QDockWidget>
+#include <QSpinBox>
 #include <QDoubleSpinBox>
 #include <QImage>
 #include <QMimeData>
@@ -76,17 +81,20 @@ double Covered(const QString& path)
 }
 
 // the model's point nearest to the camera: in front, so a click there lands on the model
-std::array<double, 3> FrontPoint(const EditorWindow& window)
+std::array<double, 3> FrontPoint(vtkRenderer* renderer, vtkPolyData* cloud, double aboveY = -1e300)
 {
   double eye[3];
-  window.Renderer()->GetActiveCamera()->GetPosition(eye);
-  vtkPolyData* cloud = window.Document().Model();
+  renderer->GetActiveCamera()->GetPosition(eye);
   std::array<double, 3> front{};
   double nearest = 1e300;
   for (vtkIdType i = 0; i < cloud->GetNumberOfPoints(); ++i)
   {
     double p[3];
     cloud->GetPoint(i, p);
+    if (p[1] < aboveY)
+    {
+      continue;
+    }
     const double d = std::hypot(p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]);
     if (d < nearest)
     {
@@ -97,11 +105,60 @@ std::array<double, 3> FrontPoint(const EditorWindow& window)
   return front;
 }
 
+std::array<double, 3> FrontPoint(const EditorWindow& window)
+{
+  return FrontPoint(window.Renderer(), window.Document().Model());
+}
+
 void SendMove(QWidget* widget, const QPoint& at)
 {
   QMouseEvent move(QEvent::MouseMove, at, widget->mapToGlobal(at), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(widget, &move);
 }
+
+// the points of the patch mapped again by the mapping filter onto the document's lattice
+std::vector<std::array<double, 3>> MappedAgain(const EditorWindow& window)
+{
+  auto lattice = vtkSmartPointer<vtkPolyData>::New();
+  vtkPointDetailData::WriteLattice(window.Document().Lattice(), lattice);
+  vtkNew<vtkGeometricDetailMapping> mapping;
+  mapping->SetInputData(window.Document().Detail());
+  mapping->SetLatticeData(lattice);
+  mapping->Update();
+  return PointsOf(mapping->GetOutput());
+}
+
+void Type(QDoubleSpinBox* box, double value)
+{
+  box->selectAll();
+  QTest::keyClicks(box, QString::number(value));
+  QTest::keyClick(box, Qt::Key_Return);
+}
+
+void Drag(QWidget* view, const QPoint& from, const QPoint& by, int steps)
+{
+  SendMove(view, from);
+  QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, from);
+  for (int step = 1; step <= steps; ++step)
+  {
+    SendMove(view, from + by * step / steps);
+  }
+  QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, from + by);
+}
+
+// opens spot, clicks a seed, builds the base surface
+void OpenSpotPatch(EditorWindow& window, double radius)
+{
+  QApplication::setActiveWindow(&window); // for the keyboard shortcuts
+  QVERIFY(window.OpenFile(QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/spot.obj", true));
+  Type(window.findChild<QDoubleSpinBox*>("radius"), radius);
+  QTest::mouseClick(window.findChild<QToolButton*>("pickSeed"), Qt::LeftButton);
+  QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(FrontPoint(window)));
+  QVERIFY(window.Document().HasPatch());
+  QTest::mouseClick(window.findChild<QPushButton*>("build"), Qt::LeftButton);
+  QVERIFY(window.Document().HasBaseSurface());
+}
+
 } // namespace
 
 class EditorTest : public QObject
@@ -113,6 +170,8 @@ private slots:
   void BadFilesGiveAMessage();
   void ALongStageCanBeCancelled();
   void APatchCanBePainted();
+  void AHandleStretchesTheSurface();
+  void PastesAndTransfersFromASecondModel();
 };
 
 void EditorTest::EditsAScanThroughItsWidgets()
@@ -166,13 +225,7 @@ void EditorTest::EditsAScanThroughItsWidgets()
   const auto dragged = PointsOf(window.Document().EditedPatch());
   QVERIFY(LargestDifference(dragged, original) > 1e-3 * diagonal);
   // the points are where the mapping filter puts the detail on the same lattice
-  auto lattice = vtkSmartPointer<vtkPolyData>::New();
-  vtkPointDetailData::WriteLattice(window.Document().Lattice(), lattice);
-  vtkNew<vtkGeometricDetailMapping> mapping;
-  mapping->SetInputData(window.Document().Detail());
-  mapping->SetLatticeData(lattice);
-  mapping->Update();
-  QVERIFY(LargestDifference(PointsOf(mapping->GetOutput()), dragged) < 1e-9 * diagonal);
+  QVERIFY(LargestDifference(MappedAgain(window), dragged) < 1e-9 * diagonal);
   // and the model the view draws has them in place of the patch's original points
   vtkPolyData* edited = window.Document().EditedModel();
   vtkDataArray* ids = window.Document().EditedPatch()->GetPointData()->GetArray("OriginalIds");
@@ -202,10 +255,7 @@ void EditorTest::EditsAScanThroughItsWidgets()
   QTest::mouseRelease(window.View(), Qt::LeftButton, Qt::NoModifier, from + QPoint(80, 0));
   const auto sculpted = PointsOf(window.Document().EditedPatch());
   QVERIFY2(LargestDifference(sculpted, dragged) > 1e-3 * diagonal, "the stroke did not bend the surface");
-  vtkPointDetailData::WriteLattice(window.Document().Lattice(), lattice);
-  mapping->SetLatticeData(lattice);
-  mapping->Update();
-  QVERIFY(LargestDifference(PointsOf(mapping->GetOutput()), sculpted) < 1e-9 * diagonal);
+  QVERIFY(LargestDifference(MappedAgain(window), sculpted) < 1e-9 * diagonal);
   QVERIFY(window.Screenshot(shots + "/6-sculpted.png"));
   QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
   QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), dragged) < 1e-12 * diagonal);
@@ -241,10 +291,7 @@ void EditorTest::EditsAScanThroughItsWidgets()
   const QPoint landed = window.ScreenPosition(window.Document().SurfaceHandlePositions().front());
   QVERIFY2((landed - (on + QPoint(0, -30))).manhattanLength() <= 2,
     qPrintable(QString("the surface point is at (%1, %2), the handle was taken at (%3, %4)").arg(landed.x()).arg(landed.y()).arg(on.x()).arg(on.y())));
-  vtkPointDetailData::WriteLattice(window.Document().Lattice(), lattice);
-  mapping->SetLatticeData(lattice);
-  mapping->Update();
-  QVERIFY(LargestDifference(PointsOf(mapping->GetOutput()), pulled) < 1e-9 * diagonal);
+  QVERIFY(LargestDifference(MappedAgain(window), pulled) < 1e-9 * diagonal);
   QVERIFY(window.Screenshot(shots + "/8-surface-handle.png"));
   QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
   QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), sculpted) < 1e-12 * diagonal);
@@ -265,6 +312,161 @@ void EditorTest::EditsAScanThroughItsWidgets()
   QTest::keyClick(radius, Qt::Key_Return);
   QVERIFY(window.Document().HasPatch() && !window.Document().HasBaseSurface());
   QVERIFY(LargestDifference(PointsOf(back), PointsOf(window.Document().EditedModel())) < 1e-12 * diagonal);
+}
+
+void EditorTest::AHandleStretchesTheSurface()
+{
+  const QString shots = QString::fromLocal8Bit(std::getenv("POINTDETAIL_SCREENSHOT_DIR"));
+  EditorWindow window;
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  OpenSpotPatch(window, 0.4);
+  const double diagonal = std::sqrt(window.Document().Model()->GetLength2());
+  const auto before = PointsOf(window.Document().EditedPatch());
+  const pointdetail::BSplineLattice start = window.Document().Lattice();
+  auto* level = window.findChild<QSpinBox*>("handleLevel");
+  const int shown = std::min(level->value(), window.Document().HandleLevels() - 1);
+  const auto knots = window.Document().HandlePositions(shown);
+  const auto handles = window.HandleScreenPositions();
+  const QPoint middle(window.View()->width() / 2, window.View()->height() / 2);
+  const std::size_t k = static_cast<std::size_t>(std::min_element(handles.begin(), handles.end(), [&](const QPoint& a, const QPoint& b) {
+    return (a - middle).manhattanLength() < (b - middle).manhattanLength();
+  }) - handles.begin());
+  QTest::mouseClick(window.findChild<QCheckBox*>("stretch"), Qt::LeftButton);
+  QVERIFY(window.findChild<QCheckBox*>("stretch")->isChecked());
+  Drag(window.View(), handles[k], QPoint(30, -20), 10);
+  const auto stretched = PointsOf(window.Document().EditedPatch());
+  QVERIFY2(LargestDifference(stretched, before) > 1e-3 * diagonal, "the handle did not stretch the surface");
+  QVERIFY(LargestDifference(MappedAgain(window), stretched) < 1e-9 * diagonal);
+  // the surface at the handle went where the mouse left it
+  const auto after = window.Document().HandlePositions(shown);
+  const QPoint landed = window.ScreenPosition(after[k]);
+  QVERIFY2((landed - (handles[k] + QPoint(30, -20))).manhattanLength() <= 2,
+    qPrintable(QString("the surface at the handle is drawn at (%1, %2)").arg(landed.x()).arg(landed.y())));
+  // and the lattice is the stretch filter's for that move, from where the drag began
+  auto lattice = vtkSmartPointer<vtkPolyData>::New();
+  vtkPointDetailData::WriteLattice(start, lattice);
+  vtkNew<vtkBaseSurfaceStretch> stretch;
+  stretch->SetInputData(lattice);
+  stretch->SetHandlePoint(knots[k].data());
+  stretch->SetMove(after[k][0] - knots[k][0], after[k][1] - knots[k][1], after[k][2] - knots[k][2]);
+  stretch->SetRadius(window.findChild<QDoubleSpinBox*>("twistRadius")->value() *
+    std::sqrt(window.Document().Patch()->GetLength2()));
+  stretch->Update();
+  pointdetail::BSplineLattice expected;
+  std::string error;
+  QVERIFY(vtkPointDetailData::ReadLattice(stretch->GetOutput(), expected, error));
+  double largest = 0.0;
+  for (std::size_t c = 0; c < expected.Points().size(); ++c)
+  {
+    largest = std::max(largest, (expected.Points()[c] - window.Document().Lattice().Points()[c]).norm());
+  }
+  QVERIFY2(largest < 1e-6 * diagonal, qPrintable(QString("the lattice differs by %1").arg(largest)));
+  QVERIFY(window.Screenshot(shots + "/8b-stretched.png"));
+  QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
+  QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), before) < 1e-12 * diagonal);
+}
+
+void EditorTest::PastesAndTransfersFromASecondModel()
+{
+  const QString shots = QString::fromLocal8Bit(std::getenv("POINTDETAIL_SCREENSHOT_DIR"));
+  const QString data = QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR"));
+  EditorWindow window;
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  OpenSpotPatch(window, 0.4);
+  const double diagonal = std::sqrt(window.Document().Model()->GetLength2());
+  window.findChild<QDockWidget*>("twoModels")->raise(); // its tab
+  QVERIFY(window.OpenSourceFile(data + "/homer.obj", true));
+  QVERIFY(window.Document().HasBaseSurface()); // the edited model is as it was
+
+  // the source patch: its radius typed, a click on the source model on the right
+  Type(window.findChild<QDoubleSpinBox*>("sourceRadius"), 0.12);
+  QTest::mouseClick(window.findChild<QToolButton*>("pickSourceSeed"), Qt::LeftButton);
+  double sourceBox[6];
+  window.SourceDocument().Model()->GetBounds(sourceBox);
+  const auto sourceFront = FrontPoint(window.SourceRenderer(), window.SourceDocument().Model(), // the face
+    sourceBox[3] - 0.2 * (sourceBox[3] - sourceBox[2]));
+  QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.SourceScreenPosition(sourceFront));
+  QVERIFY2(window.SourceDocument().HasPatch(), qPrintable(window.statusBar()->currentMessage()));
+  const vtkIdType pieceSize = window.SourceDocument().Patch()->GetNumberOfPoints();
+  QVERIFY(pieceSize > 50);
+  QVERIFY(window.Screenshot(shots + "/10-two-models.png"));
+
+  // cut and paste: a click on the edited patch puts the source patch there
+  const auto beforePaste = PointsOf(window.Document().EditedModel());
+  const vtkIdType patchBefore = window.Document().EditedPatch()->GetNumberOfPoints();
+  const auto beforePatch = PointsOf(window.Document().EditedPatch());
+  const auto at = FrontPoint(window);
+  QTest::mouseClick(window.findChild<QToolButton*>("pasteTool"), Qt::LeftButton);
+  QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(at));
+  vtkPolyData* patch = window.Document().EditedPatch();
+  const vtkIdType covered = patchBefore + pieceSize - patch->GetNumberOfPoints();
+  QVERIFY2(covered > 0 && covered < patchBefore, qPrintable(QString("%1 host points covered; %2")
+    .arg(covered).arg(window.statusBar()->currentMessage())));
+  QCOMPARE(window.Document().EditedModel()->GetNumberOfPoints(), vtkIdType(beforePaste.size()) + pieceSize - covered);
+  QVERIFY(LargestDifference(MappedAgain(window), PointsOf(patch)) < 1e-9 * diagonal);
+  // the pasted points lie around where the click was
+  double nearest = 1e300;
+  for (vtkIdType i = patch->GetNumberOfPoints() - pieceSize; i < patch->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    patch->GetPoint(i, p);
+    nearest = std::min(nearest, std::hypot(p[0] - at[0], p[1] - at[1], p[2] - at[2]));
+  }
+  QVERIFY2(nearest < 0.05 * diagonal, qPrintable(QString("the pasted patch is %1 from the click").arg(nearest)));
+  QVERIFY(window.Screenshot(shots + "/11-pasted.png"));
+  // it rides on the base surface: a handle dragged moves it as the mapping does
+  const auto pasted = PointsOf(patch);
+  const auto handles = window.HandleScreenPositions();
+  Drag(window.View(), handles[handles.size() / 2], QPoint(25, -25), 8);
+  QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), pasted) > 1e-3 * diagonal);
+  QVERIFY(LargestDifference(MappedAgain(window), PointsOf(window.Document().EditedPatch())) < 1e-9 * diagonal);
+  // undone: the drag, then the paste, exactly
+  QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
+  QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), pasted) < 1e-12 * diagonal);
+  QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
+  QVERIFY(LargestDifference(PointsOf(window.Document().EditedModel()), beforePaste) == 0.0);
+  QCOMPARE(window.Document().EditedPatch()->GetNumberOfPoints(), patchBefore);
+
+  // transfer with one feature pair: the source seed onto the target's front point
+  QTest::mouseClick(window.findChild<QToolButton*>("featureTool"), Qt::LeftButton);
+  QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.SourceScreenPosition(sourceFront));
+  QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(at));
+  QCOMPARE(window.SourceFeatures().size(), std::size_t(1));
+  QCOMPARE(window.TargetFeatures().size(), std::size_t(1));
+  QTest::mouseClick(window.findChild<QToolButton*>("featureTool"), Qt::LeftButton); // off
+  QTest::mouseClick(window.findChild<QPushButton*>("transfer"), Qt::LeftButton);
+  QVERIFY2(window.Document().HasBaseSurface(), qPrintable(window.statusBar()->currentMessage()));
+  vtkPolyData* moved = window.Document().EditedPatch();
+  QCOMPARE(moved->GetNumberOfPoints(), pieceSize);
+  QCOMPARE(window.Document().EditedModel()->GetNumberOfPoints(), vtkIdType(beforePaste.size()) - patchBefore + pieceSize);
+  QVERIFY(moved->GetPointData()->GetArray("BlendWeight"));
+  // the transferred points stand on a base surface where the target patch was (within its box,
+  // a tenth wider), and are ready to edit on it
+  double box[6];
+  vtkNew<vtkPoints> targetPoints;
+  for (const auto& p : beforePatch)
+  {
+    targetPoints->InsertNextPoint(p.data());
+  }
+  targetPoints->GetBounds(box);
+  double movedBox[6];
+  window.Document().BaseSurface()->GetBounds(movedBox);
+  for (int c = 0; c < 3; ++c)
+  {
+    const double margin = 0.1 * (box[2 * c + 1] - box[2 * c]);
+    QVERIFY2(movedBox[2 * c] > box[2 * c] - margin && movedBox[2 * c + 1] < box[2 * c + 1] + margin,
+      qPrintable(QString("along %1 the transferred points' base spans [%2, %3], the target patch [%4, %5]")
+                   .arg(c).arg(movedBox[2 * c]).arg(movedBox[2 * c + 1]).arg(box[2 * c]).arg(box[2 * c + 1])));
+  }
+  QVERIFY(moved->GetPointData()->GetArray("OriginalIds"));
+  QVERIFY(LargestDifference(MappedAgain(window), PointsOf(moved)) < 1e-9 * diagonal);
+  QVERIFY(window.Screenshot(shots + "/12-transferred.png"));
+  QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
+  QVERIFY(LargestDifference(PointsOf(window.Document().EditedModel()), beforePaste) == 0.0);
+  QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  QCOMPARE(window.Document().EditedPatch()->GetNumberOfPoints(), pieceSize);
 }
 
 void EditorTest::BadFilesGiveAMessage()
