@@ -1,7 +1,9 @@
 // The editor's interactive loop on a 1M-point cloud: one handle drag step (the lattice edit, the
 // mapping of the points it moves, the edited model the view shows brought up to date) and,
 // separately, the frame: the million points rendered with software OpenGL under Xvfb, as the
-// editor draws them (spheres) and as plain points.
+// editor draws them (spheres) and as plain points. And a long stage, building the base surface of
+// a half-million-point patch: its time, and the longest wait between two of its progress
+// reports (the window's event loop is served at each).
 #include "EditorDocument.h"
 #include "OffscreenRendering.h"
 #include "SyntheticPatches.h"
@@ -18,6 +20,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -89,6 +92,41 @@ void DragUpdate(benchmark::State& state)
 }
 
 
+// the base surface built again (parameterization of the simplified set, embedding, fit,
+// extraction, mapping), timing the gaps between progress reports
+void BuildBaseSurface(benchmark::State& state)
+{
+  Scene& scene = Get(state.range(0));
+  double longest = 0.0;
+  int reports = 0;
+  auto last = std::chrono::steady_clock::now();
+  scene.Document.Progress = [&](const std::string&, double) {
+    const auto now = std::chrono::steady_clock::now();
+    longest = std::max(longest, std::chrono::duration<double, std::milli>(now - last).count());
+    last = now;
+    ++reports;
+    return true;
+  };
+  for (auto _ : state)
+  {
+    std::string error;
+    state.PauseTiming();
+    scene.Document.SelectPatch({ 0.5, 0.5, 0.0 }, 0.4, error); // a new patch: nothing cached
+    longest = 0.0;
+    reports = 0;
+    state.ResumeTiming();
+    last = std::chrono::steady_clock::now();
+    if (!scene.Document.BuildBaseSurface(6, error))
+    {
+      state.SkipWithError(error.c_str());
+    }
+  }
+  scene.Document.Progress = nullptr;
+  state.counters["longest wait ms"] = longest;
+  state.counters["reports"] = reports;
+  state.counters["patch points"] = static_cast<double>(scene.Document.Patch()->GetNumberOfPoints());
+}
+
 // one frame of the million points (software OpenGL under Xvfb)
 void Frame(benchmark::State& state, bool spheres)
 {
@@ -117,6 +155,7 @@ void Frame(benchmark::State& state, bool spheres)
 } // namespace
 
 BENCHMARK(DragUpdate)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BuildBaseSurface)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK_CAPTURE(Frame, spheres, true)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(Frame, points, false)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
