@@ -19,6 +19,6 @@ set(classes
 
 vtk_module_add_module(PointDetail::Filters
   CLASSES ${classes}
-  SOURCES vtkPointDetailData.cxx
-  PRIVATE_HEADERS vtkPointDetailData.h)
+  SOURCES vtkPointDetailData.cxx vtkPointDetailParallel.cxx
+  PRIVATE_HEADERS vtkPointDetailData.h vtkPointDetailParallel.h)
 vtk_module_link(PointDetail::Filters PRIVATE PointDetail::Core)

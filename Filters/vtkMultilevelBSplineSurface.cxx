@@ -4,29 +4,35 @@
 #include "MultilevelBSplineFit.h"
 #include "Parallel.h"
 #include "vtkPointDetailData.h"
+#include "vtkPointDetailParallel.h"
 
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkMultiProcessController.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <limits>
 
 vtkStandardNewMacro(vtkMultilevelBSplineSurface);
+vtkCxxSetObjectMacro(vtkMultilevelBSplineSurface, Controller, vtkMultiProcessController);
 
 vtkMultilevelBSplineSurface::vtkMultilevelBSplineSurface()
 {
   this->SetNumberOfOutputPorts(2);
   this->SetUVArrayName(vtkPointDetailData::UVName);
+  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
 vtkMultilevelBSplineSurface::~vtkMultilevelBSplineSurface()
 {
   this->SetUVArrayName(nullptr);
+  this->SetController(nullptr);
 }
 
 int vtkMultilevelBSplineSurface::FillInputPortInformation(int, vtkInformation* info)
@@ -43,17 +49,24 @@ int vtkMultilevelBSplineSurface::RequestData(
   vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
 
   using namespace vtkPointDetailData;
+  vtkMultiProcessController* controller = this->Controller;
+  const bool distributed = vtkPointDetailParallel::IsDistributed(controller);
   std::string error;
   pointdetail::Points3 points;
   pointdetail::Points2 uv;
-  if (!ReadPoints(input, points, error) ||
-    !ReadVectors(input->GetPointData(), this->UVArrayName, input->GetNumberOfPoints(), uv, error))
+  // a process's piece may be empty when the input is split
+  const bool emptyPiece = distributed && input->GetNumberOfPoints() == 0;
+  const bool read = emptyPiece ||
+    (ReadPoints(input, points, error) &&
+      ReadVectors(input->GetPointData(), this->UVArrayName, input->GetNumberOfPoints(), uv, error));
+  if (!vtkPointDetailParallel::AllAgree(controller, read))
   {
-    vtkErrorMacro(<< error);
+    vtkErrorMacro(<< (read ? std::string("another process could not read its piece") : error));
     return 0;
   }
 
   pointdetail::IndexList subset;
+  bool noneMarkedHere = false; // (an empty subset would mean all the points)
   if (this->FitOnSimplifiedSubset)
   {
     if (vtkDataArray* mask = input->GetPointData()->GetArray(SimplifiedName))
@@ -65,7 +78,13 @@ int vtkMultilevelBSplineSurface::RequestData(
           subset.push_back(i);
         }
       }
-      if (subset.empty())
+      noneMarkedHere = subset.empty();
+      std::vector<double> marked{ static_cast<double>(subset.size()) };
+      if (auto sum = vtkPointDetailParallel::Summation(controller))
+      {
+        sum(marked);
+      }
+      if (marked[0] == 0.0)
       {
         vtkErrorMacro(<< "FitOnSimplifiedSubset is on but no point is marked in \"" << SimplifiedName << "\"");
         return 0;
@@ -77,16 +96,22 @@ int vtkMultilevelBSplineSurface::RequestData(
   options.NumberOfLevels = this->NumberOfLevels;
   options.InitialSpansU = this->InitialLatticeSize[0];
   options.InitialSpansV = this->InitialLatticeSize[1];
+  options.Sum = vtkPointDetailParallel::Summation(controller);
   if (this->AutomaticBounds)
   {
-    double b[4] = { uv[0].x(), uv[0].x(), uv[0].y(), uv[0].y() };
+    // as smallest values: umin, -umax, vmin, -vmax (over all processes)
+    const double huge = std::numeric_limits<double>::max();
+    double b[4] = { huge, huge, huge, huge };
     for (const auto& p : uv)
     {
       b[0] = std::min(b[0], p.x());
-      b[1] = std::max(b[1], p.x());
+      b[1] = std::min(b[1], -p.x());
       b[2] = std::min(b[2], p.y());
-      b[3] = std::max(b[3], p.y());
+      b[3] = std::min(b[3], -p.y());
     }
+    vtkPointDetailParallel::Minimum(controller, b, 4);
+    b[1] = -b[1];
+    b[3] = -b[3];
     if (!(b[1] > b[0]) || !(b[3] > b[2]))
     {
       vtkErrorMacro(<< "the parameters \"" << this->UVArrayName
@@ -105,7 +130,9 @@ int vtkMultilevelBSplineSurface::RequestData(
   pointdetail::Points3 normals(points.size());
   try
   {
-    fit = pointdetail::FitMultilevelBSpline(uv, points, subset, options, MakeProgress(this, 0.0, 0.9));
+    fit = noneMarkedHere
+      ? pointdetail::FitMultilevelBSpline({}, {}, {}, options, MakeProgress(this, 0.0, 0.9))
+      : pointdetail::FitMultilevelBSpline(uv, points, subset, options, MakeProgress(this, 0.0, 0.9));
     base.resize(points.size());
     pointdetail::ParallelFor(0, points.size(), [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
@@ -154,4 +181,5 @@ void vtkMultilevelBSplineSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ParameterBounds: " << this->ParameterBounds[0] << " " << this->ParameterBounds[1]
      << " " << this->ParameterBounds[2] << " " << this->ParameterBounds[3] << "\n";
   os << indent << "UVArrayName: " << (this->UVArrayName ? this->UVArrayName : "(none)") << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
 }

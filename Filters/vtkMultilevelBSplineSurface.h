@@ -35,6 +35,8 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
+class vtkMultiProcessController;
+
 class POINTDETAILFILTERS_EXPORT vtkMultilevelBSplineSurface : public vtkPolyDataAlgorithm
 {
 public:
@@ -91,6 +93,17 @@ public:
   vtkGetStringMacro(UVArrayName);
   ///@}
 
+  ///@{
+  /**
+   * The processes the input is split over (default: the global controller, as in pvbatch and
+   * pvserver under MPI; none or one process: all the points are here). Each process sums the
+   * fit over its own points and the sums are added across processes, so every process outputs
+   * the same lattice, and output 1 for its own points. A process may have no points.
+   */
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkMultilevelBSplineSurface();
   ~vtkMultilevelBSplineSurface() override;
@@ -104,6 +117,7 @@ protected:
   double ParameterBounds[4] = { 0.0, 1.0, 0.0, 1.0 };
   bool AutomaticBounds = true;
   char* UVArrayName = nullptr;
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkMultilevelBSplineSurface(const vtkMultilevelBSplineSurface&) = delete;

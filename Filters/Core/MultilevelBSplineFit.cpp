@@ -16,8 +16,8 @@ namespace pointdetail
 namespace
 {
 
-// delta (3 coordinates) and omega per control point; plain sums, so threads (and, later, MPI
-// ranks) accumulate their own and add them up.
+// delta (3 coordinates) and omega per control point; plain sums, so threads and processes
+// accumulate their own and add them up.
 struct Accumulator
 {
   std::vector<Vector3> Delta;
@@ -32,27 +32,43 @@ struct Accumulator
 
 // The affine least-squares fit of the points, as a lattice: control point (i,j) of a uniform
 // cubic B-spline sits at parameter (umin + i hu, vmin + j hv) for a linear function.
-BSplineLattice FitAffine(const Points2& uv, const Points3& xyz, int spansU, int spansV,
-  const std::array<double, 4>& bounds)
+void Add(std::vector<double>& sums, const SumAcrossProcesses& sum)
 {
-  const double n = static_cast<double>(uv.size());
-  Vector2 meanUV = Vector2::Zero();
-  Vector3 meanXYZ = Vector3::Zero();
+  if (sum)
+  {
+    sum(sums);
+  }
+}
+
+BSplineLattice FitAffine(const Points2& uv, const Points3& xyz, double n, int spansU, int spansV,
+  const std::array<double, 4>& bounds, const SumAcrossProcesses& sum)
+{
+  std::vector<double> first(5, 0.0); // sums of u, v, x, y, z
   for (std::size_t c = 0; c < uv.size(); ++c)
   {
-    meanUV += uv[c];
-    meanXYZ += xyz[c];
+    for (int k = 0; k < 2; ++k)
+    {
+      first[k] += uv[c][k];
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      first[2 + k] += xyz[c][k];
+    }
   }
-  meanUV /= n;
-  meanXYZ /= n;
-  Eigen::Matrix2d gram = Eigen::Matrix2d::Zero();
-  Eigen::Matrix<double, 2, 3> moments = Eigen::Matrix<double, 2, 3>::Zero();
+  Add(first, sum);
+  const Vector2 meanUV = Vector2(first[0], first[1]) / n;
+  const Vector3 meanXYZ = Vector3(first[2], first[3], first[4]) / n;
+  // the centred second moments (a second pass: as exact as the serial fit)
+  std::vector<double> second(10, 0.0); // gram (2 x 2), moments (2 x 3), column-major
   for (std::size_t c = 0; c < uv.size(); ++c)
   {
     const Vector2 du = uv[c] - meanUV;
-    gram += du * du.transpose();
-    moments += du * (xyz[c] - meanXYZ).transpose();
+    Eigen::Map<Eigen::Matrix2d>(second.data()) += du * du.transpose();
+    Eigen::Map<Eigen::Matrix<double, 2, 3>>(second.data() + 4) += du * (xyz[c] - meanXYZ).transpose();
   }
+  Add(second, sum);
+  const Eigen::Matrix2d gram = Eigen::Map<const Eigen::Matrix2d>(second.data());
+  const Eigen::Matrix<double, 2, 3> moments = Eigen::Map<const Eigen::Matrix<double, 2, 3>>(second.data() + 4);
   // slopes (rows: d/du, d/dv); a degenerate parameter spread gives the constant fit
   Eigen::Matrix<double, 2, 3> slopes = Eigen::Matrix<double, 2, 3>::Zero();
   const double scale = gram.trace();
@@ -77,7 +93,7 @@ BSplineLattice FitAffine(const Points2& uv, const Points3& xyz, int spansU, int 
 } // namespace
 
 BSplineLattice ApproximateLevel(const Points2& uv, const Points3& values, int spansU, int spansV,
-  const std::array<double, 4>& bounds)
+  const std::array<double, 4>& bounds, const SumAcrossProcesses& sum)
 {
   BSplineLattice lattice(spansU, spansV, bounds);
   const std::size_t size = lattice.Size();
@@ -123,6 +139,21 @@ BSplineLattice ApproximateLevel(const Points2& uv, const Points3& values, int sp
       total.Omega[i] += local.Omega[i];
     }
   });
+  if (sum)
+  {
+    std::vector<double> sums(4 * size);
+    for (std::size_t i = 0; i < size; ++i)
+    {
+      std::copy(total.Delta[i].data(), total.Delta[i].data() + 3, sums.data() + 3 * i);
+      sums[3 * size + i] = total.Omega[i];
+    }
+    sum(sums);
+    for (std::size_t i = 0; i < size; ++i)
+    {
+      total.Delta[i] = Vector3(sums[3 * i], sums[3 * i + 1], sums[3 * i + 2]);
+      total.Omega[i] = sums[3 * size + i];
+    }
+  }
   auto& phi = lattice.Points();
   for (std::size_t i = 0; i < size; ++i)
   {
@@ -163,7 +194,10 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
 
   // the points to fit, with parameters clamped into the domain
   const std::size_t n = subset.empty() ? uvAll.size() : subset.size();
-  if (n == 0)
+  std::vector<double> count{ static_cast<double>(n) };
+  Add(count, options.Sum);
+  const double total = count[0]; // over all processes
+  if (total == 0.0)
   {
     throw Error("no points to fit");
   }
@@ -184,7 +218,7 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
   // exactly: the levels then fit only what is not affine, a plane stays exactly a plane, and
   // coarse bases are not pulled towards the origin where the data is sparse.
   MultilevelFitResult result;
-  result.Lattice = FitAffine(uv, residual, options.InitialSpansU, options.InitialSpansV, b);
+  result.Lattice = FitAffine(uv, residual, total, options.InitialSpansU, options.InitialSpansV, b, options.Sum);
   ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c)
     {
@@ -195,7 +229,7 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
   int spansV = options.InitialSpansV;
   for (int level = 0; level < options.NumberOfLevels; ++level)
   {
-    BSplineLattice levelLattice = ApproximateLevel(uv, residual, spansU, spansV, b);
+    BSplineLattice levelLattice = ApproximateLevel(uv, residual, spansU, spansV, b, options.Sum);
     double sum2 = 0.0;
     std::mutex sumMutex;
     ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
@@ -208,7 +242,9 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
       std::lock_guard<std::mutex> lock(sumMutex);
       sum2 += local;
     });
-    result.LevelResiduals.push_back(std::sqrt(sum2 / static_cast<double>(n)));
+    std::vector<double> squares{ sum2 };
+    Add(squares, options.Sum);
+    result.LevelResiduals.push_back(std::sqrt(squares[0] / total));
 
     if (level > 0)
     {

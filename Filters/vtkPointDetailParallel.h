@@ -1,0 +1,24 @@
+// PointDetail filters, private: what a filter needs when its input is split over the processes
+// of a vtkMultiProcessController (pvbatch or pvserver under MPI). The stages are made of sums
+// over the points, so each process sums its own piece and the controller adds them up.
+#pragma once
+
+#include "MultilevelBSplineFit.h" // SumAcrossProcesses
+
+class vtkMultiProcessController;
+
+namespace vtkPointDetailParallel
+{
+/// More than one process takes part.
+bool IsDistributed(vtkMultiProcessController* controller);
+
+/// Whether every process is `ok` (collective: all processes must call it, which is also what
+/// keeps a process that failed from leaving the others waiting in a later sum).
+bool AllAgree(vtkMultiProcessController* controller, bool ok);
+
+/// The all-reduce of partial sums for the core; empty when not distributed.
+pointdetail::SumAcrossProcesses Summation(vtkMultiProcessController* controller);
+
+/// The smallest of each value over the processes, in place.
+void Minimum(vtkMultiProcessController* controller, double* values, int count);
+} // namespace vtkPointDetailParallel

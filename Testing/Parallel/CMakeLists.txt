@@ -1,0 +1,16 @@
+# The filters with their input split over MPI ranks: `mpirun -np N pvbatch --symmetric` runs a
+# script on every rank, which compares the distributed result with the serial one (1, 2 and 4
+# ranks; oversubscribed on a small machine). OpenMPI refuses root without --allow-run-as-root.
+find_program(POINTDETAIL_PVBATCH pvbatch)
+if(NOT POINTDETAIL_PVBATCH OR NOT MPIEXEC_EXECUTABLE)
+  message(STATUS "PointDetail: no pvbatch or mpiexec, the distributed tests are left out")
+  return()
+endif()
+foreach(_ranks 1 2 4)
+  add_test(NAME parallel.fit.ranks${_ranks}
+    COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${_ranks}
+      "${POINTDETAIL_PVBATCH}" --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/distributed_fit.py")
+  set_tests_properties(parallel.fit.ranks${_ranks} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${POINTDETAIL_PYTHON_BUILD_PACKAGE}/..;LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
+    TIMEOUT 300)
+endforeach()
