@@ -7,23 +7,71 @@
 #include "NeighborGraph.h"
 #include "NormalEstimation.h"
 #include "vtkPointDetailData.h"
+#include "vtkPointDetailParallel.h"
 
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkMultiProcessController.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 vtkStandardNewMacro(vtkMeshlessParameterization);
+vtkCxxSetObjectMacro(vtkMeshlessParameterization, Controller, vtkMultiProcessController);
 
-vtkMeshlessParameterization::vtkMeshlessParameterization() = default;
+vtkMeshlessParameterization::vtkMeshlessParameterization()
+{
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+vtkMeshlessParameterization::~vtkMeshlessParameterization()
+{
+  this->SetController(nullptr);
+}
+
+namespace
+{
+// the output: the input with UV and Simplified, and the field data both modes share
+void WriteParameterization(vtkPolyData* input, vtkPolyData* output,
+  const pointdetail::MeshlessParameterizationResult& result, const std::array<vtkIdType, 4>& cornerIds)
+{
+  using namespace vtkPointDetailData;
+  output->ShallowCopy(input);
+  vtkPointData* pd = output->GetPointData();
+  vtkSmartPointer<vtkDataArray> uv = MakeArray(UVName, result.UV);
+  pd->AddArray(uv);
+  pd->SetTCoords(uv);
+  vtkNew<vtkUnsignedCharArray> simplified;
+  simplified->SetName(SimplifiedName);
+  simplified->SetNumberOfValues(static_cast<vtkIdType>(result.Simplified.size()));
+  for (std::size_t i = 0; i < result.Simplified.size(); ++i)
+  {
+    simplified->SetValue(static_cast<vtkIdType>(i), static_cast<unsigned char>(result.Simplified[i]));
+  }
+  pd->AddArray(simplified);
+  vtkFieldData* fd = output->GetFieldData();
+  vtkNew<vtkIdTypeArray> corners;
+  corners->SetName("Corners");
+  for (vtkIdType c : cornerIds)
+  {
+    corners->InsertNextValue(c);
+  }
+  fd->AddArray(corners);
+  vtkNew<vtkIdTypeArray> solved;
+  solved->SetName("SolvedPointCount");
+  solved->InsertNextValue(result.SolvedPointCount);
+  fd->AddArray(solved);
+}
+} // namespace
 
 int vtkMeshlessParameterization::FillInputPortInformation(int, vtkInformation* info)
 {
@@ -36,6 +84,10 @@ int vtkMeshlessParameterization::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (vtkPointDetailParallel::IsDistributed(this->Controller))
+  {
+    return this->ParameterizeDistributed(input, output);
+  }
 
   using namespace vtkPointDetailData;
   std::string error;
@@ -82,6 +134,14 @@ int vtkMeshlessParameterization::RequestData(
   options.NumberOfNeighbors = this->NumberOfNeighbors;
   options.SimplifiedPointCount = this->SimplifiedPointCount;
   std::copy(this->ParameterBounds, this->ParameterBounds + 4, options.Bounds.begin());
+  if (vtkDataArray* ids = input->GetPointData()->GetArray(OriginalIdsName))
+  {
+    // numbered as in the cloud: the same choices as when the patch is split over processes
+    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+    {
+      options.PointKeys.push_back(static_cast<std::int64_t>(ids->GetTuple1(i)));
+    }
+  }
   if (std::any_of(this->Corners, this->Corners + 4, [](int c) { return c >= 0; }))
   {
     for (int k = 0; k < 4; ++k)
@@ -141,32 +201,13 @@ int vtkMeshlessParameterization::RequestData(
     return 0;
   }
 
-  output->ShallowCopy(input);
-  vtkPointData* pd = output->GetPointData();
-  vtkSmartPointer<vtkDataArray> uv = MakeArray(UVName, result.UV);
-  pd->AddArray(uv);
-  pd->SetTCoords(uv);
-  vtkNew<vtkUnsignedCharArray> simplified;
-  simplified->SetName(SimplifiedName);
-  simplified->SetNumberOfValues(static_cast<vtkIdType>(result.Simplified.size()));
-  for (std::size_t i = 0; i < result.Simplified.size(); ++i)
+  std::array<vtkIdType, 4> cornerIds;
+  for (int k = 0; k < 4; ++k)
   {
-    simplified->SetValue(static_cast<vtkIdType>(i), static_cast<unsigned char>(result.Simplified[i]));
+    cornerIds[k] = boundary[result.Corners[k]];
   }
-  pd->AddArray(simplified);
-
+  WriteParameterization(input, output, result, cornerIds);
   vtkFieldData* fd = output->GetFieldData();
-  vtkNew<vtkIdTypeArray> corners;
-  corners->SetName("Corners");
-  for (pointdetail::Index c : result.Corners)
-  {
-    corners->InsertNextValue(boundary[c]);
-  }
-  fd->AddArray(corners);
-  vtkNew<vtkIdTypeArray> solved;
-  solved->SetName("SolvedPointCount");
-  solved->InsertNextValue(result.SolvedPointCount);
-  fd->AddArray(solved);
   for (const auto& [name, value] : { std::pair<const char*, pointdetail::Index>{ "FoldedFacesBefore", untangled.Before },
          { "FoldedFacesAfter", untangled.After } })
   {
@@ -200,4 +241,128 @@ void vtkMeshlessParameterization::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Corners: " << this->Corners[0] << " " << this->Corners[1] << " "
      << this->Corners[2] << " " << this->Corners[3] << "\n";
   os << indent << "ComputeFoldOvers: " << this->ComputeFoldOvers << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
+}
+
+int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtkPolyData* output)
+{
+  using namespace vtkPointDetailData;
+  vtkMultiProcessController* controller = this->Controller;
+  std::string error;
+  pointdetail::Points3 points, normals;
+  std::vector<std::int64_t> keys;
+  std::vector<double> loopValues; // this process's BoundaryIndex values
+  std::vector<std::pair<pointdetail::Index, double>> loopHere;
+  const vtkIdType n = input->GetNumberOfPoints();
+  bool ok = true;
+  if (n > 0)
+  {
+    vtkDataArray* ids = input->GetPointData()->GetArray(OriginalIdsName);
+    ids = ids ? ids : input->GetPointData()->GetGlobalIds();
+    vtkDataArray* boundaryIndex = input->GetPointData()->GetArray(BoundaryIndexName);
+    if (!ReadPoints(input, points, error) || !ReadNormals(input, normals, error))
+    {
+      ok = false;
+    }
+    else if (normals.empty())
+    {
+      error = "a patch split over processes needs its normals (vtkPointPatchSelection gives them)";
+      ok = false;
+    }
+    else if (!ids || !boundaryIndex)
+    {
+      error = std::string("a patch split over processes needs the point arrays \"") + OriginalIdsName +
+        "\" (or global ids) and \"" + BoundaryIndexName + "\" (select it with vtkPointPatchSelection)";
+      ok = false;
+    }
+    else
+    {
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        keys.push_back(static_cast<std::int64_t>(ids->GetTuple1(i)));
+        const double position = boundaryIndex->GetComponent(i, 0);
+        if (position >= 0)
+        {
+          loopHere.emplace_back(i, position);
+          loopValues.push_back(position);
+        }
+      }
+    }
+  }
+  if (!vtkPointDetailParallel::AllAgree(controller, ok))
+  {
+    vtkErrorMacro(<< (ok ? std::string("another process could not read its piece of the patch") : error));
+    return 0;
+  }
+  // the loop's positions: its BoundaryIndex values in order, over all processes
+  const vtkPointDetailParallel::ControllerGroup group(controller);
+  std::vector<double> allValues = group.Gather(loopValues);
+  std::sort(allValues.begin(), allValues.end());
+  if (std::adjacent_find(allValues.begin(), allValues.end()) != allValues.end())
+  {
+    vtkErrorMacro(<< "two points have the same " << BoundaryIndexName << ": the boundary loop is not a simple ordered loop");
+    return 0;
+  }
+  auto positionOf = [&](double value) {
+    return static_cast<pointdetail::Index>(std::lower_bound(allValues.begin(), allValues.end(), value) - allValues.begin());
+  };
+  std::vector<std::pair<pointdetail::Index, pointdetail::Index>> boundary;
+  for (const auto& [point, value] : loopHere)
+  {
+    boundary.emplace_back(point, positionOf(value));
+  }
+  pointdetail::MeshlessParameterizationOptions options;
+  options.NumberOfNeighbors = this->NumberOfNeighbors;
+  options.SimplifiedPointCount = this->SimplifiedPointCount;
+  std::copy(this->ParameterBounds, this->ParameterBounds + 4, options.Bounds.begin());
+  if (std::any_of(this->Corners, this->Corners + 4, [](int c) { return c >= 0; }))
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const pointdetail::Index at = positionOf(this->Corners[k]);
+      if (at >= static_cast<pointdetail::Index>(allValues.size()) || allValues[at] != this->Corners[k])
+      {
+        vtkErrorMacro(<< "corner " << k << " (BoundaryIndex " << this->Corners[k] << ") is not a point of the boundary loop");
+        return 0;
+      }
+      options.Corners[k] = at;
+    }
+  }
+  pointdetail::MeshlessParameterizationResult result;
+  try
+  {
+    // the same on every process until the embedding; an error is everyone's
+    result = pointdetail::ParameterizeMeshless(points, normals, keys, boundary,
+      static_cast<pointdetail::Index>(allValues.size()), options, group, MakeProgress(this, 0.0, 1.0));
+  }
+  catch (const pointdetail::Cancelled&)
+  {
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  if (this->UntangleMeshFaces && this->ComputeFoldOvers && controller->GetLocalProcessId() == 0)
+  {
+    vtkWarningMacro(<< "split over processes, the parameterization neither untangles mesh faces nor counts fold-overs");
+  }
+  // the corners: their points where they are here, -1 elsewhere; their BoundaryIndex everywhere
+  std::array<vtkIdType, 4> cornerIds{ -1, -1, -1, -1 };
+  vtkNew<vtkDoubleArray> cornerValues;
+  cornerValues->SetName("CornerBoundaryIndex");
+  for (int k = 0; k < 4; ++k)
+  {
+    const double value = allValues[static_cast<std::size_t>(result.Corners[k])];
+    cornerValues->InsertNextValue(value);
+    for (const auto& [point, v] : loopHere)
+    {
+      cornerIds[k] = v == value ? point : cornerIds[k];
+    }
+  }
+  WriteParameterization(input, output, result, cornerIds);
+  output->GetFieldData()->AddArray(cornerValues);
+  this->UpdateProgress(1.0);
+  return 1;
 }

@@ -33,6 +33,8 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
+class vtkMultiProcessController;
+
 class POINTDETAILFILTERS_EXPORT vtkMeshlessParameterization : public vtkPolyDataAlgorithm
 {
 public:
@@ -96,9 +98,24 @@ public:
   vtkBooleanMacro(ComputeFoldOvers, bool);
   ///@}
 
+  ///@{
+  /**
+   * The processes the patch is split over (default: the global controller, as in pvbatch and
+   * pvserver under MPI). With more than one, the boundary loop and the simplified subset are
+   * gathered and solved alike on every process and each process embeds its own points, so
+   * that the result is the serial one (points ordered by `OriginalIds`, or global ids, which
+   * are then required, as are normals and distinct positions). Mesh faces are not untangled
+   * and fold-overs not counted then; `Corners` is -1 for corners on other processes and
+   * `CornerBoundaryIndex` gives their BoundaryIndex. A process may have no points.
+   */
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkMeshlessParameterization();
-  ~vtkMeshlessParameterization() override = default;
+  ~vtkMeshlessParameterization() override;
+  int ParameterizeDistributed(vtkPolyData* input, vtkPolyData* output);
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -109,6 +126,7 @@ protected:
   int Corners[4] = { -1, -1, -1, -1 };
   bool ComputeFoldOvers = false;
   bool UntangleMeshFaces = true;
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkMeshlessParameterization(const vtkMeshlessParameterization&) = delete;

@@ -48,4 +48,69 @@ void Minimum(vtkMultiProcessController* controller, double* values, int count)
   controller->AllReduce(mine.data(), values, count, vtkCommunicator::MIN_OP);
 }
 
+int ControllerGroup::Size() const
+{
+  return this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
+}
+
+int ControllerGroup::Rank() const
+{
+  return this->Controller ? this->Controller->GetLocalProcessId() : 0;
+}
+
+void ControllerGroup::Sum(std::vector<double>& values) const
+{
+  if (this->Size() > 1)
+  {
+    std::vector<double> totals(values.size());
+    this->Controller->AllReduce(values.data(), totals.data(), static_cast<vtkIdType>(values.size()), vtkCommunicator::SUM_OP);
+    values.swap(totals);
+  }
+}
+
+void ControllerGroup::Minimum(std::vector<double>& values) const
+{
+  vtkPointDetailParallel::Minimum(this->Controller, values.data(), static_cast<int>(values.size()));
+}
+
+namespace
+{
+template <typename T>
+std::vector<T> GatherAll(vtkMultiProcessController* controller, const std::vector<T>& values)
+{
+  const int size = controller->GetNumberOfProcesses();
+  vtkIdType mine = static_cast<vtkIdType>(values.size());
+  std::vector<vtkIdType> lengths(static_cast<std::size_t>(size)), offsets(static_cast<std::size_t>(size));
+  controller->AllGather(&mine, lengths.data(), 1);
+  vtkIdType total = 0;
+  for (int r = 0; r < size; ++r)
+  {
+    offsets[static_cast<std::size_t>(r)] = total;
+    total += lengths[static_cast<std::size_t>(r)];
+  }
+  std::vector<T> all(static_cast<std::size_t>(total));
+  const T none{};
+  controller->AllGatherV(values.empty() ? &none : values.data(), all.empty() ? nullptr : all.data(), mine,
+    lengths.data(), offsets.data());
+  return all;
+}
+} // namespace
+
+std::vector<double> ControllerGroup::Gather(const std::vector<double>& values) const
+{
+  return this->Size() > 1 ? GatherAll(this->Controller, values) : values;
+}
+
+std::vector<std::int64_t> ControllerGroup::Gather(const std::vector<std::int64_t>& values) const
+{
+  if (this->Size() == 1)
+  {
+    return values;
+  }
+  static_assert(sizeof(long long) == sizeof(std::int64_t), "vtkIdType and the core's keys are 64 bits");
+  const std::vector<long long> wide(values.begin(), values.end());
+  const std::vector<long long> all = GatherAll(this->Controller, wide);
+  return std::vector<std::int64_t>(all.begin(), all.end());
+}
+
 } // namespace vtkPointDetailParallel

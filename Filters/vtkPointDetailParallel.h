@@ -4,6 +4,7 @@
 #pragma once
 
 #include "MultilevelBSplineFit.h" // SumAcrossProcesses
+#include "ProcessGroup.h"
 
 class vtkMultiProcessController;
 
@@ -21,4 +22,24 @@ pointdetail::SumAcrossProcesses Summation(vtkMultiProcessController* controller)
 
 /// The smallest of each value over the processes, in place.
 void Minimum(vtkMultiProcessController* controller, double* values, int count);
+
+/// The processes of a controller as the core sees them.
+class ControllerGroup : public pointdetail::ProcessGroup
+{
+public:
+  explicit ControllerGroup(vtkMultiProcessController* controller)
+    : Controller(controller)
+  {
+  }
+  int Size() const override;
+  int Rank() const override;
+  void Sum(std::vector<double>& values) const override;
+  void Minimum(std::vector<double>& values) const override;
+  std::vector<double> Gather(const std::vector<double>& values) const override;
+  std::vector<std::int64_t> Gather(const std::vector<std::int64_t>& values) const override;
+  using pointdetail::ProcessGroup::Sum;
+
+private:
+  vtkMultiProcessController* Controller;
+};
 } // namespace vtkPointDetailParallel

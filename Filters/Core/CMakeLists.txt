@@ -37,6 +37,7 @@ add_library(PointDetailCore SHARED
   PatchPlanarMap.cpp
   PatchSelectionInput.cpp
   PointSimplification.cpp
+  ProcessGroup.cpp
   RectangleBoundaryMap.cpp
   ReferencePlane.cpp
   RimDetection.cpp

@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <unordered_map>
 
 namespace pointdetail
 {
@@ -22,36 +24,29 @@ namespace pointdetail
 namespace
 {
 
-// Mean normal of the patch, or the normal of the boundary loop's best-fit plane.
-Vector3 PatchNormal(const Points3& points, const Points3& normals, const IndexList& boundary)
+// The normals' mean direction (their sum), or the normal of the boundary loop's plane.
+Vector3 PatchNormal(const Vector3& normalSum, const Points3& loop)
 {
-  Vector3 sum = Vector3::Zero();
-  for (const auto& n : normals)
+  if (normalSum.norm() > 0)
   {
-    sum += n;
-  }
-  if (sum.norm() > 0)
-  {
-    return sum.normalized();
+    return normalSum.normalized();
   }
   // Newell's formula on the loop
   Vector3 area = Vector3::Zero();
-  for (std::size_t k = 0; k < boundary.size(); ++k)
+  for (std::size_t k = 0; k < loop.size(); ++k)
   {
-    const Vector3& a = points[boundary[k]];
-    const Vector3& b = points[boundary[(k + 1) % boundary.size()]];
-    area += a.cross(b);
+    area += loop[k].cross(loop[(k + 1) % loop.size()]);
   }
   return area.norm() > 0 ? Vector3(area.normalized()) : Vector3::UnitZ();
 }
 
 // Twice the signed area of the loop projected along `normal`.
-double SignedArea(const Points3& points, const IndexList& loop, const Vector3& normal)
+double SignedArea(const Points3& loop, const Vector3& normal)
 {
   Vector3 area = Vector3::Zero();
   for (std::size_t k = 0; k < loop.size(); ++k)
   {
-    area += points[loop[k]].cross(points[loop[(k + 1) % loop.size()]]);
+    area += loop[k].cross(loop[(k + 1) % loop.size()]);
   }
   return area.dot(normal);
 }
@@ -187,17 +182,28 @@ void SolveConvexWeights(const ConvexWeights& weights, const IndexList& subset,
     Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double>>>(matrix, rhs, subset, unknown, b, uv);
 }
 
-MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const Points3& normals,
-  const IndexList& boundaryIn, const MeshlessParameterizationOptions& options,
-  const ProgressFunction& progress)
+// One boundary point: its index here and its position in the loop.
+struct LoopEntry
 {
-  const Index n = static_cast<Index>(points.size());
+  Index Point;
+  Index Position;
+};
+
+// The serial scheme over points split across `group` (one process: all of them). The small
+// parts are gathered, so every process does the same with them: the boundary loop, the solved
+// subset (its choice is distributed too); only the embedding of the other points is local.
+MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const Points3& normals,
+  const std::vector<std::int64_t>& keys, const std::vector<LoopEntry>& loopHere, Index loopLength,
+  const MeshlessParameterizationOptions& options, const ProcessGroup& group, const ProgressFunction& progress)
+{
+  const Index local = static_cast<Index>(points.size());
+  const Index n = static_cast<Index>(group.Sum(static_cast<double>(local)));
   ProgressRange report(progress, 0.0, 1.0);
   if (n < 4)
   {
     throw Error("a patch needs at least 4 points to be parameterized");
   }
-  if (!normals.empty() && static_cast<Index>(normals.size()) != n)
+  if (!normals.empty() && static_cast<Index>(normals.size()) != local)
   {
     throw Error("the numbers of normals and points differ");
   }
@@ -205,7 +211,7 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   {
     throw Error("the number of neighbours must be at least 3");
   }
-  if (boundaryIn.size() < 4)
+  if (loopLength < 4)
   {
     throw Error("the boundary loop needs at least 4 points; is the patch disk-like?");
   }
@@ -214,44 +220,76 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   {
     throw Error("the parameter rectangle is empty");
   }
-  std::vector<char> onBoundary(static_cast<std::size_t>(n), 0);
-  for (Index i : boundaryIn)
+  std::vector<Index> loopPosition(static_cast<std::size_t>(local), -1);
+  for (const LoopEntry& e : loopHere)
   {
-    if (i < 0 || i >= n)
+    if (e.Point < 0 || e.Point >= local)
     {
       throw Error("a boundary index is out of range");
     }
-    if (onBoundary[i])
+    if (loopPosition[e.Point] >= 0)
     {
       throw Error("the boundary loop visits a point twice: it is not a simple closed loop");
     }
-    onBoundary[i] = 1;
+    loopPosition[e.Point] = e.Position;
   }
-  if (static_cast<Index>(boundaryIn.size()) == n)
+  if (loopLength == n)
   {
     throw Error("every point is on the boundary: there is no interior to parameterize");
   }
 
+  // the loop, whole on every process: its points and their keys in loop order
+  std::vector<std::int64_t> loopKeys(static_cast<std::size_t>(loopLength), -1);
+  Points3 loopPoints(static_cast<std::size_t>(loopLength));
+  {
+    std::vector<std::int64_t> entry;
+    std::vector<double> where;
+    for (const LoopEntry& e : loopHere)
+    {
+      entry.insert(entry.end(), { e.Position, keys[e.Point] });
+      where.insert(where.end(), { points[e.Point].x(), points[e.Point].y(), points[e.Point].z() });
+    }
+    const std::vector<std::int64_t> entries = group.Gather(entry);
+    const std::vector<double> positions = group.Gather(where);
+    for (std::size_t k = 0; 2 * k < entries.size(); ++k)
+    {
+      const Index at = entries[2 * k];
+      if (at < 0 || at >= loopLength || loopKeys[at] >= 0)
+      {
+        throw Error("the boundary loop's positions are not 0 to " + std::to_string(loopLength - 1) + ", each once");
+      }
+      loopKeys[at] = entries[2 * k + 1];
+      loopPoints[at] = Vector3(positions[3 * k], positions[3 * k + 1], positions[3 * k + 2]);
+    }
+  }
+
   MeshlessParameterizationResult result;
   // counter-clockwise seen from the normals, so that the UV orientation matches them
-  IndexList boundary = boundaryIn;
-  const Vector3 normal = PatchNormal(points, normals, boundary);
-  std::array<Index, 4> corners = options.Corners;
-  if (!normals.empty() && SignedArea(points, boundary, normal) < 0)
+  Vector3 normal = Vector3::Zero();
   {
-    std::reverse(boundary.begin(), boundary.end());
+    std::vector<double> sum(3, 0.0);
+    for (const auto& m : normals)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        sum[static_cast<std::size_t>(c)] += m[c];
+      }
+    }
+    group.Sum(sum);
+    normal = PatchNormal(Vector3(sum[0], sum[1], sum[2]), loopPoints);
+  }
+  std::array<Index, 4> corners = options.Corners;
+  const bool anyNormals = group.Sum(normals.empty() ? 0.0 : 1.0) > 0.0;
+  if (anyNormals && SignedArea(loopPoints, normal) < 0)
+  {
+    std::reverse(loopPoints.begin(), loopPoints.end());
+    std::reverse(loopKeys.begin(), loopKeys.end());
     result.LoopReversed = true;
-    const Index m = static_cast<Index>(boundary.size());
     for (auto& c : corners)
     {
-      c = c >= 0 ? m - 1 - c : c;
+      c = c >= 0 ? loopLength - 1 - c : c;
     }
     std::sort(corners.begin(), corners.end());
-  }
-  Points3 loopPoints;
-  for (Index i : boundary)
-  {
-    loopPoints.push_back(points[i]);
   }
   const bool automatic = std::all_of(corners.begin(), corners.end(), [](Index c) { return c < 0; });
   if (automatic)
@@ -267,65 +305,82 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   if (result.LoopReversed)
   {
     // report corners as positions in the caller's loop
-    const Index m = static_cast<Index>(boundary.size());
     for (auto& c : result.Corners)
     {
-      c = m - 1 - c;
+      c = loopLength - 1 - c;
     }
   }
   report(0.05);
 
-  // the solved subset: simplified points plus the whole boundary
-  IndexList subset;
+  // the solved subset: simplified points plus the whole boundary, gathered in key order
+  IndexList chosen;
+  IndexList boundaryHere;
+  for (const LoopEntry& e : loopHere)
+  {
+    boundaryHere.push_back(e.Point);
+  }
   if (options.SimplifiedPointCount > 0 && options.SimplifiedPointCount < n)
   {
-    subset = SimplifyPoints(points, options.SimplifiedPointCount, boundary);
+    chosen = SimplifyPoints(points, keys, options.SimplifiedPointCount, boundaryHere, group);
   }
   else
   {
-    subset.resize(static_cast<std::size_t>(n));
-    for (Index i = 0; i < n; ++i)
-    {
-      subset[i] = i;
-    }
+    chosen.resize(static_cast<std::size_t>(local));
+    std::iota(chosen.begin(), chosen.end(), 0);
   }
-  const Index m = static_cast<Index>(subset.size());
+  result.Simplified.assign(static_cast<std::size_t>(local), 0);
+  std::vector<std::int64_t> subsetKeys;
+  std::vector<double> subsetData; // x, y, z, nx, ny, nz
+  for (Index i : chosen)
+  {
+    result.Simplified[i] = 1;
+    subsetKeys.push_back(keys[i]);
+    const Vector3 m = normals.empty() ? Vector3::Zero() : normals[i];
+    subsetData.insert(subsetData.end(), { points[i].x(), points[i].y(), points[i].z(), m.x(), m.y(), m.z() });
+  }
+  const std::vector<std::int64_t> allKeys = group.Gather(subsetKeys);
+  const std::vector<double> allData = group.Gather(subsetData);
+  std::vector<std::size_t> order(allKeys.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) { return allKeys[a] < allKeys[c]; });
+  const Index m = static_cast<Index>(order.size());
   result.SolvedPointCount = m;
-  result.Simplified.assign(static_cast<std::size_t>(n), 0);
   Points3 subsetPoints(static_cast<std::size_t>(m));
+  Points3 subsetNormals(static_cast<std::size_t>(m));
+  std::unordered_map<std::int64_t, Index> subsetOf; // key -> subset index
   for (Index k = 0; k < m; ++k)
   {
-    result.Simplified[subset[k]] = 1;
-    subsetPoints[k] = points[subset[k]];
+    const std::size_t at = order[k];
+    subsetPoints[k] = Vector3(allData[6 * at], allData[6 * at + 1], allData[6 * at + 2]);
+    subsetNormals[k] = Vector3(allData[6 * at + 3], allData[6 * at + 4], allData[6 * at + 5]);
+    subsetOf[allKeys[at]] = k;
   }
   report(0.15);
 
-  // unknowns: the interior points of the subset
-  std::vector<Index> unknown(static_cast<std::size_t>(m), -1);
+  // unknowns: the interior points of the subset; the boundary's parameters are fixed
+  Points2 subsetUV(static_cast<std::size_t>(m), Vector2::Zero());
+  std::vector<Index> unknown(static_cast<std::size_t>(m), 0);
+  for (Index k = 0; k < loopLength; ++k)
+  {
+    const auto at = subsetOf.find(loopKeys[k]);
+    if (at == subsetOf.end())
+    {
+      throw Error("a boundary point is missing from the solved subset");
+    }
+    subsetUV[at->second] = rectangle.UV[k];
+    unknown[at->second] = -1;
+  }
   Index unknowns = 0;
   for (Index k = 0; k < m; ++k)
   {
-    if (!onBoundary[subset[k]])
+    if (unknown[k] == 0)
     {
       unknown[k] = unknowns++;
     }
   }
-  Points2 uv(static_cast<std::size_t>(n), Vector2::Zero());
-  for (std::size_t k = 0; k < boundary.size(); ++k)
-  {
-    uv[boundary[k]] = rectangle.UV[k];
-  }
 
   // tangent planes for the local Delaunay rings: the given normals, else estimated
-  Points3 subsetNormals(static_cast<std::size_t>(m));
-  if (!normals.empty())
-  {
-    for (Index k = 0; k < m; ++k)
-    {
-      subsetNormals[k] = normals[subset[k]];
-    }
-  }
-  else
+  if (!anyNormals)
   {
     subsetNormals = EstimateNormals(
       subsetPoints, options.NumberOfNeighbors, NeighborGraph::KNearest(subsetPoints, options.NumberOfNeighbors));
@@ -338,7 +393,7 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
     std::vector<char> anchored(static_cast<std::size_t>(components), 0);
     for (Index k = 0; k < m; ++k)
     {
-      if (onBoundary[subset[k]])
+      if (unknown[k] < 0)
       {
         anchored[labels[k]] = 1;
       }
@@ -357,28 +412,30 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   }
   report(0.3);
 
+  IndexList identity(static_cast<std::size_t>(m));
+  std::iota(identity.begin(), identity.end(), 0);
   if (options.Weights == MeshlessWeights::MeanValue)
   {
-    SolveConvexWeights(MeanValueRingWeights(subsetPoints, subsetNormals, options.NumberOfNeighbors), subset,
-      unknown, unknowns, options.Bounds, uv);
+    SolveConvexWeights(MeanValueRingWeights(subsetPoints, subsetNormals, options.NumberOfNeighbors), identity,
+      unknown, unknowns, options.Bounds, subsetUV);
   }
   else
   {
-    SolveConvexCombinations(graph, subset, unknown, unknowns, options.Bounds, uv);
+    SolveConvexCombinations(graph, identity, unknown, unknowns, options.Bounds, subsetUV);
   }
-  report(0.55);
   report(0.7);
 
-  // embed the rest: barycentric coordinates in the nearest triangle of the subset's mesh
+  // this process's points: the solved ones take their parameter, the rest are embedded by
+  // barycentric coordinates in the nearest triangle of the subset's mesh
+  Points2 uv(static_cast<std::size_t>(local), Vector2::Zero());
+  for (Index i : chosen)
+  {
+    uv[i] = subsetUV[subsetOf.at(keys[i])];
+  }
   if (m < n)
   {
-    Points2 subsetUV(static_cast<std::size_t>(m));
-    for (Index k = 0; k < m; ++k)
-    {
-      subsetUV[k] = uv[subset[k]];
-    }
     const ConvexEmbedding embedding(subsetPoints, subsetUV);
-    ParallelFor(0, static_cast<std::size_t>(n), [&](std::size_t begin, std::size_t end) {
+    ParallelFor(0, static_cast<std::size_t>(local), [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
       {
         if (!result.Simplified[i])
@@ -391,6 +448,28 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   report(1.0);
   result.UV = std::move(uv);
   return result;
+}
+
+MeshlessParameterizationResult ParameterizeSerial(const Points3& points, const Points3& normals,
+  const IndexList& boundary, const MeshlessParameterizationOptions& options, const ProgressFunction& progress)
+{
+  std::vector<std::int64_t> keys = options.PointKeys;
+  if (keys.empty())
+  {
+    keys.resize(points.size());
+    std::iota(keys.begin(), keys.end(), 0);
+  }
+  if (keys.size() != points.size())
+  {
+    throw Error("the numbers of point keys and points differ");
+  }
+  std::vector<LoopEntry> loop;
+  for (std::size_t k = 0; k < boundary.size(); ++k)
+  {
+    loop.push_back({ boundary[k], static_cast<Index>(k) });
+  }
+  return ParameterizeDistinct(points, normals, keys, loop, static_cast<Index>(boundary.size()), options,
+    ProcessGroup::Single(), progress);
 }
 
 // For each point, the first point at exactly the same position (itself when unique).
@@ -441,7 +520,7 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
   }
   if (distinct.size() == points.size())
   {
-    return ParameterizeDistinct(points, normals, boundary, options, progress);
+    return ParameterizeSerial(points, normals, boundary, options, progress);
   }
   if (!normals.empty() && normals.size() != points.size())
   {
@@ -466,6 +545,21 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
     distinctBoundary.pop_back();
   }
   MeshlessParameterizationOptions distinctOptions = options;
+  if (!options.PointKeys.empty())
+  {
+    if (options.PointKeys.size() != points.size())
+    {
+      throw Error("the numbers of point keys and points differ");
+    }
+    distinctOptions.PointKeys.clear();
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      if (first[i] == static_cast<Index>(i))
+      {
+        distinctOptions.PointKeys.push_back(options.PointKeys[i]);
+      }
+    }
+  }
   if (std::any_of(options.Corners.begin(), options.Corners.end(), [](Index c) { return c >= 0; }))
   {
     // corners are loop positions: map them through the merge
@@ -480,7 +574,7 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
     }
   }
   const MeshlessParameterizationResult merged =
-    ParameterizeDistinct(distinct, distinctNormals, distinctBoundary, distinctOptions, progress);
+    ParameterizeSerial(distinct, distinctNormals, distinctBoundary, distinctOptions, progress);
   MeshlessParameterizationResult result;
   result.UV.resize(points.size());
   result.Simplified.resize(points.size());
@@ -499,6 +593,40 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
   result.LoopReversed = merged.LoopReversed;
   result.SolvedPointCount = merged.SolvedPointCount;
   return result;
+}
+
+} // namespace pointdetail
+
+namespace pointdetail
+{
+
+MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const Points3& normals,
+  const std::vector<std::int64_t>& keys, const std::vector<std::pair<Index, Index>>& boundary, Index loopLength,
+  const MeshlessParameterizationOptions& options, const ProcessGroup& group, const ProgressFunction& progress)
+{
+  if (keys.size() != points.size())
+  {
+    throw Error("the numbers of keys and points differ");
+  }
+  // coincident samples would be neighbours with no direction between them; here they are
+  // refused rather than merged (a copy may sit in another process)
+  const std::vector<Index> first = FirstAtSamePosition(points);
+  Index copies = 0;
+  for (std::size_t i = 0; i < first.size(); ++i)
+  {
+    copies += first[i] != static_cast<Index>(i);
+  }
+  if (group.Sum(static_cast<double>(copies)) > 0.0)
+  {
+    throw Error("the patch has coincident points: merge them first (vtkCleanPolyData) to parameterize "
+                "it across processes");
+  }
+  std::vector<LoopEntry> loop;
+  for (const auto& entry : boundary)
+  {
+    loop.push_back({ entry.first, entry.second });
+  }
+  return ParameterizeDistinct(points, normals, keys, loop, loopLength, options, group, progress);
 }
 
 } // namespace pointdetail

@@ -12,10 +12,14 @@
 // its projection onto the subset's triangulation (see ConvexEmbedding).
 #pragma once
 
+#include "ProcessGroup.h"
 #include "Progress.h"
 #include "Types.h"
 
 #include <array>
+#include <cstdint>
+#include <utility>
+#include <vector>
 
 namespace pointdetail
 {
@@ -35,6 +39,10 @@ struct MeshlessParameterizationOptions
   /// Positions in the boundary loop of the corners (umin,vmin), (umax,vmin), (umax,vmax),
   /// (umin,vmax); all -1 to choose them automatically.
   std::array<Index, 4> Corners{ -1, -1, -1, -1 };
+  /// How the points are numbered, for the choices that follow an order (the sample of the
+  /// simplification's spacing, ties): for example their ids in the whole cloud, so that a
+  /// patch split over processes gives the same. Empty: their index.
+  std::vector<std::int64_t> PointKeys;
 };
 
 struct MeshlessParameterizationResult
@@ -51,6 +59,17 @@ struct MeshlessParameterizationResult
 /// orientation is kept.
 MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const Points3& normals,
   const IndexList& boundary, const MeshlessParameterizationOptions& options,
+  const ProgressFunction& progress = nullptr);
+
+/// The same over a patch split across the processes of `group`, each with its own points: the
+/// boundary loop and the solved subset are gathered (they are small) and solved alike on every
+/// process, the other points are embedded where they are, so the result is the serial one for
+/// the points in key order. `keys` number the points across the processes (distinct),
+/// `boundary` holds this process's loop points as (index, position in the loop), `loopLength`
+/// the whole loop's. Corners, when given, are loop positions. Coincident points are refused.
+MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const Points3& normals,
+  const std::vector<std::int64_t>& keys, const std::vector<std::pair<Index, Index>>& boundary, Index loopLength,
+  const MeshlessParameterizationOptions& options, const ProcessGroup& group,
   const ProgressFunction& progress = nullptr);
 
 } // namespace pointdetail

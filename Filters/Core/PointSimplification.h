@@ -6,7 +6,10 @@
 // the target count. Linear time, unlike a clustering hierarchy, which matters at 1M points.
 #pragma once
 
+#include "ProcessGroup.h"
 #include "Types.h"
+
+#include <cstdint>
 
 namespace pointdetail
 {
@@ -17,5 +20,12 @@ namespace pointdetail
 /// receives the grid's cell size (the subset's spacing).
 IndexList SimplifyPoints(
   const Points3& points, Index targetCount, const IndexList& keep, double* cellSize = nullptr);
+
+/// The same over points split across `group`: `keys` number the points across the processes
+/// (distinct; the order of the points in one process's set), `keep` and the result are this
+/// process's indices. Every process gets the subset the serial call would choose for all the
+/// points in key order.
+IndexList SimplifyPoints(const Points3& points, const std::vector<std::int64_t>& keys, Index targetCount,
+  const IndexList& keep, const ProcessGroup& group, double* cellSize = nullptr);
 
 } // namespace pointdetail

@@ -1,7 +1,9 @@
-# The base surface fitted on a patch split over MPI ranks (pvbatch --symmetric) is the serial
-# fit's: every rank holds the same lattice, equal to the one fitted on all the points in one
-# process, and the stages after it (extraction, mapping) run on each rank's own points.
-# Run as: mpirun -np N pvbatch --symmetric distributed_fit.py
+# The pipeline on a patch split over MPI ranks (pvbatch --symmetric) gives the serial results:
+# the parameterization (boundary loop and simplified subset gathered and solved on every rank,
+# the rest embedded where it is), the base surface fit (its sums added across ranks: every rank
+# holds the serial lattice), and the local stages after it (extraction, mapping), compared
+# point by point through OriginalIds.
+# Run as: mpirun -np N pvbatch --symmetric distributed_pipeline.py
 import math
 import sys
 
@@ -44,14 +46,50 @@ def bumpy_patch(keep, n=90):
     return patch
 
 
-def fit(patch, distributed):
-    f = pointdetail.vtkMultilevelBSplineSurface()
+def split(data, keep):
+    """The points of `data` whose OriginalIds `keep` accepts, with all their arrays."""
+    from vtkmodules.vtkCommonCore import vtkIdList
+    ids = data.GetPointData().GetArray("OriginalIds")
+    chosen = vtkIdList()
+    for i in range(data.GetNumberOfPoints()):
+        if keep(ids.GetValue(i)):
+            chosen.InsertNextId(i)
+    piece = vtkPolyData()
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    data.GetPoints().GetPoints(chosen, points) if chosen.GetNumberOfIds() else None
+    piece.SetPoints(points)
+    piece.GetPointData().CopyAllocate(data.GetPointData(), chosen.GetNumberOfIds())
+    for k in range(chosen.GetNumberOfIds()):
+        piece.GetPointData().CopyData(data.GetPointData(), chosen.GetId(k), k)
+    return piece
+
+
+def by_id(data, name=None):
+    """OriginalIds -> point (or tuple of the array `name`)."""
+    ids = data.GetPointData().GetArray("OriginalIds")
+    values = data.GetPointData().GetArray(name) if name else None
+    return {ids.GetValue(i): (values.GetTuple(i) if values else data.GetPoint(i)) for i in range(data.GetNumberOfPoints())}
+
+
+def run(stage, data, distributed, **settings):
+    """A PointDetail filter on `data`, serial (no controller) or over the ranks."""
+    f = getattr(pointdetail, stage)()
     if not distributed:
         f.SetController(None)
-    f.SetNumberOfLevels(5)
-    f.SetInputData(patch)
+    for name, value in settings.items():
+        getattr(f, "Set" + name)(value)
+    f.SetInputData(data)
     f.Update()
     return f
+
+
+def parameterize(patch, distributed):
+    return run("vtkMeshlessParameterization", patch, distributed, SimplifiedPointCount=800)
+
+
+def fit(patch, distributed):
+    return run("vtkMultilevelBSplineSurface", patch, distributed, NumberOfLevels=5)
 
 
 failures = []
@@ -91,6 +129,26 @@ def compare(name, keep):
         check(worst < 1e-9 * diagonal, "%s: the round trip on rank %d is off by %g" % (name, rank, worst / diagonal))
     return piece.GetNumberOfPoints()
 
+
+# the parameterization of a patch selected on a bumpy cloud, split by its ids
+cloud = bumpy_patch(lambda k: True, n=110)
+cloud.GetPointData().RemoveArray("UV")
+selection = pointdetail.vtkPointPatchSelection()
+selection.SetInputData(cloud)
+selection.SetSeedPoint(0.55, 0.5, 0.0)
+selection.SetRadius(0.35)
+selection.Update()
+patch = selection.GetOutput()
+check(patch.GetNumberOfPoints() > 2000, "the selection gave %d points" % patch.GetNumberOfPoints())
+for name, keep in (("interleaved", lambda k: k % ranks == rank),
+                   ("uneven", lambda k: ranks == 1 or (rank < ranks - 1 and k % (ranks - 1) == rank))):
+    serial = by_id(parameterize(patch, distributed=False).GetOutput(), "UV")
+    result = parameterize(split(patch, keep), distributed=True)
+    mine_uv = by_id(result.GetOutput(), "UV")
+    worst = max((math.dist(uv, serial[k]) for k, uv in mine_uv.items()), default=0.0)
+    check(worst < 1e-9, "%s parameterization: UV differ from the serial ones by %g" % (name, worst))
+    solved = result.GetOutput().GetFieldData().GetArray("SolvedPointCount")
+    check(solved is not None and solved.GetValue(0) < patch.GetNumberOfPoints(), name + ": the simplified subset was not used")
 
 mine = compare("interleaved", lambda k: k % ranks == rank)
 # the last rank holds nothing (a reader that does not split gives such pieces)

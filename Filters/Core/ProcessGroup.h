@@ -1,0 +1,37 @@
+// PointDetail core: the processes a point set is split over, as the algorithms need them: sums,
+// minima and gathers of plain values. The core stays free of MPI and VTK; the filters pass
+// one made of a vtkMultiProcessController. With one process each operation is the identity.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace pointdetail
+{
+
+class ProcessGroup
+{
+public:
+  virtual ~ProcessGroup() = default;
+
+  virtual int Size() const { return 1; }
+  virtual int Rank() const { return 0; }
+  /// Every process passes as many values and gets the sums (or minima) over the processes.
+  virtual void Sum(std::vector<double>& values) const { (void)values; }
+  virtual void Minimum(std::vector<double>& values) const { (void)values; }
+  /// Every process's values, one after the other in rank order, on every process.
+  virtual std::vector<double> Gather(const std::vector<double>& values) const { return values; }
+  virtual std::vector<std::int64_t> Gather(const std::vector<std::int64_t>& values) const { return values; }
+
+  /// The one process: all the points are here.
+  static const ProcessGroup& Single();
+
+  double Sum(double value) const
+  {
+    std::vector<double> v{ value };
+    this->Sum(v);
+    return v[0];
+  }
+};
+
+} // namespace pointdetail
