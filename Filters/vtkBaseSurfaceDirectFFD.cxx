@@ -2,6 +2,7 @@
 
 #include "DirectFFD.h"
 #include "vtkPointDetailData.h"
+#include "vtkPointDetailParallel.h"
 
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
@@ -30,8 +31,10 @@ int vtkBaseSurfaceDirectFFD::FillInputPortInformation(int, vtkInformation* info)
 int vtkBaseSurfaceDirectFFD::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* latticeInput = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* constraintInput = vtkPolyData::GetData(inputVector[1]);
+  const vtkSmartPointer<vtkPolyData> latticeInput =
+    vtkPointDetailParallel::Shared(vtkPointDetailParallel::Distributed(), vtkPolyData::GetData(inputVector[0]));
+  const vtkSmartPointer<vtkPolyData> constraintInput =
+    vtkPointDetailParallel::Shared(vtkPointDetailParallel::Distributed(), vtkPolyData::GetData(inputVector[1]));
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
 
   using namespace vtkPointDetailData;

@@ -3,6 +3,7 @@
 #include "DetailExtraction.h"
 #include "StrokeSculpt.h"
 #include "vtkPointDetailData.h"
+#include "vtkPointDetailParallel.h"
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -33,8 +34,10 @@ int vtkBaseSurfaceSculpt::FillInputPortInformation(int, vtkInformation* info)
 int vtkBaseSurfaceSculpt::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* latticeInput = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* strokeInput = vtkPolyData::GetData(inputVector[1]);
+  const vtkSmartPointer<vtkPolyData> latticeInput =
+    vtkPointDetailParallel::Shared(vtkPointDetailParallel::Distributed(), vtkPolyData::GetData(inputVector[0]));
+  const vtkSmartPointer<vtkPolyData> strokeInput =
+    vtkPointDetailParallel::Shared(vtkPointDetailParallel::Distributed(), vtkPolyData::GetData(inputVector[1]));
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
 
   using namespace vtkPointDetailData;

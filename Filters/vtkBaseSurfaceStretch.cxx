@@ -2,6 +2,7 @@
 
 #include "HandleStretch.h"
 #include "vtkPointDetailData.h"
+#include "vtkPointDetailParallel.h"
 
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -30,8 +31,10 @@ int vtkBaseSurfaceStretch::FillInputPortInformation(int port, vtkInformation* in
 int vtkBaseSurfaceStretch::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* latticeInput = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* pathInput = vtkPolyData::GetData(inputVector[1]);
+  const vtkSmartPointer<vtkPolyData> latticeInput =
+    vtkPointDetailParallel::Shared(vtkPointDetailParallel::Distributed(), vtkPolyData::GetData(inputVector[0]));
+  const vtkSmartPointer<vtkPolyData> pathInput =
+    vtkPointDetailParallel::Shared(vtkPointDetailParallel::Distributed(), vtkPolyData::GetData(inputVector[1]));
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   using namespace vtkPointDetailData;
   std::string error;

@@ -2,6 +2,7 @@
 
 #include "HandleTwist.h"
 #include "vtkPointDetailData.h"
+#include "vtkPointDetailParallel.h"
 
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -21,7 +22,8 @@ int vtkBaseSurfaceTwist::FillInputPortInformation(int, vtkInformation* info)
 int vtkBaseSurfaceTwist::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* latticeInput = vtkPolyData::GetData(inputVector[0]);
+  const vtkSmartPointer<vtkPolyData> latticeInput =
+    vtkPointDetailParallel::Shared(vtkPointDetailParallel::Distributed(), vtkPolyData::GetData(inputVector[0]));
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   using namespace vtkPointDetailData;
   std::string error;

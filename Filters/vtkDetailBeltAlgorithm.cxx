@@ -1,5 +1,19 @@
 #include "vtkDetailBeltAlgorithm.h"
 
+#include <vtkMultiProcessController.h>
+
+vtkCxxSetObjectMacro(vtkDetailBeltAlgorithm, Controller, vtkMultiProcessController);
+
+vtkDetailBeltAlgorithm::vtkDetailBeltAlgorithm()
+{
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+vtkDetailBeltAlgorithm::~vtkDetailBeltAlgorithm()
+{
+  this->SetController(nullptr);
+}
+
 void vtkDetailBeltAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -11,4 +25,5 @@ void vtkDetailBeltAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Center: " << this->Center[0] << " " << this->Center[1] << "\n";
   os << indent << "EffectiveRadius: " << this->EffectiveRadius << "\n";
   os << indent << "FilterRadius: " << this->FilterRadius << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
 }

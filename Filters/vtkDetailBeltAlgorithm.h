@@ -17,6 +17,8 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
+class vtkMultiProcessController;
+
 class POINTDETAILFILTERS_EXPORT vtkDetailBeltAlgorithm : public vtkPolyDataAlgorithm
 {
 public:
@@ -62,9 +64,19 @@ public:
   vtkGetMacro(FilterRadius, double);
   ///@}
 
+  ///@{
+  /**
+   * The processes the patches are split over (default: the global controller, as in pvbatch
+   * and pvserver under MPI). With more than one, the detail read by interpolation (and, for a
+   * transfer, both patches) is gathered on every process, which computes its own points.
+   */
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
-  vtkDetailBeltAlgorithm() = default;
-  ~vtkDetailBeltAlgorithm() override = default;
+  vtkDetailBeltAlgorithm();
+  ~vtkDetailBeltAlgorithm() override;
 
   int RegionShape = Rectangle;
   double EffectiveRegion[4] = { 0.3, 0.7, 0.3, 0.7 };
@@ -72,6 +84,7 @@ protected:
   double Center[2] = { 0.5, 0.5 };
   double EffectiveRadius = 0.2;
   double FilterRadius = 0.4;
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkDetailBeltAlgorithm(const vtkDetailBeltAlgorithm&) = delete;

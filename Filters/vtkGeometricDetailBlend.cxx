@@ -6,6 +6,9 @@
 #include "Parallel.h"
 #include "ParameterDomainInterpolator.h"
 #include "vtkPointDetailData.h"
+#include "vtkPointDetailParallel.h"
+
+#include <vtkMultiProcessController.h>
 
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
@@ -32,9 +35,20 @@ int vtkGeometricDetailBlend::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* target = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* source = vtkPolyData::GetData(inputVector[1]);
-  vtkPolyData* latticeInput = vtkPolyData::GetData(inputVector[2]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  // split over processes: the detail blended in is read by interpolation anywhere in the
+  // domain, so every process gathers it whole; the lattice is small
+  vtkMultiProcessController* controller =
+    vtkPointDetailParallel::IsDistributed(this->Controller) ? this->Controller : nullptr;
+  const vtkSmartPointer<vtkPolyData> source =
+    vtkPointDetailParallel::Gathered(controller, vtkPolyData::GetData(inputVector[1]));
+  const vtkSmartPointer<vtkPolyData> latticeInput =
+    vtkPointDetailParallel::Shared(controller, vtkPolyData::GetData(inputVector[2]));
+  if (vtkPointDetailParallel::EmptyPiece(controller, target))
+  {
+    output->ShallowCopy(target);
+    return 1;
+  }
 
   using namespace vtkPointDetailData;
   std::string error;

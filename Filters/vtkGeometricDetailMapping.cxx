@@ -3,6 +3,7 @@
 #include "DetailMapping.h"
 #include "Error.h"
 #include "vtkPointDetailData.h"
+#include "vtkPointDetailParallel.h"
 
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
@@ -54,9 +55,15 @@ int vtkGeometricDetailMapping::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* latticeInput = vtkPolyData::GetData(inputVector[1]);
+  const vtkSmartPointer<vtkPolyData> latticeInput =
+    vtkPointDetailParallel::Shared(vtkPointDetailParallel::Distributed(), vtkPolyData::GetData(inputVector[1]));
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
 
+  if (vtkPointDetailParallel::EmptyPiece(vtkPointDetailParallel::Distributed(), input))
+  {
+    output->ShallowCopy(input); // this process's piece of a split patch is empty
+    return 1;
+  }
   using namespace vtkPointDetailData;
   std::string error;
   pointdetail::BSplineLattice lattice;

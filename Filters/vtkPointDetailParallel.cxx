@@ -1,7 +1,9 @@
 #include "vtkPointDetailParallel.h"
 
+#include <vtkAppendPolyData.h>
 #include <vtkCommunicator.h>
 #include <vtkMultiProcessController.h>
+#include <vtkPolyData.h>
 
 #include <vector>
 
@@ -11,6 +13,88 @@ namespace vtkPointDetailParallel
 bool IsDistributed(vtkMultiProcessController* controller)
 {
   return controller && controller->GetNumberOfProcesses() > 1;
+}
+
+vtkMultiProcessController* Distributed()
+{
+  vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
+  return IsDistributed(global) ? global : nullptr;
+}
+
+vtkSmartPointer<vtkPolyData> Shared(vtkMultiProcessController* controller, vtkPolyData* local)
+{
+  if (!IsDistributed(controller))
+  {
+    return local;
+  }
+  const int size = controller->GetNumberOfProcesses();
+  const int rank = controller->GetLocalProcessId();
+  int mine = local && local->GetNumberOfPoints() > 0 ? rank : size;
+  int holder = size;
+  controller->AllReduce(&mine, &holder, 1, vtkCommunicator::MIN_OP);
+  if (holder == size)
+  {
+    return local; // nobody has it
+  }
+  if (local && local->GetNumberOfPoints() > 0)
+  {
+    // this process has its own: the same everywhere it exists (a replicated input, or a
+    // lattice every process fitted alike); the holder still sends it to the others
+    auto sent = vtkSmartPointer<vtkPolyData>::New();
+    if (rank == holder)
+    {
+      sent->ShallowCopy(local);
+    }
+    controller->Broadcast(sent, holder);
+    return local;
+  }
+  auto received = vtkSmartPointer<vtkPolyData>::New();
+  controller->Broadcast(received, holder);
+  return received;
+}
+
+bool EmptyPiece(vtkMultiProcessController* controller, vtkPolyData* local)
+{
+  if (!IsDistributed(controller))
+  {
+    return false;
+  }
+  const double here = local ? static_cast<double>(local->GetNumberOfPoints()) : 0.0;
+  double total = 0.0;
+  controller->AllReduce(&here, &total, 1, vtkCommunicator::SUM_OP);
+  return here == 0.0 && total > 0.0;
+}
+
+vtkSmartPointer<vtkPolyData> Gathered(vtkMultiProcessController* controller, vtkPolyData* local)
+{
+  auto piece = vtkSmartPointer<vtkPolyData>::New();
+  if (local)
+  {
+    piece->ShallowCopy(local);
+  }
+  if (!IsDistributed(controller))
+  {
+    return piece;
+  }
+  std::vector<vtkSmartPointer<vtkDataObject>> pieces;
+  controller->AllGather(piece, pieces);
+  vtkNew<vtkAppendPolyData> append;
+  for (const auto& p : pieces)
+  {
+    auto* poly = vtkPolyData::SafeDownCast(p);
+    if (poly && poly->GetNumberOfPoints() > 0)
+    {
+      append->AddInputData(poly);
+    }
+  }
+  if (append->GetNumberOfInputConnections(0) == 0)
+  {
+    return piece;
+  }
+  append->Update();
+  auto all = vtkSmartPointer<vtkPolyData>::New();
+  all->ShallowCopy(append->GetOutput());
+  return all;
 }
 
 bool AllAgree(vtkMultiProcessController* controller, bool ok)

@@ -6,12 +6,31 @@
 #include "MultilevelBSplineFit.h" // SumAcrossProcesses
 #include "ProcessGroup.h"
 
+#include <vtkSmartPointer.h>
+
 class vtkMultiProcessController;
+class vtkPolyData;
 
 namespace vtkPointDetailParallel
 {
 /// More than one process takes part.
 bool IsDistributed(vtkMultiProcessController* controller);
+
+/// The global controller when more than one process takes part (pvbatch, pvserver), else null:
+/// for the filters that only need small inputs whole everywhere.
+vtkMultiProcessController* Distributed();
+
+/// A small input that every process needs whole (a lattice, a stroke, handles, feature points):
+/// where a process has none (a source or reader that gives piece 0 only), the first process's
+/// that has points. Collective.
+vtkSmartPointer<vtkPolyData> Shared(vtkMultiProcessController* controller, vtkPolyData* local);
+
+/// Whether this process's piece is empty while others have points: the filter then outputs an
+/// empty piece. Collective when distributed; false when not (an empty input is an error).
+bool EmptyPiece(vtkMultiProcessController* controller, vtkPolyData* local);
+
+/// Every process's piece, appended in rank order, on every process. Collective.
+vtkSmartPointer<vtkPolyData> Gathered(vtkMultiProcessController* controller, vtkPolyData* local);
 
 /// Whether every process is `ok` (collective: all processes must call it, which is also what
 /// keeps a process that failed from leaving the others waiting in a later sum).

@@ -3,12 +3,14 @@
 #include "Error.h"
 #include "GeodesicPatchSelection.h"
 #include "vtkPointDetailData.h"
+#include "vtkPointDetailParallel.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkMultiProcessController.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
@@ -16,14 +18,22 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <limits>
+#include <numeric>
+#include <unordered_map>
 
 vtkStandardNewMacro(vtkPointPatchSelection);
+vtkCxxSetObjectMacro(vtkPointPatchSelection, Controller, vtkMultiProcessController);
 
-vtkPointPatchSelection::vtkPointPatchSelection() = default;
+vtkPointPatchSelection::vtkPointPatchSelection()
+{
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
 
 vtkPointPatchSelection::~vtkPointPatchSelection()
 {
   this->SetSelectionArrayName(nullptr);
+  this->SetController(nullptr);
 }
 
 int vtkPointPatchSelection::FillInputPortInformation(int, vtkInformation* info)
@@ -32,55 +42,27 @@ int vtkPointPatchSelection::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
-int vtkPointPatchSelection::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-
-  using namespace vtkPointDetailData;
-  std::string error;
-  pointdetail::Points3 points;
-  pointdetail::Points3 normals;
-  if (!ReadPoints(input, points, error) || !ReadNormals(input, normals, error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-
-  pointdetail::PatchSelectionOptions options;
-  options.SeedPoint =
-    pointdetail::Vector3(this->SeedPoint[0], this->SeedPoint[1], this->SeedPoint[2]);
-  options.Radius = this->Radius;
-  options.NumberOfNeighbors = this->NumberOfNeighbors;
-  if (this->SelectionArrayName && *this->SelectionArrayName)
-  {
-    if (!ReadMask(input->GetPointData(), this->SelectionArrayName, input->GetNumberOfPoints(),
-          options.Marked, error))
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-    if (std::find(options.Marked.begin(), options.Marked.end(), 1) == options.Marked.end())
-    {
-      vtkErrorMacro(<< "no point is marked in the point array \"" << this->SelectionArrayName
-                    << "\" (all its values are zero)");
-      return 0;
-    }
-  }
-
-  pointdetail::PatchSelection patch;
+// SelectGeodesicPatch, with up to two wider neighbourhoods when the rim does not close;
+// `widened` receives the warning to give when one was needed.
+bool Select(vtkPointPatchSelection* self, const pointdetail::Points3& points, const pointdetail::Points3& normals,
+  pointdetail::PatchSelectionOptions& options, pointdetail::PatchSelection& patch, std::string& error,
+  std::string& widened)
+{
+  widened.clear();
   std::string firstFailure;
   for (int attempt = 0;; ++attempt)
   {
     try
     {
-      patch = pointdetail::SelectGeodesicPatch(points, normals, options, MakeProgress(this, 0.0, 0.9));
+      patch = pointdetail::SelectGeodesicPatch(points, normals, options, vtkPointDetailData::MakeProgress(self, 0.0, 0.9));
       break;
     }
     catch (const pointdetail::Cancelled&)
     {
-      return 0;
+      error = "cancelled";
+      return false;
     }
     catch (const pointdetail::RimNotClosed& e)
     {
@@ -90,66 +72,361 @@ int vtkPointPatchSelection::RequestData(
         firstFailure = e.what();
       }
       const int wider = std::min(100, options.NumberOfNeighbors * 8 / 5);
-      if (!this->WidenNeighborhood || attempt == 2 || wider == options.NumberOfNeighbors)
+      if (!self->GetWidenNeighborhood() || attempt == 2 || wider == options.NumberOfNeighbors)
       {
-        vtkErrorMacro(<< firstFailure);
-        return 0;
+        error = firstFailure;
+        return false;
       }
       options.NumberOfNeighbors = wider;
     }
     catch (const std::exception& e)
     {
-      vtkErrorMacro(<< e.what());
-      return 0;
+      error = e.what();
+      return false;
     }
   }
-  if (options.NumberOfNeighbors != this->NumberOfNeighbors)
+  if (options.NumberOfNeighbors != self->GetNumberOfNeighbors())
   {
-    vtkWarningMacro(<< "with " << this->NumberOfNeighbors << " neighbours " << firstFailure << "; with "
-                    << options.NumberOfNeighbors << " the patch is disk-like");
+    widened = "with " + std::to_string(self->GetNumberOfNeighbors()) + " neighbours " + firstFailure + "; with " +
+      std::to_string(options.NumberOfNeighbors) + " the patch is disk-like";
   }
+  return true;
+}
 
-  ExtractPoints(input, patch.PatchIds, output);
+// The patch points `here` of the input, rows `rows` of `patch`, with the patch's arrays.
+void WritePatch(vtkPolyData* input, vtkPolyData* output, const pointdetail::IndexList& here,
+  const pointdetail::PatchSelection& patch, const std::vector<std::size_t>& rows,
+  const std::vector<vtkIdType>& originalIds, vtkIdType seedId, int neighbours)
+{
+  using namespace vtkPointDetailData;
+  ExtractPoints(input, here, output);
   if (input->GetNumberOfCells() == 0)
   {
     AddVertexCells(output);
   }
-
-  const vtkIdType count = static_cast<vtkIdType>(patch.PatchIds.size());
-  vtkNew<vtkIdTypeArray> originalIds;
-  originalIds->SetName(OriginalIdsName);
-  originalIds->SetNumberOfTuples(count);
+  std::vector<int> loopPosition(patch.PatchIds.size(), -1);
+  for (std::size_t b = 0; b < patch.BoundaryLoop.size(); ++b)
+  {
+    loopPosition[static_cast<std::size_t>(patch.BoundaryLoop[b])] = static_cast<int>(b);
+  }
+  const vtkIdType count = static_cast<vtkIdType>(rows.size());
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName(OriginalIdsName);
+  ids->SetNumberOfTuples(count);
   vtkNew<vtkIntArray> boundaryIndex;
   boundaryIndex->SetName(BoundaryIndexName);
   boundaryIndex->SetNumberOfTuples(count);
   vtkNew<vtkDoubleArray> distance;
   distance->SetName("GeodesicDistance");
   distance->SetNumberOfTuples(count);
+  pointdetail::Points3 normals(rows.size());
   for (vtkIdType i = 0; i < count; ++i)
   {
-    originalIds->SetValue(i, static_cast<vtkIdType>(patch.PatchIds[static_cast<std::size_t>(i)]));
-    boundaryIndex->SetValue(i, -1);
-    distance->SetValue(i, patch.GeodesicDistance[static_cast<std::size_t>(i)]);
-  }
-  for (std::size_t b = 0; b < patch.BoundaryLoop.size(); ++b)
-  {
-    boundaryIndex->SetValue(static_cast<vtkIdType>(patch.BoundaryLoop[b]), static_cast<int>(b));
+    const std::size_t row = rows[static_cast<std::size_t>(i)];
+    ids->SetValue(i, originalIds[static_cast<std::size_t>(i)]);
+    boundaryIndex->SetValue(i, loopPosition[row]);
+    distance->SetValue(i, patch.GeodesicDistance[row]);
+    normals[static_cast<std::size_t>(i)] = patch.Normals[row];
   }
   vtkPointData* pd = output->GetPointData();
-  pd->AddArray(originalIds);
+  pd->AddArray(ids);
   pd->AddArray(boundaryIndex);
   pd->AddArray(distance);
-  pd->SetNormals(MakeFloatArray(NormalsName, patch.Normals));
-
+  pd->SetNormals(MakeFloatArray(NormalsName, normals));
   output->GetFieldData()->PassData(input->GetFieldData());
   vtkNew<vtkIdTypeArray> seed;
   seed->SetName("SeedId");
-  seed->InsertNextValue(static_cast<vtkIdType>(patch.SeedId));
+  seed->InsertNextValue(seedId);
   output->GetFieldData()->AddArray(seed);
-  vtkNew<vtkIntArray> neighbours;
-  neighbours->SetName("NumberOfNeighborsUsed");
-  neighbours->InsertNextValue(options.NumberOfNeighbors);
-  output->GetFieldData()->AddArray(neighbours);
+  vtkNew<vtkIntArray> used;
+  used->SetName("NumberOfNeighborsUsed");
+  used->InsertNextValue(neighbours);
+  output->GetFieldData()->AddArray(used);
+}
+
+bool ReadOptions(vtkPointPatchSelection* self, bool distributed, vtkPolyData* input,
+  pointdetail::PatchSelectionOptions& options, std::string& error)
+{
+  options.SeedPoint = pointdetail::Vector3(self->GetSeedPoint()[0], self->GetSeedPoint()[1], self->GetSeedPoint()[2]);
+  options.Radius = self->GetRadius();
+  options.NumberOfNeighbors = self->GetNumberOfNeighbors();
+  if (self->GetSelectionArrayName() && *self->GetSelectionArrayName())
+  {
+    if (!vtkPointDetailData::ReadMask(input->GetPointData(), self->GetSelectionArrayName(),
+          input->GetNumberOfPoints(), options.Marked, error))
+    {
+      return false;
+    }
+    if (!distributed &&
+      std::find(options.Marked.begin(), options.Marked.end(), 1) == options.Marked.end())
+    {
+      error = std::string("no point is marked in the point array \"") + self->GetSelectionArrayName() +
+        "\" (all its values are zero)";
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace
+
+int vtkPointPatchSelection::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (vtkPointDetailParallel::IsDistributed(this->Controller))
+  {
+    return this->SelectDistributed(input, output);
+  }
+
+  using namespace vtkPointDetailData;
+  std::string error;
+  pointdetail::Points3 points;
+  pointdetail::Points3 normals;
+  pointdetail::PatchSelectionOptions options;
+  if (!ReadPoints(input, points, error) || !ReadNormals(input, normals, error) ||
+    !ReadOptions(this, false, input, options, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  pointdetail::PatchSelection patch;
+  std::string widened;
+  if (!Select(this, points, normals, options, patch, error, widened))
+  {
+    if (error != "cancelled")
+    {
+      vtkErrorMacro(<< error);
+    }
+    return 0;
+  }
+  std::vector<std::size_t> rows(patch.PatchIds.size());
+  std::vector<vtkIdType> ids(patch.PatchIds.size());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+  {
+    rows[i] = i;
+    ids[i] = static_cast<vtkIdType>(patch.PatchIds[i]);
+  }
+  WritePatch(input, output, patch.PatchIds, patch, rows, ids, static_cast<vtkIdType>(patch.SeedId),
+    options.NumberOfNeighbors);
+  if (!widened.empty())
+  {
+    vtkWarningMacro(<< widened);
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* output)
+{
+  // The patch lies in a region around the seed (the ball of the radius: a graph path is never
+  // shorter than the chord) or around the marked points, plus room for the neighbour lists:
+  // every process gathers that region from all, selects alike on it, and keeps its own points.
+  using namespace vtkPointDetailData;
+  vtkMultiProcessController* controller = this->Controller;
+  const vtkPointDetailParallel::ControllerGroup group(controller);
+  std::string error;
+  pointdetail::Points3 points, normals;
+  pointdetail::PatchSelectionOptions options;
+  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
+  const bool read = n == 0 ||
+    (ReadPoints(input, points, error) && ReadNormals(input, normals, error) &&
+      ReadOptions(this, true, input, options, error));
+  if (!vtkPointDetailParallel::AllAgree(controller, read))
+  {
+    vtkErrorMacro(<< (read ? std::string("another process could not read its piece") : error));
+    return 0;
+  }
+  if (n == 0)
+  {
+    ReadOptions(this, true, input, options, error); // the settings, for the collective steps
+  }
+  const bool marked = this->SelectionArrayName && *this->SelectionArrayName;
+  const bool withNormals = group.Sum(normals.empty() && n > 0 ? 1.0 : 0.0) == 0.0 && group.Sum(static_cast<double>(normals.size())) > 0.0;
+  // the points' numbers across processes: global ids, else the order of the pieces
+  std::vector<std::int64_t> keys(static_cast<std::size_t>(n));
+  if (vtkDataArray* global = n > 0 ? input->GetPointData()->GetGlobalIds() : nullptr)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      keys[static_cast<std::size_t>(i)] = static_cast<std::int64_t>(global->GetTuple1(i));
+    }
+  }
+  else
+  {
+    const std::vector<std::int64_t> counts = group.Gather(std::vector<std::int64_t>{ n });
+    std::int64_t offset = 0;
+    for (int r = 0; r < group.Rank(); ++r)
+    {
+      offset += counts[static_cast<std::size_t>(r)];
+    }
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      keys[static_cast<std::size_t>(i)] = offset + i;
+    }
+  }
+  if (group.Sum(static_cast<double>(n)) == 0.0)
+  {
+    vtkErrorMacro(<< "the input has no points");
+    return 0;
+  }
+
+  // the region: a ball around the seed, or the marked points' box
+  pointdetail::Vector3 centre = pointdetail::Vector3::Zero(), lo = centre, hi = centre;
+  double margin = 0.0;
+  std::int64_t seedKey = -1;
+  if (marked)
+  {
+    const double huge = std::numeric_limits<double>::max();
+    std::vector<double> box(6, huge);
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      for (int c = 0; c < 3 && options.Marked[i]; ++c)
+      {
+        box[static_cast<std::size_t>(c)] = std::min(box[static_cast<std::size_t>(c)], points[i][c]);
+        box[static_cast<std::size_t>(3 + c)] = std::min(box[static_cast<std::size_t>(3 + c)], -points[i][c]);
+      }
+    }
+    group.Minimum(box);
+    if (box[0] == huge)
+    {
+      vtkErrorMacro(<< "no point is marked in the point array \"" << this->SelectionArrayName << "\" (all its values are zero)");
+      return 0;
+    }
+    lo = pointdetail::Vector3(box[0], box[1], box[2]);
+    hi = pointdetail::Vector3(-box[3], -box[4], -box[5]);
+    margin = std::max(0.1 * (hi - lo).norm(), 1e-9);
+  }
+  else
+  {
+    // the seed: the point nearest SeedPoint over all processes (the smallest number on a tie)
+    std::vector<double> nearest{ std::numeric_limits<double>::infinity(), 0, 0, 0 };
+    std::vector<std::int64_t> nearestKey{ -1 };
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      const double d = (points[i] - options.SeedPoint).squaredNorm();
+      if (d < nearest[0] || (d == nearest[0] && keys[i] < nearestKey[0]))
+      {
+        nearest = { d, points[i].x(), points[i].y(), points[i].z() };
+        nearestKey[0] = keys[i];
+      }
+    }
+    const std::vector<double> all = group.Gather(nearest);
+    const std::vector<std::int64_t> allKeys = group.Gather(nearestKey);
+    std::size_t best = 0;
+    for (std::size_t r = 1; r < allKeys.size(); ++r)
+    {
+      if (all[4 * r] < all[4 * best] || (all[4 * r] == all[4 * best] && allKeys[r] < allKeys[best]))
+      {
+        best = r;
+      }
+    }
+    seedKey = allKeys[best];
+    centre = pointdetail::Vector3(all[4 * best + 1], all[4 * best + 2], all[4 * best + 3]);
+    margin = 0.5 * this->Radius;
+  }
+
+  pointdetail::PatchSelection patch;
+  std::string widened;
+  std::vector<std::int64_t> regionKeys;
+  std::unordered_map<std::int64_t, vtkIdType> mine; // number -> index here, for the region's points
+  bool ok = false;
+  for (int round = 0; round < 8; ++round)
+  {
+    // this process's points in the region, then everyone's, ordered by their numbers
+    auto inside = [&](const pointdetail::Vector3& p) {
+      return marked ? ((p - lo).array() >= -margin).all() && ((hi - p).array() >= -margin).all()
+                    : (p - centre).norm() <= this->Radius + margin;
+    };
+    std::vector<std::int64_t> sendKeys;
+    std::vector<double> sendData; // x y z, nx ny nz, mark
+    mine.clear();
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      if (inside(points[i]))
+      {
+        sendKeys.push_back(keys[i]);
+        mine[keys[i]] = static_cast<vtkIdType>(i);
+        const pointdetail::Vector3 m = withNormals ? normals[i] : pointdetail::Vector3::Zero();
+        sendData.insert(sendData.end(), { points[i].x(), points[i].y(), points[i].z(), m.x(), m.y(), m.z(),
+                                          marked && options.Marked[i] ? 1.0 : 0.0 });
+      }
+    }
+    const std::vector<std::int64_t> allKeys = group.Gather(sendKeys);
+    const std::vector<double> allData = group.Gather(sendData);
+    std::vector<std::size_t> order(allKeys.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return allKeys[a] < allKeys[b]; });
+    pointdetail::Points3 regionPoints(order.size()), regionNormals(withNormals ? order.size() : 0);
+    pointdetail::PatchSelectionOptions regionOptions = options;
+    regionOptions.Marked.assign(marked ? order.size() : 0, 0);
+    regionKeys.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+      const double* d = allData.data() + 7 * order[k];
+      regionPoints[k] = pointdetail::Vector3(d[0], d[1], d[2]);
+      if (withNormals)
+      {
+        regionNormals[k] = pointdetail::Vector3(d[3], d[4], d[5]);
+      }
+      if (marked)
+      {
+        regionOptions.Marked[k] = d[6] != 0.0;
+      }
+      regionKeys[k] = allKeys[order[k]];
+      if (regionKeys[k] == seedKey)
+      {
+        regionOptions.SeedId = static_cast<pointdetail::Index>(k);
+      }
+    }
+    regionOptions.PartOfLargerCloud = true;
+    double used = 0.0;
+    regionOptions.MarginOut = &used;
+    error.clear();
+    ok = Select(this, regionPoints, regionNormals, regionOptions, patch, error, widened);
+    options.NumberOfNeighbors = regionOptions.NumberOfNeighbors;
+    if (used <= margin)
+    {
+      break; // what the selection looked at was all gathered: the serial result
+    }
+    margin = 2.0 * used;
+    options.NumberOfNeighbors = this->NumberOfNeighbors;
+  }
+  if (!ok)
+  {
+    if (error != "cancelled")
+    {
+      vtkErrorMacro(<< error);
+    }
+    return 0;
+  }
+  // this process's points of the patch, in the order of their numbers
+  pointdetail::IndexList here;
+  std::vector<std::size_t> rows;
+  std::vector<vtkIdType> ids;
+  for (std::size_t k = 0; k < patch.PatchIds.size(); ++k)
+  {
+    const std::int64_t key = regionKeys[static_cast<std::size_t>(patch.PatchIds[k])];
+    const auto at = mine.find(key);
+    if (at != mine.end())
+    {
+      here.push_back(at->second);
+      rows.push_back(k);
+      ids.push_back(static_cast<vtkIdType>(key));
+    }
+  }
+  if (!widened.empty() && controller->GetLocalProcessId() == 0) // one warning, not one per process
+  {
+    vtkWarningMacro(<< widened);
+  }
+  const std::int64_t seed = regionKeys[static_cast<std::size_t>(patch.SeedId)];
+  if (n == 0)
+  {
+    output->Initialize();
+    return 1;
+  }
+  WritePatch(input, output, here, patch, rows, ids, static_cast<vtkIdType>(seed), options.NumberOfNeighbors);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -165,4 +442,5 @@ void vtkPointPatchSelection::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "SelectionArrayName: " << (this->SelectionArrayName ? this->SelectionArrayName : "(none)")
      << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
 }

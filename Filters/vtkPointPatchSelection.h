@@ -44,6 +44,8 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
+class vtkMultiProcessController;
+
 class POINTDETAILFILTERS_EXPORT vtkPointPatchSelection : public vtkPolyDataAlgorithm
 {
 public:
@@ -100,9 +102,24 @@ public:
   vtkGetStringMacro(SelectionArrayName);
   ///@}
 
+  ///@{
+  /**
+   * The processes the cloud is split over (default: the global controller, as in pvbatch and
+   * pvserver under MPI). With more than one, every process gathers from all the points of the
+   * region the patch can reach (the ball of the radius around the seed, or the marked points'
+   * box, with room for the neighbour lists, grown until the selection saw no farther), selects
+   * alike on it and outputs its own points of the patch: the serial result, `OriginalIds`
+   * being the input's global ids (or the points' order across the pieces) and `SeedId` the
+   * seed's. A process may have no points.
+   */
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkPointPatchSelection();
   ~vtkPointPatchSelection() override;
+  int SelectDistributed(vtkPolyData* input, vtkPolyData* output);
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -112,6 +129,7 @@ protected:
   int NumberOfNeighbors = 10;
   bool WidenNeighborhood = true;
   char* SelectionArrayName = nullptr;
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkPointPatchSelection(const vtkPointPatchSelection&) = delete;

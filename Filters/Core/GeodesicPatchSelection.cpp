@@ -135,15 +135,21 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
 
   Index seedId = -1;
   Neighbourhood hood;
+  double margin = 0.0;
   if (markedMode)
   {
-    hood = GatherMarkedNeighbourhood(points, k, options.Marked);
+    hood = GatherMarkedNeighbourhood(points, k, options.Marked, options.PartOfLargerCloud, &margin);
   }
   else
   {
     seedId = options.SeedId >= 0 ? options.SeedId : NearestPoint(points, options.SeedPoint);
     hood =
-      GatherDiskNeighbourhood(points, k, points[static_cast<std::size_t>(seedId)], options.Radius);
+      GatherDiskNeighbourhood(points, k, points[static_cast<std::size_t>(seedId)], options.Radius,
+        options.PartOfLargerCloud, &margin);
+  }
+  if (options.MarginOut)
+  {
+    *options.MarginOut = margin;
   }
   report(0.4);
   const Graph graph = BuildGraph(hood);
@@ -203,6 +209,7 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
 
   PatchSelection result = MakeSelection(hood, boundary, patchNormals, fromSeed, options.Marked);
   result.SeedId = seedId;
+  result.NeighbourhoodMargin = margin;
   report(1.0);
   return result;
 }

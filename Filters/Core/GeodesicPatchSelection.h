@@ -27,6 +27,13 @@ struct PatchSelectionOptions
   /// When not empty (one entry per point), the patch is the marked (non-zero) points instead of
   /// a geodesic disk, and the seed is the marked point farthest from the patch's rim.
   std::vector<char> Marked;
+  /// The points are a region gathered from a larger cloud (split over processes): the
+  /// neighbourhood never takes them for the whole cloud, and NeighbourhoodMargin tells the
+  /// caller how far around the disk's ball (or the marked points' box) it had to look.
+  bool PartOfLargerCloud = false;
+  /// Receives NeighbourhoodMargin as soon as it is known, also when a later check throws (a
+  /// region gathered too small can make the patch look broken).
+  double* MarginOut = nullptr;
 };
 
 struct PatchSelection
@@ -51,6 +58,9 @@ struct PatchSelection
   Points2 TangentCoordinates;
   /// Mean distance of a patch point to its k nearest neighbours (the local sampling scale).
   double MeanSpacing = 0.0;
+  /// How far beyond the ball of the radius around the seed (or the marked points' bounding
+  /// box) the neighbour lists reached.
+  double NeighbourhoodMargin = 0.0;
 };
 
 /// Selects the patch. `normals` may be empty or hold one normal per point, right at least up to

@@ -123,7 +123,7 @@ void MergeCoincident(Neighbourhood& hood)
 // region's border); returns false otherwise, so that the caller grows the region.
 template <typename Active, typename Inside, typename Clearance>
 bool GatherNeighbourhood(const Points3& points, int k, Active isActive, Inside inRegion,
-  Clearance clearance, Neighbourhood& result)
+  Clearance clearance, bool partOfLargerCloud, Neighbourhood& result)
 {
   const std::size_t n = points.size();
   std::vector<char> kind(n, 0); // 0 outside, 1 region, 2 active
@@ -149,7 +149,7 @@ bool GatherNeighbourhood(const Points3& points, int k, Active isActive, Inside i
       result.ActiveCount = result.Ids.size();
     }
   }
-  const bool wholeCloud = result.Ids.size() == n;
+  const bool wholeCloud = !partOfLargerCloud && result.Ids.size() == n;
   result.Points.resize(result.Ids.size());
   for (std::size_t i = 0; i < result.Ids.size(); ++i)
   {
@@ -176,22 +176,26 @@ double GrownMargin(double margin, const Neighbourhood& hood)
 } // namespace
 
 Neighbourhood GatherDiskNeighbourhood(
-  const Points3& points, int k, const Vector3& seed, double radius)
+  const Points3& points, int k, const Vector3& seed, double radius, bool partOfLargerCloud, double* marginUsed)
 {
   Neighbourhood hood;
   double margin = 0.25 * radius;
   while (!GatherNeighbourhood(
     points, k, [&](std::size_t i) { return (points[i] - seed).norm() <= radius; },
     [&](const Vector3& p) { return (p - seed).norm() <= radius + margin; },
-    [&](const Vector3& p) { return radius + margin - (p - seed).norm(); }, hood))
+    [&](const Vector3& p) { return radius + margin - (p - seed).norm(); }, partOfLargerCloud, hood))
   {
     margin = GrownMargin(margin, hood);
+  }
+  if (marginUsed)
+  {
+    *marginUsed = margin;
   }
   return hood;
 }
 
 Neighbourhood GatherMarkedNeighbourhood(
-  const Points3& points, int k, const std::vector<char>& marked)
+  const Points3& points, int k, const std::vector<char>& marked, bool partOfLargerCloud, double* marginUsed)
 {
   const std::size_t n = points.size();
   Vector3 lo = Vector3::Constant(std::numeric_limits<double>::infinity());
@@ -223,9 +227,13 @@ Neighbourhood GatherMarkedNeighbourhood(
     [&](const Vector3& p) {
       return ((p - lo).array() >= -margin).all() && ((hi - p).array() >= -margin).all();
     },
-    [&](const Vector3&) { return margin; }, hood))
+    [&](const Vector3&) { return margin; }, partOfLargerCloud, hood))
   {
     margin = GrownMargin(margin, hood);
+  }
+  if (marginUsed)
+  {
+    *marginUsed = margin;
   }
   return hood;
 }

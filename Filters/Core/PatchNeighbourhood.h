@@ -43,13 +43,16 @@ struct Neighbourhood
 
 /// The neighbourhood of a geodesic disk of `radius` around `seed`: the active points are those
 /// within the Euclidean ball of the radius, which holds the disk (a graph path is never shorter
-/// than the chord).
-Neighbourhood GatherDiskNeighbourhood(
-  const Points3& points, int k, const Vector3& seed, double radius);
+/// than the chord). With `partOfLargerCloud`, `points` are a region of a larger cloud (gathered
+/// from several processes): a region holding them all is not taken for the whole cloud.
+/// `marginUsed` receives how far beyond the ball the neighbour lists reached.
+Neighbourhood GatherDiskNeighbourhood(const Points3& points, int k, const Vector3& seed, double radius,
+  bool partOfLargerCloud = false, double* marginUsed = nullptr);
 
 /// The neighbourhood of the marked points (one flag per input point), which are the active
 /// ones. Throws Error when fewer than MinimumPatchPoints are marked.
-Neighbourhood GatherMarkedNeighbourhood(
-  const Points3& points, int k, const std::vector<char>& marked);
+/// `partOfLargerCloud` and `marginUsed` (beyond the marked points' bounding box) as above.
+Neighbourhood GatherMarkedNeighbourhood(const Points3& points, int k, const std::vector<char>& marked,
+  bool partOfLargerCloud = false, double* marginUsed = nullptr);
 
 } // namespace pointdetail::patch

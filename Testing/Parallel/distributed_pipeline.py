@@ -9,7 +9,7 @@ import sys
 
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkPolyData
-from vtkmodules.vtkParallelCore import vtkMultiProcessController
+from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
 
 import pointdetail
 
@@ -115,30 +115,81 @@ def compare(name, keep):
     ids = piece.GetPointData().GetArray("OriginalIds")
     worst = max((math.dist(base.GetPoint(i), serial_base.GetPoint(ids.GetValue(i))) for i in range(piece.GetNumberOfPoints())), default=0.0)
     check(worst < 1e-9 * diagonal, "%s: the base surface at the rank's points differs by %g" % (name, worst / diagonal))
-    # extraction and mapping are local: the round trip on this rank's points
-    if piece.GetNumberOfPoints() > 0:
-        extraction = pointdetail.vtkGeometricDetailExtraction()
-        extraction.SetInputData(piece)
-        extraction.SetLatticeConnection(split.GetOutputPort(0))
-        mapping = pointdetail.vtkGeometricDetailMapping()
-        mapping.SetInputConnection(extraction.GetOutputPort())
-        mapping.SetLatticeConnection(split.GetOutputPort(0))
-        mapping.Update()
-        out = mapping.GetOutput()
-        worst = max(math.dist(out.GetPoint(i), piece.GetPoint(i)) for i in range(piece.GetNumberOfPoints()))
-        check(worst < 1e-9 * diagonal, "%s: the round trip on rank %d is off by %g" % (name, rank, worst / diagonal))
+    # extraction and mapping are local: the round trip on this rank's points (every rank runs
+    # them, an empty piece too: a filter's update is collective)
+    extraction = pointdetail.vtkGeometricDetailExtraction()
+    extraction.SetInputData(piece)
+    extraction.SetLatticeConnection(split.GetOutputPort(0))
+    mapping = pointdetail.vtkGeometricDetailMapping()
+    mapping.SetInputConnection(extraction.GetOutputPort())
+    mapping.SetLatticeConnection(split.GetOutputPort(0))
+    mapping.Update()
+    out = mapping.GetOutput()
+    check(out.GetNumberOfPoints() == piece.GetNumberOfPoints(), "%s: the mapping lost points on rank %d" % (name, rank))
+    worst = max((math.dist(out.GetPoint(i), piece.GetPoint(i)) for i in range(out.GetNumberOfPoints())), default=0.0)
+    check(worst < 1e-9 * diagonal, "%s: the round trip on rank %d is off by %g" % (name, rank, worst / diagonal))
     return piece.GetNumberOfPoints()
 
 
-# the parameterization of a patch selected on a bumpy cloud, split by its ids
-cloud = bumpy_patch(lambda k: True, n=110)
-cloud.GetPointData().RemoveArray("UV")
-selection = pointdetail.vtkPointPatchSelection()
-selection.SetInputData(cloud)
-selection.SetSeedPoint(0.55, 0.5, 0.0)
-selection.SetRadius(0.35)
-selection.Update()
-patch = selection.GetOutput()
+def cloud_piece(keep):
+    """The bumpy cloud (no parameters), its global ids the point numbers."""
+    cloud = bumpy_patch(keep, n=110)
+    cloud.GetPointData().RemoveArray("UV")
+    cloud.GetPointData().SetGlobalIds(cloud.GetPointData().GetArray("OriginalIds"))
+    return cloud
+
+
+def select(cloud, distributed, **settings):
+    settings.setdefault("SeedPoint", (0.55, 0.5, 0.0))
+    settings.setdefault("Radius", 0.35)
+    return run("vtkPointPatchSelection", cloud, distributed, **settings).GetOutput()
+
+
+def same_points(name, serial, split, arrays=()):
+    """The split result's points (and arrays) are the serial ones of the same ids."""
+    reference = {a: by_id(serial, a) for a in arrays}
+    points = by_id(serial)
+    mine = by_id(split)
+    check(all(k in points for k in mine), name + ": points that the serial result does not have")
+    worst = max((math.dist(p, points[k]) for k, p in mine.items() if k in points), default=0.0)
+    for a in arrays:
+        values = by_id(split, a)
+        worst = max([worst] + [math.dist(v, reference[a][k]) for k, v in values.items() if k in reference[a]])
+    return worst, len(mine)
+
+
+# the selection: a geodesic disk on the cloud split over the ranks, and a marked region
+whole = cloud_piece(lambda k: True)
+for name, keep in (("interleaved", lambda k: k % ranks == rank),
+                   ("blocks", lambda k: k * ranks // (110 * 110) == rank)):
+    serial = select(whole, distributed=False)
+    split_patch = select(cloud_piece(keep), distributed=True)
+    worst, count = same_points(name + " selection", serial, split_patch, ("Normals", "GeodesicDistance", "BoundaryIndex"))
+    check(worst < 1e-9, "%s selection: differs from the serial patch by %g" % (name, worst))
+    total, mine_count = vtkDoubleArray(), vtkDoubleArray()
+    mine_count.InsertNextValue(count)
+    controller.AllReduce(mine_count, total, vtkCommunicator.SUM_OP)
+    check(int(total.GetValue(0)) == serial.GetNumberOfPoints(),
+          "%s selection: %d points over the ranks, %d serially" % (name, int(total.GetValue(0)), serial.GetNumberOfPoints()))
+
+# a painted region (a mask array) instead of a disk
+def painted(cloud):
+    from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+    mask = vtkUnsignedCharArray()
+    mask.SetName("Painted")
+    for i in range(cloud.GetNumberOfPoints()):
+        x, y, _ = cloud.GetPoint(i)
+        mask.InsertNextValue(1 if (x - 0.45) ** 2 + (y - 0.55) ** 2 < 0.06 else 0)
+    cloud.GetPointData().AddArray(mask)
+    return cloud
+
+
+serial = select(painted(cloud_piece(lambda k: True)), distributed=False, SelectionArrayName="Painted")
+split_patch = select(painted(cloud_piece(lambda k: k % ranks == rank)), distributed=True, SelectionArrayName="Painted")
+worst, count = same_points("painted selection", serial, split_patch, ("Normals", "BoundaryIndex"))
+check(worst < 1e-9 and serial.GetNumberOfPoints() > 1000, "painted selection: differs from the serial patch by %g" % worst)
+
+patch = select(whole, distributed=False)
 check(patch.GetNumberOfPoints() > 2000, "the selection gave %d points" % patch.GetNumberOfPoints())
 for name, keep in (("interleaved", lambda k: k % ranks == rank),
                    ("uneven", lambda k: ranks == 1 or (rank < ranks - 1 and k % (ranks - 1) == rank))):
