@@ -15,6 +15,7 @@ set(classes
   vtkMeshlessParameterization
   vtkMultilevelBSplineSurface
   vtkPatchPaste
+  vtkPointDetailAlgorithm
   vtkPointPatchSelection)
 
 vtk_module_add_module(PointDetail::Filters

@@ -20,6 +20,9 @@
  * The update fails with a message when there is no constraint, a constraint lies outside the
  * parameter domain or is not finite, or constraints contradict each other.
  *
+ * Split over processes (vtkPointDetailAlgorithm): the lattice and the other small inputs are
+ * shared from the first process that has them, and every process computes the same lattice.
+ *
  * @sa vtkGeometricDetailMapping vtkMultilevelBSplineSurface
  */
 #ifndef vtkBaseSurfaceDirectFFD_h
@@ -27,13 +30,13 @@
 
 #include "PointDetailFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkPointDetailAlgorithm.h"
 
-class POINTDETAILFILTERS_EXPORT vtkBaseSurfaceDirectFFD : public vtkPolyDataAlgorithm
+class POINTDETAILFILTERS_EXPORT vtkBaseSurfaceDirectFFD : public vtkPointDetailAlgorithm
 {
 public:
   static vtkBaseSurfaceDirectFFD* New();
-  vtkTypeMacro(vtkBaseSurfaceDirectFFD, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkBaseSurfaceDirectFFD, vtkPointDetailAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**

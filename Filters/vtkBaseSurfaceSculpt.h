@@ -17,6 +17,9 @@
  * otherwise each is projected onto the base surface.
  * Output: the sculpted lattice (same shape), field data `SculptLevel` (the coarsening used).
  *
+ * Split over processes (vtkPointDetailAlgorithm): the lattice and the other small inputs are
+ * shared from the first process that has them, and every process computes the same lattice.
+ *
  * @sa vtkBaseSurfaceDirectFFD vtkGeometricDetailMapping
  */
 #ifndef vtkBaseSurfaceSculpt_h
@@ -24,13 +27,13 @@
 
 #include "PointDetailFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkPointDetailAlgorithm.h"
 
-class POINTDETAILFILTERS_EXPORT vtkBaseSurfaceSculpt : public vtkPolyDataAlgorithm
+class POINTDETAILFILTERS_EXPORT vtkBaseSurfaceSculpt : public vtkPointDetailAlgorithm
 {
 public:
   static vtkBaseSurfaceSculpt* New();
-  vtkTypeMacro(vtkBaseSurfaceSculpt, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkBaseSurfaceSculpt, vtkPointDetailAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**

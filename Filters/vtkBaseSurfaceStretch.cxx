@@ -32,9 +32,9 @@ int vtkBaseSurfaceStretch::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const vtkSmartPointer<vtkPolyData> latticeInput =
-    vtkPointDetailParallel::Shared(vtkPointDetailParallel::Distributed(), vtkPolyData::GetData(inputVector[0]));
+    vtkPointDetailParallel::Shared(this->DistributedController(), vtkPolyData::GetData(inputVector[0]));
   const vtkSmartPointer<vtkPolyData> pathInput =
-    vtkPointDetailParallel::Shared(vtkPointDetailParallel::Distributed(), vtkPolyData::GetData(inputVector[1]));
+    vtkPointDetailParallel::Shared(this->DistributedController(), vtkPolyData::GetData(inputVector[1]));
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   using namespace vtkPointDetailData;
   std::string error;

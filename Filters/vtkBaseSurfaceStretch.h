@@ -12,6 +12,9 @@
  * Output: the stretched lattice (same shape), field data `HandleUV` and `EditLevel` (the level
  * used). Nothing beyond Radius plus two spans of that level moves.
  *
+ * Split over processes (vtkPointDetailAlgorithm): the lattice and the other small inputs are
+ * shared from the first process that has them, and every process computes the same lattice.
+ *
  * @sa vtkBaseSurfaceTwist vtkGeometricDetailMapping
  */
 #ifndef vtkBaseSurfaceStretch_h
@@ -19,13 +22,13 @@
 
 #include "PointDetailFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkPointDetailAlgorithm.h"
 
-class POINTDETAILFILTERS_EXPORT vtkBaseSurfaceStretch : public vtkPolyDataAlgorithm
+class POINTDETAILFILTERS_EXPORT vtkBaseSurfaceStretch : public vtkPointDetailAlgorithm
 {
 public:
   static vtkBaseSurfaceStretch* New();
-  vtkTypeMacro(vtkBaseSurfaceStretch, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkBaseSurfaceStretch, vtkPointDetailAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**

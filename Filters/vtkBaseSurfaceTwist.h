@@ -13,6 +13,9 @@
  * Output: the twisted lattice (same shape), field data `HandleUV` and `EditLevel` (the level
  * used). Nothing beyond Radius plus two spans of that level moves.
  *
+ * Split over processes (vtkPointDetailAlgorithm): the lattice and the other small inputs are
+ * shared from the first process that has them, and every process computes the same lattice.
+ *
  * @sa vtkBaseSurfaceSculpt vtkBaseSurfaceDirectFFD vtkGeometricDetailMapping
  */
 #ifndef vtkBaseSurfaceTwist_h
@@ -20,13 +23,13 @@
 
 #include "PointDetailFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkPointDetailAlgorithm.h"
 
-class POINTDETAILFILTERS_EXPORT vtkBaseSurfaceTwist : public vtkPolyDataAlgorithm
+class POINTDETAILFILTERS_EXPORT vtkBaseSurfaceTwist : public vtkPointDetailAlgorithm
 {
 public:
   static vtkBaseSurfaceTwist* New();
-  vtkTypeMacro(vtkBaseSurfaceTwist, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkBaseSurfaceTwist, vtkPointDetailAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{

@@ -2,17 +2,10 @@
 
 #include <vtkMultiProcessController.h>
 
-vtkCxxSetObjectMacro(vtkDetailBeltAlgorithm, Controller, vtkMultiProcessController);
 
-vtkDetailBeltAlgorithm::vtkDetailBeltAlgorithm()
-{
-  this->SetController(vtkMultiProcessController::GetGlobalController());
-}
+vtkDetailBeltAlgorithm::vtkDetailBeltAlgorithm() = default;
 
-vtkDetailBeltAlgorithm::~vtkDetailBeltAlgorithm()
-{
-  this->SetController(nullptr);
-}
+vtkDetailBeltAlgorithm::~vtkDetailBeltAlgorithm() = default;
 
 void vtkDetailBeltAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -25,5 +18,4 @@ void vtkDetailBeltAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Center: " << this->Center[0] << " " << this->Center[1] << "\n";
   os << indent << "EffectiveRadius: " << this->EffectiveRadius << "\n";
   os << indent << "FilterRadius: " << this->FilterRadius << "\n";
-  os << indent << "Controller: " << this->Controller << "\n";
 }

@@ -15,14 +15,12 @@
 
 #include "PointDetailFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkPointDetailAlgorithm.h"
 
-class vtkMultiProcessController;
-
-class POINTDETAILFILTERS_EXPORT vtkDetailBeltAlgorithm : public vtkPolyDataAlgorithm
+class POINTDETAILFILTERS_EXPORT vtkDetailBeltAlgorithm : public vtkPointDetailAlgorithm
 {
 public:
-  vtkTypeMacro(vtkDetailBeltAlgorithm, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDetailBeltAlgorithm, vtkPointDetailAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum RegionShapes
@@ -64,15 +62,6 @@ public:
   vtkGetMacro(FilterRadius, double);
   ///@}
 
-  ///@{
-  /**
-   * The processes the patches are split over (default: the global controller, as in pvbatch
-   * and pvserver under MPI). With more than one, the detail read by interpolation (and, for a
-   * transfer, both patches) is gathered on every process, which computes its own points.
-   */
-  virtual void SetController(vtkMultiProcessController* controller);
-  vtkGetObjectMacro(Controller, vtkMultiProcessController);
-  ///@}
 
 protected:
   vtkDetailBeltAlgorithm();
@@ -84,7 +73,6 @@ protected:
   double Center[2] = { 0.5, 0.5 };
   double EffectiveRadius = 0.2;
   double FilterRadius = 0.4;
-  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkDetailBeltAlgorithm(const vtkDetailBeltAlgorithm&) = delete;

@@ -32,13 +32,13 @@
 
 #include "PointDetailFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkPointDetailAlgorithm.h"
 
-class POINTDETAILFILTERS_EXPORT vtkDetailResample : public vtkPolyDataAlgorithm
+class POINTDETAILFILTERS_EXPORT vtkDetailResample : public vtkPointDetailAlgorithm
 {
 public:
   static vtkDetailResample* New();
-  vtkTypeMacro(vtkDetailResample, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDetailResample, vtkPointDetailAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**

@@ -38,8 +38,7 @@ int vtkGeometricDetailBlend::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   // split over processes: the detail blended in is read by interpolation anywhere in the
   // domain, so every process gathers it whole; the lattice is small
-  vtkMultiProcessController* controller =
-    vtkPointDetailParallel::IsDistributed(this->Controller) ? this->Controller : nullptr;
+  vtkMultiProcessController* controller = this->DistributedController();
   const vtkSmartPointer<vtkPolyData> source =
     vtkPointDetailParallel::Gathered(controller, vtkPolyData::GetData(inputVector[1]));
   const vtkSmartPointer<vtkPolyData> latticeInput =

@@ -23,6 +23,10 @@
  * Output: input 0 with blended points, `Detail` the blended detail, `TargetDetail` the input
  * detail, `BlendWeight` F, and `Normals`.
  *
+ * Split over processes (vtkPointDetailAlgorithm): input 1, read by interpolation anywhere in the
+ * domain, is gathered whole on every process; the lattice is shared; each process blends its
+ * own target points.
+ *
  * @sa vtkGeometricDetailExtraction vtkGeometricDetailMapping
  */
 #ifndef vtkGeometricDetailBlend_h

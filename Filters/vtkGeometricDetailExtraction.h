@@ -30,6 +30,9 @@
  *   basis, [f_u f_v n]^T n_p, from which mapping rebuilds the normal of the detailed surface;
  * and field data `MaximumTangentialOffset` (largest |r f_u + s f_v|) and `DegenerateFrames`.
  *
+ * Split over processes (vtkPointDetailAlgorithm): each process extracts its own points; the
+ * lattice is shared from the first process that has it.
+ *
  * @sa vtkMultilevelBSplineSurface vtkGeometricDetailMapping
  */
 #ifndef vtkGeometricDetailExtraction_h
@@ -37,13 +40,13 @@
 
 #include "PointDetailFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkPointDetailAlgorithm.h"
 
-class POINTDETAILFILTERS_EXPORT vtkGeometricDetailExtraction : public vtkPolyDataAlgorithm
+class POINTDETAILFILTERS_EXPORT vtkGeometricDetailExtraction : public vtkPointDetailAlgorithm
 {
 public:
   static vtkGeometricDetailExtraction* New();
-  vtkTypeMacro(vtkGeometricDetailExtraction, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkGeometricDetailExtraction, vtkPointDetailAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**

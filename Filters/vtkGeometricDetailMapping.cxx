@@ -56,10 +56,10 @@ int vtkGeometricDetailMapping::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   const vtkSmartPointer<vtkPolyData> latticeInput =
-    vtkPointDetailParallel::Shared(vtkPointDetailParallel::Distributed(), vtkPolyData::GetData(inputVector[1]));
+    vtkPointDetailParallel::Shared(this->DistributedController(), vtkPolyData::GetData(inputVector[1]));
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
 
-  if (vtkPointDetailParallel::EmptyPiece(vtkPointDetailParallel::Distributed(), input))
+  if (vtkPointDetailParallel::EmptyPiece(this->DistributedController(), input))
   {
     output->ShallowCopy(input); // this process's piece of a split patch is empty
     return 1;

@@ -26,6 +26,9 @@
  * Input port 1: a base surface lattice.
  * Output: input 0 with the mapped points and `Normals`.
  *
+ * Split over processes (vtkPointDetailAlgorithm): each process maps its own points; the lattice
+ * is shared from the first process that has it.
+ *
  * @sa vtkGeometricDetailExtraction vtkMultilevelBSplineSurface
  */
 #ifndef vtkGeometricDetailMapping_h
@@ -33,15 +36,15 @@
 
 #include "PointDetailFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkPointDetailAlgorithm.h"
 
 #include <memory>
 
-class POINTDETAILFILTERS_EXPORT vtkGeometricDetailMapping : public vtkPolyDataAlgorithm
+class POINTDETAILFILTERS_EXPORT vtkGeometricDetailMapping : public vtkPointDetailAlgorithm
 {
 public:
   static vtkGeometricDetailMapping* New();
-  vtkTypeMacro(vtkGeometricDetailMapping, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkGeometricDetailMapping, vtkPointDetailAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**

@@ -26,13 +26,13 @@
 
 #include "PointDetailFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkPointDetailAlgorithm.h"
 
-class POINTDETAILFILTERS_EXPORT vtkGeometricDetailMix : public vtkPolyDataAlgorithm
+class POINTDETAILFILTERS_EXPORT vtkGeometricDetailMix : public vtkPointDetailAlgorithm
 {
 public:
   static vtkGeometricDetailMix* New();
-  vtkTypeMacro(vtkGeometricDetailMix, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkGeometricDetailMix, vtkPointDetailAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**

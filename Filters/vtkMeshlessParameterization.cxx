@@ -26,17 +26,10 @@
 #include <cmath>
 
 vtkStandardNewMacro(vtkMeshlessParameterization);
-vtkCxxSetObjectMacro(vtkMeshlessParameterization, Controller, vtkMultiProcessController);
 
-vtkMeshlessParameterization::vtkMeshlessParameterization()
-{
-  this->SetController(vtkMultiProcessController::GetGlobalController());
-}
+vtkMeshlessParameterization::vtkMeshlessParameterization() = default;
 
-vtkMeshlessParameterization::~vtkMeshlessParameterization()
-{
-  this->SetController(nullptr);
-}
+vtkMeshlessParameterization::~vtkMeshlessParameterization() = default;
 
 namespace
 {
@@ -241,7 +234,6 @@ void vtkMeshlessParameterization::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Corners: " << this->Corners[0] << " " << this->Corners[1] << " "
      << this->Corners[2] << " " << this->Corners[3] << "\n";
   os << indent << "ComputeFoldOvers: " << this->ComputeFoldOvers << "\n";
-  os << indent << "Controller: " << this->Controller << "\n";
 }
 
 int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtkPolyData* output)

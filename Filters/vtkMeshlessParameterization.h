@@ -24,6 +24,14 @@
  * corners, for (umin,vmin), (umax,vmin), (umax,vmax), (umin,vmax)), `SolvedPointCount` and,
  * with ComputeFoldOvers, `FoldOverCount` and `FoldOverTriangles` (see CountFoldOvers).
  *
+ * Split over processes (vtkPointDetailAlgorithm): the boundary loop and the simplified subset
+ * (chosen from sums and gathers over all the pieces) are gathered and solved alike on every
+ * process, which then embeds its own points: the serial result. The points are numbered by
+ * `OriginalIds` (or global ids), which are then required with normals and distinct positions
+ * (also serially the numbering follows `OriginalIds`, so both agree); mesh faces are not
+ * untangled nor fold-overs counted; `Corners` is -1 for corners on other processes and field
+ * data `CornerBoundaryIndex` gives their BoundaryIndex.
+ *
  * @sa vtkPointPatchSelection vtkMultilevelBSplineSurface
  */
 #ifndef vtkMeshlessParameterization_h
@@ -31,15 +39,13 @@
 
 #include "PointDetailFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkPointDetailAlgorithm.h"
 
-class vtkMultiProcessController;
-
-class POINTDETAILFILTERS_EXPORT vtkMeshlessParameterization : public vtkPolyDataAlgorithm
+class POINTDETAILFILTERS_EXPORT vtkMeshlessParameterization : public vtkPointDetailAlgorithm
 {
 public:
   static vtkMeshlessParameterization* New();
-  vtkTypeMacro(vtkMeshlessParameterization, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMeshlessParameterization, vtkPointDetailAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -98,19 +104,6 @@ public:
   vtkBooleanMacro(ComputeFoldOvers, bool);
   ///@}
 
-  ///@{
-  /**
-   * The processes the patch is split over (default: the global controller, as in pvbatch and
-   * pvserver under MPI). With more than one, the boundary loop and the simplified subset are
-   * gathered and solved alike on every process and each process embeds its own points, so
-   * that the result is the serial one (points ordered by `OriginalIds`, or global ids, which
-   * are then required, as are normals and distinct positions). Mesh faces are not untangled
-   * and fold-overs not counted then; `Corners` is -1 for corners on other processes and
-   * `CornerBoundaryIndex` gives their BoundaryIndex. A process may have no points.
-   */
-  virtual void SetController(vtkMultiProcessController* controller);
-  vtkGetObjectMacro(Controller, vtkMultiProcessController);
-  ///@}
 
 protected:
   vtkMeshlessParameterization();
@@ -126,7 +119,6 @@ protected:
   int Corners[4] = { -1, -1, -1, -1 };
   bool ComputeFoldOvers = false;
   bool UntangleMeshFaces = true;
-  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkMeshlessParameterization(const vtkMeshlessParameterization&) = delete;

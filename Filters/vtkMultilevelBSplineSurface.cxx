@@ -20,19 +20,16 @@
 #include <limits>
 
 vtkStandardNewMacro(vtkMultilevelBSplineSurface);
-vtkCxxSetObjectMacro(vtkMultilevelBSplineSurface, Controller, vtkMultiProcessController);
 
 vtkMultilevelBSplineSurface::vtkMultilevelBSplineSurface()
 {
   this->SetNumberOfOutputPorts(2);
   this->SetUVArrayName(vtkPointDetailData::UVName);
-  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
 vtkMultilevelBSplineSurface::~vtkMultilevelBSplineSurface()
 {
   this->SetUVArrayName(nullptr);
-  this->SetController(nullptr);
 }
 
 int vtkMultilevelBSplineSurface::FillInputPortInformation(int, vtkInformation* info)
@@ -181,5 +178,4 @@ void vtkMultilevelBSplineSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ParameterBounds: " << this->ParameterBounds[0] << " " << this->ParameterBounds[1]
      << " " << this->ParameterBounds[2] << " " << this->ParameterBounds[3] << "\n";
   os << indent << "UVArrayName: " << (this->UVArrayName ? this->UVArrayName : "(none)") << "\n";
-  os << indent << "Controller: " << this->Controller << "\n";
 }

@@ -26,6 +26,11 @@
  * Output port 1: the input with every point moved onto the base surface at its (u,v), with
  * the base surface's unit `Normals`; all input arrays are passed.
  *
+ * Split over processes (vtkPointDetailAlgorithm): the fit is made of sums over the points (the
+ * affine start's moments, each level's delta and omega per control point, the residuals), which
+ * are added across processes: every process outputs the serial lattice, and output 1 for its
+ * own points.
+ *
  * @sa vtkMeshlessParameterization vtkGeometricDetailExtraction vtkGeometricDetailMapping
  */
 #ifndef vtkMultilevelBSplineSurface_h
@@ -33,15 +38,13 @@
 
 #include "PointDetailFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkPointDetailAlgorithm.h"
 
-class vtkMultiProcessController;
-
-class POINTDETAILFILTERS_EXPORT vtkMultilevelBSplineSurface : public vtkPolyDataAlgorithm
+class POINTDETAILFILTERS_EXPORT vtkMultilevelBSplineSurface : public vtkPointDetailAlgorithm
 {
 public:
   static vtkMultilevelBSplineSurface* New();
-  vtkTypeMacro(vtkMultilevelBSplineSurface, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMultilevelBSplineSurface, vtkPointDetailAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -93,16 +96,6 @@ public:
   vtkGetStringMacro(UVArrayName);
   ///@}
 
-  ///@{
-  /**
-   * The processes the input is split over (default: the global controller, as in pvbatch and
-   * pvserver under MPI; none or one process: all the points are here). Each process sums the
-   * fit over its own points and the sums are added across processes, so every process outputs
-   * the same lattice, and output 1 for its own points. A process may have no points.
-   */
-  virtual void SetController(vtkMultiProcessController* controller);
-  vtkGetObjectMacro(Controller, vtkMultiProcessController);
-  ///@}
 
 protected:
   vtkMultilevelBSplineSurface();
@@ -117,7 +110,6 @@ protected:
   double ParameterBounds[4] = { 0.0, 1.0, 0.0, 1.0 };
   bool AutomaticBounds = true;
   char* UVArrayName = nullptr;
-  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkMultilevelBSplineSurface(const vtkMultilevelBSplineSurface&) = delete;

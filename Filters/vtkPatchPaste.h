@@ -35,13 +35,13 @@
 
 #include "PointDetailFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkPointDetailAlgorithm.h"
 
-class POINTDETAILFILTERS_EXPORT vtkPatchPaste : public vtkPolyDataAlgorithm
+class POINTDETAILFILTERS_EXPORT vtkPatchPaste : public vtkPointDetailAlgorithm
 {
 public:
   static vtkPatchPaste* New();
-  vtkTypeMacro(vtkPatchPaste, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkPatchPaste, vtkPointDetailAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**

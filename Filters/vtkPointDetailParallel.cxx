@@ -15,12 +15,6 @@ bool IsDistributed(vtkMultiProcessController* controller)
   return controller && controller->GetNumberOfProcesses() > 1;
 }
 
-vtkMultiProcessController* Distributed()
-{
-  vtkMultiProcessController* global = vtkMultiProcessController::GetGlobalController();
-  return IsDistributed(global) ? global : nullptr;
-}
-
 vtkSmartPointer<vtkPolyData> Shared(vtkMultiProcessController* controller, vtkPolyData* local)
 {
   if (!IsDistributed(controller))

@@ -16,10 +16,6 @@ namespace vtkPointDetailParallel
 /// More than one process takes part.
 bool IsDistributed(vtkMultiProcessController* controller);
 
-/// The global controller when more than one process takes part (pvbatch, pvserver), else null:
-/// for the filters that only need small inputs whole everywhere.
-vtkMultiProcessController* Distributed();
-
 /// A small input that every process needs whole (a lattice, a stroke, handles, feature points):
 /// where a process has none (a source or reader that gives piece 0 only), the first process's
 /// that has points. Collective.

@@ -23,17 +23,14 @@
 #include <unordered_map>
 
 vtkStandardNewMacro(vtkPointPatchSelection);
-vtkCxxSetObjectMacro(vtkPointPatchSelection, Controller, vtkMultiProcessController);
 
 vtkPointPatchSelection::vtkPointPatchSelection()
 {
-  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
 vtkPointPatchSelection::~vtkPointPatchSelection()
 {
   this->SetSelectionArrayName(nullptr);
-  this->SetController(nullptr);
 }
 
 int vtkPointPatchSelection::FillInputPortInformation(int, vtkInformation* info)
@@ -442,5 +439,4 @@ void vtkPointPatchSelection::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "SelectionArrayName: " << (this->SelectionArrayName ? this->SelectionArrayName : "(none)")
      << "\n";
-  os << indent << "Controller: " << this->Controller << "\n";
 }

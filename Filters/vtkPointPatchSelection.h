@@ -35,6 +35,13 @@
  * - `GeodesicDistance` (double): distance from the seed along the neighbour graph;
  * - field data `SeedId` (vtkIdType): the input index of the seed.
  *
+ * Split over processes (vtkPointDetailAlgorithm): every process gathers from all the points of
+ * the region the patch can reach (the ball of the radius around the seed, or the marked points'
+ * box, with room for the neighbour lists, grown until the selection looked no farther),
+ * selects alike on it and outputs its own points of the patch, so that the pieces make the
+ * serial patch; `OriginalIds` are then the input's global ids (or the points' order across the
+ * pieces) and `SeedId` the seed's.
+ *
  * @sa vtkMeshlessParameterization
  */
 #ifndef vtkPointPatchSelection_h
@@ -42,15 +49,13 @@
 
 #include "PointDetailFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkPointDetailAlgorithm.h"
 
-class vtkMultiProcessController;
-
-class POINTDETAILFILTERS_EXPORT vtkPointPatchSelection : public vtkPolyDataAlgorithm
+class POINTDETAILFILTERS_EXPORT vtkPointPatchSelection : public vtkPointDetailAlgorithm
 {
 public:
   static vtkPointPatchSelection* New();
-  vtkTypeMacro(vtkPointPatchSelection, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkPointPatchSelection, vtkPointDetailAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -102,19 +107,6 @@ public:
   vtkGetStringMacro(SelectionArrayName);
   ///@}
 
-  ///@{
-  /**
-   * The processes the cloud is split over (default: the global controller, as in pvbatch and
-   * pvserver under MPI). With more than one, every process gathers from all the points of the
-   * region the patch can reach (the ball of the radius around the seed, or the marked points'
-   * box, with room for the neighbour lists, grown until the selection saw no farther), selects
-   * alike on it and outputs its own points of the patch: the serial result, `OriginalIds`
-   * being the input's global ids (or the points' order across the pieces) and `SeedId` the
-   * seed's. A process may have no points.
-   */
-  virtual void SetController(vtkMultiProcessController* controller);
-  vtkGetObjectMacro(Controller, vtkMultiProcessController);
-  ///@}
 
 protected:
   vtkPointPatchSelection();
@@ -129,7 +121,6 @@ protected:
   int NumberOfNeighbors = 10;
   bool WidenNeighborhood = true;
   char* SelectionArrayName = nullptr;
-  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkPointPatchSelection(const vtkPointPatchSelection&) = delete;
