@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <numeric>
 #include <unordered_set>
 #include <utility>
 
@@ -157,14 +158,55 @@ Regions FindRegions(const BSplineLattice& original, const BSplineLattice& deform
 
 void Triangulate(const std::vector<Node>& nodes, const IndexList& which, DelaunayTriangulation2& mesh)
 {
-  std::vector<std::pair<DelaunayKernel::Point_2, Index>> sites;
-  sites.reserve(which.size());
+  // One at a time along a Z-order curve of the parameters: CGAL's range insertion shuffles at
+  // random, and where samples are cocircular (midpoints of midpoints are) the triangulation
+  // then depends on that order; this order depends on the parameters alone, not on the order
+  // of the input (which differs when a patch split over processes is gathered).
+  double lo[2] = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
+  double hi[2] = { -lo[0], -lo[1] };
   for (Index k : which)
   {
     const Vector2& p = nodes[static_cast<std::size_t>(k)].UV;
-    sites.emplace_back(DelaunayKernel::Point_2(p.x(), p.y()), k);
+    for (int c = 0; c < 2; ++c)
+    {
+      lo[c] = std::min(lo[c], p[c]);
+      hi[c] = std::max(hi[c], p[c]);
+    }
   }
-  mesh.insert(sites.begin(), sites.end());
+  auto zorder = [&](const Vector2& p) {
+    std::uint64_t key = 0;
+    for (int c = 0; c < 2; ++c)
+    {
+      const double t = hi[c] > lo[c] ? (p[c] - lo[c]) / (hi[c] - lo[c]) : 0.0;
+      const auto q = static_cast<std::uint64_t>(std::clamp(t, 0.0, 1.0) * 2097151.0);
+      for (int bit = 0; bit < 21; ++bit)
+      {
+        key |= ((q >> bit) & 1u) << (2 * bit + c);
+      }
+    }
+    return key;
+  };
+  std::vector<std::pair<std::pair<std::uint64_t, std::pair<double, double>>, Index>> order;
+  order.reserve(which.size());
+  for (Index k : which)
+  {
+    const Vector2& p = nodes[static_cast<std::size_t>(k)].UV;
+    order.push_back({ { zorder(p), { p.x(), p.y() } }, k });
+  }
+  std::sort(order.begin(), order.end());
+  DelaunayTriangulation2::Vertex_handle last;
+  for (const auto& entry : order)
+  {
+    const Vector2& p = nodes[static_cast<std::size_t>(entry.second)].UV;
+    const std::size_t before = mesh.number_of_vertices();
+    const auto v = last != nullptr ? mesh.insert(DelaunayKernel::Point_2(p.x(), p.y()), last->face())
+                                   : mesh.insert(DelaunayKernel::Point_2(p.x(), p.y()));
+    if (mesh.number_of_vertices() > before)
+    {
+      v->info() = entry.second;
+    }
+    last = v;
+  }
 }
 
 // The original sampling's local edge length at every node: its longest Delaunay edge on the
@@ -244,7 +286,15 @@ std::vector<char> Thin(const std::vector<Node>& nodes, const Points3& before, do
   }
   const KdTree<3> deformedTree(deformed);
   std::vector<KdTree<3>::Neighbor> found;
-  for (std::size_t r = 0; r < inRegion.size(); ++r)
+  // the greedy thinning in the order of the parameters, whatever the order of the input
+  std::vector<std::size_t> order(inRegion.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    const Vector2& a = nodes[static_cast<std::size_t>(inRegion[x])].UV;
+    const Vector2& b = nodes[static_cast<std::size_t>(inRegion[y])].UV;
+    return std::make_pair(a.x(), a.y()) < std::make_pair(b.x(), b.y());
+  });
+  for (const std::size_t r : order)
   {
     const auto k = static_cast<std::size_t>(inRegion[r]);
     if (dropped[k])
@@ -370,6 +420,14 @@ void Refine(std::vector<Node>& nodes, DelaunayTriangulation2& mesh, const BSplin
         } while (++e != stop);
       }
     }
+    // in the order of the midpoints' parameters, not of the triangulation's storage (which
+    // depends on how CGAL shuffled the insertion) nor of the input (split over processes and
+    // gathered, it comes in another order): the greedy choice below then gives one result
+    auto midpoint = [&](const auto& edge) {
+      const Vector2 m = nodes[edge.A].UV + nodes[edge.B].UV;
+      return std::make_pair(m.x(), m.y());
+    };
+    std::sort(stretched.begin(), stretched.end(), [&](const auto& x, const auto& y) { return midpoint(x) < midpoint(y); });
     SpatialHash accepted(ratio * largest);
     std::vector<Node> added;
     for (const auto& edge : stretched)

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 using namespace pointdetail;
@@ -89,6 +91,36 @@ TEST(DetailResampling, AMagnifiedRegionIsFilledToTheOriginalDensity)
   EXPECT_GT(stretched, 1.8 * original);
   const double resampled = NearestSpacingRange(Mapped(magnified, result.UV, result.Detail), core).first;
   EXPECT_LE(resampled, 1.5 * original) << "before resampling " << stretched / original << " spacings";
+}
+
+// the samples inserted do not depend on the order of the input (nor on CGAL's shuffling):
+// again, and on the points reversed, the same positions come out
+TEST(DetailResampling, TheResultDoesNotDependOnTheInputOrder)
+{
+  const Scene scene;
+  const BSplineLattice magnified = Magnified(scene.Lattice);
+  const auto& d = scene.Detail;
+  auto sortedPoints = [&](const Points2& uv, const Points3& detail) {
+    const auto result = ResampleDetail(scene.Lattice, magnified, uv, detail, {}, {});
+    Points3 points = Mapped(magnified, result.UV, result.Detail);
+    std::sort(points.begin(), points.end(), [](const Vector3& a, const Vector3& b) {
+      return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+    });
+    return points;
+  };
+  const Points3 first = sortedPoints(d.UV, d.Detail);
+  const Points3 again = sortedPoints(d.UV, d.Detail);
+  const Points2 reversedUV(d.UV.rbegin(), d.UV.rend());
+  const Points3 reversedDetail(d.Detail.rbegin(), d.Detail.rend());
+  const Points3 reversed = sortedPoints(reversedUV, reversedDetail);
+  ASSERT_GT(first.size(), d.UV.size());
+  ASSERT_EQ(again.size(), first.size());
+  ASSERT_EQ(reversed.size(), first.size());
+  for (std::size_t k = 0; k < first.size(); ++k)
+  {
+    ASSERT_LT((again[k] - first[k]).norm(), 1e-12);
+    ASSERT_LT((reversed[k] - first[k]).norm(), 1e-12);
+  }
 }
 
 TEST(DetailResampling, OutsideTheRegionNothingChangesAndUndoIsExact)
