@@ -53,8 +53,22 @@ void AddCount(vtkFieldData* fd, const char* name, std::size_t value)
 } // namespace
 
 int vtkDetailResample::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (!this->Whole && this->DistributedController())
+  {
+    // split over processes: the inputs are gathered (they are patches, small next to the cloud),
+    // computed whole alike everywhere, and each process keeps its own points
+    const int ok = this->RequestWhole(request, inputVector, outputVector, { 0 }, { 1, 2 }, { ByOwner });
+    // InputIds refer to this process's input again
+    vtkDataArray* inputIds = vtkPolyData::GetData(outputVector)->GetPointData()->GetArray("InputIds");
+    for (vtkIdType i = 0; ok && inputIds && i < inputIds->GetNumberOfTuples(); ++i)
+    {
+      const double id = inputIds->GetTuple1(i);
+      inputIds->SetTuple1(i, id >= 0 ? id - static_cast<double>(this->WholeFirstRow[0]) : id);
+    }
+    return ok;
+  }
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* originalInput = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* deformedInput = vtkPolyData::GetData(inputVector[2]);

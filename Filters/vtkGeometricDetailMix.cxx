@@ -27,8 +27,14 @@ int vtkGeometricDetailMix::FillInputPortInformation(int, vtkInformation* info)
 }
 
 int vtkGeometricDetailMix::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (!this->Whole && this->DistributedController())
+  {
+    // split over processes: the inputs are gathered (they are patches, small next to the cloud),
+    // computed whole alike everywhere, and each process keeps its own points
+    return this->RequestWhole(request, inputVector, outputVector, { 0, 1, 2 }, {}, { 0, EveryProcess });
+  }
   using namespace vtkPointDetailData;
   const char* names[3] = { "target", "first source", "second source" };
   pointdetail::Points3 points[3];

@@ -69,8 +69,14 @@ bool FeaturePoints(vtkPointSet* features, const char* which, const pointdetail::
 } // namespace
 
 int vtkGeometricDetailTransfer::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (!this->Whole && this->DistributedController())
+  {
+    // split over processes: the inputs are gathered (they are patches, small next to the cloud),
+    // computed whole alike everywhere, and each process keeps its own points
+    return this->RequestWhole(request, inputVector, outputVector, { 0, 1 }, { 2, 3 }, { 0, EveryProcess });
+  }
   vtkPolyData* sourceInput = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* targetInput = vtkPolyData::GetData(inputVector[1]);
   vtkPointSet* sourceFeatures = vtkPointSet::GetData(inputVector[2]);

@@ -30,8 +30,14 @@ int vtkPatchPaste::FillInputPortInformation(int, vtkInformation* info)
 }
 
 int vtkPatchPaste::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (!this->Whole && this->DistributedController())
+  {
+    // split over processes: the inputs are gathered (they are patches, small next to the cloud),
+    // computed whole alike everywhere, and each process keeps its own points
+    return this->RequestWhole(request, inputVector, outputVector, { 0, 1 }, { 2 }, { 0, ByOwner });
+  }
   vtkPolyData* patchInput = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* hostInput = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* latticeInput = vtkPolyData::GetData(inputVector[2]);

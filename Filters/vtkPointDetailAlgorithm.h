@@ -21,6 +21,8 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
+#include <vector>
+
 class vtkMultiProcessController;
 
 class POINTDETAILFILTERS_EXPORT vtkPointDetailAlgorithm : public vtkPolyDataAlgorithm
@@ -43,6 +45,27 @@ protected:
 
   /// The controller when more than one process takes part, else null.
   vtkMultiProcessController* DistributedController() const;
+
+  /// How an output of RequestWhole is shared out again.
+  enum OutputRows
+  {
+    EveryProcess = -1, ///< the same whole output on every process (a lattice)
+    ByOwner = -2,      ///< each process its own points (the output carries its inputs' arrays)
+    // k >= 0: row i of the output is row i of input port k: each process its own rows
+  };
+
+  /// For filters that need their inputs whole (patches, pieces to paste: small next to the
+  /// cloud): the inputs of the ports `gathered` are gathered from every process, those of
+  /// `shared` shared from the first that has them, RequestData runs on them as serially (the
+  /// same on every process), and output port o is shared out as `outputs[o]` says. Call it
+  /// from RequestData when DistributedController() is not null; it returns RequestData's.
+  int RequestWhole(vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector,
+    const std::vector<int>& gathered, const std::vector<int>& shared, const std::vector<int>& outputs);
+  /// True while RequestWhole runs RequestData on the whole inputs.
+  bool Whole = false;
+  /// After RequestWhole: per input port gathered, the row of the whole input where this
+  /// process's points begin (for outputs that refer to input rows).
+  std::vector<vtkIdType> WholeFirstRow;
 
   vtkMultiProcessController* Controller = nullptr;
 

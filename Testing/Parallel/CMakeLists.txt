@@ -6,11 +6,13 @@ if(NOT POINTDETAIL_PVBATCH OR NOT MPIEXEC_EXECUTABLE)
   message(STATUS "PointDetail: no pvbatch or mpiexec, the distributed tests are left out")
   return()
 endif()
-foreach(_ranks 1 2 4)
-  add_test(NAME parallel.pipeline.ranks${_ranks}
-    COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${_ranks}
-      "${POINTDETAIL_PVBATCH}" --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/distributed_pipeline.py")
-  set_tests_properties(parallel.pipeline.ranks${_ranks} PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${POINTDETAIL_PYTHON_BUILD_PACKAGE}/..;LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
-    TIMEOUT 300)
+foreach(_script pipeline editing)
+  foreach(_ranks 1 2 4)
+    add_test(NAME parallel.${_script}.ranks${_ranks}
+      COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${_ranks}
+        "${POINTDETAIL_PVBATCH}" --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/distributed_${_script}.py")
+    set_tests_properties(parallel.${_script}.ranks${_ranks} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${POINTDETAIL_PYTHON_BUILD_PACKAGE}/..;LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
+      TIMEOUT 300)
+  endforeach()
 endforeach()
