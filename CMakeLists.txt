@@ -37,7 +37,7 @@ endif()
 set(_pointdetail_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore FiltersGeneral
   FiltersPoints IOCore IOLegacy IOPLY IOGeometry IOXML IOImage RenderingCore RenderingOpenGL2
-  RenderingFreeType InteractionStyle InteractionWidgets GUISupportQt)
+  RenderingFreeType InteractionStyle InteractionWidgets GUISupportQt ParallelCore)
 if(POINTDETAIL_USE_PARAVIEW)
   # ParaView's bundled FindMPI can break configuration when it runs first
   find_package(MPI QUIET COMPONENTS C)
@@ -47,7 +47,7 @@ if(ParaView_FOUND)
   message(STATUS "PointDetail: building against ParaView ${ParaView_VERSION}'s VTK, with the plugin")
   set(POINTDETAIL_WITH_PARAVIEW ON)
 else()
-  find_package(VTK REQUIRED COMPONENTS ${_pointdetail_vtk_components} OPTIONAL_COMPONENTS Python WrappingPythonCore)
+  find_package(VTK REQUIRED COMPONENTS ${_pointdetail_vtk_components} OPTIONAL_COMPONENTS Python WrappingPythonCore ParallelMPI)
   message(STATUS "PointDetail: building against VTK ${VTK_VERSION}, no ParaView plugin")
   set(POINTDETAIL_WITH_PARAVIEW OFF)
 endif()

@@ -15,3 +15,11 @@ if(TARGET PointDetailEditor)
   vtk_module_autoinit(TARGETS PointDetailEditorBenchmarks
     MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 endif()
+
+# the pipeline on a 5M-point cloud split over MPI ranks: time per stage and peak memory per rank
+# (mpirun --allow-run-as-root --oversubscribe -np 4 build/bin/PointDetailDistributedBenchmarks)
+if(TARGET VTK::ParallelMPI)
+  add_executable(PointDetailDistributedBenchmarks DistributedBenchmark.cxx)
+  target_link_libraries(PointDetailDistributedBenchmarks PRIVATE PointDetail::Filters VTK::ParallelMPI
+    VTK::ParallelCore VTK::CommonCore VTK::CommonDataModel benchmark::benchmark)
+endif()

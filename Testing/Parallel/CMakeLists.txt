@@ -16,3 +16,15 @@ foreach(_script pipeline editing)
       TIMEOUT 300)
   endforeach()
 endforeach()
+
+# ParaView's client on a pvserver of two ranks, the plugin on both sides
+find_program(POINTDETAIL_PVSERVER pvserver)
+find_program(POINTDETAIL_PVPYTHON pvpython)
+if(POINTDETAIL_PVSERVER AND POINTDETAIL_PVPYTHON)
+  add_test(NAME parallel.client_server
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh" "${MPIEXEC_EXECUTABLE}" "${POINTDETAIL_PVSERVER}"
+      "${POINTDETAIL_PVPYTHON}" "${POINTDETAIL_PLUGIN_BUILD_FILE}" 2)
+  set_tests_properties(parallel.client_server PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${POINTDETAIL_PYTHON_BUILD_PACKAGE}/..;LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
+    TIMEOUT 300)
+endif()

@@ -1,0 +1,88 @@
+"""ParaView's client driving the pipeline on a pvserver of several MPI ranks: the plugin loaded
+on both sides, a cloud read on the server and spread over the ranks (RedistributeDataSet), the
+stages applied through their proxies, the result fetched and compared with the serial one
+computed here by the Python module (points matched through OriginalIds, 1e-9).
+Run as: pvpython client_server.py PORT PLUGIN RANKS (with `mpirun -np RANKS pvserver` listening)."""
+
+import math
+import os
+import sys
+import tempfile
+
+from paraview import servermanager
+from paraview.simple import Connect, ExtractSurface, LoadPlugin, OpenDataFile, RedistributeDataSet
+
+port, plugin, ranks = int(sys.argv[1]), sys.argv[2], int(sys.argv[3])
+Connect("localhost", port)
+connection = servermanager.ActiveConnection
+assert connection.GetNumberOfDataPartitions() == ranks, "the server has %d ranks" % connection.GetNumberOfDataPartitions()
+LoadPlugin(plugin, remote=True, ns=globals())
+LoadPlugin(plugin, remote=False, ns=globals())
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pieces import bumpy_patch  # noqa: E402
+import pointdetail  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkCellArray  # noqa: E402
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter  # noqa: E402
+
+# the cloud, with global ids and a vertex per point (the redistribution moves cells)
+cloud = bumpy_patch(lambda k: True, n=110)
+cloud.GetPointData().RemoveArray("UV")
+cloud.GetPointData().SetGlobalIds(cloud.GetPointData().GetArray("OriginalIds"))
+verts = vtkCellArray()
+for i in range(cloud.GetNumberOfPoints()):
+    verts.InsertNextCell(1)
+    verts.InsertCellPoint(i)
+cloud.SetVerts(verts)
+folder = tempfile.mkdtemp()
+path = os.path.join(folder, "cloud.vtp")
+writer = vtkXMLPolyDataWriter()
+writer.SetInputData(cloud)
+writer.SetFileName(path)
+writer.Write()
+
+# on the server: read, spread over the ranks, the pipeline through the plugin's proxies
+reader = OpenDataFile(path)
+spread = ExtractSurface(Input=RedistributeDataSet(Input=reader))
+spread.UpdatePipeline()
+pieces = [servermanager.Fetch(spread, r).GetNumberOfPoints() for r in range(ranks)]
+assert sum(pieces) == cloud.GetNumberOfPoints() and min(pieces) > 0, "the cloud was not spread: %s" % pieces
+selection = PointPatchSelection(Input=spread)
+selection.SeedPoint = [0.55, 0.5, 0.0]
+selection.Radius = 0.35
+parameterization = MeshlessParameterization(Input=selection)
+parameterization.SimplifiedPointCount = 800
+fit = MultilevelBSplineSurface(Input=parameterization)
+fit.NumberOfLevels = 5
+extraction = GeometricDetailExtraction(Input=parameterization, Lattice=servermanager.OutputPort(fit, 0))
+mapping = GeometricDetailMapping(Input=extraction, Lattice=servermanager.OutputPort(fit, 0))
+result = servermanager.Fetch(mapping)
+
+# here, serially, with the module
+def serial(stage, data, **settings):
+    f = getattr(pointdetail, stage)()
+    f.SetController(None)
+    for name, value in settings.items():
+        getattr(f, "Set" + name)(value)
+    for port_, d in enumerate(data):
+        f.SetInputData(port_, d)
+    f.Update()
+    return f
+
+
+s = serial("vtkPointPatchSelection", [cloud], SeedPoint=(0.55, 0.5, 0.0), Radius=0.35).GetOutput()
+p = serial("vtkMeshlessParameterization", [s], SimplifiedPointCount=800).GetOutput()
+lattice = serial("vtkMultilevelBSplineSurface", [p], NumberOfLevels=5).GetOutput(0)
+e = serial("vtkGeometricDetailExtraction", [p, lattice]).GetOutput()
+expected = serial("vtkGeometricDetailMapping", [e, lattice]).GetOutput()
+
+def by_id(data):
+    ids = data.GetPointData().GetArray("OriginalIds")
+    return {ids.GetValue(i): data.GetPoint(i) for i in range(data.GetNumberOfPoints())}
+
+
+got, want = by_id(result), by_id(expected)
+assert len(got) == len(want) == result.GetNumberOfPoints() > 2000, "%d points from the server, %d here" % (len(got), len(want))
+worst = max(math.dist(q, want[k]) for k, q in got.items())
+assert worst < 1e-9, "the server's result differs from the serial one by %g" % worst
+print("client-server on %d ranks: %d points (pieces %s), largest difference %.2g" % (ranks, len(got), pieces, worst))
