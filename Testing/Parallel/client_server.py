@@ -20,7 +20,7 @@ LoadPlugin(plugin, remote=True, ns=globals())
 LoadPlugin(plugin, remote=False, ns=globals())
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from pieces import bumpy_patch  # noqa: E402
+from pieces import bumpy_patch, by_id, run  # noqa: E402
 import pointdetail  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkCellArray  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter  # noqa: E402
@@ -59,27 +59,11 @@ mapping = GeometricDetailMapping(Input=extraction, Lattice=servermanager.OutputP
 result = servermanager.Fetch(mapping)
 
 # here, serially, with the module
-def serial(stage, data, **settings):
-    f = getattr(pointdetail, stage)()
-    f.SetController(None)
-    for name, value in settings.items():
-        getattr(f, "Set" + name)(value)
-    for port_, d in enumerate(data):
-        f.SetInputData(port_, d)
-    f.Update()
-    return f
-
-
-s = serial("vtkPointPatchSelection", [cloud], SeedPoint=(0.55, 0.5, 0.0), Radius=0.35).GetOutput()
-p = serial("vtkMeshlessParameterization", [s], SimplifiedPointCount=800).GetOutput()
-lattice = serial("vtkMultilevelBSplineSurface", [p], NumberOfLevels=5).GetOutput(0)
-e = serial("vtkGeometricDetailExtraction", [p, lattice]).GetOutput()
-expected = serial("vtkGeometricDetailMapping", [e, lattice]).GetOutput()
-
-def by_id(data):
-    ids = data.GetPointData().GetArray("OriginalIds")
-    return {ids.GetValue(i): data.GetPoint(i) for i in range(data.GetNumberOfPoints())}
-
+s = run("vtkPointPatchSelection", cloud, False, SeedPoint=(0.55, 0.5, 0.0), Radius=0.35).GetOutput()
+p = run("vtkMeshlessParameterization", s, False, SimplifiedPointCount=800).GetOutput()
+lattice = run("vtkMultilevelBSplineSurface", p, False, NumberOfLevels=5).GetOutput(0)
+e = run("vtkGeometricDetailExtraction", [p, lattice], False).GetOutput()
+expected = run("vtkGeometricDetailMapping", [e, lattice], False).GetOutput()
 
 got, want = by_id(result), by_id(expected)
 assert len(got) == len(want) == result.GetNumberOfPoints() > 2000, "%d points from the server, %d here" % (len(got), len(want))
