@@ -1,6 +1,6 @@
 # The editing and transfer filters on patches split over MPI ranks (pvbatch --symmetric) give
-# the serial results: the lattice operators (their lattice and stroke given on rank 0 only, as
-# a reader that does not split would), the blend, the transfer, the mix, the paste and the
+# the serial results: the lattice operators (sculpt, twist, stretch, direct FFD: their lattice,
+# stroke and constraints given on rank 0 only, as a reader that does not split would), the blend, the transfer, the mix, the paste and the
 # resampling (which gather the patches they need whole), compared through OriginalIds.
 # Run as: mpirun -np N pvbatch --symmetric distributed_editing.py
 import math
@@ -67,6 +67,27 @@ twist = dict(HandlePoint=(0.55, 0.5, 0.1), Angle=40.0, Radius=0.25)
 serial_twist = stage("vtkBaseSurfaceTwist", [serial_sculpt], False, **twist)[0]
 split_twist = stage("vtkBaseSurfaceTwist", [on_rank0(split_sculpt)], True, **twist)[0]
 check(largest_difference(serial_twist, split_twist) < 1e-12, "twist: the lattice differs on rank %d" % rank)
+
+stretch = dict(HandlePoint=(0.5, 0.55, 0.1), Move=(0.0, 0.02, 0.05), Radius=0.2)
+serial_stretch = stage("vtkBaseSurfaceStretch", [lattice], False, **stretch)[0]
+split_stretch = stage("vtkBaseSurfaceStretch", [on_rank0(lattice)], True, **stretch)[0]
+check(largest_difference(serial_stretch, split_stretch) < 1e-12, "stretch: the lattice differs on rank %d" % rank)
+# direct FFD: three patch points moved, the constraints on rank 0 only
+constraints = vtkPolyData()
+constraint_points = vtkPoints()
+constraint_uv = vtkDoubleArray()
+constraint_uv.SetName("UV")
+constraint_uv.SetNumberOfComponents(2)
+for i in (100, 2000, 3000):
+    x, y, z = target.GetPoint(i)
+    constraint_points.InsertNextPoint(x, y, z + 0.02)
+    constraint_uv.InsertNextTuple(target.GetPointData().GetArray("UV").GetTuple(i))
+constraints.SetPoints(constraint_points)
+constraints.GetPointData().AddArray(constraint_uv)
+serial_ffd = stage("vtkBaseSurfaceDirectFFD", [lattice, constraints], False)[0]
+split_ffd = stage("vtkBaseSurfaceDirectFFD", [on_rank0(lattice), on_rank0(constraints)], True)[0]
+check(largest_difference(serial_ffd, split_ffd) < 1e-12, "direct FFD: the lattice differs on rank %d" % rank)
+check(largest_difference(serial_ffd, lattice) > 1e-3, "direct FFD: the constraints did not move the surface")
 
 # the detail mapped onto the edited lattice, each rank its own points
 for name, keep in (("interleaved", interleaved), ("uneven", uneven)):
