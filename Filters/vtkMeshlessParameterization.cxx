@@ -2,7 +2,7 @@
 
 #include "Error.h"
 #include "FoldOverCount.h"
-#include "MeshUntangling.h"
+#include "ParameterUntangling.h"
 #include "MeshlessParameterization.h"
 #include "NeighborGraph.h"
 #include "NormalEstimation.h"
@@ -179,6 +179,25 @@ int vtkMeshlessParameterization::RequestData(
         vtkWarningMacro(<< untangled.After << " of the mesh's faces stay folded over in UV");
       }
     }
+    else if (this->UntanglePointCloud && input->GetNumberOfPolys() == 0)
+    {
+      // the loop's points slide along the rectangle's sides, its corners stay
+      std::vector<char> fixed(points.size(), 0);
+      for (pointdetail::Index b : boundary)
+      {
+        fixed[static_cast<std::size_t>(b)] = 2;
+      }
+      for (pointdetail::Index c : result.Corners)
+      {
+        fixed[static_cast<std::size_t>(boundary[static_cast<std::size_t>(c)])] = 1;
+      }
+      untangled = pointdetail::UntangleOverPoints(
+        result.UV, points, normals, fixed, this->NumberOfNeighbors, 0.0, options.Bounds);
+      if (untangled.After > 0)
+      {
+        vtkWarningMacro(<< untangled.After << " triangles of the parameters stay folded over against the normals");
+      }
+    }
     if (this->ComputeFoldOvers)
     {
       folds = pointdetail::CountFoldOvers(points, normals, result.UV);
@@ -234,6 +253,8 @@ void vtkMeshlessParameterization::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Corners: " << this->Corners[0] << " " << this->Corners[1] << " "
      << this->Corners[2] << " " << this->Corners[3] << "\n";
   os << indent << "ComputeFoldOvers: " << this->ComputeFoldOvers << "\n";
+  os << indent << "UntangleMeshFaces: " << this->UntangleMeshFaces << "\n";
+  os << indent << "UntanglePointCloud: " << this->UntanglePointCloud << "\n";
 }
 
 int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtkPolyData* output)

@@ -28,8 +28,9 @@
  * (chosen from sums and gathers over all the pieces) are gathered and solved alike on every
  * process, which then embeds its own points: the serial result. The points are numbered by
  * `OriginalIds` (or global ids), which are then required with normals and distinct positions
- * (also serially the numbering follows `OriginalIds`, so both agree); mesh faces are not
- * untangled nor fold-overs counted; `Corners` is -1 for corners on other processes and field
+ * (also serially the numbering follows `OriginalIds`, so both agree); nothing is untangled
+ * (turn UntangleMeshFaces and UntanglePointCloud off for a serial run to compare) nor are
+ * fold-overs counted; `Corners` is -1 for corners on other processes and field
  * data `CornerBoundaryIndex` gives their BoundaryIndex.
  *
  * @sa vtkPointPatchSelection vtkMultilevelBSplineSurface
@@ -86,12 +87,24 @@ public:
    * When the input has faces (a scan's mesh), remove the fold-overs the solve leaves in them:
    * around every face turning against the others in UV, the free vertices move to the
    * inverse-distance average of their mesh neighbours until none is folded (see
-   * MeshUntangling.h). Field data `FoldedFacesBefore` and `FoldedFacesAfter` count them.
+   * ParameterUntangling.h). Field data `FoldedFacesBefore` and `FoldedFacesAfter` count them.
    * Default on.
    */
   vtkSetMacro(UntangleMeshFaces, bool);
   vtkGetMacro(UntangleMeshFaces, bool);
   vtkBooleanMacro(UntangleMeshFaces, bool);
+  ///@}
+
+  ///@{
+  /**
+   * For a point cloud (no faces): the triangles of the Delaunay triangulation of UV whose 3D
+   * triangle faces away from the normals are folded over; the free points around them move by
+   * local Tutte steps over their nearest neighbours until none is left. Default on. Field data
+   * `FoldedFacesBefore` and `FoldedFacesAfter` count those triangles then.
+   */
+  vtkSetMacro(UntanglePointCloud, bool);
+  vtkGetMacro(UntanglePointCloud, bool);
+  vtkBooleanMacro(UntanglePointCloud, bool);
   ///@}
 
   ///@{
@@ -119,6 +132,7 @@ protected:
   int Corners[4] = { -1, -1, -1, -1 };
   bool ComputeFoldOvers = false;
   bool UntangleMeshFaces = true;
+  bool UntanglePointCloud = true;
 
 private:
   vtkMeshlessParameterization(const vtkMeshlessParameterization&) = delete;

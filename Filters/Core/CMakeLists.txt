@@ -21,7 +21,7 @@ add_library(PointDetailCore SHARED
   HandleTwist.cpp
   HierarchicalEdit.cpp
   LocalDelaunayGraph.cpp
-  MeshUntangling.cpp
+  ParameterUntangling.cpp
   MeshlessParameterization.cpp
   MultilevelBSplineFit.cpp
   NeighborGraph.cpp

@@ -44,8 +44,13 @@ int UVOrientation(const Points2& uv, Index a, Index b, Index c)
 
 } // namespace
 
-FoldOverReport CountFoldOvers(
-  const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge)
+namespace
+{
+// every Delaunay triangle of `uv` not skipped by `maximumEdge`, with its orientation against the
+// normals
+template <typename Visit>
+void VisitDelaunayTriangles(
+  const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge, Visit visit)
 {
   if (points.size() != normals.size() || points.size() != uv.size())
   {
@@ -53,7 +58,6 @@ FoldOverReport CountFoldOvers(
   }
   DelaunayTriangulation2 triangulation;
   TriangulateParameters(uv, triangulation);
-  FoldOverReport report;
   const double limit2 = maximumEdge * maximumEdge;
   for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face)
   {
@@ -66,13 +70,36 @@ FoldOverReport CountFoldOvers(
     {
       continue;
     }
-    ++report.Triangles;
     // CGAL's faces are counter-clockwise in the plane
-    const int facing = Orientation(points, normals, a, b, c);
+    visit(std::array<Index, 3>{ a, b, c }, Orientation(points, normals, a, b, c));
+  }
+}
+
+} // namespace
+
+FoldOverReport CountFoldOvers(
+  const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge)
+{
+  FoldOverReport report;
+  VisitDelaunayTriangles(points, normals, uv, maximumEdge, [&](const std::array<Index, 3>&, int facing) {
+    ++report.Triangles;
     report.Flipped += facing < 0;
     report.Degenerate += facing == 0;
-  }
+  });
   return report;
+}
+
+std::vector<std::array<Index, 3>> FlippedTriangles(
+  const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge)
+{
+  std::vector<std::array<Index, 3>> flipped;
+  VisitDelaunayTriangles(points, normals, uv, maximumEdge, [&](const std::array<Index, 3>& t, int facing) {
+    if (facing < 0)
+    {
+      flipped.push_back(t);
+    }
+  });
+  return flipped;
 }
 
 FoldOverReport CountFoldOvers(const Points3& points, const Points3& normals, const Points2& uv,

@@ -13,7 +13,7 @@ add_executable(PointDetailCoreTests
   TestHierarchicalEdit.cpp
   TestKdTree.cpp
   TestMeshlessParameterization.cpp
-  TestMeshUntangling.cpp
+  TestParameterUntangling.cpp
   TestMultilevelBSplineFit.cpp
   TestPatchPaste.cpp
   TestStrokeSculpt.cpp)

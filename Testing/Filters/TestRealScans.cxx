@@ -10,7 +10,10 @@
 #include "vtkPointDetailData.h"
 #include "vtkPointPatchSelection.h"
 
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkNew.h>
+#include <vtkPolyData.h>
 #include <vtkPointData.h>
 
 #include <gtest/gtest.h>
@@ -27,6 +30,11 @@ struct ScanCase
   double SeedFraction;   // the seed is the point at this fraction of the point list
   double RadiusFraction; // of the bounding box diagonal
   double FlippedFraction; // the fold-overs against the estimated normals measured so far (see below)
+  // As a point cloud, the Delaunay triangles of UV flipped against the normals after untangling:
+  // none, but for homer's patch (307 points, a low-poly model whose neighbouring normals differ
+  // by 25 to 35 degrees, where a Tutte step trades one fold for another): bounded at what is
+  // measured there.
+  Index CloudFlips = 0;
 };
 
 class RealScan : public ::testing::TestWithParam<ScanCase>
@@ -92,10 +100,44 @@ TEST_P(RealScan, RoundTripAndFoldOvers)
   EXPECT_EQ(turns.Flipped, 0) << scan.File << ": faces folded over in UV";
 }
 
+// the same scans as point clouds (their faces dropped): the check is then the Delaunay
+// triangulation of UV against the normals, and the parameterization untangles what it flips
+TEST_P(RealScan, AsPointCloudsWithoutFoldOvers)
+{
+  const ScanCase scan = GetParam();
+  auto mesh = ReadSharedModel(scan.File);
+  ASSERT_TRUE(mesh) << "missing " << SharedDataPath(scan.File);
+  vtkNew<vtkPolyData> model;
+  model->SetPoints(mesh->GetPoints());
+  const double diagonal = std::sqrt(model->GetLength2());
+  const vtkIdType seedId = static_cast<vtkIdType>(scan.SeedFraction * (model->GetNumberOfPoints() - 1));
+  vtkNew<vtkPointPatchSelection> selection;
+  selection->SetInputData(model);
+  selection->SetSeedPoint(model->GetPoint(seedId));
+  selection->SetRadius(scan.RadiusFraction * diagonal);
+  vtkNew<vtkMeshlessParameterization> parameterization;
+  parameterization->SetInputConnection(selection->GetOutputPort());
+  parameterization->SetSimplifiedPointCount(2000);
+  const auto [ok, message] = UpdateCapturingErrors(parameterization);
+  ASSERT_TRUE(ok) << message;
+  vtkPolyData* patch = parameterization->GetOutput();
+  const Points3 points = GetPoints(patch);
+  const Points3 normals = GetVectors(patch, "Normals");
+  const Points2 uv = GetVectors2(patch, "UV");
+  // the triangles across the rectangle's corners, far apart on the surface, say nothing
+  ASSERT_TRUE(patch->GetFieldData()->GetArray("FoldedFacesBefore"));
+  const FoldOverReport report = CountFoldOvers(points, normals, uv, 0.05 * std::sqrt(patch->GetLength2()));
+  std::cout << scan.File << " as a point cloud: " << points.size() << " points, "
+            << patch->GetFieldData()->GetArray("FoldedFacesBefore")->GetTuple1(0) << " triangles folded before untangling, "
+            << patch->GetFieldData()->GetArray("FoldedFacesAfter")->GetTuple1(0) << " after as it counts them, "
+            << report.Flipped << " of " << report.Triangles << " after (" << report.Degenerate << " degenerate)\n";
+  EXPECT_LE(report.Flipped, scan.CloudFlips) << scan.File;
+}
+
 INSTANTIATE_TEST_SUITE_P(SharedData, RealScan,
   ::testing::Values(ScanCase{ "stanford-bunny.obj", 0.3, 0.15, 0.0003 },
     ScanCase{ "nefertiti.obj", 0.5, 0.15, 0.0002 }, ScanCase{ "ogre.obj", 0.6, 0.12, 0.0 },
-    ScanCase{ "homer.obj", 0.8, 0.12, 0.0 }, ScanCase{ "spot.obj", 0.8, 0.15, 0.0 }),
+    ScanCase{ "homer.obj", 0.8, 0.12, 0.0, 4 }, ScanCase{ "spot.obj", 0.8, 0.15, 0.0 }),
   [](const ::testing::TestParamInfo<ScanCase>& info) {
     std::string name = info.param.File;
     return name.substr(0, name.find('.')) == "stanford-bunny" ? std::string("bunny") : name.substr(0, name.find('.'));

@@ -13,7 +13,8 @@ from pieces import *  # noqa: F401,F403 (the shared helpers)
 
 
 def parameterize(patch, distributed):
-    return run("vtkMeshlessParameterization", patch, distributed, SimplifiedPointCount=800)
+    # split over ranks the parameterization does not untangle: the serial one neither, here
+    return run("vtkMeshlessParameterization", patch, distributed, SimplifiedPointCount=800, UntanglePointCloud=False)
 
 
 def fit(patch, distributed):

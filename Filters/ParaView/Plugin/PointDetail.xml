@@ -154,6 +154,14 @@
         <BooleanDomain name="bool"/>
         <Documentation>Measure fold-overs into the field data.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="UntangleMeshFaces" command="SetUntangleMeshFaces" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>With faces: move the points around faces folded over in UV by local Tutte steps.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="UntanglePointCloud" command="SetUntanglePointCloud" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Without faces: the same for the Delaunay triangles of UV flipped against the normals.</Documentation>
+      </IntVectorProperty>
       <Hints><ShowInMenu category="PointDetail"/></Hints>
     </SourceProxy>
 

@@ -1,5 +1,5 @@
 #include "FoldOverCount.h"
-#include "MeshUntangling.h"
+#include "ParameterUntangling.h"
 
 #include <gtest/gtest.h>
 
@@ -75,4 +75,44 @@ TEST(MeshUntangling, AnUnfoldedMeshIsLeftAlone)
   EXPECT_EQ(mesh.UV, before);
   mesh.Triangles.push_back({ 0, 1, 999 });
   EXPECT_THROW(UntangleOverMesh(mesh.UV, mesh.Points, mesh.Triangles, mesh.Border), std::exception);
+}
+
+// a point cloud (no faces) whose parameters have points swapped past their neighbours: the
+// Delaunay triangles of UV flip against the normals there, and untangling removes every flip
+// while the border stays
+TEST(PointCloudUntangling, SwappedParametersAreUnfoldedAndTheBorderStays)
+{
+  GridMesh grid = MakeGridMesh(30);
+  const Points3 normals(grid.Points.size(), Vector3(0, 0, 1));
+  Points2 uv = grid.UV;
+  const double h = 1.0 / 29.0;
+  for (Index i : { 5 + 5 * 30, 12 + 17 * 30, 20 + 8 * 30, 24 + 22 * 30 })
+  {
+    uv[i] += Vector2(1.6 * h, 1.3 * h); // past the neighbour diagonally beyond it
+  }
+  const Points2 before = uv;
+  const FoldOverReport folded = CountFoldOvers(grid.Points, normals, uv, 4 * h);
+  ASSERT_GT(folded.Flipped, 0);
+  const UntanglingReport report = UntangleOverPoints(uv, grid.Points, normals, grid.Border, 8, 0.0);
+  EXPECT_EQ(report.Before, folded.Flipped);
+  EXPECT_EQ(report.After, 0);
+  EXPECT_EQ(CountFoldOvers(grid.Points, normals, uv, 4 * h).Flipped, 0);
+  for (std::size_t i = 0; i < uv.size(); ++i)
+  {
+    if (grid.Border[i])
+    {
+      EXPECT_EQ(uv[i], before[i]);
+    }
+  }
+}
+
+TEST(PointCloudUntangling, AnUnfoldedCloudIsLeftAlone)
+{
+  GridMesh grid = MakeGridMesh(12);
+  const Points3 normals(grid.Points.size(), Vector3(0, 0, 1));
+  Points2 uv = grid.UV;
+  const UntanglingReport report = UntangleOverPoints(uv, grid.Points, normals, grid.Border, 8, 0.0);
+  EXPECT_EQ(report.Before, 0);
+  EXPECT_EQ(report.Passes, 0);
+  EXPECT_EQ(uv, grid.UV);
 }
