@@ -39,6 +39,21 @@ struct ScanCase
 
 class RealScan : public ::testing::TestWithParam<ScanCase>
 {
+protected:
+  // the scan's patch (a geodesic disk around its seed) and its parameterization
+  void Parameterize(vtkPolyData* model)
+  {
+    const ScanCase scan = GetParam();
+    const vtkIdType seedId = static_cast<vtkIdType>(scan.SeedFraction * (model->GetNumberOfPoints() - 1));
+    this->Selection->SetInputData(model);
+    this->Selection->SetSeedPoint(model->GetPoint(seedId));
+    this->Selection->SetRadius(scan.RadiusFraction * std::sqrt(model->GetLength2()));
+    this->Parameterization->SetInputConnection(this->Selection->GetOutputPort());
+    this->Parameterization->SetSimplifiedPointCount(2000);
+  }
+
+  vtkNew<vtkPointPatchSelection> Selection;
+  vtkNew<vtkMeshlessParameterization> Parameterization;
 };
 
 } // namespace
@@ -49,15 +64,9 @@ TEST_P(RealScan, RoundTripAndFoldOvers)
   auto model = ReadSharedModel(scan.File);
   ASSERT_TRUE(model) << "missing " << SharedDataPath(scan.File) << ": ../shared/data must be beside the checkout";
   const double diagonal = std::sqrt(model->GetLength2());
-  const vtkIdType seedId = static_cast<vtkIdType>(scan.SeedFraction * (model->GetNumberOfPoints() - 1));
-
-  vtkNew<vtkPointPatchSelection> selection;
-  selection->SetInputData(model);
-  selection->SetSeedPoint(model->GetPoint(seedId));
-  selection->SetRadius(scan.RadiusFraction * diagonal);
-  vtkNew<vtkMeshlessParameterization> parameterization;
-  parameterization->SetInputConnection(selection->GetOutputPort());
-  parameterization->SetSimplifiedPointCount(2000);
+  this->Parameterize(model);
+  vtkMeshlessParameterization* parameterization = this->Parameterization;
+  vtkPointPatchSelection* selection = this->Selection;
   vtkNew<vtkMultilevelBSplineSurface> fit;
   fit->SetInputConnection(parameterization->GetOutputPort());
   fit->SetNumberOfLevels(4);
@@ -109,18 +118,10 @@ TEST_P(RealScan, AsPointCloudsWithoutFoldOvers)
   ASSERT_TRUE(mesh) << "missing " << SharedDataPath(scan.File);
   vtkNew<vtkPolyData> model;
   model->SetPoints(mesh->GetPoints());
-  const double diagonal = std::sqrt(model->GetLength2());
-  const vtkIdType seedId = static_cast<vtkIdType>(scan.SeedFraction * (model->GetNumberOfPoints() - 1));
-  vtkNew<vtkPointPatchSelection> selection;
-  selection->SetInputData(model);
-  selection->SetSeedPoint(model->GetPoint(seedId));
-  selection->SetRadius(scan.RadiusFraction * diagonal);
-  vtkNew<vtkMeshlessParameterization> parameterization;
-  parameterization->SetInputConnection(selection->GetOutputPort());
-  parameterization->SetSimplifiedPointCount(2000);
-  const auto [ok, message] = UpdateCapturingErrors(parameterization);
+  this->Parameterize(model);
+  const auto [ok, message] = UpdateCapturingErrors(this->Parameterization);
   ASSERT_TRUE(ok) << message;
-  vtkPolyData* patch = parameterization->GetOutput();
+  vtkPolyData* patch = this->Parameterization->GetOutput();
   const Points3 points = GetPoints(patch);
   const Points3 normals = GetVectors(patch, "Normals");
   const Points2 uv = GetVectors2(patch, "UV");
