@@ -24,6 +24,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numeric>
+#include <unordered_map>
 
 vtkStandardNewMacro(vtkMeshlessParameterization);
 
@@ -63,6 +65,18 @@ void WriteParameterization(vtkPolyData* input, vtkPolyData* output,
   solved->SetName("SolvedPointCount");
   solved->InsertNextValue(result.SolvedPointCount);
   fd->AddArray(solved);
+}
+// field data FoldedFacesBefore and FoldedFacesAfter
+void WriteFoldedCounts(vtkPolyData* output, const pointdetail::UntanglingReport& untangled)
+{
+  for (const auto& [name, value] : { std::pair<const char*, pointdetail::Index>{ "FoldedFacesBefore", untangled.Before },
+         { "FoldedFacesAfter", untangled.After } })
+  {
+    vtkNew<vtkIdTypeArray> faces;
+    faces->SetName(name);
+    faces->InsertNextValue(static_cast<vtkIdType>(value));
+    output->GetFieldData()->AddArray(faces);
+  }
 }
 } // namespace
 
@@ -220,14 +234,7 @@ int vtkMeshlessParameterization::RequestData(
   }
   WriteParameterization(input, output, result, cornerIds);
   vtkFieldData* fd = output->GetFieldData();
-  for (const auto& [name, value] : { std::pair<const char*, pointdetail::Index>{ "FoldedFacesBefore", untangled.Before },
-         { "FoldedFacesAfter", untangled.After } })
-  {
-    vtkNew<vtkIdTypeArray> faces;
-    faces->SetName(name);
-    faces->InsertNextValue(static_cast<vtkIdType>(value));
-    fd->AddArray(faces);
-  }
+  WriteFoldedCounts(output, untangled);
   if (this->ComputeFoldOvers)
   {
     vtkNew<vtkIdTypeArray> count;
@@ -357,7 +364,53 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     vtkErrorMacro(<< e.what());
     return 0;
   }
-  if (this->UntangleMeshFaces && this->ComputeFoldOvers && controller->GetLocalProcessId() == 0)
+  const bool faces = group.Sum(input->GetNumberOfPolys() > 0 ? 1.0 : 0.0) > 0.0;
+  pointdetail::UntanglingReport untangled;
+  if (this->UntanglePointCloud && !faces)
+  {
+    // the fold-overs are the Delaunay triangles of all the parameters: the patch is gathered in
+    // the order of its numbers (small next to the cloud), untangled alike everywhere, and each
+    // process keeps its own points' parameters
+    std::vector<double> sendData; // x y z, nx ny nz, u v, fixed
+    std::vector<char> fixedHere(points.size(), 0);
+    for (const auto& [point, value] : loopHere)
+    {
+      const bool corner = std::any_of(result.Corners.begin(), result.Corners.end(),
+        [&, v = value](pointdetail::Index c) { return allValues[static_cast<std::size_t>(c)] == v; });
+      fixedHere[static_cast<std::size_t>(point)] = corner ? 1 : 2;
+    }
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      sendData.insert(sendData.end(), { points[i].x(), points[i].y(), points[i].z(), normals[i].x(), normals[i].y(),
+                                        normals[i].z(), result.UV[i].x(), result.UV[i].y(), double(fixedHere[i]) });
+    }
+    const std::vector<std::int64_t> allKeys = group.Gather(keys);
+    const std::vector<double> allData = group.Gather(sendData);
+    std::vector<std::size_t> order(allKeys.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return allKeys[a] < allKeys[b]; });
+    const std::size_t m = order.size();
+    pointdetail::Points3 wholePoints(m), wholeNormals(m);
+    pointdetail::Points2 wholeUV(m);
+    std::vector<char> wholeFixed(m);
+    std::unordered_map<std::int64_t, std::size_t> position;
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      const double* d = allData.data() + 9 * order[k];
+      wholePoints[k] = pointdetail::Vector3(d[0], d[1], d[2]);
+      wholeNormals[k] = pointdetail::Vector3(d[3], d[4], d[5]);
+      wholeUV[k] = pointdetail::Vector2(d[6], d[7]);
+      wholeFixed[k] = static_cast<char>(d[8]);
+      position[allKeys[order[k]]] = k;
+    }
+    untangled = pointdetail::UntangleOverPoints(
+      wholeUV, wholePoints, wholeNormals, wholeFixed, this->NumberOfNeighbors, 0.0, options.Bounds);
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      result.UV[i] = wholeUV[position.at(keys[i])];
+    }
+  }
+  if (controller->GetLocalProcessId() == 0 && (this->ComputeFoldOvers || (faces && this->UntangleMeshFaces)))
   {
     vtkWarningMacro(<< "split over processes, the parameterization neither untangles mesh faces nor counts fold-overs");
   }
@@ -376,6 +429,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   }
   WriteParameterization(input, output, result, cornerIds);
   output->GetFieldData()->AddArray(cornerValues);
+  WriteFoldedCounts(output, untangled);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -28,9 +28,9 @@
  * (chosen from sums and gathers over all the pieces) are gathered and solved alike on every
  * process, which then embeds its own points: the serial result. The points are numbered by
  * `OriginalIds` (or global ids), which are then required with normals and distinct positions
- * (also serially the numbering follows `OriginalIds`, so both agree); nothing is untangled
- * (turn UntangleMeshFaces and UntanglePointCloud off for a serial run to compare) nor are
- * fold-overs counted; `Corners` is -1 for corners on other processes and field
+ * (also serially the numbering follows `OriginalIds`, so both agree); a point cloud is
+ * untangled on the whole patch gathered in that order (the folds are those of the Delaunay
+ * triangulation of all the parameters), mesh faces are not untangled nor fold-overs counted; `Corners` is -1 for corners on other processes and field
  * data `CornerBoundaryIndex` gives their BoundaryIndex.
  *
  * @sa vtkPointPatchSelection vtkMultilevelBSplineSurface

@@ -99,6 +99,13 @@ std::vector<std::array<Index, 3>> FlippedTriangles(
       flipped.push_back(t);
     }
   });
+  // in the order of the points, not of the triangulation's storage (which follows CGAL's
+  // shuffled insertion): whoever walks them gets one result
+  for (auto& t : flipped)
+  {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  }
+  std::sort(flipped.begin(), flipped.end());
   return flipped;
 }
 

@@ -52,7 +52,6 @@ selection.SeedPoint = [0.55, 0.5, 0.0]
 selection.Radius = 0.35
 parameterization = MeshlessParameterization(Input=selection)
 parameterization.SimplifiedPointCount = 800
-parameterization.UntanglePointCloud = 0  # (split over ranks it does not untangle anyway)
 fit = MultilevelBSplineSurface(Input=parameterization)
 fit.NumberOfLevels = 5
 extraction = GeometricDetailExtraction(Input=parameterization, Lattice=servermanager.OutputPort(fit, 0))
@@ -61,7 +60,7 @@ result = servermanager.Fetch(mapping)
 
 # here, serially, with the module
 s = run("vtkPointPatchSelection", cloud, False, SeedPoint=(0.55, 0.5, 0.0), Radius=0.35).GetOutput()
-p = run("vtkMeshlessParameterization", s, False, SimplifiedPointCount=800, UntanglePointCloud=False).GetOutput()
+p = run("vtkMeshlessParameterization", s, False, SimplifiedPointCount=800).GetOutput()
 lattice = run("vtkMultilevelBSplineSurface", p, False, NumberOfLevels=5).GetOutput(0)
 e = run("vtkGeometricDetailExtraction", [p, lattice], False).GetOutput()
 expected = run("vtkGeometricDetailMapping", [e, lattice], False).GetOutput()

@@ -13,8 +13,7 @@ from pieces import *  # noqa: F401,F403 (the shared helpers)
 
 
 def parameterize(patch, distributed):
-    # split over ranks the parameterization does not untangle: the serial one neither, here
-    return run("vtkMeshlessParameterization", patch, distributed, SimplifiedPointCount=800, UntanglePointCloud=False)
+    return run("vtkMeshlessParameterization", patch, distributed, SimplifiedPointCount=800)
 
 
 def fit(patch, distributed):
@@ -93,6 +92,8 @@ for name, keep in (("interleaved", interleaved), ("uneven", uneven)):
     mine_uv = by_id(result.GetOutput(), "UV")
     worst = max((math.dist(uv, serial[k]) for k, uv in mine_uv.items()), default=0.0)
     check(worst < 1e-9, "%s parameterization: UV differ from the serial ones by %g" % (name, worst))
+    folded = result.GetOutput().GetFieldData().GetArray("FoldedFacesBefore")
+    check(folded is not None, name + ": the parameterization did not look for fold-overs")
     solved = result.GetOutput().GetFieldData().GetArray("SolvedPointCount")
     check(solved is not None and solved.GetValue(0) < patch.GetNumberOfPoints(), name + ": the simplified subset was not used")
 
