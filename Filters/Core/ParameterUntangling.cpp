@@ -3,7 +3,7 @@
 #include "DelaunayTriangulation2.h"
 #include "Error.h"
 #include "FoldOverCount.h"
-#include "NeighborGraph.h"
+#include "KdTree.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,8 +37,8 @@ std::vector<std::size_t> Folded(const Points2& uv, const std::vector<std::array<
 }
 
 // Tutte steps around the folded triangles until none is left (or the passes run out)
-template <typename FoldedTriangles>
-void Untangle(Points2& uv, const Points3& points, const std::vector<std::vector<Index>>& neighbours,
+template <typename Neighbours, typename FoldedTriangles>
+void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
   const std::vector<char>& fixed, int maximumPasses, UntanglingReport& report, FoldedTriangles foldedTriangles,
   const std::array<double, 4>& bounds = { 0.0, 1.0, 0.0, 1.0 })
 {
@@ -62,7 +62,7 @@ void Untangle(Points2& uv, const Points3& points, const std::vector<std::vector<
     return at; // not on a side: it stays
   };
   const std::size_t n = uv.size();
-  std::vector<std::array<Index, 3>> folded = foldedTriangles(uv);
+  std::vector<std::array<Index, 3>> folded = foldedTriangles(uv, std::vector<Index>{});
   report.Before = static_cast<Index>(folded.size());
   // the steps may trade a fold for another where the sampling is coarse: the best seen is kept
   Points2 best = uv;
@@ -90,7 +90,7 @@ void Untangle(Points2& uv, const Points3& points, const std::vector<std::vector<
       const std::size_t end = region.size();
       for (std::size_t r = 0; r < end; ++r)
       {
-        for (Index w : neighbours[region[r]])
+        for (Index w : neighbours(region[r]))
         {
           if (!inRegion[w])
           {
@@ -108,7 +108,7 @@ void Untangle(Points2& uv, const Points3& points, const std::vector<std::vector<
       }
       Vector2 sum = Vector2::Zero();
       double total = 0.0;
-      for (Index w : neighbours[v])
+      for (Index w : neighbours(v))
       {
         const double distance = (points[w] - points[v]).norm();
         if (distance > 0.0) // a duplicated vertex is no direction
@@ -122,7 +122,7 @@ void Untangle(Points2& uv, const Points3& points, const std::vector<std::vector<
         uv[v] = fixed[v] == 2 ? slide(uv[v], sum / total) : Vector2(sum / total);
       }
     }
-    folded = foldedTriangles(uv);
+    folded = foldedTriangles(uv, region);
     if (folded.size() < fewest)
     {
       fewest = folded.size();
@@ -190,8 +190,8 @@ UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
   }
-  Untangle(uv, points, neighbours, fixed, maximumPasses, report,
-    [&](const Points2& current) { return Faces(triangles, Folded(current, triangles, sign)); });
+  Untangle(uv, points, [&](Index v) -> const std::vector<Index>& { return neighbours[v]; }, fixed, maximumPasses, report,
+    [&](const Points2& current, const std::vector<Index>&) { return Faces(triangles, Folded(current, triangles, sign)); });
   return report;
 }
 
@@ -209,21 +209,98 @@ UntanglingReport UntangleOverPoints(Points2& uv, const Points3& points, const Po
   {
     return report;
   }
-  const NeighborGraph graph = NeighborGraph::KNearest(points, neighbours);
-  if (!(maximumEdge > 0.0) && !graph.Lengths.empty())
+  if (!(maximumEdge > 0.0))
   {
-    // the triangles across the rectangle's corners join far points: eight typical edges
-    std::vector<double> lengths = graph.Lengths;
-    std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
-    maximumEdge = 8.0 * lengths[lengths.size() / 2];
+    // the triangles across the rectangle's corners join far points: eight typical neighbour
+    // distances (the median, over a sample, of the distance to the `neighbours` nearest)
+    const KdTree3 sampleTree(points);
+    std::vector<KdTree3::Neighbor> found;
+    std::vector<double> reach;
+    const std::size_t step = std::max<std::size_t>(1, n / 256);
+    for (std::size_t i = 0; i < n; i += step)
+    {
+      sampleTree.KNearest(points[i], static_cast<std::size_t>(neighbours) + 1, found);
+      for (std::size_t k = 1; k < found.size(); ++k)
+      {
+        reach.push_back(std::sqrt(found[k].SquaredDistance));
+      }
+    }
+    std::nth_element(reach.begin(), reach.begin() + static_cast<std::ptrdiff_t>(reach.size() / 2), reach.end());
+    maximumEdge = reach.empty() ? 0.0 : 8.0 * reach[reach.size() / 2];
   }
-  auto folded = [&](const Points2& current) { return FlippedTriangles(points, normals, current, maximumEdge); };
+  // The folds are looked for over the whole triangulation once; after a pass, only around the
+  // points it moved (elsewhere nothing changed): the Delaunay triangulation of the points in a
+  // box around them, its triangles well inside the box being the whole one's there.
+  auto folded = [&](const Points2& current, const std::vector<Index>& moved) {
+    if (moved.empty())
+    {
+      return FlippedTriangles(points, normals, current, maximumEdge);
+    }
+    Vector2 lo = current[moved.front()], hi = lo;
+    for (Index v : moved)
+    {
+      lo = lo.cwiseMin(current[v]);
+      hi = hi.cwiseMax(current[v]);
+    }
+    const Vector2 pad = Vector2::Constant(std::max((hi - lo).maxCoeff(), 1e-3 * (bounds[1] - bounds[0] + bounds[3] - bounds[2])));
+    auto inside = [&](const Vector2& p, double scale) {
+      return ((p - (lo - scale * pad)).array() >= 0.0).all() && (((hi + scale * pad) - p).array() >= 0.0).all();
+    };
+    std::vector<Index> near;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (inside(current[i], 2.0))
+      {
+        near.push_back(static_cast<Index>(i));
+      }
+    }
+    Points3 nearPoints, nearNormals;
+    Points2 nearUV;
+    for (Index i : near)
+    {
+      nearPoints.push_back(points[i]);
+      nearNormals.push_back(normals[i]);
+      nearUV.push_back(current[i]);
+    }
+    std::vector<std::array<Index, 3>> found;
+    for (auto t : FlippedTriangles(nearPoints, nearNormals, nearUV, maximumEdge))
+    {
+      for (Index& v : t)
+      {
+        v = near[static_cast<std::size_t>(v)];
+      }
+      if (inside(current[t[0]], 1.0) && inside(current[t[1]], 1.0) && inside(current[t[2]], 1.0))
+      {
+        found.push_back(t);
+      }
+    }
+    return found;
+  };
+  if (folded(uv, {}).empty())
+  {
+    return report; // the neighbour graph is only built where there is something to undo
+  }
+  // the nearest points in 3D of those the steps reach, found as they are reached
+  const KdTree3 tree(points);
   std::vector<std::vector<Index>> lists(n);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    lists[i].assign(graph.Targets.begin() + graph.Offsets[i], graph.Targets.begin() + graph.Offsets[i + 1]);
-  }
-  Untangle(uv, points, lists, fixed, maximumPasses, report, folded, bounds);
+  std::vector<char> listed(n, 0);
+  std::vector<KdTree3::Neighbor> found;
+  auto nearest = [&](Index v) -> const std::vector<Index>& {
+    if (!listed[v])
+    {
+      listed[v] = 1;
+      tree.KNearest(points[v], static_cast<std::size_t>(neighbours) + 1, found);
+      for (const auto& f : found)
+      {
+        if (f.Index != v)
+        {
+          lists[v].push_back(f.Index);
+        }
+      }
+    }
+    return lists[v];
+  };
+  Untangle(uv, points, nearest, fixed, maximumPasses, report, folded, bounds);
   return report;
 }
 

@@ -14,6 +14,8 @@
 
 #include <vtkCellArray.h>
 #include <vtkCommunicator.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkMPIController.h>
 #include <vtkNew.h>
@@ -102,6 +104,10 @@ void Pipeline(benchmark::State& state)
     parameterization->SetSimplifiedPointCount(20000);
     parameterization->Update();
     lap("parameterize", state);
+    if (vtkDataArray* folded = parameterization->GetOutput()->GetFieldData()->GetArray("FoldedFacesBefore"))
+    {
+      state.counters["folded before untangling"] = folded->GetTuple1(0);
+    }
     vtkNew<vtkMultilevelBSplineSurface> fit;
     fit->SetInputConnection(parameterization->GetOutputPort());
     fit->SetNumberOfLevels(6);
