@@ -158,55 +158,13 @@ Regions FindRegions(const BSplineLattice& original, const BSplineLattice& deform
 
 void Triangulate(const std::vector<Node>& nodes, const IndexList& which, DelaunayTriangulation2& mesh)
 {
-  // One at a time along a Z-order curve of the parameters: CGAL's range insertion shuffles at
-  // random, and where samples are cocircular (midpoints of midpoints are) the triangulation
-  // then depends on that order; this order depends on the parameters alone, not on the order
-  // of the input (which differs when a patch split over processes is gathered).
-  double lo[2] = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
-  double hi[2] = { -lo[0], -lo[1] };
-  for (Index k : which)
+  // the same triangulation whatever the order of the input (see TriangulateParameters)
+  Points2 uv(nodes.size());
+  for (std::size_t k = 0; k < nodes.size(); ++k)
   {
-    const Vector2& p = nodes[static_cast<std::size_t>(k)].UV;
-    for (int c = 0; c < 2; ++c)
-    {
-      lo[c] = std::min(lo[c], p[c]);
-      hi[c] = std::max(hi[c], p[c]);
-    }
+    uv[k] = nodes[k].UV;
   }
-  auto zorder = [&](const Vector2& p) {
-    std::uint64_t key = 0;
-    for (int c = 0; c < 2; ++c)
-    {
-      const double t = hi[c] > lo[c] ? (p[c] - lo[c]) / (hi[c] - lo[c]) : 0.0;
-      const auto q = static_cast<std::uint64_t>(std::clamp(t, 0.0, 1.0) * 2097151.0);
-      for (int bit = 0; bit < 21; ++bit)
-      {
-        key |= ((q >> bit) & 1u) << (2 * bit + c);
-      }
-    }
-    return key;
-  };
-  std::vector<std::pair<std::pair<std::uint64_t, std::pair<double, double>>, Index>> order;
-  order.reserve(which.size());
-  for (Index k : which)
-  {
-    const Vector2& p = nodes[static_cast<std::size_t>(k)].UV;
-    order.push_back({ { zorder(p), { p.x(), p.y() } }, k });
-  }
-  std::sort(order.begin(), order.end());
-  DelaunayTriangulation2::Vertex_handle last;
-  for (const auto& entry : order)
-  {
-    const Vector2& p = nodes[static_cast<std::size_t>(entry.second)].UV;
-    const std::size_t before = mesh.number_of_vertices();
-    const auto v = last != nullptr ? mesh.insert(DelaunayKernel::Point_2(p.x(), p.y()), last->face())
-                                   : mesh.insert(DelaunayKernel::Point_2(p.x(), p.y()));
-    if (mesh.number_of_vertices() > before)
-    {
-      v->info() = entry.second;
-    }
-    last = v;
-  }
+  TriangulateParameters(uv, mesh, &which);
 }
 
 // The original sampling's local edge length at every node: its longest Delaunay edge on the
