@@ -45,6 +45,8 @@ int vtkGeometricDetailBlend::RequestData(
     vtkPointDetailParallel::Shared(controller, vtkPolyData::GetData(inputVector[2]));
   if (vtkPointDetailParallel::EmptyPiece(controller, target))
   {
+    // this process's piece of a split patch is empty; it still takes part in the agreement
+    vtkPointDetailParallel::AllAgree(controller, true);
     output->ShallowCopy(target);
     return 1;
   }
@@ -54,43 +56,44 @@ int vtkGeometricDetailBlend::RequestData(
   pointdetail::Points2 targetUV, sourceUV;
   pointdetail::Points3 targetDetail, sourceDetail, targetNormal, sourceNormal;
   pointdetail::BSplineLattice lattice;
-  if (!target || target->GetNumberOfPoints() == 0)
-  {
-    vtkErrorMacro(<< "the target (input 0) has no points");
-    return 0;
-  }
-  if (!source || source->GetNumberOfPoints() == 0)
-  {
-    vtkErrorMacro(<< "the detail to blend in (input 1) has no points");
-    return 0;
-  }
-  const vtkIdType n = target->GetNumberOfPoints();
-  const vtkIdType m = source->GetNumberOfPoints();
-  if (!ReadVectors(target->GetPointData(), UVName, n, targetUV, error) ||
-    !ReadVectors(target->GetPointData(), DetailName, n, targetDetail, error))
-  {
-    vtkErrorMacro(<< "target: " << error);
-    return 0;
-  }
-  if (!ReadVectors(source->GetPointData(), UVName, m, sourceUV, error) ||
-    !ReadVectors(source->GetPointData(), DetailName, m, sourceDetail, error))
-  {
-    vtkErrorMacro(<< "detail to blend in: " << error);
-    return 0;
-  }
-  if (!ReadLattice(latticeInput, lattice, error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
+  const vtkIdType n = target ? target->GetNumberOfPoints() : 0;
+  const vtkIdType m = source ? source->GetNumberOfPoints() : 0;
   // normals are carried only when both sides carry them
-  const bool withNormals = target->GetPointData()->GetArray(DetailNormalName) &&
+  const bool withNormals = n > 0 && m > 0 && target->GetPointData()->GetArray(DetailNormalName) &&
     source->GetPointData()->GetArray(DetailNormalName);
-  if (withNormals &&
-    (!ReadVectors(target->GetPointData(), DetailNormalName, n, targetNormal, error) ||
-      !ReadVectors(source->GetPointData(), DetailNormalName, m, sourceNormal, error)))
+  auto read = [&]() {
+    if (n == 0)
+    {
+      error = "the target (input 0) has no points";
+      return false;
+    }
+    if (m == 0)
+    {
+      error = "the detail to blend in (input 1) has no points";
+      return false;
+    }
+    if (!ReadVectors(target->GetPointData(), UVName, n, targetUV, error) ||
+      !ReadVectors(target->GetPointData(), DetailName, n, targetDetail, error))
+    {
+      error = "target: " + error;
+      return false;
+    }
+    if (!ReadVectors(source->GetPointData(), UVName, m, sourceUV, error) ||
+      !ReadVectors(source->GetPointData(), DetailName, m, sourceDetail, error))
+    {
+      error = "detail to blend in: " + error;
+      return false;
+    }
+    return ReadLattice(latticeInput, lattice, error) &&
+      (!withNormals ||
+        (ReadVectors(target->GetPointData(), DetailNormalName, n, targetNormal, error) &&
+          ReadVectors(source->GetPointData(), DetailNormalName, m, sourceNormal, error)));
+  };
+  // split over processes, one that cannot read fails them all
+  const bool ok = read();
+  if (!vtkPointDetailParallel::AllAgree(controller, ok))
   {
-    vtkErrorMacro(<< error);
+    vtkErrorMacro(<< (ok ? std::string("another process could not read its piece") : error));
     return 0;
   }
 

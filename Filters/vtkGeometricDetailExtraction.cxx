@@ -38,7 +38,9 @@ int vtkGeometricDetailExtraction::RequestData(
 
   if (vtkPointDetailParallel::EmptyPiece(this->DistributedController(), input))
   {
-    output->ShallowCopy(input); // this process's piece of a split patch is empty
+    // this process's piece of a split patch is empty; it still takes part in the agreement
+    vtkPointDetailParallel::AllAgree(this->DistributedController(), true);
+    output->ShallowCopy(input);
     return 1;
   }
   using namespace vtkPointDetailData;
@@ -46,11 +48,14 @@ int vtkGeometricDetailExtraction::RequestData(
   pointdetail::Points3 points, normals;
   pointdetail::Points2 uv;
   pointdetail::BSplineLattice lattice;
-  if (!ReadPoints(input, points, error) ||
-    !ReadVectors(input->GetPointData(), UVName, input->GetNumberOfPoints(), uv, error) ||
-    !ReadNormals(input, normals, error) || !ReadLattice(latticeInput, lattice, error))
+  const bool read = ReadPoints(input, points, error) &&
+    ReadVectors(input->GetPointData(), UVName, input->GetNumberOfPoints(), uv, error) &&
+    ReadNormals(input, normals, error) && ReadLattice(latticeInput, lattice, error);
+  // split over processes, one that cannot read fails them all (the next collective step
+  // would wait for it)
+  if (!vtkPointDetailParallel::AllAgree(this->DistributedController(), read))
   {
-    vtkErrorMacro(<< error);
+    vtkErrorMacro(<< (read ? std::string("another process could not read its piece") : error));
     return 0;
   }
 

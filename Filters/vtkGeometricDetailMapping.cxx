@@ -59,49 +59,56 @@ int vtkGeometricDetailMapping::RequestData(
     vtkPointDetailParallel::Shared(this->DistributedController(), vtkPolyData::GetData(inputVector[1]));
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
 
-  if (vtkPointDetailParallel::EmptyPiece(this->DistributedController(), input))
+  vtkMultiProcessController* controller = this->DistributedController();
+  if (vtkPointDetailParallel::EmptyPiece(controller, input))
   {
-    output->ShallowCopy(input); // this process's piece of a split patch is empty
+    // this process's piece of a split patch is empty; it still takes part in the agreement
+    vtkPointDetailParallel::AllAgree(controller, true);
+    output->ShallowCopy(input);
     return 1;
   }
   using namespace vtkPointDetailData;
   std::string error;
   pointdetail::BSplineLattice lattice;
-  if (!input || input->GetNumberOfPoints() == 0)
-  {
-    vtkErrorMacro(<< "the input has no points");
-    return 0;
-  }
-  if (!ReadLattice(latticeInput, lattice, error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-
   // the point data is read again only when input 0 changed
-  const bool samePoints = this->Cached && this->Cached->PointsInput == input &&
+  const bool samePoints = input && this->Cached && this->Cached->PointsInput == input &&
     this->Cached->PointsTime == input->GetMTime();
-  if (!samePoints)
-  {
+  auto read = [&]() {
+    if (!input || input->GetNumberOfPoints() == 0)
+    {
+      error = "the input has no points";
+      return false;
+    }
+    if (!ReadLattice(latticeInput, lattice, error))
+    {
+      return false;
+    }
+    if (samePoints)
+    {
+      return true;
+    }
     auto cache = std::make_unique<Cache>();
     const vtkIdType n = input->GetNumberOfPoints();
     if (!ReadVectors(input->GetPointData(), UVName, n, cache->UV, error) ||
-      !ReadVectors(input->GetPointData(), DetailName, n, cache->Detail, error))
+      !ReadVectors(input->GetPointData(), DetailName, n, cache->Detail, error) ||
+      (input->GetPointData()->GetArray(DetailNormalName) &&
+        !ReadVectors(input->GetPointData(), DetailNormalName, n, cache->NormalCoefficients, error)))
     {
-      vtkErrorMacro(<< error);
       this->Cached.reset();
-      return 0;
-    }
-    if (input->GetPointData()->GetArray(DetailNormalName) &&
-      !ReadVectors(input->GetPointData(), DetailNormalName, n, cache->NormalCoefficients, error))
-    {
-      vtkErrorMacro(<< error);
-      this->Cached.reset();
-      return 0;
+      return false;
     }
     cache->PointsInput = input;
     cache->PointsTime = input->GetMTime();
     this->Cached = std::move(cache);
+    return true;
+  };
+  // split over processes, one that cannot read fails them all (the next collective step
+  // would wait for it)
+  const bool ok = read();
+  if (!vtkPointDetailParallel::AllAgree(controller, ok))
+  {
+    vtkErrorMacro(<< (ok ? std::string("another process could not read its piece") : error));
+    return 0;
   }
   Cache& cache = *this->Cached;
 

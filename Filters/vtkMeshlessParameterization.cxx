@@ -143,10 +143,17 @@ int vtkMeshlessParameterization::RequestData(
   std::copy(this->ParameterBounds, this->ParameterBounds + 4, options.Bounds.begin());
   if (vtkDataArray* ids = input->GetPointData()->GetArray(OriginalIdsName))
   {
-    // numbered as in the cloud: the same choices as when the patch is split over processes
+    // numbered as in the cloud: the same choices as when the patch is split over processes;
+    // not when the ids are no numbering (resampled samples are -1, appended pieces repeat)
     for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
     {
       options.PointKeys.push_back(static_cast<std::int64_t>(ids->GetTuple1(i)));
+    }
+    std::vector<std::int64_t> sorted = options.PointKeys;
+    std::sort(sorted.begin(), sorted.end());
+    if ((!sorted.empty() && sorted.front() < 0) || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    {
+      options.PointKeys.clear();
     }
   }
   if (std::any_of(this->Corners, this->Corners + 4, [](int c) { return c >= 0; }))
@@ -297,9 +304,15 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     }
     else
     {
-      for (vtkIdType i = 0; i < n; ++i)
+      for (vtkIdType i = 0; i < n && ok; ++i)
       {
         keys.push_back(static_cast<std::int64_t>(ids->GetTuple1(i)));
+        if (keys.back() < 0)
+        {
+          error = std::string("a patch split over processes needs distinct, non-negative \"") + OriginalIdsName +
+            "\" (resampled samples have -1): select the patch again";
+          ok = false;
+        }
         const double position = boundaryIndex->GetComponent(i, 0);
         if (position >= 0)
         {
@@ -390,6 +403,15 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return allKeys[a] < allKeys[b]; });
     const std::size_t m = order.size();
+    for (std::size_t k = 1; k < m; ++k)
+    {
+      if (allKeys[order[k]] == allKeys[order[k - 1]]) // the same on every process: all stop
+      {
+        vtkErrorMacro(<< "two points of the patch have " << OriginalIdsName << " " << allKeys[order[k]]
+                      << ": the ids must be distinct across the processes");
+        return 0;
+      }
+    }
     pointdetail::Points3 wholePoints(m), wholeNormals(m);
     pointdetail::Points2 wholeUV(m);
     std::vector<char> wholeFixed(m);

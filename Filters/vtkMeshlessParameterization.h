@@ -27,7 +27,8 @@
  * Split over processes (vtkPointDetailAlgorithm): the boundary loop and the simplified subset
  * (chosen from sums and gathers over all the pieces) are gathered and solved alike on every
  * process, which then embeds its own points: the serial result. The points are numbered by
- * `OriginalIds` (or global ids), which are then required with normals and distinct positions
+ * `OriginalIds` (or global ids, distinct and non-negative), which are then required with
+ * normals and positions distinct within each process
  * (also serially the numbering follows `OriginalIds`, so both agree); a point cloud is
  * untangled on the whole patch gathered in that order (the folds are those of the Delaunay
  * triangulation of all the parameters), mesh faces are not untangled nor fold-overs counted; `Corners` is -1 for corners on other processes and field

@@ -66,26 +66,25 @@ int vtkMultilevelBSplineSurface::RequestData(
   bool noneMarkedHere = false; // (an empty subset would mean all the points)
   if (this->FitOnSimplifiedSubset)
   {
-    if (vtkDataArray* mask = input->GetPointData()->GetArray(SimplifiedName))
+    vtkDataArray* mask = input->GetPointData()->GetArray(SimplifiedName);
+    for (vtkIdType i = 0; mask && i < mask->GetNumberOfTuples(); ++i)
     {
-      for (vtkIdType i = 0; i < mask->GetNumberOfTuples(); ++i)
+      if (mask->GetComponent(i, 0) != 0)
       {
-        if (mask->GetComponent(i, 0) != 0)
-        {
-          subset.push_back(i);
-        }
+        subset.push_back(i);
       }
-      noneMarkedHere = subset.empty();
-      std::vector<double> marked{ static_cast<double>(subset.size()) };
-      if (auto sum = vtkPointDetailParallel::Summation(controller))
-      {
-        sum(marked);
-      }
-      if (marked[0] == 0.0)
-      {
-        vtkErrorMacro(<< "FitOnSimplifiedSubset is on but no point is marked in \"" << SimplifiedName << "\"");
-        return 0;
-      }
+    }
+    noneMarkedHere = mask && subset.empty();
+    // over all processes (an empty piece has no mask; every process sums)
+    std::vector<double> marked{ static_cast<double>(subset.size()), mask ? 1.0 : 0.0 };
+    if (auto sum = vtkPointDetailParallel::Summation(controller))
+    {
+      sum(marked);
+    }
+    if (marked[1] > 0.0 && marked[0] == 0.0)
+    {
+      vtkErrorMacro(<< "FitOnSimplifiedSubset is on but no point is marked in \"" << SimplifiedName << "\"");
+      return 0;
     }
   }
 

@@ -243,7 +243,11 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
   const bool withNormals = group.Sum(normals.empty() && n > 0 ? 1.0 : 0.0) == 0.0 && group.Sum(static_cast<double>(normals.size())) > 0.0;
   // the points' numbers across processes: global ids, else the order of the pieces
   std::vector<std::int64_t> keys(static_cast<std::size_t>(n));
-  if (vtkDataArray* global = n > 0 ? input->GetPointData()->GetGlobalIds() : nullptr)
+  vtkDataArray* global = n > 0 ? input->GetPointData()->GetGlobalIds() : nullptr;
+  // every process takes the same way (an empty piece has no arrays to tell)
+  const bool useGlobal = vtkPointDetailParallel::AllAgree(controller, n == 0 || global != nullptr) &&
+    group.Sum(global ? 1.0 : 0.0) > 0.0;
+  if (useGlobal)
   {
     for (vtkIdType i = 0; i < n; ++i)
     {
@@ -389,6 +393,12 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
     }
     margin = 2.0 * used;
     options.NumberOfNeighbors = this->NumberOfNeighbors;
+    if (round == 7)
+    {
+      ok = false;
+      error = "the region the patch reaches kept growing past what was gathered: the neighbour lists "
+              "reach too far (a sparse sampling); use fewer neighbours or a smaller radius";
+    }
   }
   if (!ok)
   {

@@ -344,6 +344,14 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) { return allKeys[a] < allKeys[c]; });
   const Index m = static_cast<Index>(order.size());
+  for (Index k = 1; k < m; ++k)
+  {
+    if (allKeys[order[k]] == allKeys[order[k - 1]])
+    {
+      throw Error("two points have the same number (key " + std::to_string(allKeys[order[k]]) +
+        "): the points' numbering must be distinct");
+    }
+  }
   result.SolvedPointCount = m;
   Points3 subsetPoints(static_cast<std::size_t>(m));
   Points3 subsetNormals(static_cast<std::size_t>(m));

@@ -106,6 +106,37 @@ TEST(PointCloudUntangling, SwappedParametersAreUnfoldedAndTheBorderStays)
   }
 }
 
+// the loop's points slide along the rectangle's sides: one pushed past its neighbour on the
+// side (a loop that zigzags) folds the triangles along the side, and sliding undoes it
+TEST(PointCloudUntangling, ALoopPointPastItsNeighbourSlidesBack)
+{
+  GridMesh grid = MakeGridMesh(20);
+  const Points3 normals(grid.Points.size(), Vector3(0, 0, 1));
+  std::vector<char> fixed(grid.Points.size(), 0);
+  for (std::size_t i = 0; i < fixed.size(); ++i)
+  {
+    fixed[i] = grid.Border[i] ? 2 : 0;
+  }
+  for (Index corner : { 0, 19, 19 * 20, 20 * 20 - 1 })
+  {
+    fixed[static_cast<std::size_t>(corner)] = 1;
+  }
+  Points2 uv = grid.UV;
+  const double h = 1.0 / 19.0;
+  uv[7].x() += 1.5 * h; // on the side v = 0, past point 8
+  ASSERT_GT(CountFoldOvers(grid.Points, normals, uv, 4 * h).Flipped, 0);
+  const UntanglingReport report = UntangleOverPoints(uv, grid.Points, normals, fixed, 8, 0.0);
+  EXPECT_EQ(report.After, 0);
+  EXPECT_EQ(CountFoldOvers(grid.Points, normals, uv, 4 * h).Flipped, 0);
+  EXPECT_EQ(uv[7].y(), 0.0); // still on its side
+  EXPECT_GT(uv[7].x(), uv[6].x());
+  EXPECT_LT(uv[7].x(), uv[8].x());
+  for (Index corner : { 0, 19, 19 * 20, 20 * 20 - 1 })
+  {
+    EXPECT_EQ(uv[static_cast<std::size_t>(corner)], grid.UV[static_cast<std::size_t>(corner)]);
+  }
+}
+
 TEST(PointCloudUntangling, AnUnfoldedCloudIsLeftAlone)
 {
   GridMesh grid = MakeGridMesh(12);

@@ -152,9 +152,14 @@ check(len(gathered) == len(reference) and len(reference) > detail.GetNumberOfPoi
       "resample: %d points over the ranks, %d serially (%d before)" % (len(gathered), len(reference), detail.GetNumberOfPoints()))
 worst = max((math.dist(a, b) for a, b in zip(gathered, reference)), default=0.0)
 check(worst < 1e-8, "resample: the points differ from the serial ones by %g" % worst)
+# the kept points name their row of this rank's input
 ids = split_resample.GetPointData().GetArray("InputIds")
+out_ids = split_resample.GetPointData().GetArray("OriginalIds")
 mine = split(detail, interleaved)
+in_ids = mine.GetPointData().GetArray("OriginalIds")
 kept = [i for i in range(split_resample.GetNumberOfPoints()) if ids.GetValue(i) >= 0]
-check(all(ids.GetValue(i) < mine.GetNumberOfPoints() for i in kept), "resample: InputIds beyond this rank's input")
+check(total(len(kept)) == detail.GetNumberOfPoints(), "resample: the kept points over the ranks are not the input")
+check(all(ids.GetValue(i) < mine.GetNumberOfPoints() and out_ids.GetValue(i) == in_ids.GetValue(ids.GetValue(i))
+          for i in kept), "resample: InputIds do not name this rank's input rows")
 
 finish("editing")

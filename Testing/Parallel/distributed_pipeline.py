@@ -59,7 +59,8 @@ def select(cloud, distributed, **settings):
 
 # the selection: a geodesic disk on the cloud split over the ranks, and a marked region
 whole = cloud_piece(lambda k: True)
-for name, keep in (("interleaved", interleaved), ("blocks", lambda k: k * ranks // (110 * 110) == rank)):
+for name, keep in (("interleaved", interleaved), ("blocks", lambda k: k * ranks // (110 * 110) == rank),
+                   ("uneven", uneven)):
     serial = select(whole, distributed=False)
     split_patch = select(cloud_piece(keep), distributed=True)
     worst, count = same_points(name + " selection", serial, split_patch, ("Normals", "GeodesicDistance", "BoundaryIndex"))
@@ -92,8 +93,17 @@ for name, keep in (("interleaved", interleaved), ("uneven", uneven)):
     mine_uv = by_id(result.GetOutput(), "UV")
     worst = max((math.dist(uv, serial[k]) for k, uv in mine_uv.items()), default=0.0)
     check(worst < 1e-9, "%s parameterization: UV differ from the serial ones by %g" % (name, worst))
-    folded = result.GetOutput().GetFieldData().GetArray("FoldedFacesBefore")
-    check(folded is not None, name + ": the parameterization did not look for fold-overs")
+    fd = result.GetOutput().GetFieldData()
+    check(fd.GetArray("FoldedFacesBefore").GetValue(0) > 0 and fd.GetArray("FoldedFacesAfter").GetValue(0) == 0,
+          name + ": the patch was meant to have fold-overs to undo, and none left")
+    # the fit on the simplified subset (its mask absent from an empty piece)
+    serial_fit = run("vtkMultilevelBSplineSurface", parameterize(patch, distributed=False).GetOutput(), False,
+                     FitOnSimplifiedSubset=True, NumberOfLevels=4).GetOutput(0)
+    split_fit = run("vtkMultilevelBSplineSurface", result.GetOutput(), True, FitOnSimplifiedSubset=True,
+                    NumberOfLevels=4).GetOutput(0)
+    worst = max((math.dist(serial_fit.GetPoint(i), split_fit.GetPoint(i)) for i in range(serial_fit.GetNumberOfPoints())),
+                default=float("inf")) if split_fit.GetNumberOfPoints() == serial_fit.GetNumberOfPoints() else float("inf")
+    check(worst < 1e-9, "%s: the fit on the simplified subset differs by %g" % (name, worst))
     solved = result.GetOutput().GetFieldData().GetArray("SolvedPointCount")
     check(solved is not None and solved.GetValue(0) < patch.GetNumberOfPoints(), name + ": the simplified subset was not used")
 
