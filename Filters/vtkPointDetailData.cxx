@@ -1,5 +1,8 @@
 #include "vtkPointDetailData.h"
 
+#include "vtkPointDetailAlgorithm.h"
+#include "vtkPointDetailParallel.h"
+
 #include "DetailExtraction.h"
 #include "Error.h"
 #include "HierarchicalEdit.h"
@@ -473,9 +476,13 @@ pointdetail::BlendingFunction MakeBelt(vtkDetailBeltAlgorithm* filter)
 
 pointdetail::ProgressFunction MakeProgress(vtkAlgorithm* algorithm, double begin, double end)
 {
-  return [algorithm, begin, end](double fraction) {
+  // split over processes a stage is not stopped on one of them alone (the others would wait
+  // for it in their next collective step): there the abort is not honoured
+  auto* own = vtkPointDetailAlgorithm::SafeDownCast(algorithm);
+  const bool stoppable = !own || !vtkPointDetailParallel::IsDistributed(own->GetController());
+  return [algorithm, begin, end, stoppable](double fraction) {
     algorithm->UpdateProgress(begin + (end - begin) * fraction);
-    if (algorithm->GetAbortExecute())
+    if (stoppable && algorithm->GetAbortExecute())
     {
       throw pointdetail::Cancelled();
     }
