@@ -76,11 +76,14 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
         const vtkIdType mine = tagged->GetNumberOfPoints();
         std::vector<vtkIdType> counts(static_cast<std::size_t>(controller->GetNumberOfProcesses()));
         controller->AllGather(&mine, counts.data(), 1);
-        for (int r = 0; r < rank; ++r)
+        if (c == 0) // the rows of a port's first connection (the filters have one each)
         {
-          firstRow[static_cast<std::size_t>(p)] += counts[static_cast<std::size_t>(r)];
+          for (int r = 0; r < rank; ++r)
+          {
+            firstRow[static_cast<std::size_t>(p)] += counts[static_cast<std::size_t>(r)];
+          }
+          ownRows[static_cast<std::size_t>(p)] = mine;
         }
-        ownRows[static_cast<std::size_t>(p)] = mine;
         whole = vtkPointDetailParallel::Gathered(controller, tagged);
       }
       else if (share && (points || !local))

@@ -296,12 +296,14 @@ void EditorWindow::BuildMenus()
   QMenu* edit = this->menuBar()->addMenu("&Edit");
   this->UndoAction = edit->addAction("&Undo", this, [this] {
     this->Doc.Undo();
+    this->HandleLevel->setMaximum(std::max(0, this->Doc.HandleLevels() - 1)); // a restored base surface
     this->ShowHandles();
     this->Refresh();
   });
   this->UndoAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
   this->RedoAction = edit->addAction("&Redo", this, [this] {
     this->Doc.Redo();
+    this->HandleLevel->setMaximum(std::max(0, this->Doc.HandleLevels() - 1));
     this->ShowHandles();
     this->Refresh();
   });
