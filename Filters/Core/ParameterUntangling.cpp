@@ -56,8 +56,6 @@ void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
         kept[other] = std::clamp(to[other], bounds[2 * other] + margin, bounds[2 * other + 1] - margin);
         return kept;
       }
-      (void)lo;
-      (void)hi;
     }
     return at; // not on a side: it stays
   };
