@@ -11,6 +11,9 @@
 #include "vtkPointDetailData.h"
 
 #include <QApplication>
+#include <QElapsedTimer>
+#include <QProgressBar>
+#include <QTimer>
 #include <QCheckBox>
 #include <QDockWidget>
 #include <QSpinBox>
@@ -171,6 +174,7 @@ private slots:
   void ALongStageCanBeCancelled();
   void APatchCanBePainted();
   void AHandleStretchesTheSurface();
+  void TheWindowAnswersDuringALongStage();
   void PastesAndTransfersFromASecondModel();
 };
 
@@ -312,6 +316,39 @@ void EditorTest::EditsAScanThroughItsWidgets()
   QTest::keyClick(radius, Qt::Key_Return);
   QVERIFY(window.Document().HasPatch() && !window.Document().HasBaseSurface());
   QVERIFY(LargestDifference(PointsOf(back), PointsOf(window.Document().EditedModel())) < 1e-12 * diagonal);
+}
+
+// a long stage (the base surface of a 20k-point patch of nefertiti) keeps the event loop served:
+// a timer ticks while it runs, and the progress bar shows
+void EditorTest::TheWindowAnswersDuringALongStage()
+{
+  EditorWindow window;
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  QVERIFY(window.OpenFile(QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/nefertiti.obj", true));
+  const double diagonal = std::sqrt(window.Document().Model()->GetLength2());
+  Type(window.findChild<QDoubleSpinBox*>("radius"), 0.3 * diagonal);
+  QTest::mouseClick(window.findChild<QToolButton*>("pickSeed"), Qt::LeftButton);
+  QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(FrontPoint(window)));
+  QVERIFY(window.Document().HasPatch());
+  QVERIFY(window.Document().Patch()->GetNumberOfPoints() > 10000);
+  int ticks = 0;
+  bool progressShown = false;
+  QTimer timer;
+  timer.setInterval(5);
+  connect(&timer, &QTimer::timeout, [&] {
+    ++ticks;
+    progressShown = progressShown || window.findChild<QProgressBar*>("progress")->isVisible();
+  });
+  timer.start();
+  QElapsedTimer clock;
+  clock.start();
+  QTest::mouseClick(window.findChild<QPushButton*>("build"), Qt::LeftButton); // returns when built
+  const qint64 took = clock.elapsed();
+  timer.stop();
+  QVERIFY(window.Document().HasBaseSurface());
+  QVERIFY2(ticks > 0 && progressShown,
+    qPrintable(QString("during a %1 ms stage the timer ticked %2 times").arg(took).arg(ticks)));
 }
 
 void EditorTest::AHandleStretchesTheSurface()
