@@ -5,7 +5,7 @@
 
 #include <vtkCommunicator.h>
 #include <vtkDataObject.h>
-#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -68,7 +68,8 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
         {
           tagged->ShallowCopy(points);
         }
-        vtkNew<vtkDoubleArray> owner;
+        // (ids, which VTK does not interpolate: a new point takes its heaviest source's)
+        vtkNew<vtkIdTypeArray> owner;
         owner->SetName(OwnerName);
         owner->SetNumberOfTuples(tagged->GetNumberOfPoints());
         owner->Fill(rank);
