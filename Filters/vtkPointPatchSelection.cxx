@@ -341,7 +341,7 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
                     : (p - centre).norm() <= this->Radius + margin;
     };
     std::vector<std::int64_t> sendKeys;
-    std::vector<double> sendData; // x y z, nx ny nz, mark
+    std::vector<double> sendData; // x y z, nx ny nz, mark, rank
     mine.clear();
     for (std::size_t i = 0; i < points.size(); ++i)
     {
@@ -351,21 +351,35 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
         mine[keys[i]] = static_cast<vtkIdType>(i);
         const pointdetail::Vector3 m = withNormals ? normals[i] : pointdetail::Vector3::Zero();
         sendData.insert(sendData.end(), { points[i].x(), points[i].y(), points[i].z(), m.x(), m.y(), m.z(),
-                                          marked && options.Marked[i] ? 1.0 : 0.0 });
+                                          marked && options.Marked[i] ? 1.0 : 0.0, double(group.Rank()) });
       }
     }
     const std::vector<std::int64_t> allKeys = group.Gather(sendKeys);
     const std::vector<double> allData = group.Gather(sendData);
     std::vector<std::size_t> order(allKeys.size());
     std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return allKeys[a] < allKeys[b]; });
+    // by number, then process: a point that several processes hold (a mesh split by its cells
+    // shares its border points) is one point, owned by the first of them
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return allKeys[a] != allKeys[b] ? allKeys[a] < allKeys[b] : allData[8 * a + 7] < allData[8 * b + 7];
+    });
+    order.erase(std::unique(order.begin(), order.end(),
+                  [&](std::size_t a, std::size_t b) { return allKeys[a] == allKeys[b]; }),
+      order.end());
+    for (std::size_t k : order)
+    {
+      if (static_cast<int>(allData[8 * k + 7]) != group.Rank())
+      {
+        mine.erase(allKeys[k]); // another process's, where this one has a copy
+      }
+    }
     pointdetail::Points3 regionPoints(order.size()), regionNormals(withNormals ? order.size() : 0);
     pointdetail::PatchSelectionOptions regionOptions = options;
     regionOptions.Marked.assign(marked ? order.size() : 0, 0);
     regionKeys.resize(order.size());
     for (std::size_t k = 0; k < order.size(); ++k)
     {
-      const double* d = allData.data() + 7 * order[k];
+      const double* d = allData.data() + 8 * order[k];
       regionPoints[k] = pointdetail::Vector3(d[0], d[1], d[2]);
       if (withNormals)
       {

@@ -40,7 +40,9 @@
  * box, with room for the neighbour lists, grown until the selection looked no farther),
  * selects alike on it and outputs its own points of the patch, so that the pieces make the
  * serial patch; `OriginalIds` are then the input's global ids (or the points' order across the
- * pieces) and `SeedId` the seed's.
+ * pieces) and `SeedId` the seed's. A point that several pieces hold under one global id (a mesh
+ * split by its cells) is output once, by the first of them; each piece keeps the faces whose
+ * points it outputs.
  *
  * @sa vtkMeshlessParameterization
  */

@@ -17,6 +17,16 @@ foreach(_script pipeline editing)
   endforeach()
 endforeach()
 
+# a mesh split by its cells (points on the borders on two ranks) through paraview.simple
+foreach(_ranks 2 4)
+  add_test(NAME parallel.mesh.ranks${_ranks}
+    COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${_ranks}
+      "${POINTDETAIL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/distributed_mesh.py" "${POINTDETAIL_PLUGIN_BUILD_FILE}")
+  set_tests_properties(parallel.mesh.ranks${_ranks} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${POINTDETAIL_PYTHON_BUILD_PACKAGE}/..;LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
+    TIMEOUT 300)
+endforeach()
+
 # ParaView's client on a pvserver of two ranks, the plugin on both sides
 find_program(POINTDETAIL_PVSERVER pvserver)
 find_program(POINTDETAIL_PVPYTHON pvpython)
