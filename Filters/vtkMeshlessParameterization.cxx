@@ -397,17 +397,13 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
       sendData.insert(sendData.end(), { points[i].x(), points[i].y(), points[i].z(), normals[i].x(), normals[i].y(),
                                         normals[i].z(), result.UV[i].x(), result.UV[i].y(), double(fixedHere[i]) });
     }
-    const std::vector<std::int64_t> allKeys = group.Gather(keys);
-    const std::vector<double> allData = group.Gather(sendData);
-    std::vector<std::size_t> order(allKeys.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return allKeys[a] < allKeys[b]; });
-    const std::size_t m = order.size();
+    const pointdetail::KeyedRecords whole = pointdetail::GatherByKey(group, keys, sendData, 9);
+    const std::size_t m = whole.Size();
     for (std::size_t k = 1; k < m; ++k)
     {
-      if (allKeys[order[k]] == allKeys[order[k - 1]]) // the same on every process: all stop
+      if (whole.Keys[k] == whole.Keys[k - 1]) // the same on every process: all stop
       {
-        vtkErrorMacro(<< "two points of the patch have " << OriginalIdsName << " " << allKeys[order[k]]
+        vtkErrorMacro(<< "two points of the patch have " << OriginalIdsName << " " << whole.Keys[k]
                       << ": the ids must be distinct across the processes");
         return 0;
       }
@@ -418,12 +414,12 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     std::unordered_map<std::int64_t, std::size_t> position;
     for (std::size_t k = 0; k < m; ++k)
     {
-      const double* d = allData.data() + 9 * order[k];
+      const double* d = whole.Row(k);
       wholePoints[k] = pointdetail::Vector3(d[0], d[1], d[2]);
       wholeNormals[k] = pointdetail::Vector3(d[3], d[4], d[5]);
       wholeUV[k] = pointdetail::Vector2(d[6], d[7]);
       wholeFixed[k] = static_cast<char>(d[8]);
-      position[allKeys[order[k]]] = k;
+      position[whole.Keys[k]] = k;
     }
     untangled = pointdetail::UntangleOverPoints(
       wholeUV, wholePoints, wholeNormals, wholeFixed, this->NumberOfNeighbors, 0.0, options.Bounds);

@@ -109,11 +109,7 @@ pointdetail::SumAcrossProcesses Summation(vtkMultiProcessController* controller)
   {
     return nullptr;
   }
-  return [controller](std::vector<double>& sums) {
-    std::vector<double> totals(sums.size());
-    controller->AllReduce(sums.data(), totals.data(), static_cast<vtkIdType>(sums.size()), vtkCommunicator::SUM_OP);
-    sums.swap(totals);
-  };
+  return [group = ControllerGroup(controller)](std::vector<double>& sums) { group.Sum(sums); };
 }
 
 void Minimum(vtkMultiProcessController* controller, double* values, int count)

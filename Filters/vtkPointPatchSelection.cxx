@@ -341,7 +341,7 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
                     : (p - centre).norm() <= this->Radius + margin;
     };
     std::vector<std::int64_t> sendKeys;
-    std::vector<double> sendData; // x y z, nx ny nz, mark, rank
+    std::vector<double> sendData; // x y z, nx ny nz, mark
     mine.clear();
     for (std::size_t i = 0; i < points.size(); ++i)
     {
@@ -351,26 +351,23 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
         mine[keys[i]] = static_cast<vtkIdType>(i);
         const pointdetail::Vector3 m = withNormals ? normals[i] : pointdetail::Vector3::Zero();
         sendData.insert(sendData.end(), { points[i].x(), points[i].y(), points[i].z(), m.x(), m.y(), m.z(),
-                                          marked && options.Marked[i] ? 1.0 : 0.0, double(group.Rank()) });
+                                          marked && options.Marked[i] ? 1.0 : 0.0 });
       }
     }
-    const std::vector<std::int64_t> allKeys = group.Gather(sendKeys);
-    const std::vector<double> allData = group.Gather(sendData);
-    std::vector<std::size_t> order(allKeys.size());
-    std::iota(order.begin(), order.end(), 0);
     // by number, then process: a point that several processes hold (a mesh split by its cells
     // shares its border points) is one point, owned by the first of them
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return allKeys[a] != allKeys[b] ? allKeys[a] < allKeys[b] : allData[8 * a + 7] < allData[8 * b + 7];
-    });
-    order.erase(std::unique(order.begin(), order.end(),
-                  [&](std::size_t a, std::size_t b) { return allKeys[a] == allKeys[b]; }),
-      order.end());
-    for (std::size_t k : order)
+    const pointdetail::KeyedRecords region = pointdetail::GatherByKey(group, sendKeys, sendData, 7);
+    std::vector<std::size_t> order;
+    for (std::size_t k = 0; k < region.Size(); ++k)
     {
-      if (static_cast<int>(allData[8 * k + 7]) != group.Rank())
+      if (k > 0 && region.Keys[k] == region.Keys[k - 1])
       {
-        mine.erase(allKeys[k]); // another process's, where this one has a copy
+        continue;
+      }
+      order.push_back(k);
+      if (region.Ranks[k] != group.Rank())
+      {
+        mine.erase(region.Keys[k]); // another process's, where this one has a copy
       }
     }
     pointdetail::Points3 regionPoints(order.size()), regionNormals(withNormals ? order.size() : 0);
@@ -379,7 +376,7 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
     regionKeys.resize(order.size());
     for (std::size_t k = 0; k < order.size(); ++k)
     {
-      const double* d = allData.data() + 8 * order[k];
+      const double* d = region.Row(order[k]);
       regionPoints[k] = pointdetail::Vector3(d[0], d[1], d[2]);
       if (withNormals)
       {
@@ -389,7 +386,7 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
       {
         regionOptions.Marked[k] = d[6] != 0.0;
       }
-      regionKeys[k] = allKeys[order[k]];
+      regionKeys[k] = region.Keys[order[k]];
       if (regionKeys[k] == seedKey)
       {
         regionOptions.SeedId = static_cast<pointdetail::Index>(k);

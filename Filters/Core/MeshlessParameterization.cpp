@@ -338,17 +338,13 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
     const Vector3 m = normals.empty() ? Vector3::Zero() : normals[i];
     subsetData.insert(subsetData.end(), { points[i].x(), points[i].y(), points[i].z(), m.x(), m.y(), m.z() });
   }
-  const std::vector<std::int64_t> allKeys = group.Gather(subsetKeys);
-  const std::vector<double> allData = group.Gather(subsetData);
-  std::vector<std::size_t> order(allKeys.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) { return allKeys[a] < allKeys[c]; });
-  const Index m = static_cast<Index>(order.size());
+  const KeyedRecords subset = GatherByKey(group, subsetKeys, subsetData, 6);
+  const Index m = static_cast<Index>(subset.Size());
   for (Index k = 1; k < m; ++k)
   {
-    if (allKeys[order[k]] == allKeys[order[k - 1]])
+    if (subset.Keys[k] == subset.Keys[k - 1])
     {
-      throw Error("two points have the same number (key " + std::to_string(allKeys[order[k]]) +
+      throw Error("two points have the same number (key " + std::to_string(subset.Keys[k]) +
         "): the points' numbering must be distinct");
     }
   }
@@ -358,10 +354,10 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   std::unordered_map<std::int64_t, Index> subsetOf; // key -> subset index
   for (Index k = 0; k < m; ++k)
   {
-    const std::size_t at = order[k];
-    subsetPoints[k] = Vector3(allData[6 * at], allData[6 * at + 1], allData[6 * at + 2]);
-    subsetNormals[k] = Vector3(allData[6 * at + 3], allData[6 * at + 4], allData[6 * at + 5]);
-    subsetOf[allKeys[at]] = k;
+    const double* d = subset.Row(static_cast<std::size_t>(k));
+    subsetPoints[k] = Vector3(d[0], d[1], d[2]);
+    subsetNormals[k] = Vector3(d[3], d[4], d[5]);
+    subsetOf[subset.Keys[k]] = k;
   }
   report(0.15);
 

@@ -34,4 +34,21 @@ public:
   }
 };
 
+/// Records gathered from every process onto every process, in the order of their keys (a key
+/// held by several processes: in the order of the processes).
+struct KeyedRecords
+{
+  std::vector<std::int64_t> Keys;
+  std::vector<int> Ranks;     // the process each came from
+  std::vector<double> Values; // `Width` per record
+  std::size_t Width = 0;
+
+  std::size_t Size() const { return this->Keys.size(); }
+  const double* Row(std::size_t k) const { return this->Values.data() + k * this->Width; }
+};
+
+/// Gathers this process's records (`keys`, and `width` values per key) from every process.
+KeyedRecords GatherByKey(
+  const ProcessGroup& group, const std::vector<std::int64_t>& keys, const std::vector<double>& values, std::size_t width);
+
 } // namespace pointdetail
