@@ -127,10 +127,7 @@ void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
       best = uv;
     }
   }
-  if (folded.size() > fewest)
-  {
-    uv = best;
-  }
+  uv = best; // the start when no pass did better: a trade of one fold for another is no gain
   report.After = static_cast<Index>(fewest);
 }
 
