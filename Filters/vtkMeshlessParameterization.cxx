@@ -78,6 +78,99 @@ void WriteFoldedCounts(vtkPolyData* output, const pointdetail::UntanglingReport&
     output->GetFieldData()->AddArray(faces);
   }
 }
+
+// Untangles a patch split over the processes: the folds are those of the whole patch (its
+// faces, or the Delaunay triangles of all the parameters), so the patch is gathered in the order
+// of its numbers (small next to the cloud), untangled alike everywhere, and each process keeps
+// its own points' parameters. `points`, `keys` and `result` are this process's own points'.
+bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, vtkPolyData* input, int neighbours,
+  const std::vector<std::int64_t>& keys,
+  const pointdetail::Points3& points, const pointdetail::Points3& normals,
+  const std::vector<std::pair<pointdetail::Index, double>>& loopHere, const std::vector<pointdetail::Index>& ownIndex,
+  const std::vector<double>& loopValues, bool faces, const std::array<double, 4>& bounds,
+  pointdetail::MeshlessParameterizationResult& result, pointdetail::UntanglingReport& untangled, std::string& error)
+{
+  using namespace vtkPointDetailData;
+  std::vector<char> fixedHere(points.size(), 0);
+  for (const auto& [point, value] : loopHere)
+  {
+    const bool corner = std::any_of(result.Corners.begin(), result.Corners.end(),
+      [&, v = value](pointdetail::Index c) { return loopValues[static_cast<std::size_t>(c)] == v; });
+    // a mesh's loop stays; a point cloud's slides along the rectangle's sides, its corners stay
+    fixedHere[static_cast<std::size_t>(ownIndex[static_cast<std::size_t>(point)])] = faces || corner ? 1 : 2;
+  }
+  std::vector<double> sendData; // x y z, nx ny nz, u v, fixed
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    sendData.insert(sendData.end(), { points[i].x(), points[i].y(), points[i].z(), normals[i].x(), normals[i].y(),
+                                      normals[i].z(), result.UV[i].x(), result.UV[i].y(), double(fixedHere[i]) });
+  }
+  const pointdetail::KeyedRecords whole = pointdetail::GatherByKey(group, keys, sendData, 9);
+  const std::size_t m = whole.Size();
+  for (std::size_t k = 1; k < m; ++k)
+  {
+    if (whole.Keys[k] == whole.Keys[k - 1]) // the same on every process: all stop
+    {
+      error = std::string("two points of the patch have ") + OriginalIdsName + " " + std::to_string(whole.Keys[k]) +
+        ": the ids must be distinct across the processes";
+      return false;
+    }
+  }
+  pointdetail::Points3 wholePoints(m), wholeNormals(m);
+  pointdetail::Points2 wholeUV(m);
+  std::vector<char> wholeFixed(m);
+  std::unordered_map<std::int64_t, std::size_t> position;
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    const double* d = whole.Row(k);
+    wholePoints[k] = pointdetail::Vector3(d[0], d[1], d[2]);
+    wholeNormals[k] = pointdetail::Vector3(d[3], d[4], d[5]);
+    wholeUV[k] = pointdetail::Vector2(d[6], d[7]);
+    wholeFixed[k] = static_cast<char>(d[8]);
+    position[whole.Keys[k]] = k;
+  }
+  if (faces)
+  {
+    // every process's faces, by the numbers of their points (each face is on one process)
+    vtkDataArray* ids = input->GetNumberOfPoints() > 0 ? input->GetPointData()->GetArray(OriginalIdsName) : nullptr;
+    ids = ids || input->GetNumberOfPoints() == 0 ? ids : input->GetPointData()->GetGlobalIds();
+    std::vector<std::int64_t> corners;
+    for (const auto& t : FaceTriangles(input))
+    {
+      for (pointdetail::Index v : t)
+      {
+        corners.push_back(static_cast<std::int64_t>(ids->GetTuple1(static_cast<vtkIdType>(v))));
+      }
+    }
+    const std::vector<std::int64_t> allCorners = group.Gather(corners);
+    std::vector<std::array<pointdetail::Index, 3>> triangles(allCorners.size() / 3);
+    for (std::size_t f = 0; f < triangles.size(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const auto at = position.find(allCorners[3 * f + static_cast<std::size_t>(c)]);
+        if (at == position.end()) // the same on every process
+        {
+          error = "a face of the patch uses a point that no process holds in the patch";
+          return false;
+        }
+        triangles[f][static_cast<std::size_t>(c)] = static_cast<pointdetail::Index>(at->second);
+      }
+    }
+    untangled = pointdetail::UntangleOverMesh(wholeUV, wholePoints, triangles, wholeFixed);
+  }
+  else
+  {
+    untangled = pointdetail::UntangleOverPoints(
+      wholeUV, wholePoints, wholeNormals, wholeFixed, neighbours, 0.0, bounds);
+  }
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    result.UV[i] = wholeUV[position.at(keys[i])];
+  }
+  return true;
+}
+
 } // namespace
 
 int vtkMeshlessParameterization::FillInputPortInformation(int, vtkInformation* info)
@@ -281,6 +374,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   std::vector<double> loopValues; // this process's BoundaryIndex values
   std::vector<std::pair<pointdetail::Index, double>> loopHere;
   const vtkIdType n = input->GetNumberOfPoints();
+  const std::vector<char> copied = vtkPointDetailParallel::CopiedPoints(input);
   bool ok = true;
   if (n > 0)
   {
@@ -314,7 +408,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
           ok = false;
         }
         const double position = boundaryIndex->GetComponent(i, 0);
-        if (position >= 0)
+        if (position >= 0 && !copied[static_cast<std::size_t>(i)]) // (a copy's owner has it)
         {
           loopHere.emplace_back(i, position);
           loopValues.push_back(position);
@@ -339,10 +433,29 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   auto positionOf = [&](double value) {
     return static_cast<pointdetail::Index>(std::lower_bound(allValues.begin(), allValues.end(), value) - allValues.begin());
   };
+  // the points this process owns go to the core; the copies of others' take their results
+  std::vector<std::size_t> own;
+  std::vector<pointdetail::Index> ownIndex(static_cast<std::size_t>(n), -1);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
+  {
+    if (!copied[i])
+    {
+      ownIndex[i] = static_cast<pointdetail::Index>(own.size());
+      own.push_back(i);
+    }
+  }
+  pointdetail::Points3 ownPoints, ownNormals;
+  std::vector<std::int64_t> ownKeys;
+  for (std::size_t i : own)
+  {
+    ownPoints.push_back(points[i]);
+    ownNormals.push_back(normals[i]);
+    ownKeys.push_back(keys[i]);
+  }
   std::vector<std::pair<pointdetail::Index, pointdetail::Index>> boundary;
   for (const auto& [point, value] : loopHere)
   {
-    boundary.emplace_back(point, positionOf(value));
+    boundary.emplace_back(ownIndex[static_cast<std::size_t>(point)], positionOf(value));
   }
   pointdetail::MeshlessParameterizationOptions options;
   options.NumberOfNeighbors = this->NumberOfNeighbors;
@@ -365,7 +478,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   try
   {
     // the same on every process until the embedding; an error is everyone's
-    result = pointdetail::ParameterizeMeshless(points, normals, keys, boundary,
+    result = pointdetail::ParameterizeMeshless(ownPoints, ownNormals, ownKeys, boundary,
       static_cast<pointdetail::Index>(allValues.size()), options, group, MakeProgress(this, 0.0, 1.0));
   }
   catch (const pointdetail::Cancelled&)
@@ -379,58 +492,58 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   }
   const bool faces = group.Sum(input->GetNumberOfPolys() > 0 ? 1.0 : 0.0) > 0.0;
   pointdetail::UntanglingReport untangled;
-  if (this->UntanglePointCloud && !faces)
+  if (faces ? this->UntangleMeshFaces != 0 : this->UntanglePointCloud != 0)
   {
-    // the fold-overs are the Delaunay triangles of all the parameters: the patch is gathered in
-    // the order of its numbers (small next to the cloud), untangled alike everywhere, and each
-    // process keeps its own points' parameters
-    std::vector<double> sendData; // x y z, nx ny nz, u v, fixed
-    std::vector<char> fixedHere(points.size(), 0);
-    for (const auto& [point, value] : loopHere)
+    if (!UntangleDistributed(group, input, this->NumberOfNeighbors, ownKeys, ownPoints, ownNormals, loopHere,
+          ownIndex, allValues, faces, options.Bounds, result, untangled, error))
     {
-      const bool corner = std::any_of(result.Corners.begin(), result.Corners.end(),
-        [&, v = value](pointdetail::Index c) { return allValues[static_cast<std::size_t>(c)] == v; });
-      fixedHere[static_cast<std::size_t>(point)] = corner ? 1 : 2;
-    }
-    for (std::size_t i = 0; i < points.size(); ++i)
-    {
-      sendData.insert(sendData.end(), { points[i].x(), points[i].y(), points[i].z(), normals[i].x(), normals[i].y(),
-                                        normals[i].z(), result.UV[i].x(), result.UV[i].y(), double(fixedHere[i]) });
-    }
-    const pointdetail::KeyedRecords whole = pointdetail::GatherByKey(group, keys, sendData, 9);
-    const std::size_t m = whole.Size();
-    for (std::size_t k = 1; k < m; ++k)
-    {
-      if (whole.Keys[k] == whole.Keys[k - 1]) // the same on every process: all stop
-      {
-        vtkErrorMacro(<< "two points of the patch have " << OriginalIdsName << " " << whole.Keys[k]
-                      << ": the ids must be distinct across the processes");
-        return 0;
-      }
-    }
-    pointdetail::Points3 wholePoints(m), wholeNormals(m);
-    pointdetail::Points2 wholeUV(m);
-    std::vector<char> wholeFixed(m);
-    std::unordered_map<std::int64_t, std::size_t> position;
-    for (std::size_t k = 0; k < m; ++k)
-    {
-      const double* d = whole.Row(k);
-      wholePoints[k] = pointdetail::Vector3(d[0], d[1], d[2]);
-      wholeNormals[k] = pointdetail::Vector3(d[3], d[4], d[5]);
-      wholeUV[k] = pointdetail::Vector2(d[6], d[7]);
-      wholeFixed[k] = static_cast<char>(d[8]);
-      position[whole.Keys[k]] = k;
-    }
-    untangled = pointdetail::UntangleOverPoints(
-      wholeUV, wholePoints, wholeNormals, wholeFixed, this->NumberOfNeighbors, 0.0, options.Bounds);
-    for (std::size_t i = 0; i < points.size(); ++i)
-    {
-      result.UV[i] = wholeUV[position.at(keys[i])];
+      vtkErrorMacro(<< error);
+      return 0;
     }
   }
-  if (controller->GetLocalProcessId() == 0 && (this->ComputeFoldOvers || (faces && this->UntangleMeshFaces)))
+  if (controller->GetLocalProcessId() == 0 && this->ComputeFoldOvers)
   {
-    vtkWarningMacro(<< "split over processes, the parameterization neither untangles mesh faces nor counts fold-overs");
+    vtkWarningMacro(<< "split over processes, the parameterization does not count fold-overs");
+  }
+  // the copies of other processes' points take their parameters and subset flags
+  std::vector<std::int64_t> copyKeys;
+  std::vector<double> ownValues;
+  for (std::size_t k = 0; k < own.size(); ++k)
+  {
+    ownValues.insert(ownValues.end(), { result.UV[k].x(), result.UV[k].y(), double(result.Simplified[k]) });
+  }
+  for (std::size_t i = 0; i < copied.size(); ++i)
+  {
+    if (copied[i])
+    {
+      copyKeys.push_back(keys[i]);
+    }
+  }
+  pointdetail::MeshlessParameterizationResult all = result;
+  try
+  {
+    const std::vector<double> copyValues = pointdetail::ValuesAtKeys(group, ownKeys, ownValues, 3, copyKeys);
+    all.UV.assign(static_cast<std::size_t>(n), pointdetail::Vector2::Zero());
+    all.Simplified.assign(static_cast<std::size_t>(n), 0);
+    for (std::size_t i = 0, c = 0; i < static_cast<std::size_t>(n); ++i)
+    {
+      if (copied[i])
+      {
+        all.UV[i] = pointdetail::Vector2(copyValues[3 * c], copyValues[3 * c + 1]);
+        all.Simplified[i] = static_cast<char>(copyValues[3 * c + 2]);
+        ++c;
+      }
+      else
+      {
+        all.UV[i] = result.UV[static_cast<std::size_t>(ownIndex[i])];
+        all.Simplified[i] = result.Simplified[static_cast<std::size_t>(ownIndex[i])];
+      }
+    }
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
   }
   // the corners: their points where they are here, -1 elsewhere; their BoundaryIndex everywhere
   std::array<vtkIdType, 4> cornerIds{ -1, -1, -1, -1 };
@@ -445,7 +558,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
       cornerIds[k] = v == value ? point : cornerIds[k];
     }
   }
-  WriteParameterization(input, output, result, cornerIds);
+  WriteParameterization(input, output, all, cornerIds);
   output->GetFieldData()->AddArray(cornerValues);
   WriteFoldedCounts(output, untangled);
   this->UpdateProgress(1.0);

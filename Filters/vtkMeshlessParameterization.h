@@ -29,10 +29,11 @@
  * process, which then embeds its own points: the serial result. The points are numbered by
  * `OriginalIds` (or global ids, distinct and non-negative), which are then required with
  * normals and positions distinct within each process
- * (also serially the numbering follows `OriginalIds`, so both agree); a point cloud is
- * untangled on the whole patch gathered in that order (the folds are those of the Delaunay
- * triangulation of all the parameters), mesh faces are not untangled nor fold-overs counted; `Corners` is -1 for corners on other processes and field
- * data `CornerBoundaryIndex` gives their BoundaryIndex.
+ * (also serially the numbering follows `OriginalIds`, so both agree). The untangling runs on
+ * the whole patch gathered in that order, with the faces of every piece for a mesh (the folds
+ * are the whole patch's); fold-overs are not counted. The copies of points another process owns
+ * (see vtkPointPatchSelection) take their owners' parameters. `Corners` is -1 for corners on
+ * other processes and field data `CornerBoundaryIndex` gives their BoundaryIndex.
  *
  * @sa vtkPointPatchSelection vtkMultilevelBSplineSurface
  */

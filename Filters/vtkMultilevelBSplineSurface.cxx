@@ -62,14 +62,28 @@ int vtkMultilevelBSplineSurface::RequestData(
     return 0;
   }
 
+  // the copies of points another process owns are fitted there, not twice
+  const std::vector<char> copied = vtkPointDetailParallel::CopiedPoints(distributed ? input : nullptr);
+  const bool copies = std::find(copied.begin(), copied.end(), 1) != copied.end();
   pointdetail::IndexList subset;
   bool noneMarkedHere = false; // (an empty subset would mean all the points)
+  if (copies && !this->FitOnSimplifiedSubset)
+  {
+    for (std::size_t i = 0; i < copied.size(); ++i)
+    {
+      if (!copied[i])
+      {
+        subset.push_back(static_cast<pointdetail::Index>(i));
+      }
+    }
+    noneMarkedHere = subset.empty();
+  }
   if (this->FitOnSimplifiedSubset)
   {
     vtkDataArray* mask = input->GetPointData()->GetArray(SimplifiedName);
     for (vtkIdType i = 0; mask && i < mask->GetNumberOfTuples(); ++i)
     {
-      if (mask->GetComponent(i, 0) != 0)
+      if (mask->GetComponent(i, 0) != 0 && !(copies && copied[static_cast<std::size_t>(i)]))
       {
         subset.push_back(i);
       }

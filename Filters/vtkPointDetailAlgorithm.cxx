@@ -3,6 +3,8 @@
 #include "vtkPointDetailData.h"
 #include "vtkPointDetailParallel.h"
 
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkCommunicator.h>
 #include <vtkDataObject.h>
 #include <vtkIdTypeArray.h>
@@ -15,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 namespace
 {
@@ -27,6 +30,41 @@ vtkPointDetailAlgorithm::vtkPointDetailAlgorithm()
 {
   this->SetController(vtkMultiProcessController::GetGlobalController());
 }
+
+namespace
+{
+// The row of the gathered `whole` each point of the piece `points` is: its own points follow
+// one another from `first`; a copy is its owner's row (found by OriginalIds or global ids).
+pointdetail::IndexList RowsOfPoints(vtkPolyData* points, const std::vector<char>& copied, vtkPolyData* whole, vtkIdType first)
+{
+  pointdetail::IndexList rows(copied.size());
+  std::unordered_map<std::int64_t, vtkIdType> byNumber;
+  if (std::find(copied.begin(), copied.end(), 1) != copied.end() && whole)
+  {
+    vtkDataArray* numbers = whole->GetPointData()->GetArray(vtkPointDetailData::OriginalIdsName);
+    numbers = numbers ? numbers : whole->GetPointData()->GetGlobalIds();
+    for (vtkIdType i = 0; numbers && i < numbers->GetNumberOfTuples(); ++i)
+    {
+      byNumber.emplace(static_cast<std::int64_t>(numbers->GetTuple1(i)), i);
+    }
+  }
+  vtkDataArray* local = points ? points->GetPointData()->GetArray(vtkPointDetailData::OriginalIdsName) : nullptr;
+  local = local || !points ? local : points->GetPointData()->GetGlobalIds();
+  vtkIdType next = first;
+  for (std::size_t i = 0; i < copied.size(); ++i)
+  {
+    if (!copied[i])
+    {
+      rows[i] = next++;
+      continue;
+    }
+    const auto at = local ? byNumber.find(static_cast<std::int64_t>(local->GetTuple1(static_cast<vtkIdType>(i))))
+                          : byNumber.end();
+    rows[i] = at != byNumber.end() ? at->second : -1;
+  }
+  return rows;
+}
+} // namespace
 
 vtkPointDetailAlgorithm::~vtkPointDetailAlgorithm()
 {
@@ -49,6 +87,7 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
   std::vector<vtkInformationVector*> raw(static_cast<std::size_t>(ports));
   std::vector<vtkIdType> firstRow(static_cast<std::size_t>(ports), 0); // this process's rows
   std::vector<vtkIdType> ownRows(static_cast<std::size_t>(ports), 0);
+  std::vector<pointdetail::IndexList> wholeRows(static_cast<std::size_t>(ports)); // of each point here
   for (int p = 0; p < ports; ++p)
   {
     auto& vector = wholeInputs[static_cast<std::size_t>(p)];
@@ -74,7 +113,9 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
         owner->SetNumberOfTuples(tagged->GetNumberOfPoints());
         owner->Fill(rank);
         tagged->GetPointData()->AddArray(owner);
-        const vtkIdType mine = tagged->GetNumberOfPoints();
+        // (a copy of another process's point is not gathered: its owner's stands for it)
+        const std::vector<char> copied = vtkPointDetailParallel::CopiedPoints(points);
+        const vtkIdType mine = tagged->GetNumberOfPoints() - std::count(copied.begin(), copied.end(), 1);
         std::vector<vtkIdType> counts(static_cast<std::size_t>(controller->GetNumberOfProcesses()));
         controller->AllGather(&mine, counts.data(), 1);
         if (c == 0) // the rows of a port's first connection (the filters have one each)
@@ -86,6 +127,11 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
           ownRows[static_cast<std::size_t>(p)] = mine;
         }
         whole = vtkPointDetailParallel::Gathered(controller, tagged);
+        if (c == 0)
+        {
+          wholeRows[static_cast<std::size_t>(p)] =
+            RowsOfPoints(points, copied, vtkPolyData::SafeDownCast(whole), firstRow[static_cast<std::size_t>(p)]);
+        }
       }
       else if (share && (points || !local))
       {
@@ -118,22 +164,69 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
     {
       output->ShallowCopy(whole);
     }
-    else
+    else if (rows == ByOwner)
     {
       pointdetail::IndexList mine;
       vtkDataArray* owner = whole->GetPointData()->GetArray(OwnerName);
-      for (vtkIdType i = 0; i < whole->GetNumberOfPoints(); ++i)
+      for (vtkIdType i = 0; owner && i < whole->GetNumberOfPoints(); ++i)
       {
-        const bool own = rows == ByOwner
-          ? owner && std::lround(owner->GetTuple1(i)) == rank
-          : i >= firstRow[static_cast<std::size_t>(rows)] &&
-            i < firstRow[static_cast<std::size_t>(rows)] + ownRows[static_cast<std::size_t>(rows)];
-        if (own)
+        if (std::lround(owner->GetTuple1(i)) == rank)
         {
           mine.push_back(i);
         }
       }
       vtkPointDetailData::ExtractPoints(whole, mine, output);
+      output->GetFieldData()->ShallowCopy(whole->GetFieldData());
+    }
+    else
+    {
+      // the rows of this process's points of input `rows` (its copies of others' too), with
+      // that input's cells: the piece keeps its shape
+      vtkPolyData* shape = vtkPolyData::GetData(inputVector[rows], 0);
+      const pointdetail::IndexList& mine = wholeRows[static_cast<std::size_t>(rows)];
+      if (std::find(mine.begin(), mine.end(), -1) != mine.end())
+      {
+        vtkErrorMacro(<< "a point marked as a copy (vtkGhostType) has no owner on any process");
+        return 0;
+      }
+      vtkPointDetailData::ExtractPoints(whole, mine, output);
+      // the kinds of cells the filter keeps, as the piece has them (each cell on one process)
+      if (shape && shape->GetNumberOfCells() > 0)
+      {
+        vtkCellArray* kept[4] = { whole->GetVerts(), whole->GetLines(), whole->GetPolys(), whole->GetStrips() };
+        vtkCellArray* piece[4] = { shape->GetVerts(), shape->GetLines(), shape->GetPolys(), shape->GetStrips() };
+        vtkSmartPointer<vtkCellArray> cells[4] = { output->GetVerts(), output->GetLines(), output->GetPolys(),
+          output->GetStrips() };
+        bool fromPiece = true; // every kind of cell as the piece has it: its cell data too
+        for (int type = 0; type < 4; ++type)
+        {
+          if (kept[type]->GetNumberOfCells() == 0)
+          {
+            fromPiece = fromPiece && piece[type]->GetNumberOfCells() == 0;
+            cells[type] = vtkSmartPointer<vtkCellArray>::New();
+          }
+          else if (piece[type]->GetNumberOfCells() > 0)
+          {
+            cells[type] = piece[type];
+          }
+          else
+          {
+            fromPiece = false; // (cells the filter made, among this process's points)
+          }
+        }
+        output->SetVerts(cells[0]);
+        output->SetLines(cells[1]);
+        output->SetPolys(cells[2]);
+        output->SetStrips(cells[3]);
+        if (fromPiece)
+        {
+          output->GetCellData()->ShallowCopy(shape->GetCellData());
+        }
+        else
+        {
+          output->GetCellData()->Initialize();
+        }
+      }
       output->GetFieldData()->ShallowCopy(whole->GetFieldData());
     }
     output->GetPointData()->RemoveArray(OwnerName);

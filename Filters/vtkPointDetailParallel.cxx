@@ -1,10 +1,22 @@
 #include "vtkPointDetailParallel.h"
 
+#include "vtkPointDetailData.h"
+
 #include <vtkAppendPolyData.h>
+#include <vtkCellArray.h>
+#include <vtkDataSetAttributes.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkCellData.h>
 #include <vtkCommunicator.h>
 #include <vtkMultiProcessController.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
+#include <unordered_map>
 #include <vector>
 
 namespace vtkPointDetailParallel
@@ -59,6 +71,66 @@ bool EmptyPiece(vtkMultiProcessController* controller, vtkPolyData* local)
   return here == 0.0 && total > 0.0;
 }
 
+namespace
+{
+// the number a point goes by across processes: OriginalIds, else global ids (null: none)
+vtkDataArray* PointNumbers(vtkPolyData* points)
+{
+  vtkDataArray* ids = points->GetPointData()->GetArray(vtkPointDetailData::OriginalIdsName);
+  return ids ? ids : points->GetPointData()->GetGlobalIds();
+}
+
+// `all` without the points that `copied` marks, every cell using the owner of a copy
+// (`owner[i]`: the point of `all` that point i stands for)
+vtkSmartPointer<vtkPolyData> WithoutCopies(vtkPolyData* all, const std::vector<char>& copied, const std::vector<vtkIdType>& owner)
+{
+  const vtkIdType n = all->GetNumberOfPoints();
+  std::vector<vtkIdType> renumbered(static_cast<std::size_t>(n), -1);
+  vtkNew<vtkIdList> from;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (!copied[static_cast<std::size_t>(i)])
+    {
+      renumbered[static_cast<std::size_t>(i)] = from->GetNumberOfIds();
+      from->InsertNextId(i);
+    }
+  }
+  auto merged = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(all->GetPoints()->GetDataType());
+  all->GetPoints()->GetPoints(from, points);
+  merged->SetPoints(points);
+  merged->GetPointData()->CopyAllocate(all->GetPointData(), from->GetNumberOfIds());
+  merged->GetPointData()->CopyData(all->GetPointData(), from, vtkIdType(0));
+  merged->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  merged->GetCellData()->ShallowCopy(all->GetCellData());
+  merged->GetFieldData()->ShallowCopy(all->GetFieldData());
+  vtkCellArray* sources[4] = { all->GetVerts(), all->GetLines(), all->GetPolys(), all->GetStrips() };
+  vtkSmartPointer<vtkCellArray> results[4];
+  std::vector<vtkIdType> cell;
+  for (int type = 0; type < 4; ++type)
+  {
+    results[type] = vtkSmartPointer<vtkCellArray>::New();
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    for (sources[type]->InitTraversal(); sources[type]->GetNextCell(count, ids);)
+    {
+      cell.resize(static_cast<std::size_t>(count));
+      for (vtkIdType j = 0; j < count; ++j)
+      {
+        cell[static_cast<std::size_t>(j)] = renumbered[static_cast<std::size_t>(owner[static_cast<std::size_t>(ids[j])])];
+      }
+      results[type]->InsertNextCell(count, cell.data());
+    }
+  }
+  merged->SetVerts(results[0]);
+  merged->SetLines(results[1]);
+  merged->SetPolys(results[2]);
+  merged->SetStrips(results[3]);
+  return merged;
+}
+} // namespace
+
 vtkSmartPointer<vtkPolyData> Gathered(vtkMultiProcessController* controller, vtkPolyData* local)
 {
   auto piece = vtkSmartPointer<vtkPolyData>::New();
@@ -73,12 +145,23 @@ vtkSmartPointer<vtkPolyData> Gathered(vtkMultiProcessController* controller, vtk
   std::vector<vtkSmartPointer<vtkDataObject>> pieces;
   controller->AllGather(piece, pieces);
   vtkNew<vtkAppendPolyData> append;
+  std::vector<char> copied; // over the appended points, in their order
+  std::vector<std::int64_t> numbers;
+  bool numbered = true;
   for (const auto& p : pieces)
   {
     auto* poly = vtkPolyData::SafeDownCast(p);
     if (poly && poly->GetNumberOfPoints() > 0)
     {
       append->AddInputData(poly);
+      const std::vector<char> copies = CopiedPoints(poly);
+      copied.insert(copied.end(), copies.begin(), copies.end());
+      vtkDataArray* ids = PointNumbers(poly);
+      numbered = numbered && ids;
+      for (vtkIdType i = 0; ids && i < poly->GetNumberOfPoints(); ++i)
+      {
+        numbers.push_back(static_cast<std::int64_t>(ids->GetTuple1(i)));
+      }
     }
   }
   if (append->GetNumberOfInputConnections(0) == 0)
@@ -88,7 +171,49 @@ vtkSmartPointer<vtkPolyData> Gathered(vtkMultiProcessController* controller, vtk
   append->Update();
   auto all = vtkSmartPointer<vtkPolyData>::New();
   all->ShallowCopy(append->GetOutput());
-  return all;
+  if (!numbered || std::find(copied.begin(), copied.end(), 1) == copied.end())
+  {
+    return all; // (copies without numbers cannot be matched with their owners: they stay)
+  }
+  std::unordered_map<std::int64_t, vtkIdType> owners;
+  for (std::size_t i = 0; i < copied.size(); ++i)
+  {
+    if (!copied[i])
+    {
+      owners.emplace(numbers[i], static_cast<vtkIdType>(i));
+    }
+  }
+  std::vector<vtkIdType> owner(copied.size());
+  for (std::size_t i = 0; i < copied.size(); ++i)
+  {
+    const auto at = copied[i] ? owners.find(numbers[i]) : owners.end();
+    owner[i] = at != owners.end() ? at->second : static_cast<vtkIdType>(i);
+    copied[i] = copied[i] && at != owners.end(); // an orphan copy stands for itself
+  }
+  return WithoutCopies(all, copied, owner);
+}
+
+std::vector<char> CopiedPoints(vtkPolyData* points)
+{
+  const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
+  std::vector<char> copied(static_cast<std::size_t>(n), 0);
+  vtkUnsignedCharArray* ghosts = n > 0 ? points->GetPointGhostArray() : nullptr;
+  for (vtkIdType i = 0; ghosts && i < n && i < ghosts->GetNumberOfTuples(); ++i)
+  {
+    copied[static_cast<std::size_t>(i)] = (ghosts->GetValue(i) & vtkDataSetAttributes::DUPLICATEPOINT) != 0;
+  }
+  return copied;
+}
+
+void MarkCopiedPoints(vtkPolyData* points, const std::vector<char>& copied)
+{
+  vtkUnsignedCharArray* ghosts = points->AllocatePointGhostArray(); // (the existing one, if any)
+  for (std::size_t i = 0; i < copied.size(); ++i)
+  {
+    const unsigned char flags = ghosts->GetValue(static_cast<vtkIdType>(i));
+    ghosts->SetValue(static_cast<vtkIdType>(i),
+      copied[i] ? flags | vtkDataSetAttributes::DUPLICATEPOINT : flags & ~vtkDataSetAttributes::DUPLICATEPOINT);
+  }
 }
 
 bool AllAgree(vtkMultiProcessController* controller, bool ok)

@@ -8,6 +8,8 @@
 
 #include <vtkSmartPointer.h>
 
+#include <vector>
+
 class vtkMultiProcessController;
 class vtkPolyData;
 
@@ -25,8 +27,19 @@ vtkSmartPointer<vtkPolyData> Shared(vtkMultiProcessController* controller, vtkPo
 /// empty piece. Collective when distributed; false when not (an empty input is an error).
 bool EmptyPiece(vtkMultiProcessController* controller, vtkPolyData* local);
 
-/// Every process's piece, appended in rank order, on every process. Collective.
+/// Every process's piece, appended in rank order, on every process; a point a piece holds as a
+/// copy of another's (see CopiedPoints) is left out and its cells use the owner's point (the
+/// same OriginalIds, or global ids). Collective.
 vtkSmartPointer<vtkPolyData> Gathered(vtkMultiProcessController* controller, vtkPolyData* local);
+
+/// Per point, whether it is a copy of a point another process owns: VTK's ghost array with the
+/// DUPLICATEPOINT bit, as the selection marks the points its pieces share along the cells of a
+/// mesh split over processes. All zero without that array. The sums and gathers skip copies;
+/// what is computed point by point is computed for them too, alike.
+std::vector<char> CopiedPoints(vtkPolyData* points);
+
+/// Marks `copied` in the point ghost array of `points` (created when missing).
+void MarkCopiedPoints(vtkPolyData* points, const std::vector<char>& copied);
 
 /// Whether every process is `ok` (collective: all processes must call it, which is also what
 /// keeps a process that failed from leaving the others waiting in a later sum).

@@ -5,6 +5,7 @@
 #include "vtkPointDetailData.h"
 #include "vtkPointDetailParallel.h"
 
+#include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
@@ -21,6 +22,7 @@
 #include <limits>
 #include <numeric>
 #include <unordered_map>
+#include <unordered_set>
 
 vtkStandardNewMacro(vtkPointPatchSelection);
 
@@ -332,6 +334,7 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
   std::string widened;
   std::vector<std::int64_t> regionKeys;
   std::unordered_map<std::int64_t, vtkIdType> mine; // number -> index here, for the region's points
+  std::unordered_set<std::int64_t> copies;          // of those, the ones another process owns
   bool ok = false;
   for (int round = 0; round < 8; ++round)
   {
@@ -343,6 +346,7 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
     std::vector<std::int64_t> sendKeys;
     std::vector<double> sendData; // x y z, nx ny nz, mark
     mine.clear();
+    copies.clear();
     for (std::size_t i = 0; i < points.size(); ++i)
     {
       if (inside(points[i]))
@@ -365,9 +369,9 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
         continue;
       }
       order.push_back(k);
-      if (region.Ranks[k] != group.Rank())
+      if (region.Ranks[k] != group.Rank() && mine.count(region.Keys[k]))
       {
-        mine.erase(region.Keys[k]); // another process's, where this one has a copy
+        copies.insert(region.Keys[k]); // another process's, where this one has a copy
       }
     }
     pointdetail::Points3 regionPoints(order.size()), regionNormals(withNormals ? order.size() : 0);
@@ -419,19 +423,48 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
     }
     return 0;
   }
-  // this process's points of the patch, in the order of their numbers
+  // this process's points of the patch, in the order of their numbers; and, where its cells of
+  // the patch use points another process owns (a mesh split by its cells), copies of those:
+  // the patch's cells stay whole, each on the process that has it
+  std::vector<char> inPatch(static_cast<std::size_t>(n), 0), used(static_cast<std::size_t>(n), 0);
+  for (pointdetail::Index p : patch.PatchIds)
+  {
+    const auto at = mine.find(regionKeys[static_cast<std::size_t>(p)]);
+    if (at != mine.end())
+    {
+      inPatch[static_cast<std::size_t>(at->second)] = 1;
+    }
+  }
+  if (!copies.empty())
+  {
+    vtkIdType count = 0;
+    const vtkIdType* cell = nullptr;
+    for (vtkCellArray* cells : { input->GetLines(), input->GetPolys(), input->GetStrips() })
+    {
+      for (cells->InitTraversal(); cells->GetNextCell(count, cell);)
+      {
+        if (std::all_of(cell, cell + count, [&](vtkIdType v) { return inPatch[static_cast<std::size_t>(v)] != 0; }))
+        {
+          std::for_each(cell, cell + count, [&](vtkIdType v) { used[static_cast<std::size_t>(v)] = 1; });
+        }
+      }
+    }
+  }
   pointdetail::IndexList here;
   std::vector<std::size_t> rows;
   std::vector<vtkIdType> ids;
+  std::vector<char> copied;
   for (std::size_t k = 0; k < patch.PatchIds.size(); ++k)
   {
     const std::int64_t key = regionKeys[static_cast<std::size_t>(patch.PatchIds[k])];
     const auto at = mine.find(key);
-    if (at != mine.end())
+    const bool copy = copies.count(key) > 0;
+    if (at != mine.end() && (!copy || used[static_cast<std::size_t>(at->second)]))
     {
       here.push_back(at->second);
       rows.push_back(k);
       ids.push_back(static_cast<vtkIdType>(key));
+      copied.push_back(copy ? 1 : 0);
     }
   }
   if (!widened.empty() && controller->GetLocalProcessId() == 0) // one warning, not one per process
@@ -439,12 +472,19 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
     vtkWarningMacro(<< widened);
   }
   const std::int64_t seed = regionKeys[static_cast<std::size_t>(patch.SeedId)];
+  // the ghost array on every piece when one has copies (appended pieces keep only the arrays
+  // they all have)
+  const bool marking = group.Sum(static_cast<double>(std::count(copied.begin(), copied.end(), 1))) > 0.0;
   if (n == 0)
   {
     output->Initialize();
     return 1;
   }
   WritePatch(input, output, here, patch, rows, ids, static_cast<vtkIdType>(seed), options.NumberOfNeighbors);
+  if (marking)
+  {
+    vtkPointDetailParallel::MarkCopiedPoints(output, copied);
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -41,8 +41,11 @@
  * selects alike on it and outputs its own points of the patch, so that the pieces make the
  * serial patch; `OriginalIds` are then the input's global ids (or the points' order across the
  * pieces) and `SeedId` the seed's. A point that several pieces hold under one global id (a mesh
- * split by its cells) is output once, by the first of them; each piece keeps the faces whose
- * points it outputs.
+ * split by its cells) is owned by the first of them; each piece keeps its own faces of the
+ * patch, whole, with copies of the points of them that another owns, marked DUPLICATEPOINT in
+ * the point ghost array `vtkGhostType` (VTK's ghost convention; on every piece when one has
+ * copies). The owned points make the serial patch and the pieces' faces its faces. The later
+ * stages sum and gather over the owned points only and compute the copies alike.
  *
  * @sa vtkMeshlessParameterization
  */

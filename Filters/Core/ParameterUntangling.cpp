@@ -143,8 +143,16 @@ std::vector<std::array<Index, 3>> Faces(const std::vector<std::array<Index, 3>>&
 } // namespace
 
 UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
-  const std::vector<std::array<Index, 3>>& triangles, const std::vector<char>& fixed, int maximumPasses)
+  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, int maximumPasses)
 {
+  // the steps are taken in the order of the faces: one order, whatever the order of the cells
+  // (a mesh split over processes gathers them in another)
+  std::vector<std::array<Index, 3>> triangles = faces;
+  for (auto& t : triangles)
+  {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  }
+  std::sort(triangles.begin(), triangles.end());
   const std::size_t n = uv.size();
   if (points.size() != n || fixed.size() != n)
   {

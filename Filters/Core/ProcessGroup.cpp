@@ -1,6 +1,9 @@
 #include "ProcessGroup.h"
 
+#include "Error.h"
+
 #include <algorithm>
+#include <string>
 #include <numeric>
 
 namespace pointdetail
@@ -39,6 +42,39 @@ KeyedRecords GatherByKey(
       allValues.begin() + static_cast<std::ptrdiff_t>((k + 1) * width));
   }
   return records;
+}
+
+std::vector<double> ValuesAtKeys(const ProcessGroup& group, const std::vector<std::int64_t>& keys,
+  const std::vector<double>& values, std::size_t width, const std::vector<std::int64_t>& wanted)
+{
+  std::vector<std::int64_t> asked = group.Gather(wanted);
+  std::sort(asked.begin(), asked.end());
+  asked.erase(std::unique(asked.begin(), asked.end()), asked.end());
+  std::vector<std::int64_t> sendKeys;
+  std::vector<double> sendValues;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    if (std::binary_search(asked.begin(), asked.end(), keys[i]))
+    {
+      sendKeys.push_back(keys[i]);
+      sendValues.insert(sendValues.end(), values.begin() + static_cast<std::ptrdiff_t>(i * width),
+        values.begin() + static_cast<std::ptrdiff_t>((i + 1) * width));
+    }
+  }
+  const KeyedRecords given = GatherByKey(group, sendKeys, sendValues, width);
+  std::vector<double> found;
+  found.reserve(wanted.size() * width);
+  for (std::int64_t key : wanted)
+  {
+    const auto at = std::lower_bound(given.Keys.begin(), given.Keys.end(), key);
+    if (at == given.Keys.end() || *at != key)
+    {
+      throw Error("no process owns the point numbered " + std::to_string(key) + " that another holds a copy of");
+    }
+    const double* row = given.Row(static_cast<std::size_t>(at - given.Keys.begin()));
+    found.insert(found.end(), row, row + width);
+  }
+  return found;
 }
 
 } // namespace pointdetail

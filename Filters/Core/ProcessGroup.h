@@ -51,4 +51,10 @@ struct KeyedRecords
 KeyedRecords GatherByKey(
   const ProcessGroup& group, const std::vector<std::int64_t>& keys, const std::vector<double>& values, std::size_t width);
 
+/// The values (`width` per key) that the processes holding `keys` (those they own, distinct
+/// across processes) give for the keys `wanted` here (the copies of points another process
+/// owns): only the wanted records travel. Throws when a wanted key has no owner. Collective.
+std::vector<double> ValuesAtKeys(const ProcessGroup& group, const std::vector<std::int64_t>& keys,
+  const std::vector<double>& values, std::size_t width, const std::vector<std::int64_t>& wanted);
+
 } // namespace pointdetail

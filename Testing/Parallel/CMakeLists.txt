@@ -17,11 +17,12 @@ foreach(_script pipeline editing)
   endforeach()
 endforeach()
 
-# a mesh split by its cells (points on the borders on two ranks) through paraview.simple
-foreach(_ranks 2 4)
+# meshes split by their cells (points on the borders on two ranks) through paraview.simple
+foreach(_ranks 1 2 4)
   add_test(NAME parallel.mesh.ranks${_ranks}
     COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${_ranks}
-      "${POINTDETAIL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/distributed_mesh.py" "${POINTDETAIL_PLUGIN_BUILD_FILE}")
+      "${POINTDETAIL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/distributed_mesh.py" "${POINTDETAIL_PLUGIN_BUILD_FILE}"
+      "${POINTDETAIL_SHARED_DATA_DIR}")
   set_tests_properties(parallel.mesh.ranks${_ranks} PROPERTIES
     ENVIRONMENT "PYTHONPATH=${POINTDETAIL_PYTHON_BUILD_PACKAGE}/..;LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
     TIMEOUT 300)

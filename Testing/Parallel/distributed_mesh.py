@@ -1,7 +1,12 @@
-"""A mesh split by its cells (RedistributeDataSet: the points on the pieces' borders are on two
-ranks, under one global id) through the selection and the parameterization on the ranks of
-pvbatch, fetched and compared with the serial result computed here (OriginalIds, 1e-9).
-Run as: mpirun -np N pvbatch distributed_mesh.py PLUGIN"""
+"""Meshes split by their cells (RedistributeDataSet: the points on the pieces' borders are on
+two ranks, under one global id) through the detail pipeline on the ranks of pvbatch, fetched and
+compared with the serial result computed here, by OriginalIds to 1e-9 of the bounding box:
+every point (a rank's copies of another's too, marked DUPLICATEPOINT in vtkGhostType), and every
+face of the patch, each on one rank; selection, parameterization, fit, extraction, mapping and a
+transfer (a filter that gathers its inputs whole). Two meshes: the bumpy square, and nefertiti from
+../shared/data, whose patch the meshless solve folds (the untangling of its faces must then be
+the serial one).
+Run as: mpirun -np N pvbatch distributed_mesh.py PLUGIN SHARED_DATA_DIR"""
 
 import math
 import os
@@ -11,53 +16,156 @@ import tempfile
 from paraview import servermanager
 from paraview.simple import ExtractSurface, LoadPlugin, OpenDataFile, RedistributeDataSet
 
-plugin = sys.argv[1]
+plugin, shared = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
 ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from pieces import bumpy_patch, by_id, run  # noqa: E402
-from vtkmodules.vtkCommonDataModel import vtkCellArray  # noqa: E402
+from pieces import bumpy_patch, run  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkDataSetAttributes  # noqa: E402
+from vtkmodules.vtkIOGeometry import vtkOBJReader  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter  # noqa: E402
 
-# the bumpy square as a triangle mesh, its global ids the point numbers
-n = 90
-mesh = bumpy_patch(lambda k: True, n=n)
-mesh.GetPointData().RemoveArray("UV")
-mesh.GetPointData().SetGlobalIds(mesh.GetPointData().GetArray("OriginalIds"))
-triangles = vtkCellArray()
-for j in range(n - 1):
-    for i in range(n - 1):
-        a, b, c, d = i + j * n, i + 1 + j * n, i + (j + 1) * n, i + 1 + (j + 1) * n
-        for t in ((a, b, d), (a, d, c)):
-            triangles.InsertNextCell(3)
-            for v in t:
-                triangles.InsertCellPoint(v)
-mesh.SetPolys(triangles)
-path = os.path.join(tempfile.mkdtemp(), "mesh.vtp")
-writer = vtkXMLPolyDataWriter()
-writer.SetInputData(mesh)
-writer.SetFileName(path)
-writer.Write()
 
-spread = ExtractSurface(Input=RedistributeDataSet(Input=OpenDataFile(path)))
-spread.UpdatePipeline()
-pieces = [servermanager.Fetch(spread, r).GetNumberOfPoints() for r in range(ranks)]
-assert ranks == 1 or (min(pieces) > 0 and sum(pieces) > mesh.GetNumberOfPoints()), \
-    "the mesh was not split by cells (pieces %s)" % pieces
-selection = PointPatchSelection(Input=spread, SeedPoint=[0.55, 0.5, 0.0], Radius=0.3)
-parameterization = MeshlessParameterization(Input=selection, SimplifiedPointCount=600)
-selected = servermanager.Fetch(selection)
-parameterized = servermanager.Fetch(parameterization)
+def bumpy_mesh(n=90):
+    """The bumpy square as a triangle mesh."""
+    mesh = bumpy_patch(lambda k: True, n=n)
+    mesh.GetPointData().RemoveArray("UV")
+    mesh.GetPointData().RemoveArray("OriginalIds")
+    triangles = vtkCellArray()
+    for j in range(n - 1):
+        for i in range(n - 1):
+            a, b, c, d = i + j * n, i + 1 + j * n, i + (j + 1) * n, i + 1 + (j + 1) * n
+            for t in ((a, b, d), (a, d, c)):
+                triangles.InsertNextCell(3)
+                for v in t:
+                    triangles.InsertCellPoint(v)
+    mesh.SetPolys(triangles)
+    return mesh
 
-serial_selection = run("vtkPointPatchSelection", mesh, False, SeedPoint=(0.55, 0.5, 0.0), Radius=0.3).GetOutput()
-serial = run("vtkMeshlessParameterization", serial_selection, False, SimplifiedPointCount=600).GetOutput()
-folded = serial.GetFieldData().GetArray("FoldedFacesBefore").GetValue(0)
-for what, got, want, name in (("selection", selected, serial_selection, None), ("parameterization", parameterized, serial, "UV")):
-    mine, reference = by_id(got, name), by_id(want, name)
-    assert got.GetNumberOfPoints() == len(mine) == len(reference), \
-        "%s: %d points (%d ids) from the ranks, %d serially" % (what, got.GetNumberOfPoints(), len(mine), len(reference))
-    worst = max(math.dist(p, reference[k]) for k, p in mine.items())
-    assert worst < 1e-9, "%s differs from the serial one by %g" % (what, worst)
-print("mesh split by cells on %d ranks (pieces %s): %d patch points as serially, %d folded faces serially"
-      % (ranks, pieces, len(by_id(selected)), folded))
+
+def scan(name):
+    reader = vtkOBJReader()
+    reader.SetFileName(os.path.join(shared, name))
+    reader.Update()
+    assert reader.GetOutput().GetNumberOfPoints() > 0, "missing %s in %s" % (name, shared)
+    return reader.GetOutput()
+
+
+def numbered(mesh):
+    """The mesh with its point numbers as global ids (what the ranks' pieces keep)."""
+    from vtkmodules.vtkCommonCore import vtkIdTypeArray
+    ids = vtkIdTypeArray()
+    ids.SetName("GlobalIds")
+    for i in range(mesh.GetNumberOfPoints()):
+        ids.InsertNextValue(i)
+    mesh.GetPointData().SetGlobalIds(ids)
+    return mesh
+
+
+def points_by_id(data, name=None, rows=None):
+    """OriginalIds (of `rows`, the input whose rows `data` has) -> [(point or tuple of `name`,
+    is a copy)], every occurrence."""
+    rows = rows or data
+    ids = rows.GetPointData().GetArray("OriginalIds")
+    values = data.GetPointData().GetArray(name) if name else None
+    ghosts = rows.GetPointData().GetArray(vtkDataSetAttributes.GhostArrayName())
+    found = {}
+    for i in range(data.GetNumberOfPoints()):
+        copy = bool(ghosts and int(ghosts.GetValue(i)) & vtkDataSetAttributes.DUPLICATEPOINT)
+        found.setdefault(ids.GetValue(i), []).append((values.GetTuple(i) if values else data.GetPoint(i), copy))
+    return found
+
+
+def faces_by_id(data, rows=None):
+    """The faces as tuples of OriginalIds, each starting at its smallest (orientation kept)."""
+    ids = (rows or data).GetPointData().GetArray("OriginalIds")
+    polys = data.GetPolys()
+    faces = []
+    polys.InitTraversal()
+    from vtkmodules.vtkCommonCore import vtkIdList
+    cell = vtkIdList()
+    while polys.GetNextCell(cell):
+        face = [ids.GetValue(cell.GetId(k)) for k in range(cell.GetNumberOfIds())]
+        s = face.index(min(face))
+        faces.append(tuple(face[s:] + face[:s]))
+    return faces
+
+
+def compare(what, got, want, scale, name=None, rows=(None, None)):
+    """Every point of `got` (owned once, any copies) is the serial one `want`; every face is
+    there once. `rows`: the inputs whose rows they have (distributed, serial), for outputs that
+    do not carry OriginalIds."""
+    mine, reference = points_by_id(got, name, rows[0]), points_by_id(want, name, rows[1])
+    owned = {k: [v for v, copy in found if not copy] for k, found in mine.items()}
+    assert all(len(v) == 1 for v in owned.values()) and set(owned) == set(reference), \
+        "%s: %d points owned over the ranks (%d ids), %d serially" % (
+            what, sum(len(v) for v in owned.values()), len(owned), len(reference))
+    worst = max(math.dist(v, reference[k][0][0]) for k, found in mine.items() for v, _ in found)
+    assert worst < 1e-9 * scale, "%s differs from the serial one by %g" % (what, worst)
+    faces, serial_faces = faces_by_id(got, rows[0]), faces_by_id(want, rows[1])
+    assert len(faces) == len(serial_faces) and set(faces) == set(serial_faces), \
+        "%s: %d faces over the ranks (%d distinct), %d serially, %d in common" % (
+            what, len(faces), len(set(faces)), len(serial_faces), len(set(faces) & set(serial_faces)))
+    return sum(copy for found in mine.values() for _, copy in found)
+
+
+def pipeline(mesh, seed, radius, simplified):
+    """The stages on the ranks (through paraview.simple) and serially; compared stage by stage."""
+    path = os.path.join(tempfile.mkdtemp(), "mesh.vtp")
+    writer = vtkXMLPolyDataWriter()
+    writer.SetInputData(mesh)
+    writer.SetFileName(path)
+    writer.Write()
+    spread = ExtractSurface(Input=RedistributeDataSet(Input=OpenDataFile(path)))
+    spread.UpdatePipeline()
+    pieces = [servermanager.Fetch(spread, r).GetNumberOfPoints() for r in range(ranks)]
+    assert ranks == 1 or (min(pieces) > 0 and sum(pieces) > mesh.GetNumberOfPoints()), \
+        "the mesh was not split by cells (pieces %s)" % pieces
+    selection = PointPatchSelection(Input=spread, SeedPoint=seed, Radius=radius)
+    parameterization = MeshlessParameterization(Input=selection, SimplifiedPointCount=simplified)
+    fit = MultilevelBSplineSurface(Input=parameterization, NumberOfLevels=4)
+    extraction = GeometricDetailExtraction(Input=parameterization, Lattice=servermanager.OutputPort(fit, 0))
+    mapping = GeometricDetailMapping(Input=extraction, Lattice=servermanager.OutputPort(fit, 0))
+    # (gathered whole by the filter, each rank then taking its rows and faces back)
+    transfer = GeometricDetailTransfer(Input=parameterization, Target=parameterization, NumberOfLevels=3)
+
+    serial = {"selection": run("vtkPointPatchSelection", mesh, False, SeedPoint=seed, Radius=radius)}
+    serial["parameterization"] = run("vtkMeshlessParameterization", serial["selection"].GetOutput(), False,
+                                     SimplifiedPointCount=simplified)
+    serial["fit"] = run("vtkMultilevelBSplineSurface", serial["parameterization"].GetOutput(), False, NumberOfLevels=4)
+    lattice = serial["fit"].GetOutput(0)
+    serial["extraction"] = run("vtkGeometricDetailExtraction", [serial["parameterization"].GetOutput(), lattice], False)
+    serial["mapping"] = run("vtkGeometricDetailMapping", [serial["extraction"].GetOutput(), lattice], False)
+    serial["transfer"] = run("vtkGeometricDetailTransfer", [serial["parameterization"].GetOutput()] * 2, False,
+                             NumberOfLevels=3)
+    scale = mesh.GetLength()
+    copies = compare("selection", servermanager.Fetch(selection), serial["selection"].GetOutput(), scale)
+    parameters = servermanager.Fetch(parameterization)
+    compare("parameterization", parameters, serial["parameterization"].GetOutput(), 1.0, "UV")
+    compare("base surface", servermanager.Fetch(fit, idx=1), serial["fit"].GetOutput(1), scale)
+    compare("detail", servermanager.Fetch(extraction), serial["extraction"].GetOutput(), scale, "Detail")
+    compare("mapping", servermanager.Fetch(mapping), serial["mapping"].GetOutput(), scale)
+    compare("transfer", servermanager.Fetch(transfer), serial["transfer"].GetOutput(), scale,
+            rows=(parameters, serial["parameterization"].GetOutput()))
+    distributed_lattice = servermanager.Fetch(fit, 0, idx=0)  # (the same on every rank)
+    worst = max(math.dist(distributed_lattice.GetPoint(i), lattice.GetPoint(i)) for i in range(lattice.GetNumberOfPoints()))
+    assert distributed_lattice.GetNumberOfPoints() == lattice.GetNumberOfPoints() and worst < 1e-9 * scale, \
+        "the lattice differs from the serial one by %g" % worst
+    folded = serial["parameterization"].GetOutput().GetFieldData().GetArray("FoldedFacesBefore").GetValue(0)
+    got = servermanager.Fetch(parameterization).GetFieldData().GetArray("FoldedFacesBefore").GetValue(0)
+    assert got == folded, "%d folded faces untangled on the ranks, %d serially" % (got, folded)
+    return pieces, serial["selection"].GetOutput(), copies, folded
+
+
+pieces, patch, copies, folded = pipeline(numbered(bumpy_mesh()), [0.55, 0.5, 0.0], 0.3, 600)
+print("bumpy mesh on %d ranks (pieces %s): %d patch points and %d faces as serially, %d copies on the ranks"
+      % (ranks, pieces, patch.GetNumberOfPoints(), patch.GetNumberOfPolys(), copies))
+assert ranks == 1 or copies > 0, "no rank holds a copy of another's point: the faces across the pieces were lost"
+
+nefertiti = numbered(scan("nefertiti.obj"))
+seed = nefertiti.GetPoint(int(0.5 * (nefertiti.GetNumberOfPoints() - 1)))
+pieces, patch, copies, folded = pipeline(nefertiti, list(seed), 0.15 * nefertiti.GetLength(), 2000)
+print("nefertiti on %d ranks (pieces %s): %d patch points, %d faces, %d folded and untangled as serially"
+      % (ranks, pieces, patch.GetNumberOfPoints(), patch.GetNumberOfPolys(), folded))
+assert folded > 0, "nefertiti's patch has no folded face to untangle: the check says nothing"
