@@ -64,6 +64,74 @@ pointdetail::IndexList RowsOfPoints(vtkPolyData* points, const std::vector<char>
   }
   return rows;
 }
+
+// This process's part of `whole`: the points it owns (by the owner tag), and the cells whose
+// first point it owns, whole, with copies of their other points, marked DUPLICATEPOINT (each
+// cell on one process, as the selection splits a mesh)
+void SharedOutByOwner(vtkMultiProcessController* controller, vtkPolyData* whole, vtkPolyData* output)
+{
+  const int rank = controller->GetLocalProcessId();
+  vtkDataArray* owner = whole->GetPointData()->GetArray(OwnerName);
+  const vtkIdType n = whole->GetNumberOfPoints();
+  std::vector<char> own(static_cast<std::size_t>(n), 0), taken(static_cast<std::size_t>(n), 0);
+  for (vtkIdType i = 0; owner && i < n; ++i)
+  {
+    own[static_cast<std::size_t>(i)] = taken[static_cast<std::size_t>(i)] = std::lround(owner->GetTuple1(i)) == rank;
+  }
+  vtkIdType count = 0;
+  const vtkIdType* cell = nullptr;
+  bool copies = false;
+  for (vtkCellArray* cells : { whole->GetLines(), whole->GetPolys(), whole->GetStrips() })
+  {
+    for (cells->InitTraversal(); cells->GetNextCell(count, cell);)
+    {
+      if (count > 0 && own[static_cast<std::size_t>(cell[0])])
+      {
+        for (vtkIdType j = 0; j < count; ++j)
+        {
+          copies = copies || !taken[static_cast<std::size_t>(cell[j])];
+          taken[static_cast<std::size_t>(cell[j])] = 1;
+        }
+      }
+    }
+  }
+  pointdetail::IndexList mine;
+  std::vector<char> copied;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (taken[static_cast<std::size_t>(i)])
+    {
+      mine.push_back(i);
+      copied.push_back(own[static_cast<std::size_t>(i)] ? 0 : 1);
+    }
+  }
+  // ExtractPoints keeps the cells among the points taken; those of another process go
+  vtkPointDetailData::ExtractPoints(whole, mine, output);
+  if (copies)
+  {
+    vtkCellArray* kept[3] = { output->GetLines(), output->GetPolys(), output->GetStrips() };
+    for (vtkCellArray* cells : kept)
+    {
+      vtkNew<vtkCellArray> firstOwned;
+      for (cells->InitTraversal(); cells->GetNextCell(count, cell);)
+      {
+        if (count > 0 && !copied[static_cast<std::size_t>(cell[0])])
+        {
+          firstOwned->InsertNextCell(count, cell);
+        }
+      }
+      cells->DeepCopy(firstOwned);
+    }
+    output->GetCellData()->Initialize(); // (the cells were dropped and kept by kind)
+  }
+  // the ghost array on every piece when one has copies (appended pieces keep only the arrays
+  // they all have)
+  if (!vtkPointDetailParallel::AllAgree(controller, !copies))
+  {
+    vtkPointDetailParallel::MarkCopiedPoints(output, copied);
+  }
+  output->GetFieldData()->ShallowCopy(whole->GetFieldData());
+}
 } // namespace
 
 vtkPointDetailAlgorithm::~vtkPointDetailAlgorithm()
@@ -166,17 +234,7 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
     }
     else if (rows == ByOwner)
     {
-      pointdetail::IndexList mine;
-      vtkDataArray* owner = whole->GetPointData()->GetArray(OwnerName);
-      for (vtkIdType i = 0; owner && i < whole->GetNumberOfPoints(); ++i)
-      {
-        if (std::lround(owner->GetTuple1(i)) == rank)
-        {
-          mine.push_back(i);
-        }
-      }
-      vtkPointDetailData::ExtractPoints(whole, mine, output);
-      output->GetFieldData()->ShallowCopy(whole->GetFieldData());
+      SharedOutByOwner(controller, whole, output);
     }
     else
     {

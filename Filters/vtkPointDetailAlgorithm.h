@@ -50,12 +50,16 @@ protected:
   enum OutputRows
   {
     EveryProcess = -1, ///< the same whole output on every process (a lattice)
-    ByOwner = -2,      ///< each process its own points (the output carries its inputs' arrays)
-    // k >= 0: row i of the output is row i of input port k: each process its own rows
+    ByOwner = -2,      ///< each process its own points (the output carries its inputs' arrays), and
+                       ///< the cells whose first point it owns, with copies of their other points
+                       ///< (DUPLICATEPOINT in vtkGhostType)
+    // k >= 0: row i of the output is row i of input port k: each process the rows of its points
+    // of that input (its copies of others' too), with the input piece's cells
   };
 
   /// For filters that need their inputs whole (patches, pieces to paste: small next to the
-  /// cloud): the inputs of the ports `gathered` are gathered from every process, those of
+  /// cloud): the inputs of the ports `gathered` are gathered from every process (copies of
+  /// points another process owns left out), those of
   /// `shared` shared from the first that has them, RequestData runs on them as serially (the
   /// same on every process), and output port o is shared out as `outputs[o]` says. Call it
   /// from RequestData when DistributedController() is not null; it returns RequestData's.

@@ -2,8 +2,8 @@
 two ranks, under one global id) through the detail pipeline on the ranks of pvbatch, fetched and
 compared with the serial result computed here, by OriginalIds to 1e-9 of the bounding box:
 every point (a rank's copies of another's too, marked DUPLICATEPOINT in vtkGhostType), and every
-face of the patch, each on one rank; selection, parameterization, fit, extraction, mapping and a
-transfer (a filter that gathers its inputs whole). Two meshes: the bumpy square, and nefertiti from
+face of the patch, each on one rank; selection, parameterization, fit, extraction, mapping, and a
+transfer and a paste (filters that gather their inputs whole). Two meshes: the bumpy square, and nefertiti from
 ../shared/data, whose patch the meshless solve folds (the untangling of its faces must then be
 the serial one).
 Run as: mpirun -np N pvbatch distributed_mesh.py PLUGIN SHARED_DATA_DIR"""
@@ -129,6 +129,8 @@ def pipeline(mesh, seed, radius, simplified):
     mapping = GeometricDetailMapping(Input=extraction, Lattice=servermanager.OutputPort(fit, 0))
     # (gathered whole by the filter, each rank then taking its rows and faces back)
     transfer = GeometricDetailTransfer(Input=parameterization, Target=parameterization, NumberOfLevels=3)
+    piece = PointPatchSelection(Input=spread, SeedPoint=seed, Radius=0.3 * radius)
+    paste = PatchPaste(Input=piece, Host=extraction, Lattice=servermanager.OutputPort(fit, 0))
 
     serial = {"selection": run("vtkPointPatchSelection", mesh, False, SeedPoint=seed, Radius=radius)}
     serial["parameterization"] = run("vtkMeshlessParameterization", serial["selection"].GetOutput(), False,
@@ -139,6 +141,8 @@ def pipeline(mesh, seed, radius, simplified):
     serial["mapping"] = run("vtkGeometricDetailMapping", [serial["extraction"].GetOutput(), lattice], False)
     serial["transfer"] = run("vtkGeometricDetailTransfer", [serial["parameterization"].GetOutput()] * 2, False,
                              NumberOfLevels=3)
+    serial["piece"] = run("vtkPointPatchSelection", mesh, False, SeedPoint=seed, Radius=0.3 * radius)
+    serial["paste"] = run("vtkPatchPaste", [serial["piece"].GetOutput(), serial["extraction"].GetOutput(), lattice], False)
     scale = mesh.GetLength()
     copies = compare("selection", servermanager.Fetch(selection), serial["selection"].GetOutput(), scale)
     parameters = servermanager.Fetch(parameterization)
@@ -148,6 +152,9 @@ def pipeline(mesh, seed, radius, simplified):
     compare("mapping", servermanager.Fetch(mapping), serial["mapping"].GetOutput(), scale)
     compare("transfer", servermanager.Fetch(transfer), serial["transfer"].GetOutput(), scale,
             rows=(parameters, serial["parameterization"].GetOutput()))
+    compare("pasted patch", servermanager.Fetch(paste, idx=0), serial["paste"].GetOutput(0), scale, "UV",
+            rows=(servermanager.Fetch(piece), serial["piece"].GetOutput()))
+    compare("uncovered host", servermanager.Fetch(paste, idx=1), serial["paste"].GetOutput(1), scale)
     distributed_lattice = servermanager.Fetch(fit, 0, idx=0)  # (the same on every rank)
     worst = max(math.dist(distributed_lattice.GetPoint(i), lattice.GetPoint(i)) for i in range(lattice.GetNumberOfPoints()))
     assert distributed_lattice.GetNumberOfPoints() == lattice.GetNumberOfPoints() and worst < 1e-9 * scale, \
