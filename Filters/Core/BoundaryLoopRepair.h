@@ -17,8 +17,8 @@ namespace pointdetail::patch
 {
 
 /// A turn of the loop sharper than this (radians, in the tangent plane at the point) doubles
-/// back: 150 degrees.
-constexpr double LoopDoublesBack = 150.0 * 3.14159265358979323846 / 180.0;
+/// back: 140 degrees (homer's rim, where it spikes out to one point and comes back, turns 148).
+constexpr double LoopDoublesBack = 140.0 * 3.14159265358979323846 / 180.0;
 
 /// What the repair did (for tests and diagnostics).
 struct LoopRepairReport

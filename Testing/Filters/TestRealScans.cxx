@@ -30,11 +30,6 @@ struct ScanCase
   double SeedFraction;   // the seed is the point at this fraction of the point list
   double RadiusFraction; // of the bounding box diagonal
   double FlippedFraction; // the fold-overs against the estimated normals measured so far (see below)
-  // As a point cloud, the Delaunay triangles of UV flipped against the normals after untangling:
-  // none, but for homer's patch (307 points, a low-poly model whose neighbouring normals differ
-  // by 25 to 35 degrees, where a Tutte step trades one fold for another): bounded at what is
-  // measured there.
-  Index CloudFlips = 0;
 };
 
 class RealScan : public ::testing::TestWithParam<ScanCase>
@@ -132,13 +127,13 @@ TEST_P(RealScan, AsPointCloudsWithoutFoldOvers)
             << patch->GetFieldData()->GetArray("FoldedFacesBefore")->GetTuple1(0) << " triangles folded before untangling, "
             << patch->GetFieldData()->GetArray("FoldedFacesAfter")->GetTuple1(0) << " after as it counts them, "
             << report.Flipped << " of " << report.Triangles << " after (" << report.Degenerate << " degenerate)\n";
-  EXPECT_LE(report.Flipped, scan.CloudFlips) << scan.File;
+  EXPECT_EQ(report.Flipped, 0) << scan.File;
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealScan,
   ::testing::Values(ScanCase{ "stanford-bunny.obj", 0.3, 0.15, 0.0003 },
     ScanCase{ "nefertiti.obj", 0.5, 0.15, 0.0002 }, ScanCase{ "ogre.obj", 0.6, 0.12, 0.0 },
-    ScanCase{ "homer.obj", 0.8, 0.12, 0.0, 4 }, ScanCase{ "spot.obj", 0.8, 0.15, 0.0 }),
+    ScanCase{ "homer.obj", 0.8, 0.12, 0.0 }, ScanCase{ "spot.obj", 0.8, 0.15, 0.0 }),
   [](const ::testing::TestParamInfo<ScanCase>& info) {
     std::string name = info.param.File;
     return name.substr(0, name.find('.')) == "stanford-bunny" ? std::string("bunny") : name.substr(0, name.find('.'));
