@@ -81,29 +81,22 @@ void WriteFoldedCounts(vtkPolyData* output, const pointdetail::UntanglingReport&
 
 // Untangles a patch split over the processes: the folds are those of the whole patch (its
 // faces, or the Delaunay triangles of all the parameters), so the patch is gathered in the order
-// of its numbers (small next to the cloud), untangled alike everywhere, and each process keeps
-// its own points' parameters. `points`, `keys` and `result` are this process's own points'.
+// of its numbers (small next to the cloud), untangled alike everywhere, and each process takes
+// the parameters of its points back. `keys`, `points`, `normals`, `uv` and `fixedHere` (as
+// UntangleOverPoints takes them) are this process's own points; `localKeys` all its points,
+// whose parameters `localUV` receives.
 bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, vtkPolyData* input, int neighbours,
-  const std::vector<std::int64_t>& keys,
-  const pointdetail::Points3& points, const pointdetail::Points3& normals,
-  const std::vector<std::pair<pointdetail::Index, double>>& loopHere, const std::vector<pointdetail::Index>& ownIndex,
-  const std::vector<double>& loopValues, bool faces, const std::array<double, 4>& bounds,
-  pointdetail::MeshlessParameterizationResult& result, pointdetail::UntanglingReport& untangled, std::string& error)
+  const std::vector<std::int64_t>& keys, const pointdetail::Points3& points, const pointdetail::Points3& normals,
+  const pointdetail::Points2& uv, const std::vector<char>& fixedHere, bool faces, const std::array<double, 4>& bounds,
+  const std::vector<std::int64_t>& localKeys, pointdetail::Points2& localUV, pointdetail::UntanglingReport& untangled,
+  std::string& error)
 {
   using namespace vtkPointDetailData;
-  std::vector<char> fixedHere(points.size(), 0);
-  for (const auto& [point, value] : loopHere)
-  {
-    const bool corner = std::any_of(result.Corners.begin(), result.Corners.end(),
-      [&, v = value](pointdetail::Index c) { return loopValues[static_cast<std::size_t>(c)] == v; });
-    // a mesh's loop stays; a point cloud's slides along the rectangle's sides, its corners stay
-    fixedHere[static_cast<std::size_t>(ownIndex[static_cast<std::size_t>(point)])] = faces || corner ? 1 : 2;
-  }
   std::vector<double> sendData; // x y z, nx ny nz, u v, fixed
   for (std::size_t i = 0; i < points.size(); ++i)
   {
     sendData.insert(sendData.end(), { points[i].x(), points[i].y(), points[i].z(), normals[i].x(), normals[i].y(),
-                                      normals[i].z(), result.UV[i].x(), result.UV[i].y(), double(fixedHere[i]) });
+                                      normals[i].z(), uv[i].x(), uv[i].y(), double(fixedHere[i]) });
   }
   const pointdetail::KeyedRecords whole = pointdetail::GatherByKey(group, keys, sendData, 9);
   const std::size_t m = whole.Size();
@@ -164,9 +157,10 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
     untangled = pointdetail::UntangleOverPoints(
       wholeUV, wholePoints, wholeNormals, wholeFixed, neighbours, 0.0, bounds);
   }
-  for (std::size_t i = 0; i < points.size(); ++i)
+  localUV.resize(localKeys.size());
+  for (std::size_t i = 0; i < localKeys.size(); ++i)
   {
-    result.UV[i] = wholeUV[position.at(keys[i])];
+    localUV[i] = wholeUV[position.at(localKeys[i])];
   }
   return true;
 }
@@ -371,7 +365,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   std::string error;
   pointdetail::Points3 points, normals;
   std::vector<std::int64_t> keys;
-  std::vector<double> loopValues; // this process's BoundaryIndex values
+  std::vector<double> valuesHere; // this process's BoundaryIndex values
   std::vector<std::pair<pointdetail::Index, double>> loopHere;
   const vtkIdType n = input->GetNumberOfPoints();
   const std::vector<char> copied = vtkPointDetailParallel::CopiedPoints(input);
@@ -411,7 +405,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
         if (position >= 0 && !copied[static_cast<std::size_t>(i)]) // (a copy's owner has it)
         {
           loopHere.emplace_back(i, position);
-          loopValues.push_back(position);
+          valuesHere.push_back(position);
         }
       }
     }
@@ -421,24 +415,107 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     vtkErrorMacro(<< (ok ? std::string("another process could not read its piece of the patch") : error));
     return 0;
   }
-  // the loop's positions: its BoundaryIndex values in order, over all processes
   const vtkPointDetailParallel::ControllerGroup group(controller);
-  std::vector<double> allValues = group.Gather(loopValues);
-  std::sort(allValues.begin(), allValues.end());
-  if (std::adjacent_find(allValues.begin(), allValues.end()) != allValues.end())
+  // the loop over all processes: its BoundaryIndex values in order, with their points' numbers
+  std::vector<std::int64_t> loopKeysHere;
+  for (const auto& entry : loopHere)
+  {
+    loopKeysHere.push_back(keys[static_cast<std::size_t>(entry.first)]);
+  }
+  std::vector<double> loopValues;
+  std::vector<std::int64_t> loopKeys;
+  {
+    const std::vector<double> values = group.Gather(valuesHere);
+    const std::vector<std::int64_t> numbers = group.Gather(loopKeysHere);
+    std::vector<std::size_t> order(values.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return values[x] < values[y]; });
+    for (std::size_t k : order)
+    {
+      loopValues.push_back(values[k]);
+      loopKeys.push_back(numbers[k]);
+    }
+  }
+  if (std::adjacent_find(loopValues.begin(), loopValues.end()) != loopValues.end())
   {
     vtkErrorMacro(<< "two points have the same " << BoundaryIndexName << ": the boundary loop is not a simple ordered loop");
     return 0;
   }
-  auto positionOf = [&](double value) {
-    return static_cast<pointdetail::Index>(std::lower_bound(allValues.begin(), allValues.end(), value) - allValues.begin());
+  // Coincident points (a mesh with a point per face corner, merged scans) are one position for
+  // the solve, as serially: the first at each position, in the order of the numbers, stands in
+  // for the others, wherever they are, and they take its parameters.
+  std::unordered_map<std::int64_t, std::int64_t> standIn; // of the others only
+  {
+    std::vector<std::int64_t> ownedKeys;
+    std::vector<double> positions;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
+    {
+      if (!copied[i])
+      {
+        ownedKeys.push_back(keys[i]);
+        positions.insert(positions.end(), { points[i].x(), points[i].y(), points[i].z() });
+      }
+    }
+    const pointdetail::KeyedRecords where = pointdetail::GatherByKey(group, ownedKeys, positions, 3);
+    std::vector<std::size_t> order(where.Size());
+    std::iota(order.begin(), order.end(), 0);
+    auto at = [&](std::size_t k) {
+      const double* d = where.Row(k);
+      return std::array<double, 3>{ d[0], d[1], d[2] };
+    };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return at(x) < at(y); });
+    for (std::size_t k = 1; k < order.size(); ++k)
+    {
+      if (at(order[k]) == at(order[k - 1]))
+      {
+        const std::int64_t first = where.Keys[order[k - 1]];
+        const auto found = standIn.find(first);
+        standIn[where.Keys[order[k]]] = found == standIn.end() ? first : found->second;
+      }
+    }
+  }
+  auto standInOf = [&](std::int64_t key) {
+    const auto found = standIn.find(key);
+    return found == standIn.end() ? key : found->second;
   };
-  // the points this process owns go to the core; the copies of others' take their results
+  // the loop of the stand-ins: a position met twice in a row is one loop point
+  std::vector<std::int64_t> distinctLoop;
+  for (std::int64_t key : loopKeys)
+  {
+    const std::int64_t s = standInOf(key);
+    if (distinctLoop.empty() || distinctLoop.back() != s)
+    {
+      distinctLoop.push_back(s);
+    }
+  }
+  if (distinctLoop.size() > 1 && distinctLoop.front() == distinctLoop.back())
+  {
+    distinctLoop.pop_back();
+  }
+  std::unordered_map<std::int64_t, pointdetail::Index> distinctPosition;
+  for (std::size_t k = 0; k < distinctLoop.size(); ++k)
+  {
+    distinctPosition.emplace(distinctLoop[k], static_cast<pointdetail::Index>(k));
+  }
+  // a loop position of the stand-ins back to the BoundaryIndex of the first loop point there
+  auto valueAt = [&](pointdetail::Index position) {
+    const std::int64_t key = distinctLoop[static_cast<std::size_t>(position)];
+    for (std::size_t k = 0; k < loopKeys.size(); ++k)
+    {
+      if (standInOf(loopKeys[k]) == key)
+      {
+        return loopValues[k];
+      }
+    }
+    return -1.0;
+  };
+
+  // the points that go to the core: this process's own, one per position
   std::vector<std::size_t> own;
   std::vector<pointdetail::Index> ownIndex(static_cast<std::size_t>(n), -1);
   for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
   {
-    if (!copied[i])
+    if (!copied[i] && standInOf(keys[i]) == keys[i])
     {
       ownIndex[i] = static_cast<pointdetail::Index>(own.size());
       own.push_back(i);
@@ -446,16 +523,17 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   }
   pointdetail::Points3 ownPoints, ownNormals;
   std::vector<std::int64_t> ownKeys;
+  std::vector<std::pair<pointdetail::Index, pointdetail::Index>> boundary;
   for (std::size_t i : own)
   {
+    const auto onLoop = distinctPosition.find(keys[i]);
+    if (onLoop != distinctPosition.end())
+    {
+      boundary.emplace_back(static_cast<pointdetail::Index>(ownPoints.size()), onLoop->second);
+    }
     ownPoints.push_back(points[i]);
     ownNormals.push_back(normals[i]);
     ownKeys.push_back(keys[i]);
-  }
-  std::vector<std::pair<pointdetail::Index, pointdetail::Index>> boundary;
-  for (const auto& [point, value] : loopHere)
-  {
-    boundary.emplace_back(ownIndex[static_cast<std::size_t>(point)], positionOf(value));
   }
   pointdetail::MeshlessParameterizationOptions options;
   options.NumberOfNeighbors = this->NumberOfNeighbors;
@@ -465,13 +543,13 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   {
     for (int k = 0; k < 4; ++k)
     {
-      const pointdetail::Index at = positionOf(this->Corners[k]);
-      if (at >= static_cast<pointdetail::Index>(allValues.size()) || allValues[at] != this->Corners[k])
+      const auto at = std::lower_bound(loopValues.begin(), loopValues.end(), static_cast<double>(this->Corners[k]));
+      if (at == loopValues.end() || *at != this->Corners[k])
       {
         vtkErrorMacro(<< "corner " << k << " (BoundaryIndex " << this->Corners[k] << ") is not a point of the boundary loop");
         return 0;
       }
-      options.Corners[k] = at;
+      options.Corners[k] = distinctPosition.at(standInOf(loopKeys[static_cast<std::size_t>(at - loopValues.begin())]));
     }
   }
   pointdetail::MeshlessParameterizationResult result;
@@ -479,7 +557,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   {
     // the same on every process until the embedding; an error is everyone's
     result = pointdetail::ParameterizeMeshless(ownPoints, ownNormals, ownKeys, boundary,
-      static_cast<pointdetail::Index>(allValues.size()), options, group, MakeProgress(this, 0.0, 1.0));
+      static_cast<pointdetail::Index>(distinctLoop.size()), options, group, MakeProgress(this, 0.0, 1.0));
   }
   catch (const pointdetail::Cancelled&)
   {
@@ -490,12 +568,82 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     vtkErrorMacro(<< e.what());
     return 0;
   }
+  std::array<double, 4> cornerValue;
+  for (int k = 0; k < 4; ++k)
+  {
+    cornerValue[static_cast<std::size_t>(k)] = valueAt(result.Corners[static_cast<std::size_t>(k)]);
+  }
+
+  // every other point here (a coincident one, a copy of another process's) takes the
+  // parameters of the point that stands in for it
+  std::vector<std::int64_t> wanted;
+  std::vector<double> ownValues;
+  for (std::size_t k = 0; k < own.size(); ++k)
+  {
+    ownValues.insert(ownValues.end(), { result.UV[k].x(), result.UV[k].y(), double(result.Simplified[k]) });
+  }
+  for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
+  {
+    if (ownIndex[i] < 0)
+    {
+      wanted.push_back(standInOf(keys[i]));
+    }
+  }
+  pointdetail::MeshlessParameterizationResult all = result;
+  all.UV.assign(static_cast<std::size_t>(n), pointdetail::Vector2::Zero());
+  all.Simplified.assign(static_cast<std::size_t>(n), 0);
+  try
+  {
+    const std::vector<double> given = pointdetail::ValuesAtKeys(group, ownKeys, ownValues, 3, wanted);
+    for (std::size_t i = 0, c = 0; i < static_cast<std::size_t>(n); ++i)
+    {
+      if (ownIndex[i] >= 0)
+      {
+        all.UV[i] = result.UV[static_cast<std::size_t>(ownIndex[i])];
+        all.Simplified[i] = result.Simplified[static_cast<std::size_t>(ownIndex[i])];
+        continue;
+      }
+      all.UV[i] = pointdetail::Vector2(given[3 * c], given[3 * c + 1]);
+      // (a coincident point is not in the subset: its stand-in is)
+      all.Simplified[i] = standInOf(keys[i]) == keys[i] ? static_cast<char>(given[3 * c + 2]) : 0;
+      ++c;
+    }
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+
   const bool faces = group.Sum(input->GetNumberOfPolys() > 0 ? 1.0 : 0.0) > 0.0;
   pointdetail::UntanglingReport untangled;
   if (faces ? this->UntangleMeshFaces != 0 : this->UntanglePointCloud != 0)
   {
-    if (!UntangleDistributed(group, input, this->NumberOfNeighbors, ownKeys, ownPoints, ownNormals, loopHere,
-          ownIndex, allValues, faces, options.Bounds, result, untangled, error))
+    // over all of this process's own points, the coincident ones too (as serially): a mesh's
+    // loop stays; a point cloud's slides along the rectangle's sides, its corners stay
+    std::vector<char> onLoop(static_cast<std::size_t>(n), 0);
+    for (const auto& [point, value] : loopHere)
+    {
+      const bool corner = std::find(cornerValue.begin(), cornerValue.end(), value) != cornerValue.end();
+      onLoop[static_cast<std::size_t>(point)] = faces || corner ? 1 : 2;
+    }
+    std::vector<std::int64_t> ownedKeys;
+    pointdetail::Points3 ownedPoints, ownedNormals;
+    pointdetail::Points2 ownedUV;
+    std::vector<char> ownedFixed;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
+    {
+      if (!copied[i])
+      {
+        ownedKeys.push_back(keys[i]);
+        ownedPoints.push_back(points[i]);
+        ownedNormals.push_back(normals[i]);
+        ownedUV.push_back(all.UV[i]);
+        ownedFixed.push_back(onLoop[i]);
+      }
+    }
+    if (!UntangleDistributed(group, input, this->NumberOfNeighbors, ownedKeys, ownedPoints, ownedNormals, ownedUV,
+          ownedFixed, faces, options.Bounds, keys, all.UV, untangled, error))
     {
       vtkErrorMacro(<< error);
       return 0;
@@ -505,57 +653,16 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   {
     vtkWarningMacro(<< "split over processes, the parameterization does not count fold-overs");
   }
-  // the copies of other processes' points take their parameters and subset flags
-  std::vector<std::int64_t> copyKeys;
-  std::vector<double> ownValues;
-  for (std::size_t k = 0; k < own.size(); ++k)
-  {
-    ownValues.insert(ownValues.end(), { result.UV[k].x(), result.UV[k].y(), double(result.Simplified[k]) });
-  }
-  for (std::size_t i = 0; i < copied.size(); ++i)
-  {
-    if (copied[i])
-    {
-      copyKeys.push_back(keys[i]);
-    }
-  }
-  pointdetail::MeshlessParameterizationResult all = result;
-  try
-  {
-    const std::vector<double> copyValues = pointdetail::ValuesAtKeys(group, ownKeys, ownValues, 3, copyKeys);
-    all.UV.assign(static_cast<std::size_t>(n), pointdetail::Vector2::Zero());
-    all.Simplified.assign(static_cast<std::size_t>(n), 0);
-    for (std::size_t i = 0, c = 0; i < static_cast<std::size_t>(n); ++i)
-    {
-      if (copied[i])
-      {
-        all.UV[i] = pointdetail::Vector2(copyValues[3 * c], copyValues[3 * c + 1]);
-        all.Simplified[i] = static_cast<char>(copyValues[3 * c + 2]);
-        ++c;
-      }
-      else
-      {
-        all.UV[i] = result.UV[static_cast<std::size_t>(ownIndex[i])];
-        all.Simplified[i] = result.Simplified[static_cast<std::size_t>(ownIndex[i])];
-      }
-    }
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    return 0;
-  }
   // the corners: their points where they are here, -1 elsewhere; their BoundaryIndex everywhere
   std::array<vtkIdType, 4> cornerIds{ -1, -1, -1, -1 };
   vtkNew<vtkDoubleArray> cornerValues;
   cornerValues->SetName("CornerBoundaryIndex");
   for (int k = 0; k < 4; ++k)
   {
-    const double value = allValues[static_cast<std::size_t>(result.Corners[k])];
-    cornerValues->InsertNextValue(value);
+    cornerValues->InsertNextValue(cornerValue[static_cast<std::size_t>(k)]);
     for (const auto& [point, v] : loopHere)
     {
-      cornerIds[k] = v == value ? point : cornerIds[k];
+      cornerIds[k] = v == cornerValue[static_cast<std::size_t>(k)] ? point : cornerIds[k];
     }
   }
   WriteParameterization(input, output, all, cornerIds);

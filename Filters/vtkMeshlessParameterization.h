@@ -28,8 +28,9 @@
  * (chosen from sums and gathers over all the pieces) are gathered and solved alike on every
  * process, which then embeds its own points: the serial result. The points are numbered by
  * `OriginalIds` (or global ids, distinct and non-negative), which are then required with
- * normals and positions distinct within each process
- * (also serially the numbering follows `OriginalIds`, so both agree). The untangling runs on
+ * normals (also serially the numbering follows `OriginalIds`, so both agree). Coincident points
+ * are found over all the pieces (their positions gathered) and, as serially, the first at each
+ * position stands in for the others in the solve. The untangling runs on
  * the whole patch gathered in that order, with the faces of every piece for a mesh (the folds
  * are the whole patch's); fold-overs are not counted. The copies of points another process owns
  * (see vtkPointPatchSelection) take their owners' parameters. `Corners` is -1 for corners on

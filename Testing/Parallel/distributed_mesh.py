@@ -3,9 +3,10 @@ two ranks, under one global id) through the detail pipeline on the ranks of pvba
 compared with the serial result computed here, by OriginalIds to 1e-9 of the bounding box:
 every point (a rank's copies of another's too, marked DUPLICATEPOINT in vtkGhostType), and every
 face of the patch, each on one rank; selection, parameterization, fit, extraction, mapping, and a
-transfer and a paste (filters that gather their inputs whole). Two meshes: the bumpy square, and nefertiti from
-../shared/data, whose patch the meshless solve folds (the untangling of its faces must then be
-the serial one).
+transfer and a paste (filters that gather their inputs whole). Three meshes: the bumpy square;
+nefertiti from ../shared/data, whose patch the meshless solve folds (the untangling of its faces
+must be the serial one); spot, a point per face corner (coincident points on one rank and on
+several).
 Run as: mpirun -np N pvbatch distributed_mesh.py PLUGIN SHARED_DATA_DIR"""
 
 import math
@@ -92,7 +93,7 @@ def faces_by_id(data, rows=None):
     return faces
 
 
-def compare(what, got, want, scale, name=None, rows=(None, None)):
+def compare(what, got, want, scale, name=None, rows=(None, None), tolerance=1e-9):
     """Every point of `got` (owned once, any copies) is the serial one `want`; every face is
     there once. `rows`: the inputs whose rows they have (distributed, serial), for outputs that
     do not carry OriginalIds."""
@@ -101,8 +102,11 @@ def compare(what, got, want, scale, name=None, rows=(None, None)):
     assert all(len(v) == 1 for v in owned.values()) and set(owned) == set(reference), \
         "%s: %d points owned over the ranks (%d ids), %d serially" % (
             what, sum(len(v) for v in owned.values()), len(owned), len(reference))
+    # (an array of coefficients, like Detail's in units of the base surface's derivatives, to
+    # 1e-9 of its largest value when that exceeds the model's size)
+    scale = max([scale] + [abs(x) for found in reference.values() for v, _ in found for x in v] if name else [scale])
     worst = max(math.dist(v, reference[k][0][0]) for k, found in mine.items() for v, _ in found)
-    assert worst < 1e-9 * scale, "%s differs from the serial one by %g" % (what, worst)
+    assert worst < tolerance * scale, "%s differs from the serial one by %g (of %g)" % (what, worst, scale)
     faces, serial_faces = faces_by_id(got, rows[0]), faces_by_id(want, rows[1])
     assert len(faces) == len(serial_faces) and set(faces) == set(serial_faces), \
         "%s: %d faces over the ranks (%d distinct), %d serially, %d in common" % (
@@ -110,7 +114,7 @@ def compare(what, got, want, scale, name=None, rows=(None, None)):
     return sum(copy for found in mine.values() for _, copy in found)
 
 
-def pipeline(mesh, seed, radius, simplified):
+def pipeline(mesh, seed, radius, simplified, shared_borders=True):
     """The stages on the ranks (through paraview.simple) and serially; compared stage by stage."""
     path = os.path.join(tempfile.mkdtemp(), "mesh.vtp")
     writer = vtkXMLPolyDataWriter()
@@ -120,7 +124,7 @@ def pipeline(mesh, seed, radius, simplified):
     spread = ExtractSurface(Input=RedistributeDataSet(Input=OpenDataFile(path)))
     spread.UpdatePipeline()
     pieces = [servermanager.Fetch(spread, r).GetNumberOfPoints() for r in range(ranks)]
-    assert ranks == 1 or (min(pieces) > 0 and sum(pieces) > mesh.GetNumberOfPoints()), \
+    assert ranks == 1 or (min(pieces) > 0 and (sum(pieces) > mesh.GetNumberOfPoints()) == shared_borders), \
         "the mesh was not split by cells (pieces %s)" % pieces
     selection = PointPatchSelection(Input=spread, SeedPoint=seed, Radius=radius)
     parameterization = MeshlessParameterization(Input=selection, SimplifiedPointCount=simplified)
@@ -148,7 +152,12 @@ def pipeline(mesh, seed, radius, simplified):
     parameters = servermanager.Fetch(parameterization)
     compare("parameterization", parameters, serial["parameterization"].GetOutput(), 1.0, "UV")
     compare("base surface", servermanager.Fetch(fit, idx=1), serial["fit"].GetOutput(1), scale)
-    compare("detail", servermanager.Fetch(extraction), serial["extraction"].GetOutput(), scale, "Detail")
+    # the detail's coordinates solve a 3x3 system in the base surface's frame, ill-conditioned
+    # where f_u and f_v are nearly parallel: the lattice's sums, added in another order (1e-16
+    # apart), move them by up to 1e-9 of the model (spot, nefertiti); the points they map back
+    # to are compared to 1e-9 below
+    compare("detail", servermanager.Fetch(extraction), serial["extraction"].GetOutput(), scale, "Detail",
+            tolerance=1e-8)
     compare("mapping", servermanager.Fetch(mapping), serial["mapping"].GetOutput(), scale)
     compare("transfer", servermanager.Fetch(transfer), serial["transfer"].GetOutput(), scale,
             rows=(parameters, serial["parameterization"].GetOutput()))
@@ -162,17 +171,34 @@ def pipeline(mesh, seed, radius, simplified):
     folded = serial["parameterization"].GetOutput().GetFieldData().GetArray("FoldedFacesBefore").GetValue(0)
     got = servermanager.Fetch(parameterization).GetFieldData().GetArray("FoldedFacesBefore").GetValue(0)
     assert got == folded, "%d folded faces untangled on the ranks, %d serially" % (got, folded)
-    return pieces, serial["selection"].GetOutput(), copies, folded
+    return pieces, serial["selection"].GetOutput(), copies, folded, selection
 
 
-pieces, patch, copies, folded = pipeline(numbered(bumpy_mesh()), [0.55, 0.5, 0.0], 0.3, 600)
+pieces, patch, copies, folded, _ = pipeline(numbered(bumpy_mesh()), [0.55, 0.5, 0.0], 0.3, 600)
 print("bumpy mesh on %d ranks (pieces %s): %d patch points and %d faces as serially, %d copies on the ranks"
       % (ranks, pieces, patch.GetNumberOfPoints(), patch.GetNumberOfPolys(), copies))
 assert ranks == 1 or copies > 0, "no rank holds a copy of another's point: the faces across the pieces were lost"
 
 nefertiti = numbered(scan("nefertiti.obj"))
 seed = nefertiti.GetPoint(int(0.5 * (nefertiti.GetNumberOfPoints() - 1)))
-pieces, patch, copies, folded = pipeline(nefertiti, list(seed), 0.15 * nefertiti.GetLength(), 2000)
+pieces, patch, copies, folded, _ = pipeline(nefertiti, list(seed), 0.15 * nefertiti.GetLength(), 2000)
 print("nefertiti on %d ranks (pieces %s): %d patch points, %d faces, %d folded and untangled as serially"
       % (ranks, pieces, patch.GetNumberOfPoints(), patch.GetNumberOfPolys(), folded))
 assert folded > 0, "nefertiti's patch has no folded face to untangle: the check says nothing"
+
+# spot has a point per face corner (17568 points at 2930 positions): the coincident points are
+# one position for the solve, and split over ranks they sit on different ones
+spot = numbered(scan("spot.obj"))
+seed = spot.GetPoint(int(0.8 * (spot.GetNumberOfPoints() - 1)))
+pieces, patch, copies, folded, selection = pipeline(spot, list(seed), 0.15 * spot.GetLength(), 2000, shared_borders=False)
+print("spot on %d ranks (pieces %s): %d patch points, %d faces, as serially"
+      % (ranks, pieces, patch.GetNumberOfPoints(), patch.GetNumberOfPolys()))
+# the coincident points are on several ranks, not only within one
+ranks_at = {}
+for r in range(ranks):
+    piece = servermanager.Fetch(selection, r)
+    for i in range(piece.GetNumberOfPoints()):
+        ranks_at.setdefault(piece.GetPoint(i), set()).add(r)
+across = sum(len(held) > 1 for held in ranks_at.values())
+assert ranks == 1 or across > 0, "no position of spot's patch is on two ranks: the check says nothing"
+print("spot: %d positions of the patch on more than one rank" % across)
