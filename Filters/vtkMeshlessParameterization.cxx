@@ -66,6 +66,21 @@ void WriteParameterization(vtkPolyData* input, vtkPolyData* output,
   solved->InsertNextValue(result.SolvedPointCount);
   fd->AddArray(solved);
 }
+// False, with the message, when the untangling left so much folded that the patch is no disk
+bool FoldedOverItself(const pointdetail::UntanglingReport& untangled, bool faces, std::string& error)
+{
+  if (!(untangled.After > pointdetail::FoldedPatchFraction * static_cast<double>(untangled.Triangles)))
+  {
+    return false;
+  }
+  error = std::to_string(untangled.After) + " of the " + std::to_string(untangled.Triangles) +
+    (faces ? " faces" : " triangles of the parameters") +
+    " stay folded over after untangling: the patch is no disk but overlapping or nested sheets (the two sides of "
+    "a thin part, parts of a model inside one another, like teeth in a mouth); select a smaller patch or move "
+    "the seed";
+  return true;
+}
+
 // field data FoldedFacesBefore and FoldedFacesAfter
 void WriteFoldedCounts(vtkPolyData* output, const pointdetail::UntanglingReport& untangled)
 {
@@ -150,7 +165,7 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
         triangles[f][static_cast<std::size_t>(c)] = static_cast<pointdetail::Index>(at->second);
       }
     }
-    untangled = pointdetail::UntangleOverMesh(wholeUV, wholePoints, triangles, wholeFixed);
+    untangled = pointdetail::UntangleOverMesh(wholeUV, wholePoints, triangles, wholeFixed, bounds);
   }
   else
   {
@@ -276,12 +291,17 @@ int vtkMeshlessParameterization::RequestData(
       points, normals, boundary, options, MakeProgress(this, 0.0, this->ComputeFoldOvers ? 0.6 : 1.0));
     if (this->UntangleMeshFaces && input->GetNumberOfPolys() > 0)
     {
+      // the loop's points slide along the rectangle's sides, its corners stay
       std::vector<char> fixed(points.size(), 0);
       for (pointdetail::Index b : boundary)
       {
-        fixed[static_cast<std::size_t>(b)] = 1;
+        fixed[static_cast<std::size_t>(b)] = 2;
       }
-      untangled = pointdetail::UntangleOverMesh(result.UV, points, FaceTriangles(input), fixed);
+      for (pointdetail::Index c : result.Corners)
+      {
+        fixed[static_cast<std::size_t>(boundary[static_cast<std::size_t>(c)])] = 1;
+      }
+      untangled = pointdetail::UntangleOverMesh(result.UV, points, FaceTriangles(input), fixed, options.Bounds);
       if (untangled.After > 0)
       {
         vtkWarningMacro(<< untangled.After << " of the mesh's faces stay folded over in UV");
@@ -305,6 +325,11 @@ int vtkMeshlessParameterization::RequestData(
       {
         vtkWarningMacro(<< untangled.After << " triangles of the parameters stay folded over against the normals");
       }
+    }
+    if (FoldedOverItself(untangled, input->GetNumberOfPolys() > 0, error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
     }
     if (this->ComputeFoldOvers)
     {
@@ -619,13 +644,13 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   pointdetail::UntanglingReport untangled;
   if (faces ? this->UntangleMeshFaces != 0 : this->UntanglePointCloud != 0)
   {
-    // over all of this process's own points, the coincident ones too (as serially): a mesh's
-    // loop stays; a point cloud's slides along the rectangle's sides, its corners stay
+    // over all of this process's own points, the coincident ones too (as serially): the loop's
+    // points slide along the rectangle's sides, its corners stay
     std::vector<char> onLoop(static_cast<std::size_t>(n), 0);
     for (const auto& [point, value] : loopHere)
     {
       const bool corner = std::find(cornerValue.begin(), cornerValue.end(), value) != cornerValue.end();
-      onLoop[static_cast<std::size_t>(point)] = faces || corner ? 1 : 2;
+      onLoop[static_cast<std::size_t>(point)] = corner ? 1 : 2;
     }
     std::vector<std::int64_t> ownedKeys;
     pointdetail::Points3 ownedPoints, ownedNormals;
@@ -643,7 +668,8 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
       }
     }
     if (!UntangleDistributed(group, input, this->NumberOfNeighbors, ownedKeys, ownedPoints, ownedNormals, ownedUV,
-          ownedFixed, faces, options.Bounds, keys, all.UV, untangled, error))
+          ownedFixed, faces, options.Bounds, keys, all.UV, untangled, error) ||
+      FoldedOverItself(untangled, faces, error))
     {
       vtkErrorMacro(<< error);
       return 0;

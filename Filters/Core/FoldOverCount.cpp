@@ -90,15 +90,21 @@ FoldOverReport CountFoldOvers(
 }
 
 std::vector<std::array<Index, 3>> FlippedTriangles(
-  const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge)
+  const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge, Index* checked)
 {
   std::vector<std::array<Index, 3>> flipped;
+  Index count = 0;
   VisitDelaunayTriangles(points, normals, uv, maximumEdge, [&](const std::array<Index, 3>& t, int facing) {
+    ++count;
     if (facing < 0)
     {
       flipped.push_back(t);
     }
   });
+  if (checked)
+  {
+    *checked = count;
+  }
   // in the order of the points, not of the triangulation's storage (which follows CGAL's
   // shuffled insertion): whoever walks them gets one result
   for (auto& t : flipped)

@@ -32,9 +32,10 @@ constexpr double DegenerateTriangleRatio = 0.05;
 FoldOverReport CountFoldOvers(
   const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge = 0.0);
 
-/// The Delaunay triangles of `uv` that CountFoldOvers counts as flipped.
-std::vector<std::array<Index, 3>> FlippedTriangles(
-  const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge = 0.0);
+/// The Delaunay triangles of `uv` that CountFoldOvers counts as flipped; `checked`, when
+/// given, receives the number of triangles checked.
+std::vector<std::array<Index, 3>> FlippedTriangles(const Points3& points, const Points3& normals, const Points2& uv,
+  double maximumEdge = 0.0, Index* checked = nullptr);
 
 /// The same check on given triangles (a mesh's faces, as triples of point indices).
 FoldOverReport CountFoldOvers(const Points3& points, const Points3& normals, const Points2& uv,

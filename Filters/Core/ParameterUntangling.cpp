@@ -5,6 +5,9 @@
 #include "FoldOverCount.h"
 #include "KdTree.h"
 
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -131,6 +134,78 @@ void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
   report.After = static_cast<Index>(fewest);
 }
 
+// The parameters of the free points (fixed 0) that make each the average of its mesh
+// neighbours with weights 1 / length (symmetric: one sparse SPD solve), the others where they
+// are. False when the system cannot be solved (a free part that reaches no fixed point).
+bool TutteEmbedding(Points2& uv, const Points3& points, const std::vector<std::vector<Index>>& neighbours,
+  const std::vector<char>& fixed)
+{
+  const std::size_t n = uv.size();
+  std::vector<Index> unknown(n, -1);
+  Index count = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (fixed[i] == 0 && !neighbours[i].empty())
+    {
+      unknown[i] = count++;
+    }
+  }
+  if (count == 0)
+  {
+    return false;
+  }
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::MatrixX2d right = Eigen::MatrixX2d::Zero(count, 2);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Index row = unknown[i];
+    if (row < 0)
+    {
+      continue;
+    }
+    double diagonal = 0.0;
+    for (Index j : neighbours[i])
+    {
+      const double length = (points[static_cast<std::size_t>(j)] - points[i]).norm();
+      const double w = length > 0.0 ? 1.0 / length : 0.0;
+      diagonal += w;
+      if (unknown[static_cast<std::size_t>(j)] >= 0)
+      {
+        entries.emplace_back(row, unknown[static_cast<std::size_t>(j)], -w);
+      }
+      else
+      {
+        right.row(row) += w * uv[static_cast<std::size_t>(j)].transpose();
+      }
+    }
+    if (!(diagonal > 0.0))
+    {
+      return false;
+    }
+    entries.emplace_back(row, row, diagonal);
+  }
+  Eigen::SparseMatrix<double> system(count, count);
+  system.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
+  if (solver.info() != Eigen::Success)
+  {
+    return false;
+  }
+  const Eigen::MatrixX2d solved = solver.solve(right);
+  if (solver.info() != Eigen::Success || !solved.allFinite())
+  {
+    return false;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (unknown[i] >= 0)
+    {
+      uv[i] = solved.row(unknown[i]).transpose();
+    }
+  }
+  return true;
+}
+
 std::vector<std::array<Index, 3>> Faces(const std::vector<std::array<Index, 3>>& triangles, const std::vector<std::size_t>& which)
 {
   std::vector<std::array<Index, 3>> faces;
@@ -143,7 +218,8 @@ std::vector<std::array<Index, 3>> Faces(const std::vector<std::array<Index, 3>>&
 } // namespace
 
 UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
-  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, int maximumPasses)
+  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, const std::array<double, 4>& bounds,
+  int maximumPasses)
 {
   // the steps are taken in the order of the faces: one order, whatever the order of the cells
   // (a mesh split over processes gathers them in another)
@@ -174,6 +250,7 @@ UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
   }
   const double sign = counterClockwise >= clockwise ? 1.0 : -1.0;
   UntanglingReport report;
+  report.Triangles = static_cast<Index>(triangles.size());
   if (Folded(uv, triangles, sign).empty())
   {
     return report;
@@ -194,7 +271,26 @@ UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
     list.erase(std::unique(list.begin(), list.end()), list.end());
   }
   Untangle(uv, points, [&](Index v) -> const std::vector<Index>& { return neighbours[v]; }, fixed, maximumPasses, report,
-    [&](const Points2& current, const std::vector<Index>&) { return Faces(triangles, Folded(current, triangles, sign)); });
+    [&](const Points2& current, const std::vector<Index>&) { return Faces(triangles, Folded(current, triangles, sign)); },
+    bounds);
+  if (report.After > 0)
+  {
+    // What the local steps leave: Tutte's embedding of the whole mesh, the loop where it is
+    // (one-to-one when the faces make a disk bounded by the loop), kept when it folds less.
+    // (A part of the faces that reaches the loop by one vertex only collapses onto it: faces
+    // without area count as folded here.)
+    Points2 tutte = uv;
+    auto spoilt = [&](const Points2& at) {
+      return std::count_if(triangles.begin(), triangles.end(), [&](const std::array<Index, 3>& t) {
+        return !(sign * TurnOf(at, t) > 1e-14);
+      });
+    };
+    if (TutteEmbedding(tutte, points, neighbours, fixed) && spoilt(tutte) < spoilt(uv))
+    {
+      uv = tutte;
+      report.After = static_cast<Index>(Folded(tutte, triangles, sign).size());
+    }
+  }
   return report;
 }
 
@@ -237,7 +333,7 @@ UntanglingReport UntangleOverPoints(Points2& uv, const Points3& points, const Po
   auto folded = [&](const Points2& current, const std::vector<Index>& moved) {
     if (moved.empty())
     {
-      return FlippedTriangles(points, normals, current, maximumEdge);
+      return FlippedTriangles(points, normals, current, maximumEdge, &report.Triangles);
     }
     Vector2 lo = current[moved.front()], hi = lo;
     for (Index v : moved)

@@ -19,13 +19,23 @@ namespace pointdetail
 
 struct UntanglingReport
 {
-  Index Before = 0; // folded triangles
+  Index Triangles = 0; // checked (the faces; the Delaunay triangles not skipped)
+  Index Before = 0;    // folded triangles
   Index After = 0;
   int Passes = 0;
 };
 
+/// Folded over in more than this fraction of its triangles after untangling, a patch is no
+/// disk: it holds overlapping or nested sheets (the two sides of a thin part, teeth inside a
+/// mouth) that no parameterization lays flat. The legitimate folds measured on the scans stay
+/// near a hundredth.
+constexpr double FoldedPatchFraction = 0.1;
+
+/// `fixed` as for UntangleOverPoints: 0 free, 1 fixed, 2 sliding along the side of the
+/// rectangle `bounds` it lies on.
 UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
-  const std::vector<std::array<Index, 3>>& triangles, const std::vector<char>& fixed, int maximumPasses = 50);
+  const std::vector<std::array<Index, 3>>& triangles, const std::vector<char>& fixed,
+  const std::array<double, 4>& bounds = { 0.0, 1.0, 0.0, 1.0 }, int maximumPasses = 50);
 
 /// The same for a point cloud: the Delaunay triangles of `uv` checked against `normals`
 /// (those with an edge longer than `maximumEdge` in 3D, across the rectangle's corners, and

@@ -40,6 +40,17 @@ GridMesh MakeGridMesh(int n)
   }
   return mesh;
 }
+
+void ExpectBorderKept(const GridMesh& mesh, const Points2& before)
+{
+  for (std::size_t v = 0; v < mesh.UV.size(); ++v)
+  {
+    if (mesh.Border[v])
+    {
+      ASSERT_EQ(mesh.UV[v], before[v]) << "border point " << v << " moved";
+    }
+  }
+}
 } // namespace
 
 TEST(MeshUntangling, FoldedFacesAreUnfoldedAndTheBorderStays)
@@ -54,13 +65,7 @@ TEST(MeshUntangling, FoldedFacesAreUnfoldedAndTheBorderStays)
   EXPECT_GT(report.Before, 0);
   EXPECT_EQ(report.After, 0);
   EXPECT_EQ(CountUVOrientationFlips(mesh.UV, mesh.Triangles).Flipped, 0);
-  for (std::size_t v = 0; v < mesh.UV.size(); ++v)
-  {
-    if (mesh.Border[v])
-    {
-      ASSERT_EQ(mesh.UV[v], before[v]);
-    }
-  }
+  ExpectBorderKept(mesh, before);
   // far from the folds (beyond two rings) nothing moved
   EXPECT_EQ(mesh.UV[10 + 10 * 12], before[10 + 10 * 12]);
 }
@@ -146,4 +151,27 @@ TEST(PointCloudUntangling, AnUnfoldedCloudIsLeftAlone)
   EXPECT_EQ(report.Before, 0);
   EXPECT_EQ(report.Passes, 0);
   EXPECT_EQ(uv, grid.UV);
+}
+
+// what the local steps cannot reach in their passes (the middle of the mesh mirrored, one pass
+// allowed), Tutte's embedding of the whole mesh with its border where it is undoes
+TEST(MeshUntangling, WhatTheLocalStepsLeaveTheWholeMeshsEmbeddingUndoes)
+{
+  GridMesh mesh = MakeGridMesh(14);
+  for (std::size_t v = 0; v < mesh.UV.size(); ++v)
+  {
+    if ((mesh.UV[v] - Vector2(0.5, 0.5)).norm() < 0.3)
+    {
+      mesh.UV[v].x() = 1.0 - mesh.UV[v].x();
+    }
+  }
+  ASSERT_GT(CountUVOrientationFlips(mesh.UV, mesh.Triangles).Flipped, 20);
+  const Points2 before = mesh.UV;
+  const UntanglingReport report =
+    UntangleOverMesh(mesh.UV, mesh.Points, mesh.Triangles, mesh.Border, { 0.0, 1.0, 0.0, 1.0 }, 1);
+  EXPECT_EQ(report.Triangles, static_cast<Index>(mesh.Triangles.size()));
+  EXPECT_GT(report.Before, 20);
+  EXPECT_EQ(report.After, 0);
+  EXPECT_EQ(CountUVOrientationFlips(mesh.UV, mesh.Triangles).Flipped, 0);
+  ExpectBorderKept(mesh, before);
 }

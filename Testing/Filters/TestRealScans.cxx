@@ -138,3 +138,27 @@ INSTANTIATE_TEST_SUITE_P(SharedData, RealScan,
     std::string name = info.param.File;
     return name.substr(0, name.find('.')) == "stanford-bunny" ? std::string("bunny") : name.substr(0, name.find('.'));
   });
+
+// Around this seed of ogre.obj taken as a point cloud, the geodesic disk takes in the teeth
+// behind the lips (separate parts of the model a spacing away): no parameterization lays that
+// flat, and after untangling a quarter of its triangles stay folded. The update fails and says
+// why, instead of giving the folded parameters.
+TEST(RealScanPointCloud, APatchFoldedOverItselfIsRefused)
+{
+  auto mesh = ReadSharedModel("ogre.obj");
+  ASSERT_TRUE(mesh) << "missing " << SharedDataPath("ogre.obj");
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(mesh->GetPoints());
+  vtkNew<vtkPointPatchSelection> selection;
+  selection->SetInputData(cloud);
+  selection->SetSeedPoint(mesh->GetPoint(9886));
+  selection->SetRadius(0.12 * std::sqrt(mesh->GetLength2()));
+  vtkNew<vtkMeshlessParameterization> parameterization;
+  parameterization->SetInputConnection(selection->GetOutputPort());
+  parameterization->SetSimplifiedPointCount(2000);
+  const auto [ok, message] = UpdateCapturingErrors(parameterization);
+  EXPECT_GT(selection->GetOutput()->GetNumberOfPoints(), 20000);
+  EXPECT_FALSE(ok);
+  EXPECT_NE(message.find("the patch is no disk"), std::string::npos) << message;
+  EXPECT_EQ(parameterization->GetOutput()->GetNumberOfPoints(), 0);
+}
