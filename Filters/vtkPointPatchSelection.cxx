@@ -1,11 +1,14 @@
 #include "vtkPointPatchSelection.h"
 
 #include "Error.h"
+#include "FaceBoundaryLoop.h"
 #include "GeodesicPatchSelection.h"
 #include "vtkPointDetailData.h"
 #include "vtkPointDetailParallel.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkIdList.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
@@ -19,6 +22,7 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <numeric>
 #include <unordered_map>
@@ -92,6 +96,100 @@ bool Select(vtkPointPatchSelection* self, const pointdetail::Points3& points, co
   return true;
 }
 
+// The triangles whose corners are all patch points, in patch positions (`positionOf`: -1 off
+// the patch), once each
+template <typename PositionOf>
+std::vector<std::array<pointdetail::Index, 3>> PatchFaces(
+  const std::vector<std::array<pointdetail::Index, 3>>& triangles, PositionOf positionOf)
+{
+  std::vector<std::array<pointdetail::Index, 3>> faces;
+  for (const auto& t : triangles)
+  {
+    std::array<pointdetail::Index, 3> f{ positionOf(t[0]), positionOf(t[1]), positionOf(t[2]) };
+    if (f[0] >= 0 && f[1] >= 0 && f[2] >= 0)
+    {
+      faces.push_back(f);
+    }
+  }
+  return faces;
+}
+
+// On a mesh, the patch becomes the part of its faces the seed is on, bounded by their outer
+// boundary (see UseFaceBoundary); `points` the patch's positions, `faces` from PatchFaces.
+// False, with the message, when that part is closed.
+bool FollowFaces(pointdetail::PatchSelection& patch, const pointdetail::Points3& points,
+  std::vector<std::array<pointdetail::Index, 3>> faces, std::string& error)
+{
+  for (auto& f : faces)
+  {
+    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+  }
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  if (!faces.empty() && pointdetail::UseFaceBoundary(patch, points, faces) == pointdetail::ClosedPart)
+  {
+    error = "the patch is not disk-like: the seed lies on a closed part of the mesh that the radius covers whole "
+            "(a separate piece of the model, like a tooth, an eye); reduce the radius or move the seed";
+    return false;
+  }
+  return true;
+}
+
+// The polygons of `output` (whose point i is row rows[i] of `patch`) that are faces the patch
+// kept (see UseFaceBoundary): those cut off where the boundary touched itself go
+void KeepFollowedFaces(const pointdetail::PatchSelection& patch, const std::vector<std::size_t>& rows, vtkPolyData* output)
+{
+  vtkNew<vtkCellArray> kept;
+  vtkNew<vtkIdList> keptIds;
+  vtkIdType cellId = output->GetNumberOfVerts() + output->GetNumberOfLines();
+  vtkNew<vtkIdList> cell;
+  vtkCellArray* polys = output->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(cell); ++cellId)
+  {
+    bool keep = true;
+    for (vtkIdType k = 1; keep && k + 1 < cell->GetNumberOfIds(); ++k)
+    {
+      std::array<pointdetail::Index, 3> t;
+      const vtkIdType corners[3] = { cell->GetId(0), cell->GetId(k), cell->GetId(k + 1) };
+      for (int c = 0; c < 3; ++c)
+      {
+        t[static_cast<std::size_t>(c)] = patch.FaceVertex[rows[static_cast<std::size_t>(corners[c])]];
+      }
+      std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+      keep = std::binary_search(patch.Faces.begin(), patch.Faces.end(), t);
+    }
+    if (keep)
+    {
+      kept->InsertNextCell(cell);
+      keptIds->InsertNextId(cellId);
+    }
+  }
+  if (kept->GetNumberOfCells() == polys->GetNumberOfCells())
+  {
+    return;
+  }
+  // (the cell data follows the cells: verts and lines first, then the polygons kept, strips)
+  vtkNew<vtkIdList> all;
+  for (vtkIdType c = 0; c < output->GetNumberOfVerts() + output->GetNumberOfLines(); ++c)
+  {
+    all->InsertNextId(c);
+  }
+  for (vtkIdType k = 0; k < keptIds->GetNumberOfIds(); ++k)
+  {
+    all->InsertNextId(keptIds->GetId(k));
+  }
+  const vtkIdType firstStrip = output->GetNumberOfVerts() + output->GetNumberOfLines() + polys->GetNumberOfCells();
+  for (vtkIdType c = 0; c < output->GetNumberOfStrips(); ++c)
+  {
+    all->InsertNextId(firstStrip + c);
+  }
+  vtkNew<vtkCellData> cellData;
+  cellData->CopyAllocate(output->GetCellData(), all->GetNumberOfIds());
+  cellData->CopyData(output->GetCellData(), all, vtkIdType(0));
+  output->SetPolys(kept);
+  output->GetCellData()->ShallowCopy(cellData);
+}
+
 // The patch points `here` of the input, rows `rows` of `patch`, with the patch's arrays.
 void WritePatch(vtkPolyData* input, vtkPolyData* output, const pointdetail::IndexList& here,
   const pointdetail::PatchSelection& patch, const std::vector<std::size_t>& rows,
@@ -102,6 +200,10 @@ void WritePatch(vtkPolyData* input, vtkPolyData* output, const pointdetail::Inde
   if (input->GetNumberOfCells() == 0)
   {
     AddVertexCells(output);
+  }
+  if (!patch.Faces.empty())
+  {
+    KeepFollowedFaces(patch, rows, output);
   }
   std::vector<int> loopPosition(patch.PatchIds.size(), -1);
   for (std::size_t b = 0; b < patch.BoundaryLoop.size(); ++b)
@@ -199,6 +301,23 @@ int vtkPointPatchSelection::RequestData(
       vtkErrorMacro(<< error);
     }
     return 0;
+  }
+  if (input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0)
+  {
+    std::vector<pointdetail::Index> position(points.size(), -1);
+    pointdetail::Points3 patchPoints;
+    for (std::size_t k = 0; k < patch.PatchIds.size(); ++k)
+    {
+      position[static_cast<std::size_t>(patch.PatchIds[k])] = static_cast<pointdetail::Index>(k);
+      patchPoints.push_back(points[static_cast<std::size_t>(patch.PatchIds[k])]);
+    }
+    if (!FollowFaces(patch, patchPoints,
+          PatchFaces(FaceTriangles(input), [&](pointdetail::Index v) { return position[static_cast<std::size_t>(v)]; }),
+          error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
   }
   std::vector<std::size_t> rows(patch.PatchIds.size());
   std::vector<vtkIdType> ids(patch.PatchIds.size());
@@ -333,6 +452,7 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
   pointdetail::PatchSelection patch;
   std::string widened;
   std::vector<std::int64_t> regionKeys;
+  pointdetail::Points3 regionPoints;
   std::unordered_map<std::int64_t, vtkIdType> mine; // number -> index here, for the region's points
   std::unordered_set<std::int64_t> copies;          // of those, the ones another process owns
   bool ok = false;
@@ -374,7 +494,8 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
         copies.insert(region.Keys[k]); // another process's, where this one has a copy
       }
     }
-    pointdetail::Points3 regionPoints(order.size()), regionNormals(withNormals ? order.size() : 0);
+    regionPoints.assign(order.size(), pointdetail::Vector3::Zero());
+    pointdetail::Points3 regionNormals(withNormals ? order.size() : 0);
     pointdetail::PatchSelectionOptions regionOptions = options;
     regionOptions.Marked.assign(marked ? order.size() : 0, 0);
     regionKeys.resize(order.size());
@@ -422,6 +543,40 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
       vtkErrorMacro(<< error);
     }
     return 0;
+  }
+  // on a mesh, the disk of the patch's faces (gathered from every process: each has its own)
+  if (group.Sum(input && (input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0) ? 1.0 : 0.0) > 0.0)
+  {
+    std::unordered_map<std::int64_t, pointdetail::Index> position;
+    pointdetail::Points3 patchPoints;
+    for (std::size_t k = 0; k < patch.PatchIds.size(); ++k)
+    {
+      position.emplace(regionKeys[static_cast<std::size_t>(patch.PatchIds[k])], static_cast<pointdetail::Index>(k));
+      patchPoints.push_back(regionPoints[static_cast<std::size_t>(patch.PatchIds[k])]);
+    }
+    std::vector<std::int64_t> corners;
+    if (n > 0)
+    {
+      const auto local = PatchFaces(FaceTriangles(input), [&](pointdetail::Index v) {
+        const auto at = position.find(keys[static_cast<std::size_t>(v)]);
+        return at == position.end() ? pointdetail::Index(-1) : at->second;
+      });
+      for (const auto& f : local)
+      {
+        corners.insert(corners.end(), f.begin(), f.end());
+      }
+    }
+    const std::vector<std::int64_t> all = group.Gather(corners);
+    std::vector<std::array<pointdetail::Index, 3>> faces(all.size() / 3);
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      faces[f] = { all[3 * f], all[3 * f + 1], all[3 * f + 2] };
+    }
+    if (!FollowFaces(patch, patchPoints, faces, error)) // (alike on every process)
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
   }
   // this process's points of the patch, in the order of their numbers; and, where its cells of
   // the patch use points another process owns (a mesh split by its cells), copies of those:

@@ -14,6 +14,7 @@ add_library(PointDetailCore SHARED
   DetailTransfer.cpp
   DirectFFD.cpp
   DiskLikeness.cpp
+  FaceBoundaryLoop.cpp
   FoldOverCount.cpp
   GeodesicDistance.cpp
   GeodesicPatchSelection.cpp

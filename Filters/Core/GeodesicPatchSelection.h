@@ -10,6 +10,7 @@
 #include "Progress.h"
 #include "Types.h"
 
+#include <array>
 #include <vector>
 
 namespace pointdetail
@@ -61,6 +62,11 @@ struct PatchSelection
   /// How far beyond the ball of the radius around the seed (or the marked points' bounding
   /// box) the neighbour lists reached.
   double NeighbourhoodMargin = 0.0;
+  /// On a mesh, after UseFaceBoundary: the faces the patch keeps (positions of the first of
+  /// coincident points, each face starting at its smallest, sorted), and for every position the
+  /// position of the first point at its place. Empty otherwise (every face among the points).
+  std::vector<std::array<Index, 3>> Faces;
+  IndexList FaceVertex;
 };
 
 /// Selects the patch. `normals` may be empty or hold one normal per point, right at least up to

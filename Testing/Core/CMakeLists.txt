@@ -7,6 +7,7 @@ add_executable(PointDetailCoreTests
   TestDetailResampling.cpp
   TestDetailTransfer.cpp
   TestDirectFFD.cpp
+  TestFaceBoundaryLoop.cpp
   TestGeodesicPatchSelection.cpp
   TestHandleStretch.cpp
   TestHandleTwist.cpp

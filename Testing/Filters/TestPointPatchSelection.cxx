@@ -1,7 +1,10 @@
 // Stage 1 through its VTK interface: vtkPointPatchSelection on synthetic clouds and real scans.
 #include "FilterTestUtilities.h"
 
+#include "FoldOverCount.h"
 #include "KdTree.h"
+#include "vtkMeshlessParameterization.h"
+#include "vtkPointDetailData.h"
 #include "vtkPointPatchSelection.h"
 
 #include <vtkCellArray.h>
@@ -590,7 +593,7 @@ TEST(PointPatchSelection, AWiderNeighbourhoodClosesTheRimOfAStretchedSampling)
   const double diagonal = std::sqrt(ogre->GetLength2());
   vtkNew<vtkPointPatchSelection> selection;
   selection->SetInputData(ogre);
-  selection->SetSeedPoint(ogre->GetPoint(static_cast<vtkIdType>(0.15 * (ogre->GetNumberOfPoints() - 1))));
+  selection->SetSeedPoint(ogre->GetPoint(static_cast<vtkIdType>(0.2 * (ogre->GetNumberOfPoints() - 1))));
   selection->SetRadius(0.12 * diagonal);
   selection->WidenNeighborhoodOff();
   auto [ok, message] = UpdateCapturingErrors(selection);
@@ -601,4 +604,78 @@ TEST(PointPatchSelection, AWiderNeighbourhoodClosesTheRimOfAStretchedSampling)
   ASSERT_TRUE(ok) << message;
   EXPECT_GT(selection->GetOutput()->GetNumberOfPoints(), 100);
   EXPECT_GT(selection->GetOutput()->GetFieldData()->GetArray("NumberOfNeighborsUsed")->GetTuple1(0), 10);
+}
+
+TEST(PointPatchSelection, ASeedOnAClosedPartOfAMeshIsRefused)
+{
+  // ogre.obj's teeth are closed parts of the mesh a spacing from its lips: the nearest
+  // neighbours join them, but a patch on a tooth is the tooth, which has no rim
+  auto ogre = ReadSharedModel("ogre.obj");
+  ASSERT_TRUE(ogre) << "missing " << SharedDataPath("ogre.obj");
+  vtkNew<vtkPointPatchSelection> selection;
+  selection->SetInputData(ogre);
+  selection->SetSeedPoint(ogre->GetPoint(static_cast<vtkIdType>(0.15 * (ogre->GetNumberOfPoints() - 1))));
+  selection->SetRadius(0.12 * std::sqrt(ogre->GetLength2()));
+  const auto [ok, message] = UpdateCapturingErrors(selection);
+  EXPECT_FALSE(ok);
+  EXPECT_NE(message.find("closed part of the mesh"), std::string::npos) << message;
+  EXPECT_EQ(selection->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+TEST(PointPatchSelection, OnAMeshTheLoopIsTheBoundaryOfThePatchFaces)
+{
+  // Around these seeds of nefertiti.obj the loop ordered from the rim points skipped 65 of the
+  // 146 vertices on the boundary of the patch's faces (and passed through 10 inside), and the
+  // faces there folded over in UV. The loop is now that boundary, and nothing folds.
+  auto nefertiti = ReadSharedModel("nefertiti.obj");
+  ASSERT_TRUE(nefertiti) << "missing " << SharedDataPath("nefertiti.obj");
+  for (vtkIdType seed : { 6168, 5944, 14070 })
+  {
+    vtkNew<vtkPointPatchSelection> selection;
+    selection->SetInputData(nefertiti);
+    selection->SetSeedPoint(nefertiti->GetPoint(seed));
+    selection->SetRadius(0.12 * std::sqrt(nefertiti->GetLength2()));
+    vtkNew<vtkMeshlessParameterization> parameterization;
+    parameterization->SetInputConnection(selection->GetOutputPort());
+    parameterization->SetSimplifiedPointCount(2000);
+    const auto [ok, message] = UpdateCapturingErrors(parameterization);
+    ASSERT_TRUE(ok) << message;
+    vtkPolyData* patch = parameterization->GetOutput();
+    // the edges one face uses, and the steps of the loop
+    std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
+    for (const auto& t : vtkPointDetailData::FaceTriangles(patch))
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
+        ++uses[{ std::min(a, b), std::max(a, b) }];
+      }
+    }
+    vtkDataArray* boundaryIndex = patch->GetPointData()->GetArray("BoundaryIndex");
+    std::vector<std::pair<double, vtkIdType>> loop;
+    for (vtkIdType i = 0; i < patch->GetNumberOfPoints(); ++i)
+    {
+      if (boundaryIndex->GetTuple1(i) >= 0)
+      {
+        loop.emplace_back(boundaryIndex->GetTuple1(i), i);
+      }
+    }
+    std::sort(loop.begin(), loop.end());
+    std::size_t steps = 0;
+    for (std::size_t k = 0; k < loop.size(); ++k)
+    {
+      const vtkIdType a = loop[k].second, b = loop[(k + 1) % loop.size()].second;
+      const auto at = uses.find({ std::min(a, b), std::max(a, b) });
+      steps += at != uses.end() && at->second == 1;
+    }
+    const std::size_t boundaryEdges = static_cast<std::size_t>(
+      std::count_if(uses.begin(), uses.end(), [](const auto& e) { return e.second == 1; }));
+    EXPECT_EQ(steps, loop.size()) << "seed " << seed << ": a step of the loop is no boundary edge of the faces";
+    // (inside the loop, a hole of the scan may have its own boundary)
+    EXPECT_LE(loop.size(), boundaryEdges) << "seed " << seed;
+    EXPECT_GT(loop.size(), boundaryEdges * 8 / 10) << "seed " << seed;
+    const auto turns = pointdetail::CountUVOrientationFlips(
+      GetVectors2(patch, "UV"), vtkPointDetailData::FaceTriangles(patch));
+    EXPECT_EQ(turns.Flipped, 0) << "seed " << seed << ": faces folded over in UV";
+  }
 }
