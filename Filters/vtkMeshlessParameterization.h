@@ -89,9 +89,15 @@ public:
   /**
    * When the input has faces (a scan's mesh), remove the fold-overs the solve leaves in them:
    * around every face turning against the others in UV, the free vertices move to the
-   * inverse-distance average of their mesh neighbours until none is folded (see
+   * inverse-distance average of their mesh neighbours (the loop's points sliding along the
+   * rectangle's sides, its corners fixed) until none is folded; what those local steps leave
+   * goes to Tutte's embedding of the whole mesh with the loop where it is (see
    * ParameterUntangling.h). Field data `FoldedFacesBefore` and `FoldedFacesAfter` count them.
    * Default on.
+   *
+   * With either untangling on, a patch still folded in more than a tenth of its faces (or
+   * triangles) afterwards is no disk but overlapping or nested sheets: the update fails and
+   * says so.
    */
   vtkSetMacro(UntangleMeshFaces, bool);
   vtkGetMacro(UntangleMeshFaces, bool);
