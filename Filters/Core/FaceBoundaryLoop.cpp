@@ -18,19 +18,57 @@ Edge Undirected(Index a, Index b)
   return { std::min(a, b), std::max(a, b) };
 }
 
-// the faces using each undirected edge
-std::map<Edge, std::vector<std::size_t>> EdgeFaces(const std::vector<Face>& faces)
+// The faces using each undirected edge, in edge order: a sorted vector rather than a map (a
+// mesh patch of a million points has three million edges).
+class EdgeUses
 {
-  std::map<Edge, std::vector<std::size_t>> uses;
-  for (std::size_t f = 0; f < faces.size(); ++f)
+public:
+  explicit EdgeUses(const std::vector<Face>& faces)
   {
-    for (int k = 0; k < 3; ++k)
+    this->Uses.reserve(3 * faces.size());
+    for (std::size_t f = 0; f < faces.size(); ++f)
     {
-      uses[Undirected(faces[f][k], faces[f][(k + 1) % 3])].push_back(f);
+      for (int k = 0; k < 3; ++k)
+      {
+        this->Uses.push_back({ Undirected(faces[f][k], faces[f][(k + 1) % 3]), f });
+      }
+    }
+    std::sort(this->Uses.begin(), this->Uses.end());
+  }
+
+  /// Calls visit(edge, first face, count of faces, position of the first) for every edge.
+  template <typename Visit>
+  void ForEach(Visit visit) const
+  {
+    for (std::size_t k = 0; k < this->Uses.size();)
+    {
+      std::size_t end = k + 1;
+      while (end < this->Uses.size() && this->Uses[end].first == this->Uses[k].first)
+      {
+        ++end;
+      }
+      visit(this->Uses[k].first, k, end - k);
+      k = end;
     }
   }
-  return uses;
-}
+
+  std::size_t FaceAt(std::size_t position) const { return this->Uses[position].second; }
+
+  /// The faces using `edge`.
+  std::vector<std::size_t> Of(const Edge& edge) const
+  {
+    std::vector<std::size_t> faces;
+    auto at = std::lower_bound(this->Uses.begin(), this->Uses.end(), std::make_pair(edge, std::size_t(0)));
+    for (; at != this->Uses.end() && at->first == edge; ++at)
+    {
+      faces.push_back(at->second);
+    }
+    return faces;
+  }
+
+private:
+  std::vector<std::pair<Edge, std::size_t>> Uses;
+};
 
 // Where the boundary touches itself at a vertex (four boundary edges or more), the faces round
 // it are fans joined only there: all but the largest fan go. Then the part of faces joined by
@@ -40,19 +78,20 @@ bool Unpinch(std::vector<Face>& faces, Index seed)
 {
   for (int round = 0; round < 16; ++round)
   {
-    const auto uses = EdgeFaces(faces);
+    const EdgeUses uses(faces);
     std::map<Index, int> boundaryDegree;
-    for (const auto& [edge, list] : uses)
-    {
-      if (list.size() > 2)
-      {
-        return false;
-      }
-      if (list.size() == 1)
+    bool manifold = true;
+    uses.ForEach([&](const Edge& edge, std::size_t, std::size_t count) {
+      manifold = manifold && count <= 2;
+      if (count == 1)
       {
         ++boundaryDegree[edge.first];
         ++boundaryDegree[edge.second];
       }
+    });
+    if (!manifold)
+    {
+      return false;
     }
     std::vector<char> drop(faces.size(), 0);
     bool pinched = false;
@@ -92,7 +131,7 @@ bool Unpinch(std::vector<Face>& faces, Index seed)
             {
               continue;
             }
-            for (std::size_t g : uses.at(Undirected(vertex, other)))
+            for (std::size_t g : uses.Of(Undirected(vertex, other)))
             {
               const auto at = std::find(around.begin(), around.end(), g) - around.begin();
               if (fan[static_cast<std::size_t>(at)] < 0)
@@ -126,16 +165,16 @@ bool Unpinch(std::vector<Face>& faces, Index seed)
       }
       return x;
     };
-    for (const auto& [edge, list] : uses)
-    {
-      for (std::size_t k = 1; k < list.size(); ++k)
+    uses.ForEach([&](const Edge&, std::size_t first, std::size_t count) {
+      for (std::size_t k = 1; k < count; ++k)
       {
-        if (!drop[list[0]] && !drop[list[k]])
+        const std::size_t f = uses.FaceAt(first), g = uses.FaceAt(first + k);
+        if (!drop[f] && !drop[g])
         {
-          part[find(list[k])] = find(list[0]);
+          part[find(g)] = find(f);
         }
       }
-    }
+    });
     std::map<std::size_t, std::size_t> sizes;
     std::size_t kept = faces.size();
     for (std::size_t f = 0; f < faces.size(); ++f)
@@ -177,18 +216,17 @@ FaceBoundary FaceBoundaryLoop(const Points3& points, const Points3& normals, std
   {
     return result;
   }
-  const auto uses = EdgeFaces(faces);
+  const EdgeUses uses(faces);
   // each boundary edge, with the way counter-clockwise (seen from the normals) runs along it:
   // the way its face turns it, that face's turning against the normals taken into account
   std::map<Index, std::vector<Index>> next;
   std::map<Edge, double> along; // > 0: counter-clockwise from the smaller position to the larger
-  for (const auto& [edge, list] : uses)
-  {
-    if (list.size() != 1)
+  uses.ForEach([&](const Edge& edge, std::size_t first, std::size_t count) {
+    if (count != 1)
     {
-      continue;
+      return;
     }
-    const Face& f = faces[list[0]];
+    const Face& f = faces[uses.FaceAt(first)];
     const Vector3 turn = (points[f[1]] - points[f[0]]).cross(points[f[2]] - points[f[0]]);
     const double facing = turn.dot(normals[f[0]] + normals[f[1]] + normals[f[2]]) >= 0.0 ? 1.0 : -1.0;
     const int k = static_cast<int>(std::find(f.begin(), f.end(), edge.first) - f.begin());
@@ -196,7 +234,7 @@ FaceBoundary FaceBoundaryLoop(const Points3& points, const Points3& normals, std
     along[edge] = facing * (forward ? 1.0 : -1.0);
     next[edge.first].push_back(edge.second);
     next[edge.second].push_back(edge.first);
-  }
+  });
   // the boundary's cycles; the outer one holds the most preferred points (then the most points)
   std::map<Index, char> seen;
   IndexList best;
