@@ -19,6 +19,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <unordered_map>
 
 vtkStandardNewMacro(vtkDetailResample);
 
@@ -60,12 +61,19 @@ int vtkDetailResample::RequestData(
     // split over processes: the inputs are gathered (they are patches, small next to the cloud),
     // computed whole alike everywhere, and each process keeps its own points
     const int ok = this->RequestWhole(request, inputVector, outputVector, { 0 }, { 1, 2 }, { ByOwner });
-    // InputIds refer to this process's input again
+    // InputIds refer to this process's input again (a sample is on the process of the input
+    // point that weighs most in it)
     vtkDataArray* inputIds = vtkPolyData::GetData(outputVector)->GetPointData()->GetArray("InputIds");
+    std::unordered_map<std::int64_t, vtkIdType> here;
+    const auto& rows = this->WholeRows.empty() ? std::vector<std::int64_t>{} : this->WholeRows[0];
+    for (std::size_t i = 0; i < rows.size(); ++i)
+    {
+      here.emplace(rows[i], static_cast<vtkIdType>(i)); // (its own row before a copy's)
+    }
     for (vtkIdType i = 0; ok && inputIds && i < inputIds->GetNumberOfTuples(); ++i)
     {
-      const double id = inputIds->GetTuple1(i);
-      inputIds->SetTuple1(i, id >= 0 ? id - static_cast<double>(this->WholeFirstRow[0]) : id);
+      const auto at = here.find(static_cast<std::int64_t>(inputIds->GetTuple1(i)));
+      inputIds->SetTuple1(i, at != here.end() ? static_cast<double>(at->second) : -1.0);
     }
     return ok;
   }

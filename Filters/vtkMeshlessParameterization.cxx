@@ -617,6 +617,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   pointdetail::MeshlessParameterizationResult all = result;
   all.UV.assign(static_cast<std::size_t>(n), pointdetail::Vector2::Zero());
   all.Simplified.assign(static_cast<std::size_t>(n), 0);
+  bool filled = true; // (a process missing an owner must not leave the others waiting)
   try
   {
     const std::vector<double> given = pointdetail::ValuesAtKeys(group, ownKeys, ownValues, 3, wanted);
@@ -636,7 +637,12 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    filled = false;
+    error = e.what();
+  }
+  if (!vtkPointDetailParallel::AllAgree(controller, filled))
+  {
+    vtkErrorMacro(<< (filled ? std::string("another process holds a copy of a point no process owns") : error));
     return 0;
   }
 
@@ -667,9 +673,18 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
         ownedFixed.push_back(onLoop[i]);
       }
     }
-    if (!UntangleDistributed(group, input, this->NumberOfNeighbors, ownedKeys, ownedPoints, ownedNormals, ownedUV,
-          ownedFixed, faces, options.Bounds, keys, all.UV, untangled, error) ||
-      FoldedOverItself(untangled, faces, error))
+    bool done = false;
+    try // (on the gathered patch: alike on every process, an error too)
+    {
+      done = UntangleDistributed(group, input, this->NumberOfNeighbors, ownedKeys, ownedPoints, ownedNormals,
+               ownedUV, ownedFixed, faces, options.Bounds, keys, all.UV, untangled, error) &&
+        !FoldedOverItself(untangled, faces, error);
+    }
+    catch (const std::exception& e)
+    {
+      error = e.what();
+    }
+    if (!done)
     {
       vtkErrorMacro(<< error);
       return 0;

@@ -33,34 +33,42 @@ vtkPointDetailAlgorithm::vtkPointDetailAlgorithm()
 
 namespace
 {
-// The row of the gathered `whole` each point of the piece `points` is: its own points follow
-// one another from `first`; a copy is its owner's row (found by OriginalIds or global ids).
-pointdetail::IndexList RowsOfPoints(vtkPolyData* points, const std::vector<char>& copied, vtkPolyData* whole, vtkIdType first)
+// The row of the gathered `whole` each point of the piece `points` is: where the piece has
+// copies of other processes' points, found by number (OriginalIds, or global ids), a copy being
+// its owner's row; else its `count` rows follow one another from `first`. -1: not found.
+pointdetail::IndexList RowsOfPoints(vtkPolyData* points, vtkPolyData* whole, vtkIdType first, vtkIdType count)
 {
-  pointdetail::IndexList rows(copied.size());
-  std::unordered_map<std::int64_t, vtkIdType> byNumber;
-  if (std::find(copied.begin(), copied.end(), 1) != copied.end() && whole)
+  const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
+  pointdetail::IndexList rows(static_cast<std::size_t>(n), -1);
+  const std::vector<char> copied = vtkPointDetailParallel::CopiedPoints(points);
+  auto numbersOf = [](vtkPolyData* data) {
+    vtkDataArray* numbers = data->GetPointData()->GetArray(vtkPointDetailData::OriginalIdsName);
+    return numbers ? numbers : data->GetPointData()->GetGlobalIds();
+  };
+  vtkDataArray* local = n > 0 ? numbersOf(points) : nullptr;
+  vtkDataArray* numbers = whole && local ? numbersOf(whole) : nullptr;
+  if (std::find(copied.begin(), copied.end(), 1) == copied.end() || !numbers)
   {
-    vtkDataArray* numbers = whole->GetPointData()->GetArray(vtkPointDetailData::OriginalIdsName);
-    numbers = numbers ? numbers : whole->GetPointData()->GetGlobalIds();
-    for (vtkIdType i = 0; numbers && i < numbers->GetNumberOfTuples(); ++i)
+    for (vtkIdType i = 0; i < n && i < count; ++i)
     {
-      byNumber.emplace(static_cast<std::int64_t>(numbers->GetTuple1(i)), i);
+      rows[static_cast<std::size_t>(i)] = first + i;
     }
+    return rows;
   }
-  vtkDataArray* local = points ? points->GetPointData()->GetArray(vtkPointDetailData::OriginalIdsName) : nullptr;
-  local = local || !points ? local : points->GetPointData()->GetGlobalIds();
-  vtkIdType next = first;
-  for (std::size_t i = 0; i < copied.size(); ++i)
+  // this process's own rows first, so that a number it holds twice finds its own
+  std::unordered_map<std::int64_t, vtkIdType> byNumber;
+  for (vtkIdType i = first; i < first + count; ++i)
   {
-    if (!copied[i])
-    {
-      rows[i] = next++;
-      continue;
-    }
-    const auto at = local ? byNumber.find(static_cast<std::int64_t>(local->GetTuple1(static_cast<vtkIdType>(i))))
-                          : byNumber.end();
-    rows[i] = at != byNumber.end() ? at->second : -1;
+    byNumber.emplace(static_cast<std::int64_t>(numbers->GetTuple1(i)), i);
+  }
+  for (vtkIdType i = 0; i < numbers->GetNumberOfTuples(); ++i)
+  {
+    byNumber.emplace(static_cast<std::int64_t>(numbers->GetTuple1(i)), i);
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const auto at = byNumber.find(static_cast<std::int64_t>(local->GetTuple1(i)));
+    rows[static_cast<std::size_t>(i)] = at != byNumber.end() ? at->second : -1;
   }
   return rows;
 }
@@ -109,7 +117,7 @@ void SharedOutByOwner(vtkMultiProcessController* controller, vtkPolyData* whole,
   vtkPointDetailData::ExtractPoints(whole, mine, output);
   if (copies)
   {
-    vtkCellArray* kept[3] = { output->GetLines(), output->GetPolys(), output->GetStrips() };
+    vtkCellArray* kept[4] = { output->GetVerts(), output->GetLines(), output->GetPolys(), output->GetStrips() };
     for (vtkCellArray* cells : kept)
     {
       vtkNew<vtkCellArray> firstOwned;
@@ -182,23 +190,20 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
         owner->Fill(rank);
         tagged->GetPointData()->AddArray(owner);
         // (a copy of another process's point is not gathered: its owner's stands for it)
-        const std::vector<char> copied = vtkPointDetailParallel::CopiedPoints(points);
-        const vtkIdType mine = tagged->GetNumberOfPoints() - std::count(copied.begin(), copied.end(), 1);
-        std::vector<vtkIdType> counts(static_cast<std::size_t>(controller->GetNumberOfProcesses()));
-        controller->AllGather(&mine, counts.data(), 1);
+        whole = vtkPointDetailParallel::Gathered(controller, tagged);
         if (c == 0) // the rows of a port's first connection (the filters have one each)
         {
-          for (int r = 0; r < rank; ++r)
+          // the pieces follow one another in rank order: this process's rows are those tagged
+          // with it
+          vtkDataArray* tags = vtkPolyData::SafeDownCast(whole)->GetPointData()->GetArray(OwnerName);
+          for (vtkIdType i = 0; tags && i < tags->GetNumberOfTuples(); ++i)
           {
-            firstRow[static_cast<std::size_t>(p)] += counts[static_cast<std::size_t>(r)];
+            const long from = std::lround(tags->GetTuple1(i));
+            firstRow[static_cast<std::size_t>(p)] += from < rank;
+            ownRows[static_cast<std::size_t>(p)] += from == rank;
           }
-          ownRows[static_cast<std::size_t>(p)] = mine;
-        }
-        whole = vtkPointDetailParallel::Gathered(controller, tagged);
-        if (c == 0)
-        {
-          wholeRows[static_cast<std::size_t>(p)] =
-            RowsOfPoints(points, copied, vtkPolyData::SafeDownCast(whole), firstRow[static_cast<std::size_t>(p)]);
+          wholeRows[static_cast<std::size_t>(p)] = RowsOfPoints(points, vtkPolyData::SafeDownCast(whole),
+            firstRow[static_cast<std::size_t>(p)], ownRows[static_cast<std::size_t>(p)]);
         }
       }
       else if (share && (points || !local))
@@ -219,10 +224,22 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
     info->Set(vtkDataObject::DATA_OBJECT(), vtkSmartPointer<vtkPolyData>::New());
     wholeOutputs->Append(info);
   }
+  // every process's points found in the whole (a copy whose owner no process has is not)
+  bool found = true;
+  for (const auto& list : wholeRows)
+  {
+    found = found && std::find(list.begin(), list.end(), -1) == list.end();
+  }
+  if (!vtkPointDetailParallel::AllAgree(controller, found))
+  {
+    vtkErrorMacro(<< "a point marked as a copy (vtkGhostType) has no owner on any process");
+    return 0;
+  }
   this->Whole = true;
   const int ok = this->RequestData(request, raw.data(), wholeOutputs);
   this->Whole = false;
   this->WholeFirstRow = firstRow;
+  this->WholeRows = wholeRows;
   for (int o = 0; ok && o < this->GetNumberOfOutputPorts(); ++o)
   {
     vtkPolyData* whole = vtkPolyData::GetData(wholeOutputs, o);
@@ -241,13 +258,7 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
       // the rows of this process's points of input `rows` (its copies of others' too), with
       // that input's cells: the piece keeps its shape
       vtkPolyData* shape = vtkPolyData::GetData(inputVector[rows], 0);
-      const pointdetail::IndexList& mine = wholeRows[static_cast<std::size_t>(rows)];
-      if (std::find(mine.begin(), mine.end(), -1) != mine.end())
-      {
-        vtkErrorMacro(<< "a point marked as a copy (vtkGhostType) has no owner on any process");
-        return 0;
-      }
-      vtkPointDetailData::ExtractPoints(whole, mine, output);
+      vtkPointDetailData::ExtractPoints(whole, wholeRows[static_cast<std::size_t>(rows)], output);
       // the kinds of cells the filter keeps, as the piece has them (each cell on one process)
       if (shape && shape->GetNumberOfCells() > 0)
       {

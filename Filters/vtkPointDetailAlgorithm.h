@@ -21,6 +21,7 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
+#include <cstdint>
 #include <vector>
 
 class vtkMultiProcessController;
@@ -68,8 +69,10 @@ protected:
   /// True while RequestWhole runs RequestData on the whole inputs.
   bool Whole = false;
   /// After RequestWhole: per input port gathered, the row of the whole input where this
-  /// process's points begin (for outputs that refer to input rows).
+  /// process's points begin, and the row of each of its points (a copy of another process's:
+  /// its owner's), for outputs that refer to input rows.
   std::vector<vtkIdType> WholeFirstRow;
+  std::vector<std::vector<std::int64_t>> WholeRows;
 
   vtkMultiProcessController* Controller = nullptr;
 

@@ -185,6 +185,10 @@ bool Unpinch(std::vector<Face>& faces, Index seed)
     }
     if (kept == faces.size())
     {
+      if (sizes.empty())
+      {
+        return false;
+      }
       kept = std::max_element(sizes.begin(), sizes.end(), [](const auto& x, const auto& y) {
         return x.second < y.second;
       })->first;
@@ -199,6 +203,10 @@ bool Unpinch(std::vector<Face>& faces, Index seed)
     }
     const bool changed = remaining.size() != faces.size();
     faces = std::move(remaining);
+    if (faces.empty())
+    {
+      return false;
+    }
     if (!pinched && !changed)
     {
       return true;
@@ -335,6 +343,11 @@ Index UseFaceBoundary(PatchSelection& patch, const Points3& points, const std::v
   }
   const auto seedAt = std::find(patch.PatchIds.begin(), patch.PatchIds.end(), patch.SeedId);
   const Index seed = seedAt == patch.PatchIds.end() ? -1 : vertex[static_cast<std::size_t>(seedAt - patch.PatchIds.begin())];
+  if (std::none_of(joined.begin(), joined.end(),
+        [&](const std::array<Index, 3>& f) { return std::find(f.begin(), f.end(), seed) != f.end(); }))
+  {
+    return Unchanged; // (a seed in no face: the points' own patch)
+  }
   const FaceBoundary boundary = FaceBoundaryLoop(points, patch.Normals, joined, onLoop, seed);
   if (boundary.Closed)
   {

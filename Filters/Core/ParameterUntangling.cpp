@@ -9,6 +9,7 @@
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -221,21 +222,12 @@ UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
   const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, const std::array<double, 4>& bounds,
   int maximumPasses)
 {
-  // the steps are taken in the order of the faces: one order, whatever the order of the cells
-  // (a mesh split over processes gathers them in another)
-  std::vector<std::array<Index, 3>> triangles = faces;
-  for (auto& t : triangles)
-  {
-    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-  }
-  std::sort(triangles.begin(), triangles.end());
   const std::size_t n = uv.size();
   if (points.size() != n || fixed.size() != n)
   {
     throw Error("untangling needs one point and one fixed flag per parameter");
   }
-  Index counterClockwise = 0, clockwise = 0;
-  for (const auto& t : triangles)
+  for (const auto& t : faces)
   {
     for (Index v : t)
     {
@@ -244,6 +236,53 @@ UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
         throw Error("a face refers to point " + std::to_string(v) + " of " + std::to_string(n));
       }
     }
+  }
+  // Coincident points (a mesh with a point per face corner) are one vertex, the first of them:
+  // the faces join there, it is fixed or slides if one of them does, and the others follow it.
+  std::vector<Index> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  auto place = [&](Index i) {
+    const Vector3& p = points[static_cast<std::size_t>(i)];
+    return std::array<double, 3>{ p.x(), p.y(), p.z() };
+  };
+  std::stable_sort(order.begin(), order.end(), [&](Index x, Index y) { return place(x) < place(y); });
+  std::vector<Index> first(n);
+  std::vector<char> held = fixed;
+  bool coincident = false;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const std::size_t i = static_cast<std::size_t>(order[k]);
+    const bool same = k > 0 && place(order[k]) == place(order[k - 1]);
+    first[i] = same ? first[static_cast<std::size_t>(order[k - 1])] : static_cast<Index>(i);
+    coincident = coincident || same;
+    char& f = held[static_cast<std::size_t>(first[i])];
+    f = f == 1 || fixed[i] == 1 ? 1 : (f == 2 || fixed[i] == 2 ? 2 : 0);
+  }
+  // the steps are taken in the order of the faces: one order, whatever the order of the cells
+  // (a mesh split over processes gathers them in another)
+  std::vector<std::array<Index, 3>> triangles;
+  for (auto t : faces)
+  {
+    for (Index& v : t)
+    {
+      v = first[static_cast<std::size_t>(v)];
+    }
+    if (t[0] != t[1] && t[1] != t[2] && t[2] != t[0])
+    {
+      std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+      triangles.push_back(t);
+    }
+  }
+  std::sort(triangles.begin(), triangles.end());
+  auto follow = [&]() {
+    for (std::size_t i = 0; coincident && i < n; ++i)
+    {
+      uv[i] = uv[static_cast<std::size_t>(first[i])];
+    }
+  };
+  Index counterClockwise = 0, clockwise = 0;
+  for (const auto& t : triangles)
+  {
     const double turn = TurnOf(uv, t);
     counterClockwise += turn > 0.0;
     clockwise += turn < 0.0;
@@ -255,6 +294,7 @@ UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
   {
     return report;
   }
+  const std::vector<char>& fixedVertices = held;
   // the mesh's neighbours of every point
   std::vector<std::vector<Index>> neighbours(n);
   for (const auto& t : triangles)
@@ -270,7 +310,7 @@ UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
   }
-  Untangle(uv, points, [&](Index v) -> const std::vector<Index>& { return neighbours[v]; }, fixed, maximumPasses, report,
+  Untangle(uv, points, [&](Index v) -> const std::vector<Index>& { return neighbours[v]; }, fixedVertices, maximumPasses, report,
     [&](const Points2& current, const std::vector<Index>&) { return Faces(triangles, Folded(current, triangles, sign)); },
     bounds);
   if (report.After > 0)
@@ -285,12 +325,17 @@ UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
         return !(sign * TurnOf(at, t) > 1e-14);
       });
     };
-    if (TutteEmbedding(tutte, points, neighbours, fixed) && spoilt(tutte) < spoilt(uv))
+    if (TutteEmbedding(tutte, points, neighbours, fixedVertices) && spoilt(tutte) < spoilt(uv))
     {
-      uv = tutte;
-      report.After = static_cast<Index>(Folded(tutte, triangles, sign).size());
+      const Index left = static_cast<Index>(Folded(tutte, triangles, sign).size());
+      if (left <= report.After)
+      {
+        uv = tutte;
+        report.After = left;
+      }
     }
   }
+  follow();
   return report;
 }
 
