@@ -114,6 +114,10 @@ def compare(what, got, want, scale, name=None, rows=(None, None), tolerance=1e-9
     return sum(copy for found in mine.values() for _, copy in found)
 
 
+def want_points(data):
+    return data.GetNumberOfPoints()
+
+
 def pipeline(mesh, seed, radius, simplified, shared_borders=True):
     """The stages on the ranks (through paraview.simple) and serially; compared stage by stage."""
     path = os.path.join(tempfile.mkdtemp(), "mesh.vtp")
@@ -164,6 +168,22 @@ def pipeline(mesh, seed, radius, simplified, shared_borders=True):
     compare("pasted patch", servermanager.Fetch(paste, idx=0), serial["paste"].GetOutput(0), scale, "UV",
             rows=(servermanager.Fetch(piece), serial["piece"].GetOutput()))
     compare("uncovered host", servermanager.Fetch(paste, idx=1), serial["paste"].GetOutput(1), scale)
+    # the resampling (onto the same lattice: every point kept) gives each rank InputIds of its
+    # own piece's rows
+    resample = DetailResample(Input=extraction, OriginalLattice=servermanager.OutputPort(fit, 0),
+                              DeformedLattice=servermanager.OutputPort(fit, 0))
+    kept = 0
+    for r in range(ranks):
+        samples, source = servermanager.Fetch(resample, r), servermanager.Fetch(extraction, r)
+        ids, names = samples.GetPointData().GetArray("InputIds"), source.GetPointData().GetArray("OriginalIds")
+        for i in range(samples.GetNumberOfPoints()):
+            row = int(ids.GetTuple1(i))
+            assert 0 <= row < source.GetNumberOfPoints(), "rank %d: InputIds %d of %d rows" % (r, row, source.GetNumberOfPoints())
+            assert math.dist(samples.GetPoint(i), source.GetPoint(row)) < 1e-9 * scale, \
+                "rank %d: sample %d is not at its input row %d (OriginalIds %d)" % (r, i, row, names.GetValue(row))
+            kept += 1
+    assert kept == want_points(serial["extraction"].GetOutput()), \
+        "%d samples over the ranks, %d patch points serially" % (kept, want_points(serial["extraction"].GetOutput()))
     distributed_lattice = servermanager.Fetch(fit, 0, idx=0)  # (the same on every rank)
     worst = max(math.dist(distributed_lattice.GetPoint(i), lattice.GetPoint(i)) for i in range(lattice.GetNumberOfPoints()))
     assert distributed_lattice.GetNumberOfPoints() == lattice.GetNumberOfPoints() and worst < 1e-9 * scale, \
