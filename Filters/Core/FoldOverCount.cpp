@@ -89,12 +89,20 @@ FoldOverReport CountFoldOvers(
   return report;
 }
 
-std::vector<std::array<Index, 3>> FlippedTriangles(
-  const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge, Index* checked)
+std::vector<std::array<Index, 3>> FlippedTriangles(const Points3& points, const Points3& normals, const Points2& uv,
+  double maximumEdge, Index* checked, const std::array<double, 4>* window)
 {
   std::vector<std::array<Index, 3>> flipped;
   Index count = 0;
   VisitDelaunayTriangles(points, normals, uv, maximumEdge, [&](const std::array<Index, 3>& t, int facing) {
+    if (window)
+    {
+      const Vector2 c = (uv[t[0]] + uv[t[1]] + uv[t[2]]) / 3.0;
+      if (c.x() < (*window)[0] || c.x() >= (*window)[1] || c.y() < (*window)[2] || c.y() >= (*window)[3])
+      {
+        return;
+      }
+    }
     ++count;
     if (facing < 0)
     {

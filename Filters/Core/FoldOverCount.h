@@ -33,9 +33,11 @@ FoldOverReport CountFoldOvers(
   const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge = 0.0);
 
 /// The Delaunay triangles of `uv` that CountFoldOvers counts as flipped; `checked`, when
-/// given, receives the number of triangles checked.
+/// given, receives the number of triangles checked. With a `window` (umin, umax, vmin, vmax),
+/// only the triangles whose centroid lies in it (up to its upper ends) are checked: the
+/// points' triangulation is then the part of a larger one around the window.
 std::vector<std::array<Index, 3>> FlippedTriangles(const Points3& points, const Points3& normals, const Points2& uv,
-  double maximumEdge = 0.0, Index* checked = nullptr);
+  double maximumEdge = 0.0, Index* checked = nullptr, const std::array<double, 4>* window = nullptr);
 
 /// The same check on given triangles (a mesh's faces, as triples of point indices).
 FoldOverReport CountFoldOvers(const Points3& points, const Points3& normals, const Points2& uv,

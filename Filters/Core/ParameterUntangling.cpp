@@ -71,7 +71,9 @@ void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
   std::size_t fewest = folded.size();
   std::vector<char> inRegion(n, 0);
   std::vector<Index> region;
-  for (; report.Passes < maximumPasses && !folded.empty(); ++report.Passes)
+  // (a coarse sampling can trade folds for others pass after pass: five without a gain end it)
+  int sinceBest = 0;
+  for (; report.Passes < maximumPasses && !folded.empty() && sinceBest < 5; ++report.Passes, ++sinceBest)
   {
     // the free vertices of the folded faces and two rings around them
     region.clear();
@@ -129,6 +131,7 @@ void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
     {
       fewest = folded.size();
       best = uv;
+      sinceBest = -1;
     }
   }
   uv = best; // the start when no pass did better: a trade of one fold for another is no gain
@@ -372,53 +375,143 @@ UntanglingReport UntangleOverPoints(Points2& uv, const Points3& points, const Po
     std::nth_element(reach.begin(), reach.begin() + static_cast<std::ptrdiff_t>(reach.size() / 2), reach.end());
     maximumEdge = reach.empty() ? 0.0 : 8.0 * reach[reach.size() / 2];
   }
-  // The folds are looked for over the whole triangulation once; after a pass, only around the
-  // points it moved (elsewhere nothing changed): the Delaunay triangulation of the points in a
-  // box around them, its triangles well inside the box being the whole one's there.
-  auto folded = [&](const Points2& current, const std::vector<Index>& moved) {
-    if (moved.empty())
-    {
-      return FlippedTriangles(points, normals, current, maximumEdge, &report.Triangles);
-    }
-    Vector2 lo = current[moved.front()], hi = lo;
-    for (Index v : moved)
-    {
-      lo = lo.cwiseMin(current[v]);
-      hi = hi.cwiseMax(current[v]);
-    }
-    const Vector2 pad = Vector2::Constant(std::max((hi - lo).maxCoeff(), 1e-3 * (bounds[1] - bounds[0] + bounds[3] - bounds[2])));
-    auto inside = [&](const Vector2& p, double scale) {
-      return ((p - (lo - scale * pad)).array() >= 0.0).all() && (((hi + scale * pad) - p).array() >= 0.0).all();
-    };
+  // The folds are looked for in windows of the parameter domain, each triangulated with the
+  // points around it (its triangles, well inside, are the whole triangulation's there): cells
+  // of about a thousand points, in blocks at first, then only the cells about the points a pass
+  // moved (elsewhere nothing changed). A million points are never triangulated at once.
+  Vector2 lo = uv.front(), hi = lo;
+  for (const Vector2& p : uv)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const int cells = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(n) / 1000.0)));
+  const Vector2 size = ((hi - lo) / cells).cwiseMax(Vector2::Constant(1e-300));
+  const double pad = 6.0 * std::sqrt(std::max((hi - lo).prod(), 1e-300) / static_cast<double>(n));
+  auto cellOf = [&](const Vector2& p) {
+    const int x = std::clamp(static_cast<int>((p.x() - lo.x()) / size.x()), 0, cells - 1);
+    const int y = std::clamp(static_cast<int>((p.y() - lo.y()) / size.y()), 0, cells - 1);
+    return std::array<int, 2>{ x, y };
+  };
+  std::vector<std::vector<std::array<Index, 3>>> foldsOfCell(static_cast<std::size_t>(cells * cells));
+  std::vector<std::vector<Index>> pointsOfCell(foldsOfCell.size()); // where they are now
+  // the folds of the cells [x0, x1] x [y0, y1], filed by cell; returns the triangles checked
+  auto search = [&](const Points2& current, int x0, int x1, int y0, int y1) {
+    const std::array<double, 4> window{ lo.x() + x0 * size.x(), x1 + 1 == cells ? hi.x() + 1.0 : lo.x() + (x1 + 1) * size.x(),
+      lo.y() + y0 * size.y(), y1 + 1 == cells ? hi.y() + 1.0 : lo.y() + (y1 + 1) * size.y() };
+    const auto from = cellOf(Vector2(window[0] - pad, window[2] - pad));
+    const auto to = cellOf(Vector2(window[1] + pad, window[3] + pad));
     std::vector<Index> near;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      if (inside(current[i], 2.0))
-      {
-        near.push_back(static_cast<Index>(i));
-      }
-    }
     Points3 nearPoints, nearNormals;
     Points2 nearUV;
-    for (Index i : near)
+    for (int y = from[1]; y <= to[1]; ++y)
     {
-      nearPoints.push_back(points[i]);
-      nearNormals.push_back(normals[i]);
-      nearUV.push_back(current[i]);
+      for (int x = from[0]; x <= to[0]; ++x)
+      {
+        for (Index i : pointsOfCell[static_cast<std::size_t>(x + y * cells)])
+        {
+          const Vector2& p = current[static_cast<std::size_t>(i)];
+          if (p.x() >= window[0] - pad && p.x() < window[1] + pad && p.y() >= window[2] - pad && p.y() < window[3] + pad)
+          {
+            near.push_back(i);
+            nearPoints.push_back(points[static_cast<std::size_t>(i)]);
+            nearNormals.push_back(normals[static_cast<std::size_t>(i)]);
+            nearUV.push_back(p);
+          }
+        }
+      }
     }
-    std::vector<std::array<Index, 3>> found;
-    for (auto t : FlippedTriangles(nearPoints, nearNormals, nearUV, maximumEdge))
+    for (int y = y0; y <= y1; ++y)
+    {
+      for (int x = x0; x <= x1; ++x)
+      {
+        foldsOfCell[static_cast<std::size_t>(x + y * cells)].clear();
+      }
+    }
+    Index checked = 0;
+    if (near.size() < 3)
+    {
+      return checked;
+    }
+    for (auto t : FlippedTriangles(nearPoints, nearNormals, nearUV, maximumEdge, &checked, &window))
     {
       for (Index& v : t)
       {
         v = near[static_cast<std::size_t>(v)];
       }
-      if (inside(current[t[0]], 1.0) && inside(current[t[1]], 1.0) && inside(current[t[2]], 1.0))
+      const auto c = cellOf((current[t[0]] + current[t[1]] + current[t[2]]) / 3.0);
+      foldsOfCell[static_cast<std::size_t>(c[0] + c[1] * cells)].push_back(t);
+    }
+    return checked;
+  };
+  bool searched = false;
+  auto folded = [&](const Points2& current, const std::vector<Index>& moved) {
+    if (!searched || !moved.empty())
+    {
+      for (auto& list : pointsOfCell)
       {
-        found.push_back(t);
+        list.clear();
+      }
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const auto c = cellOf(current[i]);
+        pointsOfCell[static_cast<std::size_t>(c[0] + c[1] * cells)].push_back(static_cast<Index>(i));
       }
     }
-    return found;
+    if (!searched)
+    {
+      searched = true;
+      const int block = 7; // cells a side: windows of about 50,000 points
+      for (int y = 0; y < cells; y += block)
+      {
+        for (int x = 0; x < cells; x += block)
+        {
+          report.Triangles += search(current, x, std::min(cells, x + block) - 1, y, std::min(cells, y + block) - 1);
+        }
+      }
+    }
+    else
+    {
+      // the cells of the moved points and their neighbours, and those of the folds they had
+      std::vector<char> touched(foldsOfCell.size(), 0);
+      std::vector<char> isMoved(n, 0);
+      for (Index v : moved)
+      {
+        isMoved[static_cast<std::size_t>(v)] = 1;
+      }
+      for (std::size_t c = 0; c < foldsOfCell.size(); ++c)
+      {
+        for (const auto& t : foldsOfCell[c])
+        {
+          touched[c] = touched[c] || isMoved[t[0]] || isMoved[t[1]] || isMoved[t[2]];
+        }
+      }
+      for (Index v : moved)
+      {
+        const auto c = cellOf(current[static_cast<std::size_t>(v)]);
+        for (int y = std::max(0, c[1] - 1); y <= std::min(cells - 1, c[1] + 1); ++y)
+        {
+          for (int x = std::max(0, c[0] - 1); x <= std::min(cells - 1, c[0] + 1); ++x)
+          {
+            touched[static_cast<std::size_t>(x + y * cells)] = 1;
+          }
+        }
+      }
+      for (int c = 0; c < cells * cells; ++c)
+      {
+        if (touched[static_cast<std::size_t>(c)])
+        {
+          search(current, c % cells, c % cells, c / cells, c / cells);
+        }
+      }
+    }
+    std::vector<std::array<Index, 3>> all;
+    for (const auto& list : foldsOfCell)
+    {
+      all.insert(all.end(), list.begin(), list.end());
+    }
+    std::sort(all.begin(), all.end());
+    return all;
   };
   if (folded(uv, {}).empty())
   {
