@@ -77,11 +77,20 @@ ConvexEmbedding::ConvexEmbedding(const Points3& subsetPoints, const Points2& sub
   for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face)
   {
     const std::array<Index, 3> t{ face->vertex(0)->info(), face->vertex(1)->info(), face->vertex(2)->info() };
-    // a triangle of nearly collinear samples has no interior to interpolate in: projecting onto
-    // it would spread points along a fat UV triangle; leave it out unless nothing else is near
-    const Vector3 e = subsetPoints[t[1]] - subsetPoints[t[0]];
-    const Vector3 f = subsetPoints[t[2]] - subsetPoints[t[0]];
-    const bool thin = e.cross(f).norm() < 0.05 * (e.squaredNorm() + f.squaredNorm());
+    // a triangle of nearly collinear samples (an angle near 180 degrees) has no interior to
+    // interpolate in: projecting onto it would spread points along a fat UV triangle; leave it
+    // out unless nothing else is near. (A sliver with a sharp corner is no such triangle: the
+    // ones between the dense boundary loop and the subset's first points inside are slivers,
+    // and leaving them out sent the points near the rim to triangles farther in, folding them.)
+    bool thin = false;
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vector3& corner = subsetPoints[t[k]];
+      const Vector3 e = subsetPoints[t[(k + 1) % 3]] - corner;
+      const Vector3 f = subsetPoints[t[(k + 2) % 3]] - corner;
+      const double lengths = e.norm() * f.norm();
+      thin = thin || !(lengths > 0.0) || e.dot(f) < -0.985 * lengths;
+    }
     this->Triangles.push_back(t);
     this->Thin.push_back(thin);
   }

@@ -312,14 +312,39 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   }
   report(0.05);
 
-  // the solved subset: simplified points plus the whole boundary, gathered in key order
+  // The solved subset: simplified points plus their share of the loop, gathered in key order.
+  // The share is as many loop points as the subset's own spacing puts round it (about four
+  // times the square root of its size), the corners always: a loop far denser than the subset
+  // inside it skews the convex combinations of the subset's points next to it and folds the
+  // rim (a disk of 1M points, 10,000 in the subset, had 13,401 folded triangles there). The
+  // loop's other points keep their places on the rectangle, known without solving.
+  const bool simplified = options.SimplifiedPointCount > 0 && options.SimplifiedPointCount < n;
+  std::vector<char> loopSolved(static_cast<std::size_t>(loopLength), 1);
+  if (simplified)
+  {
+    const Index stride = std::max<Index>(1,
+      static_cast<Index>(static_cast<double>(loopLength) / (4.0 * std::sqrt(static_cast<double>(options.SimplifiedPointCount)))));
+    for (Index k = 0; k < loopLength; ++k)
+    {
+      loopSolved[static_cast<std::size_t>(k)] =
+        k % stride == 0 || std::find(corners.begin(), corners.end(), k) != corners.end();
+    }
+  }
+  std::unordered_map<std::int64_t, Index> loopPlace; // key -> position in the (oriented) loop
+  for (Index k = 0; k < loopLength; ++k)
+  {
+    loopPlace[loopKeys[static_cast<std::size_t>(k)]] = k;
+  }
   IndexList chosen;
   IndexList boundaryHere;
   for (const LoopEntry& e : loopHere)
   {
-    boundaryHere.push_back(e.Point);
+    if (loopSolved[static_cast<std::size_t>(loopPlace.at(keys[e.Point]))])
+    {
+      boundaryHere.push_back(e.Point);
+    }
   }
-  if (options.SimplifiedPointCount > 0 && options.SimplifiedPointCount < n)
+  if (simplified)
   {
     chosen = SimplifyPoints(points, keys, options.SimplifiedPointCount, boundaryHere, group);
   }
@@ -369,7 +394,11 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
     const auto at = subsetOf.find(loopKeys[k]);
     if (at == subsetOf.end())
     {
-      throw Error("a boundary point is missing from the solved subset");
+      if (loopSolved[static_cast<std::size_t>(k)])
+      {
+        throw Error("a boundary point is missing from the solved subset");
+      }
+      continue;
     }
     subsetUV[at->second] = rectangle.UV[k];
     unknown[at->second] = -1;
@@ -432,9 +461,16 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   // this process's points: the solved ones take their parameter, the rest are embedded by
   // barycentric coordinates in the nearest triangle of the subset's mesh
   Points2 uv(static_cast<std::size_t>(local), Vector2::Zero());
+  std::vector<char> placed(static_cast<std::size_t>(local), 0);
   for (Index i : chosen)
   {
     uv[i] = subsetUV[subsetOf.at(keys[i])];
+    placed[static_cast<std::size_t>(i)] = 1;
+  }
+  for (const LoopEntry& e : loopHere)
+  {
+    uv[e.Point] = rectangle.UV[static_cast<std::size_t>(loopPlace.at(keys[e.Point]))];
+    placed[static_cast<std::size_t>(e.Point)] = 1;
   }
   if (m < n)
   {
@@ -442,7 +478,7 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
     ParallelFor(0, static_cast<std::size_t>(local), [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
       {
-        if (!result.Simplified[i])
+        if (!placed[i])
         {
           uv[i] = embedding.Embed(points[i]);
         }
