@@ -44,7 +44,7 @@ std::vector<std::size_t> Folded(const Points2& uv, const std::vector<std::array<
 template <typename Neighbours, typename FoldedTriangles>
 void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
   const std::vector<char>& fixed, int maximumPasses, UntanglingReport& report, FoldedTriangles foldedTriangles,
-  const std::array<double, 4>& bounds = { 0.0, 1.0, 0.0, 1.0 })
+  const std::array<double, 4>& bounds = { 0.0, 1.0, 0.0, 1.0 }, int patience = 1 << 30)
 {
   // a sliding vertex stays on the side of the rectangle it lies on, short of its corners
   const double tolerance = 1e-9 * std::max(bounds[1] - bounds[0], bounds[3] - bounds[2]);
@@ -71,9 +71,10 @@ void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
   std::size_t fewest = folded.size();
   std::vector<char> inRegion(n, 0);
   std::vector<Index> region;
-  // (a coarse sampling can trade folds for others pass after pass: five without a gain end it)
+  // (a coarse sampling can trade folds for others pass after pass: `patience` passes without a
+  // gain end it)
   int sinceBest = 0;
-  for (; report.Passes < maximumPasses && !folded.empty() && sinceBest < 5; ++report.Passes, ++sinceBest)
+  for (; report.Passes < maximumPasses && !folded.empty() && sinceBest < patience; ++report.Passes, ++sinceBest)
   {
     // the free vertices of the folded faces and two rings around them
     region.clear();
@@ -537,7 +538,8 @@ UntanglingReport UntangleOverPoints(Points2& uv, const Points3& points, const Po
     }
     return lists[v];
   };
-  Untangle(uv, points, nearest, fixed, maximumPasses, report, folded, bounds);
+  // (a pass over a million points costs a tenth of a second or more: five without a gain end it)
+  Untangle(uv, points, nearest, fixed, maximumPasses, report, folded, bounds, 5);
   return report;
 }
 
