@@ -6,6 +6,7 @@ add_library(PointDetailCore SHARED
   BoundaryLoopRefinement.cpp
   BoundaryLoopRepair.cpp
   BSplineLattice.cpp
+  CoincidentPoints.cpp
   ConvexEmbedding.cpp
   DetailExtraction.cpp
   DetailMapping.cpp

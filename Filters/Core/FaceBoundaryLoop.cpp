@@ -1,5 +1,7 @@
 #include "FaceBoundaryLoop.h"
 
+#include "CoincidentPoints.h"
+
 #include <algorithm>
 #include <map>
 #include <numeric>
@@ -313,19 +315,7 @@ Index UseFaceBoundary(PatchSelection& patch, const Points3& points, const std::v
   const std::size_t n = patch.PatchIds.size();
   // coincident points (a mesh with a point per face corner) are one vertex of the faces: the
   // first of them
-  std::vector<Index> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  auto at = [&](Index i) {
-    const Vector3& p = points[static_cast<std::size_t>(i)];
-    return std::array<double, 3>{ p.x(), p.y(), p.z() };
-  };
-  std::stable_sort(order.begin(), order.end(), [&](Index x, Index y) { return at(x) < at(y); });
-  std::vector<Index> vertex(n);
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    const Index i = order[k];
-    vertex[static_cast<std::size_t>(i)] = k > 0 && at(i) == at(order[k - 1]) ? vertex[static_cast<std::size_t>(order[k - 1])] : i;
-  }
+  const std::vector<Index> vertex = FirstAtSamePosition(points);
   std::vector<std::array<Index, 3>> joined;
   for (const auto& f : faces)
   {

@@ -1,5 +1,6 @@
 #include "ParameterUntangling.h"
 
+#include "CoincidentPoints.h"
 #include "DelaunayTriangulation2.h"
 #include "Error.h"
 #include "FoldOverCount.h"
@@ -243,22 +244,12 @@ UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
   }
   // Coincident points (a mesh with a point per face corner) are one vertex, the first of them:
   // the faces join there, it is fixed or slides if one of them does, and the others follow it.
-  std::vector<Index> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  auto place = [&](Index i) {
-    const Vector3& p = points[static_cast<std::size_t>(i)];
-    return std::array<double, 3>{ p.x(), p.y(), p.z() };
-  };
-  std::stable_sort(order.begin(), order.end(), [&](Index x, Index y) { return place(x) < place(y); });
-  std::vector<Index> first(n);
+  const std::vector<Index> first = FirstAtSamePosition(points);
   std::vector<char> held = fixed;
   bool coincident = false;
-  for (std::size_t k = 0; k < n; ++k)
+  for (std::size_t i = 0; i < n; ++i)
   {
-    const std::size_t i = static_cast<std::size_t>(order[k]);
-    const bool same = k > 0 && place(order[k]) == place(order[k - 1]);
-    first[i] = same ? first[static_cast<std::size_t>(order[k - 1])] : static_cast<Index>(i);
-    coincident = coincident || same;
+    coincident = coincident || first[i] != static_cast<Index>(i);
     char& f = held[static_cast<std::size_t>(first[i])];
     f = f == 1 || fixed[i] == 1 ? 1 : (f == 2 || fixed[i] == 2 ? 2 : 0);
   }
