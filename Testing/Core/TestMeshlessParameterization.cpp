@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 using namespace pointdetail;
 
@@ -166,4 +167,21 @@ TEST(MeshlessParameterization, CoincidentPointsShareTheirParameter)
   Points3 normals(patch.Normals.begin(), patch.Normals.begin() + original);
   Points2 uv(result.UV.begin(), result.UV.begin() + original);
   EXPECT_EQ(CountFoldOvers(points, normals, uv, 4.0 / 40).Flipped, 0);
+}
+
+// 100k points with 2,000 solved: the loop (1,118 points) is far denser than the subset inside
+// it. Solved whole, it skewed the convex combinations of the subset's points next to it, and
+// 2,076 triangles by the rim folded; with its share at the subset's spacing, 18 do.
+TEST(MeshlessParameterization, AHybridSchemeWithADenseLoopKeepsTheRimUnfolded)
+{
+  const int n = static_cast<int>(std::sqrt(100000 / (M_PI / 4.0)));
+  const auto patch = synthetic::MakeDisk(n, static_cast<int>(M_PI * n), synthetic::SphereCap(1.5));
+  MeshlessParameterizationOptions options;
+  options.SimplifiedPointCount = 2000;
+  const auto hybrid = ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options);
+  ExpectBoundaryOnTheRectangle(patch, hybrid.UV);
+  EXPECT_LT(hybrid.SolvedPointCount, 2200);
+  const auto report = CountFoldOvers(patch.Points, patch.Normals, hybrid.UV, 8.0 / n);
+  EXPECT_GT(report.Triangles, 190000);
+  EXPECT_LE(report.Flipped * 5000, report.Triangles) << report.Flipped << " of " << report.Triangles;
 }

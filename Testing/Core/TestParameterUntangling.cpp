@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <random>
+
 using namespace pointdetail;
 
 namespace
@@ -174,4 +177,42 @@ TEST(MeshUntangling, WhatTheLocalStepsLeaveTheWholeMeshsEmbeddingUndoes)
   EXPECT_EQ(report.After, 0);
   EXPECT_EQ(CountUVOrientationFlips(mesh.UV, mesh.Triangles).Flipped, 0);
   ExpectBorderKept(mesh, before);
+}
+
+// A cloud of 100k points is searched for folds window by window (never triangulated at once):
+// the windows find the triangles and the folds that the whole triangulation has, but for a
+// sliver whose circumcircle reaches past a window's margin (a point pushed across its neighbours
+// makes one), which one window's points can leave Delaunay where the whole cloud's do not
+TEST(PointCloudUntangling, TheWindowsFindTheFoldsOfTheWholeTriangulation)
+{
+  const int n = 320;
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  const double h = 1.0 / (n - 1);
+  Points3 points;
+  Points2 uv;
+  std::vector<char> fixed;
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const bool border = i == 0 || j == 0 || i == n - 1 || j == n - 1;
+      const double u = i * h + (border ? 0.0 : jitter(random) * h), v = j * h + (border ? 0.0 : jitter(random) * h);
+      points.emplace_back(u, v, 0.0);
+      uv.emplace_back(u, v);
+      fixed.push_back(border ? 1 : 0);
+    }
+  }
+  const Points3 normals(points.size(), Vector3(0, 0, 1));
+  for (Index k : { 5 + 5 * n, 100 + 160 * n, 250 + 40 * n, 300 + 300 * n, 160 + 161 * n })
+  {
+    uv[static_cast<std::size_t>(k)] += Vector2(1.6 * h, 1.3 * h); // past its diagonal neighbour
+  }
+  const FoldOverReport whole = CountFoldOvers(points, normals, uv, 4 * h);
+  ASSERT_GT(whole.Flipped, 4);
+  const UntanglingReport report = UntangleOverPoints(uv, points, normals, fixed, 8, 4 * h);
+  EXPECT_LE(std::abs(report.Before - whole.Flipped), 1) << report.Before << " against " << whole.Flipped;
+  EXPECT_EQ(report.Triangles, whole.Triangles);
+  EXPECT_EQ(report.After, 0);
+  EXPECT_EQ(CountFoldOvers(points, normals, uv, 4 * h).Flipped, 0);
 }
