@@ -6,9 +6,11 @@
       <Documentation short_help="Cut a disk-like patch with an ordered boundary out of points.">
         Selects the geodesic disk of Radius around the point nearest to SeedPoint (or, with a
         SelectionArrayName, the points marked non-zero in that point array) and orders its rim
-        into a closed counter-clockwise loop. Writes OriginalIds, BoundaryIndex (-1 inside),
-        Normals, GeodesicDistance and the field data SeedId; fails with a message when the
-        patch is not disk-like.
+        into a closed counter-clockwise loop; on a mesh the patch is the part of its faces the
+        seed is on and the loop their boundary. Writes OriginalIds, BoundaryIndex (-1 inside),
+        Normals, GeodesicDistance and the field data SeedId (split over processes, vtkGhostType
+        marks the copies of points another process owns); fails with a message when the patch
+        is not disk-like.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
