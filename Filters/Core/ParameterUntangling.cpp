@@ -1,7 +1,6 @@
 #include "ParameterUntangling.h"
 
 #include "CoincidentPoints.h"
-#include "DelaunayTriangulation2.h"
 #include "Error.h"
 #include "FoldOverCount.h"
 #include "KdTree.h"
@@ -10,8 +9,9 @@
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
-#include <numeric>
 #include <cmath>
+#include <numeric>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -78,8 +78,11 @@ void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
   for (; report.Passes < maximumPasses && !folded.empty() && sinceBest < patience; ++report.Passes, ++sinceBest)
   {
     // the free vertices of the folded faces and two rings around them
+    for (Index v : region)
+    {
+      inRegion[v] = 0; // (the last pass's region only: a pass touches a few points of many)
+    }
     region.clear();
-    std::fill(inRegion.begin(), inRegion.end(), 0);
     for (const auto& t : folded)
     {
       for (Index v : t)
@@ -348,11 +351,20 @@ UntanglingReport UntangleOverPoints(Points2& uv, const Points3& points, const Po
   {
     return report;
   }
+  // the points' tree, built once when first needed (for the typical spacing, or the steps)
+  std::optional<KdTree3> built;
+  auto tree = [&]() -> const KdTree3& {
+    if (!built)
+    {
+      built.emplace(points);
+    }
+    return *built;
+  };
   if (!(maximumEdge > 0.0))
   {
     // the triangles across the rectangle's corners join far points: eight typical neighbour
     // distances (the median, over a sample, of the distance to the `neighbours` nearest)
-    const KdTree3 sampleTree(points);
+    const KdTree3& sampleTree = tree();
     std::vector<KdTree3::Neighbor> found;
     std::vector<double> reach;
     const std::size_t step = std::max<std::size_t>(1, n / 256);
@@ -510,7 +522,7 @@ UntanglingReport UntangleOverPoints(Points2& uv, const Points3& points, const Po
     return report; // the neighbour graph is only built where there is something to undo
   }
   // the nearest points in 3D of those the steps reach, found as they are reached
-  const KdTree3 tree(points);
+  const KdTree3& nearestTree = tree();
   std::vector<std::vector<Index>> lists(n);
   std::vector<char> listed(n, 0);
   std::vector<KdTree3::Neighbor> found;
@@ -518,7 +530,7 @@ UntanglingReport UntangleOverPoints(Points2& uv, const Points3& points, const Po
     if (!listed[v])
     {
       listed[v] = 1;
-      tree.KNearest(points[v], static_cast<std::size_t>(neighbours) + 1, found);
+      nearestTree.KNearest(points[v], static_cast<std::size_t>(neighbours) + 1, found);
       for (const auto& f : found)
       {
         if (f.Index != v)

@@ -3,10 +3,13 @@
 // With faces (a scan's mesh, consistently wound) every face must turn the same way in UV; faces
 // that turn against the majority are folded over. Without faces (a point cloud) the triangles
 // are those of the Delaunay triangulation of UV, and a triangle is folded over when its 3D
-// triangle faces away from the point normals. Around each folded triangle the free vertices
-// (two rings of them) move, pass after pass, to the inverse-distance average of their
+// triangle faces away from the point normals (looked for window by window, a thousand points
+// each, so that no large patch is triangulated at once). Around each folded triangle the free
+// vertices (two rings of them) move, pass after pass, to the inverse-distance average of their
 // neighbours (the mesh's, or the k nearest in 3D): Tutte's convex-combination step, local to
-// the defects. The fixed vertices (the boundary loop) stay.
+// the defects. The loop's points slide along the rectangle's sides, its corners stay. On a
+// mesh, coincident points are one vertex, and what the local steps leave goes to Tutte's
+// embedding of the whole mesh.
 #pragma once
 
 #include "Types.h"
