@@ -441,124 +441,36 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     return 0;
   }
   const vtkPointDetailParallel::ControllerGroup group(controller);
-  // the loop over all processes: its BoundaryIndex values in order, with their points' numbers
-  std::vector<std::int64_t> loopKeysHere;
-  for (const auto& entry : loopHere)
-  {
-    loopKeysHere.push_back(keys[static_cast<std::size_t>(entry.first)]);
-  }
-  std::vector<double> loopValues;
-  std::vector<std::int64_t> loopKeys;
-  {
-    const std::vector<double> values = group.Gather(valuesHere);
-    const std::vector<std::int64_t> numbers = group.Gather(loopKeysHere);
-    std::vector<std::size_t> order(values.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return values[x] < values[y]; });
-    for (std::size_t k : order)
-    {
-      loopValues.push_back(values[k]);
-      loopKeys.push_back(numbers[k]);
-    }
-  }
+  // the loop's positions: its BoundaryIndex values in order, over all processes
+  std::vector<double> loopValues = group.Gather(valuesHere);
+  std::sort(loopValues.begin(), loopValues.end());
   if (std::adjacent_find(loopValues.begin(), loopValues.end()) != loopValues.end())
   {
     vtkErrorMacro(<< "two points have the same " << BoundaryIndexName << ": the boundary loop is not a simple ordered loop");
     return 0;
   }
-  // Coincident points (a mesh with a point per face corner, merged scans) are one position for
-  // the solve, as serially: the first at each position, in the order of the numbers, stands in
-  // for the others, wherever they are, and they take its parameters.
-  std::unordered_map<std::int64_t, std::int64_t> standIn; // of the others only
-  {
-    std::vector<std::int64_t> ownedKeys;
-    std::vector<double> positions;
-    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
-    {
-      if (!copied[i])
-      {
-        ownedKeys.push_back(keys[i]);
-        positions.insert(positions.end(), { points[i].x(), points[i].y(), points[i].z() });
-      }
-    }
-    const pointdetail::KeyedRecords where = pointdetail::GatherByKey(group, ownedKeys, positions, 3);
-    std::vector<std::size_t> order(where.Size());
-    std::iota(order.begin(), order.end(), 0);
-    auto at = [&](std::size_t k) {
-      const double* d = where.Row(k);
-      return std::array<double, 3>{ d[0], d[1], d[2] };
-    };
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return at(x) < at(y); });
-    for (std::size_t k = 1; k < order.size(); ++k)
-    {
-      if (at(order[k]) == at(order[k - 1]))
-      {
-        const std::int64_t first = where.Keys[order[k - 1]];
-        const auto found = standIn.find(first);
-        standIn[where.Keys[order[k]]] = found == standIn.end() ? first : found->second;
-      }
-    }
-  }
-  auto standInOf = [&](std::int64_t key) {
-    const auto found = standIn.find(key);
-    return found == standIn.end() ? key : found->second;
+  auto positionOf = [&](double value) {
+    return static_cast<pointdetail::Index>(std::lower_bound(loopValues.begin(), loopValues.end(), value) - loopValues.begin());
   };
-  // the loop of the stand-ins: a position met twice in a row is one loop point
-  std::vector<std::int64_t> distinctLoop;
-  for (std::int64_t key : loopKeys)
-  {
-    const std::int64_t s = standInOf(key);
-    if (distinctLoop.empty() || distinctLoop.back() != s)
-    {
-      distinctLoop.push_back(s);
-    }
-  }
-  if (distinctLoop.size() > 1 && distinctLoop.front() == distinctLoop.back())
-  {
-    distinctLoop.pop_back();
-  }
-  std::unordered_map<std::int64_t, pointdetail::Index> distinctPosition;
-  for (std::size_t k = 0; k < distinctLoop.size(); ++k)
-  {
-    distinctPosition.emplace(distinctLoop[k], static_cast<pointdetail::Index>(k));
-  }
-  // a loop position of the stand-ins back to the BoundaryIndex of the first loop point there
-  auto valueAt = [&](pointdetail::Index position) {
-    const std::int64_t key = distinctLoop[static_cast<std::size_t>(position)];
-    for (std::size_t k = 0; k < loopKeys.size(); ++k)
-    {
-      if (standInOf(loopKeys[k]) == key)
-      {
-        return loopValues[k];
-      }
-    }
-    return -1.0;
-  };
-
-  // the points that go to the core: this process's own, one per position
-  std::vector<std::size_t> own;
+  // the points this process owns go to the core (coincident ones too: it merges them as
+  // serially); the copies of others' take their owners' results
   std::vector<pointdetail::Index> ownIndex(static_cast<std::size_t>(n), -1);
-  for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
-  {
-    if (!copied[i] && standInOf(keys[i]) == keys[i])
-    {
-      ownIndex[i] = static_cast<pointdetail::Index>(own.size());
-      own.push_back(i);
-    }
-  }
   pointdetail::Points3 ownPoints, ownNormals;
   std::vector<std::int64_t> ownKeys;
-  std::vector<std::pair<pointdetail::Index, pointdetail::Index>> boundary;
-  for (std::size_t i : own)
+  for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
   {
-    const auto onLoop = distinctPosition.find(keys[i]);
-    if (onLoop != distinctPosition.end())
+    if (!copied[i])
     {
-      boundary.emplace_back(static_cast<pointdetail::Index>(ownPoints.size()), onLoop->second);
+      ownIndex[i] = static_cast<pointdetail::Index>(ownPoints.size());
+      ownPoints.push_back(points[i]);
+      ownNormals.push_back(normals[i]);
+      ownKeys.push_back(keys[i]);
     }
-    ownPoints.push_back(points[i]);
-    ownNormals.push_back(normals[i]);
-    ownKeys.push_back(keys[i]);
+  }
+  std::vector<std::pair<pointdetail::Index, pointdetail::Index>> boundary;
+  for (const auto& [point, value] : loopHere)
+  {
+    boundary.emplace_back(ownIndex[static_cast<std::size_t>(point)], positionOf(value));
   }
   pointdetail::MeshlessParameterizationOptions options;
   options.NumberOfNeighbors = this->NumberOfNeighbors;
@@ -568,13 +480,13 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   {
     for (int k = 0; k < 4; ++k)
     {
-      const auto at = std::lower_bound(loopValues.begin(), loopValues.end(), static_cast<double>(this->Corners[k]));
-      if (at == loopValues.end() || *at != this->Corners[k])
+      const pointdetail::Index at = positionOf(this->Corners[k]);
+      if (at >= static_cast<pointdetail::Index>(loopValues.size()) || loopValues[static_cast<std::size_t>(at)] != this->Corners[k])
       {
         vtkErrorMacro(<< "corner " << k << " (BoundaryIndex " << this->Corners[k] << ") is not a point of the boundary loop");
         return 0;
       }
-      options.Corners[k] = distinctPosition.at(standInOf(loopKeys[static_cast<std::size_t>(at - loopValues.begin())]));
+      options.Corners[k] = at;
     }
   }
   pointdetail::MeshlessParameterizationResult result;
@@ -582,7 +494,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   {
     // the same on every process until the embedding; an error is everyone's
     result = pointdetail::ParameterizeMeshless(ownPoints, ownNormals, ownKeys, boundary,
-      static_cast<pointdetail::Index>(distinctLoop.size()), options, group, MakeProgress(this, 0.0, 1.0));
+      static_cast<pointdetail::Index>(loopValues.size()), options, group, MakeProgress(this, 0.0, 1.0));
   }
   catch (const pointdetail::Cancelled&)
   {
@@ -596,22 +508,21 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   std::array<double, 4> cornerValue;
   for (int k = 0; k < 4; ++k)
   {
-    cornerValue[static_cast<std::size_t>(k)] = valueAt(result.Corners[static_cast<std::size_t>(k)]);
+    cornerValue[static_cast<std::size_t>(k)] = loopValues[static_cast<std::size_t>(result.Corners[static_cast<std::size_t>(k)])];
   }
 
-  // every other point here (a coincident one, a copy of another process's) takes the
-  // parameters of the point that stands in for it
+  // the copies of other processes' points take their owners' parameters and subset flags
   std::vector<std::int64_t> wanted;
   std::vector<double> ownValues;
-  for (std::size_t k = 0; k < own.size(); ++k)
+  for (std::size_t k = 0; k < ownKeys.size(); ++k)
   {
     ownValues.insert(ownValues.end(), { result.UV[k].x(), result.UV[k].y(), double(result.Simplified[k]) });
   }
   for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
   {
-    if (ownIndex[i] < 0)
+    if (copied[i])
     {
-      wanted.push_back(standInOf(keys[i]));
+      wanted.push_back(keys[i]);
     }
   }
   pointdetail::MeshlessParameterizationResult all = result;
@@ -623,15 +534,14 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     const std::vector<double> given = pointdetail::ValuesAtKeys(group, ownKeys, ownValues, 3, wanted);
     for (std::size_t i = 0, c = 0; i < static_cast<std::size_t>(n); ++i)
     {
-      if (ownIndex[i] >= 0)
+      if (!copied[i])
       {
         all.UV[i] = result.UV[static_cast<std::size_t>(ownIndex[i])];
         all.Simplified[i] = result.Simplified[static_cast<std::size_t>(ownIndex[i])];
         continue;
       }
       all.UV[i] = pointdetail::Vector2(given[3 * c], given[3 * c + 1]);
-      // (a coincident point is not in the subset: its stand-in is)
-      all.Simplified[i] = standInOf(keys[i]) == keys[i] ? static_cast<char>(given[3 * c + 2]) : 0;
+      all.Simplified[i] = static_cast<char>(given[3 * c + 2]);
       ++c;
     }
   }
@@ -658,17 +568,12 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
       const bool corner = std::find(cornerValue.begin(), cornerValue.end(), value) != cornerValue.end();
       onLoop[static_cast<std::size_t>(point)] = corner ? 1 : 2;
     }
-    std::vector<std::int64_t> ownedKeys;
-    pointdetail::Points3 ownedPoints, ownedNormals;
     pointdetail::Points2 ownedUV;
     std::vector<char> ownedFixed;
     for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
     {
       if (!copied[i])
       {
-        ownedKeys.push_back(keys[i]);
-        ownedPoints.push_back(points[i]);
-        ownedNormals.push_back(normals[i]);
         ownedUV.push_back(all.UV[i]);
         ownedFixed.push_back(onLoop[i]);
       }
@@ -676,8 +581,8 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     bool done = false;
     try // (on the gathered patch: alike on every process, an error too)
     {
-      done = UntangleDistributed(group, input, this->NumberOfNeighbors, ownedKeys, ownedPoints, ownedNormals,
-               ownedUV, ownedFixed, faces, options.Bounds, keys, all.UV, untangled, error) &&
+      done = UntangleDistributed(group, input, this->NumberOfNeighbors, ownKeys, ownPoints, ownNormals, ownedUV,
+               ownedFixed, faces, options.Bounds, keys, all.UV, untangled, error) &&
         !FoldedOverItself(untangled, faces, error);
     }
     catch (const std::exception& e)

@@ -629,25 +629,155 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
   {
     throw Error("the numbers of keys and points differ");
   }
-  // coincident samples would be neighbours with no direction between them; here they are
-  // refused rather than merged (a copy may sit in another process)
-  const std::vector<Index> first = FirstAtSamePosition(points);
-  Index copies = 0;
-  for (std::size_t i = 0; i < first.size(); ++i)
+  // Coincident samples would be neighbours with no direction between them. As serially, the
+  // first at each position (in the order of the keys) stands in for the others, wherever they
+  // are: the positions are gathered (the patch is small next to the cloud).
+  std::unordered_map<std::int64_t, std::int64_t> standIn; // of the others only
   {
-    copies += first[i] != static_cast<Index>(i);
-  }
-  if (group.Sum(static_cast<double>(copies)) > 0.0)
-  {
-    throw Error("the patch has coincident points: merge them first (vtkCleanPolyData) to parameterize "
-                "it across processes");
+    std::vector<double> positions;
+    for (const Vector3& p : points)
+    {
+      positions.insert(positions.end(), { p.x(), p.y(), p.z() });
+    }
+    const KeyedRecords where = GatherByKey(group, keys, positions, 3);
+    std::vector<std::size_t> order(where.Size());
+    std::iota(order.begin(), order.end(), 0);
+    auto at = [&](std::size_t k) {
+      const double* d = where.Row(k);
+      return std::array<double, 3>{ d[0], d[1], d[2] };
+    };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return at(x) < at(y); });
+    for (std::size_t k = 1; k < order.size(); ++k)
+    {
+      if (at(order[k]) == at(order[k - 1]))
+      {
+        const std::int64_t previous = where.Keys[order[k - 1]];
+        const auto found = standIn.find(previous);
+        standIn[where.Keys[order[k]]] = found == standIn.end() ? previous : found->second;
+      }
+    }
   }
   std::vector<LoopEntry> loop;
-  for (const auto& entry : boundary)
+  if (standIn.empty())
   {
-    loop.push_back({ entry.first, entry.second });
+    for (const auto& entry : boundary)
+    {
+      loop.push_back({ entry.first, entry.second });
+    }
+    return ParameterizeDistinct(points, normals, keys, loop, loopLength, options, group, progress);
   }
-  return ParameterizeDistinct(points, normals, keys, loop, loopLength, options, group, progress);
+  auto standInOf = [&](std::int64_t key) {
+    const auto found = standIn.find(key);
+    return found == standIn.end() ? key : found->second;
+  };
+  // the loop of the stand-ins (the whole loop's keys gathered): a position met twice in a row
+  // is one loop point
+  std::vector<std::int64_t> loopKeys(static_cast<std::size_t>(loopLength), -1);
+  {
+    std::vector<std::int64_t> entries;
+    for (const auto& [point, position] : boundary)
+    {
+      entries.insert(entries.end(), { position, keys[static_cast<std::size_t>(point)] });
+    }
+    const std::vector<std::int64_t> all = group.Gather(entries);
+    for (std::size_t k = 0; 2 * k < all.size(); ++k)
+    {
+      if (all[2 * k] < 0 || all[2 * k] >= loopLength)
+      {
+        throw Error("a boundary position is out of range");
+      }
+      loopKeys[static_cast<std::size_t>(all[2 * k])] = all[2 * k + 1];
+    }
+  }
+  std::vector<std::int64_t> distinctLoop;
+  for (std::int64_t key : loopKeys)
+  {
+    const std::int64_t s = standInOf(key);
+    if (distinctLoop.empty() || distinctLoop.back() != s)
+    {
+      distinctLoop.push_back(s);
+    }
+  }
+  if (distinctLoop.size() > 1 && distinctLoop.front() == distinctLoop.back())
+  {
+    distinctLoop.pop_back();
+  }
+  std::unordered_map<std::int64_t, Index> distinctPosition;
+  for (std::size_t k = 0; k < distinctLoop.size(); ++k)
+  {
+    distinctPosition.emplace(distinctLoop[k], static_cast<Index>(k));
+  }
+  // this process's stand-ins (and points alone at their place) go to the solve
+  std::vector<Index> compact(points.size(), -1);
+  Points3 distinct, distinctNormals;
+  std::vector<std::int64_t> distinctKeys;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    if (standInOf(keys[i]) != keys[i])
+    {
+      continue;
+    }
+    compact[i] = static_cast<Index>(distinct.size());
+    const auto onLoop = distinctPosition.find(keys[i]);
+    if (onLoop != distinctPosition.end())
+    {
+      loop.push_back({ compact[i], onLoop->second });
+    }
+    distinct.push_back(points[i]);
+    if (!normals.empty())
+    {
+      distinctNormals.push_back(normals[i]);
+    }
+    distinctKeys.push_back(keys[i]);
+  }
+  MeshlessParameterizationOptions distinctOptions = options;
+  for (auto& corner : distinctOptions.Corners)
+  {
+    if (corner >= 0)
+    {
+      corner = distinctPosition.at(standInOf(loopKeys[static_cast<std::size_t>(corner)]));
+    }
+  }
+  const MeshlessParameterizationResult merged = ParameterizeDistinct(distinct, distinctNormals, distinctKeys, loop,
+    static_cast<Index>(distinctLoop.size()), distinctOptions, group, progress);
+  // the others take their stand-ins' parameters (from the process that has it); they are not
+  // in the solved subset, their stand-ins are
+  std::vector<double> values;
+  for (std::size_t k = 0; k < distinct.size(); ++k)
+  {
+    values.insert(values.end(), { merged.UV[k].x(), merged.UV[k].y() });
+  }
+  std::vector<std::int64_t> wanted;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    if (compact[i] < 0)
+    {
+      wanted.push_back(standInOf(keys[i]));
+    }
+  }
+  const std::vector<double> given = ValuesAtKeys(group, distinctKeys, values, 2, wanted);
+  MeshlessParameterizationResult result = merged;
+  result.UV.assign(points.size(), Vector2::Zero());
+  result.Simplified.assign(points.size(), 0);
+  for (std::size_t i = 0, c = 0; i < points.size(); ++i)
+  {
+    if (compact[i] >= 0)
+    {
+      result.UV[i] = merged.UV[static_cast<std::size_t>(compact[i])];
+      result.Simplified[i] = merged.Simplified[static_cast<std::size_t>(compact[i])];
+      continue;
+    }
+    result.UV[i] = Vector2(given[2 * c], given[2 * c + 1]);
+    ++c;
+  }
+  // the corners back as positions of the whole loop: the first loop point at each
+  for (auto& corner : result.Corners)
+  {
+    const std::int64_t key = distinctLoop[static_cast<std::size_t>(corner)];
+    corner = static_cast<Index>(std::find_if(loopKeys.begin(), loopKeys.end(),
+                                  [&](std::int64_t k) { return standInOf(k) == key; }) - loopKeys.begin());
+  }
+  return result;
 }
 
 } // namespace pointdetail

@@ -66,7 +66,8 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
 /// process, the other points are embedded where they are, so the result is the serial one for
 /// the points in key order. `keys` number the points across the processes (distinct),
 /// `boundary` holds this process's loop points as (index, position in the loop), `loopLength`
-/// the whole loop's. Corners, when given, are loop positions. Coincident points are refused.
+/// the whole loop's. Corners, when given, are loop positions. Coincident points, on one process or on
+/// several, are one position as serially: the first at each (by key) stands in for the others.
 MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const Points3& normals,
   const std::vector<std::int64_t>& keys, const std::vector<std::pair<Index, Index>>& boundary, Index loopLength,
   const MeshlessParameterizationOptions& options, const ProcessGroup& group,

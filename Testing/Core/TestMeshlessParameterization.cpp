@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 using namespace pointdetail;
 
@@ -167,6 +168,29 @@ TEST(MeshlessParameterization, CoincidentPointsShareTheirParameter)
   Points3 normals(patch.Normals.begin(), patch.Normals.begin() + original);
   Points2 uv(result.UV.begin(), result.UV.begin() + original);
   EXPECT_EQ(CountFoldOvers(points, normals, uv, 4.0 / 40).Flipped, 0);
+
+  // the same through the scheme for a patch split over processes (here one), which merges them
+  // as the serial one does: the same parameters, subset and corners
+  std::vector<std::int64_t> keys(patch.Points.size());
+  std::iota(keys.begin(), keys.end(), 0);
+  std::vector<std::pair<Index, Index>> loop;
+  for (std::size_t k = 0; k < patch.Boundary.size(); ++k)
+  {
+    loop.emplace_back(patch.Boundary[k], static_cast<Index>(k));
+  }
+  options.PointKeys = keys;
+  const auto serial = ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options);
+  const auto grouped = ParameterizeMeshless(patch.Points, patch.Normals, keys, loop,
+    static_cast<Index>(patch.Boundary.size()), options, ProcessGroup::Single());
+  ASSERT_EQ(grouped.UV.size(), serial.UV.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < serial.UV.size(); ++i)
+  {
+    worst = std::max(worst, (grouped.UV[i] - serial.UV[i]).norm());
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_EQ(grouped.Simplified, serial.Simplified);
+  EXPECT_EQ(grouped.Corners, serial.Corners);
 }
 
 // 100k points with 2,000 solved: the loop (1,118 points) is far denser than the subset inside
