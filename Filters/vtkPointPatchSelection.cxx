@@ -292,6 +292,8 @@ int vtkPointPatchSelection::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
+  const bool mesh = input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0;
+  options.ReconstructBoundary = this->ReconstructBoundary && !mesh; // (a mesh's faces give its loop)
   pointdetail::PatchSelection patch;
   std::string widened;
   if (!Select(this, points, normals, options, patch, error, widened))
@@ -302,7 +304,7 @@ int vtkPointPatchSelection::RequestData(
     }
     return 0;
   }
-  if (input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0)
+  if (mesh)
   {
     std::vector<pointdetail::Index> position(points.size(), -1);
     pointdetail::Points3 patchPoints;
@@ -361,6 +363,8 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
     ReadOptions(this, true, input, options, error); // the settings, for the collective steps
   }
   const bool marked = this->SelectionArrayName && *this->SelectionArrayName;
+  const bool mesh = group.Sum(input && (input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0) ? 1.0 : 0.0) > 0.0;
+  options.ReconstructBoundary = this->ReconstructBoundary && !mesh;
   const bool withNormals = group.Sum(normals.empty() && n > 0 ? 1.0 : 0.0) == 0.0 && group.Sum(static_cast<double>(normals.size())) > 0.0;
   // the points' numbers across processes: global ids, else the order of the pieces
   std::vector<std::int64_t> keys(static_cast<std::size_t>(n));
@@ -545,7 +549,7 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
     return 0;
   }
   // on a mesh, the disk of the patch's faces (gathered from every process: each has its own)
-  if (group.Sum(input && (input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0) ? 1.0 : 0.0) > 0.0)
+  if (mesh)
   {
     std::unordered_map<std::int64_t, pointdetail::Index> position;
     pointdetail::Points3 patchPoints;
@@ -652,6 +656,7 @@ void vtkPointPatchSelection::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
   os << indent << "WidenNeighborhood: " << this->WidenNeighborhood << "\n";
+  os << indent << "ReconstructBoundary: " << this->ReconstructBoundary << "\n";
   os << indent
      << "SelectionArrayName: " << (this->SelectionArrayName ? this->SelectionArrayName : "(none)")
      << "\n";

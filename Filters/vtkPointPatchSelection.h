@@ -13,7 +13,9 @@
  * The rim (points with a neighbour outside the patch, and points on an edge of the sampled
  * surface) is ordered by its polar angle around the seed, in the patch's mean tangent plane or,
  * for patches more curved than a hemisphere, in a discrete exponential map; patch points outside
- * the loop are dropped, so that the loop bounds the patch. The update fails with a message that
+ * the loop are dropped, so that the loop bounds the patch. On a point cloud the loop is then,
+ * with ReconstructBoundary, the outer boundary of a surface reconstructed over a band along the
+ * rim, which follows a rim that is star-shaped in no planar map. The update fails with a message that
  * says why when the patch is not disk-like: the radius covers a whole closed surface, the
  * disk wraps around a thin part so that its rim does not go round the seed, or its boundary
  * jumps across a gap. It also fails on fewer than 10 points, NaN coordinates, a radius that is
@@ -114,6 +116,21 @@ public:
 
   ///@{
   /**
+   * On a point cloud, make the boundary loop the outer boundary of a surface reconstructed
+   * (CGAL's advancing-front reconstruction) over the patch points within four graph steps of
+   * the rim, instead of the rim ordered by polar angle. That order skips or crosses rim points
+   * where the rim winds in no one planar map (over the base of an ear, round a bump, where the
+   * surface curls over), and the parameterization folds there. The polar loop stays where the
+   * reconstruction gives none (a plane) or one that fails the disk checks. Unused on a mesh,
+   * whose faces give the loop. Default on.
+   */
+  vtkSetMacro(ReconstructBoundary, bool);
+  vtkGetMacro(ReconstructBoundary, bool);
+  vtkBooleanMacro(ReconstructBoundary, bool);
+  ///@}
+
+  ///@{
+  /**
    * Name of a point array marking the patch (non-zero in any component). When set and not
    * empty, the marked points are selected instead of a geodesic disk. Default none.
    */
@@ -134,6 +151,7 @@ protected:
   double Radius = 1.0;
   int NumberOfNeighbors = 10;
   bool WidenNeighborhood = true;
+  bool ReconstructBoundary = true;
   char* SelectionArrayName = nullptr;
 
 private:

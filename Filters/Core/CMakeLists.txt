@@ -3,6 +3,7 @@
 add_library(PointDetailCore SHARED
   BlendingFunction.cpp
   BoundaryLoop.cpp
+  BoundaryLoopReconstruction.cpp
   BoundaryLoopRefinement.cpp
   BoundaryLoopRepair.cpp
   BSplineLattice.cpp
@@ -44,6 +45,7 @@ add_library(PointDetailCore SHARED
   ReferencePlane.cpp
   RimDetection.cpp
   StrokeSculpt.cpp
+  SurfaceReconstruction.cpp
   TangentFrame.cpp
   TransferSupport.cpp)
 add_library(PointDetail::Core ALIAS PointDetailCore)

@@ -1,6 +1,7 @@
 #include "GeodesicPatchSelection.h"
 
 #include "BoundaryLoop.h"
+#include "BoundaryLoopReconstruction.h"
 #include "DiskLikeness.h"
 #include "GeodesicDistance.h"
 #include "Parallel.h"
@@ -28,6 +29,8 @@
 //   PatchPlanarMap       the planar maps the rim is ordered in
 //   BoundaryLoop         the boundary loop (BoundaryLoopRefinement: splitting its steps;
 //                        BoundaryLoopRepair: mending it in local tangent planes)
+//   BoundaryLoopReconstruction  the loop again, as the boundary of a surface reconstructed
+//                        over the rim (SurfaceReconstruction)
 //   DiskLikeness         the checks that the patch is a topological disk
 
 namespace pointdetail
@@ -202,8 +205,11 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
   OrientLikeSeed(points, normals, seedId, seed, patchNormals);
   report(0.75);
 
-  const LoopResult boundary =
-    BuildBoundaryLoop({ hood, inPatch, patchNormals, rim.Points, *polar, centre });
+  LoopResult boundary = BuildBoundaryLoop({ hood, inPatch, patchNormals, rim.Points, *polar, centre });
+  if (options.ReconstructBoundary)
+  {
+    ReconstructBoundaryLoop(hood, graph, rim, patchNormals, boundary);
+  }
   CheckNoInteriorBoundary(hood, graph, boundary.InPatch, rim.IsRim, boundary.Loop);
   report(0.95);
 

@@ -32,6 +32,11 @@ struct PatchSelectionOptions
   /// neighbourhood never takes them for the whole cloud, and NeighbourhoodMargin tells the
   /// caller how far around the disk's ball (or the marked points' box) it had to look.
   bool PartOfLargerCloud = false;
+  /// The boundary loop of a point cloud is the outer boundary of a surface reconstructed over
+  /// the rim (see BoundaryLoopReconstruction), where the polar loop would skip or cross rim
+  /// points; false keeps the polar loop. A mesh's faces give its loop (UseFaceBoundary), so
+  /// callers with faces turn this off.
+  bool ReconstructBoundary = true;
   /// Receives NeighbourhoodMargin as soon as it is known, also when a later check throws (a
   /// region gathered too small can make the patch look broken).
   double* MarginOut = nullptr;
@@ -55,7 +60,8 @@ struct PatchSelection
   /// the projection onto the patch's mean tangent plane when the patch is a height field over
   /// it, else the discrete exponential map (Schmidt et al. 2006). The loop turns
   /// counter-clockwise in them and the patch points lie inside its polygon in them, up to the
-  /// local repair of the loop afterwards, which follows the surface's own tangent planes.
+  /// local repair of the loop afterwards, which follows the surface's own tangent planes, and
+  /// up to the loop of the reconstructed rim (ReconstructBoundary), which follows the surface.
   Points2 TangentCoordinates;
   /// Mean distance of a patch point to its k nearest neighbours (the local sampling scale).
   double MeanSpacing = 0.0;
@@ -86,7 +92,8 @@ struct PatchSelection
 /// loop fails in the first. The loop is then mended in the local tangent planes: zigzags put
 /// in order, shallow dips filled, patch points just outside a step taken into the loop or
 /// dropped (see BoundaryLoopRepair). A boundary step may bridge the mouth of a narrow notch of
-/// unselected surface, never empty space.
+/// unselected surface, never empty space. With ReconstructBoundary, the loop is then the outer
+/// boundary of a surface reconstructed over a band along the rim, when there is one.
 ///
 /// Coincident input points (a mesh with a point per triangle corner) are merged while
 /// selecting and all returned. Only the points within a Euclidean ball of the radius (or the

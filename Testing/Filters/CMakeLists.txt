@@ -12,6 +12,7 @@ add_executable(PointDetailFilterTests
   TestParameterizationAndBlend.cxx
   TestPatchPaste.cxx
   TestPointPatchSelection.cxx
+  TestRandomCloudPatches.cxx
   TestRealScanEditing.cxx
   TestRealScans.cxx)
 target_link_libraries(PointDetailFilterTests PRIVATE

@@ -57,7 +57,8 @@ def select(cloud, distributed, **settings):
     return run("vtkPointPatchSelection", cloud, distributed, **settings).GetOutput()
 
 
-# the selection: a geodesic disk on the cloud split over the ranks, and a marked region
+# the selection: a geodesic disk on the cloud split over the ranks (its loop the reconstructed
+# rim's, and the polar one), and a marked region
 whole = cloud_piece(lambda k: True)
 for name, keep in (("interleaved", interleaved), ("blocks", lambda k: k * ranks // (110 * 110) == rank),
                    ("uneven", uneven)):
@@ -65,6 +66,10 @@ for name, keep in (("interleaved", interleaved), ("blocks", lambda k: k * ranks 
     split_patch = select(cloud_piece(keep), distributed=True)
     worst, count = same_points(name + " selection", serial, split_patch, ("Normals", "GeodesicDistance", "BoundaryIndex"))
     check(worst < 1e-9, "%s selection: differs from the serial patch by %g" % (name, worst))
+    polar = select(cloud_piece(keep), distributed=True, ReconstructBoundary=False)
+    worst, count = same_points(name + " polar selection", select(whole, distributed=False, ReconstructBoundary=False), polar,
+                               ("Normals", "GeodesicDistance", "BoundaryIndex"))
+    check(worst < 1e-9, "%s polar selection: differs from the serial patch by %g" % (name, worst))
 
 
 
@@ -85,7 +90,9 @@ split_patch = select(painted(cloud_piece(interleaved)), distributed=True, Select
 worst, count = same_points("painted selection", serial, split_patch, ("Normals", "BoundaryIndex"))
 check(worst < 1e-9 and serial.GetNumberOfPoints() > 1000, "painted selection: differs from the serial patch by %g" % worst)
 
-patch = select(whole, distributed=False)
+# the polar loop (the reconstructed rim's leaves nothing folded here): fold-overs for the
+# distributed untangling to undo
+patch = select(whole, distributed=False, ReconstructBoundary=False)
 check(patch.GetNumberOfPoints() > 2000, "the selection gave %d points" % patch.GetNumberOfPoints())
 for name, keep in (("interleaved", interleaved), ("uneven", uneven)):
     serial = by_id(parameterize(patch, distributed=False).GetOutput(), "UV")

@@ -32,6 +32,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>When the rim does not close with NumberOfNeighbors (a sparse or stretched sampling), try up to two wider neighbourhoods.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ReconstructBoundary" command="SetReconstructBoundary" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>On a point cloud, the boundary loop is the outer boundary of a surface reconstructed over a band along the rim, which follows a winding rim (over an ear's base, round a bump) that the polar order skips or crosses. Unused on a mesh.</Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="SelectionArrayName" command="SetSelectionArrayName" number_of_elements="1" default_values="">
         <Documentation>A point array marking the patch (non-zero); empty for the geodesic disk.</Documentation>
       </StringVectorProperty>

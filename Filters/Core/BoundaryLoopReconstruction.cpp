@@ -1,0 +1,138 @@
+#include "BoundaryLoopReconstruction.h"
+
+#include "BoundaryLoopRepair.h"
+#include "DiskLikeness.h"
+#include "Error.h"
+#include "FaceBoundaryLoop.h"
+#include "SurfaceReconstruction.h"
+
+#include <algorithm>
+
+namespace pointdetail::patch
+{
+
+namespace
+{
+
+// The patch points within `steps` graph steps of a rim point, ascending.
+std::vector<LocalIndex> RimBand(const Graph& graph, const Rim& rim, const std::vector<char>& inPatch, int steps)
+{
+  std::vector<int> depth(inPatch.size(), -1);
+  std::vector<LocalIndex> front;
+  for (const LocalIndex v : rim.Points)
+  {
+    if (inPatch[static_cast<std::size_t>(v)])
+    {
+      depth[static_cast<std::size_t>(v)] = 0;
+      front.push_back(v);
+    }
+  }
+  std::vector<LocalIndex> band = front;
+  for (int step = 1; step <= steps && !front.empty(); ++step)
+  {
+    std::vector<LocalIndex> next;
+    for (const LocalIndex v : front)
+    {
+      const std::size_t i = static_cast<std::size_t>(v);
+      for (std::int64_t e = graph.Offsets[i]; e < graph.Offsets[i + 1]; ++e)
+      {
+        const LocalIndex w = graph.Targets[static_cast<std::size_t>(e)];
+        if (inPatch[static_cast<std::size_t>(w)] && depth[static_cast<std::size_t>(w)] < 0)
+        {
+          depth[static_cast<std::size_t>(w)] = step;
+          next.push_back(w);
+        }
+      }
+    }
+    band.insert(band.end(), next.begin(), next.end());
+    front = std::move(next);
+  }
+  std::sort(band.begin(), band.end());
+  return band;
+}
+
+} // namespace
+
+bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, const Rim& rim,
+  const Points3& normals, LoopResult& boundary)
+{
+  const std::vector<LocalIndex> band = RimBand(graph, rim, boundary.InPatch, ReconstructedBandSteps);
+  Points3 bandPoints, bandNormals;
+  std::vector<char> onRim;
+  for (const LocalIndex v : band)
+  {
+    bandPoints.push_back(hood.Points[static_cast<std::size_t>(v)]);
+    bandNormals.push_back(normals[static_cast<std::size_t>(v)]);
+    onRim.push_back(rim.IsRim[static_cast<std::size_t>(v)]);
+  }
+  std::vector<std::array<Index, 3>> faces = ReconstructSurface(bandPoints);
+  // where the band's edges are concave the front closes gaps with long triangles, which would
+  // take the loop across unselected surface
+  faces.erase(std::remove_if(faces.begin(), faces.end(),
+                [&](const std::array<Index, 3>& f) {
+                  double spacing = 0.0, longest = 0.0;
+                  for (int k = 0; k < 3; ++k)
+                  {
+                    const std::size_t a = static_cast<std::size_t>(f[static_cast<std::size_t>(k)]);
+                    const std::size_t b = static_cast<std::size_t>(f[static_cast<std::size_t>((k + 1) % 3)]);
+                    spacing += hood.Spacing[static_cast<std::size_t>(band[a])] / 3.0;
+                    longest = std::max(longest, (bandPoints[a] - bandPoints[b]).norm());
+                  }
+                  return longest > LongestReconstructedEdge * spacing;
+                }),
+    faces.end());
+  if (faces.empty())
+  {
+    return false;
+  }
+  const FaceBoundary outer = FaceBoundaryLoop(bandPoints, bandNormals, std::move(faces), onRim, -1);
+  if (outer.Closed || outer.Loop.size() < 6)
+  {
+    return false;
+  }
+  // the band's inner edge, or a hole's, has (nearly) no rim point: that is no patch boundary
+  std::vector<LocalIndex> loop;
+  std::size_t rimCount = 0;
+  for (const Index b : outer.Loop)
+  {
+    loop.push_back(band[static_cast<std::size_t>(b)]);
+    rimCount += onRim[static_cast<std::size_t>(b)] ? 1 : 0;
+  }
+  if (2 * rimCount < loop.size())
+  {
+    return false;
+  }
+  // rim points in none of the loop's faces lie outside it (or are outliers the reconstruction
+  // left out): they leave the patch, as the polar loop drops what lies outside it
+  std::vector<char> covered(band.size(), 0);
+  for (const auto& f : outer.Faces)
+  {
+    for (const Index v : f)
+    {
+      covered[static_cast<std::size_t>(v)] = 1;
+    }
+  }
+  std::vector<char> inPatch = boundary.InPatch;
+  for (std::size_t b = 0; b < band.size(); ++b)
+  {
+    if (!covered[b] && onRim[b])
+    {
+      inPatch[static_cast<std::size_t>(band[b])] = 0;
+    }
+  }
+  RepairBoundaryLoop(hood, normals, loop, inPatch);
+  try
+  {
+    CheckBoundaryStaysOnSurface(hood, loop);
+    CheckNoInteriorBoundary(hood, graph, inPatch, rim.IsRim, loop);
+  }
+  catch (const Error&)
+  {
+    return false; // the polar loop decides, and says why if it fails too
+  }
+  boundary.Loop = std::move(loop);
+  boundary.InPatch = std::move(inPatch);
+  return true;
+}
+
+} // namespace pointdetail::patch

@@ -1,0 +1,39 @@
+// PointDetail core, patch selection: the boundary loop of a point-cloud patch as the boundary
+// of a surface reconstructed over its rim.
+//
+// The loop ordered by polar angle (BoundaryLoop) is right wherever the rim is star-shaped round
+// the centre in one planar map. Where it is not (a patch over the base of an ear, round a bump,
+// where the surface curls over) the map overlaps itself, the loop skips or crosses rim points,
+// and the parameterization folds tens or hundreds of triangles there. A surface reconstructed
+// through the points (SurfaceReconstruction) has a boundary of its own, the edges one triangle
+// uses, which follows the rim however it winds. Only a band of points along the rim is
+// reconstructed, so that a patch of a million points costs what its rim costs.
+#pragma once
+
+#include "BoundaryLoop.h"
+#include "PatchGraph.h"
+#include "RimDetection.h"
+
+namespace pointdetail::patch
+{
+
+/// Graph steps from the rim that the reconstructed band reaches into the patch.
+constexpr int ReconstructedBandSteps = 4;
+
+/// Reconstructed triangles with an edge longer than this many point spacings (the mean
+/// distance to the k nearest, averaged over their corners) bridge a gap in the patch rather
+/// than cover surface.
+constexpr double LongestReconstructedEdge = 2.5;
+
+/// Replaces `boundary`'s loop with the outer boundary of the surface reconstructed over the
+/// band of patch points within ReconstructedBandSteps graph steps of the rim: of its boundary
+/// cycles (FaceBoundaryLoop), the one with the most rim points. Rim points the reconstruction
+/// leaves outside that loop leave the patch, and the loop is mended like the polar one
+/// (RepairBoundaryLoop). The loop is kept as it was, and false returned, when the band spans no
+/// volume (a plane, where the polar loop is exact), when no loop bounds it, or when the loop
+/// found is mostly off the rim, jumps across empty space or leaves an edge of the surface inside
+/// (DiskLikeness).
+bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, const Rim& rim,
+  const Points3& normals, LoopResult& boundary);
+
+} // namespace pointdetail::patch
