@@ -14,35 +14,42 @@ namespace pointdetail::patch
 namespace
 {
 
-// The patch points within `steps` graph steps of a rim point, ascending.
-std::vector<LocalIndex> RimBand(const Graph& graph, const Rim& rim, const std::vector<char>& inPatch, int steps)
+// The patch points within `steps` graph steps of the rim along the loop, ascending: the rim
+// points joined to the loop through rim points (not the few inside the patch that irregular
+// sampling marks), then `steps` graph steps from them.
+std::vector<LocalIndex> RimBand(const Graph& graph, const Rim& rim, const std::vector<char>& inPatch,
+  const std::vector<LocalIndex>& loop, int steps)
 {
   std::vector<int> depth(inPatch.size(), -1);
-  std::vector<LocalIndex> front;
-  for (const LocalIndex v : rim.Points)
+  std::vector<LocalIndex> band;
+  for (const LocalIndex v : loop)
   {
-    if (inPatch[static_cast<std::size_t>(v)])
-    {
-      depth[static_cast<std::size_t>(v)] = 0;
-      front.push_back(v);
-    }
+    depth[static_cast<std::size_t>(v)] = 0;
+    band.push_back(v);
   }
-  std::vector<LocalIndex> band = front;
+  auto visit = [&](LocalIndex v, auto&& admit, int level, std::vector<LocalIndex>& next) {
+    const std::size_t i = static_cast<std::size_t>(v);
+    for (std::int64_t e = graph.Offsets[i]; e < graph.Offsets[i + 1]; ++e)
+    {
+      const LocalIndex w = graph.Targets[static_cast<std::size_t>(e)];
+      if (inPatch[static_cast<std::size_t>(w)] && depth[static_cast<std::size_t>(w)] < 0 && admit(w))
+      {
+        depth[static_cast<std::size_t>(w)] = level;
+        next.push_back(w);
+      }
+    }
+  };
+  for (std::size_t k = 0; k < band.size(); ++k) // (grows as it goes: the rim joined to the loop)
+  {
+    visit(band[k], [&](LocalIndex w) { return rim.IsRim[static_cast<std::size_t>(w)] != 0; }, 0, band);
+  }
+  std::vector<LocalIndex> front = band;
   for (int step = 1; step <= steps && !front.empty(); ++step)
   {
     std::vector<LocalIndex> next;
     for (const LocalIndex v : front)
     {
-      const std::size_t i = static_cast<std::size_t>(v);
-      for (std::int64_t e = graph.Offsets[i]; e < graph.Offsets[i + 1]; ++e)
-      {
-        const LocalIndex w = graph.Targets[static_cast<std::size_t>(e)];
-        if (inPatch[static_cast<std::size_t>(w)] && depth[static_cast<std::size_t>(w)] < 0)
-        {
-          depth[static_cast<std::size_t>(w)] = step;
-          next.push_back(w);
-        }
-      }
+      visit(v, [](LocalIndex) { return true; }, step, next);
     }
     band.insert(band.end(), next.begin(), next.end());
     front = std::move(next);
@@ -56,7 +63,7 @@ std::vector<LocalIndex> RimBand(const Graph& graph, const Rim& rim, const std::v
 bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, const Rim& rim,
   const Points3& normals, LoopResult& boundary)
 {
-  const std::vector<LocalIndex> band = RimBand(graph, rim, boundary.InPatch, ReconstructedBandSteps);
+  const std::vector<LocalIndex> band = RimBand(graph, rim, boundary.InPatch, boundary.Loop, ReconstructedBandSteps);
   Points3 bandPoints, bandNormals;
   std::vector<char> onRim;
   for (const LocalIndex v : band)

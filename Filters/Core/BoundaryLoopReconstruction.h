@@ -26,7 +26,9 @@ constexpr int ReconstructedBandSteps = 4;
 constexpr double LongestReconstructedEdge = 2.5;
 
 /// Replaces `boundary`'s loop with the outer boundary of the surface reconstructed over the
-/// band of patch points within ReconstructedBandSteps graph steps of the rim: of its boundary
+/// band of patch points within ReconstructedBandSteps graph steps of the rim along the loop
+/// (the rim points joined to the loop through rim points; the odd rim point that irregular
+/// sampling marks inside the patch would make the band cover it whole): of its boundary
 /// cycles (FaceBoundaryLoop), the one with the most rim points. Rim points the reconstruction
 /// leaves outside that loop leave the patch, and the loop is mended like the polar one
 /// (RepairBoundaryLoop). The loop is kept as it was, and false returned, when the band spans no
