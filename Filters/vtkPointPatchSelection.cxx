@@ -243,6 +243,10 @@ void WritePatch(vtkPolyData* input, vtkPolyData* output, const pointdetail::Inde
   used->SetName("NumberOfNeighborsUsed");
   used->InsertNextValue(neighbours);
   output->GetFieldData()->AddArray(used);
+  vtkNew<vtkIntArray> reconstructed;
+  reconstructed->SetName("BoundaryReconstructed");
+  reconstructed->InsertNextValue(patch.BoundaryReconstructed ? 1 : 0);
+  output->GetFieldData()->AddArray(reconstructed);
 }
 
 bool ReadOptions(vtkPointPatchSelection* self, bool distributed, vtkPolyData* input,

@@ -44,7 +44,9 @@
  * - `Normals` (3 floats, the active normals): unit normals, all oriented like the seed's (the
  *   input's, flipped where they disagree, or estimated);
  * - `GeodesicDistance` (double): distance from the seed along the neighbour graph;
- * - field data `SeedId` (vtkIdType): the input index of the seed.
+ * - field data `SeedId` (vtkIdType): the input index of the seed;
+ * - field data `BoundaryReconstructed` (int): 1 when the loop is the reconstructed rim's
+ *   (ReconstructBoundary), 0 when it is the polar loop or the faces' boundary.
  *
  * Split over processes (vtkPointDetailAlgorithm): every process gathers from all the points of
  * the region the patch can reach (the ball of the radius around the seed, or the marked points'

@@ -58,6 +58,37 @@ std::vector<LocalIndex> RimBand(const Graph& graph, const Rim& rim, const std::v
   return band;
 }
 
+// Points whose neighbours all left the patch with the rim points outside the loop would be
+// cut off from it: they leave too.
+void KeepJoinedToLoop(const Graph& graph, const std::vector<LocalIndex>& loop, std::vector<char>& inPatch)
+{
+  std::vector<char> reached(inPatch.size(), 0);
+  std::vector<LocalIndex> front;
+  for (const LocalIndex v : loop)
+  {
+    reached[static_cast<std::size_t>(v)] = 1;
+    front.push_back(v);
+  }
+  while (!front.empty())
+  {
+    const std::size_t i = static_cast<std::size_t>(front.back());
+    front.pop_back();
+    for (std::int64_t e = graph.Offsets[i]; e < graph.Offsets[i + 1]; ++e)
+    {
+      const LocalIndex w = graph.Targets[static_cast<std::size_t>(e)];
+      if (inPatch[static_cast<std::size_t>(w)] && !reached[static_cast<std::size_t>(w)])
+      {
+        reached[static_cast<std::size_t>(w)] = 1;
+        front.push_back(w);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < inPatch.size(); ++i)
+  {
+    inPatch[i] = inPatch[i] && reached[i];
+  }
+}
+
 } // namespace
 
 bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, const Rim& rim,
@@ -127,7 +158,8 @@ bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, cons
       inPatch[static_cast<std::size_t>(band[b])] = 0;
     }
   }
-  RepairBoundaryLoop(hood, normals, loop, inPatch);
+  RepairBoundaryLoop(hood, normals, loop, inPatch, false);
+  KeepJoinedToLoop(graph, loop, inPatch);
   try
   {
     CheckBoundaryStaysOnSurface(hood, loop);

@@ -31,10 +31,10 @@ constexpr double LongestReconstructedEdge = 2.5;
 /// sampling marks inside the patch would make the band cover it whole): of its boundary
 /// cycles (FaceBoundaryLoop), the one with the most rim points. Rim points the reconstruction
 /// leaves outside that loop leave the patch, and the loop is mended like the polar one
-/// (RepairBoundaryLoop). The loop is kept as it was, and false returned, when the band spans no
-/// volume (a plane, where the polar loop is exact), when no loop bounds it, or when the loop
-/// found is mostly off the rim, jumps across empty space or leaves an edge of the surface inside
-/// (DiskLikeness).
+/// (RepairBoundaryLoop) but for its dips, which are the surface's. The loop is kept as it was,
+/// and false returned, when the band spans no volume (a plane, where the polar loop is exact),
+/// when no loop bounds it, or when the loop found is mostly off the rim, jumps across empty
+/// space or leaves an edge of the surface inside (DiskLikeness).
 bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, const Rim& rim,
   const Points3& normals, LoopResult& boundary);
 

@@ -407,7 +407,7 @@ void Repair::TakeInPointsOutside()
 } // namespace
 
 LoopRepairReport RepairBoundaryLoop(const Neighbourhood& hood, const Points3& normals,
-  std::vector<LocalIndex>& loop, std::vector<char>& inPatch)
+  std::vector<LocalIndex>& loop, std::vector<char>& inPatch, bool fillDips)
 {
   if (loop.size() < 6)
   {
@@ -415,7 +415,10 @@ LoopRepairReport RepairBoundaryLoop(const Neighbourhood& hood, const Points3& no
   }
   Repair repair(hood, normals, loop, inPatch);
   repair.RemoveZigzags();
-  repair.FillShallowNotches();
+  if (fillDips)
+  {
+    repair.FillShallowNotches();
+  }
   repair.TakeInPointsOutside();
   return repair.Report;
 }

@@ -48,8 +48,10 @@ struct LoopRepairReport
 ///     boundary in their own tangent plane (a fold, a bridged notch) and are left alone.
 /// The loop stays closed, counter-clockwise and made of distinct patch points that bound the
 /// patch locally; no step grows longer than it was, or than 2 spacings where a dip is filled.
-/// A loop of fewer than 6 points is left alone.
+/// A loop of fewer than 6 points is left alone. Without `fillDips`, step 2 is skipped: a loop
+/// that is the boundary of a surface's triangles (BoundaryLoopReconstruction) dips only where
+/// the surface does, and a point demoted there is left outside the loop.
 LoopRepairReport RepairBoundaryLoop(const Neighbourhood& hood, const Points3& normals,
-  std::vector<LocalIndex>& loop, std::vector<char>& inPatch);
+  std::vector<LocalIndex>& loop, std::vector<char>& inPatch, bool fillDips = true);
 
 } // namespace pointdetail::patch

@@ -206,16 +206,15 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
   report(0.75);
 
   LoopResult boundary = BuildBoundaryLoop({ hood, inPatch, patchNormals, rim.Points, *polar, centre });
-  if (options.ReconstructBoundary)
-  {
-    ReconstructBoundaryLoop(hood, graph, rim, patchNormals, boundary);
-  }
+  const bool reconstructed =
+    options.ReconstructBoundary && ReconstructBoundaryLoop(hood, graph, rim, patchNormals, boundary);
   CheckNoInteriorBoundary(hood, graph, boundary.InPatch, rim.IsRim, boundary.Loop);
   report(0.95);
 
   PatchSelection result = MakeSelection(hood, boundary, patchNormals, fromSeed, options.Marked);
   result.SeedId = seedId;
   result.NeighbourhoodMargin = margin;
+  result.BoundaryReconstructed = reconstructed;
   report(1.0);
   return result;
 }

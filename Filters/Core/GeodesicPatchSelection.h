@@ -73,6 +73,8 @@ struct PatchSelection
   /// position of the first point at its place. Empty otherwise (every face among the points).
   std::vector<std::array<Index, 3>> Faces;
   IndexList FaceVertex;
+  /// The loop is the reconstructed rim's (ReconstructBoundary), not the polar one.
+  bool BoundaryReconstructed = false;
 };
 
 /// Selects the patch. `normals` may be empty or hold one normal per point, right at least up to

@@ -151,7 +151,9 @@ TEST(SurfaceReconstruction, SelectionLoopFollowsTheReconstructedRim)
   ASSERT_NO_THROW(reconstructed = SelectGeodesicPatch(points, {}, options));
   const IndexList& loop = reconstructed.BoundaryLoop;
   ASSERT_GT(loop.size(), 40u);
-  EXPECT_NE(loop, polar.BoundaryLoop) << "the reconstruction was not used";
+  EXPECT_TRUE(reconstructed.BoundaryReconstructed);
+  EXPECT_FALSE(polar.BoundaryReconstructed);
+  EXPECT_NE(loop, polar.BoundaryLoop);
   std::vector<Index> sorted = loop;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::unique(sorted.begin(), sorted.end()), sorted.end()) << "a point twice on the loop";
@@ -212,6 +214,7 @@ TEST(SurfaceReconstruction, SelectionLoopFollowsTheReconstructedRim)
   ASSERT_NO_THROW(flat = SelectGeodesicPatch(plane, {}, options));
   options.ReconstructBoundary = false;
   ASSERT_NO_THROW(flatPolar = SelectGeodesicPatch(plane, {}, options));
+  EXPECT_FALSE(flat.BoundaryReconstructed);
   EXPECT_EQ(flat.BoundaryLoop, flatPolar.BoundaryLoop);
   EXPECT_EQ(flat.PatchIds, flatPolar.PatchIds);
 }

@@ -12,6 +12,7 @@
 #include "vtkPointPatchSelection.h"
 
 #include <vtkIdTypeArray.h>
+#include <vtkFieldData.h>
 #include <vtkPointData.h>
 
 #include <gtest/gtest.h>
@@ -117,7 +118,7 @@ TEST_P(RandomCloudPatches, KeepTheScansFacesUnfolded)
   const double diagonal = std::sqrt(mesh->GetLength2());
   std::mt19937 random(7);
   std::uniform_int_distribution<vtkIdType> pick(0, mesh->GetNumberOfPoints() - 1);
-  int parameterized = 0, large = 0;
+  int parameterized = 0, large = 0, reconstructed = 0;
   Index worst = 0, total = 0;
   for (int k = 0; k < 30; ++k)
   {
@@ -134,6 +135,7 @@ TEST_P(RandomCloudPatches, KeepTheScansFacesUnfolded)
       continue; // refused with a message: not disk-like there (round the bunny's ear)
     }
     ++parameterized;
+    reconstructed += selection->GetOutput()->GetFieldData()->GetArray("BoundaryReconstructed")->GetTuple1(0) > 0 ? 1 : 0;
     const PatchFolds folds = CountScanFolds(mesh, parameterization->GetOutput());
     ASSERT_GT(folds.Faces, parameterization->GetOutput()->GetNumberOfPoints() / 4) << survey.File << " seed " << seed;
     if (folds.Folded > 0)
@@ -145,17 +147,19 @@ TEST_P(RandomCloudPatches, KeepTheScansFacesUnfolded)
     worst = std::max(worst, folds.Folded);
     total += folds.Folded;
   }
-  std::cout << survey.File << ": " << parameterized << " of 30 patches parameterized, " << large
+  std::cout << survey.File << ": " << parameterized << " of 30 patches parameterized (" << reconstructed
+            << " with the reconstructed rim's loop), " << large
             << " with more than " << LargeFold << " faces folded, " << total << " folded in all, at worst "
             << worst << "\n";
   EXPECT_GE(parameterized, survey.Parameterized) << survey.File;
+  EXPECT_GE(reconstructed, parameterized * 3 / 4) << survey.File << ": the polar loop stayed";
   EXPECT_LE(large, survey.LargeFolds) << survey.File;
   EXPECT_LE(worst, survey.WorstFold) << survey.File;
   EXPECT_LE(total, survey.TotalFolds) << survey.File;
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RandomCloudPatches,
-  ::testing::Values(SurveyCase{ "stanford-bunny.obj", 26, 0, 8, 30 }, SurveyCase{ "nefertiti.obj", 24, 1, 40, 120 },
+  ::testing::Values(SurveyCase{ "stanford-bunny.obj", 26, 0, 8, 30 }, SurveyCase{ "nefertiti.obj", 24, 2, 40, 120 },
     SurveyCase{ "homer.obj", 18, 1, 55, 130 }, SurveyCase{ "spot.obj", 28, 0, 8, 15 }),
   [](const ::testing::TestParamInfo<SurveyCase>& info) {
     std::string name = info.param.File;

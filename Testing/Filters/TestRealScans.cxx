@@ -30,7 +30,6 @@ struct ScanCase
   double SeedFraction;   // the seed is the point at this fraction of the point list
   double RadiusFraction; // of the bounding box diagonal
   double FlippedFraction; // the fold-overs against the estimated normals measured so far (see below)
-  Index CloudFlipped = 0; // as a point cloud, the Delaunay triangles left flipped (see below)
 };
 
 class RealScan : public ::testing::TestWithParam<ScanCase>
@@ -128,17 +127,13 @@ TEST_P(RealScan, AsPointCloudsWithoutFoldOvers)
             << patch->GetFieldData()->GetArray("FoldedFacesBefore")->GetTuple1(0) << " triangles folded before untangling, "
             << patch->GetFieldData()->GetArray("FoldedFacesAfter")->GetTuple1(0) << " after as it counts them, "
             << report.Flipped << " of " << report.Triangles << " after (" << report.Degenerate << " degenerate)\n";
-  // Spot's patch spans the seam of its low-poly mesh where a dense cluster meets sparse faces:
-  // there the loop of the reconstructed rim zigzags by one point that the repair leaves, and
-  // one interior point beside it stays folded in 4 of the 217 triangles. The polar loop had
-  // none here, but folds far more on random patches (RandomCloudPatches).
-  EXPECT_LE(report.Flipped, scan.CloudFlipped) << scan.File;
+  EXPECT_EQ(report.Flipped, 0) << scan.File;
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealScan,
   ::testing::Values(ScanCase{ "stanford-bunny.obj", 0.3, 0.15, 0.0003 },
     ScanCase{ "nefertiti.obj", 0.5, 0.15, 0.0002 }, ScanCase{ "ogre.obj", 0.6, 0.12, 0.0 },
-    ScanCase{ "homer.obj", 0.8, 0.12, 0.0 }, ScanCase{ "spot.obj", 0.8, 0.15, 0.0, 4 }),
+    ScanCase{ "homer.obj", 0.8, 0.12, 0.0 }, ScanCase{ "spot.obj", 0.8, 0.15, 0.0 }),
   [](const ::testing::TestParamInfo<ScanCase>& info) {
     std::string name = info.param.File;
     return name.substr(0, name.find('.')) == "stanford-bunny" ? std::string("bunny") : name.substr(0, name.find('.'));
@@ -164,6 +159,11 @@ TEST(RealScanPointCloud, APatchFoldedOverItselfIsRefused)
   const auto [ok, message] = UpdateCapturingErrors(parameterization);
   EXPECT_GT(selection->GetOutput()->GetNumberOfPoints(), 20000);
   EXPECT_FALSE(ok);
-  EXPECT_NE(message.find("the patch is no disk"), std::string::npos) << message;
+  // (with the loop of the reconstructed rim the patch loses the rim points outside that loop,
+  // and one point is then cut off from the rest in the parameterization's neighbourhoods:
+  // refused first for that)
+  EXPECT_TRUE(message.find("the patch is no disk") != std::string::npos ||
+    message.find("the patch falls apart") != std::string::npos)
+    << message;
   EXPECT_EQ(parameterization->GetOutput()->GetNumberOfPoints(), 0);
 }
