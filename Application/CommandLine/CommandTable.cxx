@@ -40,6 +40,8 @@ const std::vector<Command>& AllCommands()
       "  --radius R              geodesic radius\n"
       "  --neighbors K           k-nearest-neighbour graph (default 10)\n"
       "  --no-widen              fail rather than try wider neighbourhoods when the rim does not close\n"
+      "  --polar-loop            on a point cloud, order the rim by polar angle instead of taking the\n"
+      "                          boundary of a surface reconstructed over it\n"
       "  --selection-array NAME  select the points marked in this array instead\n",
       RunSelect },
     { "parameterize", "meshless parameterization of a patch onto a rectangle (UV)",

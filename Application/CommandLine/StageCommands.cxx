@@ -13,6 +13,8 @@
 #include "vtkMultilevelBSplineSurface.h"
 #include "vtkPointPatchSelection.h"
 
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 
@@ -53,12 +55,13 @@ void SetBeltRegions(const CommandLineArguments& args, Filter* filter)
 int RunSelect(const Arguments& arguments)
 {
   const CommandLineArguments args(arguments,
-    { "input", "output", "seed", "radius", "neighbors", "selection-array" }, { "quiet", "no-widen" });
+    { "input", "output", "seed", "radius", "neighbors", "selection-array" }, { "quiet", "no-widen", "polar-loop" });
   const auto input = ReadInput(args.Required("input"));
   const std::string output = args.Required("output");
   vtkNew<vtkPointPatchSelection> selection;
   selection->SetInputData(input);
   selection->SetWidenNeighborhood(!args.Has("no-widen"));
+  selection->SetReconstructBoundary(!args.Has("polar-loop"));
   if (args.Has("selection-array"))
   {
     selection->SetSelectionArrayName(args.String("selection-array").c_str());
@@ -77,7 +80,10 @@ int RunSelect(const Arguments& arguments)
   StageReporter reporter(args.Has("quiet"));
   RunStage(reporter, "select", selection, input);
   WriteOutput(selection->GetOutput(), output);
-  std::cerr << "patch of " << selection->GetOutput()->GetNumberOfPoints() << " points written to " << output << "\n";
+  vtkDataArray* reconstructed = selection->GetOutput()->GetFieldData()->GetArray("BoundaryReconstructed");
+  std::cerr << "patch of " << selection->GetOutput()->GetNumberOfPoints() << " points written to " << output
+            << (reconstructed && reconstructed->GetTuple1(0) > 0 ? " (its loop the boundary of the rim reconstructed)" : "")
+            << "\n";
   return 0;
 }
 

@@ -171,3 +171,33 @@ def test_bad_input_gives_a_message_and_an_exit_code(tmp_path):
                  "--seed", "0,0,0", "--radius", "100", expect=1)
     assert "disk" in result.stderr
     assert not (tmp_path / "x.vtp").exists()
+
+
+def test_select_on_a_point_cloud_takes_the_reconstructed_rims_loop(tmp_path):
+    # the bunny's vertices as a bare point cloud, a patch over the base of its ears: the loop is
+    # the boundary of the rim reconstructed, unless --polar-loop asks for the rim's polar order
+    bunny = vtk_to_numpy(_read_obj(os.path.join(DATA, "stanford-bunny.obj")).GetPoints().GetData())
+    cloud = tmp_path / "bunny.xyz"
+    np.savetxt(cloud, bunny)
+    seed = ",".join(repr(float(c)) for c in bunny[15772])
+    loops = {}
+    for flag in ([], ["--polar-loop"]):
+        output = tmp_path / ("patch%s.vtp" % len(flag))
+        result = run("select", "--input", str(cloud), "--output", str(output), "--seed", seed, "--radius", "0.03",
+                     "--quiet", *flag)
+        patch = read(output)
+        reconstructed = patch.GetFieldData().GetArray("BoundaryReconstructed").GetValue(0)
+        assert reconstructed == (0 if flag else 1), flag
+        assert ("reconstructed" in result.stderr) == (not flag), result.stderr
+        loop = vtk_to_numpy(patch.GetPointData().GetArray("BoundaryIndex"))
+        ids = vtk_to_numpy(patch.GetPointData().GetArray("OriginalIds"))
+        loops[bool(flag)] = sorted(ids[loop >= 0].tolist())
+    assert loops[False] != loops[True]
+
+
+def _read_obj(path):
+    from vtkmodules.vtkIOGeometry import vtkOBJReader
+    reader = vtkOBJReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()

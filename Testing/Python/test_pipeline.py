@@ -137,3 +137,34 @@ def test_real_scan_round_trip():
     pipeline = Pipeline(model, seed, radius)
     assert pipeline.selection.GetOutput().GetNumberOfPoints() > 100
     assert pipeline.round_trip_error() < 1e-9
+
+
+def test_point_cloud_loop_from_the_reconstructed_rim():
+    # the bunny's vertices without faces, a patch over the base of its ears: the loop of the
+    # reconstructed rim lays it flat where the polar order of the rim folds hundreds of the
+    # scan's own faces (counted with the faces the pipeline never sees)
+    reader = vtkOBJReader()
+    reader.SetFileName(shared_data("stanford-bunny.obj"))
+    reader.Update()
+    mesh = reader.GetOutput()
+    cloud = vtkPolyData()
+    cloud.SetPoints(mesh.GetPoints())
+    faces = vtk_to_numpy(mesh.GetPolys().GetData()).reshape(-1, 4)[:, 1:]
+    folded = {}
+    for reconstruct in (True, False):
+        pipeline = Pipeline(cloud, mesh.GetPoint(15772), 0.12 * mesh.GetLength(), simplified=2000, levels=4)
+        pipeline.selection.SetReconstructBoundary(reconstruct)
+        pipeline.mapping.Update()
+        patch = pipeline.parameterization.GetOutput()
+        used = pipeline.selection.GetOutput().GetFieldData().GetArray("BoundaryReconstructed").GetValue(0)
+        assert used == (1 if reconstruct else 0)
+        assert pipeline.round_trip_error() < 1e-9
+        position = np.full(mesh.GetNumberOfPoints(), -1)
+        position[array_of(patch, "OriginalIds").astype(int)] = np.arange(patch.GetNumberOfPoints())
+        inside = position[faces]
+        inside = inside[(inside >= 0).all(axis=1)]
+        uv = array_of(patch, "UV")
+        turn = np.cross(uv[inside[:, 1]] - uv[inside[:, 0]], uv[inside[:, 2]] - uv[inside[:, 0]])
+        folded[reconstruct] = int(min((turn > 0).sum(), (turn < 0).sum()))
+    assert folded[True] <= 5, folded
+    assert folded[False] > 100, folded
