@@ -20,28 +20,29 @@ namespace
 std::vector<LocalIndex> RimBand(const Graph& graph, const Rim& rim, const std::vector<char>& inPatch,
   const std::vector<LocalIndex>& loop, int steps)
 {
-  std::vector<int> depth(inPatch.size(), -1);
+  std::vector<char> seen(inPatch.size(), 0);
   std::vector<LocalIndex> band;
   for (const LocalIndex v : loop)
   {
-    depth[static_cast<std::size_t>(v)] = 0;
+    seen[static_cast<std::size_t>(v)] = 1;
     band.push_back(v);
   }
-  auto visit = [&](LocalIndex v, auto&& admit, int level, std::vector<LocalIndex>& next) {
+  // the patch points joined to v that `admit` takes and that are not in yet, onto `next`
+  auto visit = [&](LocalIndex v, auto&& admit, std::vector<LocalIndex>& next) {
     const std::size_t i = static_cast<std::size_t>(v);
     for (std::int64_t e = graph.Offsets[i]; e < graph.Offsets[i + 1]; ++e)
     {
       const LocalIndex w = graph.Targets[static_cast<std::size_t>(e)];
-      if (inPatch[static_cast<std::size_t>(w)] && depth[static_cast<std::size_t>(w)] < 0 && admit(w))
+      if (inPatch[static_cast<std::size_t>(w)] && !seen[static_cast<std::size_t>(w)] && admit(w))
       {
-        depth[static_cast<std::size_t>(w)] = level;
+        seen[static_cast<std::size_t>(w)] = 1;
         next.push_back(w);
       }
     }
   };
   for (std::size_t k = 0; k < band.size(); ++k) // (grows as it goes: the rim joined to the loop)
   {
-    visit(band[k], [&](LocalIndex w) { return rim.IsRim[static_cast<std::size_t>(w)] != 0; }, 0, band);
+    visit(band[k], [&](LocalIndex w) { return rim.IsRim[static_cast<std::size_t>(w)] != 0; }, band);
   }
   std::vector<LocalIndex> front = band;
   for (int step = 1; step <= steps && !front.empty(); ++step)
@@ -49,7 +50,7 @@ std::vector<LocalIndex> RimBand(const Graph& graph, const Rim& rim, const std::v
     std::vector<LocalIndex> next;
     for (const LocalIndex v : front)
     {
-      visit(v, [](LocalIndex) { return true; }, step, next);
+      visit(v, [](LocalIndex) { return true; }, next);
     }
     band.insert(band.end(), next.begin(), next.end());
     front = std::move(next);
