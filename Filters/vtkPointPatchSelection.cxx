@@ -526,6 +526,7 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
       }
     }
     regionOptions.PartOfLargerCloud = true;
+    regionOptions.Group = &group;
     double used = 0.0;
     regionOptions.MarginOut = &used;
     error.clear();

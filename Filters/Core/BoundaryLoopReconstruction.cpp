@@ -4,9 +4,11 @@
 #include "DiskLikeness.h"
 #include "Error.h"
 #include "FaceBoundaryLoop.h"
+#include "KdTree.h"
 #include "SurfaceReconstruction.h"
 
 #include <algorithm>
+#include <exception>
 
 namespace pointdetail::patch
 {
@@ -90,10 +92,87 @@ void KeepJoinedToLoop(const Graph& graph, const std::vector<LocalIndex>& loop, s
   }
 }
 
+// A reconstructed triangle longer than LongestReconstructedEdge spacings: where the band's edges
+// are concave the front closes gaps with such triangles, which would take the loop across
+// unselected surface.
+bool BridgesAGap(const Neighbourhood& hood, const std::vector<LocalIndex>& band, const Points3& bandPoints,
+  const std::array<Index, 3>& f)
+{
+  double spacing = 0.0, longest = 0.0;
+  for (std::size_t k = 0; k < 3; ++k)
+  {
+    const std::size_t a = static_cast<std::size_t>(f[k]);
+    const std::size_t b = static_cast<std::size_t>(f[(k + 1) % 3]);
+    spacing += hood.Spacing[static_cast<std::size_t>(band[a])] / 3.0;
+    longest = std::max(longest, (bandPoints[a] - bandPoints[b]).norm());
+  }
+  return longest > LongestReconstructedEdge * spacing;
+}
+
+// The first process's reconstruction on every process (with one process, this one's).
+std::vector<std::array<Index, 3>> ReconstructOnFirstProcess(const Points3& points, const ProcessGroup& group)
+{
+  std::vector<std::array<Index, 3>> faces;
+  std::vector<std::int64_t> corners;
+  if (group.Rank() == 0)
+  {
+    try
+    {
+      faces = ReconstructSurface(points);
+    }
+    catch (const std::exception&)
+    {
+      faces.clear(); // (CGAL's failures, memory): the polar loop stays
+    }
+    for (const auto& f : faces)
+    {
+      corners.insert(corners.end(), f.begin(), f.end());
+    }
+  }
+  if (group.Size() == 1)
+  {
+    return faces;
+  }
+  corners = group.Gather(corners);
+  faces.resize(corners.size() / 3);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    faces[f] = { corners[3 * f], corners[3 * f + 1], corners[3 * f + 2] };
+  }
+  return faces;
+}
+
+// The points of a loop, to ask whether others lie next to it (within 2 of their spacings).
+class LoopProximity
+{
+public:
+  LoopProximity(const Neighbourhood& hood, const std::vector<LocalIndex>& loop)
+    : Hood(hood)
+  {
+    Points3 points;
+    for (const LocalIndex v : loop)
+    {
+      points.push_back(hood.Points[static_cast<std::size_t>(v)]);
+    }
+    this->Tree.Build(points);
+  }
+
+  bool Near(LocalIndex v) const
+  {
+    const std::size_t i = static_cast<std::size_t>(v);
+    const double reach = 2.0 * this->Hood.Spacing[i];
+    return this->Tree.Nearest(this->Hood.Points[i]).SquaredDistance <= reach * reach;
+  }
+
+private:
+  const Neighbourhood& Hood;
+  KdTree3 Tree;
+};
+
 } // namespace
 
 bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, const Rim& rim,
-  const Points3& normals, LoopResult& boundary)
+  const Points3& normals, const std::vector<LocalIndex>& keep, LoopResult& boundary, const ProcessGroup& group)
 {
   const std::vector<LocalIndex> band = RimBand(graph, rim, boundary.InPatch, boundary.Loop, ReconstructedBandSteps);
   Points3 bandPoints, bandNormals;
@@ -104,32 +183,22 @@ bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, cons
     bandNormals.push_back(normals[static_cast<std::size_t>(v)]);
     onRim.push_back(rim.IsRim[static_cast<std::size_t>(v)]);
   }
-  std::vector<std::array<Index, 3>> faces = ReconstructSurface(bandPoints);
-  // where the band's edges are concave the front closes gaps with long triangles, which would
-  // take the loop across unselected surface
+  std::vector<std::array<Index, 3>> faces = ReconstructOnFirstProcess(bandPoints, group);
   faces.erase(std::remove_if(faces.begin(), faces.end(),
-                [&](const std::array<Index, 3>& f) {
-                  double spacing = 0.0, longest = 0.0;
-                  for (int k = 0; k < 3; ++k)
-                  {
-                    const std::size_t a = static_cast<std::size_t>(f[static_cast<std::size_t>(k)]);
-                    const std::size_t b = static_cast<std::size_t>(f[static_cast<std::size_t>((k + 1) % 3)]);
-                    spacing += hood.Spacing[static_cast<std::size_t>(band[a])] / 3.0;
-                    longest = std::max(longest, (bandPoints[a] - bandPoints[b]).norm());
-                  }
-                  return longest > LongestReconstructedEdge * spacing;
-                }),
+                [&](const std::array<Index, 3>& f) { return BridgesAGap(hood, band, bandPoints, f); }),
     faces.end());
   if (faces.empty())
   {
     return false;
   }
   const FaceBoundary outer = FaceBoundaryLoop(bandPoints, bandNormals, std::move(faces), onRim, -1);
-  if (outer.Closed || outer.Loop.size() < 6)
+  if (outer.Closed || outer.Loop.size() < SmallestLoop)
   {
     return false;
   }
-  // the band's inner edge, or a hole's, has (nearly) no rim point: that is no patch boundary
+  // the band's inner edge, or a hole's, has (nearly) no rim point: that is no patch boundary;
+  // nor is a loop that runs out along the rim and back along the inner edge, where a gap cut
+  // the band (the loops of the scans' patches are all rim)
   std::vector<LocalIndex> loop;
   std::size_t rimCount = 0;
   for (const Index b : outer.Loop)
@@ -137,12 +206,14 @@ bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, cons
     loop.push_back(band[static_cast<std::size_t>(b)]);
     rimCount += onRim[static_cast<std::size_t>(b)] ? 1 : 0;
   }
-  if (2 * rimCount < loop.size())
+  if (static_cast<double>(rimCount) < LoopOnRim * static_cast<double>(loop.size()))
   {
     return false;
   }
-  // rim points in none of the loop's faces lie outside it (or are outliers the reconstruction
-  // left out): they leave the patch, as the polar loop drops what lies outside it
+  const LoopProximity nearLoop(hood, loop);
+  // rim points next to the loop in none of its faces lie outside it: they leave the patch, as
+  // the polar loop drops what lies outside it (those farther in are a gap of the
+  // reconstruction, inside)
   std::vector<char> covered(band.size(), 0);
   for (const auto& f : outer.Faces)
   {
@@ -154,13 +225,17 @@ bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, cons
   std::vector<char> inPatch = boundary.InPatch;
   for (std::size_t b = 0; b < band.size(); ++b)
   {
-    if (!covered[b] && onRim[b])
+    if (!covered[b] && onRim[b] && nearLoop.Near(band[b]))
     {
       inPatch[static_cast<std::size_t>(band[b])] = 0;
     }
   }
   RepairBoundaryLoop(hood, normals, loop, inPatch, false);
   KeepJoinedToLoop(graph, loop, inPatch);
+  if (std::any_of(keep.begin(), keep.end(), [&](LocalIndex v) { return !inPatch[static_cast<std::size_t>(v)]; }))
+  {
+    return false;
+  }
   try
   {
     CheckBoundaryStaysOnSurface(hood, loop);

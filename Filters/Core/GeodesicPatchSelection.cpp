@@ -206,8 +206,9 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
   report(0.75);
 
   LoopResult boundary = BuildBoundaryLoop({ hood, inPatch, patchNormals, rim.Points, *polar, centre });
-  const bool reconstructed =
-    options.ReconstructBoundary && ReconstructBoundaryLoop(hood, graph, rim, patchNormals, boundary);
+  const bool reconstructed = options.ReconstructBoundary &&
+    ReconstructBoundaryLoop(hood, graph, rim, patchNormals, { seed, centre }, boundary,
+      options.Group ? *options.Group : ProcessGroup::Single());
   CheckNoInteriorBoundary(hood, graph, boundary.InPatch, rim.IsRim, boundary.Loop);
   report(0.95);
 

@@ -7,6 +7,7 @@
 // or says why it cannot.
 #pragma once
 
+#include "ProcessGroup.h"
 #include "Progress.h"
 #include "Types.h"
 
@@ -37,6 +38,10 @@ struct PatchSelectionOptions
   /// points; false keeps the polar loop. A mesh's faces give its loop (UseFaceBoundary), so
   /// callers with faces turn this off.
   bool ReconstructBoundary = true;
+  /// The processes that each select alike on the same gathered region (PartOfLargerCloud), so
+  /// that the one step whose result can differ between runs, the surface reconstruction, is
+  /// shared (the first process's); none: this process alone.
+  const ProcessGroup* Group = nullptr;
   /// Receives NeighbourhoodMargin as soon as it is known, also when a later check throws (a
   /// region gathered too small can make the patch look broken).
   double* MarginOut = nullptr;
