@@ -82,7 +82,7 @@ int RunSelect(const Arguments& arguments)
   WriteOutput(selection->GetOutput(), output);
   vtkDataArray* reconstructed = selection->GetOutput()->GetFieldData()->GetArray("BoundaryReconstructed");
   std::cerr << "patch of " << selection->GetOutput()->GetNumberOfPoints() << " points written to " << output
-            << (reconstructed && reconstructed->GetTuple1(0) > 0 ? " (its loop the boundary of the rim reconstructed)" : "")
+            << (reconstructed && reconstructed->GetTuple1(0) > 0 ? " (its loop: the boundary of the reconstructed rim)" : "")
             << "\n";
   return 0;
 }

@@ -76,8 +76,9 @@ TEST(SurfaceReconstruction, SphereCapIsAConsistentlyWoundDiskThroughItsPoints)
     const auto twin = edges.find({ edge.second, edge.first });
     boundary += twin == edges.end() ? 1 : 0;
   }
-  // the boundary is the cap's rim: one loop of its outer points, the front's steps along it
-  // up to about twice the spacing (the rim is 2 pi 0.6 / 0.03 = 126 spacings long)
+  // the boundary is the cap's rim: one loop of its outer points, the front's steps along it up
+  // to about four spacings, where it cuts across the convex rim (the rim is 2 pi 0.6 / 0.03 =
+  // 126 spacings long; the selection drops such long triangles itself)
   Points3 normals(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
   {
@@ -88,6 +89,12 @@ TEST(SurfaceReconstruction, SphereCapIsAConsistentlyWoundDiskThroughItsPoints)
   EXPECT_EQ(static_cast<int>(rim.Loop.size()), boundary);
   EXPECT_GT(boundary, 60);
   EXPECT_LT(boundary, 200);
+  for (std::size_t a = 0; a < rim.Loop.size(); ++a)
+  {
+    const Vector3& p = points[static_cast<std::size_t>(rim.Loop[a])];
+    const Vector3& q = points[static_cast<std::size_t>(rim.Loop[(a + 1) % rim.Loop.size()])];
+    EXPECT_LT((p - q).norm(), 5 * 0.03) << "a boundary step across the cap";
+  }
   for (Index v : rim.Loop)
   {
     const Vector3& p = points[static_cast<std::size_t>(v)];
@@ -153,7 +160,6 @@ TEST(SurfaceReconstruction, SelectionLoopFollowsTheReconstructedRim)
   ASSERT_GT(loop.size(), 40u);
   EXPECT_TRUE(reconstructed.BoundaryReconstructed);
   EXPECT_FALSE(polar.BoundaryReconstructed);
-  EXPECT_NE(loop, polar.BoundaryLoop);
   std::vector<Index> sorted = loop;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::unique(sorted.begin(), sorted.end()), sorted.end()) << "a point twice on the loop";

@@ -116,7 +116,7 @@ TEST_P(RandomCloudPatches, KeepTheScansFacesUnfolded)
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(mesh->GetPoints());
   const double diagonal = std::sqrt(mesh->GetLength2());
-  std::mt19937 random(7);
+  std::mt19937 random(7); // (the seeds as libstdc++'s distribution draws them: the bounds are for those)
   std::uniform_int_distribution<vtkIdType> pick(0, mesh->GetNumberOfPoints() - 1);
   int parameterized = 0, large = 0, reconstructed = 0;
   Index worst = 0, total = 0;
