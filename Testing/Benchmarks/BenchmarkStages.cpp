@@ -5,6 +5,7 @@
 #include "DetailResampling.h"
 #include "DetailTransfer.h"
 #include "DirectFFD.h"
+#include "GeodesicPatchSelection.h"
 #include "HandleStretch.h"
 #include "HandleTwist.h"
 #include "StrokeSculpt.h"
@@ -75,6 +76,27 @@ void Counters(benchmark::State& state, std::size_t points)
 {
   state.counters["points"] = static_cast<double>(points);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * points));
+}
+
+// The geodesic disk of 0.4 round the middle of the patch's points (a cloud: no faces), with the
+// loop of the reconstructed rim (second argument 1) or the polar loop (0).
+void SelectPatch(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  PatchSelectionOptions options;
+  const auto middle = synthetic::SphereCap(1.5)(0.5, 0.5);
+  options.SeedPoint = middle.first;
+  options.Radius = 0.4;
+  options.ReconstructBoundary = state.range(1) != 0;
+  PatchSelection patch;
+  for (auto _ : state)
+  {
+    patch = SelectGeodesicPatch(f.Patch.Points, f.Patch.Normals, options);
+  }
+  Counters(state, f.Patch.Points.size());
+  state.counters["patch points"] = static_cast<double>(patch.PatchIds.size());
+  state.counters["loop points"] = static_cast<double>(patch.BoundaryLoop.size());
+  state.counters["reconstructed"] = patch.BoundaryReconstructed ? 1.0 : 0.0;
 }
 
 void ParameterizeHybrid(benchmark::State& state)
@@ -332,6 +354,7 @@ BENCHMARK(StretchAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecon
 BENCHMARK(TwistAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(SculptAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(DirectFFDAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(SelectPatch)->Args({ 100000, 0 })->Args({ 100000, 1 })->Args({ 1000000, 0 })->Args({ 1000000, 1 })->Unit(benchmark::kMillisecond);
 BENCHMARK(ParameterizeHybrid)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 // the baseline of the hybrid scheme: every point solved (one run each, it is slow)
 BENCHMARK(ParameterizeEveryPoint)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(1);
