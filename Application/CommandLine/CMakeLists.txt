@@ -6,6 +6,7 @@ add_executable(pointdetail
   ConciseOutputWindow.cxx
   EditCommands.cxx
   GalleryCommand.cxx
+  LoopsCommand.cxx
   MainJob.cxx
   ModelHelpers.cxx
   StageCommands.cxx

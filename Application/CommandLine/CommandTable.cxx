@@ -26,6 +26,14 @@ const std::vector<Command>& AllCommands()
       "  --image-size N      width and height of the images in pixels (default 600)\n"
       "  --quiet             no progress on stderr\n",
       RunGallery },
+    { "loops", "a mesh's patch as a bare point cloud, with the polar loop and the reconstructed rim's, judged by its faces; rendered",
+      "  --input FILE        the mesh (default: the Stanford bunny from CGAL's sample data)\n"
+      "  --output DIR        where the images go (default: pointdetail-loops)\n"
+      "  --seed X,Y,Z        centre of the patch (default: chosen on the model)\n"
+      "  --radius R          geodesic radius of the patch (default: 0.12 of the model's diagonal)\n"
+      "  --image-size N      width and height of the images in pixels (default 600)\n"
+      "  --quiet             no progress on stderr\n",
+      RunLoops },
     { "transplant", "a patch of one model replaces a region of another, blended at the rim; rendered",
       "  --model FILE  --seed X,Y,Z  [--radius R]        the region to replace\n"
       "  --donor FILE  --donor-seed X,Y,Z  [--donor-radius R]   the patch that replaces it\n"

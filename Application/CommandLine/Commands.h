@@ -23,6 +23,7 @@ const std::vector<Command>& AllCommands();
 
 int RunMainJob(const Arguments& arguments);
 int RunGallery(const Arguments& arguments);
+int RunLoops(const Arguments& arguments);
 int RunTransplant(const Arguments& arguments);
 int RunSelect(const Arguments& arguments);
 int RunParameterize(const Arguments& arguments);

@@ -201,3 +201,22 @@ def _read_obj(path):
     reader.SetFileName(path)
     reader.Update()
     return reader.GetOutput()
+
+
+def test_loops_renders_both_loops_judged_by_the_faces(tmp_path):
+    bunny = vtk_to_numpy(_read_obj(os.path.join(DATA, "stanford-bunny.obj")).GetPoints().GetData())
+    seed = ",".join(repr(float(c)) for c in bunny[15772])
+    result = run("loops", "--input", os.path.join(DATA, "stanford-bunny.obj"), "--seed", seed,
+                 "--output", str(tmp_path), "--image-size", "120", "--quiet")
+    folded = {}
+    for line in result.stdout.splitlines():
+        name, rest = line.split(" loop: ")
+        folded[name] = int(rest.split()[0])
+    assert folded["polar"] > 100 and folded["reconstructed"] <= 5, result.stdout
+    for name in ("loop-polar.png", "loop-reconstructed.png"):
+        assert (tmp_path / name).stat().st_size > 0, name
+    # a point cloud has no faces to judge by
+    cloud = tmp_path / "bunny.xyz"
+    np.savetxt(cloud, bunny)
+    result = run("loops", "--input", str(cloud), "--output", str(tmp_path), "--quiet", expect=1)
+    assert "no faces" in result.stderr

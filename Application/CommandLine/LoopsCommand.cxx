@@ -1,0 +1,159 @@
+// `pointdetail loops`: a patch of a mesh taken as a bare point cloud, parameterized with the
+// polar loop and with the loop of the reconstructed rim, each judged by the mesh's own faces
+// (which the pipeline never sees) and rendered to PNG, folded faces in red (the pictures of the
+// README's note on the boundary loop).
+#include "CommandLineArguments.h"
+#include "CommandSupport.h"
+#include "Commands.h"
+#include "ImageWriter.h"
+#include "ModelHelpers.h"
+#include "OffscreenRendering.h"
+#include "StageReporter.h"
+
+#include "vtkMeshlessParameterization.h"
+#include "vtkPointPatchSelection.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+namespace pointdetail::cli
+{
+
+namespace
+{
+
+// The mesh's faces among the patch points at their (u, v, 0), coloured grey, or red where they
+// turn against the others in UV; `folded` receives how many do.
+vtkSmartPointer<vtkPolyData> JudgedFaces(vtkPolyData* mesh, vtkPolyData* patch, vtkIdType& folded)
+{
+  vtkDataArray* ids = patch->GetPointData()->GetArray("OriginalIds");
+  vtkDataArray* uv = patch->GetPointData()->GetArray("UV");
+  std::vector<vtkIdType> position(static_cast<std::size_t>(mesh->GetNumberOfPoints()), -1);
+  for (vtkIdType i = 0; i < patch->GetNumberOfPoints(); ++i)
+  {
+    position[static_cast<std::size_t>(ids->GetTuple1(i))] = i;
+  }
+  vtkNew<vtkCellArray> faces;
+  std::vector<double> turns;
+  vtkIdType count = 0;
+  const vtkIdType* polygon = nullptr;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(count, polygon);)
+  {
+    for (vtkIdType k = 1; k + 1 < count; ++k) // (a fan of triangles)
+    {
+      const vtkIdType a = position[static_cast<std::size_t>(polygon[0])];
+      const vtkIdType b = position[static_cast<std::size_t>(polygon[k])];
+      const vtkIdType c = position[static_cast<std::size_t>(polygon[k + 1])];
+      if (a < 0 || b < 0 || c < 0)
+      {
+        continue;
+      }
+      const double* pa = uv->GetTuple2(a);
+      const double ua = pa[0], va = pa[1];
+      const double* pb = uv->GetTuple2(b);
+      const double ub = pb[0] - ua, vb = pb[1] - va;
+      const double* pc = uv->GetTuple2(c);
+      const double uc = pc[0] - ua, vc = pc[1] - va;
+      turns.push_back(ub * vc - vb * uc);
+      const vtkIdType cell[3] = { a, b, c };
+      faces->InsertNextCell(3, cell);
+    }
+  }
+  const auto up = std::count_if(turns.begin(), turns.end(), [](double t) { return t > 0; });
+  const auto down = std::count_if(turns.begin(), turns.end(), [](double t) { return t < 0; });
+  const double against = up >= down ? -1.0 : 1.0;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetName("Folded");
+  colours->SetNumberOfComponents(3);
+  folded = 0;
+  for (const double t : turns)
+  {
+    const bool bad = t * against > 0;
+    folded += bad ? 1 : 0;
+    colours->InsertNextTypedTuple(bad ? std::array<unsigned char, 3>{ 220, 40, 30 }.data()
+                                      : std::array<unsigned char, 3>{ 205, 205, 205 }.data());
+  }
+  vtkNew<vtkPoints> points;
+  points->SetNumberOfPoints(patch->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < patch->GetNumberOfPoints(); ++i)
+  {
+    const double* p = uv->GetTuple2(i);
+    points->SetPoint(i, p[0], p[1], 0.0);
+  }
+  auto judged = vtkSmartPointer<vtkPolyData>::New();
+  judged->SetPoints(points);
+  judged->SetPolys(faces);
+  judged->GetCellData()->SetScalars(colours);
+  return judged;
+}
+
+} // namespace
+
+int RunLoops(const Arguments& arguments)
+{
+  const CommandLineArguments args(arguments, { "input", "output", "seed", "radius", "image-size" }, { "quiet" });
+  const int imageSize = args.Integer("image-size", 600);
+  if (imageSize < 16 || imageSize > 8192)
+  {
+    throw UsageError("--image-size must be between 16 and 8192 pixels");
+  }
+  const auto mesh = ReadInput(args.Has("input") ? args.String("input") : DefaultModel());
+  if (mesh->GetNumberOfPolys() == 0)
+  {
+    throw CommandError("the input has no faces to judge the parameterization by: give a mesh");
+  }
+  const std::filesystem::path out = args.String("output", "pointdetail-loops");
+  std::filesystem::create_directories(out);
+  StageReporter reporter(args.Has("quiet"));
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(mesh->GetPoints());
+  const auto seed = args.Has("seed") ? args.Numbers("seed", 3) : [&] {
+    const auto s = DefaultSeed(mesh);
+    return std::vector<double>(s.begin(), s.end());
+  }();
+
+  std::string error;
+  if (!render::EnsureDisplay(error))
+  {
+    throw CommandError("cannot render the PNG images: " + error);
+  }
+  const ImageWriter png{ out, imageSize };
+  for (const bool reconstruct : { false, true })
+  {
+    const std::string name = reconstruct ? "reconstructed" : "polar";
+    vtkNew<vtkPointPatchSelection> selection;
+    selection->SetInputData(cloud);
+    selection->SetSeedPoint(seed[0], seed[1], seed[2]);
+    selection->SetRadius(args.Number("radius", 0.12 * Diagonal(mesh)));
+    selection->SetReconstructBoundary(reconstruct);
+    RunStage(reporter, "select, " + name + " loop", selection, cloud);
+    vtkNew<vtkMeshlessParameterization> parameterization;
+    parameterization->SetInputConnection(selection->GetOutputPort());
+    parameterization->SetSimplifiedPointCount(2000);
+    RunStage(reporter, "parameterize, " + name + " loop", parameterization, cloud);
+    vtkPolyData* patch = parameterization->GetOutput();
+    vtkIdType folded = 0;
+    const auto flat = JudgedFaces(mesh, patch, folded);
+    std::cout << name << " loop: " << folded << " of " << flat->GetNumberOfPolys() << " faces folded in UV\n";
+    render::RenderItem item{ flat };
+    item.Style = render::Representation::SurfaceWithEdges;
+    item.ScalarArray = "Folded";
+    item.Map = render::ColorMap::Direct;
+    png("loop-" + name + ".png", { item }, {});
+  }
+  return 0;
+}
+
+} // namespace pointdetail::cli
