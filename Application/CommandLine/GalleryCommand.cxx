@@ -87,11 +87,7 @@ Vec MiddleOfTheSurface(vtkPolyData* baseAtPoints, vtkPolyData* parameterized)
 int RunGallery(const Arguments& arguments)
 {
   const CommandLineArguments args(arguments, { "input", "output", "seed", "radius", "image-size" }, { "quiet" });
-  const int imageSize = args.Integer("image-size", 600);
-  if (imageSize < 16 || imageSize > 8192)
-  {
-    throw UsageError("--image-size must be between 16 and 8192 pixels");
-  }
+  const int imageSize = ImageSizeOption(args, 600);
   const std::string inputPath = args.Has("input") ? args.String("input") : DefaultModel();
   const std::filesystem::path out = args.String("output", "pointdetail-gallery");
   std::filesystem::create_directories(out);

@@ -104,11 +104,7 @@ vtkSmartPointer<vtkPolyData> JudgedFaces(vtkPolyData* mesh, vtkPolyData* patch, 
 int RunLoops(const Arguments& arguments)
 {
   const CommandLineArguments args(arguments, { "input", "output", "seed", "radius", "image-size" }, { "quiet" });
-  const int imageSize = args.Integer("image-size", 600);
-  if (imageSize < 16 || imageSize > 8192)
-  {
-    throw UsageError("--image-size must be between 16 and 8192 pixels");
-  }
+  const int imageSize = ImageSizeOption(args, 600);
   const auto mesh = ReadInput(args.Has("input") ? args.String("input") : DefaultModel());
   if (mesh->GetNumberOfPolys() == 0)
   {

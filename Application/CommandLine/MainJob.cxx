@@ -108,11 +108,7 @@ int RunMainJob(const Arguments& arguments)
 {
   const CommandLineArguments args(arguments,
     { "input", "output", "seed", "radius", "levels", "simplified", "image-size" }, { "no-render", "quiet" });
-  const int imageSize = args.Integer("image-size", 800);
-  if (imageSize < 16 || imageSize > 8192)
-  {
-    throw UsageError("--image-size must be between 16 and 8192 pixels");
-  }
+  const int imageSize = ImageSizeOption(args, 800);
   const std::string inputPath = args.Has("input") ? args.String("input") : DefaultModel();
   const std::filesystem::path out = args.String("output", "pointdetail-run");
   std::filesystem::create_directories(out);

@@ -76,11 +76,7 @@ int RunTransplant(const Arguments& arguments)
   const CommandLineArguments args(arguments,
     { "model", "seed", "radius", "donor", "donor-seed", "donor-radius", "output", "levels", "belt", "image-size" },
     { "no-render", "quiet" });
-  const int imageSize = args.Integer("image-size", 500);
-  if (imageSize < 16 || imageSize > 8192)
-  {
-    throw UsageError("--image-size must be between 16 and 8192 pixels");
-  }
+  const int imageSize = ImageSizeOption(args, 500);
   const double belt = args.Number("belt", 0.15);
   if (!(belt > 0.0 && belt < 0.5))
   {
