@@ -16,47 +16,49 @@ namespace pointdetail::patch
 namespace
 {
 
+// The patch points reached from `from` along the graph, through points `admit` takes, at most
+// `steps` steps (negative: no limit); `from` first, then in the order reached.
+template <typename Admit>
+std::vector<LocalIndex> Spread(const Graph& graph, const std::vector<char>& inPatch,
+  const std::vector<LocalIndex>& from, Admit admit, int steps)
+{
+  std::vector<char> seen(inPatch.size(), 0);
+  for (const LocalIndex v : from)
+  {
+    seen[static_cast<std::size_t>(v)] = 1;
+  }
+  std::vector<LocalIndex> reached = from;
+  std::size_t levelBegin = 0;
+  for (int step = 0; (steps < 0 || step < steps) && levelBegin < reached.size(); ++step)
+  {
+    const std::size_t levelEnd = reached.size();
+    for (std::size_t k = levelBegin; k < levelEnd; ++k)
+    {
+      const std::size_t i = static_cast<std::size_t>(reached[k]);
+      for (std::int64_t e = graph.Offsets[i]; e < graph.Offsets[i + 1]; ++e)
+      {
+        const LocalIndex w = graph.Targets[static_cast<std::size_t>(e)];
+        if (inPatch[static_cast<std::size_t>(w)] && !seen[static_cast<std::size_t>(w)] && admit(w))
+        {
+          seen[static_cast<std::size_t>(w)] = 1;
+          reached.push_back(w);
+        }
+      }
+    }
+    levelBegin = levelEnd;
+  }
+  return reached;
+}
+
 // The patch points within `steps` graph steps of the rim along the loop, ascending: the rim
 // points joined to the loop through rim points (not the few inside the patch that irregular
 // sampling marks), then `steps` graph steps from them.
 std::vector<LocalIndex> RimBand(const Graph& graph, const Rim& rim, const std::vector<char>& inPatch,
   const std::vector<LocalIndex>& loop, int steps)
 {
-  std::vector<char> seen(inPatch.size(), 0);
-  std::vector<LocalIndex> band;
-  for (const LocalIndex v : loop)
-  {
-    seen[static_cast<std::size_t>(v)] = 1;
-    band.push_back(v);
-  }
-  // the patch points joined to v that `admit` takes and that are not in yet, onto `next`
-  auto visit = [&](LocalIndex v, auto&& admit, std::vector<LocalIndex>& next) {
-    const std::size_t i = static_cast<std::size_t>(v);
-    for (std::int64_t e = graph.Offsets[i]; e < graph.Offsets[i + 1]; ++e)
-    {
-      const LocalIndex w = graph.Targets[static_cast<std::size_t>(e)];
-      if (inPatch[static_cast<std::size_t>(w)] && !seen[static_cast<std::size_t>(w)] && admit(w))
-      {
-        seen[static_cast<std::size_t>(w)] = 1;
-        next.push_back(w);
-      }
-    }
-  };
-  for (std::size_t k = 0; k < band.size(); ++k) // (grows as it goes: the rim joined to the loop)
-  {
-    visit(band[k], [&](LocalIndex w) { return rim.IsRim[static_cast<std::size_t>(w)] != 0; }, band);
-  }
-  std::vector<LocalIndex> front = band;
-  for (int step = 1; step <= steps && !front.empty(); ++step)
-  {
-    std::vector<LocalIndex> next;
-    for (const LocalIndex v : front)
-    {
-      visit(v, [](LocalIndex) { return true; }, next);
-    }
-    band.insert(band.end(), next.begin(), next.end());
-    front = std::move(next);
-  }
+  const std::vector<LocalIndex> joined = Spread(
+    graph, inPatch, loop, [&](LocalIndex w) { return rim.IsRim[static_cast<std::size_t>(w)] != 0; }, -1);
+  std::vector<LocalIndex> band = Spread(graph, inPatch, joined, [](LocalIndex) { return true; }, steps);
   std::sort(band.begin(), band.end());
   return band;
 }
@@ -65,30 +67,14 @@ std::vector<LocalIndex> RimBand(const Graph& graph, const Rim& rim, const std::v
 // cut off from it: they leave too.
 void KeepJoinedToLoop(const Graph& graph, const std::vector<LocalIndex>& loop, std::vector<char>& inPatch)
 {
-  std::vector<char> reached(inPatch.size(), 0);
-  std::vector<LocalIndex> front;
-  for (const LocalIndex v : loop)
+  std::vector<char> joined(inPatch.size(), 0);
+  for (const LocalIndex v : Spread(graph, inPatch, loop, [](LocalIndex) { return true; }, -1))
   {
-    reached[static_cast<std::size_t>(v)] = 1;
-    front.push_back(v);
-  }
-  while (!front.empty())
-  {
-    const std::size_t i = static_cast<std::size_t>(front.back());
-    front.pop_back();
-    for (std::int64_t e = graph.Offsets[i]; e < graph.Offsets[i + 1]; ++e)
-    {
-      const LocalIndex w = graph.Targets[static_cast<std::size_t>(e)];
-      if (inPatch[static_cast<std::size_t>(w)] && !reached[static_cast<std::size_t>(w)])
-      {
-        reached[static_cast<std::size_t>(w)] = 1;
-        front.push_back(w);
-      }
-    }
+    joined[static_cast<std::size_t>(v)] = 1;
   }
   for (std::size_t i = 0; i < inPatch.size(); ++i)
   {
-    inPatch[i] = inPatch[i] && reached[i];
+    inPatch[i] = inPatch[i] && joined[i];
   }
 }
 
