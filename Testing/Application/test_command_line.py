@@ -215,6 +215,10 @@ def test_loops_renders_both_loops_judged_by_the_faces(tmp_path):
     assert folded["polar"] > 100 and folded["reconstructed"] <= 5, result.stdout
     for name in ("loop-polar.png", "loop-reconstructed.png"):
         assert (tmp_path / name).stat().st_size > 0, name
+    # the rendering commands check their image size alike
+    for command in ("loops", "gallery", "run"):
+        result = run(command, "--output", str(tmp_path / "x"), "--image-size", "8", expect=2)
+        assert "--image-size must be between 16 and 8192" in result.stderr, command
     # a point cloud has no faces to judge by
     cloud = tmp_path / "bunny.xyz"
     np.savetxt(cloud, bunny)

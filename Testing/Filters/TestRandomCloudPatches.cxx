@@ -28,8 +28,8 @@ namespace
 
 // The bounds are what was measured, with a little room. With the loop ordered by polar angle
 // alone (ReconstructBoundary off) the same seeds fold far more: the bunny 424 faces in all, 400
-// in one patch over the base of its ears; nefertiti 376, four patches over 20; homer 212, four
-// over 20; spot 17.
+// in one patch over the base of its ears; nefertiti 375, four patches over 20; homer 212, four
+// over 20; spot 15.
 struct SurveyCase
 {
   const char* File;
@@ -64,8 +64,8 @@ PatchFolds CountScanFolds(vtkPolyData* mesh, vtkPolyData* patch)
   {
     position[static_cast<std::size_t>(ids->GetValue(i))] = i;
   }
-  // the faces' 3D orientation against the normals, and their turn in UV
-  std::vector<std::pair<double, int>> faces;
+  // the faces' 3D orientation against the normals
+  std::vector<std::pair<double, std::array<Index, 3>>> faces;
   int facing = 0;
   for (const auto& f : vtkPointDetailData::FaceTriangles(mesh))
   {
@@ -80,26 +80,23 @@ PatchFolds CountScanFolds(vtkPolyData* mesh, vtkPolyData* patch)
     const Vector3 g = points[t[2]] - points[t[0]];
     const Vector3 reference = (normals[t[0]] + normals[t[1]] + normals[t[2]]).normalized();
     const double projected = e.cross(g).dot(reference) / (e.squaredNorm() + g.squaredNorm());
-    const Vector2 a = uv[t[1]] - uv[t[0]];
-    const Vector2 b = uv[t[2]] - uv[t[0]];
-    const double turn = a.x() * b.y() - a.y() * b.x();
-    faces.emplace_back(projected, turn > 0 ? 1 : (turn < 0 ? -1 : 0));
+    faces.emplace_back(projected, t);
     facing += projected > 0 ? 1 : -1;
   }
   // the scan's winding against the normals is the majority's; faces facing the other way, or
-  // too thin to face any, are the scan's own folds and slivers
+  // too thin to face any, are the scan's own folds and slivers; the others must all turn one
+  // way in UV
   const int winding = facing >= 0 ? 1 : -1;
-  std::vector<int> turns;
-  for (const auto& [projected, turn] : faces)
+  std::vector<std::array<Index, 3>> oriented;
+  for (const auto& [projected, t] : faces)
   {
     if (winding * projected > DegenerateTriangleRatio)
     {
-      turns.push_back(turn);
+      oriented.push_back(t);
     }
   }
-  const auto up = std::count(turns.begin(), turns.end(), 1);
-  const auto down = std::count(turns.begin(), turns.end(), -1);
-  return { static_cast<Index>(turns.size()), static_cast<Index>(std::min(up, down)) };
+  const FoldOverReport turns = CountUVOrientationFlips(uv, oriented);
+  return { turns.Triangles, turns.Flipped };
 }
 
 class RandomCloudPatches : public ::testing::TestWithParam<SurveyCase>
