@@ -16,6 +16,9 @@ set(classes
   vtkMultilevelBSplineSurface
   vtkPatchPaste
   vtkPointDetailAlgorithm
+  vtkPointDetailXMLDataParser
+  vtkPointDetailXMLPPolyDataReader
+  vtkPointDetailXMLPolyDataReader
   vtkPointPatchSelection)
 
 vtk_module_add_module(PointDetail::Filters
@@ -23,3 +26,18 @@ vtk_module_add_module(PointDetail::Filters
   SOURCES vtkPointDetailData.cxx vtkPointDetailParallel.cxx
   PRIVATE_HEADERS vtkPointDetailData.h vtkPointDetailParallel.h)
 vtk_module_link(PointDetail::Filters PRIVATE PointDetail::Core)
+
+# The XML readers switch off expat's reparse deferral (expat 2.6, Debian 12's 2.5.0-1+deb12u5),
+# which breaks VTK's reading of appended data; older expat has neither the deferral nor the call.
+find_package(EXPAT REQUIRED)
+include(CheckSymbolExists)
+include(CMakePushCheckState)
+cmake_push_check_state(RESET)
+set(CMAKE_REQUIRED_INCLUDES ${EXPAT_INCLUDE_DIRS})
+set(CMAKE_REQUIRED_LIBRARIES ${EXPAT_LIBRARIES})
+check_symbol_exists(XML_SetReparseDeferralEnabled expat.h POINTDETAIL_HAVE_XML_SETREPARSEDEFERRALENABLED)
+cmake_pop_check_state()
+vtk_module_link(PointDetail::Filters PRIVATE EXPAT::EXPAT)
+if(POINTDETAIL_HAVE_XML_SETREPARSEDEFERRALENABLED)
+  vtk_module_definitions(PointDetail::Filters PRIVATE POINTDETAIL_HAVE_XML_SETREPARSEDEFERRALENABLED)
+endif()

@@ -12,6 +12,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
 #include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -311,6 +312,18 @@ void AddVertexCells(vtkPolyData* output)
     verts->InsertNextCell(1, &i);
   }
   output->SetVerts(verts);
+}
+
+void RecordFilePointCount(vtkDataObject* output, vtkIdType count)
+{
+  if (!output)
+  {
+    return;
+  }
+  vtkNew<vtkIdTypeArray> record;
+  record->SetName(FilePointCountName);
+  record->InsertNextValue(count);
+  output->GetFieldData()->AddArray(record);
 }
 
 bool ReadLattice(vtkPolyData* input, pointdetail::BSplineLattice& lattice, std::string& error)

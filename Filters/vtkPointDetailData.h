@@ -19,6 +19,7 @@
 class vtkAlgorithm;
 class vtkDetailBeltAlgorithm;
 class vtkDataArray;
+class vtkDataObject;
 class vtkDataSetAttributes;
 class vtkPointSet;
 class vtkPoints;
@@ -39,6 +40,9 @@ constexpr const char* NormalsName = "Normals";
 // field data of a lattice
 constexpr const char* LatticeDimensionsName = "LatticeDimensions";
 constexpr const char* ParameterBoundsName = "ParameterBounds";
+// field data of a point set read from a file: the file's number of points, against which a
+// pipeline split over processes checks that its pieces add up
+constexpr const char* FilePointCountName = "FilePointCount";
 
 /// Copies the points into `points`; false with a message when there are none or one is NaN
 /// or infinite.
@@ -108,6 +112,9 @@ void WriteEditedLattice(vtkPolyData* input, const pointdetail::BSplineLattice& e
 /// The blending function of a filter's transition belt (its regions). Throws Error on regions
 /// without a belt between them.
 pointdetail::BlendingFunction MakeBelt(vtkDetailBeltAlgorithm* filter);
+
+/// Records `count` as the field data FilePointCount of `output`.
+void RecordFilePointCount(vtkDataObject* output, vtkIdType count);
 
 /// A core progress function that forwards to the algorithm's progress events and stops the
 /// computation (by throwing pointdetail::Cancelled) when the algorithm's AbortExecute is set.

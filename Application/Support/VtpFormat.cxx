@@ -3,12 +3,12 @@
 
 #include "TextFileWriting.h"
 #include "VtkReaderWriter.h"
+#include "vtkPointDetailXMLPolyDataReader.h"
 
 #include <vtkAbstractArray.h>
 #include <vtkCellData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
-#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <utility>
@@ -47,7 +47,8 @@ vtkSmartPointer<vtkPolyData> VtpWriterInput(vtkPolyData* data)
 
 vtkSmartPointer<vtkPolyData> ReadVtp(const std::string& path, std::string& error)
 {
-  return RunVtkReader<vtkXMLPolyDataReader>(path, error);
+  // VTK's own reader fails on appended data where expat defers reparsing (Debian 12's current)
+  return RunVtkReader<vtkPointDetailXMLPolyDataReader>(path, error);
 }
 
 bool WriteVtp(
@@ -55,9 +56,9 @@ bool WriteVtp(
 {
   vtkNew<vtkXMLPolyDataWriter> writer;
   // Inline base64, not an appended block: expat 2.5.0-1+deb12u5 and later (Debian 12's
-  // security updates) defer the parsing of large tokens, and ParaView 5.11's XML reader then
-  // fails on an appended block ("not well-formed (invalid token)"): such files would not read
-  // back on an up-to-date machine.
+  // security updates) defer the parsing of large tokens, and ParaView 5.11's own XML reader
+  // then fails on an appended block ("not well-formed (invalid token)"): inline files read in
+  // ParaView too, not only with vtkPointDetailXMLPolyDataReader.
   writer->SetDataModeToBinary();
   // Into memory first: in this mode the writer frees a pointer twice when its file stream
   // fails (a full disk); the file is then written here, every error checked.

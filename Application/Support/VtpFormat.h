@@ -10,7 +10,7 @@
 namespace pointdetail::io::detail
 {
 
-// Reads a VTP file with vtkXMLPolyDataReader: everything, every array. Returns nullptr with
+// Reads a VTP file (any data mode, any expat) with vtkPointDetailXMLPolyDataReader: everything, every array. Returns nullptr with
 // `error` set when the reader (or its XML parser) fails.
 vtkSmartPointer<vtkPolyData> ReadVtp(const std::string& path, std::string& error);
 

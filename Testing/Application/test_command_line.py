@@ -6,8 +6,8 @@ import subprocess
 import sys
 
 import numpy as np
+import pointdetail
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 TOOL = os.environ["POINTDETAIL_TOOL"]
 DATA = os.environ["POINTDETAIL_SHARED_DATA_DIR"]
@@ -20,7 +20,7 @@ def run(*arguments, expect=0):
 
 
 def read(path):
-    reader = vtkXMLPolyDataReader()
+    reader = pointdetail.vtkPointDetailXMLPolyDataReader()
     reader.SetFileName(str(path))
     reader.Update()
     return reader.GetOutput()

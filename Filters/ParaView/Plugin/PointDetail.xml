@@ -1,4 +1,40 @@
 <ServerManagerConfiguration>
+  <ProxyGroup name="sources">
+
+    <SourceProxy name="PointDetailXMLPolyDataReader" class="vtkPointDetailXMLPolyDataReader"
+                 label="PointDetail XML PolyData Reader">
+      <Documentation short_help="Read VTK XML polydata (.vtp) in every data mode, on any expat.">
+        VTK's XML polydata reader, with expat's reparse deferral switched off: files in appended
+        mode (ParaView's and VTK's default) read on an expat that defers reparsing (expat 2.6,
+        Debian 12's 2.5.0-1+deb12u5), where ParaView's own reader fails with "not well-formed
+        (invalid token)". Records the file's point count in field data FilePointCount.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The .vtp file.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="vtp" file_description="VTK PolyData Files (PointDetail, any expat)"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="PointDetailXMLPPolyDataReader" class="vtkPointDetailXMLPPolyDataReader"
+                 label="PointDetail XML PPolyData Reader">
+      <Documentation short_help="Read parallel VTK XML polydata (.pvtp) in every data mode, on any expat.">
+        VTK's parallel XML polydata reader whose summary and piece files are read with expat's
+        reparse deferral switched off, as by the PointDetail XML PolyData Reader; each process reads its
+        share of the pieces.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The .pvtp file.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="pvtp" file_description="Parallel VTK PolyData Files (PointDetail, any expat)"/>
+      </Hints>
+    </SourceProxy>
+
+  </ProxyGroup>
   <ProxyGroup name="filters">
 
     <SourceProxy name="PointPatchSelection" class="vtkPointPatchSelection"

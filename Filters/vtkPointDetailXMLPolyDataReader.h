@@ -1,0 +1,43 @@
+/**
+ * @class   vtkPointDetailXMLPolyDataReader
+ * @brief   reads VTK XML polydata (.vtp) in every data mode, on any expat
+ *
+ * vtkXMLPolyDataReader with vtkPointDetailXMLDataParser as its parser: files in appended mode
+ * (base64 or raw, what vtkXMLPolyDataWriter and ParaView write by default) read on an expat
+ * that defers reparsing (2.6, or Debian 12's 2.5.0-1+deb12u5), where VTK's own reader fails
+ * with "not well-formed (invalid token)". Everything else is vtkXMLPolyDataReader's: FileName,
+ * pieces (a file's pieces are shared out over the processes that ask for them), every array.
+ *
+ * Output field data `FilePointCount` (vtkIdTypeArray, one value): the number of points in all
+ * the file's pieces, so that a pipeline split over processes can tell when the pieces it holds
+ * do not add up to the file (vtkPointPatchSelection checks it).
+ *
+ * @sa vtkPointDetailXMLPPolyDataReader vtkPointDetailXMLDataParser
+ */
+#ifndef vtkPointDetailXMLPolyDataReader_h
+#define vtkPointDetailXMLPolyDataReader_h
+
+#include "PointDetailFiltersModule.h"
+
+#include <vtkXMLPolyDataReader.h>
+
+class POINTDETAILFILTERS_EXPORT vtkPointDetailXMLPolyDataReader : public vtkXMLPolyDataReader
+{
+public:
+  static vtkPointDetailXMLPolyDataReader* New();
+  vtkTypeMacro(vtkPointDetailXMLPolyDataReader, vtkXMLPolyDataReader);
+
+protected:
+  vtkPointDetailXMLPolyDataReader() = default;
+  ~vtkPointDetailXMLPolyDataReader() override = default;
+
+  void CreateXMLParser() override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+private:
+  vtkPointDetailXMLPolyDataReader(const vtkPointDetailXMLPolyDataReader&) = delete;
+  void operator=(const vtkPointDetailXMLPolyDataReader&) = delete;
+};
+
+#endif

@@ -1,0 +1,161 @@
+"""VTK XML files in every data mode read back whole with PointDetail's readers, on any expat.
+
+Debian 12's current expat (2.5.0-1+deb12u5, like expat 2.6) defers reparsing, and VTK's own XML
+readers then fail on every file in appended mode, the writers' default."""
+
+import re
+
+import numpy as np
+import pointdetail
+import pytest
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkCommand, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkFiltersParallel import vtkExtractPolyDataPiece
+from vtkmodules.vtkIOParallelXML import vtkXMLPPolyDataWriter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+
+def named_array(values, name):
+    array = numpy_to_vtk(np.ascontiguousarray(values), deep=True)
+    array.SetName(name)
+    return array
+
+
+@pytest.fixture(scope="module")
+def mesh():
+    """A 200 x 200 grid of triangles (40,000 points: several appended blocks) with arrays of
+    every kind the pipeline writes."""
+    rng = np.random.default_rng(12)
+    n = 200
+    x, y = np.meshgrid(np.linspace(0, 1, n), np.linspace(0, 1, n))
+    points = np.stack([x.ravel(), y.ravel(), rng.normal(0, 0.01, n * n)], axis=1)
+    data = vtkPolyData()
+    vtk_points = vtkPoints()
+    vtk_points.SetData(numpy_to_vtk(points, deep=True))
+    data.SetPoints(vtk_points)
+    triangles = vtkCellArray()
+    for j in range(n - 1):
+        for i in range(n - 1):
+            a = j * n + i
+            triangles.InsertNextCell(3, [a, a + 1, a + n + 1])
+            triangles.InsertNextCell(3, [a, a + n + 1, a + n])
+    data.SetPolys(triangles)
+    pd = data.GetPointData()
+    pd.AddArray(named_array(rng.uniform(0, 1, (n * n, 2)), "UV"))
+    pd.SetNormals(named_array(rng.normal(0, 1, (n * n, 3)).astype(np.float32), "Normals"))
+    pd.AddArray(named_array(np.arange(n * n, dtype=np.int64), "OriginalIds"))
+    pd.AddArray(named_array(rng.integers(0, 256, (n * n, 3)).astype(np.uint8), "RGB"))
+    data.GetCellData().AddArray(named_array(rng.uniform(0, 1, triangles.GetNumberOfCells()), "Area"))
+    return data
+
+
+MODES = {
+    "appended raw": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOff()),
+    "appended base64": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOn()),
+    "appended raw, no compression": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOff(),
+                                               w.SetCompressorTypeToNone()),
+    "inline binary": lambda w: w.SetDataModeToBinary(),
+    "ascii": lambda w: w.SetDataModeToAscii(),
+}
+
+
+def read(reader_type, path):
+    errors = []
+    reader = reader_type()
+    reader.AddObserver(vtkCommand.ErrorEvent, lambda caller, event: errors.append(event))
+    reader.SetFileName(str(path))
+    reader.Update()
+    return reader.GetOutput(), errors
+
+
+def assert_same(read_back, original):
+    assert read_back.GetNumberOfPoints() == original.GetNumberOfPoints()
+    assert read_back.GetNumberOfPolys() == original.GetNumberOfPolys()
+    assert np.array_equal(vtk_to_numpy(read_back.GetPoints().GetData()),
+                          vtk_to_numpy(original.GetPoints().GetData()))
+    assert np.array_equal(vtk_to_numpy(read_back.GetPolys().GetConnectivityArray()),
+                          vtk_to_numpy(original.GetPolys().GetConnectivityArray()))
+    for attributes, other in [(read_back.GetPointData(), original.GetPointData()),
+                              (read_back.GetCellData(), original.GetCellData())]:
+        for k in range(other.GetNumberOfArrays()):
+            name = other.GetArrayName(k)
+            assert attributes.GetArray(name) is not None, name
+            kept, expected = vtk_to_numpy(attributes.GetArray(name)), vtk_to_numpy(other.GetArray(name))
+            assert kept.dtype == expected.dtype and np.array_equal(kept, expected), name
+
+
+@pytest.mark.parametrize("mode", sorted(MODES))
+def test_vtp_in_every_data_mode_reads_back_whole(mesh, mode, tmp_path):
+    path = tmp_path / "mesh.vtp"
+    writer = vtkXMLPolyDataWriter()
+    MODES[mode](writer)
+    writer.SetFileName(str(path))
+    writer.SetInputData(mesh)
+    assert writer.Write() == 1
+    data, errors = read(pointdetail.vtkPointDetailXMLPolyDataReader, path)
+    assert not errors
+    assert_same(data, mesh)
+    count = data.GetFieldData().GetArray("FilePointCount")
+    assert count is not None and count.GetValue(0) == mesh.GetNumberOfPoints()
+
+
+@pytest.mark.parametrize("mode", ["appended raw", "appended base64", "inline binary"])
+def test_pvtp_pieces_in_every_data_mode_read_back_whole(mesh, mode, tmp_path):
+    path = tmp_path / "mesh.pvtp"
+    writer = vtkXMLPPolyDataWriter()
+    MODES[mode](writer)
+    writer.SetNumberOfPieces(3)
+    writer.SetStartPiece(0)
+    writer.SetEndPiece(2)
+    writer.SetFileName(str(path))
+    pieces = vtkExtractPolyDataPiece()  # (the writer asks it for each piece in turn)
+    pieces.SetInputData(mesh)
+    writer.SetInputConnection(pieces.GetOutputPort())
+    assert writer.Write() == 1
+    assert len(list(tmp_path.glob("mesh_*.vtp"))) == 3
+    data, errors = read(pointdetail.vtkPointDetailXMLPPolyDataReader, path)
+    assert not errors
+    # three pieces appended: the points of their borders repeated, every cell once
+    assert data.GetNumberOfPolys() == mesh.GetNumberOfPolys()
+    ids = vtk_to_numpy(data.GetPointData().GetArray("OriginalIds"))
+    assert set(ids.tolist()) == set(range(mesh.GetNumberOfPoints()))
+    original = vtk_to_numpy(mesh.GetPoints().GetData())
+    kept = vtk_to_numpy(data.GetPoints().GetData())  # (the pieces' filter makes them float)
+    assert np.array_equal(kept, original[ids].astype(kept.dtype))
+    # a piece file's own count is not the whole's
+    assert data.GetFieldData().GetArray("FilePointCount") is None
+
+
+def test_the_build_switches_deferral_off_where_expat_has_it():
+    # the configure-time check agrees with the expat.h the build used
+    header = open("/usr/include/expat.h").read()
+    declared = re.search(r"\bXML_SetReparseDeferralEnabled\s*\(", header) is not None
+    assert pointdetail.vtkPointDetailXMLDataParser.CanDisableReparseDeferral() == declared
+
+
+def test_a_truncated_file_fails_with_a_message(mesh, tmp_path):
+    path = tmp_path / "mesh.vtp"
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(str(path))
+    writer.SetInputData(mesh)
+    assert writer.Write() == 1
+    contents = path.read_bytes()
+    path.write_bytes(contents[: len(contents) // 2])
+    data, errors = read(pointdetail.vtkPointDetailXMLPolyDataReader, path)
+    assert errors
+    assert data.GetNumberOfPoints() < mesh.GetNumberOfPoints()
+
+
+def test_vtk_own_reader_fails_on_appended_files_where_expat_defers(mesh, tmp_path):
+    """What the tests above guard against: where the expat declares the switch it defers
+    reparsing, and VTK's own reader then reads nothing of an appended file."""
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    path = tmp_path / "mesh.vtp"
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(str(path))
+    writer.SetInputData(mesh)
+    assert writer.Write() == 1
+    data, errors = read(vtkXMLPolyDataReader, path)
+    deferring = pointdetail.vtkPointDetailXMLDataParser.CanDisableReparseDeferral()
+    assert (data.GetNumberOfPoints() == 0) == deferring
