@@ -168,9 +168,7 @@ int vtkDetailResample::RequestData(
     outPd->AddArray(copy);
   }
   // the arrays the resampling computed, exactly, and the identities
-  vtkSmartPointer<vtkDataArray> uvArray = MakeArray(UVName, result.UV);
-  outPd->AddArray(uvArray);
-  outPd->SetTCoords(uvArray);
+  outPd->AddArray(MakeArray(UVName, result.UV));
   outPd->AddArray(MakeArray(DetailName, result.Detail));
   if (!result.NormalCoefficients.empty())
   {

@@ -90,9 +90,7 @@ int vtkGeometricDetailExtraction::RequestData(
   kept->DeepCopy(parameterUV);
   kept->SetName(ParameterUVName);
   pd->AddArray(kept);
-  vtkSmartPointer<vtkDataArray> newUV = MakeArray(UVName, result.UV);
-  pd->AddArray(newUV);
-  pd->SetTCoords(newUV);
+  pd->AddArray(MakeArray(UVName, result.UV));
   pd->AddArray(MakeArray(DetailName, result.Detail));
   if (!result.NormalCoefficients.empty())
   {

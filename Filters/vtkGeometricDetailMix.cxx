@@ -81,9 +81,7 @@ int vtkGeometricDetailMix::RequestData(
   output->ShallowCopy(vtkPolyData::GetData(inputVector[0]));
   output->SetPoints(MakePoints(result.Points));
   vtkPointData* pd = output->GetPointData();
-  vtkSmartPointer<vtkDataArray> foot = MakeArray(UVName, result.UV);
-  pd->AddArray(foot);
-  pd->SetTCoords(foot);
+  pd->AddArray(MakeArray(UVName, result.UV));
   pd->AddArray(MakeArray(DetailName, result.Detail));
   pd->RemoveArray(DetailNormalName); // the target's own: its detail gave way to the mix
   pd->AddArray(MakeArray("FirstDetail", result.FirstDetail));

@@ -146,9 +146,7 @@ int vtkGeometricDetailTransfer::RequestData(
   output->SetPoints(MakePoints(result.Points));
   AddVertexCells(output);
   vtkPointData* pd = output->GetPointData();
-  vtkSmartPointer<vtkDataArray> uv = MakeArray(UVName, result.UV);
-  pd->AddArray(uv);
-  pd->SetTCoords(uv);
+  pd->AddArray(MakeArray(UVName, result.UV));
   pd->AddArray(MakeArray(DetailName, result.Detail));
   pd->AddArray(MakeArray("SourceDetail", result.SourceDetail));
   pd->AddArray(MakeArray("TargetDetail", result.TargetDetail));

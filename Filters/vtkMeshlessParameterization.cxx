@@ -42,9 +42,7 @@ void WriteParameterization(vtkPolyData* input, vtkPolyData* output,
   using namespace vtkPointDetailData;
   output->ShallowCopy(input);
   vtkPointData* pd = output->GetPointData();
-  vtkSmartPointer<vtkDataArray> uv = MakeArray(UVName, result.UV);
-  pd->AddArray(uv);
-  pd->SetTCoords(uv);
+  pd->AddArray(MakeArray(UVName, result.UV));
   vtkNew<vtkUnsignedCharArray> simplified;
   simplified->SetName(SimplifiedName);
   simplified->SetNumberOfValues(static_cast<vtkIdType>(result.Simplified.size()));

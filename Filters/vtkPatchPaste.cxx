@@ -86,9 +86,7 @@ int vtkPatchPaste::RequestData(
 
   output->ShallowCopy(patchInput);
   vtkPointData* pd = output->GetPointData();
-  vtkSmartPointer<vtkDataArray> uv = MakeArray(UVName, result.Detail.UV);
-  pd->AddArray(uv);
-  pd->SetTCoords(uv);
+  pd->AddArray(MakeArray(UVName, result.Detail.UV));
   pd->AddArray(MakeArray(DetailName, result.Detail.Detail));
   if (!result.Detail.NormalCoefficients.empty())
   {

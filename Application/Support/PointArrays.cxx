@@ -73,6 +73,10 @@ vtkUnsignedCharArray* FindColors(vtkPolyData* data)
 vtkDataArray* FindTextureCoordinates(vtkPolyData* data)
 {
   vtkDataArray* tcoords = data->GetPointData()->GetTCoords();
+  if (!tcoords)
+  {
+    tcoords = data->GetPointData()->GetArray("UV");
+  }
   if (tcoords &&
     (tcoords->GetNumberOfComponents() != 2 ||
       tcoords->GetNumberOfTuples() != data->GetNumberOfPoints()))

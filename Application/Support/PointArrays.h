@@ -21,8 +21,9 @@ vtkDataArray* FindNormals(vtkPolyData* data);
 // colour's name ("RGB", "RGBA", "Colors", "Color", "colors").
 vtkUnsignedCharArray* FindColors(vtkPolyData* data);
 
-// The texture coordinates attribute when it has 2 components and a tuple a point, else nullptr.
-// Of any type (the pipeline's filters set the double array "UV").
+// The texture coordinates attribute, else the pipeline's parameters (the double point array
+// "UV", which the filters leave unmarked: VTK's PLY writer takes float texture coordinates
+// only), when it has 2 components and a tuple a point; else nullptr. Of any type.
 vtkDataArray* FindTextureCoordinates(vtkPolyData* data);
 
 // `array` itself when it is a vtkFloatArray, else a float copy of it under the same name: VTK's

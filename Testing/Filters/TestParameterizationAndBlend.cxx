@@ -51,7 +51,8 @@ TEST(MeshlessParameterizationFilter, WritesUVOnTheRectangleWithoutFoldOvers)
   vtkPolyData* output = parameterization->GetOutput();
   const Points2 uv = GetVectors2(output, "UV");
   ASSERT_EQ(uv.size(), patch.Points.size());
-  ASSERT_NE(output->GetPointData()->GetTCoords(), nullptr);
+  // a double UV as texture coordinates would break vtkPLYWriter (it takes float ones only)
+  EXPECT_EQ(output->GetPointData()->GetTCoords(), nullptr);
   for (Index b : patch.Boundary)
   {
     const Vector2& q = uv[b];
