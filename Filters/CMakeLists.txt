@@ -19,7 +19,8 @@ set(classes
   vtkPointDetailXMLDataParser
   vtkPointDetailXMLPPolyDataReader
   vtkPointDetailXMLPolyDataReader
-  vtkPointPatchSelection)
+  vtkPointPatchSelection
+  vtkPointSetRedistribution)
 
 vtk_module_add_module(PointDetail::Filters
   CLASSES ${classes}

@@ -235,6 +235,7 @@ void WritePatch(vtkPolyData* input, vtkPolyData* output, const pointdetail::Inde
   pd->AddArray(distance);
   pd->SetNormals(MakeFloatArray(NormalsName, normals));
   output->GetFieldData()->PassData(input->GetFieldData());
+  output->GetFieldData()->RemoveArray(vtkPointDetailData::FilePointCountName); // a patch is not the file
   vtkNew<vtkIdTypeArray> seed;
   seed->SetName("SeedId");
   seed->InsertNextValue(seedId);
@@ -396,9 +397,22 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
       keys[static_cast<std::size_t>(i)] = offset + i;
     }
   }
-  if (group.Sum(static_cast<double>(n)) == 0.0)
+  const double total = group.Sum(static_cast<double>(n));
+  if (total == 0.0)
   {
     vtkErrorMacro(<< "the input has no points");
+    return 0;
+  }
+  // a reader's record of the file's size against the pieces (pieces of a mesh share points)
+  vtkDataArray* record = n > 0 ? input->GetFieldData()->GetArray(FilePointCountName) : nullptr;
+  std::vector<double> recorded{ record && record->GetNumberOfTuples() > 0 ? -record->GetTuple1(0) : 0.0 };
+  group.Minimum(recorded);
+  if (-recorded[0] > total)
+  {
+    vtkErrorMacro(<< "the pieces hold " << static_cast<std::int64_t>(total) << " of the "
+                  << static_cast<std::int64_t>(-recorded[0]) << " points the file has (field data "
+                  << FilePointCountName << "): a process lost its piece on the way (ParaView's "
+                  << "RedistributeDataSet does on an expat that defers reparsing; use PointSetRedistribution)");
     return 0;
   }
 

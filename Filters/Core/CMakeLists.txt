@@ -44,6 +44,7 @@ add_library(PointDetailCore SHARED
   RectangleBoundaryMap.cpp
   ReferencePlane.cpp
   RimDetection.cpp
+  SlabPartition.cpp
   StrokeSculpt.cpp
   SurfaceReconstruction.cpp
   TangentFrame.cpp

@@ -17,6 +17,7 @@ add_executable(PointDetailCoreTests
   TestParameterUntangling.cpp
   TestMultilevelBSplineFit.cpp
   TestPatchPaste.cpp
+  TestSlabPartition.cpp
   TestStrokeSculpt.cpp
   TestSurfaceReconstruction.cpp)
 target_link_libraries(PointDetailCoreTests PRIVATE PointDetail::Core PointDetailTestingCommon GTest::gtest_main)

@@ -6,7 +6,7 @@ if(NOT POINTDETAIL_PVBATCH OR NOT MPIEXEC_EXECUTABLE)
   message(STATUS "PointDetail: no pvbatch or mpiexec, the distributed tests are left out")
   return()
 endif()
-foreach(_script pipeline editing)
+foreach(_script pipeline editing redistribution)
   foreach(_ranks 1 2 4)
     add_test(NAME parallel.${_script}.ranks${_ranks}
       COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${_ranks}
@@ -39,3 +39,11 @@ if(POINTDETAIL_PVSERVER AND POINTDETAIL_PVPYTHON)
     ENVIRONMENT "PYTHONPATH=${POINTDETAIL_PYTHON_BUILD_PACKAGE}/..;LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
     TIMEOUT 300)
 endif()
+
+# the README's pvbatch recipe as printed, on 1, 2 and 4 ranks
+add_test(NAME parallel.readme_recipe
+  COMMAND "${POINTDETAIL_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/readme_recipe.py" "${MPIEXEC_EXECUTABLE}"
+    "${POINTDETAIL_PVBATCH}" "${POINTDETAIL_SHARED_DATA_DIR}/..")
+set_tests_properties(parallel.readme_recipe PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${POINTDETAIL_PYTHON_BUILD_PACKAGE}/..;LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY};PV_PLUGIN_CONFIG_FILE=${POINTDETAIL_PARAVIEW_LIBRARY_DIR}/${PARAVIEW_PLUGIN_SUBDIR}/paraview.plugins.xml:${POINTDETAIL_PLUGIN_BUILD_CONFIG}"
+  TIMEOUT 900)

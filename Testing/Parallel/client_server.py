@@ -1,5 +1,6 @@
 """ParaView's client driving the pipeline on a pvserver of several MPI ranks: the plugin loaded
-on both sides, a cloud read on the server and spread over the ranks (RedistributeDataSet), the
+on both sides, a cloud read on the server (PointDetailXMLPolyDataReader: an appended file) and spread over the
+ranks (PointSetRedistribution), the
 stages applied through their proxies, the result fetched and compared with the serial one
 computed here by the Python module (points matched through OriginalIds, 1e-9).
 Run as: pvpython client_server.py PORT PLUGIN RANKS (with `mpirun -np RANKS pvserver` listening)."""
@@ -10,10 +11,10 @@ import sys
 import tempfile
 
 from paraview import servermanager
-from paraview.simple import Connect, ExtractSurface, LoadPlugin, OpenDataFile, RedistributeDataSet
+from paraview.simple import Connect, LoadPlugin
 
 port, plugin, ranks = int(sys.argv[1]), sys.argv[2], int(sys.argv[3])
-Connect("localhost", port)
+Connect("127.0.0.1", port)  # this machine: a minbase root has no /etc/hosts for "localhost"
 connection = servermanager.ActiveConnection
 assert connection.GetNumberOfDataPartitions() == ranks, "the server has %d ranks" % connection.GetNumberOfDataPartitions()
 LoadPlugin(plugin, remote=True, ns=globals())
@@ -25,7 +26,7 @@ import pointdetail  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkCellArray  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter  # noqa: E402
 
-# the cloud, with global ids and a vertex per point (the redistribution moves cells)
+# the cloud, with global ids and a vertex per point
 cloud = bumpy_patch(lambda k: True, n=110)
 cloud.GetPointData().RemoveArray("UV")
 cloud.GetPointData().SetGlobalIds(cloud.GetPointData().GetArray("OriginalIds"))
@@ -42,8 +43,8 @@ writer.SetFileName(path)
 writer.Write()
 
 # on the server: read, spread over the ranks, the pipeline through the plugin's proxies
-reader = OpenDataFile(path)
-spread = ExtractSurface(Input=RedistributeDataSet(Input=reader))
+reader = PointDetailXMLPolyDataReader(FileName=path)
+spread = PointSetRedistribution(Input=reader)
 spread.UpdatePipeline()
 pieces = [servermanager.Fetch(spread, r).GetNumberOfPoints() for r in range(ranks)]
 assert sum(pieces) == cloud.GetNumberOfPoints() and min(pieces) > 0, "the cloud was not spread: %s" % pieces

@@ -1,12 +1,13 @@
-"""Meshes split by their cells (RedistributeDataSet: the points on the pieces' borders are on
-two ranks, under one global id) through the detail pipeline on the ranks of pvbatch, fetched and
+"""Meshes split by their cells (PointSetRedistribution: the points on the pieces' borders are on
+two ranks, under one global id, as RedistributeDataSet splits them) through the detail pipeline on the ranks of pvbatch, fetched and
 compared with the serial result computed here, by OriginalIds to 1e-9 of the bounding box:
 every point (a rank's copies of another's too, marked DUPLICATEPOINT in vtkGhostType), and every
 face of the patch, each on one rank; selection, parameterization, fit, extraction, mapping, and a
 transfer and a paste (filters that gather their inputs whole). Three meshes: the bumpy square;
 nefertiti from ../shared/data, whose patch the meshless solve folds (the untangling of its faces
 must be the serial one); spot, a point per face corner (coincident points on one rank and on
-several).
+several). And RedistributeDataSet, which loses the pieces it ships on an expat that defers
+reparsing (Debian 12's current): the selection then fails, it does not go on with half a mesh.
 Run as: mpirun -np N pvbatch distributed_mesh.py PLUGIN SHARED_DATA_DIR"""
 
 import math
@@ -15,7 +16,7 @@ import sys
 import tempfile
 
 from paraview import servermanager
-from paraview.simple import ExtractSurface, LoadPlugin, OpenDataFile, RedistributeDataSet
+from paraview.simple import ExtractSurface, LoadPlugin, RedistributeDataSet
 
 plugin, shared = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -125,7 +126,7 @@ def pipeline(mesh, seed, radius, simplified, shared_borders=True):
     writer.SetInputData(mesh)
     writer.SetFileName(path)
     writer.Write()
-    spread = ExtractSurface(Input=RedistributeDataSet(Input=OpenDataFile(path)))
+    spread = PointSetRedistribution(Input=PointDetailXMLPolyDataReader(FileName=path))
     spread.UpdatePipeline()
     pieces = [servermanager.Fetch(spread, r).GetNumberOfPoints() for r in range(ranks)]
     assert ranks == 1 or (min(pieces) > 0 and (sum(pieces) > mesh.GetNumberOfPoints()) == shared_borders), \
@@ -194,6 +195,28 @@ def pipeline(mesh, seed, radius, simplified, shared_borders=True):
     return pieces, serial["selection"].GetOutput(), copies, folded, selection
 
 
+def redistribute_dataset_loses_nothing_silently(mesh, seed, radius):
+    """ParaView's RedistributeDataSet: its pieces add up and the selection runs, or a piece was
+    lost on the way and the selection fails (the reader's FilePointCount tells)."""
+    path = os.path.join(tempfile.mkdtemp(), "mesh.vtp")
+    writer = vtkXMLPolyDataWriter()
+    writer.SetInputData(mesh)
+    writer.SetFileName(path)
+    writer.Write()
+    spread = ExtractSurface(Input=RedistributeDataSet(Input=PointDetailXMLPolyDataReader(FileName=path)))
+    spread.UpdatePipeline()
+    held = sum(servermanager.Fetch(spread, r).GetNumberOfPoints() for r in range(ranks))
+    selection = PointPatchSelection(Input=spread, SeedPoint=seed, Radius=radius)
+    selection.UpdatePipeline()
+    selected = sum(servermanager.Fetch(selection, r).GetNumberOfPoints() for r in range(ranks))
+    lost = held < mesh.GetNumberOfPoints()
+    assert (selected == 0) == lost, "RedistributeDataSet's pieces hold %d of %d points, and the selection has %d" % (
+        held, mesh.GetNumberOfPoints(), selected)
+    return lost
+
+
+lost = redistribute_dataset_loses_nothing_silently(numbered(bumpy_mesh()), [0.55, 0.5, 0.0], 0.3)
+print("RedistributeDataSet on %d ranks: %s" % (ranks, "a piece lost, and the selection failed" if lost else "every piece kept"))
 pieces, patch, copies, folded, _ = pipeline(numbered(bumpy_mesh()), [0.55, 0.5, 0.0], 0.3, 600)
 print("bumpy mesh on %d ranks (pieces %s): %d patch points and %d faces as serially, %d copies on the ranks"
       % (ranks, pieces, patch.GetNumberOfPoints(), patch.GetNumberOfPolys(), copies))
@@ -220,5 +243,7 @@ for r in range(ranks):
     for i in range(piece.GetNumberOfPoints()):
         ranks_at.setdefault(piece.GetPoint(i), set()).add(r)
 across = sum(len(held) > 1 for held in ranks_at.values())
-assert ranks == 1 or across > 0, "no position of spot's patch is on two ranks: the check says nothing"
+# (PointSetRedistribution cuts by position, so a position's points mostly stay on one rank: the
+# patch crosses no cut on 2 ranks, several on 4)
+assert ranks < 4 or across > 0, "no position of spot's patch is on two ranks: the check says nothing"
 print("spot: %d positions of the patch on more than one rank" % across)

@@ -37,6 +37,24 @@
   </ProxyGroup>
   <ProxyGroup name="filters">
 
+    <SourceProxy name="PointSetRedistribution" class="vtkPointSetRedistribution"
+                 label="Point Set Redistribution">
+      <Documentation short_help="Share a point cloud or mesh out over the processes, in slabs.">
+        Gives each process a slab of the points along the longest axis of their bounding box,
+        of about equal counts, whatever piece each process holds (a reader giving the whole file
+        to the first one): cells go whole with their first point, point data GlobalIds numbers
+        the points. Sends the pieces in VTK's legacy binary form, where RedistributeDataSet's
+        XML fails to parse on an expat that defers reparsing, and keeps points without cells.
+        Fails when the input's FilePointCount says a piece was lost.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>A point cloud or a mesh, in any pieces.</Documentation>
+      </InputProperty>
+      <Hints><ShowInMenu category="PointDetail"/></Hints>
+    </SourceProxy>
+
     <SourceProxy name="PointPatchSelection" class="vtkPointPatchSelection"
                  label="Point Patch Selection">
       <Documentation short_help="Cut a disk-like patch with an ordered boundary out of points.">

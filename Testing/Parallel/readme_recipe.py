@@ -1,0 +1,81 @@
+"""The README's pvbatch recipe, as printed, on 1, 2 and 4 ranks: the detail it saves is the same
+point for point (by OriginalIds), every rank holds a piece, and none is lost.
+
+Usage: readme_recipe.py MPIEXEC PVBATCH SHARED_DIR (PV_PLUGIN_CONFIG_FILE names the plugin)."""
+
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+import pointdetail
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "Common"))
+from readme_blocks import block  # noqa: E402
+
+HEADING = "Scans larger than one machine: MPI, pvbatch, pvserver"
+mpiexec, pvbatch, shared = sys.argv[1:4]
+script = block(HEADING, "python", "PointSetRedistribution")
+command = block(HEADING, "sh", "pvbatch script.py").split("#")[0].split()
+assert command[:2] == ["mpirun", "-np"] and command[3:] == ["pvbatch", "script.py"], command
+saved = re.search(r'SaveData\("([^"]+)"', script).group(1)
+
+# a checkout's place: the recipe's paths are relative to it, ../shared beside it
+work = tempfile.mkdtemp()
+checkout = os.path.join(work, "main")
+os.mkdir(checkout)
+os.symlink(os.path.abspath(shared), os.path.join(work, "shared"))
+with open(os.path.join(checkout, "script.py"), "w") as out:
+    out.write(script)
+
+
+def run(ranks):
+    for old in os.listdir(checkout):
+        if old != "script.py":
+            subprocess.run(["rm", "-rf", os.path.join(checkout, old)], check=True)
+    # as printed, with the rank count of this run (and root's flags, as the README says)
+    line = [mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + [pvbatch if w == "pvbatch" else w for w in command[3:]]
+    result = subprocess.run(line, cwd=checkout, capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, "%d ranks: exit %d\n%s\n%s" % (ranks, result.returncode, result.stdout, result.stderr)
+    assert "Error" not in result.stderr and "ERROR" not in result.stderr, "%d ranks:\n%s" % (ranks, result.stderr)
+    reader = pointdetail.vtkPointDetailXMLPPolyDataReader()
+    reader.SetFileName(os.path.join(checkout, saved))
+    reader.Update()
+    data = reader.GetOutput()
+    pieces = reader.GetNumberOfPieces()
+    ids = vtk_to_numpy(data.GetPointData().GetArray("OriginalIds"))
+    rows = {}
+    for row, key in enumerate(ids.tolist()):
+        rows.setdefault(key, row)  # a copy of a point on two ranks has its owner's values
+    order = sorted(rows)
+    take = [rows[k] for k in order]
+    points = vtk_to_numpy(data.GetPoints().GetData()).astype(np.float64)[take]
+    detail = vtk_to_numpy(data.GetPointData().GetArray("Detail"))[take]
+    counts = []
+    for piece in range(pieces):
+        one = pointdetail.vtkPointDetailXMLPPolyDataReader()
+        one.SetFileName(os.path.join(checkout, saved))
+        one.UpdatePiece(piece, pieces, 0)
+        counts.append(one.GetOutput().GetNumberOfPoints())
+    return order, points, detail, pieces, counts
+
+
+serial = run(1)
+scale = np.linalg.norm(serial[1].max(axis=0) - serial[1].min(axis=0))
+print("1 rank: %d patch points" % len(serial[0]))
+assert len(serial[0]) > 1000, "the recipe's patch holds %d points" % len(serial[0])
+for ranks in (2, 4):
+    order, points, detail, pieces, counts = run(ranks)
+    print("%d ranks: %d patch points, pieces %s" % (ranks, len(order), counts))
+    assert order == serial[0], "%d ranks: %d patch points, %d on one rank (%d in common)" % (
+        ranks, len(order), len(serial[0]), len(set(order) & set(serial[0])))
+    # (a saved file lists the ranks whose piece is not empty)
+    assert pieces >= 2, "%d ranks: the patch is on one rank only (%s)" % (ranks, counts)
+    worst = np.abs(points - serial[1]).max()
+    assert worst < 1e-9 * scale, "%d ranks: points differ by %g" % (ranks, worst)
+    worst = np.abs(detail - serial[2]).max()
+    assert worst < 1e-8 * scale, "%d ranks: detail differs by %g" % (ranks, worst)
+print("the README's recipe gives the serial result on 2 and 4 ranks")
