@@ -1,6 +1,8 @@
 """Loads the PointDetail plugin in pvpython and runs every filter through ParaView's proxies
 on a real scan: select, parameterize, fit, extract, map, blend, and the editing operators
-(direct FFD, twist, stretch, sculpt, paste, resample) with the detail mapped onto their result."""
+(direct FFD, twist, stretch, sculpt, paste, resample) with the detail mapped onto their result;
+and the plugin's readers and redistribution on a file VTK wrote in appended mode, which
+ParaView's own reader cannot read on Debian 12's current expat."""
 
 import os
 import sys
@@ -136,4 +138,22 @@ assert worst_transfer < 1e-6 * diagonal, worst_transfer
 mixed = servermanager.Fetch(self_mix)
 worst_mix = max(sum((a - b) ** 2 for a, b in zip(patch.GetPoint(i), mixed.GetPoint(i))) ** 0.5 for i in range(n))
 assert worst_mix < 1e-6 * diagonal, worst_mix
+
+# the plugin's reader on an appended file (VTK's default), and its redistribution (one process
+# here: the input as it is)
+import tempfile  # noqa: E402
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter  # noqa: E402
+
+appended = os.path.join(tempfile.mkdtemp(), "patch.vtp")
+writer = vtkXMLPolyDataWriter()
+writer.SetInputData(patch)
+writer.SetFileName(appended)
+writer.SetDataModeToAppended()
+assert writer.Write() == 1
+read_back = PointDetailXMLPolyDataReader(FileName=appended)
+spread = PointSetRedistribution(Input=read_back)
+spread_data = servermanager.Fetch(spread)
+assert spread_data.GetNumberOfPoints() == n, (spread_data.GetNumberOfPoints(), n)
+assert spread_data.GetFieldData().GetArray("FilePointCount").GetValue(0) == n
+assert spread_data.GetPointData().GetArray("OriginalIds") is not None
 print("plugin OK:", n, "points, round trip", worst / diagonal)
