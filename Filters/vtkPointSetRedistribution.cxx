@@ -182,6 +182,147 @@ void KeepOnePointPerNumber(vtkPolyData* merged, vtkPolyData* output)
   output->GetPointData()->CopyGlobalIdsOn();
   vtkPointDetailData::ExtractPoints(merged, kept, output);
 }
+
+// The slab of each point of `input`: along the longest axis of the bounding box of every
+// process's points, cut where the histogram of their coordinates, summed, splits them evenly.
+std::vector<int> SlabsOfPoints(const vtkPointDetailParallel::ControllerGroup& group, vtkPolyData* input, vtkIdType n)
+{
+  const double huge = std::numeric_limits<double>::max();
+  std::vector<double> box(6, huge);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double* p = input->GetPoint(i);
+    for (std::size_t c = 0; c < 3; ++c)
+    {
+      box[c] = std::min(box[c], p[c]);
+      box[3 + c] = std::min(box[3 + c], -p[c]);
+    }
+  }
+  group.Minimum(box);
+  std::size_t axis = 0;
+  for (std::size_t c = 1; c < 3; ++c)
+  {
+    axis = -box[3 + c] - box[c] > -box[3 + axis] - box[axis] ? c : axis;
+  }
+  const double low = box[axis], high = -box[3 + axis];
+  std::vector<double> histogram(static_cast<std::size_t>(std::max(1024, 256 * group.Size())), 0.0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    histogram[pointdetail::SlabPartition::Bin(input->GetPoint(i)[axis], low, high, histogram.size())] += 1.0;
+  }
+  group.Sum(histogram);
+  const pointdetail::SlabPartition slabs(low, high, histogram, group.Size());
+  std::vector<int> slab(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    slab[static_cast<std::size_t>(i)] = slabs.SlabOf(input->GetPoint(i)[axis]);
+  }
+  return slab;
+}
+
+// Each cell to the slab of its first point (`cellsOf`); a point `stays` in its own slab when no
+// cell uses it or one there does, else it goes only where its cells go (a mesh with a point per
+// face corner would otherwise hold it twice).
+void AssignCells(vtkPolyData* input, const std::vector<int>& slab, std::vector<std::vector<vtkIdType>>& cellsOf,
+  std::vector<char>& stays)
+{
+  const std::size_t n = slab.size();
+  std::vector<char> used(n, 0);
+  stays.assign(n, 0);
+  if (n == 0)
+  {
+    return;
+  }
+  const CellTable table(input);
+  vtkNew<vtkIdList> scratch;
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  for (vtkIdType c = 0; c < table.Count(); ++c)
+  {
+    table.Get(c, count, ids, scratch);
+    if (count == 0)
+    {
+      continue;
+    }
+    const int part = slab[static_cast<std::size_t>(ids[0])];
+    cellsOf[static_cast<std::size_t>(part)].push_back(c);
+    for (vtkIdType j = 0; j < count; ++j)
+    {
+      const auto p = static_cast<std::size_t>(ids[j]);
+      used[p] = 1;
+      stays[p] = stays[p] || slab[p] == part;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    stays[i] = stays[i] || !used[i];
+  }
+}
+
+// Every process sends each other its piece for it in turn (in rank order, so that every blocking
+// send meets its receive), empty pieces included: they carry the field data. Returns the pieces
+// received here, by source.
+std::vector<vtkSmartPointer<vtkPolyData>> Exchange(vtkMultiProcessController* controller, vtkPolyData* input,
+  const std::vector<int>& slab, const std::vector<std::vector<vtkIdType>>& cellsOf, const std::vector<char>& stays,
+  vtkIdTypeArray* numbers)
+{
+  const int parts = controller->GetNumberOfProcesses();
+  const int rank = controller->GetLocalProcessId();
+  std::vector<vtkSmartPointer<vtkPolyData>> received(static_cast<std::size_t>(parts));
+  for (int source = 0; source < parts; ++source)
+  {
+    if (source != rank)
+    {
+      received[static_cast<std::size_t>(source)] = vtkSmartPointer<vtkPolyData>::New();
+      controller->Receive(received[static_cast<std::size_t>(source)], source, PieceTag);
+      continue;
+    }
+    for (int part = 0; part < parts; ++part)
+    {
+      vtkSmartPointer<vtkPolyData> piece = slab.empty()
+        ? vtkSmartPointer<vtkPolyData>::New()
+        : MakePiece(input, slab, part, cellsOf[static_cast<std::size_t>(part)], stays, numbers);
+      if (part == rank)
+      {
+        received[static_cast<std::size_t>(part)] = piece;
+      }
+      else
+      {
+        controller->Send(piece, part, PieceTag);
+      }
+    }
+  }
+  return received;
+}
+
+// The pieces received appended, each point once; the field data of the first process whose
+// input had points (`counts`: each process's input size).
+void Merge(const std::vector<vtkSmartPointer<vtkPolyData>>& received, const std::vector<std::int64_t>& counts,
+  vtkPolyData* output)
+{
+  vtkNew<vtkAppendPolyData> append;
+  vtkFieldData* fields = nullptr;
+  for (std::size_t source = 0; source < received.size(); ++source)
+  {
+    if (!fields && counts[source] > 0)
+    {
+      fields = received[source]->GetFieldData();
+    }
+    if (received[source]->GetNumberOfPoints() > 0)
+    {
+      append->AddInputData(received[source]);
+    }
+  }
+  if (append->GetNumberOfInputConnections(0) > 0)
+  {
+    append->Update();
+    KeepOnePointPerNumber(append->GetOutput(), output);
+  }
+  if (fields)
+  {
+    output->GetFieldData()->ShallowCopy(fields);
+  }
+}
 } // namespace
 
 int vtkPointSetRedistribution::RequestData(
@@ -239,130 +380,23 @@ int vtkPointSetRedistribution::RequestData(
     order->SetValue(i, offset + i);
   }
 
-  // the slabs: along the longest axis of the bounding box of every process's points
-  const double huge = std::numeric_limits<double>::max();
-  std::vector<double> box(6, huge);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const double* p = input->GetPoint(i);
-    for (std::size_t c = 0; c < 3; ++c)
-    {
-      box[c] = std::min(box[c], p[c]);
-      box[3 + c] = std::min(box[3 + c], -p[c]);
-    }
-  }
-  group.Minimum(box);
-  std::size_t axis = 0;
-  for (std::size_t c = 1; c < 3; ++c)
-  {
-    axis = -box[3 + c] - box[c] > -box[3 + axis] - box[axis] ? c : axis;
-  }
-  const double low = box[axis], high = -box[3 + axis];
-  std::vector<double> histogram(static_cast<std::size_t>(std::max(1024, 256 * parts)), 0.0);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    histogram[pointdetail::SlabPartition::Bin(input->GetPoint(i)[axis], low, high, histogram.size())] += 1.0;
-  }
-  group.Sum(histogram);
-  std::vector<int> slab(static_cast<std::size_t>(n));
+  std::vector<int> slab;
   std::vector<std::vector<vtkIdType>> cellsOf(static_cast<std::size_t>(parts));
+  std::vector<char> stays;
   try
   {
-    const pointdetail::SlabPartition slabs(low, high, histogram, parts);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      slab[static_cast<std::size_t>(i)] = slabs.SlabOf(input->GetPoint(i)[axis]);
-    }
+    slab = SlabsOfPoints(group, input, n);
   }
   catch (const pointdetail::Error& e)
   {
     vtkErrorMacro(<< e.what()); // not reached: parts >= 2 and the histogram is never empty
     return 0;
   }
-  // a point stays in its slab when no cell uses it or one there does; else it goes only where
-  // its cells go (a mesh with a point per face corner would otherwise hold it twice)
-  std::vector<char> used(static_cast<std::size_t>(n), 0), stays(static_cast<std::size_t>(n), 0);
-  if (n > 0)
-  {
-    const CellTable table(input);
-    vtkNew<vtkIdList> scratch;
-    vtkIdType count = 0;
-    const vtkIdType* ids = nullptr;
-    for (vtkIdType c = 0; c < table.Count(); ++c)
-    {
-      table.Get(c, count, ids, scratch);
-      if (count == 0)
-      {
-        continue;
-      }
-      const int part = slab[static_cast<std::size_t>(ids[0])];
-      cellsOf[static_cast<std::size_t>(part)].push_back(c);
-      for (vtkIdType j = 0; j < count; ++j)
-      {
-        const auto p = static_cast<std::size_t>(ids[j]);
-        used[p] = 1;
-        stays[p] = stays[p] || slab[p] == part;
-      }
-    }
-  }
-  for (std::size_t i = 0; i < used.size(); ++i)
-  {
-    stays[i] = stays[i] || !used[i];
-  }
+  AssignCells(input, slab, cellsOf, stays);
   this->UpdateProgress(0.3);
-
-  // every process sends each other its piece for it in turn (in rank order, so that every
-  // blocking send meets its receive), empty pieces included: they carry the field data
-  std::vector<vtkSmartPointer<vtkPolyData>> received(static_cast<std::size_t>(parts));
-  for (int source = 0; source < parts; ++source)
-  {
-    if (source == rank)
-    {
-      for (int part = 0; part < parts; ++part)
-      {
-        vtkSmartPointer<vtkPolyData> piece = n > 0 ? MakePiece(input, slab, part, cellsOf[static_cast<std::size_t>(part)], stays, numbers)
-                                                   : vtkSmartPointer<vtkPolyData>::New();
-        if (part == rank)
-        {
-          received[static_cast<std::size_t>(part)] = piece;
-        }
-        else
-        {
-          controller->Send(piece, part, PieceTag);
-        }
-      }
-    }
-    else
-    {
-      received[static_cast<std::size_t>(source)] = vtkSmartPointer<vtkPolyData>::New();
-      controller->Receive(received[static_cast<std::size_t>(source)], source, PieceTag);
-    }
-  }
+  const std::vector<vtkSmartPointer<vtkPolyData>> received = Exchange(controller, input, slab, cellsOf, stays, numbers);
   this->UpdateProgress(0.7);
-
-  vtkNew<vtkAppendPolyData> append;
-  vtkFieldData* fields = nullptr;
-  for (int source = 0; source < parts; ++source)
-  {
-    vtkPolyData* piece = received[static_cast<std::size_t>(source)];
-    if (!fields && counts[static_cast<std::size_t>(source)] > 0)
-    {
-      fields = piece->GetFieldData();
-    }
-    if (piece->GetNumberOfPoints() > 0)
-    {
-      append->AddInputData(piece);
-    }
-  }
-  if (append->GetNumberOfInputConnections(0) > 0)
-  {
-    append->Update();
-    KeepOnePointPerNumber(append->GetOutput(), output);
-  }
-  if (fields)
-  {
-    output->GetFieldData()->ShallowCopy(fields);
-  }
+  Merge(received, counts, output);
   this->UpdateProgress(1.0);
   return 1;
 }
