@@ -45,22 +45,25 @@ def bumps(x, y, centers, radius, height):
     return z
 
 
-@pytest.fixture
-def bumpy_plane():
-    """A jittered 90 x 90 grid on [0,1]^2 with four bumps of height 0.02, and its normals."""
-    rng = np.random.default_rng(4)
-    n = 90
+def bumpy_grid(n, seed, centers, radius, height):
+    """A jittered n x n grid on [0,1]^2 with bumps, as (n*n, 3) points and their unit normals."""
+    rng = np.random.default_rng(seed)
     x, y = np.meshgrid(np.linspace(0, 1, n), np.linspace(0, 1, n))
     x = x.ravel() + rng.uniform(-0.3, 0.3, n * n) / n
     y = y.ravel() + rng.uniform(-0.3, 0.3, n * n) / n
-    centers = [(0.35, 0.35), (0.65, 0.35), (0.5, 0.65), (0.5, 0.5)]
-    z = bumps(x, y, centers, 0.08, 0.02)
     e = 1e-6
-    gx = (bumps(x + e, y, centers, 0.08, 0.02) - bumps(x - e, y, centers, 0.08, 0.02)) / (2 * e)
-    gy = (bumps(x, y + e, centers, 0.08, 0.02) - bumps(x, y - e, centers, 0.08, 0.02)) / (2 * e)
+    gx = (bumps(x + e, y, centers, radius, height) - bumps(x - e, y, centers, radius, height)) / (2 * e)
+    gy = (bumps(x, y + e, centers, radius, height) - bumps(x, y - e, centers, radius, height)) / (2 * e)
     normals = np.stack([-gx, -gy, np.ones_like(x)], axis=1)
     normals /= np.linalg.norm(normals, axis=1)[:, None]
-    points = np.stack([x, y, z], axis=1)
+    return np.stack([x, y, bumps(x, y, centers, radius, height)], axis=1), normals
+
+
+@pytest.fixture
+def bumpy_plane():
+    """A jittered 90 x 90 grid on [0,1]^2 with four bumps of height 0.02, and its normals."""
+    centers = [(0.35, 0.35), (0.65, 0.35), (0.5, 0.65), (0.5, 0.5)]
+    points, normals = bumpy_grid(90, 4, centers, 0.08, 0.02)
     return make_polydata(points, normals), centers
 
 
