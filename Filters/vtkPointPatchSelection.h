@@ -58,9 +58,14 @@
  * patch, whole, with copies of the points of them that another owns, marked DUPLICATEPOINT in
  * the point ghost array `vtkGhostType` (VTK's ghost convention; on every piece when one has
  * copies). The owned points make the serial patch and the pieces' faces its faces. The later
- * stages sum and gather over the owned points only and compute the copies alike.
+ * stages sum and gather over the owned points only and compute the copies alike. When the
+ * input's field data `FilePointCount` (a reader's record of the file's size, as
+ * vtkPointDetailXMLPolyDataReader writes it) exceeds the points the pieces hold, a piece was lost
+ * on the way (ParaView's RedistributeDataSet on an expat that defers reparsing) and the update
+ * fails with a message; a filter that removes points on purpose between the reader and the
+ * selection should drop that array. The output does not carry it.
  *
- * @sa vtkMeshlessParameterization
+ * @sa vtkMeshlessParameterization vtkPointSetRedistribution
  */
 #ifndef vtkPointPatchSelection_h
 #define vtkPointPatchSelection_h
