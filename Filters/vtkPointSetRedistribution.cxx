@@ -24,6 +24,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <unordered_map>
 #include <vector>
 
@@ -73,13 +74,13 @@ vtkSmartPointer<vtkPolyData> MakePiece(vtkPolyData* input, const std::vector<int
 {
   const vtkIdType n = input->GetNumberOfPoints();
   std::vector<vtkIdType> local(static_cast<std::size_t>(n), -1);
-  std::vector<vtkIdType> taken;
+  vtkNew<vtkIdList> taken; // (a list: the arrays copy such rows in bulk)
   for (vtkIdType i = 0; i < n; ++i)
   {
     if (slab[static_cast<std::size_t>(i)] == part && stays[static_cast<std::size_t>(i)])
     {
-      local[static_cast<std::size_t>(i)] = static_cast<vtkIdType>(taken.size());
-      taken.push_back(i);
+      local[static_cast<std::size_t>(i)] = taken->GetNumberOfIds();
+      taken->InsertNextId(i);
     }
   }
   const CellTable table(input);
@@ -93,33 +94,33 @@ vtkSmartPointer<vtkPolyData> MakePiece(vtkPolyData* input, const std::vector<int
     {
       if (local[static_cast<std::size_t>(ids[j])] < 0)
       {
-        local[static_cast<std::size_t>(ids[j])] = static_cast<vtkIdType>(taken.size());
-        taken.push_back(ids[j]);
+        local[static_cast<std::size_t>(ids[j])] = taken->GetNumberOfIds();
+        taken->InsertNextId(ids[j]);
       }
     }
   }
 
   auto piece = vtkSmartPointer<vtkPolyData>::New();
+  const vtkIdType size = taken->GetNumberOfIds();
   vtkNew<vtkPoints> points;
   points->SetDataType(input->GetPoints()->GetDataType());
-  points->SetNumberOfPoints(static_cast<vtkIdType>(taken.size()));
+  input->GetPoints()->GetPoints(taken, points);
+  piece->SetPoints(points);
+  vtkNew<vtkIdList> rows;
+  rows->SetNumberOfIds(size);
+  std::iota(rows->begin(), rows->end(), vtkIdType(0));
   vtkPointData* pd = piece->GetPointData();
   pd->CopyGlobalIdsOn(); // (off by default: a copy keeps the input's numbers here)
-  pd->CopyAllocate(input->GetPointData(), static_cast<vtkIdType>(taken.size()));
-  for (std::size_t k = 0; k < taken.size(); ++k)
-  {
-    points->SetPoint(static_cast<vtkIdType>(k), input->GetPoint(taken[k]));
-    pd->CopyData(input->GetPointData(), taken[k], static_cast<vtkIdType>(k));
-  }
-  piece->SetPoints(points);
+  pd->CopyAllocate(input->GetPointData(), size);
+  pd->CopyData(input->GetPointData(), taken, rows);
   if (numbers)
   {
     vtkNew<vtkIdTypeArray> keys;
     keys->SetName(GlobalIdsName);
-    keys->SetNumberOfValues(static_cast<vtkIdType>(taken.size()));
-    for (std::size_t k = 0; k < taken.size(); ++k)
+    keys->SetNumberOfValues(size);
+    for (vtkIdType k = 0; k < size; ++k)
     {
-      keys->SetValue(static_cast<vtkIdType>(k), numbers->GetValue(taken[k]));
+      keys->SetValue(k, numbers->GetValue(taken->GetId(k)));
     }
     pd->RemoveArray(GlobalIdsName);
     pd->SetGlobalIds(keys);
@@ -313,10 +314,18 @@ void Merge(const std::vector<vtkSmartPointer<vtkPolyData>>& received, const std:
       append->AddInputData(received[source]);
     }
   }
-  if (append->GetNumberOfInputConnections(0) > 0)
+  const int sources = append->GetNumberOfInputConnections(0);
+  if (sources > 0)
   {
     append->Update();
-    KeepOnePointPerNumber(append->GetOutput(), output);
+    if (sources > 1) // (one source's piece holds each of its points once)
+    {
+      KeepOnePointPerNumber(append->GetOutput(), output);
+    }
+    else
+    {
+      output->ShallowCopy(append->GetOutput());
+    }
   }
   if (fields)
   {

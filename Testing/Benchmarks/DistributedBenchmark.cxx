@@ -2,13 +2,15 @@
 // only its own block of a bumpy height field of N points (5 million by default) and the
 // filters run collectively: selection of a patch, parameterization of its simplified subset,
 // base surface fit, extraction, mapping onto an edited lattice. Reported per stage (the
-// slowest rank), and each rank's peak memory beside the share of the cloud it holds.
+// slowest rank), and each rank's peak memory beside the share of the cloud it holds. And the
+// redistribution of a cloud that the first rank holds whole (a reader's output) into slabs.
 // Run: mpirun --allow-run-as-root --oversubscribe -np 4 build/bin/PointDetailDistributedBenchmarks
 #include "vtkGeometricDetailExtraction.h"
 #include "vtkGeometricDetailMapping.h"
 #include "vtkMeshlessParameterization.h"
 #include "vtkMultilevelBSplineSurface.h"
 #include "vtkPointPatchSelection.h"
+#include "vtkPointSetRedistribution.h"
 
 #include <benchmark/benchmark.h>
 
@@ -35,13 +37,15 @@ namespace
 vtkMultiProcessController* Controller = nullptr;
 double StartMegabytes = 0.0; // the process before any data: libraries, MPI
 
-// this rank's rows of a side x side height field over the unit square, with global ids
-vtkSmartPointer<vtkPolyData> CloudBlock(std::int64_t points)
+// this rank's rows of a side x side height field over the unit square, with global ids (all of
+// them on the first rank when `wholeOnFirst`)
+vtkSmartPointer<vtkPolyData> CloudBlock(std::int64_t points, bool wholeOnFirst = false)
 {
   const auto side = static_cast<std::int64_t>(std::sqrt(static_cast<double>(points)));
   const int rank = Controller->GetLocalProcessId();
-  const int ranks = Controller->GetNumberOfProcesses();
-  const std::int64_t first = side * rank / ranks, last = side * (rank + 1) / ranks;
+  const int ranks = wholeOnFirst ? 1 : Controller->GetNumberOfProcesses();
+  const std::int64_t first = rank < ranks ? side * rank / ranks : 0;
+  const std::int64_t last = rank < ranks ? side * (rank + 1) / ranks : 0;
   vtkNew<vtkPoints> coordinates;
   coordinates->SetDataTypeToDouble();
   coordinates->Allocate((last - first) * side);
@@ -154,10 +158,32 @@ void Pipeline(benchmark::State& state)
   state.counters["start MB per rank"] = largestStart;
   state.counters["ranks"] = Controller->GetNumberOfProcesses();
 }
+void Redistribute(benchmark::State& state)
+{
+  const auto cloud = CloudBlock(state.range(0), true);
+  vtkIdType smallest = 0, largest = 0;
+  for (auto _ : state)
+  {
+    vtkNew<vtkPointSetRedistribution> redistribution;
+    redistribution->SetInputData(cloud);
+    redistribution->Update();
+    const vtkIdType mine = redistribution->GetOutput()->GetNumberOfPoints();
+    Controller->AllReduce(&mine, &smallest, 1, vtkCommunicator::MIN_OP);
+    Controller->AllReduce(&mine, &largest, 1, vtkCommunicator::MAX_OP);
+    if (smallest == 0 && Controller->GetNumberOfProcesses() > 1)
+    {
+      state.SkipWithError("a rank got no points");
+    }
+  }
+  state.counters["smallest slab"] = static_cast<double>(smallest);
+  state.counters["largest slab"] = static_cast<double>(largest);
+  state.counters["ranks"] = Controller->GetNumberOfProcesses();
+}
 } // namespace
 
 // fixed iterations: every rank must run the same collective steps
 BENCHMARK(Pipeline)->Args({ 5000000, 10 })->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(Redistribute)->Arg(5000000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 int main(int argc, char** argv)
 {
