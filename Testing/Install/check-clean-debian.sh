@@ -312,7 +312,8 @@ fi
 rm -rf --one-file-system "$inside/main" "$inside/shared"
 mkdir -p "$inside"
 git -C "$repo" archive --format=tar --prefix=main/ HEAD | tar -x -C "$inside"
-cp -a "$shared" "$inside/shared"
+# (-L: ../shared may be a link to the data, which the root cannot see)
+cp -aL "$shared" "$inside/shared"
 # a machine starts with an empty /tmp, and a new user with no ParaView settings or caches
 find "$root/tmp" -xdev -mindepth 1 -delete
 rm -rf --one-file-system "$root/root/.cache" "$root/root/.config" "$root/root/.local"
