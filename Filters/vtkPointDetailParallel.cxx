@@ -11,6 +11,7 @@
 #include <vtkPoints.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkCellData.h>
+#include <vtkFieldData.h>
 #include <vtkCommunicator.h>
 #include <vtkMultiProcessController.h>
 #include <vtkPolyData.h>
@@ -214,6 +215,24 @@ void MarkCopiedPoints(vtkPolyData* points, const std::vector<char>& copied)
     ghosts->SetValue(static_cast<vtkIdType>(i),
       copied[i] ? flags | vtkDataSetAttributes::DUPLICATEPOINT : flags & ~vtkDataSetAttributes::DUPLICATEPOINT);
   }
+}
+
+bool PiecesHoldTheFile(const ControllerGroup& group, vtkPolyData* local, double total, std::string& error)
+{
+  vtkDataArray* record = local && local->GetNumberOfPoints() > 0
+    ? local->GetFieldData()->GetArray(vtkPointDetailData::FilePointCountName)
+    : nullptr;
+  std::vector<double> recorded{ record && record->GetNumberOfTuples() > 0 ? -record->GetTuple1(0) : 0.0 };
+  group.Minimum(recorded); // (the largest record)
+  if (-recorded[0] <= total)
+  {
+    return true;
+  }
+  error = "the pieces hold " + std::to_string(static_cast<std::int64_t>(total)) + " of the " +
+    std::to_string(static_cast<std::int64_t>(-recorded[0])) + " points the file has (field data " +
+    vtkPointDetailData::FilePointCountName + "): a process lost its piece on the way (ParaView's " +
+    "RedistributeDataSet does on an expat that defers reparsing; use PointSetRedistribution)";
+  return false;
 }
 
 bool AllAgree(vtkMultiProcessController* controller, bool ok)

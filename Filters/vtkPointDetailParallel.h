@@ -8,6 +8,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <string>
 #include <vector>
 
 class vtkMultiProcessController;
@@ -44,6 +45,13 @@ void MarkCopiedPoints(vtkPolyData* points, const std::vector<char>& copied);
 /// Whether every process is `ok` (collective: all processes must call it, which is also what
 /// keeps a process that failed from leaving the others waiting in a later sum).
 bool AllAgree(vtkMultiProcessController* controller, bool ok);
+
+class ControllerGroup;
+
+/// Whether the pieces, `total` points over the processes, hold every point a reader recorded
+/// in the field data FilePointCount of any piece (pieces of a mesh share points, so more is
+/// fine); false with a message naming both counts when a piece was lost. Collective.
+bool PiecesHoldTheFile(const ControllerGroup& group, vtkPolyData* local, double total, std::string& error);
 
 /// The all-reduce of partial sums for the core; empty when not distributed.
 pointdetail::SumAcrossProcesses Summation(vtkMultiProcessController* controller);

@@ -403,16 +403,9 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
     vtkErrorMacro(<< "the input has no points");
     return 0;
   }
-  // a reader's record of the file's size against the pieces (pieces of a mesh share points)
-  vtkDataArray* record = n > 0 ? input->GetFieldData()->GetArray(FilePointCountName) : nullptr;
-  std::vector<double> recorded{ record && record->GetNumberOfTuples() > 0 ? -record->GetTuple1(0) : 0.0 };
-  group.Minimum(recorded);
-  if (-recorded[0] > total)
+  if (!vtkPointDetailParallel::PiecesHoldTheFile(group, input, total, error))
   {
-    vtkErrorMacro(<< "the pieces hold " << static_cast<std::int64_t>(total) << " of the "
-                  << static_cast<std::int64_t>(-recorded[0]) << " points the file has (field data "
-                  << FilePointCountName << "): a process lost its piece on the way (ParaView's "
-                  << "RedistributeDataSet does on an expat that defers reparsing; use PointSetRedistribution)");
+    vtkErrorMacro(<< error);
     return 0;
   }
 

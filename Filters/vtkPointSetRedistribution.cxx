@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -367,14 +368,10 @@ int vtkPointSetRedistribution::RequestData(
     vtkErrorMacro(<< "the input has no points");
     return 0;
   }
-  vtkDataArray* record = n > 0 ? input->GetFieldData()->GetArray(vtkPointDetailData::FilePointCountName) : nullptr;
-  std::vector<double> recorded{ record && record->GetNumberOfTuples() > 0 ? -record->GetTuple1(0) : 0.0 };
-  group.Minimum(recorded);
-  if (-recorded[0] > static_cast<double>(total))
+  std::string error;
+  if (!vtkPointDetailParallel::PiecesHoldTheFile(group, input, static_cast<double>(total), error))
   {
-    vtkErrorMacro(<< "the pieces hold " << total << " of the " << static_cast<std::int64_t>(-recorded[0])
-                  << " points the file has (field data " << vtkPointDetailData::FilePointCountName
-                  << "): a process lost its piece");
+    vtkErrorMacro(<< error);
     return 0;
   }
 
