@@ -58,6 +58,12 @@ mode=${2:-test}
 [[ $mode =~ $modes ]] || usage
 if [[ ${POINTDETAIL_CLEAN_ROOT_PREPARE_ONLY:-0} == 1 ]]; then mode=prepare; fi
 root=${root%/}
+# the home of the root user inside the root (where the tests run), read off its own passwd
+root_home=/root
+if [[ -r $root/etc/passwd ]]; then
+  root_home=$(awk -F: '$1 == "root" { print $6 }' "$root/etc/passwd")
+  root_home=${root_home:-/root}
+fi
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 shared=$(cd "$repo/.." && pwd)/shared
 [[ $root == /?* ]] || die "ROOT must be an absolute path other than /, not '$root'"
@@ -197,7 +203,7 @@ trap 'exit 143' TERM
 
 in_root() {
   # what root's login on a Debian machine has on PATH, and nothing of this shell's environment
-  chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin "$@"
+  chroot "$root" /usr/bin/env -i HOME="$root_home" PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin "$@"
 }
 apt_in_root() {
   # never a question: keep changed configuration files, take the package's default otherwise
@@ -316,7 +322,7 @@ git -C "$repo" archive --format=tar --prefix=main/ HEAD | tar -x -C "$inside"
 cp -aL "$shared" "$inside/shared"
 # a machine starts with an empty /tmp, and a new user with no ParaView settings or caches
 find "$root/tmp" -xdev -mindepth 1 -delete
-rm -rf --one-file-system "$root/root/.cache" "$root/root/.config" "$root/root/.local"
+rm -rf --one-file-system "$root$root_home/.cache" "$root$root_home/.config" "$root$root_home/.local"
 
 if [[ $mode == prepare ]]; then
   phase "install setup.sh's packages (prepare: no build, no tests)"
