@@ -67,22 +67,24 @@ struct CellTable
   }
 };
 
-// The piece of `input` for one process: the points of its slab that `stays` there, then the other
-// points of the cells it gets, with their point data, cells and cell data; `numbers`, when
-// given, become its global ids.
-vtkSmartPointer<vtkPolyData> MakePiece(vtkPolyData* input, const std::vector<int>& slab, int part,
-  const std::vector<vtkIdType>& cells, const std::vector<char>& stays, vtkIdTypeArray* numbers)
+// What goes to each process: the points that stay in its slab, and the cells it gets.
+struct Assignment
 {
-  const vtkIdType n = input->GetNumberOfPoints();
-  std::vector<vtkIdType> local(static_cast<std::size_t>(n), -1);
+  std::vector<std::vector<vtkIdType>> PointsOf, CellsOf;
+};
+
+// The piece of `input` for process `part`: its points, then the other points of its cells, with
+// their point data, cells and cell data; `numbers`, when given, become its global ids. `local`
+// (every input point's row in the piece, -1 when not in it) is all -1 again on return.
+vtkSmartPointer<vtkPolyData> MakePiece(vtkPolyData* input, const Assignment& assignment, int part,
+  std::vector<vtkIdType>& local, vtkIdTypeArray* numbers)
+{
+  const std::vector<vtkIdType>& cells = assignment.CellsOf[static_cast<std::size_t>(part)];
   vtkNew<vtkIdList> taken; // (a list: the arrays copy such rows in bulk)
-  for (vtkIdType i = 0; i < n; ++i)
+  for (vtkIdType i : assignment.PointsOf[static_cast<std::size_t>(part)])
   {
-    if (slab[static_cast<std::size_t>(i)] == part && stays[static_cast<std::size_t>(i)])
-    {
-      local[static_cast<std::size_t>(i)] = taken->GetNumberOfIds();
-      taken->InsertNextId(i);
-    }
+    local[static_cast<std::size_t>(i)] = taken->GetNumberOfIds();
+    taken->InsertNextId(i);
   }
   const CellTable table(input);
   vtkNew<vtkIdList> scratch;
@@ -148,6 +150,10 @@ vtkSmartPointer<vtkPolyData> MakePiece(vtkPolyData* input, const std::vector<int
   piece->SetPolys(arrays[2]);
   piece->SetStrips(arrays[3]);
   piece->GetFieldData()->ShallowCopy(input->GetFieldData());
+  for (vtkIdType k = 0; k < taken->GetNumberOfIds(); ++k)
+  {
+    local[static_cast<std::size_t>(taken->GetId(k))] = -1;
+  }
   return piece;
 }
 
@@ -222,19 +228,19 @@ std::vector<int> SlabsOfPoints(const vtkPointDetailParallel::ControllerGroup& gr
   return slab;
 }
 
-// Each cell to the slab of its first point (`cellsOf`); a point `stays` in its own slab when no
-// cell uses it or one there does, else it goes only where its cells go (a mesh with a point per
-// face corner would otherwise hold it twice).
-void AssignCells(vtkPolyData* input, const std::vector<int>& slab, std::vector<std::vector<vtkIdType>>& cellsOf,
-  std::vector<char>& stays)
+// Each cell to the slab of its first point; a point stays in its own slab when no cell uses it
+// or one there does, else it goes only where its cells go (a mesh with a point per face corner
+// would otherwise hold it twice).
+Assignment Assign(vtkPolyData* input, const std::vector<int>& slab, int parts)
 {
+  Assignment assignment{ std::vector<std::vector<vtkIdType>>(static_cast<std::size_t>(parts)),
+    std::vector<std::vector<vtkIdType>>(static_cast<std::size_t>(parts)) };
   const std::size_t n = slab.size();
-  std::vector<char> used(n, 0);
-  stays.assign(n, 0);
   if (n == 0)
   {
-    return;
+    return assignment;
   }
+  std::vector<char> used(n, 0), stays(n, 0);
   const CellTable table(input);
   vtkNew<vtkIdList> scratch;
   vtkIdType count = 0;
@@ -247,7 +253,7 @@ void AssignCells(vtkPolyData* input, const std::vector<int>& slab, std::vector<s
       continue;
     }
     const int part = slab[static_cast<std::size_t>(ids[0])];
-    cellsOf[static_cast<std::size_t>(part)].push_back(c);
+    assignment.CellsOf[static_cast<std::size_t>(part)].push_back(c);
     for (vtkIdType j = 0; j < count; ++j)
     {
       const auto p = static_cast<std::size_t>(ids[j]);
@@ -257,19 +263,24 @@ void AssignCells(vtkPolyData* input, const std::vector<int>& slab, std::vector<s
   }
   for (std::size_t i = 0; i < n; ++i)
   {
-    stays[i] = stays[i] || !used[i];
+    if (stays[i] || !used[i])
+    {
+      assignment.PointsOf[static_cast<std::size_t>(slab[i])].push_back(static_cast<vtkIdType>(i));
+    }
   }
+  return assignment;
 }
 
 // Every process sends each other its piece for it in turn (in rank order, so that every blocking
 // send meets its receive), empty pieces included: they carry the field data. Returns the pieces
 // received here, by source.
-std::vector<vtkSmartPointer<vtkPolyData>> Exchange(vtkMultiProcessController* controller, vtkPolyData* input,
-  const std::vector<int>& slab, const std::vector<std::vector<vtkIdType>>& cellsOf, const std::vector<char>& stays,
-  vtkIdTypeArray* numbers)
+std::vector<vtkSmartPointer<vtkPolyData>> Exchange(
+  vtkMultiProcessController* controller, vtkPolyData* input, const Assignment& assignment, vtkIdTypeArray* numbers)
 {
   const int parts = controller->GetNumberOfProcesses();
   const int rank = controller->GetLocalProcessId();
+  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
+  std::vector<vtkIdType> local(static_cast<std::size_t>(n), -1);
   std::vector<vtkSmartPointer<vtkPolyData>> received(static_cast<std::size_t>(parts));
   for (int source = 0; source < parts; ++source)
   {
@@ -281,9 +292,8 @@ std::vector<vtkSmartPointer<vtkPolyData>> Exchange(vtkMultiProcessController* co
     }
     for (int part = 0; part < parts; ++part)
     {
-      vtkSmartPointer<vtkPolyData> piece = slab.empty()
-        ? vtkSmartPointer<vtkPolyData>::New()
-        : MakePiece(input, slab, part, cellsOf[static_cast<std::size_t>(part)], stays, numbers);
+      vtkSmartPointer<vtkPolyData> piece =
+        n == 0 ? vtkSmartPointer<vtkPolyData>::New() : MakePiece(input, assignment, part, local, numbers);
       if (part == rank)
       {
         received[static_cast<std::size_t>(part)] = piece;
@@ -387,8 +397,6 @@ int vtkPointSetRedistribution::RequestData(
   }
 
   std::vector<int> slab;
-  std::vector<std::vector<vtkIdType>> cellsOf(static_cast<std::size_t>(parts));
-  std::vector<char> stays;
   try
   {
     slab = SlabsOfPoints(group, input, n);
@@ -398,9 +406,9 @@ int vtkPointSetRedistribution::RequestData(
     vtkErrorMacro(<< e.what()); // not reached: parts >= 2 and the histogram is never empty
     return 0;
   }
-  AssignCells(input, slab, cellsOf, stays);
+  const Assignment assignment = Assign(input, slab, parts);
   this->UpdateProgress(0.3);
-  const std::vector<vtkSmartPointer<vtkPolyData>> received = Exchange(controller, input, slab, cellsOf, stays, numbers);
+  const std::vector<vtkSmartPointer<vtkPolyData>> received = Exchange(controller, input, assignment, numbers);
   this->UpdateProgress(0.7);
   Merge(received, counts, output);
   this->UpdateProgress(1.0);
