@@ -10,8 +10,8 @@
 namespace pointdetail::io::detail
 {
 
-// Reads a VTP file (any data mode, any expat) with vtkPointDetailXMLPolyDataReader: everything, every array. Returns nullptr with
-// `error` set when the reader (or its XML parser) fails.
+// Reads a VTP file (any data mode, any expat) with vtkPointDetailXMLPolyDataReader: everything,
+// every array. Returns nullptr with `error` set when the reader (or its XML parser) fails.
 vtkSmartPointer<vtkPolyData> ReadVtp(const std::string& path, std::string& error);
 
 // Writes `data` (appended, everything) into the new file `temporaryPath` (messages name `path`),

@@ -74,16 +74,21 @@ TEST(SlabPartition, SlabsFollowTheAxisInOrder)
   EXPECT_EQ(slabs.SlabOf(10.0), 4);
 }
 
-TEST(SlabPartition, PointsAtOnePlaceShareASlab)
+TEST(SlabPartition, PointsAtOnePlaceShareTheMiddleSlab)
 {
-  // every point at one coordinate: one bin, one slab, whatever their number
+  // every point at one coordinate (a zero extent): one bin, counted off to its middle, which
+  // falls in the middle slab of four
   std::vector<double> histogram(64, 0.0);
   histogram[SlabPartition::Bin(0.5, 0.5, 0.5, 64)] = 1000.0;
-  const SlabPartition slabs(0.5, 0.5, histogram, 4);
   EXPECT_EQ(SlabPartition::Bin(0.5, 0.5, 0.5, 64), 0u);
-  const int slab = slabs.SlabOf(0.5);
-  EXPECT_GE(slab, 0);
-  EXPECT_LT(slab, 4);
+  const SlabPartition slabs(0.5, 0.5, histogram, 4);
+  EXPECT_EQ(slabs.SlabOf(0.5), 2);
+  // two equal clumps at the ends of the range: each to one half, whatever their order
+  std::vector<double> ends(64, 0.0);
+  ends.front() = ends.back() = 500.0;
+  const SlabPartition halves(0.0, 1.0, ends, 2);
+  EXPECT_EQ(halves.SlabOf(0.0), 0);
+  EXPECT_EQ(halves.SlabOf(1.0), 1);
 }
 
 TEST(SlabPartition, RefusesNoPartsOrNoBins)

@@ -18,17 +18,13 @@ def bare_cloud(keep, order=1):
     """The bumpy square's points `keep` accepts, no cells, stored in `order` (1 or -1)."""
     cloud = bumpy_patch(keep)
     if order < 0:
-        ids = vtkIdList()
-        for i in reversed(range(cloud.GetNumberOfPoints())):
-            ids.InsertNextId(i)
-        points = vtkPoints()
-        points.SetDataTypeToDouble()
-        cloud.GetPoints().GetPoints(ids, points) if ids.GetNumberOfIds() else None
         flipped = vtkPolyData()
-        flipped.SetPoints(points)
-        flipped.GetPointData().CopyAllocate(cloud.GetPointData(), ids.GetNumberOfIds())
-        for k in range(ids.GetNumberOfIds()):
-            flipped.GetPointData().CopyData(cloud.GetPointData(), ids.GetId(k), k)
+        flipped.SetPoints(vtkPoints())
+        flipped.GetPoints().SetDataTypeToDouble()
+        flipped.GetPointData().CopyAllocate(cloud.GetPointData(), cloud.GetNumberOfPoints())
+        for k, i in enumerate(reversed(range(cloud.GetNumberOfPoints()))):
+            flipped.GetPoints().InsertNextPoint(cloud.GetPoint(i))
+            flipped.GetPointData().CopyData(cloud.GetPointData(), i, k)
         cloud = flipped
     cloud.GetPointData().SetGlobalIds(cloud.GetPointData().GetArray("OriginalIds"))
     return cloud

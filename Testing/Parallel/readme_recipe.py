@@ -5,6 +5,7 @@ Usage: readme_recipe.py MPIEXEC PVBATCH SHARED_DIR (PV_PLUGIN_CONFIG_FILE names 
 
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -35,7 +36,8 @@ with open(os.path.join(checkout, "script.py"), "w") as out:
 def run(ranks):
     for old in os.listdir(checkout):
         if old != "script.py":
-            subprocess.run(["rm", "-rf", os.path.join(checkout, old)], check=True)
+            path = os.path.join(checkout, old)
+            shutil.rmtree(path) if os.path.isdir(path) else os.remove(path)
     # as printed, with the rank count of this run (and root's flags, as the README says)
     line = [mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + [pvbatch if w == "pvbatch" else w for w in command[3:]]
     result = subprocess.run(line, cwd=checkout, capture_output=True, text=True, timeout=600)

@@ -5,7 +5,7 @@ import os
 import numpy as np
 import pytest
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonCore import vtkPoints, vtkStringArray
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
 
@@ -73,3 +73,37 @@ def shared_data(name):
     if not os.path.exists(path):
         pytest.fail(f"missing test model {path}: ../shared/data must be beside the checkout")
     return path
+
+
+# the data modes of VTK's XML writers, by name
+XML_MODES = {
+    "ascii": lambda w: w.SetDataModeToAscii(),
+    "inline binary": lambda w: w.SetDataModeToBinary(),
+    "inline binary, uncompressed": lambda w: (w.SetDataModeToBinary(), w.SetCompressorTypeToNone()),
+    "appended raw": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOff()),
+    "appended raw, uncompressed": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOff(),
+                                             w.SetCompressorTypeToNone()),
+    "appended base64": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOn()),
+    "appended base64, uncompressed": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOn(),
+                                                w.SetCompressorTypeToNone()),
+}
+
+
+def values(array):
+    if isinstance(array, vtkStringArray):
+        return np.array([array.GetValue(i) for i in range(array.GetNumberOfValues())], dtype=object)
+    return vtk_to_numpy(array)
+
+
+def assert_same_arrays(kept, original, what):
+    """Every array of `original` is in `kept` with the same name, type, components and values."""
+    for k in range(original.GetNumberOfArrays()):
+        expected = original.GetAbstractArray(k)
+        name = expected.GetName()
+        array = kept.GetAbstractArray(name)
+        assert array is not None, f"{what} array {name} lost"
+        written, read = expected.GetDataTypeAsString(), array.GetDataTypeAsString()
+        assert read == written, f"{what} array {name}: {written} written, {read} read"
+        assert array.GetNumberOfComponents() == expected.GetNumberOfComponents(), f"{what} array {name}"
+        assert array.GetNumberOfTuples() == expected.GetNumberOfTuples(), f"{what} array {name}"
+        np.testing.assert_array_equal(values(array), values(expected), err_msg=f"{what} array {name}")

@@ -11,7 +11,7 @@ crashed; an attribute of a type it refuses now fails the test of that output bef
 import numpy as np
 import pointdetail
 import pytest
-from conftest import bumpy_grid, make_polydata, points_of, shared_data
+from conftest import XML_MODES, assert_same_arrays, bumpy_grid, make_polydata, points_of, shared_data
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand, vtkStringArray
@@ -416,19 +416,6 @@ def ply_round_trip(data, path, mode):
     return reader.GetOutput(), errors
 
 
-XML_MODES = {
-    "ascii": lambda w: w.SetDataModeToAscii(),
-    "inline binary": lambda w: w.SetDataModeToBinary(),
-    "inline binary, uncompressed": lambda w: (w.SetDataModeToBinary(), w.SetCompressorTypeToNone()),
-    "appended raw": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOff()),
-    "appended raw, uncompressed": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOff(),
-                                             w.SetCompressorTypeToNone()),
-    "appended base64": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOn()),
-    "appended base64, uncompressed": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOn(),
-                                                w.SetCompressorTypeToNone()),
-}
-
-
 def write_xml(data, path, mode):
     writer = vtkXMLPolyDataWriter()
     XML_MODES[mode](writer)
@@ -446,26 +433,6 @@ def xml_round_trip(data, path, mode):
     reader.SetFileName(str(path))
     errors = run(reader)
     return reader.GetOutput(), errors
-
-
-def values(array):
-    if isinstance(array, vtkStringArray):
-        return np.array([array.GetValue(i) for i in range(array.GetNumberOfValues())], dtype=object)
-    return vtk_to_numpy(array)
-
-
-def assert_same_arrays(kept, original, what):
-    """Every array of `original` is in `kept` with the same name, type, components and values."""
-    for k in range(original.GetNumberOfArrays()):
-        expected = original.GetAbstractArray(k)
-        name = expected.GetName()
-        array = kept.GetAbstractArray(name)
-        assert array is not None, f"{what} array {name} lost"
-        written, read = expected.GetDataTypeAsString(), array.GetDataTypeAsString()
-        assert read == written, f"{what} array {name}: {written} written, {read} read"
-        assert array.GetNumberOfComponents() == expected.GetNumberOfComponents(), f"{what} array {name}"
-        assert array.GetNumberOfTuples() == expected.GetNumberOfTuples(), f"{what} array {name}"
-        np.testing.assert_array_equal(values(array), values(expected), err_msg=f"{what} array {name}")
 
 
 def names(arrays):

@@ -8,6 +8,7 @@ import re
 import numpy as np
 import pointdetail
 import pytest
+from conftest import XML_MODES, assert_same_arrays
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
@@ -50,16 +51,6 @@ def mesh():
     return data
 
 
-MODES = {
-    "appended raw": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOff()),
-    "appended base64": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOn()),
-    "appended raw, no compression": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOff(),
-                                               w.SetCompressorTypeToNone()),
-    "inline binary": lambda w: w.SetDataModeToBinary(),
-    "ascii": lambda w: w.SetDataModeToAscii(),
-}
-
-
 def read(reader_type, path):
     errors = []
     reader = reader_type()
@@ -76,20 +67,15 @@ def assert_same(read_back, original):
                           vtk_to_numpy(original.GetPoints().GetData()))
     assert np.array_equal(vtk_to_numpy(read_back.GetPolys().GetConnectivityArray()),
                           vtk_to_numpy(original.GetPolys().GetConnectivityArray()))
-    for attributes, other in [(read_back.GetPointData(), original.GetPointData()),
-                              (read_back.GetCellData(), original.GetCellData())]:
-        for k in range(other.GetNumberOfArrays()):
-            name = other.GetArrayName(k)
-            assert attributes.GetArray(name) is not None, name
-            kept, expected = vtk_to_numpy(attributes.GetArray(name)), vtk_to_numpy(other.GetArray(name))
-            assert kept.dtype == expected.dtype and np.array_equal(kept, expected), name
+    assert_same_arrays(read_back.GetPointData(), original.GetPointData(), "point")
+    assert_same_arrays(read_back.GetCellData(), original.GetCellData(), "cell")
 
 
-@pytest.mark.parametrize("mode", sorted(MODES))
+@pytest.mark.parametrize("mode", sorted(XML_MODES))
 def test_vtp_in_every_data_mode_reads_back_whole(mesh, mode, tmp_path):
     path = tmp_path / "mesh.vtp"
     writer = vtkXMLPolyDataWriter()
-    MODES[mode](writer)
+    XML_MODES[mode](writer)
     writer.SetFileName(str(path))
     writer.SetInputData(mesh)
     assert writer.Write() == 1
@@ -104,7 +90,7 @@ def test_vtp_in_every_data_mode_reads_back_whole(mesh, mode, tmp_path):
 def test_pvtp_pieces_in_every_data_mode_read_back_whole(mesh, mode, tmp_path):
     path = tmp_path / "mesh.pvtp"
     writer = vtkXMLPPolyDataWriter()
-    MODES[mode](writer)
+    XML_MODES[mode](writer)
     writer.SetNumberOfPieces(3)
     writer.SetStartPiece(0)
     writer.SetEndPiece(2)
@@ -125,6 +111,26 @@ def test_pvtp_pieces_in_every_data_mode_read_back_whole(mesh, mode, tmp_path):
     assert np.array_equal(kept, original[ids].astype(kept.dtype))
     # a piece file's own count is not the whole's
     assert data.GetFieldData().GetArray("FilePointCount") is None
+
+
+def test_the_file_count_stays_with_the_file_not_the_patch(bumpy_plane, tmp_path):
+    """The selection's output is not the file: it drops the reader's FilePointCount, so that a
+    patch selected again (or split over processes) is not checked against the file's size."""
+    path = tmp_path / "mesh.vtp"
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(str(path))
+    writer.SetInputData(bumpy_plane[0])
+    assert writer.Write() == 1
+    reader = pointdetail.vtkPointDetailXMLPolyDataReader()
+    reader.SetFileName(str(path))
+    selection = pointdetail.vtkPointPatchSelection()
+    selection.SetInputConnection(reader.GetOutputPort())
+    selection.SetSeedPoint(0.5, 0.5, 0.0)
+    selection.SetRadius(0.3)
+    selection.Update()
+    assert reader.GetOutput().GetFieldData().GetArray("FilePointCount") is not None
+    assert selection.GetOutput().GetNumberOfPoints() > 1000
+    assert selection.GetOutput().GetFieldData().GetArray("FilePointCount") is None
 
 
 def test_the_build_switches_deferral_off_where_expat_has_it():
