@@ -19,6 +19,7 @@ add_subdirectory(Python)
 if(POINTDETAIL_BUILD_APPLICATIONS)
   add_subdirectory(Application)
   add_subdirectory(Editor)
+  add_subdirectory(Survey) # reads models through the application's support library
 endif()
 if(POINTDETAIL_WITH_PARAVIEW)
   add_subdirectory(ParaView)

@@ -1,0 +1,22 @@
+# The patch survey: random patches over CGAL's sample meshes (package libcgal-demo), the models
+# of ../shared/data and analytic samplings, judged by ground truth. The full survey is run by
+# hand (build/bin/PointDetailPatchSurvey); ctest runs a small slice.
+find_package(CLI11 REQUIRED)
+
+set(_meshes "${POINTDETAIL_CGAL_DATA_DIR}/data/meshes")
+if(EXISTS "${POINTDETAIL_CGAL_DATA_ARCHIVE}" AND NOT EXISTS "${_meshes}/survey.stamp")
+  file(ARCHIVE_EXTRACT INPUT "${POINTDETAIL_CGAL_DATA_ARCHIVE}" DESTINATION "${POINTDETAIL_CGAL_DATA_DIR}"
+    PATTERNS "data/meshes/*.off")
+  file(TOUCH "${_meshes}/survey.stamp")
+endif()
+
+add_executable(PointDetailPatchSurvey
+  PatchSurvey.cxx
+  PatchTrial.cxx
+  SurveyCorpus.cxx
+  SurveyGroundTruth.cxx
+  SurveyReport.cxx)
+target_link_libraries(PointDetailPatchSurvey PRIVATE PointDetail::Filters PointDetail::Core PointDetailSupport
+  PointDetailTestingCommon CLI11::CLI11 VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+target_compile_definitions(PointDetailPatchSurvey PRIVATE "POINTDETAIL_SURVEY_CGAL_MESHES=\"${_meshes}\"")
+target_compile_options(PointDetailPatchSurvey PRIVATE -Wall -Wextra)

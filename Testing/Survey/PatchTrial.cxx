@@ -1,0 +1,158 @@
+#include "PatchTrial.h"
+
+#include "vtkMeshlessParameterization.h"
+#include "vtkPointPatchSelection.h"
+
+#include <vtkCellArray.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <chrono>
+
+namespace pointdetail::survey
+{
+namespace
+{
+
+// keeps the first error an algorithm reports instead of printing it, and drops its warnings
+// (a widened neighbourhood is the stages' business)
+class FirstError : public vtkCommand
+{
+public:
+  static FirstError* New() { return new FirstError; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    if (event == vtkCommand::ErrorEvent && this->Message.empty() && data)
+    {
+      this->Message = static_cast<const char*>(data);
+    }
+  }
+  std::string Message;
+};
+
+vtkSmartPointer<vtkPolyData> MakeInput(const SurveyModel& model, bool asMesh)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(model.Truth.Points.size()));
+  for (std::size_t i = 0; i < model.Truth.Points.size(); ++i)
+  {
+    points->SetPoint(static_cast<vtkIdType>(i), model.Truth.Points[i].data());
+  }
+  auto input = vtkSmartPointer<vtkPolyData>::New();
+  input->SetPoints(points);
+  if (asMesh)
+  {
+    vtkNew<vtkCellArray> polys;
+    for (const auto& f : model.Truth.Faces)
+    {
+      const vtkIdType ids[3] = { f[0], f[1], f[2] };
+      polys->InsertNextCell(3, ids);
+    }
+    input->SetPolys(polys);
+  }
+  return input;
+}
+
+// the error message without the VTK preamble ("ERROR: In file, line N\nclass (address): ")
+std::string Reason(const std::string& message)
+{
+  const auto colon = message.find("): ");
+  std::string reason = colon == std::string::npos ? message : message.substr(colon + 3);
+  while (!reason.empty() && (reason.back() == '\n' || reason.back() == ' '))
+  {
+    reason.pop_back();
+  }
+  return reason;
+}
+
+// the ground truth's faces among the patch points, and their folds in UV
+FoldCount JudgeFolds(const SurveyModel& model, vtkPolyData* patch)
+{
+  auto* ids = vtkIdTypeArray::SafeDownCast(patch->GetPointData()->GetArray("OriginalIds"));
+  vtkDataArray* loop = patch->GetPointData()->GetArray("BoundaryIndex");
+  vtkDataArray* uvArray = patch->GetPointData()->GetArray("UV");
+  if (!ids || !loop || !uvArray)
+  {
+    return {};
+  }
+  const vtkIdType n = patch->GetNumberOfPoints();
+  std::vector<Index> position(model.Truth.Points.size(), -1);
+  Points2 uv(static_cast<std::size_t>(n));
+  Points3 shape(static_cast<std::size_t>(n));
+  std::vector<char> onLoop(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const auto original = static_cast<std::size_t>(ids->GetValue(i));
+    position[original] = i;
+    uv[static_cast<std::size_t>(i)] = Vector2(uvArray->GetComponent(i, 0), uvArray->GetComponent(i, 1));
+    onLoop[static_cast<std::size_t>(i)] = loop->GetTuple1(i) >= 0 ? 1 : 0;
+    shape[static_cast<std::size_t>(i)] = model.Analytic()
+      ? Vector3(model.TrueParameters[original].x(), model.TrueParameters[original].y(), 0.0)
+      : model.Truth.Points[original];
+  }
+  Triangles faces;
+  for (const auto& f : model.Truth.Faces)
+  {
+    const Triangle t{ position[static_cast<std::size_t>(f[0])], position[static_cast<std::size_t>(f[1])],
+      position[static_cast<std::size_t>(f[2])] };
+    if (t[0] >= 0 && t[1] >= 0 && t[2] >= 0)
+    {
+      faces.push_back(t);
+    }
+  }
+  return CountFolds(faces, uv, onLoop, shape);
+}
+
+} // namespace
+
+TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed, double radius)
+{
+  const auto start = std::chrono::steady_clock::now();
+  TrialOutcome outcome;
+  auto input = MakeInput(model, asMesh);
+  vtkNew<vtkPointPatchSelection> selection;
+  selection->SetInputData(input);
+  selection->SetSeedPoint(seed.x(), seed.y(), seed.z());
+  selection->SetRadius(radius);
+  vtkNew<vtkMeshlessParameterization> parameterization;
+  parameterization->SetInputConnection(selection->GetOutputPort());
+  vtkNew<FirstError> errors;
+  for (vtkObject* reporter : std::initializer_list<vtkObject*>{ selection, parameterization, selection->GetExecutive(),
+         parameterization->GetExecutive() })
+  {
+    reporter->AddObserver(vtkCommand::ErrorEvent, errors);
+    reporter->AddObserver(vtkCommand::WarningEvent, errors);
+  }
+  selection->Update();
+  if (errors->Message.empty())
+  {
+    outcome.PatchPoints = selection->GetOutput()->GetNumberOfPoints();
+    const vtkIdType n = outcome.PatchPoints;
+    parameterization->SetSimplifiedPointCount(n >= 5000 ? std::min<vtkIdType>(20000, n / 5) : 0);
+    parameterization->Update();
+  }
+  outcome.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!errors->Message.empty())
+  {
+    outcome.Refusal = Reason(errors->Message);
+    return outcome;
+  }
+  vtkPolyData* result = parameterization->GetOutput();
+  outcome.Accepted = true;
+  outcome.Folds = JudgeFolds(model, result);
+  if (vtkDataArray* own = result->GetFieldData()->GetArray("FoldedFacesAfter"))
+  {
+    outcome.OwnFolds = static_cast<Index>(own->GetTuple1(0));
+  }
+  return outcome;
+}
+
+} // namespace pointdetail::survey
