@@ -2,57 +2,61 @@
 # the tests and the benchmarks all link the one copy.
 add_library(PointDetailCore SHARED
   BlendingFunction.cpp
-  BoundaryLoop.cpp
-  BoundaryLoopReconstruction.cpp
-  BoundaryLoopRefinement.cpp
-  BoundaryLoopRepair.cpp
   BSplineLattice.cpp
   CoincidentPoints.cpp
-  ConvexEmbedding.cpp
   DetailExtraction.cpp
   DetailMapping.cpp
   DetailMixing.cpp
   DetailResampling.cpp
   DetailTransfer.cpp
   DirectFFD.cpp
-  DiskLikeness.cpp
-  FaceBoundaryLoop.cpp
-  FoldOverCount.cpp
-  GeodesicDistance.cpp
-  GeodesicPatchSelection.cpp
   HandleStretch.cpp
   HandleTwist.cpp
   HierarchicalEdit.cpp
-  LocalDelaunayGraph.cpp
-  ParameterUntangling.cpp
-  MeshlessParameterization.cpp
   MultilevelBSplineFit.cpp
   NeighborGraph.cpp
-  NormalEstimation.cpp
   Parallel.cpp
   ParameterDomainInterpolator.cpp
   ParameterWarp.cpp
-  PatchGraph.cpp
-  PatchMembership.cpp
-  PatchNeighbourhood.cpp
-  PatchNormals.cpp
   PatchPaste.cpp
-  PatchPlanarMap.cpp
-  PatchSelectionInput.cpp
-  PointSimplification.cpp
   ProcessGroup.cpp
-  RectangleBoundaryMap.cpp
   ReferencePlane.cpp
-  RimDetection.cpp
   SlabPartition.cpp
   StrokeSculpt.cpp
-  SurfaceReconstruction.cpp
-  TangentFrame.cpp
-  TransferSupport.cpp)
+  TransferSupport.cpp
+  # stage 1: a disk-like patch with an ordered boundary loop
+  Selection/BoundaryLoop.cpp
+  Selection/BoundaryLoopReconstruction.cpp
+  Selection/BoundaryLoopRefinement.cpp
+  Selection/BoundaryLoopRepair.cpp
+  Selection/DiskLikeness.cpp
+  Selection/FaceBoundaryLoop.cpp
+  Selection/GeodesicDistance.cpp
+  Selection/GeodesicPatchSelection.cpp
+  Selection/PatchGraph.cpp
+  Selection/PatchMembership.cpp
+  Selection/PatchNeighbourhood.cpp
+  Selection/PatchNormals.cpp
+  Selection/PatchPlanarMap.cpp
+  Selection/PatchSelectionInput.cpp
+  Selection/RimDetection.cpp
+  Selection/SurfaceReconstruction.cpp
+  Selection/TangentFrame.cpp
+  # stage 2: the patch onto a rectangle
+  Parameterization/ConvexEmbedding.cpp
+  Parameterization/FoldOverCount.cpp
+  Parameterization/LocalDelaunayGraph.cpp
+  Parameterization/MeshlessParameterization.cpp
+  Parameterization/NormalEstimation.cpp
+  Parameterization/ParameterUntangling.cpp
+  Parameterization/PointSimplification.cpp
+  Parameterization/RectangleBoundaryMap.cpp)
 add_library(PointDetail::Core ALIAS PointDetailCore)
 set_target_properties(PointDetailCore PROPERTIES VERSION "${PROJECT_VERSION}" SOVERSION "${PROJECT_VERSION_MAJOR}")
 # in the build tree only: the core headers are not installed
-target_include_directories(PointDetailCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+target_include_directories(PointDetailCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Selection>"
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Parameterization>")
 target_link_libraries(PointDetailCore PUBLIC Eigen3::Eigen CGAL::CGAL Threads::Threads)
 target_compile_options(PointDetailCore PRIVATE -Wall -Wextra)
 # in the export set of the VTK module, which links it
