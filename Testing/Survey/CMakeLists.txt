@@ -20,3 +20,8 @@ target_link_libraries(PointDetailPatchSurvey PRIVATE PointDetail::Filters PointD
   PointDetailTestingCommon CLI11::CLI11 VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
 target_compile_definitions(PointDetailPatchSurvey PRIVATE "POINTDETAIL_SURVEY_CGAL_MESHES=\"${_meshes}\"")
 target_compile_options(PointDetailPatchSurvey PRIVATE -Wall -Wextra)
+
+# the survey's judge on meshes whose answers are known
+add_executable(PointDetailSurveyTests TestSurveyGroundTruth.cxx SurveyGroundTruth.cxx)
+target_link_libraries(PointDetailSurveyTests PRIVATE PointDetail::Core GTest::gtest_main)
+gtest_discover_tests(PointDetailSurveyTests TEST_PREFIX "survey." DISCOVERY_TIMEOUT 60)
