@@ -20,8 +20,9 @@ Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, cons
 {
   // Newton's method on |f(u,v) - p|^2, with the curvature terms: Gauss-Newton alone converges
   // only linearly for points off the surface, which detail points are by definition. A step
-  // that does not reduce the distance is halved; the iteration stops when the offset is
-  // normal to the surface to 1e-9 of its length.
+  // that reduces neither the distance nor (near the minimum) the gradient is halved; the
+  // iteration stops when the offset is normal to the surface to 1e-15 of its length, or when
+  // no step helps.
   const auto& b = lattice.Bounds();
   const double mu = margin * lattice.SpanWidthU();
   const double mv = margin * lattice.SpanWidthV();
@@ -37,7 +38,7 @@ Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, cons
     const Vector2 gradient(sample.Du.dot(d), sample.Dv.dot(d));
     const double du2 = sample.Du.squaredNorm();
     const double dv2 = sample.Dv.squaredNorm();
-    if (gradient.squaredNorm() <= 1e-18 * error * (du2 + dv2))
+    if (gradient.squaredNorm() <= 1e-30 * error * (du2 + dv2))
     {
       break; // d is normal to the surface
     }
@@ -63,7 +64,15 @@ Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, cons
       const Vector2 candidate = clampToDomain(x + step);
       const SurfaceSample2 trial = lattice.SampleWithCurvature(candidate.x(), candidate.y());
       const double trialError = (p - trial.Position).squaredNorm();
-      if (trialError <= error)
+      // at the minimum the distance is flat to rounding, and a step judged by it alone stops
+      // some 1e-9 of the parameter short, where a lattice different in its last bits (summed
+      // in another order over other processes) stops elsewhere: there the step must shrink
+      // the gradient instead, and Newton's method goes on to the last bit
+      const Vector3 td = p - trial.Position;
+      const double noise = 1e-13 * std::sqrt(error) * p.norm(); // the rounding of |p - f|^2
+      const bool flatter = trialError <= error + noise &&
+        Vector2(trial.Du.dot(td), trial.Dv.dot(td)).squaredNorm() < gradient.squaredNorm();
+      if (trialError <= error || flatter)
       {
         const bool moved = candidate != x;
         x = candidate;

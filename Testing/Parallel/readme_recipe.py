@@ -78,6 +78,8 @@ for ranks in (2, 4):
     assert pieces >= 2, "%d ranks: the patch is on one rank only (%s)" % (ranks, counts)
     worst = np.abs(points - serial[1]).max()
     assert worst < 1e-9 * scale, "%d ranks: points differ by %g" % (ranks, worst)
+    # (the foot points are found to the last bit: a lattice summed in another order over the
+    # ranks moves them by rounding only)
     worst = np.abs(detail - serial[2]).max()
-    assert worst < 1e-8 * scale, "%d ranks: detail differs by %g" % (ranks, worst)
+    assert worst < 1e-12 * scale, "%d ranks: detail differs by %g" % (ranks, worst)
 print("the README's recipe gives the serial result on 2 and 4 ranks")
