@@ -1,6 +1,7 @@
 #include "vtkMeshlessParameterization.h"
 
 #include "Error.h"
+#include "FaceParameterization.h"
 #include "FoldOverCount.h"
 #include "ParameterUntangling.h"
 #include "MeshlessParameterization.h"
@@ -13,6 +14,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkMultiProcessController.h>
@@ -92,17 +94,36 @@ void WriteFoldedCounts(vtkPolyData* output, const pointdetail::UntanglingReport&
   }
 }
 
+// field data SolvedOverFaces (on a mesh, with SolveOverMeshFaces), and the warning when the
+// faces could not be solved over
+void WarnUnsolved(vtkMeshlessParameterization* self, const pointdetail::FaceParameterizationReport& overFaces)
+{
+  if (!overFaces.Solved)
+  {
+    vtkWarningWithObjectMacro(self, << "the parameters stay the meshless solve's, not solved over the mesh's faces: "
+                                    << overFaces.Why);
+  }
+}
+
+void WriteFaceSolve(vtkPolyData* output, const pointdetail::FaceParameterizationReport& overFaces)
+{
+  vtkNew<vtkIntArray> solved;
+  solved->SetName("SolvedOverFaces");
+  solved->InsertNextValue(overFaces.Solved ? 1 : 0);
+  output->GetFieldData()->AddArray(solved);
+}
+
 // Untangles a patch split over the processes: the folds are those of the whole patch (its
 // faces, or the Delaunay triangles of all the parameters), so the patch is gathered in the order
-// of its numbers (small next to the cloud), untangled alike everywhere, and each process takes
-// the parameters of its points back. `keys`, `points`, `normals`, `uv` and `fixedHere` (as
+// of its numbers (small next to the cloud), solved over its faces (solveOverFaces) and untangled
+// (untangle) alike everywhere, and each process takes the parameters of its points back. `keys`, `points`, `normals`, `uv` and `fixedHere` (as
 // UntangleOverPoints takes them) are this process's own points; `localKeys` all its points,
 // whose parameters `localUV` receives.
 bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, vtkPolyData* input, int neighbours,
   const std::vector<std::int64_t>& keys, const pointdetail::Points3& points, const pointdetail::Points3& normals,
   const pointdetail::Points2& uv, const std::vector<char>& fixedHere, bool faces, const std::array<double, 4>& bounds,
-  const std::vector<std::int64_t>& localKeys, pointdetail::Points2& localUV, pointdetail::UntanglingReport& untangled,
-  std::string& error)
+  const std::vector<std::int64_t>& localKeys, pointdetail::Points2& localUV, bool solveOverFaces, bool untangle,
+  pointdetail::FaceParameterizationReport& overFaces, pointdetail::UntanglingReport& untangled, std::string& error)
 {
   using namespace vtkPointDetailData;
   std::vector<double> sendData; // x y z, nx ny nz, u v, fixed
@@ -163,7 +184,14 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
         triangles[f][static_cast<std::size_t>(c)] = static_cast<pointdetail::Index>(at->second);
       }
     }
-    untangled = pointdetail::UntangleOverMesh(wholeUV, wholePoints, triangles, wholeFixed, bounds);
+    if (solveOverFaces)
+    {
+      overFaces = pointdetail::ParameterizeOverFaces(wholePoints, triangles, wholeFixed, wholeUV);
+    }
+    if (untangle)
+    {
+      untangled = pointdetail::UntangleOverMesh(wholeUV, wholePoints, triangles, wholeFixed, bounds);
+    }
   }
   else
   {
@@ -176,6 +204,51 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
     localUV[i] = wholeUV[position.at(localKeys[i])];
   }
   return true;
+}
+
+// After the meshless solve (serially): on a mesh, the parameters over its own faces
+// (SolveOverMeshFaces), then the untangling of what still folds. The loop's points slide along
+// the rectangle's sides while untangling, its corners stay.
+void SolveOverFacesAndUntangle(vtkMeshlessParameterization* self, vtkPolyData* input,
+  const pointdetail::Points3& points, const pointdetail::Points3& normals, const pointdetail::IndexList& boundary,
+  pointdetail::MeshlessParameterizationResult& result, const std::array<double, 4>& bounds,
+  pointdetail::FaceParameterizationReport& overFaces, pointdetail::UntanglingReport& untangled)
+{
+  std::vector<char> fixed(points.size(), 0);
+  for (pointdetail::Index b : boundary)
+  {
+    fixed[static_cast<std::size_t>(b)] = 2;
+  }
+  for (pointdetail::Index c : result.Corners)
+  {
+    fixed[static_cast<std::size_t>(boundary[static_cast<std::size_t>(c)])] = 1;
+  }
+  if (input->GetNumberOfPolys() > 0)
+  {
+    const auto faces = vtkPointDetailData::FaceTriangles(input);
+    if (self->GetSolveOverMeshFaces())
+    {
+      overFaces = pointdetail::ParameterizeOverFaces(points, faces, fixed, result.UV);
+      WarnUnsolved(self, overFaces);
+    }
+    if (self->GetUntangleMeshFaces())
+    {
+      untangled = pointdetail::UntangleOverMesh(result.UV, points, faces, fixed, bounds);
+      if (untangled.After > 0)
+      {
+        vtkWarningWithObjectMacro(self, << untangled.After << " of the mesh's faces stay folded over in UV");
+      }
+    }
+  }
+  else if (self->GetUntanglePointCloud())
+  {
+    untangled = pointdetail::UntangleOverPoints(
+      result.UV, points, normals, fixed, self->GetNumberOfNeighbors(), 0.0, bounds);
+    if (untangled.After > 0)
+    {
+      vtkWarningWithObjectMacro(self, << untangled.After << " triangles of the parameters stay folded over against the normals");
+    }
+  }
 }
 
 } // namespace
@@ -275,6 +348,7 @@ int vtkMeshlessParameterization::RequestData(
 
   pointdetail::MeshlessParameterizationResult result;
   pointdetail::FoldOverReport folds;
+  pointdetail::FaceParameterizationReport overFaces;
   pointdetail::UntanglingReport untangled;
   try
   {
@@ -287,43 +361,7 @@ int vtkMeshlessParameterization::RequestData(
     }
     result = pointdetail::ParameterizeMeshless(
       points, normals, boundary, options, MakeProgress(this, 0.0, this->ComputeFoldOvers ? 0.6 : 1.0));
-    if (this->UntangleMeshFaces && input->GetNumberOfPolys() > 0)
-    {
-      // the loop's points slide along the rectangle's sides, its corners stay
-      std::vector<char> fixed(points.size(), 0);
-      for (pointdetail::Index b : boundary)
-      {
-        fixed[static_cast<std::size_t>(b)] = 2;
-      }
-      for (pointdetail::Index c : result.Corners)
-      {
-        fixed[static_cast<std::size_t>(boundary[static_cast<std::size_t>(c)])] = 1;
-      }
-      untangled = pointdetail::UntangleOverMesh(result.UV, points, FaceTriangles(input), fixed, options.Bounds);
-      if (untangled.After > 0)
-      {
-        vtkWarningMacro(<< untangled.After << " of the mesh's faces stay folded over in UV");
-      }
-    }
-    else if (this->UntanglePointCloud && input->GetNumberOfPolys() == 0)
-    {
-      // the loop's points slide along the rectangle's sides, its corners stay
-      std::vector<char> fixed(points.size(), 0);
-      for (pointdetail::Index b : boundary)
-      {
-        fixed[static_cast<std::size_t>(b)] = 2;
-      }
-      for (pointdetail::Index c : result.Corners)
-      {
-        fixed[static_cast<std::size_t>(boundary[static_cast<std::size_t>(c)])] = 1;
-      }
-      untangled = pointdetail::UntangleOverPoints(
-        result.UV, points, normals, fixed, this->NumberOfNeighbors, 0.0, options.Bounds);
-      if (untangled.After > 0)
-      {
-        vtkWarningMacro(<< untangled.After << " triangles of the parameters stay folded over against the normals");
-      }
-    }
+    SolveOverFacesAndUntangle(this, input, points, normals, boundary, result, options.Bounds, overFaces, untangled);
     if (FoldedOverItself(untangled, input->GetNumberOfPolys() > 0, error))
     {
       vtkErrorMacro(<< error);
@@ -352,6 +390,10 @@ int vtkMeshlessParameterization::RequestData(
   WriteParameterization(input, output, result, cornerIds);
   vtkFieldData* fd = output->GetFieldData();
   WriteFoldedCounts(output, untangled);
+  if (input->GetNumberOfPolys() > 0 && this->SolveOverMeshFaces)
+  {
+    WriteFaceSolve(output, overFaces);
+  }
   if (this->ComputeFoldOvers)
   {
     vtkNew<vtkIdTypeArray> count;
@@ -377,6 +419,7 @@ void vtkMeshlessParameterization::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Corners: " << this->Corners[0] << " " << this->Corners[1] << " "
      << this->Corners[2] << " " << this->Corners[3] << "\n";
   os << indent << "ComputeFoldOvers: " << this->ComputeFoldOvers << "\n";
+  os << indent << "SolveOverMeshFaces: " << this->SolveOverMeshFaces << "\n";
   os << indent << "UntangleMeshFaces: " << this->UntangleMeshFaces << "\n";
   os << indent << "UntanglePointCloud: " << this->UntanglePointCloud << "\n";
 }
@@ -556,7 +599,9 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
 
   const bool faces = group.Sum(input->GetNumberOfPolys() > 0 ? 1.0 : 0.0) > 0.0;
   pointdetail::UntanglingReport untangled;
-  if (faces ? this->UntangleMeshFaces != 0 : this->UntanglePointCloud != 0)
+  pointdetail::FaceParameterizationReport overFaces;
+  const bool overMeshFaces = faces && this->SolveOverMeshFaces;
+  if (faces ? (this->UntangleMeshFaces || overMeshFaces) : this->UntanglePointCloud != 0)
   {
     // over all of this process's own points, the coincident ones too (as serially): the loop's
     // points slide along the rectangle's sides, its corners stay
@@ -580,7 +625,8 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     try // (on the gathered patch: alike on every process, an error too)
     {
       done = UntangleDistributed(group, input, this->NumberOfNeighbors, ownKeys, ownPoints, ownNormals, ownedUV,
-               ownedFixed, faces, options.Bounds, keys, all.UV, untangled, error) &&
+               ownedFixed, faces, options.Bounds, keys, all.UV, overMeshFaces,
+               faces ? this->UntangleMeshFaces : this->UntanglePointCloud, overFaces, untangled, error) &&
         !FoldedOverItself(untangled, faces, error);
     }
     catch (const std::exception& e)
@@ -612,6 +658,14 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   WriteParameterization(input, output, all, cornerIds);
   output->GetFieldData()->AddArray(cornerValues);
   WriteFoldedCounts(output, untangled);
+  if (overMeshFaces)
+  {
+    WriteFaceSolve(output, overFaces);
+    if (controller->GetLocalProcessId() == 0)
+    {
+      WarnUnsolved(this, overFaces);
+    }
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -87,6 +87,21 @@ public:
 
   ///@{
   /**
+   * When the input has faces (a scan's mesh) that make a disk bounded by the loop (holes of the
+   * scan inside it are closed for the solve by a fan round their centroid), solve the convex
+   * combinations over those faces instead of the meshless rings: every inner vertex the mean
+   * value combination of its neighbours over its faces (Floater 2003), for all points (the
+   * simplified subset is the meshless solve's only). By Tutte's and Floater's theorems no face
+   * folds. Faces that are no such disk (a non-manifold edge, a handle, a loop off their
+   * boundary) keep the meshless solve, with a warning. Field data `SolvedOverFaces` (1 or 0).
+   * Default on.
+   */
+  vtkSetMacro(SolveOverMeshFaces, bool);
+  vtkGetMacro(SolveOverMeshFaces, bool);
+  vtkBooleanMacro(SolveOverMeshFaces, bool);
+  ///@}
+  ///@{
+  /**
    * When the input has faces (a scan's mesh), remove the fold-overs the solve leaves in them:
    * around every face turning against the others in UV, the free vertices move to the
    * inverse-distance average of their mesh neighbours (the loop's points sliding along the
@@ -140,6 +155,7 @@ protected:
   double ParameterBounds[4] = { 0.0, 1.0, 0.0, 1.0 };
   int Corners[4] = { -1, -1, -1, -1 };
   bool ComputeFoldOvers = false;
+  bool SolveOverMeshFaces = true;
   bool UntangleMeshFaces = true;
   bool UntanglePointCloud = true;
 

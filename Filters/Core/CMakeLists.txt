@@ -44,6 +44,7 @@ add_library(PointDetailCore SHARED
   Selection/TangentFrame.cpp
   # stage 2: the patch onto a rectangle
   Parameterization/ConvexEmbedding.cpp
+  Parameterization/FaceParameterization.cpp
   Parameterization/FoldOverCount.cpp
   Parameterization/LocalDelaunayGraph.cpp
   Parameterization/MeshlessParameterization.cpp

@@ -14,6 +14,7 @@ add_executable(PointDetailCoreTests
   TestPatchPaste.cpp
   TestSlabPartition.cpp
   TestStrokeSculpt.cpp
+  Parameterization/TestFaceParameterization.cpp
   Parameterization/TestMeshlessParameterization.cpp
   Parameterization/TestParameterUntangling.cpp
   Selection/TestBoundaryLoopRepair.cpp

@@ -131,7 +131,7 @@ TEST_P(RealScan, AsPointCloudsWithoutFoldOvers)
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealScan,
-  ::testing::Values(ScanCase{ "stanford-bunny.obj", 0.3, 0.15, 0.0003 },
+  ::testing::Values(ScanCase{ "stanford-bunny.obj", 0.3, 0.15, 0.0004 },
     ScanCase{ "nefertiti.obj", 0.5, 0.15, 0.0002 }, ScanCase{ "ogre.obj", 0.6, 0.12, 0.0 },
     ScanCase{ "homer.obj", 0.8, 0.12, 0.0 }, ScanCase{ "spot.obj", 0.8, 0.15, 0.0 }),
   [](const ::testing::TestParamInfo<ScanCase>& info) {

@@ -119,7 +119,7 @@ def want_points(data):
     return data.GetNumberOfPoints()
 
 
-def pipeline(mesh, seed, radius, simplified, shared_borders=True):
+def pipeline(mesh, seed, radius, simplified, shared_borders=True, over_faces=1):
     """The stages on the ranks (through paraview.simple) and serially; compared stage by stage."""
     path = os.path.join(tempfile.mkdtemp(), "mesh.vtp")
     writer = vtkXMLPolyDataWriter()
@@ -132,7 +132,8 @@ def pipeline(mesh, seed, radius, simplified, shared_borders=True):
     assert ranks == 1 or (min(pieces) > 0 and (sum(pieces) > mesh.GetNumberOfPoints()) == shared_borders), \
         "the mesh was not split by cells (pieces %s)" % pieces
     selection = PointPatchSelection(Input=spread, SeedPoint=seed, Radius=radius)
-    parameterization = MeshlessParameterization(Input=selection, SimplifiedPointCount=simplified)
+    parameterization = MeshlessParameterization(Input=selection, SimplifiedPointCount=simplified,
+                                                SolveOverMeshFaces=over_faces)
     fit = MultilevelBSplineSurface(Input=parameterization, NumberOfLevels=4)
     extraction = GeometricDetailExtraction(Input=parameterization, Lattice=servermanager.OutputPort(fit, 0))
     mapping = GeometricDetailMapping(Input=extraction, Lattice=servermanager.OutputPort(fit, 0))
@@ -143,7 +144,7 @@ def pipeline(mesh, seed, radius, simplified, shared_borders=True):
 
     serial = {"selection": run("vtkPointPatchSelection", mesh, False, SeedPoint=seed, Radius=radius)}
     serial["parameterization"] = run("vtkMeshlessParameterization", serial["selection"].GetOutput(), False,
-                                     SimplifiedPointCount=simplified)
+                                     SimplifiedPointCount=simplified, SolveOverMeshFaces=over_faces)
     serial["fit"] = run("vtkMultilevelBSplineSurface", serial["parameterization"].GetOutput(), False, NumberOfLevels=4)
     lattice = serial["fit"].GetOutput(0)
     serial["extraction"] = run("vtkGeometricDetailExtraction", [serial["parameterization"].GetOutput(), lattice], False)
@@ -192,6 +193,10 @@ def pipeline(mesh, seed, radius, simplified, shared_borders=True):
     folded = serial["parameterization"].GetOutput().GetFieldData().GetArray("FoldedFacesBefore").GetValue(0)
     got = servermanager.Fetch(parameterization).GetFieldData().GetArray("FoldedFacesBefore").GetValue(0)
     assert got == folded, "%d folded faces untangled on the ranks, %d serially" % (got, folded)
+    if over_faces:
+        for name, data in (("serially", serial["parameterization"].GetOutput()), ("on the ranks", parameters)):
+            solved = data.GetFieldData().GetArray("SolvedOverFaces")
+            assert solved and solved.GetValue(0) == 1, "the patch was not solved over its faces %s" % name
     return pieces, serial["selection"].GetOutput(), copies, folded, selection
 
 
@@ -224,10 +229,15 @@ assert ranks == 1 or copies > 0, "no rank holds a copy of another's point: the f
 
 nefertiti = numbered(scan("nefertiti.obj"))
 seed = nefertiti.GetPoint(int(0.5 * (nefertiti.GetNumberOfPoints() - 1)))
-pieces, patch, copies, folded, _ = pipeline(nefertiti, list(seed), 0.15 * nefertiti.GetLength(), 2000)
+# the meshless solve alone folds faces of this patch: the untangling on the ranks is the serial one
+pieces, patch, copies, folded, _ = pipeline(nefertiti, list(seed), 0.15 * nefertiti.GetLength(), 2000, over_faces=0)
 print("nefertiti on %d ranks (pieces %s): %d patch points, %d faces, %d folded and untangled as serially"
       % (ranks, pieces, patch.GetNumberOfPoints(), patch.GetNumberOfPolys(), folded))
 assert folded > 0, "nefertiti's patch has no folded face to untangle: the check says nothing"
+# solved over its faces, on the ranks as serially, and then nothing folds
+pieces, patch, copies, folded, _ = pipeline(nefertiti, list(seed), 0.15 * nefertiti.GetLength(), 2000)
+assert folded == 0, "solved over its faces, nefertiti's patch still has %d faces folded" % folded
+print("nefertiti on %d ranks, solved over its faces: nothing folded" % ranks)
 
 # spot has a point per face corner (17568 points at 2930 positions): the coincident points are
 # one position for the solve, and split over ranks they sit on different ones

@@ -64,6 +64,10 @@ void PrintTrial(const std::string& what, const TrialOutcome& outcome)
   {
     std::cout << outcome.PatchPoints << " points, " << outcome.Folds.Folded << " of " << outcome.Folds.Checked
               << " faces folded (own count " << outcome.OwnFolds << ")\n";
+    if (!outcome.Warnings.empty() && outcome.Folds.Folded > 0)
+    {
+      std::cout << "      warned: " << outcome.Warnings << "\n";
+    }
   }
   else
   {

@@ -29,12 +29,14 @@ public:
   static FirstError* New() { return new FirstError; }
   void Execute(vtkObject*, unsigned long event, void* data) override
   {
-    if (event == vtkCommand::ErrorEvent && this->Message.empty() && data)
+    std::string& kept = event == vtkCommand::ErrorEvent ? this->Message : this->Warnings;
+    if (data && (event == vtkCommand::ErrorEvent ? kept.empty() : true))
     {
-      this->Message = static_cast<const char*>(data);
+      kept += static_cast<const char*>(data);
     }
   }
   std::string Message;
+  std::string Warnings;
 };
 
 vtkSmartPointer<vtkPolyData> MakeInput(const SurveyModel& model, bool asMesh)
@@ -140,6 +142,7 @@ TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed
     parameterization->Update();
   }
   outcome.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  outcome.Warnings = errors->Warnings;
   if (!errors->Message.empty())
   {
     outcome.Refusal = Reason(errors->Message);

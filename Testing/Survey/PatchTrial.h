@@ -13,6 +13,7 @@ struct TrialOutcome
 {
   bool Accepted = false;
   std::string Refusal; // the message of the stage that refused
+  std::string Warnings; // what the stages warned of
   Index PatchPoints = 0;
   FoldCount Folds;     // by the ground truth's faces
   Index OwnFolds = -1; // FoldedFacesAfter as the parameterization reports it (-1: none)

@@ -214,6 +214,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Measure fold-overs into the field data.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SolveOverMeshFaces" command="SetSolveOverMeshFaces" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>With faces that make a disk bounded by the loop: solve the mean value combinations over them (no face folds).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="UntangleMeshFaces" command="SetUntangleMeshFaces" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>With faces: move the points around faces folded over in UV by local Tutte steps.</Documentation>
