@@ -1,7 +1,6 @@
 #include "vtkPointPatchSelection.h"
 
 #include "Error.h"
-#include "FaceBoundaryLoop.h"
 #include "GeodesicPatchSelection.h"
 #include "vtkPointDetailData.h"
 #include "vtkPointDetailParallel.h"
@@ -92,45 +91,6 @@ bool Select(vtkPointPatchSelection* self, const pointdetail::Points3& points, co
   {
     widened = "with " + std::to_string(self->GetNumberOfNeighbors()) + " neighbours " + firstFailure + "; with " +
       std::to_string(options.NumberOfNeighbors) + " the patch is disk-like";
-  }
-  return true;
-}
-
-// The triangles whose corners are all patch points, in patch positions (`positionOf`: -1 off
-// the patch), once each
-template <typename PositionOf>
-std::vector<std::array<pointdetail::Index, 3>> PatchFaces(
-  const std::vector<std::array<pointdetail::Index, 3>>& triangles, PositionOf positionOf)
-{
-  std::vector<std::array<pointdetail::Index, 3>> faces;
-  for (const auto& t : triangles)
-  {
-    std::array<pointdetail::Index, 3> f{ positionOf(t[0]), positionOf(t[1]), positionOf(t[2]) };
-    if (f[0] >= 0 && f[1] >= 0 && f[2] >= 0)
-    {
-      faces.push_back(f);
-    }
-  }
-  return faces;
-}
-
-// On a mesh, the patch becomes the part of its faces the seed is on, bounded by their outer
-// boundary (see UseFaceBoundary); `points` the patch's positions, `faces` from PatchFaces.
-// False, with the message, when that part is closed.
-bool FollowFaces(pointdetail::PatchSelection& patch, const pointdetail::Points3& points,
-  std::vector<std::array<pointdetail::Index, 3>> faces, std::string& error)
-{
-  for (auto& f : faces)
-  {
-    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
-  }
-  std::sort(faces.begin(), faces.end());
-  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-  if (!faces.empty() && pointdetail::UseFaceBoundary(patch, points, faces) == pointdetail::ClosedPart)
-  {
-    error = "the patch is not disk-like: the seed lies on a closed part of the mesh that the radius covers whole "
-            "(a separate piece of the model, like a tooth, an eye); reduce the radius or move the seed";
-    return false;
   }
   return true;
 }
@@ -274,6 +234,51 @@ bool ReadOptions(vtkPointPatchSelection* self, bool distributed, vtkPolyData* in
   return true;
 }
 
+// The faces of a mesh split over the processes among the points of the gathered region (each
+// process has its own), as triangles of region indices; `regionKeys` are the region's numbers,
+// ascending.
+template <typename Inside>
+std::vector<std::array<pointdetail::Index, 3>> RegionFaces(const vtkPointDetailParallel::ControllerGroup& group,
+  vtkPolyData* input, const std::vector<std::int64_t>& keys, Inside inside, const std::vector<std::int64_t>& regionKeys)
+{
+  std::vector<std::int64_t> corners;
+  if (input && input->GetNumberOfPoints() > 0)
+  {
+    for (const auto& t : vtkPointDetailData::FaceTriangles(input))
+    {
+      bool in = true;
+      for (int c = 0; c < 3 && in; ++c)
+      {
+        double p[3];
+        input->GetPoint(static_cast<vtkIdType>(t[static_cast<std::size_t>(c)]), p);
+        in = inside(pointdetail::Vector3(p[0], p[1], p[2]));
+      }
+      for (int c = 0; c < 3 && in; ++c)
+      {
+        corners.push_back(keys[static_cast<std::size_t>(t[static_cast<std::size_t>(c)])]);
+      }
+    }
+  }
+  const std::vector<std::int64_t> all = group.Gather(corners);
+  std::vector<std::array<pointdetail::Index, 3>> faces;
+  for (std::size_t f = 0; 3 * f + 2 < all.size(); ++f)
+  {
+    std::array<pointdetail::Index, 3> face{};
+    bool found = true;
+    for (std::size_t c = 0; c < 3 && found; ++c)
+    {
+      const auto at = std::lower_bound(regionKeys.begin(), regionKeys.end(), all[3 * f + c]);
+      found = at != regionKeys.end() && *at == all[3 * f + c];
+      face[c] = found ? static_cast<pointdetail::Index>(at - regionKeys.begin()) : -1;
+    }
+    if (found)
+    {
+      faces.push_back(face);
+    }
+  }
+  return faces;
+}
+
 } // namespace
 
 int vtkPointPatchSelection::RequestData(
@@ -299,6 +304,10 @@ int vtkPointPatchSelection::RequestData(
   }
   const bool mesh = input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0;
   options.ReconstructBoundary = this->ReconstructBoundary && !mesh; // (a mesh's faces give its loop)
+  if (mesh)
+  {
+    options.Faces = FaceTriangles(input);
+  }
   pointdetail::PatchSelection patch;
   std::string widened;
   if (!Select(this, points, normals, options, patch, error, widened))
@@ -308,23 +317,6 @@ int vtkPointPatchSelection::RequestData(
       vtkErrorMacro(<< error);
     }
     return 0;
-  }
-  if (mesh)
-  {
-    std::vector<pointdetail::Index> position(points.size(), -1);
-    pointdetail::Points3 patchPoints;
-    for (std::size_t k = 0; k < patch.PatchIds.size(); ++k)
-    {
-      position[static_cast<std::size_t>(patch.PatchIds[k])] = static_cast<pointdetail::Index>(k);
-      patchPoints.push_back(points[static_cast<std::size_t>(patch.PatchIds[k])]);
-    }
-    if (!FollowFaces(patch, patchPoints,
-          PatchFaces(FaceTriangles(input), [&](pointdetail::Index v) { return position[static_cast<std::size_t>(v)]; }),
-          error))
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
   }
   std::vector<std::size_t> rows(patch.PatchIds.size());
   std::vector<vtkIdType> ids(patch.PatchIds.size());
@@ -532,6 +524,10 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
         regionOptions.SeedId = static_cast<pointdetail::Index>(k);
       }
     }
+    if (mesh)
+    {
+      regionOptions.Faces = RegionFaces(group, input, keys, inside, regionKeys);
+    }
     regionOptions.PartOfLargerCloud = true;
     regionOptions.Group = &group;
     double used = 0.0;
@@ -559,40 +555,6 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
       vtkErrorMacro(<< error);
     }
     return 0;
-  }
-  // on a mesh, the disk of the patch's faces (gathered from every process: each has its own)
-  if (mesh)
-  {
-    std::unordered_map<std::int64_t, pointdetail::Index> position;
-    pointdetail::Points3 patchPoints;
-    for (std::size_t k = 0; k < patch.PatchIds.size(); ++k)
-    {
-      position.emplace(regionKeys[static_cast<std::size_t>(patch.PatchIds[k])], static_cast<pointdetail::Index>(k));
-      patchPoints.push_back(regionPoints[static_cast<std::size_t>(patch.PatchIds[k])]);
-    }
-    std::vector<std::int64_t> corners;
-    if (n > 0)
-    {
-      const auto local = PatchFaces(FaceTriangles(input), [&](pointdetail::Index v) {
-        const auto at = position.find(keys[static_cast<std::size_t>(v)]);
-        return at == position.end() ? pointdetail::Index(-1) : at->second;
-      });
-      for (const auto& f : local)
-      {
-        corners.insert(corners.end(), f.begin(), f.end());
-      }
-    }
-    const std::vector<std::int64_t> all = group.Gather(corners);
-    std::vector<std::array<pointdetail::Index, 3>> faces(all.size() / 3);
-    for (std::size_t f = 0; f < faces.size(); ++f)
-    {
-      faces[f] = { all[3 * f], all[3 * f + 1], all[3 * f + 2] };
-    }
-    if (!FollowFaces(patch, patchPoints, faces, error)) // (alike on every process)
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
   }
   // this process's points of the patch, in the order of their numbers; and, where its cells of
   // the patch use points another process owns (a mesh split by its cells), copies of those:

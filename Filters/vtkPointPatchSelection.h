@@ -25,14 +25,15 @@
  * (the active normals or an array `Normals`) are used when present, up to sign; otherwise they
  * are estimated from the neighbours.
  *
- * On a mesh the patch then follows its faces: it is the part of the faces among the selected
- * points that the seed is on (joined by edges, coincident points being one vertex), where the
- * boundary touches itself at a vertex the fans joined only there are cut off, and the loop is
- * that part's outer boundary (holes of the scan stay inside); selected points in none of those
- * faces leave the patch. The rim ordered from the points may skip boundary vertices or pass
- * through inner ones, which folds the faces there; the faces' own boundary does not. When the
- * seed's part is closed within the patch (a separate piece of the model, like a tooth), the
- * update fails. A mesh whose faces are non-manifold there keeps the loop of the points.
+ * On a mesh the patch follows its faces: it is the part of the faces among the selected points
+ * that the seed is on (joined by edges, coincident points being one vertex), where the boundary
+ * touches itself at a vertex the fans joined only there are cut off, and the loop is that part's
+ * outer boundary (holes of the scan stay inside); selected points in none of those faces leave
+ * the patch. The faces decide, not the rim seen from the points: a disk of faces is not refused
+ * for a rim the nearest neighbours see as open, thin or jumping. When the seed's part is closed
+ * within the patch (a separate piece of the model, like a tooth), the update fails. Only where
+ * the faces give no loop (a non-manifold edge, the seed in no face) is the rim ordered as for a
+ * point cloud, and then followed by the faces.
  *
  * Output: the patch as a vtkPolyData: its points in input order with all input point arrays,
  * the input cells (verts, lines, polys, strips) whose points are all in the patch, renumbered,

@@ -587,12 +587,14 @@ TEST(PointPatchSelection, BadInputFailsWithAClearError)
 TEST(PointPatchSelection, AWiderNeighbourhoodClosesTheRimOfAStretchedSampling)
 {
   // ogre.obj is meshed adaptively: around this seed its 10 nearest neighbours do not see the rim
-  // close; 16 do
+  // of its bare points close; 16 do (as a mesh, its faces give the rim)
   auto ogre = ReadSharedModel("ogre.obj");
   ASSERT_TRUE(ogre) << "missing " << SharedDataPath("ogre.obj");
   const double diagonal = std::sqrt(ogre->GetLength2());
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(ogre->GetPoints());
   vtkNew<vtkPointPatchSelection> selection;
-  selection->SetInputData(ogre);
+  selection->SetInputData(cloud);
   selection->SetSeedPoint(ogre->GetPoint(static_cast<vtkIdType>(0.2 * (ogre->GetNumberOfPoints() - 1))));
   selection->SetRadius(0.12 * diagonal);
   selection->WidenNeighborhoodOff();

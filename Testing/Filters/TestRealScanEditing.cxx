@@ -38,9 +38,9 @@ struct Scan
   const char* File;
   double SeedFraction;
   double RadiusFraction;
-  // faces the direct FFD's lift turns against the edited base surface on a low-poly scan whose
-  // base curves more tightly than its detail is high (see the README's known limitations)
-  Index KnownLiftFolds = 0;
+  // faces an edit may turn against the edited base surface on a low-poly scan whose base
+  // curves more tightly than its detail is high (see the README's known limitations)
+  Index KnownEditFolds = 0;
 };
 
 // a patch of the scan through the detail pipeline
@@ -175,7 +175,7 @@ TEST_P(RealScanEditing, EveryOperatorKeepsTheDetailWithoutFoldOvers)
   vtkNew<vtkBaseSurfaceDirectFFD> ffd;
   ffd->SetInputConnection(patch.Fit->GetOutputPort(0));
   ffd->SetConstraintsData(MakePolyData({ lift }, &where));
-  ExpectKept(Check(patch, ffd), "direct FFD", patch, GetParam().KnownLiftFolds);
+  ExpectKept(Check(patch, ffd), "direct FFD", patch, GetParam().KnownEditFolds);
 
   // sculpt: a stroke across the middle
   const auto& b = patch.Lattice.Bounds();
@@ -191,7 +191,7 @@ TEST_P(RealScanEditing, EveryOperatorKeepsTheDetailWithoutFoldOvers)
   sculpt->SetStrokeData(MakePolyData(strokePoints, &strokeUV));
   sculpt->SetStrength(0.02 * d);
   sculpt->SetWidth(0.1 * d);
-  ExpectKept(Check(patch, sculpt), "sculpt", patch);
+  ExpectKept(Check(patch, sculpt), "sculpt", patch, GetParam().KnownEditFolds);
 
   // twist: 45 degrees about the normal at the middle
   vtkNew<vtkBaseSurfaceTwist> twist;
@@ -199,7 +199,7 @@ TEST_P(RealScanEditing, EveryOperatorKeepsTheDetailWithoutFoldOvers)
   twist->SetHandlePoint(patch.Centre.data());
   twist->SetAngle(45);
   twist->SetRadius(0.1 * d);
-  ExpectKept(Check(patch, twist), "twist", patch);
+  ExpectKept(Check(patch, twist), "twist", patch, GetParam().KnownEditFolds);
 
   // stretch: the middle pulled out along the normal
   vtkNew<vtkBaseSurfaceStretch> stretch;
@@ -208,7 +208,7 @@ TEST_P(RealScanEditing, EveryOperatorKeepsTheDetailWithoutFoldOvers)
   const Vector3 move = 0.04 * d * patch.Normal;
   stretch->SetMove(move.data());
   stretch->SetRadius(0.1 * d);
-  ExpectKept(Check(patch, stretch), "stretch", patch);
+  ExpectKept(Check(patch, stretch), "stretch", patch, GetParam().KnownEditFolds);
 
   // resample after the stretch: an exact undo of the kept points
   vtkNew<vtkDetailResample> resample;

@@ -3,6 +3,9 @@
 #include "BoundaryLoop.h"
 #include "BoundaryLoopReconstruction.h"
 #include "DiskLikeness.h"
+#include "Error.h"
+#include "ErrorMessage.h"
+#include "FaceBoundaryLoop.h"
 #include "GeodesicDistance.h"
 #include "Parallel.h"
 #include "PatchGraph.h"
@@ -119,6 +122,39 @@ PatchSelection MakeSelection(const patch::Neighbourhood& hood, const patch::Loop
   return result;
 }
 
+// Makes `patch` follow the mesh's `faces` (point indices) among its points (UseFaceBoundary);
+// throws when the seed's part is closed within the patch. Returns whether the faces gave a loop.
+bool FollowFaces(PatchSelection& patch, const Points3& points, const std::vector<std::array<Index, 3>>& meshFaces)
+{
+  std::vector<Index> position(points.size(), -1);
+  Points3 patchPoints;
+  for (std::size_t k = 0; k < patch.PatchIds.size(); ++k)
+  {
+    position[static_cast<std::size_t>(patch.PatchIds[k])] = static_cast<Index>(k);
+    patchPoints.push_back(points[static_cast<std::size_t>(patch.PatchIds[k])]);
+  }
+  std::vector<std::array<Index, 3>> faces;
+  for (const auto& t : meshFaces)
+  {
+    std::array<Index, 3> f{ position[static_cast<std::size_t>(t[0])], position[static_cast<std::size_t>(t[1])],
+      position[static_cast<std::size_t>(t[2])] };
+    if (f[0] >= 0 && f[1] >= 0 && f[2] >= 0)
+    {
+      std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+      faces.push_back(f);
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  const Index outcome = faces.empty() ? Unchanged : UseFaceBoundary(patch, patchPoints, faces);
+  if (outcome == ClosedPart)
+  {
+    throw Error("the patch is not disk-like: the seed lies on a closed part of the mesh that the radius covers whole "
+                "(a separate piece of the model, like a tooth, an eye); reduce the radius or move the seed");
+  }
+  return outcome != Unchanged && !patch.BoundaryLoop.empty();
+}
+
 } // namespace
 
 PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals,
@@ -155,7 +191,21 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
     *options.MarginOut = margin;
   }
   report(0.4);
-  const Graph graph = BuildGraph(hood);
+  for (const auto& f : options.Faces)
+  {
+    for (const Index v : f)
+    {
+      if (v < 0 || v >= static_cast<Index>(points.size()))
+      {
+        throw Error(Message("a face uses the point ", v, ", which the input does not have (", points.size(), " points)"));
+      }
+    }
+  }
+  Graph graph = BuildGraph(hood);
+  if (!options.Faces.empty())
+  {
+    AddMeshEdges(graph, hood, options.Faces, points.size());
+  }
   report(0.5);
 
   LocalIndex seed = -1;
@@ -178,6 +228,25 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
 
   Points3 patchNormals = UnorientedNormals(hood, inPatch, normals);
   report(0.65);
+  const bool mesh = !options.Faces.empty() && !markedMode;
+  if (mesh)
+  {
+    // the faces say whether the patch is a disk and where its boundary runs
+    Points3 faceNormals = patchNormals;
+    OrientConsistently(graph, inPatch, fromSeed, seed, faceNormals);
+    OrientLikeSeed(points, normals, seedId, seed, faceNormals);
+    LoopResult faces;
+    faces.InPatch = inPatch;
+    faces.Tangent.assign(inPatch.size(), Vector2::Zero());
+    PatchSelection result = MakeSelection(hood, faces, faceNormals, fromSeed, options.Marked);
+    result.SeedId = seedId;
+    result.NeighbourhoodMargin = margin;
+    if (FollowFaces(result, points, options.Faces))
+    {
+      report(1.0);
+      return result;
+    }
+  }
 
   const Rim rim = DetectRim(hood, graph, inPatch, patchNormals);
   CheckHasRim(rim.Points.size(), markedMode, options.Radius);
@@ -216,6 +285,10 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
   result.SeedId = seedId;
   result.NeighbourhoodMargin = margin;
   result.BoundaryReconstructed = reconstructed;
+  if (!options.Faces.empty())
+  {
+    FollowFaces(result, points, options.Faces); // (the rim's loop where the faces are no disk)
+  }
   report(1.0);
   return result;
 }

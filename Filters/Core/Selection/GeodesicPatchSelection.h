@@ -38,6 +38,14 @@ struct PatchSelectionOptions
   /// points; false keeps the polar loop. A mesh's faces give its loop (UseFaceBoundary), so
   /// callers with faces turn this off.
   bool ReconstructBoundary = true;
+  /// A mesh's faces (triangles of point indices; empty for a point cloud). The patch then
+  /// follows them (UseFaceBoundary): it is the part of the faces among the disk's points that
+  /// the seed is on, and its loop their outer boundary, read off the faces rather than ordered
+  /// from the rim, so that a disk of faces is never refused for how its rim looks from the
+  /// points. Only where the faces give no loop (a non-manifold edge, the seed in no face) is the
+  /// rim ordered as for a cloud, and the faces followed from there. A marked patch is always
+  /// selected by its rim first.
+  std::vector<std::array<Index, 3>> Faces;
   /// The processes that each select alike on the same gathered region (PartOfLargerCloud), so
   /// that the one step whose result can differ between runs, the surface reconstruction, is
   /// shared (the first process's); none: this process alone.
@@ -106,6 +114,9 @@ struct PatchSelection
 /// selecting and all returned. Only the points within a Euclidean ball of the radius (or the
 /// bounding box of the marked points), plus a margin for their neighbour lists, are looked at,
 /// so a small patch of a large cloud is cheap.
+///
+/// On a mesh (Faces), the result then follows the faces, see PatchSelectionOptions::Faces; it
+/// throws when the seed's part of the mesh is closed within the radius (a separate piece).
 ///
 /// Throws Error when the input is unusable (fewer than 10 points, non-finite values, a radius
 /// that is not positive and finite, fewer than 3 neighbours, coincident or collinear points, a

@@ -1,6 +1,7 @@
 #include "PatchGraph.h"
 
 #include "Parallel.h"
+#include "PositionOrder.h"
 
 #include <algorithm>
 #include <atomic>
@@ -81,6 +82,67 @@ Graph BuildGraph(const Neighbourhood& hood)
     }
   });
   return graph;
+}
+
+void AddMeshEdges(Graph& graph, const Neighbourhood& hood, const std::vector<std::array<Index, 3>>& faces,
+  std::size_t inputCount)
+{
+  const std::size_t active = hood.ActiveCount;
+  std::vector<LocalIndex> localOf(inputCount, -1);
+  for (std::size_t i = 0; i < hood.Ids.size(); ++i)
+  {
+    if (hood.Members.empty())
+    {
+      localOf[static_cast<std::size_t>(hood.Ids[i])] = static_cast<LocalIndex>(i);
+      continue;
+    }
+    for (std::int64_t m = hood.MemberOffsets[i]; m < hood.MemberOffsets[i + 1]; ++m)
+    {
+      localOf[static_cast<std::size_t>(hood.Members[static_cast<std::size_t>(m)])] = static_cast<LocalIndex>(i);
+    }
+  }
+  std::vector<std::vector<LocalIndex>> extra(active);
+  for (const auto& f : faces)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const LocalIndex a = localOf[static_cast<std::size_t>(f[c])];
+      const LocalIndex b = localOf[static_cast<std::size_t>(f[(c + 1) % 3])];
+      if (a >= 0 && b >= 0 && a != b && static_cast<std::size_t>(a) < active && static_cast<std::size_t>(b) < active)
+      {
+        extra[static_cast<std::size_t>(a)].push_back(b);
+        extra[static_cast<std::size_t>(b)].push_back(a);
+      }
+    }
+  }
+  Graph joined;
+  joined.Offsets.assign(active + 1, 0);
+  joined.Targets.reserve(graph.Targets.size());
+  for (std::size_t i = 0; i < active; ++i)
+  {
+    const auto begin = graph.Targets.begin() + graph.Offsets[i];
+    const auto end = graph.Targets.begin() + graph.Offsets[i + 1];
+    joined.Targets.insert(joined.Targets.end(), begin, end);
+    auto& more = extra[i];
+    // nearest first, equals by position: the walks follow the geometry, not the numbering
+    const Vector3& p = hood.Points[i];
+    std::sort(more.begin(), more.end(), [&](LocalIndex a, LocalIndex b) {
+      const Vector3& qa = hood.Points[static_cast<std::size_t>(a)];
+      const Vector3& qb = hood.Points[static_cast<std::size_t>(b)];
+      const double da = (qa - p).squaredNorm(), db = (qb - p).squaredNorm();
+      return da != db ? da < db : LexicographicallyBefore(qa, qb);
+    });
+    more.erase(std::unique(more.begin(), more.end()), more.end());
+    for (const LocalIndex t : more)
+    {
+      if (std::find(begin, end, t) == end)
+      {
+        joined.Targets.push_back(t);
+      }
+    }
+    joined.Offsets[i + 1] = static_cast<std::int64_t>(joined.Targets.size());
+  }
+  graph = std::move(joined);
 }
 
 } // namespace pointdetail::patch

@@ -574,3 +574,58 @@ TEST(GeodesicPatchSelection, APatchWithAHoleIsRefused)
   options.Radius = 0.12;
   EXPECT_EQ(FailureOf(points, {}, options), "");
 }
+
+TEST(GeodesicPatchSelection, AMeshPatchFollowsItsFacesWhereTheNeighboursSeeNoSurface)
+{
+  // a grid ten times denser along y than along x, triangulated: the 10 nearest neighbours of
+  // every point lie in its own column, so the points alone are a bundle of lines; the faces
+  // join the columns into a plane
+  const int nx = 24, ny = 240;
+  Points3 points;
+  for (int i = 0; i < nx; ++i)
+  {
+    for (int j = 0; j < ny; ++j)
+    {
+      points.emplace_back(i * 1.0, j * 0.1, 0.0);
+    }
+  }
+  std::vector<std::array<Index, 3>> faces;
+  auto at = [&](int i, int j) { return static_cast<Index>(i * ny + j); };
+  for (int i = 0; i + 1 < nx; ++i)
+  {
+    for (int j = 0; j + 1 < ny; ++j)
+    {
+      faces.push_back({ at(i, j), at(i + 1, j), at(i + 1, j + 1) });
+      faces.push_back({ at(i, j), at(i + 1, j + 1), at(i, j + 1) });
+    }
+  }
+  PatchSelectionOptions options;
+  options.SeedPoint = Vector3(12.0, 12.0, 0.0);
+  options.Radius = 6.0;
+  EXPECT_THROW(SelectGeodesicPatch(points, {}, options), Error) << "the points alone make a patch";
+
+  options.Faces = faces;
+  const PatchSelection patch = SelectGeodesicPatch(points, {}, options);
+  ASSERT_GE(patch.BoundaryLoop.size(), 20u);
+  EXPECT_FALSE(patch.Faces.empty());
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Index id : patch.PatchIds)
+  {
+    const Vector3& p = points[static_cast<std::size_t>(id)];
+    EXPECT_LE((p - options.SeedPoint).norm(), options.Radius + 1e-9);
+    lo = std::min(lo, p.x());
+    hi = std::max(hi, p.x());
+  }
+  EXPECT_GE(hi - lo, 10.0) << "the patch keeps to a few columns";
+  // every loop point is on the boundary of the patch's faces: each has a face with it and
+  // the next loop point as an edge
+  for (std::size_t k = 0; k < patch.BoundaryLoop.size(); ++k)
+  {
+    const Index a = patch.FaceVertex[static_cast<std::size_t>(patch.BoundaryLoop[k])];
+    const Index b = patch.FaceVertex[static_cast<std::size_t>(patch.BoundaryLoop[(k + 1) % patch.BoundaryLoop.size()])];
+    const bool edge = std::any_of(patch.Faces.begin(), patch.Faces.end(), [&](const std::array<Index, 3>& f) {
+      return std::count(f.begin(), f.end(), a) + std::count(f.begin(), f.end(), b) == 2;
+    });
+    EXPECT_TRUE(edge) << "loop step " << k;
+  }
+}
