@@ -1,6 +1,7 @@
 #include "vtkMeshlessParameterization.h"
 
 #include "Error.h"
+#include "FaceOrientation.h"
 #include "FaceParameterization.h"
 #include "FoldOverCount.h"
 #include "ParameterUntangling.h"
@@ -184,6 +185,7 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
         triangles[f][static_cast<std::size_t>(c)] = static_cast<pointdetail::Index>(at->second);
       }
     }
+    pointdetail::WindFacesAlike(triangles); // (the untangling counts the faces turning against the rest)
     if (solveOverFaces)
     {
       overFaces = pointdetail::ParameterizeOverFaces(wholePoints, triangles, wholeFixed, wholeUV);
@@ -206,6 +208,40 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
   return true;
 }
 
+// The meshless solve; on a mesh solved over its faces (SolveOverMeshFaces), a meshless solve
+// that fails (its rings not joined to the loop) gives way to the loop's place on the rectangle
+// alone, the faces deciding: when they do not make a disk either, the meshless error stands.
+pointdetail::MeshlessParameterizationResult SolveMeshless(vtkMeshlessParameterization* self, vtkPolyData* input,
+  const pointdetail::Points3& points, const pointdetail::Points3& normals, const pointdetail::IndexList& boundary,
+  pointdetail::MeshlessParameterizationOptions options)
+{
+  const auto progress = vtkPointDetailData::MakeProgress(self, 0.0, self->GetComputeFoldOvers() ? 0.6 : 1.0);
+  try
+  {
+    return pointdetail::ParameterizeMeshless(points, normals, boundary, options, progress);
+  }
+  catch (const pointdetail::Error& e)
+  {
+    if (!(self->GetSolveOverMeshFaces() && input->GetNumberOfPolys() > 0))
+    {
+      throw;
+    }
+    options.BoundaryOnly = true;
+    auto result = pointdetail::ParameterizeMeshless(points, normals, boundary, options, progress);
+    std::vector<char> fixed(points.size(), 0);
+    for (const pointdetail::Index v : boundary)
+    {
+      fixed[static_cast<std::size_t>(v)] = 1;
+    }
+    pointdetail::Points2 probe = result.UV;
+    if (!pointdetail::ParameterizeOverFaces(points, vtkPointDetailData::FaceTriangles(input), fixed, probe).Solved)
+    {
+      throw;
+    }
+    return result; // (solved over the faces next)
+  }
+}
+
 // After the meshless solve (serially): on a mesh, the parameters over its own faces
 // (SolveOverMeshFaces), then the untangling of what still folds. The loop's points slide along
 // the rectangle's sides while untangling, its corners stay.
@@ -225,7 +261,8 @@ void SolveOverFacesAndUntangle(vtkMeshlessParameterization* self, vtkPolyData* i
   }
   if (input->GetNumberOfPolys() > 0)
   {
-    const auto faces = vtkPointDetailData::FaceTriangles(input);
+    auto faces = vtkPointDetailData::FaceTriangles(input);
+    pointdetail::WindFacesAlike(faces); // (the untangling counts the faces turning against the rest)
     if (self->GetSolveOverMeshFaces())
     {
       overFaces = pointdetail::ParameterizeOverFaces(points, faces, fixed, result.UV);
@@ -359,8 +396,7 @@ int vtkMeshlessParameterization::RequestData(
         pointdetail::NeighborGraph::KNearest(points, this->NumberOfNeighbors);
       normals = pointdetail::EstimateNormals(points, this->NumberOfNeighbors, graph);
     }
-    result = pointdetail::ParameterizeMeshless(
-      points, normals, boundary, options, MakeProgress(this, 0.0, this->ComputeFoldOvers ? 0.6 : 1.0));
+    result = SolveMeshless(this, input, points, normals, boundary, options);
     SolveOverFacesAndUntangle(this, input, points, normals, boundary, result, options.Bounds, overFaces, untangled);
     if (FoldedOverItself(untangled, input->GetNumberOfPolys() > 0, error))
     {
@@ -531,20 +567,33 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     }
   }
   pointdetail::MeshlessParameterizationResult result;
-  try
+  const bool faces = group.Sum(input->GetNumberOfPolys() > 0 ? 1.0 : 0.0) > 0.0;
+  std::string meshlessError; // a meshless solve that failed on a mesh, whose faces may stand in
+  for (bool retry = true; retry;)
   {
-    // the same on every process until the embedding; an error is everyone's
-    result = pointdetail::ParameterizeMeshless(ownPoints, ownNormals, ownKeys, boundary,
-      static_cast<pointdetail::Index>(loopValues.size()), options, group, MakeProgress(this, 0.0, 1.0));
-  }
-  catch (const pointdetail::Cancelled&)
-  {
-    return 0;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    return 0;
+    retry = false;
+    try
+    {
+      // the same on every process until the embedding; an error is everyone's
+      result = pointdetail::ParameterizeMeshless(ownPoints, ownNormals, ownKeys, boundary,
+        static_cast<pointdetail::Index>(loopValues.size()), options, group, MakeProgress(this, 0.0, 1.0));
+    }
+    catch (const pointdetail::Cancelled&)
+    {
+      return 0;
+    }
+    catch (const std::exception& e)
+    {
+      if (faces && this->SolveOverMeshFaces && !options.BoundaryOnly)
+      {
+        meshlessError = e.what(); // (as serially: the faces decide)
+        options.BoundaryOnly = true;
+        retry = true;
+        continue;
+      }
+      vtkErrorMacro(<< e.what());
+      return 0;
+    }
   }
   std::array<double, 4> cornerValue;
   for (int k = 0; k < 4; ++k)
@@ -597,7 +646,6 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     return 0;
   }
 
-  const bool faces = group.Sum(input->GetNumberOfPolys() > 0 ? 1.0 : 0.0) > 0.0;
   pointdetail::UntanglingReport untangled;
   pointdetail::FaceParameterizationReport overFaces;
   const bool overMeshFaces = faces && this->SolveOverMeshFaces;
@@ -638,6 +686,11 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
       vtkErrorMacro(<< error);
       return 0;
     }
+  }
+  if (!meshlessError.empty() && !overFaces.Solved)
+  {
+    vtkErrorMacro(<< meshlessError);
+    return 0;
   }
   if (controller->GetLocalProcessId() == 0 && this->ComputeFoldOvers)
   {

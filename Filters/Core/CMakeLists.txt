@@ -10,6 +10,7 @@ add_library(PointDetailCore SHARED
   DetailResampling.cpp
   DetailTransfer.cpp
   DirectFFD.cpp
+  FaceOrientation.cpp
   HandleStretch.cpp
   HandleTwist.cpp
   HierarchicalEdit.cpp

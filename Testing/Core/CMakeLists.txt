@@ -6,6 +6,7 @@ add_executable(PointDetailCoreTests
   TestDetailResampling.cpp
   TestDetailTransfer.cpp
   TestDirectFFD.cpp
+  TestFaceOrientation.cpp
   TestHandleStretch.cpp
   TestHandleTwist.cpp
   TestHierarchicalEdit.cpp

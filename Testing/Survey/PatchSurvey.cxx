@@ -72,6 +72,10 @@ void PrintTrial(const std::string& what, const TrialOutcome& outcome)
   else
   {
     std::cout << "refused: " << outcome.Refusal << "\n";
+    if (!outcome.Warnings.empty())
+    {
+      std::cout << "      warned: " << outcome.Warnings << "\n";
+    }
   }
 }
 

@@ -312,6 +312,22 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
     }
   }
   report(0.05);
+  if (options.BoundaryOnly)
+  {
+    std::unordered_map<std::int64_t, Index> place; // key -> position in the (oriented) loop
+    for (Index k = 0; k < loopLength; ++k)
+    {
+      place[loopKeys[static_cast<std::size_t>(k)]] = k;
+    }
+    result.UV.assign(static_cast<std::size_t>(local), Vector2(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])));
+    for (const LoopEntry& e : loopHere)
+    {
+      result.UV[static_cast<std::size_t>(e.Point)] = rectangle.UV[static_cast<std::size_t>(place.at(keys[e.Point]))];
+    }
+    result.Simplified.assign(static_cast<std::size_t>(local), 0);
+    report(1.0);
+    return result;
+  }
 
   // The solved subset: simplified points plus their share of the loop, gathered in key order.
   // The share is as many loop points as the subset's own spacing puts round it (about four

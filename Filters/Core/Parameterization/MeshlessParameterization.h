@@ -43,6 +43,10 @@ struct MeshlessParameterizationOptions
   /// simplification's spacing, ties): for example their ids in the whole cloud, so that a
   /// patch split over processes gives the same. Empty: their index.
   std::vector<std::int64_t> PointKeys;
+  /// Only the boundary: the loop onto the rectangle's sides (oriented, corners chosen), every
+  /// other point at the rectangle's centre, nothing solved; for a mesh whose faces are solved
+  /// over instead (see FaceParameterization).
+  bool BoundaryOnly = false;
 };
 
 struct MeshlessParameterizationResult
