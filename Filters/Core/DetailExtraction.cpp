@@ -58,8 +58,11 @@ Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, cons
       normal.diagonal().array() += 1e-6 * (du2 + dv2) + 1e-300;
       step = normal.ldlt().solve(gradient);
     }
+    // within 1e-12 of the normal a step that helps neither is rounding: halving it is not worth
+    // ten more samples
+    const int halvings = gradient.squaredNorm() <= 1e-24 * error * (du2 + dv2) ? 1 : 10;
     bool improved = false;
-    for (int halving = 0; halving < 10 && !improved && step.allFinite(); ++halving, step *= 0.5)
+    for (int halving = 0; halving < halvings && !improved && step.allFinite(); ++halving, step *= 0.5)
     {
       const Vector2 candidate = clampToDomain(x + step);
       const SurfaceSample2 trial = lattice.SampleWithCurvature(candidate.x(), candidate.y());
@@ -71,7 +74,7 @@ Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, cons
       const Vector3 td = p - trial.Position;
       const double noise = 1e-13 * std::sqrt(error) * p.norm(); // the rounding of |p - f|^2
       const bool flatter = trialError <= error + noise &&
-        Vector2(trial.Du.dot(td), trial.Dv.dot(td)).squaredNorm() < gradient.squaredNorm();
+        Vector2(trial.Du.dot(td), trial.Dv.dot(td)).squaredNorm() < 0.25 * gradient.squaredNorm(); // (Newton's, not noise)
       if (trialError <= error || flatter)
       {
         const bool moved = candidate != x;
