@@ -29,7 +29,9 @@
  * that the seed is on (joined by edges, coincident points being one vertex), where the boundary
  * touches itself at a vertex the fans joined only there are cut off, and the loop is that part's
  * outer boundary (holes of the scan stay inside); selected points in none of those faces leave
- * the patch. The faces decide, not the rim seen from the points: a disk of faces is not refused
+ * the patch, and so do the notches of the rim (a vertex behind an edge joining two loop points,
+ * whose faces no map onto the rectangle can keep unfolded when that edge lands on one side of
+ * it), which are cut off. The faces decide, not the rim seen from the points: a disk of faces is not refused
  * for a rim the nearest neighbours see as open, thin or jumping. When the seed's part is closed
  * within the patch (a separate piece of the model, like a tooth), the update fails. Only where
  * the faces give no loop (a non-manifold edge, the seed in no face) is the rim ordered as for a

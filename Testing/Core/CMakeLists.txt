@@ -21,6 +21,7 @@ add_executable(PointDetailCoreTests
   Selection/TestBoundaryLoopRepair.cpp
   Selection/TestFaceBoundaryLoop.cpp
   Selection/TestGeodesicPatchSelection.cpp
+  Selection/TestLoopNotches.cpp
   Selection/TestSurfaceReconstruction.cpp)
 target_link_libraries(PointDetailCoreTests PRIVATE PointDetail::Core PointDetailTestingCommon GTest::gtest_main)
 gtest_discover_tests(PointDetailCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

@@ -6,6 +6,7 @@
 #include "Error.h"
 #include "ErrorMessage.h"
 #include "FaceBoundaryLoop.h"
+#include "LoopNotches.h"
 #include "GeodesicDistance.h"
 #include "Parallel.h"
 #include "PatchGraph.h"
@@ -124,7 +125,7 @@ PatchSelection MakeSelection(const patch::Neighbourhood& hood, const patch::Loop
 
 // Makes `patch` follow the mesh's `faces` (point indices) among its points (UseFaceBoundary);
 // throws when the seed's part is closed within the patch. Returns whether the faces gave a loop.
-bool FollowFaces(PatchSelection& patch, const Points3& points, const std::vector<std::array<Index, 3>>& meshFaces)
+bool FollowFacesOnce(PatchSelection& patch, const Points3& points, const std::vector<std::array<Index, 3>>& meshFaces)
 {
   std::vector<Index> position(points.size(), -1);
   Points3 patchPoints;
@@ -153,6 +154,46 @@ bool FollowFaces(PatchSelection& patch, const Points3& points, const std::vector
                 "(a separate piece of the model, like a tooth, an eye); reduce the radius or move the seed");
   }
   return outcome != Unchanged && !patch.BoundaryLoop.empty();
+}
+
+// FollowFacesOnce, then once more without the notches of the rim (see LoopNotches)
+bool FollowFaces(PatchSelection& patch, const Points3& points, const std::vector<std::array<Index, 3>>& meshFaces)
+{
+  const PatchSelection before = patch;
+  if (!FollowFacesOnce(patch, points, meshFaces))
+  {
+    return false;
+  }
+  const auto notches = NotchFaces(patch);
+  if (notches.empty())
+  {
+    return true;
+  }
+  std::vector<std::array<Index, 3>> cut;
+  for (auto f : notches)
+  {
+    std::sort(f.begin(), f.end());
+    cut.push_back(f);
+  }
+  std::sort(cut.begin(), cut.end());
+  std::vector<Index> vertexOf(points.size(), -1); // input index -> the face vertex it is now
+  for (std::size_t k = 0; k < patch.PatchIds.size(); ++k)
+  {
+    vertexOf[static_cast<std::size_t>(patch.PatchIds[k])] = patch.FaceVertex[k];
+  }
+  std::vector<std::array<Index, 3>> kept;
+  for (const auto& t : meshFaces)
+  {
+    std::array<Index, 3> f{ vertexOf[static_cast<std::size_t>(t[0])], vertexOf[static_cast<std::size_t>(t[1])],
+      vertexOf[static_cast<std::size_t>(t[2])] };
+    std::sort(f.begin(), f.end());
+    if (f[0] < 0 || !std::binary_search(cut.begin(), cut.end(), f))
+    {
+      kept.push_back(t);
+    }
+  }
+  patch = before;
+  return FollowFacesOnce(patch, points, kept);
 }
 
 } // namespace
