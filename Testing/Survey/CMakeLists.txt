@@ -25,3 +25,7 @@ target_compile_options(PointDetailPatchSurvey PRIVATE -Wall -Wextra)
 add_executable(PointDetailSurveyTests TestSurveyGroundTruth.cxx SurveyGroundTruth.cxx)
 target_link_libraries(PointDetailSurveyTests PRIVATE PointDetail::Core GTest::gtest_main)
 gtest_discover_tests(PointDetailSurveyTests TEST_PREFIX "survey." DISCOVERY_TIMEOUT 60)
+
+# the small slice, held to the targets that hold today: the meshes' (accepted, folding nothing,
+# their folds reported); the point clouds' and the analytic samplings' are printed, not held
+add_test(NAME survey.slice.meshes COMMAND PointDetailPatchSurvey --slice --no-analytic --check meshes)

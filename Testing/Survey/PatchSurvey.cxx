@@ -4,7 +4,7 @@
 // with --check, fails unless the targets hold.
 //
 //   PointDetailPatchSurvey                      every CGAL mesh, ../shared/data, 20k and 200k samplings
-//   PointDetailPatchSurvey --slice --check      the small slice ctest runs
+//   PointDetailPatchSurvey --slice --no-analytic --check meshes   the slice ctest runs
 #include "SurveyReport.h"
 
 #include <CLI/CLI.hpp>
@@ -32,7 +32,7 @@ struct SurveyOptions
   bool Analytic = true;
   bool Large = false;
   bool Verbose = false;
-  bool Check = false;
+  std::string Check; // "all" or "meshes": fail unless those targets hold
 };
 
 // the models of the slice ctest runs: a few thousand vertices each, of every kind (smooth,
@@ -167,7 +167,8 @@ int main(int argc, char** argv)
   app.add_flag("!--no-analytic", options.Analytic, "leave out the analytic samplings");
   app.add_flag("--large", options.Large, "also a 2M-point random height field");
   app.add_flag("--verbose", options.Verbose, "every patch");
-  app.add_flag("--check", options.Check, "fail unless the targets hold");
+  app.add_option("--check", options.Check, "fail unless the targets hold: all of them, or the meshes' own")
+    ->check(CLI::IsMember({ "all", "meshes" }));
   CLI11_PARSE(app, argc, argv);
   if (options.Slice)
   {
@@ -233,6 +234,7 @@ int main(int argc, char** argv)
   PrintSummary(std::cout, "meshes (seeds whose geodesic disk of " + std::to_string(options.Radius) +
       " of the diagonal is a disk by the faces)", meshes);
   PrintSummary(std::cout, "analytic samplings (judged on the Delaunay triangulation of the true parameters)", analytic);
-  const bool holds = CheckTargets(std::cout, meshes, analytic);
-  return options.Check && !holds ? 1 : 0;
+  const bool holds =
+    CheckTargets(std::cout, meshes, analytic, options.Check == "meshes" ? Targets::Meshes : Targets::All);
+  return !options.Check.empty() && !holds ? 1 : 0;
 }

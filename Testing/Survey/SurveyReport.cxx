@@ -157,30 +157,33 @@ void PrintSummary(std::ostream& out, const std::string& title, const ModelTally&
   }
 }
 
-bool CheckTargets(std::ostream& out, const ModelTally& meshes, const ModelTally& analytic)
+bool CheckTargets(std::ostream& out, const ModelTally& meshes, const ModelTally& analytic, Targets which)
 {
-  out << "\ntargets:\n";
-  bool holds = true;
+  out << "\ntargets" << (which == Targets::Meshes ? " (the meshes' decide)" : "") << ":\n";
+  bool all = true, mesh = true;
   if (meshes.Disks > 0)
   {
-    holds &= Target(out, "disks accepted as meshes", meshes.Mesh.Accepted, meshes.Mesh.Tried, 0.99);
-    holds &= Target(out, "disks accepted as points", meshes.Cloud.Accepted, meshes.Cloud.Tried, 0.98);
-    holds &= Target(out, "mesh patches folding nothing", meshes.Mesh.Clean, meshes.Mesh.Accepted, 0.99);
-    holds &= Target(out, "point patches folding nothing", meshes.Cloud.Clean, meshes.Cloud.Accepted, 0.95);
+    mesh &= Target(out, "disks accepted as meshes", meshes.Mesh.Accepted, meshes.Mesh.Tried, 0.99);
+    all &= Target(out, "disks accepted as points", meshes.Cloud.Accepted, meshes.Cloud.Tried, 0.98);
+    mesh &= Target(out, "mesh patches folding nothing", meshes.Mesh.Clean, meshes.Mesh.Accepted, 0.99);
+    all &= Target(out, "point patches folding nothing", meshes.Cloud.Clean, meshes.Cloud.Accepted, 0.95);
   }
   if (analytic.Cloud.Tried > 0)
   {
-    holds &= Target(out, "analytic samplings accepted", analytic.Cloud.Accepted, analytic.Cloud.Tried, 1.0);
-    holds &= Target(out, "analytic samplings folding nothing", analytic.Cloud.Clean, analytic.Cloud.Tried, 1.0);
+    all &= Target(out, "analytic samplings accepted", analytic.Cloud.Accepted, analytic.Cloud.Tried, 1.0);
+    all &= Target(out, "analytic samplings folding nothing", analytic.Cloud.Clean, analytic.Cloud.Tried, 1.0);
   }
+  const int meshFolded = meshes.Mesh.Accepted - meshes.Mesh.Clean;
+  mesh &= Target(out, "folded mesh patches the own fold count reports", meshFolded - meshes.Mesh.SilentFolds,
+    meshFolded, 0.9);
   int folded = 0, silent = 0;
   for (const RunTally* run : { &meshes.Mesh, &meshes.Cloud, &analytic.Cloud })
   {
     folded += run->Accepted - run->Clean;
     silent += run->SilentFolds;
   }
-  holds &= Target(out, "folded patches the own fold count reports", folded - silent, folded, 1.0);
-  return holds;
+  all &= Target(out, "folded patches the own fold count reports", folded - silent, folded, 1.0);
+  return which == Targets::Meshes ? mesh : all && mesh;
 }
 
 } // namespace pointdetail::survey

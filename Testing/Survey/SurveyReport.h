@@ -45,8 +45,15 @@ void PrintHeader(std::ostream& out);
 void PrintModel(std::ostream& out, const ModelTally& model);
 void PrintSummary(std::ostream& out, const std::string& title, const ModelTally& all);
 
-/// The targets of the survey (issue 13); prints each with its figure and returns whether all
-/// hold. Analytic samplings are held to accepting and folding nothing at all.
-bool CheckTargets(std::ostream& out, const ModelTally& meshes, const ModelTally& analytic);
+/// Which targets decide CheckTargets' answer (all are printed).
+enum class Targets
+{
+  All,
+  Meshes // the meshes' own: accepted, folding nothing, their folds reported
+};
+
+/// The targets of the survey (issue 13); prints each with its figure and returns whether those
+/// of `which` hold. Analytic samplings are held to accepting and folding nothing at all.
+bool CheckTargets(std::ostream& out, const ModelTally& meshes, const ModelTally& analytic, Targets which);
 
 } // namespace pointdetail::survey
