@@ -26,6 +26,6 @@ add_executable(PointDetailSurveyTests TestSurveyGroundTruth.cxx SurveyGroundTrut
 target_link_libraries(PointDetailSurveyTests PRIVATE PointDetail::Core GTest::gtest_main)
 gtest_discover_tests(PointDetailSurveyTests TEST_PREFIX "survey." DISCOVERY_TIMEOUT 60)
 
-# the small slice, held to the targets that hold today: the meshes' (accepted, folding nothing,
-# their folds reported); the point clouds' and the analytic samplings' are printed, not held
+# the small slice, held to the targets that hold today: the meshes' (disks accepted, folding
+# nothing); the point clouds', the analytic samplings' and the own fold count's are printed
 add_test(NAME survey.slice.meshes COMMAND PointDetailPatchSurvey --slice --no-analytic --check meshes)

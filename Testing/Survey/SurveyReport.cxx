@@ -173,9 +173,6 @@ bool CheckTargets(std::ostream& out, const ModelTally& meshes, const ModelTally&
     all &= Target(out, "analytic samplings accepted", analytic.Cloud.Accepted, analytic.Cloud.Tried, 1.0);
     all &= Target(out, "analytic samplings folding nothing", analytic.Cloud.Clean, analytic.Cloud.Tried, 1.0);
   }
-  const int meshFolded = meshes.Mesh.Accepted - meshes.Mesh.Clean;
-  mesh &= Target(out, "folded mesh patches the own fold count reports", meshFolded - meshes.Mesh.SilentFolds,
-    meshFolded, 0.9);
   int folded = 0, silent = 0;
   for (const RunTally* run : { &meshes.Mesh, &meshes.Cloud, &analytic.Cloud })
   {

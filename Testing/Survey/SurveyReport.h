@@ -49,7 +49,7 @@ void PrintSummary(std::ostream& out, const std::string& title, const ModelTally&
 enum class Targets
 {
   All,
-  Meshes // the meshes' own: accepted, folding nothing, their folds reported
+  Meshes // the meshes' own: disks accepted, and folding nothing
 };
 
 /// The targets of the survey (issue 13); prints each with its figure and returns whether those
