@@ -28,6 +28,7 @@ public:
   {
     std::int64_t Index;
     double SquaredDistance;
+    Point Where = Point::Zero(); // (ties between equal distances go by position)
   };
 
   KdTree() = default;
@@ -63,7 +64,9 @@ public:
 
   std::size_t Size() const { return this->Ids.size(); }
 
-  /// The k nearest points to q, nearest first (fewer when the tree holds fewer).
+  /// The k nearest points to q, nearest first (fewer when the tree holds fewer); among equally
+  /// near points the lower by position (x, then y...) comes first and is kept, so the result
+  /// does not depend on the order the points were given in.
   void KNearest(const Point& q, std::size_t k, std::vector<Neighbor>& result) const
   {
     result.clear();
@@ -76,7 +79,8 @@ public:
     this->SearchKNearest(0, q, k, result, worst);
   }
 
-  /// The nearest point to q, or Index -1 when the tree is empty.
+  /// The nearest point to q (the lowest by position among equally near ones), or Index -1 when
+  /// the tree is empty.
   Neighbor Nearest(const Point& q) const
   {
     Neighbor best{ -1, std::numeric_limits<double>::infinity() };
@@ -99,6 +103,15 @@ public:
 
 private:
   static constexpr std::int64_t LeafSize = 12;
+
+  static bool Before(const Point& a, const Point& b)
+  {
+    return std::lexicographical_compare(a.data(), a.data() + Dim, b.data(), b.data() + Dim);
+  }
+  static bool Nearer(const Neighbor& a, const Neighbor& b)
+  {
+    return a.SquaredDistance != b.SquaredDistance ? a.SquaredDistance < b.SquaredDistance : Before(a.Where, b.Where);
+  }
 
   struct Node
   {
@@ -152,13 +165,13 @@ private:
     {
       for (std::int64_t i = node.Begin; i < node.End; ++i)
       {
-        const double d2 = (this->Sorted[static_cast<std::size_t>(i)] - q).squaredNorm();
-        if (result.size() < k || d2 < worst)
+        const Point& p = this->Sorted[static_cast<std::size_t>(i)];
+        const double d2 = (p - q).squaredNorm();
+        if (result.size() < k || d2 < worst || (d2 == worst && Before(p, result.back().Where)))
         {
           // insertion into the sorted result; k is small
-          Neighbor n{ this->Ids[static_cast<std::size_t>(i)], d2 };
-          auto at = std::upper_bound(result.begin(), result.end(), d2,
-            [](double v, const Neighbor& e) { return v < e.SquaredDistance; });
+          Neighbor n{ this->Ids[static_cast<std::size_t>(i)], d2, p };
+          auto at = std::upper_bound(result.begin(), result.end(), n, Nearer);
           if (result.size() == k)
           {
             result.pop_back();
@@ -176,7 +189,7 @@ private:
     const std::int64_t nearSide = delta < 0 ? node.Left : node.Right;
     const std::int64_t farSide = delta < 0 ? node.Right : node.Left;
     this->SearchKNearest(nearSide, q, k, result, worst);
-    if (result.size() < k || delta * delta < worst)
+    if (result.size() < k || delta * delta <= worst)
     {
       this->SearchKNearest(farSide, q, k, result, worst);
     }
@@ -189,17 +202,18 @@ private:
     {
       for (std::int64_t i = node.Begin; i < node.End; ++i)
       {
-        const double d2 = (this->Sorted[static_cast<std::size_t>(i)] - q).squaredNorm();
-        if (d2 < best.SquaredDistance)
+        const Point& p = this->Sorted[static_cast<std::size_t>(i)];
+        const double d2 = (p - q).squaredNorm();
+        if (d2 < best.SquaredDistance || (d2 == best.SquaredDistance && Before(p, best.Where)))
         {
-          best = Neighbor{ this->Ids[static_cast<std::size_t>(i)], d2 };
+          best = Neighbor{ this->Ids[static_cast<std::size_t>(i)], d2, p };
         }
       }
       return;
     }
     const double delta = q[node.Axis] - node.Split;
     this->SearchNearest(delta < 0 ? node.Left : node.Right, q, best);
-    if (delta * delta < best.SquaredDistance)
+    if (delta * delta <= best.SquaredDistance)
     {
       this->SearchNearest(delta < 0 ? node.Right : node.Left, q, best);
     }

@@ -14,7 +14,8 @@ add_executable(PointDetailFilterTests
   TestPointPatchSelection.cxx
   TestRandomCloudPatches.cxx
   TestRealScanEditing.cxx
-  TestRealScans.cxx)
+  TestRealScans.cxx
+  TestReproducibility.cxx)
 target_link_libraries(PointDetailFilterTests PRIVATE
   PointDetail::Filters PointDetailTestingCommon GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore VTK::IOGeometry

@@ -156,7 +156,7 @@ TEST_P(RandomCloudPatches, KeepTheScansFacesUnfolded)
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RandomCloudPatches,
-  ::testing::Values(SurveyCase{ "stanford-bunny.obj", 26, 0, 8, 30 }, SurveyCase{ "nefertiti.obj", 24, 3, 145, 240 },
+  ::testing::Values(SurveyCase{ "stanford-bunny.obj", 26, 0, 8, 30 }, SurveyCase{ "nefertiti.obj", 26, 4, 200, 300 },
     SurveyCase{ "homer.obj", 18, 1, 55, 130 }, SurveyCase{ "spot.obj", 28, 0, 8, 15 }),
   [](const ::testing::TestParamInfo<SurveyCase>& info) {
     std::string name = info.param.File;

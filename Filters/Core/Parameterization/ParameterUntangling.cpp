@@ -4,6 +4,7 @@
 #include "Error.h"
 #include "FoldOverCount.h"
 #include "KdTree.h"
+#include "PositionOrder.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -226,7 +227,9 @@ std::vector<std::array<Index, 3>> Faces(const std::vector<std::array<Index, 3>>&
 }
 } // namespace
 
-UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
+namespace
+{
+UntanglingReport UntangleOverMeshInOrder(Points2& uv, const Points3& points,
   const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, const std::array<double, 4>& bounds,
   int maximumPasses)
 {
@@ -337,7 +340,7 @@ UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
   return report;
 }
 
-UntanglingReport UntangleOverPoints(Points2& uv, const Points3& points, const Points3& normals,
+UntanglingReport UntangleOverPointsInOrder(Points2& uv, const Points3& points, const Points3& normals,
   const std::vector<char>& fixed, int neighbours, double maximumEdge, const std::array<double, 4>& bounds,
   int maximumPasses)
 {
@@ -543,6 +546,91 @@ UntanglingReport UntangleOverPoints(Points2& uv, const Points3& points, const Po
   };
   // (a pass over a million points costs a tenth of a second or more: five without a gain end it)
   Untangle(uv, points, nearest, fixed, maximumPasses, report, folded, bounds, 5);
+  return report;
+}
+
+// The points in the order of their positions (coincident ones by index): the passes visit the
+// points in this order, so that the result follows the geometry, not the numbering.
+std::vector<Index> PositionOrder(const Points3& points)
+{
+  std::vector<Index> order(points.size());
+  std::iota(order.begin(), order.end(), Index(0));
+  std::sort(order.begin(), order.end(), [&](Index a, Index b) {
+    const Vector3& p = points[static_cast<std::size_t>(a)];
+    const Vector3& q = points[static_cast<std::size_t>(b)];
+    return p != q ? LexicographicallyBefore(p, q) : a < b;
+  });
+  return order;
+}
+
+template <typename T>
+std::vector<T> InOrder(const std::vector<T>& values, const std::vector<Index>& order)
+{
+  std::vector<T> result;
+  result.reserve(order.size());
+  for (const Index i : order)
+  {
+    result.push_back(values[static_cast<std::size_t>(i)]);
+  }
+  return result;
+}
+
+template <typename T>
+void Restore(std::vector<T>& values, const std::vector<T>& ordered, const std::vector<Index>& order)
+{
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    values[static_cast<std::size_t>(order[k])] = ordered[k];
+  }
+}
+
+} // namespace
+
+UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
+  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, const std::array<double, 4>& bounds,
+  int maximumPasses)
+{
+  const bool valid = points.size() == uv.size() && fixed.size() == uv.size() &&
+    std::all_of(faces.begin(), faces.end(), [&](const std::array<Index, 3>& f) {
+      return std::all_of(f.begin(), f.end(), [&](Index v) { return v >= 0 && v < static_cast<Index>(uv.size()); });
+    });
+  if (!valid)
+  {
+    return UntangleOverMeshInOrder(uv, points, faces, fixed, bounds, maximumPasses); // (which says what is wrong)
+  }
+  const std::vector<Index> order = PositionOrder(points);
+  std::vector<Index> rank(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    rank[static_cast<std::size_t>(order[k])] = static_cast<Index>(k);
+  }
+  std::vector<std::array<Index, 3>> ranked;
+  ranked.reserve(faces.size());
+  for (const auto& f : faces)
+  {
+    ranked.push_back({ rank[static_cast<std::size_t>(f[0])], rank[static_cast<std::size_t>(f[1])],
+      rank[static_cast<std::size_t>(f[2])] });
+  }
+  Points2 ordered = InOrder(uv, order);
+  const UntanglingReport report =
+    UntangleOverMeshInOrder(ordered, InOrder(points, order), ranked, InOrder(fixed, order), bounds, maximumPasses);
+  Restore(uv, ordered, order);
+  return report;
+}
+
+UntanglingReport UntangleOverPoints(Points2& uv, const Points3& points, const Points3& normals,
+  const std::vector<char>& fixed, int neighbours, double maximumEdge, const std::array<double, 4>& bounds,
+  int maximumPasses)
+{
+  if (points.size() != uv.size() || normals.size() != uv.size() || fixed.size() != uv.size())
+  {
+    return UntangleOverPointsInOrder(uv, points, normals, fixed, neighbours, maximumEdge, bounds, maximumPasses);
+  }
+  const std::vector<Index> order = PositionOrder(points);
+  Points2 ordered = InOrder(uv, order);
+  const UntanglingReport report = UntangleOverPointsInOrder(ordered, InOrder(points, order), InOrder(normals, order),
+    InOrder(fixed, order), neighbours, maximumEdge, bounds, maximumPasses);
+  Restore(uv, ordered, order);
   return report;
 }
 

@@ -1,13 +1,16 @@
 #include "PointSimplification.h"
 
 #include "KdTree.h"
+#include "PositionOrder.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <numeric>
+#include <tuple>
 #include <unordered_map>
 
 namespace pointdetail
@@ -30,7 +33,9 @@ struct Grid
   }
 };
 
-// this process's points sorted by cell and key; returns the cells they occupy, in order
+// this process's points sorted by cell, then by position (and key among coincident points):
+// the order of the points within a cell, which breaks the ties below, is the geometry's;
+// returns the cells they occupy, in order
 std::vector<std::int64_t> SortByCell(const Points3& points, const std::vector<std::int64_t>& keys, const Grid& grid,
   std::vector<std::pair<std::uint64_t, Index>>& keyed)
 {
@@ -40,7 +45,13 @@ std::vector<std::int64_t> SortByCell(const Points3& points, const std::vector<st
     keyed[i] = { grid.Key(points[i]), static_cast<Index>(i) };
   }
   std::sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first < b.first : keys[a.second] < keys[b.second];
+    if (a.first != b.first)
+    {
+      return a.first < b.first;
+    }
+    const Vector3& p = points[a.second];
+    const Vector3& q = points[b.second];
+    return p != q ? LexicographicallyBefore(p, q) : keys[a.second] < keys[b.second];
   });
   std::vector<std::int64_t> cells;
   for (std::size_t i = 0; i < keyed.size(); ++i)
@@ -64,25 +75,33 @@ std::size_t DistinctCells(const std::vector<std::int64_t>& local, const ProcessG
   return static_cast<std::size_t>(std::unique(all.begin(), all.end()) - all.begin());
 }
 
-// a well mixed 64-bit number of a key: the points sampled are those of the smallest, whichever
-// process holds them
-std::uint64_t Mix(std::int64_t key)
+// a well mixed 64-bit number of a point's position: the points sampled are those of the
+// smallest, however the points are numbered and whichever process holds them
+std::uint64_t Mix(const Vector3& p)
 {
-  std::uint64_t z = static_cast<std::uint64_t>(key) + 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
+  std::uint64_t z = 0x9e3779b97f4a7c15ULL;
+  for (int c = 0; c < 3; ++c)
+  {
+    std::uint64_t bits = 0;
+    const double x = p[c] == 0.0 ? 0.0 : p[c]; // (-0 and 0 alike)
+    std::memcpy(&bits, &x, sizeof bits);
+    z = (z ^ bits) + 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+  }
+  return z;
 }
 
 // mean distance to the nearest neighbour, from a sample of 256 points
-double MeanSpacing(const Points3& points, const std::vector<std::int64_t>& keys, const ProcessGroup& group)
+double MeanSpacing(const Points3& points, const ProcessGroup& group)
 {
   constexpr std::size_t samples = 256;
-  // this process's candidates: (mixed key, x, y, z) of its 256 smallest mixed keys
+  // this process's candidates: (mixed position, x, y, z) of its 256 smallest mixed positions
   std::vector<std::pair<std::uint64_t, Index>> mixed(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
   {
-    mixed[i] = { Mix(keys[i]), static_cast<Index>(i) };
+    mixed[i] = { Mix(points[i]), static_cast<Index>(i) };
   }
   const std::size_t mine = std::min(samples, mixed.size());
   std::partial_sort(mixed.begin(), mixed.begin() + static_cast<std::ptrdiff_t>(mine), mixed.end());
@@ -182,7 +201,7 @@ IndexList SimplifyPoints(const Points3& points, const std::vector<std::int64_t>&
   group.Minimum(box);
   const Vector3 lo(box[0], box[1], box[2]);
   const Vector3 hi(-box[3], -box[4], -box[5]);
-  const double spacing = MeanSpacing(points, keys, group);
+  const double spacing = MeanSpacing(points, group);
   const double extent = (hi - lo).maxCoeff();
   // points per cell ~ (h / spacing)^2 on a surface; one counting pass corrects the estimate
   const Index kept = static_cast<Index>(group.Sum(static_cast<double>(keep.size())));
@@ -247,8 +266,8 @@ IndexList SimplifyPoints(const Points3& points, const std::vector<std::int64_t>&
     }
   }
 
-  // each cell keeps the point nearest its centroid (the smallest key among equals): this
-  // process's best, then the best of all
+  // each cell keeps the point nearest its centroid (the lowest by position among equals, then
+  // the smallest key): this process's best, then the best of all
   std::vector<double> bestDistance;
   std::vector<std::int64_t> bestKey;
   std::vector<Index> bestIndex;
@@ -283,10 +302,18 @@ IndexList SimplifyPoints(const Points3& points, const std::vector<std::int64_t>&
     const std::vector<std::int64_t> allCells = group.Gather(cells);
     const std::vector<double> allDistances = group.Gather(bestDistance);
     const std::vector<std::int64_t> allKeys = group.Gather(bestKey);
-    std::unordered_map<std::int64_t, std::pair<double, std::int64_t>> winner;
+    std::vector<double> bestPoint;
+    for (const Index b : bestIndex)
+    {
+      bestPoint.insert(bestPoint.end(), { points[b].x(), points[b].y(), points[b].z() });
+    }
+    const std::vector<double> allPoints = group.Gather(bestPoint);
+    using Candidate = std::tuple<double, double, double, double, std::int64_t>; // distance, x, y, z, key
+    std::unordered_map<std::int64_t, Candidate> winner;
     for (std::size_t c = 0; c < allCells.size(); ++c)
     {
-      const std::pair<double, std::int64_t> candidate{ allDistances[c], allKeys[c] };
+      const Candidate candidate{ allDistances[c], allPoints[3 * c], allPoints[3 * c + 1], allPoints[3 * c + 2],
+        allKeys[c] };
       auto [at, fresh] = winner.try_emplace(allCells[c], candidate);
       if (!fresh && candidate < at->second)
       {
@@ -295,7 +322,7 @@ IndexList SimplifyPoints(const Points3& points, const std::vector<std::int64_t>&
     }
     for (std::size_t c = 0; c < cells.size(); ++c)
     {
-      if (winner[cells[c]].second == bestKey[c])
+      if (std::get<4>(winner[cells[c]]) == bestKey[c])
       {
         chosen.push_back(bestIndex[c]);
       }

@@ -1,4 +1,5 @@
 #include "FaceBoundaryLoop.h"
+#include "LoopStart.h"
 
 #include "CoincidentPoints.h"
 
@@ -343,7 +344,8 @@ Index UseFaceBoundary(PatchSelection& patch, const Points3& points, const std::v
   {
     return ClosedPart;
   }
-  const IndexList& loop = boundary.Loop;
+  IndexList loop = boundary.Loop;
+  StartAtLowestPoint(loop, [&](Index v) { return points[static_cast<std::size_t>(v)]; });
   std::vector<char> inFace(n, 0);
   for (const auto& f : boundary.Faces)
   {
@@ -387,6 +389,7 @@ Index UseFaceBoundary(PatchSelection& patch, const Points3& points, const std::v
   {
     kept.BoundaryLoop.push_back(position[static_cast<std::size_t>(v)]);
   }
+
   kept.FaceVertex.clear();
   for (std::size_t i = 0; i < n; ++i)
   {

@@ -1,4 +1,5 @@
 #include "GeodesicPatchSelection.h"
+#include "LoopStart.h"
 
 #include "BoundaryLoop.h"
 #include "BoundaryLoopReconstruction.h"
@@ -19,6 +20,7 @@
 #include <algorithm>
 #include <limits>
 #include <mutex>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -47,22 +49,26 @@ using patch::LocalIndex;
 
 Index NearestPoint(const Points3& points, const Vector3& q)
 {
-  std::pair<double, Index> best{ std::numeric_limits<double>::infinity(), -1 };
+  // (squared distance, position, index): equally near points go by position, then index
+  using Candidate = std::tuple<double, double, double, double, Index>;
+  const double inf = std::numeric_limits<double>::infinity();
+  Candidate best{ inf, inf, inf, inf, -1 };
   std::mutex mutex;
   ParallelFor(0, points.size(), [&](std::size_t begin, std::size_t end) {
-    std::pair<double, Index> local{ std::numeric_limits<double>::infinity(), -1 };
+    Candidate local{ inf, inf, inf, inf, -1 };
     for (std::size_t i = begin; i < end; ++i)
     {
       const double d2 = (points[i] - q).squaredNorm();
-      if (d2 < local.first)
+      if (d2 <= std::get<0>(local))
       {
-        local = { d2, static_cast<Index>(i) };
+        local = std::min(local, Candidate{ d2, points[i].x(), points[i].y(), points[i].z(), static_cast<Index>(i) });
       }
     }
     std::lock_guard<std::mutex> lock(mutex);
-    best = std::min(best, local); // ties go to the lower index, whatever the chunking
+    best = std::min(best, local); // whatever the chunking
   });
-  return best.second;
+  const Index nearest = std::get<4>(best);
+  return nearest;
 }
 
 // The patch in input order. Merged coincident points all come back (of a marked patch, those
@@ -120,6 +126,8 @@ PatchSelection MakeSelection(const patch::Neighbourhood& hood, const patch::Loop
   {
     result.BoundaryLoop.push_back(position[static_cast<std::size_t>(v)]);
   }
+  StartAtLowestPoint(result.BoundaryLoop,
+    [&](Index b) { return hood.Points[static_cast<std::size_t>(members[static_cast<std::size_t>(b)].second)]; });
   return result;
 }
 

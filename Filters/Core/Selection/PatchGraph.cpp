@@ -81,6 +81,22 @@ Graph BuildGraph(const Neighbourhood& hood)
       }
     }
   });
+  // the reverse neighbours came in the order the threads placed them: put them nearest first,
+  // equals by position, like the own ones, so that the walks over the graph do not depend on
+  // the threads or on how the points are numbered
+  ParallelFor(0, active, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      const Vector3& p = hood.Points[i];
+      auto nearer = [&](LocalIndex a, LocalIndex b) {
+        const Vector3& qa = hood.Points[static_cast<std::size_t>(a)];
+        const Vector3& qb = hood.Points[static_cast<std::size_t>(b)];
+        const double da = (qa - p).squaredNorm(), db = (qb - p).squaredNorm();
+        return da != db ? da < db : LexicographicallyBefore(qa, qb);
+      };
+      std::sort(graph.Targets.begin() + graph.Offsets[i] + own[i], graph.Targets.begin() + graph.Offsets[i + 1], nearer);
+    }
+  });
   return graph;
 }
 

@@ -4,6 +4,7 @@
 #include "ErrorMessage.h"
 #include "Parallel.h"
 #include "PatchSelectionInput.h"
+#include "PositionOrder.h"
 
 #include <algorithm>
 #include <atomic>
@@ -149,6 +150,16 @@ bool GatherNeighbourhood(const Points3& points, int k, Active isActive, Inside i
       result.ActiveCount = result.Ids.size();
     }
   }
+  // each kind in the order of position (coincident points by index): every tie the selection
+  // breaks by local index is then broken by where the points are, not by how they are numbered
+  const auto byPosition = [&](Index a, Index b) {
+    const Vector3& p = points[static_cast<std::size_t>(a)];
+    const Vector3& q = points[static_cast<std::size_t>(b)];
+    return p != q ? LexicographicallyBefore(p, q) : a < b;
+  };
+  const auto activeEnd = result.Ids.begin() + static_cast<std::ptrdiff_t>(result.ActiveCount);
+  std::sort(result.Ids.begin(), activeEnd, byPosition);
+  std::sort(activeEnd, result.Ids.end(), byPosition);
   const bool wholeCloud = !partOfLargerCloud && result.Ids.size() == n;
   result.Points.resize(result.Ids.size());
   for (std::size_t i = 0; i < result.Ids.size(); ++i)
