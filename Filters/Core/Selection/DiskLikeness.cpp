@@ -194,6 +194,29 @@ bool EmptyInside(const Neighbourhood& hood, const std::vector<char>& inPatch, co
   }
   return true;
 }
+// whether the ring is wider than the gaps a uniformly random sampling leaves: the widest empty
+// circle among n random points has a radius of about sqrt(ln n / pi) spacings (two at 200,000
+// points), which their mean distance to their K nearest, the spacing here, puts near 1.6; a
+// hole of the surface is wider than 2.5 of them
+bool WiderThanAGap(const Neighbourhood& hood, const std::vector<LocalIndex>& group)
+{
+  Vector3 centre = Vector3::Zero();
+  double spacing = 0.0;
+  for (LocalIndex v : group)
+  {
+    centre += hood.Points[static_cast<std::size_t>(v)];
+    spacing += hood.Spacing[static_cast<std::size_t>(v)];
+  }
+  centre /= static_cast<double>(group.size());
+  spacing /= static_cast<double>(group.size());
+  double radius = 0.0;
+  for (LocalIndex v : group)
+  {
+    radius += (hood.Points[static_cast<std::size_t>(v)] - centre).norm();
+  }
+  radius /= static_cast<double>(group.size());
+  return radius > 2.5 * spacing;
+}
 } // namespace
 
 void CheckNoInteriorBoundary(const Neighbourhood& hood, const Graph& graph, const std::vector<char>& inPatch,
@@ -248,7 +271,8 @@ void CheckNoInteriorBoundary(const Neighbourhood& hood, const Graph& graph, cons
         }
       }
     }
-    if (group.size() >= ringSize && GoesRound(hood, group) && EmptyInside(hood, inPatch, group))
+    if (group.size() >= ringSize && GoesRound(hood, group) && EmptyInside(hood, inPatch, group) &&
+      WiderThanAGap(hood, group))
     {
       throw Error("the patch is not disk-like: it has a hole (" + std::to_string(group.size()) +
         " points on an edge of the surface inside it, away from its boundary): choose a patch around "

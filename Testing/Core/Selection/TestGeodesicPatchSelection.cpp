@@ -629,3 +629,21 @@ TEST(GeodesicPatchSelection, AMeshPatchFollowsItsFacesWhereTheNeighboursSeeNoSur
     EXPECT_TRUE(edge) << "loop step " << k;
   }
 }
+
+TEST(GeodesicPatchSelection, TheGapsOfARandomSamplingAreNoHoles)
+{
+  // 100,000 points uniformly at random on a square: their widest gaps, some two spacings across,
+  // are ringed by points on an edge of their neighbourhoods, but they are no boundary of the
+  // surface
+  std::mt19937 random(13);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  Points3 points(100000);
+  for (auto& p : points)
+  {
+    p = Vector3(coordinate(random), coordinate(random), 0.0);
+  }
+  PatchSelectionOptions options;
+  options.SeedPoint = Vector3::Zero();
+  options.Radius = 0.6;
+  EXPECT_EQ(FailureOf(points, {}, options), "");
+}
