@@ -28,6 +28,7 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <sstream>
 #include <unordered_map>
 
 vtkStandardNewMacro(vtkMeshlessParameterization);
@@ -288,6 +289,63 @@ void SolveOverFacesAndUntangle(vtkMeshlessParameterization* self, vtkPolyData* i
   }
 }
 
+// The loop: the points with a BoundaryIndex, as (index, point) in the order of that index;
+// false with the message when there is no such array or two points share an index.
+bool ReadLoop(vtkPolyData* input, std::vector<std::pair<double, pointdetail::Index>>& loop, std::string& error)
+{
+  using vtkPointDetailData::BoundaryIndexName;
+  vtkDataArray* boundaryIndex = input->GetPointData()->GetArray(BoundaryIndexName);
+  if (!boundaryIndex || boundaryIndex->GetNumberOfComponents() != 1)
+  {
+    error = std::string("the input has no point array \"") + BoundaryIndexName +
+      "\" (the ordered boundary loop); select the patch with vtkPointPatchSelection";
+    return false;
+  }
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    const double position = boundaryIndex->GetComponent(i, 0);
+    if (position >= 0)
+    {
+      loop.emplace_back(position, i);
+    }
+  }
+  std::sort(loop.begin(), loop.end());
+  for (std::size_t k = 1; k < loop.size(); ++k)
+  {
+    if (loop[k].first == loop[k - 1].first)
+    {
+      std::ostringstream message;
+      message << "two points have the same " << BoundaryIndexName << " " << loop[k].first
+              << ": the boundary loop is not a simple ordered loop";
+      error = message.str();
+      return false;
+    }
+  }
+  return true;
+}
+
+// The points' numbers as in the cloud (OriginalIds): the same choices as when the patch is split
+// over processes; none when the ids are no numbering (resampled samples are -1, appended pieces
+// repeat)
+std::vector<std::int64_t> PointNumbering(vtkPolyData* input)
+{
+  std::vector<std::int64_t> keys;
+  if (vtkDataArray* ids = input->GetPointData()->GetArray(vtkPointDetailData::OriginalIdsName))
+  {
+    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+    {
+      keys.push_back(static_cast<std::int64_t>(ids->GetTuple1(i)));
+    }
+    std::vector<std::int64_t> sorted = keys;
+    std::sort(sorted.begin(), sorted.end());
+    if ((!sorted.empty() && sorted.front() < 0) || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    {
+      keys.clear();
+    }
+  }
+  return keys;
+}
+
 } // namespace
 
 int vtkMeshlessParameterization::FillInputPortInformation(int, vtkInformation* info)
@@ -314,32 +372,11 @@ int vtkMeshlessParameterization::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  vtkDataArray* boundaryIndex = input->GetPointData()->GetArray(BoundaryIndexName);
-  if (!boundaryIndex || boundaryIndex->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro(<< "the input has no point array \"" << BoundaryIndexName
-                  << "\" (the ordered boundary loop); select the patch with vtkPointPatchSelection");
-    return 0;
-  }
-  // the loop: points with a boundary index, in the order of that index
   std::vector<std::pair<double, pointdetail::Index>> loop;
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  if (!ReadLoop(input, loop, error))
   {
-    const double position = boundaryIndex->GetComponent(i, 0);
-    if (position >= 0)
-    {
-      loop.emplace_back(position, i);
-    }
-  }
-  std::sort(loop.begin(), loop.end());
-  for (std::size_t k = 1; k < loop.size(); ++k)
-  {
-    if (loop[k].first == loop[k - 1].first)
-    {
-      vtkErrorMacro(<< "two points have the same " << BoundaryIndexName << " " << loop[k].first
-                    << ": the boundary loop is not a simple ordered loop");
-      return 0;
-    }
+    vtkErrorMacro(<< error);
+    return 0;
   }
   pointdetail::IndexList boundary;
   for (const auto& entry : loop)
@@ -351,21 +388,7 @@ int vtkMeshlessParameterization::RequestData(
   options.NumberOfNeighbors = this->NumberOfNeighbors;
   options.SimplifiedPointCount = this->SimplifiedPointCount;
   std::copy(this->ParameterBounds, this->ParameterBounds + 4, options.Bounds.begin());
-  if (vtkDataArray* ids = input->GetPointData()->GetArray(OriginalIdsName))
-  {
-    // numbered as in the cloud: the same choices as when the patch is split over processes;
-    // not when the ids are no numbering (resampled samples are -1, appended pieces repeat)
-    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-    {
-      options.PointKeys.push_back(static_cast<std::int64_t>(ids->GetTuple1(i)));
-    }
-    std::vector<std::int64_t> sorted = options.PointKeys;
-    std::sort(sorted.begin(), sorted.end());
-    if ((!sorted.empty() && sorted.front() < 0) || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-    {
-      options.PointKeys.clear();
-    }
-  }
+  options.PointKeys = PointNumbering(input);
   if (std::any_of(this->Corners, this->Corners + 4, [](int c) { return c >= 0; }))
   {
     for (int k = 0; k < 4; ++k)
