@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <utility>
@@ -118,6 +119,54 @@ void MergeCoincident(Neighbourhood& hood)
   hood.Tree.Build(hood.Points);
 }
 
+// Sorts point indices along a Z-order curve over their bounding box (21 bits an axis), then by
+// x, y, z, then index: an order of the positions alone that keeps neighbours close.
+void SortByPosition(const Points3& points, IndexList::iterator begin, IndexList::iterator end)
+{
+  if (end - begin < 2)
+  {
+    return;
+  }
+  Vector3 lo = points[static_cast<std::size_t>(*begin)], hi = lo;
+  for (auto it = begin; it != end; ++it)
+  {
+    lo = lo.cwiseMin(points[static_cast<std::size_t>(*it)]);
+    hi = hi.cwiseMax(points[static_cast<std::size_t>(*it)]);
+  }
+  const Vector3 scale = (hi - lo).cwiseMax(Vector3::Constant(1e-300)).cwiseInverse() * 2097151.0;
+  auto spread = [](std::uint64_t v) { // 21 bits to every third of 63
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffull;
+    v = (v | v << 16) & 0x1f0000ff0000ffull;
+    v = (v | v << 8) & 0x100f00f00f00f00full;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+    v = (v | v << 2) & 0x1249249249249249ull;
+    return v;
+  };
+  std::vector<std::pair<std::uint64_t, Index>> keyed;
+  keyed.reserve(static_cast<std::size_t>(end - begin));
+  for (auto it = begin; it != end; ++it)
+  {
+    const Vector3 c = (points[static_cast<std::size_t>(*it)] - lo).cwiseProduct(scale);
+    const std::uint64_t code = spread(static_cast<std::uint64_t>(c.x())) | spread(static_cast<std::uint64_t>(c.y())) << 1 |
+      spread(static_cast<std::uint64_t>(c.z())) << 2;
+    keyed.emplace_back(code, *it);
+  }
+  std::sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
+    if (a.first != b.first)
+    {
+      return a.first < b.first;
+    }
+    const Vector3& p = points[static_cast<std::size_t>(a.second)];
+    const Vector3& q = points[static_cast<std::size_t>(b.second)];
+    return p != q ? LexicographicallyBefore(p, q) : a.second < b.second;
+  });
+  for (std::size_t k = 0; k < keyed.size(); ++k)
+  {
+    begin[static_cast<std::ptrdiff_t>(k)] = keyed[k].second;
+  }
+}
+
 // Gathers the points with inRegion(p), active ones (isActive(i), a subset) first, merges
 // coincident ones and finds the neighbours of the active points among them. The lists are
 // exact when every active point's K-th neighbour is within clearance(p) (its distance to the
@@ -150,16 +199,11 @@ bool GatherNeighbourhood(const Points3& points, int k, Active isActive, Inside i
       result.ActiveCount = result.Ids.size();
     }
   }
-  // each kind in the order of position (coincident points by index): every tie the selection
-  // breaks by local index is then broken by where the points are, not by how they are numbered
-  const auto byPosition = [&](Index a, Index b) {
-    const Vector3& p = points[static_cast<std::size_t>(a)];
-    const Vector3& q = points[static_cast<std::size_t>(b)];
-    return p != q ? LexicographicallyBefore(p, q) : a < b;
-  };
-  const auto activeEnd = result.Ids.begin() + static_cast<std::ptrdiff_t>(result.ActiveCount);
-  std::sort(result.Ids.begin(), activeEnd, byPosition);
-  std::sort(activeEnd, result.Ids.end(), byPosition);
+  // each kind in an order of position, a Z-order curve over the region's box (then x, y, z, then
+  // index for coincident points): every tie the selection breaks by local index is then broken
+  // by where the points are, not by how they are numbered, and neighbours stay close in memory
+  SortByPosition(points, result.Ids.begin(), result.Ids.begin() + static_cast<std::ptrdiff_t>(result.ActiveCount));
+  SortByPosition(points, result.Ids.begin() + static_cast<std::ptrdiff_t>(result.ActiveCount), result.Ids.end());
   const bool wholeCloud = !partOfLargerCloud && result.Ids.size() == n;
   result.Points.resize(result.Ids.size());
   for (std::size_t i = 0; i < result.Ids.size(); ++i)
