@@ -158,12 +158,10 @@ def pipeline(mesh, seed, radius, simplified, shared_borders=True, over_faces=1):
     parameters = servermanager.Fetch(parameterization)
     compare("parameterization", parameters, serial["parameterization"].GetOutput(), 1.0, "UV")
     compare("base surface", servermanager.Fetch(fit, idx=1), serial["fit"].GetOutput(1), scale)
-    # the detail's coordinates solve a 3x3 system in the base surface's frame, ill-conditioned
-    # where f_u and f_v are nearly parallel: the lattice's sums, added in another order (1e-16
-    # apart), move them by up to 1e-9 of the model (spot, nefertiti); the points they map back
-    # to are compared to 1e-9 below
+    # (the foot points are found to the last bit: a lattice summed in another order over the
+    # ranks moves the detail by rounding only)
     compare("detail", servermanager.Fetch(extraction), serial["extraction"].GetOutput(), scale, "Detail",
-            tolerance=1e-8)
+            tolerance=1e-9)
     compare("mapping", servermanager.Fetch(mapping), serial["mapping"].GetOutput(), scale)
     compare("transfer", servermanager.Fetch(transfer), serial["transfer"].GetOutput(), scale,
             rows=(parameters, serial["parameterization"].GetOutput()))
