@@ -1,5 +1,7 @@
 #include "FaceOrientation.h"
 
+#include "PositionOrder.h"
+
 #include <algorithm>
 #include <queue>
 #include <unordered_map>
@@ -9,9 +11,7 @@ namespace pointdetail
 
 Index WindFacesAlike(std::vector<std::array<Index, 3>>& faces)
 {
-  auto key = [](Index a, Index b) {
-    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint64_t>(std::max(a, b));
-  };
+  const auto key = EdgeKey;
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> edges;
   edges.reserve(2 * faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f)

@@ -1,4 +1,5 @@
-// PointDetail core: the order of points by position, for breaking ties.
+// PointDetail core: the order of points by position, for breaking ties (and the key of an edge,
+// which the mesh stages share).
 //
 // Every choice between equals (which point of a cell stays, where a loop starts, which of two
 // equally near neighbours comes first) is made by where the points are, never by their index:
@@ -8,6 +9,7 @@
 #include "Types.h"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace pointdetail
 {
@@ -16,6 +18,27 @@ namespace pointdetail
 inline bool LexicographicallyBefore(const Vector3& a, const Vector3& b)
 {
   return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+}
+
+/// Point a before point b of `points`: by position, coincident points by index.
+inline bool LowerByPosition(const Points3& points, Index a, Index b)
+{
+  const Vector3& p = points[static_cast<std::size_t>(a)];
+  const Vector3& q = points[static_cast<std::size_t>(b)];
+  return p != q ? LexicographicallyBefore(p, q) : a < b;
+}
+
+/// `a` nearer to `from` than `b`, equally near ones by position.
+inline bool NearerByPosition(const Vector3& from, const Vector3& a, const Vector3& b)
+{
+  const double da = (a - from).squaredNorm(), db = (b - from).squaredNorm();
+  return da != db ? da < db : LexicographicallyBefore(a, b);
+}
+
+/// The key of the undirected edge between two point indices (below 2^32).
+inline std::uint64_t EdgeKey(Index a, Index b)
+{
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint64_t>(std::max(a, b));
 }
 
 } // namespace pointdetail

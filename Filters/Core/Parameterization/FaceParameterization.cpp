@@ -18,18 +18,6 @@ namespace pointdetail
 namespace
 {
 
-std::uint64_t EdgeKey(Index a, Index b)
-{
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint64_t>(std::max(a, b));
-}
-
-bool LowerByPosition(const Points3& where, Index a, Index b)
-{
-  const Vector3& p = where[static_cast<std::size_t>(a)];
-  const Vector3& q = where[static_cast<std::size_t>(b)];
-  return p != q ? LexicographicallyBefore(p, q) : a < b;
-}
-
 // tan(angle / 2) at `at` in the triangle (at, b, c), stable for thin triangles
 double HalfAngleTangent(const Vector3& at, const Vector3& b, const Vector3& c)
 {

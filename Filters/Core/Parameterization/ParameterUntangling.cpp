@@ -555,11 +555,7 @@ std::vector<Index> PositionOrder(const Points3& points)
 {
   std::vector<Index> order(points.size());
   std::iota(order.begin(), order.end(), Index(0));
-  std::sort(order.begin(), order.end(), [&](Index a, Index b) {
-    const Vector3& p = points[static_cast<std::size_t>(a)];
-    const Vector3& q = points[static_cast<std::size_t>(b)];
-    return p != q ? LexicographicallyBefore(p, q) : a < b;
-  });
+  std::sort(order.begin(), order.end(), [&](Index a, Index b) { return LowerByPosition(points, a, b); });
   return order;
 }
 

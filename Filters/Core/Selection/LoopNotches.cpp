@@ -1,20 +1,13 @@
 #include "LoopNotches.h"
 
+#include "PositionOrder.h"
+
 #include <algorithm>
 #include <queue>
 #include <unordered_map>
 
 namespace pointdetail
 {
-namespace
-{
-
-std::uint64_t EdgeKey(Index a, Index b)
-{
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint64_t>(std::max(a, b));
-}
-
-} // namespace
 
 std::vector<std::array<Index, 3>> NotchFaces(const PatchSelection& patch)
 {

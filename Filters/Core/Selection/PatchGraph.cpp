@@ -10,6 +10,17 @@
 namespace pointdetail::patch
 {
 
+namespace
+{
+// orders local points nearest to point i first, equals by position
+auto NearerTo(const Neighbourhood& hood, std::size_t i)
+{
+  return [&hood, i](LocalIndex a, LocalIndex b) {
+    return NearerByPosition(hood.Points[i], hood.Points[static_cast<std::size_t>(a)], hood.Points[static_cast<std::size_t>(b)]);
+  };
+}
+} // namespace
+
 Graph BuildGraph(const Neighbourhood& hood)
 {
   const std::size_t active = hood.ActiveCount;
@@ -87,14 +98,8 @@ Graph BuildGraph(const Neighbourhood& hood)
   ParallelFor(0, active, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
-      const Vector3& p = hood.Points[i];
-      auto nearer = [&](LocalIndex a, LocalIndex b) {
-        const Vector3& qa = hood.Points[static_cast<std::size_t>(a)];
-        const Vector3& qb = hood.Points[static_cast<std::size_t>(b)];
-        const double da = (qa - p).squaredNorm(), db = (qb - p).squaredNorm();
-        return da != db ? da < db : LexicographicallyBefore(qa, qb);
-      };
-      std::sort(graph.Targets.begin() + graph.Offsets[i] + own[i], graph.Targets.begin() + graph.Offsets[i + 1], nearer);
+      std::sort(graph.Targets.begin() + graph.Offsets[i] + own[i], graph.Targets.begin() + graph.Offsets[i + 1],
+        NearerTo(hood, i));
     }
   });
   return graph;
@@ -141,13 +146,7 @@ void AddMeshEdges(Graph& graph, const Neighbourhood& hood, const std::vector<std
     joined.Targets.insert(joined.Targets.end(), begin, end);
     auto& more = extra[i];
     // nearest first, equals by position: the walks follow the geometry, not the numbering
-    const Vector3& p = hood.Points[i];
-    std::sort(more.begin(), more.end(), [&](LocalIndex a, LocalIndex b) {
-      const Vector3& qa = hood.Points[static_cast<std::size_t>(a)];
-      const Vector3& qb = hood.Points[static_cast<std::size_t>(b)];
-      const double da = (qa - p).squaredNorm(), db = (qb - p).squaredNorm();
-      return da != db ? da < db : LexicographicallyBefore(qa, qb);
-    });
+    std::sort(more.begin(), more.end(), NearerTo(hood, i));
     more.erase(std::unique(more.begin(), more.end()), more.end());
     for (const LocalIndex t : more)
     {

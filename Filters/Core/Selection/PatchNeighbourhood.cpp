@@ -153,13 +153,7 @@ void SortByPosition(const Points3& points, IndexList::iterator begin, IndexList:
     keyed.emplace_back(code, *it);
   }
   std::sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
-    if (a.first != b.first)
-    {
-      return a.first < b.first;
-    }
-    const Vector3& p = points[static_cast<std::size_t>(a.second)];
-    const Vector3& q = points[static_cast<std::size_t>(b.second)];
-    return p != q ? LexicographicallyBefore(p, q) : a.second < b.second;
+    return a.first != b.first ? a.first < b.first : LowerByPosition(points, a.second, b.second);
   });
   for (std::size_t k = 0; k < keyed.size(); ++k)
   {
