@@ -68,7 +68,8 @@ void WriteParameterization(vtkPolyData* input, vtkPolyData* output,
   solved->InsertNextValue(result.SolvedPointCount);
   fd->AddArray(solved);
 }
-// False, with the message, when the untangling left so much folded that the patch is no disk
+// True, with the message, when so much stays folded (after the untangling, or in the solved
+// points' triangles) that the patch is no disk
 bool FoldedOverItself(const pointdetail::UntanglingReport& untangled, bool faces, std::string& error)
 {
   if (!(untangled.After > pointdetail::FoldedPatchFraction * static_cast<double>(untangled.Triangles)))
@@ -77,10 +78,36 @@ bool FoldedOverItself(const pointdetail::UntanglingReport& untangled, bool faces
   }
   error = std::to_string(untangled.After) + " of the " + std::to_string(untangled.Triangles) +
     (faces ? " faces" : " triangles of the parameters") +
-    " stay folded over after untangling: the patch is no disk but overlapping or nested sheets (the two sides of "
-    "a thin part, parts of a model inside one another, like teeth in a mouth); select a smaller patch or move "
-    "the seed";
+    " stay folded over: the patch is no disk but overlapping or nested sheets (the two sides of a thin part, parts "
+    "of a model inside one another, like teeth in a mouth); select a smaller patch or move the seed";
   return true;
+}
+
+// A point cloud solved over its triangles (one-to-one over them): the counts of those that
+// turn against the normals, where the map is wrong; false, with the message, when they are so
+// many that the patch is no disk (counted with the thin ones and those all on the loop).
+bool CountTriangulationFolds(const pointdetail::MeshlessParameterizationResult& result,
+  pointdetail::UntanglingReport& untangled, std::string& error)
+{
+  untangled.Triangles = result.TriangleCount;
+  untangled.Before = result.InvertedBeforeFlips;
+  untangled.After = result.InvertedOrThin;
+  if (FoldedOverItself(untangled, false, error))
+  {
+    return false;
+  }
+  untangled.After = result.InvertedAfterFlips;
+  return true;
+}
+
+void WarnTriangulationFolds(vtkObject* self, const pointdetail::UntanglingReport& untangled)
+{
+  if (untangled.After > 0)
+  {
+    vtkWarningWithObjectMacro(self, << untangled.After << " of the " << untangled.Triangles
+                                    << " triangles of the solved points turn against the normals: the parameters "
+                                       "fold there");
+  }
 }
 
 // field data FoldedFacesBefore and FoldedFacesAfter
@@ -105,6 +132,15 @@ void WarnUnsolved(vtkMeshlessParameterization* self, const pointdetail::FacePara
     vtkWarningWithObjectMacro(self, << "the parameters stay the meshless solve's, not solved over the mesh's faces: "
                                     << overFaces.Why);
   }
+}
+
+// field data SolvedOverTriangulation (a point cloud, with SolveOverTriangulation)
+void WriteTriangulationSolve(vtkPolyData* output, const pointdetail::MeshlessParameterizationResult& result)
+{
+  vtkNew<vtkIntArray> solved;
+  solved->SetName("SolvedOverTriangulation");
+  solved->InsertNextValue(result.SolvedOverTriangulation ? 1 : 0);
+  output->GetFieldData()->AddArray(solved);
 }
 
 void WriteFaceSolve(vtkPolyData* output, const pointdetail::FaceParameterizationReport& overFaces)
@@ -260,6 +296,12 @@ void SolveOverFacesAndUntangle(vtkMeshlessParameterization* self, vtkPolyData* i
   {
     fixed[static_cast<std::size_t>(boundary[static_cast<std::size_t>(c)])] = 1;
   }
+  if (input->GetNumberOfPolys() == 0 && self->GetSolveOverTriangulation() && !result.SolvedOverTriangulation)
+  {
+    vtkWarningWithObjectMacro(self, << "the parameters stay the meshless solve's, not solved over the solved points' "
+                                       "triangles: "
+                                    << result.TriangulationReport);
+  }
   if (input->GetNumberOfPolys() > 0)
   {
     auto faces = vtkPointDetailData::FaceTriangles(input);
@@ -276,6 +318,14 @@ void SolveOverFacesAndUntangle(vtkMeshlessParameterization* self, vtkPolyData* i
       {
         vtkWarningWithObjectMacro(self, << untangled.After << " of the mesh's faces stay folded over in UV");
       }
+    }
+  }
+  else if (result.SolvedOverTriangulation)
+  {
+    std::string refused; // (the caller refuses the patch on the count left in `untangled`)
+    if (CountTriangulationFolds(result, untangled, refused))
+    {
+      WarnTriangulationFolds(self, untangled);
     }
   }
   else if (self->GetUntanglePointCloud())
@@ -387,6 +437,7 @@ int vtkMeshlessParameterization::RequestData(
   pointdetail::MeshlessParameterizationOptions options;
   options.NumberOfNeighbors = this->NumberOfNeighbors;
   options.SimplifiedPointCount = this->SimplifiedPointCount;
+  options.SolveOverTriangulation = this->SolveOverTriangulation;
   std::copy(this->ParameterBounds, this->ParameterBounds + 4, options.Bounds.begin());
   options.PointKeys = PointNumbering(input);
   if (std::any_of(this->Corners, this->Corners + 4, [](int c) { return c >= 0; }))
@@ -453,6 +504,10 @@ int vtkMeshlessParameterization::RequestData(
   {
     WriteFaceSolve(output, overFaces);
   }
+  else if (this->SolveOverTriangulation)
+  {
+    WriteTriangulationSolve(output, result);
+  }
   if (this->ComputeFoldOvers)
   {
     vtkNew<vtkIdTypeArray> count;
@@ -479,6 +534,7 @@ void vtkMeshlessParameterization::PrintSelf(ostream& os, vtkIndent indent)
      << this->Corners[2] << " " << this->Corners[3] << "\n";
   os << indent << "ComputeFoldOvers: " << this->ComputeFoldOvers << "\n";
   os << indent << "SolveOverMeshFaces: " << this->SolveOverMeshFaces << "\n";
+  os << indent << "SolveOverTriangulation: " << this->SolveOverTriangulation << "\n";
   os << indent << "UntangleMeshFaces: " << this->UntangleMeshFaces << "\n";
   os << indent << "UntanglePointCloud: " << this->UntanglePointCloud << "\n";
 }
@@ -575,6 +631,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   pointdetail::MeshlessParameterizationOptions options;
   options.NumberOfNeighbors = this->NumberOfNeighbors;
   options.SimplifiedPointCount = this->SimplifiedPointCount;
+  options.SolveOverTriangulation = this->SolveOverTriangulation;
   std::copy(this->ParameterBounds, this->ParameterBounds + 4, options.Bounds.begin());
   if (std::any_of(this->Corners, this->Corners + 4, [](int c) { return c >= 0; }))
   {
@@ -672,7 +729,16 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   pointdetail::UntanglingReport untangled;
   pointdetail::FaceParameterizationReport overFaces;
   const bool overMeshFaces = faces && this->SolveOverMeshFaces;
-  if (faces ? (this->UntangleMeshFaces || overMeshFaces) : this->UntanglePointCloud != 0)
+  if (!faces && result.SolvedOverTriangulation)
+  {
+    if (!CountTriangulationFolds(result, untangled, error)) // (alike on every process)
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    WarnTriangulationFolds(this, untangled);
+  }
+  else if (faces ? (this->UntangleMeshFaces || overMeshFaces) : this->UntanglePointCloud != 0)
   {
     // over all of this process's own points, the coincident ones too (as serially): the loop's
     // points slide along the rectangle's sides, its corners stay
@@ -734,6 +800,10 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   WriteParameterization(input, output, all, cornerIds);
   output->GetFieldData()->AddArray(cornerValues);
   WriteFoldedCounts(output, untangled);
+  if (!faces && this->SolveOverTriangulation)
+  {
+    WriteTriangulationSolve(output, result);
+  }
   if (overMeshFaces)
   {
     WriteFaceSolve(output, overFaces);

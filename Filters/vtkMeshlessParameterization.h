@@ -102,6 +102,25 @@ public:
   ///@}
   ///@{
   /**
+   * For a point cloud (no faces, or SolveOverMeshFaces off): after the meshless solve, the
+   * solved points are triangulated (the Delaunay triangulation of their parameters, its edges
+   * flipped until its triangles face the normals and are Delaunay on the surface) and solved
+   * again over those triangles with mean value weights, which by Floater's theorem folds none
+   * of them; the other points are embedded into the same triangles. The triangles that still
+   * turn against the normals are where the map cannot follow the surface (two sheets in one
+   * patch, a misplaced point): field data `FoldedFacesBefore` and `FoldedFacesAfter` count
+   * them before and after the flips, a warning names them, and more than a tenth of them fail
+   * the update, as the untangling's would. Field data `SolvedOverTriangulation` (1 or 0: the
+   * triangles were no disk bounded by the loop, the meshless solve stands and the untangling
+   * runs). Default on.
+   */
+  vtkSetMacro(SolveOverTriangulation, bool);
+  vtkGetMacro(SolveOverTriangulation, bool);
+  vtkBooleanMacro(SolveOverTriangulation, bool);
+  ///@}
+
+  ///@{
+  /**
    * When the input has faces (a scan's mesh), remove the fold-overs the solve leaves in them:
    * around every face turning against the others in UV, the free vertices move to the
    * inverse-distance average of their mesh neighbours (the loop's points sliding along the
@@ -121,7 +140,8 @@ public:
 
   ///@{
   /**
-   * For a point cloud (no faces): the triangles of the Delaunay triangulation of UV whose 3D
+   * For a point cloud (no faces) not solved over its triangulation (SolveOverTriangulation off,
+   * or the triangles no disk): the triangles of the Delaunay triangulation of UV whose 3D
    * triangle faces away from the normals are folded over; the free points around them move by
    * local Tutte steps over their nearest neighbours until none is left. Default on. Field data
    * `FoldedFacesBefore` and `FoldedFacesAfter` count those triangles then.
@@ -156,6 +176,7 @@ protected:
   int Corners[4] = { -1, -1, -1, -1 };
   bool ComputeFoldOvers = false;
   bool SolveOverMeshFaces = true;
+  bool SolveOverTriangulation = true;
   bool UntangleMeshFaces = true;
   bool UntanglePointCloud = true;
 

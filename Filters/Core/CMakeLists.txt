@@ -49,11 +49,13 @@ add_library(PointDetailCore SHARED
   Parameterization/FaceParameterization.cpp
   Parameterization/FoldOverCount.cpp
   Parameterization/LocalDelaunayGraph.cpp
+  Parameterization/LocalRetriangulation.cpp
   Parameterization/MeshlessParameterization.cpp
   Parameterization/NormalEstimation.cpp
   Parameterization/ParameterUntangling.cpp
   Parameterization/PointSimplification.cpp
-  Parameterization/RectangleBoundaryMap.cpp)
+  Parameterization/RectangleBoundaryMap.cpp
+  Parameterization/SurfaceEdgeFlips.cpp)
 add_library(PointDetail::Core ALIAS PointDetailCore)
 set_target_properties(PointDetailCore PROPERTIES VERSION "${PROJECT_VERSION}" SOVERSION "${PROJECT_VERSION_MAJOR}")
 # in the build tree only: the core headers are not installed

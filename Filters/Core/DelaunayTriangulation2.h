@@ -6,6 +6,7 @@
 #include "Types.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <tuple>
@@ -88,6 +89,21 @@ inline void TriangulateParameters(
     }
     last = v;
   }
+}
+
+/// The finite triangles of the Delaunay triangulation of `uv`, as triples of its indices,
+/// counter-clockwise.
+inline std::vector<std::array<Index, 3>> TriangulatedParameters(const Points2& uv)
+{
+  DelaunayTriangulation2 triangulation;
+  TriangulateParameters(uv, triangulation);
+  std::vector<std::array<Index, 3>> triangles;
+  triangles.reserve(2 * uv.size());
+  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face)
+  {
+    triangles.push_back({ face->vertex(0)->info(), face->vertex(1)->info(), face->vertex(2)->info() });
+  }
+  return triangles;
 }
 
 } // namespace pointdetail

@@ -16,8 +16,10 @@ add_executable(PointDetailCoreTests
   TestSlabPartition.cpp
   TestStrokeSculpt.cpp
   Parameterization/TestFaceParameterization.cpp
+  Parameterization/TestLocalRetriangulation.cpp
   Parameterization/TestMeshlessParameterization.cpp
   Parameterization/TestParameterUntangling.cpp
+  Parameterization/TestSurfaceEdgeFlips.cpp
   Selection/TestBoundaryLoopRepair.cpp
   Selection/TestFaceBoundaryLoop.cpp
   Selection/TestGeodesicPatchSelection.cpp

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 namespace pointdetail
 {
@@ -64,19 +65,24 @@ Vector3 ClosestBarycentric(const Vector3& p, const Vector3& a, const Vector3& b,
 } // namespace
 
 ConvexEmbedding::ConvexEmbedding(const Points3& subsetPoints, const Points2& subsetUV)
+  : ConvexEmbedding(subsetPoints, subsetUV,
+      subsetUV.size() == subsetPoints.size() ? TriangulatedParameters(subsetUV) : std::vector<std::array<Index, 3>>{})
+{
+}
+
+ConvexEmbedding::ConvexEmbedding(
+  const Points3& subsetPoints, const Points2& subsetUV, std::vector<std::array<Index, 3>> triangles)
   : Points(subsetPoints)
   , UV(subsetUV)
+  , Triangles(std::move(triangles))
 {
   const Index m = static_cast<Index>(subsetPoints.size());
   if (m < 3 || subsetUV.size() != subsetPoints.size())
   {
     throw Error("a convex embedding needs at least 3 parameterized points");
   }
-  DelaunayTriangulation2 triangulation;
-  TriangulateParameters(subsetUV, triangulation);
-  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face)
+  for (const auto& t : this->Triangles)
   {
-    const std::array<Index, 3> t{ face->vertex(0)->info(), face->vertex(1)->info(), face->vertex(2)->info() };
     // a triangle of nearly collinear samples (an angle near 180 degrees) has no interior to
     // interpolate in: projecting onto it would spread points along a fat UV triangle; leave it
     // out unless nothing else is near. (A sliver with a sharp corner is no such triangle: the
@@ -91,7 +97,6 @@ ConvexEmbedding::ConvexEmbedding(const Points3& subsetPoints, const Points2& sub
       const double lengths = e.norm() * f.norm();
       thin = thin || !(lengths > 0.0) || e.dot(f) < -0.985 * lengths;
     }
-    this->Triangles.push_back(t);
     this->Thin.push_back(thin);
   }
   if (this->Triangles.empty())

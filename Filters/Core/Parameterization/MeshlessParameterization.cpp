@@ -6,9 +6,14 @@
 #include "NormalEstimation.h"
 #include "CoincidentPoints.h"
 #include "ConvexEmbedding.h"
+#include "DelaunayTriangulation2.h"
+#include "FaceParameterization.h"
+#include "FoldOverCount.h"
+#include "LocalRetriangulation.h"
 #include "Parallel.h"
 #include "PointSimplification.h"
 #include "RectangleBoundaryMap.h"
+#include "SurfaceEdgeFlips.h"
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
@@ -193,6 +198,77 @@ struct LoopEntry
 // The serial scheme over points split across `group` (one process: all of them). The small
 // parts are gathered, so every process does the same with them: the boundary loop, the solved
 // subset (its choice is distributed too); only the embedding of the other points is local.
+// SolveOverTriangulation: the subset's triangles from its first parameters, flipped to follow
+// the surface, and the mean value solve over them, into `uv`; none (and `uv` as it was) when
+// they are no disk bounded by the loop. Without given normals, the flips go by the triangles'
+// own: each point's is the sum of its triangles' normals, wound as in UV.
+std::vector<std::array<Index, 3>> SolveOverTriangulation(const Points3& points, const Points3& normals,
+  bool normalsGiven, const std::vector<Index>& unknown, const std::array<double, 4>& bounds, Points2& uv,
+  MeshlessParameterizationResult& result)
+{
+  // the loop's points make the triangulation's hull only when no inner point lies on a side:
+  // the iterative solve may leave one a rounding error outside
+  const double inset = 1e-9 * std::max(bounds[1] - bounds[0], bounds[3] - bounds[2]);
+  Points2 sites = uv;
+  std::vector<char> fixed(points.size(), 0);
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    fixed[k] = unknown[k] < 0;
+    if (!fixed[k])
+    {
+      sites[k] = Vector2(std::clamp(uv[k].x(), bounds[0] + inset, bounds[1] - inset),
+        std::clamp(uv[k].y(), bounds[2] + inset, bounds[3] - inset));
+    }
+  }
+  std::vector<std::array<Index, 3>> triangles = TriangulatedParameters(sites);
+  Points3 up = normals;
+  if (!normalsGiven)
+  {
+    up.assign(points.size(), Vector3::Zero());
+    for (const auto& t : triangles)
+    {
+      const Vector3 n = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
+      for (const Index v : t)
+      {
+        up[static_cast<std::size_t>(v)] += n;
+      }
+    }
+  }
+  const SurfaceEdgeFlipReport flips = FlipTowardSurface(points, up, triangles, fixed);
+  Index inverted = flips.InvertedAfter;
+  if (inverted > 0)
+  {
+    RetriangulateInvertedRegions(points, up, triangles, fixed);
+    inverted = FlipTowardSurface(points, up, triangles, fixed).InvertedAfter;
+  }
+  result.TriangulationFlips = flips.Flips;
+  result.InvertedBeforeFlips = flips.InvertedBefore;
+  result.InvertedAfterFlips = inverted;
+  Points2 solved = uv;
+  const FaceParameterizationReport overFaces = ParameterizeOverFaces(points, triangles, fixed, solved);
+  if (!overFaces.Solved)
+  {
+    result.TriangulationReport = overFaces.Why;
+    return {};
+  }
+  uv = std::move(solved);
+  result.SolvedOverTriangulation = true;
+  result.TriangleCount = static_cast<Index>(triangles.size());
+  // the folds to report: triangles that face away from the normals, as the check of a mesh's
+  // faces counts them (not those all on the loop, nor those too thin to have a side)
+  std::vector<std::array<Index, 3>> judged;
+  for (const auto& t : triangles)
+  {
+    if (!(fixed[static_cast<std::size_t>(t[0])] && fixed[static_cast<std::size_t>(t[1])] && fixed[static_cast<std::size_t>(t[2])]))
+    {
+      judged.push_back(t);
+    }
+  }
+  result.InvertedAfterFlips = inverted > 0 ? CountFoldOvers(points, up, uv, judged).Flipped : 0;
+  result.InvertedOrThin = inverted;
+  return triangles;
+}
+
 MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const Points3& normals,
   const std::vector<std::int64_t>& keys, const std::vector<LoopEntry>& loopHere, Index loopLength,
   const MeshlessParameterizationOptions& options, const ProcessGroup& group, const ProgressFunction& progress)
@@ -473,6 +549,12 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   {
     SolveConvexCombinations(graph, identity, unknown, unknowns, options.Bounds, subsetUV);
   }
+  std::vector<std::array<Index, 3>> subsetTriangles;
+  if (options.SolveOverTriangulation)
+  {
+    subsetTriangles =
+      SolveOverTriangulation(subsetPoints, subsetNormals, anyNormals, unknown, options.Bounds, subsetUV, result);
+  }
   report(0.7);
 
   // this process's points: the solved ones take their parameter, the rest are embedded by
@@ -489,9 +571,31 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
     uv[e.Point] = rectangle.UV[static_cast<std::size_t>(loopPlace.at(keys[e.Point]))];
     placed[static_cast<std::size_t>(e.Point)] = 1;
   }
+  if (!subsetTriangles.empty())
+  {
+    std::unordered_map<std::int64_t, Index> here; // key -> this process's point
+    for (Index i : chosen)
+    {
+      here[keys[i]] = i;
+    }
+    for (const auto& t : subsetTriangles)
+    {
+      std::array<Index, 3> local{ -1, -1, -1 };
+      for (int c = 0; c < 3; ++c)
+      {
+        const auto at = here.find(subset.Keys[t[static_cast<std::size_t>(c)]]);
+        local[static_cast<std::size_t>(c)] = at == here.end() ? -1 : at->second;
+      }
+      if (local[0] >= 0 && local[1] >= 0 && local[2] >= 0)
+      {
+        result.Triangles.push_back(local);
+      }
+    }
+  }
   if (m < n)
   {
-    const ConvexEmbedding embedding(subsetPoints, subsetUV);
+    const ConvexEmbedding embedding = subsetTriangles.empty() ? ConvexEmbedding(subsetPoints, subsetUV)
+                                                              : ConvexEmbedding(subsetPoints, subsetUV, subsetTriangles);
     ParallelFor(0, static_cast<std::size_t>(local), [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
       {

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -47,6 +48,13 @@ struct MeshlessParameterizationOptions
   /// other point at the rectangle's centre, nothing solved; for a mesh whose faces are solved
   /// over instead (see FaceParameterization).
   bool BoundaryOnly = false;
+  /// After the meshless solve, the solved points are triangulated (the Delaunay triangulation of
+  /// their parameters, its edges flipped to follow the surface: SurfaceEdgeFlips) and solved
+  /// again over those triangles with mean value weights (FaceParameterization), which by
+  /// Floater's theorem folds none of them; the other points are embedded into the same
+  /// triangles. False keeps the meshless solve's parameters (its rings are only in practice a
+  /// planar graph: they fold a few triangles of most scans).
+  bool SolveOverTriangulation = true;
 };
 
 struct MeshlessParameterizationResult
@@ -56,6 +64,19 @@ struct MeshlessParameterizationResult
   std::array<Index, 4> Corners;  // as used, positions in the boundary loop
   bool LoopReversed = false;     // the loop was clockwise seen from the normals
   Index SolvedPointCount = 0;
+  /// With SolveOverTriangulation: the solved points' triangles (indices of `points` on this
+  /// process; empty when the solve over them was not possible, see TriangulationReport), the
+  /// edges flipped, and the triangles that turned against the normals before the flips and
+  /// after the solve (then not counting those all on the loop or too thin to have a side, as
+  /// CountFoldOvers does not).
+  std::vector<std::array<Index, 3>> Triangles;
+  Index TriangleCount = 0; // the whole subset's (over all processes)
+  bool SolvedOverTriangulation = false;
+  std::string TriangulationReport;
+  Index TriangulationFlips = 0;
+  Index InvertedBeforeFlips = 0;
+  Index InvertedAfterFlips = 0;
+  Index InvertedOrThin = 0; // after the solve, those all on the loop and the thin ones too
 };
 
 /// `boundary`: indices of `points` forming the ordered, closed boundary loop. `normals` orient

@@ -218,6 +218,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>With faces that make a disk bounded by the loop: solve the mean value combinations over them (no face folds).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SolveOverTriangulation" command="SetSolveOverTriangulation" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Without faces: triangulate the solved points (Delaunay in UV, edges flipped to follow the surface) and solve again over those triangles (none folds).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="UntangleMeshFaces" command="SetUntangleMeshFaces" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>With faces: move the points around faces folded over in UV by local Tutte steps.</Documentation>

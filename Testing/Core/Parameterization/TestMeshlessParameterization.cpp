@@ -1,5 +1,6 @@
 #include "FoldOverCount.h"
 #include "MeshlessParameterization.h"
+#include "DelaunayTriangulation2.h"
 #include "PointSimplification.h"
 #include "SyntheticPatches.h"
 
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <random>
 
 using namespace pointdetail;
 
@@ -208,4 +210,63 @@ TEST(MeshlessParameterization, AHybridSchemeWithADenseLoopKeepsTheRimUnfolded)
   const auto report = CountFoldOvers(patch.Points, patch.Normals, hybrid.UV, 8.0 / n);
   EXPECT_GT(report.Triangles, 190000);
   EXPECT_LE(report.Flipped * 5000, report.Triangles) << report.Flipped << " of " << report.Triangles;
+}
+
+namespace
+{
+
+// uniform random points (clumps and gaps) of the disk of SyntheticPatches, lifted alike
+template <typename Lift>
+synthetic::DiskPatch RandomDisk(int inner, int boundaryCount, Lift lift, unsigned seed)
+{
+  synthetic::DiskPatch patch = synthetic::MakeDisk(2, boundaryCount, lift); // (the rim only)
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> coordinate(0.0, 1.0);
+  const double gap = 0.5 * M_PI / boundaryCount; // half the rim's spacing
+  while (static_cast<int>(patch.Points.size()) < boundaryCount + inner)
+  {
+    const double x = coordinate(random), y = coordinate(random);
+    if (std::hypot(x - 0.5, y - 0.5) < 0.5 - gap)
+    {
+      const auto [p, normal] = lift(x, y);
+      patch.Points.push_back(p);
+      patch.Normals.push_back(normal);
+    }
+  }
+  return patch;
+}
+
+// the faces of the Delaunay triangulation of the true parameters (x, y) that turn against the
+// others in UV: the folds by ground truth
+Index FoldedTrueFaces(const synthetic::DiskPatch& patch, const Points2& uv)
+{
+  Points2 truth;
+  for (const Vector3& p : patch.Points)
+  {
+    truth.emplace_back(p.x(), p.y());
+  }
+  return CountUVOrientationFlips(uv, TriangulatedParameters(truth)).Flipped;
+}
+
+} // namespace
+
+TEST(MeshlessParameterization, OverItsTriangulationARandomSamplingFoldsNothing)
+{
+  const auto patch = RandomDisk(3000, 120, synthetic::SphereCap(0.8), 17);
+  for (const Index simplified : { Index(0), Index(800) })
+  {
+    MeshlessParameterizationOptions options;
+    options.SimplifiedPointCount = simplified;
+    const auto result = ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options);
+    ASSERT_TRUE(result.SolvedOverTriangulation) << result.TriangulationReport;
+    EXPECT_EQ(result.InvertedAfterFlips, 0);
+    EXPECT_GT(result.TriangleCount, result.SolvedPointCount);
+    ExpectBoundaryOnTheRectangle(patch, result.UV);
+    for (const auto& t : result.Triangles) // one-to-one over its own triangles
+    {
+      const Vector2 e = result.UV[t[1]] - result.UV[t[0]], f = result.UV[t[2]] - result.UV[t[0]];
+      EXPECT_GT(e.x() * f.y() - e.y() * f.x(), 0.0);
+    }
+    EXPECT_EQ(FoldedTrueFaces(patch, result.UV), 0) << simplified << " points solved";
+  }
 }
