@@ -716,14 +716,20 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
   }
   const MeshlessParameterizationResult merged =
     ParameterizeSerial(distinct, distinctNormals, distinctBoundary, distinctOptions, progress);
-  MeshlessParameterizationResult result;
+  MeshlessParameterizationResult result = merged; // (the counts and reports as they are)
   result.UV.resize(points.size());
   result.Simplified.resize(points.size());
+  std::vector<Index> firstOf(merged.UV.size(), -1); // distinct point -> the first point there
   for (std::size_t i = 0; i < points.size(); ++i)
   {
     const Index c = compact[first[i]];
     result.UV[i] = merged.UV[c];
     result.Simplified[i] = first[i] == static_cast<Index>(i) ? merged.Simplified[c] : 0;
+    firstOf[static_cast<std::size_t>(c)] = firstOf[static_cast<std::size_t>(c)] < 0 ? first[i] : firstOf[static_cast<std::size_t>(c)];
+  }
+  for (auto& t : result.Triangles)
+  {
+    t = { firstOf[static_cast<std::size_t>(t[0])], firstOf[static_cast<std::size_t>(t[1])], firstOf[static_cast<std::size_t>(t[2])] };
   }
   for (int k = 0; k < 4; ++k)
   {
@@ -731,8 +737,6 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
     const auto at = std::find_if(boundary.begin(), boundary.end(), [&](Index i) { return compact[first[i]] == b; });
     result.Corners[k] = at - boundary.begin();
   }
-  result.LoopReversed = merged.LoopReversed;
-  result.SolvedPointCount = merged.SolvedPointCount;
   return result;
 }
 

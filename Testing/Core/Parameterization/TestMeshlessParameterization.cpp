@@ -166,6 +166,16 @@ TEST(MeshlessParameterization, CoincidentPointsShareTheirParameter)
   {
     EXPECT_EQ(result.UV[k], result.UV[i]);
   }
+  // solved over the distinct points' triangles, which come back over the first of each
+  EXPECT_TRUE(result.SolvedOverTriangulation) << result.TriangulationReport;
+  ASSERT_GT(result.TriangleCount, 0);
+  for (const auto& t : result.Triangles)
+  {
+    for (const Index v : t)
+    {
+      EXPECT_LT(v, static_cast<Index>(original));
+    }
+  }
   Points3 points(patch.Points.begin(), patch.Points.begin() + original);
   Points3 normals(patch.Normals.begin(), patch.Normals.begin() + original);
   Points2 uv(result.UV.begin(), result.UV.begin() + original);
