@@ -34,6 +34,7 @@ add_library(PointDetailCore SHARED
   Selection/FaceBoundaryLoop.cpp
   Selection/GeodesicDistance.cpp
   Selection/GeodesicPatchSelection.cpp
+  Selection/LoopContainment.cpp
   Selection/LoopNotches.cpp
   Selection/PatchGraph.cpp
   Selection/PatchMembership.cpp

@@ -22,6 +22,7 @@ add_executable(PointDetailCoreTests
   Parameterization/TestSurfaceEdgeFlips.cpp
   Selection/TestBoundaryLoopRepair.cpp
   Selection/TestFaceBoundaryLoop.cpp
+  Selection/TestLoopContainment.cpp
   Selection/TestGeodesicPatchSelection.cpp
   Selection/TestLoopNotches.cpp
   Selection/TestSurfaceReconstruction.cpp)

@@ -7,6 +7,7 @@
 #include "Error.h"
 #include "ErrorMessage.h"
 #include "FaceBoundaryLoop.h"
+#include "LoopContainment.h"
 #include "LoopNotches.h"
 #include "GeodesicDistance.h"
 #include "Parallel.h"
@@ -327,6 +328,7 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
   const bool reconstructed = options.ReconstructBoundary &&
     ReconstructBoundaryLoop(hood, graph, rim, patchNormals, { seed, centre }, boundary,
       options.Group ? *options.Group : ProcessGroup::Single());
+  DropPointsOutsideLoop(hood, patchNormals, boundary);
   CheckNoInteriorBoundary(hood, graph, boundary.InPatch, rim.IsRim, boundary.Loop);
   report(0.95);
 
