@@ -91,12 +91,12 @@ inline void TriangulateParameters(
   }
 }
 
-/// The finite triangles of the Delaunay triangulation of `uv`, as triples of its indices,
-/// counter-clockwise.
-inline std::vector<std::array<Index, 3>> TriangulatedParameters(const Points2& uv)
+/// The finite triangles of the Delaunay triangulation of `uv` (of the points `which` of it,
+/// when given), as triples of its indices, counter-clockwise.
+inline std::vector<std::array<Index, 3>> TriangulatedParameters(const Points2& uv, const IndexList* which = nullptr)
 {
   DelaunayTriangulation2 triangulation;
-  TriangulateParameters(uv, triangulation);
+  TriangulateParameters(uv, triangulation, which);
   std::vector<std::array<Index, 3>> triangles;
   triangles.reserve(2 * uv.size());
   for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face)

@@ -29,10 +29,9 @@ namespace
 // The bounds are what was measured, with a little room. With the loop ordered by polar angle
 // alone (ReconstructBoundary off) the same seeds fold far more: the bunny 424 faces in all, 400
 // in one patch over the base of its ears; nefertiti 375, four patches over 20; homer 212, four
-// over 20; spot 15. Solved over the points' own triangles, and with the points beyond the final
-// loop left out of the patch, the bunny and spot fold none (9 each before), nefertiti 124 (274),
-// and homer takes two more seeds (23 of 30), one of them (1364) with 80 of its 1,145 faces
-// folded, while the others fold 48 (68).
+// over 20; spot 15. Solved over the points' own triangles, with the points beyond the final loop
+// left out of the patch and its spikes into the patch cut, the bunny and spot fold none (9 each
+// before), nefertiti 145 in 29 patches (274 in 28), 124 of them in one, homer 89 in 22 (68 in 21).
 struct SurveyCase
 {
   const char* File;
@@ -159,7 +158,7 @@ TEST_P(RandomCloudPatches, KeepTheScansFacesUnfolded)
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RandomCloudPatches,
-  ::testing::Values(SurveyCase{ "stanford-bunny.obj", 28, 0, 2, 5 }, SurveyCase{ "nefertiti.obj", 27, 2, 120, 150 },
+  ::testing::Values(SurveyCase{ "stanford-bunny.obj", 28, 0, 2, 5 }, SurveyCase{ "nefertiti.obj", 27, 2, 130, 160 },
     SurveyCase{ "homer.obj", 21, 1, 85, 140 }, SurveyCase{ "spot.obj", 29, 0, 2, 5 }),
   [](const ::testing::TestParamInfo<SurveyCase>& info) {
     std::string name = info.param.File;

@@ -12,8 +12,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from pieces import *  # noqa: F401,F403 (the shared helpers)
 
 
-def parameterize(patch, distributed):
-    return run("vtkMeshlessParameterization", patch, distributed, SimplifiedPointCount=800)
+def parameterize(patch, distributed, **settings):
+    return run("vtkMeshlessParameterization", patch, distributed, SimplifiedPointCount=800, **settings)
 
 
 def fit(patch, distributed):
@@ -90,19 +90,25 @@ split_patch = select(painted(cloud_piece(interleaved)), distributed=True, Select
 worst, count = same_points("painted selection", serial, split_patch, ("Normals", "BoundaryIndex"))
 check(worst < 1e-9 and serial.GetNumberOfPoints() > 1000, "painted selection: differs from the serial patch by %g" % worst)
 
-# the polar loop (the reconstructed rim's leaves nothing folded here): fold-overs for the
-# distributed untangling to undo
-patch = select(whole, distributed=False, ReconstructBoundary=False)
+# the polar loop over eight neighbours (the reconstructed rim's leaves nothing folded here) and
+# the meshless solve alone (solved over the points' own triangles nothing folds): a fold-over for
+# the distributed untangling to undo; then the solve over the triangles, alike on every rank
+patch = select(whole, distributed=False, ReconstructBoundary=False, NumberOfNeighbors=8)
 check(patch.GetNumberOfPoints() > 2000, "the selection gave %d points" % patch.GetNumberOfPoints())
 for name, keep in (("interleaved", interleaved), ("uneven", uneven)):
-    serial = by_id(parameterize(patch, distributed=False).GetOutput(), "UV")
-    result = parameterize(split(patch, keep), distributed=True)
-    mine_uv = by_id(result.GetOutput(), "UV")
-    worst = max((math.dist(uv, serial[k]) for k, uv in mine_uv.items()), default=0.0)
-    check(worst < 1e-9, "%s parameterization: UV differ from the serial ones by %g" % (name, worst))
-    fd = result.GetOutput().GetFieldData()
-    check(fd.GetArray("FoldedFacesBefore").GetValue(0) > 0 and fd.GetArray("FoldedFacesAfter").GetValue(0) == 0,
-          name + ": the patch was meant to have fold-overs to undo, and none left")
+    for over_triangles in (False, True):
+        serial = by_id(parameterize(patch, False, SolveOverTriangulation=over_triangles).GetOutput(), "UV")
+        result = parameterize(split(patch, keep), True, SolveOverTriangulation=over_triangles)
+        mine_uv = by_id(result.GetOutput(), "UV")
+        worst = max((math.dist(uv, serial[k]) for k, uv in mine_uv.items()), default=0.0)
+        check(worst < 1e-9, "%s parameterization (over its triangles: %s): UV differ from the serial ones by %g"
+              % (name, over_triangles, worst))
+        fd = result.GetOutput().GetFieldData()
+        if over_triangles:
+            check(fd.GetArray("SolvedOverTriangulation").GetValue(0) == 1, name + ": not solved over the triangles")
+        else:
+            check(fd.GetArray("FoldedFacesBefore").GetValue(0) > 0 and fd.GetArray("FoldedFacesAfter").GetValue(0) == 0,
+                  name + ": the patch was meant to have fold-overs to undo, and none left")
     # the fit on the simplified subset (its mask absent from an empty piece)
     serial_fit = run("vtkMultilevelBSplineSurface", parameterize(patch, distributed=False).GetOutput(), False,
                      FitOnSimplifiedSubset=True, NumberOfLevels=4).GetOutput(0)

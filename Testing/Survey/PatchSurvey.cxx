@@ -10,7 +10,9 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
+#include <filesystem>
 #include <iostream>
 
 using namespace pointdetail;
@@ -33,7 +35,20 @@ struct SurveyOptions
   bool Large = false;
   bool Verbose = false;
   std::string Check; // "all" or "meshes": fail unless those targets hold
+  std::string Dump;  // a directory for the folded and refused patches, or none
 };
+
+// `directory`/`model`-`seed`, the model's name made a file name (cgal/elephant -> cgal-elephant;
+// an analytic sampling, seed -1, by its name alone)
+std::string DumpName(const std::string& directory, const std::string& model, Index seed)
+{
+  std::string name = model;
+  for (char& c : name)
+  {
+    c = std::isalnum(static_cast<unsigned char>(c)) || c == '.' ? c : '-';
+  }
+  return directory + "/" + name + (seed >= 0 ? "-" + std::to_string(seed) : std::string());
+}
 
 // the models of the slice ctest runs: a few thousand vertices each, of every kind (smooth,
 // mechanical, thin parts, scans with holes), none of them ones the stages were tuned on
@@ -121,8 +136,9 @@ ModelTally SurveyMesh(const SurveyModel& model, const SurveyOptions& options)
     }
     ++tally.Disks;
     const Vector3& position = model.Truth.Points[static_cast<std::size_t>(seed)];
-    const TrialOutcome mesh = RunTrial(model, true, position, radius);
-    const TrialOutcome cloud = RunTrial(model, false, position, radius);
+    const std::string dump = options.Dump.empty() ? std::string() : DumpName(options.Dump, model.Name, seed);
+    const TrialOutcome mesh = RunTrial(model, true, position, radius, dump.empty() ? dump : dump + "-mesh");
+    const TrialOutcome cloud = RunTrial(model, false, position, radius, dump.empty() ? dump : dump + "-points");
     tally.Mesh.Add(mesh);
     tally.Cloud.Add(cloud);
     if (options.Verbose)
@@ -141,7 +157,8 @@ ModelTally SurveyAnalytic(const SurveyModel& model, const SurveyOptions& options
   tally.Name = model.Name;
   tally.Points = static_cast<Index>(model.Truth.Points.size());
   tally.Drawn = tally.Disks = 1;
-  const TrialOutcome cloud = RunTrial(model, false, model.Seed, model.Radius);
+  const TrialOutcome cloud = RunTrial(model, false, model.Seed, model.Radius,
+    options.Dump.empty() ? std::string() : DumpName(options.Dump, model.Name, -1) + "-points");
   tally.Cloud.Add(cloud);
   if (options.Verbose)
   {
@@ -167,9 +184,21 @@ int main(int argc, char** argv)
   app.add_flag("!--no-analytic", options.Analytic, "leave out the analytic samplings");
   app.add_flag("--large", options.Large, "also a 2M-point random height field");
   app.add_flag("--verbose", options.Verbose, "every patch");
+  app.add_option("--dump", options.Dump,
+    "directory to write every folded or refused patch into (VTK XML, the ground truth's faces with cell data Folded)");
   app.add_option("--check", options.Check, "fail unless the targets hold: all of them, or the meshes' own")
     ->check(CLI::IsMember({ "all", "meshes" }));
   CLI11_PARSE(app, argc, argv);
+  if (!options.Dump.empty())
+  {
+    std::error_code failed;
+    std::filesystem::create_directories(options.Dump, failed);
+    if (failed)
+    {
+      std::cerr << "cannot make the directory " << options.Dump << ": " << failed.message() << "\n";
+      return 1;
+    }
+  }
   if (options.Slice)
   {
     options.Seeds = std::min(options.Seeds, 4);

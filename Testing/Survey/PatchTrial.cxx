@@ -4,6 +4,7 @@
 #include "vtkPointPatchSelection.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkExecutive.h>
@@ -13,6 +14,8 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkXMLPolyDataWriter.h>
 
 #include <chrono>
 
@@ -76,12 +79,12 @@ std::string Reason(const std::string& message)
 }
 
 // the ground truth's faces among the patch points, and their folds in UV
-FoldCount JudgeFolds(const SurveyModel& model, vtkPolyData* patch)
+FoldCount JudgeFolds(const SurveyModel& model, vtkPolyData* patch, Triangles* judged = nullptr)
 {
   auto* ids = vtkIdTypeArray::SafeDownCast(patch->GetPointData()->GetArray("OriginalIds"));
   vtkDataArray* loop = patch->GetPointData()->GetArray("BoundaryIndex");
   vtkDataArray* uvArray = patch->GetPointData()->GetArray("UV");
-  if (!ids || !loop || !uvArray)
+  if (!ids || !loop)
   {
     return {};
   }
@@ -94,7 +97,7 @@ FoldCount JudgeFolds(const SurveyModel& model, vtkPolyData* patch)
   {
     const auto original = static_cast<std::size_t>(ids->GetValue(i));
     position[original] = i;
-    uv[static_cast<std::size_t>(i)] = Vector2(uvArray->GetComponent(i, 0), uvArray->GetComponent(i, 1));
+    uv[static_cast<std::size_t>(i)] = uvArray ? Vector2(uvArray->GetComponent(i, 0), uvArray->GetComponent(i, 1)) : Vector2::Zero();
     onLoop[static_cast<std::size_t>(i)] = loop->GetTuple1(i) >= 0 ? 1 : 0;
     shape[static_cast<std::size_t>(i)] = model.Analytic()
       ? Vector3(model.TrueParameters[original].x(), model.TrueParameters[original].y(), 0.0)
@@ -110,12 +113,41 @@ FoldCount JudgeFolds(const SurveyModel& model, vtkPolyData* patch)
       faces.push_back(t);
     }
   }
-  return CountFolds(faces, uv, onLoop, shape);
+  if (judged)
+  {
+    *judged = faces;
+  }
+  return uvArray ? CountFolds(faces, uv, onLoop, shape) : FoldCount{}; // (a selection has no UV yet)
+}
+
+// the patch with the ground truth's faces among its points, the folded ones marked
+void WritePatch(const std::string& file, vtkPolyData* patch, const Triangles& faces, const FoldCount& folds)
+{
+  vtkNew<vtkPolyData> copy;
+  copy->ShallowCopy(patch);
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkUnsignedCharArray> folded;
+  folded->SetName("Folded");
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    const vtkIdType ids[3] = { faces[f][0], faces[f][1], faces[f][2] };
+    polys->InsertNextCell(3, ids);
+    folded->InsertNextValue(f < folds.FoldedFaces.size() ? folds.FoldedFaces[f] : 0);
+  }
+  copy->SetVerts(nullptr);
+  copy->SetPolys(polys);
+  copy->GetCellData()->Initialize();
+  copy->GetCellData()->AddArray(folded);
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName((file + ".vtp").c_str());
+  writer->SetInputData(copy);
+  writer->SetDataModeToBinary(); // (inline: each array in its element)
+  writer->Write();
 }
 
 } // namespace
 
-TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed, double radius)
+TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed, double radius, const std::string& dump)
 {
   const auto start = std::chrono::steady_clock::now();
   TrialOutcome outcome;
@@ -146,11 +178,22 @@ TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed
   if (!errors->Message.empty())
   {
     outcome.Refusal = Reason(errors->Message);
+    if (!dump.empty() && selection->GetOutput()->GetNumberOfPoints() > 0)
+    {
+      Triangles faces;
+      JudgeFolds(model, selection->GetOutput(), &faces);
+      WritePatch(dump, selection->GetOutput(), faces, {});
+    }
     return outcome;
   }
   vtkPolyData* result = parameterization->GetOutput();
   outcome.Accepted = true;
-  outcome.Folds = JudgeFolds(model, result);
+  Triangles faces;
+  outcome.Folds = JudgeFolds(model, result, &faces);
+  if (!dump.empty() && outcome.Folds.Folded > 0)
+  {
+    WritePatch(dump, result, faces, outcome.Folds);
+  }
   if (vtkDataArray* own = result->GetFieldData()->GetArray("FoldedFacesAfter"))
   {
     outcome.OwnFolds = static_cast<Index>(own->GetTuple1(0));

@@ -23,6 +23,10 @@ struct TrialOutcome
 /// Selects the patch of `radius` around the point nearest to `seed` of the model, as a mesh
 /// (its faces given to the stages) or as its bare points, and parameterizes it with the
 /// command line's settings (a fifth of the points solved from 5000 on, at most 20000).
-TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed, double radius);
+/// With `dump` (a file name without extension), a refused or folded patch is written there for
+/// inspection: `dump.vtp`, the parameterization's output (or the selection's, when that is what
+/// refused) with the ground truth's faces among its points as polygons and cell data `Folded`.
+TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed, double radius,
+  const std::string& dump = {});
 
 } // namespace pointdetail::survey

@@ -335,6 +335,7 @@ FoldCount CountFolds(
     majority[static_cast<std::size_t>(part[f])] += turn[f] > 0 ? 1.0 : (turn[f] < 0 ? -1.0 : 0.0);
   }
   FoldCount count;
+  count.FoldedFaces.assign(faces.size(), 0);
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
     if (!counted[f])
@@ -343,7 +344,8 @@ FoldCount CountFolds(
     }
     ++count.Checked;
     const double way = majority[static_cast<std::size_t>(part[f])] >= 0 ? 1.0 : -1.0;
-    count.Folded += turn[f] * way > 0 ? 0 : 1;
+    count.FoldedFaces[f] = turn[f] * way > 0 ? 0 : 1;
+    count.Folded += count.FoldedFaces[f];
   }
   return count;
 }

@@ -48,6 +48,7 @@ struct FoldCount
 {
   Index Checked = 0; // faces with an orientation to keep
   Index Folded = 0;  // of those, turning against the others in UV
+  std::vector<char> FoldedFaces; // per face given: 1 when it folds
 };
 
 /// A face too thin to have an orientation worth keeping: the area of the triangle is below this

@@ -211,7 +211,8 @@ private:
         vertices.push_back(f[static_cast<std::size_t>(k)]);
       }
     }
-    std::sort(vertices.begin(), vertices.end());
+    // by position: the region's plane is summed in an order of the geometry
+    std::sort(vertices.begin(), vertices.end(), [&](Index a, Index b) { return LowerByPosition(this->Points, a, b); });
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
     std::unordered_map<Index, Index> next;
     std::size_t edges = 0, boundaryEdges = 0;

@@ -206,21 +206,23 @@ std::vector<std::array<Index, 3>> SolveOverTriangulation(const Points3& points, 
   bool normalsGiven, const std::vector<Index>& unknown, const std::array<double, 4>& bounds, Points2& uv,
   MeshlessParameterizationResult& result)
 {
-  // the loop's points make the triangulation's hull only when no inner point lies on a side:
-  // the iterative solve may leave one a rounding error outside
+  // The loop's points make the triangulation's hull only when no inner point lies on a side.
+  // An inner point whose ring is all loop points has its parameter on a side (up to rounding,
+  // either way), where the triangulation would depend on that rounding: such points are left
+  // out, and embedded into the triangles afterwards like the points not solved.
   const double inset = 1e-9 * std::max(bounds[1] - bounds[0], bounds[3] - bounds[2]);
-  Points2 sites = uv;
   std::vector<char> fixed(points.size(), 0);
+  IndexList sites;
+  IndexList onSide;
   for (std::size_t k = 0; k < points.size(); ++k)
   {
     fixed[k] = unknown[k] < 0;
-    if (!fixed[k])
-    {
-      sites[k] = Vector2(std::clamp(uv[k].x(), bounds[0] + inset, bounds[1] - inset),
-        std::clamp(uv[k].y(), bounds[2] + inset, bounds[3] - inset));
-    }
+    const Vector2& p = uv[k];
+    const bool inside = p.x() > bounds[0] + inset && p.x() < bounds[1] - inset && p.y() > bounds[2] + inset &&
+      p.y() < bounds[3] - inset;
+    (fixed[k] || inside ? sites : onSide).push_back(static_cast<Index>(k));
   }
-  std::vector<std::array<Index, 3>> triangles = TriangulatedParameters(sites);
+  std::vector<std::array<Index, 3>> triangles = TriangulatedParameters(uv, &sites);
   Points3 up = normals;
   if (!normalsGiven)
   {
@@ -250,6 +252,14 @@ std::vector<std::array<Index, 3>> SolveOverTriangulation(const Points3& points, 
   {
     result.TriangulationReport = overFaces.Why;
     return {};
+  }
+  if (!onSide.empty())
+  {
+    const ConvexEmbedding embedding(points, solved, triangles);
+    for (const Index k : onSide)
+    {
+      solved[static_cast<std::size_t>(k)] = embedding.Embed(points[static_cast<std::size_t>(k)]);
+    }
   }
   uv = std::move(solved);
   result.SolvedOverTriangulation = true;

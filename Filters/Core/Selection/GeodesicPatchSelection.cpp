@@ -328,6 +328,7 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
   const bool reconstructed = options.ReconstructBoundary &&
     ReconstructBoundaryLoop(hood, graph, rim, patchNormals, { seed, centre }, boundary,
       options.Group ? *options.Group : ProcessGroup::Single());
+  CutReflexSpikes(hood, patchNormals, boundary);
   DropPointsOutsideLoop(hood, patchNormals, boundary);
   CheckNoInteriorBoundary(hood, graph, boundary.InPatch, rim.IsRim, boundary.Loop);
   report(0.95);

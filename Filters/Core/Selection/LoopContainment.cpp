@@ -1,12 +1,72 @@
 #include "LoopContainment.h"
 
+#include "PositionOrder.h"
+
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
 
 namespace pointdetail::patch
 {
+
+Index CutReflexSpikes(const Neighbourhood& hood, const Points3& patchNormals, LoopResult& boundary)
+{
+  constexpr double Pi = 3.14159265358979323846;
+  auto& loop = boundary.Loop;
+  // the interior angle of a spike at position k, or 0 for none
+  auto spike = [&](std::size_t k) {
+    const std::size_t a = static_cast<std::size_t>(loop[(k + loop.size() - 1) % loop.size()]);
+    const std::size_t b = static_cast<std::size_t>(loop[k]);
+    const std::size_t c = static_cast<std::size_t>(loop[(k + 1) % loop.size()]);
+    const Vector3& n = patchNormals[b];
+    const Vector3 back = hood.Points[a] - hood.Points[b], ahead = hood.Points[c] - hood.Points[b];
+    const Vector3 u = back - back.dot(n) * n, w = ahead - ahead.dot(n) * n;
+    // the interior (left of the counter-clockwise loop) angle at b, from `ahead` round to `back`
+    double angle = std::atan2(w.cross(u).dot(n), w.dot(u));
+    angle = angle < 0 ? angle + 2 * Pi : angle;
+    // a spike of the loop, not a stretch of its outline: a side of it short, and the chord
+    // that replaces it no jump (within a gap of a random sampling, 2.5 spacings)
+    const double spacing = std::max({ hood.Spacing[a], hood.Spacing[b], hood.Spacing[c] });
+    return angle > ReflexSpikeAngle && std::min(back.norm(), ahead.norm()) <= 2.0 * spacing &&
+        (hood.Points[a] - hood.Points[c]).norm() <= 2.5 * spacing
+      ? angle
+      : 0.0;
+  };
+  // pass after pass, the spikes sharper than both loop neighbours (equal ones by position) go
+  // at once: which go does not depend on where the loop starts
+  Index cut = 0;
+  while (loop.size() > 4)
+  {
+    const std::size_t n = loop.size();
+    std::vector<double> angle(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      angle[k] = spike(k);
+    }
+    auto sharper = [&](std::size_t k, std::size_t other) {
+      return angle[k] != angle[other] ? angle[k] > angle[other]
+                                      : LowerByPosition(hood.Points, loop[k], loop[other]);
+    };
+    std::vector<LocalIndex> kept;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const bool goes = angle[k] > 0 && sharper(k, (k + n - 1) % n) && sharper(k, (k + 1) % n);
+      if (!goes)
+      {
+        kept.push_back(loop[k]);
+      }
+    }
+    if (kept.size() == n || kept.size() < 4)
+    {
+      break;
+    }
+    cut += static_cast<Index>(n - kept.size());
+    loop = std::move(kept);
+  }
+  return cut;
+}
 
 Index DropPointsOutsideLoop(const Neighbourhood& hood, const Points3& patchNormals, LoopResult& boundary)
 {
@@ -70,11 +130,12 @@ Index DropPointsOutsideLoop(const Neighbourhood& hood, const Points3& patchNorma
         }
         const double t = (p - a).dot(ab) / length2;
         const double distance = (p - (a + std::clamp(t, 0.0, 1.0) * ab)).norm();
-        if (distance < nearest)
+        if (distance <= nearest)
         {
-          nearest = distance;
           const Vector3 normal = patchNormals[ia] + patchNormals[ib] + patchNormals[static_cast<std::size_t>(c)];
-          beyond = t > 0.0 && t < 1.0 && ab.cross(p - a).dot(normal) < 0.0; // (inside is to the left)
+          const bool out = t > 0.0 && t < 1.0 && ab.cross(p - a).dot(normal) < 0.0; // (inside is to the left)
+          beyond = distance < nearest ? out : beyond && out; // (equally near edges must both say so)
+          nearest = distance;
         }
       }
     }

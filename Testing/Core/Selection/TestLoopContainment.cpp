@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -132,4 +133,33 @@ TEST(LoopContainment, SeenFromTheOtherSideTheInsideIsOutside)
     n = -n;
   }
   EXPECT_GT(DropPointsOutsideLoop(planar.Hood, planar.Normals, planar.Boundary), 10);
+}
+
+TEST(LoopContainment, CutsASpikeIntoThePatchAndNothingElse)
+{
+  Planar planar = MakePlanar();
+  // the loop of the grid points nearest the circle zigzags; cut once it has no spike left
+  CutReflexSpikes(planar.Hood, planar.Normals, planar.Boundary);
+  LoopResult untouched = planar.Boundary;
+  EXPECT_EQ(CutReflexSpikes(planar.Hood, planar.Normals, untouched), 0);
+  EXPECT_EQ(untouched.Loop, planar.Boundary.Loop);
+  EXPECT_GT(untouched.Loop.size(), 40u);
+  // the loop point whose neighbours on the loop are nearest each other moved a spacing into
+  // the patch: the loop spikes inwards there
+  auto& loop = planar.Boundary.Loop;
+  const auto at = [&](std::size_t k) { return planar.Hood.Points[static_cast<std::size_t>(loop[k % loop.size()])]; };
+  std::size_t chosen = 1;
+  for (std::size_t k = 1; k <= loop.size(); ++k)
+  {
+    chosen = (at(k - 1) - at(k + 1)).norm() < (at(chosen - 1) - at(chosen + 1)).norm() ? k : chosen;
+  }
+  const LocalIndex spike = loop[chosen % loop.size()];
+  const Vector3 centre(0.5, 0.5, 0.0);
+  Vector3& p = planar.Hood.Points[static_cast<std::size_t>(spike)];
+  p += 1.0 / 40 * (centre - p).normalized();
+  const std::size_t before = loop.size();
+  EXPECT_EQ(CutReflexSpikes(planar.Hood, planar.Normals, planar.Boundary), 1);
+  EXPECT_EQ(loop.size(), before - 1);
+  EXPECT_EQ(std::find(loop.begin(), loop.end(), spike), loop.end());
+  EXPECT_TRUE(planar.Boundary.InPatch[static_cast<std::size_t>(spike)]);
 }
