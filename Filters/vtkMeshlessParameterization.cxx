@@ -396,6 +396,226 @@ std::vector<std::int64_t> PointNumbering(vtkPolyData* input)
   return keys;
 }
 
+// One process's piece of a patch split over processes, as the core takes it: all its points'
+// keys, which are copies of points other processes own, its own points (coincident ones too:
+// the core merges them as serially) and its own loop points with their BoundaryIndex.
+struct DistributedPiece
+{
+  std::vector<char> Copied;
+  std::vector<std::int64_t> Keys;
+  std::vector<std::pair<pointdetail::Index, double>> LoopHere;
+  std::vector<pointdetail::Index> OwnIndex; // of each point among the own ones, -1 for a copy
+  pointdetail::Points3 OwnPoints, OwnNormals;
+  std::vector<std::int64_t> OwnKeys;
+};
+
+bool ReadDistributedPiece(vtkPolyData* input, DistributedPiece& piece, std::string& error)
+{
+  using namespace vtkPointDetailData;
+  const vtkIdType n = input->GetNumberOfPoints();
+  piece.Copied = vtkPointDetailParallel::CopiedPoints(input);
+  if (n == 0)
+  {
+    return true;
+  }
+  pointdetail::Points3 points, normals;
+  vtkDataArray* ids = input->GetPointData()->GetArray(OriginalIdsName);
+  ids = ids ? ids : input->GetPointData()->GetGlobalIds();
+  vtkDataArray* boundaryIndex = input->GetPointData()->GetArray(BoundaryIndexName);
+  if (!ReadPoints(input, points, error) || !ReadNormals(input, normals, error))
+  {
+    return false;
+  }
+  if (normals.empty())
+  {
+    error = "a patch split over processes needs its normals (vtkPointPatchSelection gives them)";
+    return false;
+  }
+  if (!ids || !boundaryIndex)
+  {
+    error = std::string("a patch split over processes needs the point arrays \"") + OriginalIdsName +
+      "\" (or global ids) and \"" + BoundaryIndexName + "\" (select it with vtkPointPatchSelection)";
+    return false;
+  }
+  piece.OwnIndex.assign(static_cast<std::size_t>(n), -1);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    piece.Keys.push_back(static_cast<std::int64_t>(ids->GetTuple1(i)));
+    if (piece.Keys.back() < 0)
+    {
+      error = std::string("a patch split over processes needs distinct, non-negative \"") + OriginalIdsName +
+        "\" (resampled samples have -1): select the patch again";
+      return false;
+    }
+    if (piece.Copied[static_cast<std::size_t>(i)])
+    {
+      continue; // (a copy's owner has it)
+    }
+    piece.OwnIndex[static_cast<std::size_t>(i)] = static_cast<pointdetail::Index>(piece.OwnPoints.size());
+    piece.OwnPoints.push_back(points[static_cast<std::size_t>(i)]);
+    piece.OwnNormals.push_back(normals[static_cast<std::size_t>(i)]);
+    piece.OwnKeys.push_back(piece.Keys.back());
+    const double position = boundaryIndex->GetComponent(i, 0);
+    if (position >= 0)
+    {
+      piece.LoopHere.emplace_back(i, position);
+    }
+  }
+  return true;
+}
+
+// The result for every point of the piece: its own points' from `result`, the copies' from
+// their owners (parameters and subset flags); false on every process when one misses an owner.
+bool ShareWithCopies(const vtkPointDetailParallel::ControllerGroup& group, vtkMultiProcessController* controller,
+  const DistributedPiece& piece, const pointdetail::MeshlessParameterizationResult& result,
+  pointdetail::MeshlessParameterizationResult& all, std::string& error)
+{
+  const std::size_t n = piece.Copied.size();
+  std::vector<std::int64_t> wanted;
+  std::vector<double> ownValues;
+  for (std::size_t k = 0; k < piece.OwnKeys.size(); ++k)
+  {
+    ownValues.insert(ownValues.end(), { result.UV[k].x(), result.UV[k].y(), double(result.Simplified[k]) });
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (piece.Copied[i])
+    {
+      wanted.push_back(piece.Keys[i]);
+    }
+  }
+  all = result;
+  all.UV.assign(n, pointdetail::Vector2::Zero());
+  all.Simplified.assign(n, 0);
+  bool filled = true; // (a process missing an owner must not leave the others waiting)
+  try
+  {
+    const std::vector<double> given = pointdetail::ValuesAtKeys(group, piece.OwnKeys, ownValues, 3, wanted);
+    for (std::size_t i = 0, c = 0; i < n; ++i)
+    {
+      if (!piece.Copied[i])
+      {
+        all.UV[i] = result.UV[static_cast<std::size_t>(piece.OwnIndex[i])];
+        all.Simplified[i] = result.Simplified[static_cast<std::size_t>(piece.OwnIndex[i])];
+        continue;
+      }
+      all.UV[i] = pointdetail::Vector2(given[3 * c], given[3 * c + 1]);
+      all.Simplified[i] = static_cast<char>(given[3 * c + 2]);
+      ++c;
+    }
+  }
+  catch (const std::exception& e)
+  {
+    filled = false;
+    error = e.what();
+  }
+  if (!vtkPointDetailParallel::AllAgree(controller, filled))
+  {
+    error = filled ? std::string("another process holds a copy of a point no process owns") : error;
+    return false;
+  }
+  return true;
+}
+
+// The untangling of the patch split over processes (over all of this process's own points: the
+// loop's points slide along the rectangle's sides, its corners stay); false with the message.
+bool UntangleSplitPatch(vtkMeshlessParameterization* self, const vtkPointDetailParallel::ControllerGroup& group,
+  vtkPolyData* input, const DistributedPiece& piece, const std::array<double, 4>& cornerValue, bool faces,
+  const std::array<double, 4>& bounds, pointdetail::Points2& uv, pointdetail::FaceParameterizationReport& overFaces,
+  pointdetail::UntanglingReport& untangled, std::string& error)
+{
+  std::vector<char> onLoop(piece.Copied.size(), 0);
+  for (const auto& [point, value] : piece.LoopHere)
+  {
+    const bool corner = std::find(cornerValue.begin(), cornerValue.end(), value) != cornerValue.end();
+    onLoop[static_cast<std::size_t>(point)] = corner ? 1 : 2;
+  }
+  pointdetail::Points2 ownedUV;
+  std::vector<char> ownedFixed;
+  for (std::size_t i = 0; i < piece.Copied.size(); ++i)
+  {
+    if (!piece.Copied[i])
+    {
+      ownedUV.push_back(uv[i]);
+      ownedFixed.push_back(onLoop[i]);
+    }
+  }
+  const bool overMeshFaces = faces && self->GetSolveOverMeshFaces();
+  try // (on the gathered patch: alike on every process, an error too)
+  {
+    return UntangleDistributed(group, input, self->GetNumberOfNeighbors(), piece.OwnKeys, piece.OwnPoints,
+             piece.OwnNormals, ownedUV, ownedFixed, faces, bounds, piece.Keys, uv, overMeshFaces,
+             faces ? self->GetUntangleMeshFaces() : self->GetUntanglePointCloud(), overFaces, untangled, error) &&
+      !FoldedOverItself(untangled, faces, error);
+  }
+  catch (const std::exception& e)
+  {
+    error = e.what();
+    return false;
+  }
+}
+
+// the position of a BoundaryIndex value among the loop's values, in order
+pointdetail::Index LoopPosition(const std::vector<double>& loopValues, double value)
+{
+  return static_cast<pointdetail::Index>(std::lower_bound(loopValues.begin(), loopValues.end(), value) - loopValues.begin());
+}
+
+// The core's options from the filter's settings, given corners as positions in the whole loop
+// (its BoundaryIndex values, in order); false with the message when one is no point of it.
+bool SplitPatchOptions(vtkMeshlessParameterization* self, const std::vector<double>& loopValues,
+  pointdetail::MeshlessParameterizationOptions& options, std::string& error)
+{
+  options.NumberOfNeighbors = self->GetNumberOfNeighbors();
+  options.SimplifiedPointCount = self->GetSimplifiedPointCount();
+  options.SolveOverTriangulation = self->GetSolveOverTriangulation();
+  const double* bounds = self->GetParameterBounds();
+  std::copy(bounds, bounds + 4, options.Bounds.begin());
+  const int* corners = self->GetCorners();
+  if (std::none_of(corners, corners + 4, [](int c) { return c >= 0; }))
+  {
+    return true;
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    const pointdetail::Index at = LoopPosition(loopValues, corners[k]);
+    if (at >= static_cast<pointdetail::Index>(loopValues.size()) || loopValues[static_cast<std::size_t>(at)] != corners[k])
+    {
+      error = "corner " + std::to_string(k) + " (BoundaryIndex " + std::to_string(corners[k]) +
+        ") is not a point of the boundary loop";
+      return false;
+    }
+    options.Corners[k] = at;
+  }
+  return true;
+}
+
+// the corners' point ids where they are here, -1 elsewhere
+std::array<vtkIdType, 4> CornersHere(const DistributedPiece& piece, const std::array<double, 4>& cornerValue)
+{
+  std::array<vtkIdType, 4> cornerIds{ -1, -1, -1, -1 };
+  for (int k = 0; k < 4; ++k)
+  {
+    for (const auto& [point, v] : piece.LoopHere)
+    {
+      cornerIds[k] = v == cornerValue[static_cast<std::size_t>(k)] ? point : cornerIds[k];
+    }
+  }
+  return cornerIds;
+}
+
+// field data CornerBoundaryIndex: the corners' BoundaryIndex, on every process
+void WriteCornerValues(vtkPolyData* output, const std::array<double, 4>& cornerValue)
+{
+  vtkNew<vtkDoubleArray> cornerValues;
+  cornerValues->SetName("CornerBoundaryIndex");
+  for (const double value : cornerValue)
+  {
+    cornerValues->InsertNextValue(value);
+  }
+  output->GetFieldData()->AddArray(cornerValues);
+}
+
 } // namespace
 
 int vtkMeshlessParameterization::FillInputPortInformation(int, vtkInformation* info)
@@ -544,53 +764,8 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   using namespace vtkPointDetailData;
   vtkMultiProcessController* controller = this->Controller;
   std::string error;
-  pointdetail::Points3 points, normals;
-  std::vector<std::int64_t> keys;
-  std::vector<double> valuesHere; // this process's BoundaryIndex values
-  std::vector<std::pair<pointdetail::Index, double>> loopHere;
-  const vtkIdType n = input->GetNumberOfPoints();
-  const std::vector<char> copied = vtkPointDetailParallel::CopiedPoints(input);
-  bool ok = true;
-  if (n > 0)
-  {
-    vtkDataArray* ids = input->GetPointData()->GetArray(OriginalIdsName);
-    ids = ids ? ids : input->GetPointData()->GetGlobalIds();
-    vtkDataArray* boundaryIndex = input->GetPointData()->GetArray(BoundaryIndexName);
-    if (!ReadPoints(input, points, error) || !ReadNormals(input, normals, error))
-    {
-      ok = false;
-    }
-    else if (normals.empty())
-    {
-      error = "a patch split over processes needs its normals (vtkPointPatchSelection gives them)";
-      ok = false;
-    }
-    else if (!ids || !boundaryIndex)
-    {
-      error = std::string("a patch split over processes needs the point arrays \"") + OriginalIdsName +
-        "\" (or global ids) and \"" + BoundaryIndexName + "\" (select it with vtkPointPatchSelection)";
-      ok = false;
-    }
-    else
-    {
-      for (vtkIdType i = 0; i < n && ok; ++i)
-      {
-        keys.push_back(static_cast<std::int64_t>(ids->GetTuple1(i)));
-        if (keys.back() < 0)
-        {
-          error = std::string("a patch split over processes needs distinct, non-negative \"") + OriginalIdsName +
-            "\" (resampled samples have -1): select the patch again";
-          ok = false;
-        }
-        const double position = boundaryIndex->GetComponent(i, 0);
-        if (position >= 0 && !copied[static_cast<std::size_t>(i)]) // (a copy's owner has it)
-        {
-          loopHere.emplace_back(i, position);
-          valuesHere.push_back(position);
-        }
-      }
-    }
-  }
+  DistributedPiece piece;
+  const bool ok = ReadDistributedPiece(input, piece, error);
   if (!vtkPointDetailParallel::AllAgree(controller, ok))
   {
     vtkErrorMacro(<< (ok ? std::string("another process could not read its piece of the patch") : error));
@@ -598,6 +773,11 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   }
   const vtkPointDetailParallel::ControllerGroup group(controller);
   // the loop's positions: its BoundaryIndex values in order, over all processes
+  std::vector<double> valuesHere;
+  for (const auto& entry : piece.LoopHere)
+  {
+    valuesHere.push_back(entry.second);
+  }
   std::vector<double> loopValues = group.Gather(valuesHere);
   std::sort(loopValues.begin(), loopValues.end());
   if (std::adjacent_find(loopValues.begin(), loopValues.end()) != loopValues.end())
@@ -605,46 +785,16 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     vtkErrorMacro(<< "two points have the same " << BoundaryIndexName << ": the boundary loop is not a simple ordered loop");
     return 0;
   }
-  auto positionOf = [&](double value) {
-    return static_cast<pointdetail::Index>(std::lower_bound(loopValues.begin(), loopValues.end(), value) - loopValues.begin());
-  };
-  // the points this process owns go to the core (coincident ones too: it merges them as
-  // serially); the copies of others' take their owners' results
-  std::vector<pointdetail::Index> ownIndex(static_cast<std::size_t>(n), -1);
-  pointdetail::Points3 ownPoints, ownNormals;
-  std::vector<std::int64_t> ownKeys;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
-  {
-    if (!copied[i])
-    {
-      ownIndex[i] = static_cast<pointdetail::Index>(ownPoints.size());
-      ownPoints.push_back(points[i]);
-      ownNormals.push_back(normals[i]);
-      ownKeys.push_back(keys[i]);
-    }
-  }
   std::vector<std::pair<pointdetail::Index, pointdetail::Index>> boundary;
-  for (const auto& [point, value] : loopHere)
+  for (const auto& [point, value] : piece.LoopHere)
   {
-    boundary.emplace_back(ownIndex[static_cast<std::size_t>(point)], positionOf(value));
+    boundary.emplace_back(piece.OwnIndex[static_cast<std::size_t>(point)], LoopPosition(loopValues, value));
   }
   pointdetail::MeshlessParameterizationOptions options;
-  options.NumberOfNeighbors = this->NumberOfNeighbors;
-  options.SimplifiedPointCount = this->SimplifiedPointCount;
-  options.SolveOverTriangulation = this->SolveOverTriangulation;
-  std::copy(this->ParameterBounds, this->ParameterBounds + 4, options.Bounds.begin());
-  if (std::any_of(this->Corners, this->Corners + 4, [](int c) { return c >= 0; }))
+  if (!SplitPatchOptions(this, loopValues, options, error))
   {
-    for (int k = 0; k < 4; ++k)
-    {
-      const pointdetail::Index at = positionOf(this->Corners[k]);
-      if (at >= static_cast<pointdetail::Index>(loopValues.size()) || loopValues[static_cast<std::size_t>(at)] != this->Corners[k])
-      {
-        vtkErrorMacro(<< "corner " << k << " (BoundaryIndex " << this->Corners[k] << ") is not a point of the boundary loop");
-        return 0;
-      }
-      options.Corners[k] = at;
-    }
+    vtkErrorMacro(<< error);
+    return 0;
   }
   pointdetail::MeshlessParameterizationResult result;
   const bool faces = group.Sum(input->GetNumberOfPolys() > 0 ? 1.0 : 0.0) > 0.0;
@@ -655,7 +805,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     try
     {
       // the same on every process until the embedding; an error is everyone's
-      result = pointdetail::ParameterizeMeshless(ownPoints, ownNormals, ownKeys, boundary,
+      result = pointdetail::ParameterizeMeshless(piece.OwnPoints, piece.OwnNormals, piece.OwnKeys, boundary,
         static_cast<pointdetail::Index>(loopValues.size()), options, group, MakeProgress(this, 0.0, 1.0));
     }
     catch (const pointdetail::Cancelled&)
@@ -680,125 +830,40 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   {
     cornerValue[static_cast<std::size_t>(k)] = loopValues[static_cast<std::size_t>(result.Corners[static_cast<std::size_t>(k)])];
   }
-
-  // the copies of other processes' points take their owners' parameters and subset flags
-  std::vector<std::int64_t> wanted;
-  std::vector<double> ownValues;
-  for (std::size_t k = 0; k < ownKeys.size(); ++k)
+  pointdetail::MeshlessParameterizationResult all;
+  if (!ShareWithCopies(group, controller, piece, result, all, error))
   {
-    ownValues.insert(ownValues.end(), { result.UV[k].x(), result.UV[k].y(), double(result.Simplified[k]) });
-  }
-  for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
-  {
-    if (copied[i])
-    {
-      wanted.push_back(keys[i]);
-    }
-  }
-  pointdetail::MeshlessParameterizationResult all = result;
-  all.UV.assign(static_cast<std::size_t>(n), pointdetail::Vector2::Zero());
-  all.Simplified.assign(static_cast<std::size_t>(n), 0);
-  bool filled = true; // (a process missing an owner must not leave the others waiting)
-  try
-  {
-    const std::vector<double> given = pointdetail::ValuesAtKeys(group, ownKeys, ownValues, 3, wanted);
-    for (std::size_t i = 0, c = 0; i < static_cast<std::size_t>(n); ++i)
-    {
-      if (!copied[i])
-      {
-        all.UV[i] = result.UV[static_cast<std::size_t>(ownIndex[i])];
-        all.Simplified[i] = result.Simplified[static_cast<std::size_t>(ownIndex[i])];
-        continue;
-      }
-      all.UV[i] = pointdetail::Vector2(given[3 * c], given[3 * c + 1]);
-      all.Simplified[i] = static_cast<char>(given[3 * c + 2]);
-      ++c;
-    }
-  }
-  catch (const std::exception& e)
-  {
-    filled = false;
-    error = e.what();
-  }
-  if (!vtkPointDetailParallel::AllAgree(controller, filled))
-  {
-    vtkErrorMacro(<< (filled ? std::string("another process holds a copy of a point no process owns") : error));
+    vtkErrorMacro(<< error);
     return 0;
   }
 
   pointdetail::UntanglingReport untangled;
   pointdetail::FaceParameterizationReport overFaces;
   const bool overMeshFaces = faces && this->SolveOverMeshFaces;
+  bool done = true;
   if (!faces && result.SolvedOverTriangulation)
   {
-    if (!CountTriangulationFolds(result, untangled, error)) // (alike on every process)
+    done = CountTriangulationFolds(result, untangled, error); // (alike on every process)
+    if (done)
     {
-      vtkErrorMacro(<< error);
-      return 0;
+      WarnTriangulationFolds(this, untangled);
     }
-    WarnTriangulationFolds(this, untangled);
   }
   else if (faces ? (this->UntangleMeshFaces || overMeshFaces) : this->UntanglePointCloud != 0)
   {
-    // over all of this process's own points, the coincident ones too (as serially): the loop's
-    // points slide along the rectangle's sides, its corners stay
-    std::vector<char> onLoop(static_cast<std::size_t>(n), 0);
-    for (const auto& [point, value] : loopHere)
-    {
-      const bool corner = std::find(cornerValue.begin(), cornerValue.end(), value) != cornerValue.end();
-      onLoop[static_cast<std::size_t>(point)] = corner ? 1 : 2;
-    }
-    pointdetail::Points2 ownedUV;
-    std::vector<char> ownedFixed;
-    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
-    {
-      if (!copied[i])
-      {
-        ownedUV.push_back(all.UV[i]);
-        ownedFixed.push_back(onLoop[i]);
-      }
-    }
-    bool done = false;
-    try // (on the gathered patch: alike on every process, an error too)
-    {
-      done = UntangleDistributed(group, input, this->NumberOfNeighbors, ownKeys, ownPoints, ownNormals, ownedUV,
-               ownedFixed, faces, options.Bounds, keys, all.UV, overMeshFaces,
-               faces ? this->UntangleMeshFaces : this->UntanglePointCloud, overFaces, untangled, error) &&
-        !FoldedOverItself(untangled, faces, error);
-    }
-    catch (const std::exception& e)
-    {
-      error = e.what();
-    }
-    if (!done)
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
+    done = UntangleSplitPatch(this, group, input, piece, cornerValue, faces, options.Bounds, all.UV, overFaces, untangled, error);
   }
-  if (!meshlessError.empty() && !overFaces.Solved)
+  if (!done || (!meshlessError.empty() && !overFaces.Solved))
   {
-    vtkErrorMacro(<< meshlessError);
+    vtkErrorMacro(<< (done ? meshlessError : error));
     return 0;
   }
   if (controller->GetLocalProcessId() == 0 && this->ComputeFoldOvers)
   {
     vtkWarningMacro(<< "split over processes, the parameterization does not count fold-overs");
   }
-  // the corners: their points where they are here, -1 elsewhere; their BoundaryIndex everywhere
-  std::array<vtkIdType, 4> cornerIds{ -1, -1, -1, -1 };
-  vtkNew<vtkDoubleArray> cornerValues;
-  cornerValues->SetName("CornerBoundaryIndex");
-  for (int k = 0; k < 4; ++k)
-  {
-    cornerValues->InsertNextValue(cornerValue[static_cast<std::size_t>(k)]);
-    for (const auto& [point, v] : loopHere)
-    {
-      cornerIds[k] = v == cornerValue[static_cast<std::size_t>(k)] ? point : cornerIds[k];
-    }
-  }
-  WriteParameterization(input, output, all, cornerIds);
-  output->GetFieldData()->AddArray(cornerValues);
+  WriteParameterization(input, output, all, CornersHere(piece, cornerValue));
+  WriteCornerValues(output, cornerValue);
   WriteFoldedCounts(output, untangled);
   if (!faces && this->SolveOverTriangulation)
   {

@@ -195,9 +195,6 @@ struct LoopEntry
   Index Position;
 };
 
-// The serial scheme over points split across `group` (one process: all of them). The small
-// parts are gathered, so every process does the same with them: the boundary loop, the solved
-// subset (its choice is distributed too); only the embedding of the other points is local.
 // SolveOverTriangulation: the subset's triangles from its first parameters, flipped to follow
 // the surface, and the mean value solve over them, into `uv`; none (and `uv` as it was) when
 // they are no disk bounded by the loop. Without given normals, the flips go by the triangles'
@@ -279,6 +276,9 @@ std::vector<std::array<Index, 3>> SolveOverTriangulation(const Points3& points, 
   return triangles;
 }
 
+// The serial scheme over points split across `group` (one process: all of them). The small
+// parts are gathered, so every process does the same with them: the boundary loop, the solved
+// subset (its choice is distributed too); only the embedding of the other points is local.
 MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const Points3& normals,
   const std::vector<std::int64_t>& keys, const std::vector<LoopEntry>& loopHere, Index loopLength,
   const MeshlessParameterizationOptions& options, const ProcessGroup& group, const ProgressFunction& progress)
