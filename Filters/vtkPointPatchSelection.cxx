@@ -279,6 +279,236 @@ std::vector<std::array<pointdetail::Index, 3>> RegionFaces(const vtkPointDetailP
   return faces;
 }
 
+// The points' numbers across processes: their global ids when every piece has them, else the
+// order of the pieces.
+std::vector<std::int64_t> PointNumbers(const vtkPointDetailParallel::ControllerGroup& group,
+  vtkMultiProcessController* controller, vtkPolyData* input)
+{
+  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
+  std::vector<std::int64_t> keys(static_cast<std::size_t>(n));
+  vtkDataArray* global = n > 0 ? input->GetPointData()->GetGlobalIds() : nullptr;
+  // every process takes the same way (an empty piece has no arrays to tell)
+  const bool useGlobal = vtkPointDetailParallel::AllAgree(controller, n == 0 || global != nullptr) &&
+    group.Sum(global ? 1.0 : 0.0) > 0.0;
+  if (useGlobal)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      keys[static_cast<std::size_t>(i)] = static_cast<std::int64_t>(global->GetTuple1(i));
+    }
+    return keys;
+  }
+  const std::vector<std::int64_t> counts = group.Gather(std::vector<std::int64_t>{ n });
+  std::int64_t offset = 0;
+  for (int r = 0; r < group.Rank(); ++r)
+  {
+    offset += counts[static_cast<std::size_t>(r)];
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    keys[static_cast<std::size_t>(i)] = offset + i;
+  }
+  return keys;
+}
+
+// Where the patch lies: a ball of the radius (plus Margin) around the seed, the point nearest
+// SeedPoint over all processes (the smallest number on a tie), or the marked points' box.
+struct PatchRegion
+{
+  bool Marked = false;
+  pointdetail::Vector3 Centre = pointdetail::Vector3::Zero(), Lo = Centre, Hi = Centre;
+  double Radius = 0.0;
+  double Margin = 0.0;
+  std::int64_t SeedKey = -1;
+
+  bool Holds(const pointdetail::Vector3& p) const
+  {
+    return this->Marked ? ((p - this->Lo).array() >= -this->Margin).all() && ((this->Hi - p).array() >= -this->Margin).all()
+                        : (p - this->Centre).norm() <= this->Radius + this->Margin;
+  }
+};
+
+bool FindRegion(const vtkPointDetailParallel::ControllerGroup& group, const pointdetail::Points3& points,
+  const std::vector<std::int64_t>& keys, const pointdetail::PatchSelectionOptions& options, bool marked,
+  double radius, PatchRegion& region)
+{
+  region.Marked = marked;
+  region.Radius = radius;
+  if (marked)
+  {
+    const double huge = std::numeric_limits<double>::max();
+    std::vector<double> box(6, huge);
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      for (int c = 0; c < 3 && options.Marked[i]; ++c)
+      {
+        box[static_cast<std::size_t>(c)] = std::min(box[static_cast<std::size_t>(c)], points[i][c]);
+        box[static_cast<std::size_t>(3 + c)] = std::min(box[static_cast<std::size_t>(3 + c)], -points[i][c]);
+      }
+    }
+    group.Minimum(box);
+    if (box[0] == huge)
+    {
+      return false;
+    }
+    region.Lo = pointdetail::Vector3(box[0], box[1], box[2]);
+    region.Hi = pointdetail::Vector3(-box[3], -box[4], -box[5]);
+    region.Margin = std::max(0.1 * (region.Hi - region.Lo).norm(), 1e-9);
+    return true;
+  }
+  std::vector<double> nearest{ std::numeric_limits<double>::infinity(), 0, 0, 0 };
+  std::vector<std::int64_t> nearestKey{ -1 };
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const double d = (points[i] - options.SeedPoint).squaredNorm();
+    if (d < nearest[0] || (d == nearest[0] && keys[i] < nearestKey[0]))
+    {
+      nearest = { d, points[i].x(), points[i].y(), points[i].z() };
+      nearestKey[0] = keys[i];
+    }
+  }
+  const std::vector<double> all = group.Gather(nearest);
+  const std::vector<std::int64_t> allKeys = group.Gather(nearestKey);
+  std::size_t best = 0;
+  for (std::size_t r = 1; r < allKeys.size(); ++r)
+  {
+    if (all[4 * r] < all[4 * best] || (all[4 * r] == all[4 * best] && allKeys[r] < allKeys[best]))
+    {
+      best = r;
+    }
+  }
+  region.SeedKey = allKeys[best];
+  region.Centre = pointdetail::Vector3(all[4 * best + 1], all[4 * best + 2], all[4 * best + 3]);
+  region.Margin = 0.5 * radius;
+  return true;
+}
+
+// The region's points gathered from every process, ordered by their numbers, with the options
+// of the selection on them; which of them this process has (Mine: number -> index here), and of
+// those which another process owns (Copies).
+struct GatheredRegion
+{
+  std::vector<std::int64_t> Keys;
+  pointdetail::Points3 Points, Normals;
+  pointdetail::PatchSelectionOptions Options;
+  std::unordered_map<std::int64_t, vtkIdType> Mine;
+  std::unordered_set<std::int64_t> Copies;
+};
+
+GatheredRegion GatherRegion(const vtkPointDetailParallel::ControllerGroup& group, vtkPolyData* input,
+  const pointdetail::Points3& points, const pointdetail::Points3& normals, const std::vector<std::int64_t>& keys,
+  const pointdetail::PatchSelectionOptions& options, const PatchRegion& where, bool withNormals, bool mesh)
+{
+  GatheredRegion region;
+  std::vector<std::int64_t> sendKeys;
+  std::vector<double> sendData; // x y z, nx ny nz, mark
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    if (where.Holds(points[i]))
+    {
+      sendKeys.push_back(keys[i]);
+      region.Mine[keys[i]] = static_cast<vtkIdType>(i);
+      const pointdetail::Vector3 m = withNormals ? normals[i] : pointdetail::Vector3::Zero();
+      sendData.insert(sendData.end(), { points[i].x(), points[i].y(), points[i].z(), m.x(), m.y(), m.z(),
+                                        where.Marked && options.Marked[i] ? 1.0 : 0.0 });
+    }
+  }
+  // by number, then process: a point that several processes hold (a mesh split by its cells
+  // shares its border points) is one point, owned by the first of them
+  const pointdetail::KeyedRecords gathered = pointdetail::GatherByKey(group, sendKeys, sendData, 7);
+  std::vector<std::size_t> order;
+  for (std::size_t k = 0; k < gathered.Size(); ++k)
+  {
+    if (k > 0 && gathered.Keys[k] == gathered.Keys[k - 1])
+    {
+      continue;
+    }
+    order.push_back(k);
+    if (gathered.Ranks[k] != group.Rank() && region.Mine.count(gathered.Keys[k]))
+    {
+      region.Copies.insert(gathered.Keys[k]); // another process's, where this one has a copy
+    }
+  }
+  region.Points.assign(order.size(), pointdetail::Vector3::Zero());
+  region.Normals.resize(withNormals ? order.size() : 0);
+  region.Options = options;
+  region.Options.Marked.assign(where.Marked ? order.size() : 0, 0);
+  region.Keys.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    const double* d = gathered.Row(order[k]);
+    region.Points[k] = pointdetail::Vector3(d[0], d[1], d[2]);
+    if (withNormals)
+    {
+      region.Normals[k] = pointdetail::Vector3(d[3], d[4], d[5]);
+    }
+    if (where.Marked)
+    {
+      region.Options.Marked[k] = d[6] != 0.0;
+    }
+    region.Keys[k] = gathered.Keys[order[k]];
+    if (region.Keys[k] == where.SeedKey)
+    {
+      region.Options.SeedId = static_cast<pointdetail::Index>(k);
+    }
+  }
+  if (mesh)
+  {
+    region.Options.Faces =
+      RegionFaces(group, input, keys, [&](const pointdetail::Vector3& p) { return where.Holds(p); }, region.Keys);
+  }
+  region.Options.PartOfLargerCloud = true;
+  region.Options.Group = &group;
+  return region;
+}
+
+// This process's points of the patch, in the order of their numbers (`here`, their `rows` in
+// the patch, their numbers `ids`, whether each is a `copied` one); and, where its cells of the
+// patch use points another process owns (a mesh split by its cells), copies of those: the
+// patch's cells stay whole, each on the process that has it.
+void KeepOwnPoints(vtkPolyData* input, const GatheredRegion& region, const pointdetail::PatchSelection& patch,
+  pointdetail::IndexList& here, std::vector<std::size_t>& rows, std::vector<vtkIdType>& ids, std::vector<char>& copied)
+{
+  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
+  std::vector<char> inPatch(static_cast<std::size_t>(n), 0), used(static_cast<std::size_t>(n), 0);
+  for (pointdetail::Index p : patch.PatchIds)
+  {
+    const auto at = region.Mine.find(region.Keys[static_cast<std::size_t>(p)]);
+    if (at != region.Mine.end())
+    {
+      inPatch[static_cast<std::size_t>(at->second)] = 1;
+    }
+  }
+  if (!region.Copies.empty())
+  {
+    vtkIdType count = 0;
+    const vtkIdType* cell = nullptr;
+    for (vtkCellArray* cells : { input->GetLines(), input->GetPolys(), input->GetStrips() })
+    {
+      for (cells->InitTraversal(); cells->GetNextCell(count, cell);)
+      {
+        if (std::all_of(cell, cell + count, [&](vtkIdType v) { return inPatch[static_cast<std::size_t>(v)] != 0; }))
+        {
+          std::for_each(cell, cell + count, [&](vtkIdType v) { used[static_cast<std::size_t>(v)] = 1; });
+        }
+      }
+    }
+  }
+  for (std::size_t k = 0; k < patch.PatchIds.size(); ++k)
+  {
+    const std::int64_t key = region.Keys[static_cast<std::size_t>(patch.PatchIds[k])];
+    const auto at = region.Mine.find(key);
+    const bool copy = region.Copies.count(key) > 0;
+    if (at != region.Mine.end() && (!copy || used[static_cast<std::size_t>(at->second)]))
+    {
+      here.push_back(at->second);
+      rows.push_back(k);
+      ids.push_back(static_cast<vtkIdType>(key));
+      copied.push_back(copy ? 1 : 0);
+    }
+  }
+}
+
 } // namespace
 
 int vtkPointPatchSelection::RequestData(
@@ -363,32 +593,7 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
   const bool mesh = group.Sum(input && (input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0) ? 1.0 : 0.0) > 0.0;
   options.ReconstructBoundary = this->ReconstructBoundary && !mesh;
   const bool withNormals = group.Sum(normals.empty() && n > 0 ? 1.0 : 0.0) == 0.0 && group.Sum(static_cast<double>(normals.size())) > 0.0;
-  // the points' numbers across processes: global ids, else the order of the pieces
-  std::vector<std::int64_t> keys(static_cast<std::size_t>(n));
-  vtkDataArray* global = n > 0 ? input->GetPointData()->GetGlobalIds() : nullptr;
-  // every process takes the same way (an empty piece has no arrays to tell)
-  const bool useGlobal = vtkPointDetailParallel::AllAgree(controller, n == 0 || global != nullptr) &&
-    group.Sum(global ? 1.0 : 0.0) > 0.0;
-  if (useGlobal)
-  {
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      keys[static_cast<std::size_t>(i)] = static_cast<std::int64_t>(global->GetTuple1(i));
-    }
-  }
-  else
-  {
-    const std::vector<std::int64_t> counts = group.Gather(std::vector<std::int64_t>{ n });
-    std::int64_t offset = 0;
-    for (int r = 0; r < group.Rank(); ++r)
-    {
-      offset += counts[static_cast<std::size_t>(r)];
-    }
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      keys[static_cast<std::size_t>(i)] = offset + i;
-    }
-  }
+  const std::vector<std::int64_t> keys = PointNumbers(group, controller, input);
   const double total = group.Sum(static_cast<double>(n));
   if (total == 0.0)
   {
@@ -400,146 +605,30 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
     vtkErrorMacro(<< error);
     return 0;
   }
-
-  // the region: a ball around the seed, or the marked points' box
-  pointdetail::Vector3 centre = pointdetail::Vector3::Zero(), lo = centre, hi = centre;
-  double margin = 0.0;
-  std::int64_t seedKey = -1;
-  if (marked)
+  PatchRegion where;
+  if (!FindRegion(group, points, keys, options, marked, this->Radius, where))
   {
-    const double huge = std::numeric_limits<double>::max();
-    std::vector<double> box(6, huge);
-    for (std::size_t i = 0; i < points.size(); ++i)
-    {
-      for (int c = 0; c < 3 && options.Marked[i]; ++c)
-      {
-        box[static_cast<std::size_t>(c)] = std::min(box[static_cast<std::size_t>(c)], points[i][c]);
-        box[static_cast<std::size_t>(3 + c)] = std::min(box[static_cast<std::size_t>(3 + c)], -points[i][c]);
-      }
-    }
-    group.Minimum(box);
-    if (box[0] == huge)
-    {
-      vtkErrorMacro(<< "no point is marked in the point array \"" << this->SelectionArrayName << "\" (all its values are zero)");
-      return 0;
-    }
-    lo = pointdetail::Vector3(box[0], box[1], box[2]);
-    hi = pointdetail::Vector3(-box[3], -box[4], -box[5]);
-    margin = std::max(0.1 * (hi - lo).norm(), 1e-9);
-  }
-  else
-  {
-    // the seed: the point nearest SeedPoint over all processes (the smallest number on a tie)
-    std::vector<double> nearest{ std::numeric_limits<double>::infinity(), 0, 0, 0 };
-    std::vector<std::int64_t> nearestKey{ -1 };
-    for (std::size_t i = 0; i < points.size(); ++i)
-    {
-      const double d = (points[i] - options.SeedPoint).squaredNorm();
-      if (d < nearest[0] || (d == nearest[0] && keys[i] < nearestKey[0]))
-      {
-        nearest = { d, points[i].x(), points[i].y(), points[i].z() };
-        nearestKey[0] = keys[i];
-      }
-    }
-    const std::vector<double> all = group.Gather(nearest);
-    const std::vector<std::int64_t> allKeys = group.Gather(nearestKey);
-    std::size_t best = 0;
-    for (std::size_t r = 1; r < allKeys.size(); ++r)
-    {
-      if (all[4 * r] < all[4 * best] || (all[4 * r] == all[4 * best] && allKeys[r] < allKeys[best]))
-      {
-        best = r;
-      }
-    }
-    seedKey = allKeys[best];
-    centre = pointdetail::Vector3(all[4 * best + 1], all[4 * best + 2], all[4 * best + 3]);
-    margin = 0.5 * this->Radius;
+    vtkErrorMacro(<< "no point is marked in the point array \"" << this->SelectionArrayName << "\" (all its values are zero)");
+    return 0;
   }
 
   pointdetail::PatchSelection patch;
   std::string widened;
-  std::vector<std::int64_t> regionKeys;
-  pointdetail::Points3 regionPoints;
-  std::unordered_map<std::int64_t, vtkIdType> mine; // number -> index here, for the region's points
-  std::unordered_set<std::int64_t> copies;          // of those, the ones another process owns
+  GatheredRegion region;
   bool ok = false;
   for (int round = 0; round < 8; ++round)
   {
-    // this process's points in the region, then everyone's, ordered by their numbers
-    auto inside = [&](const pointdetail::Vector3& p) {
-      return marked ? ((p - lo).array() >= -margin).all() && ((hi - p).array() >= -margin).all()
-                    : (p - centre).norm() <= this->Radius + margin;
-    };
-    std::vector<std::int64_t> sendKeys;
-    std::vector<double> sendData; // x y z, nx ny nz, mark
-    mine.clear();
-    copies.clear();
-    for (std::size_t i = 0; i < points.size(); ++i)
-    {
-      if (inside(points[i]))
-      {
-        sendKeys.push_back(keys[i]);
-        mine[keys[i]] = static_cast<vtkIdType>(i);
-        const pointdetail::Vector3 m = withNormals ? normals[i] : pointdetail::Vector3::Zero();
-        sendData.insert(sendData.end(), { points[i].x(), points[i].y(), points[i].z(), m.x(), m.y(), m.z(),
-                                          marked && options.Marked[i] ? 1.0 : 0.0 });
-      }
-    }
-    // by number, then process: a point that several processes hold (a mesh split by its cells
-    // shares its border points) is one point, owned by the first of them
-    const pointdetail::KeyedRecords region = pointdetail::GatherByKey(group, sendKeys, sendData, 7);
-    std::vector<std::size_t> order;
-    for (std::size_t k = 0; k < region.Size(); ++k)
-    {
-      if (k > 0 && region.Keys[k] == region.Keys[k - 1])
-      {
-        continue;
-      }
-      order.push_back(k);
-      if (region.Ranks[k] != group.Rank() && mine.count(region.Keys[k]))
-      {
-        copies.insert(region.Keys[k]); // another process's, where this one has a copy
-      }
-    }
-    regionPoints.assign(order.size(), pointdetail::Vector3::Zero());
-    pointdetail::Points3 regionNormals(withNormals ? order.size() : 0);
-    pointdetail::PatchSelectionOptions regionOptions = options;
-    regionOptions.Marked.assign(marked ? order.size() : 0, 0);
-    regionKeys.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
-    {
-      const double* d = region.Row(order[k]);
-      regionPoints[k] = pointdetail::Vector3(d[0], d[1], d[2]);
-      if (withNormals)
-      {
-        regionNormals[k] = pointdetail::Vector3(d[3], d[4], d[5]);
-      }
-      if (marked)
-      {
-        regionOptions.Marked[k] = d[6] != 0.0;
-      }
-      regionKeys[k] = region.Keys[order[k]];
-      if (regionKeys[k] == seedKey)
-      {
-        regionOptions.SeedId = static_cast<pointdetail::Index>(k);
-      }
-    }
-    if (mesh)
-    {
-      regionOptions.Faces = RegionFaces(group, input, keys, inside, regionKeys);
-    }
-    regionOptions.PartOfLargerCloud = true;
-    regionOptions.Group = &group;
+    region = GatherRegion(group, input, points, normals, keys, options, where, withNormals, mesh);
     double used = 0.0;
-    regionOptions.MarginOut = &used;
+    region.Options.MarginOut = &used;
     error.clear();
-    ok = Select(this, regionPoints, regionNormals, regionOptions, patch, error, widened);
-    options.NumberOfNeighbors = regionOptions.NumberOfNeighbors;
-    if (used <= margin)
+    ok = Select(this, region.Points, region.Normals, region.Options, patch, error, widened);
+    options.NumberOfNeighbors = region.Options.NumberOfNeighbors;
+    if (used <= where.Margin)
     {
       break; // what the selection looked at was all gathered: the serial result
     }
-    margin = 2.0 * used;
+    where.Margin = 2.0 * used;
     options.NumberOfNeighbors = this->NumberOfNeighbors;
     if (round == 7)
     {
@@ -556,55 +645,16 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
     }
     return 0;
   }
-  // this process's points of the patch, in the order of their numbers; and, where its cells of
-  // the patch use points another process owns (a mesh split by its cells), copies of those:
-  // the patch's cells stay whole, each on the process that has it
-  std::vector<char> inPatch(static_cast<std::size_t>(n), 0), used(static_cast<std::size_t>(n), 0);
-  for (pointdetail::Index p : patch.PatchIds)
-  {
-    const auto at = mine.find(regionKeys[static_cast<std::size_t>(p)]);
-    if (at != mine.end())
-    {
-      inPatch[static_cast<std::size_t>(at->second)] = 1;
-    }
-  }
-  if (!copies.empty())
-  {
-    vtkIdType count = 0;
-    const vtkIdType* cell = nullptr;
-    for (vtkCellArray* cells : { input->GetLines(), input->GetPolys(), input->GetStrips() })
-    {
-      for (cells->InitTraversal(); cells->GetNextCell(count, cell);)
-      {
-        if (std::all_of(cell, cell + count, [&](vtkIdType v) { return inPatch[static_cast<std::size_t>(v)] != 0; }))
-        {
-          std::for_each(cell, cell + count, [&](vtkIdType v) { used[static_cast<std::size_t>(v)] = 1; });
-        }
-      }
-    }
-  }
   pointdetail::IndexList here;
   std::vector<std::size_t> rows;
   std::vector<vtkIdType> ids;
   std::vector<char> copied;
-  for (std::size_t k = 0; k < patch.PatchIds.size(); ++k)
-  {
-    const std::int64_t key = regionKeys[static_cast<std::size_t>(patch.PatchIds[k])];
-    const auto at = mine.find(key);
-    const bool copy = copies.count(key) > 0;
-    if (at != mine.end() && (!copy || used[static_cast<std::size_t>(at->second)]))
-    {
-      here.push_back(at->second);
-      rows.push_back(k);
-      ids.push_back(static_cast<vtkIdType>(key));
-      copied.push_back(copy ? 1 : 0);
-    }
-  }
+  KeepOwnPoints(input, region, patch, here, rows, ids, copied);
   if (!widened.empty() && controller->GetLocalProcessId() == 0) // one warning, not one per process
   {
     vtkWarningMacro(<< widened);
   }
-  const std::int64_t seed = regionKeys[static_cast<std::size_t>(patch.SeedId)];
+  const std::int64_t seed = region.Keys[static_cast<std::size_t>(patch.SeedId)];
   // the ghost array on every piece when one has copies (appended pieces keep only the arrays
   // they all have)
   const bool marking = group.Sum(static_cast<double>(std::count(copied.begin(), copied.end(), 1))) > 0.0;
