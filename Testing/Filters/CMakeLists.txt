@@ -9,6 +9,7 @@ add_executable(PointDetailFilterTests
   TestDetailResample.cxx
   TestEditComposition.cxx
   TestGeometricDetailTransfer.cxx
+  TestMeshParameterization.cxx
   TestParameterizationAndBlend.cxx
   TestPatchPaste.cxx
   TestPointPatchSelection.cxx
