@@ -17,7 +17,9 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <array>
 #include <chrono>
+#include <map>
 
 namespace pointdetail::survey
 {
@@ -102,6 +104,19 @@ FoldCount JudgeFolds(const SurveyModel& model, vtkPolyData* patch, Triangles* ju
     shape[static_cast<std::size_t>(i)] = model.Analytic()
       ? Vector3(model.TrueParameters[original].x(), model.TrueParameters[original].y(), 0.0)
       : model.Truth.Points[original];
+  }
+  // a copy of a loop point (a mesh with a point per face corner) is on the loop too: only one of
+  // the points at a place carries its BoundaryIndex
+  std::map<std::array<double, 3>, char> atLoop;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const Vector3& p = model.Truth.Points[static_cast<std::size_t>(ids->GetValue(i))];
+    atLoop[{ p.x(), p.y(), p.z() }] |= onLoop[static_cast<std::size_t>(i)];
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const Vector3& p = model.Truth.Points[static_cast<std::size_t>(ids->GetValue(i))];
+    onLoop[static_cast<std::size_t>(i)] = atLoop[{ p.x(), p.y(), p.z() }];
   }
   Triangles faces;
   for (const auto& f : model.Truth.Faces)
