@@ -657,7 +657,9 @@ int vtkMeshlessParameterization::RequestData(
   pointdetail::MeshlessParameterizationOptions options;
   options.NumberOfNeighbors = this->NumberOfNeighbors;
   options.SimplifiedPointCount = this->SimplifiedPointCount;
-  options.SolveOverTriangulation = this->SolveOverTriangulation;
+  // (a mesh solved over its own faces needs no triangles of its points)
+  options.SolveOverTriangulation =
+    this->SolveOverTriangulation && !(input->GetNumberOfPolys() > 0 && this->SolveOverMeshFaces);
   std::copy(this->ParameterBounds, this->ParameterBounds + 4, options.Bounds.begin());
   options.PointKeys = PointNumbering(input);
   if (std::any_of(this->Corners, this->Corners + 4, [](int c) { return c >= 0; }))
@@ -798,6 +800,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   }
   pointdetail::MeshlessParameterizationResult result;
   const bool faces = group.Sum(input->GetNumberOfPolys() > 0 ? 1.0 : 0.0) > 0.0;
+  options.SolveOverTriangulation = options.SolveOverTriangulation && !(faces && this->SolveOverMeshFaces);
   std::string meshlessError; // a meshless solve that failed on a mesh, whose faces may stand in
   for (bool retry = true; retry;)
   {

@@ -242,7 +242,6 @@ std::vector<std::array<Index, 3>> SolveOverTriangulation(const Points3& points, 
   }
   result.TriangulationFlips = flips.Flips;
   result.InvertedBeforeFlips = flips.InvertedBefore;
-  result.InvertedAfterFlips = inverted;
   Points2 solved = uv;
   const FaceParameterizationReport overFaces = ParameterizeOverFaces(points, triangles, fixed, solved);
   if (!overFaces.Solved)

@@ -1,5 +1,6 @@
 #include "LoopContainment.h"
 
+#include "PatchPlanarMap.h"
 #include "PositionOrder.h"
 
 #include <algorithm>
@@ -13,7 +14,6 @@ namespace pointdetail::patch
 
 Index CutReflexSpikes(const Neighbourhood& hood, const Points3& patchNormals, LoopResult& boundary)
 {
-  constexpr double Pi = 3.14159265358979323846;
   auto& loop = boundary.Loop;
   // the interior angle of a spike at position k, or 0 for none
   auto spike = [&](std::size_t k) {

@@ -7,13 +7,14 @@
 
 #include "BoundaryLoop.h"
 #include "PatchNeighbourhood.h"
+#include "PatchPlanarMap.h"
 #include "Types.h"
 
 namespace pointdetail::patch
 {
 
 /// An interior angle of the loop above this (radians) is a spike (see CutReflexSpikes).
-constexpr double ReflexSpikeAngle = 3.14159265358979323846 * 1.2;
+constexpr double ReflexSpikeAngle = 1.2 * Pi;
 
 /// Takes out of the loop the points where it turns back on itself in a sharp spike into the
 /// patch (an interior angle above ReflexSpikeAngle, seen along the normals) when one of its two
