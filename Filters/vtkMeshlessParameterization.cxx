@@ -207,6 +207,15 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
         corners.push_back(static_cast<std::int64_t>(ids->GetTuple1(static_cast<vtkIdType>(v))));
       }
     }
+    // (the faces joining points of several processes, of a surface reconstructed through a
+    // point cloud, by the numbers of their corners)
+    if (auto* across = vtkIdTypeArray::SafeDownCast(input->GetFieldData()->GetArray(FaceCornerIdsName)))
+    {
+      for (vtkIdType k = 0; k < across->GetNumberOfValues(); ++k)
+      {
+        corners.push_back(static_cast<std::int64_t>(across->GetValue(k)));
+      }
+    }
     const std::vector<std::int64_t> allCorners = group.Gather(corners);
     std::vector<std::array<pointdetail::Index, 3>> triangles(allCorners.size() / 3);
     for (std::size_t f = 0; f < triangles.size(); ++f)
@@ -799,7 +808,8 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     return 0;
   }
   pointdetail::MeshlessParameterizationResult result;
-  const bool faces = group.Sum(input->GetNumberOfPolys() > 0 ? 1.0 : 0.0) > 0.0;
+  vtkDataArray* across = input->GetFieldData()->GetArray(vtkPointDetailData::FaceCornerIdsName);
+  const bool faces = group.Sum(input->GetNumberOfPolys() > 0 || (across && across->GetNumberOfTuples() > 0) ? 1.0 : 0.0) > 0.0;
   options.SolveOverTriangulation = options.SolveOverTriangulation && !(faces && this->SolveOverMeshFaces);
   std::string meshlessError; // a meshless solve that failed on a mesh, whose faces may stand in
   for (bool retry = true; retry;)

@@ -40,6 +40,10 @@ constexpr const char* NormalsName = "Normals";
 // field data of a lattice
 constexpr const char* LatticeDimensionsName = "LatticeDimensions";
 constexpr const char* ParameterBoundsName = "ParameterBounds";
+// field data of a patch split over processes whose faces (those of the surface reconstructed
+// through a point cloud) join points of several processes: the OriginalIds of their corners, 3
+// per face, each face on one process
+constexpr const char* FaceCornerIdsName = "FaceCornerIds";
 // field data of a point set read from a file: the file's number of points, against which a
 // pipeline split over processes checks that its pieces add up
 constexpr const char* FilePointCountName = "FilePointCount";

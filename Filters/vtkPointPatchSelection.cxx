@@ -150,10 +150,58 @@ void KeepFollowedFaces(const pointdetail::PatchSelection& patch, const std::vect
   output->GetCellData()->ShallowCopy(cellData);
 }
 
+// The faces of the surface reconstructed through a point cloud (ReconstructSurface) as the
+// output's polygons, in place of its cells: those whose corners are all here (on one process,
+// all of them). Split over processes (`keys`: the number of every patch point), a face with
+// corners elsewhere goes, by its corners' numbers, to field data FaceCornerIds of the process
+// that has its smallest-numbered corner.
+void WriteReconstructedFaces(const pointdetail::PatchSelection& patch, const std::vector<std::size_t>& rows,
+  const std::vector<std::int64_t>* keys, vtkPolyData* output)
+{
+  std::vector<vtkIdType> pointOf(patch.PatchIds.size(), -1);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+  {
+    pointOf[rows[i]] = static_cast<vtkIdType>(i);
+  }
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIdTypeArray> across;
+  across->SetName(vtkPointDetailData::FaceCornerIdsName);
+  across->SetNumberOfComponents(3);
+  for (const auto& f : patch.Faces)
+  {
+    const vtkIdType ids[3] = { pointOf[static_cast<std::size_t>(f[0])], pointOf[static_cast<std::size_t>(f[1])],
+      pointOf[static_cast<std::size_t>(f[2])] };
+    if (ids[0] >= 0 && ids[1] >= 0 && ids[2] >= 0)
+    {
+      polys->InsertNextCell(3, ids);
+    }
+    else if (keys)
+    {
+      const auto key = [&](int c) { return (*keys)[static_cast<std::size_t>(f[static_cast<std::size_t>(c)])]; };
+      const int smallest = key(0) < key(1) ? (key(0) < key(2) ? 0 : 2) : (key(1) < key(2) ? 1 : 2);
+      if (ids[smallest] >= 0)
+      {
+        const vtkIdType corners[3] = { key(0), key(1), key(2) };
+        across->InsertNextTypedTuple(corners);
+      }
+    }
+  }
+  if (keys)
+  {
+    output->GetFieldData()->AddArray(across); // (on every process, empty or not: appended pieces keep it)
+  }
+  output->SetVerts(nullptr);
+  output->SetLines(nullptr);
+  output->SetStrips(nullptr);
+  output->GetCellData()->Initialize();
+  output->SetPolys(polys);
+}
+
 // The patch points `here` of the input, rows `rows` of `patch`, with the patch's arrays.
 void WritePatch(vtkPolyData* input, vtkPolyData* output, const pointdetail::IndexList& here,
   const pointdetail::PatchSelection& patch, const std::vector<std::size_t>& rows,
-  const std::vector<vtkIdType>& originalIds, vtkIdType seedId, int neighbours)
+  const std::vector<vtkIdType>& originalIds, vtkIdType seedId, int neighbours,
+  const std::vector<std::int64_t>* keys = nullptr)
 {
   using namespace vtkPointDetailData;
   ExtractPoints(input, here, output);
@@ -161,7 +209,7 @@ void WritePatch(vtkPolyData* input, vtkPolyData* output, const pointdetail::Inde
   {
     AddVertexCells(output);
   }
-  if (!patch.Faces.empty())
+  if (!patch.SurfaceReconstructed && !patch.Faces.empty())
   {
     KeepFollowedFaces(patch, rows, output);
   }
@@ -208,6 +256,14 @@ void WritePatch(vtkPolyData* input, vtkPolyData* output, const pointdetail::Inde
   reconstructed->SetName("BoundaryReconstructed");
   reconstructed->InsertNextValue(patch.BoundaryReconstructed ? 1 : 0);
   output->GetFieldData()->AddArray(reconstructed);
+  vtkNew<vtkIntArray> surface;
+  surface->SetName("SurfaceReconstructed");
+  surface->InsertNextValue(patch.SurfaceReconstructed ? 1 : 0);
+  output->GetFieldData()->AddArray(surface);
+  if (patch.SurfaceReconstructed)
+  {
+    WriteReconstructedFaces(patch, rows, keys, output);
+  }
 }
 
 bool ReadOptions(vtkPointPatchSelection* self, bool distributed, vtkPolyData* input,
@@ -216,6 +272,8 @@ bool ReadOptions(vtkPointPatchSelection* self, bool distributed, vtkPolyData* in
   options.SeedPoint = pointdetail::Vector3(self->GetSeedPoint()[0], self->GetSeedPoint()[1], self->GetSeedPoint()[2]);
   options.Radius = self->GetRadius();
   options.NumberOfNeighbors = self->GetNumberOfNeighbors();
+  options.ReconstructSurface = self->GetReconstructSurface();
+  options.MaximumReconstructedPoints = static_cast<std::size_t>(std::max<vtkIdType>(0, self->GetMaximumReconstructedPoints()));
   if (self->GetSelectionArrayName() && *self->GetSelectionArrayName())
   {
     if (!vtkPointDetailData::ReadMask(input->GetPointData(), self->GetSelectionArrayName(),
@@ -663,7 +721,12 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
     output->Initialize();
     return 1;
   }
-  WritePatch(input, output, here, patch, rows, ids, static_cast<vtkIdType>(seed), options.NumberOfNeighbors);
+  std::vector<std::int64_t> patchKeys(patch.PatchIds.size());
+  for (std::size_t k = 0; k < patchKeys.size(); ++k)
+  {
+    patchKeys[k] = region.Keys[static_cast<std::size_t>(patch.PatchIds[k])];
+  }
+  WritePatch(input, output, here, patch, rows, ids, static_cast<vtkIdType>(seed), options.NumberOfNeighbors, &patchKeys);
   if (marking)
   {
     vtkPointDetailParallel::MarkCopiedPoints(output, copied);
@@ -681,6 +744,8 @@ void vtkPointPatchSelection::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
   os << indent << "WidenNeighborhood: " << this->WidenNeighborhood << "\n";
   os << indent << "ReconstructBoundary: " << this->ReconstructBoundary << "\n";
+  os << indent << "ReconstructSurface: " << this->ReconstructSurface << "\n";
+  os << indent << "MaximumReconstructedPoints: " << this->MaximumReconstructedPoints << "\n";
   os << indent
      << "SelectionArrayName: " << (this->SelectionArrayName ? this->SelectionArrayName : "(none)")
      << "\n";

@@ -49,7 +49,9 @@
  * - `GeodesicDistance` (double): distance from the seed along the neighbour graph;
  * - field data `SeedId` (vtkIdType): the input index of the seed;
  * - field data `BoundaryReconstructed` (int): 1 when the loop is the reconstructed rim's
- *   (ReconstructBoundary), 0 when it is the polar loop or the faces' boundary.
+ *   (ReconstructBoundary), 0 when it is the polar loop or the faces' boundary;
+ * - field data `SurfaceReconstructed` (int): 1 when a point cloud's patch follows the faces of
+ *   the surface reconstructed through it (ReconstructSurface), which are then its polygons.
  *
  * Split over processes (vtkPointDetailAlgorithm): every process gathers from all the points of
  * the region the patch can reach (the ball of the radius around the seed, or the marked points'
@@ -141,6 +143,37 @@ public:
 
   ///@{
   /**
+   * On a point cloud, reconstruct a surface through the points around the seed (CGAL's
+   * advancing-front reconstruction of the ball of the radius and the neighbours' margin) and
+   * let the patch follow its faces as a mesh's patch follows its own (see above): the part of
+   * them among the disk's points that the seed is on, bounded by their outer boundary. Nearest
+   * neighbours that reach across a thin part or a gap then join no other sheet, and no rim
+   * heuristic refuses a patch the surface shows is a disk. The output then carries those
+   * faces as its polygons (field data `SurfaceReconstructed` is 1), which the parameterization
+   * solves over. Where the surface gives no loop (the seed in no face), the ball holds more
+   * than MaximumReconstructedPoints points, or the patch is marked, the cloud is selected by its
+   * rim. Split over processes, every process reconstructs alike over the gathered region, its
+   * polygons are the faces among its own points, and field data `FaceCornerIds` (3 OriginalIds
+   * per face) holds the faces joining its points to other processes' that it is the first of
+   * (its corner with the smallest id is here). Default on.
+   */
+  vtkSetMacro(ReconstructSurface, bool);
+  vtkGetMacro(ReconstructSurface, bool);
+  vtkBooleanMacro(ReconstructSurface, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The most points (those in the ball of the radius around the seed and its neighbours'
+   * margin) that ReconstructSurface reconstructs through; a larger ball is selected by its rim,
+   * since the reconstruction takes about 25 microseconds per point. Default 50000.
+   */
+  vtkSetClampMacro(MaximumReconstructedPoints, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(MaximumReconstructedPoints, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * Name of a point array marking the patch (non-zero in any component). When set and not
    * empty, the marked points are selected instead of a geodesic disk. Default none.
    */
@@ -162,6 +195,8 @@ protected:
   int NumberOfNeighbors = 10;
   bool WidenNeighborhood = true;
   bool ReconstructBoundary = true;
+  bool ReconstructSurface = true;
+  vtkIdType MaximumReconstructedPoints = 50000;
   char* SelectionArrayName = nullptr;
 
 private:

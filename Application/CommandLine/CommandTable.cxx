@@ -48,8 +48,10 @@ const std::vector<Command>& AllCommands()
       "  --radius R              geodesic radius\n"
       "  --neighbors K           k-nearest-neighbour graph (default 10)\n"
       "  --no-widen              fail rather than try wider neighbourhoods when the rim does not close\n"
-      "  --polar-loop            on a point cloud, order the rim by polar angle instead of taking the\n"
-      "                          boundary of a surface reconstructed over it\n"
+      "  --rim-only              on a point cloud, select by the rim alone instead of following the\n"
+      "                          faces of a surface reconstructed through the points\n"
+      "  --polar-loop            on a point cloud selected by its rim, order the rim by polar angle\n"
+      "                          instead of taking the boundary of a surface reconstructed over it\n"
       "  --selection-array NAME  select the points marked in this array instead\n",
       RunSelect },
     { "parameterize", "meshless parameterization of a patch onto a rectangle (UV)",

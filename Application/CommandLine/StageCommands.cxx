@@ -55,13 +55,15 @@ void SetBeltRegions(const CommandLineArguments& args, Filter* filter)
 int RunSelect(const Arguments& arguments)
 {
   const CommandLineArguments args(arguments,
-    { "input", "output", "seed", "radius", "neighbors", "selection-array" }, { "quiet", "no-widen", "polar-loop" });
+    { "input", "output", "seed", "radius", "neighbors", "selection-array" },
+    { "quiet", "no-widen", "polar-loop", "rim-only" });
   const auto input = ReadInput(args.Required("input"));
   const std::string output = args.Required("output");
   vtkNew<vtkPointPatchSelection> selection;
   selection->SetInputData(input);
   selection->SetWidenNeighborhood(!args.Has("no-widen"));
   selection->SetReconstructBoundary(!args.Has("polar-loop"));
+  selection->SetReconstructSurface(!args.Has("rim-only"));
   if (args.Has("selection-array"))
   {
     selection->SetSelectionArrayName(args.String("selection-array").c_str());
@@ -80,9 +82,14 @@ int RunSelect(const Arguments& arguments)
   StageReporter reporter(args.Has("quiet"));
   RunStage(reporter, "select", selection, input);
   WriteOutput(selection->GetOutput(), output);
-  vtkDataArray* reconstructed = selection->GetOutput()->GetFieldData()->GetArray("BoundaryReconstructed");
+  auto flag = [&](const char* name) {
+    vtkDataArray* array = selection->GetOutput()->GetFieldData()->GetArray(name);
+    return array && array->GetTuple1(0) > 0;
+  };
   std::cerr << "patch of " << selection->GetOutput()->GetNumberOfPoints() << " points written to " << output
-            << (reconstructed && reconstructed->GetTuple1(0) > 0 ? " (its loop: the boundary of the reconstructed rim)" : "")
+            << (flag("SurfaceReconstructed") ? " (following the faces of the surface reconstructed through the points)"
+                 : flag("BoundaryReconstructed") ? " (its loop: the boundary of the reconstructed rim)"
+                                                  : "")
             << "\n";
   return 0;
 }

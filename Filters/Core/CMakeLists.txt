@@ -32,6 +32,7 @@ add_library(PointDetailCore SHARED
   Selection/BoundaryLoopRepair.cpp
   Selection/DiskLikeness.cpp
   Selection/FaceBoundaryLoop.cpp
+  Selection/FaceHoles.cpp
   Selection/GeodesicDistance.cpp
   Selection/GeodesicPatchSelection.cpp
   Selection/LoopContainment.cpp

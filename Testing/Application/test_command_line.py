@@ -173,9 +173,27 @@ def test_bad_input_gives_a_message_and_an_exit_code(tmp_path):
     assert not (tmp_path / "x.vtp").exists()
 
 
+def test_select_on_a_point_cloud_follows_the_reconstructed_surface(tmp_path):
+    # the bunny's vertices as a bare point cloud: the patch follows the faces of the surface
+    # reconstructed through them, which it carries; --rim-only selects by the rim
+    bunny = vtk_to_numpy(_read_obj(os.path.join(DATA, "stanford-bunny.obj")).GetPoints().GetData())
+    cloud = tmp_path / "bunny.xyz"
+    np.savetxt(cloud, bunny)
+    seed = ",".join(repr(float(c)) for c in bunny[2000])
+    for flag in ([], ["--rim-only"]):
+        output = tmp_path / ("patch%s.vtp" % len(flag))
+        result = run("select", "--input", str(cloud), "--output", str(output), "--seed", seed, "--radius", "0.02",
+                     "--quiet", *flag)
+        patch = read(output)
+        assert patch.GetFieldData().GetArray("SurfaceReconstructed").GetValue(0) == (0 if flag else 1), flag
+        assert (patch.GetNumberOfPolys() > patch.GetNumberOfPoints()) == (not flag), flag
+        assert ("surface reconstructed" in result.stderr) == (not flag), result.stderr
+
+
 def test_select_on_a_point_cloud_takes_the_reconstructed_rims_loop(tmp_path):
-    # the bunny's vertices as a bare point cloud, a patch over the base of its ears: the loop is
-    # the boundary of the rim reconstructed, unless --polar-loop asks for the rim's polar order
+    # the bunny's vertices as a bare point cloud, a patch over the base of its ears (where the
+    # surface reconstructed through the points gives no disk): the loop is the boundary of the
+    # rim reconstructed, unless --polar-loop asks for the rim's polar order
     bunny = vtk_to_numpy(_read_obj(os.path.join(DATA, "stanford-bunny.obj")).GetPoints().GetData())
     cloud = tmp_path / "bunny.xyz"
     np.savetxt(cloud, bunny)

@@ -32,7 +32,7 @@ import readme_blocks  # noqa: E402
 README = os.environ.get("POINTDETAIL_README", readme_blocks.README)
 SHARED = os.path.dirname(os.path.abspath(os.environ["POINTDETAIL_SHARED_DATA_DIR"]))
 # the options of the tool that take no value (the others take one)
-FLAGS = {"quiet", "no-widen", "polar-loop", "fold-overs", "simplified-subset", "no-projection", "belt",
+FLAGS = {"quiet", "no-widen", "polar-loop", "rim-only", "fold-overs", "simplified-subset", "no-projection", "belt",
          "no-render", "help"}
 # the commands that write a directory of results and PNG renderings, and their default one
 RENDERING = {"run": "pointdetail-run", "gallery": "pointdetail-gallery", "loops": "pointdetail-loops",

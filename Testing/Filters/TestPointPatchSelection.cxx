@@ -275,8 +275,21 @@ TEST(PointPatchSelection, SyntheticCloud)
   {
     EXPECT_EQ(copied->GetComponent(i, 0), 0.5 * static_cast<double>(originalIds->GetValue(i)));
   }
-  EXPECT_EQ(output->GetNumberOfVerts(), output->GetNumberOfPoints());
-  EXPECT_EQ(output->GetNumberOfPolys(), 0);
+  // the patch follows the surface reconstructed through the cloud: its faces are the output's
+  // polygons (a disk of n points has about 2n), over every patch point
+  ASSERT_TRUE(output->GetFieldData()->GetArray("SurfaceReconstructed"));
+  EXPECT_EQ(output->GetFieldData()->GetArray("SurfaceReconstructed")->GetTuple1(0), 1.0);
+  EXPECT_EQ(output->GetNumberOfVerts(), 0);
+  EXPECT_GT(output->GetNumberOfPolys(), 3 * output->GetNumberOfPoints() / 2);
+  std::vector<char> inFace(static_cast<std::size_t>(output->GetNumberOfPoints()), 0);
+  for (const auto& f : vtkPointDetailData::FaceTriangles(output))
+  {
+    for (const Index v : f)
+    {
+      inFace[static_cast<std::size_t>(v)] = 1;
+    }
+  }
+  EXPECT_EQ(std::count(inFace.begin(), inFace.end(), 0), 0) << "patch points in no face";
 
   // the patch is the disk: the bump lengthens geodesics a little over the flat distance
   const double h = 1.0 / 59;
@@ -304,7 +317,14 @@ TEST(PointPatchSelection, SyntheticCloud)
   }
   EXPECT_EQ(inside, expected);
 
-  // a cloud without cells gets one vertex per patch point
+  // selected by its rim alone, the cloud's vertex cells are renumbered, and a cloud without
+  // cells gets one vertex per patch point
+  select->ReconstructSurfaceOff();
+  std::tie(ok, message) = UpdateCapturingErrors(select);
+  ASSERT_TRUE(ok) << message;
+  EXPECT_EQ(select->GetOutput()->GetNumberOfVerts(), select->GetOutput()->GetNumberOfPoints());
+  EXPECT_EQ(select->GetOutput()->GetNumberOfPolys(), 0);
+  EXPECT_EQ(select->GetOutput()->GetFieldData()->GetArray("SurfaceReconstructed")->GetTuple1(0), 0.0);
   auto bare = vtkSmartPointer<vtkPolyData>::New();
   bare->SetPoints(input->GetPoints());
   select->SetInputData(bare);

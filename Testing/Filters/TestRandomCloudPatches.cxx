@@ -32,6 +32,9 @@ namespace
 // over 20; spot 15. Solved over the points' own triangles, with the points beyond the final loop
 // left out of the patch and its spikes into the patch cut, the bunny and spot fold none (9 each
 // before), nefertiti 145 in 29 patches (274 in 28), 124 of them in one, homer 89 in 22 (68 in 21).
+// Following the faces of a surface reconstructed through the points (ReconstructSurface): the
+// bunny none in 29 patches, spot 1 in 30, nefertiti 53 in 30 (6 at worst), homer 77 in 30 (45 in
+// one, a patch whose estimated normals follow a mirrored sheet joined at a neck).
 struct SurveyCase
 {
   const char* File;
@@ -134,7 +137,11 @@ TEST_P(RandomCloudPatches, KeepTheScansFacesUnfolded)
       continue; // refused with a message: not disk-like there (round the bunny's ear)
     }
     ++parameterized;
-    reconstructed += selection->GetOutput()->GetFieldData()->GetArray("BoundaryReconstructed")->GetTuple1(0) > 0 ? 1 : 0;
+    vtkFieldData* selected = selection->GetOutput()->GetFieldData();
+    reconstructed += selected->GetArray("SurfaceReconstructed")->GetTuple1(0) > 0 ||
+        selected->GetArray("BoundaryReconstructed")->GetTuple1(0) > 0
+      ? 1
+      : 0;
     const PatchFolds folds = CountScanFolds(mesh, parameterization->GetOutput());
     ASSERT_GT(folds.Faces, parameterization->GetOutput()->GetNumberOfPoints() / 4) << survey.File << " seed " << seed;
     if (folds.Folded > 0)
@@ -147,7 +154,7 @@ TEST_P(RandomCloudPatches, KeepTheScansFacesUnfolded)
     total += folds.Folded;
   }
   std::cout << survey.File << ": " << parameterized << " of 30 patches parameterized (" << reconstructed
-            << " with the reconstructed rim's loop), " << large
+            << " following a reconstructed surface or rim), " << large
             << " with more than " << LargeFold << " faces folded, " << total << " folded in all, at worst "
             << worst << "\n";
   EXPECT_GE(parameterized, survey.Parameterized) << survey.File;
@@ -158,8 +165,8 @@ TEST_P(RandomCloudPatches, KeepTheScansFacesUnfolded)
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RandomCloudPatches,
-  ::testing::Values(SurveyCase{ "stanford-bunny.obj", 28, 0, 2, 5 }, SurveyCase{ "nefertiti.obj", 27, 2, 130, 160 },
-    SurveyCase{ "homer.obj", 21, 1, 85, 140 }, SurveyCase{ "spot.obj", 29, 0, 2, 5 }),
+  ::testing::Values(SurveyCase{ "stanford-bunny.obj", 29, 0, 2, 5 }, SurveyCase{ "nefertiti.obj", 29, 0, 10, 65 },
+    SurveyCase{ "homer.obj", 29, 1, 50, 90 }, SurveyCase{ "spot.obj", 29, 0, 2, 5 }),
   [](const ::testing::TestParamInfo<SurveyCase>& info) {
     std::string name = info.param.File;
     name = name.substr(0, name.find('.'));

@@ -109,7 +109,11 @@ TEST_P(RealScan, RoundTripAndFoldOvers)
 // the same scans as point clouds (their faces dropped), judged by the faces they no longer have.
 // Nefertiti's scan mesh has obtuse caps (an angle near 160 degrees, the apex a tenth of the long
 // edge off it) that any triangulation but its own crosses; 16 of them (of 11,586) turn over in
-// the map of the points' own triangles, 12 when every point is solved. Bounded at that.
+// the map of the points' own triangles, 12 when every point is solved. Bounded at that. Solved
+// over the faces of the surface reconstructed through the points, homer's patch turns one face
+// of its 637: a face on the loop's edge between two loop points whose third corner lies beyond
+// that edge on the scan's surface but inside it on the reconstructed one (a notch of the scan's
+// rim the reconstruction does not have).
 TEST_P(RealScan, AsPointCloudsWithoutFoldOvers)
 {
   const ScanCase scan = GetParam();
@@ -126,8 +130,13 @@ TEST_P(RealScan, AsPointCloudsWithoutFoldOvers)
   const Points2 uv = GetVectors2(patch, "UV");
   // the triangles across the rectangle's corners, far apart on the surface, say nothing
   ASSERT_TRUE(patch->GetFieldData()->GetArray("FoldedFacesBefore"));
-  ASSERT_TRUE(patch->GetFieldData()->GetArray("SolvedOverTriangulation"));
-  EXPECT_EQ(patch->GetFieldData()->GetArray("SolvedOverTriangulation")->GetTuple1(0), 1.0) << scan.File;
+  // the selection reconstructed a surface through the points, and the parameterization solved
+  // over its faces
+  for (const char* name : { "SurfaceReconstructed", "SolvedOverFaces" })
+  {
+    ASSERT_TRUE(patch->GetFieldData()->GetArray(name)) << name;
+    EXPECT_EQ(patch->GetFieldData()->GetArray(name)->GetTuple1(0), 1.0) << scan.File << ": " << name;
+  }
   // (the Delaunay triangulation of UV against the normals: a proxy, printed for comparison)
   const FoldOverReport report = CountFoldOvers(points, normals, uv, 0.05 * std::sqrt(patch->GetLength2()));
   std::cout << scan.File << " as a point cloud: " << points.size() << " points, "
@@ -166,7 +175,7 @@ TEST_P(RealScan, AsPointCloudsWithoutFoldOvers)
 INSTANTIATE_TEST_SUITE_P(SharedData, RealScan,
   ::testing::Values(ScanCase{ "stanford-bunny.obj", 0.3, 0.15, 0.0004, 0.0 },
     ScanCase{ "nefertiti.obj", 0.5, 0.15, 0.0002, 0.0014 }, ScanCase{ "ogre.obj", 0.6, 0.12, 0.0, 0.0 },
-    ScanCase{ "homer.obj", 0.8, 0.12, 0.0, 0.0 }, ScanCase{ "spot.obj", 0.8, 0.15, 0.0, 0.0 }),
+    ScanCase{ "homer.obj", 0.8, 0.12, 0.0, 0.002 }, ScanCase{ "spot.obj", 0.8, 0.15, 0.0, 0.0 }),
   [](const ::testing::TestParamInfo<ScanCase>& info) {
     std::string name = info.param.File;
     return name.substr(0, name.find('.')) == "stanford-bunny" ? std::string("bunny") : name.substr(0, name.find('.'));

@@ -90,10 +90,26 @@ split_patch = select(painted(cloud_piece(interleaved)), distributed=True, Select
 worst, count = same_points("painted selection", serial, split_patch, ("Normals", "BoundaryIndex"))
 check(worst < 1e-9 and serial.GetNumberOfPoints() > 1000, "painted selection: differs from the serial patch by %g" % worst)
 
+# the cloud's patch following the surface reconstructed through it, selected and parameterized
+# over the ranks (faces joining several ranks' points in FaceCornerIds), gives the serial UV
+serial_patch = select(whole, distributed=False)
+check(serial_patch.GetFieldData().GetArray("SurfaceReconstructed").GetValue(0) == 1, "the surface was not reconstructed")
+serial = by_id(parameterize(serial_patch, False).GetOutput(), "UV")
+for name, keep in (("interleaved", interleaved), ("uneven", uneven)):
+    split_patch = select(cloud_piece(keep), distributed=True)
+    across = split_patch.GetFieldData().GetArray("FaceCornerIds")
+    check(ranks == 1 or name == "uneven" or total(across.GetNumberOfTuples() if across else 0) > 0,
+          name + ": no face joins the ranks' points")  # (uneven on two ranks: all on one)
+    result = parameterize(split_patch, True)
+    worst = max((math.dist(uv, serial[k]) for k, uv in by_id(result.GetOutput(), "UV").items()), default=0.0)
+    check(worst < 1e-9, "%s reconstructed parameterization: UV differ from the serial ones by %g" % (name, worst))
+    solved = result.GetOutput().GetFieldData().GetArray("SolvedOverFaces")
+    check(solved is not None and solved.GetValue(0) == 1, name + ": not solved over the reconstructed faces")
+
 # the polar loop over eight neighbours (the reconstructed rim's leaves nothing folded here) and
 # the meshless solve alone (solved over the points' own triangles nothing folds): a fold-over for
 # the distributed untangling to undo; then the solve over the triangles, alike on every rank
-patch = select(whole, distributed=False, ReconstructBoundary=False, NumberOfNeighbors=8)
+patch = select(whole, distributed=False, ReconstructBoundary=False, ReconstructSurface=False, NumberOfNeighbors=8)
 check(patch.GetNumberOfPoints() > 2000, "the selection gave %d points" % patch.GetNumberOfPoints())
 for name, keep in (("interleaved", interleaved), ("uneven", uneven)):
     for over_triangles in (False, True):

@@ -8,7 +8,6 @@
 #include "SurfaceReconstruction.h"
 
 #include <algorithm>
-#include <exception>
 
 namespace pointdetail::patch
 {
@@ -95,39 +94,6 @@ bool BridgesAGap(const Neighbourhood& hood, const std::vector<LocalIndex>& band,
   return longest > LongestReconstructedEdge * spacing;
 }
 
-// The first process's reconstruction on every process (with one process, this one's).
-std::vector<std::array<Index, 3>> ReconstructOnFirstProcess(const Points3& points, const ProcessGroup& group)
-{
-  std::vector<std::array<Index, 3>> faces;
-  std::vector<std::int64_t> corners;
-  if (group.Rank() == 0)
-  {
-    try
-    {
-      faces = ReconstructSurface(points);
-    }
-    catch (const std::exception&)
-    {
-      faces.clear(); // (CGAL's failures, memory): the polar loop stays
-    }
-    for (const auto& f : faces)
-    {
-      corners.insert(corners.end(), f.begin(), f.end());
-    }
-  }
-  if (group.Size() == 1)
-  {
-    return faces;
-  }
-  corners = group.Gather(corners);
-  faces.resize(corners.size() / 3);
-  for (std::size_t f = 0; f < faces.size(); ++f)
-  {
-    faces[f] = { corners[3 * f], corners[3 * f + 1], corners[3 * f + 2] };
-  }
-  return faces;
-}
-
 // The points of a loop, to ask whether others lie next to it (within 2 of their spacings).
 class LoopProximity
 {
@@ -169,7 +135,7 @@ bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, cons
     bandNormals.push_back(normals[static_cast<std::size_t>(v)]);
     onRim.push_back(rim.IsRim[static_cast<std::size_t>(v)]);
   }
-  std::vector<std::array<Index, 3>> faces = ReconstructOnFirstProcess(bandPoints, group);
+  std::vector<std::array<Index, 3>> faces = ReconstructSurface(bandPoints, group);
   faces.erase(std::remove_if(faces.begin(), faces.end(),
                 [&](const std::array<Index, 3>& f) { return BridgesAGap(hood, band, bandPoints, f); }),
     faces.end());

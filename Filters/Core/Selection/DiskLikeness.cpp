@@ -198,6 +198,8 @@ bool EmptyInside(const Neighbourhood& hood, const std::vector<char>& inPatch, co
 // circle among n random points has a radius of about sqrt(ln n / pi) spacings (two at 200,000
 // points), which their mean distance to their K nearest, the spacing here, puts near 1.6; a
 // hole of the surface is wider than 2.5 of them
+} // namespace
+
 bool WiderThanAGap(const Neighbourhood& hood, const std::vector<LocalIndex>& group)
 {
   Vector3 centre = Vector3::Zero();
@@ -217,7 +219,6 @@ bool WiderThanAGap(const Neighbourhood& hood, const std::vector<LocalIndex>& gro
   radius /= static_cast<double>(group.size());
   return radius > 2.5 * spacing;
 }
-} // namespace
 
 void CheckNoInteriorBoundary(const Neighbourhood& hood, const Graph& graph, const std::vector<char>& inPatch,
   const std::vector<char>& isRim, const std::vector<LocalIndex>& loop)

@@ -33,6 +33,10 @@ void CheckRimGoesAround(const std::vector<LocalIndex>& loop, const Points2& tang
 /// the sampled surface all along. And no step may be much longer than the spacing.
 void CheckBoundaryStaysOnSurface(const Neighbourhood& hood, const std::vector<LocalIndex>& loop);
 
+/// Whether the points of `group` ring a hole wider than the gaps a uniformly random sampling
+/// leaves (their mean distance from their centre above 2.5 spacings).
+bool WiderThanAGap(const Neighbourhood& hood, const std::vector<LocalIndex>& group);
+
 /// Rejects a patch with a hole: rim points (on an edge of the sampled surface) that gather, away
 /// from the boundary loop, into a ring of their own (going round their centre, no gap wider than
 /// a right angle, and no patch point in its middle), an interior boundary the parameterization

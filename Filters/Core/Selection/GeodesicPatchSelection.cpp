@@ -7,6 +7,7 @@
 #include "Error.h"
 #include "ErrorMessage.h"
 #include "FaceBoundaryLoop.h"
+#include "FaceHoles.h"
 #include "LoopContainment.h"
 #include "LoopNotches.h"
 #include "GeodesicDistance.h"
@@ -17,11 +18,13 @@
 #include "PatchNormals.h"
 #include "PatchSelectionInput.h"
 #include "RimDetection.h"
+#include "SurfaceReconstruction.h"
 
 #include <algorithm>
 #include <limits>
 #include <mutex>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -38,6 +41,8 @@
 //                        BoundaryLoopRepair: mending it in local tangent planes)
 //   BoundaryLoopReconstruction  the loop again, as the boundary of a surface reconstructed
 //                        over the rim (SurfaceReconstruction)
+// A mesh (or a point cloud with the surface reconstructed through it) follows its faces after
+// PatchNormals instead (FaceBoundaryLoop); the rim stages run only where they give no loop.
 //   DiskLikeness         the checks that the patch is a topological disk
 
 namespace pointdetail
@@ -134,7 +139,8 @@ PatchSelection MakeSelection(const patch::Neighbourhood& hood, const patch::Loop
 
 // Makes `patch` follow the mesh's `faces` (point indices) among its points (UseFaceBoundary);
 // throws when the seed's part is closed within the patch. Returns whether the faces gave a loop.
-bool FollowFacesOnce(PatchSelection& patch, const Points3& points, const std::vector<std::array<Index, 3>>& meshFaces)
+bool FollowFacesOnce(
+  PatchSelection& patch, const Points3& points, const std::vector<std::array<Index, 3>>& meshFaces, bool reconstructed)
 {
   std::vector<Index> position(points.size(), -1);
   Points3 patchPoints;
@@ -159,6 +165,10 @@ bool FollowFacesOnce(PatchSelection& patch, const Points3& points, const std::ve
   const Index outcome = faces.empty() ? Unchanged : UseFaceBoundary(patch, patchPoints, faces);
   if (outcome == ClosedPart)
   {
+    if (reconstructed)
+    {
+      return false; // (the rim tells a closed part from a blob the reconstruction closed)
+    }
     throw Error("the patch is not disk-like: the seed lies on a closed part of the mesh that the radius covers whole "
                 "(a separate piece of the model, like a tooth, an eye); reduce the radius or move the seed");
   }
@@ -166,10 +176,11 @@ bool FollowFacesOnce(PatchSelection& patch, const Points3& points, const std::ve
 }
 
 // FollowFacesOnce, then once more without the notches of the rim (see LoopNotches)
-bool FollowFaces(PatchSelection& patch, const Points3& points, const std::vector<std::array<Index, 3>>& meshFaces)
+bool FollowFaces(
+  PatchSelection& patch, const Points3& points, const std::vector<std::array<Index, 3>>& meshFaces, bool reconstructed)
 {
   const PatchSelection before = patch;
-  if (!FollowFacesOnce(patch, points, meshFaces))
+  if (!FollowFacesOnce(patch, points, meshFaces, reconstructed))
   {
     return false;
   }
@@ -202,7 +213,59 @@ bool FollowFaces(PatchSelection& patch, const Points3& points, const std::vector
     }
   }
   patch = before;
-  return FollowFacesOnce(patch, points, kept);
+  return FollowFacesOnce(patch, points, kept, reconstructed);
+}
+
+// The faces of the surface reconstructed through the neighbourhood's points (their input
+// indices), or none when the options leave the cloud to its rim (see ReconstructSurface).
+std::vector<std::array<Index, 3>> ReconstructedFaces(const patch::Neighbourhood& hood, const PatchSelectionOptions& options)
+{
+  std::vector<std::array<Index, 3>> faces;
+  if (!options.ReconstructSurface || !options.Faces.empty() || !options.Marked.empty() ||
+    hood.Points.size() > options.MaximumReconstructedPoints)
+  {
+    return faces;
+  }
+  faces = ReconstructSurface(hood.Points, options.Group ? *options.Group : ProcessGroup::Single());
+  for (auto& f : faces)
+  {
+    for (Index& v : f)
+    {
+      v = hood.Ids[static_cast<std::size_t>(v)];
+    }
+  }
+  return faces;
+}
+
+// HasWideHole on the faces `patch` follows (those of the surface reconstructed through the
+// cloud), in the neighbourhood's local points
+bool HasWideHole(const patch::Neighbourhood& hood, const PatchSelection& patch)
+{
+  std::unordered_map<Index, LocalIndex> local; // input index -> the local point it is (or was merged into)
+  for (std::size_t i = 0; i < hood.ActiveCount; ++i)
+  {
+    if (hood.Members.empty())
+    {
+      local[hood.Ids[i]] = static_cast<LocalIndex>(i);
+      continue;
+    }
+    for (std::int64_t m = hood.MemberOffsets[i]; m < hood.MemberOffsets[i + 1]; ++m)
+    {
+      local[hood.Members[static_cast<std::size_t>(m)]] = static_cast<LocalIndex>(i);
+    }
+  }
+  auto at = [&](Index position) { return local.at(patch.PatchIds[static_cast<std::size_t>(position)]); };
+  std::vector<std::array<LocalIndex, 3>> faces;
+  for (const auto& f : patch.Faces)
+  {
+    faces.push_back({ at(f[0]), at(f[1]), at(f[2]) });
+  }
+  std::vector<LocalIndex> loop;
+  for (const Index b : patch.BoundaryLoop)
+  {
+    loop.push_back(at(patch.FaceVertex[static_cast<std::size_t>(b)]));
+  }
+  return patch::HasWideHole(hood, faces, loop);
 }
 
 } // namespace
@@ -251,10 +314,14 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
       }
     }
   }
+  const std::vector<std::array<Index, 3>> reconstructedFaces = ReconstructedFaces(hood, options);
+  const bool reconstructed = !reconstructedFaces.empty();
+  const std::vector<std::array<Index, 3>>& meshFaces = reconstructed ? reconstructedFaces : options.Faces;
+  report(0.45);
   Graph graph = BuildGraph(hood);
-  if (!options.Faces.empty())
+  if (!meshFaces.empty())
   {
-    AddMeshEdges(graph, hood, options.Faces, points.size());
+    AddMeshEdges(graph, hood, meshFaces, points.size());
   }
   report(0.5);
 
@@ -278,8 +345,7 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
 
   Points3 patchNormals = UnorientedNormals(hood, inPatch, normals);
   report(0.65);
-  const bool mesh = !options.Faces.empty() && !markedMode;
-  if (mesh)
+  if (!meshFaces.empty() && !markedMode)
   {
     // the faces say whether the patch is a disk and where its boundary runs
     Points3 faceNormals = patchNormals;
@@ -291,10 +357,20 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
     PatchSelection result = MakeSelection(hood, faces, faceNormals, fromSeed, options.Marked);
     result.SeedId = seedId;
     result.NeighbourhoodMargin = margin;
-    if (FollowFaces(result, points, options.Faces))
+    result.SurfaceReconstructed = reconstructed;
+    if (FollowFaces(result, points, meshFaces, reconstructed) && !(reconstructed && HasWideHole(hood, result)))
     {
       report(1.0);
       return result;
+    }
+    if (reconstructed)
+    {
+      // a reconstructed surface that gives no loop, or has a wide hole (the surface's, the disk's
+      // rim come round, or a gap the reconstruction left), leaves the decision to the rim, seen
+      // by the neighbours alone
+      PatchSelectionOptions byRim = options;
+      byRim.ReconstructSurface = false;
+      return SelectGeodesicPatch(points, normals, byRim, [&](double fraction) { report(0.5 + 0.5 * fraction); });
     }
   }
 
@@ -325,7 +401,7 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
   report(0.75);
 
   LoopResult boundary = BuildBoundaryLoop({ hood, inPatch, patchNormals, rim.Points, *polar, centre });
-  const bool reconstructed = options.ReconstructBoundary &&
+  const bool rimReconstructed = options.ReconstructBoundary &&
     ReconstructBoundaryLoop(hood, graph, rim, patchNormals, { seed, centre }, boundary,
       options.Group ? *options.Group : ProcessGroup::Single());
   CutReflexSpikes(hood, patchNormals, boundary);
@@ -336,10 +412,10 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
   PatchSelection result = MakeSelection(hood, boundary, patchNormals, fromSeed, options.Marked);
   result.SeedId = seedId;
   result.NeighbourhoodMargin = margin;
-  result.BoundaryReconstructed = reconstructed;
+  result.BoundaryReconstructed = rimReconstructed;
   if (!options.Faces.empty())
   {
-    FollowFaces(result, points, options.Faces); // (the rim's loop where the faces are no disk)
+    FollowFaces(result, points, options.Faces, false); // (the rim's loop where the faces are no disk)
   }
   report(1.0);
   return result;

@@ -38,6 +38,16 @@ struct PatchSelectionOptions
   /// points; false keeps the polar loop. A mesh's faces give its loop (UseFaceBoundary), so
   /// callers with faces turn this off.
   bool ReconstructBoundary = true;
+  /// A point cloud (no Faces) follows the faces of a surface reconstructed through the points
+  /// around the seed (CGAL's advancing front over the disk's ball and its neighbour margin), as
+  /// a mesh follows its own: the patch is the part of those faces among the disk's points that
+  /// the seed is on, its loop their outer boundary (PatchSelection::Faces), so that neighbours
+  /// reaching across a thin part or a gap do not join another sheet, and no rim heuristic
+  /// decides a patch the surface shows is a disk. Where that surface gives no loop (the seed in
+  /// no face, a closed part), or the ball holds more than MaximumReconstructedPoints points, the
+  /// cloud is selected by its rim as before. A marked patch is always selected by its rim.
+  bool ReconstructSurface = true;
+  std::size_t MaximumReconstructedPoints = 50000;
   /// A mesh's faces (triangles of point indices; empty for a point cloud). The patch then
   /// follows them (UseFaceBoundary): it is the part of the faces among the disk's points that
   /// the seed is on, and its loop their outer boundary, read off the faces rather than ordered
@@ -81,13 +91,16 @@ struct PatchSelection
   /// How far beyond the ball of the radius around the seed (or the marked points' bounding
   /// box) the neighbour lists reached.
   double NeighbourhoodMargin = 0.0;
-  /// On a mesh, after UseFaceBoundary: the faces the patch keeps (positions of the first of
+  /// On a mesh (or a reconstructed cloud), after UseFaceBoundary: the faces the patch keeps (positions of the first of
   /// coincident points, each face starting at its smallest, sorted), and for every position the
   /// position of the first point at its place. Empty otherwise (every face among the points).
   std::vector<std::array<Index, 3>> Faces;
   IndexList FaceVertex;
   /// The loop is the reconstructed rim's (ReconstructBoundary), not the polar one.
   bool BoundaryReconstructed = false;
+  /// The patch follows the faces of the surface reconstructed through a point cloud
+  /// (ReconstructSurface): Faces are those, FaceVertex as for a mesh.
+  bool SurfaceReconstructed = false;
 };
 
 /// Selects the patch. `normals` may be empty or hold one normal per point, right at least up to

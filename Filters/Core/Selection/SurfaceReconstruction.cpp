@@ -5,6 +5,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <exception>
 #include <numeric>
 #include <tuple>
 #include <utility>
@@ -117,18 +119,58 @@ std::vector<std::array<Index, 3>> ReconstructSurface(const Points3& points)
   {
     if (face->is_on_surface())
     {
-      faces.push_back({ static_cast<Index>(order[face->vertex(0)->vertex_3()->id()]),
-        static_cast<Index>(order[face->vertex(1)->vertex_3()->id()]),
-        static_cast<Index>(order[face->vertex(2)->vertex_3()->id()]) });
+      faces.push_back({ static_cast<Index>(face->vertex(0)->vertex_3()->id()),
+        static_cast<Index>(face->vertex(1)->vertex_3()->id()), static_cast<Index>(face->vertex(2)->vertex_3()->id()) });
     }
   }
+  // wound by the positions' order (the ranks), then in the caller's numbers
   for (auto& f : faces)
   {
     std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
   }
   WindDeterministically(faces);
+  for (auto& f : faces)
+  {
+    for (Index& v : f)
+    {
+      v = static_cast<Index>(order[static_cast<std::size_t>(v)]);
+    }
+    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+  }
   // in the order of the points: whoever walks them gets one result
   std::sort(faces.begin(), faces.end());
+  return faces;
+}
+
+std::vector<std::array<Index, 3>> ReconstructSurface(const Points3& points, const ProcessGroup& group)
+{
+  std::vector<std::array<Index, 3>> faces;
+  std::vector<std::int64_t> corners;
+  if (group.Rank() == 0)
+  {
+    try
+    {
+      faces = ReconstructSurface(points);
+    }
+    catch (const std::exception&)
+    {
+      faces.clear(); // (CGAL's failures, memory): no surface, as for too few points
+    }
+    for (const auto& f : faces)
+    {
+      corners.insert(corners.end(), f.begin(), f.end());
+    }
+  }
+  if (group.Size() == 1)
+  {
+    return faces;
+  }
+  corners = group.Gather(corners);
+  faces.resize(corners.size() / 3);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    faces[f] = { corners[3 * f], corners[3 * f + 1], corners[3 * f + 2] };
+  }
   return faces;
 }
 

@@ -90,6 +90,14 @@
         <BooleanDomain name="bool"/>
         <Documentation>On a point cloud, the boundary loop is the outer boundary of a surface reconstructed over a band along the rim, which follows a winding rim (over an ear's base, round a bump) that the polar order skips or crosses. Unused on a mesh.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ReconstructSurface" command="SetReconstructSurface" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>On a point cloud, reconstruct a surface through the points around the seed and let the patch follow its faces, as a mesh's patch follows its own: neighbours reaching across a thin part or a gap join no other sheet. The output then carries those faces. Where they give no disk, the rim decides.</Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="MaximumReconstructedPoints" command="SetMaximumReconstructedPoints" number_of_elements="1" default_values="50000">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>The most points around the seed (the ball of the radius and the neighbours' margin) that ReconstructSurface reconstructs through; a larger ball is selected by its rim.</Documentation>
+      </IdTypeVectorProperty>
       <StringVectorProperty name="SelectionArrayName" command="SetSelectionArrayName" number_of_elements="1" default_values="">
         <Documentation>A point array marking the patch (non-zero); empty for the geodesic disk.</Documentation>
       </StringVectorProperty>

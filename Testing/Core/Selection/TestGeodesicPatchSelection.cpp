@@ -647,3 +647,43 @@ TEST(GeodesicPatchSelection, TheGapsOfARandomSamplingAreNoHoles)
   options.Radius = 0.6;
   EXPECT_EQ(FailureOf(points, {}, options), "");
 }
+
+TEST(GeodesicPatchSelection, ACloudFollowsTheSurfaceThroughItsPointsNotItsNeighbours)
+{
+  // two sheets 1.2 spacings apart, the lower one shifted by half a spacing (a thin plate, the
+  // two sides of a fold): the 10 nearest neighbours of a point reach the other sheet, the
+  // surface reconstructed through the points keeps them apart
+  const double h = 0.02;
+  Points3 points;
+  for (int sheet = 0; sheet < 2; ++sheet)
+  {
+    for (int j = 0; j < 50; ++j)
+    {
+      for (int i = 0; i < 50; ++i)
+      {
+        const double shift = sheet == 0 ? 0.0 : 0.5 * h;
+        const double x = i * h + shift, y = j * h + shift;
+        points.emplace_back(x, y, sheet == 0 ? 0.05 * std::sin(3.0 * x) : -1.2 * h + 0.05 * std::sin(3.0 * x));
+      }
+    }
+  }
+  PatchSelectionOptions options;
+  options.SeedPoint = Vector3(0.5, 0.5, 0.05 * std::sin(1.5));
+  options.Radius = 0.3;
+  PatchSelection patch;
+  ASSERT_NO_THROW(patch = SelectGeodesicPatch(points, {}, options));
+  EXPECT_TRUE(patch.SurfaceReconstructed);
+  ASSERT_GT(patch.PatchIds.size(), 500u);
+  for (const Index id : patch.PatchIds)
+  {
+    EXPECT_LT(id, 2500) << "a point of the other sheet";
+  }
+  EXPECT_FALSE(patch.Faces.empty());
+  ExpectWellFormed(points, patch);
+
+  // by the neighbours alone the disk takes in both sheets
+  options.ReconstructSurface = false;
+  PatchSelection byRim;
+  ASSERT_NO_THROW(byRim = SelectGeodesicPatch(points, {}, options));
+  EXPECT_GT(std::count_if(byRim.PatchIds.begin(), byRim.PatchIds.end(), [](Index id) { return id >= 2500; }), 100);
+}

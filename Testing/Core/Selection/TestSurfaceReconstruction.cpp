@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <numeric>
 #include <random>
@@ -50,6 +51,31 @@ std::map<std::pair<Index, Index>, int> DirectedEdges(const Faces& faces)
     }
   }
   return edges;
+}
+
+// The reconstruction of `points` shuffled by `seed`, its faces in the unshuffled numbers (each
+// starting at its smallest corner, sorted, as ReconstructSurface gives them)
+Faces ReconstructShuffled(const Points3& points, unsigned seed)
+{
+  std::vector<std::size_t> order(points.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::shuffle(order.begin(), order.end(), std::mt19937(seed));
+  Points3 shuffled;
+  for (std::size_t i : order)
+  {
+    shuffled.push_back(points[i]);
+  }
+  Faces faces = ReconstructSurface(shuffled);
+  for (auto& f : faces)
+  {
+    for (Index& v : f)
+    {
+      v = static_cast<Index>(order[static_cast<std::size_t>(v)]);
+    }
+    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+  }
+  std::sort(faces.begin(), faces.end());
+  return faces;
 }
 
 } // namespace
@@ -105,26 +131,37 @@ TEST(SurfaceReconstruction, SphereCapIsAConsistentlyWoundDiskThroughItsPoints)
 TEST(SurfaceReconstruction, DependsOnThePositionsNotOnTheirOrder)
 {
   const Points3 points = SphereCap(30, 0.5, 2);
-  std::vector<std::size_t> order(points.size());
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::shuffle(order.begin(), order.end(), std::mt19937(5));
-  Points3 shuffled;
-  for (std::size_t i : order)
-  {
-    shuffled.push_back(points[i]);
-  }
-  Faces expected = ReconstructSurface(points);
-  Faces got = ReconstructSurface(shuffled);
-  for (auto& f : got)
-  {
-    for (Index& v : f)
-    {
-      v = static_cast<Index>(order[static_cast<std::size_t>(v)]);
-    }
-    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
-  }
-  std::sort(got.begin(), got.end());
+  const Faces expected = ReconstructSurface(points);
+  const Faces got = ReconstructShuffled(points, 5);
   EXPECT_EQ(got, expected);
+}
+
+// A regular grid on a cylinder, whose square cells tie between their two diagonals: the same
+// surface, wound the same way, with the points in any order and other memory in use.
+TEST(SurfaceReconstruction, TiesOfARegularGridGoByPosition)
+{
+  Points3 grid;
+  for (int j = 0; j < 30; ++j)
+  {
+    for (int i = 0; i < 24; ++i)
+    {
+      const double a = 0.05 * i;
+      grid.emplace_back(std::cos(a), std::sin(a), 0.05 * j);
+    }
+  }
+  const Faces expected = ReconstructSurface(grid);
+  ASSERT_GT(expected.size(), grid.size());
+  std::vector<std::vector<double>> ballast;
+  for (int run = 0; run < 6; ++run)
+  {
+    ballast.emplace_back(static_cast<std::size_t>(1000 * (run + 1)), 1.0); // (moves what the allocator hands out)
+    const Faces got = ReconstructShuffled(grid, static_cast<unsigned>(run));
+    Faces differ;
+    std::set_symmetric_difference(got.begin(), got.end(), expected.begin(), expected.end(), std::back_inserter(differ));
+    EXPECT_TRUE(differ.empty()) << "run " << run << ": " << differ.size() << " of " << expected.size()
+                                << " faces differ, the first " << differ.front()[0] << " " << differ.front()[1] << " "
+                                << differ.front()[2];
+  }
 }
 
 TEST(SurfaceReconstruction, NothingFromAPlaneOrTooFewPoints)
@@ -151,6 +188,7 @@ TEST(SurfaceReconstruction, SelectionLoopFollowsTheReconstructedRim)
   PatchSelectionOptions options;
   options.SeedPoint = Vector3(0.0, 0.0, 1.0);
   options.Radius = 0.5;
+  options.ReconstructSurface = false; // (the rim's loop, not the surface's)
   PatchSelection polar, reconstructed;
   options.ReconstructBoundary = false;
   ASSERT_NO_THROW(polar = SelectGeodesicPatch(points, {}, options));

@@ -1,0 +1,68 @@
+#include "FaceHoles.h"
+
+#include "DiskLikeness.h"
+
+#include <algorithm>
+#include <map>
+#include <utility>
+
+namespace pointdetail::patch
+{
+
+bool HasWideHole(const Neighbourhood& hood, const std::vector<std::array<LocalIndex, 3>>& faces,
+  const std::vector<LocalIndex>& loop)
+{
+  using Edge = std::pair<LocalIndex, LocalIndex>;
+  auto undirected = [](LocalIndex a, LocalIndex b) { return a < b ? Edge(a, b) : Edge(b, a); };
+  std::map<Edge, int> uses;
+  for (const auto& f : faces)
+  {
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      ++uses[undirected(f[k], f[(k + 1) % 3])];
+    }
+  }
+  for (std::size_t k = 0; k < loop.size(); ++k)
+  {
+    uses.erase(undirected(loop[k], loop[(k + 1) % loop.size()]));
+  }
+  // the other boundary edges, in groups joined at their points (ascending, so in an order of
+  // the points)
+  std::map<LocalIndex, std::vector<LocalIndex>> around;
+  for (const auto& [edge, count] : uses)
+  {
+    if (count == 1)
+    {
+      around[edge.first].push_back(edge.second);
+      around[edge.second].push_back(edge.first);
+    }
+  }
+  std::map<LocalIndex, char> seen;
+  for (const auto& start : around)
+  {
+    if (seen.count(start.first))
+    {
+      continue;
+    }
+    std::vector<LocalIndex> cycle{ start.first };
+    seen[start.first] = 1;
+    for (std::size_t c = 0; c < cycle.size(); ++c)
+    {
+      for (const LocalIndex w : around.at(cycle[c]))
+      {
+        if (!seen.count(w))
+        {
+          seen[w] = 1;
+          cycle.push_back(w);
+        }
+      }
+    }
+    if (WiderThanAGap(hood, cycle))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+} // namespace pointdetail::patch
