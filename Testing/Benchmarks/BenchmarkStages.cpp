@@ -99,6 +99,26 @@ void SelectPatch(benchmark::State& state)
   state.counters["reconstructed"] = patch.BoundaryReconstructed ? 1.0 : 0.0;
 }
 
+// A disk of radius (second argument) hundredths round the middle, following the surface
+// reconstructed through the points (third argument 1) or by its rim (0): the reconstruction's
+// cost over the ball's points, up to MaximumReconstructedPoints.
+void SelectReconstructedPatch(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  PatchSelectionOptions options;
+  options.SeedPoint = synthetic::SphereCap(1.5)(0.5, 0.5).first;
+  options.Radius = 0.01 * static_cast<double>(state.range(1));
+  options.ReconstructSurface = state.range(2) != 0;
+  PatchSelection patch;
+  for (auto _ : state)
+  {
+    patch = SelectGeodesicPatch(f.Patch.Points, f.Patch.Normals, options);
+  }
+  Counters(state, f.Patch.Points.size());
+  state.counters["patch points"] = static_cast<double>(patch.PatchIds.size());
+  state.counters["surface reconstructed"] = patch.SurfaceReconstructed ? 1.0 : 0.0;
+}
+
 void ParameterizeHybrid(benchmark::State& state)
 {
   const Fixture& f = Get(state.range(0));
@@ -355,6 +375,8 @@ BENCHMARK(TwistAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)
 BENCHMARK(SculptAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(DirectFFDAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(SelectPatch)->Args({ 100000, 0 })->Args({ 100000, 1 })->Args({ 1000000, 0 })->Args({ 1000000, 1 })->Unit(benchmark::kMillisecond);
+BENCHMARK(SelectReconstructedPatch)->Args({ 100000, 10, 1 })->Args({ 100000, 20, 1 })->Args({ 100000, 30, 1 })
+  ->Args({ 100000, 30, 0 })->Unit(benchmark::kMillisecond);
 BENCHMARK(ParameterizeHybrid)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 // the baseline of the hybrid scheme: every point solved (one run each, it is slow)
 BENCHMARK(ParameterizeEveryPoint)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(1);
