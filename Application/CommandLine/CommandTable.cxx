@@ -26,7 +26,7 @@ const std::vector<Command>& AllCommands()
       "  --image-size N      width and height of the images in pixels (default 600)\n"
       "  --quiet             no progress on stderr\n",
       RunGallery },
-    { "loops", "a mesh's patch as a bare point cloud, with the polar loop and the reconstructed rim's, judged by its faces; rendered",
+    { "loops", "a mesh's patch as a bare point cloud, with the polar loop, the reconstructed rim's and the reconstructed surface's, judged by its faces; rendered",
       "  --input FILE        the mesh (default: the Stanford bunny from CGAL's sample data)\n"
       "  --output DIR        where the images go (default: pointdetail-loops)\n"
       "  --seed X,Y,Z        centre of the patch (default: chosen on the model)\n"

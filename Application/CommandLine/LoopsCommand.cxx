@@ -26,6 +26,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <string>
+#include <utility>
 
 namespace pointdetail::cli
 {
@@ -126,19 +128,22 @@ int RunLoops(const Arguments& arguments)
     throw CommandError("cannot render the PNG images: " + error);
   }
   const ImageWriter png{ out, imageSize };
-  for (const bool reconstruct : { false, true })
+  // the rim's polar loop, the reconstructed rim's, and (the default) the faces of the surface
+  // reconstructed through the points
+  const std::pair<const char*, bool> modes[] = { { "polar", false }, { "reconstructed", true }, { "surface", true } };
+  for (const auto& [name, reconstruct] : modes)
   {
-    const std::string name = reconstruct ? "reconstructed" : "polar";
     vtkNew<vtkPointPatchSelection> selection;
     selection->SetInputData(cloud);
     selection->SetSeedPoint(seed[0], seed[1], seed[2]);
     selection->SetRadius(args.Number("radius", 0.12 * Diagonal(mesh)));
     selection->SetReconstructBoundary(reconstruct);
-    RunStage(reporter, "select, " + name + " loop", selection, cloud);
+    selection->SetReconstructSurface(std::string(name) == "surface");
+    RunStage(reporter, std::string("select, ") + name + " loop", selection, cloud);
     vtkNew<vtkMeshlessParameterization> parameterization;
     parameterization->SetInputConnection(selection->GetOutputPort());
     parameterization->SetSimplifiedPointCount(2000);
-    RunStage(reporter, "parameterize, " + name + " loop", parameterization, cloud);
+    RunStage(reporter, std::string("parameterize, ") + name + " loop", parameterization, cloud);
     vtkPolyData* patch = parameterization->GetOutput();
     vtkIdType folded = 0;
     const auto flat = JudgedFaces(mesh, patch, folded);
@@ -147,7 +152,7 @@ int RunLoops(const Arguments& arguments)
     item.Style = render::Representation::SurfaceWithEdges;
     item.ScalarArray = "Folded";
     item.Map = render::ColorMap::Direct;
-    png("loop-" + name + ".png", { item }, {});
+    png(std::string("loop-") + name + ".png", { item }, {});
   }
   return 0;
 }

@@ -349,7 +349,8 @@ def test_the_loops_figures_are_what_the_readme_says(ran):
     for loops in ran.named("loops"):
         found = dict((name, (int(folded), int(total))) for name, folded, total in
                      re.findall(r"^(\w+) loop: (\d+) of (\d+) faces folded", ran.stdout[id(loops)], re.M))
-        assert set(found) == {"polar", "reconstructed"}, ran.stdout[id(loops)]
+        assert set(found) == {"polar", "reconstructed", "surface"}, ran.stdout[id(loops)]
         folded, total = found["polar"]
         assert "%s of %s faces folded" % (format(folded, ","), format(total, ",")) in text, found
         assert "%d with the polar loop" % folded in text and found["reconstructed"][0] == 0, found
+        assert found["surface"][0] == 0, found

@@ -618,6 +618,7 @@ TEST(PointPatchSelection, AWiderNeighbourhoodClosesTheRimOfAStretchedSampling)
   selection->SetSeedPoint(ogre->GetPoint(static_cast<vtkIdType>(0.2 * (ogre->GetNumberOfPoints() - 1))));
   selection->SetRadius(0.12 * diagonal);
   selection->WidenNeighborhoodOff();
+  selection->ReconstructSurfaceOff(); // (the rim decides)
   auto [ok, message] = UpdateCapturingErrors(selection);
   EXPECT_FALSE(ok);
   EXPECT_NE(message.find("not disk-like"), std::string::npos) << message;
@@ -626,6 +627,14 @@ TEST(PointPatchSelection, AWiderNeighbourhoodClosesTheRimOfAStretchedSampling)
   ASSERT_TRUE(ok) << message;
   EXPECT_GT(selection->GetOutput()->GetNumberOfPoints(), 100);
   EXPECT_GT(selection->GetOutput()->GetFieldData()->GetArray("NumberOfNeighborsUsed")->GetTuple1(0), 10);
+  // the surface reconstructed through the points needs no wider neighbourhood (the gaps the
+  // front leaves in the stretched sampling are closed)
+  selection->ReconstructSurfaceOn();
+  selection->WidenNeighborhoodOff();
+  std::tie(ok, message) = UpdateCapturingErrors(selection);
+  ASSERT_TRUE(ok) << message;
+  EXPECT_EQ(selection->GetOutput()->GetFieldData()->GetArray("SurfaceReconstructed")->GetTuple1(0), 1.0);
+  EXPECT_GT(selection->GetOutput()->GetNumberOfPoints(), 100);
 }
 
 TEST(PointPatchSelection, ASeedOnAClosedPartOfAMeshIsRefused)

@@ -10,6 +10,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -71,6 +72,7 @@ struct PatchResult
 {
   std::map<vtkIdType, std::vector<double>> ByPoint; // model index -> boundary index, UV, detail
   bool Ok = false;
+  bool SurfaceReconstructed = false;
 };
 
 // the pipeline on `input`, whose point i is model point order[i]
@@ -82,6 +84,7 @@ PatchResult Run(vtkPolyData* input, const std::vector<vtkIdType>& order, const d
   selection->SetSeedPoint(seed[0], seed[1], seed[2]);
   selection->SetRadius(radius);
   selection->SetReconstructBoundary(reconstruct);
+  selection->SetReconstructSurface(reconstruct);
   vtkNew<vtkMeshlessParameterization> parameterization;
   parameterization->SetInputConnection(selection->GetOutputPort());
   parameterization->SetSimplifiedPointCount(1000);
@@ -111,6 +114,8 @@ PatchResult Run(vtkPolyData* input, const std::vector<vtkIdType>& order, const d
     }
     result.ByPoint[order[static_cast<std::size_t>(ids->GetValue(i))]] = values;
   }
+  vtkDataArray* surface = detail.Extraction->GetOutput()->GetFieldData()->GetArray("SurfaceReconstructed");
+  result.SurfaceReconstructed = surface && surface->GetTuple1(0) > 0;
   result.Ok = true;
   return result;
 }
@@ -126,6 +131,7 @@ void ExpectSameUnderShuffles(const char* file, const double seed[3], double radi
     Run(Reordered(model, identity, faces), identity, seed, radiusFraction * diagonal, reconstruct);
   ASSERT_TRUE(reference.Ok) << file;
   ASSERT_GT(reference.ByPoint.size(), 1000u) << file;
+  EXPECT_EQ(reference.SurfaceReconstructed, reconstruct && !faces) << file;
   std::mt19937_64 random(11);
   for (int shuffle = 0; shuffle < 2; ++shuffle)
   {
@@ -159,6 +165,16 @@ TEST(Reproducibility, ACloudsPatchFollowsItsGeometryNotItsNumbering)
 {
   const double haunch[3] = { 0.027682, 0.086241, 0.045397 };
   ExpectSameUnderShuffles("stanford-bunny.obj", haunch, 0.16, false, false);
+}
+
+// the surface reconstructed through the cloud (and the rim's, where it gives no disk) follows
+// the positions too: the same triangles, wound the same way, whatever the numbering
+TEST(Reproducibility, ACloudsReconstructedPatchFollowsItsGeometryNotItsNumbering)
+{
+  const double haunch[3] = { 0.027682, 0.086241, 0.045397 };
+  ExpectSameUnderShuffles("stanford-bunny.obj", haunch, 0.16, false, true);
+  const double face[3] = { 4.95434, -178.217, 1.38828 };
+  ExpectSameUnderShuffles("nefertiti.obj", face, 0.12, false, true);
 }
 
 TEST(Reproducibility, AMeshsPatchFollowsItsGeometryNotItsNumbering)

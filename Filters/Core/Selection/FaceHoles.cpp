@@ -9,9 +9,10 @@
 namespace pointdetail::patch
 {
 
-bool HasWideHole(const Neighbourhood& hood, const std::vector<std::array<LocalIndex, 3>>& faces,
-  const std::vector<LocalIndex>& loop)
+std::vector<std::vector<LocalIndex>> WideHoles(const Neighbourhood& hood,
+  const std::vector<std::array<LocalIndex, 3>>& faces, const std::vector<LocalIndex>& loop)
 {
+  std::vector<std::vector<LocalIndex>> holes;
   using Edge = std::pair<LocalIndex, LocalIndex>;
   auto undirected = [](LocalIndex a, LocalIndex b) { return a < b ? Edge(a, b) : Edge(b, a); };
   std::map<Edge, int> uses;
@@ -59,10 +60,27 @@ bool HasWideHole(const Neighbourhood& hood, const std::vector<std::array<LocalIn
     }
     if (WiderThanAGap(hood, cycle))
     {
-      return true;
+      holes.push_back(std::move(cycle));
     }
   }
-  return false;
+  return holes;
+}
+
+bool IsReconstructionGap(const Graph& graph, const std::vector<char>& inDisk, const std::vector<char>& isRim,
+  const std::vector<LocalIndex>& hole)
+{
+  std::size_t seen = 0; // points whose neighbours do not go all round, or reach beyond the disk
+  for (const LocalIndex v : hole)
+  {
+    const auto i = static_cast<std::size_t>(v);
+    bool beyond = isRim[i] != 0;
+    for (auto e = graph.Offsets[i]; e < graph.Offsets[i + 1] && !beyond; ++e)
+    {
+      beyond = !inDisk[static_cast<std::size_t>(graph.Targets[static_cast<std::size_t>(e)])];
+    }
+    seen += beyond ? 1 : 0;
+  }
+  return 2 * seen <= hole.size();
 }
 
 } // namespace pointdetail::patch

@@ -1,14 +1,16 @@
 // PointDetail core, patch selection: the holes of a point cloud's patch that follows the faces of
 // a surface reconstructed through it (ReconstructSurface).
 //
-// Besides its loop, the boundary of such a patch's faces can have cycles of three kinds: a gap
-// the reconstruction left where the sampling is sparse (a few spacings across, which the
-// parameterization closes), a hole of the sampled surface, and the disk's own rim come round
-// again where the disk wrapped around a thin part (a tube, a finger) and met itself, so that
-// its faces are a band. The faces cannot tell the last two from a wide gap the reconstruction
-// left in a stretched sampling, so the rim decides those patches (GeodesicPatchSelection).
+// Besides its loop, the boundary of such a patch's faces can have cycles of four kinds: a gap
+// the reconstruction left where the sampling is sparse (which the parameterization closes), a
+// hole of the sampled surface, the disk's own rim come round again where the disk wrapped
+// around a thin part (a tube, a finger) and met itself, so that its faces are a band, and the
+// edge of a gap the front left in a stretched sampling that the neighbours do not see across.
+// The points' neighbours tell the first from the others, which the rim then decides
+// (GeodesicPatchSelection).
 #pragma once
 
+#include "PatchGraph.h"
 #include "PatchNeighbourhood.h"
 #include "Types.h"
 
@@ -18,9 +20,15 @@
 namespace pointdetail::patch
 {
 
-/// Whether `faces` (triangles of the neighbourhood's local points) have a boundary cycle besides
-/// `loop` that is wider than a gap of a random sampling (WiderThanAGap).
-bool HasWideHole(const Neighbourhood& hood, const std::vector<std::array<LocalIndex, 3>>& faces,
-  const std::vector<LocalIndex>& loop);
+/// The boundary cycles of `faces` (triangles of the neighbourhood's local points) besides
+/// `loop` that are wider than a gap of a random sampling (WiderThanAGap), each in no order.
+std::vector<std::vector<LocalIndex>> WideHoles(const Neighbourhood& hood,
+  const std::vector<std::array<LocalIndex, 3>>& faces, const std::vector<LocalIndex>& loop);
+
+/// Whether the wide `hole` is a gap of the reconstruction: most of its points have their
+/// neighbours all round (not `isRim`, the rim detection's mark of a patch point on an edge of
+/// the sampled surface or beside unselected points) and none outside the geodesic disk `inDisk`.
+bool IsReconstructionGap(const Graph& graph, const std::vector<char>& inDisk, const std::vector<char>& isRim,
+  const std::vector<LocalIndex>& hole);
 
 } // namespace pointdetail::patch

@@ -237,9 +237,11 @@ std::vector<std::array<Index, 3>> ReconstructedFaces(const patch::Neighbourhood&
   return faces;
 }
 
-// HasWideHole on the faces `patch` follows (those of the surface reconstructed through the
-// cloud), in the neighbourhood's local points
-bool HasWideHole(const patch::Neighbourhood& hood, const PatchSelection& patch)
+// Whether the faces `patch` follows (those of the surface reconstructed through the cloud) have
+// a wide hole other than a gap the reconstruction left (see FaceHoles), in the neighbourhood's
+// local points
+bool KeepsAHole(const patch::Neighbourhood& hood, const patch::Graph& graph, const std::vector<char>& inDisk,
+  const Points3& patchNormals, const PatchSelection& patch)
 {
   std::unordered_map<Index, LocalIndex> local; // input index -> the local point it is (or was merged into)
   for (std::size_t i = 0; i < hood.ActiveCount; ++i)
@@ -265,7 +267,14 @@ bool HasWideHole(const patch::Neighbourhood& hood, const PatchSelection& patch)
   {
     loop.push_back(at(patch.FaceVertex[static_cast<std::size_t>(b)]));
   }
-  return patch::HasWideHole(hood, faces, loop);
+  const auto holes = patch::WideHoles(hood, faces, loop);
+  if (holes.empty())
+  {
+    return false;
+  }
+  const patch::Rim rim = patch::DetectRim(hood, graph, inDisk, patchNormals);
+  return std::any_of(holes.begin(), holes.end(),
+    [&](const std::vector<LocalIndex>& hole) { return !patch::IsReconstructionGap(graph, inDisk, rim.IsRim, hole); });
 }
 
 } // namespace
@@ -358,7 +367,8 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
     result.SeedId = seedId;
     result.NeighbourhoodMargin = margin;
     result.SurfaceReconstructed = reconstructed;
-    if (FollowFaces(result, points, meshFaces, reconstructed) && !(reconstructed && HasWideHole(hood, result)))
+    if (FollowFaces(result, points, meshFaces, reconstructed) &&
+      !(reconstructed && KeepsAHole(hood, graph, inPatch, patchNormals, result)))
     {
       report(1.0);
       return result;
