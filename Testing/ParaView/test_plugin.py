@@ -46,6 +46,23 @@ seed = info.GetPoint(info.GetNumberOfPoints() // 2)
 selection = PointPatchSelection(Input=model)
 selection.SeedPoint = list(seed)
 selection.Radius = 0.15 * diagonal
+# the scan's bare points (vertices, no faces): the patch follows the surface reconstructed
+# through them, whose faces it carries, unless ReconstructSurface is off
+cloud = MaskPoints(Input=model)
+cloud.OnRatio = 1
+cloud.MaximumNumberofPoints = 10 ** 7
+cloud.GenerateVertices = 1
+cloud.SingleVertexPerCell = 1
+cloud_selection = PointPatchSelection(Input=cloud)
+cloud_selection.SeedPoint = list(seed)
+cloud_selection.Radius = 0.15 * diagonal
+cloud_selection.MaximumReconstructedPoints = 50000
+for reconstruct in (1, 0):
+    cloud_selection.ReconstructSurface = reconstruct
+    cloud_patch = servermanager.Fetch(cloud_selection)
+    assert cloud_patch.GetFieldData().GetArray("SurfaceReconstructed").GetValue(0) == reconstruct, reconstruct
+    assert (cloud_patch.GetNumberOfPolys() > cloud_patch.GetNumberOfPoints()) == bool(reconstruct), reconstruct
+
 parameterization = MeshlessParameterization(Input=selection)
 parameterization.SimplifiedPointCount = 300
 fit = MultilevelBSplineSurface(Input=parameterization)
