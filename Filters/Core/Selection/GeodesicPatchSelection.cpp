@@ -41,9 +41,10 @@
 //                        BoundaryLoopRepair: mending it in local tangent planes)
 //   BoundaryLoopReconstruction  the loop again, as the boundary of a surface reconstructed
 //                        over the rim (SurfaceReconstruction)
-// A mesh (or a point cloud with the surface reconstructed through it) follows its faces after
-// PatchNormals instead (FaceBoundaryLoop); the rim stages run only where they give no loop.
 //   DiskLikeness         the checks that the patch is a topological disk
+// A mesh, or a point cloud with a surface reconstructed through it (SurfaceReconstruction,
+// FaceHoles), follows its faces after PatchNormals instead (FaceBoundaryLoop, LoopNotches); the
+// rim stages run only where the faces give no disk.
 
 namespace pointdetail
 {
@@ -375,9 +376,9 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
     }
     if (reconstructed)
     {
-      // a reconstructed surface that gives no loop, or has a wide hole (the surface's, the disk's
-      // rim come round, or a gap the reconstruction left), leaves the decision to the rim, seen
-      // by the neighbours alone
+      // a reconstructed surface that gives no loop, or has a wide hole that is no gap of the
+      // reconstruction (the surface's own, the disk's rim come round a tube), leaves the
+      // decision to the rim, seen by the neighbours alone
       PatchSelectionOptions byRim = options;
       byRim.ReconstructSurface = false;
       return SelectGeodesicPatch(points, normals, byRim, [&](double fraction) { report(0.5 + 0.5 * fraction); });

@@ -129,7 +129,9 @@ struct PatchSelection
 /// so a small patch of a large cloud is cheap.
 ///
 /// On a mesh (Faces), the result then follows the faces, see PatchSelectionOptions::Faces; it
-/// throws when the seed's part of the mesh is closed within the radius (a separate piece).
+/// throws when the seed's part of the mesh is closed within the radius (a separate piece). A
+/// point cloud follows the faces of a surface reconstructed through the points around the seed
+/// likewise (ReconstructSurface), and is selected by its rim where they give no disk.
 ///
 /// Throws Error when the input is unusable (fewer than 10 points, non-finite values, a radius
 /// that is not positive and finite, fewer than 3 neighbours, coincident or collinear points, a
