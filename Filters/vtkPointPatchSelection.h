@@ -25,7 +25,8 @@
  * (the active normals or an array `Normals`) are used when present, up to sign; otherwise they
  * are estimated from the neighbours.
  *
- * On a mesh the patch follows its faces: it is the part of the faces among the selected points
+ * On a mesh the geodesics walk its edges alone (where every point has one), and the patch
+ * follows its faces: it is the part of the faces among the selected points
  * that the seed is on (joined by edges, coincident points being one vertex), where the boundary
  * touches itself at a vertex the fans joined only there are cut off, and the loop is that part's
  * outer boundary (holes of the scan stay inside); selected points in none of those faces leave
@@ -33,7 +34,8 @@
  * whose faces no map onto the rectangle can keep unfolded when that edge lands on one side of
  * it), which are cut off. The faces decide, not the rim seen from the points: a disk of faces is not refused
  * for a rim the nearest neighbours see as open, thin or jumping. When the seed's part is closed
- * within the patch (a separate piece of the model, like a tooth), the update fails. Only where
+ * within the patch (a separate piece of the model, like a tooth), or the faces are a band (the
+ * disk wrapped around a tube and its rim came round as a second boundary), the update fails. Only where
  * the faces give no loop (a non-manifold edge, the seed in no face) is the rim ordered as for a
  * point cloud, and then followed by the faces.
  *

@@ -66,6 +66,22 @@ std::vector<std::vector<LocalIndex>> WideHoles(const Neighbourhood& hood,
   return holes;
 }
 
+bool IsRimComeRound(const Graph& graph, const std::vector<char>& inDisk, const std::vector<LocalIndex>& hole)
+{
+  const auto beyond = std::count_if(hole.begin(), hole.end(), [&](LocalIndex v) {
+    const auto i = static_cast<std::size_t>(v);
+    for (auto e = graph.Offsets[i]; e < graph.Offsets[i + 1]; ++e)
+    {
+      if (!inDisk[static_cast<std::size_t>(graph.Targets[static_cast<std::size_t>(e)])])
+      {
+        return true;
+      }
+    }
+    return false;
+  });
+  return 2 * static_cast<std::size_t>(beyond) > hole.size();
+}
+
 bool IsReconstructionGap(const Graph& graph, const std::vector<char>& inDisk, const std::vector<char>& isRim,
   const std::vector<LocalIndex>& hole)
 {

@@ -238,11 +238,9 @@ std::vector<std::array<Index, 3>> ReconstructedFaces(const patch::Neighbourhood&
   return faces;
 }
 
-// Whether the faces `patch` follows (those of the surface reconstructed through the cloud) have
-// a wide hole other than a gap the reconstruction left (see FaceHoles), in the neighbourhood's
-// local points
-bool KeepsAHole(const patch::Neighbourhood& hood, const patch::Graph& graph, const std::vector<char>& inDisk,
-  const Points3& patchNormals, const PatchSelection& patch)
+// The faces `patch` follows and its loop in the neighbourhood's local points, and their wide
+// holes (see FaceHoles)
+std::vector<std::vector<LocalIndex>> WideHoles(const patch::Neighbourhood& hood, const PatchSelection& patch)
 {
   std::unordered_map<Index, LocalIndex> local; // input index -> the local point it is (or was merged into)
   for (std::size_t i = 0; i < hood.ActiveCount; ++i)
@@ -268,7 +266,14 @@ bool KeepsAHole(const patch::Neighbourhood& hood, const patch::Graph& graph, con
   {
     loop.push_back(at(patch.FaceVertex[static_cast<std::size_t>(b)]));
   }
-  const auto holes = patch::WideHoles(hood, faces, loop);
+  return patch::WideHoles(hood, faces, loop);
+}
+
+// Whether the faces of the surface reconstructed through the cloud that `patch` follows have a
+// wide hole that is no gap of the reconstruction
+bool KeepsAHole(const patch::Neighbourhood& hood, const patch::Graph& graph, const std::vector<char>& inDisk,
+  const Points3& patchNormals, const std::vector<std::vector<LocalIndex>>& holes)
+{
   if (holes.empty())
   {
     return false;
@@ -276,6 +281,21 @@ bool KeepsAHole(const patch::Neighbourhood& hood, const patch::Graph& graph, con
   const patch::Rim rim = patch::DetectRim(hood, graph, inDisk, patchNormals);
   return std::any_of(holes.begin(), holes.end(),
     [&](const std::vector<LocalIndex>& hole) { return !patch::IsReconstructionGap(graph, inDisk, rim.IsRim, hole); });
+}
+
+// Rejects a mesh patch whose faces are a band: the disk wrapped around a thin part, its rim come
+// round again as a second boundary (which the parameterization would close as a hole of the scan)
+void CheckNoBand(const patch::Graph& graph, const std::vector<char>& inDisk, const std::vector<std::vector<LocalIndex>>& holes)
+{
+  for (const auto& hole : holes)
+  {
+    if (patch::IsRimComeRound(graph, inDisk, hole))
+    {
+      throw Error(patch::Message("the patch is not disk-like: it wraps around a thin part of the surface and meets "
+                                 "itself (its rim comes round again as a second boundary of ",
+        hole.size(), " points: a band, no disk); reduce the radius or move the seed"));
+    }
+  }
 }
 
 } // namespace
@@ -333,6 +353,23 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
   {
     AddMeshEdges(graph, hood, meshFaces, points.size());
   }
+  if (!options.Faces.empty() && !markedMode)
+  {
+    // a mesh's geodesics walk its edges alone, where every point has some: nearest neighbours
+    // reach across a thin part (a blade, a finger) that the faces go round
+    Graph edges;
+    edges.Offsets.assign(hood.ActiveCount + 1, 0);
+    AddMeshEdges(edges, hood, options.Faces, points.size());
+    bool everyPoint = true;
+    for (std::size_t i = 0; i + 1 < edges.Offsets.size() && everyPoint; ++i)
+    {
+      everyPoint = edges.Offsets[i + 1] > edges.Offsets[i];
+    }
+    if (everyPoint)
+    {
+      graph = std::move(edges);
+    }
+  }
   report(0.5);
 
   LocalIndex seed = -1;
@@ -368,11 +405,18 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
     result.SeedId = seedId;
     result.NeighbourhoodMargin = margin;
     result.SurfaceReconstructed = reconstructed;
-    if (FollowFaces(result, points, meshFaces, reconstructed) &&
-      !(reconstructed && KeepsAHole(hood, graph, inPatch, patchNormals, result)))
+    if (FollowFaces(result, points, meshFaces, reconstructed))
     {
-      report(1.0);
-      return result;
+      const auto holes = WideHoles(hood, result);
+      if (!reconstructed)
+      {
+        CheckNoBand(graph, inPatch, holes);
+      }
+      if (!reconstructed || !KeepsAHole(hood, graph, inPatch, patchNormals, holes))
+      {
+        report(1.0);
+        return result;
+      }
     }
     if (reconstructed)
     {

@@ -48,6 +48,23 @@ std::string FailureOf(
   return "";
 }
 
+// A tube of `radius` along y, rows of `around` points a spacing apart up to `length`, each row
+// turned by half a step: row j holds points j * around to (j + 1) * around - 1.
+Points3 TubeRows(double radius, int around, double length)
+{
+  Points3 points;
+  const double step = 2 * Pi * radius / around;
+  for (int j = 0; j * step < length; ++j)
+  {
+    for (int i = 0; i < around; ++i)
+    {
+      const double a = 2 * Pi * (i + 0.5 * (j % 2)) / around;
+      points.emplace_back(radius * std::cos(a), j * step, radius * std::sin(a));
+    }
+  }
+  return points;
+}
+
 bool Contains(const std::string& text, const std::string& part)
 {
   return text.find(part) != std::string::npos;
@@ -379,18 +396,8 @@ TEST(GeodesicPatchSelection, WholeSphereIsNotDiskLike)
 TEST(GeodesicPatchSelection, DiskWrappingAroundACylinderIsNotDiskLike)
 {
   // a thin tube: a geodesic radius beyond half its circumference meets itself on the far side
-  Points3 points;
   const double radius = 0.1;
-  const int around = 40;
-  const double step = 2 * Pi * radius / around;
-  for (int j = 0; j * step < 2.0; ++j)
-  {
-    for (int i = 0; i < around; ++i)
-    {
-      const double a = 2 * Pi * (i + 0.5 * (j % 2)) / around;
-      points.emplace_back(radius * std::cos(a), j * step, radius * std::sin(a));
-    }
-  }
+  const Points3 points = TubeRows(radius, 40, 2.0);
   PatchSelectionOptions options;
   options.SeedPoint = Vector3(radius, 1.0, 0.0);
   options.Radius = 0.2; // a small disk is fine
@@ -686,4 +693,40 @@ TEST(GeodesicPatchSelection, ACloudFollowsTheSurfaceThroughItsPointsNotItsNeighb
   PatchSelection byRim;
   ASSERT_NO_THROW(byRim = SelectGeodesicPatch(points, {}, options));
   EXPECT_GT(std::count_if(byRim.PatchIds.begin(), byRim.PatchIds.end(), [](Index id) { return id >= 2500; }), 100);
+}
+
+TEST(GeodesicPatchSelection, AMeshDiskWrappingAroundATubeIsNotDiskLike)
+{
+  // the thin tube meshed: a geodesic radius beyond half its circumference makes the faces among
+  // the disk's points a band, whose second boundary the parameterization would close as a hole
+  // of the scan (it did, silently)
+  const double radius = 0.1;
+  const int around = 40;
+  const Points3 points = TubeRows(radius, around, 2.0);
+  const int rows = static_cast<int>(points.size()) / around;
+  PatchSelectionOptions options;
+  auto at = [&](int i, int j) { return static_cast<Index>(j * around + (i % around)); };
+  for (int j = 0; j + 1 < rows; ++j)
+  {
+    for (int i = 0; i < around; ++i)
+    {
+      if (j % 2 == 0)
+      {
+        options.Faces.push_back({ at(i, j), at(i + 1, j), at(i, j + 1) });
+        options.Faces.push_back({ at(i + 1, j), at(i + 1, j + 1), at(i, j + 1) });
+      }
+      else
+      {
+        options.Faces.push_back({ at(i, j), at(i + 1, j + 1), at(i, j + 1) });
+        options.Faces.push_back({ at(i, j), at(i + 1, j), at(i + 1, j + 1) });
+      }
+    }
+  }
+  options.SeedPoint = Vector3(radius, 1.0, 0.0);
+  options.Radius = 0.2; // a small disk is fine
+  EXPECT_EQ(FailureOf(points, {}, options), "");
+  options.Radius = 0.5; // > pi * 0.1
+  const std::string message = FailureOf(points, {}, options);
+  EXPECT_TRUE(Contains(message, "not disk-like")) << message;
+  EXPECT_TRUE(Contains(message, "wraps around")) << message;
 }
