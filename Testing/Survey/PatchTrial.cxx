@@ -19,7 +19,7 @@
 
 #include <array>
 #include <chrono>
-#include <map>
+#include <utility>
 
 namespace pointdetail::survey
 {
@@ -105,19 +105,12 @@ FoldCount JudgeFolds(const SurveyModel& model, vtkPolyData* patch, Triangles* ju
       ? Vector3(model.TrueParameters[original].x(), model.TrueParameters[original].y(), 0.0)
       : model.Truth.Points[original];
   }
-  // a copy of a loop point (a mesh with a point per face corner) is on the loop too: only one of
-  // the points at a place carries its BoundaryIndex
-  std::map<std::array<double, 3>, char> atLoop;
+  Points3 where(static_cast<std::size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const Vector3& p = model.Truth.Points[static_cast<std::size_t>(ids->GetValue(i))];
-    atLoop[{ p.x(), p.y(), p.z() }] |= onLoop[static_cast<std::size_t>(i)];
+    where[static_cast<std::size_t>(i)] = model.Truth.Points[static_cast<std::size_t>(ids->GetValue(i))];
   }
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const Vector3& p = model.Truth.Points[static_cast<std::size_t>(ids->GetValue(i))];
-    onLoop[static_cast<std::size_t>(i)] = atLoop[{ p.x(), p.y(), p.z() }];
-  }
+  onLoop = WithCopiesOnLoop(where, std::move(onLoop)); // (a copy of a loop point is on the loop too)
   Triangles faces;
   for (const auto& f : model.Truth.Faces)
   {

@@ -1,9 +1,11 @@
 #include "SurveyGroundTruth.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <queue>
 #include <unordered_map>
@@ -348,6 +350,20 @@ FoldCount CountFolds(
     count.Folded += count.FoldedFaces[f];
   }
   return count;
+}
+
+std::vector<char> WithCopiesOnLoop(const Points3& points, std::vector<char> onLoop)
+{
+  std::map<std::array<double, 3>, char> atLoop;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    atLoop[{ points[i].x(), points[i].y(), points[i].z() }] |= onLoop[i];
+  }
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    onLoop[i] = atLoop[{ points[i].x(), points[i].y(), points[i].z() }];
+  }
+  return onLoop;
 }
 
 } // namespace pointdetail::survey

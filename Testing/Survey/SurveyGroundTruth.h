@@ -64,4 +64,9 @@ constexpr double SliverRatio = 0.05;
 FoldCount CountFolds(
   const Triangles& faces, const Points2& uv, const std::vector<char>& onLoop, const Points3& shape);
 
+/// `onLoop` (one flag per point) with every point at the place of a loop point on the loop too:
+/// a mesh with a point per face corner carries the loop's BoundaryIndex on one of the points
+/// at a place, and its faces use the others.
+std::vector<char> WithCopiesOnLoop(const Points3& points, std::vector<char> onLoop);
+
 } // namespace pointdetail::survey

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace pointdetail;
@@ -153,4 +154,33 @@ TEST(SurveyGroundTruth, CountsTheFacesThatTurnAgainstTheOthers)
   // faces with every corner on the loop are not judged
   const std::vector<char> all(grid.Points.size(), 1);
   EXPECT_EQ(CountFolds(grid.Faces, folded, all, grid.Points).Checked, 0);
+}
+
+TEST(SurveyGroundTruth, CopiesOfALoopPointAreOnTheLoop)
+{
+  // a grid with a point per face corner: the loop's flag on one copy of a place, its faces
+  // using the others
+  const TriangleMesh grid = Grid(5);
+  Points3 corners;
+  Triangles faces;
+  for (const auto& f : grid.Faces)
+  {
+    Triangle t;
+    for (int c = 0; c < 3; ++c)
+    {
+      t[static_cast<std::size_t>(c)] = static_cast<Index>(corners.size());
+      corners.push_back(grid.Points[static_cast<std::size_t>(f[static_cast<std::size_t>(c)])]);
+    }
+    faces.push_back(t);
+  }
+  const Vector3 middle = grid.Points[12]; // (in six faces of the 5 x 5 grid)
+  const auto first = std::find(corners.begin(), corners.end(), middle) - corners.begin();
+  std::vector<char> onLoop(corners.size(), 0);
+  onLoop[static_cast<std::size_t>(first)] = 1; // one copy of the place
+  const std::vector<char> marked = WithCopiesOnLoop(corners, onLoop);
+  for (std::size_t i = 0; i < corners.size(); ++i)
+  {
+    EXPECT_EQ(marked[i], corners[i] == middle ? 1 : 0) << i;
+  }
+  EXPECT_GE(std::count(marked.begin(), marked.end(), 1), 4) << "the place's copies";
 }
