@@ -41,7 +41,8 @@
  *
  * Output: the patch as a vtkPolyData: its points in input order with all input point arrays,
  * the input cells (verts, lines, polys, strips) whose points are all in the patch, renumbered,
- * with their cell data (or one vertex per point when the input has no cells), and the arrays
+ * with their cell data (or one vertex per point when the input has no cells; a point cloud's
+ * patch that follows a reconstructed surface has that surface's faces instead), and the arrays
  * - `OriginalIds` (vtkIdType): index of each point in the input;
  * - `BoundaryIndex` (int): position along the boundary loop, -1 for interior points; the loop
  *   runs counter-clockwise seen from the side the normals point to, closing from the last
