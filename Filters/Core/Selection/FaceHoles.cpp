@@ -66,37 +66,37 @@ std::vector<std::vector<LocalIndex>> WideHoles(const Neighbourhood& hood,
   return holes;
 }
 
+namespace
+{
+// whether point v has a graph neighbour outside the disk
+bool ReachesBeyond(const Graph& graph, const std::vector<char>& inDisk, LocalIndex v)
+{
+  const auto i = static_cast<std::size_t>(v);
+  for (auto e = graph.Offsets[i]; e < graph.Offsets[i + 1]; ++e)
+  {
+    if (!inDisk[static_cast<std::size_t>(graph.Targets[static_cast<std::size_t>(e)])])
+    {
+      return true;
+    }
+  }
+  return false;
+}
+} // namespace
+
 bool IsRimComeRound(const Graph& graph, const std::vector<char>& inDisk, const std::vector<LocalIndex>& hole)
 {
-  const auto beyond = std::count_if(hole.begin(), hole.end(), [&](LocalIndex v) {
-    const auto i = static_cast<std::size_t>(v);
-    for (auto e = graph.Offsets[i]; e < graph.Offsets[i + 1]; ++e)
-    {
-      if (!inDisk[static_cast<std::size_t>(graph.Targets[static_cast<std::size_t>(e)])])
-      {
-        return true;
-      }
-    }
-    return false;
-  });
+  const auto beyond =
+    std::count_if(hole.begin(), hole.end(), [&](LocalIndex v) { return ReachesBeyond(graph, inDisk, v); });
   return 2 * static_cast<std::size_t>(beyond) > hole.size();
 }
 
 bool IsReconstructionGap(const Graph& graph, const std::vector<char>& inDisk, const std::vector<char>& isRim,
   const std::vector<LocalIndex>& hole)
 {
-  std::size_t seen = 0; // points whose neighbours do not go all round, or reach beyond the disk
-  for (const LocalIndex v : hole)
-  {
-    const auto i = static_cast<std::size_t>(v);
-    bool beyond = isRim[i] != 0;
-    for (auto e = graph.Offsets[i]; e < graph.Offsets[i + 1] && !beyond; ++e)
-    {
-      beyond = !inDisk[static_cast<std::size_t>(graph.Targets[static_cast<std::size_t>(e)])];
-    }
-    seen += beyond ? 1 : 0;
-  }
-  return 2 * seen <= hole.size();
+  // points whose neighbours do not go all round, or reach beyond the disk
+  const auto seen = std::count_if(hole.begin(), hole.end(),
+    [&](LocalIndex v) { return isRim[static_cast<std::size_t>(v)] != 0 || ReachesBeyond(graph, inDisk, v); });
+  return 2 * static_cast<std::size_t>(seen) <= hole.size();
 }
 
 } // namespace pointdetail::patch

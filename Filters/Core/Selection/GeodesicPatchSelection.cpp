@@ -217,6 +217,23 @@ bool FollowFaces(
   return FollowFacesOnce(patch, points, kept, reconstructed);
 }
 
+// The graph of the mesh's edges alone in `graph`, when every active point has one
+bool EdgesAtEveryPoint(const patch::Neighbourhood& hood, const std::vector<std::array<Index, 3>>& faces,
+  std::size_t inputCount, patch::Graph& graph)
+{
+  graph.Offsets.assign(hood.ActiveCount + 1, 0);
+  graph.Targets.clear();
+  patch::AddMeshEdges(graph, hood, faces, inputCount);
+  for (std::size_t i = 0; i < hood.ActiveCount; ++i)
+  {
+    if (graph.Offsets[i + 1] == graph.Offsets[i])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 // The faces of the surface reconstructed through the neighbourhood's points (their input
 // indices), or none when the options leave the cloud to its rim (see ReconstructSurface).
 std::vector<std::array<Index, 3>> ReconstructedFaces(const patch::Neighbourhood& hood, const PatchSelectionOptions& options)
@@ -348,26 +365,16 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
   const bool reconstructed = !reconstructedFaces.empty();
   const std::vector<std::array<Index, 3>>& meshFaces = reconstructed ? reconstructedFaces : options.Faces;
   report(0.45);
-  Graph graph = BuildGraph(hood);
-  if (!meshFaces.empty())
+  // a mesh's geodesics walk its edges alone, where every point has some: nearest neighbours
+  // reach across a thin part (a blade, a finger) that the faces go round
+  Graph graph;
+  const bool alongEdges = !options.Faces.empty() && !markedMode && EdgesAtEveryPoint(hood, options.Faces, points.size(), graph);
+  if (!alongEdges)
   {
-    AddMeshEdges(graph, hood, meshFaces, points.size());
-  }
-  if (!options.Faces.empty() && !markedMode)
-  {
-    // a mesh's geodesics walk its edges alone, where every point has some: nearest neighbours
-    // reach across a thin part (a blade, a finger) that the faces go round
-    Graph edges;
-    edges.Offsets.assign(hood.ActiveCount + 1, 0);
-    AddMeshEdges(edges, hood, options.Faces, points.size());
-    bool everyPoint = true;
-    for (std::size_t i = 0; i + 1 < edges.Offsets.size() && everyPoint; ++i)
+    graph = BuildGraph(hood);
+    if (!meshFaces.empty())
     {
-      everyPoint = edges.Offsets[i + 1] > edges.Offsets[i];
-    }
-    if (everyPoint)
-    {
-      graph = std::move(edges);
+      AddMeshEdges(graph, hood, meshFaces, points.size());
     }
   }
   report(0.5);
