@@ -288,6 +288,13 @@ pointdetail::MeshlessParameterizationResult SolveMeshless(vtkMeshlessParameteriz
   }
 }
 
+// whether the input's faces were reconstructed through a cloud's points (vtkPointPatchSelection)
+bool IsReconstructed(vtkPolyData* input)
+{
+  vtkDataArray* flag = input->GetFieldData()->GetArray("SurfaceReconstructed");
+  return flag && flag->GetNumberOfTuples() > 0 && flag->GetTuple1(0) != 0;
+}
+
 // After the meshless solve (serially): on a mesh, the parameters over its own faces
 // (SolveOverMeshFaces), then the untangling of what still folds. The loop's points slide along
 // the rectangle's sides while untangling, its corners stay.
@@ -326,6 +333,25 @@ void SolveOverFacesAndUntangle(vtkMeshlessParameterization* self, vtkPolyData* i
       if (untangled.After > 0)
       {
         vtkWarningWithObjectMacro(self, << untangled.After << " of the mesh's faces stay folded over in UV");
+      }
+    }
+    if (IsReconstructed(input))
+    {
+      // one-to-one over the reconstructed faces: whether they are the scan's surface shows in
+      // the triangles of the parameters
+      std::vector<char> onLoop(points.size(), 0);
+      for (pointdetail::Index b : boundary)
+      {
+        onLoop[static_cast<std::size_t>(b)] = 1;
+      }
+      const pointdetail::FoldOverReport folds = pointdetail::CountFoldsAgainstFaces(points, faces, onLoop, result.UV);
+      untangled.Triangles = folds.Triangles;
+      untangled.After = folds.Flipped;
+      if (untangled.After > 0)
+      {
+        vtkWarningWithObjectMacro(self, << untangled.After << " of the " << untangled.Triangles
+                                        << " triangles of the parameters turn against the faces: the surface "
+                                           "reconstructed through the points is not the scan's there");
       }
     }
   }
@@ -703,7 +729,7 @@ int vtkMeshlessParameterization::RequestData(
     }
     result = SolveMeshless(this, input, points, normals, boundary, options);
     SolveOverFacesAndUntangle(this, input, points, normals, boundary, result, options.Bounds, overFaces, untangled);
-    if (FoldedOverItself(untangled, input->GetNumberOfPolys() > 0, error))
+    if (FoldedOverItself(untangled, input->GetNumberOfPolys() > 0 && !IsReconstructed(input), error))
     {
       vtkErrorMacro(<< error);
       return 0;

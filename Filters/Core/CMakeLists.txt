@@ -26,10 +26,12 @@ add_library(PointDetailCore SHARED
   StrokeSculpt.cpp
   TransferSupport.cpp
   # stage 1: a disk-like patch with an ordered boundary loop
+  Selection/AdvancingFront.cpp
   Selection/BoundaryLoop.cpp
   Selection/BoundaryLoopReconstruction.cpp
   Selection/BoundaryLoopRefinement.cpp
   Selection/BoundaryLoopRepair.cpp
+  Selection/DelaunayFacets.cpp
   Selection/DiskLikeness.cpp
   Selection/FaceBoundaryLoop.cpp
   Selection/FaceHoles.cpp

@@ -16,6 +16,7 @@ add_executable(PointDetailCoreTests
   TestSlabPartition.cpp
   TestStrokeSculpt.cpp
   Parameterization/TestFaceParameterization.cpp
+  Parameterization/TestFoldOverCount.cpp
   Parameterization/TestLocalRetriangulation.cpp
   Parameterization/TestMeshlessParameterization.cpp
   Parameterization/TestParameterUntangling.cpp

@@ -627,10 +627,10 @@ TEST(PointPatchSelection, AWiderNeighbourhoodClosesTheRimOfAStretchedSampling)
   ASSERT_TRUE(ok) << message;
   EXPECT_GT(selection->GetOutput()->GetNumberOfPoints(), 100);
   EXPECT_GT(selection->GetOutput()->GetFieldData()->GetArray("NumberOfNeighborsUsed")->GetTuple1(0), 10);
-  // the surface reconstructed through the points needs no wider neighbourhood (the gaps the
-  // front leaves in the stretched sampling are closed)
+  // the surface reconstructed through the stretched sampling has wide gaps (where the front
+  // finds no Delaunay facet to close them with), which the wider neighbourhood sees round: the
+  // patch follows the surface
   selection->ReconstructSurfaceOn();
-  selection->WidenNeighborhoodOff();
   std::tie(ok, message) = UpdateCapturingErrors(selection);
   ASSERT_TRUE(ok) << message;
   EXPECT_EQ(selection->GetOutput()->GetFieldData()->GetArray("SurfaceReconstructed")->GetTuple1(0), 1.0);

@@ -155,4 +155,42 @@ FoldOverReport CountUVOrientationFlips(const Points2& uv, const std::vector<std:
   return report;
 }
 
+FoldOverReport CountFoldsAgainstFaces(const Points3& points, const std::vector<std::array<Index, 3>>& faces,
+  const std::vector<char>& onLoop, const Points2& uv)
+{
+  Points3 normals(points.size(), Vector3::Zero());
+  std::vector<double> lengths;
+  Index counterClockwise = 0;
+  for (const auto& f : faces)
+  {
+    const auto a = static_cast<std::size_t>(f[0]), b = static_cast<std::size_t>(f[1]), c = static_cast<std::size_t>(f[2]);
+    const Vector3 n = (points[b] - points[a]).cross(points[c] - points[a]);
+    for (const std::size_t v : { a, b, c })
+    {
+      normals[v] += n;
+    }
+    lengths.push_back((points[a] - points[b]).norm());
+    counterClockwise += UVOrientation(uv, f[0], f[1], f[2]) > 0 ? 1 : 0;
+  }
+  const double up = 2 * counterClockwise >= static_cast<Index>(faces.size()) ? 1.0 : -1.0;
+  for (Vector3& n : normals)
+  {
+    n = up * n.normalized();
+  }
+  double longest = 0.0;
+  if (!lengths.empty())
+  {
+    std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
+    longest = 4.0 * lengths[lengths.size() / 2];
+  }
+  FoldOverReport report;
+  for (const auto& t : FlippedTriangles(points, normals, uv, longest, &report.Triangles))
+  {
+    const int corners = onLoop[static_cast<std::size_t>(t[0])] + onLoop[static_cast<std::size_t>(t[1])] +
+      onLoop[static_cast<std::size_t>(t[2])];
+    report.Flipped += corners < 2 ? 1 : 0;
+  }
+  return report;
+}
+
 } // namespace pointdetail

@@ -49,4 +49,13 @@ FoldOverReport CountFoldOvers(const Points3& points, const Points3& normals, con
 /// collinear in UV count as degenerate.
 FoldOverReport CountUVOrientationFlips(const Points2& uv, const std::vector<std::array<Index, 3>>& triangles);
 
+/// The check of parameters made one-to-one over faces that may not be the surface the points
+/// sample (reconstructed through a cloud): the Delaunay triangles of `uv` checked against the
+/// faces' normals at the points, turned to the side the faces go counter-clockwise in UV.
+/// Triangles with an edge over 4 median face edges in 3D, or with two corners `onLoop`, are left
+/// out: across the rectangle's corners and along its sides the triangulation joins points that
+/// are not neighbours on the surface.
+FoldOverReport CountFoldsAgainstFaces(const Points3& points, const std::vector<std::array<Index, 3>>& faces,
+  const std::vector<char>& onLoop, const Points2& uv);
+
 } // namespace pointdetail

@@ -262,3 +262,84 @@ TEST(SurfaceReconstruction, SelectionLoopFollowsTheReconstructedRim)
   EXPECT_EQ(flat.BoundaryLoop, flatPolar.BoundaryLoop);
   EXPECT_EQ(flat.PatchIds, flatPolar.PatchIds);
 }
+
+// Random points on a noisy saddle, and on a whole sphere: an oriented 2-manifold of genus 0 (a
+// disk with small gaps, a sphere with them), every edge on at most two faces wound opposite
+// ways and every boundary point on one stretch of boundary (no two fans meeting at a point).
+TEST(SurfaceReconstruction, RandomSamplingsGiveAManifoldWithoutHandles)
+{
+  std::mt19937 random(4);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 0.2 * 0.02);
+  Points3 saddle, sphere;
+  for (int i = 0; i < 10000; ++i)
+  {
+    const double x = uniform(random), y = uniform(random);
+    saddle.emplace_back(x, y, 0.5 * (x * x - y * y) + noise(random));
+    Vector3 p(uniform(random), uniform(random), uniform(random));
+    while (p.norm() > 1.0 || p.norm() < 0.1)
+    {
+      p = Vector3(uniform(random), uniform(random), uniform(random));
+    }
+    sphere.push_back(p.normalized());
+  }
+  for (const Points3* points : { &saddle, &sphere })
+  {
+    const Faces faces = ReconstructSurface(*points);
+    ASSERT_GT(faces.size(), 1.9 * static_cast<double>(points->size()));
+    const auto edges = DirectedEdges(faces);
+    std::map<Index, Index> next; // along the boundary
+    std::size_t undirected = 0;
+    for (const auto& [edge, uses] : edges)
+    {
+      ASSERT_EQ(uses, 1) << "an edge used twice the same way";
+      const bool twin = edges.count({ edge.second, edge.first }) != 0;
+      undirected += !twin || edge.first < edge.second ? 1 : 0;
+      if (!twin)
+      {
+        EXPECT_TRUE(next.emplace(edge.first, edge.second).second) << "a pinch at point " << edge.first;
+      }
+    }
+    std::size_t cycles = 0;
+    std::map<Index, char> walked;
+    for (const auto& [start, ignored] : next)
+    {
+      for (Index v = start; !walked[v]; v = next[v])
+      {
+        walked[v] = 1;
+        cycles += v == start ? 1 : 0;
+      }
+    }
+    // parts joined by edges, each of genus 0: V - E + F = sum over the parts of 2 - cycles
+    std::map<Index, Index> part;
+    auto find = [&](Index v) {
+      while (part[v] != v)
+      {
+        v = part[v] = part[part[v]];
+      }
+      return v;
+    };
+    for (const auto& f : faces)
+    {
+      for (const Index v : f)
+      {
+        part.emplace(v, v);
+      }
+      part[find(f[0])] = find(f[1]);
+      part[find(f[1])] = find(f[2]);
+    }
+    std::size_t parts = 0;
+    for (const auto& [v, p] : part)
+    {
+      parts += find(v) == v ? 1 : 0;
+    }
+    const auto euler = static_cast<long>(part.size()) - static_cast<long>(undirected) + static_cast<long>(faces.size());
+    EXPECT_EQ(euler, 2 * static_cast<long>(parts) - static_cast<long>(cycles))
+      << "handles: " << parts << " parts, " << cycles << " boundary cycles";
+    EXPECT_LE(parts, 3u);
+    if (points == &sphere)
+    {
+      EXPECT_LT(next.size(), points->size() / 50) << "the sphere is not closed";
+    }
+  }
+}
