@@ -27,5 +27,6 @@ target_link_libraries(PointDetailSurveyTests PRIVATE PointDetail::Core GTest::gt
 gtest_discover_tests(PointDetailSurveyTests TEST_PREFIX "survey." DISCOVERY_TIMEOUT 60)
 
 # the small slice, held to the targets that hold today: the meshes' (disks accepted, folding
-# nothing); the point clouds', the analytic samplings' and the own fold count's are printed
-add_test(NAME survey.slice.meshes COMMAND PointDetailPatchSurvey --slice --no-analytic --check meshes)
+# nothing) and every cloud patch the same with its points shuffled; the point clouds', the
+# analytic samplings' and the own fold count's are printed
+add_test(NAME survey.slice.meshes COMMAND PointDetailPatchSurvey --slice --no-analytic --shuffle --check meshes)

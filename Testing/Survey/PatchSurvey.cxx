@@ -14,6 +14,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
+#include <numeric>
+#include <random>
+#include <vector>
 
 using namespace pointdetail;
 using namespace pointdetail::survey;
@@ -34,9 +37,22 @@ struct SurveyOptions
   bool Analytic = true;
   bool Large = false;
   bool Verbose = false;
+  bool Shuffle = false; // each cloud patch again with the points in another order
   std::string Check; // "all" or "meshes": fail unless those targets hold
   std::string Dump;  // a directory for the folded and refused patches, or none
 };
+
+// Parameters of one patch agree under a shuffle of the points to this (the unit square's side)
+constexpr double ShuffleTolerance = 1e-9;
+
+// a permutation of 0..n-1 drawn from `state` (the points' order for a shuffled run)
+std::vector<Index> Shuffled(std::size_t n, std::uint64_t state)
+{
+  std::vector<Index> order(n);
+  std::iota(order.begin(), order.end(), Index(0));
+  std::shuffle(order.begin(), order.end(), std::mt19937_64(state));
+  return order;
+}
 
 // `directory`/`model`-`seed`, the model's name made a file name (cgal/elephant -> cgal-elephant;
 // an analytic sampling, seed -1, by its name alone)
@@ -141,11 +157,23 @@ ModelTally SurveyMesh(const SurveyModel& model, const SurveyOptions& options)
     const TrialOutcome cloud = RunTrial(model, false, position, radius, dump.empty() ? dump : dump + "-points");
     tally.Mesh.Add(mesh);
     tally.Cloud.Add(cloud);
+    std::string difference;
+    if (options.Shuffle)
+    {
+      const std::vector<Index> order = Shuffled(model.Truth.Points.size(), state);
+      difference = OutcomeDifference(cloud, RunTrial(model, false, position, radius, {}, &order), ShuffleTolerance);
+      ++tally.Cloud.Shuffled;
+      tally.Cloud.ShuffleDiffers += difference.empty() ? 0 : 1;
+    }
     if (options.Verbose)
     {
       std::cout << "  seed " << seed << " (" << position.transpose() << "), " << at.Vertices << " vertices\n";
       PrintTrial("mesh", mesh);
       PrintTrial("points", cloud);
+      if (!difference.empty())
+      {
+        std::cout << "    points shuffled: " << difference << "\n";
+      }
     }
   }
   return tally;
@@ -184,6 +212,8 @@ int main(int argc, char** argv)
   app.add_flag("!--no-analytic", options.Analytic, "leave out the analytic samplings");
   app.add_flag("--large", options.Large, "also a 2M-point random height field");
   app.add_flag("--verbose", options.Verbose, "every patch");
+  app.add_flag("--shuffle", options.Shuffle,
+    "each cloud patch again with the points in another order, which must give the same patch and UV");
   app.add_option("--dump", options.Dump,
     "directory to write every folded or refused patch into (VTK XML, the ground truth's faces with cell data Folded)");
   app.add_option("--check", options.Check, "fail unless the targets hold: all of them, or the meshes' own")

@@ -17,7 +17,9 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <chrono>
 #include <utility>
 
@@ -44,14 +46,20 @@ public:
   std::string Warnings;
 };
 
-vtkSmartPointer<vtkPolyData> MakeInput(const SurveyModel& model, bool asMesh)
+vtkSmartPointer<vtkPolyData> MakeInput(const SurveyModel& model, bool asMesh, const std::vector<Index>* order)
 {
+  const std::size_t n = model.Truth.Points.size();
+  std::vector<Index> inputOf(n); // model point -> input point
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    inputOf[order ? static_cast<std::size_t>((*order)[i]) : i] = static_cast<Index>(i);
+  }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(model.Truth.Points.size()));
-  for (std::size_t i = 0; i < model.Truth.Points.size(); ++i)
+  points->SetNumberOfPoints(static_cast<vtkIdType>(n));
+  for (std::size_t i = 0; i < n; ++i)
   {
-    points->SetPoint(static_cast<vtkIdType>(i), model.Truth.Points[i].data());
+    points->SetPoint(static_cast<vtkIdType>(inputOf[i]), model.Truth.Points[i].data());
   }
   auto input = vtkSmartPointer<vtkPolyData>::New();
   input->SetPoints(points);
@@ -60,12 +68,42 @@ vtkSmartPointer<vtkPolyData> MakeInput(const SurveyModel& model, bool asMesh)
     vtkNew<vtkCellArray> polys;
     for (const auto& f : model.Truth.Faces)
     {
-      const vtkIdType ids[3] = { f[0], f[1], f[2] };
+      const vtkIdType ids[3] = { inputOf[static_cast<std::size_t>(f[0])], inputOf[static_cast<std::size_t>(f[1])],
+        inputOf[static_cast<std::size_t>(f[2])] };
       polys->InsertNextCell(3, ids);
     }
     input->SetPolys(polys);
   }
   return input;
+}
+
+// the output's OriginalIds made the model's point numbers
+void ToModelIds(vtkPolyData* patch, const std::vector<Index>* order)
+{
+  auto* ids = vtkIdTypeArray::SafeDownCast(patch->GetPointData()->GetArray("OriginalIds"));
+  if (!order || !ids)
+  {
+    return;
+  }
+  for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
+  {
+    ids->SetValue(i, (*order)[static_cast<std::size_t>(ids->GetValue(i))]);
+  }
+}
+
+// (model point, UV) of the patch, by point
+std::vector<std::pair<Index, Vector2>> Parameters(vtkPolyData* patch)
+{
+  std::vector<std::pair<Index, Vector2>> parameters;
+  auto* ids = vtkIdTypeArray::SafeDownCast(patch->GetPointData()->GetArray("OriginalIds"));
+  vtkDataArray* uv = patch->GetPointData()->GetArray("UV");
+  for (vtkIdType i = 0; ids && uv && i < patch->GetNumberOfPoints(); ++i)
+  {
+    parameters.emplace_back(ids->GetValue(i), Vector2(uv->GetComponent(i, 0), uv->GetComponent(i, 1)));
+  }
+  std::sort(parameters.begin(), parameters.end(),
+    [](const auto& a, const auto& b) { return a.first < b.first; });
+  return parameters;
 }
 
 // the error message without the VTK preamble ("ERROR: In file, line N\nclass (address): ")
@@ -155,11 +193,12 @@ void WritePatch(const std::string& file, vtkPolyData* patch, const Triangles& fa
 
 } // namespace
 
-TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed, double radius, const std::string& dump)
+TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed, double radius, const std::string& dump,
+  const std::vector<Index>* order)
 {
   const auto start = std::chrono::steady_clock::now();
   TrialOutcome outcome;
-  auto input = MakeInput(model, asMesh);
+  auto input = MakeInput(model, asMesh, order);
   vtkNew<vtkPointPatchSelection> selection;
   selection->SetInputData(input);
   selection->SetSeedPoint(seed.x(), seed.y(), seed.z());
@@ -186,6 +225,7 @@ TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed
   if (!errors->Message.empty())
   {
     outcome.Refusal = Reason(errors->Message);
+    ToModelIds(selection->GetOutput(), order);
     if (!dump.empty() && selection->GetOutput()->GetNumberOfPoints() > 0)
     {
       Triangles faces;
@@ -195,7 +235,9 @@ TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed
     return outcome;
   }
   vtkPolyData* result = parameterization->GetOutput();
+  ToModelIds(result, order);
   outcome.Accepted = true;
+  outcome.Parameters = Parameters(result);
   Triangles faces;
   outcome.Folds = JudgeFolds(model, result, &faces);
   if (!dump.empty() && outcome.Folds.Folded > 0)
@@ -207,6 +249,39 @@ TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed
     outcome.OwnFolds = static_cast<Index>(own->GetTuple1(0));
   }
   return outcome;
+}
+
+std::string OutcomeDifference(const TrialOutcome& a, const TrialOutcome& b, double tolerance)
+{
+  if (a.Accepted != b.Accepted)
+  {
+    return a.Accepted ? "refused: " + b.Refusal : "accepted where refused";
+  }
+  if (!a.Accepted)
+  {
+    // the same words: the figures name points by their input numbers
+    auto words = [](std::string text) {
+      text.erase(std::remove_if(text.begin(), text.end(),
+                   [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.'; }),
+        text.end());
+      return text;
+    };
+    return words(Reason(a.Refusal)) == words(Reason(b.Refusal)) ? std::string() : "refused as " + b.Refusal;
+  }
+  if (a.Parameters.size() != b.Parameters.size())
+  {
+    return std::to_string(b.Parameters.size()) + " points instead of " + std::to_string(a.Parameters.size());
+  }
+  double apart = 0.0;
+  for (std::size_t i = 0; i < a.Parameters.size(); ++i)
+  {
+    if (a.Parameters[i].first != b.Parameters[i].first)
+    {
+      return "other points";
+    }
+    apart = std::max(apart, (a.Parameters[i].second - b.Parameters[i].second).cwiseAbs().maxCoeff());
+  }
+  return apart <= tolerance ? std::string() : "UV apart by " + std::to_string(apart);
 }
 
 } // namespace pointdetail::survey

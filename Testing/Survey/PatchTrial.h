@@ -5,6 +5,8 @@
 #include "SurveyCorpus.h"
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace pointdetail::survey
 {
@@ -18,6 +20,7 @@ struct TrialOutcome
   FoldCount Folds;     // by the ground truth's faces
   Index OwnFolds = -1; // FoldedFacesAfter as the parameterization reports it (-1: none)
   double Seconds = 0.0;
+  std::vector<std::pair<Index, Vector2>> Parameters; // (model point, UV) of an accepted patch, by point
 };
 
 /// Selects the patch of `radius` around the point nearest to `seed` of the model, as a mesh
@@ -26,7 +29,13 @@ struct TrialOutcome
 /// With `dump` (a file name without extension), a refused or folded patch is written there for
 /// inspection: `dump.vtp`, the parameterization's output (or the selection's, when that is what
 /// refused) with the ground truth's faces among its points as polygons and cell data `Folded`.
+/// With `order`, the stages get the model's points in that order (input point i is the model's
+/// point order[i]); the outcome speaks of the model's points all the same.
 TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed, double radius,
-  const std::string& dump = {});
+  const std::string& dump = {}, const std::vector<Index>* order = nullptr);
+
+/// How the outcome `b` of a patch differs from `a`, or nothing when they agree: both refused for
+/// the same reason, or both accepted with the same points and parameters within `tolerance`.
+std::string OutcomeDifference(const TrialOutcome& a, const TrialOutcome& b, double tolerance);
 
 } // namespace pointdetail::survey

@@ -32,8 +32,12 @@ void PrintRun(std::ostream& out, const char* name, const RunTally& run)
   out << "  " << name << ": " << Rate(run.Accepted, run.Tried) << " accepted (" << Percent(run.Accepted, run.Tried)
       << "), " << Rate(run.Clean, run.Accepted) << " of those fold nothing (" << Percent(run.Clean, run.Accepted)
       << "), " << run.Folded << " faces folded in all; own fold count silent on " << run.SilentFolds
-      << ", alarmed without folds on " << run.FalseAlarms << "; " << std::fixed << std::setprecision(1)
-      << run.Seconds << " s\n";
+      << ", alarmed without folds on " << run.FalseAlarms;
+  if (run.Shuffled > 0)
+  {
+    out << "; another outcome under a shuffle of the points on " << run.ShuffleDiffers << " of " << run.Shuffled;
+  }
+  out << "; " << std::fixed << std::setprecision(1) << run.Seconds << " s\n";
   std::vector<std::pair<int, std::string>> reasons;
   for (const auto& [reason, count] : run.Refusals)
   {
@@ -80,6 +84,8 @@ void RunTally::Merge(const RunTally& other)
   this->Folded += other.Folded;
   this->SilentFolds += other.SilentFolds;
   this->FalseAlarms += other.FalseAlarms;
+  this->Shuffled += other.Shuffled;
+  this->ShuffleDiffers += other.ShuffleDiffers;
   this->Seconds += other.Seconds;
   for (const auto& [reason, count] : other.Refusals)
   {
@@ -166,6 +172,11 @@ bool CheckTargets(std::ostream& out, const ModelTally& meshes, const ModelTally&
     mesh &= Target(out, "disks accepted as meshes", meshes.Mesh.Accepted, meshes.Mesh.Tried, 0.99);
     all &= Target(out, "disks accepted as points", meshes.Cloud.Accepted, meshes.Cloud.Tried, 0.98);
     mesh &= Target(out, "mesh patches folding nothing", meshes.Mesh.Clean, meshes.Mesh.Accepted, 0.99);
+    if (meshes.Cloud.Shuffled > 0)
+    {
+      mesh &= Target(out, "cloud patches the same under a shuffle of the points",
+        meshes.Cloud.Shuffled - meshes.Cloud.ShuffleDiffers, meshes.Cloud.Shuffled, 1.0);
+    }
     all &= Target(out, "point patches folding nothing", meshes.Cloud.Clean, meshes.Cloud.Accepted, 0.95);
   }
   if (analytic.Cloud.Tried > 0)

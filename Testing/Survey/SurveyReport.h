@@ -19,6 +19,8 @@ struct RunTally
   Index Folded = 0;    // ground-truth faces folded, in all
   int SilentFolds = 0; // folded by the ground truth, none by the parameterization's own count
   int FalseAlarms = 0; // folded by the parameterization's own count, none by the ground truth
+  int Shuffled = 0;     // run again with the points in another order
+  int ShuffleDiffers = 0; // of those, another outcome (see SameOutcome)
   double Seconds = 0.0;
   std::map<std::string, int> Refusals; // by reason, numbers taken out
 
@@ -49,7 +51,8 @@ void PrintSummary(std::ostream& out, const std::string& title, const ModelTally&
 enum class Targets
 {
   All,
-  Meshes // the meshes' own: disks accepted, and folding nothing
+  Meshes // those that hold today: the meshes' disks accepted and folding nothing, and every
+         // patch the same under a shuffle
 };
 
 /// The targets of the survey (issue 13); prints each with its figure and returns whether those

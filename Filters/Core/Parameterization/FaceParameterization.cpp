@@ -107,7 +107,7 @@ void SplitDividingEdges(const std::vector<char>& onLoop, const Points2& uv, Poin
     }
     return false;
   };
-  std::map<std::uint64_t, int> uses; // (ordered: the splits come alike every run)
+  std::unordered_map<std::uint64_t, int> uses;
   for (const auto& t : faces)
   {
     for (int c = 0; c < 3; ++c)
@@ -115,13 +115,27 @@ void SplitDividingEdges(const std::vector<char>& onLoop, const Points2& uv, Poin
       ++uses[EdgeKey(t[c], t[(c + 1) % 3])];
     }
   }
+  // split in the order of the edges' ends' positions: where two dividing edges share a face,
+  // the order decides the faces, and it must not follow the points' numbers
+  std::vector<std::pair<Index, Index>> dividing;
   for (const auto& [key, count] : uses)
   {
-    const Index a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xffffffffu);
-    if (count != 2 || !sameSide(a, b))
+    Index a = static_cast<Index>(key >> 32), b = static_cast<Index>(key & 0xffffffffu);
+    if (count == 2 && sameSide(a, b))
     {
-      continue;
+      if (LowerByPosition(where, b, a))
+      {
+        std::swap(a, b);
+      }
+      dividing.emplace_back(a, b);
     }
+  }
+  std::sort(dividing.begin(), dividing.end(), [&](const auto& e, const auto& f) {
+    return e.first != f.first ? LowerByPosition(where, e.first, f.first) : LowerByPosition(where, e.second, f.second);
+  });
+  for (const auto& [a, b] : dividing)
+  {
+    const std::uint64_t key = EdgeKey(a, b);
     where.push_back(0.5 * (where[static_cast<std::size_t>(a)] + where[static_cast<std::size_t>(b)]));
     const Index middle = static_cast<Index>(where.size()) - 1;
     const std::size_t before = faces.size();

@@ -1,7 +1,8 @@
 #include "DelaunayFacets.h"
 
 #include <CGAL/Delaunay_triangulation_3.h>
-#include <CGAL/Delaunay_triangulation_cell_base_with_circumcenter_3.h>
+#include <CGAL/Delaunay_triangulation_cell_base_3.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
@@ -16,7 +17,7 @@ namespace
 {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<Index, Kernel>;
-using CellBase = CGAL::Delaunay_triangulation_cell_base_with_circumcenter_3<Kernel>; // (each computed once)
+using CellBase = CGAL::Triangulation_cell_base_with_info_3<std::size_t, Kernel, CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
 using DataStructure = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>;
 using Triangulation3 = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
 
@@ -54,11 +55,28 @@ DelaunayFacets::DelaunayFacets(const Points3& points)
   {
     input.emplace_back(Kernel::Point_3(points[i].x(), points[i].y(), points[i].z()), static_cast<Index>(i));
   }
-  const Triangulation3 triangulation(input.begin(), input.end());
+  Triangulation3 triangulation(input.begin(), input.end());
   if (triangulation.dimension() < 3)
   {
     return;
   }
+  // each tetrahedron's circumcentre, from its corners in the order of their numbers: the
+  // triangulation's own order of a cell's corners follows its insertion history, and the
+  // radii must not differ in their last bits with it (the front breaks ties by them)
+  std::vector<Vector3> centres;
+  centres.reserve(triangulation.number_of_finite_cells());
+  for (auto cell = triangulation.finite_cells_begin(); cell != triangulation.finite_cells_end(); ++cell)
+  {
+    std::array<std::pair<Index, Kernel::Point_3>, 4> corners;
+    for (int k = 0; k < 4; ++k)
+    {
+      corners[static_cast<std::size_t>(k)] = { cell->vertex(k)->info(), cell->vertex(k)->point() };
+    }
+    std::sort(corners.begin(), corners.end(), [](const auto& p, const auto& q) { return p.first < q.first; });
+    cell->info() = centres.size();
+    centres.push_back(ToVector(CGAL::circumcenter(corners[0].second, corners[1].second, corners[2].second, corners[3].second)));
+  }
+  auto centreOf = [&](Triangulation3::Cell_handle cell) { return centres[cell->info()]; };
   FacetList.reserve(triangulation.number_of_finite_facets());
   for (auto facet = triangulation.finite_facets_begin(); facet != triangulation.finite_facets_end(); ++facet)
   {
@@ -91,8 +109,8 @@ DelaunayFacets::DelaunayFacets(const Points3& points)
     const bool outerFinite = !triangulation.is_infinite(other);
     if (innerFinite && outerFinite)
     {
-      const double t1 = (ToVector(triangulation.dual(cell)) - centre).dot(normal);
-      const double t2 = (ToVector(triangulation.dual(other)) - centre).dot(normal);
+      const double t1 = (centreOf(cell) - centre).dot(normal);
+      const double t2 = (centreOf(other) - centre).dot(normal);
       low = std::min(t1, t2);
       high = std::max(t1, t2);
     }
@@ -102,7 +120,7 @@ DelaunayFacets::DelaunayFacets(const Points3& points)
       const int apexIndex = innerFinite ? opposite : other->index(cell);
       const Vector3 apex = ToVector(inside->vertex(apexIndex)->point());
       const Vector3 outward = (apex - centre).dot(normal) > 0.0 ? Vector3(-normal) : normal;
-      const double t = (ToVector(triangulation.dual(inside)) - centre).dot(outward);
+      const double t = (centreOf(inside) - centre).dot(outward);
       low = t;
       high = std::numeric_limits<double>::infinity();
     }
