@@ -37,7 +37,7 @@ struct SurveyOptions
   bool Analytic = true;
   bool Large = false;
   bool Verbose = false;
-  bool Shuffle = false; // each cloud patch again with the points in another order
+  bool Shuffle = false; // each patch again with the points in another order
   std::string Check; // "all" or "meshes": fail unless those targets hold
   std::string Dump;  // a directory for the folded and refused patches, or none
 };
@@ -157,12 +157,15 @@ ModelTally SurveyMesh(const SurveyModel& model, const SurveyOptions& options)
     const TrialOutcome cloud = RunTrial(model, false, position, radius, dump.empty() ? dump : dump + "-points");
     tally.Mesh.Add(mesh);
     tally.Cloud.Add(cloud);
-    std::string difference;
+    std::string meshDifference, difference;
     if (options.Shuffle)
     {
       const std::vector<Index> order = Shuffled(model.Truth.Points.size(), state);
+      meshDifference = OutcomeDifference(mesh, RunTrial(model, true, position, radius, {}, &order), ShuffleTolerance);
       difference = OutcomeDifference(cloud, RunTrial(model, false, position, radius, {}, &order), ShuffleTolerance);
+      ++tally.Mesh.Shuffled;
       ++tally.Cloud.Shuffled;
+      tally.Mesh.ShuffleDiffers += meshDifference.empty() ? 0 : 1;
       tally.Cloud.ShuffleDiffers += difference.empty() ? 0 : 1;
     }
     if (options.Verbose)
@@ -170,6 +173,10 @@ ModelTally SurveyMesh(const SurveyModel& model, const SurveyOptions& options)
       std::cout << "  seed " << seed << " (" << position.transpose() << "), " << at.Vertices << " vertices\n";
       PrintTrial("mesh", mesh);
       PrintTrial("points", cloud);
+      if (!meshDifference.empty())
+      {
+        std::cout << "    mesh shuffled: " << meshDifference << "\n";
+      }
       if (!difference.empty())
       {
         std::cout << "    points shuffled: " << difference << "\n";
@@ -213,7 +220,7 @@ int main(int argc, char** argv)
   app.add_flag("--large", options.Large, "also a 2M-point random height field");
   app.add_flag("--verbose", options.Verbose, "every patch");
   app.add_flag("--shuffle", options.Shuffle,
-    "each cloud patch again with the points in another order, which must give the same patch and UV");
+    "each patch again with the points in another order, which must give the same patch and UV");
   app.add_option("--dump", options.Dump,
     "directory to write every folded or refused patch into (VTK XML, the ground truth's faces with cell data Folded)");
   app.add_option("--check", options.Check, "fail unless the targets hold: all of them, or the meshes' own")

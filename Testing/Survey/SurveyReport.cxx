@@ -174,6 +174,7 @@ bool CheckTargets(std::ostream& out, const ModelTally& meshes, const ModelTally&
     mesh &= Target(out, "mesh patches folding nothing", meshes.Mesh.Clean, meshes.Mesh.Accepted, 0.99);
     if (meshes.Cloud.Shuffled > 0)
     {
+      // (the meshes' shuffles are printed with their run: not all hold yet)
       mesh &= Target(out, "cloud patches the same under a shuffle of the points",
         meshes.Cloud.Shuffled - meshes.Cloud.ShuffleDiffers, meshes.Cloud.Shuffled, 1.0);
     }

@@ -19,7 +19,7 @@ struct RunTally
   Index Folded = 0;    // ground-truth faces folded, in all
   int SilentFolds = 0; // folded by the ground truth, none by the parameterization's own count
   int FalseAlarms = 0; // folded by the parameterization's own count, none by the ground truth
-  int Shuffled = 0;     // run again with the points in another order
+  int Shuffled = 0;       // run again with the points in another order
   int ShuffleDiffers = 0; // of those, another outcome (see SameOutcome)
   double Seconds = 0.0;
   std::map<std::string, int> Refusals; // by reason, numbers taken out
@@ -52,7 +52,7 @@ enum class Targets
 {
   All,
   Meshes // those that hold today: the meshes' disks accepted and folding nothing, and every
-         // patch the same under a shuffle
+         // cloud patch the same under a shuffle
 };
 
 /// The targets of the survey (issue 13); prints each with its figure and returns whether those

@@ -2,6 +2,7 @@
 #include "LoopStart.h"
 
 #include "CoincidentPoints.h"
+#include "PositionOrder.h"
 
 #include <algorithm>
 #include <map>
@@ -75,10 +76,18 @@ private:
 
 // Where the boundary touches itself at a vertex (four boundary edges or more), the faces round
 // it are fans joined only there: all but the largest fan go. Then the part of faces joined by
-// edges that holds `seed` stays (the largest when no face holds it). False on a non-manifold
-// edge.
-bool Unpinch(std::vector<Face>& faces, Index seed)
+// edges that holds `seed` stays (the largest when no face holds it). Ties go to the fan or
+// part with the lowest point by position. False on a non-manifold edge.
+bool Unpinch(std::vector<Face>& faces, Index seed, const Points3& points)
 {
+  // of a set of faces, its corner lowest by position (`except` left out)
+  auto lowest = [&](Index current, const Face& f, Index except) {
+    for (const Index v : f)
+    {
+      current = v != except && (current < 0 || LowerByPosition(points, v, current)) ? v : current;
+    }
+    return current;
+  };
   for (int round = 0; round < 16; ++round)
   {
     const EdgeUses uses(faces);
@@ -148,11 +157,19 @@ bool Unpinch(std::vector<Face>& faces, Index seed)
         ++fans;
       }
       std::vector<int> size(static_cast<std::size_t>(fans), 0);
-      for (int f : fan)
+      std::vector<Index> low(static_cast<std::size_t>(fans), -1);
+      for (std::size_t k = 0; k < around.size(); ++k)
       {
-        ++size[static_cast<std::size_t>(f)];
+        const auto f = static_cast<std::size_t>(fan[k]);
+        ++size[f];
+        low[f] = lowest(low[f], faces[around[k]], vertex);
       }
-      const int largest = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+      int largest = 0;
+      for (int f = 1; f < fans; ++f)
+      {
+        const auto a = static_cast<std::size_t>(f), b = static_cast<std::size_t>(largest);
+        largest = size[a] > size[b] || (size[a] == size[b] && LowerByPosition(points, low[a], low[b])) ? f : largest;
+      }
       for (std::size_t k = 0; k < around.size(); ++k)
       {
         drop[around[k]] = drop[around[k]] || fan[k] != largest;
@@ -178,11 +195,16 @@ bool Unpinch(std::vector<Face>& faces, Index seed)
         }
       }
     });
-    std::map<std::size_t, std::size_t> sizes;
+    std::map<std::size_t, std::pair<std::size_t, Index>> sizes; // part -> its faces, its lowest point
     std::size_t kept = faces.size();
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
-      sizes[find(f)] += drop[f] ? 0 : 1;
+      if (!drop[f])
+      {
+        auto& [count, low] = sizes.try_emplace(find(f), std::size_t(0), Index(-1)).first->second;
+        ++count;
+        low = lowest(low, faces[f], -1);
+      }
       const bool holdsSeed = std::find(faces[f].begin(), faces[f].end(), seed) != faces[f].end();
       kept = kept == faces.size() && !drop[f] && holdsSeed ? find(f) : kept;
     }
@@ -192,8 +214,9 @@ bool Unpinch(std::vector<Face>& faces, Index seed)
       {
         return false;
       }
-      kept = std::max_element(sizes.begin(), sizes.end(), [](const auto& x, const auto& y) {
-        return x.second < y.second;
+      kept = std::max_element(sizes.begin(), sizes.end(), [&](const auto& x, const auto& y) {
+        return x.second.first < y.second.first ||
+          (x.second.first == y.second.first && LowerByPosition(points, y.second.second, x.second.second));
       })->first;
     }
     std::vector<Face> remaining;
@@ -223,7 +246,7 @@ FaceBoundary FaceBoundaryLoop(const Points3& points, const Points3& normals, std
   const std::vector<char>& preferred, Index seed)
 {
   FaceBoundary result;
-  if (faces.empty() || !Unpinch(faces, seed))
+  if (faces.empty() || !Unpinch(faces, seed, points))
   {
     return result;
   }
@@ -274,7 +297,12 @@ FaceBoundary FaceBoundaryLoop(const Points3& points, const Points3& normals, std
     }
     const std::size_t count = static_cast<std::size_t>(std::count_if(cycle.begin(), cycle.end(),
       [&](Index v) { return static_cast<std::size_t>(v) < preferred.size() && preferred[static_cast<std::size_t>(v)]; }));
-    if (count > bestPreferred || (count == bestPreferred && cycle.size() > best.size()))
+    const auto lowestOf = [&](const IndexList& c) {
+      return *std::min_element(c.begin(), c.end(), [&](Index a, Index b) { return LowerByPosition(points, a, b); });
+    };
+    if (count > bestPreferred || (count == bestPreferred && cycle.size() > best.size()) ||
+      (count == bestPreferred && cycle.size() == best.size() && !best.empty() &&
+        LowerByPosition(points, lowestOf(cycle), lowestOf(best))))
     {
       best = cycle;
       bestPreferred = count;

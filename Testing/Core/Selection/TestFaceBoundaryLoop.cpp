@@ -34,6 +34,24 @@ void AddGrid(int n, const Vector3& offset, Points3& points, Faces& faces)
   }
 }
 
+// a grid of n, then one of m at its last corner sharing that corner's point (the second grid's
+// first point stays unused); returns the shared point
+Index AddGridsSharingACorner(int n, int m, Points3& points, Faces& faces)
+{
+  AddGrid(n, Vector3::Zero(), points, faces);
+  const std::size_t first = faces.size();
+  const auto shared = static_cast<Index>(n * n - 1);
+  AddGrid(m, Vector3(n - 1, n - 1, 0), points, faces);
+  for (std::size_t f = first; f < faces.size(); ++f)
+  {
+    for (Index& v : faces[f])
+    {
+      v = v == shared + 1 ? shared : v;
+    }
+  }
+  return shared;
+}
+
 // the loop's steps are edges that one face uses, and it turns counter-clockwise seen from +z
 // (the signed area of the polygon it makes in the plane)
 void ExpectBoundaryLoop(const IndexList& loop, const Points3& points, const Faces& faces, double turn)
@@ -77,20 +95,11 @@ TEST(FaceBoundaryLoop, AGridIsBoundedByItsBorderCounterClockwiseSeenFromTheNorma
 
 TEST(FaceBoundaryLoop, PartsTouchingAtAVertexKeepTheSeedsPart)
 {
-  // two grids sharing one corner: the boundary touches itself there
+  // two grids sharing one corner, (4, 4): the boundary touches itself there
   Points3 points;
   Faces faces;
-  AddGrid(5, Vector3::Zero(), points, faces);
-  const std::size_t first = faces.size();
-  AddGrid(3, Vector3(4, 4, 0), points, faces);
-  const Index shared = 24; // the first grid's last corner, at (4, 4)
-  for (std::size_t f = first; f < faces.size(); ++f)
-  {
-    for (Index& v : faces[f])
-    {
-      v = v == 25 ? shared : v; // the second grid's first corner is the same point
-    }
-  }
+  AddGridsSharingACorner(5, 3, points, faces);
+  const std::size_t first = 32; // the first grid's faces
   const Points3 normals(points.size(), Vector3::UnitZ());
   const FaceBoundary large = FaceBoundaryLoop(points, normals, faces, {}, 12);
   EXPECT_EQ(large.Loop.size(), 16u);
@@ -101,6 +110,43 @@ TEST(FaceBoundaryLoop, PartsTouchingAtAVertexKeepTheSeedsPart)
   ASSERT_FALSE(small.Loop.empty());
   EXPECT_LT(small.Faces.size(), 8u);
   EXPECT_TRUE(std::none_of(small.Loop.begin(), small.Loop.end(), [](Index v) { return v < 25 && v != 24; }));
+}
+
+// Two grids of one size sharing a corner, the seed on it: which one stays goes by position, so
+// the same points numbered the other way round keep the same grid
+TEST(FaceBoundaryLoop, EqualPartsTouchingAtTheSeedKeepTheOneLowestByPosition)
+{
+  Points3 points;
+  Faces faces;
+  const Index shared = AddGridsSharingACorner(3, 3, points, faces);
+  const Points3 normals(points.size(), Vector3::UnitZ());
+  auto keptCorner = [&](const Points3& where, const Faces& with, Index seed) {
+    const FaceBoundary kept = FaceBoundaryLoop(where, normals, with, {}, seed);
+    Vector3 lowest = Vector3::Constant(1e9);
+    for (const auto& f : kept.Faces)
+    {
+      for (const Index v : f)
+      {
+        lowest = where[static_cast<std::size_t>(v)].x() + where[static_cast<std::size_t>(v)].y() < lowest.x() + lowest.y()
+          ? where[static_cast<std::size_t>(v)]
+          : lowest;
+      }
+    }
+    return lowest;
+  };
+  EXPECT_EQ(keptCorner(points, faces, shared), Vector3::Zero()) << "the grid lowest by position";
+  // numbered backwards, the faces too
+  const auto n = static_cast<Index>(points.size());
+  Points3 reversed(points.rbegin(), points.rend());
+  Faces renumbered(faces.rbegin(), faces.rend());
+  for (auto& f : renumbered)
+  {
+    for (Index& v : f)
+    {
+      v = n - 1 - v;
+    }
+  }
+  EXPECT_EQ(keptCorner(reversed, renumbered, n - 1 - shared), Vector3::Zero());
 }
 
 TEST(FaceBoundaryLoop, AHoleInsideStaysInsideTheOuterLoop)
