@@ -291,7 +291,7 @@ pointdetail::MeshlessParameterizationResult SolveMeshless(vtkMeshlessParameteriz
 // whether the input's faces were reconstructed through a cloud's points (vtkPointPatchSelection)
 bool IsReconstructed(vtkPolyData* input)
 {
-  vtkDataArray* flag = input->GetFieldData()->GetArray("SurfaceReconstructed");
+  vtkDataArray* flag = input->GetFieldData()->GetArray(vtkPointDetailData::SurfaceReconstructedName);
   return flag && flag->GetNumberOfTuples() > 0 && flag->GetTuple1(0) != 0;
 }
 

@@ -44,6 +44,9 @@ constexpr const char* ParameterBoundsName = "ParameterBounds";
 // through a point cloud) join points of several processes: the OriginalIds of their corners, 3
 // per face, each face on one process
 constexpr const char* FaceCornerIdsName = "FaceCornerIds";
+// field data of a point cloud's patch: 1 when its polygons are a surface reconstructed through
+// its points (which the parameterization's fold count then checks against)
+constexpr const char* SurfaceReconstructedName = "SurfaceReconstructed";
 // field data of a point set read from a file: the file's number of points, against which a
 // pipeline split over processes checks that its pieces add up
 constexpr const char* FilePointCountName = "FilePointCount";

@@ -257,7 +257,7 @@ void WritePatch(vtkPolyData* input, vtkPolyData* output, const pointdetail::Inde
   reconstructed->InsertNextValue(patch.BoundaryReconstructed ? 1 : 0);
   output->GetFieldData()->AddArray(reconstructed);
   vtkNew<vtkIntArray> surface;
-  surface->SetName("SurfaceReconstructed");
+  surface->SetName(vtkPointDetailData::SurfaceReconstructedName);
   surface->InsertNextValue(patch.SurfaceReconstructed ? 1 : 0);
   output->GetFieldData()->AddArray(surface);
   if (patch.SurfaceReconstructed)
