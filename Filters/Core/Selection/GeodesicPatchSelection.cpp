@@ -24,7 +24,6 @@
 #include <limits>
 #include <mutex>
 #include <tuple>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -257,22 +256,11 @@ std::vector<std::array<Index, 3>> ReconstructedFaces(const patch::Neighbourhood&
 
 // The faces `patch` follows and its loop in the neighbourhood's local points, and their wide
 // holes (see FaceHoles)
-std::vector<std::vector<LocalIndex>> WideHoles(const patch::Neighbourhood& hood, const PatchSelection& patch)
+std::vector<std::vector<LocalIndex>> WideHoles(
+  const patch::Neighbourhood& hood, const PatchSelection& patch, std::size_t inputCount)
 {
-  std::unordered_map<Index, LocalIndex> local; // input index -> the local point it is (or was merged into)
-  for (std::size_t i = 0; i < hood.ActiveCount; ++i)
-  {
-    if (hood.Members.empty())
-    {
-      local[hood.Ids[i]] = static_cast<LocalIndex>(i);
-      continue;
-    }
-    for (std::int64_t m = hood.MemberOffsets[i]; m < hood.MemberOffsets[i + 1]; ++m)
-    {
-      local[hood.Members[static_cast<std::size_t>(m)]] = static_cast<LocalIndex>(i);
-    }
-  }
-  auto at = [&](Index position) { return local.at(patch.PatchIds[static_cast<std::size_t>(position)]); };
+  const std::vector<LocalIndex> local = patch::LocalOfInput(hood, inputCount);
+  auto at = [&](Index position) { return local[static_cast<std::size_t>(patch.PatchIds[static_cast<std::size_t>(position)])]; };
   std::vector<std::array<LocalIndex, 3>> faces;
   for (const auto& f : patch.Faces)
   {
@@ -414,7 +402,7 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
     result.SurfaceReconstructed = reconstructed;
     if (FollowFaces(result, points, meshFaces, reconstructed))
     {
-      const auto holes = WideHoles(hood, result);
+      const auto holes = WideHoles(hood, result, points.size());
       if (!reconstructed)
       {
         CheckNoBand(graph, inPatch, holes);

@@ -109,19 +109,7 @@ void AddMeshEdges(Graph& graph, const Neighbourhood& hood, const std::vector<std
   std::size_t inputCount)
 {
   const std::size_t active = hood.ActiveCount;
-  std::vector<LocalIndex> localOf(inputCount, -1);
-  for (std::size_t i = 0; i < hood.Ids.size(); ++i)
-  {
-    if (hood.Members.empty())
-    {
-      localOf[static_cast<std::size_t>(hood.Ids[i])] = static_cast<LocalIndex>(i);
-      continue;
-    }
-    for (std::int64_t m = hood.MemberOffsets[i]; m < hood.MemberOffsets[i + 1]; ++m)
-    {
-      localOf[static_cast<std::size_t>(hood.Members[static_cast<std::size_t>(m)])] = static_cast<LocalIndex>(i);
-    }
-  }
+  const std::vector<LocalIndex> localOf = LocalOfInput(hood, inputCount);
   std::vector<std::vector<LocalIndex>> extra(active);
   for (const auto& f : faces)
   {

@@ -287,4 +287,22 @@ Neighbourhood GatherMarkedNeighbourhood(
   return hood;
 }
 
+std::vector<LocalIndex> LocalOfInput(const Neighbourhood& hood, std::size_t inputCount)
+{
+  std::vector<LocalIndex> localOf(inputCount, -1);
+  for (std::size_t i = 0; i < hood.Ids.size(); ++i)
+  {
+    if (hood.Members.empty())
+    {
+      localOf[static_cast<std::size_t>(hood.Ids[i])] = static_cast<LocalIndex>(i);
+      continue;
+    }
+    for (std::int64_t m = hood.MemberOffsets[i]; m < hood.MemberOffsets[i + 1]; ++m)
+    {
+      localOf[static_cast<std::size_t>(hood.Members[static_cast<std::size_t>(m)])] = static_cast<LocalIndex>(i);
+    }
+  }
+  return localOf;
+}
+
 } // namespace pointdetail::patch

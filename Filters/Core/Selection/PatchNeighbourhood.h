@@ -41,6 +41,10 @@ struct Neighbourhood
   }
 };
 
+/// The local point each of `inputCount` input points is (or was merged into), -1 for those
+/// outside the neighbourhood.
+std::vector<LocalIndex> LocalOfInput(const Neighbourhood& hood, std::size_t inputCount);
+
 /// The neighbourhood of a geodesic disk of `radius` around `seed`: the active points are those
 /// within the Euclidean ball of the radius, which holds the disk (a graph path is never shorter
 /// than the chord). With `partOfLargerCloud`, `points` are a region of a larger cloud (gathered

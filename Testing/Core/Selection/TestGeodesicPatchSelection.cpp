@@ -70,6 +70,19 @@ bool Contains(const std::string& text, const std::string& part)
   return text.find(part) != std::string::npos;
 }
 
+// On a tube of radius 0.1 seeded at (0.1, 1, 0): a disk of 0.2 is selected, one of 0.5 (over
+// pi * 0.1, half round) meets itself on the far side and is refused; that refusal's message
+std::string RefusalOnceTheDiskWrapsTheTube(const Points3& points, PatchSelectionOptions options)
+{
+  options.SeedPoint = Vector3(0.1, 1.0, 0.0);
+  options.Radius = 0.2;
+  EXPECT_EQ(FailureOf(points, {}, options), "") << "a small disk is refused";
+  options.Radius = 0.5;
+  const std::string message = FailureOf(points, {}, options);
+  EXPECT_TRUE(Contains(message, "not disk-like")) << message;
+  return message;
+}
+
 // The structural promises every selection keeps: a closed loop of distinct patch positions,
 // normals of unit length that agree along the loop, short steps.
 void ExpectWellFormed(
@@ -396,15 +409,7 @@ TEST(GeodesicPatchSelection, WholeSphereIsNotDiskLike)
 TEST(GeodesicPatchSelection, DiskWrappingAroundACylinderIsNotDiskLike)
 {
   // a thin tube: a geodesic radius beyond half its circumference meets itself on the far side
-  const double radius = 0.1;
-  const Points3 points = TubeRows(radius, 40, 2.0);
-  PatchSelectionOptions options;
-  options.SeedPoint = Vector3(radius, 1.0, 0.0);
-  options.Radius = 0.2; // a small disk is fine
-  EXPECT_EQ(FailureOf(points, {}, options), "");
-  options.Radius = 0.5; // > pi * 0.1
-  const std::string message = FailureOf(points, {}, options);
-  EXPECT_TRUE(Contains(message, "not disk-like")) << message;
+  RefusalOnceTheDiskWrapsTheTube(TubeRows(0.1, 40, 2.0), {});
 }
 
 TEST(GeodesicPatchSelection, MarkedPoints)
@@ -722,11 +727,6 @@ TEST(GeodesicPatchSelection, AMeshDiskWrappingAroundATubeIsNotDiskLike)
       }
     }
   }
-  options.SeedPoint = Vector3(radius, 1.0, 0.0);
-  options.Radius = 0.2; // a small disk is fine
-  EXPECT_EQ(FailureOf(points, {}, options), "");
-  options.Radius = 0.5; // > pi * 0.1
-  const std::string message = FailureOf(points, {}, options);
-  EXPECT_TRUE(Contains(message, "not disk-like")) << message;
+  const std::string message = RefusalOnceTheDiskWrapsTheTube(points, options);
   EXPECT_TRUE(Contains(message, "wraps around")) << message;
 }
