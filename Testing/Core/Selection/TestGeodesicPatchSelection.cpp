@@ -693,11 +693,22 @@ TEST(GeodesicPatchSelection, ACloudFollowsTheSurfaceThroughItsPointsNotItsNeighb
   EXPECT_FALSE(patch.Faces.empty());
   ExpectWellFormed(points, patch);
 
-  // by the neighbours alone the disk takes in both sheets
+  // by the neighbours alone the disk takes in both sheets: so it does when its ball holds more
+  // points than the reconstruction may take, and when the reconstruction is off
+  auto otherSheet = [](const PatchSelection& p) {
+    return std::count_if(p.PatchIds.begin(), p.PatchIds.end(), [](Index id) { return id >= 2500; });
+  };
+  options.MaximumReconstructedPoints = 500;
+  PatchSelection tooMany;
+  ASSERT_NO_THROW(tooMany = SelectGeodesicPatch(points, {}, options));
+  EXPECT_FALSE(tooMany.SurfaceReconstructed);
+  EXPECT_GT(otherSheet(tooMany), 100);
+  options.MaximumReconstructedPoints = PatchSelectionOptions().MaximumReconstructedPoints;
   options.ReconstructSurface = false;
   PatchSelection byRim;
   ASSERT_NO_THROW(byRim = SelectGeodesicPatch(points, {}, options));
-  EXPECT_GT(std::count_if(byRim.PatchIds.begin(), byRim.PatchIds.end(), [](Index id) { return id >= 2500; }), 100);
+  EXPECT_FALSE(byRim.SurfaceReconstructed);
+  EXPECT_GT(otherSheet(byRim), 100);
 }
 
 TEST(GeodesicPatchSelection, AMeshDiskWrappingAroundATubeIsNotDiskLike)
