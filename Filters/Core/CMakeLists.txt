@@ -1,72 +1,115 @@
-# The VTK-free algorithm core: plain arrays, Eigen and CGAL. A shared library: the VTK module,
-# the tests and the benchmarks all link the one copy.
-add_library(PointDetailCore SHARED
-  BlendingFunction.cpp
-  BSplineLattice.cpp
+# The VTK-free algorithm core: plain arrays, Eigen and CGAL. One folder per stage, each an object
+# library that sees only its own headers and those of the stages below it (a dependency upward
+# does not compile), all in one shared library: the VTK module, the tests and the benchmarks
+# link the one copy.
+function(pointdetail_core_stage stage)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "BELOW;SOURCES")
+  list(TRANSFORM arg_SOURCES PREPEND "${stage}/")
+  add_library(PointDetailCore${stage} OBJECT ${arg_SOURCES})
+  set_target_properties(PointDetailCore${stage} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(PointDetailCore${stage} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/${stage}")
+  foreach(lower IN LISTS arg_BELOW)
+    target_link_libraries(PointDetailCore${stage} PUBLIC PointDetailCore${lower})
+  endforeach()
+  target_link_libraries(PointDetailCore${stage} PUBLIC Eigen3::Eigen CGAL::CGAL Threads::Threads)
+  target_compile_options(PointDetailCore${stage} PRIVATE -Wall -Wextra)
+endfunction()
+
+# types, errors, progress, threads and process groups
+pointdetail_core_stage(Common SOURCES
+  Parallel.cpp
+  ProcessGroup.cpp
+  SlabPartition.cpp)
+
+# k-d tree, spatial hash, neighbour graph, normals, coincident points, reference plane, Delaunay
+# triangulations, surface reconstruction
+pointdetail_core_stage(Geometry BELOW Common SOURCES
+  AdvancingFront.cpp
   CoincidentPoints.cpp
+  DelaunayFacets.cpp
+  FaceOrientation.cpp
+  NeighborGraph.cpp
+  NormalEstimation.cpp
+  ReferencePlane.cpp
+  SurfaceReconstruction.cpp)
+
+# the multilevel B-spline base surface: lattice, cubic basis, MBA fit, blending function,
+# parameter-domain interpolation
+pointdetail_core_stage(BaseSurface BELOW Geometry SOURCES
+  BSplineLattice.cpp
+  BlendingFunction.cpp
+  MultilevelBSplineFit.cpp
+  ParameterDomainInterpolator.cpp)
+
+# stage 1: the disk-like patch around a seed and its boundary loop
+pointdetail_core_stage(Selection BELOW Geometry SOURCES
+  BoundaryLoop.cpp
+  BoundaryLoopReconstruction.cpp
+  BoundaryLoopRefinement.cpp
+  BoundaryLoopRepair.cpp
+  DiskLikeness.cpp
+  FaceBoundaryLoop.cpp
+  FaceHoles.cpp
+  GeodesicDistance.cpp
+  GeodesicPatchSelection.cpp
+  LoopContainment.cpp
+  LoopNotches.cpp
+  PatchGraph.cpp
+  PatchMembership.cpp
+  PatchNeighbourhood.cpp
+  PatchNormals.cpp
+  PatchPlanarMap.cpp
+  PatchSelectionInput.cpp
+  RimDetection.cpp
+  TangentFrame.cpp)
+
+# stage 2: the patch onto a rectangle
+pointdetail_core_stage(Parameterization BELOW Geometry SOURCES
+  ConvexEmbedding.cpp
+  FaceParameterization.cpp
+  FoldOverCount.cpp
+  LocalDelaunayGraph.cpp
+  LocalRetriangulation.cpp
+  MeshlessParameterization.cpp
+  ParameterUntangling.cpp
+  PointSimplification.cpp
+  RectangleBoundaryMap.cpp
+  SurfaceEdgeFlips.cpp)
+
+# stage 3: detail coordinates over the base surface, their mapping back, resampling
+pointdetail_core_stage(Detail BELOW BaseSurface SOURCES
   DetailExtraction.cpp
   DetailMapping.cpp
-  DetailMixing.cpp
-  DetailResampling.cpp
-  DetailTransfer.cpp
+  DetailResampling.cpp)
+
+# stage 4: edits of the base surface (hierarchical edit, direct FFD, stretch, twist, sculpt)
+pointdetail_core_stage(Editing BELOW BaseSurface SOURCES
   DirectFFD.cpp
-  FaceOrientation.cpp
   HandleStretch.cpp
   HandleTwist.cpp
   HierarchicalEdit.cpp
-  MultilevelBSplineFit.cpp
-  NeighborGraph.cpp
-  Parallel.cpp
-  ParameterDomainInterpolator.cpp
+  StrokeSculpt.cpp)
+
+# stage 5: detail transfer, mixing, parameter warps, cut-and-paste
+pointdetail_core_stage(Transfer BELOW Detail SOURCES
+  DetailMixing.cpp
+  DetailTransfer.cpp
   ParameterWarp.cpp
   PatchPaste.cpp
-  ProcessGroup.cpp
-  ReferencePlane.cpp
-  SlabPartition.cpp
-  StrokeSculpt.cpp
-  TransferSupport.cpp
-  # stage 1: a disk-like patch with an ordered boundary loop
-  Selection/AdvancingFront.cpp
-  Selection/BoundaryLoop.cpp
-  Selection/BoundaryLoopReconstruction.cpp
-  Selection/BoundaryLoopRefinement.cpp
-  Selection/BoundaryLoopRepair.cpp
-  Selection/DelaunayFacets.cpp
-  Selection/DiskLikeness.cpp
-  Selection/FaceBoundaryLoop.cpp
-  Selection/FaceHoles.cpp
-  Selection/GeodesicDistance.cpp
-  Selection/GeodesicPatchSelection.cpp
-  Selection/LoopContainment.cpp
-  Selection/LoopNotches.cpp
-  Selection/PatchGraph.cpp
-  Selection/PatchMembership.cpp
-  Selection/PatchNeighbourhood.cpp
-  Selection/PatchNormals.cpp
-  Selection/PatchPlanarMap.cpp
-  Selection/PatchSelectionInput.cpp
-  Selection/RimDetection.cpp
-  Selection/SurfaceReconstruction.cpp
-  Selection/TangentFrame.cpp
-  # stage 2: the patch onto a rectangle
-  Parameterization/ConvexEmbedding.cpp
-  Parameterization/FaceParameterization.cpp
-  Parameterization/FoldOverCount.cpp
-  Parameterization/LocalDelaunayGraph.cpp
-  Parameterization/LocalRetriangulation.cpp
-  Parameterization/MeshlessParameterization.cpp
-  Parameterization/NormalEstimation.cpp
-  Parameterization/ParameterUntangling.cpp
-  Parameterization/PointSimplification.cpp
-  Parameterization/RectangleBoundaryMap.cpp
-  Parameterization/SurfaceEdgeFlips.cpp)
+  TransferSupport.cpp)
+
+set(stages Common Geometry BaseSurface Selection Parameterization Detail Editing Transfer)
+set(objects)
+set(folders)
+foreach(stage IN LISTS stages)
+  list(APPEND objects "$<TARGET_OBJECTS:PointDetailCore${stage}>")
+  list(APPEND folders "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${stage}>")
+endforeach()
+add_library(PointDetailCore SHARED ${objects})
 add_library(PointDetail::Core ALIAS PointDetailCore)
 set_target_properties(PointDetailCore PROPERTIES VERSION "${PROJECT_VERSION}" SOVERSION "${PROJECT_VERSION_MAJOR}")
 # in the build tree only: the core headers are not installed
-target_include_directories(PointDetailCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Selection>"
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Parameterization>")
+target_include_directories(PointDetailCore PUBLIC ${folders})
 target_link_libraries(PointDetailCore PUBLIC Eigen3::Eigen CGAL::CGAL Threads::Threads)
-target_compile_options(PointDetailCore PRIVATE -Wall -Wextra)
 # in the export set of the VTK module, which links it
 install(TARGETS PointDetailCore EXPORT PointDetail LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")

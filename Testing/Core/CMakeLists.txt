@@ -1,20 +1,18 @@
 add_executable(PointDetailCoreTests
-  TestBSplineLattice.cpp
-  TestBlendingFunction.cpp
-  TestDetailCoordinates.cpp
-  TestDetailMixing.cpp
-  TestDetailResampling.cpp
-  TestDetailTransfer.cpp
-  TestDirectFFD.cpp
-  TestFaceOrientation.cpp
-  TestHandleStretch.cpp
-  TestHandleTwist.cpp
-  TestHierarchicalEdit.cpp
-  TestKdTree.cpp
-  TestMultilevelBSplineFit.cpp
-  TestPatchPaste.cpp
-  TestSlabPartition.cpp
-  TestStrokeSculpt.cpp
+  BaseSurface/TestBSplineLattice.cpp
+  BaseSurface/TestBlendingFunction.cpp
+  BaseSurface/TestMultilevelBSplineFit.cpp
+  Common/TestSlabPartition.cpp
+  Detail/TestDetailCoordinates.cpp
+  Detail/TestDetailResampling.cpp
+  Editing/TestDirectFFD.cpp
+  Editing/TestHandleStretch.cpp
+  Editing/TestHandleTwist.cpp
+  Editing/TestHierarchicalEdit.cpp
+  Editing/TestStrokeSculpt.cpp
+  Geometry/TestFaceOrientation.cpp
+  Geometry/TestKdTree.cpp
+  Geometry/TestSurfaceReconstruction.cpp
   Parameterization/TestFaceParameterization.cpp
   Parameterization/TestFoldOverCount.cpp
   Parameterization/TestLocalRetriangulation.cpp
@@ -23,9 +21,11 @@ add_executable(PointDetailCoreTests
   Parameterization/TestSurfaceEdgeFlips.cpp
   Selection/TestBoundaryLoopRepair.cpp
   Selection/TestFaceBoundaryLoop.cpp
-  Selection/TestLoopContainment.cpp
   Selection/TestGeodesicPatchSelection.cpp
+  Selection/TestLoopContainment.cpp
   Selection/TestLoopNotches.cpp
-  Selection/TestSurfaceReconstruction.cpp)
+  Transfer/TestDetailMixing.cpp
+  Transfer/TestDetailTransfer.cpp
+  Transfer/TestPatchPaste.cpp)
 target_link_libraries(PointDetailCoreTests PRIVATE PointDetail::Core PointDetailTestingCommon GTest::gtest_main)
 gtest_discover_tests(PointDetailCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
