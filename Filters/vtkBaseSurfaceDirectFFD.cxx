@@ -71,13 +71,11 @@ int vtkBaseSurfaceDirectFFD::RequestData(
     constraints[c].Target = keep && uv[c].allFinite() ? lattice.Evaluate(uv[c].x(), uv[c].y()) : targets[c];
   }
   pointdetail::BSplineLattice deformed;
-  try
-  {
+  const bool computed = CallCore(this, [&] {
     deformed = pointdetail::ApplyDirectFFD(lattice, constraints);
-  }
-  catch (const std::exception& e)
+  });
+  if (!computed)
   {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
   double worst = 0.0;

@@ -71,8 +71,7 @@ int vtkBaseSurfaceSculpt::RequestData(
   }
   pointdetail::BSplineLattice sculpted;
   int level = this->Level;
-  try
-  {
+  const bool computed = CallCore(this, [&] {
     if (uv.empty())
     {
       for (const auto& p : points)
@@ -95,10 +94,9 @@ int vtkBaseSurfaceSculpt::RequestData(
     options.Coarsening = level;
     options.EndFalloff = this->EndFalloff;
     sculpted = pointdetail::SculptAlongStroke(lattice, uv, vectors, options);
-  }
-  catch (const std::exception& e)
+  });
+  if (!computed)
   {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
   output->ShallowCopy(latticeInput);

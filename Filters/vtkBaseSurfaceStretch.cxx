@@ -52,18 +52,16 @@ int vtkBaseSurfaceStretch::RequestData(
     return 0;
   }
   pointdetail::BSplineLattice stretched;
-  try
-  {
+  const bool computed = CallCore(this, [&] {
     options.Radius = this->Radius;
     options.Falloff = this->Falloff;
     options.Coarsening = EditLevel(lattice, this->Level, this->Falloff * this->Radius);
     stretched = path.empty()
       ? pointdetail::StretchAtHandle(lattice, options, pointdetail::Vector3(this->Move[0], this->Move[1], this->Move[2]))
       : pointdetail::StretchAlongPath(lattice, options, path);
-  }
-  catch (const std::exception& e)
+  });
+  if (!computed)
   {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
   WriteEditedLattice(latticeInput, stretched, options.Handle, options.Coarsening, output);

@@ -40,18 +40,16 @@ int vtkBaseSurfaceTwist::RequestData(
     return 0;
   }
   pointdetail::BSplineLattice twisted;
-  try
-  {
+  const bool computed = CallCore(this, [&] {
     options.Angle = this->Angle * M_PI / 180.0;
     options.Radius = this->Radius;
     options.Falloff = this->Falloff;
     options.Coarsening = EditLevel(lattice, this->Level, this->Falloff * this->Radius);
     options.Axis = pointdetail::Vector3(this->Axis[0], this->Axis[1], this->Axis[2]);
     twisted = pointdetail::TwistAroundHandle(lattice, options);
-  }
-  catch (const std::exception& e)
+  });
+  if (!computed)
   {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
   WriteEditedLattice(latticeInput, twisted, options.Handle, options.Coarsening, output);

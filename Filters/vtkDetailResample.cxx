@@ -2,7 +2,6 @@
 
 #include "DetailMapping.h"
 #include "DetailResampling.h"
-#include "Error.h"
 #include "vtkPointDetailData.h"
 
 #include <vtkAbstractArray.h>
@@ -102,18 +101,12 @@ int vtkDetailResample::RequestData(
   options.ThinningRatio = this->ThinningRatio;
   options.MaximumPasses = this->MaximumPasses;
   pointdetail::DetailResamplingResult result;
-  try
-  {
+  const bool computed = CallCore(this, [&] {
     result = pointdetail::ResampleDetail(
       original, deformed, uv, detail, coefficients, options, MakeProgress(this, 0.0, 0.8));
-  }
-  catch (const pointdetail::Cancelled&)
+  });
+  if (!computed)
   {
-    return 0;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
 

@@ -1,10 +1,7 @@
 #include "vtkGeometricDetailBlend.h"
 
-#include "BlendingFunction.h"
+#include "DetailBlending.h"
 #include "DetailMapping.h"
-#include "Error.h"
-#include "Parallel.h"
-#include "ParameterDomainInterpolator.h"
 #include "vtkPointDetailData.h"
 #include "vtkPointDetailParallel.h"
 
@@ -97,55 +94,17 @@ int vtkGeometricDetailBlend::RequestData(
     return 0;
   }
 
-  pointdetail::Points3 blended(static_cast<std::size_t>(n));
-  pointdetail::Points3 blendedNormal(withNormals ? static_cast<std::size_t>(n) : 0);
-  std::vector<double> weight(static_cast<std::size_t>(n));
+  pointdetail::DetailBlendResult blended;
   pointdetail::Points3 points, normals;
-  try
-  {
-    const pointdetail::BlendingFunction blend = MakeBelt(this);
-    const pointdetail::ParameterDomainInterpolator interpolator(sourceUV);
-    this->UpdateProgress(0.3);
-    pointdetail::ParallelFor(0, static_cast<std::size_t>(n), [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i)
-      {
-        const double f = blend(targetUV[i]);
-        weight[i] = f;
-        blended[i] = targetDetail[i];
-        if (withNormals)
-        {
-          blendedNormal[i] = targetNormal[i];
-        }
-        if (f > 0.0)
-        {
-          std::array<pointdetail::Index, 3> sites;
-          std::array<double, 3> w;
-          interpolator.Weights(targetUV[i], sites, w);
-          pointdetail::Vector3 mapped = pointdetail::Vector3::Zero();
-          pointdetail::Vector3 mappedNormal = pointdetail::Vector3::Zero();
-          for (int k = 0; k < 3; ++k)
-          {
-            mapped += w[k] * sourceDetail[sites[k]];
-            if (withNormals)
-            {
-              mappedNormal += w[k] * sourceNormal[sites[k]];
-            }
-          }
-          blended[i] = (1.0 - f) * targetDetail[i] + f * this->SourceDetailScale * mapped;
-          if (withNormals)
-          {
-            blendedNormal[i] = (1.0 - f) * targetNormal[i] + f * mappedNormal;
-          }
-        }
-      }
-    });
+  const bool computed = CallCore(this, [&] {
+    blended = pointdetail::BlendDetail(MakeBelt(this), targetUV, targetDetail, targetNormal, sourceUV, sourceDetail,
+      sourceNormal, this->SourceDetailScale);
     this->UpdateProgress(0.7);
-    const pointdetail::DetailMapping mapping(targetUV, blended, blendedNormal);
+    const pointdetail::DetailMapping mapping(targetUV, blended.Detail, blended.Normal);
     mapping.Map(lattice, 1.0, points, &normals);
-  }
-  catch (const std::exception& e)
+  });
+  if (!computed)
   {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
 
@@ -157,17 +116,17 @@ int vtkGeometricDetailBlend::RequestData(
   kept->DeepCopy(original);
   kept->SetName("TargetDetail");
   pd->AddArray(kept);
-  pd->AddArray(MakeArray(DetailName, blended));
+  pd->AddArray(MakeArray(DetailName, blended.Detail));
   if (withNormals)
   {
-    pd->AddArray(MakeArray(DetailNormalName, blendedNormal));
+    pd->AddArray(MakeArray(DetailNormalName, blended.Normal));
   }
   vtkNew<vtkDoubleArray> weights;
   weights->SetName("BlendWeight");
   weights->SetNumberOfValues(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    weights->SetValue(i, weight[static_cast<std::size_t>(i)]);
+    weights->SetValue(i, blended.Weight[static_cast<std::size_t>(i)]);
   }
   pd->AddArray(weights);
   pd->SetNormals(MakeFloatArray(NormalsName, normals));

@@ -1,7 +1,6 @@
 #include "vtkGeometricDetailExtraction.h"
 
 #include "DetailExtraction.h"
-#include "Error.h"
 #include "vtkPointDetailData.h"
 #include "vtkPointDetailParallel.h"
 
@@ -63,17 +62,11 @@ int vtkGeometricDetailExtraction::RequestData(
   options.ProjectToBaseSurface = this->ProjectToBaseSurface;
   options.DomainMargin = this->DomainMargin;
   pointdetail::DetailExtractionResult result;
-  try
-  {
+  const bool computed = CallCore(this, [&] {
     result = pointdetail::ExtractDetail(lattice, uv, points, normals, options, MakeProgress(this));
-  }
-  catch (const pointdetail::Cancelled&)
+  });
+  if (!computed)
   {
-    return 0;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
   if (result.DegenerateFrames > 0)

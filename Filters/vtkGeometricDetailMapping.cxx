@@ -1,7 +1,6 @@
 #include "vtkGeometricDetailMapping.h"
 
 #include "DetailMapping.h"
-#include "Error.h"
 #include "vtkPointDetailData.h"
 #include "vtkPointDetailParallel.h"
 
@@ -115,8 +114,7 @@ int vtkGeometricDetailMapping::RequestData(
   std::size_t updated = 0;
   std::vector<pointdetail::Index> moved;
   bool incremental = false;
-  try
-  {
+  const bool computed = CallCore(this, [&] {
     if (!cache.Mapping)
     {
       cache.Mapping =
@@ -136,10 +134,9 @@ int vtkGeometricDetailMapping::RequestData(
     }
     cache.Lattice = lattice;
     cache.Scale = this->DetailScale;
-  }
-  catch (const std::exception& e)
+  });
+  if (!computed)
   {
-    vtkErrorMacro(<< e.what());
     this->Cached.reset();
     return 0;
   }

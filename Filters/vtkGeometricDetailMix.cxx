@@ -1,7 +1,6 @@
 #include "vtkGeometricDetailMix.h"
 
 #include "DetailMixing.h"
-#include "Error.h"
 #include "vtkPointDetailData.h"
 
 #include <vtkDoubleArray.h>
@@ -62,18 +61,12 @@ int vtkGeometricDetailMix::RequestData(
   options.FirstScale = this->FirstDetailScale;
   options.SecondScale = this->SecondDetailScale;
   pointdetail::DetailMixResult result;
-  try
-  {
+  const bool computed = CallCore(this, [&] {
     result = pointdetail::MixDetails(
       points[0], uv[0], points[1], uv[1], points[2], uv[2], options, MakeProgress(this));
-  }
-  catch (const pointdetail::Cancelled&)
+  });
+  if (!computed)
   {
-    return 0;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
 

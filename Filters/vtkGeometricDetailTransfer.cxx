@@ -1,7 +1,6 @@
 #include "vtkGeometricDetailTransfer.h"
 
 #include "DetailTransfer.h"
-#include "Error.h"
 #include "KdTree.h"
 #include "vtkPointDetailData.h"
 
@@ -125,21 +124,15 @@ int vtkGeometricDetailTransfer::RequestData(
   options.InitialSpans = this->InitialLatticeSize;
   options.Scale = this->DetailScale;
   pointdetail::DetailTransferResult result;
-  try
-  {
+  const bool computed = CallCore(this, [&] {
     if (this->UseBelt)
     {
       options.Belt = MakeBelt(this);
     }
     result = pointdetail::TransferDetail(source, sourceUV, sourceNormals, target, targetUV, options, MakeProgress(this));
-  }
-  catch (const pointdetail::Cancelled&)
+  });
+  if (!computed)
   {
-    return 0;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
 

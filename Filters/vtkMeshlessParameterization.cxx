@@ -718,8 +718,8 @@ int vtkMeshlessParameterization::RequestData(
   pointdetail::FoldOverReport folds;
   pointdetail::FaceParameterizationReport overFaces;
   pointdetail::UntanglingReport untangled;
-  try
-  {
+  bool folded = false;
+  const bool computed = CallCore(this, [&] {
     if (normals.empty())
     {
       // the loop's orientation needs normals; estimate them as the selection would
@@ -729,23 +729,19 @@ int vtkMeshlessParameterization::RequestData(
     }
     result = SolveMeshless(this, input, points, normals, boundary, options);
     SolveOverFacesAndUntangle(this, input, points, normals, boundary, result, options.Bounds, overFaces, untangled);
-    if (FoldedOverItself(untangled, input->GetNumberOfPolys() > 0 && !IsReconstructed(input), error))
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-    if (this->ComputeFoldOvers)
+    folded = FoldedOverItself(untangled, input->GetNumberOfPolys() > 0 && !IsReconstructed(input), error);
+    if (!folded && this->ComputeFoldOvers)
     {
       folds = pointdetail::CountFoldOvers(points, normals, result.UV);
     }
-  }
-  catch (const pointdetail::Cancelled&)
+  });
+  if (!computed)
   {
     return 0;
   }
-  catch (const std::exception& e)
+  if (folded)
   {
-    vtkErrorMacro(<< e.what());
+    vtkErrorMacro(<< error);
     return 0;
   }
 

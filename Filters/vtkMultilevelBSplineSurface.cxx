@@ -1,6 +1,5 @@
 #include "vtkMultilevelBSplineSurface.h"
 
-#include "Error.h"
 #include "MultilevelBSplineFit.h"
 #include "Parallel.h"
 #include "vtkPointDetailData.h"
@@ -138,8 +137,7 @@ int vtkMultilevelBSplineSurface::RequestData(
   pointdetail::MultilevelFitResult fit;
   pointdetail::Points3 base;
   pointdetail::Points3 normals(points.size());
-  try
-  {
+  const bool computed = CallCore(this, [&] {
     fit = noneMarkedHere
       ? pointdetail::FitMultilevelBSpline({}, {}, {}, options, MakeProgress(this, 0.0, 0.9))
       : pointdetail::FitMultilevelBSpline(uv, points, subset, options, MakeProgress(this, 0.0, 0.9));
@@ -152,14 +150,9 @@ int vtkMultilevelBSplineSurface::RequestData(
         normals[i] = sample.Normal();
       }
     });
-  }
-  catch (const pointdetail::Cancelled&)
+  });
+  if (!computed)
   {
-    return 0;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
 

@@ -1,6 +1,5 @@
 #include "vtkPatchPaste.h"
 
-#include "Error.h"
 #include "PatchPaste.h"
 #include "vtkPointDetailData.h"
 
@@ -70,17 +69,11 @@ int vtkPatchPaste::RequestData(
   options.CoverageAngle = this->CoverageAngle * M_PI / 180.0;
   options.Extraction.DomainMargin = this->DomainMargin;
   pointdetail::PatchPasteResult result;
-  try
-  {
+  const bool computed = CallCore(this, [&] {
     result = pointdetail::PastePatch(lattice, host, hostUV, patch, normals, options, MakeProgress(this));
-  }
-  catch (const pointdetail::Cancelled&)
+  });
+  if (!computed)
   {
-    return 0;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
 

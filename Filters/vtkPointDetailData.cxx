@@ -502,4 +502,23 @@ pointdetail::ProgressFunction MakeProgress(vtkAlgorithm* algorithm, double begin
   };
 }
 
+bool CallCore(vtkAlgorithm* algorithm, const std::function<void()>& work)
+{
+  try
+  {
+    work();
+    return true;
+  }
+  catch (const pointdetail::Cancelled&)
+  {
+    algorithm->SetAbortExecute(0); // (honoured: the next update runs)
+    return false;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(algorithm, << e.what());
+    return false;
+  }
+}
+
 } // namespace vtkPointDetailData

@@ -13,6 +13,7 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -126,6 +127,12 @@ void RecordFilePointCount(vtkDataObject* output, vtkIdType count);
 /// A core progress function that forwards to the algorithm's progress events and stops the
 /// computation (by throwing pointdetail::Cancelled) when the algorithm's AbortExecute is set.
 pointdetail::ProgressFunction MakeProgress(vtkAlgorithm* algorithm, double begin = 0.0, double end = 1.0);
+
+/// Runs `work`, a call into the core from `algorithm`'s RequestData: true when it returns. A core
+/// error (any std::exception) is reported as the algorithm's error and gives false; so does a
+/// cancellation (pointdetail::Cancelled, thrown by MakeProgress's function on AbortExecute),
+/// silently: the user asked for it; AbortExecute is then cleared, so that the next update runs.
+bool CallCore(vtkAlgorithm* algorithm, const std::function<void()>& work);
 
 } // namespace vtkPointDetailData
 

@@ -3,7 +3,6 @@
 #include "vtkPointDetailData.h"
 #include "vtkPointDetailParallel.h"
 
-#include "Error.h"
 #include "SlabPartition.h"
 
 #include <vtkAppendPolyData.h>
@@ -397,13 +396,9 @@ int vtkPointSetRedistribution::RequestData(
   }
 
   std::vector<int> slab;
-  try
+  // (no error is expected: parts >= 2 and the histogram is never empty)
+  if (!vtkPointDetailData::CallCore(this, [&] { slab = SlabsOfPoints(group, input, n); }))
   {
-    slab = SlabsOfPoints(group, input, n);
-  }
-  catch (const pointdetail::Error& e)
-  {
-    vtkErrorMacro(<< e.what()); // not reached: parts >= 2 and the histogram is never empty
     return 0;
   }
   const Assignment assignment = Assign(input, slab, parts);

@@ -92,6 +92,7 @@ pointdetail_core_stage(Editing BELOW BaseSurface SOURCES
 
 # stage 5: detail transfer, mixing, parameter warps, cut-and-paste
 pointdetail_core_stage(Transfer BELOW Detail SOURCES
+  DetailBlending.cpp
   DetailMixing.cpp
   DetailTransfer.cpp
   ParameterWarp.cpp

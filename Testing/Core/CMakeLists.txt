@@ -24,6 +24,7 @@ add_executable(PointDetailCoreTests
   Selection/TestGeodesicPatchSelection.cpp
   Selection/TestLoopContainment.cpp
   Selection/TestLoopNotches.cpp
+  Transfer/TestDetailBlending.cpp
   Transfer/TestDetailMixing.cpp
   Transfer/TestDetailTransfer.cpp
   Transfer/TestPatchPaste.cpp)

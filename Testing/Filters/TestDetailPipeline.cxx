@@ -5,6 +5,7 @@
 #include "vtkGeometricDetailMapping.h"
 #include "vtkMultilevelBSplineSurface.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -68,6 +69,40 @@ TEST(DetailPipeline, FitExtractMapRoundTrip)
   {
     ASSERT_LT((normals[i] - patch.Normals[i]).norm(), 1e-5); // float normals
   }
+}
+
+// A user stops a long stage from a progress observer (AbortExecute, as a Cancel button does):
+// the update fails without an error message (the user asked for it), and the next update runs.
+TEST(DetailPipeline, AStageItsUserStopsFailsWithoutAnError)
+{
+  const auto patch = synthetic::MakeBumpyGrid(40, Bumps);
+  auto input = MakePolyData(patch.Points, &patch.UV, &patch.Normals);
+  vtkNew<vtkMultilevelBSplineSurface> fit;
+  fit->SetInputData(input);
+  fit->SetNumberOfLevels(4);
+  vtkNew<vtkCallbackCommand> stop; // (once, as a button pressed once)
+  int presses = 0;
+  stop->SetClientData(&presses);
+  stop->SetCallback([](vtkObject* caller, unsigned long, void* pressed, void*) {
+    if ((*static_cast<int*>(pressed))++ == 0)
+    {
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    }
+  });
+  const unsigned long observer = fit->AddObserver(vtkCommand::ProgressEvent, stop);
+  vtkNew<ErrorObserver> own; // the filter's own errors (its executive reports the failure)
+  fit->AddObserver(vtkCommand::ErrorEvent, own);
+  const auto [stopped, messages] = UpdateCapturingErrors(fit);
+  EXPECT_FALSE(stopped);
+  EXPECT_EQ(own->Messages, "");
+  EXPECT_NE(messages.find("returned failure"), std::string::npos) << messages;
+  EXPECT_EQ(fit->GetOutput(0)->GetNumberOfPoints(), 0);
+
+  fit->RemoveObserver(observer);
+  fit->Modified();
+  const auto [ran, none] = UpdateCapturingErrors(fit);
+  EXPECT_TRUE(ran) << none;
+  EXPECT_GT(fit->GetOutput(0)->GetNumberOfPoints(), 0);
 }
 
 TEST(DetailPipeline, IncrementalMappingFollowsAnEditedLattice)
