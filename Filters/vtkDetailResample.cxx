@@ -50,6 +50,113 @@ void AddCount(vtkFieldData* fd, const char* name, std::size_t value)
   count->InsertNextValue(static_cast<vtkIdType>(value));
   fd->AddArray(count);
 }
+
+// The whole input's InputIds (rows of the gathered input) made rows of this process's input
+// again, -1 for a point it does not hold (a sample is on the process of the input point that
+// weighs most in it). `rows`: the whole row of each of its input points.
+void ToInputRowsHere(vtkPolyData* output, const std::vector<std::int64_t>& rows)
+{
+  vtkDataArray* inputIds = output->GetPointData()->GetArray("InputIds");
+  std::unordered_map<std::int64_t, vtkIdType> here;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+  {
+    here.emplace(rows[i], static_cast<vtkIdType>(i)); // (its own row before a copy's)
+  }
+  for (vtkIdType i = 0; inputIds && i < inputIds->GetNumberOfTuples(); ++i)
+  {
+    const auto at = here.find(static_cast<std::int64_t>(inputIds->GetTuple1(i)));
+    inputIds->SetTuple1(i, at != here.end() ? static_cast<double>(at->second) : -1.0);
+  }
+}
+
+// Every input array onto the samples: the kept points' tuples copied in one go, each inserted
+// sample's interpolated as its combination of input points; arrays VTK does not interpolate
+// (ids) take a kept point's own value, an inserted sample's from the input point that weighs
+// most in it.
+void CarryInputArrays(vtkPointData* inPd, const pointdetail::DetailResamplingResult& result, vtkPointData* outPd)
+{
+  const auto count = static_cast<vtkIdType>(result.UV.size());
+  const auto kept = static_cast<vtkIdType>(result.Kept);
+  vtkNew<vtkIdList> from, to;
+  from->SetNumberOfIds(kept);
+  to->SetNumberOfIds(kept);
+  for (vtkIdType k = 0; k < kept; ++k)
+  {
+    from->SetId(k, result.InputIds[static_cast<std::size_t>(k)]);
+    to->SetId(k, k);
+  }
+  outPd->InterpolateAllocate(inPd, count);
+  outPd->CopyData(inPd, from, to);
+  vtkNew<vtkIdList> ids;
+  pointdetail::IndexList terms;
+  std::vector<double> weights;
+  for (vtkIdType k = kept; k < count; ++k)
+  {
+    result.Terms(static_cast<std::size_t>(k), terms, weights);
+    ids->SetNumberOfIds(static_cast<vtkIdType>(terms.size()));
+    for (std::size_t t = 0; t < terms.size(); ++t)
+    {
+      ids->SetId(static_cast<vtkIdType>(t), terms[t]);
+    }
+    outPd->InterpolatePoint(inPd, k, ids, weights.data());
+  }
+  for (int a = 0; a < inPd->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* source = inPd->GetAbstractArray(a);
+    if (!source || !source->GetName() || outPd->GetAbstractArray(source->GetName()))
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkAbstractArray> copy = vtkSmartPointer<vtkAbstractArray>::Take(source->NewInstance());
+    copy->SetName(source->GetName());
+    copy->SetNumberOfComponents(source->GetNumberOfComponents());
+    copy->SetNumberOfTuples(count);
+    copy->InsertTuples(to, from, source);
+    for (vtkIdType k = kept; k < count; ++k)
+    {
+      result.Terms(static_cast<std::size_t>(k), terms, weights);
+      const auto heaviest = std::max_element(weights.begin(), weights.end()) - weights.begin();
+      copy->SetTuple(k, terms[static_cast<std::size_t>(heaviest)], source);
+    }
+    outPd->AddArray(copy);
+  }
+}
+
+// The arrays the resampling computed, exactly (UV, Detail, DetailNormal), and the identities:
+// InputIds, Inserted, and no OriginalIds or BoundaryIndex for a new sample.
+void WriteResampledArrays(const pointdetail::DetailResamplingResult& result, vtkPointData* outPd)
+{
+  using namespace vtkPointDetailData;
+  const auto count = static_cast<vtkIdType>(result.UV.size());
+  outPd->AddArray(MakeArray(UVName, result.UV));
+  outPd->AddArray(MakeArray(DetailName, result.Detail));
+  if (!result.NormalCoefficients.empty())
+  {
+    outPd->AddArray(MakeArray(DetailNormalName, result.NormalCoefficients));
+  }
+  vtkSmartPointer<vtkIdTypeArray> inputIds = MakeIdArray("InputIds", count);
+  vtkNew<vtkUnsignedCharArray> inserted;
+  inserted->SetName("Inserted");
+  inserted->SetNumberOfValues(count);
+  vtkDataArray* originalIds = outPd->GetArray(OriginalIdsName); // the model's ids: none for a new sample
+  vtkDataArray* boundaryIndex = outPd->GetArray(BoundaryIndexName); // a new sample is never on the loop
+  for (vtkIdType k = 0; k < count; ++k)
+  {
+    const pointdetail::Index id = result.InputIds[static_cast<std::size_t>(k)];
+    inputIds->SetValue(k, static_cast<vtkIdType>(id));
+    inserted->SetValue(k, id < 0 ? 1 : 0);
+    if (id < 0 && originalIds)
+    {
+      originalIds->SetTuple1(k, -1);
+    }
+    if (id < 0 && boundaryIndex)
+    {
+      boundaryIndex->SetTuple1(k, -1);
+    }
+  }
+  outPd->AddArray(inputIds);
+  outPd->AddArray(inserted);
+}
 } // namespace
 
 int vtkDetailResample::RequestData(
@@ -60,19 +167,9 @@ int vtkDetailResample::RequestData(
     // split over processes: the inputs are gathered (they are patches, small next to the cloud),
     // computed whole alike everywhere, and each process keeps its own points
     const int ok = this->RequestWhole(request, inputVector, outputVector, { 0 }, { 1, 2 }, { ByOwner });
-    // InputIds refer to this process's input again (a sample is on the process of the input
-    // point that weighs most in it)
-    vtkDataArray* inputIds = vtkPolyData::GetData(outputVector)->GetPointData()->GetArray("InputIds");
-    std::unordered_map<std::int64_t, vtkIdType> here;
-    const auto& rows = this->WholeRows.empty() ? std::vector<std::int64_t>{} : this->WholeRows[0];
-    for (std::size_t i = 0; i < rows.size(); ++i)
+    if (ok && !this->WholeRows.empty())
     {
-      here.emplace(rows[i], static_cast<vtkIdType>(i)); // (its own row before a copy's)
-    }
-    for (vtkIdType i = 0; ok && inputIds && i < inputIds->GetNumberOfTuples(); ++i)
-    {
-      const auto at = here.find(static_cast<std::int64_t>(inputIds->GetTuple1(i)));
-      inputIds->SetTuple1(i, at != here.end() ? static_cast<double>(at->second) : -1.0);
+      ToInputRowsHere(vtkPolyData::GetData(outputVector), this->WholeRows[0]);
     }
     return ok;
   }
@@ -110,85 +207,9 @@ int vtkDetailResample::RequestData(
     return 0;
   }
 
-  // every input array: the kept points' tuples copied in one go, each inserted sample's
-  // interpolated as its combination of input points
-  const auto count = static_cast<vtkIdType>(result.UV.size());
-  const auto kept = static_cast<vtkIdType>(result.Kept);
-  vtkNew<vtkIdList> from, to;
-  from->SetNumberOfIds(kept);
-  to->SetNumberOfIds(kept);
-  for (vtkIdType k = 0; k < kept; ++k)
-  {
-    from->SetId(k, result.InputIds[static_cast<std::size_t>(k)]);
-    to->SetId(k, k);
-  }
   vtkPointData* outPd = output->GetPointData();
-  outPd->InterpolateAllocate(inPd, count);
-  outPd->CopyData(inPd, from, to);
-  vtkNew<vtkIdList> ids;
-  pointdetail::IndexList terms;
-  std::vector<double> weights;
-  for (vtkIdType k = kept; k < count; ++k)
-  {
-    result.Terms(static_cast<std::size_t>(k), terms, weights);
-    ids->SetNumberOfIds(static_cast<vtkIdType>(terms.size()));
-    for (std::size_t t = 0; t < terms.size(); ++t)
-    {
-      ids->SetId(static_cast<vtkIdType>(t), terms[t]);
-    }
-    outPd->InterpolatePoint(inPd, k, ids, weights.data());
-  }
-  // arrays VTK does not interpolate (ids): a kept point's own value, an inserted sample's from
-  // the input point that weighs most in it
-  for (int a = 0; a < inPd->GetNumberOfArrays(); ++a)
-  {
-    vtkAbstractArray* source = inPd->GetAbstractArray(a);
-    if (!source || !source->GetName() || outPd->GetAbstractArray(source->GetName()))
-    {
-      continue;
-    }
-    vtkSmartPointer<vtkAbstractArray> copy = vtkSmartPointer<vtkAbstractArray>::Take(source->NewInstance());
-    copy->SetName(source->GetName());
-    copy->SetNumberOfComponents(source->GetNumberOfComponents());
-    copy->SetNumberOfTuples(count);
-    copy->InsertTuples(to, from, source);
-    for (vtkIdType k = kept; k < count; ++k)
-    {
-      result.Terms(static_cast<std::size_t>(k), terms, weights);
-      const auto heaviest = std::max_element(weights.begin(), weights.end()) - weights.begin();
-      copy->SetTuple(k, terms[static_cast<std::size_t>(heaviest)], source);
-    }
-    outPd->AddArray(copy);
-  }
-  // the arrays the resampling computed, exactly, and the identities
-  outPd->AddArray(MakeArray(UVName, result.UV));
-  outPd->AddArray(MakeArray(DetailName, result.Detail));
-  if (!result.NormalCoefficients.empty())
-  {
-    outPd->AddArray(MakeArray(DetailNormalName, result.NormalCoefficients));
-  }
-  vtkSmartPointer<vtkIdTypeArray> inputIds = MakeIdArray("InputIds", count);
-  vtkNew<vtkUnsignedCharArray> inserted;
-  inserted->SetName("Inserted");
-  inserted->SetNumberOfValues(count);
-  vtkDataArray* originalIds = outPd->GetArray(OriginalIdsName); // the model's ids: none for a new sample
-  vtkDataArray* boundaryIndex = outPd->GetArray(BoundaryIndexName); // a new sample is never on the loop
-  for (vtkIdType k = 0; k < count; ++k)
-  {
-    const pointdetail::Index id = result.InputIds[static_cast<std::size_t>(k)];
-    inputIds->SetValue(k, static_cast<vtkIdType>(id));
-    inserted->SetValue(k, id < 0 ? 1 : 0);
-    if (id < 0 && originalIds)
-    {
-      originalIds->SetTuple1(k, -1);
-    }
-    if (id < 0 && boundaryIndex)
-    {
-      boundaryIndex->SetTuple1(k, -1);
-    }
-  }
-  outPd->AddArray(inputIds);
-  outPd->AddArray(inserted);
+  CarryInputArrays(inPd, result, outPd);
+  WriteResampledArrays(result, outPd);
 
   // the points on the deformed base surface
   pointdetail::Points3 points, normals;

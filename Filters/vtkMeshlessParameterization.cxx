@@ -590,6 +590,19 @@ bool UntangleSplitPatch(vtkMeshlessParameterization* self, const vtkPointDetailP
   }
 }
 
+// the loop's positions: its BoundaryIndex values in order, over all processes
+std::vector<double> LoopValues(const vtkPointDetailParallel::ControllerGroup& group, const DistributedPiece& piece)
+{
+  std::vector<double> valuesHere;
+  for (const auto& entry : piece.LoopHere)
+  {
+    valuesHere.push_back(entry.second);
+  }
+  std::vector<double> values = group.Gather(valuesHere);
+  std::sort(values.begin(), values.end());
+  return values;
+}
+
 // the position of a BoundaryIndex value among the loop's values, in order
 pointdetail::Index LoopPosition(const std::vector<double>& loopValues, double value)
 {
@@ -805,14 +818,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     return 0;
   }
   const vtkPointDetailParallel::ControllerGroup group(controller);
-  // the loop's positions: its BoundaryIndex values in order, over all processes
-  std::vector<double> valuesHere;
-  for (const auto& entry : piece.LoopHere)
-  {
-    valuesHere.push_back(entry.second);
-  }
-  std::vector<double> loopValues = group.Gather(valuesHere);
-  std::sort(loopValues.begin(), loopValues.end());
+  const std::vector<double> loopValues = LoopValues(group, piece);
   if (std::adjacent_find(loopValues.begin(), loopValues.end()) != loopValues.end())
   {
     vtkErrorMacro(<< "two points have the same " << BoundaryIndexName << ": the boundary loop is not a simple ordered loop");

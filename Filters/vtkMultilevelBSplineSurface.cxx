@@ -16,6 +16,7 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 
 vtkStandardNewMacro(vtkMultilevelBSplineSurface);
@@ -36,6 +37,28 @@ int vtkMultilevelBSplineSurface::FillInputPortInformation(int, vtkInformation* i
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
   return 1;
 }
+
+namespace
+{
+// The bounds (umin, umax, vmin, vmax) of the parameters on all processes; false when they span
+// no area.
+bool ParameterRange(vtkMultiProcessController* controller, const pointdetail::Points2& uv, std::array<double, 4>& bounds)
+{
+  // as smallest values: umin, -umax, vmin, -vmax
+  const double huge = std::numeric_limits<double>::max();
+  double b[4] = { huge, huge, huge, huge };
+  for (const auto& p : uv)
+  {
+    b[0] = std::min(b[0], p.x());
+    b[1] = std::min(b[1], -p.x());
+    b[2] = std::min(b[2], p.y());
+    b[3] = std::min(b[3], -p.y());
+  }
+  vtkPointDetailParallel::Minimum(controller, b, 4);
+  bounds = { b[0], -b[1], b[2], -b[3] };
+  return bounds[1] > bounds[0] && bounds[3] > bounds[2];
+}
+} // namespace
 
 int vtkMultilevelBSplineSurface::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -108,26 +131,12 @@ int vtkMultilevelBSplineSurface::RequestData(
   options.Sum = vtkPointDetailParallel::Summation(controller);
   if (this->AutomaticBounds)
   {
-    // as smallest values: umin, -umax, vmin, -vmax (over all processes)
-    const double huge = std::numeric_limits<double>::max();
-    double b[4] = { huge, huge, huge, huge };
-    for (const auto& p : uv)
-    {
-      b[0] = std::min(b[0], p.x());
-      b[1] = std::min(b[1], -p.x());
-      b[2] = std::min(b[2], p.y());
-      b[3] = std::min(b[3], -p.y());
-    }
-    vtkPointDetailParallel::Minimum(controller, b, 4);
-    b[1] = -b[1];
-    b[3] = -b[3];
-    if (!(b[1] > b[0]) || !(b[3] > b[2]))
+    if (!ParameterRange(controller, uv, options.Bounds))
     {
       vtkErrorMacro(<< "the parameters \"" << this->UVArrayName
                     << "\" span no area (all points have the same u or the same v)");
       return 0;
     }
-    options.Bounds = { b[0], b[1], b[2], b[3] };
   }
   else
   {

@@ -140,6 +140,91 @@ void SharedOutByOwner(vtkMultiProcessController* controller, vtkPolyData* whole,
   }
   output->GetFieldData()->ShallowCopy(whole->GetFieldData());
 }
+
+// `points` gathered from every process, each point tagged with its process so that each takes
+// its own back (a copy of another process's point is not gathered: its owner's stands for it).
+// With `firstRow`: this process's first row in the whole, its number of rows, and the whole row
+// of each of its points (RowsOfPoints).
+vtkSmartPointer<vtkDataObject> GatheredWithRows(vtkMultiProcessController* controller, vtkPolyData* points,
+  vtkIdType& firstRow, vtkIdType& ownRows, pointdetail::IndexList& rows)
+{
+  const int rank = controller->GetLocalProcessId();
+  auto tagged = vtkSmartPointer<vtkPolyData>::New();
+  if (points)
+  {
+    tagged->ShallowCopy(points);
+  }
+  // (ids, which VTK does not interpolate: a new point takes its heaviest source's)
+  vtkNew<vtkIdTypeArray> owner;
+  owner->SetName(OwnerName);
+  owner->SetNumberOfTuples(tagged->GetNumberOfPoints());
+  owner->Fill(rank);
+  tagged->GetPointData()->AddArray(owner);
+  const vtkSmartPointer<vtkPolyData> whole = vtkPointDetailParallel::Gathered(controller, tagged);
+  // the pieces follow one another in rank order: this process's rows are those tagged with it
+  vtkDataArray* tags = whole->GetPointData()->GetArray(OwnerName);
+  for (vtkIdType i = 0; tags && i < tags->GetNumberOfTuples(); ++i)
+  {
+    const long from = std::lround(tags->GetTuple1(i));
+    firstRow += from < rank;
+    ownRows += from == rank;
+  }
+  rows = RowsOfPoints(points, whole, firstRow, ownRows);
+  return whole;
+}
+
+vtkSmartPointer<vtkDataObject> GatheredWithRows(vtkMultiProcessController* controller, vtkPolyData* points)
+{
+  vtkIdType firstRow = 0, ownRows = 0;
+  pointdetail::IndexList rows;
+  return GatheredWithRows(controller, points, firstRow, ownRows, rows);
+}
+
+// The rows `rows` of `whole` (this process's points of an input, its copies of others' too)
+// into `output`, with the cells of the kinds the filter keeps as the input's piece `shape` has
+// them (each cell on one process): the piece keeps its shape.
+void SharedOutAsInput(vtkPolyData* whole, const pointdetail::IndexList& rows, vtkPolyData* shape, vtkPolyData* output)
+{
+  vtkPointDetailData::ExtractPoints(whole, rows, output);
+  // the kinds of cells the filter keeps, as the piece has them (each cell on one process)
+  if (shape && shape->GetNumberOfCells() > 0)
+  {
+    vtkCellArray* kept[4] = { whole->GetVerts(), whole->GetLines(), whole->GetPolys(), whole->GetStrips() };
+    vtkCellArray* piece[4] = { shape->GetVerts(), shape->GetLines(), shape->GetPolys(), shape->GetStrips() };
+    vtkSmartPointer<vtkCellArray> cells[4] = { output->GetVerts(), output->GetLines(), output->GetPolys(),
+      output->GetStrips() };
+    bool fromPiece = true; // every kind of cell as the piece has it: its cell data too
+    for (int type = 0; type < 4; ++type)
+    {
+      if (kept[type]->GetNumberOfCells() == 0)
+      {
+        fromPiece = fromPiece && piece[type]->GetNumberOfCells() == 0;
+        cells[type] = vtkSmartPointer<vtkCellArray>::New();
+      }
+      else if (piece[type]->GetNumberOfCells() > 0)
+      {
+        cells[type] = piece[type];
+      }
+      else
+      {
+        fromPiece = false; // (cells the filter made, among this process's points)
+      }
+    }
+    output->SetVerts(cells[0]);
+    output->SetLines(cells[1]);
+    output->SetPolys(cells[2]);
+    output->SetStrips(cells[3]);
+    if (fromPiece)
+    {
+      output->GetCellData()->ShallowCopy(shape->GetCellData());
+    }
+    else
+    {
+      output->GetCellData()->Initialize();
+    }
+  }
+  output->GetFieldData()->ShallowCopy(whole->GetFieldData());
+}
 } // namespace
 
 vtkPointDetailAlgorithm::~vtkPointDetailAlgorithm()
@@ -157,7 +242,6 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
   const std::vector<int>& outputs)
 {
   vtkMultiProcessController* controller = this->DistributedController();
-  const int rank = controller->GetLocalProcessId();
   const int ports = this->GetNumberOfInputPorts();
   std::vector<vtkSmartPointer<vtkInformationVector>> wholeInputs(static_cast<std::size_t>(ports));
   std::vector<vtkInformationVector*> raw(static_cast<std::size_t>(ports));
@@ -177,34 +261,10 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
       auto* points = vtkPolyData::SafeDownCast(local);
       if (gather)
       {
-        // every point tagged with its process, so that each takes its own back
-        auto tagged = vtkSmartPointer<vtkPolyData>::New();
-        if (points)
-        {
-          tagged->ShallowCopy(points);
-        }
-        // (ids, which VTK does not interpolate: a new point takes its heaviest source's)
-        vtkNew<vtkIdTypeArray> owner;
-        owner->SetName(OwnerName);
-        owner->SetNumberOfTuples(tagged->GetNumberOfPoints());
-        owner->Fill(rank);
-        tagged->GetPointData()->AddArray(owner);
-        // (a copy of another process's point is not gathered: its owner's stands for it)
-        whole = vtkPointDetailParallel::Gathered(controller, tagged);
-        if (c == 0) // the rows of a port's first connection (the filters have one each)
-        {
-          // the pieces follow one another in rank order: this process's rows are those tagged
-          // with it
-          vtkDataArray* tags = vtkPolyData::SafeDownCast(whole)->GetPointData()->GetArray(OwnerName);
-          for (vtkIdType i = 0; tags && i < tags->GetNumberOfTuples(); ++i)
-          {
-            const long from = std::lround(tags->GetTuple1(i));
-            firstRow[static_cast<std::size_t>(p)] += from < rank;
-            ownRows[static_cast<std::size_t>(p)] += from == rank;
-          }
-          wholeRows[static_cast<std::size_t>(p)] = RowsOfPoints(points, vtkPolyData::SafeDownCast(whole),
-            firstRow[static_cast<std::size_t>(p)], ownRows[static_cast<std::size_t>(p)]);
-        }
+        // (the rows of a port's first connection: the filters have one each)
+        whole = c == 0 ? GatheredWithRows(controller, points, firstRow[static_cast<std::size_t>(p)],
+                           ownRows[static_cast<std::size_t>(p)], wholeRows[static_cast<std::size_t>(p)])
+                       : GatheredWithRows(controller, points);
       }
       else if (share && (points || !local))
       {
@@ -255,48 +315,8 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
     }
     else
     {
-      // the rows of this process's points of input `rows` (its copies of others' too), with
-      // that input's cells: the piece keeps its shape
-      vtkPolyData* shape = vtkPolyData::GetData(inputVector[rows], 0);
-      vtkPointDetailData::ExtractPoints(whole, wholeRows[static_cast<std::size_t>(rows)], output);
-      // the kinds of cells the filter keeps, as the piece has them (each cell on one process)
-      if (shape && shape->GetNumberOfCells() > 0)
-      {
-        vtkCellArray* kept[4] = { whole->GetVerts(), whole->GetLines(), whole->GetPolys(), whole->GetStrips() };
-        vtkCellArray* piece[4] = { shape->GetVerts(), shape->GetLines(), shape->GetPolys(), shape->GetStrips() };
-        vtkSmartPointer<vtkCellArray> cells[4] = { output->GetVerts(), output->GetLines(), output->GetPolys(),
-          output->GetStrips() };
-        bool fromPiece = true; // every kind of cell as the piece has it: its cell data too
-        for (int type = 0; type < 4; ++type)
-        {
-          if (kept[type]->GetNumberOfCells() == 0)
-          {
-            fromPiece = fromPiece && piece[type]->GetNumberOfCells() == 0;
-            cells[type] = vtkSmartPointer<vtkCellArray>::New();
-          }
-          else if (piece[type]->GetNumberOfCells() > 0)
-          {
-            cells[type] = piece[type];
-          }
-          else
-          {
-            fromPiece = false; // (cells the filter made, among this process's points)
-          }
-        }
-        output->SetVerts(cells[0]);
-        output->SetLines(cells[1]);
-        output->SetPolys(cells[2]);
-        output->SetStrips(cells[3]);
-        if (fromPiece)
-        {
-          output->GetCellData()->ShallowCopy(shape->GetCellData());
-        }
-        else
-        {
-          output->GetCellData()->Initialize();
-        }
-      }
-      output->GetFieldData()->ShallowCopy(whole->GetFieldData());
+      SharedOutAsInput(whole, wholeRows[static_cast<std::size_t>(rows)], vtkPolyData::GetData(inputVector[rows], 0),
+        output);
     }
     output->GetPointData()->RemoveArray(OwnerName);
   }
