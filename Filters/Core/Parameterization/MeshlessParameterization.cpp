@@ -20,6 +20,7 @@
 #include <Eigen/SparseLU>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <unordered_map>
@@ -275,16 +276,11 @@ std::vector<std::array<Index, 3>> SolveOverTriangulation(const Points3& points, 
   return triangles;
 }
 
-// The serial scheme over points split across `group` (one process: all of them). The small
-// parts are gathered, so every process does the same with them: the boundary loop, the solved
-// subset (its choice is distributed too); only the embedding of the other points is local.
-MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const Points3& normals,
-  const std::vector<std::int64_t>& keys, const std::vector<LoopEntry>& loopHere, Index loopLength,
-  const MeshlessParameterizationOptions& options, const ProcessGroup& group, const ProgressFunction& progress)
+// The input checks of the meshless solve, alike on every process of `group`; throws Error.
+void CheckMeshlessInput(const Points3& points, const Points3& normals, const std::vector<LoopEntry>& loopHere,
+  Index loopLength, Index n, const MeshlessParameterizationOptions& options)
 {
   const Index local = static_cast<Index>(points.size());
-  const Index n = static_cast<Index>(group.Sum(static_cast<double>(local)));
-  ProgressRange report(progress, 0.0, 1.0);
   if (n < 4)
   {
     throw Error("a patch needs at least 4 points to be parameterized");
@@ -306,70 +302,77 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   {
     throw Error("the parameter rectangle is empty");
   }
-  std::vector<Index> loopPosition(static_cast<std::size_t>(local), -1);
+  std::vector<char> onLoop(static_cast<std::size_t>(local), 0);
   for (const LoopEntry& e : loopHere)
   {
     if (e.Point < 0 || e.Point >= local)
     {
       throw Error("a boundary index is out of range");
     }
-    if (loopPosition[e.Point] >= 0)
+    if (onLoop[static_cast<std::size_t>(e.Point)])
     {
       throw Error("the boundary loop visits a point twice: it is not a simple closed loop");
     }
-    loopPosition[e.Point] = e.Position;
+    onLoop[static_cast<std::size_t>(e.Point)] = 1;
   }
   if (loopLength == n)
   {
     throw Error("every point is on the boundary: there is no interior to parameterize");
   }
+}
 
-  // the loop, whole on every process: its points and their keys in loop order
-  std::vector<std::int64_t> loopKeys(static_cast<std::size_t>(loopLength), -1);
-  Points3 loopPoints(static_cast<std::size_t>(loopLength));
+// The boundary loop whole on every process, counter-clockwise seen from the normals (so that
+// the UV orientation matches them), placed on the rectangle's sides.
+struct PlacedLoop
+{
+  std::vector<std::int64_t> Keys; // in loop order
+  Points3 Points;
+  std::unordered_map<std::int64_t, Index> Place; // key -> position in the (oriented) loop
+  std::array<Index, 4> Corners;                  // positions in the oriented loop
+  RectangleBoundary Rectangle;
+};
+
+PlacedLoop PlaceLoop(const Points3& points, const Points3& normals, const std::vector<std::int64_t>& keys,
+  const std::vector<LoopEntry>& loopHere, Index loopLength, const MeshlessParameterizationOptions& options,
+  const ProcessGroup& group, bool anyNormals, MeshlessParameterizationResult& result)
+{
+  PlacedLoop loop;
+  loop.Keys.assign(static_cast<std::size_t>(loopLength), -1);
+  loop.Points.resize(static_cast<std::size_t>(loopLength));
+  std::vector<std::int64_t> entry;
+  std::vector<double> where;
+  for (const LoopEntry& e : loopHere)
   {
-    std::vector<std::int64_t> entry;
-    std::vector<double> where;
-    for (const LoopEntry& e : loopHere)
+    entry.insert(entry.end(), { e.Position, keys[e.Point] });
+    where.insert(where.end(), { points[e.Point].x(), points[e.Point].y(), points[e.Point].z() });
+  }
+  const std::vector<std::int64_t> entries = group.Gather(entry);
+  const std::vector<double> positions = group.Gather(where);
+  for (std::size_t k = 0; 2 * k < entries.size(); ++k)
+  {
+    const Index at = entries[2 * k];
+    if (at < 0 || at >= loopLength || loop.Keys[at] >= 0)
     {
-      entry.insert(entry.end(), { e.Position, keys[e.Point] });
-      where.insert(where.end(), { points[e.Point].x(), points[e.Point].y(), points[e.Point].z() });
+      throw Error("the boundary loop's positions are not 0 to " + std::to_string(loopLength - 1) + ", each once");
     }
-    const std::vector<std::int64_t> entries = group.Gather(entry);
-    const std::vector<double> positions = group.Gather(where);
-    for (std::size_t k = 0; 2 * k < entries.size(); ++k)
+    loop.Keys[at] = entries[2 * k + 1];
+    loop.Points[at] = Vector3(positions[3 * k], positions[3 * k + 1], positions[3 * k + 2]);
+  }
+  std::vector<double> sum(3, 0.0);
+  for (const auto& m : normals)
+  {
+    for (int c = 0; c < 3; ++c)
     {
-      const Index at = entries[2 * k];
-      if (at < 0 || at >= loopLength || loopKeys[at] >= 0)
-      {
-        throw Error("the boundary loop's positions are not 0 to " + std::to_string(loopLength - 1) + ", each once");
-      }
-      loopKeys[at] = entries[2 * k + 1];
-      loopPoints[at] = Vector3(positions[3 * k], positions[3 * k + 1], positions[3 * k + 2]);
+      sum[static_cast<std::size_t>(c)] += m[c];
     }
   }
-
-  MeshlessParameterizationResult result;
-  // counter-clockwise seen from the normals, so that the UV orientation matches them
-  Vector3 normal = Vector3::Zero();
-  {
-    std::vector<double> sum(3, 0.0);
-    for (const auto& m : normals)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        sum[static_cast<std::size_t>(c)] += m[c];
-      }
-    }
-    group.Sum(sum);
-    normal = PatchNormal(Vector3(sum[0], sum[1], sum[2]), loopPoints);
-  }
+  group.Sum(sum);
+  const Vector3 normal = PatchNormal(Vector3(sum[0], sum[1], sum[2]), loop.Points);
   std::array<Index, 4> corners = options.Corners;
-  const bool anyNormals = group.Sum(normals.empty() ? 0.0 : 1.0) > 0.0;
-  if (anyNormals && SignedArea(loopPoints, normal) < 0)
+  if (anyNormals && SignedArea(loop.Points, normal) < 0)
   {
-    std::reverse(loopPoints.begin(), loopPoints.end());
-    std::reverse(loopKeys.begin(), loopKeys.end());
+    std::reverse(loop.Points.begin(), loop.Points.end());
+    std::reverse(loop.Keys.begin(), loop.Keys.end());
     result.LoopReversed = true;
     for (auto& c : corners)
     {
@@ -377,16 +380,16 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
     }
     std::sort(corners.begin(), corners.end());
   }
-  const bool automatic = std::all_of(corners.begin(), corners.end(), [](Index c) { return c < 0; });
-  if (automatic)
+  if (std::all_of(corners.begin(), corners.end(), [](Index c) { return c < 0; }))
   {
-    corners = ChooseCorners(loopPoints, normal);
+    corners = ChooseCorners(loop.Points, normal);
   }
   else if (std::any_of(corners.begin(), corners.end(), [](Index c) { return c < 0; }))
   {
     throw Error("give all four corners, or none");
   }
-  const RectangleBoundary rectangle = MapBoundaryToRectangle(loopPoints, corners, b);
+  loop.Corners = corners;
+  loop.Rectangle = MapBoundaryToRectangle(loop.Points, corners, options.Bounds);
   result.Corners = corners;
   if (result.LoopReversed)
   {
@@ -396,96 +399,216 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
       c = loopLength - 1 - c;
     }
   }
-  report(0.05);
-  if (options.BoundaryOnly)
+  for (Index k = 0; k < loopLength; ++k)
   {
-    std::unordered_map<std::int64_t, Index> place; // key -> position in the (oriented) loop
-    for (Index k = 0; k < loopLength; ++k)
-    {
-      place[loopKeys[static_cast<std::size_t>(k)]] = k;
-    }
-    result.UV.assign(static_cast<std::size_t>(local), Vector2(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])));
-    for (const LoopEntry& e : loopHere)
-    {
-      result.UV[static_cast<std::size_t>(e.Point)] = rectangle.UV[static_cast<std::size_t>(place.at(keys[e.Point]))];
-    }
-    result.Simplified.assign(static_cast<std::size_t>(local), 0);
-    report(1.0);
-    return result;
+    loop.Place[loop.Keys[static_cast<std::size_t>(k)]] = k;
   }
+  return loop;
+}
 
-  // The solved subset: simplified points plus their share of the loop, gathered in key order.
-  // The share is as many loop points as the subset's own spacing puts round it (about four
-  // times the square root of its size), the corners always: a loop far denser than the subset
-  // inside it skews the convex combinations of the subset's points next to it and folds the
-  // rim (a disk of 1M points, 10,000 in the subset, had 13,401 folded triangles there). The
-  // loop's other points keep their places on the rectangle, known without solving.
+// The solved subset, gathered in key order on every process: simplified points plus their
+// share of the loop, as many loop points as the subset's own spacing puts round it (about four
+// times the square root of its size), the corners always: a loop far denser than the subset
+// inside it skews the convex combinations of the subset's points next to it and folds the
+// rim (a disk of 1M points, 10,000 in the subset, had 13,401 folded triangles there). The
+// loop's other points keep their places on the rectangle, known without solving.
+struct SolvedSubset
+{
+  IndexList Chosen;              // this process's points in it
+  std::vector<char> LoopSolved;  // per loop position
+  KeyedRecords Records;          // x y z nx ny nz, by key
+  Points3 Points;
+  Points3 Normals;
+  std::unordered_map<std::int64_t, Index> Of; // key -> subset index
+};
+
+SolvedSubset ChooseSolvedSubset(const Points3& points, const Points3& normals, const std::vector<std::int64_t>& keys,
+  const std::vector<LoopEntry>& loopHere, const PlacedLoop& loop, Index n, const MeshlessParameterizationOptions& options,
+  const ProcessGroup& group)
+{
+  const Index local = static_cast<Index>(points.size());
+  const Index loopLength = static_cast<Index>(loop.Keys.size());
+  SolvedSubset subset;
   const bool simplified = options.SimplifiedPointCount > 0 && options.SimplifiedPointCount < n;
-  std::vector<char> loopSolved(static_cast<std::size_t>(loopLength), 1);
+  subset.LoopSolved.assign(static_cast<std::size_t>(loopLength), 1);
   if (simplified)
   {
     const Index stride = std::max<Index>(1,
       static_cast<Index>(static_cast<double>(loopLength) / (4.0 * std::sqrt(static_cast<double>(options.SimplifiedPointCount)))));
     for (Index k = 0; k < loopLength; ++k)
     {
-      loopSolved[static_cast<std::size_t>(k)] =
-        k % stride == 0 || std::find(corners.begin(), corners.end(), k) != corners.end();
+      subset.LoopSolved[static_cast<std::size_t>(k)] =
+        k % stride == 0 || std::find(loop.Corners.begin(), loop.Corners.end(), k) != loop.Corners.end();
     }
   }
-  std::unordered_map<std::int64_t, Index> loopPlace; // key -> position in the (oriented) loop
-  for (Index k = 0; k < loopLength; ++k)
-  {
-    loopPlace[loopKeys[static_cast<std::size_t>(k)]] = k;
-  }
-  IndexList chosen;
   IndexList boundaryHere;
   for (const LoopEntry& e : loopHere)
   {
-    if (loopSolved[static_cast<std::size_t>(loopPlace.at(keys[e.Point]))])
+    if (subset.LoopSolved[static_cast<std::size_t>(loop.Place.at(keys[e.Point]))])
     {
       boundaryHere.push_back(e.Point);
     }
   }
   if (simplified)
   {
-    chosen = SimplifyPoints(points, keys, options.SimplifiedPointCount, boundaryHere, group);
+    subset.Chosen = SimplifyPoints(points, keys, options.SimplifiedPointCount, boundaryHere, group);
   }
   else
   {
-    chosen.resize(static_cast<std::size_t>(local));
-    std::iota(chosen.begin(), chosen.end(), 0);
+    subset.Chosen.resize(static_cast<std::size_t>(local));
+    std::iota(subset.Chosen.begin(), subset.Chosen.end(), 0);
   }
-  result.Simplified.assign(static_cast<std::size_t>(local), 0);
   std::vector<std::int64_t> subsetKeys;
   std::vector<double> subsetData; // x, y, z, nx, ny, nz
-  for (Index i : chosen)
+  for (Index i : subset.Chosen)
   {
-    result.Simplified[i] = 1;
     subsetKeys.push_back(keys[i]);
     const Vector3 m = normals.empty() ? Vector3::Zero() : normals[i];
     subsetData.insert(subsetData.end(), { points[i].x(), points[i].y(), points[i].z(), m.x(), m.y(), m.z() });
   }
-  const KeyedRecords subset = GatherByKey(group, subsetKeys, subsetData, 6);
-  const Index m = static_cast<Index>(subset.Size());
+  subset.Records = GatherByKey(group, subsetKeys, subsetData, 6);
+  const Index m = static_cast<Index>(subset.Records.Size());
   for (Index k = 1; k < m; ++k)
   {
-    if (subset.Keys[k] == subset.Keys[k - 1])
+    if (subset.Records.Keys[k] == subset.Records.Keys[k - 1])
     {
-      throw Error("two points have the same number (key " + std::to_string(subset.Keys[k]) +
+      throw Error("two points have the same number (key " + std::to_string(subset.Records.Keys[k]) +
         "): the points' numbering must be distinct");
     }
   }
-  result.SolvedPointCount = m;
-  Points3 subsetPoints(static_cast<std::size_t>(m));
-  Points3 subsetNormals(static_cast<std::size_t>(m));
-  std::unordered_map<std::int64_t, Index> subsetOf; // key -> subset index
+  subset.Points.resize(static_cast<std::size_t>(m));
+  subset.Normals.resize(static_cast<std::size_t>(m));
   for (Index k = 0; k < m; ++k)
   {
-    const double* d = subset.Row(static_cast<std::size_t>(k));
-    subsetPoints[k] = Vector3(d[0], d[1], d[2]);
-    subsetNormals[k] = Vector3(d[3], d[4], d[5]);
-    subsetOf[subset.Keys[k]] = k;
+    const double* d = subset.Records.Row(static_cast<std::size_t>(k));
+    subset.Points[k] = Vector3(d[0], d[1], d[2]);
+    subset.Normals[k] = Vector3(d[3], d[4], d[5]);
+    subset.Of[subset.Records.Keys[k]] = k;
   }
+  return subset;
+}
+
+// Throws when a solved point cannot reach the boundary through the neighbour graph (the system
+// would be singular). `unknown`: -1 for the boundary's points.
+void CheckAnchored(const NeighborGraph& graph, const std::vector<Index>& unknown)
+{
+  std::vector<Index> labels;
+  const Index components = graph.ConnectedComponents(labels);
+  std::vector<char> anchored(static_cast<std::size_t>(components), 0);
+  for (std::size_t k = 0; k < unknown.size(); ++k)
+  {
+    if (unknown[k] < 0)
+    {
+      anchored[static_cast<std::size_t>(labels[k])] = 1;
+    }
+  }
+  Index floating = 0;
+  for (std::size_t k = 0; k < unknown.size(); ++k)
+  {
+    floating += !anchored[static_cast<std::size_t>(labels[k])];
+  }
+  if (floating > 0)
+  {
+    throw Error(std::to_string(floating) + " points are not connected to the boundary through " +
+      "their neighbourhoods (the patch falls apart): increase NumberOfNeighbors or check " +
+      "that the patch is one piece");
+  }
+}
+
+// This process's points: the solved ones take their parameter, the loop's their place on the
+// rectangle, the rest are embedded by barycentric coordinates in the nearest triangle of the
+// subset's mesh; the subset's triangles among this process's points go to result.Triangles.
+Points2 EmbedHere(const Points3& points, const std::vector<std::int64_t>& keys, const std::vector<LoopEntry>& loopHere,
+  const PlacedLoop& loop, const SolvedSubset& subset, const Points2& subsetUV,
+  const std::vector<std::array<Index, 3>>& subsetTriangles, Index n, MeshlessParameterizationResult& result)
+{
+  const std::size_t local = points.size();
+  Points2 uv(local, Vector2::Zero());
+  std::vector<char> placed(local, 0);
+  for (Index i : subset.Chosen)
+  {
+    uv[i] = subsetUV[subset.Of.at(keys[i])];
+    placed[static_cast<std::size_t>(i)] = 1;
+  }
+  for (const LoopEntry& e : loopHere)
+  {
+    uv[e.Point] = loop.Rectangle.UV[static_cast<std::size_t>(loop.Place.at(keys[e.Point]))];
+    placed[static_cast<std::size_t>(e.Point)] = 1;
+  }
+  if (!subsetTriangles.empty())
+  {
+    std::unordered_map<std::int64_t, Index> here; // key -> this process's point
+    for (Index i : subset.Chosen)
+    {
+      here[keys[i]] = i;
+    }
+    for (const auto& t : subsetTriangles)
+    {
+      std::array<Index, 3> mine{ -1, -1, -1 };
+      for (int c = 0; c < 3; ++c)
+      {
+        const auto at = here.find(subset.Records.Keys[t[static_cast<std::size_t>(c)]]);
+        mine[static_cast<std::size_t>(c)] = at == here.end() ? -1 : at->second;
+      }
+      if (mine[0] >= 0 && mine[1] >= 0 && mine[2] >= 0)
+      {
+        result.Triangles.push_back(mine);
+      }
+    }
+  }
+  if (static_cast<Index>(subset.Points.size()) < n)
+  {
+    const ConvexEmbedding embedding = subsetTriangles.empty()
+      ? ConvexEmbedding(subset.Points, subsetUV)
+      : ConvexEmbedding(subset.Points, subsetUV, subsetTriangles);
+    ParallelFor(0, local, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        if (!placed[i])
+        {
+          uv[i] = embedding.Embed(points[i]);
+        }
+      }
+    });
+  }
+  return uv;
+}
+
+// The serial scheme over points split across `group` (one process: all of them). The small
+// parts are gathered, so every process does the same with them: the boundary loop, the solved
+// subset (its choice is distributed too); only the embedding of the other points is local.
+MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const Points3& normals,
+  const std::vector<std::int64_t>& keys, const std::vector<LoopEntry>& loopHere, Index loopLength,
+  const MeshlessParameterizationOptions& options, const ProcessGroup& group, const ProgressFunction& progress)
+{
+  const Index local = static_cast<Index>(points.size());
+  const Index n = static_cast<Index>(group.Sum(static_cast<double>(local)));
+  ProgressRange report(progress, 0.0, 1.0);
+  CheckMeshlessInput(points, normals, loopHere, loopLength, n, options);
+  MeshlessParameterizationResult result;
+  const bool anyNormals = group.Sum(normals.empty() ? 0.0 : 1.0) > 0.0;
+  const PlacedLoop loop = PlaceLoop(points, normals, keys, loopHere, loopLength, options, group, anyNormals, result);
+  report(0.05);
+  result.Simplified.assign(static_cast<std::size_t>(local), 0);
+  if (options.BoundaryOnly)
+  {
+    const auto& b = options.Bounds;
+    result.UV.assign(static_cast<std::size_t>(local), Vector2(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])));
+    for (const LoopEntry& e : loopHere)
+    {
+      result.UV[static_cast<std::size_t>(e.Point)] = loop.Rectangle.UV[static_cast<std::size_t>(loop.Place.at(keys[e.Point]))];
+    }
+    report(1.0);
+    return result;
+  }
+
+  SolvedSubset subset = ChooseSolvedSubset(points, normals, keys, loopHere, loop, n, options, group);
+  for (Index i : subset.Chosen)
+  {
+    result.Simplified[i] = 1;
+  }
+  const Index m = static_cast<Index>(subset.Points.size());
+  result.SolvedPointCount = m;
   report(0.15);
 
   // unknowns: the interior points of the subset; the boundary's parameters are fixed
@@ -493,16 +616,16 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   std::vector<Index> unknown(static_cast<std::size_t>(m), 0);
   for (Index k = 0; k < loopLength; ++k)
   {
-    const auto at = subsetOf.find(loopKeys[k]);
-    if (at == subsetOf.end())
+    const auto at = subset.Of.find(loop.Keys[k]);
+    if (at == subset.Of.end())
     {
-      if (loopSolved[static_cast<std::size_t>(k)])
+      if (subset.LoopSolved[static_cast<std::size_t>(k)])
       {
         throw Error("a boundary point is missing from the solved subset");
       }
       continue;
     }
-    subsetUV[at->second] = rectangle.UV[k];
+    subsetUV[at->second] = loop.Rectangle.UV[k];
     unknown[at->second] = -1;
   }
   Index unknowns = 0;
@@ -517,41 +640,18 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   // tangent planes for the local Delaunay rings: the given normals, else estimated
   if (!anyNormals)
   {
-    subsetNormals = EstimateNormals(
-      subsetPoints, options.NumberOfNeighbors, NeighborGraph::KNearest(subsetPoints, options.NumberOfNeighbors));
+    subset.Normals = EstimateNormals(
+      subset.Points, options.NumberOfNeighbors, NeighborGraph::KNearest(subset.Points, options.NumberOfNeighbors));
   }
-  const NeighborGraph graph = LocalDelaunayGraph(subsetPoints, subsetNormals, options.NumberOfNeighbors);
-  {
-    // every solved point must reach the boundary, or the system is singular
-    std::vector<Index> labels;
-    const Index components = graph.ConnectedComponents(labels);
-    std::vector<char> anchored(static_cast<std::size_t>(components), 0);
-    for (Index k = 0; k < m; ++k)
-    {
-      if (unknown[k] < 0)
-      {
-        anchored[labels[k]] = 1;
-      }
-    }
-    Index floating = 0;
-    for (Index k = 0; k < m; ++k)
-    {
-      floating += !anchored[labels[k]];
-    }
-    if (floating > 0)
-    {
-      throw Error(std::to_string(floating) + " points are not connected to the boundary through " +
-        "their neighbourhoods (the patch falls apart): increase NumberOfNeighbors or check " +
-        "that the patch is one piece");
-    }
-  }
+  const NeighborGraph graph = LocalDelaunayGraph(subset.Points, subset.Normals, options.NumberOfNeighbors);
+  CheckAnchored(graph, unknown);
   report(0.3);
 
   IndexList identity(static_cast<std::size_t>(m));
   std::iota(identity.begin(), identity.end(), 0);
   if (options.Weights == MeshlessWeights::MeanValue)
   {
-    SolveConvexWeights(MeanValueRingWeights(subsetPoints, subsetNormals, options.NumberOfNeighbors), identity,
+    SolveConvexWeights(MeanValueRingWeights(subset.Points, subset.Normals, options.NumberOfNeighbors), identity,
       unknown, unknowns, options.Bounds, subsetUV);
   }
   else
@@ -562,61 +662,11 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   if (options.SolveOverTriangulation)
   {
     subsetTriangles =
-      SolveOverTriangulation(subsetPoints, subsetNormals, anyNormals, unknown, options.Bounds, subsetUV, result);
+      SolveOverTriangulation(subset.Points, subset.Normals, anyNormals, unknown, options.Bounds, subsetUV, result);
   }
   report(0.7);
-
-  // this process's points: the solved ones take their parameter, the rest are embedded by
-  // barycentric coordinates in the nearest triangle of the subset's mesh
-  Points2 uv(static_cast<std::size_t>(local), Vector2::Zero());
-  std::vector<char> placed(static_cast<std::size_t>(local), 0);
-  for (Index i : chosen)
-  {
-    uv[i] = subsetUV[subsetOf.at(keys[i])];
-    placed[static_cast<std::size_t>(i)] = 1;
-  }
-  for (const LoopEntry& e : loopHere)
-  {
-    uv[e.Point] = rectangle.UV[static_cast<std::size_t>(loopPlace.at(keys[e.Point]))];
-    placed[static_cast<std::size_t>(e.Point)] = 1;
-  }
-  if (!subsetTriangles.empty())
-  {
-    std::unordered_map<std::int64_t, Index> here; // key -> this process's point
-    for (Index i : chosen)
-    {
-      here[keys[i]] = i;
-    }
-    for (const auto& t : subsetTriangles)
-    {
-      std::array<Index, 3> local{ -1, -1, -1 };
-      for (int c = 0; c < 3; ++c)
-      {
-        const auto at = here.find(subset.Keys[t[static_cast<std::size_t>(c)]]);
-        local[static_cast<std::size_t>(c)] = at == here.end() ? -1 : at->second;
-      }
-      if (local[0] >= 0 && local[1] >= 0 && local[2] >= 0)
-      {
-        result.Triangles.push_back(local);
-      }
-    }
-  }
-  if (m < n)
-  {
-    const ConvexEmbedding embedding = subsetTriangles.empty() ? ConvexEmbedding(subsetPoints, subsetUV)
-                                                              : ConvexEmbedding(subsetPoints, subsetUV, subsetTriangles);
-    ParallelFor(0, static_cast<std::size_t>(local), [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i)
-      {
-        if (!placed[i])
-        {
-          uv[i] = embedding.Embed(points[i]);
-        }
-      }
-    });
-  }
+  result.UV = EmbedHere(points, keys, loopHere, loop, subset, subsetUV, subsetTriangles, n, result);
   report(1.0);
-  result.UV = std::move(uv);
   return result;
 }
 
