@@ -156,6 +156,137 @@ void SplitDividingEdges(const std::vector<char>& onLoop, const Points2& uv, Poin
   }
 }
 
+// Closes every boundary loop of the faces other than the outer one (`onLoop`'s) by a fan of
+// triangles around a new vertex at its centroid, appended to `where`; returns their number.
+Index CloseHoles(const std::vector<IndexList>& loops, const std::vector<char>& onLoop, Points3& where,
+  std::vector<std::array<Index, 3>>& closed)
+{
+  Index holes = 0;
+  for (const IndexList& cycle : loops)
+  {
+    if (onLoop[static_cast<std::size_t>(cycle.front())])
+    {
+      continue;
+    }
+    Vector3 centre = Vector3::Zero();
+    for (const Index v : cycle)
+    {
+      centre += where[static_cast<std::size_t>(v)];
+    }
+    where.push_back(centre / static_cast<double>(cycle.size()));
+    const Index middle = static_cast<Index>(where.size()) - 1;
+    for (std::size_t k = 0; k < cycle.size(); ++k)
+    {
+      closed.push_back({ cycle[k], cycle[(k + 1) % cycle.size()], middle });
+    }
+    ++holes;
+  }
+  return holes;
+}
+
+// A disk once its holes are closed: V - E + F = 1 (with every face joined to the loop).
+bool IsDiskOnceClosed(const std::vector<std::array<Index, 3>>& closed, std::size_t vertexCount)
+{
+  std::unordered_map<std::uint64_t, int> edges;
+  std::vector<char> used(vertexCount, 0);
+  for (const auto& t : closed)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      ++edges[EdgeKey(t[c], t[(c + 1) % 3])];
+      used[static_cast<std::size_t>(t[c])] = 1;
+    }
+  }
+  const Index vertices = static_cast<Index>(std::count(used.begin(), used.end(), 1));
+  return vertices - static_cast<Index>(edges.size()) + static_cast<Index>(closed.size()) == 1;
+}
+
+// The mean value system over the closed faces, solved: one row per `inner` vertex (its row
+// `unknown[v]`), the loop's parameters `uv` on the right; false with `why` when it cannot be.
+bool SolveMeanValueSystem(const Points3& where, const std::vector<std::array<Index, 3>>& closed,
+  const std::vector<Index>& unknown, const IndexList& inner, const Points2& uv, Eigen::MatrixX2d& solution,
+  std::string& why)
+{
+  // mean value weights: w_ij = (tan(a/2) + tan(b/2)) / |p_i - p_j|, a and b the angles at i
+  // of the two faces on the edge ij, each face giving its half
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(static_cast<Eigen::Index>(inner.size()), 2);
+  std::vector<double> diagonal(inner.size(), 0.0);
+  for (const auto& t : closed)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const Index i = t[c];
+      const Index row = unknown[static_cast<std::size_t>(i)];
+      if (row < 0)
+      {
+        continue;
+      }
+      const Vector3& pi = where[static_cast<std::size_t>(i)];
+      const double tangent = HalfAngleTangent(pi, where[static_cast<std::size_t>(t[(c + 1) % 3])],
+        where[static_cast<std::size_t>(t[(c + 2) % 3])]);
+      for (const Index j : { t[(c + 1) % 3], t[(c + 2) % 3] })
+      {
+        const double length = (where[static_cast<std::size_t>(j)] - pi).norm();
+        const double w = length > 0.0 ? tangent / length : 0.0;
+        diagonal[static_cast<std::size_t>(row)] += w;
+        const Index column = unknown[static_cast<std::size_t>(j)];
+        if (column >= 0)
+        {
+          entries.emplace_back(row, column, -w);
+        }
+        else
+        {
+          rhs.row(row) += w * uv[static_cast<std::size_t>(j)].transpose();
+        }
+      }
+    }
+  }
+  for (std::size_t k = 0; k < inner.size(); ++k)
+  {
+    if (!(diagonal[k] > 0.0))
+    {
+      why = "a vertex whose faces have no area";
+      return false;
+    }
+    entries.emplace_back(static_cast<Index>(k), static_cast<Index>(k), diagonal[k]);
+  }
+  Eigen::SparseMatrix<double> matrix(static_cast<Eigen::Index>(inner.size()), static_cast<Eigen::Index>(inner.size()));
+  matrix.setFromTriplets(entries.begin(), entries.end());
+  if (inner.size() <= 300000)
+  {
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> solver;
+    solver.compute(matrix);
+    if (solver.info() != Eigen::Success)
+    {
+      why = "the system over the faces could not be factored (faces not joined to the loop)";
+      return false;
+    }
+    solution = solver.solve(rhs);
+  }
+  else
+  {
+    Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::IncompleteLUT<double>> solver;
+    solver.setTolerance(1e-12);
+    solver.setMaxIterations(10000);
+    solver.compute(matrix);
+    Eigen::MatrixX2d guess(matrix.rows(), 2);
+    for (std::size_t k = 0; k < inner.size(); ++k)
+    {
+      const Index v = inner[k];
+      guess.row(static_cast<Eigen::Index>(k)) =
+        v < static_cast<Index>(uv.size()) ? uv[static_cast<std::size_t>(v)].transpose() : Eigen::RowVector2d(0.5, 0.5);
+    }
+    solution = solver.solveWithGuess(rhs, guess);
+  }
+  if (!solution.allFinite())
+  {
+    why = "the system over the faces has no finite solution (faces not joined to the loop)";
+    return false;
+  }
+  return true;
+}
+
 } // namespace
 
 FaceParameterizationReport ParameterizeOverFaces(
@@ -223,43 +354,11 @@ FaceParameterizationReport ParameterizeOverFaces(
   // holes: the other loops, closed by a fan around a vertex at their centroid
   Points3 where = points;
   std::vector<std::array<Index, 3>> closed = triangles;
-  for (const IndexList& cycle : loops)
+  report.Holes = CloseHoles(loops, onLoop, where, closed);
+  if (!IsDiskOnceClosed(closed, where.size()))
   {
-    if (onLoop[static_cast<std::size_t>(cycle.front())])
-    {
-      continue;
-    }
-    Vector3 centre = Vector3::Zero();
-    for (const Index v : cycle)
-    {
-      centre += points[static_cast<std::size_t>(v)];
-    }
-    where.push_back(centre / static_cast<double>(cycle.size()));
-    const Index middle = static_cast<Index>(where.size()) - 1;
-    for (std::size_t k = 0; k < cycle.size(); ++k)
-    {
-      closed.push_back({ cycle[k], cycle[(k + 1) % cycle.size()], middle });
-    }
-    ++report.Holes;
-  }
-  // a disk once its holes are closed: V - E + F = 1, and every face joined to the loop
-  {
-    std::unordered_map<std::uint64_t, int> edges;
-    std::vector<char> used(where.size(), 0);
-    for (const auto& t : closed)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        ++edges[EdgeKey(t[c], t[(c + 1) % 3])];
-        used[static_cast<std::size_t>(t[c])] = 1;
-      }
-    }
-    const Index vertices = static_cast<Index>(std::count(used.begin(), used.end(), 1));
-    if (vertices - static_cast<Index>(edges.size()) + static_cast<Index>(closed.size()) != 1)
-    {
-      report.Why = "the faces are not a disk (a handle, or pieces apart from the loop's)";
-      return report;
-    }
+    report.Why = "the faces are not a disk (a handle, or pieces apart from the loop's)";
+    return report;
   }
   SplitDividingEdges(onLoop, uv, where, closed);
   // the unknowns: every vertex of the closed faces off the loop, numbered by position
@@ -288,82 +387,9 @@ FaceParameterizationReport ParameterizeOverFaces(
     report.Solved = true;
     return report;
   }
-  // mean value weights: w_ij = (tan(a/2) + tan(b/2)) / |p_i - p_j|, a and b the angles at i
-  // of the two faces on the edge ij, each face giving its half
-  std::vector<Eigen::Triplet<double>> entries;
-  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(static_cast<Eigen::Index>(inner.size()), 2);
-  std::vector<double> diagonal(inner.size(), 0.0);
-  for (const auto& t : closed)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const Index i = t[c];
-      const Index row = unknown[static_cast<std::size_t>(i)];
-      if (row < 0)
-      {
-        continue;
-      }
-      const Vector3& pi = where[static_cast<std::size_t>(i)];
-      const double tangent = HalfAngleTangent(pi, where[static_cast<std::size_t>(t[(c + 1) % 3])],
-        where[static_cast<std::size_t>(t[(c + 2) % 3])]);
-      for (const Index j : { t[(c + 1) % 3], t[(c + 2) % 3] })
-      {
-        const double length = (where[static_cast<std::size_t>(j)] - pi).norm();
-        const double w = length > 0.0 ? tangent / length : 0.0;
-        diagonal[static_cast<std::size_t>(row)] += w;
-        const Index column = unknown[static_cast<std::size_t>(j)];
-        if (column >= 0)
-        {
-          entries.emplace_back(row, column, -w);
-        }
-        else
-        {
-          rhs.row(row) += w * uv[static_cast<std::size_t>(j)].transpose();
-        }
-      }
-    }
-  }
-  for (std::size_t k = 0; k < inner.size(); ++k)
-  {
-    if (!(diagonal[k] > 0.0))
-    {
-      report.Why = "a vertex whose faces have no area";
-      return report;
-    }
-    entries.emplace_back(static_cast<Index>(k), static_cast<Index>(k), diagonal[k]);
-  }
-  Eigen::SparseMatrix<double> matrix(static_cast<Eigen::Index>(inner.size()), static_cast<Eigen::Index>(inner.size()));
-  matrix.setFromTriplets(entries.begin(), entries.end());
   Eigen::MatrixX2d solution;
-  if (inner.size() <= 300000)
+  if (!SolveMeanValueSystem(where, closed, unknown, inner, uv, solution, report.Why))
   {
-    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> solver;
-    solver.compute(matrix);
-    if (solver.info() != Eigen::Success)
-    {
-      report.Why = "the system over the faces could not be factored (faces not joined to the loop)";
-      return report;
-    }
-    solution = solver.solve(rhs);
-  }
-  else
-  {
-    Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::IncompleteLUT<double>> solver;
-    solver.setTolerance(1e-12);
-    solver.setMaxIterations(10000);
-    solver.compute(matrix);
-    Eigen::MatrixX2d guess(matrix.rows(), 2);
-    for (std::size_t k = 0; k < inner.size(); ++k)
-    {
-      const Index v = inner[k];
-      guess.row(static_cast<Eigen::Index>(k)) =
-        v < static_cast<Index>(uv.size()) ? uv[static_cast<std::size_t>(v)].transpose() : Eigen::RowVector2d(0.5, 0.5);
-    }
-    solution = solver.solveWithGuess(rhs, guess);
-  }
-  if (!solution.allFinite())
-  {
-    report.Why = "the system over the faces has no finite solution (faces not joined to the loop)";
     return report;
   }
   for (std::size_t k = 0; k < inner.size(); ++k)
