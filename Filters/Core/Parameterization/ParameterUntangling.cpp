@@ -340,6 +340,216 @@ UntanglingReport UntangleOverMeshInOrder(Points2& uv, const Points3& points,
   return report;
 }
 
+// Eight typical neighbour distances (the median, over a sample, of the distance to the
+// `neighbours` nearest): the longest edge of a triangle worth checking (the triangles across
+// the rectangle's corners join far points).
+double LongestCheckedEdge(const KdTree3& tree, const Points3& points, int neighbours)
+{
+  const std::size_t n = points.size();
+  std::vector<KdTree3::Neighbor> found;
+  std::vector<double> reach;
+  const std::size_t step = std::max<std::size_t>(1, n / 256);
+  for (std::size_t i = 0; i < n; i += step)
+  {
+    tree.KNearest(points[i], static_cast<std::size_t>(neighbours) + 1, found);
+    for (std::size_t k = 1; k < found.size(); ++k)
+    {
+      reach.push_back(std::sqrt(found[k].SquaredDistance));
+    }
+  }
+  std::nth_element(reach.begin(), reach.begin() + static_cast<std::ptrdiff_t>(reach.size() / 2), reach.end());
+  return reach.empty() ? 0.0 : 8.0 * reach[reach.size() / 2];
+}
+
+// The folds, looked for in windows of the parameter domain, each triangulated with the points
+// around it (its triangles, well inside, are the whole triangulation's there): cells of about a
+// thousand points, in blocks at first, then only the cells about the points a pass moved
+// (elsewhere nothing changed). A million points are never triangulated at once.
+class WindowedFolds
+{
+public:
+  WindowedFolds(const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge)
+    : Points(points)
+    , Normals(normals)
+    , MaximumEdge(maximumEdge)
+    , Low(uv.front())
+    , High(uv.front())
+  {
+    const std::size_t n = uv.size();
+    for (const Vector2& p : uv)
+    {
+      this->Low = this->Low.cwiseMin(p);
+      this->High = this->High.cwiseMax(p);
+    }
+    this->Cells = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(n) / 1000.0)));
+    this->Size = ((this->High - this->Low) / this->Cells).cwiseMax(Vector2::Constant(1e-300));
+    this->Pad = 6.0 * std::sqrt(std::max((this->High - this->Low).prod(), 1e-300) / static_cast<double>(n));
+    this->FoldsOfCell.resize(static_cast<std::size_t>(this->Cells * this->Cells));
+    this->PointsOfCell.resize(this->FoldsOfCell.size());
+  }
+
+  /// The folded triangles at `current`, after the points `moved` (all of them the first time),
+  /// in a fixed order; counts the triangles checked in `checked` the first time.
+  std::vector<std::array<Index, 3>> Folded(const Points2& current, const std::vector<Index>& moved, Index& checked)
+  {
+    if (!this->Searched || !moved.empty())
+    {
+      this->FilePoints(current);
+    }
+    if (!this->Searched)
+    {
+      this->Searched = true;
+      const int block = 7; // cells a side: windows of about 50,000 points
+      for (int y = 0; y < this->Cells; y += block)
+      {
+        for (int x = 0; x < this->Cells; x += block)
+        {
+          checked += this->Search(current, x, std::min(this->Cells, x + block) - 1, y, std::min(this->Cells, y + block) - 1);
+        }
+      }
+    }
+    else
+    {
+      const std::vector<char> touched = this->Touched(current, moved);
+      for (int c = 0; c < this->Cells * this->Cells; ++c)
+      {
+        if (touched[static_cast<std::size_t>(c)])
+        {
+          this->Search(current, c % this->Cells, c % this->Cells, c / this->Cells, c / this->Cells);
+        }
+      }
+    }
+    std::vector<std::array<Index, 3>> all;
+    for (const auto& list : this->FoldsOfCell)
+    {
+      all.insert(all.end(), list.begin(), list.end());
+    }
+    std::sort(all.begin(), all.end());
+    return all;
+  }
+
+private:
+  std::array<int, 2> CellOf(const Vector2& p) const
+  {
+    const int x = std::clamp(static_cast<int>((p.x() - this->Low.x()) / this->Size.x()), 0, this->Cells - 1);
+    const int y = std::clamp(static_cast<int>((p.y() - this->Low.y()) / this->Size.y()), 0, this->Cells - 1);
+    return { x, y };
+  }
+
+  std::size_t CellIndex(const Vector2& p) const
+  {
+    const auto c = this->CellOf(p);
+    return static_cast<std::size_t>(c[0] + c[1] * this->Cells);
+  }
+
+  void FilePoints(const Points2& current)
+  {
+    for (auto& list : this->PointsOfCell)
+    {
+      list.clear();
+    }
+    for (std::size_t i = 0; i < current.size(); ++i)
+    {
+      this->PointsOfCell[this->CellIndex(current[i])].push_back(static_cast<Index>(i));
+    }
+  }
+
+  // the cells of the moved points and their neighbours, and those of the folds they had
+  std::vector<char> Touched(const Points2& current, const std::vector<Index>& moved) const
+  {
+    std::vector<char> touched(this->FoldsOfCell.size(), 0);
+    std::vector<char> isMoved(current.size(), 0);
+    for (Index v : moved)
+    {
+      isMoved[static_cast<std::size_t>(v)] = 1;
+    }
+    for (std::size_t c = 0; c < this->FoldsOfCell.size(); ++c)
+    {
+      for (const auto& t : this->FoldsOfCell[c])
+      {
+        touched[c] = touched[c] || isMoved[t[0]] || isMoved[t[1]] || isMoved[t[2]];
+      }
+    }
+    for (Index v : moved)
+    {
+      const auto c = this->CellOf(current[static_cast<std::size_t>(v)]);
+      for (int y = std::max(0, c[1] - 1); y <= std::min(this->Cells - 1, c[1] + 1); ++y)
+      {
+        for (int x = std::max(0, c[0] - 1); x <= std::min(this->Cells - 1, c[0] + 1); ++x)
+        {
+          touched[static_cast<std::size_t>(x + y * this->Cells)] = 1;
+        }
+      }
+    }
+    return touched;
+  }
+
+  // the folds of the cells [x0, x1] x [y0, y1], filed by cell; returns the triangles checked
+  Index Search(const Points2& current, int x0, int x1, int y0, int y1)
+  {
+    const Vector2& lo = this->Low;
+    const Vector2& hi = this->High;
+    const Vector2& size = this->Size;
+    const int cells = this->Cells;
+    const std::array<double, 4> window{ lo.x() + x0 * size.x(), x1 + 1 == cells ? hi.x() + 1.0 : lo.x() + (x1 + 1) * size.x(),
+      lo.y() + y0 * size.y(), y1 + 1 == cells ? hi.y() + 1.0 : lo.y() + (y1 + 1) * size.y() };
+    const double pad = this->Pad;
+    const auto from = this->CellOf(Vector2(window[0] - pad, window[2] - pad));
+    const auto to = this->CellOf(Vector2(window[1] + pad, window[3] + pad));
+    std::vector<Index> near;
+    Points3 nearPoints, nearNormals;
+    Points2 nearUV;
+    for (int y = from[1]; y <= to[1]; ++y)
+    {
+      for (int x = from[0]; x <= to[0]; ++x)
+      {
+        for (Index i : this->PointsOfCell[static_cast<std::size_t>(x + y * cells)])
+        {
+          const Vector2& p = current[static_cast<std::size_t>(i)];
+          if (p.x() >= window[0] - pad && p.x() < window[1] + pad && p.y() >= window[2] - pad && p.y() < window[3] + pad)
+          {
+            near.push_back(i);
+            nearPoints.push_back(this->Points[static_cast<std::size_t>(i)]);
+            nearNormals.push_back(this->Normals[static_cast<std::size_t>(i)]);
+            nearUV.push_back(p);
+          }
+        }
+      }
+    }
+    for (int y = y0; y <= y1; ++y)
+    {
+      for (int x = x0; x <= x1; ++x)
+      {
+        this->FoldsOfCell[static_cast<std::size_t>(x + y * cells)].clear();
+      }
+    }
+    Index checked = 0;
+    if (near.size() < 3)
+    {
+      return checked;
+    }
+    for (auto t : FlippedTriangles(nearPoints, nearNormals, nearUV, this->MaximumEdge, &checked, &window))
+    {
+      for (Index& v : t)
+      {
+        v = near[static_cast<std::size_t>(v)];
+      }
+      this->FoldsOfCell[this->CellIndex((current[t[0]] + current[t[1]] + current[t[2]]) / 3.0)].push_back(t);
+    }
+    return checked;
+  }
+
+  const Points3& Points;
+  const Points3& Normals;
+  double MaximumEdge;
+  Vector2 Low, High, Size;
+  int Cells = 1;
+  double Pad = 0.0;
+  bool Searched = false;
+  std::vector<std::vector<std::array<Index, 3>>> FoldsOfCell;
+  std::vector<std::vector<Index>> PointsOfCell; // where they are now
+};
+
 UntanglingReport UntangleOverPointsInOrder(Points2& uv, const Points3& points, const Points3& normals,
   const std::vector<char>& fixed, int neighbours, double maximumEdge, const std::array<double, 4>& bounds,
   int maximumPasses)
@@ -365,160 +575,11 @@ UntanglingReport UntangleOverPointsInOrder(Points2& uv, const Points3& points, c
   };
   if (!(maximumEdge > 0.0))
   {
-    // the triangles across the rectangle's corners join far points: eight typical neighbour
-    // distances (the median, over a sample, of the distance to the `neighbours` nearest)
-    const KdTree3& sampleTree = tree();
-    std::vector<KdTree3::Neighbor> found;
-    std::vector<double> reach;
-    const std::size_t step = std::max<std::size_t>(1, n / 256);
-    for (std::size_t i = 0; i < n; i += step)
-    {
-      sampleTree.KNearest(points[i], static_cast<std::size_t>(neighbours) + 1, found);
-      for (std::size_t k = 1; k < found.size(); ++k)
-      {
-        reach.push_back(std::sqrt(found[k].SquaredDistance));
-      }
-    }
-    std::nth_element(reach.begin(), reach.begin() + static_cast<std::ptrdiff_t>(reach.size() / 2), reach.end());
-    maximumEdge = reach.empty() ? 0.0 : 8.0 * reach[reach.size() / 2];
+    maximumEdge = LongestCheckedEdge(tree(), points, neighbours);
   }
-  // The folds are looked for in windows of the parameter domain, each triangulated with the
-  // points around it (its triangles, well inside, are the whole triangulation's there): cells
-  // of about a thousand points, in blocks at first, then only the cells about the points a pass
-  // moved (elsewhere nothing changed). A million points are never triangulated at once.
-  Vector2 lo = uv.front(), hi = lo;
-  for (const Vector2& p : uv)
-  {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const int cells = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(n) / 1000.0)));
-  const Vector2 size = ((hi - lo) / cells).cwiseMax(Vector2::Constant(1e-300));
-  const double pad = 6.0 * std::sqrt(std::max((hi - lo).prod(), 1e-300) / static_cast<double>(n));
-  auto cellOf = [&](const Vector2& p) {
-    const int x = std::clamp(static_cast<int>((p.x() - lo.x()) / size.x()), 0, cells - 1);
-    const int y = std::clamp(static_cast<int>((p.y() - lo.y()) / size.y()), 0, cells - 1);
-    return std::array<int, 2>{ x, y };
-  };
-  std::vector<std::vector<std::array<Index, 3>>> foldsOfCell(static_cast<std::size_t>(cells * cells));
-  std::vector<std::vector<Index>> pointsOfCell(foldsOfCell.size()); // where they are now
-  // the folds of the cells [x0, x1] x [y0, y1], filed by cell; returns the triangles checked
-  auto search = [&](const Points2& current, int x0, int x1, int y0, int y1) {
-    const std::array<double, 4> window{ lo.x() + x0 * size.x(), x1 + 1 == cells ? hi.x() + 1.0 : lo.x() + (x1 + 1) * size.x(),
-      lo.y() + y0 * size.y(), y1 + 1 == cells ? hi.y() + 1.0 : lo.y() + (y1 + 1) * size.y() };
-    const auto from = cellOf(Vector2(window[0] - pad, window[2] - pad));
-    const auto to = cellOf(Vector2(window[1] + pad, window[3] + pad));
-    std::vector<Index> near;
-    Points3 nearPoints, nearNormals;
-    Points2 nearUV;
-    for (int y = from[1]; y <= to[1]; ++y)
-    {
-      for (int x = from[0]; x <= to[0]; ++x)
-      {
-        for (Index i : pointsOfCell[static_cast<std::size_t>(x + y * cells)])
-        {
-          const Vector2& p = current[static_cast<std::size_t>(i)];
-          if (p.x() >= window[0] - pad && p.x() < window[1] + pad && p.y() >= window[2] - pad && p.y() < window[3] + pad)
-          {
-            near.push_back(i);
-            nearPoints.push_back(points[static_cast<std::size_t>(i)]);
-            nearNormals.push_back(normals[static_cast<std::size_t>(i)]);
-            nearUV.push_back(p);
-          }
-        }
-      }
-    }
-    for (int y = y0; y <= y1; ++y)
-    {
-      for (int x = x0; x <= x1; ++x)
-      {
-        foldsOfCell[static_cast<std::size_t>(x + y * cells)].clear();
-      }
-    }
-    Index checked = 0;
-    if (near.size() < 3)
-    {
-      return checked;
-    }
-    for (auto t : FlippedTriangles(nearPoints, nearNormals, nearUV, maximumEdge, &checked, &window))
-    {
-      for (Index& v : t)
-      {
-        v = near[static_cast<std::size_t>(v)];
-      }
-      const auto c = cellOf((current[t[0]] + current[t[1]] + current[t[2]]) / 3.0);
-      foldsOfCell[static_cast<std::size_t>(c[0] + c[1] * cells)].push_back(t);
-    }
-    return checked;
-  };
-  bool searched = false;
+  WindowedFolds windows(points, normals, uv, maximumEdge);
   auto folded = [&](const Points2& current, const std::vector<Index>& moved) {
-    if (!searched || !moved.empty())
-    {
-      for (auto& list : pointsOfCell)
-      {
-        list.clear();
-      }
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        const auto c = cellOf(current[i]);
-        pointsOfCell[static_cast<std::size_t>(c[0] + c[1] * cells)].push_back(static_cast<Index>(i));
-      }
-    }
-    if (!searched)
-    {
-      searched = true;
-      const int block = 7; // cells a side: windows of about 50,000 points
-      for (int y = 0; y < cells; y += block)
-      {
-        for (int x = 0; x < cells; x += block)
-        {
-          report.Triangles += search(current, x, std::min(cells, x + block) - 1, y, std::min(cells, y + block) - 1);
-        }
-      }
-    }
-    else
-    {
-      // the cells of the moved points and their neighbours, and those of the folds they had
-      std::vector<char> touched(foldsOfCell.size(), 0);
-      std::vector<char> isMoved(n, 0);
-      for (Index v : moved)
-      {
-        isMoved[static_cast<std::size_t>(v)] = 1;
-      }
-      for (std::size_t c = 0; c < foldsOfCell.size(); ++c)
-      {
-        for (const auto& t : foldsOfCell[c])
-        {
-          touched[c] = touched[c] || isMoved[t[0]] || isMoved[t[1]] || isMoved[t[2]];
-        }
-      }
-      for (Index v : moved)
-      {
-        const auto c = cellOf(current[static_cast<std::size_t>(v)]);
-        for (int y = std::max(0, c[1] - 1); y <= std::min(cells - 1, c[1] + 1); ++y)
-        {
-          for (int x = std::max(0, c[0] - 1); x <= std::min(cells - 1, c[0] + 1); ++x)
-          {
-            touched[static_cast<std::size_t>(x + y * cells)] = 1;
-          }
-        }
-      }
-      for (int c = 0; c < cells * cells; ++c)
-      {
-        if (touched[static_cast<std::size_t>(c)])
-        {
-          search(current, c % cells, c % cells, c / cells, c / cells);
-        }
-      }
-    }
-    std::vector<std::array<Index, 3>> all;
-    for (const auto& list : foldsOfCell)
-    {
-      all.insert(all.end(), list.begin(), list.end());
-    }
-    std::sort(all.begin(), all.end());
-    return all;
+    return windows.Folded(current, moved, report.Triangles);
   };
   if (folded(uv, {}).empty())
   {
