@@ -303,6 +303,75 @@ void CheckNoBand(const patch::Graph& graph, const std::vector<char>& inDisk, con
   }
 }
 
+// What the rim decides, once the faces did not: the patch `inPatch` of the neighbourhood, its
+// loop built from its rim (after BuildBoundaryLoop and its repairs), about the seed (a marked
+// patch's innermost point).
+struct RimInput
+{
+  const Points3& Points;
+  const Points3& Normals;
+  const PatchSelectionOptions& Options;
+  const patch::Neighbourhood& Hood;
+  const patch::Graph& Graph;
+};
+
+PatchSelection SelectByRim(const RimInput& in, std::vector<char> inPatch, Points3 patchNormals, Index seedId,
+  patch::LocalIndex seed, patch::ShortestPaths fromSeed, double margin, const ProgressFunction& report)
+{
+  using namespace patch;
+  const Points3& points = in.Points;
+  const Points3& normals = in.Normals;
+  const PatchSelectionOptions& options = in.Options;
+  const Neighbourhood& hood = in.Hood;
+  const Graph& graph = in.Graph;
+  const bool markedMode = !options.Marked.empty();
+  const Rim rim = DetectRim(hood, graph, inPatch, patchNormals);
+  CheckHasRim(rim.Points.size(), markedMode, options.Radius);
+  report(0.7);
+
+  // a marked patch's seed is its innermost point; the polar centre is the seed unless that lies
+  // on the rim (e.g. on the edge of a scan), which then does not go round it
+  if (markedMode)
+  {
+    seed = FarthestFromRim(graph, hood, rim.Points, inPatch);
+    seedId = hood.Ids[static_cast<std::size_t>(seed)];
+    fromSeed = ComputeShortestPaths(graph, hood, { seed }, Infinity, inPatch);
+  }
+  LocalIndex centre = seed;
+  const ShortestPaths* polar = &fromSeed;
+  ShortestPaths fromCentre;
+  if (rim.IsRim[static_cast<std::size_t>(seed)])
+  {
+    centre = FarthestFromRim(graph, hood, rim.Points, inPatch);
+    fromCentre = ComputeShortestPaths(graph, hood, { centre }, Infinity, inPatch);
+    polar = &fromCentre;
+  }
+
+  OrientConsistently(graph, inPatch, *polar, centre, patchNormals);
+  OrientLikeSeed(points, normals, seedId, seed, patchNormals);
+  report(0.75);
+
+  LoopResult boundary = BuildBoundaryLoop({ hood, inPatch, patchNormals, rim.Points, *polar, centre });
+  const bool rimReconstructed = options.ReconstructBoundary &&
+    ReconstructBoundaryLoop(hood, graph, rim, patchNormals, { seed, centre }, boundary,
+      options.Group ? *options.Group : ProcessGroup::Single());
+  CutReflexSpikes(hood, patchNormals, boundary);
+  DropPointsOutsideLoop(hood, patchNormals, boundary);
+  CheckNoInteriorBoundary(hood, graph, boundary.InPatch, rim.IsRim, boundary.Loop);
+  report(0.95);
+
+  PatchSelection result = MakeSelection(hood, boundary, patchNormals, fromSeed, options.Marked);
+  result.SeedId = seedId;
+  result.NeighbourhoodMargin = margin;
+  result.BoundaryReconstructed = rimReconstructed;
+  if (!options.Faces.empty())
+  {
+    FollowFaces(result, points, options.Faces, false); // (the rim's loop where the faces are no disk)
+  }
+  report(1.0);
+  return result;
+}
+
 } // namespace
 
 PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals,
@@ -339,16 +408,6 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
     *options.MarginOut = margin;
   }
   report(0.4);
-  for (const auto& f : options.Faces)
-  {
-    for (const Index v : f)
-    {
-      if (v < 0 || v >= static_cast<Index>(points.size()))
-      {
-        throw Error(Message("a face uses the point ", v, ", which the input does not have (", points.size(), " points)"));
-      }
-    }
-  }
   const std::vector<std::array<Index, 3>> reconstructedFaces = ReconstructedFaces(hood, options);
   const bool reconstructed = !reconstructedFaces.empty();
   const std::vector<std::array<Index, 3>>& meshFaces = reconstructed ? reconstructedFaces : options.Faces;
@@ -424,51 +483,8 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
     }
   }
 
-  const Rim rim = DetectRim(hood, graph, inPatch, patchNormals);
-  CheckHasRim(rim.Points.size(), markedMode, options.Radius);
-  report(0.7);
-
-  // a marked patch's seed is its innermost point; the polar centre is the seed unless that lies
-  // on the rim (e.g. on the edge of a scan), which then does not go round it
-  if (markedMode)
-  {
-    seed = FarthestFromRim(graph, hood, rim.Points, inPatch);
-    seedId = hood.Ids[static_cast<std::size_t>(seed)];
-    fromSeed = ComputeShortestPaths(graph, hood, { seed }, Infinity, inPatch);
-  }
-  LocalIndex centre = seed;
-  const ShortestPaths* polar = &fromSeed;
-  ShortestPaths fromCentre;
-  if (rim.IsRim[static_cast<std::size_t>(seed)])
-  {
-    centre = FarthestFromRim(graph, hood, rim.Points, inPatch);
-    fromCentre = ComputeShortestPaths(graph, hood, { centre }, Infinity, inPatch);
-    polar = &fromCentre;
-  }
-
-  OrientConsistently(graph, inPatch, *polar, centre, patchNormals);
-  OrientLikeSeed(points, normals, seedId, seed, patchNormals);
-  report(0.75);
-
-  LoopResult boundary = BuildBoundaryLoop({ hood, inPatch, patchNormals, rim.Points, *polar, centre });
-  const bool rimReconstructed = options.ReconstructBoundary &&
-    ReconstructBoundaryLoop(hood, graph, rim, patchNormals, { seed, centre }, boundary,
-      options.Group ? *options.Group : ProcessGroup::Single());
-  CutReflexSpikes(hood, patchNormals, boundary);
-  DropPointsOutsideLoop(hood, patchNormals, boundary);
-  CheckNoInteriorBoundary(hood, graph, boundary.InPatch, rim.IsRim, boundary.Loop);
-  report(0.95);
-
-  PatchSelection result = MakeSelection(hood, boundary, patchNormals, fromSeed, options.Marked);
-  result.SeedId = seedId;
-  result.NeighbourhoodMargin = margin;
-  result.BoundaryReconstructed = rimReconstructed;
-  if (!options.Faces.empty())
-  {
-    FollowFaces(result, points, options.Faces, false); // (the rim's loop where the faces are no disk)
-  }
-  report(1.0);
-  return result;
+  return SelectByRim({ points, normals, options, hood, graph }, std::move(inPatch), std::move(patchNormals), seedId,
+    seed, std::move(fromSeed), margin, report);
 }
 
 } // namespace pointdetail

@@ -42,6 +42,16 @@ void CheckInput(const Points3& points, const Points3& normals, const PatchSelect
     throw Error(Message(points[i].allFinite() ? "the normal of point " : "point ", i,
       " has a NaN or infinite coordinate"));
   }
+  for (const auto& f : options.Faces)
+  {
+    for (const Index v : f)
+    {
+      if (v < 0 || v >= static_cast<Index>(n))
+      {
+        throw Error(Message("a face uses the point ", v, ", which the input does not have (", n, " points)"));
+      }
+    }
+  }
   if (!options.Marked.empty())
   {
     if (options.Marked.size() != n)

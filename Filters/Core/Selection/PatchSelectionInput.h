@@ -12,7 +12,8 @@ namespace pointdetail::patch
 constexpr std::size_t MinimumPatchPoints = 10;
 
 /// Throws Error when the input cannot be selected from: too few points, normals or marks that
-/// do not match the points, non-finite values, fewer than 3 neighbours, or (for a geodesic disk)
+/// do not match the points, non-finite values, faces using points the input does not have,
+/// fewer than 3 neighbours, or (for a geodesic disk)
 /// a radius that is not positive and finite or a seed that is not a point of the input.
 void CheckInput(
   const Points3& points, const Points3& normals, const PatchSelectionOptions& options);
