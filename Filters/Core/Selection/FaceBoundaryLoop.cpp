@@ -74,20 +74,149 @@ private:
   std::vector<std::pair<Edge, std::size_t>> Uses;
 };
 
+// Of `current` (or none: -1) and the corners of `face` (`except` left out), the lowest by position.
+Index LowestCorner(const Points3& points, Index current, const Face& face, Index except)
+{
+  for (const Index v : face)
+  {
+    current = v != except && (current < 0 || LowerByPosition(points, v, current)) ? v : current;
+  }
+  return current;
+}
+
+// At a vertex where the boundary touches itself, the fans of faces round it (faces at the
+// vertex joined through their edges at it) are joined only there: marks all but the largest
+// in `drop` (a tie goes to the fan with the lowest point by position).
+void DropSmallerFans(const std::vector<Face>& faces, const EdgeUses& uses, Index vertex, const Points3& points,
+  std::vector<char>& drop)
+{
+  std::vector<std::size_t> around;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    if (std::find(faces[f].begin(), faces[f].end(), vertex) != faces[f].end())
+    {
+      around.push_back(f);
+    }
+  }
+  std::vector<int> fan(around.size(), -1);
+  int fans = 0;
+  for (std::size_t start = 0; start < around.size(); ++start)
+  {
+    if (fan[start] >= 0)
+    {
+      continue;
+    }
+    std::vector<std::size_t> stack{ start };
+    fan[start] = fans;
+    while (!stack.empty())
+    {
+      const Face& f = faces[around[stack.back()]];
+      stack.pop_back();
+      for (Index other : f)
+      {
+        if (other == vertex)
+        {
+          continue;
+        }
+        for (std::size_t g : uses.Of(Undirected(vertex, other)))
+        {
+          const auto at = std::find(around.begin(), around.end(), g) - around.begin();
+          if (fan[static_cast<std::size_t>(at)] < 0)
+          {
+            fan[static_cast<std::size_t>(at)] = fans;
+            stack.push_back(static_cast<std::size_t>(at));
+          }
+        }
+      }
+    }
+    ++fans;
+  }
+  std::vector<int> size(static_cast<std::size_t>(fans), 0);
+  std::vector<Index> low(static_cast<std::size_t>(fans), -1);
+  for (std::size_t k = 0; k < around.size(); ++k)
+  {
+    const auto f = static_cast<std::size_t>(fan[k]);
+    ++size[f];
+    low[f] = LowestCorner(points, low[f], faces[around[k]], vertex);
+  }
+  int largest = 0;
+  for (int f = 1; f < fans; ++f)
+  {
+    const auto a = static_cast<std::size_t>(f), b = static_cast<std::size_t>(largest);
+    largest = size[a] > size[b] || (size[a] == size[b] && LowerByPosition(points, low[a], low[b])) ? f : largest;
+  }
+  for (std::size_t k = 0; k < around.size(); ++k)
+  {
+    drop[around[k]] = drop[around[k]] || fan[k] != largest;
+  }
+}
+
+// Of the faces not dropped, the part joined by edges that holds `seed` (the largest when no
+// face holds it; a tie goes to the part with the lowest point by position). Empty when every
+// face is dropped.
+std::vector<Face> PartOfSeed(const std::vector<Face>& faces, const EdgeUses& uses, const std::vector<char>& drop,
+  Index seed, const Points3& points)
+{
+  std::vector<std::size_t> part(faces.size());
+  std::iota(part.begin(), part.end(), 0);
+  auto find = [&](std::size_t x) {
+    while (part[x] != x)
+    {
+      x = part[x] = part[part[x]];
+    }
+    return x;
+  };
+  uses.ForEach([&](const Edge&, std::size_t first, std::size_t count) {
+    for (std::size_t k = 1; k < count; ++k)
+    {
+      const std::size_t f = uses.FaceAt(first), g = uses.FaceAt(first + k);
+      if (!drop[f] && !drop[g])
+      {
+        part[find(g)] = find(f);
+      }
+    }
+  });
+  std::map<std::size_t, std::pair<std::size_t, Index>> sizes; // part -> its faces, its lowest point
+  std::size_t kept = faces.size();
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    if (!drop[f])
+    {
+      auto& [count, low] = sizes.try_emplace(find(f), std::size_t(0), Index(-1)).first->second;
+      ++count;
+      low = LowestCorner(points, low, faces[f], -1);
+    }
+    const bool holdsSeed = std::find(faces[f].begin(), faces[f].end(), seed) != faces[f].end();
+    kept = kept == faces.size() && !drop[f] && holdsSeed ? find(f) : kept;
+  }
+  if (kept == faces.size())
+  {
+    if (sizes.empty())
+    {
+      return {};
+    }
+    kept = std::max_element(sizes.begin(), sizes.end(), [&](const auto& x, const auto& y) {
+      return x.second.first < y.second.first ||
+        (x.second.first == y.second.first && LowerByPosition(points, y.second.second, x.second.second));
+    })->first;
+  }
+  std::vector<Face> remaining;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    if (!drop[f] && find(f) == kept)
+    {
+      remaining.push_back(faces[f]);
+    }
+  }
+  return remaining;
+}
+
 // Where the boundary touches itself at a vertex (four boundary edges or more), the faces round
 // it are fans joined only there: all but the largest fan go. Then the part of faces joined by
 // edges that holds `seed` stays (the largest when no face holds it). Ties go to the fan or
 // part with the lowest point by position. False on a non-manifold edge.
 bool Unpinch(std::vector<Face>& faces, Index seed, const Points3& points)
 {
-  // of a set of faces, its corner lowest by position (`except` left out)
-  auto lowest = [&](Index current, const Face& f, Index except) {
-    for (const Index v : f)
-    {
-      current = v != except && (current < 0 || LowerByPosition(points, v, current)) ? v : current;
-    }
-    return current;
-  };
   for (int round = 0; round < 16; ++round)
   {
     const EdgeUses uses(faces);
@@ -109,124 +238,13 @@ bool Unpinch(std::vector<Face>& faces, Index seed, const Points3& points)
     bool pinched = false;
     for (const auto& [vertex, degree] : boundaryDegree)
     {
-      if (degree <= 2)
+      if (degree > 2)
       {
-        continue;
-      }
-      pinched = true;
-      // the fans: faces at the vertex joined through their edges at it
-      std::vector<std::size_t> around;
-      for (std::size_t f = 0; f < faces.size(); ++f)
-      {
-        if (std::find(faces[f].begin(), faces[f].end(), vertex) != faces[f].end())
-        {
-          around.push_back(f);
-        }
-      }
-      std::vector<int> fan(around.size(), -1);
-      int fans = 0;
-      for (std::size_t start = 0; start < around.size(); ++start)
-      {
-        if (fan[start] >= 0)
-        {
-          continue;
-        }
-        std::vector<std::size_t> stack{ start };
-        fan[start] = fans;
-        while (!stack.empty())
-        {
-          const Face& f = faces[around[stack.back()]];
-          stack.pop_back();
-          for (Index other : f)
-          {
-            if (other == vertex)
-            {
-              continue;
-            }
-            for (std::size_t g : uses.Of(Undirected(vertex, other)))
-            {
-              const auto at = std::find(around.begin(), around.end(), g) - around.begin();
-              if (fan[static_cast<std::size_t>(at)] < 0)
-              {
-                fan[static_cast<std::size_t>(at)] = fans;
-                stack.push_back(static_cast<std::size_t>(at));
-              }
-            }
-          }
-        }
-        ++fans;
-      }
-      std::vector<int> size(static_cast<std::size_t>(fans), 0);
-      std::vector<Index> low(static_cast<std::size_t>(fans), -1);
-      for (std::size_t k = 0; k < around.size(); ++k)
-      {
-        const auto f = static_cast<std::size_t>(fan[k]);
-        ++size[f];
-        low[f] = lowest(low[f], faces[around[k]], vertex);
-      }
-      int largest = 0;
-      for (int f = 1; f < fans; ++f)
-      {
-        const auto a = static_cast<std::size_t>(f), b = static_cast<std::size_t>(largest);
-        largest = size[a] > size[b] || (size[a] == size[b] && LowerByPosition(points, low[a], low[b])) ? f : largest;
-      }
-      for (std::size_t k = 0; k < around.size(); ++k)
-      {
-        drop[around[k]] = drop[around[k]] || fan[k] != largest;
+        pinched = true;
+        DropSmallerFans(faces, uses, vertex, points, drop);
       }
     }
-    // the largest part joined by edges
-    std::vector<std::size_t> part(faces.size());
-    std::iota(part.begin(), part.end(), 0);
-    auto find = [&](std::size_t x) {
-      while (part[x] != x)
-      {
-        x = part[x] = part[part[x]];
-      }
-      return x;
-    };
-    uses.ForEach([&](const Edge&, std::size_t first, std::size_t count) {
-      for (std::size_t k = 1; k < count; ++k)
-      {
-        const std::size_t f = uses.FaceAt(first), g = uses.FaceAt(first + k);
-        if (!drop[f] && !drop[g])
-        {
-          part[find(g)] = find(f);
-        }
-      }
-    });
-    std::map<std::size_t, std::pair<std::size_t, Index>> sizes; // part -> its faces, its lowest point
-    std::size_t kept = faces.size();
-    for (std::size_t f = 0; f < faces.size(); ++f)
-    {
-      if (!drop[f])
-      {
-        auto& [count, low] = sizes.try_emplace(find(f), std::size_t(0), Index(-1)).first->second;
-        ++count;
-        low = lowest(low, faces[f], -1);
-      }
-      const bool holdsSeed = std::find(faces[f].begin(), faces[f].end(), seed) != faces[f].end();
-      kept = kept == faces.size() && !drop[f] && holdsSeed ? find(f) : kept;
-    }
-    if (kept == faces.size())
-    {
-      if (sizes.empty())
-      {
-        return false;
-      }
-      kept = std::max_element(sizes.begin(), sizes.end(), [&](const auto& x, const auto& y) {
-        return x.second.first < y.second.first ||
-          (x.second.first == y.second.first && LowerByPosition(points, y.second.second, x.second.second));
-      })->first;
-    }
-    std::vector<Face> remaining;
-    for (std::size_t f = 0; f < faces.size(); ++f)
-    {
-      if (!drop[f] && find(f) == kept)
-      {
-        remaining.push_back(faces[f]);
-      }
-    }
+    std::vector<Face> remaining = PartOfSeed(faces, uses, drop, seed, points);
     const bool changed = remaining.size() != faces.size();
     faces = std::move(remaining);
     if (faces.empty())
