@@ -692,7 +692,36 @@ MeshlessParameterizationResult ParameterizeSerial(const Points3& points, const P
     ProcessGroup::Single(), progress);
 }
 
-// For each point, the first point at exactly the same position (itself when unique).
+// The result of the distinct positions given to every point: each copy takes its first's
+// parameters, triangles and corners refer to the first points. `first`: the first point at each
+// point's position; `compact`: a first point's index among the distinct ones.
+MeshlessParameterizationResult ToEveryCopy(const MeshlessParameterizationResult& merged, const std::vector<Index>& first,
+  const std::vector<Index>& compact, const IndexList& boundary, const IndexList& distinctBoundary)
+{
+  const std::size_t n = first.size();
+  MeshlessParameterizationResult result = merged; // (the counts and reports as they are)
+  result.UV.resize(n);
+  result.Simplified.resize(n);
+  std::vector<Index> firstOf(merged.UV.size(), -1); // distinct point -> the first point there
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Index c = compact[first[i]];
+    result.UV[i] = merged.UV[c];
+    result.Simplified[i] = first[i] == static_cast<Index>(i) ? merged.Simplified[c] : 0;
+    firstOf[static_cast<std::size_t>(c)] = firstOf[static_cast<std::size_t>(c)] < 0 ? first[i] : firstOf[static_cast<std::size_t>(c)];
+  }
+  for (auto& t : result.Triangles)
+  {
+    t = { firstOf[static_cast<std::size_t>(t[0])], firstOf[static_cast<std::size_t>(t[1])], firstOf[static_cast<std::size_t>(t[2])] };
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    const Index b = distinctBoundary[merged.Corners[k]];
+    const auto at = std::find_if(boundary.begin(), boundary.end(), [&](Index i) { return compact[first[i]] == b; });
+    result.Corners[k] = at - boundary.begin();
+  }
+  return result;
+}
 
 } // namespace
 
@@ -773,30 +802,8 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
       corner = std::find(distinctBoundary.begin(), distinctBoundary.end(), c) - distinctBoundary.begin();
     }
   }
-  const MeshlessParameterizationResult merged =
-    ParameterizeSerial(distinct, distinctNormals, distinctBoundary, distinctOptions, progress);
-  MeshlessParameterizationResult result = merged; // (the counts and reports as they are)
-  result.UV.resize(points.size());
-  result.Simplified.resize(points.size());
-  std::vector<Index> firstOf(merged.UV.size(), -1); // distinct point -> the first point there
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    const Index c = compact[first[i]];
-    result.UV[i] = merged.UV[c];
-    result.Simplified[i] = first[i] == static_cast<Index>(i) ? merged.Simplified[c] : 0;
-    firstOf[static_cast<std::size_t>(c)] = firstOf[static_cast<std::size_t>(c)] < 0 ? first[i] : firstOf[static_cast<std::size_t>(c)];
-  }
-  for (auto& t : result.Triangles)
-  {
-    t = { firstOf[static_cast<std::size_t>(t[0])], firstOf[static_cast<std::size_t>(t[1])], firstOf[static_cast<std::size_t>(t[2])] };
-  }
-  for (int k = 0; k < 4; ++k)
-  {
-    const Index b = distinctBoundary[merged.Corners[k]];
-    const auto at = std::find_if(boundary.begin(), boundary.end(), [&](Index i) { return compact[first[i]] == b; });
-    result.Corners[k] = at - boundary.begin();
-  }
-  return result;
+  return ToEveryCopy(ParameterizeSerial(distinct, distinctNormals, distinctBoundary, distinctOptions, progress),
+    first, compact, boundary, distinctBoundary);
 }
 
 } // namespace pointdetail

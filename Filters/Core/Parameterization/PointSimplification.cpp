@@ -168,6 +168,123 @@ double MeanSpacing(const Points3& points, const ProcessGroup& group)
   return count > 0 ? sum / count : 0.0;
 }
 
+// Each cell's centroid (`keyed`: this process's points sorted by cell, `cells` their distinct
+// cells in that order): this process's sums, then everyone's (a cell can span processes).
+std::unordered_map<std::int64_t, Vector3> CellCentroids(const Points3& points,
+  const std::vector<std::pair<std::uint64_t, Index>>& keyed, const std::vector<std::int64_t>& cells,
+  const ProcessGroup& group)
+{
+  std::vector<double> sums; // x, y, z, count per local cell
+  for (std::size_t begin = 0; begin < keyed.size();)
+  {
+    std::size_t end = begin;
+    Vector3 sum = Vector3::Zero();
+    while (end < keyed.size() && keyed[end].first == keyed[begin].first)
+    {
+      sum += points[keyed[end].second];
+      ++end;
+    }
+    sums.insert(sums.end(), { sum.x(), sum.y(), sum.z(), static_cast<double>(end - begin) });
+    begin = end;
+  }
+  std::unordered_map<std::int64_t, Vector3> centroid;
+  if (group.Size() == 1)
+  {
+    for (std::size_t c = 0; c < cells.size(); ++c)
+    {
+      centroid[cells[c]] = Vector3(sums[4 * c], sums[4 * c + 1], sums[4 * c + 2]) / sums[4 * c + 3];
+    }
+  }
+  else
+  {
+    const std::vector<std::int64_t> allCells = group.Gather(cells);
+    const std::vector<double> allSums = group.Gather(sums);
+    std::map<std::int64_t, Eigen::Vector4d> total;
+    for (std::size_t c = 0; c < allCells.size(); ++c)
+    {
+      auto [at, fresh] = total.try_emplace(allCells[c], Eigen::Vector4d::Zero());
+      at->second += Eigen::Vector4d(allSums[4 * c], allSums[4 * c + 1], allSums[4 * c + 2], allSums[4 * c + 3]);
+    }
+    for (std::size_t c = 0; c < cells.size(); ++c)
+    {
+      const Eigen::Vector4d& t = total[cells[c]];
+      centroid[cells[c]] = t.head<3>() / t[3];
+    }
+  }
+
+  return centroid;
+}
+
+// This process's points that their cells keep: the point nearest the cell's centroid (the
+// lowest by position among equals, then the smallest key), this process's best, then the best
+// of all.
+IndexList NearestToCentroids(const Points3& points, const std::vector<std::int64_t>& keys,
+  const std::vector<std::pair<std::uint64_t, Index>>& keyed, const std::vector<std::int64_t>& cells,
+  const std::unordered_map<std::int64_t, Vector3>& centroid, const ProcessGroup& group)
+{
+  std::vector<double> bestDistance;
+  std::vector<std::int64_t> bestKey;
+  std::vector<Index> bestIndex;
+  for (std::size_t begin = 0, c = 0; begin < keyed.size(); ++c)
+  {
+    const Vector3& middle = centroid.at(cells[c]);
+    std::size_t end = begin;
+    Index best = keyed[begin].second;
+    double nearest = (points[best] - middle).squaredNorm();
+    while (end < keyed.size() && keyed[end].first == keyed[begin].first)
+    {
+      const double d = (points[keyed[end].second] - middle).squaredNorm();
+      if (d < nearest)
+      {
+        nearest = d;
+        best = keyed[end].second;
+      }
+      ++end;
+    }
+    bestDistance.push_back(nearest);
+    bestKey.push_back(keys[best]);
+    bestIndex.push_back(best);
+    begin = end;
+  }
+  IndexList chosen;
+  if (group.Size() == 1)
+  {
+    chosen.insert(chosen.end(), bestIndex.begin(), bestIndex.end());
+  }
+  else
+  {
+    const std::vector<std::int64_t> allCells = group.Gather(cells);
+    const std::vector<double> allDistances = group.Gather(bestDistance);
+    const std::vector<std::int64_t> allKeys = group.Gather(bestKey);
+    std::vector<double> bestPoint;
+    for (const Index b : bestIndex)
+    {
+      bestPoint.insert(bestPoint.end(), { points[b].x(), points[b].y(), points[b].z() });
+    }
+    const std::vector<double> allPoints = group.Gather(bestPoint);
+    using Candidate = std::tuple<double, double, double, double, std::int64_t>; // distance, x, y, z, key
+    std::unordered_map<std::int64_t, Candidate> winner;
+    for (std::size_t c = 0; c < allCells.size(); ++c)
+    {
+      const Candidate candidate{ allDistances[c], allPoints[3 * c], allPoints[3 * c + 1], allPoints[3 * c + 2],
+        allKeys[c] };
+      auto [at, fresh] = winner.try_emplace(allCells[c], candidate);
+      if (!fresh && candidate < at->second)
+      {
+        at->second = candidate;
+      }
+    }
+    for (std::size_t c = 0; c < cells.size(); ++c)
+    {
+      if (std::get<4>(winner[cells[c]]) == bestKey[c])
+      {
+        chosen.push_back(bestIndex[c]);
+      }
+    }
+  }
+  return chosen;
+}
+
 } // namespace
 
 IndexList SimplifyPoints(const Points3& points, Index targetCount, const IndexList& keep, double* cellSize)
@@ -227,107 +344,9 @@ IndexList SimplifyPoints(const Points3& points, const std::vector<std::int64_t>&
     *cellSize = grid.Cell;
   }
 
-  // each cell's centroid: this process's sums, then everyone's (a cell can span processes)
-  std::vector<double> sums; // x, y, z, count per local cell
-  for (std::size_t begin = 0; begin < keyed.size();)
-  {
-    std::size_t end = begin;
-    Vector3 sum = Vector3::Zero();
-    while (end < keyed.size() && keyed[end].first == keyed[begin].first)
-    {
-      sum += points[keyed[end].second];
-      ++end;
-    }
-    sums.insert(sums.end(), { sum.x(), sum.y(), sum.z(), static_cast<double>(end - begin) });
-    begin = end;
-  }
-  std::unordered_map<std::int64_t, Vector3> centroid;
-  if (group.Size() == 1)
-  {
-    for (std::size_t c = 0; c < cells.size(); ++c)
-    {
-      centroid[cells[c]] = Vector3(sums[4 * c], sums[4 * c + 1], sums[4 * c + 2]) / sums[4 * c + 3];
-    }
-  }
-  else
-  {
-    const std::vector<std::int64_t> allCells = group.Gather(cells);
-    const std::vector<double> allSums = group.Gather(sums);
-    std::map<std::int64_t, Eigen::Vector4d> total;
-    for (std::size_t c = 0; c < allCells.size(); ++c)
-    {
-      auto [at, fresh] = total.try_emplace(allCells[c], Eigen::Vector4d::Zero());
-      at->second += Eigen::Vector4d(allSums[4 * c], allSums[4 * c + 1], allSums[4 * c + 2], allSums[4 * c + 3]);
-    }
-    for (std::size_t c = 0; c < cells.size(); ++c)
-    {
-      const Eigen::Vector4d& t = total[cells[c]];
-      centroid[cells[c]] = t.head<3>() / t[3];
-    }
-  }
-
-  // each cell keeps the point nearest its centroid (the lowest by position among equals, then
-  // the smallest key): this process's best, then the best of all
-  std::vector<double> bestDistance;
-  std::vector<std::int64_t> bestKey;
-  std::vector<Index> bestIndex;
-  for (std::size_t begin = 0, c = 0; begin < keyed.size(); ++c)
-  {
-    const Vector3& middle = centroid[cells[c]];
-    std::size_t end = begin;
-    Index best = keyed[begin].second;
-    double nearest = (points[best] - middle).squaredNorm();
-    while (end < keyed.size() && keyed[end].first == keyed[begin].first)
-    {
-      const double d = (points[keyed[end].second] - middle).squaredNorm();
-      if (d < nearest)
-      {
-        nearest = d;
-        best = keyed[end].second;
-      }
-      ++end;
-    }
-    bestDistance.push_back(nearest);
-    bestKey.push_back(keys[best]);
-    bestIndex.push_back(best);
-    begin = end;
-  }
-  IndexList chosen(keep.begin(), keep.end());
-  if (group.Size() == 1)
-  {
-    chosen.insert(chosen.end(), bestIndex.begin(), bestIndex.end());
-  }
-  else
-  {
-    const std::vector<std::int64_t> allCells = group.Gather(cells);
-    const std::vector<double> allDistances = group.Gather(bestDistance);
-    const std::vector<std::int64_t> allKeys = group.Gather(bestKey);
-    std::vector<double> bestPoint;
-    for (const Index b : bestIndex)
-    {
-      bestPoint.insert(bestPoint.end(), { points[b].x(), points[b].y(), points[b].z() });
-    }
-    const std::vector<double> allPoints = group.Gather(bestPoint);
-    using Candidate = std::tuple<double, double, double, double, std::int64_t>; // distance, x, y, z, key
-    std::unordered_map<std::int64_t, Candidate> winner;
-    for (std::size_t c = 0; c < allCells.size(); ++c)
-    {
-      const Candidate candidate{ allDistances[c], allPoints[3 * c], allPoints[3 * c + 1], allPoints[3 * c + 2],
-        allKeys[c] };
-      auto [at, fresh] = winner.try_emplace(allCells[c], candidate);
-      if (!fresh && candidate < at->second)
-      {
-        at->second = candidate;
-      }
-    }
-    for (std::size_t c = 0; c < cells.size(); ++c)
-    {
-      if (std::get<4>(winner[cells[c]]) == bestKey[c])
-      {
-        chosen.push_back(bestIndex[c]);
-      }
-    }
-  }
+  const std::unordered_map<std::int64_t, Vector3> centroid = CellCentroids(points, keyed, cells, group);
+  IndexList chosen = NearestToCentroids(points, keys, keyed, cells, centroid, group);
+  chosen.insert(chosen.end(), keep.begin(), keep.end());
   std::sort(chosen.begin(), chosen.end());
   chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
   return chosen;
