@@ -811,6 +811,63 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
 namespace pointdetail
 {
 
+namespace
+{
+// Of the points at one position, every one but the first in the order of the keys, with the
+// key of that first (its stand-in): the positions gathered over `group`.
+std::unordered_map<std::int64_t, std::int64_t> StandIns(
+  const Points3& points, const std::vector<std::int64_t>& keys, const ProcessGroup& group)
+{
+  std::unordered_map<std::int64_t, std::int64_t> standIn;
+  std::vector<double> positions;
+  for (const Vector3& p : points)
+  {
+    positions.insert(positions.end(), { p.x(), p.y(), p.z() });
+  }
+  const KeyedRecords where = GatherByKey(group, keys, positions, 3);
+  std::vector<std::size_t> order(where.Size());
+  std::iota(order.begin(), order.end(), 0);
+  auto at = [&](std::size_t k) {
+    const double* d = where.Row(k);
+    return std::array<double, 3>{ d[0], d[1], d[2] };
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return at(x) < at(y); });
+  for (std::size_t k = 1; k < order.size(); ++k)
+  {
+    if (at(order[k]) == at(order[k - 1]))
+    {
+      const std::int64_t previous = where.Keys[order[k - 1]];
+      const auto found = standIn.find(previous);
+      standIn[where.Keys[order[k]]] = found == standIn.end() ? previous : found->second;
+    }
+  }
+  return standIn;
+}
+
+// The whole loop's keys in loop order, gathered over `group` from each process's (point,
+// position) pairs.
+std::vector<std::int64_t> LoopKeys(const std::vector<std::int64_t>& keys,
+  const std::vector<std::pair<Index, Index>>& boundary, Index loopLength, const ProcessGroup& group)
+{
+  std::vector<std::int64_t> loopKeys(static_cast<std::size_t>(loopLength), -1);
+  std::vector<std::int64_t> entries;
+  for (const auto& [point, position] : boundary)
+  {
+    entries.insert(entries.end(), { position, keys[static_cast<std::size_t>(point)] });
+  }
+  const std::vector<std::int64_t> all = group.Gather(entries);
+  for (std::size_t k = 0; 2 * k < all.size(); ++k)
+  {
+    if (all[2 * k] < 0 || all[2 * k] >= loopLength)
+    {
+      throw Error("a boundary position is out of range");
+    }
+    loopKeys[static_cast<std::size_t>(all[2 * k])] = all[2 * k + 1];
+  }
+  return loopKeys;
+}
+} // namespace
+
 MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const Points3& normals,
   const std::vector<std::int64_t>& keys, const std::vector<std::pair<Index, Index>>& boundary, Index loopLength,
   const MeshlessParameterizationOptions& options, const ProcessGroup& group, const ProgressFunction& progress)
@@ -822,31 +879,7 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
   // Coincident samples would be neighbours with no direction between them. As serially, the
   // first at each position (in the order of the keys) stands in for the others, wherever they
   // are: the positions are gathered (the patch is small next to the cloud).
-  std::unordered_map<std::int64_t, std::int64_t> standIn; // of the others only
-  {
-    std::vector<double> positions;
-    for (const Vector3& p : points)
-    {
-      positions.insert(positions.end(), { p.x(), p.y(), p.z() });
-    }
-    const KeyedRecords where = GatherByKey(group, keys, positions, 3);
-    std::vector<std::size_t> order(where.Size());
-    std::iota(order.begin(), order.end(), 0);
-    auto at = [&](std::size_t k) {
-      const double* d = where.Row(k);
-      return std::array<double, 3>{ d[0], d[1], d[2] };
-    };
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return at(x) < at(y); });
-    for (std::size_t k = 1; k < order.size(); ++k)
-    {
-      if (at(order[k]) == at(order[k - 1]))
-      {
-        const std::int64_t previous = where.Keys[order[k - 1]];
-        const auto found = standIn.find(previous);
-        standIn[where.Keys[order[k]]] = found == standIn.end() ? previous : found->second;
-      }
-    }
-  }
+  const std::unordered_map<std::int64_t, std::int64_t> standIn = StandIns(points, keys, group);
   std::vector<LoopEntry> loop;
   if (standIn.empty())
   {
@@ -862,23 +895,7 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
   };
   // the loop of the stand-ins (the whole loop's keys gathered): a position met twice in a row
   // is one loop point
-  std::vector<std::int64_t> loopKeys(static_cast<std::size_t>(loopLength), -1);
-  {
-    std::vector<std::int64_t> entries;
-    for (const auto& [point, position] : boundary)
-    {
-      entries.insert(entries.end(), { position, keys[static_cast<std::size_t>(point)] });
-    }
-    const std::vector<std::int64_t> all = group.Gather(entries);
-    for (std::size_t k = 0; 2 * k < all.size(); ++k)
-    {
-      if (all[2 * k] < 0 || all[2 * k] >= loopLength)
-      {
-        throw Error("a boundary position is out of range");
-      }
-      loopKeys[static_cast<std::size_t>(all[2 * k])] = all[2 * k + 1];
-    }
-  }
+  const std::vector<std::int64_t> loopKeys = LoopKeys(keys, boundary, loopLength, group);
   std::vector<std::int64_t> distinctLoop;
   for (std::int64_t key : loopKeys)
   {
