@@ -154,27 +154,22 @@ struct PlyElement
   std::vector<PlyProperty> Properties;
 };
 
-} // namespace
-
-bool CheckPlyFile(const std::string& contents, const std::string& path, long long& vertexCount,
-  long long& faceCount, std::string& error)
+enum class PlyEncoding
 {
-  LineCursor cursor{ contents };
+  None,
+  Ascii,
+  Little,
+  Big
+};
+
+// The header after the 'ply' line: the encoding and the elements with their properties; false
+// with the message at its first fault.
+bool ParsePlyHeader(LineCursor& cursor, const std::string& path, PlyEncoding& encoding,
+  std::vector<PlyElement>& elements, std::string& error)
+{
   std::string_view line;
   std::vector<std::string_view> tokens;
-  if (!NextLine(cursor, line) || Trim(line) != "ply")
-  {
-    error = path + ": not a PLY file (it does not start with 'ply')";
-    return false;
-  }
-  enum class Encoding
-  {
-    None,
-    Ascii,
-    Little,
-    Big
-  } encoding = Encoding::None;
-  std::vector<PlyElement> elements;
+  encoding = PlyEncoding::None;
   bool ended = false;
   while (!ended && NextLine(cursor, line))
   {
@@ -193,15 +188,15 @@ bool CheckPlyFile(const std::string& contents, const std::string& path, long lon
       }
       if (tokens[1] == "ascii")
       {
-        encoding = Encoding::Ascii;
+        encoding = PlyEncoding::Ascii;
       }
       else if (tokens[1] == "binary_little_endian")
       {
-        encoding = Encoding::Little;
+        encoding = PlyEncoding::Little;
       }
       else if (tokens[1] == "binary_big_endian")
       {
-        encoding = Encoding::Big;
+        encoding = PlyEncoding::Big;
       }
       else
       {
@@ -274,11 +269,18 @@ bool CheckPlyFile(const std::string& contents, const std::string& path, long lon
     error = path + ": the PLY header has no 'end_header' (truncated file?)";
     return false;
   }
-  if (encoding == Encoding::None)
+  if (encoding == PlyEncoding::None)
   {
     error = path + ": the PLY header has no 'format' line";
     return false;
   }
+  return true;
+}
+
+// The numbers of vertices and faces; false when the vertices lack x, y and z or are missing.
+bool PlyCounts(const std::vector<PlyElement>& elements, const std::string& path, long long& vertexCount,
+  long long& faceCount, std::string& error)
+{
   vertexCount = -1;
   faceCount = 0;
   for (const PlyElement& element : elements)
@@ -308,83 +310,93 @@ bool CheckPlyFile(const std::string& contents, const std::string& path, long lon
     return false;
   }
 
-  // the body, element by element
-  if (encoding == Encoding::Ascii)
+  return true;
+}
+
+// An ASCII body, element by element: every value parses, coordinates are finite, face indices
+// are vertices.
+bool CheckPlyAsciiBody(LineCursor& cursor, const std::string& path, const std::vector<PlyElement>& elements,
+  long long vertexCount, std::string& error)
+{
+  std::string_view line;
+  std::vector<std::string_view> tokens;
+  for (const PlyElement& element : elements)
   {
-    for (const PlyElement& element : elements)
+    for (long long item = 0; item < element.Count; ++item)
     {
-      for (long long item = 0; item < element.Count; ++item)
+      if (!NextLine(cursor, line))
       {
-        if (!NextLine(cursor, line))
+        error = path + ": truncated: the file ends at " + element.Name + " " +
+          std::to_string(item) + " of " + std::to_string(element.Count);
+        return false;
+      }
+      Split(line, tokens);
+      const std::string where = AtLine(path, cursor.LineNumber);
+      std::size_t t = 0;
+      for (const PlyProperty& property : element.Properties)
+      {
+        long long listSize = 1;
+        if (property.IsList)
         {
-          error = path + ": truncated: the file ends at " + element.Name + " " +
-            std::to_string(item) + " of " + std::to_string(element.Count);
-          return false;
-        }
-        Split(line, tokens);
-        const std::string where = AtLine(path, cursor.LineNumber);
-        std::size_t t = 0;
-        for (const PlyProperty& property : element.Properties)
-        {
-          long long listSize = 1;
-          if (property.IsList)
+          if (t >= tokens.size() || !ParseInteger(tokens[t], listSize) || listSize < 0)
           {
-            if (t >= tokens.size() || !ParseInteger(tokens[t], listSize) || listSize < 0)
-            {
-              error = where + "expected the size of the list '" + property.Name + "'";
-              return false;
-            }
-            ++t;
+            error = where + "expected the size of the list '" + property.Name + "'";
+            return false;
           }
-          for (long long k = 0; k < listSize; ++k, ++t)
-          {
-            if (t >= tokens.size())
-            {
-              error = where + "too few values for a " + element.Name + " (" +
-                std::to_string(tokens.size()) + ")";
-              return false;
-            }
-            const bool isInteger = PlyTypeIsInteger(property.ValueType);
-            double value = 0;
-            long long index = 0;
-            if (isInteger ? !ParseInteger(tokens[t], index) : !ParseNumber(tokens[t], value))
-            {
-              error =
-                where + Quote(tokens[t]) + " is not a valid " + (isInteger ? "integer" : "number");
-              return false;
-            }
-            if (isInteger)
-            {
-              value = static_cast<double>(index);
-            }
-            if (property.IsCoordinate && !std::isfinite(value))
-            {
-              error = where + "the coordinate " + Quote(tokens[t]) + " is not finite";
-              return false;
-            }
-            if (property.IsFaceIndices && (index < 0 || index >= vertexCount))
-            {
-              error = where + "vertex index " + std::to_string(index) + " out of range (" +
-                std::to_string(vertexCount) + " vertices)";
-              return false;
-            }
-          }
+          ++t;
         }
-        if (t != tokens.size())
+        for (long long k = 0; k < listSize; ++k, ++t)
         {
-          error = where + "expected " + std::to_string(t) + " values for a " + element.Name +
-            ", found " + std::to_string(tokens.size());
-          return false;
+          if (t >= tokens.size())
+          {
+            error = where + "too few values for a " + element.Name + " (" +
+              std::to_string(tokens.size()) + ")";
+            return false;
+          }
+          const bool isInteger = PlyTypeIsInteger(property.ValueType);
+          double value = 0;
+          long long index = 0;
+          if (isInteger ? !ParseInteger(tokens[t], index) : !ParseNumber(tokens[t], value))
+          {
+            error =
+              where + Quote(tokens[t]) + " is not a valid " + (isInteger ? "integer" : "number");
+            return false;
+          }
+          if (isInteger)
+          {
+            value = static_cast<double>(index);
+          }
+          if (property.IsCoordinate && !std::isfinite(value))
+          {
+            error = where + "the coordinate " + Quote(tokens[t]) + " is not finite";
+            return false;
+          }
+          if (property.IsFaceIndices && (index < 0 || index >= vertexCount))
+          {
+            error = where + "vertex index " + std::to_string(index) + " out of range (" +
+              std::to_string(vertexCount) + " vertices)";
+            return false;
+          }
         }
       }
+      if (t != tokens.size())
+      {
+        error = where + "expected " + std::to_string(t) + " values for a " + element.Name +
+          ", found " + std::to_string(tokens.size());
+        return false;
+      }
     }
-    return true;
   }
+  return true;
+}
 
-  const bool bigEndian = encoding == Encoding::Big;
+// A binary body (`position`: where it starts in `contents`), element by element: nothing is cut
+// short, coordinates are finite, face indices are vertices.
+bool CheckPlyBinaryBody(const std::string& contents, std::size_t position, bool bigEndian, const std::string& path,
+  const std::vector<PlyElement>& elements, long long vertexCount, std::string& error)
+{
   const auto* bytes = reinterpret_cast<const unsigned char*>(contents.data());
   const std::size_t size = contents.size();
-  std::size_t position = cursor.Position;
   for (const PlyElement& element : elements)
   {
     for (long long item = 0; item < element.Count; ++item)
@@ -446,6 +458,30 @@ bool CheckPlyFile(const std::string& contents, const std::string& path, long lon
     }
   }
   return true;
+}
+
+} // namespace
+
+bool CheckPlyFile(const std::string& contents, const std::string& path, long long& vertexCount,
+  long long& faceCount, std::string& error)
+{
+  LineCursor cursor{ contents };
+  std::string_view line;
+  if (!NextLine(cursor, line) || Trim(line) != "ply")
+  {
+    error = path + ": not a PLY file (it does not start with 'ply')";
+    return false;
+  }
+  PlyEncoding encoding = PlyEncoding::None;
+  std::vector<PlyElement> elements;
+  if (!ParsePlyHeader(cursor, path, encoding, elements, error) ||
+    !PlyCounts(elements, path, vertexCount, faceCount, error))
+  {
+    return false;
+  }
+  return encoding == PlyEncoding::Ascii
+    ? CheckPlyAsciiBody(cursor, path, elements, vertexCount, error)
+    : CheckPlyBinaryBody(contents, cursor.Position, encoding == PlyEncoding::Big, path, elements, vertexCount, error);
 }
 
 } // namespace pointdetail::io::detail
