@@ -23,6 +23,149 @@
 namespace pointdetail::io::detail
 {
 
+namespace
+{
+// The header of an OFF file: its keyword's prefixes ([ST][C][N]) and its counts.
+struct OffHeader
+{
+  std::string Keyword;
+  bool Texture = false, Color = false, Normal = false;
+  long long Vertices = -1, Faces = -1;
+};
+
+bool ReadOffHeader(LineCursor& cursor, const std::string& path, OffHeader& header, std::string& error)
+{
+  std::vector<std::string_view> tokens;
+  if (!NextSignificantLine(cursor, tokens))
+  {
+    error = path + ": empty file, expected an OFF header";
+    return false;
+  }
+  std::string where = AtLine(path, cursor.LineNumber);
+  // [ST][C][N][4][n]OFF: texture coordinates, colours, normals, 4D, nD
+  header.Keyword = std::string(tokens[0]);
+  std::string_view keyword = header.Keyword;
+  if (keyword.size() < 3 || keyword.substr(keyword.size() - 3) != "OFF")
+  {
+    error =
+      where + "expected an OFF header (OFF, NOFF, COFF, CNOFF, STOFF...), found " + Quote(keyword);
+    return false;
+  }
+  std::string_view prefix = keyword.substr(0, keyword.size() - 3);
+  if (prefix.substr(0, 2) == "ST")
+  {
+    header.Texture = true;
+    prefix.remove_prefix(2);
+  }
+  if (!prefix.empty() && prefix.front() == 'C')
+  {
+    header.Color = true;
+    prefix.remove_prefix(1);
+  }
+  if (!prefix.empty() && prefix.front() == 'N')
+  {
+    header.Normal = true;
+    prefix.remove_prefix(1);
+  }
+  if (!prefix.empty())
+  {
+    error = where + Quote(keyword) + " files are not supported (4D and nD OFF are not)";
+    return false;
+  }
+  std::vector<std::string_view> countTokens(tokens.begin() + 1, tokens.end());
+  if (!countTokens.empty() && countTokens[0] == "BINARY")
+  {
+    error = where + "binary OFF files are not supported";
+    return false;
+  }
+  if (countTokens.empty())
+  {
+    if (!NextSignificantLine(cursor, tokens))
+    {
+      error = path + ": truncated: no vertex and face counts after the OFF header";
+      return false;
+    }
+    where = AtLine(path, cursor.LineNumber);
+    countTokens = tokens;
+  }
+  long long numberOfEdges = 0;
+  if (countTokens.size() < 2 || countTokens.size() > 3 ||
+    !ParseInteger(countTokens[0], header.Vertices) ||
+    !ParseInteger(countTokens[1], header.Faces) ||
+    (countTokens.size() == 3 && !ParseInteger(countTokens[2], numberOfEdges)) ||
+    header.Vertices < 0 || header.Faces < 0)
+  {
+    error = where + "expected the counts 'vertices faces [edges]'";
+    return false;
+  }
+  return true;
+}
+
+// The faces of an OFF file, by their sizes into vertices, lines and polygons (face colours are
+// checked, not kept).
+bool ReadOffFaces(LineCursor& cursor, const std::string& path, long long vertexCount, long long faceCount,
+  vtkCellArray* verts, vtkCellArray* lines, vtkCellArray* polys, std::string& error)
+{
+  std::vector<std::string_view> tokens;
+  std::string where;
+  std::vector<vtkIdType> ids;
+  for (long long f = 0; f < faceCount; ++f)
+  {
+    if (!NextSignificantLine(cursor, tokens))
+    {
+      error = AtLine(path, cursor.LineNumber) + "unexpected end of file: expected " +
+        std::to_string(faceCount) + " faces, found " + std::to_string(f);
+      return false;
+    }
+    where = AtLine(path, cursor.LineNumber);
+    long long size;
+    if (!ParseInteger(tokens[0], size) || size < 1)
+    {
+      error = where + "a face must start with its number of vertices, found " + Quote(tokens[0]);
+      return false;
+    }
+    if (tokens.size() < static_cast<std::size_t>(size) + 1 ||
+      tokens.size() > static_cast<std::size_t>(size) + 5)
+    {
+      error = where + "a face of " + std::to_string(size) + " vertices needs " +
+        std::to_string(size) + " indices (and at most a colour), found " +
+        std::to_string(tokens.size() - 1) + " values";
+      return false;
+    }
+    ids.resize(static_cast<std::size_t>(size));
+    for (long long k = 0; k < size; ++k)
+    {
+      long long index;
+      if (!ParseInteger(tokens[k + 1], index))
+      {
+        error = where + Quote(tokens[k + 1]) + " is not a vertex index";
+        return false;
+      }
+      if (index < 0 || index >= vertexCount)
+      {
+        error = where + "vertex index " + std::to_string(index) + " out of range (" +
+          std::to_string(vertexCount) + " vertices)";
+        return false;
+      }
+      ids[k] = static_cast<vtkIdType>(index);
+    }
+    for (std::size_t t = static_cast<std::size_t>(size) + 1; t < tokens.size(); ++t)
+    {
+      double ignored; // face colours are not kept
+      if (!ParseNumber(tokens[t], ignored))
+      {
+        error = where + Quote(tokens[t]) + " is not a number";
+        return false;
+      }
+    }
+    vtkCellArray* target = size >= 3 ? polys : size == 2 ? lines : verts;
+    target->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+  return true;
+}
+
+} // namespace
+
 vtkSmartPointer<vtkPolyData> ReadOff(const std::string& path, std::string& error)
 {
   std::string contents;
@@ -31,70 +174,16 @@ vtkSmartPointer<vtkPolyData> ReadOff(const std::string& path, std::string& error
     return nullptr;
   }
   LineCursor cursor{ contents };
+  OffHeader header;
+  if (!ReadOffHeader(cursor, path, header, error))
+  {
+    return nullptr;
+  }
+  const bool hasTexture = header.Texture, hasColor = header.Color, hasNormal = header.Normal;
+  const std::string& keyword = header.Keyword;
+  const long long numberOfVertices = header.Vertices;
   std::vector<std::string_view> tokens;
-  if (!NextSignificantLine(cursor, tokens))
-  {
-    error = path + ": empty file, expected an OFF header";
-    return nullptr;
-  }
-  std::string where = AtLine(path, cursor.LineNumber);
-  // [ST][C][N][4][n]OFF: texture coordinates, colours, normals, 4D, nD
-  std::string_view keyword = tokens[0];
-  if (keyword.size() < 3 || keyword.substr(keyword.size() - 3) != "OFF")
-  {
-    error =
-      where + "expected an OFF header (OFF, NOFF, COFF, CNOFF, STOFF...), found " + Quote(keyword);
-    return nullptr;
-  }
-  std::string_view prefix = keyword.substr(0, keyword.size() - 3);
-  bool hasTexture = false, hasColor = false, hasNormal = false;
-  if (prefix.substr(0, 2) == "ST")
-  {
-    hasTexture = true;
-    prefix.remove_prefix(2);
-  }
-  if (!prefix.empty() && prefix.front() == 'C')
-  {
-    hasColor = true;
-    prefix.remove_prefix(1);
-  }
-  if (!prefix.empty() && prefix.front() == 'N')
-  {
-    hasNormal = true;
-    prefix.remove_prefix(1);
-  }
-  if (!prefix.empty())
-  {
-    error = where + Quote(keyword) + " files are not supported (4D and nD OFF are not)";
-    return nullptr;
-  }
-  std::vector<std::string_view> countTokens(tokens.begin() + 1, tokens.end());
-  if (!countTokens.empty() && countTokens[0] == "BINARY")
-  {
-    error = where + "binary OFF files are not supported";
-    return nullptr;
-  }
-  if (countTokens.empty())
-  {
-    if (!NextSignificantLine(cursor, tokens))
-    {
-      error = path + ": truncated: no vertex and face counts after the OFF header";
-      return nullptr;
-    }
-    where = AtLine(path, cursor.LineNumber);
-    countTokens = tokens;
-  }
-  long long numberOfVertices = -1, numberOfFaces = -1, numberOfEdges = 0;
-  if (countTokens.size() < 2 || countTokens.size() > 3 ||
-    !ParseInteger(countTokens[0], numberOfVertices) ||
-    !ParseInteger(countTokens[1], numberOfFaces) ||
-    (countTokens.size() == 3 && !ParseInteger(countTokens[2], numberOfEdges)) ||
-    numberOfVertices < 0 || numberOfFaces < 0)
-  {
-    error = where + "expected the counts 'vertices faces [edges]'";
-    return nullptr;
-  }
-
+  std::string where;
   // a bogus count must not reserve gigabytes: each vertex takes at least 6 characters
   const auto reserve = [&contents](long long count) {
     return static_cast<vtkIdType>(std::min<long long>(count, contents.size() / 6 + 1));
@@ -128,7 +217,7 @@ vtkSmartPointer<vtkPolyData> ReadOff(const std::string& path, std::string& error
       (hasColor ? colorCount == 3 || colorCount == 4 : colorCount == 0);
     if (!countOk)
     {
-      error = where + "a vertex of a " + std::string(keyword) + " file needs " +
+      error = where + "a vertex of a " + keyword + " file needs " +
         std::to_string(base + textureCount) +
         (hasColor ? " numbers plus 3 or 4 colour values" : " numbers") + ", found " +
         std::to_string(tokens.size());
@@ -172,58 +261,9 @@ vtkSmartPointer<vtkPolyData> ReadOff(const std::string& path, std::string& error
   }
 
   vtkNew<vtkCellArray> verts, lines, polys;
-  std::vector<vtkIdType> ids;
-  for (long long f = 0; f < numberOfFaces; ++f)
+  if (!ReadOffFaces(cursor, path, numberOfVertices, header.Faces, verts, lines, polys, error))
   {
-    if (!NextSignificantLine(cursor, tokens))
-    {
-      error = AtLine(path, cursor.LineNumber) + "unexpected end of file: expected " +
-        std::to_string(numberOfFaces) + " faces, found " + std::to_string(f);
-      return nullptr;
-    }
-    where = AtLine(path, cursor.LineNumber);
-    long long size;
-    if (!ParseInteger(tokens[0], size) || size < 1)
-    {
-      error = where + "a face must start with its number of vertices, found " + Quote(tokens[0]);
-      return nullptr;
-    }
-    if (tokens.size() < static_cast<std::size_t>(size) + 1 ||
-      tokens.size() > static_cast<std::size_t>(size) + 5)
-    {
-      error = where + "a face of " + std::to_string(size) + " vertices needs " +
-        std::to_string(size) + " indices (and at most a colour), found " +
-        std::to_string(tokens.size() - 1) + " values";
-      return nullptr;
-    }
-    ids.resize(static_cast<std::size_t>(size));
-    for (long long k = 0; k < size; ++k)
-    {
-      long long index;
-      if (!ParseInteger(tokens[k + 1], index))
-      {
-        error = where + Quote(tokens[k + 1]) + " is not a vertex index";
-        return nullptr;
-      }
-      if (index < 0 || index >= numberOfVertices)
-      {
-        error = where + "vertex index " + std::to_string(index) + " out of range (" +
-          std::to_string(numberOfVertices) + " vertices)";
-        return nullptr;
-      }
-      ids[k] = static_cast<vtkIdType>(index);
-    }
-    for (std::size_t t = static_cast<std::size_t>(size) + 1; t < tokens.size(); ++t)
-    {
-      double ignored; // face colours are not kept
-      if (!ParseNumber(tokens[t], ignored))
-      {
-        error = where + Quote(tokens[t]) + " is not a number";
-        return nullptr;
-      }
-    }
-    vtkCellArray* target = size >= 3 ? polys.Get() : size == 2 ? lines.Get() : verts.Get();
-    target->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    return nullptr;
   }
 
   auto output = vtkSmartPointer<vtkPolyData>::New();
