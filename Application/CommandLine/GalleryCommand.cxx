@@ -6,6 +6,7 @@
 #include "Commands.h"
 #include "ModelHelpers.h"
 #include "OffscreenRendering.h"
+#include "XDisplay.h"
 #include "StageReporter.h"
 
 #include "vtkBaseSurfaceDirectFFD.h"

@@ -8,6 +8,7 @@
 #include "ImageWriter.h"
 #include "ModelHelpers.h"
 #include "OffscreenRendering.h"
+#include "XDisplay.h"
 #include "StageReporter.h"
 
 #include "vtkMeshlessParameterization.h"

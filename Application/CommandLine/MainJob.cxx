@@ -5,6 +5,7 @@
 #include "Commands.h"
 #include "ModelHelpers.h"
 #include "OffscreenRendering.h"
+#include "XDisplay.h"
 #include "StageReporter.h"
 
 #include "vtkGeometricDetailBlend.h"

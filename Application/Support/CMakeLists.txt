@@ -44,7 +44,9 @@ add_library(PointDetailSupport STATIC
   FileNames.h
   # offscreen rendering
   OffscreenRendering.cxx
-  OffscreenRendering.h)
+  OffscreenRendering.h
+  XDisplay.cxx
+  XDisplay.h)
 # static, but linked into the editor's and the Python-side shared objects later
 set_target_properties(PointDetailSupport PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(PointDetailSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

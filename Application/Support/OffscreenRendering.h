@@ -1,8 +1,8 @@
 // PointDetail application support: rendering point sets and meshes to PNG without a screen.
 //
-// This VTK renders through GLX only, so even an offscreen render window needs an X server;
-// EnsureDisplay starts a private Xvfb when there is none, RenderToPNG then draws into an
-// offscreen window and saves a screenshot.
+// This VTK renders through GLX only, so even an offscreen render window needs an X server
+// (EnsureDisplay, XDisplay.h, starts a private Xvfb when there is none); RenderToPNG draws into
+// an offscreen window and saves a screenshot.
 #pragma once
 
 #include <array>
@@ -14,19 +14,6 @@ class vtkPolyData;
 
 namespace pointdetail::render
 {
-
-/// Makes sure this process can open an X display.
-///
-/// With DISPLAY set, checks that the X server there accepts a connection (and fails with a
-/// message if not, rather than overriding the user's choice). With DISPLAY unset or empty,
-/// starts `Xvfb -displayfd <fd> -screen 0 1280x1024x24 -nolisten tcp -noreset` (found on PATH),
-/// which picks a free display number itself, and sets DISPLAY for this process (-noreset: the
-/// server would otherwise reset, and briefly refuse connections, each time its last client
-/// leaves). That Xvfb is stopped
-/// when the program exits normally (atexit), and receives SIGTERM when the calling thread dies
-/// otherwise (crash, kill); so call this from the main thread. Fails with a clear message when
-/// Xvfb is not installed or does not start.
-bool EnsureDisplay(std::string& error);
 
 /// How an item is drawn.
 enum class Representation

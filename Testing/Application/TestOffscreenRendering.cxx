@@ -1,6 +1,7 @@
 // Offscreen rendering: a private Xvfb when DISPLAY is unset, PNG screenshots in which the
 // objects are visible, and errors instead of VTK's abort.
 #include "OffscreenRendering.h"
+#include "XDisplay.h"
 #include "PointSetIO.h"
 
 #include <vtkFloatArray.h>

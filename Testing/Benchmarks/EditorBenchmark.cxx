@@ -6,6 +6,7 @@
 // reports (the window's event loop is served at each).
 #include "EditorDocument.h"
 #include "OffscreenRendering.h"
+#include "XDisplay.h"
 #include "SyntheticPatches.h"
 
 #include <benchmark/benchmark.h>

@@ -5,6 +5,7 @@
 // transfer its detail, undone exactly. A screenshot of each step goes to the test's folder.
 #include "EditorWindow.h"
 #include "OffscreenRendering.h"
+#include "XDisplay.h"
 #include "PointSetIO.h"
 #include "vtkBaseSurfaceStretch.h"
 #include "vtkGeometricDetailMapping.h"
