@@ -83,6 +83,85 @@ Vec MiddleOfTheSurface(vtkPolyData* baseAtPoints, vtkPolyData* parameterized)
   baseAtPoints->GetPoint(best, p);
   return { p[0], p[1], p[2] };
 }
+// points (with a point array UV) for an operator's constraints or stroke
+vtkSmartPointer<vtkPolyData> PointsAtParameters(const std::vector<Vec>& positions, const std::vector<std::array<double, 2>>& uv)
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkDoubleArray> parameters;
+  parameters->SetName("UV");
+  parameters->SetNumberOfComponents(2);
+  for (std::size_t k = 0; k < positions.size(); ++k)
+  {
+    points->InsertNextPoint(positions[k].data());
+    parameters->InsertNextTuple2(uv[k][0], uv[k][1]);
+  }
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->SetPoints(points);
+  result->GetPointData()->AddArray(parameters);
+  return result;
+}
+
+// an operator of the gallery: the lattice it edits, how its picture looks, the patch it gives
+struct Edit
+{
+  const char* Name;
+  vtkAlgorithm* Lattice;
+  bool FromTheSide;
+  vtkSmartPointer<vtkPolyData> Edited;
+};
+
+// the gallery's pictures: the model with its patch, the patch, each edit, the resampling and
+// the paste
+void WriteImages(const ImageWriter& png, vtkPolyData* model, vtkPolyData* patch, const Vec& normal,
+  const std::vector<Edit>& edits, vtkPolyData* resample, vtkPolyData* hostOnTwist, vtkPolyData* pasted)
+{
+  std::string error;
+  if (!render::EnsureDisplay(error))
+  {
+    throw CommandError("cannot render the PNG images: " + error);
+  }
+  render::RenderView front;
+  front.ViewDirection = Vec{ -normal[0], -normal[1], -normal[2] };
+  render::RenderView side;
+  side.ViewDirection = SideDirection(normal);
+  side.ViewUp = normal; // what is pulled out goes up
+  render::RenderItem whole{ model };
+  whole.Style = render::Representation::Splats;
+  render::RenderItem patchOnModel{ patch };
+  patchOnModel.Style = render::Representation::Splats;
+  patchOnModel.Color = { 0.9, 0.45, 0.2 };
+  png("model-and-patch.png", { whole, patchOnModel }, front);
+  render::RenderItem original{ patch };
+  original.Style = render::Representation::Splats;
+  png("original-front.png", { original }, front);
+  png("original-side.png", { original }, side);
+  for (const Edit& edit : edits)
+  {
+    render::RenderItem item{ edit.Edited };
+    item.Style = render::Representation::Splats;
+    item.ScalarArray = "Moved";
+    item.Map = render::ColorMap::Viridis;
+    render::RenderItem net{ vtkPolyData::SafeDownCast(edit.Lattice->GetOutputDataObject(0)) };
+    net.Style = render::Representation::Wireframe;
+    net.Color = { 0.1, 0.2, 0.7 };
+    net.Opacity = 0.35;
+    png(std::string(edit.Name) + ".png", { item, net }, edit.FromTheSide ? side : front);
+  }
+  render::RenderItem resampled{ resample };
+  resampled.Style = render::Representation::Points;
+  resampled.PointSize = 6.0;
+  resampled.ScalarArray = "Inserted";
+  resampled.Map = render::ColorMap::CoolToWarm;
+  resampled.ScalarRange = std::array<double, 2>{ 0.0, 1.0 };
+  png("resample.png", { resampled }, side);
+  render::RenderItem host{ hostOnTwist };
+  host.Style = render::Representation::Splats;
+  render::RenderItem piece{ pasted };
+  piece.Style = render::Representation::Splats;
+  piece.Color = { 0.9, 0.45, 0.2 };
+  png("paste.png", { host, piece }, front);
+
+}
 } // namespace
 
 int RunGallery(const Arguments& arguments)
@@ -123,34 +202,14 @@ int RunGallery(const Arguments& arguments)
   const Vec middle = MiddleOfTheSurface(fit->GetOutput(1), parameterization->GetOutput());
 
   // the operators, each on the fitted lattice
-  vtkNew<vtkPoints> target;
-  target->InsertNextPoint(Add(middle, normal, 0.2 * size).data());
-  vtkNew<vtkPolyData> constraints;
-  constraints->SetPoints(target);
-  vtkNew<vtkDoubleArray> where;
-  where->SetName("UV");
-  where->SetNumberOfComponents(2);
-  where->InsertNextTuple2(0.5, 0.5);
-  constraints->GetPointData()->AddArray(where);
   vtkNew<vtkBaseSurfaceDirectFFD> ffd;
   ffd->SetInputConnection(fit->GetOutputPort(0));
-  ffd->SetConstraintsData(constraints);
+  ffd->SetConstraintsData(PointsAtParameters({ Add(middle, normal, 0.2 * size) }, { { 0.5, 0.5 } }));
 
-  vtkNew<vtkPoints> strokePoints;
-  vtkNew<vtkDoubleArray> strokeUV;
-  strokeUV->SetName("UV");
-  strokeUV->SetNumberOfComponents(2);
-  for (double u : { 0.2, 0.5, 0.8 })
-  {
-    strokePoints->InsertNextPoint(middle.data()); // placed by UV
-    strokeUV->InsertNextTuple2(u, 0.5);
-  }
-  vtkNew<vtkPolyData> stroke;
-  stroke->SetPoints(strokePoints);
-  stroke->GetPointData()->AddArray(strokeUV);
   vtkNew<vtkBaseSurfaceSculpt> sculpt;
   sculpt->SetInputConnection(fit->GetOutputPort(0));
-  sculpt->SetStrokeData(stroke);
+  // (a stroke across the middle, placed by its parameters)
+  sculpt->SetStrokeData(PointsAtParameters({ middle, middle, middle }, { { 0.2, 0.5 }, { 0.5, 0.5 }, { 0.8, 0.5 } }));
   sculpt->SetStrength(0.1 * size);
   sculpt->SetWidth(0.25 * size);
 
@@ -188,75 +247,24 @@ int RunGallery(const Arguments& arguments)
   hostOnTwist->SetInputConnection(paste->GetOutputPort(1));
   hostOnTwist->SetLatticeConnection(twist->GetOutputPort());
 
-  struct Edit
-  {
-    const char* Name;
-    vtkAlgorithm* Lattice;
-    bool FromTheSide;
-  };
-  const Edit edits[] = { { "ffd", ffd, true }, { "sculpt", sculpt, true }, { "twist", twist, false },
-    { "stretch", stretch, true } };
-  std::vector<vtkSmartPointer<vtkPolyData>> editedPatches;
+  std::vector<Edit> edits = { { "ffd", ffd, true, nullptr }, { "sculpt", sculpt, true, nullptr },
+    { "twist", twist, false, nullptr }, { "stretch", stretch, true, nullptr } };
   std::vector<vtkSmartPointer<vtkGeometricDetailMapping>> mappings;
-  for (const auto& edit : edits)
+  for (auto& edit : edits)
   {
     auto mapping = vtkSmartPointer<vtkGeometricDetailMapping>::New();
     mapping->SetInputConnection(extraction->GetOutputPort());
     mapping->SetLatticeConnection(edit.Lattice->GetOutputPort(0));
     RunStage(reporter, edit.Name, mapping, patch);
     mappings.push_back(mapping);
-    editedPatches.push_back(WithDisplacement(patch, mapping->GetOutput()));
+    edit.Edited = WithDisplacement(patch, mapping->GetOutput());
   }
   RunStage(reporter, "resample after stretch", resample, patch);
   RunStage(reporter, "paste, then twist", pastedOnTwist, patch);
   RunStage(reporter, "host, then twist", hostOnTwist, patch);
 
-  std::string error;
-  if (!render::EnsureDisplay(error))
-  {
-    throw CommandError("cannot render the PNG images: " + error);
-  }
-  render::RenderView front;
-  front.ViewDirection = Vec{ -normal[0], -normal[1], -normal[2] };
-  render::RenderView side;
-  side.ViewDirection = SideDirection(normal);
-  side.ViewUp = normal; // what is pulled out goes up
-  const ImageWriter png{ out, imageSize };
-  render::RenderItem whole{ model };
-  whole.Style = render::Representation::Splats;
-  render::RenderItem patchOnModel{ patch };
-  patchOnModel.Style = render::Representation::Splats;
-  patchOnModel.Color = { 0.9, 0.45, 0.2 };
-  png("model-and-patch.png", { whole, patchOnModel }, front);
-  render::RenderItem original{ patch };
-  original.Style = render::Representation::Splats;
-  png("original-front.png", { original }, front);
-  png("original-side.png", { original }, side);
-  for (std::size_t k = 0; k < editedPatches.size(); ++k)
-  {
-    render::RenderItem item{ editedPatches[k] };
-    item.Style = render::Representation::Splats;
-    item.ScalarArray = "Moved";
-    item.Map = render::ColorMap::Viridis;
-    render::RenderItem net{ vtkPolyData::SafeDownCast(edits[k].Lattice->GetOutputDataObject(0)) };
-    net.Style = render::Representation::Wireframe;
-    net.Color = { 0.1, 0.2, 0.7 };
-    net.Opacity = 0.35;
-    png(std::string(edits[k].Name) + ".png", { item, net }, edits[k].FromTheSide ? side : front);
-  }
-  render::RenderItem resampled{ resample->GetOutput() };
-  resampled.Style = render::Representation::Points;
-  resampled.PointSize = 6.0;
-  resampled.ScalarArray = "Inserted";
-  resampled.Map = render::ColorMap::CoolToWarm;
-  resampled.ScalarRange = std::array<double, 2>{ 0.0, 1.0 };
-  png("resample.png", { resampled }, side);
-  render::RenderItem host{ hostOnTwist->GetOutput() };
-  host.Style = render::Representation::Splats;
-  render::RenderItem piece{ pastedOnTwist->GetOutput() };
-  piece.Style = render::Representation::Splats;
-  piece.Color = { 0.9, 0.45, 0.2 };
-  png("paste.png", { host, piece }, front);
+  WriteImages(ImageWriter{ out, imageSize }, model, patch, normal, edits, resample->GetOutput(), hostOnTwist->GetOutput(),
+    pastedOnTwist->GetOutput());
 
   vtkFieldData* fd = resample->GetOutput()->GetFieldData();
   std::cout << "PointDetail gallery on " << inputPath << ": patch of " << patch->GetNumberOfPoints()
