@@ -103,6 +103,99 @@ struct Stage
   }
 };
 
+// What the main job made, to write and to render.
+struct Results
+{
+  vtkPolyData* Model;
+  vtkPolyData* Patch;
+  vtkPolyData* Parameterized;
+  vtkPolyData* Lattice;
+  vtkPolyData* BaseSurface;
+  vtkPolyData* Detail;
+  vtkPolyData* EditedLattice;
+  vtkPolyData* EditedPatch;
+  vtkPolyData* EditedModel;
+  vtkPolyData* Transferred;
+  std::array<double, 3> Normal; // the patch's mean normal
+};
+
+void WriteResults(const Results& r, const std::filesystem::path& out)
+{
+  auto path = [&](const char* name) { return (out / name).string(); };
+  WriteOutput(r.Patch, path("patch.vtp"));
+  WriteOutput(r.Parameterized, path("parameterized.vtp"));
+  WriteOutput(r.Lattice, path("lattice.vtp"));
+  WriteOutput(r.BaseSurface, path("base-surface.vtp"));
+  WriteOutput(r.Detail, path("detail.vtp"));
+  WriteOutput(r.EditedLattice, path("edited-lattice.vtp"));
+  WriteOutput(r.EditedPatch, path("edited-patch.vtp"));
+  WriteOutput(r.EditedModel, path("edited-model.ply"));
+  WriteOutput(r.Transferred, path("transferred.vtp"));
+  WriteOutput(r.Transferred, path("transferred.ply"));
+}
+
+// The pictures of each step: the patch on the model, its parameters, the base surface, the
+// detail, the edit (from the side), the transfer and its blend weight.
+void RenderResults(const Results& r, const ImageWriter& png)
+{
+  std::string error;
+  if (!render::EnsureDisplay(error))
+  {
+    throw CommandError("cannot render the PNG images: " + error + " (use --no-render to skip them)");
+  }
+  render::RenderView view;
+  view.ViewDirection = std::array<double, 3>{ -r.Normal[0], -r.Normal[1], -r.Normal[2] };
+  render::RenderItem whole{ r.Model };
+  whole.Style = render::Representation::Splats;
+  render::RenderItem patchItem{ r.Patch };
+  patchItem.Style = render::Representation::Splats;
+  patchItem.Color = { 0.9, 0.45, 0.2 };
+  png("1-model-and-patch.png", { whole, patchItem }, view);
+  render::RenderItem uvItem{ r.Parameterized };
+  uvItem.Style = render::Representation::Splats;
+  uvItem.ScalarArray = "UV";
+  uvItem.ScalarComponent = 0;
+  uvItem.Map = render::ColorMap::Viridis;
+  png("2-parameterization-u.png", { uvItem }, view);
+  render::RenderItem baseItem{ r.BaseSurface };
+  baseItem.Style = render::Representation::Splats;
+  render::RenderItem net{ r.Lattice };
+  net.Style = render::Representation::Wireframe;
+  net.Color = { 0.1, 0.2, 0.7 };
+  png("3-base-surface.png", { baseItem, net }, view);
+  render::RenderItem detailItem{ r.Detail };
+  detailItem.Style = render::Representation::Splats;
+  detailItem.ScalarArray = "Detail";
+  detailItem.ScalarComponent = 2;
+  png("4-detail-height.png", { detailItem }, view);
+  render::RenderItem editedItem{ r.EditedModel };
+  editedItem.Style = render::Representation::Splats;
+  render::RenderItem editedNet{ r.EditedLattice };
+  editedNet.Style = render::Representation::Wireframe;
+  editedNet.Color = { 0.1, 0.2, 0.7 };
+  // from the side, where the edit's bulge shows
+  render::RenderView side = view;
+  side.ViewDirection = SideDirection(r.Normal);
+  png("5-edited.png", { editedItem, editedNet }, side);
+  render::RenderItem originalItem{ r.Model };
+  originalItem.Style = render::Representation::Splats;
+  png("5-original-side.png", { originalItem }, side);
+  render::RenderView oblique;
+  oblique.ViewDirection = std::array<double, 3>{ 0.35, -0.55, -0.75 };
+  render::RenderItem transferred{ r.Transferred };
+  transferred.Style = render::Representation::Splats;
+  transferred.ScalarArray = "Detail";
+  transferred.ScalarComponent = 2;
+  png("6-transferred.png", { transferred }, oblique);
+  render::RenderView top;
+  top.ViewDirection = std::array<double, 3>{ 0, 0, -1 };
+  render::RenderItem weight{ r.Transferred };
+  weight.Style = render::Representation::Splats;
+  weight.ScalarArray = "BlendWeight";
+  weight.Map = render::ColorMap::Viridis;
+  png("7-blend-weight.png", { weight }, top);
+}
+
 } // namespace
 
 int RunMainJob(const Arguments& arguments)
@@ -200,79 +293,15 @@ int RunMainJob(const Arguments& arguments)
   run("transfer and blend", blend, targetCount);
 
   // results
+  const Results results{ model, patch, parameterization->GetOutput(), fit->GetOutput(0), fit->GetOutput(1),
+    extraction->GetOutput(), edited, mapping->GetOutput(), editedModel, blend->GetOutput(), normal };
   start = Clock::now();
-  WriteOutput(patch, path("patch.vtp"));
-  WriteOutput(parameterization->GetOutput(), path("parameterized.vtp"));
-  WriteOutput(fit->GetOutput(0), path("lattice.vtp"));
-  WriteOutput(fit->GetOutput(1), path("base-surface.vtp"));
-  WriteOutput(extraction->GetOutput(), path("detail.vtp"));
-  WriteOutput(edited, path("edited-lattice.vtp"));
-  WriteOutput(mapping->GetOutput(), path("edited-patch.vtp"));
-  WriteOutput(editedModel, path("edited-model.ply"));
-  WriteOutput(blend->GetOutput(), path("transferred.vtp"));
-  WriteOutput(blend->GetOutput(), path("transferred.ply"));
+  WriteResults(results, out);
   reporter.Record("write results", SecondsSince(start), -1);
-
   if (!args.Has("no-render"))
   {
     start = Clock::now();
-    std::string error;
-    if (!render::EnsureDisplay(error))
-    {
-      throw CommandError("cannot render the PNG images: " + error + " (use --no-render to skip them)");
-    }
-    render::RenderView view;
-    view.ViewDirection = std::array<double, 3>{ -normal[0], -normal[1], -normal[2] };
-    const ImageWriter png{ out, imageSize };
-    render::RenderItem whole{ model };
-    whole.Style = render::Representation::Splats;
-    render::RenderItem patchItem{ patch };
-    patchItem.Style = render::Representation::Splats;
-    patchItem.Color = { 0.9, 0.45, 0.2 };
-    png("1-model-and-patch.png", { whole, patchItem }, view);
-    render::RenderItem uvItem{ parameterization->GetOutput() };
-    uvItem.Style = render::Representation::Splats;
-    uvItem.ScalarArray = "UV";
-    uvItem.ScalarComponent = 0;
-    uvItem.Map = render::ColorMap::Viridis;
-    png("2-parameterization-u.png", { uvItem }, view);
-    render::RenderItem baseItem{ fit->GetOutput(1) };
-    baseItem.Style = render::Representation::Splats;
-    render::RenderItem net{ fit->GetOutput(0) };
-    net.Style = render::Representation::Wireframe;
-    net.Color = { 0.1, 0.2, 0.7 };
-    png("3-base-surface.png", { baseItem, net }, view);
-    render::RenderItem detailItem{ extraction->GetOutput() };
-    detailItem.Style = render::Representation::Splats;
-    detailItem.ScalarArray = "Detail";
-    detailItem.ScalarComponent = 2;
-    png("4-detail-height.png", { detailItem }, view);
-    render::RenderItem editedItem{ editedModel };
-    editedItem.Style = render::Representation::Splats;
-    render::RenderItem editedNet{ edited };
-    editedNet.Style = render::Representation::Wireframe;
-    editedNet.Color = { 0.1, 0.2, 0.7 };
-    // from the side, where the edit's bulge shows
-    render::RenderView side = view;
-    side.ViewDirection = SideDirection(normal);
-    png("5-edited.png", { editedItem, editedNet }, side);
-    render::RenderItem originalItem{ model };
-    originalItem.Style = render::Representation::Splats;
-    png("5-original-side.png", { originalItem }, side);
-    render::RenderView oblique;
-    oblique.ViewDirection = std::array<double, 3>{ 0.35, -0.55, -0.75 };
-    render::RenderItem transferred{ blend->GetOutput() };
-    transferred.Style = render::Representation::Splats;
-    transferred.ScalarArray = "Detail";
-    transferred.ScalarComponent = 2;
-    png("6-transferred.png", { transferred }, oblique);
-    render::RenderView top;
-    top.ViewDirection = std::array<double, 3>{ 0, 0, -1 };
-    render::RenderItem weight{ blend->GetOutput() };
-    weight.Style = render::Representation::Splats;
-    weight.ScalarArray = "BlendWeight";
-    weight.Map = render::ColorMap::Viridis;
-    png("7-blend-weight.png", { weight }, top);
+    RenderResults(results, ImageWriter{ out, imageSize });
     reporter.Record("render PNG images", SecondsSince(start), -1);
   }
 
