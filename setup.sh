@@ -42,7 +42,7 @@ fi
 
 # --- build and install ---
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null
+(cd "$here" && cmake --preset release >/dev/null) # (CMakePresets.json: build/, Release)
 cmake --build "$build" --parallel "$jobs"
 $SUDO cmake --install "$build" >/dev/null
 $SUDO ldconfig
