@@ -31,10 +31,10 @@ int vtkBaseSurfaceDirectFFD::FillInputPortInformation(int, vtkInformation* info)
 int vtkBaseSurfaceDirectFFD::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  const vtkSmartPointer<vtkPolyData> latticeInput =
-    vtkPointDetailParallel::Shared(this->DistributedController(), vtkPolyData::GetData(inputVector[0]));
-  const vtkSmartPointer<vtkPolyData> constraintInput =
-    vtkPointDetailParallel::Shared(this->DistributedController(), vtkPolyData::GetData(inputVector[1]));
+  const vtkSmartPointer<vtkPolyData> latticeInput = vtkPointDetailParallel::Shared(
+    this->DistributedController(), vtkPolyData::GetData(inputVector[0]));
+  const vtkSmartPointer<vtkPolyData> constraintInput = vtkPointDetailParallel::Shared(
+    this->DistributedController(), vtkPolyData::GetData(inputVector[1]));
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
 
   using namespace vtkPointDetailData;
@@ -49,7 +49,8 @@ int vtkBaseSurfaceDirectFFD::RequestData(
   }
   if (!constraintInput || constraintInput->GetNumberOfPoints() == 0)
   {
-    vtkErrorMacro(<< "no constraints: input 1 needs points (the targets) with a point array \"" << UVName << "\"");
+    vtkErrorMacro(<< "no constraints: input 1 needs points (the targets) with a point array \""
+                  << UVName << "\"");
     return 0;
   }
   std::vector<char> pinned;
@@ -68,12 +69,12 @@ int vtkBaseSurfaceDirectFFD::RequestData(
   {
     constraints[c].UV = uv[c];
     const bool keep = !pinned.empty() && pinned[c];
-    constraints[c].Target = keep && uv[c].allFinite() ? lattice.Evaluate(uv[c].x(), uv[c].y()) : targets[c];
+    constraints[c].Target =
+      keep && uv[c].allFinite() ? lattice.Evaluate(uv[c].x(), uv[c].y()) : targets[c];
   }
   pointdetail::BSplineLattice deformed;
-  const bool computed = CallCore(this, [&] {
-    deformed = pointdetail::ApplyDirectFFD(lattice, constraints);
-  });
+  const bool computed =
+    CallCore(this, [&] { deformed = pointdetail::ApplyDirectFFD(lattice, constraints); });
   if (!computed)
   {
     return 0;

@@ -19,7 +19,6 @@
 
 vtkStandardNewMacro(vtkBaseSurfaceSculpt);
 
-
 vtkBaseSurfaceSculpt::vtkBaseSurfaceSculpt()
 {
   this->SetNumberOfInputPorts(2);
@@ -34,10 +33,10 @@ int vtkBaseSurfaceSculpt::FillInputPortInformation(int, vtkInformation* info)
 int vtkBaseSurfaceSculpt::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  const vtkSmartPointer<vtkPolyData> latticeInput =
-    vtkPointDetailParallel::Shared(this->DistributedController(), vtkPolyData::GetData(inputVector[0]));
-  const vtkSmartPointer<vtkPolyData> strokeInput =
-    vtkPointDetailParallel::Shared(this->DistributedController(), vtkPolyData::GetData(inputVector[1]));
+  const vtkSmartPointer<vtkPolyData> latticeInput = vtkPointDetailParallel::Shared(
+    this->DistributedController(), vtkPolyData::GetData(inputVector[0]));
+  const vtkSmartPointer<vtkPolyData> strokeInput = vtkPointDetailParallel::Shared(
+    this->DistributedController(), vtkPolyData::GetData(inputVector[1]));
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
 
   using namespace vtkPointDetailData;
@@ -64,7 +63,8 @@ int vtkBaseSurfaceSculpt::RequestData(
     vtkErrorMacro(<< "stroke: " << error);
     return 0;
   }
-  if (!std::isfinite(this->Strength) || (this->Level < 0 && !(this->Width > 0.0 && std::isfinite(this->Width))))
+  if (!std::isfinite(this->Strength) ||
+    (this->Level < 0 && !(this->Width > 0.0 && std::isfinite(this->Width))))
   {
     vtkErrorMacro(<< "the stroke needs a finite Strength and, without a Level, a positive Width");
     return 0;

@@ -31,16 +31,17 @@ int vtkBaseSurfaceStretch::FillInputPortInformation(int port, vtkInformation* in
 int vtkBaseSurfaceStretch::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  const vtkSmartPointer<vtkPolyData> latticeInput =
-    vtkPointDetailParallel::Shared(this->DistributedController(), vtkPolyData::GetData(inputVector[0]));
-  const vtkSmartPointer<vtkPolyData> pathInput =
-    vtkPointDetailParallel::Shared(this->DistributedController(), vtkPolyData::GetData(inputVector[1]));
+  const vtkSmartPointer<vtkPolyData> latticeInput = vtkPointDetailParallel::Shared(
+    this->DistributedController(), vtkPolyData::GetData(inputVector[0]));
+  const vtkSmartPointer<vtkPolyData> pathInput = vtkPointDetailParallel::Shared(
+    this->DistributedController(), vtkPolyData::GetData(inputVector[1]));
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   using namespace vtkPointDetailData;
   std::string error;
   pointdetail::BSplineLattice lattice;
   pointdetail::Points3 path;
-  if (!ReadLattice(latticeInput, lattice, error) || (pathInput && !ReadPoints(pathInput, path, error)))
+  if (!ReadLattice(latticeInput, lattice, error) ||
+    (pathInput && !ReadPoints(pathInput, path, error)))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -56,9 +57,9 @@ int vtkBaseSurfaceStretch::RequestData(
     options.Radius = this->Radius;
     options.Falloff = this->Falloff;
     options.Coarsening = EditLevel(lattice, this->Level, this->Falloff * this->Radius);
-    stretched = path.empty()
-      ? pointdetail::StretchAtHandle(lattice, options, pointdetail::Vector3(this->Move[0], this->Move[1], this->Move[2]))
-      : pointdetail::StretchAlongPath(lattice, options, path);
+    stretched = path.empty() ? pointdetail::StretchAtHandle(lattice, options,
+                                 pointdetail::Vector3(this->Move[0], this->Move[1], this->Move[2]))
+                             : pointdetail::StretchAlongPath(lattice, options, path);
   });
   if (!computed)
   {

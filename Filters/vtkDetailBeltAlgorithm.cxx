@@ -2,7 +2,6 @@
 
 #include <vtkMultiProcessController.h>
 
-
 vtkDetailBeltAlgorithm::vtkDetailBeltAlgorithm() = default;
 
 vtkDetailBeltAlgorithm::~vtkDetailBeltAlgorithm() = default;
@@ -11,8 +10,8 @@ void vtkDetailBeltAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "RegionShape: " << (this->RegionShape == Disk ? "Disk" : "Rectangle") << "\n";
-  os << indent << "EffectiveRegion: " << this->EffectiveRegion[0] << " " << this->EffectiveRegion[1] << " "
-     << this->EffectiveRegion[2] << " " << this->EffectiveRegion[3] << "\n";
+  os << indent << "EffectiveRegion: " << this->EffectiveRegion[0] << " " << this->EffectiveRegion[1]
+     << " " << this->EffectiveRegion[2] << " " << this->EffectiveRegion[3] << "\n";
   os << indent << "FilterRegion: " << this->FilterRegion[0] << " " << this->FilterRegion[1] << " "
      << this->FilterRegion[2] << " " << this->FilterRegion[3] << "\n";
   os << indent << "Center: " << this->Center[0] << " " << this->Center[1] << "\n";

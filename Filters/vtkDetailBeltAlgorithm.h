@@ -62,7 +62,6 @@ public:
   vtkGetMacro(FilterRadius, double);
   ///@}
 
-
 protected:
   vtkDetailBeltAlgorithm();
   ~vtkDetailBeltAlgorithm() override;

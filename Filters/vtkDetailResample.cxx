@@ -73,7 +73,8 @@ void ToInputRowsHere(vtkPolyData* output, const std::vector<std::int64_t>& rows)
 // sample's interpolated as its combination of input points; arrays VTK does not interpolate
 // (ids) take a kept point's own value, an inserted sample's from the input point that weighs
 // most in it.
-void CarryInputArrays(vtkPointData* inPd, const pointdetail::DetailResamplingResult& result, vtkPointData* outPd)
+void CarryInputArrays(
+  vtkPointData* inPd, const pointdetail::DetailResamplingResult& result, vtkPointData* outPd)
 {
   const auto count = static_cast<vtkIdType>(result.UV.size());
   const auto kept = static_cast<vtkIdType>(result.Kept);
@@ -107,7 +108,8 @@ void CarryInputArrays(vtkPointData* inPd, const pointdetail::DetailResamplingRes
     {
       continue;
     }
-    vtkSmartPointer<vtkAbstractArray> copy = vtkSmartPointer<vtkAbstractArray>::Take(source->NewInstance());
+    vtkSmartPointer<vtkAbstractArray> copy =
+      vtkSmartPointer<vtkAbstractArray>::Take(source->NewInstance());
     copy->SetName(source->GetName());
     copy->SetNumberOfComponents(source->GetNumberOfComponents());
     copy->SetNumberOfTuples(count);
@@ -138,8 +140,10 @@ void WriteResampledArrays(const pointdetail::DetailResamplingResult& result, vtk
   vtkNew<vtkUnsignedCharArray> inserted;
   inserted->SetName("Inserted");
   inserted->SetNumberOfValues(count);
-  vtkDataArray* originalIds = outPd->GetArray(OriginalIdsName); // the model's ids: none for a new sample
-  vtkDataArray* boundaryIndex = outPd->GetArray(BoundaryIndexName); // a new sample is never on the loop
+  vtkDataArray* originalIds =
+    outPd->GetArray(OriginalIdsName); // the model's ids: none for a new sample
+  vtkDataArray* boundaryIndex =
+    outPd->GetArray(BoundaryIndexName); // a new sample is never on the loop
   for (vtkIdType k = 0; k < count; ++k)
   {
     const pointdetail::Index id = result.InputIds[static_cast<std::size_t>(k)];
@@ -166,7 +170,8 @@ int vtkDetailResample::RequestData(
   {
     // split over processes: the inputs are gathered (they are patches, small next to the cloud),
     // computed whole alike everywhere, and each process keeps its own points
-    const int ok = this->RequestWhole(request, inputVector, outputVector, { 0 }, { 1, 2 }, { ByOwner });
+    const int ok =
+      this->RequestWhole(request, inputVector, outputVector, { 0 }, { 1, 2 }, { ByOwner });
     if (ok && !this->WholeRows.empty())
     {
       ToInputRowsHere(vtkPolyData::GetData(outputVector), this->WholeRows[0]);
@@ -185,8 +190,10 @@ int vtkDetailResample::RequestData(
   pointdetail::Points2 uv;
   pointdetail::Points3 detail, coefficients;
   pointdetail::BSplineLattice original, deformed;
-  if (!ReadVectors(inPd, UVName, n, uv, error) || !ReadVectors(inPd, DetailName, n, detail, error) ||
-    (inPd->GetArray(DetailNormalName) && !ReadVectors(inPd, DetailNormalName, n, coefficients, error)) ||
+  if (!ReadVectors(inPd, UVName, n, uv, error) ||
+    !ReadVectors(inPd, DetailName, n, detail, error) ||
+    (inPd->GetArray(DetailNormalName) &&
+      !ReadVectors(inPd, DetailNormalName, n, coefficients, error)) ||
     !ReadLattice(originalInput, original, error) || !ReadLattice(deformedInput, deformed, error))
   {
     vtkErrorMacro(<< error);

@@ -21,8 +21,8 @@
  *
  * Output: the resampled patch on the deformed base surface (points and `Normals`), with all the
  * input's point arrays (interpolated for inserted samples; those VTK does not interpolate, ids,
- * taken from the input point that weighs most; `OriginalIds` and `BoundaryIndex` are -1 there), point
- * arrays `InputIds` and `Inserted` (1 for inserted samples), and field data `InsertedPoints`,
+ * taken from the input point that weighs most; `OriginalIds` and `BoundaryIndex` are -1 there),
+ * point arrays `InputIds` and `Inserted` (1 for inserted samples), and field data `InsertedPoints`,
  * `ThinnedPoints` and `DeformedRegionPoints`.
  *
  * @sa vtkGeometricDetailMapping vtkBaseSurfaceStretch
@@ -44,9 +44,15 @@ public:
   /**
    * The lattice before the edit (input port 1) and after it (input port 2).
    */
-  void SetOriginalLatticeConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetOriginalLatticeConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(1, output);
+  }
   void SetOriginalLatticeData(vtkDataObject* lattice) { this->SetInputData(1, lattice); }
-  void SetDeformedLatticeConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+  void SetDeformedLatticeConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(2, output);
+  }
   void SetDeformedLatticeData(vtkDataObject* lattice) { this->SetInputData(2, lattice); }
 
   ///@{

@@ -97,8 +97,8 @@ int vtkGeometricDetailBlend::RequestData(
   pointdetail::DetailBlendResult blended;
   pointdetail::Points3 points, normals;
   const bool computed = CallCore(this, [&] {
-    blended = pointdetail::BlendDetail(MakeBelt(this), targetUV, targetDetail, targetNormal, sourceUV, sourceDetail,
-      sourceNormal, this->SourceDetailScale);
+    blended = pointdetail::BlendDetail(MakeBelt(this), targetUV, targetDetail, targetNormal,
+      sourceUV, sourceDetail, sourceNormal, this->SourceDetailScale);
     this->UpdateProgress(0.7);
     const pointdetail::DetailMapping mapping(targetUV, blended.Detail, blended.Normal);
     mapping.Map(lattice, 1.0, points, &normals);

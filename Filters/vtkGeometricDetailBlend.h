@@ -43,11 +43,13 @@ public:
   vtkTypeMacro(vtkGeometricDetailBlend, vtkDetailBeltAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-
   /**
    * The detail to blend in (input port 1) and the target's lattice (input port 2).
    */
-  void SetSourceDetailConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetSourceDetailConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(1, output);
+  }
   void SetSourceDetailData(vtkDataObject* data) { this->SetInputData(1, data); }
   void SetLatticeConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
   void SetLatticeData(vtkDataObject* lattice) { this->SetInputData(2, lattice); }

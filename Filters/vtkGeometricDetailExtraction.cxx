@@ -31,8 +31,8 @@ int vtkGeometricDetailExtraction::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  const vtkSmartPointer<vtkPolyData> latticeInput =
-    vtkPointDetailParallel::Shared(this->DistributedController(), vtkPolyData::GetData(inputVector[1]));
+  const vtkSmartPointer<vtkPolyData> latticeInput = vtkPointDetailParallel::Shared(
+    this->DistributedController(), vtkPolyData::GetData(inputVector[1]));
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
 
   if (vtkPointDetailParallel::EmptyPiece(this->DistributedController(), input))
@@ -79,7 +79,8 @@ int vtkGeometricDetailExtraction::RequestData(
   output->ShallowCopy(input);
   vtkPointData* pd = output->GetPointData();
   vtkDataArray* parameterUV = input->GetPointData()->GetArray(UVName);
-  vtkSmartPointer<vtkDataArray> kept = vtkSmartPointer<vtkDataArray>::Take(parameterUV->NewInstance());
+  vtkSmartPointer<vtkDataArray> kept =
+    vtkSmartPointer<vtkDataArray>::Take(parameterUV->NewInstance());
   kept->DeepCopy(parameterUV);
   kept->SetName(ParameterUVName);
   pd->AddArray(kept);

@@ -6,8 +6,8 @@
 
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
-#include <vtkFloatArray.h>
 #include <vtkFieldData.h>
+#include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -54,8 +54,8 @@ int vtkGeometricDetailMapping::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  const vtkSmartPointer<vtkPolyData> latticeInput =
-    vtkPointDetailParallel::Shared(this->DistributedController(), vtkPolyData::GetData(inputVector[1]));
+  const vtkSmartPointer<vtkPolyData> latticeInput = vtkPointDetailParallel::Shared(
+    this->DistributedController(), vtkPolyData::GetData(inputVector[1]));
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
 
   vtkMultiProcessController* controller = this->DistributedController();
@@ -117,11 +117,12 @@ int vtkGeometricDetailMapping::RequestData(
   const bool computed = CallCore(this, [&] {
     if (!cache.Mapping)
     {
-      cache.Mapping =
-        std::make_unique<pointdetail::DetailMapping>(cache.UV, cache.Detail, cache.NormalCoefficients);
+      cache.Mapping = std::make_unique<pointdetail::DetailMapping>(
+        cache.UV, cache.Detail, cache.NormalCoefficients);
     }
     incremental = this->IncrementalUpdate && samePoints && cache.Scale == this->DetailScale &&
-      cache.Lattice.SameShape(lattice) && cache.Points.size() == cache.UV.size() && cache.OutputPoints;
+      cache.Lattice.SameShape(lattice) && cache.Points.size() == cache.UV.size() &&
+      cache.OutputPoints;
     if (incremental)
     {
       updated = cache.Mapping->Update(

@@ -32,7 +32,8 @@ int vtkGeometricDetailMix::RequestData(
   {
     // split over processes: the inputs are gathered (they are patches, small next to the cloud),
     // computed whole alike everywhere, and each process keeps its own points
-    return this->RequestWhole(request, inputVector, outputVector, { 0, 1, 2 }, {}, { 0, EveryProcess });
+    return this->RequestWhole(
+      request, inputVector, outputVector, { 0, 1, 2 }, {}, { 0, EveryProcess });
   }
   using namespace vtkPointDetailData;
   const char* names[3] = { "target", "first source", "second source" };
@@ -44,7 +45,8 @@ int vtkGeometricDetailMix::RequestData(
     std::string error;
     if (!input)
     {
-      vtkErrorMacro(<< "vtkGeometricDetailMix needs a target (input 0) and two sources (inputs 1 and 2)");
+      vtkErrorMacro(
+        << "vtkGeometricDetailMix needs a target (input 0) and two sources (inputs 1 and 2)");
       return 0;
     }
     if (!ReadPoints(input, points[k], error) ||
@@ -80,8 +82,9 @@ int vtkGeometricDetailMix::RequestData(
   pd->AddArray(MakeArray("FirstDetail", result.FirstDetail));
   pd->AddArray(MakeArray("SecondDetail", result.SecondDetail));
   pd->SetNormals(MakeFloatArray(NormalsName, result.Normals));
-  for (const auto& [name, value] : { std::pair<const char*, double>{ "FirstDetailScale", result.FirstScale },
-         { "SecondDetailScale", result.SecondScale } })
+  for (const auto& [name, value] :
+    { std::pair<const char*, double>{ "FirstDetailScale", result.FirstScale },
+      { "SecondDetailScale", result.SecondScale } })
   {
     vtkNew<vtkDoubleArray> field;
     field->SetName(name);

@@ -40,7 +40,10 @@ public:
    */
   void SetFirstSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
   void SetFirstSourceData(vtkDataObject* source) { this->SetInputData(1, source); }
-  void SetSecondSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+  void SetSecondSourceConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(2, output);
+  }
   void SetSecondSourceData(vtkDataObject* source) { this->SetInputData(2, source); }
 
   ///@{

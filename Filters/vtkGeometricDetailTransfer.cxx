@@ -35,8 +35,8 @@ int vtkGeometricDetailTransfer::FillInputPortInformation(int port, vtkInformatio
 namespace
 {
 // the patch points nearest to feature points, each within `tolerance`
-bool FeaturePoints(vtkPointSet* features, const char* which, const pointdetail::Points3& patch, double tolerance,
-  pointdetail::IndexList& result, std::string& error)
+bool FeaturePoints(vtkPointSet* features, const char* which, const pointdetail::Points3& patch,
+  double tolerance, pointdetail::IndexList& result, std::string& error)
 {
   result.clear();
   if (!features)
@@ -56,8 +56,9 @@ bool FeaturePoints(vtkPointSet* features, const char* which, const pointdetail::
     const double distance = std::sqrt(nearest.SquaredDistance);
     if (!(distance <= tolerance))
     {
-      error = std::string(which) + " feature point " + std::to_string(k) + " is not on the " + which + " patch: it is " +
-        std::to_string(distance) + " from it (more than FeatureTolerance allows, " + std::to_string(tolerance) + ")";
+      error = std::string(which) + " feature point " + std::to_string(k) + " is not on the " +
+        which + " patch: it is " + std::to_string(distance) +
+        " from it (more than FeatureTolerance allows, " + std::to_string(tolerance) + ")";
       return false;
     }
     result.push_back(nearest.Index);
@@ -74,7 +75,8 @@ int vtkGeometricDetailTransfer::RequestData(
   {
     // split over processes: the inputs are gathered (they are patches, small next to the cloud),
     // computed whole alike everywhere, and each process keeps its own points
-    return this->RequestWhole(request, inputVector, outputVector, { 0, 1 }, { 2, 3 }, { 0, EveryProcess });
+    return this->RequestWhole(
+      request, inputVector, outputVector, { 0, 1 }, { 2, 3 }, { 0, EveryProcess });
   }
   vtkPolyData* sourceInput = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* targetInput = vtkPolyData::GetData(inputVector[1]);
@@ -89,17 +91,20 @@ int vtkGeometricDetailTransfer::RequestData(
   pointdetail::Points2 sourceUV, targetUV;
   if (!sourceInput || !targetInput)
   {
-    vtkErrorMacro(<< "vtkGeometricDetailTransfer needs a source (input 0) and a target patch (input 1)");
+    vtkErrorMacro(
+      << "vtkGeometricDetailTransfer needs a source (input 0) and a target patch (input 1)");
     return 0;
   }
   if (!ReadPoints(sourceInput, source, error) || !ReadNormals(sourceInput, sourceNormals, error) ||
-    !ReadVectors(sourceInput->GetPointData(), UVName, sourceInput->GetNumberOfPoints(), sourceUV, error))
+    !ReadVectors(
+      sourceInput->GetPointData(), UVName, sourceInput->GetNumberOfPoints(), sourceUV, error))
   {
     vtkErrorMacro(<< "source: " << error);
     return 0;
   }
   if (!ReadPoints(targetInput, target, error) ||
-    !ReadVectors(targetInput->GetPointData(), UVName, targetInput->GetNumberOfPoints(), targetUV, error))
+    !ReadVectors(
+      targetInput->GetPointData(), UVName, targetInput->GetNumberOfPoints(), targetUV, error))
   {
     vtkErrorMacro(<< "target: " << error);
     return 0;
@@ -108,9 +113,10 @@ int vtkGeometricDetailTransfer::RequestData(
   // a source feature is the foot point of the nearest source point (where its detail lies), a
   // target feature the parameter of the nearest target point
   pointdetail::IndexList targetPoints;
-  if (!FeaturePoints(sourceFeatures, "source", source, this->FeatureTolerance * sourceInput->GetLength(),
-        options.SourceFeaturePoints, error) ||
-    !FeaturePoints(targetFeatures, "target", target, this->FeatureTolerance * targetInput->GetLength(), targetPoints, error))
+  if (!FeaturePoints(sourceFeatures, "source", source,
+        this->FeatureTolerance * sourceInput->GetLength(), options.SourceFeaturePoints, error) ||
+    !FeaturePoints(targetFeatures, "target", target,
+      this->FeatureTolerance * targetInput->GetLength(), targetPoints, error))
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -129,7 +135,8 @@ int vtkGeometricDetailTransfer::RequestData(
     {
       options.Belt = MakeBelt(this);
     }
-    result = pointdetail::TransferDetail(source, sourceUV, sourceNormals, target, targetUV, options, MakeProgress(this));
+    result = pointdetail::TransferDetail(
+      source, sourceUV, sourceNormals, target, targetUV, options, MakeProgress(this));
   });
   if (!computed)
   {
@@ -152,8 +159,8 @@ int vtkGeometricDetailTransfer::RequestData(
   }
   pd->AddArray(weight);
   pd->SetNormals(MakeFloatArray(NormalsName, result.Normals));
-  for (const auto& [name, value] :
-    { std::pair<const char*, double>{ "DetailScale", result.Scale }, { "SmallestWarpJacobian", result.SmallestWarpJacobian } })
+  for (const auto& [name, value] : { std::pair<const char*, double>{ "DetailScale", result.Scale },
+         { "SmallestWarpJacobian", result.SmallestWarpJacobian } })
   {
     vtkNew<vtkDoubleArray> field;
     field->SetName(name);

@@ -50,16 +50,21 @@ public:
   vtkTypeMacro(vtkGeometricDetailTransfer, vtkDetailBeltAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-
   /**
    * The target patch (input port 1) and the optional feature points (ports 2 and 3).
    */
   void SetTargetConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
   void SetTargetData(vtkDataObject* target) { this->SetInputData(1, target); }
   void SetSourceFeaturesData(vtkDataObject* points) { this->SetInputData(2, points); }
-  void SetSourceFeaturesConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+  void SetSourceFeaturesConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(2, output);
+  }
   void SetTargetFeaturesData(vtkDataObject* points) { this->SetInputData(3, points); }
-  void SetTargetFeaturesConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(3, output); }
+  void SetTargetFeaturesConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(3, output);
+  }
 
   ///@{
   /**

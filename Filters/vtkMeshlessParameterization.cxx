@@ -4,10 +4,10 @@
 #include "FaceOrientation.h"
 #include "FaceParameterization.h"
 #include "FoldOverCount.h"
-#include "ParameterUntangling.h"
 #include "MeshlessParameterization.h"
 #include "NeighborGraph.h"
 #include "NormalEstimation.h"
+#include "ParameterUntangling.h"
 #include "vtkPointDetailData.h"
 #include "vtkPointDetailParallel.h"
 
@@ -15,9 +15,9 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
-#include <vtkIntArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkIntArray.h>
 #include <vtkMultiProcessController.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
@@ -41,7 +41,8 @@ namespace
 {
 // the output: the input with UV and Simplified, and the field data both modes share
 void WriteParameterization(vtkPolyData* input, vtkPolyData* output,
-  const pointdetail::MeshlessParameterizationResult& result, const std::array<vtkIdType, 4>& cornerIds)
+  const pointdetail::MeshlessParameterizationResult& result,
+  const std::array<vtkIdType, 4>& cornerIds)
 {
   using namespace vtkPointDetailData;
   output->ShallowCopy(input);
@@ -52,7 +53,8 @@ void WriteParameterization(vtkPolyData* input, vtkPolyData* output,
   simplified->SetNumberOfValues(static_cast<vtkIdType>(result.Simplified.size()));
   for (std::size_t i = 0; i < result.Simplified.size(); ++i)
   {
-    simplified->SetValue(static_cast<vtkIdType>(i), static_cast<unsigned char>(result.Simplified[i]));
+    simplified->SetValue(
+      static_cast<vtkIdType>(i), static_cast<unsigned char>(result.Simplified[i]));
   }
   pd->AddArray(simplified);
   vtkFieldData* fd = output->GetFieldData();
@@ -70,16 +72,20 @@ void WriteParameterization(vtkPolyData* input, vtkPolyData* output,
 }
 // True, with the message, when so much stays folded (after the untangling, or in the solved
 // points' triangles) that the patch is no disk
-bool FoldedOverItself(const pointdetail::UntanglingReport& untangled, bool faces, std::string& error)
+bool FoldedOverItself(
+  const pointdetail::UntanglingReport& untangled, bool faces, std::string& error)
 {
-  if (!(untangled.After > pointdetail::FoldedPatchFraction * static_cast<double>(untangled.Triangles)))
+  if (!(untangled.After >
+        pointdetail::FoldedPatchFraction * static_cast<double>(untangled.Triangles)))
   {
     return false;
   }
   error = std::to_string(untangled.After) + " of the " + std::to_string(untangled.Triangles) +
     (faces ? " faces" : " triangles of the parameters") +
-    " stay folded over: the patch is no disk but overlapping or nested sheets (the two sides of a thin part, parts "
-    "of a model inside one another, like teeth in a mouth); select a smaller patch or move the seed";
+    " stay folded over: the patch is no disk but overlapping or nested sheets (the two sides of a "
+    "thin part, parts "
+    "of a model inside one another, like teeth in a mouth); select a smaller patch or move the "
+    "seed";
   return true;
 }
 
@@ -104,17 +110,19 @@ void WarnTriangulationFolds(vtkObject* self, const pointdetail::UntanglingReport
 {
   if (untangled.After > 0)
   {
-    vtkWarningWithObjectMacro(self, << untangled.After << " of the " << untangled.Triangles
-                                    << " triangles of the solved points turn against the normals: the parameters "
-                                       "fold there");
+    vtkWarningWithObjectMacro(
+      self, << untangled.After << " of the " << untangled.Triangles
+            << " triangles of the solved points turn against the normals: the parameters "
+               "fold there");
   }
 }
 
 // field data FoldedFacesBefore and FoldedFacesAfter
 void WriteFoldedCounts(vtkPolyData* output, const pointdetail::UntanglingReport& untangled)
 {
-  for (const auto& [name, value] : { std::pair<const char*, pointdetail::Index>{ "FoldedFacesBefore", untangled.Before },
-         { "FoldedFacesAfter", untangled.After } })
+  for (const auto& [name, value] :
+    { std::pair<const char*, pointdetail::Index>{ "FoldedFacesBefore", untangled.Before },
+      { "FoldedFacesAfter", untangled.After } })
   {
     vtkNew<vtkIdTypeArray> faces;
     faces->SetName(name);
@@ -125,17 +133,20 @@ void WriteFoldedCounts(vtkPolyData* output, const pointdetail::UntanglingReport&
 
 // field data SolvedOverFaces (on a mesh, with SolveOverMeshFaces), and the warning when the
 // faces could not be solved over
-void WarnUnsolved(vtkMeshlessParameterization* self, const pointdetail::FaceParameterizationReport& overFaces)
+void WarnUnsolved(
+  vtkMeshlessParameterization* self, const pointdetail::FaceParameterizationReport& overFaces)
 {
   if (!overFaces.Solved)
   {
-    vtkWarningWithObjectMacro(self, << "the parameters stay the meshless solve's, not solved over the mesh's faces: "
-                                    << overFaces.Why);
+    vtkWarningWithObjectMacro(
+      self, << "the parameters stay the meshless solve's, not solved over the mesh's faces: "
+            << overFaces.Why);
   }
 }
 
 // field data SolvedOverTriangulation (a point cloud, with SolveOverTriangulation)
-void WriteTriangulationSolve(vtkPolyData* output, const pointdetail::MeshlessParameterizationResult& result)
+void WriteTriangulationSolve(
+  vtkPolyData* output, const pointdetail::MeshlessParameterizationResult& result)
 {
   vtkNew<vtkIntArray> solved;
   solved->SetName("SolvedOverTriangulation");
@@ -154,21 +165,24 @@ void WriteFaceSolve(vtkPolyData* output, const pointdetail::FaceParameterization
 // Untangles a patch split over the processes: the folds are those of the whole patch (its
 // faces, or the Delaunay triangles of all the parameters), so the patch is gathered in the order
 // of its numbers (small next to the cloud), solved over its faces (solveOverFaces) and untangled
-// (untangle) alike everywhere, and each process takes the parameters of its points back. `keys`, `points`, `normals`, `uv` and `fixedHere` (as
-// UntangleOverPoints takes them) are this process's own points; `localKeys` all its points,
-// whose parameters `localUV` receives.
-bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, vtkPolyData* input, int neighbours,
-  const std::vector<std::int64_t>& keys, const pointdetail::Points3& points, const pointdetail::Points3& normals,
-  const pointdetail::Points2& uv, const std::vector<char>& fixedHere, bool faces, const std::array<double, 4>& bounds,
-  const std::vector<std::int64_t>& localKeys, pointdetail::Points2& localUV, bool solveOverFaces, bool untangle,
-  pointdetail::FaceParameterizationReport& overFaces, pointdetail::UntanglingReport& untangled, std::string& error)
+// (untangle) alike everywhere, and each process takes the parameters of its points back. `keys`,
+// `points`, `normals`, `uv` and `fixedHere` (as UntangleOverPoints takes them) are this process's
+// own points; `localKeys` all its points, whose parameters `localUV` receives.
+bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, vtkPolyData* input,
+  int neighbours, const std::vector<std::int64_t>& keys, const pointdetail::Points3& points,
+  const pointdetail::Points3& normals, const pointdetail::Points2& uv,
+  const std::vector<char>& fixedHere, bool faces, const std::array<double, 4>& bounds,
+  const std::vector<std::int64_t>& localKeys, pointdetail::Points2& localUV, bool solveOverFaces,
+  bool untangle, pointdetail::FaceParameterizationReport& overFaces,
+  pointdetail::UntanglingReport& untangled, std::string& error)
 {
   using namespace vtkPointDetailData;
   std::vector<double> sendData; // x y z, nx ny nz, u v, fixed
   for (std::size_t i = 0; i < points.size(); ++i)
   {
-    sendData.insert(sendData.end(), { points[i].x(), points[i].y(), points[i].z(), normals[i].x(), normals[i].y(),
-                                      normals[i].z(), uv[i].x(), uv[i].y(), double(fixedHere[i]) });
+    sendData.insert(sendData.end(),
+      { points[i].x(), points[i].y(), points[i].z(), normals[i].x(), normals[i].y(), normals[i].z(),
+        uv[i].x(), uv[i].y(), double(fixedHere[i]) });
   }
   const pointdetail::KeyedRecords whole = pointdetail::GatherByKey(group, keys, sendData, 9);
   const std::size_t m = whole.Size();
@@ -176,8 +190,8 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
   {
     if (whole.Keys[k] == whole.Keys[k - 1]) // the same on every process: all stop
     {
-      error = std::string("two points of the patch have ") + OriginalIdsName + " " + std::to_string(whole.Keys[k]) +
-        ": the ids must be distinct across the processes";
+      error = std::string("two points of the patch have ") + OriginalIdsName + " " +
+        std::to_string(whole.Keys[k]) + ": the ids must be distinct across the processes";
       return false;
     }
   }
@@ -197,7 +211,8 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
   if (faces)
   {
     // every process's faces, by the numbers of their points (each face is on one process)
-    vtkDataArray* ids = input->GetNumberOfPoints() > 0 ? input->GetPointData()->GetArray(OriginalIdsName) : nullptr;
+    vtkDataArray* ids =
+      input->GetNumberOfPoints() > 0 ? input->GetPointData()->GetArray(OriginalIdsName) : nullptr;
     ids = ids || input->GetNumberOfPoints() == 0 ? ids : input->GetPointData()->GetGlobalIds();
     std::vector<std::int64_t> corners;
     for (const auto& t : FaceTriangles(input))
@@ -209,7 +224,8 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
     }
     // (the faces joining points of several processes, of a surface reconstructed through a
     // point cloud, by the numbers of their corners)
-    if (auto* across = vtkIdTypeArray::SafeDownCast(input->GetFieldData()->GetArray(FaceCornerIdsName)))
+    if (auto* across =
+          vtkIdTypeArray::SafeDownCast(input->GetFieldData()->GetArray(FaceCornerIdsName)))
     {
       for (vtkIdType k = 0; k < across->GetNumberOfValues(); ++k)
       {
@@ -231,14 +247,16 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
         triangles[f][static_cast<std::size_t>(c)] = static_cast<pointdetail::Index>(at->second);
       }
     }
-    pointdetail::WindFacesAlike(triangles); // (the untangling counts the faces turning against the rest)
+    pointdetail::WindFacesAlike(
+      triangles); // (the untangling counts the faces turning against the rest)
     if (solveOverFaces)
     {
       overFaces = pointdetail::ParameterizeOverFaces(wholePoints, triangles, wholeFixed, wholeUV);
     }
     if (untangle)
     {
-      untangled = pointdetail::UntangleOverMesh(wholeUV, wholePoints, triangles, wholeFixed, bounds);
+      untangled =
+        pointdetail::UntangleOverMesh(wholeUV, wholePoints, triangles, wholeFixed, bounds);
     }
   }
   else
@@ -257,11 +275,12 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
 // The meshless solve; on a mesh solved over its faces (SolveOverMeshFaces), a meshless solve
 // that fails (its rings not joined to the loop) gives way to the loop's place on the rectangle
 // alone, the faces deciding: when they do not make a disk either, the meshless error stands.
-pointdetail::MeshlessParameterizationResult SolveMeshless(vtkMeshlessParameterization* self, vtkPolyData* input,
-  const pointdetail::Points3& points, const pointdetail::Points3& normals, const pointdetail::IndexList& boundary,
-  pointdetail::MeshlessParameterizationOptions options)
+pointdetail::MeshlessParameterizationResult SolveMeshless(vtkMeshlessParameterization* self,
+  vtkPolyData* input, const pointdetail::Points3& points, const pointdetail::Points3& normals,
+  const pointdetail::IndexList& boundary, pointdetail::MeshlessParameterizationOptions options)
 {
-  const auto progress = vtkPointDetailData::MakeProgress(self, 0.0, self->GetComputeFoldOvers() ? 0.6 : 1.0);
+  const auto progress =
+    vtkPointDetailData::MakeProgress(self, 0.0, self->GetComputeFoldOvers() ? 0.6 : 1.0);
   try
   {
     return pointdetail::ParameterizeMeshless(points, normals, boundary, options, progress);
@@ -280,7 +299,9 @@ pointdetail::MeshlessParameterizationResult SolveMeshless(vtkMeshlessParameteriz
       fixed[static_cast<std::size_t>(v)] = 1;
     }
     pointdetail::Points2 probe = result.UV;
-    if (!pointdetail::ParameterizeOverFaces(points, vtkPointDetailData::FaceTriangles(input), fixed, probe).Solved)
+    if (!pointdetail::ParameterizeOverFaces(
+          points, vtkPointDetailData::FaceTriangles(input), fixed, probe)
+           .Solved)
     {
       throw;
     }
@@ -291,7 +312,8 @@ pointdetail::MeshlessParameterizationResult SolveMeshless(vtkMeshlessParameteriz
 // whether the input's faces were reconstructed through a cloud's points (vtkPointPatchSelection)
 bool IsReconstructed(vtkPolyData* input)
 {
-  vtkDataArray* flag = input->GetFieldData()->GetArray(vtkPointDetailData::SurfaceReconstructedName);
+  vtkDataArray* flag =
+    input->GetFieldData()->GetArray(vtkPointDetailData::SurfaceReconstructedName);
   return flag && flag->GetNumberOfTuples() > 0 && flag->GetTuple1(0) != 0;
 }
 
@@ -299,9 +321,10 @@ bool IsReconstructed(vtkPolyData* input)
 // (SolveOverMeshFaces), then the untangling of what still folds. The loop's points slide along
 // the rectangle's sides while untangling, its corners stay.
 void SolveOverFacesAndUntangle(vtkMeshlessParameterization* self, vtkPolyData* input,
-  const pointdetail::Points3& points, const pointdetail::Points3& normals, const pointdetail::IndexList& boundary,
-  pointdetail::MeshlessParameterizationResult& result, const std::array<double, 4>& bounds,
-  pointdetail::FaceParameterizationReport& overFaces, pointdetail::UntanglingReport& untangled)
+  const pointdetail::Points3& points, const pointdetail::Points3& normals,
+  const pointdetail::IndexList& boundary, pointdetail::MeshlessParameterizationResult& result,
+  const std::array<double, 4>& bounds, pointdetail::FaceParameterizationReport& overFaces,
+  pointdetail::UntanglingReport& untangled)
 {
   std::vector<char> fixed(points.size(), 0);
   for (pointdetail::Index b : boundary)
@@ -312,16 +335,19 @@ void SolveOverFacesAndUntangle(vtkMeshlessParameterization* self, vtkPolyData* i
   {
     fixed[static_cast<std::size_t>(boundary[static_cast<std::size_t>(c)])] = 1;
   }
-  if (input->GetNumberOfPolys() == 0 && self->GetSolveOverTriangulation() && !result.SolvedOverTriangulation)
+  if (input->GetNumberOfPolys() == 0 && self->GetSolveOverTriangulation() &&
+    !result.SolvedOverTriangulation)
   {
-    vtkWarningWithObjectMacro(self, << "the parameters stay the meshless solve's, not solved over the solved points' "
-                                       "triangles: "
-                                    << result.TriangulationReport);
+    vtkWarningWithObjectMacro(
+      self, << "the parameters stay the meshless solve's, not solved over the solved points' "
+               "triangles: "
+            << result.TriangulationReport);
   }
   if (input->GetNumberOfPolys() > 0)
   {
     auto faces = vtkPointDetailData::FaceTriangles(input);
-    pointdetail::WindFacesAlike(faces); // (the untangling counts the faces turning against the rest)
+    pointdetail::WindFacesAlike(
+      faces); // (the untangling counts the faces turning against the rest)
     if (self->GetSolveOverMeshFaces())
     {
       overFaces = pointdetail::ParameterizeOverFaces(points, faces, fixed, result.UV);
@@ -332,7 +358,8 @@ void SolveOverFacesAndUntangle(vtkMeshlessParameterization* self, vtkPolyData* i
       untangled = pointdetail::UntangleOverMesh(result.UV, points, faces, fixed, bounds);
       if (untangled.After > 0)
       {
-        vtkWarningWithObjectMacro(self, << untangled.After << " of the mesh's faces stay folded over in UV");
+        vtkWarningWithObjectMacro(
+          self, << untangled.After << " of the mesh's faces stay folded over in UV");
       }
     }
     if (IsReconstructed(input))
@@ -344,14 +371,16 @@ void SolveOverFacesAndUntangle(vtkMeshlessParameterization* self, vtkPolyData* i
       {
         onLoop[static_cast<std::size_t>(b)] = 1;
       }
-      const pointdetail::FoldOverReport folds = pointdetail::CountFoldsAgainstFaces(points, faces, onLoop, result.UV);
+      const pointdetail::FoldOverReport folds =
+        pointdetail::CountFoldsAgainstFaces(points, faces, onLoop, result.UV);
       untangled.Triangles = folds.Triangles;
       untangled.After = folds.Flipped;
       if (untangled.After > 0)
       {
-        vtkWarningWithObjectMacro(self, << untangled.After << " of the " << untangled.Triangles
-                                        << " triangles of the parameters turn against the faces: the surface "
-                                           "reconstructed through the points is not the scan's there");
+        vtkWarningWithObjectMacro(
+          self, << untangled.After << " of the " << untangled.Triangles
+                << " triangles of the parameters turn against the faces: the surface "
+                   "reconstructed through the points is not the scan's there");
       }
     }
   }
@@ -369,14 +398,16 @@ void SolveOverFacesAndUntangle(vtkMeshlessParameterization* self, vtkPolyData* i
       result.UV, points, normals, fixed, self->GetNumberOfNeighbors(), 0.0, bounds);
     if (untangled.After > 0)
     {
-      vtkWarningWithObjectMacro(self, << untangled.After << " triangles of the parameters stay folded over against the normals");
+      vtkWarningWithObjectMacro(self,
+        << untangled.After << " triangles of the parameters stay folded over against the normals");
     }
   }
 }
 
 // The loop: the points with a BoundaryIndex, as (index, point) in the order of that index;
 // false with the message when there is no such array or two points share an index.
-bool ReadLoop(vtkPolyData* input, std::vector<std::pair<double, pointdetail::Index>>& loop, std::string& error)
+bool ReadLoop(
+  vtkPolyData* input, std::vector<std::pair<double, pointdetail::Index>>& loop, std::string& error)
 {
   using vtkPointDetailData::BoundaryIndexName;
   vtkDataArray* boundaryIndex = input->GetPointData()->GetArray(BoundaryIndexName);
@@ -423,7 +454,8 @@ std::vector<std::int64_t> PointNumbering(vtkPolyData* input)
     }
     std::vector<std::int64_t> sorted = keys;
     std::sort(sorted.begin(), sorted.end());
-    if ((!sorted.empty() && sorted.front() < 0) || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    if ((!sorted.empty() && sorted.front() < 0) ||
+      std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
     {
       keys.clear();
     }
@@ -468,8 +500,9 @@ bool ReadDistributedPiece(vtkPolyData* input, DistributedPiece& piece, std::stri
   }
   if (!ids || !boundaryIndex)
   {
-    error = std::string("a patch split over processes needs the point arrays \"") + OriginalIdsName +
-      "\" (or global ids) and \"" + BoundaryIndexName + "\" (select it with vtkPointPatchSelection)";
+    error = std::string("a patch split over processes needs the point arrays \"") +
+      OriginalIdsName + "\" (or global ids) and \"" + BoundaryIndexName +
+      "\" (select it with vtkPointPatchSelection)";
     return false;
   }
   piece.OwnIndex.assign(static_cast<std::size_t>(n), -1);
@@ -478,15 +511,16 @@ bool ReadDistributedPiece(vtkPolyData* input, DistributedPiece& piece, std::stri
     piece.Keys.push_back(static_cast<std::int64_t>(ids->GetTuple1(i)));
     if (piece.Keys.back() < 0)
     {
-      error = std::string("a patch split over processes needs distinct, non-negative \"") + OriginalIdsName +
-        "\" (resampled samples have -1): select the patch again";
+      error = std::string("a patch split over processes needs distinct, non-negative \"") +
+        OriginalIdsName + "\" (resampled samples have -1): select the patch again";
       return false;
     }
     if (piece.Copied[static_cast<std::size_t>(i)])
     {
       continue; // (a copy's owner has it)
     }
-    piece.OwnIndex[static_cast<std::size_t>(i)] = static_cast<pointdetail::Index>(piece.OwnPoints.size());
+    piece.OwnIndex[static_cast<std::size_t>(i)] =
+      static_cast<pointdetail::Index>(piece.OwnPoints.size());
     piece.OwnPoints.push_back(points[static_cast<std::size_t>(i)]);
     piece.OwnNormals.push_back(normals[static_cast<std::size_t>(i)]);
     piece.OwnKeys.push_back(piece.Keys.back());
@@ -501,8 +535,9 @@ bool ReadDistributedPiece(vtkPolyData* input, DistributedPiece& piece, std::stri
 
 // The result for every point of the piece: its own points' from `result`, the copies' from
 // their owners (parameters and subset flags); false on every process when one misses an owner.
-bool ShareWithCopies(const vtkPointDetailParallel::ControllerGroup& group, vtkMultiProcessController* controller,
-  const DistributedPiece& piece, const pointdetail::MeshlessParameterizationResult& result,
+bool ShareWithCopies(const vtkPointDetailParallel::ControllerGroup& group,
+  vtkMultiProcessController* controller, const DistributedPiece& piece,
+  const pointdetail::MeshlessParameterizationResult& result,
   pointdetail::MeshlessParameterizationResult& all, std::string& error)
 {
   const std::size_t n = piece.Copied.size();
@@ -510,7 +545,8 @@ bool ShareWithCopies(const vtkPointDetailParallel::ControllerGroup& group, vtkMu
   std::vector<double> ownValues;
   for (std::size_t k = 0; k < piece.OwnKeys.size(); ++k)
   {
-    ownValues.insert(ownValues.end(), { result.UV[k].x(), result.UV[k].y(), double(result.Simplified[k]) });
+    ownValues.insert(
+      ownValues.end(), { result.UV[k].x(), result.UV[k].y(), double(result.Simplified[k]) });
   }
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -525,7 +561,8 @@ bool ShareWithCopies(const vtkPointDetailParallel::ControllerGroup& group, vtkMu
   bool filled = true; // (a process missing an owner must not leave the others waiting)
   try
   {
-    const std::vector<double> given = pointdetail::ValuesAtKeys(group, piece.OwnKeys, ownValues, 3, wanted);
+    const std::vector<double> given =
+      pointdetail::ValuesAtKeys(group, piece.OwnKeys, ownValues, 3, wanted);
     for (std::size_t i = 0, c = 0; i < n; ++i)
     {
       if (!piece.Copied[i])
@@ -554,15 +591,18 @@ bool ShareWithCopies(const vtkPointDetailParallel::ControllerGroup& group, vtkMu
 
 // The untangling of the patch split over processes (over all of this process's own points: the
 // loop's points slide along the rectangle's sides, its corners stay); false with the message.
-bool UntangleSplitPatch(vtkMeshlessParameterization* self, const vtkPointDetailParallel::ControllerGroup& group,
-  vtkPolyData* input, const DistributedPiece& piece, const std::array<double, 4>& cornerValue, bool faces,
-  const std::array<double, 4>& bounds, pointdetail::Points2& uv, pointdetail::FaceParameterizationReport& overFaces,
-  pointdetail::UntanglingReport& untangled, std::string& error)
+bool UntangleSplitPatch(vtkMeshlessParameterization* self,
+  const vtkPointDetailParallel::ControllerGroup& group, vtkPolyData* input,
+  const DistributedPiece& piece, const std::array<double, 4>& cornerValue, bool faces,
+  const std::array<double, 4>& bounds, pointdetail::Points2& uv,
+  pointdetail::FaceParameterizationReport& overFaces, pointdetail::UntanglingReport& untangled,
+  std::string& error)
 {
   std::vector<char> onLoop(piece.Copied.size(), 0);
   for (const auto& [point, value] : piece.LoopHere)
   {
-    const bool corner = std::find(cornerValue.begin(), cornerValue.end(), value) != cornerValue.end();
+    const bool corner =
+      std::find(cornerValue.begin(), cornerValue.end(), value) != cornerValue.end();
     onLoop[static_cast<std::size_t>(point)] = corner ? 1 : 2;
   }
   pointdetail::Points2 ownedUV;
@@ -578,9 +618,10 @@ bool UntangleSplitPatch(vtkMeshlessParameterization* self, const vtkPointDetailP
   const bool overMeshFaces = faces && self->GetSolveOverMeshFaces();
   try // (on the gathered patch: alike on every process, an error too)
   {
-    return UntangleDistributed(group, input, self->GetNumberOfNeighbors(), piece.OwnKeys, piece.OwnPoints,
-             piece.OwnNormals, ownedUV, ownedFixed, faces, bounds, piece.Keys, uv, overMeshFaces,
-             faces ? self->GetUntangleMeshFaces() : self->GetUntanglePointCloud(), overFaces, untangled, error) &&
+    return UntangleDistributed(group, input, self->GetNumberOfNeighbors(), piece.OwnKeys,
+             piece.OwnPoints, piece.OwnNormals, ownedUV, ownedFixed, faces, bounds, piece.Keys, uv,
+             overMeshFaces, faces ? self->GetUntangleMeshFaces() : self->GetUntanglePointCloud(),
+             overFaces, untangled, error) &&
       !FoldedOverItself(untangled, faces, error);
   }
   catch (const std::exception& e)
@@ -591,7 +632,8 @@ bool UntangleSplitPatch(vtkMeshlessParameterization* self, const vtkPointDetailP
 }
 
 // the loop's positions: its BoundaryIndex values in order, over all processes
-std::vector<double> LoopValues(const vtkPointDetailParallel::ControllerGroup& group, const DistributedPiece& piece)
+std::vector<double> LoopValues(
+  const vtkPointDetailParallel::ControllerGroup& group, const DistributedPiece& piece)
 {
   std::vector<double> valuesHere;
   for (const auto& entry : piece.LoopHere)
@@ -606,7 +648,8 @@ std::vector<double> LoopValues(const vtkPointDetailParallel::ControllerGroup& gr
 // the position of a BoundaryIndex value among the loop's values, in order
 pointdetail::Index LoopPosition(const std::vector<double>& loopValues, double value)
 {
-  return static_cast<pointdetail::Index>(std::lower_bound(loopValues.begin(), loopValues.end(), value) - loopValues.begin());
+  return static_cast<pointdetail::Index>(
+    std::lower_bound(loopValues.begin(), loopValues.end(), value) - loopValues.begin());
 }
 
 // The core's options from the filter's settings, given corners as positions in the whole loop
@@ -627,7 +670,8 @@ bool SplitPatchOptions(vtkMeshlessParameterization* self, const std::vector<doub
   for (int k = 0; k < 4; ++k)
   {
     const pointdetail::Index at = LoopPosition(loopValues, corners[k]);
-    if (at >= static_cast<pointdetail::Index>(loopValues.size()) || loopValues[static_cast<std::size_t>(at)] != corners[k])
+    if (at >= static_cast<pointdetail::Index>(loopValues.size()) ||
+      loopValues[static_cast<std::size_t>(at)] != corners[k])
     {
       error = "corner " + std::to_string(k) + " (BoundaryIndex " + std::to_string(corners[k]) +
         ") is not a point of the boundary loop";
@@ -639,7 +683,8 @@ bool SplitPatchOptions(vtkMeshlessParameterization* self, const std::vector<doub
 }
 
 // the corners' point ids where they are here, -1 elsewhere
-std::array<vtkIdType, 4> CornersHere(const DistributedPiece& piece, const std::array<double, 4>& cornerValue)
+std::array<vtkIdType, 4> CornersHere(
+  const DistributedPiece& piece, const std::array<double, 4>& cornerValue)
 {
   std::array<vtkIdType, 4> cornerIds{ -1, -1, -1, -1 };
   for (int k = 0; k < 4; ++k)
@@ -715,8 +760,10 @@ int vtkMeshlessParameterization::RequestData(
     for (int k = 0; k < 4; ++k)
     {
       // BoundaryIndex value -> position in the loop
-      const auto it = std::find_if(loop.begin(), loop.end(),
-        [&](const std::pair<double, pointdetail::Index>& e) { return e.first == this->Corners[k]; });
+      const auto it =
+        std::find_if(loop.begin(), loop.end(), [&](const std::pair<double, pointdetail::Index>& e) {
+          return e.first == this->Corners[k];
+        });
       if (it == loop.end())
       {
         vtkErrorMacro(<< "corner " << k << " (BoundaryIndex " << this->Corners[k]
@@ -741,8 +788,10 @@ int vtkMeshlessParameterization::RequestData(
       normals = pointdetail::EstimateNormals(points, this->NumberOfNeighbors, graph);
     }
     result = SolveMeshless(this, input, points, normals, boundary, options);
-    SolveOverFacesAndUntangle(this, input, points, normals, boundary, result, options.Bounds, overFaces, untangled);
-    folded = FoldedOverItself(untangled, input->GetNumberOfPolys() > 0 && !IsReconstructed(input), error);
+    SolveOverFacesAndUntangle(
+      this, input, points, normals, boundary, result, options.Bounds, overFaces, untangled);
+    folded =
+      FoldedOverItself(untangled, input->GetNumberOfPolys() > 0 && !IsReconstructed(input), error);
     if (!folded && this->ComputeFoldOvers)
     {
       folds = pointdetail::CountFoldOvers(points, normals, result.UV);
@@ -814,20 +863,23 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   const bool ok = ReadDistributedPiece(input, piece, error);
   if (!vtkPointDetailParallel::AllAgree(controller, ok))
   {
-    vtkErrorMacro(<< (ok ? std::string("another process could not read its piece of the patch") : error));
+    vtkErrorMacro(<< (ok ? std::string("another process could not read its piece of the patch")
+                         : error));
     return 0;
   }
   const vtkPointDetailParallel::ControllerGroup group(controller);
   const std::vector<double> loopValues = LoopValues(group, piece);
   if (std::adjacent_find(loopValues.begin(), loopValues.end()) != loopValues.end())
   {
-    vtkErrorMacro(<< "two points have the same " << BoundaryIndexName << ": the boundary loop is not a simple ordered loop");
+    vtkErrorMacro(<< "two points have the same " << BoundaryIndexName
+                  << ": the boundary loop is not a simple ordered loop");
     return 0;
   }
   std::vector<std::pair<pointdetail::Index, pointdetail::Index>> boundary;
   for (const auto& [point, value] : piece.LoopHere)
   {
-    boundary.emplace_back(piece.OwnIndex[static_cast<std::size_t>(point)], LoopPosition(loopValues, value));
+    boundary.emplace_back(
+      piece.OwnIndex[static_cast<std::size_t>(point)], LoopPosition(loopValues, value));
   }
   pointdetail::MeshlessParameterizationOptions options;
   if (!SplitPatchOptions(this, loopValues, options, error))
@@ -837,8 +889,12 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   }
   pointdetail::MeshlessParameterizationResult result;
   vtkDataArray* across = input->GetFieldData()->GetArray(vtkPointDetailData::FaceCornerIdsName);
-  const bool faces = group.Sum(input->GetNumberOfPolys() > 0 || (across && across->GetNumberOfTuples() > 0) ? 1.0 : 0.0) > 0.0;
-  options.SolveOverTriangulation = options.SolveOverTriangulation && !(faces && this->SolveOverMeshFaces);
+  const bool faces =
+    group.Sum(
+      input->GetNumberOfPolys() > 0 || (across && across->GetNumberOfTuples() > 0) ? 1.0 : 0.0) >
+    0.0;
+  options.SolveOverTriangulation =
+    options.SolveOverTriangulation && !(faces && this->SolveOverMeshFaces);
   std::string meshlessError; // a meshless solve that failed on a mesh, whose faces may stand in
   for (bool retry = true; retry;)
   {
@@ -846,8 +902,9 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     try
     {
       // the same on every process until the embedding; an error is everyone's
-      result = pointdetail::ParameterizeMeshless(piece.OwnPoints, piece.OwnNormals, piece.OwnKeys, boundary,
-        static_cast<pointdetail::Index>(loopValues.size()), options, group, MakeProgress(this, 0.0, 1.0));
+      result = pointdetail::ParameterizeMeshless(piece.OwnPoints, piece.OwnNormals, piece.OwnKeys,
+        boundary, static_cast<pointdetail::Index>(loopValues.size()), options, group,
+        MakeProgress(this, 0.0, 1.0));
     }
     catch (const pointdetail::Cancelled&)
     {
@@ -869,7 +926,8 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   std::array<double, 4> cornerValue;
   for (int k = 0; k < 4; ++k)
   {
-    cornerValue[static_cast<std::size_t>(k)] = loopValues[static_cast<std::size_t>(result.Corners[static_cast<std::size_t>(k)])];
+    cornerValue[static_cast<std::size_t>(k)] =
+      loopValues[static_cast<std::size_t>(result.Corners[static_cast<std::size_t>(k)])];
   }
   pointdetail::MeshlessParameterizationResult all;
   if (!ShareWithCopies(group, controller, piece, result, all, error))
@@ -892,7 +950,8 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   }
   else if (faces ? (this->UntangleMeshFaces || overMeshFaces) : this->UntanglePointCloud != 0)
   {
-    done = UntangleSplitPatch(this, group, input, piece, cornerValue, faces, options.Bounds, all.UV, overFaces, untangled, error);
+    done = UntangleSplitPatch(this, group, input, piece, cornerValue, faces, options.Bounds, all.UV,
+      overFaces, untangled, error);
   }
   if (!done || (!meshlessError.empty() && !overFaces.Solved))
   {

@@ -161,7 +161,6 @@ public:
   vtkBooleanMacro(ComputeFoldOvers, bool);
   ///@}
 
-
 protected:
   vtkMeshlessParameterization();
   ~vtkMeshlessParameterization() override;

@@ -42,7 +42,8 @@ namespace
 {
 // The bounds (umin, umax, vmin, vmax) of the parameters on all processes; false when they span
 // no area.
-bool ParameterRange(vtkMultiProcessController* controller, const pointdetail::Points2& uv, std::array<double, 4>& bounds)
+bool ParameterRange(vtkMultiProcessController* controller, const pointdetail::Points2& uv,
+  std::array<double, 4>& bounds)
 {
   // as smallest values: umin, -umax, vmin, -vmax
   const double huge = std::numeric_limits<double>::max();
@@ -85,7 +86,8 @@ int vtkMultilevelBSplineSurface::RequestData(
   }
 
   // the copies of points another process owns are fitted there, not twice
-  const std::vector<char> copied = vtkPointDetailParallel::CopiedPoints(distributed ? input : nullptr);
+  const std::vector<char> copied =
+    vtkPointDetailParallel::CopiedPoints(distributed ? input : nullptr);
   const bool copies = std::find(copied.begin(), copied.end(), 1) != copied.end();
   pointdetail::IndexList subset;
   bool noneMarkedHere = false; // (an empty subset would mean all the points)
@@ -119,7 +121,8 @@ int vtkMultilevelBSplineSurface::RequestData(
     }
     if (marked[1] > 0.0 && marked[0] == 0.0)
     {
-      vtkErrorMacro(<< "FitOnSimplifiedSubset is on but no point is marked in \"" << SimplifiedName << "\"");
+      vtkErrorMacro(<< "FitOnSimplifiedSubset is on but no point is marked in \"" << SimplifiedName
+                    << "\"");
       return 0;
     }
   }
@@ -149,7 +152,8 @@ int vtkMultilevelBSplineSurface::RequestData(
   const bool computed = CallCore(this, [&] {
     fit = noneMarkedHere
       ? pointdetail::FitMultilevelBSpline({}, {}, {}, options, MakeProgress(this, 0.0, 0.9))
-      : pointdetail::FitMultilevelBSpline(uv, points, subset, options, MakeProgress(this, 0.0, 0.9));
+      : pointdetail::FitMultilevelBSpline(
+          uv, points, subset, options, MakeProgress(this, 0.0, 0.9));
     base.resize(points.size());
     pointdetail::ParallelFor(0, points.size(), [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)

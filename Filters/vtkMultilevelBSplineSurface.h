@@ -13,9 +13,10 @@
  * The fit starts from the least-squares affine map of (u,v) to the points, which a cubic
  * B-spline reproduces exactly: a planar patch gives a planar base surface.
  *
- * Input: a vtkPolyData (points, with or without cells) with a 2-component point array `UV` (from vtkMeshlessParameterization).
- * With FitOnSimplifiedSubset, only the points whose `Simplified` array is non-zero are fitted
- * (the paper's acceleration); the output surface is still evaluated at every point.
+ * Input: a vtkPolyData (points, with or without cells) with a 2-component point array `UV` (from
+ * vtkMeshlessParameterization). With FitOnSimplifiedSubset, only the points whose `Simplified`
+ * array is non-zero are fitted (the paper's acceleration); the output surface is still evaluated at
+ * every point.
  *
  * Output port 0: the lattice, a vtkPolyData whose points are the (nu x nv) control points,
  * control point (i,j) (i along u) being point i + j * nu, with the control net as quads and
@@ -95,7 +96,6 @@ public:
   vtkSetStringMacro(UVArrayName);
   vtkGetStringMacro(UVArrayName);
   ///@}
-
 
 protected:
   vtkMultilevelBSplineSurface();

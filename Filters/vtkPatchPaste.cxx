@@ -44,7 +44,8 @@ int vtkPatchPaste::RequestData(
   vtkPolyData* hostOutput = vtkPolyData::GetData(outputVector, 1);
   if (!hostInput || !latticeInput)
   {
-    vtkErrorMacro(<< "vtkPatchPaste needs the host surface (input 1) and its base surface lattice (input 2)");
+    vtkErrorMacro(
+      << "vtkPatchPaste needs the host surface (input 1) and its base surface lattice (input 2)");
     return 0;
   }
 
@@ -55,7 +56,8 @@ int vtkPatchPaste::RequestData(
   pointdetail::BSplineLattice lattice;
   if (!ReadPoints(patchInput, patch, error) || !ReadNormals(patchInput, normals, error) ||
     !ReadPoints(hostInput, host, error) ||
-    !ReadVectors(hostInput->GetPointData(), UVName, hostInput->GetNumberOfPoints(), hostUV, error) ||
+    !ReadVectors(
+      hostInput->GetPointData(), UVName, hostInput->GetNumberOfPoints(), hostUV, error) ||
     !ReadLattice(latticeInput, lattice, error))
   {
     vtkErrorMacro(<< error);
@@ -70,7 +72,8 @@ int vtkPatchPaste::RequestData(
   options.Extraction.DomainMargin = this->DomainMargin;
   pointdetail::PatchPasteResult result;
   const bool computed = CallCore(this, [&] {
-    result = pointdetail::PastePatch(lattice, host, hostUV, patch, normals, options, MakeProgress(this));
+    result =
+      pointdetail::PastePatch(lattice, host, hostUV, patch, normals, options, MakeProgress(this));
   });
   if (!computed)
   {

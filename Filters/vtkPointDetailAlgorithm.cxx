@@ -7,8 +7,8 @@
 #include <vtkCellData.h>
 #include <vtkCommunicator.h>
 #include <vtkDataObject.h>
-#include <vtkIdTypeArray.h>
 #include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkMultiProcessController.h>
@@ -36,7 +36,8 @@ namespace
 // The row of the gathered `whole` each point of the piece `points` is: where the piece has
 // copies of other processes' points, found by number (OriginalIds, or global ids), a copy being
 // its owner's row; else its `count` rows follow one another from `first`. -1: not found.
-pointdetail::IndexList RowsOfPoints(vtkPolyData* points, vtkPolyData* whole, vtkIdType first, vtkIdType count)
+pointdetail::IndexList RowsOfPoints(
+  vtkPolyData* points, vtkPolyData* whole, vtkIdType first, vtkIdType count)
 {
   const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
   pointdetail::IndexList rows(static_cast<std::size_t>(n), -1);
@@ -76,7 +77,8 @@ pointdetail::IndexList RowsOfPoints(vtkPolyData* points, vtkPolyData* whole, vtk
 // This process's part of `whole`: the points it owns (by the owner tag), and the cells whose
 // first point it owns, whole, with copies of their other points, marked DUPLICATEPOINT (each
 // cell on one process, as the selection splits a mesh)
-void SharedOutByOwner(vtkMultiProcessController* controller, vtkPolyData* whole, vtkPolyData* output)
+void SharedOutByOwner(
+  vtkMultiProcessController* controller, vtkPolyData* whole, vtkPolyData* output)
 {
   const int rank = controller->GetLocalProcessId();
   vtkDataArray* owner = whole->GetPointData()->GetArray(OwnerName);
@@ -84,7 +86,8 @@ void SharedOutByOwner(vtkMultiProcessController* controller, vtkPolyData* whole,
   std::vector<char> own(static_cast<std::size_t>(n), 0), taken(static_cast<std::size_t>(n), 0);
   for (vtkIdType i = 0; owner && i < n; ++i)
   {
-    own[static_cast<std::size_t>(i)] = taken[static_cast<std::size_t>(i)] = std::lround(owner->GetTuple1(i)) == rank;
+    own[static_cast<std::size_t>(i)] = taken[static_cast<std::size_t>(i)] =
+      std::lround(owner->GetTuple1(i)) == rank;
   }
   vtkIdType count = 0;
   const vtkIdType* cell = nullptr;
@@ -117,7 +120,8 @@ void SharedOutByOwner(vtkMultiProcessController* controller, vtkPolyData* whole,
   vtkPointDetailData::ExtractPoints(whole, mine, output);
   if (copies)
   {
-    vtkCellArray* kept[4] = { output->GetVerts(), output->GetLines(), output->GetPolys(), output->GetStrips() };
+    vtkCellArray* kept[4] = { output->GetVerts(), output->GetLines(), output->GetPolys(),
+      output->GetStrips() };
     for (vtkCellArray* cells : kept)
     {
       vtkNew<vtkCellArray> firstOwned;
@@ -145,8 +149,8 @@ void SharedOutByOwner(vtkMultiProcessController* controller, vtkPolyData* whole,
 // its own back (a copy of another process's point is not gathered: its owner's stands for it).
 // With `firstRow`: this process's first row in the whole, its number of rows, and the whole row
 // of each of its points (RowsOfPoints).
-vtkSmartPointer<vtkDataObject> GatheredWithRows(vtkMultiProcessController* controller, vtkPolyData* points,
-  vtkIdType& firstRow, vtkIdType& ownRows, pointdetail::IndexList& rows)
+vtkSmartPointer<vtkDataObject> GatheredWithRows(vtkMultiProcessController* controller,
+  vtkPolyData* points, vtkIdType& firstRow, vtkIdType& ownRows, pointdetail::IndexList& rows)
 {
   const int rank = controller->GetLocalProcessId();
   auto tagged = vtkSmartPointer<vtkPolyData>::New();
@@ -173,7 +177,8 @@ vtkSmartPointer<vtkDataObject> GatheredWithRows(vtkMultiProcessController* contr
   return whole;
 }
 
-vtkSmartPointer<vtkDataObject> GatheredWithRows(vtkMultiProcessController* controller, vtkPolyData* points)
+vtkSmartPointer<vtkDataObject> GatheredWithRows(
+  vtkMultiProcessController* controller, vtkPolyData* points)
 {
   vtkIdType firstRow = 0, ownRows = 0;
   pointdetail::IndexList rows;
@@ -183,16 +188,19 @@ vtkSmartPointer<vtkDataObject> GatheredWithRows(vtkMultiProcessController* contr
 // The rows `rows` of `whole` (this process's points of an input, its copies of others' too)
 // into `output`, with the cells of the kinds the filter keeps as the input's piece `shape` has
 // them (each cell on one process): the piece keeps its shape.
-void SharedOutAsInput(vtkPolyData* whole, const pointdetail::IndexList& rows, vtkPolyData* shape, vtkPolyData* output)
+void SharedOutAsInput(
+  vtkPolyData* whole, const pointdetail::IndexList& rows, vtkPolyData* shape, vtkPolyData* output)
 {
   vtkPointDetailData::ExtractPoints(whole, rows, output);
   // the kinds of cells the filter keeps, as the piece has them (each cell on one process)
   if (shape && shape->GetNumberOfCells() > 0)
   {
-    vtkCellArray* kept[4] = { whole->GetVerts(), whole->GetLines(), whole->GetPolys(), whole->GetStrips() };
-    vtkCellArray* piece[4] = { shape->GetVerts(), shape->GetLines(), shape->GetPolys(), shape->GetStrips() };
-    vtkSmartPointer<vtkCellArray> cells[4] = { output->GetVerts(), output->GetLines(), output->GetPolys(),
-      output->GetStrips() };
+    vtkCellArray* kept[4] = { whole->GetVerts(), whole->GetLines(), whole->GetPolys(),
+      whole->GetStrips() };
+    vtkCellArray* piece[4] = { shape->GetVerts(), shape->GetLines(), shape->GetPolys(),
+      shape->GetStrips() };
+    vtkSmartPointer<vtkCellArray> cells[4] = { output->GetVerts(), output->GetLines(),
+      output->GetPolys(), output->GetStrips() };
     bool fromPiece = true; // every kind of cell as the piece has it: its cell data too
     for (int type = 0; type < 4; ++type)
     {
@@ -237,9 +245,9 @@ vtkMultiProcessController* vtkPointDetailAlgorithm::DistributedController() cons
   return vtkPointDetailParallel::IsDistributed(this->Controller) ? this->Controller : nullptr;
 }
 
-int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector, const std::vector<int>& gathered, const std::vector<int>& shared,
-  const std::vector<int>& outputs)
+int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request,
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector,
+  const std::vector<int>& gathered, const std::vector<int>& shared, const std::vector<int>& outputs)
 {
   vtkMultiProcessController* controller = this->DistributedController();
   const int ports = this->GetNumberOfInputPorts();
@@ -247,7 +255,8 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
   std::vector<vtkInformationVector*> raw(static_cast<std::size_t>(ports));
   std::vector<vtkIdType> firstRow(static_cast<std::size_t>(ports), 0); // this process's rows
   std::vector<vtkIdType> ownRows(static_cast<std::size_t>(ports), 0);
-  std::vector<pointdetail::IndexList> wholeRows(static_cast<std::size_t>(ports)); // of each point here
+  std::vector<pointdetail::IndexList> wholeRows(
+    static_cast<std::size_t>(ports)); // of each point here
   for (int p = 0; p < ports; ++p)
   {
     auto& vector = wholeInputs[static_cast<std::size_t>(p)];
@@ -262,9 +271,10 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
       if (gather)
       {
         // (the rows of a port's first connection: the filters have one each)
-        whole = c == 0 ? GatheredWithRows(controller, points, firstRow[static_cast<std::size_t>(p)],
-                           ownRows[static_cast<std::size_t>(p)], wholeRows[static_cast<std::size_t>(p)])
-                       : GatheredWithRows(controller, points);
+        whole = c == 0
+          ? GatheredWithRows(controller, points, firstRow[static_cast<std::size_t>(p)],
+              ownRows[static_cast<std::size_t>(p)], wholeRows[static_cast<std::size_t>(p)])
+          : GatheredWithRows(controller, points);
       }
       else if (share && (points || !local))
       {
@@ -304,7 +314,8 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
   {
     vtkPolyData* whole = vtkPolyData::GetData(wholeOutputs, o);
     vtkPolyData* output = vtkPolyData::GetData(outputVector, o);
-    const int rows = o < static_cast<int>(outputs.size()) ? outputs[static_cast<std::size_t>(o)] : EveryProcess;
+    const int rows =
+      o < static_cast<int>(outputs.size()) ? outputs[static_cast<std::size_t>(o)] : EveryProcess;
     if (rows == EveryProcess)
     {
       output->ShallowCopy(whole);
@@ -315,8 +326,8 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request, vtkInformatio
     }
     else
     {
-      SharedOutAsInput(whole, wholeRows[static_cast<std::size_t>(rows)], vtkPolyData::GetData(inputVector[rows], 0),
-        output);
+      SharedOutAsInput(whole, wholeRows[static_cast<std::size_t>(rows)],
+        vtkPolyData::GetData(inputVector[rows], 0), output);
     }
     output->GetPointData()->RemoveArray(OwnerName);
   }

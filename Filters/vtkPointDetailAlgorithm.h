@@ -64,8 +64,9 @@ protected:
   /// `shared` shared from the first that has them, RequestData runs on them as serially (the
   /// same on every process), and output port o is shared out as `outputs[o]` says. Call it
   /// from RequestData when DistributedController() is not null; it returns RequestData's.
-  int RequestWhole(vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector,
-    const std::vector<int>& gathered, const std::vector<int>& shared, const std::vector<int>& outputs);
+  int RequestWhole(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector, const std::vector<int>& gathered,
+    const std::vector<int>& shared, const std::vector<int>& outputs);
   /// True while RequestWhole runs RequestData on the whole inputs.
   bool Whole = false;
   /// After RequestWhole: per input port gathered, the row of the whole input where this

@@ -11,12 +11,12 @@
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkIdList.h>
-#include <vtkIdTypeArray.h>
 #include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkFloatArray.h>
+#include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
 #include <vtkPointSet.h>
@@ -55,8 +55,8 @@ bool ReadPoints(vtkPointSet* input, pointdetail::Points3& points, std::string& e
 namespace
 {
 template <int Components, typename Vectors>
-bool ReadVectorsImpl(vtkDataSetAttributes* data, const char* name, vtkIdType count,
-  Vectors& values, std::string& error)
+bool ReadVectorsImpl(vtkDataSetAttributes* data, const char* name, vtkIdType count, Vectors& values,
+  std::string& error)
 {
   vtkDataArray* array = data ? data->GetArray(name) : nullptr;
   if (!array)
@@ -74,7 +74,8 @@ bool ReadVectorsImpl(vtkDataSetAttributes* data, const char* name, vtkIdType cou
   if (array->GetNumberOfTuples() != count)
   {
     error = std::string("the point array \"") + name + "\" has " +
-      std::to_string(array->GetNumberOfTuples()) + " values for " + std::to_string(count) + " points";
+      std::to_string(array->GetNumberOfTuples()) + " values for " + std::to_string(count) +
+      " points";
     return false;
   }
   values.resize(static_cast<std::size_t>(count));
@@ -86,8 +87,8 @@ bool ReadVectorsImpl(vtkDataSetAttributes* data, const char* name, vtkIdType cou
     {
       if (!std::isfinite(t[c]))
       {
-        error = std::string("the point array \"") + name + "\" has a NaN or infinite value at point " +
-          std::to_string(i);
+        error = std::string("the point array \"") + name +
+          "\" has a NaN or infinite value at point " + std::to_string(i);
         return false;
       }
       values[static_cast<std::size_t>(i)][c] = t[c];
@@ -142,7 +143,8 @@ bool ReadNormals(vtkPointSet* input, pointdetail::Points3& normals, std::string&
   {
     return true;
   }
-  if (!ReadVectors(pd, array->GetName() ? array->GetName() : NormalsName, input->GetNumberOfPoints(), normals, error))
+  if (!ReadVectors(pd, array->GetName() ? array->GetName() : NormalsName,
+        input->GetNumberOfPoints(), normals, error))
   {
     return false;
   }
@@ -193,8 +195,8 @@ vtkSmartPointer<vtkPoints> MakePoints(const pointdetail::Points3& points)
   return result;
 }
 
-bool ReadMask(vtkDataSetAttributes* data, const char* name, vtkIdType count, std::vector<char>& mask,
-  std::string& error)
+bool ReadMask(vtkDataSetAttributes* data, const char* name, vtkIdType count,
+  std::vector<char>& mask, std::string& error)
 {
   vtkDataArray* array = data && name ? data->GetArray(name) : nullptr;
   if (!array)
@@ -205,7 +207,8 @@ bool ReadMask(vtkDataSetAttributes* data, const char* name, vtkIdType count, std
   if (array->GetNumberOfTuples() != count)
   {
     error = std::string("the point array \"") + name + "\" has " +
-      std::to_string(array->GetNumberOfTuples()) + " values for " + std::to_string(count) + " points";
+      std::to_string(array->GetNumberOfTuples()) + " values for " + std::to_string(count) +
+      " points";
     return false;
   }
   const int components = array->GetNumberOfComponents();
@@ -217,7 +220,8 @@ bool ReadMask(vtkDataSetAttributes* data, const char* name, vtkIdType count, std
       const double value = array->GetComponent(i, c);
       if (std::isnan(value))
       {
-        error = std::string("the point array \"") + name + "\" has a NaN at point " + std::to_string(i);
+        error =
+          std::string("the point array \"") + name + "\" has a NaN at point " + std::to_string(i);
         return false;
       }
       if (value != 0)
@@ -251,7 +255,8 @@ vtkIdType ExtractPoints(vtkPolyData* input, const pointdetail::IndexList& ids, v
   output->GetCellData()->CopyAllocate(input->GetCellData());
   vtkIdType inputCell = 0;
   vtkIdType outputCell = 0;
-  vtkCellArray* sources[4] = { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() };
+  vtkCellArray* sources[4] = { input->GetVerts(), input->GetLines(), input->GetPolys(),
+    input->GetStrips() };
   vtkSmartPointer<vtkCellArray> results[4];
   std::vector<vtkIdType> cell;
   for (int type = 0; type < 4; ++type)
@@ -363,8 +368,8 @@ bool ReadLattice(vtkPolyData* input, pointdetail::BSplineLattice& lattice, std::
   {
     b[c] = valueAt(bounds, c);
   }
-  if (!std::isfinite(b[0]) || !std::isfinite(b[1]) || !std::isfinite(b[2]) || !std::isfinite(b[3]) ||
-    !(b[1] > b[0]) || !(b[3] > b[2]))
+  if (!std::isfinite(b[0]) || !std::isfinite(b[1]) || !std::isfinite(b[2]) ||
+    !std::isfinite(b[3]) || !(b[1] > b[0]) || !(b[3] > b[2]))
   {
     error = "the lattice's ParameterBounds are empty or not finite";
     return false;
@@ -391,7 +396,8 @@ void WriteLattice(const pointdetail::BSplineLattice& lattice, vtkPolyData* outpu
   {
     for (int i = 0; i + 1 < nu; ++i)
     {
-      const vtkIdType quad[4] = { i + j * nu, i + 1 + j * nu, i + 1 + (j + 1) * nu, i + (j + 1) * nu };
+      const vtkIdType quad[4] = { i + j * nu, i + 1 + j * nu, i + 1 + (j + 1) * nu,
+        i + (j + 1) * nu };
       quads->InsertNextCell(4, quad);
     }
   }
@@ -484,7 +490,8 @@ pointdetail::BlendingFunction MakeBelt(vtkDetailBeltAlgorithm* filter)
   }
   const double* e = filter->GetEffectiveRegion();
   const double* f = filter->GetFilterRegion();
-  return pointdetail::BlendingFunction::Rectangle({ e[0], e[1], e[2], e[3] }, { f[0], f[1], f[2], f[3] });
+  return pointdetail::BlendingFunction::Rectangle(
+    { e[0], e[1], e[2], e[3] }, { f[0], f[1], f[2], f[3] });
 }
 
 pointdetail::ProgressFunction MakeProgress(vtkAlgorithm* algorithm, double begin, double end)

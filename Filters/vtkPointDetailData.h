@@ -78,8 +78,8 @@ void WritePoints(vtkPointSet* output, const pointdetail::Points3& points);
 
 /// Reads a point array as a mask (1 where any component is non-zero); false with a message when
 /// it is missing, has the wrong size, or holds a NaN.
-bool ReadMask(vtkDataSetAttributes* data, const char* name, vtkIdType count, std::vector<char>& mask,
-  std::string& error);
+bool ReadMask(vtkDataSetAttributes* data, const char* name, vtkIdType count,
+  std::vector<char>& mask, std::string& error);
 
 /// Copies the points `ids` of `input`, in that order, into `output` with all their point data,
 /// and the cells (verts, lines, polys, strips) whose points are all among them, renumbered,
@@ -126,7 +126,8 @@ void RecordFilePointCount(vtkDataObject* output, vtkIdType count);
 
 /// A core progress function that forwards to the algorithm's progress events and stops the
 /// computation (by throwing pointdetail::Cancelled) when the algorithm's AbortExecute is set.
-pointdetail::ProgressFunction MakeProgress(vtkAlgorithm* algorithm, double begin = 0.0, double end = 1.0);
+pointdetail::ProgressFunction MakeProgress(
+  vtkAlgorithm* algorithm, double begin = 0.0, double end = 1.0);
 
 /// Runs `work`, a call into the core from `algorithm`'s RequestData: true when it returns. A core
 /// error (any std::exception) is reported as the algorithm's error and gives false; so does a

@@ -4,17 +4,17 @@
 
 #include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCommunicator.h>
 #include <vtkDataSetAttributes.h>
+#include <vtkFieldData.h>
 #include <vtkIdList.h>
+#include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
-#include <vtkUnsignedCharArray.h>
-#include <vtkCellData.h>
-#include <vtkFieldData.h>
-#include <vtkCommunicator.h>
-#include <vtkMultiProcessController.h>
 #include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <unordered_map>
@@ -83,7 +83,8 @@ vtkDataArray* PointNumbers(vtkPolyData* points)
 
 // `all` without the points that `copied` marks, every cell using the owner of a copy
 // (`owner[i]`: the point of `all` that point i stands for)
-vtkSmartPointer<vtkPolyData> WithoutCopies(vtkPolyData* all, const std::vector<char>& copied, const std::vector<vtkIdType>& owner)
+vtkSmartPointer<vtkPolyData> WithoutCopies(
+  vtkPolyData* all, const std::vector<char>& copied, const std::vector<vtkIdType>& owner)
 {
   const vtkIdType n = all->GetNumberOfPoints();
   std::vector<vtkIdType> renumbered(static_cast<std::size_t>(n), -1);
@@ -106,7 +107,8 @@ vtkSmartPointer<vtkPolyData> WithoutCopies(vtkPolyData* all, const std::vector<c
   merged->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
   merged->GetCellData()->ShallowCopy(all->GetCellData());
   merged->GetFieldData()->ShallowCopy(all->GetFieldData());
-  vtkCellArray* sources[4] = { all->GetVerts(), all->GetLines(), all->GetPolys(), all->GetStrips() };
+  vtkCellArray* sources[4] = { all->GetVerts(), all->GetLines(), all->GetPolys(),
+    all->GetStrips() };
   vtkSmartPointer<vtkCellArray> results[4];
   std::vector<vtkIdType> cell;
   for (int type = 0; type < 4; ++type)
@@ -119,7 +121,8 @@ vtkSmartPointer<vtkPolyData> WithoutCopies(vtkPolyData* all, const std::vector<c
       cell.resize(static_cast<std::size_t>(count));
       for (vtkIdType j = 0; j < count; ++j)
       {
-        cell[static_cast<std::size_t>(j)] = renumbered[static_cast<std::size_t>(owner[static_cast<std::size_t>(ids[j])])];
+        cell[static_cast<std::size_t>(j)] =
+          renumbered[static_cast<std::size_t>(owner[static_cast<std::size_t>(ids[j])])];
       }
       results[type]->InsertNextCell(count, cell.data());
     }
@@ -201,7 +204,8 @@ std::vector<char> CopiedPoints(vtkPolyData* points)
   vtkUnsignedCharArray* ghosts = n > 0 ? points->GetPointGhostArray() : nullptr;
   for (vtkIdType i = 0; ghosts && i < n && i < ghosts->GetNumberOfTuples(); ++i)
   {
-    copied[static_cast<std::size_t>(i)] = (ghosts->GetValue(i) & vtkDataSetAttributes::DUPLICATEPOINT) != 0;
+    copied[static_cast<std::size_t>(i)] =
+      (ghosts->GetValue(i) & vtkDataSetAttributes::DUPLICATEPOINT) != 0;
   }
   return copied;
 }
@@ -213,16 +217,19 @@ void MarkCopiedPoints(vtkPolyData* points, const std::vector<char>& copied)
   {
     const unsigned char flags = ghosts->GetValue(static_cast<vtkIdType>(i));
     ghosts->SetValue(static_cast<vtkIdType>(i),
-      copied[i] ? flags | vtkDataSetAttributes::DUPLICATEPOINT : flags & ~vtkDataSetAttributes::DUPLICATEPOINT);
+      copied[i] ? flags | vtkDataSetAttributes::DUPLICATEPOINT
+                : flags & ~vtkDataSetAttributes::DUPLICATEPOINT);
   }
 }
 
-bool PiecesHoldTheFile(const ControllerGroup& group, vtkPolyData* local, double total, std::string& error)
+bool PiecesHoldTheFile(
+  const ControllerGroup& group, vtkPolyData* local, double total, std::string& error)
 {
   vtkDataArray* record = local && local->GetNumberOfPoints() > 0
     ? local->GetFieldData()->GetArray(vtkPointDetailData::FilePointCountName)
     : nullptr;
-  std::vector<double> recorded{ record && record->GetNumberOfTuples() > 0 ? -record->GetTuple1(0) : 0.0 };
+  std::vector<double> recorded{ record && record->GetNumberOfTuples() > 0 ? -record->GetTuple1(0)
+                                                                          : 0.0 };
   group.Minimum(recorded); // (the largest record)
   if (-recorded[0] <= total)
   {
@@ -281,7 +288,8 @@ void ControllerGroup::Sum(std::vector<double>& values) const
   if (this->Size() > 1)
   {
     std::vector<double> totals(values.size());
-    this->Controller->AllReduce(values.data(), totals.data(), static_cast<vtkIdType>(values.size()), vtkCommunicator::SUM_OP);
+    this->Controller->AllReduce(
+      values.data(), totals.data(), static_cast<vtkIdType>(values.size()), vtkCommunicator::SUM_OP);
     values.swap(totals);
   }
 }
@@ -298,7 +306,8 @@ std::vector<T> GatherAll(vtkMultiProcessController* controller, const std::vecto
 {
   const int size = controller->GetNumberOfProcesses();
   vtkIdType mine = static_cast<vtkIdType>(values.size());
-  std::vector<vtkIdType> lengths(static_cast<std::size_t>(size)), offsets(static_cast<std::size_t>(size));
+  std::vector<vtkIdType> lengths(static_cast<std::size_t>(size)),
+    offsets(static_cast<std::size_t>(size));
   controller->AllGather(&mine, lengths.data(), 1);
   vtkIdType total = 0;
   for (int r = 0; r < size; ++r)
@@ -308,8 +317,8 @@ std::vector<T> GatherAll(vtkMultiProcessController* controller, const std::vecto
   }
   std::vector<T> all(static_cast<std::size_t>(total));
   const T none{};
-  controller->AllGatherV(values.empty() ? &none : values.data(), all.empty() ? nullptr : all.data(), mine,
-    lengths.data(), offsets.data());
+  controller->AllGatherV(values.empty() ? &none : values.data(), all.empty() ? nullptr : all.data(),
+    mine, lengths.data(), offsets.data());
   return all;
 }
 } // namespace
@@ -325,7 +334,8 @@ std::vector<std::int64_t> ControllerGroup::Gather(const std::vector<std::int64_t
   {
     return values;
   }
-  static_assert(sizeof(long long) == sizeof(std::int64_t), "vtkIdType and the core's keys are 64 bits");
+  static_assert(
+    sizeof(long long) == sizeof(std::int64_t), "vtkIdType and the core's keys are 64 bits");
   const std::vector<long long> wide(values.begin(), values.end());
   const std::vector<long long> all = GatherAll(this->Controller, wide);
   return std::vector<std::int64_t>(all.begin(), all.end());

@@ -51,7 +51,8 @@ class ControllerGroup;
 /// Whether the pieces, `total` points over the processes, hold every point a reader recorded
 /// in the field data FilePointCount of any piece (pieces of a mesh share points, so more is
 /// fine); false with a message naming both counts when a piece was lost. Collective.
-bool PiecesHoldTheFile(const ControllerGroup& group, vtkPolyData* local, double total, std::string& error);
+bool PiecesHoldTheFile(
+  const ControllerGroup& group, vtkPolyData* local, double total, std::string& error);
 
 /// The all-reduce of partial sums for the core; empty when not distributed.
 pointdetail::SumAcrossProcesses Summation(vtkMultiProcessController* controller);

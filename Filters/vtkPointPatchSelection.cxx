@@ -7,14 +7,14 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkIdList.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkIdList.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
-#include <vtkMultiProcessController.h>
 #include <vtkIntArray.h>
+#include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
@@ -48,9 +48,9 @@ namespace
 {
 // SelectGeodesicPatch, with up to two wider neighbourhoods when the rim does not close;
 // `widened` receives the warning to give when one was needed.
-bool Select(vtkPointPatchSelection* self, const pointdetail::Points3& points, const pointdetail::Points3& normals,
-  pointdetail::PatchSelectionOptions& options, pointdetail::PatchSelection& patch, std::string& error,
-  std::string& widened)
+bool Select(vtkPointPatchSelection* self, const pointdetail::Points3& points,
+  const pointdetail::Points3& normals, pointdetail::PatchSelectionOptions& options,
+  pointdetail::PatchSelection& patch, std::string& error, std::string& widened)
 {
   widened.clear();
   std::string firstFailure;
@@ -58,7 +58,8 @@ bool Select(vtkPointPatchSelection* self, const pointdetail::Points3& points, co
   {
     try
     {
-      patch = pointdetail::SelectGeodesicPatch(points, normals, options, vtkPointDetailData::MakeProgress(self, 0.0, 0.9));
+      patch = pointdetail::SelectGeodesicPatch(
+        points, normals, options, vtkPointDetailData::MakeProgress(self, 0.0, 0.9));
       break;
     }
     catch (const pointdetail::Cancelled&)
@@ -89,15 +90,17 @@ bool Select(vtkPointPatchSelection* self, const pointdetail::Points3& points, co
   }
   if (options.NumberOfNeighbors != self->GetNumberOfNeighbors())
   {
-    widened = "with " + std::to_string(self->GetNumberOfNeighbors()) + " neighbours " + firstFailure + "; with " +
-      std::to_string(options.NumberOfNeighbors) + " the patch is disk-like";
+    widened = "with " + std::to_string(self->GetNumberOfNeighbors()) + " neighbours " +
+      firstFailure + "; with " + std::to_string(options.NumberOfNeighbors) +
+      " the patch is disk-like";
   }
   return true;
 }
 
 // The polygons of `output` (whose point i is row rows[i] of `patch`) that are faces the patch
 // kept (see UseFaceBoundary): those cut off where the boundary touched itself go
-void KeepFollowedFaces(const pointdetail::PatchSelection& patch, const std::vector<std::size_t>& rows, vtkPolyData* output)
+void KeepFollowedFaces(const pointdetail::PatchSelection& patch,
+  const std::vector<std::size_t>& rows, vtkPolyData* output)
 {
   vtkNew<vtkCellArray> kept;
   vtkNew<vtkIdList> keptIds;
@@ -113,7 +116,8 @@ void KeepFollowedFaces(const pointdetail::PatchSelection& patch, const std::vect
       const vtkIdType corners[3] = { cell->GetId(0), cell->GetId(k), cell->GetId(k + 1) };
       for (int c = 0; c < 3; ++c)
       {
-        t[static_cast<std::size_t>(c)] = patch.FaceVertex[rows[static_cast<std::size_t>(corners[c])]];
+        t[static_cast<std::size_t>(c)] =
+          patch.FaceVertex[rows[static_cast<std::size_t>(corners[c])]];
       }
       std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
       keep = std::binary_search(patch.Faces.begin(), patch.Faces.end(), t);
@@ -138,7 +142,8 @@ void KeepFollowedFaces(const pointdetail::PatchSelection& patch, const std::vect
   {
     all->InsertNextId(keptIds->GetId(k));
   }
-  const vtkIdType firstStrip = output->GetNumberOfVerts() + output->GetNumberOfLines() + polys->GetNumberOfCells();
+  const vtkIdType firstStrip =
+    output->GetNumberOfVerts() + output->GetNumberOfLines() + polys->GetNumberOfCells();
   for (vtkIdType c = 0; c < output->GetNumberOfStrips(); ++c)
   {
     all->InsertNextId(firstStrip + c);
@@ -155,8 +160,8 @@ void KeepFollowedFaces(const pointdetail::PatchSelection& patch, const std::vect
 // all of them). Split over processes (`keys`: the number of every patch point), a face with
 // corners elsewhere goes, by its corners' numbers, to field data FaceCornerIds of the process
 // that has its smallest-numbered corner.
-void WriteReconstructedFaces(const pointdetail::PatchSelection& patch, const std::vector<std::size_t>& rows,
-  const std::vector<std::int64_t>* keys, vtkPolyData* output)
+void WriteReconstructedFaces(const pointdetail::PatchSelection& patch,
+  const std::vector<std::size_t>& rows, const std::vector<std::int64_t>* keys, vtkPolyData* output)
 {
   std::vector<vtkIdType> pointOf(patch.PatchIds.size(), -1);
   for (std::size_t i = 0; i < rows.size(); ++i)
@@ -169,15 +174,17 @@ void WriteReconstructedFaces(const pointdetail::PatchSelection& patch, const std
   across->SetNumberOfComponents(3);
   for (const auto& f : patch.Faces)
   {
-    const vtkIdType ids[3] = { pointOf[static_cast<std::size_t>(f[0])], pointOf[static_cast<std::size_t>(f[1])],
-      pointOf[static_cast<std::size_t>(f[2])] };
+    const vtkIdType ids[3] = { pointOf[static_cast<std::size_t>(f[0])],
+      pointOf[static_cast<std::size_t>(f[1])], pointOf[static_cast<std::size_t>(f[2])] };
     if (ids[0] >= 0 && ids[1] >= 0 && ids[2] >= 0)
     {
       polys->InsertNextCell(3, ids);
     }
     else if (keys)
     {
-      const auto key = [&](int c) { return (*keys)[static_cast<std::size_t>(f[static_cast<std::size_t>(c)])]; };
+      const auto key = [&](int c) {
+        return (*keys)[static_cast<std::size_t>(f[static_cast<std::size_t>(c)])];
+      };
       const int smallest = key(0) < key(1) ? (key(0) < key(2) ? 0 : 2) : (key(1) < key(2) ? 1 : 2);
       if (ids[smallest] >= 0)
       {
@@ -188,7 +195,8 @@ void WriteReconstructedFaces(const pointdetail::PatchSelection& patch, const std
   }
   if (keys)
   {
-    output->GetFieldData()->AddArray(across); // (on every process, empty or not: appended pieces keep it)
+    output->GetFieldData()->AddArray(
+      across); // (on every process, empty or not: appended pieces keep it)
   }
   output->SetVerts(nullptr);
   output->SetLines(nullptr);
@@ -243,7 +251,8 @@ void WritePatch(vtkPolyData* input, vtkPolyData* output, const pointdetail::Inde
   pd->AddArray(distance);
   pd->SetNormals(MakeFloatArray(NormalsName, normals));
   output->GetFieldData()->PassData(input->GetFieldData());
-  output->GetFieldData()->RemoveArray(vtkPointDetailData::FilePointCountName); // a patch is not the file
+  output->GetFieldData()->RemoveArray(
+    vtkPointDetailData::FilePointCountName); // a patch is not the file
   vtkNew<vtkIdTypeArray> seed;
   seed->SetName("SeedId");
   seed->InsertNextValue(seedId);
@@ -269,11 +278,13 @@ void WritePatch(vtkPolyData* input, vtkPolyData* output, const pointdetail::Inde
 bool ReadOptions(vtkPointPatchSelection* self, bool distributed, vtkPolyData* input,
   pointdetail::PatchSelectionOptions& options, std::string& error)
 {
-  options.SeedPoint = pointdetail::Vector3(self->GetSeedPoint()[0], self->GetSeedPoint()[1], self->GetSeedPoint()[2]);
+  options.SeedPoint =
+    pointdetail::Vector3(self->GetSeedPoint()[0], self->GetSeedPoint()[1], self->GetSeedPoint()[2]);
   options.Radius = self->GetRadius();
   options.NumberOfNeighbors = self->GetNumberOfNeighbors();
   options.ReconstructSurface = self->GetReconstructSurface();
-  options.MaximumReconstructedPoints = static_cast<std::size_t>(std::max<vtkIdType>(0, self->GetMaximumReconstructedPoints()));
+  options.MaximumReconstructedPoints =
+    static_cast<std::size_t>(std::max<vtkIdType>(0, self->GetMaximumReconstructedPoints()));
   if (self->GetSelectionArrayName() && *self->GetSelectionArrayName())
   {
     if (!vtkPointDetailData::ReadMask(input->GetPointData(), self->GetSelectionArrayName(),
@@ -284,8 +295,8 @@ bool ReadOptions(vtkPointPatchSelection* self, bool distributed, vtkPolyData* in
     if (!distributed &&
       std::find(options.Marked.begin(), options.Marked.end(), 1) == options.Marked.end())
     {
-      error = std::string("no point is marked in the point array \"") + self->GetSelectionArrayName() +
-        "\" (all its values are zero)";
+      error = std::string("no point is marked in the point array \"") +
+        self->GetSelectionArrayName() + "\" (all its values are zero)";
       return false;
     }
   }
@@ -296,8 +307,9 @@ bool ReadOptions(vtkPointPatchSelection* self, bool distributed, vtkPolyData* in
 // process has its own), as triangles of region indices; `regionKeys` are the region's numbers,
 // ascending.
 template <typename Inside>
-std::vector<std::array<pointdetail::Index, 3>> RegionFaces(const vtkPointDetailParallel::ControllerGroup& group,
-  vtkPolyData* input, const std::vector<std::int64_t>& keys, Inside inside, const std::vector<std::int64_t>& regionKeys)
+std::vector<std::array<pointdetail::Index, 3>> RegionFaces(
+  const vtkPointDetailParallel::ControllerGroup& group, vtkPolyData* input,
+  const std::vector<std::int64_t>& keys, Inside inside, const std::vector<std::int64_t>& regionKeys)
 {
   std::vector<std::int64_t> corners;
   if (input && input->GetNumberOfPoints() > 0)
@@ -346,7 +358,8 @@ std::vector<std::int64_t> PointNumbers(const vtkPointDetailParallel::ControllerG
   std::vector<std::int64_t> keys(static_cast<std::size_t>(n));
   vtkDataArray* global = n > 0 ? input->GetPointData()->GetGlobalIds() : nullptr;
   // every process takes the same way (an empty piece has no arrays to tell)
-  const bool useGlobal = vtkPointDetailParallel::AllAgree(controller, n == 0 || global != nullptr) &&
+  const bool useGlobal =
+    vtkPointDetailParallel::AllAgree(controller, n == 0 || global != nullptr) &&
     group.Sum(global ? 1.0 : 0.0) > 0.0;
   if (useGlobal)
   {
@@ -381,14 +394,16 @@ struct PatchRegion
 
   bool Holds(const pointdetail::Vector3& p) const
   {
-    return this->Marked ? ((p - this->Lo).array() >= -this->Margin).all() && ((this->Hi - p).array() >= -this->Margin).all()
+    return this->Marked ? ((p - this->Lo).array() >= -this->Margin).all() &&
+        ((this->Hi - p).array() >= -this->Margin).all()
                         : (p - this->Centre).norm() <= this->Radius + this->Margin;
   }
 };
 
-bool FindRegion(const vtkPointDetailParallel::ControllerGroup& group, const pointdetail::Points3& points,
-  const std::vector<std::int64_t>& keys, const pointdetail::PatchSelectionOptions& options, bool marked,
-  double radius, PatchRegion& region)
+bool FindRegion(const vtkPointDetailParallel::ControllerGroup& group,
+  const pointdetail::Points3& points, const std::vector<std::int64_t>& keys,
+  const pointdetail::PatchSelectionOptions& options, bool marked, double radius,
+  PatchRegion& region)
 {
   region.Marked = marked;
   region.Radius = radius;
@@ -401,7 +416,8 @@ bool FindRegion(const vtkPointDetailParallel::ControllerGroup& group, const poin
       for (int c = 0; c < 3 && options.Marked[i]; ++c)
       {
         box[static_cast<std::size_t>(c)] = std::min(box[static_cast<std::size_t>(c)], points[i][c]);
-        box[static_cast<std::size_t>(3 + c)] = std::min(box[static_cast<std::size_t>(3 + c)], -points[i][c]);
+        box[static_cast<std::size_t>(3 + c)] =
+          std::min(box[static_cast<std::size_t>(3 + c)], -points[i][c]);
       }
     }
     group.Minimum(box);
@@ -453,9 +469,10 @@ struct GatheredRegion
   std::unordered_set<std::int64_t> Copies;
 };
 
-GatheredRegion GatherRegion(const vtkPointDetailParallel::ControllerGroup& group, vtkPolyData* input,
-  const pointdetail::Points3& points, const pointdetail::Points3& normals, const std::vector<std::int64_t>& keys,
-  const pointdetail::PatchSelectionOptions& options, const PatchRegion& where, bool withNormals, bool mesh)
+GatheredRegion GatherRegion(const vtkPointDetailParallel::ControllerGroup& group,
+  vtkPolyData* input, const pointdetail::Points3& points, const pointdetail::Points3& normals,
+  const std::vector<std::int64_t>& keys, const pointdetail::PatchSelectionOptions& options,
+  const PatchRegion& where, bool withNormals, bool mesh)
 {
   GatheredRegion region;
   std::vector<std::int64_t> sendKeys;
@@ -467,8 +484,9 @@ GatheredRegion GatherRegion(const vtkPointDetailParallel::ControllerGroup& group
       sendKeys.push_back(keys[i]);
       region.Mine[keys[i]] = static_cast<vtkIdType>(i);
       const pointdetail::Vector3 m = withNormals ? normals[i] : pointdetail::Vector3::Zero();
-      sendData.insert(sendData.end(), { points[i].x(), points[i].y(), points[i].z(), m.x(), m.y(), m.z(),
-                                        where.Marked && options.Marked[i] ? 1.0 : 0.0 });
+      sendData.insert(sendData.end(),
+        { points[i].x(), points[i].y(), points[i].z(), m.x(), m.y(), m.z(),
+          where.Marked && options.Marked[i] ? 1.0 : 0.0 });
     }
   }
   // by number, then process: a point that several processes hold (a mesh split by its cells
@@ -512,8 +530,9 @@ GatheredRegion GatherRegion(const vtkPointDetailParallel::ControllerGroup& group
   }
   if (mesh)
   {
-    region.Options.Faces =
-      RegionFaces(group, input, keys, [&](const pointdetail::Vector3& p) { return where.Holds(p); }, region.Keys);
+    region.Options.Faces = RegionFaces(
+      group, input, keys, [&](const pointdetail::Vector3& p) { return where.Holds(p); },
+      region.Keys);
   }
   region.Options.PartOfLargerCloud = true;
   region.Options.Group = &group;
@@ -524,8 +543,9 @@ GatheredRegion GatherRegion(const vtkPointDetailParallel::ControllerGroup& group
 // the patch, their numbers `ids`, whether each is a `copied` one); and, where its cells of the
 // patch use points another process owns (a mesh split by its cells), copies of those: the
 // patch's cells stay whole, each on the process that has it.
-void KeepOwnPoints(vtkPolyData* input, const GatheredRegion& region, const pointdetail::PatchSelection& patch,
-  pointdetail::IndexList& here, std::vector<std::size_t>& rows, std::vector<vtkIdType>& ids, std::vector<char>& copied)
+void KeepOwnPoints(vtkPolyData* input, const GatheredRegion& region,
+  const pointdetail::PatchSelection& patch, pointdetail::IndexList& here,
+  std::vector<std::size_t>& rows, std::vector<vtkIdType>& ids, std::vector<char>& copied)
 {
   const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
   std::vector<char> inPatch(static_cast<std::size_t>(n), 0), used(static_cast<std::size_t>(n), 0);
@@ -545,9 +565,11 @@ void KeepOwnPoints(vtkPolyData* input, const GatheredRegion& region, const point
     {
       for (cells->InitTraversal(); cells->GetNextCell(count, cell);)
       {
-        if (std::all_of(cell, cell + count, [&](vtkIdType v) { return inPatch[static_cast<std::size_t>(v)] != 0; }))
+        if (std::all_of(cell, cell + count,
+              [&](vtkIdType v) { return inPatch[static_cast<std::size_t>(v)] != 0; }))
         {
-          std::for_each(cell, cell + count, [&](vtkIdType v) { used[static_cast<std::size_t>(v)] = 1; });
+          std::for_each(
+            cell, cell + count, [&](vtkIdType v) { used[static_cast<std::size_t>(v)] = 1; });
         }
       }
     }
@@ -591,7 +613,8 @@ int vtkPointPatchSelection::RequestData(
     return 0;
   }
   const bool mesh = input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0;
-  options.ReconstructBoundary = this->ReconstructBoundary && !mesh; // (a mesh's faces give its loop)
+  options.ReconstructBoundary =
+    this->ReconstructBoundary && !mesh; // (a mesh's faces give its loop)
   if (mesh)
   {
     options.Faces = FaceTriangles(input);
@@ -648,9 +671,12 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
     ReadOptions(this, true, input, options, error); // the settings, for the collective steps
   }
   const bool marked = this->SelectionArrayName && *this->SelectionArrayName;
-  const bool mesh = group.Sum(input && (input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0) ? 1.0 : 0.0) > 0.0;
+  const bool mesh =
+    group.Sum(
+      input && (input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0) ? 1.0 : 0.0) > 0.0;
   options.ReconstructBoundary = this->ReconstructBoundary && !mesh;
-  const bool withNormals = group.Sum(normals.empty() && n > 0 ? 1.0 : 0.0) == 0.0 && group.Sum(static_cast<double>(normals.size())) > 0.0;
+  const bool withNormals = group.Sum(normals.empty() && n > 0 ? 1.0 : 0.0) == 0.0 &&
+    group.Sum(static_cast<double>(normals.size())) > 0.0;
   const std::vector<std::int64_t> keys = PointNumbers(group, controller, input);
   const double total = group.Sum(static_cast<double>(n));
   if (total == 0.0)
@@ -666,7 +692,8 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
   PatchRegion where;
   if (!FindRegion(group, points, keys, options, marked, this->Radius, where))
   {
-    vtkErrorMacro(<< "no point is marked in the point array \"" << this->SelectionArrayName << "\" (all its values are zero)");
+    vtkErrorMacro(<< "no point is marked in the point array \"" << this->SelectionArrayName
+                  << "\" (all its values are zero)");
     return 0;
   }
 
@@ -691,8 +718,9 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
     if (round == 7)
     {
       ok = false;
-      error = "the region the patch reaches kept growing past what was gathered: the neighbour lists "
-              "reach too far (a sparse sampling); use fewer neighbours or a smaller radius";
+      error =
+        "the region the patch reaches kept growing past what was gathered: the neighbour lists "
+        "reach too far (a sparse sampling); use fewer neighbours or a smaller radius";
     }
   }
   if (!ok)
@@ -715,7 +743,8 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
   const std::int64_t seed = region.Keys[static_cast<std::size_t>(patch.SeedId)];
   // the ghost array on every piece when one has copies (appended pieces keep only the arrays
   // they all have)
-  const bool marking = group.Sum(static_cast<double>(std::count(copied.begin(), copied.end(), 1))) > 0.0;
+  const bool marking =
+    group.Sum(static_cast<double>(std::count(copied.begin(), copied.end(), 1))) > 0.0;
   if (n == 0)
   {
     output->Initialize();
@@ -726,7 +755,8 @@ int vtkPointPatchSelection::SelectDistributed(vtkPolyData* input, vtkPolyData* o
   {
     patchKeys[k] = region.Keys[static_cast<std::size_t>(patch.PatchIds[k])];
   }
-  WritePatch(input, output, here, patch, rows, ids, static_cast<vtkIdType>(seed), options.NumberOfNeighbors, &patchKeys);
+  WritePatch(input, output, here, patch, rows, ids, static_cast<vtkIdType>(seed),
+    options.NumberOfNeighbors, &patchKeys);
   if (marking)
   {
     vtkPointDetailParallel::MarkCopiedPoints(output, copied);

@@ -15,11 +15,11 @@
  * for patches more curved than a hemisphere, in a discrete exponential map; patch points outside
  * the loop are dropped, so that the loop bounds the patch. On a point cloud the loop is then,
  * with ReconstructBoundary, the outer boundary of a surface reconstructed over a band along the
- * rim, which follows a rim that is star-shaped in no planar map. The update fails with a message that
- * says why when the patch is not disk-like: the radius covers a whole closed surface, the
- * disk wraps around a thin part so that its rim does not go round the seed, or its boundary
- * jumps across a gap. It also fails on fewer than 10 points, NaN coordinates, a radius that is
- * not positive, and coincident or collinear points.
+ * rim, which follows a rim that is star-shaped in no planar map. The update fails with a message
+ * that says why when the patch is not disk-like: the radius covers a whole closed surface, the disk
+ * wraps around a thin part so that its rim does not go round the seed, or its boundary jumps across
+ * a gap. It also fails on fewer than 10 points, NaN coordinates, a radius that is not positive, and
+ * coincident or collinear points.
  *
  * Input: a vtkPolyData, a point cloud (with or without vertex cells) or a mesh. Point normals
  * (the active normals or an array `Normals`) are used when present, up to sign; otherwise they
@@ -32,12 +32,12 @@
  * outer boundary (holes of the scan stay inside); selected points in none of those faces leave
  * the patch, and so do the notches of the rim (a vertex behind an edge joining two loop points,
  * whose faces no map onto the rectangle can keep unfolded when that edge lands on one side of
- * it), which are cut off. The faces decide, not the rim seen from the points: a disk of faces is not refused
- * for a rim the nearest neighbours see as open, thin or jumping. When the seed's part is closed
- * within the patch (a separate piece of the model, like a tooth), or the faces are a band (the
- * disk wrapped around a tube and its rim came round as a second boundary), the update fails. Only where
- * the faces give no loop (a non-manifold edge, the seed in no face) is the rim ordered as for a
- * point cloud, and then followed by the faces.
+ * it), which are cut off. The faces decide, not the rim seen from the points: a disk of faces is
+ * not refused for a rim the nearest neighbours see as open, thin or jumping. When the seed's part
+ * is closed within the patch (a separate piece of the model, like a tooth), or the faces are a band
+ * (the disk wrapped around a tube and its rim came round as a second boundary), the update fails.
+ * Only where the faces give no loop (a non-manifold edge, the seed in no face) is the rim ordered
+ * as for a point cloud, and then followed by the faces.
  *
  * Output: the patch as a vtkPolyData: its points in input order with all input point arrays,
  * the input cells (verts, lines, polys, strips) whose points are all in the patch, renumbered,
@@ -183,7 +183,6 @@ public:
   vtkSetStringMacro(SelectionArrayName);
   vtkGetStringMacro(SelectionArrayName);
   ///@}
-
 
 protected:
   vtkPointPatchSelection();

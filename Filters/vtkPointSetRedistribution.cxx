@@ -178,12 +178,14 @@ void KeepOnePointPerNumber(vtkPolyData* merged, vtkPolyData* output)
     output->ShallowCopy(merged);
     return;
   }
-  for (vtkCellArray* cells : { merged->GetVerts(), merged->GetLines(), merged->GetPolys(), merged->GetStrips() })
+  for (vtkCellArray* cells :
+    { merged->GetVerts(), merged->GetLines(), merged->GetPolys(), merged->GetStrips() })
   {
     vtkDataArray* connectivity = cells ? cells->GetConnectivityArray() : nullptr;
     for (vtkIdType j = 0; connectivity && j < connectivity->GetNumberOfTuples(); ++j)
     {
-      connectivity->SetTuple1(j, static_cast<double>(to[static_cast<std::size_t>(connectivity->GetTuple1(j))]));
+      connectivity->SetTuple1(
+        j, static_cast<double>(to[static_cast<std::size_t>(connectivity->GetTuple1(j))]));
     }
   }
   output->GetPointData()->CopyGlobalIdsOn();
@@ -192,7 +194,8 @@ void KeepOnePointPerNumber(vtkPolyData* merged, vtkPolyData* output)
 
 // The slab of each point of `input`: along the longest axis of the bounding box of every
 // process's points, cut where the histogram of their coordinates, summed, splits them evenly.
-std::vector<int> SlabsOfPoints(const vtkPointDetailParallel::ControllerGroup& group, vtkPolyData* input, vtkIdType n)
+std::vector<int> SlabsOfPoints(
+  const vtkPointDetailParallel::ControllerGroup& group, vtkPolyData* input, vtkIdType n)
 {
   const double huge = std::numeric_limits<double>::max();
   std::vector<double> box(6, huge);
@@ -215,7 +218,8 @@ std::vector<int> SlabsOfPoints(const vtkPointDetailParallel::ControllerGroup& gr
   std::vector<double> histogram(static_cast<std::size_t>(std::max(1024, 256 * group.Size())), 0.0);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    histogram[pointdetail::SlabPartition::Bin(input->GetPoint(i)[axis], low, high, histogram.size())] += 1.0;
+    histogram[pointdetail::SlabPartition::Bin(
+      input->GetPoint(i)[axis], low, high, histogram.size())] += 1.0;
   }
   group.Sum(histogram);
   const pointdetail::SlabPartition slabs(low, high, histogram, group.Size());
@@ -273,8 +277,8 @@ Assignment Assign(vtkPolyData* input, const std::vector<int>& slab, int parts)
 // Every process sends each other its piece for it in turn (in rank order, so that every blocking
 // send meets its receive), empty pieces included: they carry the field data. Returns the pieces
 // received here, by source.
-std::vector<vtkSmartPointer<vtkPolyData>> Exchange(
-  vtkMultiProcessController* controller, vtkPolyData* input, const Assignment& assignment, vtkIdTypeArray* numbers)
+std::vector<vtkSmartPointer<vtkPolyData>> Exchange(vtkMultiProcessController* controller,
+  vtkPolyData* input, const Assignment& assignment, vtkIdTypeArray* numbers)
 {
   const int parts = controller->GetNumberOfProcesses();
   const int rank = controller->GetLocalProcessId();
@@ -291,8 +295,9 @@ std::vector<vtkSmartPointer<vtkPolyData>> Exchange(
     }
     for (int part = 0; part < parts; ++part)
     {
-      vtkSmartPointer<vtkPolyData> piece =
-        n == 0 ? vtkSmartPointer<vtkPolyData>::New() : MakePiece(input, assignment, part, local, numbers);
+      vtkSmartPointer<vtkPolyData> piece = n == 0
+        ? vtkSmartPointer<vtkPolyData>::New()
+        : MakePiece(input, assignment, part, local, numbers);
       if (part == rank)
       {
         received[static_cast<std::size_t>(part)] = piece;
@@ -308,8 +313,8 @@ std::vector<vtkSmartPointer<vtkPolyData>> Exchange(
 
 // The pieces received appended, each point once; the field data of the first process whose
 // input had points (`counts`: each process's input size).
-void Merge(const std::vector<vtkSmartPointer<vtkPolyData>>& received, const std::vector<std::int64_t>& counts,
-  vtkPolyData* output)
+void Merge(const std::vector<vtkSmartPointer<vtkPolyData>>& received,
+  const std::vector<std::int64_t>& counts, vtkPolyData* output)
 {
   vtkNew<vtkAppendPolyData> append;
   vtkFieldData* fields = nullptr;
@@ -385,8 +390,8 @@ int vtkPointSetRedistribution::RequestData(
   }
 
   // the points' numbers: the global ids where every piece has them, else the pieces' order
-  const bool useGlobal =
-    vtkPointDetailParallel::AllAgree(controller, n == 0 || input->GetPointData()->GetGlobalIds() != nullptr);
+  const bool useGlobal = vtkPointDetailParallel::AllAgree(
+    controller, n == 0 || input->GetPointData()->GetGlobalIds() != nullptr);
   vtkNew<vtkIdTypeArray> order;
   vtkIdTypeArray* numbers = useGlobal ? nullptr : order.Get();
   order->SetNumberOfValues(useGlobal ? 0 : n);
@@ -403,7 +408,8 @@ int vtkPointSetRedistribution::RequestData(
   }
   const Assignment assignment = Assign(input, slab, parts);
   this->UpdateProgress(0.3);
-  const std::vector<vtkSmartPointer<vtkPolyData>> received = Exchange(controller, input, assignment, numbers);
+  const std::vector<vtkSmartPointer<vtkPolyData>> received =
+    Exchange(controller, input, assignment, numbers);
   this->UpdateProgress(0.7);
   Merge(received, counts, output);
   this->UpdateProgress(1.0);

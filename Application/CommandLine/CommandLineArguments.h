@@ -22,8 +22,8 @@ class CommandLineArguments
 {
 public:
   /// `valued`: options that take a value; `flags`: options that do not.
-  CommandLineArguments(const std::vector<std::string>& arguments, const std::set<std::string>& valued,
-    const std::set<std::string>& flags);
+  CommandLineArguments(const std::vector<std::string>& arguments,
+    const std::set<std::string>& valued, const std::set<std::string>& flags);
 
   bool Has(const std::string& name) const;
   std::string String(const std::string& name, const std::string& fallback = "") const;

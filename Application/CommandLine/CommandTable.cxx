@@ -9,11 +9,13 @@ const std::vector<Command>& AllCommands()
   static const std::vector<Command> commands = {
     { "run", "the whole pipeline on a model: select, parameterize, fit, extract, edit, transfer",
       "  --input FILE        the model (default: the Stanford bunny from CGAL's sample data)\n"
-      "  --output DIR        where results, PNG renderings and timings go (default: pointdetail-run)\n"
+      "  --output DIR        where results, PNG renderings and timings go (default: "
+      "pointdetail-run)\n"
       "  --seed X,Y,Z        centre of the patch (default: chosen on the model)\n"
       "  --radius R          geodesic radius of the patch (default: 0.25 of the model's diagonal)\n"
       "  --levels N          levels of the base surface (default 4)\n"
-      "  --simplified N      points solved by the hybrid parameterization (default: a fifth, at most 20000)\n"
+      "  --simplified N      points solved by the hybrid parameterization (default: a fifth, at "
+      "most 20000)\n"
       "  --no-render         skip the PNG renderings\n"
       "  --image-size N      width and height of the renderings in pixels (default 800)\n"
       "  --quiet             no progress on stderr\n",
@@ -26,7 +28,9 @@ const std::vector<Command>& AllCommands()
       "  --image-size N      width and height of the images in pixels (default 600)\n"
       "  --quiet             no progress on stderr\n",
       RunGallery },
-    { "loops", "a mesh's patch as a bare point cloud, with the polar loop, the reconstructed rim's and the reconstructed surface's, judged by its faces; rendered",
+    { "loops",
+      "a mesh's patch as a bare point cloud, with the polar loop, the reconstructed rim's and the "
+      "reconstructed surface's, judged by its faces; rendered",
       "  --input FILE        the mesh (default: the Stanford bunny from CGAL's sample data)\n"
       "  --output DIR        where the images go (default: pointdetail-loops)\n"
       "  --seed X,Y,Z        centre of the patch (default: chosen on the model)\n"
@@ -34,7 +38,8 @@ const std::vector<Command>& AllCommands()
       "  --image-size N      width and height of the images in pixels (default 600)\n"
       "  --quiet             no progress on stderr\n",
       RunLoops },
-    { "transplant", "a patch of one model replaces a region of another, blended at the rim; rendered",
+    { "transplant",
+      "a patch of one model replaces a region of another, blended at the rim; rendered",
       "  --model FILE  --seed X,Y,Z  [--radius R]        the region to replace\n"
       "  --donor FILE  --donor-seed X,Y,Z  [--donor-radius R]   the patch that replaces it\n"
       "  --output DIR        results and renderings (default: pointdetail-transplant)\n"
@@ -47,11 +52,15 @@ const std::vector<Command>& AllCommands()
       "  --seed X,Y,Z            the nearest point is the seed\n"
       "  --radius R              geodesic radius\n"
       "  --neighbors K           k-nearest-neighbour graph (default 10)\n"
-      "  --no-widen              fail rather than try wider neighbourhoods when the rim does not close\n"
-      "  --rim-only              on a point cloud, select by the rim alone instead of following the\n"
+      "  --no-widen              fail rather than try wider neighbourhoods when the rim does not "
+      "close\n"
+      "  --rim-only              on a point cloud, select by the rim alone instead of following "
+      "the\n"
       "                          faces of a surface reconstructed through the points\n"
-      "  --polar-loop            on a point cloud selected by its rim, order the rim by polar angle\n"
-      "                          instead of taking the boundary of a surface reconstructed over it\n"
+      "  --polar-loop            on a point cloud selected by its rim, order the rim by polar "
+      "angle\n"
+      "                          instead of taking the boundary of a surface reconstructed over "
+      "it\n"
       "  --selection-array NAME  select the points marked in this array instead\n",
       RunSelect },
     { "parameterize", "meshless parameterization of a patch onto a rectangle (UV)",
@@ -111,7 +120,8 @@ const std::vector<Command>& AllCommands()
       RunSculpt },
     { "twist", "twist the base surface around a handle point",
       "  --lattice FILE  --output FILE  --handle X,Y,Z\n"
-      "  --angle DEGREES  --radius R  [--falloff F (default 0.7)]  [--axis X,Y,Z (default: the normal)]\n"
+      "  --angle DEGREES  --radius R  [--falloff F (default 0.7)]  [--axis X,Y,Z (default: the "
+      "normal)]\n"
       "  --level L        halvings of the lattice to act on (default -1: from the falloff band)\n",
       RunTwist },
     { "stretch", "move a handle on the base surface, by a vector or along a path",
@@ -122,15 +132,21 @@ const std::vector<Command>& AllCommands()
     { "paste", "paste a patch onto a host so that it rides on the host's base surface",
       "  --patch FILE  --host FILE (with UV)  --lattice FILE (the host's)  --output FILE\n"
       "  --host-output FILE     the host without the points the patch covers\n"
-      "  --search-radius F      host points searched within F times the patch's radius (default 1.5)\n"
+      "  --search-radius F      host points searched within F times the patch's radius (default "
+      "1.5)\n"
       "  --coverage-radius F    patch spacings around a host point looked at (default 2.5)\n"
       "  --coverage-gap DEG     widest angular gap that still counts as covered (default 135)\n"
-      "  --coverage-angle DEG   largest angle of a covered point's base normal to the plane's (default 60)\n",
+      "  --coverage-angle DEG   largest angle of a covered point's base normal to the plane's "
+      "(default 60)\n",
       RunPaste },
-    { "resample", "fill the holes an edit opened, thin where it piled points up (on the deformed lattice)",
-      "  --input FILE (UV, Detail)  --original FILE (lattice)  --deformed FILE (lattice)  --output FILE\n"
-      "  --insertion-ratio R    split edges longer than R times the original local length (default 1)\n"
-      "  --thinning-ratio R     thin points closer than R times their original spacing (default 0.6)\n"
+    { "resample",
+      "fill the holes an edit opened, thin where it piled points up (on the deformed lattice)",
+      "  --input FILE (UV, Detail)  --original FILE (lattice)  --deformed FILE (lattice)  --output "
+      "FILE\n"
+      "  --insertion-ratio R    split edges longer than R times the original local length (default "
+      "1)\n"
+      "  --thinning-ratio R     thin points closer than R times their original spacing (default "
+      "0.6)\n"
       "  --passes N             refinement passes (default 8)\n",
       RunResample },
   };

@@ -35,8 +35,8 @@ int RunDirectFFD(const Arguments& arguments)
 
 int RunSculpt(const Arguments& arguments)
 {
-  const CommandLineArguments args(
-    arguments, { "lattice", "stroke", "output", "strength", "width", "level", "end-falloff" }, { "quiet" });
+  const CommandLineArguments args(arguments,
+    { "lattice", "stroke", "output", "strength", "width", "level", "end-falloff" }, { "quiet" });
   const auto lattice = ReadInput(args.Required("lattice"));
   const auto stroke = ReadInput(args.Required("stroke"));
   const std::string output = args.Required("output");
@@ -55,8 +55,8 @@ int RunSculpt(const Arguments& arguments)
 
 int RunTwist(const Arguments& arguments)
 {
-  const CommandLineArguments args(
-    arguments, { "lattice", "output", "handle", "angle", "radius", "falloff", "axis", "level" }, { "quiet" });
+  const CommandLineArguments args(arguments,
+    { "lattice", "output", "handle", "angle", "radius", "falloff", "axis", "level" }, { "quiet" });
   const auto lattice = ReadInput(args.Required("lattice"));
   const std::string output = args.Required("output");
   vtkNew<vtkBaseSurfaceTwist> twist;
@@ -80,8 +80,8 @@ int RunTwist(const Arguments& arguments)
 
 int RunStretch(const Arguments& arguments)
 {
-  const CommandLineArguments args(
-    arguments, { "lattice", "output", "handle", "move", "path", "radius", "falloff", "level" }, { "quiet" });
+  const CommandLineArguments args(arguments,
+    { "lattice", "output", "handle", "move", "path", "radius", "falloff", "level" }, { "quiet" });
   const auto lattice = ReadInput(args.Required("lattice"));
   const std::string output = args.Required("output");
   vtkNew<vtkBaseSurfaceStretch> stretch;
@@ -109,7 +109,8 @@ int RunStretch(const Arguments& arguments)
 int RunPaste(const Arguments& arguments)
 {
   const CommandLineArguments args(arguments,
-    { "patch", "host", "lattice", "output", "host-output", "search-radius", "coverage-radius", "coverage-gap", "coverage-angle" },
+    { "patch", "host", "lattice", "output", "host-output", "search-radius", "coverage-radius",
+      "coverage-gap", "coverage-angle" },
     { "quiet" });
   const auto patch = ReadInput(args.Required("patch"));
   const auto host = ReadInput(args.Required("host"));
@@ -136,7 +137,8 @@ int RunPaste(const Arguments& arguments)
 int RunResample(const Arguments& arguments)
 {
   const CommandLineArguments args(arguments,
-    { "input", "original", "deformed", "output", "insertion-ratio", "thinning-ratio", "passes" }, { "quiet" });
+    { "input", "original", "deformed", "output", "insertion-ratio", "thinning-ratio", "passes" },
+    { "quiet" });
   const auto input = ReadInput(args.Required("input"));
   const auto original = ReadInput(args.Required("original"));
   const auto deformed = ReadInput(args.Required("deformed"));

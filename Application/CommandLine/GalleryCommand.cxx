@@ -2,12 +2,12 @@
 // pictures of the README's editing section).
 #include "CommandLineArguments.h"
 #include "CommandSupport.h"
-#include "ImageWriter.h"
 #include "Commands.h"
+#include "ImageWriter.h"
 #include "ModelHelpers.h"
 #include "OffscreenRendering.h"
-#include "XDisplay.h"
 #include "StageReporter.h"
+#include "XDisplay.h"
 
 #include "vtkBaseSurfaceDirectFFD.h"
 #include "vtkBaseSurfaceSculpt.h"
@@ -58,7 +58,9 @@ vtkSmartPointer<vtkPolyData> WithDisplacement(vtkPolyData* patch, vtkPolyData* m
     double a[3], b[3];
     patch->GetPoint(i, a);
     mapped->GetPoint(i, b);
-    moved->SetValue(i, std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])));
+    moved->SetValue(i,
+      std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+        (a[2] - b[2]) * (a[2] - b[2])));
   }
   result->GetPointData()->AddArray(moved);
   return result;
@@ -84,7 +86,8 @@ Vec MiddleOfTheSurface(vtkPolyData* baseAtPoints, vtkPolyData* parameterized)
   return { p[0], p[1], p[2] };
 }
 // points (with a point array UV) for an operator's constraints or stroke
-vtkSmartPointer<vtkPolyData> PointsAtParameters(const std::vector<Vec>& positions, const std::vector<std::array<double, 2>>& uv)
+vtkSmartPointer<vtkPolyData> PointsAtParameters(
+  const std::vector<Vec>& positions, const std::vector<std::array<double, 2>>& uv)
 {
   vtkNew<vtkPoints> points;
   vtkNew<vtkDoubleArray> parameters;
@@ -113,7 +116,8 @@ struct Edit
 // the gallery's pictures: the model with its patch, the patch, each edit, the resampling and
 // the paste
 void WriteImages(const ImageWriter& png, vtkPolyData* model, vtkPolyData* patch, const Vec& normal,
-  const std::vector<Edit>& edits, vtkPolyData* resample, vtkPolyData* hostOnTwist, vtkPolyData* pasted)
+  const std::vector<Edit>& edits, vtkPolyData* resample, vtkPolyData* hostOnTwist,
+  vtkPolyData* pasted)
 {
   std::string error;
   if (!render::EnsureDisplay(error))
@@ -160,13 +164,13 @@ void WriteImages(const ImageWriter& png, vtkPolyData* model, vtkPolyData* patch,
   piece.Style = render::Representation::Splats;
   piece.Color = { 0.9, 0.45, 0.2 };
   png("paste.png", { host, piece }, front);
-
 }
 } // namespace
 
 int RunGallery(const Arguments& arguments)
 {
-  const CommandLineArguments args(arguments, { "input", "output", "seed", "radius", "image-size" }, { "quiet" });
+  const CommandLineArguments args(
+    arguments, { "input", "output", "seed", "radius", "image-size" }, { "quiet" });
   const int imageSize = ImageSizeOption(args, 600);
   const std::string inputPath = args.Has("input") ? args.String("input") : DefaultModel();
   const std::filesystem::path out = args.String("output", "pointdetail-gallery");
@@ -188,7 +192,8 @@ int RunGallery(const Arguments& arguments)
   const double size = Diagonal(patch);
   vtkNew<vtkMeshlessParameterization> parameterization;
   parameterization->SetInputConnection(selection->GetOutputPort());
-  parameterization->SetSimplifiedPointCount(patch->GetNumberOfPoints() >= 5000 ? patch->GetNumberOfPoints() / 5 : 0);
+  parameterization->SetSimplifiedPointCount(
+    patch->GetNumberOfPoints() >= 5000 ? patch->GetNumberOfPoints() / 5 : 0);
   RunStage(reporter, "parameterize", parameterization, patch);
   vtkNew<vtkMultilevelBSplineSurface> fit;
   fit->SetInputConnection(parameterization->GetOutputPort());
@@ -204,12 +209,14 @@ int RunGallery(const Arguments& arguments)
   // the operators, each on the fitted lattice
   vtkNew<vtkBaseSurfaceDirectFFD> ffd;
   ffd->SetInputConnection(fit->GetOutputPort(0));
-  ffd->SetConstraintsData(PointsAtParameters({ Add(middle, normal, 0.2 * size) }, { { 0.5, 0.5 } }));
+  ffd->SetConstraintsData(
+    PointsAtParameters({ Add(middle, normal, 0.2 * size) }, { { 0.5, 0.5 } }));
 
   vtkNew<vtkBaseSurfaceSculpt> sculpt;
   sculpt->SetInputConnection(fit->GetOutputPort(0));
   // (a stroke across the middle, placed by its parameters)
-  sculpt->SetStrokeData(PointsAtParameters({ middle, middle, middle }, { { 0.2, 0.5 }, { 0.5, 0.5 }, { 0.8, 0.5 } }));
+  sculpt->SetStrokeData(
+    PointsAtParameters({ middle, middle, middle }, { { 0.2, 0.5 }, { 0.5, 0.5 }, { 0.8, 0.5 } }));
   sculpt->SetStrength(0.1 * size);
   sculpt->SetWidth(0.25 * size);
 
@@ -263,13 +270,14 @@ int RunGallery(const Arguments& arguments)
   RunStage(reporter, "paste, then twist", pastedOnTwist, patch);
   RunStage(reporter, "host, then twist", hostOnTwist, patch);
 
-  WriteImages(ImageWriter{ out, imageSize }, model, patch, normal, edits, resample->GetOutput(), hostOnTwist->GetOutput(),
-    pastedOnTwist->GetOutput());
+  WriteImages(ImageWriter{ out, imageSize }, model, patch, normal, edits, resample->GetOutput(),
+    hostOnTwist->GetOutput(), pastedOnTwist->GetOutput());
 
   vtkFieldData* fd = resample->GetOutput()->GetFieldData();
   std::cout << "PointDetail gallery on " << inputPath << ": patch of " << patch->GetNumberOfPoints()
-            << " points; resampling after the stretch inserted " << fd->GetArray("InsertedPoints")->GetTuple1(0)
-            << " and thinned " << fd->GetArray("ThinnedPoints")->GetTuple1(0) << "; the pasted piece covers "
+            << " points; resampling after the stretch inserted "
+            << fd->GetArray("InsertedPoints")->GetTuple1(0) << " and thinned "
+            << fd->GetArray("ThinnedPoints")->GetTuple1(0) << "; the pasted piece covers "
             << paste->GetOutput(0)->GetFieldData()->GetArray("CoveredHostPoints")->GetTuple1(0)
             << " host points\n\n"
             << reporter.Table() << "\nimages in " << out.string() << "\n";

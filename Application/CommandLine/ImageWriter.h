@@ -22,7 +22,8 @@ struct ImageWriter
     const render::RenderView& view) const
   {
     std::string error;
-    if (!render::RenderToPNG(items, (this->Folder / name).string(), this->Size, this->Size, error, view))
+    if (!render::RenderToPNG(
+          items, (this->Folder / name).string(), this->Size, this->Size, error, view))
     {
       throw CommandError("rendering " + name + ": " + error);
     }

@@ -8,8 +8,8 @@
 #include "ImageWriter.h"
 #include "ModelHelpers.h"
 #include "OffscreenRendering.h"
-#include "XDisplay.h"
 #include "StageReporter.h"
+#include "XDisplay.h"
 
 #include "vtkMeshlessParameterization.h"
 #include "vtkPointPatchSelection.h"
@@ -106,7 +106,8 @@ vtkSmartPointer<vtkPolyData> JudgedFaces(vtkPolyData* mesh, vtkPolyData* patch, 
 
 int RunLoops(const Arguments& arguments)
 {
-  const CommandLineArguments args(arguments, { "input", "output", "seed", "radius", "image-size" }, { "quiet" });
+  const CommandLineArguments args(
+    arguments, { "input", "output", "seed", "radius", "image-size" }, { "quiet" });
   const int imageSize = ImageSizeOption(args, 600);
   const auto mesh = ReadInput(args.Has("input") ? args.String("input") : DefaultModel());
   if (mesh->GetNumberOfPolys() == 0)
@@ -131,7 +132,8 @@ int RunLoops(const Arguments& arguments)
   const ImageWriter png{ out, imageSize };
   // the rim's polar loop, the reconstructed rim's, and (the default) the faces of the surface
   // reconstructed through the points
-  const std::pair<const char*, bool> modes[] = { { "polar", false }, { "reconstructed", true }, { "surface", true } };
+  const std::pair<const char*, bool> modes[] = { { "polar", false }, { "reconstructed", true },
+    { "surface", true } };
   for (const auto& [name, reconstruct] : modes)
   {
     vtkNew<vtkPointPatchSelection> selection;
@@ -148,7 +150,8 @@ int RunLoops(const Arguments& arguments)
     vtkPolyData* patch = parameterization->GetOutput();
     vtkIdType folded = 0;
     const auto flat = JudgedFaces(mesh, patch, folded);
-    std::cout << name << " loop: " << folded << " of " << flat->GetNumberOfPolys() << " faces folded in UV\n";
+    std::cout << name << " loop: " << folded << " of " << flat->GetNumberOfPolys()
+              << " faces folded in UV\n";
     render::RenderItem item{ flat };
     item.Style = render::Representation::SurfaceWithEdges;
     item.ScalarArray = "Folded";

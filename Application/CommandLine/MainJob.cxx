@@ -1,12 +1,12 @@
 // `pointdetail run`: the whole pipeline on one model, with results, renderings and timings.
 #include "CommandLineArguments.h"
 #include "CommandSupport.h"
-#include "ImageWriter.h"
 #include "Commands.h"
+#include "ImageWriter.h"
 #include "ModelHelpers.h"
 #include "OffscreenRendering.h"
-#include "XDisplay.h"
 #include "StageReporter.h"
+#include "XDisplay.h"
 
 #include "vtkGeometricDetailBlend.h"
 #include "vtkGeometricDetailExtraction.h"
@@ -45,7 +45,8 @@ double SecondsSince(Clock::time_point start)
 
 // An edit of the base surface: the control points near the middle of the parameter domain
 // pushed out along the patch normal by a smooth (Gaussian) bump.
-vtkSmartPointer<vtkPolyData> EditLattice(vtkPolyData* lattice, const std::array<double, 3>& normal, double amplitude)
+vtkSmartPointer<vtkPolyData> EditLattice(
+  vtkPolyData* lattice, const std::array<double, 3>& normal, double amplitude)
 {
   auto edited = vtkSmartPointer<vtkPolyData>::New();
   edited->DeepCopy(lattice);
@@ -63,7 +64,8 @@ vtkSmartPointer<vtkPolyData> EditLattice(vtkPolyData* lattice, const std::array<
       const double g = amplitude * std::exp(-(u * u + v * v) / (2 * 0.18 * 0.18));
       double p[3];
       points->GetPoint(i + j * nu, p);
-      points->SetPoint(i + j * nu, p[0] + g * normal[0], p[1] + g * normal[1], p[2] + g * normal[2]);
+      points->SetPoint(
+        i + j * nu, p[0] + g * normal[0], p[1] + g * normal[1], p[2] + g * normal[2]);
     }
   }
   return edited;
@@ -141,7 +143,8 @@ void RenderResults(const Results& r, const ImageWriter& png)
   std::string error;
   if (!render::EnsureDisplay(error))
   {
-    throw CommandError("cannot render the PNG images: " + error + " (use --no-render to skip them)");
+    throw CommandError(
+      "cannot render the PNG images: " + error + " (use --no-render to skip them)");
   }
   render::RenderView view;
   view.ViewDirection = std::array<double, 3>{ -r.Normal[0], -r.Normal[1], -r.Normal[2] };
@@ -201,7 +204,8 @@ void RenderResults(const Results& r, const ImageWriter& png)
 int RunMainJob(const Arguments& arguments)
 {
   const CommandLineArguments args(arguments,
-    { "input", "output", "seed", "radius", "levels", "simplified", "image-size" }, { "no-render", "quiet" });
+    { "input", "output", "seed", "radius", "levels", "simplified", "image-size" },
+    { "no-render", "quiet" });
   const int imageSize = ImageSizeOption(args, 800);
   const std::string inputPath = args.Has("input") ? args.String("input") : DefaultModel();
   const std::filesystem::path out = args.String("output", "pointdetail-run");
@@ -212,7 +216,8 @@ int RunMainJob(const Arguments& arguments)
 
   auto start = Clock::now();
   const auto model = ReadInput(inputPath);
-  reporter.Record("read " + std::filesystem::path(inputPath).filename().string(), SecondsSince(start), model->GetNumberOfPoints());
+  reporter.Record("read " + std::filesystem::path(inputPath).filename().string(),
+    SecondsSince(start), model->GetNumberOfPoints());
 
   // 1. the patch
   vtkNew<vtkPointPatchSelection> selection;
@@ -231,7 +236,8 @@ int RunMainJob(const Arguments& arguments)
   vtkNew<vtkMeshlessParameterization> parameterization;
   parameterization->SetInputConnection(selection->GetOutputPort());
   const vtkIdType defaultSubset = n >= 5000 ? std::min<vtkIdType>(20000, n / 5) : 0;
-  parameterization->SetSimplifiedPointCount(args.Integer("simplified", static_cast<int>(defaultSubset)));
+  parameterization->SetSimplifiedPointCount(
+    args.Integer("simplified", static_cast<int>(defaultSubset)));
   run("parameterize", parameterization, n);
 
   // 3. base surface, 4. detail
@@ -293,8 +299,9 @@ int RunMainJob(const Arguments& arguments)
   run("transfer and blend", blend, targetCount);
 
   // results
-  const Results results{ model, patch, parameterization->GetOutput(), fit->GetOutput(0), fit->GetOutput(1),
-    extraction->GetOutput(), edited, mapping->GetOutput(), editedModel, blend->GetOutput(), normal };
+  const Results results{ model, patch, parameterization->GetOutput(), fit->GetOutput(0),
+    fit->GetOutput(1), extraction->GetOutput(), edited, mapping->GetOutput(), editedModel,
+    blend->GetOutput(), normal };
   start = Clock::now();
   WriteResults(results, out);
   reporter.Record("write results", SecondsSince(start), -1);

@@ -49,7 +49,8 @@ std::array<double, 3> DefaultSeed(vtkPolyData* model)
   const double center[3] = { (b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2 };
   // the side view of the second-largest extent: for upright scans, the front or the back
   int order[3] = { 0, 1, 2 };
-  std::sort(order, order + 3, [&](int x, int y) { return b[2 * x + 1] - b[2 * x] > b[2 * y + 1] - b[2 * y]; });
+  std::sort(order, order + 3,
+    [&](int x, int y) { return b[2 * x + 1] - b[2 * x] > b[2 * y + 1] - b[2 * y]; });
   const int axis = order[2]; // the thinnest direction: looking along it shows the widest side
   vtkIdType best = 0;
   double bestValue = -1e300;
@@ -96,7 +97,8 @@ std::array<double, 3> MeanNormal(vtkPolyData* data)
 std::array<double, 3> SideDirection(const std::array<double, 3>& normal)
 {
   // normal x up, up being z unless the normal is nearly z
-  const double up[3] = { std::abs(normal[2]) < 0.9 ? 0.0 : 1.0, 0.0, std::abs(normal[2]) < 0.9 ? 1.0 : 0.0 };
+  const double up[3] = { std::abs(normal[2]) < 0.9 ? 0.0 : 1.0, 0.0,
+    std::abs(normal[2]) < 0.9 ? 1.0 : 0.0 };
   return { normal[1] * up[2] - normal[2] * up[1], normal[2] * up[0] - normal[0] * up[2],
     normal[0] * up[1] - normal[1] * up[0] };
 }
@@ -113,7 +115,8 @@ vtkSmartPointer<vtkPolyData> ReplacePatch(vtkPolyData* model, vtkPolyData* patch
   }
   for (vtkIdType i = 0; i < patch->GetNumberOfPoints(); ++i)
   {
-    result->GetPoints()->SetPoint(static_cast<vtkIdType>(ids->GetComponent(i, 0)), patch->GetPoint(i));
+    result->GetPoints()->SetPoint(
+      static_cast<vtkIdType>(ids->GetComponent(i, 0)), patch->GetPoint(i));
   }
   result->GetPointData()->SetNormals(nullptr); // stale for the moved points
   return result;

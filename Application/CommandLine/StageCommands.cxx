@@ -23,7 +23,6 @@
 namespace pointdetail::cli
 {
 
-
 namespace
 {
 // --disk CU,CV,A,F or --effective / --filter rectangles, on a filter with a blending belt
@@ -86,10 +85,13 @@ int RunSelect(const Arguments& arguments)
     vtkDataArray* array = selection->GetOutput()->GetFieldData()->GetArray(name);
     return array && array->GetTuple1(0) > 0;
   };
-  std::cerr << "patch of " << selection->GetOutput()->GetNumberOfPoints() << " points written to " << output
-            << (flag("SurfaceReconstructed") ? " (following the faces of the surface reconstructed through the points)"
-                 : flag("BoundaryReconstructed") ? " (its loop: the boundary of the reconstructed rim)"
-                                                  : "")
+  std::cerr << "patch of " << selection->GetOutput()->GetNumberOfPoints() << " points written to "
+            << output
+            << (flag("SurfaceReconstructed")
+                   ? " (following the faces of the surface reconstructed through the points)"
+                   : flag("BoundaryReconstructed")
+                   ? " (its loop: the boundary of the reconstructed rim)"
+                   : "")
             << "\n";
   return 0;
 }
@@ -97,12 +99,14 @@ int RunSelect(const Arguments& arguments)
 int RunParameterize(const Arguments& arguments)
 {
   const CommandLineArguments args(arguments,
-    { "input", "output", "neighbors", "simplified", "bounds", "corners" }, { "fold-overs", "quiet" });
+    { "input", "output", "neighbors", "simplified", "bounds", "corners" },
+    { "fold-overs", "quiet" });
   const auto input = ReadInput(args.Required("input"));
   const std::string output = args.Required("output");
   vtkNew<vtkMeshlessParameterization> parameterization;
   parameterization->SetInputData(input);
-  parameterization->SetNumberOfNeighbors(args.Integer("neighbors", parameterization->GetNumberOfNeighbors()));
+  parameterization->SetNumberOfNeighbors(
+    args.Integer("neighbors", parameterization->GetNumberOfNeighbors()));
   parameterization->SetSimplifiedPointCount(args.Integer("simplified", 0));
   if (args.Has("bounds"))
   {
@@ -112,7 +116,8 @@ int RunParameterize(const Arguments& arguments)
   if (args.Has("corners"))
   {
     const auto c = args.Numbers("corners", 4);
-    parameterization->SetCorners(static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2]), static_cast<int>(c[3]));
+    parameterization->SetCorners(static_cast<int>(c[0]), static_cast<int>(c[1]),
+      static_cast<int>(c[2]), static_cast<int>(c[3]));
   }
   parameterization->SetComputeFoldOvers(args.Has("fold-overs"));
   StageReporter reporter(args.Has("quiet"));
@@ -123,8 +128,8 @@ int RunParameterize(const Arguments& arguments)
 
 int RunFit(const Arguments& arguments)
 {
-  const CommandLineArguments args(arguments, { "input", "lattice", "base", "levels", "initial-size" },
-    { "simplified-subset", "quiet" });
+  const CommandLineArguments args(arguments,
+    { "input", "lattice", "base", "levels", "initial-size" }, { "simplified-subset", "quiet" });
   const auto input = ReadInput(args.Required("input"));
   const std::string lattice = args.Required("lattice");
   vtkNew<vtkMultilevelBSplineSurface> fit;
@@ -152,7 +157,8 @@ int RunFit(const Arguments& arguments)
 
 int RunExtract(const Arguments& arguments)
 {
-  const CommandLineArguments args(arguments, { "input", "lattice", "output", "margin" }, { "no-projection", "quiet" });
+  const CommandLineArguments args(
+    arguments, { "input", "lattice", "output", "margin" }, { "no-projection", "quiet" });
   const auto input = ReadInput(args.Required("input"));
   const auto lattice = ReadInput(args.Required("lattice"));
   const std::string output = args.Required("output");
@@ -169,7 +175,8 @@ int RunExtract(const Arguments& arguments)
 
 int RunMap(const Arguments& arguments)
 {
-  const CommandLineArguments args(arguments, { "input", "lattice", "output", "scale" }, { "quiet" });
+  const CommandLineArguments args(
+    arguments, { "input", "lattice", "output", "scale" }, { "quiet" });
   const auto input = ReadInput(args.Required("input"));
   const auto lattice = ReadInput(args.Required("lattice"));
   const std::string output = args.Required("output");
@@ -205,8 +212,8 @@ int RunBlend(const Arguments& arguments)
 int RunTransfer(const Arguments& arguments)
 {
   const CommandLineArguments args(arguments,
-    { "source", "target", "output", "lattice", "levels", "scale", "source-features", "target-features", "effective",
-      "filter", "disk" },
+    { "source", "target", "output", "lattice", "levels", "scale", "source-features",
+      "target-features", "effective", "filter", "disk" },
     { "belt", "quiet" });
   const auto source = ReadInput(args.Required("source"));
   const auto target = ReadInput(args.Required("target"));
@@ -238,8 +245,9 @@ int RunTransfer(const Arguments& arguments)
 
 int RunMix(const Arguments& arguments)
 {
-  const CommandLineArguments args(
-    arguments, { "target", "first", "second", "output", "weight", "levels", "first-scale", "second-scale" }, { "quiet" });
+  const CommandLineArguments args(arguments,
+    { "target", "first", "second", "output", "weight", "levels", "first-scale", "second-scale" },
+    { "quiet" });
   const auto target = ReadInput(args.Required("target"));
   const auto first = ReadInput(args.Required("first"));
   const auto second = ReadInput(args.Required("second"));

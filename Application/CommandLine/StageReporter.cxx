@@ -58,7 +58,8 @@ bool StageReporter::Run(const std::string& stage, vtkAlgorithm* algorithm, long 
   }
   const auto start = std::chrono::steady_clock::now();
   const int ok = algorithm->GetExecutive()->Update();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!this->Quiet)
   {
     algorithm->RemoveObserver(tag);
@@ -82,8 +83,10 @@ std::string StageReporter::Table() const
   }
   out << std::left << std::setw(static_cast<int>(width)) << "stage"
       << " | " << std::right << std::setw(9) << "points"
-      << " | " << std::setw(9) << "seconds" << "\n";
-  out << std::string(width, '-') << "-+-" << std::string(9, '-') << "-+-" << std::string(9, '-') << "\n";
+      << " | " << std::setw(9) << "seconds"
+      << "\n";
+  out << std::string(width, '-') << "-+-" << std::string(9, '-') << "-+-" << std::string(9, '-')
+      << "\n";
   double total = 0.0;
   for (const auto& row : this->Rows)
   {
@@ -93,12 +96,13 @@ std::string StageReporter::Table() const
     total += row.Seconds;
   }
   out << std::left << std::setw(static_cast<int>(width)) << "total"
-      << " | " << std::setw(9) << "" << " | " << std::right << std::setw(9) << std::fixed
-      << std::setprecision(3) << total << "\n";
+      << " | " << std::setw(9) << ""
+      << " | " << std::right << std::setw(9) << std::fixed << std::setprecision(3) << total << "\n";
   return out.str();
 }
 
-void RunStage(StageReporter& reporter, const std::string& stage, vtkAlgorithm* algorithm, vtkPolyData* input)
+void RunStage(
+  StageReporter& reporter, const std::string& stage, vtkAlgorithm* algorithm, vtkPolyData* input)
 {
   if (!reporter.Run(stage, algorithm, input->GetNumberOfPoints()))
   {

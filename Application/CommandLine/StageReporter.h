@@ -38,6 +38,7 @@ private:
 };
 
 /// Runs one stage on `input` through `reporter`; throws CommandError when it fails.
-void RunStage(StageReporter& reporter, const std::string& stage, vtkAlgorithm* algorithm, vtkPolyData* input);
+void RunStage(
+  StageReporter& reporter, const std::string& stage, vtkAlgorithm* algorithm, vtkPolyData* input);
 
 } // namespace pointdetail::cli

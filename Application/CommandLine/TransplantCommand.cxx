@@ -3,12 +3,12 @@
 // README's transfer pictures are its output.
 #include "CommandLineArguments.h"
 #include "CommandSupport.h"
-#include "ImageWriter.h"
 #include "Commands.h"
+#include "ImageWriter.h"
 #include "ModelHelpers.h"
 #include "OffscreenRendering.h"
-#include "XDisplay.h"
 #include "StageReporter.h"
+#include "XDisplay.h"
 
 #include "vtkGeometricDetailTransfer.h"
 #include "vtkMeshlessParameterization.h"
@@ -75,7 +75,8 @@ vtkSmartPointer<vtkPolyData> Remainder(vtkPolyData* model, vtkPolyData* patch)
 int RunTransplant(const Arguments& arguments)
 {
   const CommandLineArguments args(arguments,
-    { "model", "seed", "radius", "donor", "donor-seed", "donor-radius", "output", "levels", "belt", "image-size" },
+    { "model", "seed", "radius", "donor", "donor-seed", "donor-radius", "output", "levels", "belt",
+      "image-size" },
     { "no-render", "quiet" });
   const int imageSize = ImageSizeOption(args, 500);
   const double belt = args.Number("belt", 0.15);
@@ -89,7 +90,8 @@ int RunTransplant(const Arguments& arguments)
   const auto model = ReadInput(args.Required("model"));
   const auto donor = ReadInput(args.Required("donor"));
 
-  auto parameterizedPatch = [&](vtkPolyData* from, const Vec& seed, double radius, const std::string& name) {
+  auto parameterizedPatch = [&](vtkPolyData* from, const Vec& seed, double radius,
+                              const std::string& name) {
     auto selection = vtkSmartPointer<vtkPointPatchSelection>::New();
     selection->SetInputData(from);
     selection->SetSeedPoint(seed.data());
@@ -104,9 +106,10 @@ int RunTransplant(const Arguments& arguments)
     result->ShallowCopy(parameterization->GetOutput());
     return result;
   };
-  const auto region = parameterizedPatch(model, Point(args, "seed"), args.Number("radius", 0.2 * Diagonal(model)), "region");
-  const auto piece =
-    parameterizedPatch(donor, Point(args, "donor-seed"), args.Number("donor-radius", 0.2 * Diagonal(donor)), "donor");
+  const auto region = parameterizedPatch(
+    model, Point(args, "seed"), args.Number("radius", 0.2 * Diagonal(model)), "region");
+  const auto piece = parameterizedPatch(
+    donor, Point(args, "donor-seed"), args.Number("donor-radius", 0.2 * Diagonal(donor)), "donor");
 
   vtkNew<vtkGeometricDetailTransfer> transfer;
   transfer->SetInputData(piece);
@@ -125,7 +128,8 @@ int RunTransplant(const Arguments& arguments)
     std::string error;
     if (!render::EnsureDisplay(error))
     {
-      throw CommandError("cannot render the PNG images: " + error + " (use --no-render to skip them)");
+      throw CommandError(
+        "cannot render the PNG images: " + error + " (use --no-render to skip them)");
     }
     const Vec normal = MeanNormal(region);
     render::RenderView view;
@@ -155,9 +159,11 @@ int RunTransplant(const Arguments& arguments)
     alone.Map = render::ColorMap::Viridis;
     png("blend-weight.png", { alone }, view);
   }
-  std::cout << "PointDetail transplant: " << piece->GetNumberOfPoints() << " donor points onto a region of "
-            << region->GetNumberOfPoints() << " points (detail scale "
-            << transfer->GetOutput(0)->GetFieldData()->GetArray("DetailScale")->GetTuple1(0) << ")\n\n"
+  std::cout << "PointDetail transplant: " << piece->GetNumberOfPoints()
+            << " donor points onto a region of " << region->GetNumberOfPoints()
+            << " points (detail scale "
+            << transfer->GetOutput(0)->GetFieldData()->GetArray("DetailScale")->GetTuple1(0)
+            << ")\n\n"
             << reporter.Table() << "\nresults in " << out.string() << "\n";
   return 0;
 }

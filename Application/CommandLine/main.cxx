@@ -18,14 +18,17 @@ namespace
 
 void PrintHelp()
 {
-  std::cout << "pointdetail: multiresolution, detail-preserving editing of point-sampled geometry\n\n"
-               "usage: pointdetail <command> [options]\n"
-               "       pointdetail <command> --help\n\ncommands:\n";
+  std::cout
+    << "pointdetail: multiresolution, detail-preserving editing of point-sampled geometry\n\n"
+       "usage: pointdetail <command> [options]\n"
+       "       pointdetail <command> --help\n\ncommands:\n";
   for (const auto& command : pointdetail::cli::AllCommands())
   {
-    std::cout << "  " << command.Name << std::string(14 - std::strlen(command.Name), ' ') << command.Summary << "\n";
+    std::cout << "  " << command.Name << std::string(14 - std::strlen(command.Name), ' ')
+              << command.Summary << "\n";
   }
-  std::cout << "\nFiles: PLY, OBJ, OFF, XYZ and VTP, chosen by extension. Progress goes to stderr.\n";
+  std::cout
+    << "\nFiles: PLY, OBJ, OFF, XYZ and VTP, chosen by extension. Progress goes to stderr.\n";
 }
 
 } // namespace
@@ -35,7 +38,8 @@ int main(int argc, char* argv[])
   // VTK's own log lines would drown the stage progress; its errors still reach stderr
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_WARNING);
   pointdetail::cli::ConciseOutputWindow::Install();
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help"))
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
+    !std::strcmp(argv[1], "help"))
   {
     PrintHelp();
     return argc < 2 ? 2 : 0;
@@ -53,7 +57,8 @@ int main(int argc, char* argv[])
       if (a == "--help" || a == "-h")
       {
         std::cout << "usage: pointdetail " << command.Name << " [options]\n\n"
-                  << command.Summary << "\n\noptions:\n" << command.Usage;
+                  << command.Summary << "\n\noptions:\n"
+                  << command.Usage;
         return 0;
       }
     }

@@ -3,8 +3,8 @@
 #include "DirectFFD.h"
 #include "HierarchicalEdit.h"
 #include "PointSetIO.h"
-#include "VtkMessageCapture.h"
 #include "ReferencePlane.h"
+#include "VtkMessageCapture.h"
 #include "vtkBaseSurfaceSculpt.h"
 #include "vtkBaseSurfaceStretch.h"
 #include "vtkBaseSurfaceTwist.h"
@@ -25,8 +25,8 @@
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
-#include <vtkIdTypeArray.h>
 #include <vtkExecutive.h>
+#include <vtkIdTypeArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -45,7 +45,8 @@ namespace
 // rest embedded
 void SimplifyLargePatches(vtkMeshlessParameterization* parameterization, vtkIdType n)
 {
-  parameterization->SetSimplifiedPointCount(n >= 5000 ? static_cast<int>(std::min<vtkIdType>(20000, n / 5)) : 0);
+  parameterization->SetSimplifiedPointCount(
+    n >= 5000 ? static_cast<int>(std::min<vtkIdType>(20000, n / 5)) : 0);
 }
 
 vtkSmartPointer<vtkPolyData> PointSet(const std::vector<std::array<double, 3>>& points)
@@ -86,11 +87,11 @@ Vector3 PointOf(vtkPolyData* points, vtkIdType i)
 }
 } // namespace
 
-
 // Updates `algorithm` with its error messages (vtkErrorMacro) caught into `error` instead of
 // the output window, and its progress reported (and cancellable) through Progress; false when
 // it failed.
-bool EditorDocument::Run(vtkAlgorithm* algorithm, const std::string& stage, std::string& error) const
+bool EditorDocument::Run(
+  vtkAlgorithm* algorithm, const std::string& stage, std::string& error) const
 {
   struct Watch
   {
@@ -102,7 +103,8 @@ bool EditorDocument::Run(vtkAlgorithm* algorithm, const std::string& stage, std:
   progress->SetClientData(&watch);
   progress->SetCallback([](vtkObject* caller, unsigned long, void* client, void* call) {
     auto* w = static_cast<Watch*>(client);
-    if (call && w->Document->Progress && !w->Document->Progress(w->Stage, *static_cast<double*>(call)))
+    if (call && w->Document->Progress &&
+      !w->Document->Progress(w->Stage, *static_cast<double*>(call)))
     {
       w->Cancelled = true;
       static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
@@ -160,16 +162,16 @@ EditorDocument::EditorDocument()
 
 std::shared_ptr<const EditorDocument::State> EditorDocument::Capture() const
 {
-  return std::make_shared<const State>(State{ this->Loaded, this->PatchData, this->DetailData, this->Current,
-    this->SurfaceHandles, this->PatchReady, this->BaseReady });
+  return std::make_shared<const State>(State{ this->Loaded, this->PatchData, this->DetailData,
+    this->Current, this->SurfaceHandles, this->PatchReady, this->BaseReady });
 }
 
 void EditorDocument::Restore(const State& state)
 {
   this->Loaded = state.Model;
   this->Selection->SetInputData(this->Loaded);
-  this->SetPatch(state.PatchReady ? state.Patch.Get() : nullptr, state.BaseReady ? state.Detail.Get() : nullptr,
-    &state.Lattice);
+  this->SetPatch(state.PatchReady ? state.Patch.Get() : nullptr,
+    state.BaseReady ? state.Detail.Get() : nullptr, &state.Lattice);
   this->SurfaceHandles = state.SurfaceHandles;
 }
 
@@ -207,7 +209,8 @@ void EditorDocument::RecordState()
   this->RedoStack.clear();
 }
 
-void EditorDocument::SetPatch(vtkPolyData* patch, vtkPolyData* detail, const BSplineLattice* lattice)
+void EditorDocument::SetPatch(
+  vtkPolyData* patch, vtkPolyData* detail, const BSplineLattice* lattice)
 {
   this->PatchReady = patch != nullptr;
   this->PatchData = patch ? patch : vtkSmartPointer<vtkPolyData>::New().Get();
@@ -268,7 +271,8 @@ void EditorDocument::KeepEdits()
   }
 }
 
-bool EditorDocument::SelectPatch(const std::array<double, 3>& seed, double radius, std::string& error)
+bool EditorDocument::SelectPatch(
+  const std::array<double, 3>& seed, double radius, std::string& error)
 {
   if (!this->Loaded)
   {
@@ -298,7 +302,8 @@ bool EditorDocument::TakeSelection(const std::string& stage, std::string& error)
 
 bool EditorDocument::SelectPainted(const std::vector<char>& painted, std::string& error)
 {
-  if (!this->Loaded || painted.size() != static_cast<std::size_t>(this->Loaded->GetNumberOfPoints()))
+  if (!this->Loaded ||
+    painted.size() != static_cast<std::size_t>(this->Loaded->GetNumberOfPoints()))
   {
     error = "paint on an opened model";
     return false;
@@ -334,7 +339,8 @@ bool EditorDocument::BuildBaseSurface(int levels, std::string& error)
   SimplifyLargePatches(this->Parameterization, this->Patch()->GetNumberOfPoints());
   this->Fit->SetNumberOfLevels(levels);
   BSplineLattice lattice;
-  if (!this->Run(this->Parameterization, "parameterizing", error) || !this->Run(this->Fit, "fitting", error) ||
+  if (!this->Run(this->Parameterization, "parameterizing", error) ||
+    !this->Run(this->Fit, "fitting", error) ||
     !this->Run(this->Extraction, "extracting the detail", error) ||
     !vtkPointDetailData::ReadLattice(this->Fit->GetOutput(0), lattice, error))
   {
@@ -374,7 +380,8 @@ void EditorDocument::OrderRim()
 {
   // once per patch: the boundary is drawn at every step of a drag
   this->RimOrder.clear();
-  vtkDataArray* order = this->PatchReady ? this->Patch()->GetPointData()->GetArray("BoundaryIndex") : nullptr;
+  vtkDataArray* order =
+    this->PatchReady ? this->Patch()->GetPointData()->GetArray("BoundaryIndex") : nullptr;
   std::vector<std::pair<double, vtkIdType>> rim;
   for (vtkIdType i = 0; order && i < order->GetNumberOfTuples(); ++i)
   {
@@ -435,7 +442,8 @@ void EditorDocument::UpdateEditedModel()
   auto* to = vtkDoubleArray::SafeDownCast(this->Edited->GetPoints()->GetData());
   vtkPolyData* patch = this->BaseReady ? this->EditedPatch() : nullptr;
   auto* from = patch ? vtkDoubleArray::SafeDownCast(patch->GetPoints()->GetData()) : nullptr;
-  auto* ids = patch ? vtkIdTypeArray::SafeDownCast(patch->GetPointData()->GetArray("OriginalIds")) : nullptr;
+  auto* ids =
+    patch ? vtkIdTypeArray::SafeDownCast(patch->GetPointData()->GetArray("OriginalIds")) : nullptr;
   if (to && from && ids)
   {
     double* out = to->GetPointer(0);
@@ -451,7 +459,8 @@ void EditorDocument::UpdateEditedModel()
     vtkDataArray* anyIds = patch->GetPointData()->GetArray("OriginalIds");
     for (vtkIdType i = 0; anyIds && i < patch->GetNumberOfPoints(); ++i)
     {
-      this->Edited->GetPoints()->SetPoint(static_cast<vtkIdType>(anyIds->GetTuple1(i)), patch->GetPoint(i));
+      this->Edited->GetPoints()->SetPoint(
+        static_cast<vtkIdType>(anyIds->GetTuple1(i)), patch->GetPoint(i));
     }
   }
   else
@@ -502,7 +511,8 @@ bool EditorDocument::AddSurfaceHandle(const std::array<double, 3>& near, std::st
   vtkPolyData* patch = this->EditedPatch();
   vtkDataArray* uv = patch->GetPointData()->GetArray("UV");
   const vtkIdType best = NearestPoint(patch, near);
-  const double nearest = best < 0 ? 0.0 : (PointOf(patch, best) - Vector3(near[0], near[1], near[2])).norm();
+  const double nearest =
+    best < 0 ? 0.0 : (PointOf(patch, best) - Vector3(near[0], near[1], near[2])).norm();
   if (best < 0 || !uv || nearest > 0.05 * std::sqrt(patch->GetLength2()))
   {
     error = "a surface handle goes on the patch: pick a point of it";
@@ -533,8 +543,9 @@ void EditorDocument::DragSurfaceHandle(int k, const std::array<double, 3>& posit
   for (std::size_t h = 0; h < this->SurfaceHandles.size(); ++h)
   {
     const Vector2& q = this->SurfaceHandles[h];
-    const Vector3 target = static_cast<int>(h) == k ? Vector3(position[0], position[1], position[2])
-                                                    : this->DragStart.Evaluate(q.x(), q.y()); // pinned
+    const Vector3 target = static_cast<int>(h) == k
+      ? Vector3(position[0], position[1], position[2])
+      : this->DragStart.Evaluate(q.x(), q.y()); // pinned
     constraints.push_back({ q, target });
   }
   try
@@ -585,7 +596,8 @@ void EditorDocument::Record(const BSplineLattice& before)
   this->Unsaved = true;
 }
 
-bool EditorDocument::Twist(const std::array<double, 3>& at, double degrees, double radius, std::string& error)
+bool EditorDocument::Twist(
+  const std::array<double, 3>& at, double degrees, double radius, std::string& error)
 {
   if (!this->BaseReady)
   {
@@ -598,7 +610,8 @@ bool EditorDocument::Twist(const std::array<double, 3>& at, double degrees, doub
   twist->SetAngle(degrees);
   twist->SetRadius(radius);
   BSplineLattice twisted;
-  if (!this->Run(twist, "twisting", error) || !vtkPointDetailData::ReadLattice(twist->GetOutput(), twisted, error))
+  if (!this->Run(twist, "twisting", error) ||
+    !vtkPointDetailData::ReadLattice(twist->GetOutput(), twisted, error))
   {
     return false;
   }
@@ -608,8 +621,8 @@ bool EditorDocument::Twist(const std::array<double, 3>& at, double degrees, doub
   return true;
 }
 
-bool EditorDocument::Sculpt(
-  const std::vector<std::array<double, 3>>& stroke, double strength, double width, std::string& error)
+bool EditorDocument::Sculpt(const std::vector<std::array<double, 3>>& stroke, double strength,
+  double width, std::string& error)
 {
   if (!this->BaseReady)
   {
@@ -629,7 +642,8 @@ bool EditorDocument::Sculpt(
   sculpt->SetStrength(strength);
   sculpt->SetWidth(width);
   BSplineLattice sculpted;
-  if (!this->Run(sculpt, "sculpting", error) || !vtkPointDetailData::ReadLattice(sculpt->GetOutput(), sculpted, error))
+  if (!this->Run(sculpt, "sculpting", error) ||
+    !vtkPointDetailData::ReadLattice(sculpt->GetOutput(), sculpted, error))
   {
     return false;
   }
@@ -671,8 +685,8 @@ void EditorDocument::SetLattice(const BSplineLattice& lattice)
   this->UpdateEditedModel();
 }
 
-bool EditorDocument::DragStretch(
-  const std::array<double, 3>& from, const std::array<double, 3>& to, double radius, std::string& error)
+bool EditorDocument::DragStretch(const std::array<double, 3>& from, const std::array<double, 3>& to,
+  double radius, std::string& error)
 {
   if (!this->BaseReady || !this->StretchStart)
   {
@@ -781,7 +795,8 @@ vtkSmartPointer<vtkPolyData> EditorDocument::Recompose(
   return result;
 }
 
-void EditorDocument::ReplaceModel(vtkPolyData* model, vtkPolyData* patch, const BSplineLattice& lattice)
+void EditorDocument::ReplaceModel(
+  vtkPolyData* model, vtkPolyData* patch, const BSplineLattice& lattice)
 {
   this->RecordState();
   this->Loaded = model;
@@ -790,8 +805,8 @@ void EditorDocument::ReplaceModel(vtkPolyData* model, vtkPolyData* patch, const 
   this->Unsaved = true;
 }
 
-bool EditorDocument::Paste(
-  const EditorDocument& source, const std::array<double, 3>& at, double degrees, double scale, std::string& error)
+bool EditorDocument::Paste(const EditorDocument& source, const std::array<double, 3>& at,
+  double degrees, double scale, std::string& error)
 {
   if (!this->BaseReady)
   {
@@ -831,23 +846,26 @@ bool EditorDocument::Paste(
   vtkDataArray* normals = piece->GetPointData()->GetNormals();
   for (vtkIdType i = 0; normals && i < piece->GetNumberOfPoints(); ++i)
   {
-    facing += Vector3(normals->GetComponent(i, 0), normals->GetComponent(i, 1), normals->GetComponent(i, 2));
+    facing += Vector3(
+      normals->GetComponent(i, 0), normals->GetComponent(i, 1), normals->GetComponent(i, 2));
   }
   const Vector3 fromNormal = facing.dot(plane.Normal) < 0.0 ? Vector3(-plane.Normal) : plane.Normal;
   // where it goes: the edited surface at the host point nearest `at`, the base surface's normal
   // turned to the side of the host's
   const vtkIdType spot = NearestPoint(host, at);
   vtkDataArray* uv = host->GetPointData()->GetArray("UV");
-  const SurfaceSample base = this->Current.Sample(uv->GetComponent(spot, 0), uv->GetComponent(spot, 1));
+  const SurfaceSample base =
+    this->Current.Sample(uv->GetComponent(spot, 0), uv->GetComponent(spot, 1));
   Vector3 toNormal = base.Normal();
   if (vtkDataArray* hostNormals = host->GetPointData()->GetNormals())
   {
-    const Vector3 h(hostNormals->GetComponent(spot, 0), hostNormals->GetComponent(spot, 1), hostNormals->GetComponent(spot, 2));
+    const Vector3 h(hostNormals->GetComponent(spot, 0), hostNormals->GetComponent(spot, 1),
+      hostNormals->GetComponent(spot, 2));
     toNormal = h.dot(toNormal) < 0.0 ? Vector3(-toNormal) : toNormal;
   }
-  const Eigen::Matrix3d turn =
-    (Eigen::AngleAxisd(degrees * M_PI / 180.0, toNormal) * Eigen::Quaterniond::FromTwoVectors(fromNormal, toNormal))
-      .toRotationMatrix();
+  const Eigen::Matrix3d turn = (Eigen::AngleAxisd(degrees * M_PI / 180.0, toNormal) *
+    Eigen::Quaterniond::FromTwoVectors(fromNormal, toNormal))
+                                 .toRotationMatrix();
   const Vector3 to = PointOf(host, spot);
   vtkNew<vtkPoints> placedPoints;
   placedPoints->SetDataTypeToDouble();
@@ -860,7 +878,9 @@ bool EditorDocument::Paste(
     placedPoints->InsertNextPoint(p.data());
     if (normals)
     {
-      const Vector3 n = turn * Vector3(normals->GetComponent(i, 0), normals->GetComponent(i, 1), normals->GetComponent(i, 2));
+      const Vector3 n = turn *
+        Vector3(
+          normals->GetComponent(i, 0), normals->GetComponent(i, 1), normals->GetComponent(i, 2));
       placedNormals->InsertNextTuple(n.data());
     }
   }
@@ -927,8 +947,10 @@ bool EditorDocument::Paste(
   return true;
 }
 
-bool EditorDocument::Transfer(const EditorDocument& source, const std::vector<std::array<double, 3>>& sourceFeatures,
-  const std::vector<std::array<double, 3>>& targetFeatures, int levels, double belt, std::string& error)
+bool EditorDocument::Transfer(const EditorDocument& source,
+  const std::vector<std::array<double, 3>>& sourceFeatures,
+  const std::vector<std::array<double, 3>>& targetFeatures, int levels, double belt,
+  std::string& error)
 {
   if (!this->PatchReady)
   {
@@ -942,8 +964,8 @@ bool EditorDocument::Transfer(const EditorDocument& source, const std::vector<st
   }
   if (sourceFeatures.size() != targetFeatures.size())
   {
-    error = "feature points come in pairs: " + std::to_string(sourceFeatures.size()) + " on the source, " +
-      std::to_string(targetFeatures.size()) + " on the target";
+    error = "feature points come in pairs: " + std::to_string(sourceFeatures.size()) +
+      " on the source, " + std::to_string(targetFeatures.size()) + " on the target";
     return false;
   }
   if (!(belt >= 0.0 && belt < 0.5))
@@ -952,9 +974,10 @@ bool EditorDocument::Transfer(const EditorDocument& source, const std::vector<st
     return false;
   }
   vtkPolyData* target = this->BaseReady ? this->EditedPatch() : this->Patch();
-  auto sourceUV = this->Parameterized(
-    source.BaseReady ? source.EditedPatch() : source.Patch(), "parameterizing the source patch", error);
-  auto targetUV = sourceUV ? this->Parameterized(target, "parameterizing the target patch", error) : nullptr;
+  auto sourceUV = this->Parameterized(source.BaseReady ? source.EditedPatch() : source.Patch(),
+    "parameterizing the source patch", error);
+  auto targetUV =
+    sourceUV ? this->Parameterized(target, "parameterizing the target patch", error) : nullptr;
   if (!targetUV)
   {
     return false;

@@ -85,7 +85,8 @@ public:
 
   /// Bends the base surface along a stroke drawn on the model (points in order), by `strength`
   /// along the normal over a swath `width` wide (vtkBaseSurfaceSculpt); one undoable edit.
-  bool Sculpt(const std::vector<std::array<double, 3>>& stroke, double strength, double width, std::string& error);
+  bool Sculpt(const std::vector<std::array<double, 3>>& stroke, double strength, double width,
+    std::string& error);
 
   /// Twists the base surface by `degrees` about its normal at the handle point `at`, over a
   /// region of `radius` (vtkBaseSurfaceTwist, hierarchical); one undoable edit.
@@ -94,24 +95,26 @@ public:
   /// Stretches the base surface at the handle point `from` (vtkBaseSurfaceStretch): the surface
   /// there moves to `to`, the region of `radius` around it following; live while dragging
   /// (between BeginDrag and EndDrag, each call from where the drag began).
-  bool DragStretch(const std::array<double, 3>& from, const std::array<double, 3>& to, double radius,
-    std::string& error);
+  bool DragStretch(const std::array<double, 3>& from, const std::array<double, 3>& to,
+    double radius, std::string& error);
 
   /// Cut and paste: the patch of `source` (another document, or this one) is moved so that its
   /// rim's plane lies on the tangent plane of the edited surface at `at` (a model point), turned
   /// by `degrees` about the normal there and scaled by `scale`, and pasted (vtkPatchPaste): the
   /// host points it covers leave the model, its points join the patch and ride on every later
   /// edit of the base surface with their own detail. One undoable edit.
-  bool Paste(const EditorDocument& source, const std::array<double, 3>& at, double degrees, double scale,
-    std::string& error);
+  bool Paste(const EditorDocument& source, const std::array<double, 3>& at, double degrees,
+    double scale, std::string& error);
 
   /// Detail transfer (vtkGeometricDetailTransfer): the detail of the patch of `source` replaces
   /// this patch's, over base surfaces of `levels` levels, with a C1 belt of `belt` (a width in
   /// the parameter domain; 0: none) and optional feature pairs (source points, target points,
   /// paired in order). The transferred points take the patch's place in the model, and the
   /// target's base surface is ready to edit them. One undoable edit.
-  bool Transfer(const EditorDocument& source, const std::vector<std::array<double, 3>>& sourceFeatures,
-    const std::vector<std::array<double, 3>>& targetFeatures, int levels, double belt, std::string& error);
+  bool Transfer(const EditorDocument& source,
+    const std::vector<std::array<double, 3>>& sourceFeatures,
+    const std::vector<std::array<double, 3>>& targetFeatures, int levels, double belt,
+    std::string& error);
 
   /// Handles picked on the surface (direct FFD): a handle at the patch point nearest to
   /// `near`, at that point's parameter. Dragging one moves the base surface exactly through its
@@ -154,13 +157,14 @@ private:
   /// The edited model without the `dropped` points (a flag per model point) and with the points
   /// of `added` appended, its OriginalIds set to their ids there; `newIds` gives each model point
   /// its id in the result (-1 when dropped). Faces of kept points stay; normals are carried.
-  vtkSmartPointer<vtkPolyData> Recompose(vtkPolyData* added, const std::vector<char>& dropped,
-    std::vector<vtkIdType>& newIds) const;
+  vtkSmartPointer<vtkPolyData> Recompose(
+    vtkPolyData* added, const std::vector<char>& dropped, std::vector<vtkIdType>& newIds) const;
   /// After a paste or a transfer: the new model, and its patch (with its detail) on `lattice`;
   /// one undoable edit.
   void ReplaceModel(vtkPolyData* model, vtkPolyData* patch, const BSplineLattice& lattice);
   /// The patch parameterized (UV), as a copy.
-  vtkSmartPointer<vtkPolyData> Parameterized(vtkPolyData* patch, const std::string& stage, std::string& error) const;
+  vtkSmartPointer<vtkPolyData> Parameterized(
+    vtkPolyData* patch, const std::string& stage, std::string& error) const;
 
   vtkSmartPointer<vtkPolyData> Loaded;
   std::string FilePath;
@@ -170,11 +174,12 @@ private:
   vtkNew<vtkGeometricDetailExtraction> Extraction;
   vtkNew<vtkGeometricDetailMapping> Mapping;
   vtkNew<vtkGeometricDetailMapping> BaseMapping; // the same with no detail
-  vtkSmartPointer<vtkPolyData> PatchData;   // the patch (selection's output, or after a paste or transfer)
-  vtkSmartPointer<vtkPolyData> DetailData;  // the patch with UV and Detail: the mapping's input
-  vtkSmartPointer<vtkPolyData> LatticeData; // the mapping's lattice input
-  vtkSmartPointer<vtkPolyData> Edited;      // the model with the edited patch
-  vtkSmartPointer<vtkPolyData> EditedFrom;  // the model Edited was made from
+  vtkSmartPointer<vtkPolyData>
+    PatchData; // the patch (selection's output, or after a paste or transfer)
+  vtkSmartPointer<vtkPolyData> DetailData;   // the patch with UV and Detail: the mapping's input
+  vtkSmartPointer<vtkPolyData> LatticeData;  // the mapping's lattice input
+  vtkSmartPointer<vtkPolyData> Edited;       // the model with the edited patch
+  vtkSmartPointer<vtkPolyData> EditedFrom;   // the model Edited was made from
   vtkSmartPointer<vtkPolyData> StretchStart; // the lattice where a stretch drag began
   void UpdateEditedModel();
   BSplineLattice Current;

@@ -3,6 +3,7 @@
 #include "TwoModelPanel.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -17,7 +18,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QApplication>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
@@ -27,9 +27,8 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkActor.h>
-#include <vtkCellArray.h>
-#include <vtkPoints.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkHandleWidget.h>
@@ -37,13 +36,14 @@
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPointHandleRepresentation3D.h>
-#include <vtkWorldPointPicker.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkWindowToImageFilter.h>
+#include <vtkWorldPointPicker.h>
 
 #include <algorithm>
 #include <cmath>
@@ -77,7 +77,8 @@ EditorWindow::EditorWindow(QWidget* parent)
   this->ClickCallback->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
     static_cast<EditorWindow*>(self)->OnLeftButton();
   });
-  this->Window->GetInteractor()->AddObserver(vtkCommand::LeftButtonPressEvent, this->ClickCallback, 10.0);
+  this->Window->GetInteractor()->AddObserver(
+    vtkCommand::LeftButtonPressEvent, this->ClickCallback, 10.0);
   this->MoveCallback->SetClientData(this);
   this->MoveCallback->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
     static_cast<EditorWindow*>(self)->OnMouseMove();
@@ -87,7 +88,8 @@ EditorWindow::EditorWindow(QWidget* parent)
   this->ReleaseCallback->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
     static_cast<EditorWindow*>(self)->OnLeftButtonUp();
   });
-  this->Window->GetInteractor()->AddObserver(vtkCommand::LeftButtonReleaseEvent, this->ReleaseCallback, 10.0);
+  this->Window->GetInteractor()->AddObserver(
+    vtkCommand::LeftButtonReleaseEvent, this->ReleaseCallback, 10.0);
   this->HandleCallback->SetClientData(this);
   this->HandleCallback->SetCallback([](vtkObject* caller, unsigned long event, void* self, void*) {
     static_cast<EditorWindow*>(self)->OnHandleMoved(caller, event);
@@ -110,7 +112,9 @@ EditorWindow::EditorWindow(QWidget* parent)
   this->Cancel->hide();
   this->statusBar()->addPermanentWidget(this->Cancel);
   connect(this->Cancel, &QPushButton::clicked, this, [this] { this->CancelRequested = true; });
-  this->Doc.Progress = [this](const std::string& stage, double fraction) { return this->OnProgress(stage, fraction); };
+  this->Doc.Progress = [this](const std::string& stage, double fraction) {
+    return this->OnProgress(stage, fraction);
+  };
   this->Source.Progress = this->Doc.Progress;
   this->UpdateStatus();
   this->resize(1000, 700);
@@ -164,14 +168,16 @@ void EditorWindow::BuildPanel()
   this->SurfaceHandleTool->setObjectName("surfaceHandle");
   this->SurfaceHandleTool->setText("Add surface handle");
   this->SurfaceHandleTool->setCheckable(true);
-  this->SurfaceHandleTool->setToolTip("Click the patch: a handle there drags the surface exactly through "
-                                      "it (direct FFD), the other surface handles pinned");
+  this->SurfaceHandleTool->setToolTip(
+    "Click the patch: a handle there drags the surface exactly through "
+    "it (direct FFD), the other surface handles pinned");
   form->addRow("FFD", this->SurfaceHandleTool);
   this->HandleLevel = new QSpinBox(panel);
   this->HandleLevel->setObjectName("handleLevel");
   this->HandleLevel->setRange(0, 8);
   this->HandleLevel->setValue(2);
-  this->HandleLevel->setToolTip("The hierarchy level of the handles: higher is coarser, for wide edits");
+  this->HandleLevel->setToolTip(
+    "The hierarchy level of the handles: higher is coarser, for wide edits");
   form->addRow("Handle level", this->HandleLevel);
   this->SculptTool = new QToolButton(panel);
   this->SculptTool->setObjectName("sculpt");
@@ -185,7 +191,8 @@ void EditorWindow::BuildPanel()
   this->Strength->setRange(-1.0, 1.0);
   this->Strength->setValue(0.03);
   this->Strength->setSingleStep(0.01);
-  this->Strength->setToolTip("How far the stroke pushes along the normal, as a fraction of the patch's size");
+  this->Strength->setToolTip(
+    "How far the stroke pushes along the normal, as a fraction of the patch's size");
   form->addRow("Strength", this->Strength);
   this->Width = new QDoubleSpinBox(panel);
   this->Width->setObjectName("width");
@@ -193,7 +200,8 @@ void EditorWindow::BuildPanel()
   this->Width->setRange(0.01, 1.0);
   this->Width->setValue(0.2);
   this->Width->setSingleStep(0.05);
-  this->Width->setToolTip("Width of the bent swath, as a fraction of the patch's size (chooses the level)");
+  this->Width->setToolTip(
+    "Width of the bent swath, as a fraction of the patch's size (chooses the level)");
   form->addRow("Width", this->Width);
   this->TwistAngle = new QDoubleSpinBox(panel);
   this->TwistAngle->setObjectName("twistAngle");
@@ -203,19 +211,22 @@ void EditorWindow::BuildPanel()
   form->addRow("Twist angle", this->TwistAngle);
   this->StretchMode = new QCheckBox("Dragging a handle stretches", panel);
   this->StretchMode->setObjectName("stretch");
-  this->StretchMode->setToolTip("A dragged handle pulls the surface at its place, the region of the radius "
-                                "below following smoothly (vtkBaseSurfaceStretch), instead of moving its control point");
+  this->StretchMode->setToolTip(
+    "A dragged handle pulls the surface at its place, the region of the radius "
+    "below following smoothly (vtkBaseSurfaceStretch), instead of moving its control point");
   form->addRow("Stretch", this->StretchMode);
   this->TwistRadius = new QDoubleSpinBox(panel);
   this->TwistRadius->setObjectName("twistRadius");
   this->TwistRadius->setDecimals(3);
   this->TwistRadius->setRange(0.01, 2.0);
   this->TwistRadius->setValue(0.3);
-  this->TwistRadius->setToolTip("Radius of the region that turns or stretches, as a fraction of the patch's size");
+  this->TwistRadius->setToolTip(
+    "Radius of the region that turns or stretches, as a fraction of the patch's size");
   form->addRow("Region radius", this->TwistRadius);
   this->TwistButton = new QPushButton("Twist at the last handle", panel);
   this->TwistButton->setObjectName("twist");
-  this->TwistButton->setToolTip("Turn the surface about its normal at the handle dragged last (or the middle)");
+  this->TwistButton->setToolTip(
+    "Turn the surface about its normal at the handle dragged last (or the middle)");
   form->addRow(this->TwistButton);
   connect(this->TwistButton, &QPushButton::clicked, this, [this] {
     if (!this->Doc.HasBaseSurface())
@@ -250,18 +261,21 @@ void EditorWindow::BuildPanel()
   this->addDockWidget(Qt::LeftDockWidgetArea, dock);
 
   // (the tools that take the mouse exclude each other: BuildTwoModelPanel, which has more)
-  connect(this->Radius, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { this->Reselect(); });
+  connect(this->Radius, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+    [this] { this->Reselect(); });
   connect(this->Build, &QPushButton::clicked, this, [this] { this->BuildBaseSurface(); });
-  connect(this->HandleLevel, qOverload<int>(&QSpinBox::valueChanged), this, [this] { this->ShowHandles(); });
-  connect(this->Coloring, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { this->Refresh(); });
+  connect(this->HandleLevel, qOverload<int>(&QSpinBox::valueChanged), this,
+    [this] { this->ShowHandles(); });
+  connect(this->Coloring, qOverload<int>(&QComboBox::currentIndexChanged), this,
+    [this] { this->Refresh(); });
 }
 
 void EditorWindow::BuildMenus()
 {
   QMenu* file = this->menuBar()->addMenu("&File");
   QAction* open = file->addAction("&Open...", this, [this] {
-    const QString path = QFileDialog::getOpenFileName(
-      this, "Open a point set", QString(), "Point sets (*.ply *.obj *.off *.xyz *.vtp);;All files (*)");
+    const QString path = QFileDialog::getOpenFileName(this, "Open a point set", QString(),
+      "Point sets (*.ply *.obj *.off *.xyz *.vtp);;All files (*)");
     if (!path.isEmpty())
     {
       this->OpenFile(path);
@@ -269,8 +283,8 @@ void EditorWindow::BuildMenus()
   });
   open->setShortcut(QKeySequence::Open);
   QAction* save = file->addAction("&Save as...", this, [this] {
-    const QString path =
-      QFileDialog::getSaveFileName(this, "Save the edited model", QString(), "PLY (*.ply);;VTP (*.vtp)");
+    const QString path = QFileDialog::getSaveFileName(
+      this, "Save the edited model", QString(), "PLY (*.ply);;VTP (*.vtp)");
     if (!path.isEmpty())
     {
       this->SaveTo(path);
@@ -278,15 +292,17 @@ void EditorWindow::BuildMenus()
   });
   save->setShortcut(QKeySequence::Save);
   file->addAction("Open so&urce model...", this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Open the source model of paste and transfer",
-      QString(), "Point sets (*.ply *.obj *.off *.xyz *.vtp);;All files (*)");
+    const QString path =
+      QFileDialog::getOpenFileName(this, "Open the source model of paste and transfer", QString(),
+        "Point sets (*.ply *.obj *.off *.xyz *.vtp);;All files (*)");
     if (!path.isEmpty())
     {
       this->OpenSourceFile(path);
     }
   });
   file->addAction("Save screens&hot...", this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Save a screenshot", QString(), "PNG (*.png)");
+    const QString path =
+      QFileDialog::getSaveFileName(this, "Save a screenshot", QString(), "PNG (*.png)");
     if (!path.isEmpty())
     {
       this->Screenshot(path);
@@ -296,7 +312,8 @@ void EditorWindow::BuildMenus()
   QMenu* edit = this->menuBar()->addMenu("&Edit");
   this->UndoAction = edit->addAction("&Undo", this, [this] {
     this->Doc.Undo();
-    this->HandleLevel->setMaximum(std::max(0, this->Doc.HandleLevels() - 1)); // a restored base surface
+    this->HandleLevel->setMaximum(
+      std::max(0, this->Doc.HandleLevels() - 1)); // a restored base surface
     this->ShowHandles();
     this->Refresh();
   });
@@ -309,18 +326,22 @@ void EditorWindow::BuildMenus()
   });
   this->RedoAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
   QMenu* view = this->menuBar()->addMenu("&View");
-  view->addAction("&Reset view", this, [this] {
-    this->Target.Renderer()->ResetCamera();
-    this->SourceView.Renderer()->ResetCamera();
-    this->Window->Render();
-  })->setShortcut(QKeySequence(Qt::Key_R));
+  view
+    ->addAction("&Reset view", this,
+      [this] {
+        this->Target.Renderer()->ResetCamera();
+        this->SourceView.Renderer()->ResetCamera();
+        this->Window->Render();
+      })
+    ->setShortcut(QKeySequence(Qt::Key_R));
 }
 
 bool EditorWindow::OpenFile(const QString& path, bool quiet)
 {
   if (!quiet && this->Doc.Modified() &&
-    QMessageBox::question(this, "PointDetail editor", "The model has unsaved edits. Open another anyway?",
-      QMessageBox::Open | QMessageBox::Cancel, QMessageBox::Cancel) != QMessageBox::Open)
+    QMessageBox::question(this, "PointDetail editor",
+      "The model has unsaved edits. Open another anyway?", QMessageBox::Open | QMessageBox::Cancel,
+      QMessageBox::Cancel) != QMessageBox::Open)
   {
     return false;
   }
@@ -434,7 +455,8 @@ void EditorWindow::PaintAt(const std::array<double, 3>& centre)
   // dabs along the way from the last one, so that a fast stroke paints no dotted line
   const double gap = this->PaintedIds.empty()
     ? 0.0
-    : std::hypot(centre[0] - this->LastDab[0], centre[1] - this->LastDab[1], centre[2] - this->LastDab[2]);
+    : std::hypot(
+        centre[0] - this->LastDab[0], centre[1] - this->LastDab[1], centre[2] - this->LastDab[2]);
   const int dabs = gap < 10.0 * radius ? 1 + static_cast<int>(2.0 * gap / radius) : 1;
   vtkNew<vtkIdList> brushed;
   for (int d = 1; d <= dabs; ++d)
@@ -602,7 +624,8 @@ void EditorWindow::OnLeftButtonUp()
   }
   const double size = std::sqrt(this->Doc.Patch()->GetLength2());
   std::string error;
-  if (!this->Doc.Sculpt(this->Stroke, this->Strength->value() * size, this->Width->value() * size, error))
+  if (!this->Doc.Sculpt(
+        this->Stroke, this->Strength->value() * size, this->Width->value() * size, error))
   {
     this->statusBar()->showMessage(QString::fromStdString(error), 8000);
     return;
@@ -713,7 +736,8 @@ void EditorWindow::OnHandleMoved(vtkObject* caller, unsigned long event)
     return;
   }
   const int level = std::min(this->HandleLevel->value(), this->Doc.HandleLevels() - 1);
-  vtkHandleWidget* moved = k >= 0 ? this->Handles[static_cast<std::size_t>(k)] : this->SurfaceHandles[static_cast<std::size_t>(s)];
+  vtkHandleWidget* moved = k >= 0 ? this->Handles[static_cast<std::size_t>(k)]
+                                  : this->SurfaceHandles[static_cast<std::size_t>(s)];
   double p[3];
   static_cast<vtkPointHandleRepresentation3D*>(moved->GetRepresentation())->GetWorldPosition(p);
   const bool stretching = k >= 0 && this->StretchMode->isChecked();
@@ -790,8 +814,12 @@ void EditorWindow::UpdateStatus()
   model->GetBounds(b);
   QString text = QString("%1 points, bounds [%2, %3] x [%4, %5] x [%6, %7]")
                    .arg(model->GetNumberOfPoints())
-                   .arg(b[0], 0, 'g', 4).arg(b[1], 0, 'g', 4).arg(b[2], 0, 'g', 4)
-                   .arg(b[3], 0, 'g', 4).arg(b[4], 0, 'g', 4).arg(b[5], 0, 'g', 4);
+                   .arg(b[0], 0, 'g', 4)
+                   .arg(b[1], 0, 'g', 4)
+                   .arg(b[2], 0, 'g', 4)
+                   .arg(b[3], 0, 'g', 4)
+                   .arg(b[4], 0, 'g', 4)
+                   .arg(b[5], 0, 'g', 4);
   if (this->Doc.HasPatch())
   {
     text += QString("; patch %1 points").arg(this->Doc.Patch()->GetNumberOfPoints());

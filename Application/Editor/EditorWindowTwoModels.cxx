@@ -42,8 +42,9 @@ void EditorWindow::BuildTwoModelPanel()
     this->addDockWidget(Qt::LeftDockWidgetArea, dock);
   }
   connect(this->Pair->OpenSource, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Open the source model of paste and transfer",
-      QString(), "Point sets (*.ply *.obj *.off *.xyz *.vtp);;All files (*)");
+    const QString path =
+      QFileDialog::getOpenFileName(this, "Open the source model of paste and transfer", QString(),
+        "Point sets (*.ply *.obj *.off *.xyz *.vtp);;All files (*)");
     if (!path.isEmpty())
     {
       this->OpenSourceFile(path);
@@ -63,8 +64,9 @@ void EditorWindow::BuildTwoModelPanel()
   });
   connect(this->Pair->TransferButton, &QPushButton::clicked, this, [this] { this->Transfer(); });
   // these tools take the mouse too: one at a time with the main panel's
-  const std::vector<QToolButton*> tools = { this->Pair->PickSourceSeed, this->Pair->PasteTool, this->Pair->FeatureTool,
-    this->PickSeed, this->PaintTool, this->SculptTool, this->SurfaceHandleTool };
+  const std::vector<QToolButton*> tools = { this->Pair->PickSourceSeed, this->Pair->PasteTool,
+    this->Pair->FeatureTool, this->PickSeed, this->PaintTool, this->SculptTool,
+    this->SurfaceHandleTool };
   for (QToolButton* tool : tools)
   {
     connect(tool, &QToolButton::toggled, this, [tool, tools](bool on) {
@@ -108,7 +110,8 @@ bool EditorWindow::OpenSourceFile(const QString& path, bool quiet)
   this->SourceView.Renderer()->ResetCamera();
   this->Target.Renderer()->ResetCamera();
   this->Window->Render();
-  this->statusBar()->showMessage("source model " + QFileInfo(path).fileName() + " on the right", 5000);
+  this->statusBar()->showMessage(
+    "source model " + QFileInfo(path).fileName() + " on the right", 5000);
   return true;
 }
 
@@ -150,7 +153,8 @@ bool EditorWindow::OnTwoModelClick()
     this->ClearHandles();
     std::string error;
     this->SetBusy(true);
-    const bool ok = this->Doc.Paste(this->Source, p, this->Pair->PasteAngle->value(), this->Pair->PasteScale->value(), error);
+    const bool ok = this->Doc.Paste(
+      this->Source, p, this->Pair->PasteAngle->value(), this->Pair->PasteScale->value(), error);
     this->SetBusy(false);
     if (!ok)
     {
@@ -178,9 +182,10 @@ bool EditorWindow::OnTwoModelClick()
                                                 : "click where it goes on the edited model (left)",
         5000);
     }
-    this->Pair->FeatureCount->setText(QString("%1 pairs%2")
-                                        .arg(this->TargetPairs.size())
-                                        .arg(this->SourcePairs.size() > this->TargetPairs.size() ? ", one open" : ""));
+    this->Pair->FeatureCount->setText(
+      QString("%1 pairs%2")
+        .arg(this->TargetPairs.size())
+        .arg(this->SourcePairs.size() > this->TargetPairs.size() ? ", one open" : ""));
     this->Refresh();
     return true;
   }

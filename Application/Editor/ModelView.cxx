@@ -48,7 +48,8 @@ ModelView::ModelView()
   DrawAsSpheres(this->MarkActor, 12.0, 0.95, 0.8, 0.1);
   this->MarkActor->PickableOff();
   this->MarkActor->VisibilityOff();
-  for (vtkActor* actor : { this->ModelActor.Get(), this->PatchActor.Get(), this->BoundaryActor.Get(), this->MarkActor.Get() })
+  for (vtkActor* actor : { this->ModelActor.Get(), this->PatchActor.Get(),
+         this->BoundaryActor.Get(), this->MarkActor.Get() })
   {
     this->Scene->AddActor(actor);
   }
@@ -67,7 +68,8 @@ void ModelView::Update(const EditorDocument& document, Show show)
     return;
   }
   const bool edited = document.HasBaseSurface();
-  this->ModelMapper->SetInputData(edited && show != Show::Original ? document.EditedModel() : model);
+  this->ModelMapper->SetInputData(
+    edited && show != Show::Original ? document.EditedModel() : model);
   this->ModelMapper->ScalarVisibilityOff();
   if (!document.HasPatch())
   {
@@ -113,7 +115,9 @@ void ModelView::SetMarks(const std::vector<std::array<double, 3>>& marks)
 
 vtkPolyData* ModelView::Drawn() const
 {
-  return this->ModelActor->GetVisibility() ? vtkPolyData::SafeDownCast(this->ModelMapper->GetInput()) : nullptr;
+  return this->ModelActor->GetVisibility()
+    ? vtkPolyData::SafeDownCast(this->ModelMapper->GetInput())
+    : nullptr;
 }
 
 vtkStaticPointLocator* ModelView::Locator() const

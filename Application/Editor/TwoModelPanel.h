@@ -22,13 +22,13 @@ class TwoModelPanel : public QWidget
 public:
   explicit TwoModelPanel(QWidget* parent = nullptr);
 
-  QPushButton* OpenSource = nullptr;   // "Open source model..."
+  QPushButton* OpenSource = nullptr;     // "Open source model..."
   QToolButton* PickSourceSeed = nullptr; // a click on the source picks its patch's centre
   QDoubleSpinBox* SourceRadius = nullptr;
-  QToolButton* PasteTool = nullptr;    // a click on the edited patch pastes the source patch there
+  QToolButton* PasteTool = nullptr; // a click on the edited patch pastes the source patch there
   QDoubleSpinBox* PasteAngle = nullptr;
   QDoubleSpinBox* PasteScale = nullptr;
-  QToolButton* FeatureTool = nullptr;  // clicks alternate: a source point, then its target point
+  QToolButton* FeatureTool = nullptr; // clicks alternate: a source point, then its target point
   QPushButton* ClearFeatures = nullptr;
   QLabel* FeatureCount = nullptr;
   QSpinBox* TransferLevels = nullptr;

@@ -33,7 +33,8 @@ struct OffHeader
   long long Vertices = -1, Faces = -1;
 };
 
-bool ReadOffHeader(LineCursor& cursor, const std::string& path, OffHeader& header, std::string& error)
+bool ReadOffHeader(
+  LineCursor& cursor, const std::string& path, OffHeader& header, std::string& error)
 {
   std::vector<std::string_view> tokens;
   if (!NextSignificantLine(cursor, tokens))
@@ -90,8 +91,7 @@ bool ReadOffHeader(LineCursor& cursor, const std::string& path, OffHeader& heade
   }
   long long numberOfEdges = 0;
   if (countTokens.size() < 2 || countTokens.size() > 3 ||
-    !ParseInteger(countTokens[0], header.Vertices) ||
-    !ParseInteger(countTokens[1], header.Faces) ||
+    !ParseInteger(countTokens[0], header.Vertices) || !ParseInteger(countTokens[1], header.Faces) ||
     (countTokens.size() == 3 && !ParseInteger(countTokens[2], numberOfEdges)) ||
     header.Vertices < 0 || header.Faces < 0)
   {
@@ -103,8 +103,9 @@ bool ReadOffHeader(LineCursor& cursor, const std::string& path, OffHeader& heade
 
 // The faces of an OFF file, by their sizes into vertices, lines and polygons (face colours are
 // checked, not kept).
-bool ReadOffFaces(LineCursor& cursor, const std::string& path, long long vertexCount, long long faceCount,
-  vtkCellArray* verts, vtkCellArray* lines, vtkCellArray* polys, std::string& error)
+bool ReadOffFaces(LineCursor& cursor, const std::string& path, long long vertexCount,
+  long long faceCount, vtkCellArray* verts, vtkCellArray* lines, vtkCellArray* polys,
+  std::string& error)
 {
   std::vector<std::string_view> tokens;
   std::string where;

@@ -278,8 +278,8 @@ bool ParsePlyHeader(LineCursor& cursor, const std::string& path, PlyEncoding& en
 }
 
 // The numbers of vertices and faces; false when the vertices lack x, y and z or are missing.
-bool PlyCounts(const std::vector<PlyElement>& elements, const std::string& path, long long& vertexCount,
-  long long& faceCount, std::string& error)
+bool PlyCounts(const std::vector<PlyElement>& elements, const std::string& path,
+  long long& vertexCount, long long& faceCount, std::string& error)
 {
   vertexCount = -1;
   faceCount = 0;
@@ -315,8 +315,8 @@ bool PlyCounts(const std::vector<PlyElement>& elements, const std::string& path,
 
 // An ASCII body, element by element: every value parses, coordinates are finite, face indices
 // are vertices.
-bool CheckPlyAsciiBody(LineCursor& cursor, const std::string& path, const std::vector<PlyElement>& elements,
-  long long vertexCount, std::string& error)
+bool CheckPlyAsciiBody(LineCursor& cursor, const std::string& path,
+  const std::vector<PlyElement>& elements, long long vertexCount, std::string& error)
 {
   std::string_view line;
   std::vector<std::string_view> tokens;
@@ -392,8 +392,9 @@ bool CheckPlyAsciiBody(LineCursor& cursor, const std::string& path, const std::v
 
 // A binary body (`position`: where it starts in `contents`), element by element: nothing is cut
 // short, coordinates are finite, face indices are vertices.
-bool CheckPlyBinaryBody(const std::string& contents, std::size_t position, bool bigEndian, const std::string& path,
-  const std::vector<PlyElement>& elements, long long vertexCount, std::string& error)
+bool CheckPlyBinaryBody(const std::string& contents, std::size_t position, bool bigEndian,
+  const std::string& path, const std::vector<PlyElement>& elements, long long vertexCount,
+  std::string& error)
 {
   const auto* bytes = reinterpret_cast<const unsigned char*>(contents.data());
   const std::size_t size = contents.size();
@@ -481,7 +482,8 @@ bool CheckPlyFile(const std::string& contents, const std::string& path, long lon
   }
   return encoding == PlyEncoding::Ascii
     ? CheckPlyAsciiBody(cursor, path, elements, vertexCount, error)
-    : CheckPlyBinaryBody(contents, cursor.Position, encoding == PlyEncoding::Big, path, elements, vertexCount, error);
+    : CheckPlyBinaryBody(contents, cursor.Position, encoding == PlyEncoding::Big, path, elements,
+        vertexCount, error);
 }
 
 } // namespace pointdetail::io::detail

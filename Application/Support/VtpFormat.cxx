@@ -68,7 +68,8 @@ bool WriteVtp(
     return false;
   }
   const std::string contents = writer->GetOutputString();
-  return WriteTextFile(temporaryPath, path,
+  return WriteTextFile(
+    temporaryPath, path,
     [&contents](std::string& buffer, const std::function<bool()>&) {
       buffer = contents;
       return true;

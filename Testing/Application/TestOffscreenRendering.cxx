@@ -1,8 +1,8 @@
 // Offscreen rendering: a private Xvfb when DISPLAY is unset, PNG screenshots in which the
 // objects are visible, and errors instead of VTK's abort.
 #include "OffscreenRendering.h"
-#include "XDisplay.h"
 #include "PointSetIO.h"
+#include "XDisplay.h"
 
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
@@ -259,7 +259,8 @@ pid_t ChildNamed(pid_t parent, const std::string& name)
     close(goAhead[1]);
     kill(child, SIGKILL);
     waitpid(child, nullptr, 0);
-    return ::testing::AssertionFailure() << "the child's Xvfb on " << display << " is not its child process";
+    return ::testing::AssertionFailure()
+      << "the child's Xvfb on " << display << " is not its child process";
   }
   close(goAhead[1]); // lets a child that exits by itself go on
   if (killed)
@@ -280,7 +281,8 @@ pid_t ChildNamed(pid_t parent, const std::string& name)
     std::string stat;
     std::getline(std::ifstream("/proc/" + std::to_string(server) + "/stat"), stat);
     const auto close = stat.rfind(')');
-    return kill(server, 0) == 0 && !(close != std::string::npos && close + 2 < stat.size() && stat[close + 2] == 'Z');
+    return kill(server, 0) == 0 &&
+      !(close != std::string::npos && close + 2 < stat.size() && stat[close + 2] == 'Z');
   };
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   while (running() && std::chrono::steady_clock::now() < deadline)
@@ -291,7 +293,8 @@ pid_t ChildNamed(pid_t parent, const std::string& name)
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   if (running())
   {
-    return ::testing::AssertionFailure() << "Xvfb on " << display << " (process " << server << ") still runs";
+    return ::testing::AssertionFailure()
+      << "Xvfb on " << display << " (process " << server << ") still runs";
   }
   return ::testing::AssertionSuccess() << "Xvfb on " << display << " stopped";
 }

@@ -8,10 +8,10 @@
 #include "GeodesicPatchSelection.h"
 #include "HandleStretch.h"
 #include "HandleTwist.h"
-#include "StrokeSculpt.h"
 #include "MeshlessParameterization.h"
 #include "MultilevelBSplineFit.h"
 #include "PatchPaste.h"
+#include "StrokeSculpt.h"
 #include "SyntheticPatches.h"
 
 #include <benchmark/benchmark.h>
@@ -55,7 +55,8 @@ const Fixture& Get(std::int64_t points)
     entry->Patch = synthetic::MakeDisk(n, rim, lift);
     MeshlessParameterizationOptions options;
     options.SimplifiedPointCount = 10000;
-    entry->Parameters = ParameterizeMeshless(entry->Patch.Points, entry->Patch.Normals, entry->Patch.Boundary, options);
+    entry->Parameters = ParameterizeMeshless(
+      entry->Patch.Points, entry->Patch.Normals, entry->Patch.Boundary, options);
     for (std::size_t i = 0; i < entry->Parameters.Simplified.size(); ++i)
     {
       if (entry->Parameters.Simplified[i])
@@ -67,7 +68,8 @@ const Fixture& Get(std::int64_t points)
     fit.NumberOfLevels = 8;
     fit.InitialSpansU = fit.InitialSpansV = 1;
     entry->Fit = FitMultilevelBSpline(entry->Parameters.UV, entry->Patch.Points, {}, fit);
-    entry->Detail = ExtractDetail(entry->Fit.Lattice, entry->Parameters.UV, entry->Patch.Points, {}, {});
+    entry->Detail =
+      ExtractDetail(entry->Fit.Lattice, entry->Parameters.UV, entry->Patch.Points, {}, {});
   }
   return *entry;
 }
@@ -126,7 +128,8 @@ void ParameterizeHybrid(benchmark::State& state)
   options.SimplifiedPointCount = 10000;
   for (auto _ : state)
   {
-    benchmark::DoNotOptimize(ParameterizeMeshless(f.Patch.Points, f.Patch.Normals, f.Patch.Boundary, options));
+    benchmark::DoNotOptimize(
+      ParameterizeMeshless(f.Patch.Points, f.Patch.Normals, f.Patch.Boundary, options));
   }
   Counters(state, f.Patch.Points.size());
 }
@@ -136,7 +139,8 @@ void ParameterizeEveryPoint(benchmark::State& state)
   const Fixture& f = Get(state.range(0));
   for (auto _ : state)
   {
-    benchmark::DoNotOptimize(ParameterizeMeshless(f.Patch.Points, f.Patch.Normals, f.Patch.Boundary, {}));
+    benchmark::DoNotOptimize(
+      ParameterizeMeshless(f.Patch.Points, f.Patch.Normals, f.Patch.Boundary, {}));
   }
   Counters(state, f.Patch.Points.size());
 }
@@ -149,7 +153,8 @@ void FitEightLevels(benchmark::State& state, bool subset)
   options.InitialSpansU = options.InitialSpansV = 1;
   for (auto _ : state)
   {
-    benchmark::DoNotOptimize(FitMultilevelBSpline(f.Parameters.UV, f.Patch.Points, subset ? f.Subset : IndexList{}, options));
+    benchmark::DoNotOptimize(FitMultilevelBSpline(
+      f.Parameters.UV, f.Patch.Points, subset ? f.Subset : IndexList{}, options));
   }
   Counters(state, subset ? f.Subset.size() : f.Patch.Points.size());
 }
@@ -257,7 +262,8 @@ void TwistAndMap(benchmark::State& state)
   options.Handle = Vector2(0.5, 0.5);
   options.Angle = 0.01;
   options.Radius = 0.05;
-  EditAndMap(state, [&](const BSplineLattice& current) { return TwistAroundHandle(current, options); });
+  EditAndMap(
+    state, [&](const BSplineLattice& current) { return TwistAroundHandle(current, options); });
 }
 
 // a handle dragged a little
@@ -279,7 +285,8 @@ void TwistCoarseAndMap(benchmark::State& state)
   options.Angle = 0.01;
   options.Radius = 0.2;
   options.Coarsening = 2;
-  EditAndMap(state, [&](const BSplineLattice& current) { return TwistAroundHandle(current, options); });
+  EditAndMap(
+    state, [&](const BSplineLattice& current) { return TwistAroundHandle(current, options); });
 }
 
 // pasting a piece of about 1% of the patch (its own points near the middle, lifted a little)
@@ -298,7 +305,8 @@ void PasteAndMap(benchmark::State& state)
   std::size_t covered = 0;
   for (auto _ : state)
   {
-    const PatchPasteResult pasted = PastePatch(f.Fit.Lattice, f.Patch.Points, f.Parameters.UV, piece, {}, {});
+    const PatchPasteResult pasted =
+      PastePatch(f.Fit.Lattice, f.Patch.Points, f.Parameters.UV, piece, {}, {});
     DetailMapping mapping(pasted.Detail.UV, pasted.Detail.Detail, pasted.Detail.NormalCoefficients);
     Points3 points;
     mapping.Map(f.Fit.Lattice, 1.0, points, nullptr);
@@ -321,7 +329,8 @@ void ResampleAfterStretch(benchmark::State& state)
   DetailResamplingResult result;
   for (auto _ : state)
   {
-    result = ResampleDetail(f.Fit.Lattice, stretched, f.Detail.UV, f.Detail.Detail, f.Detail.NormalCoefficients, {});
+    result = ResampleDetail(
+      f.Fit.Lattice, stretched, f.Detail.UV, f.Detail.Detail, f.Detail.NormalCoefficients, {});
     benchmark::DoNotOptimize(result.UV.data());
   }
   state.counters["deformed region points"] = static_cast<double>(result.DeformedPoints);
@@ -340,7 +349,8 @@ void TransferBetweenTwoPatches(benchmark::State& state)
     const double bump = 0.004 * std::sin(50 * x) * std::sin(50 * y);
     return std::make_pair(Vector3(x, y, bump), Vector3(0, 0, 1));
   });
-  const auto target = synthetic::MakeDisk(n, static_cast<int>(M_PI * n), synthetic::SphereCap(1.5), 0.3, 11);
+  const auto target =
+    synthetic::MakeDisk(n, static_cast<int>(M_PI * n), synthetic::SphereCap(1.5), 0.3, 11);
   MeshlessParameterizationOptions parameterization;
   parameterization.SimplifiedPointCount = 10000;
   DetailTransferOptions options;
@@ -350,10 +360,13 @@ void TransferBetweenTwoPatches(benchmark::State& state)
   for (auto _ : state)
   {
     const auto start = Clock::now();
-    const auto sourceUV = ParameterizeMeshless(source.Points, source.Normals, source.Boundary, parameterization);
-    const auto targetUV = ParameterizeMeshless(target.Points, target.Normals, target.Boundary, parameterization);
+    const auto sourceUV =
+      ParameterizeMeshless(source.Points, source.Normals, source.Boundary, parameterization);
+    const auto targetUV =
+      ParameterizeMeshless(target.Points, target.Normals, target.Boundary, parameterization);
     const auto middle = Clock::now();
-    const auto result = TransferDetail(source.Points, sourceUV.UV, source.Normals, target.Points, targetUV.UV, options);
+    const auto result = TransferDetail(
+      source.Points, sourceUV.UV, source.Normals, target.Points, targetUV.UV, options);
     benchmark::DoNotOptimize(result.Points.data());
     parameterize += std::chrono::duration<double>(middle - start).count();
     transfer += std::chrono::duration<double>(Clock::now() - middle).count();
@@ -366,7 +379,11 @@ void TransferBetweenTwoPatches(benchmark::State& state)
 
 } // namespace
 
-BENCHMARK(TransferBetweenTwoPatches)->Arg(100000)->Arg(500000)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(TransferBetweenTwoPatches)
+  ->Arg(100000)
+  ->Arg(500000)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(2);
 BENCHMARK(TwistCoarseAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(PasteAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(ResampleAfterStretch)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
@@ -374,12 +391,25 @@ BENCHMARK(StretchAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecon
 BENCHMARK(TwistAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(SculptAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(DirectFFDAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(SelectPatch)->Args({ 100000, 0 })->Args({ 100000, 1 })->Args({ 1000000, 0 })->Args({ 1000000, 1 })->Unit(benchmark::kMillisecond);
-BENCHMARK(SelectReconstructedPatch)->Args({ 100000, 10, 1 })->Args({ 100000, 20, 1 })->Args({ 100000, 30, 1 })
-  ->Args({ 100000, 30, 0 })->Unit(benchmark::kMillisecond);
+BENCHMARK(SelectPatch)
+  ->Args({ 100000, 0 })
+  ->Args({ 100000, 1 })
+  ->Args({ 1000000, 0 })
+  ->Args({ 1000000, 1 })
+  ->Unit(benchmark::kMillisecond);
+BENCHMARK(SelectReconstructedPatch)
+  ->Args({ 100000, 10, 1 })
+  ->Args({ 100000, 20, 1 })
+  ->Args({ 100000, 30, 1 })
+  ->Args({ 100000, 30, 0 })
+  ->Unit(benchmark::kMillisecond);
 BENCHMARK(ParameterizeHybrid)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 // the baseline of the hybrid scheme: every point solved (one run each, it is slow)
-BENCHMARK(ParameterizeEveryPoint)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(ParameterizeEveryPoint)
+  ->Arg(100000)
+  ->Arg(1000000)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(1);
 BENCHMARK(FitAllPoints)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(FitSimplifiedSubset)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(Extract)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);

@@ -92,7 +92,8 @@ void Pipeline(benchmark::State& state)
     auto clock = std::chrono::steady_clock::now();
     auto lap = [&clock](const char* name, benchmark::State& s) {
       const auto now = std::chrono::steady_clock::now();
-      s.counters[std::string(name) + " s"] = Slowest(std::chrono::duration<double>(now - clock).count());
+      s.counters[std::string(name) + " s"] =
+        Slowest(std::chrono::duration<double>(now - clock).count());
       clock = now;
     };
     const auto cloud = CloudBlock(points);
@@ -108,7 +109,8 @@ void Pipeline(benchmark::State& state)
     parameterization->SetSimplifiedPointCount(20000);
     parameterization->Update();
     lap("parameterize", state);
-    if (vtkDataArray* folded = parameterization->GetOutput()->GetFieldData()->GetArray("FoldedFacesBefore"))
+    if (vtkDataArray* folded =
+          parameterization->GetOutput()->GetFieldData()->GetArray("FoldedFacesBefore"))
     {
       state.counters["folded before untangling"] = folded->GetTuple1(0);
     }
@@ -126,7 +128,8 @@ void Pipeline(benchmark::State& state)
     vtkNew<vtkPolyData> edited;
     edited->DeepCopy(fit->GetOutput(0));
     vtkPoints* control = edited->GetPoints();
-    for (vtkIdType c = control->GetNumberOfPoints() / 3; c < 2 * control->GetNumberOfPoints() / 3; ++c)
+    for (vtkIdType c = control->GetNumberOfPoints() / 3; c < 2 * control->GetNumberOfPoints() / 3;
+         ++c)
     {
       double p[3];
       control->GetPoint(c, p);
@@ -141,7 +144,8 @@ void Pipeline(benchmark::State& state)
     double patch = static_cast<double>(selection->GetOutput()->GetNumberOfPoints()), total = 0.0;
     Controller->AllReduce(&patch, &total, 1, vtkCommunicator::SUM_OP);
     state.counters["patch points"] = total;
-    if (total == 0.0 || mapping->GetOutput()->GetNumberOfPoints() != selection->GetOutput()->GetNumberOfPoints())
+    if (total == 0.0 ||
+      mapping->GetOutput()->GetNumberOfPoints() != selection->GetOutput()->GetNumberOfPoints())
     {
       state.SkipWithError("the pipeline failed");
     }

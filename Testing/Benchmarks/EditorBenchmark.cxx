@@ -6,8 +6,8 @@
 // reports (the window's event loop is served at each).
 #include "EditorDocument.h"
 #include "OffscreenRendering.h"
-#include "XDisplay.h"
 #include "SyntheticPatches.h"
+#include "XDisplay.h"
 
 #include <benchmark/benchmark.h>
 
@@ -54,7 +54,8 @@ Scene& Get(std::int64_t points)
     vtkNew<vtkCellArray> verts;
     for (const auto& q : grid.Points)
     {
-      const vtkIdType id = p->InsertNextPoint(q.x(), q.y(), q.z() + 0.002 * std::sin(80 * q.x()) * std::sin(80 * q.y()));
+      const vtkIdType id = p->InsertNextPoint(
+        q.x(), q.y(), q.z() + 0.002 * std::sin(80 * q.x()) * std::sin(80 * q.y()));
       verts->InsertNextCell(1, &id);
     }
     auto model = vtkSmartPointer<vtkPolyData>::New();
@@ -62,14 +63,16 @@ Scene& Get(std::int64_t points)
     model->SetVerts(verts);
     scene->Document.SetModel(model, "synthetic");
     std::string error;
-    if (!scene->Document.SelectPatch({ 0.5, 0.5, 0.0 }, 0.4, error) || !scene->Document.BuildBaseSurface(6, error))
+    if (!scene->Document.SelectPatch({ 0.5, 0.5, 0.0 }, 0.4, error) ||
+      !scene->Document.BuildBaseSurface(6, error))
     {
       std::cerr << error << "\n";
       std::abort();
     }
     const auto count = scene->Document.HandleCount(scene->Level);
     scene->Handle = count[0] / 2 + (count[1] / 2) * count[0];
-    scene->Start = scene->Document.HandlePositions(scene->Level)[static_cast<std::size_t>(scene->Handle)];
+    scene->Start =
+      scene->Document.HandlePositions(scene->Level)[static_cast<std::size_t>(scene->Handle)];
   }
   return *scene;
 }
@@ -91,7 +94,6 @@ void DragUpdate(benchmark::State& state)
   scene.Document.EndDrag();
   state.counters["patch points"] = static_cast<double>(scene.Document.Patch()->GetNumberOfPoints());
 }
-
 
 // the base surface built again (parameterization of the simplified set, embedding, fit,
 // extraction, mapping), timing the gaps between progress reports
@@ -156,7 +158,11 @@ void Frame(benchmark::State& state, bool spheres)
 } // namespace
 
 BENCHMARK(DragUpdate)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BuildBaseSurface)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BuildBaseSurface)
+  ->Arg(1000000)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(1)
+  ->UseRealTime();
 BENCHMARK_CAPTURE(Frame, spheres, true)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(Frame, points, false)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 

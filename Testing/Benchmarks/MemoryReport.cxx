@@ -88,7 +88,8 @@ int main(int argc, char* argv[])
   mapping->SetLatticeConnection(fit->GetOutputPort(0));
   mapping->Update();
 
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double after = PeakMegabytes();
 
   // an interactive edit through the filter: one control point moved, the mapping re-run
@@ -112,12 +113,13 @@ int main(int argc, char* argv[])
     edit += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   }
   std::cout << "points: " << count << "\n"
-            << "input (points, normals, boundary index): " << before << " MB peak before the pipeline\n"
-            << "pipeline peak: " << after << " MB, growth " << (after - before) << " MB = "
-            << (after - before) * 1024.0 * 1024.0 / count << " bytes per point\n"
+            << "input (points, normals, boundary index): " << before
+            << " MB peak before the pipeline\n"
+            << "pipeline peak: " << after << " MB, growth " << (after - before)
+            << " MB = " << (after - before) * 1024.0 * 1024.0 / count << " bytes per point\n"
             << "whole process: " << after * 1024.0 * 1024.0 / count << " bytes per point\n"
             << "time (parameterize, fit 8 levels, extract, map): " << seconds << " s\n"
-            << "one control point moved, vtkGeometricDetailMapping updated: " << 1000.0 * edit / edits
-            << " ms per edit\n";
+            << "one control point moved, vtkGeometricDetailMapping updated: "
+            << 1000.0 * edit / edits << " ms per edit\n";
   return 0;
 }

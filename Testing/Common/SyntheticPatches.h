@@ -57,8 +57,8 @@ struct GridPatch
   Points3 Normals;
 };
 
-inline GridPatch MakeBumpyGrid(int n, const std::vector<Bump>& bumps, double jitter = 0.3,
-  unsigned seed = 7)
+inline GridPatch MakeBumpyGrid(
+  int n, const std::vector<Bump>& bumps, double jitter = 0.3, unsigned seed = 7)
 {
   GridPatch patch;
   std::mt19937 random(seed);

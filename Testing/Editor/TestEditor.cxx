@@ -5,29 +5,29 @@
 // transfer its detail, undone exactly. A screenshot of each step goes to the test's folder.
 #include "EditorWindow.h"
 #include "OffscreenRendering.h"
-#include "XDisplay.h"
 #include "PointSetIO.h"
+#include "XDisplay.h"
 #include "vtkBaseSurfaceStretch.h"
 #include "vtkGeometricDetailMapping.h"
 #include "vtkPointDetailData.h"
 
 #include <QApplication>
-#include <QElapsedTimer>
-#include <QProgressBar>
-#include <QTimer>
 #include <QCheckBox>
 #include <QDockWidget>
-#include <QSpinBox>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QImage>
 #include <QMimeData>
-#include <QUrl>
+#include <QProgressBar>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QToolButton>
+#include <QUrl>
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkCamera.h>
@@ -55,12 +55,14 @@ std::vector<std::array<double, 3>> PointsOf(vtkPolyData* data)
   return points;
 }
 
-double LargestDifference(const std::vector<std::array<double, 3>>& a, const std::vector<std::array<double, 3>>& b)
+double LargestDifference(
+  const std::vector<std::array<double, 3>>& a, const std::vector<std::array<double, 3>>& b)
 {
   double largest = a.size() == b.size() ? 0.0 : 1e300;
   for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
   {
-    largest = std::max(largest, std::hypot(a[i][0] - b[i][0], a[i][1] - b[i][1], a[i][2] - b[i][2]));
+    largest =
+      std::max(largest, std::hypot(a[i][0] - b[i][0], a[i][1] - b[i][1], a[i][2] - b[i][2]));
   }
   return largest;
 }
@@ -116,7 +118,8 @@ std::array<double, 3> FrontPoint(const EditorWindow& window)
 
 void SendMove(QWidget* widget, const QPoint& at)
 {
-  QMouseEvent move(QEvent::MouseMove, at, widget->mapToGlobal(at), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  QMouseEvent move(
+    QEvent::MouseMove, at, widget->mapToGlobal(at), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(widget, &move);
 }
 
@@ -154,10 +157,12 @@ void Drag(QWidget* view, const QPoint& from, const QPoint& by, int steps)
 void OpenSpotPatch(EditorWindow& window, double radius)
 {
   QApplication::setActiveWindow(&window); // for the keyboard shortcuts
-  QVERIFY(window.OpenFile(QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/spot.obj", true));
+  QVERIFY(window.OpenFile(
+    QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/spot.obj", true));
   Type(window.findChild<QDoubleSpinBox*>("radius"), radius);
   QTest::mouseClick(window.findChild<QToolButton*>("pickSeed"), Qt::LeftButton);
-  QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(FrontPoint(window)));
+  QTest::mouseClick(
+    window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(FrontPoint(window)));
   QVERIFY(window.Document().HasPatch());
   QTest::mouseClick(window.findChild<QPushButton*>("build"), Qt::LeftButton);
   QVERIFY(window.Document().HasBaseSurface());
@@ -182,7 +187,8 @@ private slots:
 void EditorTest::EditsAScanThroughItsWidgets()
 {
   const QString shots = QString::fromLocal8Bit(std::getenv("POINTDETAIL_SCREENSHOT_DIR"));
-  const QString model = QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/spot.obj";
+  const QString model =
+    QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/spot.obj";
   EditorWindow window;
   window.show();
   QVERIFY(QTest::qWaitForWindowExposed(&window));
@@ -216,9 +222,10 @@ void EditorTest::EditsAScanThroughItsWidgets()
   const auto handles = window.HandleScreenPositions();
   QVERIFY(!handles.empty());
   const QPoint middle(window.View()->width() / 2, window.View()->height() / 2);
-  const QPoint grab = *std::min_element(handles.begin(), handles.end(), [&](const QPoint& a, const QPoint& b) {
-    return (a - middle).manhattanLength() < (b - middle).manhattanLength();
-  });
+  const QPoint grab =
+    *std::min_element(handles.begin(), handles.end(), [&](const QPoint& a, const QPoint& b) {
+      return (a - middle).manhattanLength() < (b - middle).manhattanLength();
+    });
   SendMove(window.View(), grab);
   QTest::mousePress(window.View(), Qt::LeftButton, Qt::NoModifier, grab);
   for (int step = 1; step <= 10; ++step)
@@ -244,7 +251,8 @@ void EditorTest::EditsAScanThroughItsWidgets()
 
   // undo and redo with the keyboard: back exactly, forward exactly
   QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
-  QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), original) < 1e-12 * diagonal);
+  QVERIFY(
+    LargestDifference(PointsOf(window.Document().EditedPatch()), original) < 1e-12 * diagonal);
   QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
   QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), dragged) < 1e-12 * diagonal);
   QVERIFY(window.Screenshot(shots + "/5-redone.png"));
@@ -259,7 +267,8 @@ void EditorTest::EditsAScanThroughItsWidgets()
   }
   QTest::mouseRelease(window.View(), Qt::LeftButton, Qt::NoModifier, from + QPoint(80, 0));
   const auto sculpted = PointsOf(window.Document().EditedPatch());
-  QVERIFY2(LargestDifference(sculpted, dragged) > 1e-3 * diagonal, "the stroke did not bend the surface");
+  QVERIFY2(
+    LargestDifference(sculpted, dragged) > 1e-3 * diagonal, "the stroke did not bend the surface");
   QVERIFY(LargestDifference(MappedAgain(window), sculpted) < 1e-9 * diagonal);
   QVERIFY(window.Screenshot(shots + "/6-sculpted.png"));
   QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
@@ -273,10 +282,12 @@ void EditorTest::EditsAScanThroughItsWidgets()
   QTest::keyClick(angle, Qt::Key_Return);
   QTest::mouseClick(window.findChild<QPushButton*>("twist"), Qt::LeftButton);
   const auto twisted = PointsOf(window.Document().EditedPatch());
-  QVERIFY2(LargestDifference(twisted, sculpted) > 1e-3 * diagonal, "the twist did not turn the surface");
+  QVERIFY2(
+    LargestDifference(twisted, sculpted) > 1e-3 * diagonal, "the twist did not turn the surface");
   QVERIFY(window.Screenshot(shots + "/7-twisted.png"));
   QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
-  QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), sculpted) < 1e-12 * diagonal);
+  QVERIFY(
+    LargestDifference(PointsOf(window.Document().EditedPatch()), sculpted) < 1e-12 * diagonal);
 
   // a handle picked on the surface: dragging it moves the base surface exactly through it
   QTest::mouseClick(window.findChild<QToolButton*>("surfaceHandle"), Qt::LeftButton);
@@ -291,15 +302,21 @@ void EditorTest::EditsAScanThroughItsWidgets()
   }
   QTest::mouseRelease(window.View(), Qt::LeftButton, Qt::NoModifier, on + QPoint(0, -30));
   const auto pulled = PointsOf(window.Document().EditedPatch());
-  QVERIFY2(LargestDifference(pulled, sculpted) > 1e-3 * diagonal, "the surface handle did not move the surface");
+  QVERIFY2(LargestDifference(pulled, sculpted) > 1e-3 * diagonal,
+    "the surface handle did not move the surface");
   // the surface point under the handle is where the mouse left it
   const QPoint landed = window.ScreenPosition(window.Document().SurfaceHandlePositions().front());
   QVERIFY2((landed - (on + QPoint(0, -30))).manhattanLength() <= 2,
-    qPrintable(QString("the surface point is at (%1, %2), the handle was taken at (%3, %4)").arg(landed.x()).arg(landed.y()).arg(on.x()).arg(on.y())));
+    qPrintable(QString("the surface point is at (%1, %2), the handle was taken at (%3, %4)")
+                 .arg(landed.x())
+                 .arg(landed.y())
+                 .arg(on.x())
+                 .arg(on.y())));
   QVERIFY(LargestDifference(MappedAgain(window), pulled) < 1e-9 * diagonal);
   QVERIFY(window.Screenshot(shots + "/8-surface-handle.png"));
   QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
-  QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), sculpted) < 1e-12 * diagonal);
+  QVERIFY(
+    LargestDifference(PointsOf(window.Document().EditedPatch()), sculpted) < 1e-12 * diagonal);
 
   // save, read back
   QTemporaryDir folder;
@@ -309,14 +326,16 @@ void EditorTest::EditsAScanThroughItsWidgets()
   std::string error;
   auto back = pointdetail::io::ReadPointSet(saved.toStdString(), error);
   QVERIFY2(back, error.c_str());
-  QVERIFY(LargestDifference(PointsOf(back), PointsOf(window.Document().EditedModel())) < 1e-12 * diagonal);
+  QVERIFY(LargestDifference(PointsOf(back), PointsOf(window.Document().EditedModel())) <
+    1e-12 * diagonal);
 
   // a new patch (the radius changed) is cut from the edited model: the edits stay
   radius->selectAll();
   QTest::keyClicks(radius, QString::number(0.3));
   QTest::keyClick(radius, Qt::Key_Return);
   QVERIFY(window.Document().HasPatch() && !window.Document().HasBaseSurface());
-  QVERIFY(LargestDifference(PointsOf(back), PointsOf(window.Document().EditedModel())) < 1e-12 * diagonal);
+  QVERIFY(LargestDifference(PointsOf(back), PointsOf(window.Document().EditedModel())) <
+    1e-12 * diagonal);
 }
 
 // a long stage (the base surface of a 20k-point patch of nefertiti) keeps the event loop served:
@@ -326,11 +345,13 @@ void EditorTest::TheWindowAnswersDuringALongStage()
   EditorWindow window;
   window.show();
   QVERIFY(QTest::qWaitForWindowExposed(&window));
-  QVERIFY(window.OpenFile(QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/nefertiti.obj", true));
+  QVERIFY(window.OpenFile(
+    QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/nefertiti.obj", true));
   const double diagonal = std::sqrt(window.Document().Model()->GetLength2());
   Type(window.findChild<QDoubleSpinBox*>("radius"), 0.3 * diagonal);
   QTest::mouseClick(window.findChild<QToolButton*>("pickSeed"), Qt::LeftButton);
-  QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(FrontPoint(window)));
+  QTest::mouseClick(
+    window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(FrontPoint(window)));
   QVERIFY(window.Document().HasPatch());
   QVERIFY(window.Document().Patch()->GetNumberOfPoints() > 10000);
   int ticks = 0;
@@ -367,20 +388,25 @@ void EditorTest::AHandleStretchesTheSurface()
   const auto knots = window.Document().HandlePositions(shown);
   const auto handles = window.HandleScreenPositions();
   const QPoint middle(window.View()->width() / 2, window.View()->height() / 2);
-  const std::size_t k = static_cast<std::size_t>(std::min_element(handles.begin(), handles.end(), [&](const QPoint& a, const QPoint& b) {
-    return (a - middle).manhattanLength() < (b - middle).manhattanLength();
-  }) - handles.begin());
+  const std::size_t k = static_cast<std::size_t>(std::min_element(handles.begin(), handles.end(),
+                                                   [&](const QPoint& a, const QPoint& b) {
+                                                     return (a - middle).manhattanLength() <
+                                                       (b - middle).manhattanLength();
+                                                   }) -
+    handles.begin());
   QTest::mouseClick(window.findChild<QCheckBox*>("stretch"), Qt::LeftButton);
   QVERIFY(window.findChild<QCheckBox*>("stretch")->isChecked());
   Drag(window.View(), handles[k], QPoint(30, -20), 10);
   const auto stretched = PointsOf(window.Document().EditedPatch());
-  QVERIFY2(LargestDifference(stretched, before) > 1e-3 * diagonal, "the handle did not stretch the surface");
+  QVERIFY2(LargestDifference(stretched, before) > 1e-3 * diagonal,
+    "the handle did not stretch the surface");
   QVERIFY(LargestDifference(MappedAgain(window), stretched) < 1e-9 * diagonal);
   // the surface at the handle went where the mouse left it
   const auto after = window.Document().HandlePositions(shown);
   const QPoint landed = window.ScreenPosition(after[k]);
   QVERIFY2((landed - (handles[k] + QPoint(30, -20))).manhattanLength() <= 2,
-    qPrintable(QString("the surface at the handle is drawn at (%1, %2)").arg(landed.x()).arg(landed.y())));
+    qPrintable(
+      QString("the surface at the handle is drawn at (%1, %2)").arg(landed.x()).arg(landed.y())));
   // and the lattice is the stretch filter's for that move, from where the drag began
   auto lattice = vtkSmartPointer<vtkPolyData>::New();
   vtkPointDetailData::WriteLattice(start, lattice);
@@ -397,9 +423,11 @@ void EditorTest::AHandleStretchesTheSurface()
   double largest = 0.0;
   for (std::size_t c = 0; c < expected.Points().size(); ++c)
   {
-    largest = std::max(largest, (expected.Points()[c] - window.Document().Lattice().Points()[c]).norm());
+    largest =
+      std::max(largest, (expected.Points()[c] - window.Document().Lattice().Points()[c]).norm());
   }
-  QVERIFY2(largest < 1e-6 * diagonal, qPrintable(QString("the lattice differs by %1").arg(largest)));
+  QVERIFY2(
+    largest < 1e-6 * diagonal, qPrintable(QString("the lattice differs by %1").arg(largest)));
   QVERIFY(window.Screenshot(shots + "/8b-stretched.png"));
   QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
   QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), before) < 1e-12 * diagonal);
@@ -423,9 +451,11 @@ void EditorTest::PastesAndTransfersFromASecondModel()
   QTest::mouseClick(window.findChild<QToolButton*>("pickSourceSeed"), Qt::LeftButton);
   double sourceBox[6];
   window.SourceDocument().Model()->GetBounds(sourceBox);
-  const auto sourceFront = FrontPoint(window.SourceRenderer(), window.SourceDocument().Model(), // the face
-    sourceBox[3] - 0.2 * (sourceBox[3] - sourceBox[2]));
-  QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.SourceScreenPosition(sourceFront));
+  const auto sourceFront =
+    FrontPoint(window.SourceRenderer(), window.SourceDocument().Model(), // the face
+      sourceBox[3] - 0.2 * (sourceBox[3] - sourceBox[2]));
+  QTest::mouseClick(
+    window.View(), Qt::LeftButton, Qt::NoModifier, window.SourceScreenPosition(sourceFront));
   QVERIFY2(window.SourceDocument().HasPatch(), qPrintable(window.statusBar()->currentMessage()));
   const vtkIdType pieceSize = window.SourceDocument().Patch()->GetNumberOfPoints();
   QVERIFY(pieceSize > 50);
@@ -440,9 +470,12 @@ void EditorTest::PastesAndTransfersFromASecondModel()
   QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(at));
   vtkPolyData* patch = window.Document().EditedPatch();
   const vtkIdType covered = patchBefore + pieceSize - patch->GetNumberOfPoints();
-  QVERIFY2(covered > 0 && covered < patchBefore, qPrintable(QString("%1 host points covered; %2")
-    .arg(covered).arg(window.statusBar()->currentMessage())));
-  QCOMPARE(window.Document().EditedModel()->GetNumberOfPoints(), vtkIdType(beforePaste.size()) + pieceSize - covered);
+  QVERIFY2(covered > 0 && covered < patchBefore,
+    qPrintable(QString("%1 host points covered; %2")
+                 .arg(covered)
+                 .arg(window.statusBar()->currentMessage())));
+  QCOMPARE(window.Document().EditedModel()->GetNumberOfPoints(),
+    vtkIdType(beforePaste.size()) + pieceSize - covered);
   QVERIFY(LargestDifference(MappedAgain(window), PointsOf(patch)) < 1e-9 * diagonal);
   // the pasted points lie around where the click was
   double nearest = 1e300;
@@ -452,14 +485,16 @@ void EditorTest::PastesAndTransfersFromASecondModel()
     patch->GetPoint(i, p);
     nearest = std::min(nearest, std::hypot(p[0] - at[0], p[1] - at[1], p[2] - at[2]));
   }
-  QVERIFY2(nearest < 0.05 * diagonal, qPrintable(QString("the pasted patch is %1 from the click").arg(nearest)));
+  QVERIFY2(nearest < 0.05 * diagonal,
+    qPrintable(QString("the pasted patch is %1 from the click").arg(nearest)));
   QVERIFY(window.Screenshot(shots + "/11-pasted.png"));
   // it rides on the base surface: a handle dragged moves it as the mapping does
   const auto pasted = PointsOf(patch);
   const auto handles = window.HandleScreenPositions();
   Drag(window.View(), handles[handles.size() / 2], QPoint(25, -25), 8);
   QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), pasted) > 1e-3 * diagonal);
-  QVERIFY(LargestDifference(MappedAgain(window), PointsOf(window.Document().EditedPatch())) < 1e-9 * diagonal);
+  QVERIFY(LargestDifference(MappedAgain(window), PointsOf(window.Document().EditedPatch())) <
+    1e-9 * diagonal);
   // undone: the drag, then the paste, exactly
   QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
   QVERIFY(LargestDifference(PointsOf(window.Document().EditedPatch()), pasted) < 1e-12 * diagonal);
@@ -469,7 +504,8 @@ void EditorTest::PastesAndTransfersFromASecondModel()
 
   // transfer with one feature pair: the source seed onto the target's front point
   QTest::mouseClick(window.findChild<QToolButton*>("featureTool"), Qt::LeftButton);
-  QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.SourceScreenPosition(sourceFront));
+  QTest::mouseClick(
+    window.View(), Qt::LeftButton, Qt::NoModifier, window.SourceScreenPosition(sourceFront));
   QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(at));
   QCOMPARE(window.SourceFeatures().size(), std::size_t(1));
   QCOMPARE(window.TargetFeatures().size(), std::size_t(1));
@@ -478,7 +514,8 @@ void EditorTest::PastesAndTransfersFromASecondModel()
   QVERIFY2(window.Document().HasBaseSurface(), qPrintable(window.statusBar()->currentMessage()));
   vtkPolyData* moved = window.Document().EditedPatch();
   QCOMPARE(moved->GetNumberOfPoints(), pieceSize);
-  QCOMPARE(window.Document().EditedModel()->GetNumberOfPoints(), vtkIdType(beforePaste.size()) - patchBefore + pieceSize);
+  QCOMPARE(window.Document().EditedModel()->GetNumberOfPoints(),
+    vtkIdType(beforePaste.size()) - patchBefore + pieceSize);
   QVERIFY(moved->GetPointData()->GetArray("BlendWeight"));
   // the transferred points stand on a base surface where the target patch was (within its box,
   // a tenth wider), and are ready to edit on it
@@ -495,8 +532,13 @@ void EditorTest::PastesAndTransfersFromASecondModel()
   {
     const double margin = 0.1 * (box[2 * c + 1] - box[2 * c]);
     QVERIFY2(movedBox[2 * c] > box[2 * c] - margin && movedBox[2 * c + 1] < box[2 * c + 1] + margin,
-      qPrintable(QString("along %1 the transferred points' base spans [%2, %3], the target patch [%4, %5]")
-                   .arg(c).arg(movedBox[2 * c]).arg(movedBox[2 * c + 1]).arg(box[2 * c]).arg(box[2 * c + 1])));
+      qPrintable(
+        QString("along %1 the transferred points' base spans [%2, %3], the target patch [%4, %5]")
+          .arg(c)
+          .arg(movedBox[2 * c])
+          .arg(movedBox[2 * c + 1])
+          .arg(box[2 * c])
+          .arg(box[2 * c + 1])));
   }
   QVERIFY(moved->GetPointData()->GetArray("OriginalIds"));
   QVERIFY(LargestDifference(MappedAgain(window), PointsOf(moved)) < 1e-9 * diagonal);
@@ -511,7 +553,8 @@ void EditorTest::BadFilesGiveAMessage()
 {
   EditorWindow window;
   // a file dropped on the window opens
-  const QString model = QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/spot.obj";
+  const QString model =
+    QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/spot.obj";
   QMimeData data;
   data.setUrls({ QUrl::fromLocalFile(model) });
   QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
@@ -532,7 +575,8 @@ void EditorTest::APatchCanBePainted()
   EditorWindow window;
   window.show();
   QVERIFY(QTest::qWaitForWindowExposed(&window));
-  QVERIFY(window.OpenFile(QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/spot.obj", true));
+  QVERIFY(window.OpenFile(
+    QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/spot.obj", true));
   auto* brush = window.findChild<QDoubleSpinBox*>("brush");
   brush->selectAll();
   QTest::keyClicks(brush, "0.04");
@@ -546,7 +590,8 @@ void EditorTest::APatchCanBePainted()
     SendMove(window.View(), middle + QPoint(-20 + 5 * step, 0));
   }
   QTest::mouseRelease(window.View(), Qt::LeftButton, Qt::NoModifier, middle + QPoint(20, 0));
-  QVERIFY2(window.Document().HasPatch(), qPrintable("painting did not select a patch: " + window.statusBar()->currentMessage()));
+  QVERIFY2(window.Document().HasPatch(),
+    qPrintable("painting did not select a patch: " + window.statusBar()->currentMessage()));
   const vtkIdType n = window.Document().Patch()->GetNumberOfPoints();
   QVERIFY(n > 20);
   QVERIFY(n < window.Document().Model()->GetNumberOfPoints() / 2);
@@ -564,7 +609,9 @@ void EditorTest::ALongStageCanBeCancelled()
   QVERIFY2(document.Open(model, error), error.c_str());
   QVERIFY2(document.SelectPatch({ 0, 0, 0 }, 0.4, error), error.c_str());
   int reports = 0;
-  document.Progress = [&](const std::string&, double) { return ++reports < 2; }; // cancel at the second
+  document.Progress = [&](const std::string&, double) {
+    return ++reports < 2;
+  }; // cancel at the second
   QVERIFY(!document.BuildBaseSurface(4, error));
   QCOMPARE(QString::fromStdString(error), QString("cancelled"));
   QVERIFY(!document.HasBaseSurface());

@@ -15,7 +15,8 @@
 namespace pointdetail::testing_vtk
 {
 
-vtkSmartPointer<vtkPolyData> MakePolyData(const Points3& points, const Points2* uv, const Points3* normals)
+vtkSmartPointer<vtkPolyData> MakePolyData(
+  const Points3& points, const Points2* uv, const Points3* normals)
 {
   auto data = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> p;

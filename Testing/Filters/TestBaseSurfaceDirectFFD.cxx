@@ -24,8 +24,10 @@ BSplineLattice ToLattice(vtkPolyData* data)
 {
   vtkDataArray* dims = data->GetFieldData()->GetArray("LatticeDimensions");
   vtkDataArray* bounds = data->GetFieldData()->GetArray("ParameterBounds");
-  BSplineLattice lattice(static_cast<int>(dims->GetComponent(0, 0)) - 3, static_cast<int>(dims->GetComponent(0, 1)) - 3,
-    { bounds->GetComponent(0, 0), bounds->GetComponent(0, 1), bounds->GetComponent(0, 2), bounds->GetComponent(0, 3) });
+  BSplineLattice lattice(static_cast<int>(dims->GetComponent(0, 0)) - 3,
+    static_cast<int>(dims->GetComponent(0, 1)) - 3,
+    { bounds->GetComponent(0, 0), bounds->GetComponent(0, 1), bounds->GetComponent(0, 2),
+      bounds->GetComponent(0, 3) });
   lattice.Points() = GetPoints(data);
   return lattice;
 }
@@ -63,8 +65,11 @@ TEST(BaseSurfaceDirectFFD, MovesTheBaseSurfaceThroughTheTargets)
   const BSplineLattice after = ToLattice(ffd->GetOutput());
   const double diagonal = std::sqrt(input->GetLength2());
   EXPECT_LT((after.Evaluate(0.5, 0.5) - targets[0]).norm(), 1e-9 * diagonal);
-  EXPECT_LT((after.Evaluate(0.2, 0.8) - before.Evaluate(0.2, 0.8)).norm(), 1e-9 * diagonal); // pinned
-  EXPECT_LT(ffd->GetOutput()->GetFieldData()->GetArray("MaximumConstraintError")->GetComponent(0, 0), 1e-9 * diagonal);
+  EXPECT_LT(
+    (after.Evaluate(0.2, 0.8) - before.Evaluate(0.2, 0.8)).norm(), 1e-9 * diagonal); // pinned
+  EXPECT_LT(
+    ffd->GetOutput()->GetFieldData()->GetArray("MaximumConstraintError")->GetComponent(0, 0),
+    1e-9 * diagonal);
   // the detail rides on the edit: the bump top rises with the base
   const Points3 mapped = GetPoints(mapping->GetOutput());
   double top = -1.0;

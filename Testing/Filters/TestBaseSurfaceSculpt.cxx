@@ -17,7 +17,8 @@ using namespace pointdetail::testing_vtk;
 
 TEST(BaseSurfaceSculpt, TheStrokeRaisesWhatIsUnderItAndNothingFar)
 {
-  const std::vector<synthetic::Bump> bumps = { { 0.5, 0.5, 0.06, 0.01 }, { 0.5, 0.06, 0.05, 0.01 } };
+  const std::vector<synthetic::Bump> bumps = { { 0.5, 0.5, 0.06, 0.01 },
+    { 0.5, 0.06, 0.05, 0.01 } };
   const auto patch = synthetic::MakeBumpyGrid(70, bumps);
   auto input = MakePolyData(patch.Points, &patch.UV, &patch.Normals);
   vtkNew<vtkMultilevelBSplineSurface> fit;
@@ -27,7 +28,8 @@ TEST(BaseSurfaceSculpt, TheStrokeRaisesWhatIsUnderItAndNothingFar)
   extraction->SetInputData(input);
   extraction->SetLatticeConnection(fit->GetOutputPort(0));
   // a stroke drawn on the surface, in 3D: it is projected onto the base surface
-  auto stroke = MakePolyData({ Vector3(0.2, 0.5, 0.0), Vector3(0.5, 0.5, 0.01), Vector3(0.8, 0.5, 0.0) });
+  auto stroke =
+    MakePolyData({ Vector3(0.2, 0.5, 0.0), Vector3(0.5, 0.5, 0.01), Vector3(0.8, 0.5, 0.0) });
   vtkNew<vtkBaseSurfaceSculpt> sculpt;
   sculpt->SetInputConnection(fit->GetOutputPort(0));
   sculpt->SetStrokeData(stroke);
@@ -53,7 +55,7 @@ TEST(BaseSurfaceSculpt, TheStrokeRaisesWhatIsUnderItAndNothingFar)
     }
   }
   EXPECT_NEAR(top, 0.01 + 0.05, 0.05 * 0.05); // the bump top rose by the stroke's strength
-  EXPECT_LT(far, 1e-10);                       // outside the stroke's support nothing moved (but rounding)
+  EXPECT_LT(far, 1e-10); // outside the stroke's support nothing moved (but rounding)
 }
 
 TEST(BaseSurfaceSculpt, BadStrokesFailWithAClearError)

@@ -24,7 +24,8 @@ TEST(BaseSurfaceStretch, TheHandleAndItsDetailMove)
   stretch->SetInputConnection(fit->GetOutputPort(0));
   stretch->SetHandlePoint(0.5, 0.5, 0.0);
   stretch->SetRadius(0.3);
-  auto path = MakePolyData({ Vector3(0.5, 0.5, 0.0), Vector3(0.5, 0.5, 0.1), Vector3(0.52, 0.5, 0.15) });
+  auto path =
+    MakePolyData({ Vector3(0.5, 0.5, 0.0), Vector3(0.5, 0.5, 0.1), Vector3(0.52, 0.5, 0.15) });
   stretch->SetPathData(path);
   vtkNew<vtkGeometricDetailMapping> mapping;
   mapping->SetInputConnection(extraction->GetOutputPort());

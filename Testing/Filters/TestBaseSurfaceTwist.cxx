@@ -17,7 +17,8 @@ using namespace pointdetail::testing_vtk;
 
 TEST(BaseSurfaceTwist, TheDetailTurnsWithTheBase)
 {
-  const std::vector<synthetic::Bump> bumps = { { 0.45, 0.5, 0.03, 0.01 }, { 0.55, 0.5, 0.03, 0.01 } };
+  const std::vector<synthetic::Bump> bumps = { { 0.45, 0.5, 0.03, 0.01 },
+    { 0.55, 0.5, 0.03, 0.01 } };
   const auto patch = synthetic::MakeBumpyGrid(100, bumps, 0.0);
   auto input = MakePolyData(patch.Points, &patch.UV, &patch.Normals);
   FittedDetail detail(input);

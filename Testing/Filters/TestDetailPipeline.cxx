@@ -137,7 +137,8 @@ TEST(DetailPipeline, IncrementalMappingFollowsAnEditedLattice)
   lattice->GetPoints()->SetPoint(200, p);
   lattice->Modified();
   map->Update();
-  const double updated = map->GetOutput()->GetFieldData()->GetArray("UpdatedPointCount")->GetComponent(0, 0);
+  const double updated =
+    map->GetOutput()->GetFieldData()->GetArray("UpdatedPointCount")->GetComponent(0, 0);
   EXPECT_GT(updated, 0);
   EXPECT_LT(updated, input->GetNumberOfPoints() / 10);
   const Points3 incremental = GetPoints(map->GetOutput());

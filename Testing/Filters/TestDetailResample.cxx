@@ -106,7 +106,8 @@ TEST(DetailResample, AStretchIsResampledAndUndoneExactly)
   const double thinned = fd->GetArray("ThinnedPoints")->GetTuple1(0);
   EXPECT_GT(inserted, 0);
   EXPECT_GE(thinned, 0); // nothing is compressed: thinning is checked in the core's tests
-  EXPECT_EQ(out->GetNumberOfPoints(), input->GetNumberOfPoints() + static_cast<vtkIdType>(inserted - thinned));
+  EXPECT_EQ(out->GetNumberOfPoints(),
+    input->GetNumberOfPoints() + static_cast<vtkIdType>(inserted - thinned));
   // the flanks, stretched one way only, open holes between rows of samples (which still have
   // near neighbours along the rows); the resampled surface has none wider than the original's
   const double spacing = LargestNearestSpacing(patch.Points);
@@ -130,10 +131,13 @@ TEST(DetailResample, AStretchIsResampledAndUndoneExactly)
     ASSERT_EQ(insertedMask->GetTuple1(k), id < 0 ? 1 : 0);
     ASSERT_EQ(originalIds->GetTuple1(k), id < 0 ? -1 : 1000 + id);
     // a new sample is never on the loop: no interpolated, duplicated loop positions
-    ASSERT_EQ(out->GetPointData()->GetArray("BoundaryIndex")->GetTuple1(k), id < 0 ? -1 : (onRow(id) ? id - 30 * 60 : -1));
+    ASSERT_EQ(out->GetPointData()->GetArray("BoundaryIndex")->GetTuple1(k),
+      id < 0 ? -1 : (onRow(id) ? id - 30 * 60 : -1));
     if (id >= 0)
     {
-      ASSERT_LT((back[static_cast<std::size_t>(k)] - patch.Points[static_cast<std::size_t>(id)]).norm(), 1e-12);
+      ASSERT_LT(
+        (back[static_cast<std::size_t>(k)] - patch.Points[static_cast<std::size_t>(id)]).norm(),
+        1e-12);
     }
   }
 }

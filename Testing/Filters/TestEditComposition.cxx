@@ -39,7 +39,8 @@ vtkSmartPointer<vtkPolyData> Lift(double lift)
 vtkSmartPointer<vtkPolyData> Stroke(double amount)
 {
   const Points2 uv = { Vector2(0.2, 0.7), Vector2(0.5, 0.7), Vector2(0.8, 0.7) };
-  auto stroke = MakePolyData({ Vector3(0.2, 0.7, 0), Vector3(0.5, 0.7, 0), Vector3(0.8, 0.7, 0) }, &uv);
+  auto stroke =
+    MakePolyData({ Vector3(0.2, 0.7, 0), Vector3(0.5, 0.7, 0), Vector3(0.8, 0.7, 0) }, &uv);
   vtkNew<vtkDoubleArray> displacement;
   displacement->SetName("Displacement");
   displacement->SetNumberOfComponents(3);
@@ -89,7 +90,8 @@ vtkSmartPointer<vtkAlgorithm> Sculpt(double amount)
 
 TEST(EditComposition, SeveralEditsEqualOneCombinedEdit)
 {
-  const auto patch = synthetic::MakeBumpyGrid(60, { { 0.5, 0.5, 0.06, 0.01 }, { 0.3, 0.3, 0.05, 0.01 } });
+  const auto patch =
+    synthetic::MakeBumpyGrid(60, { { 0.5, 0.5, 0.06, 0.01 }, { 0.3, 0.3, 0.05, 0.01 } });
   FittedDetail detail(MakePolyData(patch.Points, &patch.UV, &patch.Normals));
   const double diagonal = std::sqrt(3.0);
   // the twists' handle: the surface point at (0.3, 0.3) after the lift
@@ -97,7 +99,8 @@ TEST(EditComposition, SeveralEditsEqualOneCombinedEdit)
   lifted->Update();
   BSplineLattice afterLift;
   std::string error;
-  ASSERT_TRUE(vtkPointDetailData::ReadLattice(vtkPolyData::SafeDownCast(lifted->GetOutputDataObject(0)), afterLift, error));
+  ASSERT_TRUE(vtkPointDetailData::ReadLattice(
+    vtkPolyData::SafeDownCast(lifted->GetOutputDataObject(0)), afterLift, error));
   const Vector3 handle = afterLift.Evaluate(0.3, 0.3);
 
   // in a row: two FFD steps, two twists, two strokes, the mapping updated after each
@@ -105,7 +108,8 @@ TEST(EditComposition, SeveralEditsEqualOneCombinedEdit)
   incremental->SetInputConnection(detail.Extraction->GetOutputPort());
   std::vector<vtkSmartPointer<vtkAlgorithm>> chain;
   vtkAlgorithm* last = detail.Fit;
-  for (auto edit : { FFD(0.05), FFD(0.12), Twist(30, handle), Twist(50, handle), Sculpt(0.02), Sculpt(0.04) })
+  for (auto edit :
+    { FFD(0.05), FFD(0.12), Twist(30, handle), Twist(50, handle), Sculpt(0.02), Sculpt(0.04) })
   {
     chain.push_back(Then(last, edit));
     last = chain.back();

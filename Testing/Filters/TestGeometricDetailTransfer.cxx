@@ -60,7 +60,8 @@ TEST(GeometricDetailTransfer, BumpsLandOnTheFeatureAndScaleWithTheTarget)
   transfer->SetNumberOfLevels(1);
   // the first bump's top goes to the cap's point over (0.45, 0.4) of its domain
   transfer->SetSourceFeaturesData(MakePolyData({ Vector3(0.3, 0.3, 0.01) }));
-  transfer->SetTargetFeaturesData(MakePolyData({ 2.0 * synthetic::SphereCap(1.5)(0.45, 0.4).first }));
+  transfer->SetTargetFeaturesData(
+    MakePolyData({ 2.0 * synthetic::SphereCap(1.5)(0.45, 0.4).first }));
   transfer->SetFeatureTolerance(0.02);
   const auto [ok, message] = UpdateCapturingErrors(transfer);
   ASSERT_TRUE(ok) << message;
@@ -101,7 +102,8 @@ TEST(GeometricDetailTransfer, BadFeaturesAndMissingParametersAreClearErrors)
   transfer->SetInputData(MakePolyData(plane.Points, &plane.UV));
   transfer->SetTargetData(Cap());
   transfer->SetSourceFeaturesData(MakePolyData({ Vector3(0.3, 0.3, 0.0), Vector3(0.6, 0.6, 0.0) }));
-  transfer->SetTargetFeaturesData(MakePolyData({ 2.0 * synthetic::SphereCap(1.5)(0.45, 0.4).first }));
+  transfer->SetTargetFeaturesData(
+    MakePolyData({ 2.0 * synthetic::SphereCap(1.5)(0.45, 0.4).first }));
   auto [ok, message] = UpdateCapturingErrors(transfer);
   EXPECT_FALSE(ok);
   EXPECT_NE(message.find("do not match"), std::string::npos) << message;
@@ -156,8 +158,8 @@ TEST(GeometricDetailTransfer, AFaceOntoAnotherScanKeepsItsDetail)
   const double before = w * RootMeanSquareHeight(GetVectors(out, "SourceDetail"));
   const double after = RootMeanSquareHeight(again.Detail);
   EXPECT_NEAR(after, before, 0.02 * before);
-  std::cout << "face onto cow: " << out->GetNumberOfPoints() << " points, w = " << w << ", detail rms " << before
-            << " -> " << after << "\n";
+  std::cout << "face onto cow: " << out->GetNumberOfPoints() << " points, w = " << w
+            << ", detail rms " << before << " -> " << after << "\n";
 }
 
 TEST(GeometricDetailMix, TwoDetailsShareOneTarget)
@@ -202,5 +204,6 @@ TEST(GeometricDetailMix, TwoDetailsShareOneTarget)
   // both bumps, at 3/4 and 1/4 of their (doubled) heights
   EXPECT_NEAR(peakA / peakB, 3.0, 0.6);
   EXPECT_EQ(out->GetNumberOfPoints(), Cap()->GetNumberOfPoints());
-  EXPECT_EQ(out->GetPointData()->GetArray("DetailNormal"), nullptr) << "a stale DetailNormal came through";
+  EXPECT_EQ(out->GetPointData()->GetArray("DetailNormal"), nullptr)
+    << "a stale DetailNormal came through";
 }

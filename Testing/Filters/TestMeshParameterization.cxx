@@ -143,7 +143,8 @@ TEST(MeshParameterizationFilter, FacesStandInWhereTheMeshlessSolveCannotJoinTheP
     points.push_back(p);
     if (inside)
     {
-      for (const Vector3& d : { Vector3(0.004, 0.001, 0), Vector3(-0.001, 0.004, 0), Vector3(-0.003, -0.003, 0) })
+      for (const Vector3& d :
+        { Vector3(0.004, 0.001, 0), Vector3(-0.001, 0.004, 0), Vector3(-0.003, -0.003, 0) })
       {
         points.push_back(p + d);
       }

@@ -56,7 +56,8 @@ TEST(MeshlessParameterizationFilter, WritesUVOnTheRectangleWithoutFoldOvers)
   for (Index b : patch.Boundary)
   {
     const Vector2& q = uv[b];
-    const double side = std::min({ std::abs(q.x()), std::abs(q.x() - 2), std::abs(q.y() + 1), std::abs(q.y() - 1) });
+    const double side =
+      std::min({ std::abs(q.x()), std::abs(q.x() - 2), std::abs(q.y() + 1), std::abs(q.y() - 1) });
     EXPECT_LT(side, 1e-12);
   }
   for (const auto& q : uv)
@@ -69,7 +70,8 @@ TEST(MeshlessParameterizationFilter, WritesUVOnTheRectangleWithoutFoldOvers)
   vtkFieldData* fd = output->GetFieldData();
   ASSERT_NE(fd->GetArray("FoldOverCount"), nullptr);
   EXPECT_EQ(fd->GetArray("FoldOverCount")->GetComponent(0, 0), 0);
-  EXPECT_GT(fd->GetArray("FoldOverTriangles")->GetComponent(0, 0), static_cast<double>(patch.Points.size()));
+  EXPECT_GT(fd->GetArray("FoldOverTriangles")->GetComponent(0, 0),
+    static_cast<double>(patch.Points.size()));
   EXPECT_EQ(fd->GetArray("Corners")->GetNumberOfTuples(), 4);
   const double solved = fd->GetArray("SolvedPointCount")->GetComponent(0, 0);
   EXPECT_LT(solved, patch.Points.size() / 2.0);
@@ -110,7 +112,8 @@ TEST(MeshlessParameterizationFilter, BadInputFailsWithAClearError)
 TEST(GeometricDetailBlendFilter, TakesTheSourceInsideAndTheTargetOutside)
 {
   // target: small bumps; source: a large bump in the middle. Same grid, same parameters.
-  const auto target = synthetic::MakeBumpyGrid(60, { { 0.2, 0.2, 0.1, 0.01 }, { 0.8, 0.8, 0.1, 0.01 } });
+  const auto target =
+    synthetic::MakeBumpyGrid(60, { { 0.2, 0.2, 0.1, 0.01 }, { 0.8, 0.8, 0.1, 0.01 } });
   const auto source = synthetic::MakeBumpyGrid(45, { { 0.5, 0.5, 0.2, 0.05 } });
   auto targetData = MakePolyData(target.Points, &target.UV, &target.Normals);
   auto sourceData = MakePolyData(source.Points, &source.UV, &source.Normals);

@@ -47,7 +47,8 @@ TEST(PatchPaste, ThePastedPatchRidesOnAStretchOfTheHost)
   const synthetic::Bump bump{ 0.5, 0.5, 0.06, 0.02 };
   const Points3 disk = BumpyDisk(bump);
   vtkNew<vtkPatchPaste> paste;
-  // the piece comes with a DetailNormal over its own old base (it has no normals now): not passed on
+  // the piece comes with a DetailNormal over its own old base (it has no normals now): not passed
+  // on
   auto piece = MakePolyData(disk);
   vtkNew<vtkDoubleArray> stale;
   stale->SetName("DetailNormal");
@@ -73,10 +74,12 @@ TEST(PatchPaste, ThePastedPatchRidesOnAStretchOfTheHost)
   hostMapping->Update();
 
   vtkPolyData* pasted = paste->GetOutput(0);
-  const vtkIdType covered = static_cast<vtkIdType>(pasted->GetFieldData()->GetArray("CoveredHostPoints")->GetTuple1(0));
+  const vtkIdType covered =
+    static_cast<vtkIdType>(pasted->GetFieldData()->GetArray("CoveredHostPoints")->GetTuple1(0));
   // pi 0.15^2 of the host's 80 x 80 points per unit area, within the rim's row
   EXPECT_NEAR(static_cast<double>(covered), M_PI * 0.15 * 0.15 * 79 * 79, 2 * M_PI * 0.15 * 79);
-  EXPECT_EQ(paste->GetOutput(1)->GetNumberOfPoints(), static_cast<vtkIdType>(host.Points.size()) - covered);
+  EXPECT_EQ(
+    paste->GetOutput(1)->GetNumberOfPoints(), static_cast<vtkIdType>(host.Points.size()) - covered);
   ASSERT_NE(pasted->GetPointData()->GetArray("Detail"), nullptr);
   EXPECT_EQ(pasted->GetPointData()->GetArray("DetailNormal"), nullptr);
 

@@ -20,11 +20,11 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <functional>
-#include <map>
 #include <limits>
+#include <map>
 #include <queue>
 #include <set>
 
@@ -324,7 +324,8 @@ TEST(PointPatchSelection, SyntheticCloud)
   ASSERT_TRUE(ok) << message;
   EXPECT_EQ(select->GetOutput()->GetNumberOfVerts(), select->GetOutput()->GetNumberOfPoints());
   EXPECT_EQ(select->GetOutput()->GetNumberOfPolys(), 0);
-  EXPECT_EQ(select->GetOutput()->GetFieldData()->GetArray("SurfaceReconstructed")->GetTuple1(0), 0.0);
+  EXPECT_EQ(
+    select->GetOutput()->GetFieldData()->GetArray("SurfaceReconstructed")->GetTuple1(0), 0.0);
   auto bare = vtkSmartPointer<vtkPolyData>::New();
   bare->SetPoints(input->GetPoints());
   select->SetInputData(bare);
@@ -615,7 +616,8 @@ TEST(PointPatchSelection, AWiderNeighbourhoodClosesTheRimOfAStretchedSampling)
   cloud->SetPoints(ogre->GetPoints());
   vtkNew<vtkPointPatchSelection> selection;
   selection->SetInputData(cloud);
-  selection->SetSeedPoint(ogre->GetPoint(static_cast<vtkIdType>(0.2 * (ogre->GetNumberOfPoints() - 1))));
+  selection->SetSeedPoint(
+    ogre->GetPoint(static_cast<vtkIdType>(0.2 * (ogre->GetNumberOfPoints() - 1))));
   selection->SetRadius(0.12 * diagonal);
   selection->WidenNeighborhoodOff();
   selection->ReconstructSurfaceOff(); // (the rim decides)
@@ -626,14 +628,16 @@ TEST(PointPatchSelection, AWiderNeighbourhoodClosesTheRimOfAStretchedSampling)
   std::tie(ok, message) = UpdateCapturingErrors(selection);
   ASSERT_TRUE(ok) << message;
   EXPECT_GT(selection->GetOutput()->GetNumberOfPoints(), 100);
-  EXPECT_GT(selection->GetOutput()->GetFieldData()->GetArray("NumberOfNeighborsUsed")->GetTuple1(0), 10);
+  EXPECT_GT(
+    selection->GetOutput()->GetFieldData()->GetArray("NumberOfNeighborsUsed")->GetTuple1(0), 10);
   // the surface reconstructed through the stretched sampling has wide gaps (where the front
   // finds no Delaunay facet to close them with), which the wider neighbourhood sees round: the
   // patch follows the surface
   selection->ReconstructSurfaceOn();
   std::tie(ok, message) = UpdateCapturingErrors(selection);
   ASSERT_TRUE(ok) << message;
-  EXPECT_EQ(selection->GetOutput()->GetFieldData()->GetArray("SurfaceReconstructed")->GetTuple1(0), 1.0);
+  EXPECT_EQ(
+    selection->GetOutput()->GetFieldData()->GetArray("SurfaceReconstructed")->GetTuple1(0), 1.0);
   EXPECT_GT(selection->GetOutput()->GetNumberOfPoints(), 100);
 }
 
@@ -645,7 +649,8 @@ TEST(PointPatchSelection, ASeedOnAClosedPartOfAMeshIsRefused)
   ASSERT_TRUE(ogre) << "missing " << SharedDataPath("ogre.obj");
   vtkNew<vtkPointPatchSelection> selection;
   selection->SetInputData(ogre);
-  selection->SetSeedPoint(ogre->GetPoint(static_cast<vtkIdType>(0.15 * (ogre->GetNumberOfPoints() - 1))));
+  selection->SetSeedPoint(
+    ogre->GetPoint(static_cast<vtkIdType>(0.15 * (ogre->GetNumberOfPoints() - 1))));
   selection->SetRadius(0.12 * std::sqrt(ogre->GetLength2()));
   const auto [ok, message] = UpdateCapturingErrors(selection);
   EXPECT_FALSE(ok);
@@ -678,7 +683,8 @@ TEST(PointPatchSelection, OnAMeshTheLoopIsTheBoundaryOfThePatchFaces)
     {
       for (int k = 0; k < 3; ++k)
       {
-        const vtkIdType a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
+        const vtkIdType a = t[static_cast<std::size_t>(k)],
+                        b = t[static_cast<std::size_t>((k + 1) % 3)];
         ++uses[{ std::min(a, b), std::max(a, b) }];
       }
     }
@@ -701,7 +707,8 @@ TEST(PointPatchSelection, OnAMeshTheLoopIsTheBoundaryOfThePatchFaces)
     }
     const std::size_t boundaryEdges = static_cast<std::size_t>(
       std::count_if(uses.begin(), uses.end(), [](const auto& e) { return e.second == 1; }));
-    EXPECT_EQ(steps, loop.size()) << "seed " << seed << ": a step of the loop is no boundary edge of the faces";
+    EXPECT_EQ(steps, loop.size()) << "seed " << seed
+                                  << ": a step of the loop is no boundary edge of the faces";
     // (inside the loop, a hole of the scan may have its own boundary)
     EXPECT_LE(loop.size(), boundaryEdges) << "seed " << seed;
     EXPECT_GT(loop.size(), boundaryEdges * 8 / 10) << "seed " << seed;

@@ -11,8 +11,8 @@
 #include "vtkPointDetailData.h"
 #include "vtkPointPatchSelection.h"
 
-#include <vtkIdTypeArray.h>
 #include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
 #include <vtkPointData.h>
 
 #include <gtest/gtest.h>
@@ -74,8 +74,8 @@ PatchFolds CountScanFolds(vtkPolyData* mesh, vtkPolyData* patch)
   int facing = 0;
   for (const auto& f : vtkPointDetailData::FaceTriangles(mesh))
   {
-    const std::array<Index, 3> t{ position[static_cast<std::size_t>(f[0])], position[static_cast<std::size_t>(f[1])],
-      position[static_cast<std::size_t>(f[2])] };
+    const std::array<Index, 3> t{ position[static_cast<std::size_t>(f[0])],
+      position[static_cast<std::size_t>(f[1])], position[static_cast<std::size_t>(f[2])] };
     if (t[0] < 0 || t[1] < 0 || t[2] < 0 ||
       (loop->GetTuple1(t[0]) >= 0 && loop->GetTuple1(t[1]) >= 0 && loop->GetTuple1(t[2]) >= 0))
     {
@@ -114,11 +114,13 @@ TEST_P(RandomCloudPatches, KeepTheScansFacesUnfolded)
 {
   const SurveyCase survey = GetParam();
   auto mesh = ReadSharedModel(survey.File);
-  ASSERT_TRUE(mesh) << "missing " << SharedDataPath(survey.File) << ": ../shared/data must be beside the checkout";
+  ASSERT_TRUE(mesh) << "missing " << SharedDataPath(survey.File)
+                    << ": ../shared/data must be beside the checkout";
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(mesh->GetPoints());
   const double diagonal = std::sqrt(mesh->GetLength2());
-  std::mt19937 random(7); // (the seeds as libstdc++'s distribution draws them: the bounds are for those)
+  std::mt19937 random(
+    7); // (the seeds as libstdc++'s distribution draws them: the bounds are for those)
   std::uniform_int_distribution<vtkIdType> pick(0, mesh->GetNumberOfPoints() - 1);
   int parameterized = 0, large = 0, reconstructed = 0;
   Index worst = 0, total = 0;
@@ -143,7 +145,8 @@ TEST_P(RandomCloudPatches, KeepTheScansFacesUnfolded)
       ? 1
       : 0;
     const PatchFolds folds = CountScanFolds(mesh, parameterization->GetOutput());
-    ASSERT_GT(folds.Faces, parameterization->GetOutput()->GetNumberOfPoints() / 4) << survey.File << " seed " << seed;
+    ASSERT_GT(folds.Faces, parameterization->GetOutput()->GetNumberOfPoints() / 4)
+      << survey.File << " seed " << seed;
     if (folds.Folded > 0)
     {
       std::cout << survey.File << " seed " << seed << ": " << folds.Folded << " of " << folds.Faces
@@ -153,10 +156,10 @@ TEST_P(RandomCloudPatches, KeepTheScansFacesUnfolded)
     worst = std::max(worst, folds.Folded);
     total += folds.Folded;
   }
-  std::cout << survey.File << ": " << parameterized << " of 30 patches parameterized (" << reconstructed
-            << " following a reconstructed surface or rim), " << large
-            << " with more than " << LargeFold << " faces folded, " << total << " folded in all, at worst "
-            << worst << "\n";
+  std::cout << survey.File << ": " << parameterized << " of 30 patches parameterized ("
+            << reconstructed << " following a reconstructed surface or rim), " << large
+            << " with more than " << LargeFold << " faces folded, " << total
+            << " folded in all, at worst " << worst << "\n";
   EXPECT_GE(parameterized, survey.Parameterized) << survey.File;
   EXPECT_GE(reconstructed, parameterized * 3 / 4) << survey.File << ": the polar loop stayed";
   EXPECT_LE(large, survey.LargeFolds) << survey.File;
@@ -165,8 +168,9 @@ TEST_P(RandomCloudPatches, KeepTheScansFacesUnfolded)
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RandomCloudPatches,
-  ::testing::Values(SurveyCase{ "stanford-bunny.obj", 29, 0, 2, 5 }, SurveyCase{ "nefertiti.obj", 29, 0, 10, 65 },
-    SurveyCase{ "homer.obj", 29, 1, 50, 90 }, SurveyCase{ "spot.obj", 29, 0, 2, 5 }),
+  ::testing::Values(SurveyCase{ "stanford-bunny.obj", 29, 0, 2, 5 },
+    SurveyCase{ "nefertiti.obj", 29, 0, 10, 65 }, SurveyCase{ "homer.obj", 29, 1, 50, 90 },
+    SurveyCase{ "spot.obj", 29, 0, 2, 5 }),
   [](const ::testing::TestParamInfo<SurveyCase>& info) {
     std::string name = info.param.File;
     name = name.substr(0, name.find('.'));

@@ -56,8 +56,8 @@ struct DetailedPatch
   Points3 Points;
   Points2 UV;
   Points3 Detail;
-  Vector3 Centre;   // the base surface at the middle of the domain
-  Vector3 Normal;   // and its normal there
+  Vector3 Centre; // the base surface at the middle of the domain
+  Vector3 Normal; // and its normal there
   Vector2 Middle;
 
   explicit DetailedPatch(const Scan& scan)
@@ -68,7 +68,8 @@ struct DetailedPatch
       return;
     }
     this->Diagonal = std::sqrt(this->Model->GetLength2());
-    const auto seed = static_cast<vtkIdType>(scan.SeedFraction * (this->Model->GetNumberOfPoints() - 1));
+    const auto seed =
+      static_cast<vtkIdType>(scan.SeedFraction * (this->Model->GetNumberOfPoints() - 1));
     this->Selection->SetInputData(this->Model);
     this->Selection->SetSeedPoint(this->Model->GetPoint(seed));
     this->Selection->SetRadius(scan.RadiusFraction * this->Diagonal);
@@ -116,16 +117,20 @@ EditCheck Check(DetailedPatch& patch, vtkAlgorithm* edit)
   }
   BSplineLattice edited;
   std::string error;
-  EXPECT_TRUE(vtkPointDetailData::ReadLattice(vtkPolyData::SafeDownCast(edit->GetOutputDataObject(0)), edited, error));
+  EXPECT_TRUE(vtkPointDetailData::ReadLattice(
+    vtkPolyData::SafeDownCast(edit->GetOutputDataObject(0)), edited, error));
   const Points3 mapped = GetPoints(mapping->GetOutput());
   // a face folds over when it turns against its base surface: the sign of its normal along the
   // base's normal at its middle, before and after (faces too thin to have a side are left out)
   const auto triangles = vtkPointDetailData::FaceTriangles(patch.Selection->GetOutput());
-  auto turnsAgainst = [&](const Points3& p, const BSplineLattice& base, const std::array<Index, 3>& t) {
+  auto turnsAgainst = [&](const Points3& p, const BSplineLattice& base,
+                        const std::array<Index, 3>& t) {
     const Vector3 e = p[t[1]] - p[t[0]], f = p[t[2]] - p[t[0]];
     const Vector2 middle = (patch.UV[t[0]] + patch.UV[t[1]] + patch.UV[t[2]]) / 3.0;
     const double side = e.cross(f).dot(base.Sample(middle.x(), middle.y()).Normal());
-    return std::abs(side) > DegenerateTriangleRatio * (e.squaredNorm() + f.squaredNorm()) ? (side < 0 ? 1 : 0) : -1;
+    return std::abs(side) > DegenerateTriangleRatio * (e.squaredNorm() + f.squaredNorm())
+      ? (side < 0 ? 1 : 0)
+      : -1;
   };
   for (const auto& t : triangles)
   {
@@ -149,13 +154,16 @@ EditCheck Check(DetailedPatch& patch, vtkAlgorithm* edit)
   return check;
 }
 
-void ExpectKept(const EditCheck& check, const char* what, const DetailedPatch& patch, Index known = 0)
+void ExpectKept(
+  const EditCheck& check, const char* what, const DetailedPatch& patch, Index known = 0)
 {
   EXPECT_GT(check.Moved, 0.01 * patch.Diagonal) << what << ": the edit did nothing";
-  EXPECT_LE(check.FlippedAfter, check.FlippedBefore + known) << what << ": the edit folded triangles over";
+  EXPECT_LE(check.FlippedAfter, check.FlippedBefore + known)
+    << what << ": the edit folded triangles over";
   EXPECT_NEAR(check.DetailAfter, check.DetailBefore, 0.02 * check.DetailBefore) << what;
-  std::cout << what << ": moved " << check.Moved / patch.Diagonal << " diagonals, detail rms " << check.DetailBefore
-            << " -> " << check.DetailAfter << ", flipped " << check.FlippedBefore << " -> " << check.FlippedAfter << "\n";
+  std::cout << what << ": moved " << check.Moved / patch.Diagonal << " diagonals, detail rms "
+            << check.DetailBefore << " -> " << check.DetailAfter << ", flipped "
+            << check.FlippedBefore << " -> " << check.FlippedAfter << "\n";
 }
 
 class RealScanEditing : public ::testing::TestWithParam<Scan>
@@ -228,12 +236,15 @@ TEST_P(RealScanEditing, EveryOperatorKeepsTheDetailWithoutFoldOvers)
     const auto id = static_cast<vtkIdType>(ids->GetTuple1(k));
     if (id >= 0)
     {
-      worst = std::max(worst, (back[static_cast<std::size_t>(k)] - patch.Points[static_cast<std::size_t>(id)]).norm());
+      worst = std::max(worst,
+        (back[static_cast<std::size_t>(k)] - patch.Points[static_cast<std::size_t>(id)]).norm());
     }
   }
   EXPECT_LT(worst, 1e-9 * d);
-  std::cout << "resample: " << resample->GetOutput()->GetFieldData()->GetArray("InsertedPoints")->GetTuple1(0)
-            << " inserted, " << resample->GetOutput()->GetFieldData()->GetArray("ThinnedPoints")->GetTuple1(0)
+  std::cout << "resample: "
+            << resample->GetOutput()->GetFieldData()->GetArray("InsertedPoints")->GetTuple1(0)
+            << " inserted, "
+            << resample->GetOutput()->GetFieldData()->GetArray("ThinnedPoints")->GetTuple1(0)
             << " thinned\n";
 
   // paste: a piece of the scan (its points near the middle, lifted off the surface a little)
@@ -262,20 +273,24 @@ TEST_P(RealScanEditing, EveryOperatorKeepsTheDetailWithoutFoldOvers)
   std::string error;
   ASSERT_TRUE(vtkPointDetailData::ReadLattice(twist->GetOutput(), twisted, error));
   const Points3 pieceDetail = GetVectors(paste->GetOutput(0), "Detail");
-  const auto again = ExtractDetail(twisted, GetVectors2(paste->GetOutput(0), "UV"), GetPoints(pasted->GetOutput()), {}, {});
+  const auto again = ExtractDetail(
+    twisted, GetVectors2(paste->GetOutput(0), "UV"), GetPoints(pasted->GetOutput()), {}, {});
   double before = 0.0, after = 0.0;
   for (std::size_t i = 0; i < pieceDetail.size(); ++i)
   {
     before += pieceDetail[i].z() * pieceDetail[i].z();
     after += again.Detail[i].z() * again.Detail[i].z();
   }
-  EXPECT_NEAR(std::sqrt(after), std::sqrt(before), 0.02 * std::sqrt(before)) << "the pasted piece's detail";
+  EXPECT_NEAR(std::sqrt(after), std::sqrt(before), 0.02 * std::sqrt(before))
+    << "the pasted piece's detail";
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealScanEditing,
   ::testing::Values(Scan{ "stanford-bunny.obj", 0.3, 0.15 }, Scan{ "nefertiti.obj", 0.5, 0.15 },
-    Scan{ "ogre.obj", 0.6, 0.12 }, Scan{ "homer.obj", 0.8, 0.12, 1 }, Scan{ "spot.obj", 0.8, 0.15 }),
+    Scan{ "ogre.obj", 0.6, 0.12 }, Scan{ "homer.obj", 0.8, 0.12, 1 },
+    Scan{ "spot.obj", 0.8, 0.15 }),
   [](const ::testing::TestParamInfo<Scan>& info) {
     std::string name = info.param.File;
-    return name.substr(0, name.find('.')) == "stanford-bunny" ? std::string("bunny") : name.substr(0, name.find('.'));
+    return name.substr(0, name.find('.')) == "stanford-bunny" ? std::string("bunny")
+                                                              : name.substr(0, name.find('.'));
   });

@@ -14,8 +14,8 @@
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkNew.h>
-#include <vtkPolyData.h>
 #include <vtkPointData.h>
+#include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
 
@@ -30,8 +30,10 @@ struct ScanCase
   const char* File;
   double SeedFraction;   // the seed is the point at this fraction of the point list
   double RadiusFraction; // of the bounding box diagonal
-  double FlippedFraction; // the fold-overs against the estimated normals measured so far (see below)
-  double CloudFoldFraction; // of the scan's own faces folded when it is taken as a point cloud (see below)
+  double
+    FlippedFraction; // the fold-overs against the estimated normals measured so far (see below)
+  double CloudFoldFraction; // of the scan's own faces folded when it is taken as a point cloud (see
+                            // below)
 };
 
 class RealScan : public ::testing::TestWithParam<ScanCase>
@@ -41,7 +43,8 @@ protected:
   void Parameterize(vtkPolyData* model)
   {
     const ScanCase scan = GetParam();
-    const vtkIdType seedId = static_cast<vtkIdType>(scan.SeedFraction * (model->GetNumberOfPoints() - 1));
+    const vtkIdType seedId =
+      static_cast<vtkIdType>(scan.SeedFraction * (model->GetNumberOfPoints() - 1));
     this->Selection->SetInputData(model);
     this->Selection->SetSeedPoint(model->GetPoint(seedId));
     this->Selection->SetRadius(scan.RadiusFraction * std::sqrt(model->GetLength2()));
@@ -59,7 +62,8 @@ TEST_P(RealScan, RoundTripAndFoldOvers)
 {
   const ScanCase scan = GetParam();
   auto model = ReadSharedModel(scan.File);
-  ASSERT_TRUE(model) << "missing " << SharedDataPath(scan.File) << ": ../shared/data must be beside the checkout";
+  ASSERT_TRUE(model) << "missing " << SharedDataPath(scan.File)
+                     << ": ../shared/data must be beside the checkout";
   const double diagonal = std::sqrt(model->GetLength2());
   this->Parameterize(model);
   vtkMeshlessParameterization* parameterization = this->Parameterization;
@@ -135,15 +139,19 @@ TEST_P(RealScan, AsPointCloudsWithoutFoldOvers)
   for (const char* name : { "SurfaceReconstructed", "SolvedOverFaces" })
   {
     ASSERT_TRUE(patch->GetFieldData()->GetArray(name)) << name;
-    EXPECT_EQ(patch->GetFieldData()->GetArray(name)->GetTuple1(0), 1.0) << scan.File << ": " << name;
+    EXPECT_EQ(patch->GetFieldData()->GetArray(name)->GetTuple1(0), 1.0)
+      << scan.File << ": " << name;
   }
   // (the Delaunay triangulation of UV against the normals: a proxy, printed for comparison)
-  const FoldOverReport report = CountFoldOvers(points, normals, uv, 0.05 * std::sqrt(patch->GetLength2()));
+  const FoldOverReport report =
+    CountFoldOvers(points, normals, uv, 0.05 * std::sqrt(patch->GetLength2()));
   std::cout << scan.File << " as a point cloud: " << points.size() << " points, "
-            << patch->GetFieldData()->GetArray("FoldedFacesBefore")->GetTuple1(0) << " triangles folded before untangling, "
-            << patch->GetFieldData()->GetArray("FoldedFacesAfter")->GetTuple1(0) << " after as it counts them, "
-            << report.Flipped << " of " << report.Triangles << " Delaunay triangles of UV against the normals ("
-            << report.Degenerate << " degenerate)\n";
+            << patch->GetFieldData()->GetArray("FoldedFacesBefore")->GetTuple1(0)
+            << " triangles folded before untangling, "
+            << patch->GetFieldData()->GetArray("FoldedFacesAfter")->GetTuple1(0)
+            << " after as it counts them, " << report.Flipped << " of " << report.Triangles
+            << " Delaunay triangles of UV against the normals (" << report.Degenerate
+            << " degenerate)\n";
   // the ground truth: the scan's own faces among the patch points (not all on the loop) must
   // all turn one way in UV (the scans are wound consistently)
   auto* ids = vtkIdTypeArray::SafeDownCast(patch->GetPointData()->GetArray("OriginalIds"));
@@ -157,8 +165,8 @@ TEST_P(RealScan, AsPointCloudsWithoutFoldOvers)
   std::vector<std::array<Index, 3>> faces;
   for (const auto& f : vtkPointDetailData::FaceTriangles(mesh))
   {
-    const std::array<Index, 3> t{ position[static_cast<std::size_t>(f[0])], position[static_cast<std::size_t>(f[1])],
-      position[static_cast<std::size_t>(f[2])] };
+    const std::array<Index, 3> t{ position[static_cast<std::size_t>(f[0])],
+      position[static_cast<std::size_t>(f[1])], position[static_cast<std::size_t>(f[2])] };
     if (t[0] >= 0 && t[1] >= 0 && t[2] >= 0 &&
       !(loop->GetTuple1(t[0]) >= 0 && loop->GetTuple1(t[1]) >= 0 && loop->GetTuple1(t[2]) >= 0))
     {
@@ -174,11 +182,13 @@ TEST_P(RealScan, AsPointCloudsWithoutFoldOvers)
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealScan,
   ::testing::Values(ScanCase{ "stanford-bunny.obj", 0.3, 0.15, 0.0004, 0.0 },
-    ScanCase{ "nefertiti.obj", 0.5, 0.15, 0.0002, 0.0014 }, ScanCase{ "ogre.obj", 0.6, 0.12, 0.0, 0.0 },
-    ScanCase{ "homer.obj", 0.8, 0.12, 0.0, 0.002 }, ScanCase{ "spot.obj", 0.8, 0.15, 0.0, 0.0 }),
+    ScanCase{ "nefertiti.obj", 0.5, 0.15, 0.0002, 0.0014 },
+    ScanCase{ "ogre.obj", 0.6, 0.12, 0.0, 0.0 }, ScanCase{ "homer.obj", 0.8, 0.12, 0.0, 0.002 },
+    ScanCase{ "spot.obj", 0.8, 0.15, 0.0, 0.0 }),
   [](const ::testing::TestParamInfo<ScanCase>& info) {
     std::string name = info.param.File;
-    return name.substr(0, name.find('.')) == "stanford-bunny" ? std::string("bunny") : name.substr(0, name.find('.'));
+    return name.substr(0, name.find('.')) == "stanford-bunny" ? std::string("bunny")
+                                                              : name.substr(0, name.find('.'));
   });
 
 // Around this seed of ogre.obj taken as a point cloud, the geodesic disk takes in the teeth

@@ -30,7 +30,8 @@ namespace
 
 // `model`'s points in the order `order` (new point i is old point order[i]), its faces
 // renumbered and in reverse order, each starting at another corner
-vtkSmartPointer<vtkPolyData> Reordered(vtkPolyData* model, const std::vector<vtkIdType>& order, bool faces)
+vtkSmartPointer<vtkPolyData> Reordered(
+  vtkPolyData* model, const std::vector<vtkIdType>& order, bool faces)
 {
   std::vector<vtkIdType> renumbered(order.size());
   vtkNew<vtkPoints> points;
@@ -51,7 +52,8 @@ vtkSmartPointer<vtkPolyData> Reordered(vtkPolyData* model, const std::vector<vtk
     for (model->GetPolys()->InitTraversal(); model->GetPolys()->GetNextCell(n, ids);)
     {
       std::vector<vtkIdType> cell(ids, ids + n);
-      std::rotate(cell.begin(), cell.begin() + static_cast<std::ptrdiff_t>(cells.size() % cell.size()), cell.end());
+      std::rotate(cell.begin(),
+        cell.begin() + static_cast<std::ptrdiff_t>(cells.size() % cell.size()), cell.end());
       for (auto& v : cell)
       {
         v = renumbered[static_cast<std::size_t>(v)];
@@ -76,8 +78,8 @@ struct PatchResult
 };
 
 // the pipeline on `input`, whose point i is model point order[i]
-PatchResult Run(vtkPolyData* input, const std::vector<vtkIdType>& order, const double seed[3], double radius,
-  bool reconstruct)
+PatchResult Run(vtkPolyData* input, const std::vector<vtkIdType>& order, const double seed[3],
+  double radius, bool reconstruct)
 {
   vtkNew<vtkPointPatchSelection> selection;
   selection->SetInputData(input);
@@ -107,20 +109,23 @@ PatchResult Run(vtkPolyData* input, const std::vector<vtkIdType>& order, const d
   }
   for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
   {
-    std::vector<double> values{ loop->GetTuple1(i), uv->GetComponent(i, 0), uv->GetComponent(i, 1) };
+    std::vector<double> values{ loop->GetTuple1(i), uv->GetComponent(i, 0),
+      uv->GetComponent(i, 1) };
     for (int c = 0; c < height->GetNumberOfComponents(); ++c)
     {
       values.push_back(height->GetComponent(i, c));
     }
     result.ByPoint[order[static_cast<std::size_t>(ids->GetValue(i))]] = values;
   }
-  vtkDataArray* surface = detail.Extraction->GetOutput()->GetFieldData()->GetArray("SurfaceReconstructed");
+  vtkDataArray* surface =
+    detail.Extraction->GetOutput()->GetFieldData()->GetArray("SurfaceReconstructed");
   result.SurfaceReconstructed = surface && surface->GetTuple1(0) > 0;
   result.Ok = true;
   return result;
 }
 
-void ExpectSameUnderShuffles(const char* file, const double seed[3], double radiusFraction, bool faces, bool reconstruct)
+void ExpectSameUnderShuffles(
+  const char* file, const double seed[3], double radiusFraction, bool faces, bool reconstruct)
 {
   auto model = ReadSharedModel(file);
   ASSERT_TRUE(model) << "missing " << SharedDataPath(file);
@@ -137,9 +142,11 @@ void ExpectSameUnderShuffles(const char* file, const double seed[3], double radi
   {
     std::vector<vtkIdType> order = identity;
     std::shuffle(order.begin(), order.end(), random);
-    const PatchResult other = Run(Reordered(model, order, faces), order, seed, radiusFraction * diagonal, reconstruct);
+    const PatchResult other =
+      Run(Reordered(model, order, faces), order, seed, radiusFraction * diagonal, reconstruct);
     ASSERT_TRUE(other.Ok) << file << " shuffle " << shuffle;
-    ASSERT_EQ(other.ByPoint.size(), reference.ByPoint.size()) << file << " shuffle " << shuffle << ": another patch";
+    ASSERT_EQ(other.ByPoint.size(), reference.ByPoint.size())
+      << file << " shuffle " << shuffle << ": another patch";
     double worstUV = 0.0, worstDetail = 0.0;
     int loopMoved = 0;
     for (const auto& [point, values] : reference.ByPoint)
@@ -153,7 +160,8 @@ void ExpectSameUnderShuffles(const char* file, const double seed[3], double radi
         worst = std::max(worst, std::abs(at->second[k] - values[k]));
       }
     }
-    EXPECT_EQ(loopMoved, 0) << file << " shuffle " << shuffle << ": the boundary loop starts elsewhere";
+    EXPECT_EQ(loopMoved, 0) << file << " shuffle " << shuffle
+                            << ": the boundary loop starts elsewhere";
     EXPECT_LT(worstUV, 1e-9) << file << " shuffle " << shuffle; // (on the unit square)
     EXPECT_LT(worstDetail, 1e-9 * diagonal) << file << " shuffle " << shuffle;
   }

@@ -3,8 +3,8 @@
 // disks found, accepted, clean (no ground-truth face folded in UV) and the refusals' reasons;
 // with --check, fails unless the targets hold.
 //
-//   PointDetailPatchSurvey                      every CGAL mesh, ../shared/data, 20k and 200k samplings
-//   PointDetailPatchSurvey --slice --no-analytic --check meshes   the slice ctest runs
+//   PointDetailPatchSurvey                      every CGAL mesh, ../shared/data, 20k and 200k
+//   samplings PointDetailPatchSurvey --slice --no-analytic --check meshes   the slice ctest runs
 #include "SurveyReport.h"
 
 #include <CLI/CLI.hpp>
@@ -29,8 +29,8 @@ struct SurveyOptions
   std::string CgalData = POINTDETAIL_SURVEY_CGAL_MESHES;
   std::string SharedData = POINTDETAIL_SHARED_DATA_DIR;
   int Seeds = 12;
-  double Radius = 0.1;       // of the diagonal
-  int MinimumVertices = 30;  // a disk of fewer says nothing about a sampled surface
+  double Radius = 0.1;      // of the diagonal
+  int MinimumVertices = 30; // a disk of fewer says nothing about a sampled surface
   std::vector<std::string> Only;
   bool Slice = false;
   bool Meshes = true;
@@ -38,8 +38,8 @@ struct SurveyOptions
   bool Large = false;
   bool Verbose = false;
   bool Shuffle = false; // each patch again with the points in another order
-  std::string Check; // "all" or "meshes": fail unless those targets hold
-  std::string Dump;  // a directory for the folded and refused patches, or none
+  std::string Check;    // "all" or "meshes": fail unless those targets hold
+  std::string Dump;     // a directory for the folded and refused patches, or none
 };
 
 // Parameters of one patch agree under a shuffle of the points to this (the unit square's side)
@@ -68,8 +68,8 @@ std::string DumpName(const std::string& directory, const std::string& model, Ind
 
 // the models of the slice ctest runs: a few thousand vertices each, of every kind (smooth,
 // mechanical, thin parts, scans with holes), none of them ones the stages were tuned on
-const std::vector<std::string> SliceModels = { "cgal/elephant", "cgal/femur", "cgal/mushroom", "cgal/knot1",
-  "cgal/fandisk", "cgal/bones", "cgal/holes", "cgal/lion-head" };
+const std::vector<std::string> SliceModels = { "cgal/elephant", "cgal/femur", "cgal/mushroom",
+  "cgal/knot1", "cgal/fandisk", "cgal/bones", "cgal/holes", "cgal/lion-head" };
 
 std::uint64_t NameHash(const std::string& name) // FNV-1a
 {
@@ -84,8 +84,9 @@ std::uint64_t NameHash(const std::string& name) // FNV-1a
 bool Wanted(const SurveyOptions& options, const std::string& name)
 {
   const auto& list = options.Only.empty() && options.Slice ? SliceModels : options.Only;
-  return list.empty() ||
-    std::any_of(list.begin(), list.end(), [&](const std::string& s) { return name.find(s) != std::string::npos; });
+  return list.empty() || std::any_of(list.begin(), list.end(), [&](const std::string& s) {
+    return name.find(s) != std::string::npos;
+  });
 }
 
 void PrintTrial(const std::string& what, const TrialOutcome& outcome)
@@ -93,8 +94,8 @@ void PrintTrial(const std::string& what, const TrialOutcome& outcome)
   std::cout << "    " << what << ": ";
   if (outcome.Accepted)
   {
-    std::cout << outcome.PatchPoints << " points, " << outcome.Folds.Folded << " of " << outcome.Folds.Checked
-              << " faces folded (own count " << outcome.OwnFolds << ")\n";
+    std::cout << outcome.PatchPoints << " points, " << outcome.Folds.Folded << " of "
+              << outcome.Folds.Checked << " faces folded (own count " << outcome.OwnFolds << ")\n";
     if (!outcome.Warnings.empty() && outcome.Folds.Folded > 0)
     {
       std::cout << "      warned: " << outcome.Warnings << "\n";
@@ -147,22 +148,29 @@ ModelTally SurveyMesh(const SurveyModel& model, const SurveyOptions& options)
     const DiskVerdict beyond = CheckDisk(FacesWithin(model.Truth, distance, 1.25 * radius));
     if (!at.Disk || !beyond.Disk || at.Vertices < options.MinimumVertices)
     {
-      ++tally.NotDisks[!at.Disk ? at.Why : !beyond.Disk ? "at 1.25 R: " + beyond.Why : "fewer than the minimum vertices"];
+      ++tally.NotDisks[!at.Disk ? at.Why
+          : !beyond.Disk        ? "at 1.25 R: " + beyond.Why
+                                : "fewer than the minimum vertices"];
       continue;
     }
     ++tally.Disks;
     const Vector3& position = model.Truth.Points[static_cast<std::size_t>(seed)];
-    const std::string dump = options.Dump.empty() ? std::string() : DumpName(options.Dump, model.Name, seed);
-    const TrialOutcome mesh = RunTrial(model, true, position, radius, dump.empty() ? dump : dump + "-mesh");
-    const TrialOutcome cloud = RunTrial(model, false, position, radius, dump.empty() ? dump : dump + "-points");
+    const std::string dump =
+      options.Dump.empty() ? std::string() : DumpName(options.Dump, model.Name, seed);
+    const TrialOutcome mesh =
+      RunTrial(model, true, position, radius, dump.empty() ? dump : dump + "-mesh");
+    const TrialOutcome cloud =
+      RunTrial(model, false, position, radius, dump.empty() ? dump : dump + "-points");
     tally.Mesh.Add(mesh);
     tally.Cloud.Add(cloud);
     std::string meshDifference, difference;
     if (options.Shuffle)
     {
       const std::vector<Index> order = Shuffled(model.Truth.Points.size(), state);
-      meshDifference = OutcomeDifference(mesh, RunTrial(model, true, position, radius, {}, &order), ShuffleTolerance);
-      difference = OutcomeDifference(cloud, RunTrial(model, false, position, radius, {}, &order), ShuffleTolerance);
+      meshDifference = OutcomeDifference(
+        mesh, RunTrial(model, true, position, radius, {}, &order), ShuffleTolerance);
+      difference = OutcomeDifference(
+        cloud, RunTrial(model, false, position, radius, {}, &order), ShuffleTolerance);
       ++tally.Mesh.Shuffled;
       ++tally.Cloud.Shuffled;
       tally.Mesh.ShuffleDiffers += meshDifference.empty() ? 0 : 1;
@@ -170,7 +178,8 @@ ModelTally SurveyMesh(const SurveyModel& model, const SurveyOptions& options)
     }
     if (options.Verbose)
     {
-      std::cout << "  seed " << seed << " (" << position.transpose() << "), " << at.Vertices << " vertices\n";
+      std::cout << "  seed " << seed << " (" << position.transpose() << "), " << at.Vertices
+                << " vertices\n";
       PrintTrial("mesh", mesh);
       PrintTrial("points", cloud);
       if (!meshDifference.empty())
@@ -207,14 +216,19 @@ ModelTally SurveyAnalytic(const SurveyModel& model, const SurveyOptions& options
 int main(int argc, char** argv)
 {
   SurveyOptions options;
-  CLI::App app{ "PointDetail patch survey: random patches over models the stages were not tuned on, judged by "
-                "their own faces and true parameters" };
-  app.add_option("--cgal-data", options.CgalData, "directory of CGAL's sample meshes (package libcgal-demo)");
+  CLI::App app{
+    "PointDetail patch survey: random patches over models the stages were not tuned on, judged by "
+    "their own faces and true parameters"
+  };
+  app.add_option(
+    "--cgal-data", options.CgalData, "directory of CGAL's sample meshes (package libcgal-demo)");
   app.add_option("--shared-data", options.SharedData, "directory of ../shared/data");
   app.add_option("--seeds", options.Seeds, "disks per mesh")->check(CLI::Range(1, 1000));
-  app.add_option("--radius", options.Radius, "geodesic radius, a fraction of the diagonal")->check(CLI::Range(0.001, 1.0));
+  app.add_option("--radius", options.Radius, "geodesic radius, a fraction of the diagonal")
+    ->check(CLI::Range(0.001, 1.0));
   app.add_option("--only", options.Only, "models whose names contain one of these");
-  app.add_flag("--slice", options.Slice, "the small, fast slice: a few meshes, 4 disks each, the 20k samplings");
+  app.add_flag("--slice", options.Slice,
+    "the small, fast slice: a few meshes, 4 disks each, the 20k samplings");
   app.add_flag("!--no-meshes", options.Meshes, "leave out the meshes");
   app.add_flag("!--no-analytic", options.Analytic, "leave out the analytic samplings");
   app.add_flag("--large", options.Large, "also a 2M-point random height field");
@@ -222,8 +236,11 @@ int main(int argc, char** argv)
   app.add_flag("--shuffle", options.Shuffle,
     "each patch again with the points in another order, which must give the same patch and UV");
   app.add_option("--dump", options.Dump,
-    "directory to write every folded or refused patch into (VTK XML, the ground truth's faces with cell data Folded)");
-  app.add_option("--check", options.Check, "fail unless the targets hold: all of them, or the meshes' own")
+    "directory to write every folded or refused patch into (VTK XML, the ground truth's faces with "
+    "cell data Folded)");
+  app
+    .add_option(
+      "--check", options.Check, "fail unless the targets hold: all of them, or the meshes' own")
     ->check(CLI::IsMember({ "all", "meshes" }));
   CLI11_PARSE(app, argc, argv);
   if (!options.Dump.empty())
@@ -292,15 +309,19 @@ int main(int argc, char** argv)
     }
     if (options.Large)
     {
-      const ModelTally tally = SurveyAnalytic(SampleAnalytic(AnalyticSurface::HeightField, Sampling::Random, 2000000), options);
+      const ModelTally tally = SurveyAnalytic(
+        SampleAnalytic(AnalyticSurface::HeightField, Sampling::Random, 2000000), options);
       PrintModel(std::cout, tally);
       analytic.Merge(tally);
     }
   }
-  PrintSummary(std::cout, "meshes (seeds whose geodesic disk of " + std::to_string(options.Radius) +
-      " of the diagonal is a disk by the faces)", meshes);
-  PrintSummary(std::cout, "analytic samplings (judged on the Delaunay triangulation of the true parameters)", analytic);
-  const bool holds =
-    CheckTargets(std::cout, meshes, analytic, options.Check == "meshes" ? Targets::Meshes : Targets::All);
+  PrintSummary(std::cout,
+    "meshes (seeds whose geodesic disk of " + std::to_string(options.Radius) +
+      " of the diagonal is a disk by the faces)",
+    meshes);
+  PrintSummary(std::cout,
+    "analytic samplings (judged on the Delaunay triangulation of the true parameters)", analytic);
+  const bool holds = CheckTargets(
+    std::cout, meshes, analytic, options.Check == "meshes" ? Targets::Meshes : Targets::All);
   return !options.Check.empty() && !holds ? 1 : 0;
 }

@@ -46,7 +46,8 @@ public:
   std::string Warnings;
 };
 
-vtkSmartPointer<vtkPolyData> MakeInput(const SurveyModel& model, bool asMesh, const std::vector<Index>* order)
+vtkSmartPointer<vtkPolyData> MakeInput(
+  const SurveyModel& model, bool asMesh, const std::vector<Index>* order)
 {
   const std::size_t n = model.Truth.Points.size();
   std::vector<Index> inputOf(n); // model point -> input point
@@ -68,8 +69,8 @@ vtkSmartPointer<vtkPolyData> MakeInput(const SurveyModel& model, bool asMesh, co
     vtkNew<vtkCellArray> polys;
     for (const auto& f : model.Truth.Faces)
     {
-      const vtkIdType ids[3] = { inputOf[static_cast<std::size_t>(f[0])], inputOf[static_cast<std::size_t>(f[1])],
-        inputOf[static_cast<std::size_t>(f[2])] };
+      const vtkIdType ids[3] = { inputOf[static_cast<std::size_t>(f[0])],
+        inputOf[static_cast<std::size_t>(f[1])], inputOf[static_cast<std::size_t>(f[2])] };
       polys->InsertNextCell(3, ids);
     }
     input->SetPolys(polys);
@@ -99,7 +100,8 @@ std::vector<std::pair<Index, Vector2>> Parameters(vtkPolyData* patch)
   vtkDataArray* uv = patch->GetPointData()->GetArray("UV");
   for (vtkIdType i = 0; ids && uv && i < patch->GetNumberOfPoints(); ++i)
   {
-    parameters.emplace_back(ids->GetValue(i), Vector2(uv->GetComponent(i, 0), uv->GetComponent(i, 1)));
+    parameters.emplace_back(
+      ids->GetValue(i), Vector2(uv->GetComponent(i, 0), uv->GetComponent(i, 1)));
   }
   std::sort(parameters.begin(), parameters.end(),
     [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -137,7 +139,8 @@ FoldCount JudgeFolds(const SurveyModel& model, vtkPolyData* patch, Triangles* ju
   {
     const auto original = static_cast<std::size_t>(ids->GetValue(i));
     position[original] = i;
-    uv[static_cast<std::size_t>(i)] = uvArray ? Vector2(uvArray->GetComponent(i, 0), uvArray->GetComponent(i, 1)) : Vector2::Zero();
+    uv[static_cast<std::size_t>(i)] =
+      uvArray ? Vector2(uvArray->GetComponent(i, 0), uvArray->GetComponent(i, 1)) : Vector2::Zero();
     onLoop[static_cast<std::size_t>(i)] = loop->GetTuple1(i) >= 0 ? 1 : 0;
     shape[static_cast<std::size_t>(i)] = model.Analytic()
       ? Vector3(model.TrueParameters[original].x(), model.TrueParameters[original].y(), 0.0)
@@ -146,14 +149,16 @@ FoldCount JudgeFolds(const SurveyModel& model, vtkPolyData* patch, Triangles* ju
   Points3 where(static_cast<std::size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
   {
-    where[static_cast<std::size_t>(i)] = model.Truth.Points[static_cast<std::size_t>(ids->GetValue(i))];
+    where[static_cast<std::size_t>(i)] =
+      model.Truth.Points[static_cast<std::size_t>(ids->GetValue(i))];
   }
-  onLoop = WithCopiesOnLoop(where, std::move(onLoop)); // (a copy of a loop point is on the loop too)
+  onLoop =
+    WithCopiesOnLoop(where, std::move(onLoop)); // (a copy of a loop point is on the loop too)
   Triangles faces;
   for (const auto& f : model.Truth.Faces)
   {
-    const Triangle t{ position[static_cast<std::size_t>(f[0])], position[static_cast<std::size_t>(f[1])],
-      position[static_cast<std::size_t>(f[2])] };
+    const Triangle t{ position[static_cast<std::size_t>(f[0])],
+      position[static_cast<std::size_t>(f[1])], position[static_cast<std::size_t>(f[2])] };
     if (t[0] >= 0 && t[1] >= 0 && t[2] >= 0)
     {
       faces.push_back(t);
@@ -163,11 +168,13 @@ FoldCount JudgeFolds(const SurveyModel& model, vtkPolyData* patch, Triangles* ju
   {
     *judged = faces;
   }
-  return uvArray ? CountFolds(faces, uv, onLoop, shape) : FoldCount{}; // (a selection has no UV yet)
+  return uvArray ? CountFolds(faces, uv, onLoop, shape)
+                 : FoldCount{}; // (a selection has no UV yet)
 }
 
 // the patch with the ground truth's faces among its points, the folded ones marked
-void WritePatch(const std::string& file, vtkPolyData* patch, const Triangles& faces, const FoldCount& folds)
+void WritePatch(
+  const std::string& file, vtkPolyData* patch, const Triangles& faces, const FoldCount& folds)
 {
   vtkNew<vtkPolyData> copy;
   copy->ShallowCopy(patch);
@@ -193,8 +200,8 @@ void WritePatch(const std::string& file, vtkPolyData* patch, const Triangles& fa
 
 } // namespace
 
-TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed, double radius, const std::string& dump,
-  const std::vector<Index>* order)
+TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed, double radius,
+  const std::string& dump, const std::vector<Index>* order)
 {
   const auto start = std::chrono::steady_clock::now();
   TrialOutcome outcome;
@@ -206,8 +213,8 @@ TrialOutcome RunTrial(const SurveyModel& model, bool asMesh, const Vector3& seed
   vtkNew<vtkMeshlessParameterization> parameterization;
   parameterization->SetInputConnection(selection->GetOutputPort());
   vtkNew<FirstError> errors;
-  for (vtkObject* reporter : std::initializer_list<vtkObject*>{ selection, parameterization, selection->GetExecutive(),
-         parameterization->GetExecutive() })
+  for (vtkObject* reporter : std::initializer_list<vtkObject*>{
+         selection, parameterization, selection->GetExecutive(), parameterization->GetExecutive() })
   {
     reporter->AddObserver(vtkCommand::ErrorEvent, errors);
     reporter->AddObserver(vtkCommand::WarningEvent, errors);
@@ -266,11 +273,13 @@ std::string OutcomeDifference(const TrialOutcome& a, const TrialOutcome& b, doub
         text.end());
       return text;
     };
-    return words(Reason(a.Refusal)) == words(Reason(b.Refusal)) ? std::string() : "refused as " + b.Refusal;
+    return words(Reason(a.Refusal)) == words(Reason(b.Refusal)) ? std::string()
+                                                                : "refused as " + b.Refusal;
   }
   if (a.Parameters.size() != b.Parameters.size())
   {
-    return std::to_string(b.Parameters.size()) + " points instead of " + std::to_string(a.Parameters.size());
+    return std::to_string(b.Parameters.size()) + " points instead of " +
+      std::to_string(a.Parameters.size());
   }
   double apart = 0.0;
   for (std::size_t i = 0; i < a.Parameters.size(); ++i)
@@ -279,7 +288,8 @@ std::string OutcomeDifference(const TrialOutcome& a, const TrialOutcome& b, doub
     {
       return "other points";
     }
-    apart = std::max(apart, (a.Parameters[i].second - b.Parameters[i].second).cwiseAbs().maxCoeff());
+    apart =
+      std::max(apart, (a.Parameters[i].second - b.Parameters[i].second).cwiseAbs().maxCoeff());
   }
   return apart <= tolerance ? std::string() : "UV apart by " + std::to_string(apart);
 }

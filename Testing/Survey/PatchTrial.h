@@ -14,13 +14,14 @@ namespace pointdetail::survey
 struct TrialOutcome
 {
   bool Accepted = false;
-  std::string Refusal; // the message of the stage that refused
+  std::string Refusal;  // the message of the stage that refused
   std::string Warnings; // what the stages warned of
   Index PatchPoints = 0;
   FoldCount Folds;     // by the ground truth's faces
   Index OwnFolds = -1; // FoldedFacesAfter as the parameterization reports it (-1: none)
   double Seconds = 0.0;
-  std::vector<std::pair<Index, Vector2>> Parameters; // (model point, UV) of an accepted patch, by point
+  std::vector<std::pair<Index, Vector2>>
+    Parameters; // (model point, UV) of an accepted patch, by point
 };
 
 /// Selects the patch of `radius` around the point nearest to `seed` of the model, as a mesh

@@ -107,7 +107,8 @@ SurfacePoint Draw(AnalyticSurface surface, Sequence& random)
     {
       const double x = 2 * a - 1, y = 2 * b - 1;
       const double z = 0.15 * std::sin(2 * x) * std::cos(3 * y);
-      const Vector3 n(-0.3 * std::cos(2 * x) * std::cos(3 * y), 0.45 * std::sin(2 * x) * std::sin(3 * y), 1);
+      const Vector3 n(
+        -0.3 * std::cos(2 * x) * std::cos(3 * y), 0.45 * std::sin(2 * x) * std::sin(3 * y), 1);
       return { { x, y, z }, n.normalized(), { x, y } };
     }
   }
@@ -130,7 +131,8 @@ const char* SamplingName(Sampling sampling)
 
 std::string CountName(Index count)
 {
-  return count >= 1000000 ? std::to_string(count / 1000000) + "M" : std::to_string(count / 1000) + "k";
+  return count >= 1000000 ? std::to_string(count / 1000000) + "M"
+                          : std::to_string(count / 1000) + "k";
 }
 
 } // namespace
@@ -150,7 +152,8 @@ std::vector<std::string> MeshFiles(const std::string& directory, const std::stri
   return files;
 }
 
-std::optional<SurveyModel> LoadMeshModel(const std::string& path, const std::string& prefix, std::string& error)
+std::optional<SurveyModel> LoadMeshModel(
+  const std::string& path, const std::string& prefix, std::string& error)
 {
   auto data = io::ReadPointSet(path, error);
   if (!data)
@@ -188,14 +191,16 @@ SurveyModel SampleAnalytic(AnalyticSurface surface, Sampling sampling, Index cou
 {
   const SurfaceShape shape = ShapeOf(surface);
   SurveyModel model;
-  model.Name = std::string("analytic/") + shape.Name + " " + SamplingName(sampling) + " " + CountName(count);
-  Sequence random(0x5eed0000u + 97u * static_cast<std::uint64_t>(surface) + static_cast<std::uint64_t>(sampling) +
-    static_cast<std::uint64_t>(count));
+  model.Name =
+    std::string("analytic/") + shape.Name + " " + SamplingName(sampling) + " " + CountName(count);
+  Sequence random(0x5eed0000u + 97u * static_cast<std::uint64_t>(surface) +
+    static_cast<std::uint64_t>(sampling) + static_cast<std::uint64_t>(count));
   const double spacing = std::sqrt(shape.Area / static_cast<double>(count));
   while (static_cast<Index>(model.Truth.Points.size()) < count)
   {
     SurfacePoint s = Draw(surface, random);
-    if (sampling == Sampling::DensityChange && s.Parameter.x() > shape.Seed.x() && random.Uniform() >= 0.1)
+    if (sampling == Sampling::DensityChange && s.Parameter.x() > shape.Seed.x() &&
+      random.Uniform() >= 0.1)
     {
       continue; // the far side keeps a tenth
     }
@@ -210,7 +215,8 @@ SurveyModel SampleAnalytic(AnalyticSurface surface, Sampling sampling, Index cou
   TriangulateParameters(model.TrueParameters, triangulation);
   for (auto f = triangulation.finite_faces_begin(); f != triangulation.finite_faces_end(); ++f)
   {
-    model.Truth.Faces.push_back({ f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info() });
+    model.Truth.Faces.push_back(
+      { f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info() });
   }
   const SurfacePoint seed = [&] {
     switch (surface)
@@ -231,8 +237,8 @@ SurveyModel SampleAnalytic(AnalyticSurface surface, Sampling sampling, Index cou
 std::vector<std::pair<AnalyticSurface, Sampling>> AnalyticCases()
 {
   std::vector<std::pair<AnalyticSurface, Sampling>> cases;
-  for (const auto surface : { AnalyticSurface::Plane, AnalyticSurface::Cylinder, AnalyticSurface::SphereCap,
-         AnalyticSurface::Saddle })
+  for (const auto surface : { AnalyticSurface::Plane, AnalyticSurface::Cylinder,
+         AnalyticSurface::SphereCap, AnalyticSurface::Saddle })
   {
     for (const auto sampling : { Sampling::Random, Sampling::DensityChange, Sampling::Noisy })
     {

@@ -33,7 +33,8 @@ std::vector<std::string> MeshFiles(const std::string& directory, const std::stri
 
 /// A mesh file (OFF, OBJ, PLY) with its polygons cut into triangles; nullopt with `error` set
 /// when it cannot be read or has no faces.
-std::optional<SurveyModel> LoadMeshModel(const std::string& path, const std::string& prefix, std::string& error);
+std::optional<SurveyModel> LoadMeshModel(
+  const std::string& path, const std::string& prefix, std::string& error);
 
 enum class Sampling
 {

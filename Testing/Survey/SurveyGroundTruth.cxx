@@ -34,11 +34,15 @@ struct UnionFind
   {
     while (this->Parent[static_cast<std::size_t>(i)] != i)
     {
-      i = this->Parent[static_cast<std::size_t>(i)] = this->Parent[static_cast<std::size_t>(this->Parent[static_cast<std::size_t>(i)])];
+      i = this->Parent[static_cast<std::size_t>(i)] =
+        this->Parent[static_cast<std::size_t>(this->Parent[static_cast<std::size_t>(i)])];
     }
     return i;
   }
-  void Join(Index a, Index b) { this->Parent[static_cast<std::size_t>(this->Find(a))] = this->Find(b); }
+  void Join(Index a, Index b)
+  {
+    this->Parent[static_cast<std::size_t>(this->Find(a))] = this->Find(b);
+  }
 };
 
 // the faces of every edge, by the edge's key
@@ -141,7 +145,9 @@ std::vector<double> EdgeGeodesics(const TriangleMesh& mesh, Index seed)
     }
     for (const Index j : neighbours[static_cast<std::size_t>(i)])
     {
-      const double through = d + (mesh.Points[static_cast<std::size_t>(i)] - mesh.Points[static_cast<std::size_t>(j)]).norm();
+      const double through = d +
+        (mesh.Points[static_cast<std::size_t>(i)] - mesh.Points[static_cast<std::size_t>(j)])
+          .norm();
       if (through < distance[static_cast<std::size_t>(j)])
       {
         distance[static_cast<std::size_t>(j)] = through;
@@ -157,7 +163,8 @@ Triangles FacesWithin(const TriangleMesh& mesh, const std::vector<double>& dista
   Triangles inside;
   for (const auto& f : mesh.Faces)
   {
-    if (std::all_of(f.begin(), f.end(), [&](Index v) { return distance[static_cast<std::size_t>(v)] <= radius; }))
+    if (std::all_of(f.begin(), f.end(),
+          [&](Index v) { return distance[static_cast<std::size_t>(v)] <= radius; }))
     {
       inside.push_back(f);
     }
@@ -222,7 +229,10 @@ DiskVerdict CheckDisk(const Triangles& faces)
         int shared = 0;
         for (const Index x : faces[static_cast<std::size_t>(around[a])])
         {
-          shared += std::count(faces[static_cast<std::size_t>(around[b])].begin(), faces[static_cast<std::size_t>(around[b])].end(), x) > 0 ? 1 : 0;
+          shared += std::count(faces[static_cast<std::size_t>(around[b])].begin(),
+                      faces[static_cast<std::size_t>(around[b])].end(), x) > 0
+            ? 1
+            : 0;
         }
         if (shared >= 2)
         {
@@ -240,7 +250,8 @@ DiskVerdict CheckDisk(const Triangles& faces)
     }
   }
   const Index loops = CountBoundaryLoops(boundary);
-  const Index euler = verdict.Vertices - static_cast<Index>(edges.size()) + static_cast<Index>(faces.size());
+  const Index euler =
+    verdict.Vertices - static_cast<Index>(edges.size()) + static_cast<Index>(faces.size());
   if (loops < 0)
   {
     verdict.Why = "a pinched boundary";

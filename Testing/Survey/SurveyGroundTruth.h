@@ -46,8 +46,8 @@ DiskVerdict CheckDisk(const Triangles& faces);
 
 struct FoldCount
 {
-  Index Checked = 0; // faces with an orientation to keep
-  Index Folded = 0;  // of those, turning against the others in UV
+  Index Checked = 0;             // faces with an orientation to keep
+  Index Folded = 0;              // of those, turning against the others in UV
   std::vector<char> FoldedFaces; // per face given: 1 when it folds
 };
 

@@ -29,13 +29,15 @@ std::string Rate(int part, int whole)
 
 void PrintRun(std::ostream& out, const char* name, const RunTally& run)
 {
-  out << "  " << name << ": " << Rate(run.Accepted, run.Tried) << " accepted (" << Percent(run.Accepted, run.Tried)
-      << "), " << Rate(run.Clean, run.Accepted) << " of those fold nothing (" << Percent(run.Clean, run.Accepted)
-      << "), " << run.Folded << " faces folded in all; own fold count silent on " << run.SilentFolds
+  out << "  " << name << ": " << Rate(run.Accepted, run.Tried) << " accepted ("
+      << Percent(run.Accepted, run.Tried) << "), " << Rate(run.Clean, run.Accepted)
+      << " of those fold nothing (" << Percent(run.Clean, run.Accepted) << "), " << run.Folded
+      << " faces folded in all; own fold count silent on " << run.SilentFolds
       << ", alarmed without folds on " << run.FalseAlarms;
   if (run.Shuffled > 0)
   {
-    out << "; another outcome under a shuffle of the points on " << run.ShuffleDiffers << " of " << run.Shuffled;
+    out << "; another outcome under a shuffle of the points on " << run.ShuffleDiffers << " of "
+        << run.Shuffled;
   }
   out << "; " << std::fixed << std::setprecision(1) << run.Seconds << " s\n";
   std::vector<std::pair<int, std::string>> reasons;
@@ -53,8 +55,8 @@ void PrintRun(std::ostream& out, const char* name, const RunTally& run)
 bool Target(std::ostream& out, const std::string& what, int part, int whole, double fraction)
 {
   const bool holds = part >= fraction * whole; // (nothing to hold: holds)
-  out << (holds ? "  holds  " : "  MISSED ") << what << ": " << Rate(part, whole) << " = " << Percent(part, whole)
-      << " (target " << 100.0 * fraction << "%)\n";
+  out << (holds ? "  holds  " : "  MISSED ") << what << ": " << Rate(part, whole) << " = "
+      << Percent(part, whole) << " (target " << 100.0 * fraction << "%)\n";
   return holds;
 }
 
@@ -131,18 +133,21 @@ std::string ReasonKey(const std::string& message)
 
 void PrintHeader(std::ostream& out)
 {
-  out << std::left << std::setw(34) << "model" << std::right << std::setw(8) << "points" << std::setw(9)
-      << "disks" << std::setw(12) << "mesh ok" << std::setw(12) << "mesh clean" << std::setw(12) << "cloud ok"
-      << std::setw(12) << "cloud clean" << std::setw(8) << "s" << "\n";
+  out << std::left << std::setw(34) << "model" << std::right << std::setw(8) << "points"
+      << std::setw(9) << "disks" << std::setw(12) << "mesh ok" << std::setw(12) << "mesh clean"
+      << std::setw(12) << "cloud ok" << std::setw(12) << "cloud clean" << std::setw(8) << "s"
+      << "\n";
 }
 
 void PrintModel(std::ostream& out, const ModelTally& model)
 {
-  out << std::left << std::setw(34) << model.Name.substr(0, 33) << std::right << std::setw(8) << model.Points
-      << std::setw(9) << Rate(model.Disks, model.Drawn) << std::setw(12) << Rate(model.Mesh.Accepted, model.Mesh.Tried)
-      << std::setw(12) << Rate(model.Mesh.Clean, model.Mesh.Accepted) << std::setw(12)
-      << Rate(model.Cloud.Accepted, model.Cloud.Tried) << std::setw(12) << Rate(model.Cloud.Clean, model.Cloud.Accepted)
-      << std::setw(8) << std::fixed << std::setprecision(1) << model.Mesh.Seconds + model.Cloud.Seconds << "\n";
+  out << std::left << std::setw(34) << model.Name.substr(0, 33) << std::right << std::setw(8)
+      << model.Points << std::setw(9) << Rate(model.Disks, model.Drawn) << std::setw(12)
+      << Rate(model.Mesh.Accepted, model.Mesh.Tried) << std::setw(12)
+      << Rate(model.Mesh.Clean, model.Mesh.Accepted) << std::setw(12)
+      << Rate(model.Cloud.Accepted, model.Cloud.Tried) << std::setw(12)
+      << Rate(model.Cloud.Clean, model.Cloud.Accepted) << std::setw(8) << std::fixed
+      << std::setprecision(1) << model.Mesh.Seconds + model.Cloud.Seconds << "\n";
   out.flush();
 }
 
@@ -163,7 +168,8 @@ void PrintSummary(std::ostream& out, const std::string& title, const ModelTally&
   }
 }
 
-bool CheckTargets(std::ostream& out, const ModelTally& meshes, const ModelTally& analytic, Targets which)
+bool CheckTargets(
+  std::ostream& out, const ModelTally& meshes, const ModelTally& analytic, Targets which)
 {
   out << "\ntargets" << (which == Targets::Meshes ? " (the meshes' decide)" : "") << ":\n";
   bool all = true, mesh = true;
@@ -171,19 +177,23 @@ bool CheckTargets(std::ostream& out, const ModelTally& meshes, const ModelTally&
   {
     mesh &= Target(out, "disks accepted as meshes", meshes.Mesh.Accepted, meshes.Mesh.Tried, 0.99);
     all &= Target(out, "disks accepted as points", meshes.Cloud.Accepted, meshes.Cloud.Tried, 0.98);
-    mesh &= Target(out, "mesh patches folding nothing", meshes.Mesh.Clean, meshes.Mesh.Accepted, 0.99);
+    mesh &=
+      Target(out, "mesh patches folding nothing", meshes.Mesh.Clean, meshes.Mesh.Accepted, 0.99);
     if (meshes.Cloud.Shuffled > 0)
     {
       // (the meshes' shuffles are printed with their run: not all hold yet)
       mesh &= Target(out, "cloud patches the same under a shuffle of the points",
         meshes.Cloud.Shuffled - meshes.Cloud.ShuffleDiffers, meshes.Cloud.Shuffled, 1.0);
     }
-    all &= Target(out, "point patches folding nothing", meshes.Cloud.Clean, meshes.Cloud.Accepted, 0.95);
+    all &=
+      Target(out, "point patches folding nothing", meshes.Cloud.Clean, meshes.Cloud.Accepted, 0.95);
   }
   if (analytic.Cloud.Tried > 0)
   {
-    all &= Target(out, "analytic samplings accepted", analytic.Cloud.Accepted, analytic.Cloud.Tried, 1.0);
-    all &= Target(out, "analytic samplings folding nothing", analytic.Cloud.Clean, analytic.Cloud.Tried, 1.0);
+    all &= Target(
+      out, "analytic samplings accepted", analytic.Cloud.Accepted, analytic.Cloud.Tried, 1.0);
+    all &= Target(
+      out, "analytic samplings folding nothing", analytic.Cloud.Clean, analytic.Cloud.Tried, 1.0);
   }
   int folded = 0, silent = 0;
   for (const RunTally* run : { &meshes.Mesh, &meshes.Cloud, &analytic.Cloud })

@@ -15,10 +15,10 @@ struct RunTally
 {
   int Tried = 0;
   int Accepted = 0;
-  int Clean = 0;       // accepted and no ground-truth face folded
-  Index Folded = 0;    // ground-truth faces folded, in all
-  int SilentFolds = 0; // folded by the ground truth, none by the parameterization's own count
-  int FalseAlarms = 0; // folded by the parameterization's own count, none by the ground truth
+  int Clean = 0;          // accepted and no ground-truth face folded
+  Index Folded = 0;       // ground-truth faces folded, in all
+  int SilentFolds = 0;    // folded by the ground truth, none by the parameterization's own count
+  int FalseAlarms = 0;    // folded by the parameterization's own count, none by the ground truth
   int Shuffled = 0;       // run again with the points in another order
   int ShuffleDiffers = 0; // of those, another outcome (see SameOutcome)
   double Seconds = 0.0;
@@ -32,8 +32,8 @@ struct ModelTally
 {
   std::string Name;
   Index Points = 0;
-  int Drawn = 0; // seeds drawn
-  int Disks = 0; // of those, a disk by the ground truth at R and 1.25 R
+  int Drawn = 0;                       // seeds drawn
+  int Disks = 0;                       // of those, a disk by the ground truth at R and 1.25 R
   std::map<std::string, int> NotDisks; // what the others were, by the ground truth
   RunTally Mesh, Cloud;
 
@@ -57,6 +57,7 @@ enum class Targets
 
 /// The targets of the survey (issue 13); prints each with its figure and returns whether those
 /// of `which` hold. Analytic samplings are held to accepting and folding nothing at all.
-bool CheckTargets(std::ostream& out, const ModelTally& meshes, const ModelTally& analytic, Targets which);
+bool CheckTargets(
+  std::ostream& out, const ModelTally& meshes, const ModelTally& analytic, Targets which);
 
 } // namespace pointdetail::survey

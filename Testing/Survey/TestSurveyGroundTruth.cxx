@@ -35,7 +35,8 @@ TriangleMesh Grid(int n)
   return mesh;
 }
 
-Triangles Without(const Triangles& faces, const TriangleMesh& mesh, double x0, double x1, double y0, double y1)
+Triangles Without(
+  const Triangles& faces, const TriangleMesh& mesh, double x0, double x1, double y0, double y1)
 {
   Triangles kept;
   for (const auto& f : faces)
@@ -77,8 +78,8 @@ TEST(SurveyGroundTruth, TellsADiskFromAnAnnulusTwoPiecesAndAClosedSurface)
   EXPECT_EQ(split.Why, "falls into 2 parts");
 
   // an octahedron: closed
-  const Triangles octahedron{ { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 }, { 2, 0, 5 }, { 1, 2, 5 },
-    { 3, 1, 5 }, { 0, 3, 5 } };
+  const Triangles octahedron{ { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 }, { 2, 0, 5 },
+    { 1, 2, 5 }, { 3, 1, 5 }, { 0, 3, 5 } };
   EXPECT_EQ(CheckDisk(octahedron).Why, "a closed surface");
 
   // two fans sharing only their tip: pinched
@@ -97,7 +98,8 @@ TEST(SurveyGroundTruth, TellsAHandleByTheEulerCharacteristic)
     for (int i = 0; i < n; ++i)
     {
       const double a = 2 * M_PI * i / n, b = 2 * M_PI * j / n;
-      torus.Points.emplace_back((2 + std::cos(b)) * std::cos(a), (2 + std::cos(b)) * std::sin(a), std::sin(b));
+      torus.Points.emplace_back(
+        (2 + std::cos(b)) * std::cos(a), (2 + std::cos(b)) * std::sin(a), std::sin(b));
     }
   }
   Triangles faces;
@@ -124,7 +126,8 @@ TEST(SurveyGroundTruth, CountsTheFacesThatTurnAgainstTheOthers)
   Points2 uv = Flat(grid);
   const std::vector<char> none(grid.Points.size(), 0);
   EXPECT_EQ(CountFolds(grid.Faces, uv, none, grid.Points).Folded, 0);
-  EXPECT_EQ(CountFolds(grid.Faces, uv, none, grid.Points).Checked, static_cast<Index>(grid.Faces.size()));
+  EXPECT_EQ(
+    CountFolds(grid.Faces, uv, none, grid.Points).Checked, static_cast<Index>(grid.Faces.size()));
 
   // mirrored as a whole, nothing folds (the majority's turn is the right one)
   Points2 mirrored = uv;

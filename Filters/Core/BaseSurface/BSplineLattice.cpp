@@ -158,7 +158,8 @@ void RefineLine(const Vector3* coarse, int stride, int m, Vector3* fine, int fin
     if (f % 2 == 0)
     {
       const int i = f / 2;
-      value = (coarse[i * stride] + 6.0 * coarse[(i + 1) * stride] + coarse[(i + 2) * stride]) / 8.0;
+      value =
+        (coarse[i * stride] + 6.0 * coarse[(i + 1) * stride] + coarse[(i + 2) * stride]) / 8.0;
     }
     else
     {

@@ -79,7 +79,8 @@ public:
   SurfaceSample2 SampleWithCurvature(double u, double v) const;
 
   /// The 16 control points (storage indices) and basis weights of the surface at (u,v).
-  void Weights(double u, double v, std::array<int, 16>& indices, std::array<double, 16>& weights) const;
+  void Weights(
+    double u, double v, std::array<int, 16>& indices, std::array<double, 16>& weights) const;
 
   /// The same surface on twice the spans in each direction (B-spline subdivision).
   BSplineLattice Refined() const;

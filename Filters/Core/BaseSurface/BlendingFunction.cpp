@@ -66,7 +66,8 @@ BlendingFunction BlendingFunction::Rectangle(
   return f;
 }
 
-BlendingFunction BlendingFunction::Disk(const Vector2& center, double effectiveRadius, double filterRadius)
+BlendingFunction BlendingFunction::Disk(
+  const Vector2& center, double effectiveRadius, double filterRadius)
 {
   if (!center.allFinite() || !std::isfinite(effectiveRadius) || !std::isfinite(filterRadius))
   {
@@ -74,7 +75,8 @@ BlendingFunction BlendingFunction::Disk(const Vector2& center, double effectiveR
   }
   if (!(effectiveRadius >= 0.0) || !(filterRadius > effectiveRadius))
   {
-    throw Error("the filter radius must be larger than the effective radius, which must not be negative");
+    throw Error(
+      "the filter radius must be larger than the effective radius, which must not be negative");
   }
   BlendingFunction f;
   f.IsDisk = true;
@@ -93,7 +95,8 @@ double BlendingFunction::operator()(const Vector2& uv) const
     const double f = this->Filter[0];
     return r <= a ? 1.0 : SmoothStep((f - r) / (f - a));
   }
-  return BlendInterval(uv.x(), this->Filter[0], this->Effective[0], this->Effective[1], this->Filter[1]) *
+  return BlendInterval(
+           uv.x(), this->Filter[0], this->Effective[0], this->Effective[1], this->Filter[1]) *
     BlendInterval(uv.y(), this->Filter[2], this->Effective[2], this->Effective[3], this->Filter[3]);
 }
 

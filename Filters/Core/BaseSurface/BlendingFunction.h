@@ -24,7 +24,8 @@ class BlendingFunction
 public:
   /// Rectangles (umin, umax, vmin, vmax); the filter rectangle must contain the effective one
   /// with a belt of positive width on every side.
-  static BlendingFunction Rectangle(const std::array<double, 4>& effective, const std::array<double, 4>& filter);
+  static BlendingFunction Rectangle(
+    const std::array<double, 4>& effective, const std::array<double, 4>& filter);
 
   /// Disks around `center`; 0 <= effectiveRadius < filterRadius.
   static BlendingFunction Disk(const Vector2& center, double effectiveRadius, double filterRadius);

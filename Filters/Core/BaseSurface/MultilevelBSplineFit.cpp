@@ -64,11 +64,13 @@ BSplineLattice FitAffine(const Points2& uv, const Points3& xyz, double n, int sp
   {
     const Vector2 du = uv[c] - meanUV;
     Eigen::Map<Eigen::Matrix2d>(second.data()) += du * du.transpose();
-    Eigen::Map<Eigen::Matrix<double, 2, 3>>(second.data() + 4) += du * (xyz[c] - meanXYZ).transpose();
+    Eigen::Map<Eigen::Matrix<double, 2, 3>>(second.data() + 4) +=
+      du * (xyz[c] - meanXYZ).transpose();
   }
   Add(second, sum);
   const Eigen::Matrix2d gram = Eigen::Map<const Eigen::Matrix2d>(second.data());
-  const Eigen::Matrix<double, 2, 3> moments = Eigen::Map<const Eigen::Matrix<double, 2, 3>>(second.data() + 4);
+  const Eigen::Matrix<double, 2, 3> moments =
+    Eigen::Map<const Eigen::Matrix<double, 2, 3>>(second.data() + 4);
   // slopes (rows: d/du, d/dv); a degenerate parameter spread gives the constant fit
   Eigen::Matrix<double, 2, 3> slopes = Eigen::Matrix<double, 2, 3>::Zero();
   const double scale = gram.trace();
@@ -83,7 +85,8 @@ BSplineLattice FitAffine(const Points2& uv, const Points3& xyz, double n, int sp
   {
     for (int i = 0; i < lattice.SizeU(); ++i)
     {
-      const Vector2 at(bounds[0] + (i - 1) * hu - meanUV.x(), bounds[2] + (j - 1) * hv - meanUV.y());
+      const Vector2 at(
+        bounds[0] + (i - 1) * hu - meanUV.x(), bounds[2] + (j - 1) * hv - meanUV.y());
       lattice(i, j) = meanXYZ + slopes.transpose() * at;
     }
   }
@@ -210,7 +213,8 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
     {
       throw Error("a fitting subset index is out of range");
     }
-    uv[c] = Vector2(std::clamp(uvAll[source].x(), b[0], b[1]), std::clamp(uvAll[source].y(), b[2], b[3]));
+    uv[c] =
+      Vector2(std::clamp(uvAll[source].x(), b[0], b[1]), std::clamp(uvAll[source].y(), b[2], b[3]));
     residual[c] = xyzAll[source];
   }
 
@@ -218,7 +222,8 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
   // exactly: the levels then fit only what is not affine, a plane stays exactly a plane, and
   // coarse bases are not pulled towards the origin where the data is sparse.
   MultilevelFitResult result;
-  result.Lattice = FitAffine(uv, residual, total, options.InitialSpansU, options.InitialSpansV, b, options.Sum);
+  result.Lattice =
+    FitAffine(uv, residual, total, options.InitialSpansU, options.InitialSpansV, b, options.Sum);
   ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c)
     {

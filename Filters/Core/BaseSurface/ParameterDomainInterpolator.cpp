@@ -41,8 +41,8 @@ LastFace& LastOf(std::uint64_t generation)
     }
   }
   // a new one takes the slot of the oldest generation
-  return *std::min_element(
-    Last.begin(), Last.end(), [](const LastFace& a, const LastFace& b) { return a.Generation < b.Generation; });
+  return *std::min_element(Last.begin(), Last.end(),
+    [](const LastFace& a, const LastFace& b) { return a.Generation < b.Generation; });
 }
 } // namespace
 
@@ -71,7 +71,8 @@ void ParameterDomainInterpolator::Weights(
     last.Generation == this->Impl->Generation ? last.Face : DelaunayTriangulation2::Face_handle();
   const DelaunayTriangulation2::Face_handle face = mesh.locate(q, type, li, hint);
   last = { this->Impl->Generation, face };
-  if (type == DelaunayTriangulation2::FACE || type == DelaunayTriangulation2::EDGE || type == DelaunayTriangulation2::VERTEX)
+  if (type == DelaunayTriangulation2::FACE || type == DelaunayTriangulation2::EDGE ||
+    type == DelaunayTriangulation2::VERTEX)
   {
     if (!mesh.is_infinite(face))
     {
@@ -81,7 +82,9 @@ void ParameterDomainInterpolator::Weights(
         p[k] = Vector2(face->vertex(k)->point().x(), face->vertex(k)->point().y());
         sites[k] = face->vertex(k)->info();
       }
-      const auto cross = [](const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); };
+      const auto cross = [](const Vector2& a, const Vector2& b) {
+        return a.x() * b.y() - a.y() * b.x();
+      };
       const double area = cross(p[1] - p[0], p[2] - p[0]);
       if (area != 0.0)
       {
@@ -112,7 +115,8 @@ Vector3 ParameterDomainInterpolator::Interpolate(const Points3& values, const Ve
   std::array<Index, 3> sites;
   std::array<double, 3> weights;
   this->Weights(uv, sites, weights);
-  return weights[0] * values[sites[0]] + weights[1] * values[sites[1]] + weights[2] * values[sites[2]];
+  return weights[0] * values[sites[0]] + weights[1] * values[sites[1]] +
+    weights[2] * values[sites[2]];
 }
 
 } // namespace pointdetail

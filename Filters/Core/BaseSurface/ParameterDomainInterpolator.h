@@ -21,7 +21,8 @@ public:
 
   /// Indices and barycentric weights (non-negative, summing to 1) of the sites that carry
   /// (u,v); one site with weight 1 outside the convex hull.
-  void Weights(const Vector2& uv, std::array<Index, 3>& sites, std::array<double, 3>& weights) const;
+  void Weights(
+    const Vector2& uv, std::array<Index, 3>& sites, std::array<double, 3>& weights) const;
 
   /// Interpolates per-site vectors.
   Vector3 Interpolate(const Points3& values, const Vector2& uv) const;

@@ -38,7 +38,8 @@ inline bool NearerByPosition(const Vector3& from, const Vector3& a, const Vector
 /// The key of the undirected edge between two point indices (below 2^32).
 inline std::uint64_t EdgeKey(Index a, Index b)
 {
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint64_t>(std::max(a, b));
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
+    static_cast<std::uint64_t>(std::max(a, b));
 }
 
 /// Triangles (of point indices) each turned to start at its lowest corner by position, winding
@@ -49,7 +50,9 @@ void SortTrianglesByPosition(const Points3& points, Triangles& triangles)
   for (auto& t : triangles)
   {
     std::rotate(t.begin(),
-      std::min_element(t.begin(), t.end(), [&](Index a, Index b) { return LowerByPosition(points, a, b); }), t.end());
+      std::min_element(
+        t.begin(), t.end(), [&](Index a, Index b) { return LowerByPosition(points, a, b); }),
+      t.end());
   }
   std::sort(triangles.begin(), triangles.end(), [&](const auto& s, const auto& t) {
     for (std::size_t k = 0; k < 3; ++k)

@@ -3,8 +3,8 @@
 #include "Error.h"
 
 #include <algorithm>
-#include <string>
 #include <numeric>
+#include <string>
 
 namespace pointdetail
 {
@@ -15,12 +15,13 @@ const ProcessGroup& ProcessGroup::Single()
   return one;
 }
 
-KeyedRecords GatherByKey(
-  const ProcessGroup& group, const std::vector<std::int64_t>& keys, const std::vector<double>& values, std::size_t width)
+KeyedRecords GatherByKey(const ProcessGroup& group, const std::vector<std::int64_t>& keys,
+  const std::vector<double>& values, std::size_t width)
 {
   const std::vector<std::int64_t> allKeys = group.Gather(keys);
   const std::vector<double> allValues = group.Gather(values);
-  const std::vector<std::int64_t> counts = group.Gather(std::vector<std::int64_t>{ static_cast<std::int64_t>(keys.size()) });
+  const std::vector<std::int64_t> counts =
+    group.Gather(std::vector<std::int64_t>{ static_cast<std::int64_t>(keys.size()) });
   std::vector<int> from;
   for (std::size_t r = 0; r < counts.size(); ++r)
   {
@@ -28,7 +29,8 @@ KeyedRecords GatherByKey(
   }
   std::vector<std::size_t> order(allKeys.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return allKeys[a] < allKeys[b]; });
+  std::stable_sort(order.begin(), order.end(),
+    [&](std::size_t a, std::size_t b) { return allKeys[a] < allKeys[b]; });
   KeyedRecords records;
   records.Width = width;
   records.Keys.reserve(order.size());
@@ -38,7 +40,8 @@ KeyedRecords GatherByKey(
   {
     records.Keys.push_back(allKeys[k]);
     records.Ranks.push_back(from[k]);
-    records.Values.insert(records.Values.end(), allValues.begin() + static_cast<std::ptrdiff_t>(k * width),
+    records.Values.insert(records.Values.end(),
+      allValues.begin() + static_cast<std::ptrdiff_t>(k * width),
       allValues.begin() + static_cast<std::ptrdiff_t>((k + 1) * width));
   }
   return records;
@@ -69,7 +72,8 @@ std::vector<double> ValuesAtKeys(const ProcessGroup& group, const std::vector<st
     const auto at = std::lower_bound(given.Keys.begin(), given.Keys.end(), key);
     if (at == given.Keys.end() || *at != key)
     {
-      throw Error("no process owns the point numbered " + std::to_string(key) + " that another holds a copy of");
+      throw Error("no process owns the point numbered " + std::to_string(key) +
+        " that another holds a copy of");
     }
     const double* row = given.Row(static_cast<std::size_t>(at - given.Keys.begin()));
     found.insert(found.end(), row, row + width);

@@ -21,7 +21,10 @@ public:
   virtual void Minimum(std::vector<double>& values) const { (void)values; }
   /// Every process's values, one after the other in rank order, on every process.
   virtual std::vector<double> Gather(const std::vector<double>& values) const { return values; }
-  virtual std::vector<std::int64_t> Gather(const std::vector<std::int64_t>& values) const { return values; }
+  virtual std::vector<std::int64_t> Gather(const std::vector<std::int64_t>& values) const
+  {
+    return values;
+  }
 
   /// The one process: all the points are here.
   static const ProcessGroup& Single();
@@ -48,8 +51,8 @@ struct KeyedRecords
 };
 
 /// Gathers this process's records (`keys`, and `width` values per key) from every process.
-KeyedRecords GatherByKey(
-  const ProcessGroup& group, const std::vector<std::int64_t>& keys, const std::vector<double>& values, std::size_t width);
+KeyedRecords GatherByKey(const ProcessGroup& group, const std::vector<std::int64_t>& keys,
+  const std::vector<double>& values, std::size_t width);
 
 /// The values (`width` per key) that the processes holding `keys` (those they own, distinct
 /// across processes) give for the keys `wanted` here (the copies of points another process

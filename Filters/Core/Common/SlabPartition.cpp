@@ -8,7 +8,8 @@
 namespace pointdetail
 {
 
-SlabPartition::SlabPartition(double low, double high, const std::vector<double>& histogram, int parts)
+SlabPartition::SlabPartition(
+  double low, double high, const std::vector<double>& histogram, int parts)
   : Low(low)
   , High(high)
   , SlabOfBin(histogram.size(), 0)

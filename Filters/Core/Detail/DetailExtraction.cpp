@@ -14,7 +14,6 @@
 namespace pointdetail
 {
 
-
 Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, const Vector2& start,
   double margin, int maximumIterations, SurfaceSample* result)
 {
@@ -27,7 +26,8 @@ Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, cons
   const double mu = margin * lattice.SpanWidthU();
   const double mv = margin * lattice.SpanWidthV();
   auto clampToDomain = [&](const Vector2& x) {
-    return Vector2(std::clamp(x.x(), b[0] - mu, b[1] + mu), std::clamp(x.y(), b[2] - mv, b[3] + mv));
+    return Vector2(
+      std::clamp(x.x(), b[0] - mu, b[1] + mu), std::clamp(x.y(), b[2] - mv, b[3] + mv));
   };
   Vector2 x = clampToDomain(start);
   SurfaceSample2 sample = lattice.SampleWithCurvature(x.x(), x.y());
@@ -62,7 +62,8 @@ Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, cons
     // ten more samples
     const int halvings = gradient.squaredNorm() <= 1e-24 * error * (du2 + dv2) ? 1 : 10;
     bool improved = false;
-    for (int halving = 0; halving < halvings && !improved && step.allFinite(); ++halving, step *= 0.5)
+    for (int halving = 0; halving < halvings && !improved && step.allFinite();
+         ++halving, step *= 0.5)
     {
       const Vector2 candidate = clampToDomain(x + step);
       const SurfaceSample2 trial = lattice.SampleWithCurvature(candidate.x(), candidate.y());
@@ -74,7 +75,8 @@ Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, cons
       const Vector3 td = p - trial.Position;
       const double noise = 1e-13 * std::sqrt(error) * p.norm(); // the rounding of |p - f|^2
       const bool flatter = trialError <= error + noise &&
-        Vector2(trial.Du.dot(td), trial.Dv.dot(td)).squaredNorm() < 0.25 * gradient.squaredNorm(); // (Newton's, not noise)
+        Vector2(trial.Du.dot(td), trial.Dv.dot(td)).squaredNorm() <
+          0.25 * gradient.squaredNorm(); // (Newton's, not noise)
       if (trialError <= error || flatter)
       {
         const bool moved = candidate != x;
@@ -158,7 +160,8 @@ DetailExtractionResult ExtractDetail(const BSplineLattice& lattice, const Points
       SurfaceSample sample;
       if (options.ProjectToBaseSurface)
       {
-        x = ProjectOntoSurface(lattice, xyz[i], x, options.DomainMargin, options.MaximumIterations, &sample);
+        x = ProjectOntoSurface(
+          lattice, xyz[i], x, options.DomainMargin, options.MaximumIterations, &sample);
       }
       else
       {
@@ -176,7 +179,8 @@ DetailExtractionResult ExtractDetail(const BSplineLattice& lattice, const Points
       {
         const double gu = sample.Du.dot(d);
         const double gv = sample.Dv.dot(d);
-        detail = Vector3((c * gu - b * gv) / determinant, (a * gv - b * gu) / determinant, d.dot(n));
+        detail =
+          Vector3((c * gu - b * gv) / determinant, (a * gv - b * gu) / determinant, d.dot(n));
       }
       else
       {
@@ -194,7 +198,8 @@ DetailExtractionResult ExtractDetail(const BSplineLattice& lattice, const Points
         const Vector3& m = normals[i];
         result.NormalCoefficients[i] = Vector3(sample.Du.dot(m), sample.Dv.dot(m), n.dot(m));
       }
-      localTangential = std::max(localTangential, (detail.x() * sample.Du + detail.y() * sample.Dv).norm());
+      localTangential =
+        std::max(localTangential, (detail.x() * sample.Du + detail.y() * sample.Dv).norm());
     }
     degenerate += localDegenerate;
     {

@@ -33,10 +33,10 @@ struct DetailExtractionOptions
 
 struct DetailExtractionResult
 {
-  Points2 UV;                     // the parameter the detail refers to
-  Points3 Detail;                 // (r, s, t)
-  Points3 NormalCoefficients;     // [f_u f_v n]^T n_p, to carry the point's normal (if given)
-  std::size_t DegenerateFrames = 0; // points where f_u, f_v, n were not independent
+  Points2 UV;                           // the parameter the detail refers to
+  Points3 Detail;                       // (r, s, t)
+  Points3 NormalCoefficients;           // [f_u f_v n]^T n_p, to carry the point's normal (if given)
+  std::size_t DegenerateFrames = 0;     // points where f_u, f_v, n were not independent
   double MaximumTangentialOffset = 0.0; // largest |r f_u + s f_v| after projection
 };
 

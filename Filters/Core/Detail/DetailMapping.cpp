@@ -78,8 +78,7 @@ void DetailMapping::BuildBuckets(const BSplineLattice& lattice)
 {
   const int m = lattice.SpansU();
   const int n = lattice.SpansV();
-  if (m == this->BucketSpansU && n == this->BucketSpansV &&
-    lattice.Bounds() == this->BucketBounds)
+  if (m == this->BucketSpansU && n == this->BucketSpansV && lattice.Bounds() == this->BucketBounds)
   {
     return;
   }
@@ -172,20 +171,25 @@ std::size_t DetailMapping::UpdateControlPoints(const BSplineLattice& current,
     updated += static_cast<std::size_t>(this->BucketOffsets[k + 1] - this->BucketOffsets[k]);
     if (updatedPoints)
     {
-      updatedPoints->insert(updatedPoints->end(), this->BucketPoints.begin() + this->BucketOffsets[k],
+      updatedPoints->insert(updatedPoints->end(),
+        this->BucketPoints.begin() + this->BucketOffsets[k],
         this->BucketPoints.begin() + this->BucketOffsets[k + 1]);
     }
   }
-  ParallelFor(0, spans.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t s = begin; s < end; ++s)
-    {
-      const Index k = spans[s];
-      for (Index e = this->BucketOffsets[k]; e < this->BucketOffsets[k + 1]; ++e)
+  ParallelFor(
+    0, spans.size(),
+    [&](std::size_t begin, std::size_t end) {
+      for (std::size_t s = begin; s < end; ++s)
       {
-        this->MapOne(current, static_cast<std::size_t>(this->BucketPoints[e]), scale, points, normals);
+        const Index k = spans[s];
+        for (Index e = this->BucketOffsets[k]; e < this->BucketOffsets[k + 1]; ++e)
+        {
+          this->MapOne(
+            current, static_cast<std::size_t>(this->BucketPoints[e]), scale, points, normals);
+        }
       }
-    }
-  }, 4);
+    },
+    4);
   return updated;
 }
 

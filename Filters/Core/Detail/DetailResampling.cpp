@@ -11,15 +11,16 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <string>
 #include <numeric>
+#include <string>
 #include <unordered_set>
 #include <utility>
 
 namespace pointdetail
 {
 
-void DetailResamplingResult::Terms(std::size_t k, IndexList& points, std::vector<double>& weights) const
+void DetailResamplingResult::Terms(
+  std::size_t k, IndexList& points, std::vector<double>& weights) const
 {
   points.clear();
   weights.clear();
@@ -29,7 +30,8 @@ void DetailResamplingResult::Terms(std::size_t k, IndexList& points, std::vector
     weights.push_back(1.0);
     return;
   }
-  for (std::size_t t = this->TermOffsets[k - this->Kept]; t < this->TermOffsets[k - this->Kept + 1]; ++t)
+  for (std::size_t t = this->TermOffsets[k - this->Kept]; t < this->TermOffsets[k - this->Kept + 1];
+       ++t)
   {
     points.push_back(this->TermPoints[t]);
     weights.push_back(this->TermWeights[t]);
@@ -81,8 +83,8 @@ Terms Average(const Terms& a, const Terms& b)
   return result;
 }
 
-void Check(const BSplineLattice& original, const BSplineLattice& deformed, const Points2& uv, const Points3& detail,
-  const Points3& normalCoefficients)
+void Check(const BSplineLattice& original, const BSplineLattice& deformed, const Points2& uv,
+  const Points3& detail, const Points3& normalCoefficients)
 {
   if (!original.IsValid() || !deformed.IsValid())
   {
@@ -90,12 +92,14 @@ void Check(const BSplineLattice& original, const BSplineLattice& deformed, const
   }
   if (!original.SameShape(deformed))
   {
-    throw Error("the original and the deformed lattice differ in shape: resampling compares one edit of one lattice");
+    throw Error("the original and the deformed lattice differ in shape: resampling compares one "
+                "edit of one lattice");
   }
-  if (detail.size() != uv.size() || (!normalCoefficients.empty() && normalCoefficients.size() != uv.size()))
+  if (detail.size() != uv.size() ||
+    (!normalCoefficients.empty() && normalCoefficients.size() != uv.size()))
   {
-    throw Error("the points have " + std::to_string(uv.size()) + " parameters but " + std::to_string(detail.size()) +
-      " details");
+    throw Error("the points have " + std::to_string(uv.size()) + " parameters but " +
+      std::to_string(detail.size()) + " details");
   }
   for (std::size_t i = 0; i < uv.size(); ++i)
   {
@@ -115,10 +119,13 @@ struct Regions
   std::vector<char> Working;
 };
 
-Regions FindRegions(const BSplineLattice& original, const BSplineLattice& deformed, const Points2& uv)
+Regions FindRegions(
+  const BSplineLattice& original, const BSplineLattice& deformed, const Points2& uv)
 {
   const int m = original.SpansU(), n = original.SpansV();
-  auto at = [m](int a, int b) { return static_cast<std::size_t>(a) + static_cast<std::size_t>(b) * static_cast<std::size_t>(m); };
+  auto at = [m](int a, int b) {
+    return static_cast<std::size_t>(a) + static_cast<std::size_t>(b) * static_cast<std::size_t>(m);
+  };
   std::vector<char> moved(at(0, n), 0), near(at(0, n), 0);
   for (int j = 0; j < original.SizeV(); ++j)
   {
@@ -156,7 +163,8 @@ Regions FindRegions(const BSplineLattice& original, const BSplineLattice& deform
   return regions;
 }
 
-void Triangulate(const std::vector<Node>& nodes, const IndexList& which, DelaunayTriangulation2& mesh)
+void Triangulate(
+  const std::vector<Node>& nodes, const IndexList& which, DelaunayTriangulation2& mesh)
 {
   // the same triangulation whatever the order of the input (see TriangulateParameters)
   Points2 uv(nodes.size());
@@ -225,7 +233,8 @@ void SetTargets(std::vector<Node>& nodes, const Points3& before, const DelaunayT
 // Thinning, greedily in input order: a kept point of the deformed region drops the region's
 // points the edit pushed closer to it than ThinningRatio times its original spacing (the
 // input's own duplicates stay). Returns the dropped flags.
-std::vector<char> Thin(const std::vector<Node>& nodes, const Points3& before, double ratio, std::size_t& thinned)
+std::vector<char> Thin(
+  const std::vector<Node>& nodes, const Points3& before, double ratio, std::size_t& thinned)
 {
   std::vector<char> dropped(nodes.size(), 0);
   IndexList inRegion;
@@ -263,7 +272,8 @@ std::vector<char> Thin(const std::vector<Node>& nodes, const Points3& before, do
     for (const auto& f : found)
     {
       const auto m = static_cast<std::size_t>(inRegion[static_cast<std::size_t>(f.Index)]);
-      const bool pushedTogether = std::sqrt(f.SquaredDistance) < ratio * (before[m] - before[k]).norm();
+      const bool pushedTogether =
+        std::sqrt(f.SquaredDistance) < ratio * (before[m] - before[k]).norm();
       if (m != k && !dropped[m] && pushedTogether)
       {
         dropped[m] = 1;
@@ -286,7 +296,8 @@ bool Crowded(const DelaunayTriangulation2& mesh, DelaunayTriangulation2::Face_ha
   }
   auto close = [&](DelaunayTriangulation2::Vertex_handle v) {
     return !mesh.is_infinite(v) &&
-      (nodes[static_cast<std::size_t>(v->info())].Deformed - p).squaredNorm() < clearance * clearance;
+      (nodes[static_cast<std::size_t>(v->info())].Deformed - p).squaredNorm() <
+      clearance * clearance;
   };
   if (close(nearest))
   {
@@ -385,7 +396,8 @@ void Refine(std::vector<Node>& nodes, DelaunayTriangulation2& mesh, const BSplin
       const Vector2 m = nodes[edge.A].UV + nodes[edge.B].UV;
       return std::make_pair(m.x(), m.y());
     };
-    std::sort(stretched.begin(), stretched.end(), [&](const auto& x, const auto& y) { return midpoint(x) < midpoint(y); });
+    std::sort(stretched.begin(), stretched.end(),
+      [&](const auto& x, const auto& y) { return midpoint(x) < midpoint(y); });
     SpatialHash accepted(ratio * largest);
     std::vector<Node> added;
     for (const auto& edge : stretched)
@@ -400,7 +412,8 @@ void Refine(std::vector<Node>& nodes, DelaunayTriangulation2& mesh, const BSplin
       m.Spacing = 0.5 * (nodes[a].Spacing + nodes[b].Spacing);
       m.InRegion = true;
       const double clearance = ratio * m.Target;
-      if (Crowded(mesh, edge.Face, nodes, m.UV, m.Deformed, clearance) || accepted.AnyWithin(m.Deformed, clearance))
+      if (Crowded(mesh, edge.Face, nodes, m.UV, m.Deformed, clearance) ||
+        accepted.AnyWithin(m.Deformed, clearance))
       {
         continue;
       }
@@ -415,7 +428,8 @@ void Refine(std::vector<Node>& nodes, DelaunayTriangulation2& mesh, const BSplin
     if (nodes.size() - first + added.size() > limit)
     {
       throw Error("resampling would insert more than " + std::to_string(limit) +
-        " points: the edit stretches the surface far beyond its sampling (raise MaximumGrowth if meant)");
+        " points: the edit stretches the surface far beyond its sampling (raise MaximumGrowth if "
+        "meant)");
     }
     fresh.clear();
     for (auto& m : added)
@@ -438,15 +452,17 @@ void Refine(std::vector<Node>& nodes, DelaunayTriangulation2& mesh, const BSplin
 }
 } // namespace
 
-DetailResamplingResult ResampleDetail(const BSplineLattice& original, const BSplineLattice& deformed,
-  const Points2& uv, const Points3& detail, const Points3& normalCoefficients,
-  const DetailResamplingOptions& options, const ProgressFunction& progress)
+DetailResamplingResult ResampleDetail(const BSplineLattice& original,
+  const BSplineLattice& deformed, const Points2& uv, const Points3& detail,
+  const Points3& normalCoefficients, const DetailResamplingOptions& options,
+  const ProgressFunction& progress)
 {
   Check(original, deformed, uv, detail, normalCoefficients);
   const std::size_t n = uv.size();
   const Regions regions = FindRegions(original, deformed, uv);
   DetailResamplingResult result;
-  result.DeformedPoints = static_cast<std::size_t>(std::count(regions.Deformed.begin(), regions.Deformed.end(), 1));
+  result.DeformedPoints =
+    static_cast<std::size_t>(std::count(regions.Deformed.begin(), regions.Deformed.end(), 1));
 
   // the working set, as sampled before and after the edit
   std::vector<Node> nodes;
@@ -499,7 +515,8 @@ DetailResamplingResult ResampleDetail(const BSplineLattice& original, const BSpl
   }
   const std::size_t firstInserted = nodes.size();
   Refine(nodes, mesh, deformed, options,
-    static_cast<std::size_t>(options.MaximumGrowth * static_cast<double>(result.DeformedPoints)), progress);
+    static_cast<std::size_t>(options.MaximumGrowth * static_cast<double>(result.DeformedPoints)),
+    progress);
   result.Inserted = nodes.size() - firstInserted;
 
   // the output: the kept input points in their order, then the inserted ones

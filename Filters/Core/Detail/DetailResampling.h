@@ -58,8 +58,9 @@ struct DetailResamplingResult
 
 /// Resamples the points (uv, detail, optional normal coefficients) for the edit `original` ->
 /// `deformed` (lattices of one shape).
-DetailResamplingResult ResampleDetail(const BSplineLattice& original, const BSplineLattice& deformed,
-  const Points2& uv, const Points3& detail, const Points3& normalCoefficients,
-  const DetailResamplingOptions& options, const ProgressFunction& progress = nullptr);
+DetailResamplingResult ResampleDetail(const BSplineLattice& original,
+  const BSplineLattice& deformed, const Points2& uv, const Points3& detail,
+  const Points3& normalCoefficients, const DetailResamplingOptions& options,
+  const ProgressFunction& progress = nullptr);
 
 } // namespace pointdetail

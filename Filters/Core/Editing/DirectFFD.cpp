@@ -11,7 +11,8 @@
 namespace pointdetail
 {
 
-BSplineLattice ApplyDirectFFD(const BSplineLattice& lattice, const std::vector<SurfaceConstraint>& constraints)
+BSplineLattice ApplyDirectFFD(
+  const BSplineLattice& lattice, const std::vector<SurfaceConstraint>& constraints)
 {
   if (!lattice.IsValid())
   {
@@ -37,8 +38,8 @@ BSplineLattice ApplyDirectFFD(const BSplineLattice& lattice, const std::vector<S
     const double v = constraint.UV.y();
     if (u < b[0] || u > b[1] || v < b[2] || v > b[3])
     {
-      throw Error("constraint " + std::to_string(c) + " at (" + std::to_string(u) + ", " + std::to_string(v) +
-        ") is outside the parameter domain");
+      throw Error("constraint " + std::to_string(c) + " at (" + std::to_string(u) + ", " +
+        std::to_string(v) + ") is outside the parameter domain");
     }
     lattice.Weights(u, v, indices[c], weights[c]);
     moves.row(c) = (constraint.Target - lattice.Evaluate(u, v)).transpose();
@@ -84,11 +85,14 @@ BSplineLattice ApplyDirectFFD(const BSplineLattice& lattice, const std::vector<S
   scale = std::max(scale, moves.cwiseAbs().maxCoeff());
   for (Index c = 0; c < k; ++c)
   {
-    const double miss = (result.Evaluate(constraints[c].UV.x(), constraints[c].UV.y()) - constraints[c].Target).norm();
+    const double miss =
+      (result.Evaluate(constraints[c].UV.x(), constraints[c].UV.y()) - constraints[c].Target)
+        .norm();
     if (!(miss <= 1e-9 * std::max(scale, 1e-300)))
     {
       throw Error("the constraints contradict each other (constraint " + std::to_string(c) +
-        " is missed by " + std::to_string(miss) + "): the same surface point, or points too close " +
+        " is missed by " + std::to_string(miss) +
+        "): the same surface point, or points too close " +
         "for the lattice to tell apart, sent to different places");
     }
   }

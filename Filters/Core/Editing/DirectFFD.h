@@ -23,6 +23,7 @@ struct SurfaceConstraint
 /// The deformed lattice. Throws Error when there is no constraint, a constraint is not finite
 /// or lies outside the parameter domain, or the constraints contradict each other (one surface
 /// point sent to two places).
-BSplineLattice ApplyDirectFFD(const BSplineLattice& lattice, const std::vector<SurfaceConstraint>& constraints);
+BSplineLattice ApplyDirectFFD(
+  const BSplineLattice& lattice, const std::vector<SurfaceConstraint>& constraints);
 
 } // namespace pointdetail

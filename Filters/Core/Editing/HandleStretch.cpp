@@ -34,11 +34,13 @@ void Check(const BSplineLattice& lattice, const StretchOptions& options)
 }
 
 // one step, the falloff measured from `centre`
-BSplineLattice Translate(const BSplineLattice& lattice, const StretchOptions& options, const Vector3& centre, const Vector3& move)
+BSplineLattice Translate(const BSplineLattice& lattice, const StretchOptions& options,
+  const Vector3& centre, const Vector3& move)
 {
   const double inner = (1.0 - options.Falloff) * options.Radius;
   auto follow = [&](const Vector3& x) -> Vector3 {
-    const double weight = 1.0 - SmoothStep(((x - centre).norm() - inner) / (options.Falloff * options.Radius));
+    const double weight =
+      1.0 - SmoothStep(((x - centre).norm() - inner) / (options.Falloff * options.Radius));
     return weight > 0.0 ? Vector3(weight * move) : Vector3::Zero();
   };
   BSplineLattice result = EditAtLevel(lattice, options.Coarsening, follow);
@@ -58,17 +60,20 @@ BSplineLattice Translate(const BSplineLattice& lattice, const StretchOptions& op
 }
 } // namespace
 
-BSplineLattice StretchAtHandle(const BSplineLattice& lattice, const StretchOptions& options, const Vector3& move)
+BSplineLattice StretchAtHandle(
+  const BSplineLattice& lattice, const StretchOptions& options, const Vector3& move)
 {
   Check(lattice, options);
   if (!move.allFinite())
   {
     throw Error("the stretch vector is not finite");
   }
-  return Translate(lattice, options, lattice.Evaluate(options.Handle.x(), options.Handle.y()), move);
+  return Translate(
+    lattice, options, lattice.Evaluate(options.Handle.x(), options.Handle.y()), move);
 }
 
-BSplineLattice StretchAlongPath(const BSplineLattice& lattice, const StretchOptions& options, const Points3& path)
+BSplineLattice StretchAlongPath(
+  const BSplineLattice& lattice, const StretchOptions& options, const Points3& path)
 {
   Check(lattice, options);
   if (path.size() < 2)

@@ -4,8 +4,9 @@
 // (1 - Falloff) Radius, then by a share that falls to zero at Radius with a C1 profile, so the
 // surrounding surface follows smoothly and nothing beyond the region moves (plus the B-spline
 // support: two spans of the level the edit is made on, see HierarchicalEdit.h). On a coarse
-// level the change is scaled so that the handle itself still moves exactly by the vector. A path moves the
-// handle along a polyline: the same edit applied step by step, each from where the handle is.
+// level the change is scaled so that the handle itself still moves exactly by the vector. A path
+// moves the handle along a polyline: the same edit applied step by step, each from where the handle
+// is.
 #pragma once
 
 #include "BSplineLattice.h"
@@ -23,9 +24,11 @@ struct StretchOptions
 };
 
 /// The handle moves by `move` (one step).
-BSplineLattice StretchAtHandle(const BSplineLattice& lattice, const StretchOptions& options, const Vector3& move);
+BSplineLattice StretchAtHandle(
+  const BSplineLattice& lattice, const StretchOptions& options, const Vector3& move);
 
 /// The handle follows `path` (positions in space, the first being where it starts), in steps.
-BSplineLattice StretchAlongPath(const BSplineLattice& lattice, const StretchOptions& options, const Points3& path);
+BSplineLattice StretchAlongPath(
+  const BSplineLattice& lattice, const StretchOptions& options, const Points3& path);
 
 } // namespace pointdetail

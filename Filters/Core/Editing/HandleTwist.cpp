@@ -40,7 +40,8 @@ BSplineLattice TwistAroundHandle(const BSplineLattice& lattice, const TwistOptio
   axis.normalize();
   const double inner = (1.0 - options.Falloff) * options.Radius;
   auto turn = [&](const Vector3& x) -> Vector3 {
-    const double weight = 1.0 - SmoothStep(((x - at.Position).norm() - inner) / (options.Falloff * options.Radius));
+    const double weight =
+      1.0 - SmoothStep(((x - at.Position).norm() - inner) / (options.Falloff * options.Radius));
     if (!(weight > 0.0))
     {
       return Vector3::Zero();

@@ -9,12 +9,14 @@
 namespace pointdetail
 {
 
-BSplineLattice EditAtLevel(const BSplineLattice& lattice, int coarsening, const DisplacementField& displacement)
+BSplineLattice EditAtLevel(
+  const BSplineLattice& lattice, int coarsening, const DisplacementField& displacement)
 {
   if (coarsening < 0 || coarsening > MaximumCoarsening(lattice))
   {
-    throw Error("the lattice's " + std::to_string(lattice.SpansU()) + " x " + std::to_string(lattice.SpansV()) +
-      " spans cannot be coarsened " + std::to_string(coarsening) + " times");
+    throw Error("the lattice's " + std::to_string(lattice.SpansU()) + " x " +
+      std::to_string(lattice.SpansV()) + " spans cannot be coarsened " +
+      std::to_string(coarsening) + " times");
   }
   BSplineLattice result = lattice;
   if (coarsening == 0)
@@ -53,8 +55,8 @@ void CheckHandle(const BSplineLattice& lattice, int coarsening, int i, int j)
 {
   if (coarsening < 0 || coarsening > MaximumCoarsening(lattice))
   {
-    throw Error("no such level of handles: the lattice halves " + std::to_string(MaximumCoarsening(lattice)) +
-      " times at most");
+    throw Error("no such level of handles: the lattice halves " +
+      std::to_string(MaximumCoarsening(lattice)) + " times at most");
   }
   const auto count = CoarseHandleCount(lattice, coarsening);
   if (i < 0 || j < 0 || i >= count[0] || j >= count[1])
@@ -75,10 +77,12 @@ Vector3 CoarseHandlePosition(const BSplineLattice& lattice, int coarsening, int 
   CheckHandle(lattice, coarsening, i, j);
   const int factor = 1 << coarsening;
   const auto& b = lattice.Bounds();
-  return lattice.Evaluate(b[0] + (i - 1) * lattice.SpanWidthU() * factor, b[2] + (j - 1) * lattice.SpanWidthV() * factor);
+  return lattice.Evaluate(
+    b[0] + (i - 1) * lattice.SpanWidthU() * factor, b[2] + (j - 1) * lattice.SpanWidthV() * factor);
 }
 
-BSplineLattice MoveCoarseHandle(const BSplineLattice& lattice, int coarsening, int i, int j, const Vector3& move)
+BSplineLattice MoveCoarseHandle(
+  const BSplineLattice& lattice, int coarsening, int i, int j, const Vector3& move)
 {
   CheckHandle(lattice, coarsening, i, j);
   if (!move.allFinite())

@@ -21,7 +21,8 @@ using DisplacementField = std::function<Vector3(const Vector3& position)>;
 /// The base lattice plus the change `displacement` asks for, solved at the coarser level. At
 /// coarsening 0 the field is sampled at the control points themselves (so an affine motion is
 /// exact); at coarser levels at the surface points over the coarse control points (the knots).
-BSplineLattice EditAtLevel(const BSplineLattice& lattice, int coarsening, const DisplacementField& displacement);
+BSplineLattice EditAtLevel(
+  const BSplineLattice& lattice, int coarsening, const DisplacementField& displacement);
 
 /// A handle of the coarser lattice `coarsening` halvings up: the surface point over its control
 /// point (i, j) (storage indices of that lattice, whose border control points lie one span
@@ -31,7 +32,8 @@ Vector3 CoarseHandlePosition(const BSplineLattice& lattice, int coarsening, int 
 /// The lattice whose surface point under handle (i, j) has moved by `move`: that one coarse
 /// control point moves (by 9/4 of `move`, its weight at its own knot being 4/9) and the change
 /// is refined exactly onto the base lattice.
-BSplineLattice MoveCoarseHandle(const BSplineLattice& lattice, int coarsening, int i, int j, const Vector3& move);
+BSplineLattice MoveCoarseHandle(
+  const BSplineLattice& lattice, int coarsening, int i, int j, const Vector3& move);
 
 /// The number of handles along u and v at a coarsening (the coarse lattice's control points).
 std::array<int, 2> CoarseHandleCount(const BSplineLattice& lattice, int coarsening);

@@ -31,8 +31,9 @@ BSplineLattice SculptAlongStroke(const BSplineLattice& lattice, const Points2& s
   const int factor = 1 << coarsening;
   if (coarsening > MaximumCoarsening(lattice))
   {
-    throw Error("the lattice's " + std::to_string(lattice.SpansU()) + " x " + std::to_string(lattice.SpansV()) +
-      " spans cannot be coarsened " + std::to_string(coarsening) + " times");
+    throw Error("the lattice's " + std::to_string(lattice.SpansU()) + " x " +
+      std::to_string(lattice.SpansV()) + " spans cannot be coarsened " +
+      std::to_string(coarsening) + " times");
   }
   std::vector<double> length(strokeUV.size(), 0.0);
   for (std::size_t k = 1; k < strokeUV.size(); ++k)
@@ -68,7 +69,8 @@ BSplineLattice SculptAlongStroke(const BSplineLattice& lattice, const Points2& s
       {
         const Vector2 e = (strokeUV[k + 1] - strokeUV[k]).cwiseQuotient(span);
         const Vector2 w = (c - strokeUV[k]).cwiseQuotient(span);
-        const double t = e.squaredNorm() > 0 ? std::clamp(w.dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
+        const double t =
+          e.squaredNorm() > 0 ? std::clamp(w.dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
         const double d = (w - t * e).norm(); // in coarse spans
         if (d < nearest)
         {
@@ -88,7 +90,8 @@ BSplineLattice SculptAlongStroke(const BSplineLattice& lattice, const Points2& s
   const std::size_t middle = (strokeUV.size() - 1) / 2;
   const double t = strokeUV.size() % 2 == 0 ? 0.5 : 0.0;
   const Vector2 at = (1 - t) * strokeUV[middle] + t * strokeUV[middle + (t > 0 ? 1 : 0)];
-  const Vector3 wanted = asked(std::min(middle, strokeUV.size() - 2), strokeUV.size() % 2 == 0 ? 0.5 : (middle == strokeUV.size() - 1 ? 1.0 : 0.0));
+  const Vector3 wanted = asked(std::min(middle, strokeUV.size() - 2),
+    strokeUV.size() % 2 == 0 ? 0.5 : (middle == strokeUV.size() - 1 ? 1.0 : 0.0));
   const Vector3 got = change.Evaluate(at.x(), at.y());
   const double scale = got.squaredNorm() > 0 ? wanted.dot(got) / got.squaredNorm() : 1.0;
   BSplineLattice result = lattice;

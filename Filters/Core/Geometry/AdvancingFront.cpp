@@ -65,7 +65,8 @@ public:
     std::vector<std::uint32_t> order(facets.size());
     std::iota(order.begin(), order.end(), std::uint32_t(0));
     std::sort(order.begin(), order.end(), [&](std::uint32_t f, std::uint32_t g) {
-      return std::tie(facets[f].Radius, facets[f].Corners) < std::tie(facets[g].Radius, facets[g].Corners);
+      return std::tie(facets[f].Radius, facets[f].Corners) <
+        std::tie(facets[g].Radius, facets[g].Corners);
     });
     for (const std::uint32_t f : order)
     {
@@ -190,7 +191,8 @@ private:
       return;
     }
     AddFace(c.To, c.From, c.Apex, c.Radius);
-    if (closeAfter && IsBoundary(c.Apex, after) && IsBoundary(c.From, c.Apex) && !Has(c.From, after))
+    if (closeAfter && IsBoundary(c.Apex, after) && IsBoundary(c.From, c.Apex) &&
+      !Has(c.From, after))
     {
       AddFace(after, c.Apex, c.From, RadiusOf(after, c.Apex, c.From));
     }
@@ -242,7 +244,8 @@ private:
   // a jump in size.
   bool ClosesAtOnce(const Candidate& c, bool afterSide, Index beyond) const
   {
-    const Evaluation next = afterSide ? Evaluate(c.From, c.Apex, c.To, c.Radius) : Evaluate(c.Apex, c.To, c.From, c.Radius);
+    const Evaluation next = afterSide ? Evaluate(c.From, c.Apex, c.To, c.Radius)
+                                      : Evaluate(c.Apex, c.To, c.From, c.Radius);
     if (next.Kind != Evaluation::Ready || next.Best.Apex != beyond ||
       std::tie(next.Best.Class, next.Best.Value) > std::tie(c.Class, c.Value))
     {
@@ -252,8 +255,10 @@ private:
     const Index edgeFrom = afterSide ? c.Apex : beyond;
     const Index edgeTo = afterSide ? beyond : c.Apex;
     const std::uint32_t across = HalfEdges.at(Key(edgeFrom, edgeTo));
-    const Vector3 acrossNormal = Normal(edgeFrom, edgeTo, ThirdCorner(Faces[across], edgeFrom, edgeTo));
-    const Vector3 earNormal = afterSide ? Normal(beyond, c.Apex, c.From) : Normal(beyond, c.To, c.Apex);
+    const Vector3 acrossNormal =
+      Normal(edgeFrom, edgeTo, ThirdCorner(Faces[across], edgeFrom, edgeTo));
+    const Vector3 earNormal =
+      afterSide ? Normal(beyond, c.Apex, c.From) : Normal(beyond, c.To, c.Apex);
     return earNormal.dot(acrossNormal) > CosBeta ||
       Squared(next.Best.Radius) <= RadiusRatio * Squared(FaceRadius[across]);
   }
@@ -306,7 +311,9 @@ private:
     const Vector3& p = Points[Slot(from)];
     const Vector3& q = Points[Slot(to)];
     const Vector3& r = Points[Slot(best.Apex)];
-    const auto cosAngle = [](const Vector3& u, const Vector3& v) { return u.dot(v) / (u.norm() * v.norm()); };
+    const auto cosAngle = [](const Vector3& u, const Vector3& v) {
+      return u.dot(v) / (u.norm() * v.norm());
+    };
     if (cosAngle(q - p, r - p) < CosBorderAngle || cosAngle(p - q, r - q) < CosBorderAngle)
     {
       return result; // the edge is on the border of the sampling
@@ -418,7 +425,8 @@ private:
         continue;
       }
       const Index c = Out[Slot(b)].front();
-      if (c != a && Out[Slot(c)].size() == 1 && Out[Slot(c)].front() == a && !Has(a, c) && !Has(c, b))
+      if (c != a && Out[Slot(c)].size() == 1 && Out[Slot(c)].front() == a && !Has(a, c) &&
+        !Has(c, b))
       {
         AddFace(b, a, c, 0.0);
       }
@@ -442,15 +450,17 @@ private:
   std::unordered_map<std::uint64_t, std::uint32_t> Stamps;    // a boundary edge's latest candidate
   std::vector<int> FaceCount;                                 // faces at each point
   std::vector<std::vector<Index>> Out, In;                    // boundary edges leaving, entering
-  std::vector<std::vector<std::pair<Index, Index>>> Requests; // edges waiting for a point's boundary
-  std::vector<std::pair<Index, Index>> StandBy;               // edges waiting for a higher bound
+  std::vector<std::vector<std::pair<Index, Index>>>
+    Requests;                                   // edges waiting for a point's boundary
+  std::vector<std::pair<Index, Index>> StandBy; // edges waiting for a higher bound
   double RadiusRatio = FirstRadiusRatio;
   double NeededRatio = std::numeric_limits<double>::infinity();
   std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> Queue;
 };
 } // namespace
 
-std::vector<std::array<Index, 3>> GrowAdvancingFront(const Points3& points, const DelaunayFacets& delaunay)
+std::vector<std::array<Index, 3>> GrowAdvancingFront(
+  const Points3& points, const DelaunayFacets& delaunay)
 {
   return AdvancingFront(points, delaunay).Run();
 }

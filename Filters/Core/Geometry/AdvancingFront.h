@@ -20,6 +20,7 @@ namespace pointdetail
 /// fold back (more than 150 degrees) or have an angle over 150 degrees at the edge are never
 /// taken. Every tie goes by the corners' numbers, so number the points by position to make the
 /// surface depend on the positions alone.
-std::vector<std::array<Index, 3>> GrowAdvancingFront(const Points3& points, const DelaunayFacets& delaunay);
+std::vector<std::array<Index, 3>> GrowAdvancingFront(
+  const Points3& points, const DelaunayFacets& delaunay);
 
 } // namespace pointdetail

@@ -2,8 +2,8 @@
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Delaunay_triangulation_cell_base_3.h>
-#include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
@@ -17,7 +17,8 @@ namespace
 {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<Index, Kernel>;
-using CellBase = CGAL::Triangulation_cell_base_with_info_3<std::size_t, Kernel, CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
+using CellBase = CGAL::Triangulation_cell_base_with_info_3<std::size_t, Kernel,
+  CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
 using DataStructure = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>;
 using Triangulation3 = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
 
@@ -27,7 +28,8 @@ Vector3 ToVector(const Kernel::Point_3& p)
 }
 
 // The centre of the circle through a, b, c, or nothing when they are (nearly) on one line.
-bool Circumcentre(const Vector3& a, const Vector3& b, const Vector3& c, Vector3& centre, Vector3& normal)
+bool Circumcentre(
+  const Vector3& a, const Vector3& b, const Vector3& c, Vector3& centre, Vector3& normal)
 {
   const Vector3 u = b - a;
   const Vector3 v = c - a;
@@ -53,7 +55,8 @@ DelaunayFacets::DelaunayFacets(const Points3& points)
   input.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
   {
-    input.emplace_back(Kernel::Point_3(points[i].x(), points[i].y(), points[i].z()), static_cast<Index>(i));
+    input.emplace_back(
+      Kernel::Point_3(points[i].x(), points[i].y(), points[i].z()), static_cast<Index>(i));
   }
   Triangulation3 triangulation(input.begin(), input.end());
   if (triangulation.dimension() < 3)
@@ -65,20 +68,24 @@ DelaunayFacets::DelaunayFacets(const Points3& points)
   // radii must not differ in their last bits with it (the front breaks ties by them)
   std::vector<Vector3> centres;
   centres.reserve(triangulation.number_of_finite_cells());
-  for (auto cell = triangulation.finite_cells_begin(); cell != triangulation.finite_cells_end(); ++cell)
+  for (auto cell = triangulation.finite_cells_begin(); cell != triangulation.finite_cells_end();
+       ++cell)
   {
     std::array<std::pair<Index, Kernel::Point_3>, 4> corners;
     for (int k = 0; k < 4; ++k)
     {
       corners[static_cast<std::size_t>(k)] = { cell->vertex(k)->info(), cell->vertex(k)->point() };
     }
-    std::sort(corners.begin(), corners.end(), [](const auto& p, const auto& q) { return p.first < q.first; });
+    std::sort(corners.begin(), corners.end(),
+      [](const auto& p, const auto& q) { return p.first < q.first; });
     cell->info() = centres.size();
-    centres.push_back(ToVector(CGAL::circumcenter(corners[0].second, corners[1].second, corners[2].second, corners[3].second)));
+    centres.push_back(ToVector(CGAL::circumcenter(
+      corners[0].second, corners[1].second, corners[2].second, corners[3].second)));
   }
   auto centreOf = [&](Triangulation3::Cell_handle cell) { return centres[cell->info()]; };
   FacetList.reserve(triangulation.number_of_finite_facets());
-  for (auto facet = triangulation.finite_facets_begin(); facet != triangulation.finite_facets_end(); ++facet)
+  for (auto facet = triangulation.finite_facets_begin(); facet != triangulation.finite_facets_end();
+       ++facet)
   {
     const auto cell = facet->first;
     const int opposite = facet->second;
@@ -132,7 +139,8 @@ DelaunayFacets::DelaunayFacets(const Points3& points)
   // triangulation's, matters to no one: the front chooses among them by radius and corners)
   EdgeOffsets.assign(points.size() + 1, 0);
   auto edge = [&](const std::array<Index, 3>& corners, int k) {
-    return std::make_pair(corners[static_cast<std::size_t>(k == 2 ? 1 : 0)], corners[static_cast<std::size_t>(k == 0 ? 1 : 2)]);
+    return std::make_pair(corners[static_cast<std::size_t>(k == 2 ? 1 : 0)],
+      corners[static_cast<std::size_t>(k == 0 ? 1 : 2)]);
   };
   for (const DelaunayFacet& facet : FacetList)
   {
@@ -162,7 +170,8 @@ DelaunayFacets::DelaunayFacets(const Points3& points)
   }
 }
 
-std::pair<const DelaunayFacets::EdgeFacet*, const DelaunayFacets::EdgeFacet*> DelaunayFacets::At(Index a, Index b) const
+std::pair<const DelaunayFacets::EdgeFacet*, const DelaunayFacets::EdgeFacet*> DelaunayFacets::At(
+  Index a, Index b) const
 {
   const auto lo = static_cast<std::size_t>(std::min(a, b));
   const Index hi = std::max(a, b);

@@ -38,7 +38,7 @@ public:
 
 private:
   std::vector<DelaunayFacet> FacetList;
-  std::vector<EdgeFacet> EdgeFacets;       // by the edges' smaller corner, then larger
+  std::vector<EdgeFacet> EdgeFacets;     // by the edges' smaller corner, then larger
   std::vector<std::int64_t> EdgeOffsets; // where each smaller corner's edges start
 };
 

@@ -21,7 +21,8 @@ namespace pointdetail
 
 using DelaunayKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using DelaunayTriangulation2 = CGAL::Delaunay_triangulation_2<DelaunayKernel,
-  CGAL::Triangulation_data_structure_2<CGAL::Triangulation_vertex_base_with_info_2<Index, DelaunayKernel>>>;
+  CGAL::Triangulation_data_structure_2<
+    CGAL::Triangulation_vertex_base_with_info_2<Index, DelaunayKernel>>>;
 
 /// The Delaunay triangulation of `uv` (of the points `which` of it, when given), vertex info =
 /// index into `uv` (coincident parameters keep one vertex, the first in `which`'s order). The
@@ -34,7 +35,8 @@ inline void TriangulateParameters(
 {
   const std::size_t count = which ? which->size() : uv.size();
   auto at = [&](std::size_t k) { return which ? (*which)[k] : static_cast<Index>(k); };
-  double lo[2] = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
+  double lo[2] = { std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity() };
   double hi[2] = { -lo[0], -lo[1] };
   for (std::size_t k = 0; k < count; ++k)
   {
@@ -66,7 +68,8 @@ inline void TriangulateParameters(
     Index Point;
     bool operator<(const Site& o) const
     {
-      return std::tie(this->Key, this->U, this->V, this->Order) < std::tie(o.Key, o.U, o.V, o.Order);
+      return std::tie(this->Key, this->U, this->V, this->Order) <
+        std::tie(o.Key, o.U, o.V, o.Order);
     }
   };
   std::vector<Site> sites;
@@ -82,7 +85,8 @@ inline void TriangulateParameters(
   {
     const std::size_t before = triangulation.number_of_vertices();
     const DelaunayKernel::Point_2 p(site.U, site.V);
-    const auto v = last != nullptr ? triangulation.insert(p, last->face()) : triangulation.insert(p);
+    const auto v =
+      last != nullptr ? triangulation.insert(p, last->face()) : triangulation.insert(p);
     if (triangulation.number_of_vertices() > before)
     {
       v->info() = site.Point;
@@ -93,15 +97,18 @@ inline void TriangulateParameters(
 
 /// The finite triangles of the Delaunay triangulation of `uv` (of the points `which` of it,
 /// when given), as triples of its indices, counter-clockwise.
-inline std::vector<std::array<Index, 3>> TriangulatedParameters(const Points2& uv, const IndexList* which = nullptr)
+inline std::vector<std::array<Index, 3>> TriangulatedParameters(
+  const Points2& uv, const IndexList* which = nullptr)
 {
   DelaunayTriangulation2 triangulation;
   TriangulateParameters(uv, triangulation, which);
   std::vector<std::array<Index, 3>> triangles;
   triangles.reserve(2 * uv.size());
-  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face)
+  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end();
+       ++face)
   {
-    triangles.push_back({ face->vertex(0)->info(), face->vertex(1)->info(), face->vertex(2)->info() });
+    triangles.push_back(
+      { face->vertex(0)->info(), face->vertex(1)->info(), face->vertex(2)->info() });
   }
   return triangles;
 }

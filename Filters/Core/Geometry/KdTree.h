@@ -110,7 +110,8 @@ private:
   }
   static bool Nearer(const Neighbor& a, const Neighbor& b)
   {
-    return a.SquaredDistance != b.SquaredDistance ? a.SquaredDistance < b.SquaredDistance : Before(a.Where, b.Where);
+    return a.SquaredDistance != b.SquaredDistance ? a.SquaredDistance < b.SquaredDistance
+                                                  : Before(a.Where, b.Where);
   }
 
   struct Node
@@ -144,9 +145,11 @@ private:
     const std::int64_t mid = begin + (end - begin) / 2;
     std::nth_element(this->Ids.begin() + begin, this->Ids.begin() + mid, this->Ids.begin() + end,
       [&](std::int64_t a, std::int64_t b) {
-        return points[static_cast<std::size_t>(a)][axis] < points[static_cast<std::size_t>(b)][axis];
+        return points[static_cast<std::size_t>(a)][axis] <
+          points[static_cast<std::size_t>(b)][axis];
       });
-    const double split = points[static_cast<std::size_t>(this->Ids[static_cast<std::size_t>(mid)])][axis];
+    const double split =
+      points[static_cast<std::size_t>(this->Ids[static_cast<std::size_t>(mid)])][axis];
     const std::int64_t left = this->BuildNode(points, begin, mid);
     const std::int64_t right = this->BuildNode(points, mid, end);
     Node& node = this->Nodes[static_cast<std::size_t>(index)];

@@ -50,7 +50,8 @@ NeighborGraph NeighborGraph::KNearest(const Points3& points, int k)
   return FromEdges(points, std::move(edges));
 }
 
-NeighborGraph NeighborGraph::FromEdges(const Points3& points, std::vector<std::pair<Index, Index>> edges)
+NeighborGraph NeighborGraph::FromEdges(
+  const Points3& points, std::vector<std::pair<Index, Index>> edges)
 {
   const std::size_t count = edges.size();
   for (std::size_t e = 0; e < count; ++e)

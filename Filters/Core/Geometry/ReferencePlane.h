@@ -8,7 +8,7 @@ namespace pointdetail
 
 struct ReferencePlane
 {
-  Vector3 Origin = Vector3::Zero(); // the centroid
+  Vector3 Origin = Vector3::Zero();  // the centroid
   Vector3 Normal = Vector3::UnitZ(); // the direction of least variance
   Vector3 AxisU = Vector3::UnitX();  // of most variance
   Vector3 AxisV = Vector3::UnitY();  // Normal x AxisU

@@ -49,12 +49,15 @@ public:
   }
 
 private:
-  Eigen::Vector3i CellOf(const Vector3& p) const { return (p / this->Cell).array().floor().cast<int>(); }
+  Eigen::Vector3i CellOf(const Vector3& p) const
+  {
+    return (p / this->Cell).array().floor().cast<int>();
+  }
 
   static std::int64_t Key(const Eigen::Vector3i& c)
   {
-    return (static_cast<std::int64_t>(c.x()) * 73856093) ^ (static_cast<std::int64_t>(c.y()) * 19349663) ^
-      (static_cast<std::int64_t>(c.z()) * 83492791);
+    return (static_cast<std::int64_t>(c.x()) * 73856093) ^
+      (static_cast<std::int64_t>(c.y()) * 19349663) ^ (static_cast<std::int64_t>(c.z()) * 83492791);
   }
 
   double Cell;

@@ -48,7 +48,8 @@ std::vector<std::array<Index, 3>> ReconstructSurface(const Points3& points)
   return faces;
 }
 
-std::vector<std::array<Index, 3>> ReconstructSurface(const Points3& points, const ProcessGroup& group)
+std::vector<std::array<Index, 3>> ReconstructSurface(
+  const Points3& points, const ProcessGroup& group)
 {
   std::vector<std::array<Index, 3>> faces;
   std::vector<std::int64_t> corners;

@@ -23,6 +23,7 @@ std::vector<std::array<Index, 3>> ReconstructSurface(const Points3& points);
 /// The first process's reconstruction of `points` on every process of `group` (the same points
 /// everywhere): the processes agree even where the reconstruction fails on one (then: no
 /// triangles).
-std::vector<std::array<Index, 3>> ReconstructSurface(const Points3& points, const ProcessGroup& group);
+std::vector<std::array<Index, 3>> ReconstructSurface(
+  const Points3& points, const ProcessGroup& group);
 
 } // namespace pointdetail

@@ -66,7 +66,8 @@ Vector3 ClosestBarycentric(const Vector3& p, const Vector3& a, const Vector3& b,
 
 ConvexEmbedding::ConvexEmbedding(const Points3& subsetPoints, const Points2& subsetUV)
   : ConvexEmbedding(subsetPoints, subsetUV,
-      subsetUV.size() == subsetPoints.size() ? TriangulatedParameters(subsetUV) : std::vector<std::array<Index, 3>>{})
+      subsetUV.size() == subsetPoints.size() ? TriangulatedParameters(subsetUV)
+                                             : std::vector<std::array<Index, 3>>{})
 {
 }
 
@@ -116,7 +117,8 @@ ConvexEmbedding::ConvexEmbedding(
     this->VertexTriangleOffsets[k + 1] += this->VertexTriangleOffsets[k];
   }
   this->VertexTriangles.resize(this->Triangles.size() * 3);
-  std::vector<Index> fill(this->VertexTriangleOffsets.begin(), this->VertexTriangleOffsets.end() - 1);
+  std::vector<Index> fill(
+    this->VertexTriangleOffsets.begin(), this->VertexTriangleOffsets.end() - 1);
   for (std::size_t t = 0; t < this->Triangles.size(); ++t)
   {
     for (Index v : this->Triangles[t])
@@ -135,25 +137,28 @@ Vector2 ConvexEmbedding::Embed(const Vector3& p) const
   double best = std::numeric_limits<double>::infinity();
   Vector2 result = this->UV[nearest.front().Index];
   for (int pass = 0; pass < 2 && best == std::numeric_limits<double>::infinity(); ++pass)
-  for (const auto& vertex : nearest)
-  {
-    for (Index e = this->VertexTriangleOffsets[vertex.Index]; e < this->VertexTriangleOffsets[vertex.Index + 1]; ++e)
+    for (const auto& vertex : nearest)
     {
-      if (pass == 0 && this->Thin[this->VertexTriangles[e]])
+      for (Index e = this->VertexTriangleOffsets[vertex.Index];
+           e < this->VertexTriangleOffsets[vertex.Index + 1]; ++e)
       {
-        continue;
-      }
-      const auto& t = this->Triangles[this->VertexTriangles[e]];
-      const Vector3 w = ClosestBarycentric(p, this->Points[t[0]], this->Points[t[1]], this->Points[t[2]]);
-      const Vector3 q = w[0] * this->Points[t[0]] + w[1] * this->Points[t[1]] + w[2] * this->Points[t[2]];
-      const double d = (p - q).squaredNorm();
-      if (d < best)
-      {
-        best = d;
-        result = w[0] * this->UV[t[0]] + w[1] * this->UV[t[1]] + w[2] * this->UV[t[2]];
+        if (pass == 0 && this->Thin[this->VertexTriangles[e]])
+        {
+          continue;
+        }
+        const auto& t = this->Triangles[this->VertexTriangles[e]];
+        const Vector3 w =
+          ClosestBarycentric(p, this->Points[t[0]], this->Points[t[1]], this->Points[t[2]]);
+        const Vector3 q =
+          w[0] * this->Points[t[0]] + w[1] * this->Points[t[1]] + w[2] * this->Points[t[2]];
+        const double d = (p - q).squaredNorm();
+        if (d < best)
+        {
+          best = d;
+          result = w[0] * this->UV[t[0]] + w[1] * this->UV[t[1]] + w[2] * this->UV[t[2]];
+        }
       }
     }
-  }
   return result;
 }
 

@@ -23,7 +23,8 @@ class ConvexEmbedding
 public:
   ConvexEmbedding(const Points3& subsetPoints, const Points2& subsetUV);
   /// Into the given triangles of the subset (a disk its parameters map one-to-one).
-  ConvexEmbedding(const Points3& subsetPoints, const Points2& subsetUV, std::vector<std::array<Index, 3>> triangles);
+  ConvexEmbedding(const Points3& subsetPoints, const Points2& subsetUV,
+    std::vector<std::array<Index, 3>> triangles);
 
   /// The parameter of a point near the subset's surface.
   Vector2 Embed(const Vector3& p) const;

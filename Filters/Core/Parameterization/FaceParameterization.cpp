@@ -28,7 +28,8 @@ double HalfAngleTangent(const Vector3& at, const Vector3& b, const Vector3& c)
 
 // The boundary loops of the faces (edges of one face), each as its cycle of vertices, or an
 // empty list with `why` set when a vertex has other than two boundary edges.
-std::vector<IndexList> BoundaryLoops(const std::unordered_map<std::uint64_t, int>& uses, std::string& why)
+std::vector<IndexList> BoundaryLoops(
+  const std::unordered_map<std::uint64_t, int>& uses, std::string& why)
 {
   std::map<Index, std::vector<Index>> around; // (ordered: the loops come out alike every run)
   for (const auto& [key, count] : uses)
@@ -77,7 +78,8 @@ void SplitDividingEdges(const std::vector<char>& onLoop, const Points2& uv, Poin
   std::vector<std::array<Index, 3>>& faces)
 {
   const std::size_t real = onLoop.size();
-  double lo[2] = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
+  double lo[2] = { std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity() };
   double hi[2] = { -lo[0], -lo[1] };
   for (std::size_t v = 0; v < real; ++v)
   {
@@ -91,8 +93,8 @@ void SplitDividingEdges(const std::vector<char>& onLoop, const Points2& uv, Poin
     }
   }
   auto sameSide = [&](Index a, Index b) {
-    if (a >= static_cast<Index>(real) || b >= static_cast<Index>(real) || !onLoop[static_cast<std::size_t>(a)] ||
-      !onLoop[static_cast<std::size_t>(b)])
+    if (a >= static_cast<Index>(real) || b >= static_cast<Index>(real) ||
+      !onLoop[static_cast<std::size_t>(a)] || !onLoop[static_cast<std::size_t>(b)])
     {
       return false;
     }
@@ -131,12 +133,14 @@ void SplitDividingEdges(const std::vector<char>& onLoop, const Points2& uv, Poin
     }
   }
   std::sort(dividing.begin(), dividing.end(), [&](const auto& e, const auto& f) {
-    return e.first != f.first ? LowerByPosition(where, e.first, f.first) : LowerByPosition(where, e.second, f.second);
+    return e.first != f.first ? LowerByPosition(where, e.first, f.first)
+                              : LowerByPosition(where, e.second, f.second);
   });
   for (const auto& [a, b] : dividing)
   {
     const std::uint64_t key = EdgeKey(a, b);
-    where.push_back(0.5 * (where[static_cast<std::size_t>(a)] + where[static_cast<std::size_t>(b)]));
+    where.push_back(
+      0.5 * (where[static_cast<std::size_t>(a)] + where[static_cast<std::size_t>(b)]));
     const Index middle = static_cast<Index>(where.size()) - 1;
     const std::size_t before = faces.size();
     for (std::size_t f = 0; f < before; ++f)
@@ -158,8 +162,8 @@ void SplitDividingEdges(const std::vector<char>& onLoop, const Points2& uv, Poin
 
 // Closes every boundary loop of the faces other than the outer one (`onLoop`'s) by a fan of
 // triangles around a new vertex at its centroid, appended to `where`; returns their number.
-Index CloseHoles(const std::vector<IndexList>& loops, const std::vector<char>& onLoop, Points3& where,
-  std::vector<std::array<Index, 3>>& closed)
+Index CloseHoles(const std::vector<IndexList>& loops, const std::vector<char>& onLoop,
+  Points3& where, std::vector<std::array<Index, 3>>& closed)
 {
   Index holes = 0;
   for (const IndexList& cycle : loops)
@@ -204,8 +208,8 @@ bool IsDiskOnceClosed(const std::vector<std::array<Index, 3>>& closed, std::size
 // The mean value system over the closed faces, solved: one row per `inner` vertex (its row
 // `unknown[v]`), the loop's parameters `uv` on the right; false with `why` when it cannot be.
 bool SolveMeanValueSystem(const Points3& where, const std::vector<std::array<Index, 3>>& closed,
-  const std::vector<Index>& unknown, const IndexList& inner, const Points2& uv, Eigen::MatrixX2d& solution,
-  std::string& why)
+  const std::vector<Index>& unknown, const IndexList& inner, const Points2& uv,
+  Eigen::MatrixX2d& solution, std::string& why)
 {
   // mean value weights: w_ij = (tan(a/2) + tan(b/2)) / |p_i - p_j|, a and b the angles at i
   // of the two faces on the edge ij, each face giving its half
@@ -251,7 +255,8 @@ bool SolveMeanValueSystem(const Points3& where, const std::vector<std::array<Ind
     }
     entries.emplace_back(static_cast<Index>(k), static_cast<Index>(k), diagonal[k]);
   }
-  Eigen::SparseMatrix<double> matrix(static_cast<Eigen::Index>(inner.size()), static_cast<Eigen::Index>(inner.size()));
+  Eigen::SparseMatrix<double> matrix(
+    static_cast<Eigen::Index>(inner.size()), static_cast<Eigen::Index>(inner.size()));
   matrix.setFromTriplets(entries.begin(), entries.end());
   if (inner.size() <= 300000)
   {
@@ -274,8 +279,9 @@ bool SolveMeanValueSystem(const Points3& where, const std::vector<std::array<Ind
     for (std::size_t k = 0; k < inner.size(); ++k)
     {
       const Index v = inner[k];
-      guess.row(static_cast<Eigen::Index>(k)) =
-        v < static_cast<Index>(uv.size()) ? uv[static_cast<std::size_t>(v)].transpose() : Eigen::RowVector2d(0.5, 0.5);
+      guess.row(static_cast<Eigen::Index>(k)) = v < static_cast<Index>(uv.size())
+        ? uv[static_cast<std::size_t>(v)].transpose()
+        : Eigen::RowVector2d(0.5, 0.5);
     }
     solution = solver.solveWithGuess(rhs, guess);
   }
@@ -289,8 +295,8 @@ bool SolveMeanValueSystem(const Points3& where, const std::vector<std::array<Ind
 
 } // namespace
 
-FaceParameterizationReport ParameterizeOverFaces(
-  const Points3& points, const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, Points2& uv)
+FaceParameterizationReport ParameterizeOverFaces(const Points3& points,
+  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, Points2& uv)
 {
   FaceParameterizationReport report;
   const std::vector<Index> first = FirstAtSamePosition(points);
@@ -335,7 +341,8 @@ FaceParameterizationReport ParameterizeOverFaces(
   bool outerFound = false;
   for (const IndexList& cycle : loops)
   {
-    const auto along = std::count_if(cycle.begin(), cycle.end(), [&](Index v) { return onLoop[static_cast<std::size_t>(v)] != 0; });
+    const auto along = std::count_if(cycle.begin(), cycle.end(),
+      [&](Index v) { return onLoop[static_cast<std::size_t>(v)] != 0; });
     if (along == static_cast<std::ptrdiff_t>(cycle.size()) && along == loopVertices)
     {
       outerFound = true;
@@ -369,14 +376,16 @@ FaceParameterizationReport ParameterizeOverFaces(
   {
     for (const Index v : t)
     {
-      if ((v >= real || !onLoop[static_cast<std::size_t>(v)]) && unknown[static_cast<std::size_t>(v)] < 0)
+      if ((v >= real || !onLoop[static_cast<std::size_t>(v)]) &&
+        unknown[static_cast<std::size_t>(v)] < 0)
       {
         unknown[static_cast<std::size_t>(v)] = 0;
         inner.push_back(v);
       }
     }
   }
-  std::sort(inner.begin(), inner.end(), [&](Index a, Index b) { return LowerByPosition(where, a, b); });
+  std::sort(
+    inner.begin(), inner.end(), [&](Index a, Index b) { return LowerByPosition(where, a, b); });
   for (std::size_t k = 0; k < inner.size(); ++k)
   {
     unknown[static_cast<std::size_t>(inner[k])] = static_cast<Index>(k);
@@ -396,7 +405,8 @@ FaceParameterizationReport ParameterizeOverFaces(
   {
     if (inner[k] < static_cast<Index>(points.size()))
     {
-      uv[static_cast<std::size_t>(inner[k])] = solution.row(static_cast<Eigen::Index>(k)).transpose();
+      uv[static_cast<std::size_t>(inner[k])] =
+        solution.row(static_cast<Eigen::Index>(k)).transpose();
     }
   }
   // coincident points take their first's parameters

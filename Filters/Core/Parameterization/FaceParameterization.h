@@ -33,7 +33,7 @@ struct FaceParameterizationReport
 /// are not a manifold disk bounded by the loop (an edge of more than two faces, a boundary that
 /// touches itself, loop points off the faces' boundary or on a hole's, a handle, pieces apart
 /// from the loop's); `uv` may then hold the loop's values copied to coincident points.
-FaceParameterizationReport ParameterizeOverFaces(
-  const Points3& points, const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, Points2& uv);
+FaceParameterizationReport ParameterizeOverFaces(const Points3& points,
+  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, Points2& uv);
 
 } // namespace pointdetail

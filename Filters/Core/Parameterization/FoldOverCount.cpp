@@ -59,13 +59,15 @@ void VisitDelaunayTriangles(
   DelaunayTriangulation2 triangulation;
   TriangulateParameters(uv, triangulation);
   const double limit2 = maximumEdge * maximumEdge;
-  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face)
+  for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end();
+       ++face)
   {
     const Index a = face->vertex(0)->info();
     const Index b = face->vertex(1)->info();
     const Index c = face->vertex(2)->info();
     if (maximumEdge > 0 &&
-      ((points[a] - points[b]).squaredNorm() > limit2 || (points[b] - points[c]).squaredNorm() > limit2 ||
+      ((points[a] - points[b]).squaredNorm() > limit2 ||
+        (points[b] - points[c]).squaredNorm() > limit2 ||
         (points[c] - points[a]).squaredNorm() > limit2))
     {
       continue;
@@ -81,34 +83,37 @@ FoldOverReport CountFoldOvers(
   const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge)
 {
   FoldOverReport report;
-  VisitDelaunayTriangles(points, normals, uv, maximumEdge, [&](const std::array<Index, 3>&, int facing) {
-    ++report.Triangles;
-    report.Flipped += facing < 0;
-    report.Degenerate += facing == 0;
-  });
+  VisitDelaunayTriangles(
+    points, normals, uv, maximumEdge, [&](const std::array<Index, 3>&, int facing) {
+      ++report.Triangles;
+      report.Flipped += facing < 0;
+      report.Degenerate += facing == 0;
+    });
   return report;
 }
 
-std::vector<std::array<Index, 3>> FlippedTriangles(const Points3& points, const Points3& normals, const Points2& uv,
-  double maximumEdge, Index* checked, const std::array<double, 4>* window)
+std::vector<std::array<Index, 3>> FlippedTriangles(const Points3& points, const Points3& normals,
+  const Points2& uv, double maximumEdge, Index* checked, const std::array<double, 4>* window)
 {
   std::vector<std::array<Index, 3>> flipped;
   Index count = 0;
-  VisitDelaunayTriangles(points, normals, uv, maximumEdge, [&](const std::array<Index, 3>& t, int facing) {
-    if (window)
-    {
-      const Vector2 c = (uv[t[0]] + uv[t[1]] + uv[t[2]]) / 3.0;
-      if (c.x() < (*window)[0] || c.x() >= (*window)[1] || c.y() < (*window)[2] || c.y() >= (*window)[3])
+  VisitDelaunayTriangles(
+    points, normals, uv, maximumEdge, [&](const std::array<Index, 3>& t, int facing) {
+      if (window)
       {
-        return;
+        const Vector2 c = (uv[t[0]] + uv[t[1]] + uv[t[2]]) / 3.0;
+        if (c.x() < (*window)[0] || c.x() >= (*window)[1] || c.y() < (*window)[2] ||
+          c.y() >= (*window)[3])
+        {
+          return;
+        }
       }
-    }
-    ++count;
-    if (facing < 0)
-    {
-      flipped.push_back(t);
-    }
-  });
+      ++count;
+      if (facing < 0)
+      {
+        flipped.push_back(t);
+      }
+    });
   if (checked)
   {
     *checked = count;
@@ -139,7 +144,8 @@ FoldOverReport CountFoldOvers(const Points3& points, const Points3& normals, con
   return report;
 }
 
-FoldOverReport CountUVOrientationFlips(const Points2& uv, const std::vector<std::array<Index, 3>>& triangles)
+FoldOverReport CountUVOrientationFlips(
+  const Points2& uv, const std::vector<std::array<Index, 3>>& triangles)
 {
   FoldOverReport report;
   Index counterClockwise = 0, clockwise = 0;
@@ -155,15 +161,17 @@ FoldOverReport CountUVOrientationFlips(const Points2& uv, const std::vector<std:
   return report;
 }
 
-FoldOverReport CountFoldsAgainstFaces(const Points3& points, const std::vector<std::array<Index, 3>>& faces,
-  const std::vector<char>& onLoop, const Points2& uv)
+FoldOverReport CountFoldsAgainstFaces(const Points3& points,
+  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& onLoop,
+  const Points2& uv)
 {
   Points3 normals(points.size(), Vector3::Zero());
   std::vector<double> lengths;
   Index counterClockwise = 0;
   for (const auto& f : faces)
   {
-    const auto a = static_cast<std::size_t>(f[0]), b = static_cast<std::size_t>(f[1]), c = static_cast<std::size_t>(f[2]);
+    const auto a = static_cast<std::size_t>(f[0]), b = static_cast<std::size_t>(f[1]),
+               c = static_cast<std::size_t>(f[2]);
     const Vector3 n = (points[b] - points[a]).cross(points[c] - points[a]);
     for (const std::size_t v : { a, b, c })
     {
@@ -180,14 +188,15 @@ FoldOverReport CountFoldsAgainstFaces(const Points3& points, const std::vector<s
   double longest = 0.0;
   if (!lengths.empty())
   {
-    std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
+    std::nth_element(lengths.begin(),
+      lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
     longest = 4.0 * lengths[lengths.size() / 2];
   }
   FoldOverReport report;
   for (const auto& t : FlippedTriangles(points, normals, uv, longest, &report.Triangles))
   {
-    const int corners = onLoop[static_cast<std::size_t>(t[0])] + onLoop[static_cast<std::size_t>(t[1])] +
-      onLoop[static_cast<std::size_t>(t[2])];
+    const int corners = onLoop[static_cast<std::size_t>(t[0])] +
+      onLoop[static_cast<std::size_t>(t[1])] + onLoop[static_cast<std::size_t>(t[2])];
     report.Flipped += corners < 2 ? 1 : 0;
   }
   return report;

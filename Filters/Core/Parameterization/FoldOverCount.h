@@ -36,8 +36,9 @@ FoldOverReport CountFoldOvers(
 /// given, receives the number of triangles checked. With a `window` (umin, umax, vmin, vmax),
 /// only the triangles whose centroid lies in it (up to its upper ends) are checked: the
 /// points' triangulation is then the part of a larger one around the window.
-std::vector<std::array<Index, 3>> FlippedTriangles(const Points3& points, const Points3& normals, const Points2& uv,
-  double maximumEdge = 0.0, Index* checked = nullptr, const std::array<double, 4>* window = nullptr);
+std::vector<std::array<Index, 3>> FlippedTriangles(const Points3& points, const Points3& normals,
+  const Points2& uv, double maximumEdge = 0.0, Index* checked = nullptr,
+  const std::array<double, 4>* window = nullptr);
 
 /// The same check on given triangles (a mesh's faces, as triples of point indices).
 FoldOverReport CountFoldOvers(const Points3& points, const Points3& normals, const Points2& uv,
@@ -47,7 +48,8 @@ FoldOverReport CountFoldOvers(const Points3& points, const Points3& normals, con
 /// the same way in UV, and those that turn against the majority are the fold-overs (exact
 /// where estimated normals are unreliable: thin, sharp or low-poly parts). Triangles that are
 /// collinear in UV count as degenerate.
-FoldOverReport CountUVOrientationFlips(const Points2& uv, const std::vector<std::array<Index, 3>>& triangles);
+FoldOverReport CountUVOrientationFlips(
+  const Points2& uv, const std::vector<std::array<Index, 3>>& triangles);
 
 /// The check of parameters made one-to-one over faces that may not be the surface the points
 /// sample (reconstructed through a cloud): the Delaunay triangles of `uv` checked against the
@@ -55,7 +57,8 @@ FoldOverReport CountUVOrientationFlips(const Points2& uv, const std::vector<std:
 /// Triangles with an edge over 4 median face edges in 3D, or with two corners `onLoop`, are left
 /// out: across the rectangle's corners and along its sides the triangulation joins points that
 /// are not neighbours on the surface.
-FoldOverReport CountFoldsAgainstFaces(const Points3& points, const std::vector<std::array<Index, 3>>& faces,
-  const std::vector<char>& onLoop, const Points2& uv);
+FoldOverReport CountFoldsAgainstFaces(const Points3& points,
+  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& onLoop,
+  const Points2& uv);
 
 } // namespace pointdetail

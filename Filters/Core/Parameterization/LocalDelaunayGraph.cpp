@@ -163,7 +163,8 @@ ConvexWeights MeanValueRingWeights(const Points3& points, const Points3& normals
       const Points2& projected = builder.Projected;
       const std::vector<Index>& ids = builder.Ids;
       std::sort(ring.begin(), ring.end(), [&](int a, int b) {
-        return std::atan2(projected[a].y(), projected[a].x()) < std::atan2(projected[b].y(), projected[b].x());
+        return std::atan2(projected[a].y(), projected[a].x()) <
+          std::atan2(projected[b].y(), projected[b].x());
       });
       const std::size_t r = ring.size();
       std::vector<double> angle(r), weight(r, 0.0);
@@ -186,7 +187,8 @@ ConvexWeights MeanValueRingWeights(const Points3& points, const Points3& normals
         if (surrounded)
         {
           const double before = angle[(a + r - 1) % r];
-          weight[a] = (std::tan(before / 2) + std::tan(angle[a] / 2)) / std::max(projected[ring[a]].norm(), 1e-300);
+          weight[a] = (std::tan(before / 2) + std::tan(angle[a] / 2)) /
+            std::max(projected[ring[a]].norm(), 1e-300);
         }
         else
         {

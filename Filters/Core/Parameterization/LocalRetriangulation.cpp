@@ -44,11 +44,11 @@ bool SegmentsMeet(const Vector2& p, const Vector2& q, const Vector2& r, const Ve
     return true;
   }
   auto within = [](const Vector2& a, const Vector2& b, const Vector2& x) {
-    return std::min(a.x(), b.x()) <= x.x() && x.x() <= std::max(a.x(), b.x()) && std::min(a.y(), b.y()) <= x.y() &&
-      x.y() <= std::max(a.y(), b.y());
+    return std::min(a.x(), b.x()) <= x.x() && x.x() <= std::max(a.x(), b.x()) &&
+      std::min(a.y(), b.y()) <= x.y() && x.y() <= std::max(a.y(), b.y());
   };
-  return (d1 == 0 && within(r, s, p)) || (d2 == 0 && within(r, s, q)) || (d3 == 0 && within(p, q, r)) ||
-    (d4 == 0 && within(p, q, s));
+  return (d1 == 0 && within(r, s, p)) || (d2 == 0 && within(r, s, q)) ||
+    (d3 == 0 && within(p, q, r)) || (d4 == 0 && within(p, q, s));
 }
 
 // Strictly inside the polygon (points on its boundary are not)
@@ -59,12 +59,14 @@ bool Inside(const std::vector<Vector2>& polygon, const Vector2& x)
   {
     const Vector2& a = polygon[i];
     const Vector2& b = polygon[j];
-    if (Cross(b - a, x - a) == 0 && std::min(a.x(), b.x()) <= x.x() && x.x() <= std::max(a.x(), b.x()) &&
-      std::min(a.y(), b.y()) <= x.y() && x.y() <= std::max(a.y(), b.y()))
+    if (Cross(b - a, x - a) == 0 && std::min(a.x(), b.x()) <= x.x() &&
+      x.x() <= std::max(a.x(), b.x()) && std::min(a.y(), b.y()) <= x.y() &&
+      x.y() <= std::max(a.y(), b.y()))
     {
       return false;
     }
-    if ((a.y() > x.y()) != (b.y() > x.y()) && x.x() < (b.x() - a.x()) * (x.y() - a.y()) / (b.y() - a.y()) + a.x())
+    if ((a.y() > x.y()) != (b.y() > x.y()) &&
+      x.x() < (b.x() - a.x()) * (x.y() - a.y()) / (b.y() - a.y()) + a.x())
     {
       inside = !inside;
     }
@@ -117,12 +119,15 @@ public:
 
   Index CountInverted() const
   {
-    return static_cast<Index>(std::count_if(
-      this->Triangles.begin(), this->Triangles.end(), [&](const Triangle& t) { return this->Inverted(t); }));
+    return static_cast<Index>(std::count_if(this->Triangles.begin(), this->Triangles.end(),
+      [&](const Triangle& t) { return this->Inverted(t); }));
   }
 
 private:
-  bool Inverted(const Triangle& t) const { return TurnsAgainstNormals(this->Points, this->Normals, t[0], t[1], t[2]); }
+  bool Inverted(const Triangle& t) const
+  {
+    return TurnsAgainstNormals(this->Points, this->Normals, t[0], t[1], t[2]);
+  }
 
   void IndexVertices()
   {
@@ -147,7 +152,8 @@ private:
       {
         for (const Index t : this->Around[static_cast<std::size_t>(v)])
         {
-          if (!seen[static_cast<std::size_t>(t)] && this->Inverted(this->Triangles[static_cast<std::size_t>(t)]))
+          if (!seen[static_cast<std::size_t>(t)] &&
+            this->Inverted(this->Triangles[static_cast<std::size_t>(t)]))
           {
             seen[static_cast<std::size_t>(t)] = 1;
             cluster.push_back(t);
@@ -183,7 +189,8 @@ private:
       {
         return false;
       }
-      if (std::any_of(region.begin(), region.end(), [&](Index t) { return this->Removed[static_cast<std::size_t>(t)]; }))
+      if (std::any_of(region.begin(), region.end(),
+            [&](Index t) { return this->Removed[static_cast<std::size_t>(t)]; }))
       {
         return false; // (a region replaced in this pass overlaps: the next pass sees it anew)
       }
@@ -201,7 +208,9 @@ private:
   IndexList BoundaryOf(const std::vector<Index>& region, std::vector<Index>& vertices) const
   {
     std::unordered_map<std::uint64_t, int> directed;
-    auto key = [](Index a, Index b) { return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b); };
+    auto key = [](Index a, Index b) {
+      return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
+    };
     for (const Index t : region)
     {
       const Triangle& f = this->Triangles[static_cast<std::size_t>(t)];
@@ -212,7 +221,8 @@ private:
       }
     }
     // by position: the region's plane is summed in an order of the geometry
-    std::sort(vertices.begin(), vertices.end(), [&](Index a, Index b) { return LowerByPosition(this->Points, a, b); });
+    std::sort(vertices.begin(), vertices.end(),
+      [&](Index a, Index b) { return LowerByPosition(this->Points, a, b); });
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
     std::unordered_map<Index, Index> next;
     std::size_t edges = 0, boundaryEdges = 0;
@@ -230,7 +240,9 @@ private:
       }
     }
     if (next.empty() ||
-      static_cast<long>(vertices.size()) - static_cast<long>(edges) + static_cast<long>(region.size()) != 1)
+      static_cast<long>(vertices.size()) - static_cast<long>(edges) +
+          static_cast<long>(region.size()) !=
+        1)
     {
       return {};
     }
@@ -270,7 +282,8 @@ private:
       return false;
     }
     normal.normalize();
-    const Vector3 e1 = (std::abs(normal.x()) < 0.9 ? Vector3::UnitX() : Vector3::UnitY()).cross(normal).normalized();
+    const Vector3 e1 =
+      (std::abs(normal.x()) < 0.9 ? Vector3::UnitX() : Vector3::UnitY()).cross(normal).normalized();
     const Vector3 e2 = normal.cross(e1);
     auto flat = [&](Index v) {
       const Vector3& p = this->Points[static_cast<std::size_t>(v)];
@@ -295,7 +308,8 @@ private:
     {
       for (std::size_t j = i + 2; j < n; ++j)
       {
-        if ((j + 1) % n != i && SegmentsMeet(polygon[i], polygon[(i + 1) % n], polygon[j], polygon[(j + 1) % n]))
+        if ((j + 1) % n != i &&
+          SegmentsMeet(polygon[i], polygon[(i + 1) % n], polygon[j], polygon[(j + 1) % n]))
         {
           return false;
         }
@@ -314,7 +328,8 @@ private:
         inner.push_back(v);
       }
     }
-    std::sort(inner.begin(), inner.end(), [&](Index a, Index b) { return LowerByPosition(this->Points, a, b); });
+    std::sort(inner.begin(), inner.end(),
+      [&](Index a, Index b) { return LowerByPosition(this->Points, a, b); });
 
     ConstrainedTriangulation cdt;
     std::vector<ConstrainedTriangulation::Vertex_handle> handles;
@@ -340,18 +355,23 @@ private:
     std::vector<Triangle> replacement;
     for (auto face = cdt.finite_faces_begin(); face != cdt.finite_faces_end(); ++face)
     {
-      const Vector2 centroid = (flat(face->vertex(0)->info()) + flat(face->vertex(1)->info()) + flat(face->vertex(2)->info())) / 3.0;
+      const Vector2 centroid = (flat(face->vertex(0)->info()) + flat(face->vertex(1)->info()) +
+                                 flat(face->vertex(2)->info())) /
+        3.0;
       if (Inside(polygon, centroid))
       {
-        replacement.push_back({ face->vertex(0)->info(), face->vertex(1)->info(), face->vertex(2)->info() });
+        replacement.push_back(
+          { face->vertex(0)->info(), face->vertex(1)->info(), face->vertex(2)->info() });
       }
     }
-    if (replacement.size() != n + 2 * inner.size() - 2 || !this->Fits(region, replacement, loop, onLoop))
+    if (replacement.size() != n + 2 * inner.size() - 2 ||
+      !this->Fits(region, replacement, loop, onLoop))
     {
       return false;
     }
     const auto inverted = [&](const std::vector<Triangle>& ts) {
-      return std::count_if(ts.begin(), ts.end(), [&](const Triangle& t) { return this->Inverted(t); });
+      return std::count_if(
+        ts.begin(), ts.end(), [&](const Triangle& t) { return this->Inverted(t); });
     };
     std::vector<Triangle> old;
     for (const Index t : region)
@@ -371,8 +391,8 @@ private:
   }
 
   // no new inner edge joins two loop points of the disk or doubles an edge outside the region
-  bool Fits(const std::vector<Index>& region, const std::vector<Triangle>& replacement, const IndexList& loop,
-    const std::unordered_set<Index>& onLoop) const
+  bool Fits(const std::vector<Index>& region, const std::vector<Triangle>& replacement,
+    const IndexList& loop, const std::unordered_set<Index>& onLoop) const
   {
     std::unordered_set<std::uint64_t> sides;
     for (std::size_t i = 0; i < loop.size(); ++i)
@@ -383,7 +403,8 @@ private:
     {
       for (int k = 0; k < 3; ++k)
       {
-        const Index a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
+        const Index a = t[static_cast<std::size_t>(k)],
+                    b = t[static_cast<std::size_t>((k + 1) % 3)];
         if (!onLoop.count(a) || !onLoop.count(b) || sides.count(EdgeKey(a, b)))
         {
           continue;
@@ -395,7 +416,8 @@ private:
         for (const Index u : this->Around[static_cast<std::size_t>(a)])
         {
           const Triangle& f = this->Triangles[static_cast<std::size_t>(u)];
-          if (!std::binary_search(region.begin(), region.end(), u) && std::find(f.begin(), f.end(), b) != f.end())
+          if (!std::binary_search(region.begin(), region.end(), u) &&
+            std::find(f.begin(), f.end(), b) != f.end())
           {
             return false;
           }
@@ -419,13 +441,16 @@ private:
 bool TurnsAgainstNormals(const Points3& points, const Points3& normals, Index a, Index b, Index c)
 {
   const Vector3& p = points[static_cast<std::size_t>(a)];
-  const Vector3 n = (points[static_cast<std::size_t>(b)] - p).cross(points[static_cast<std::size_t>(c)] - p);
-  const Vector3 up = normals[static_cast<std::size_t>(a)] + normals[static_cast<std::size_t>(b)] + normals[static_cast<std::size_t>(c)];
+  const Vector3 n =
+    (points[static_cast<std::size_t>(b)] - p).cross(points[static_cast<std::size_t>(c)] - p);
+  const Vector3 up = normals[static_cast<std::size_t>(a)] + normals[static_cast<std::size_t>(b)] +
+    normals[static_cast<std::size_t>(c)];
   return !(n.dot(up) > 0.0);
 }
 
-LocalRetriangulationReport RetriangulateInvertedRegions(const Points3& points, const Points3& normals,
-  std::vector<std::array<Index, 3>>& triangles, const std::vector<char>& fixed)
+LocalRetriangulationReport RetriangulateInvertedRegions(const Points3& points,
+  const Points3& normals, std::vector<std::array<Index, 3>>& triangles,
+  const std::vector<char>& fixed)
 {
   if (normals.size() != points.size() || fixed.size() != points.size())
   {

@@ -30,8 +30,9 @@ struct LocalRetriangulationReport
 /// where that turns fewer of them; a region is kept whole or replaced whole, its boundary and
 /// the disk's loop stay, no edge joins two `fixed` points across the disk or doubles one
 /// outside the region. Regions are taken in an order of the positions.
-LocalRetriangulationReport RetriangulateInvertedRegions(const Points3& points, const Points3& normals,
-  std::vector<std::array<Index, 3>>& triangles, const std::vector<char>& fixed);
+LocalRetriangulationReport RetriangulateInvertedRegions(const Points3& points,
+  const Points3& normals, std::vector<std::array<Index, 3>>& triangles,
+  const std::vector<char>& fixed);
 
 /// Whether the triangle (a, b, c) of `points` turns against the sum of its corners' `normals`
 /// (or is degenerate).

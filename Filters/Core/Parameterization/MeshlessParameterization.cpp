@@ -1,15 +1,15 @@
 #include "MeshlessParameterization.h"
 
-#include "Error.h"
-#include "LocalDelaunayGraph.h"
-#include "NeighborGraph.h"
-#include "NormalEstimation.h"
 #include "CoincidentPoints.h"
 #include "ConvexEmbedding.h"
 #include "DelaunayTriangulation2.h"
+#include "Error.h"
 #include "FaceParameterization.h"
 #include "FoldOverCount.h"
+#include "LocalDelaunayGraph.h"
 #include "LocalRetriangulation.h"
+#include "NeighborGraph.h"
+#include "NormalEstimation.h"
 #include "Parallel.h"
 #include "PointSimplification.h"
 #include "RectangleBoundaryMap.h"
@@ -113,7 +113,8 @@ void SolveConvexCombinations(const NeighborGraph& graph, const IndexList& subset
   const std::vector<Index>& unknown, Index unknowns, const std::array<double, 4>& b, Points2& uv)
 {
   const Index m = static_cast<Index>(subset.size());
-  const double longest = graph.Lengths.empty() ? 1.0 : *std::max_element(graph.Lengths.begin(), graph.Lengths.end());
+  const double longest =
+    graph.Lengths.empty() ? 1.0 : *std::max_element(graph.Lengths.begin(), graph.Lengths.end());
   const double tiny = 1e-12 * std::max(longest, 1e-300);
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(static_cast<std::size_t>(graph.NumberOfEdges() + unknowns));
@@ -148,8 +149,8 @@ void SolveConvexCombinations(const NeighborGraph& graph, const IndexList& subset
   entries.shrink_to_fit();
 
   SolveInto<Eigen::SimplicialLDLT<SparseMatrix>,
-    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>>>(
-    matrix, rhs, subset, unknown, b, uv);
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
+      Eigen::IncompleteCholesky<double>>>(matrix, rhs, subset, unknown, b, uv);
 }
 
 // Solves u_i = sum_j lambda_ij u_j (one row of convex weights per point, not symmetric) for the
@@ -186,7 +187,8 @@ void SolveConvexWeights(const ConvexWeights& weights, const IndexList& subset,
   matrix.setFromTriplets(entries.begin(), entries.end());
   matrix.makeCompressed();
   SolveInto<Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>,
-    Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double>>>(matrix, rhs, subset, unknown, b, uv);
+    Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double>>>(
+    matrix, rhs, subset, unknown, b, uv);
 }
 
 // One boundary point: its index here and its position in the loop.
@@ -200,9 +202,9 @@ struct LoopEntry
 // the surface, and the mean value solve over them, into `uv`; none (and `uv` as it was) when
 // they are no disk bounded by the loop. Without given normals, the flips go by the triangles'
 // own: each point's is the sum of its triangles' normals, wound as in UV.
-std::vector<std::array<Index, 3>> SolveOverTriangulation(const Points3& points, const Points3& normals,
-  bool normalsGiven, const std::vector<Index>& unknown, const std::array<double, 4>& bounds, Points2& uv,
-  MeshlessParameterizationResult& result)
+std::vector<std::array<Index, 3>> SolveOverTriangulation(const Points3& points,
+  const Points3& normals, bool normalsGiven, const std::vector<Index>& unknown,
+  const std::array<double, 4>& bounds, Points2& uv, MeshlessParameterizationResult& result)
 {
   // The loop's points make the triangulation's hull only when no inner point lies on a side.
   // An inner point whose ring is all loop points has its parameter on a side (up to rounding,
@@ -216,8 +218,8 @@ std::vector<std::array<Index, 3>> SolveOverTriangulation(const Points3& points, 
   {
     fixed[k] = unknown[k] < 0;
     const Vector2& p = uv[k];
-    const bool inside = p.x() > bounds[0] + inset && p.x() < bounds[1] - inset && p.y() > bounds[2] + inset &&
-      p.y() < bounds[3] - inset;
+    const bool inside = p.x() > bounds[0] + inset && p.x() < bounds[1] - inset &&
+      p.y() > bounds[2] + inset && p.y() < bounds[3] - inset;
     (fixed[k] || inside ? sites : onSide).push_back(static_cast<Index>(k));
   }
   std::vector<std::array<Index, 3>> triangles = TriangulatedParameters(uv, &sites);
@@ -244,7 +246,8 @@ std::vector<std::array<Index, 3>> SolveOverTriangulation(const Points3& points, 
   result.TriangulationFlips = flips.Flips;
   result.InvertedBeforeFlips = flips.InvertedBefore;
   Points2 solved = uv;
-  const FaceParameterizationReport overFaces = ParameterizeOverFaces(points, triangles, fixed, solved);
+  const FaceParameterizationReport overFaces =
+    ParameterizeOverFaces(points, triangles, fixed, solved);
   if (!overFaces.Solved)
   {
     result.TriangulationReport = overFaces.Why;
@@ -266,7 +269,8 @@ std::vector<std::array<Index, 3>> SolveOverTriangulation(const Points3& points, 
   std::vector<std::array<Index, 3>> judged;
   for (const auto& t : triangles)
   {
-    if (!(fixed[static_cast<std::size_t>(t[0])] && fixed[static_cast<std::size_t>(t[1])] && fixed[static_cast<std::size_t>(t[2])]))
+    if (!(fixed[static_cast<std::size_t>(t[0])] && fixed[static_cast<std::size_t>(t[1])] &&
+          fixed[static_cast<std::size_t>(t[2])]))
     {
       judged.push_back(t);
     }
@@ -277,8 +281,9 @@ std::vector<std::array<Index, 3>> SolveOverTriangulation(const Points3& points, 
 }
 
 // The input checks of the meshless solve, alike on every process of `group`; throws Error.
-void CheckMeshlessInput(const Points3& points, const Points3& normals, const std::vector<LoopEntry>& loopHere,
-  Index loopLength, Index n, const MeshlessParameterizationOptions& options)
+void CheckMeshlessInput(const Points3& points, const Points3& normals,
+  const std::vector<LoopEntry>& loopHere, Index loopLength, Index n,
+  const MeshlessParameterizationOptions& options)
 {
   const Index local = static_cast<Index>(points.size());
   if (n < 4)
@@ -332,9 +337,10 @@ struct PlacedLoop
   RectangleBoundary Rectangle;
 };
 
-PlacedLoop PlaceLoop(const Points3& points, const Points3& normals, const std::vector<std::int64_t>& keys,
-  const std::vector<LoopEntry>& loopHere, Index loopLength, const MeshlessParameterizationOptions& options,
-  const ProcessGroup& group, bool anyNormals, MeshlessParameterizationResult& result)
+PlacedLoop PlaceLoop(const Points3& points, const Points3& normals,
+  const std::vector<std::int64_t>& keys, const std::vector<LoopEntry>& loopHere, Index loopLength,
+  const MeshlessParameterizationOptions& options, const ProcessGroup& group, bool anyNormals,
+  MeshlessParameterizationResult& result)
 {
   PlacedLoop loop;
   loop.Keys.assign(static_cast<std::size_t>(loopLength), -1);
@@ -353,7 +359,8 @@ PlacedLoop PlaceLoop(const Points3& points, const Points3& normals, const std::v
     const Index at = entries[2 * k];
     if (at < 0 || at >= loopLength || loop.Keys[at] >= 0)
     {
-      throw Error("the boundary loop's positions are not 0 to " + std::to_string(loopLength - 1) + ", each once");
+      throw Error("the boundary loop's positions are not 0 to " + std::to_string(loopLength - 1) +
+        ", each once");
     }
     loop.Keys[at] = entries[2 * k + 1];
     loop.Points[at] = Vector3(positions[3 * k], positions[3 * k + 1], positions[3 * k + 2]);
@@ -414,16 +421,17 @@ PlacedLoop PlaceLoop(const Points3& points, const Points3& normals, const std::v
 // loop's other points keep their places on the rectangle, known without solving.
 struct SolvedSubset
 {
-  IndexList Chosen;              // this process's points in it
-  std::vector<char> LoopSolved;  // per loop position
-  KeyedRecords Records;          // x y z nx ny nz, by key
+  IndexList Chosen;             // this process's points in it
+  std::vector<char> LoopSolved; // per loop position
+  KeyedRecords Records;         // x y z nx ny nz, by key
   Points3 Points;
   Points3 Normals;
   std::unordered_map<std::int64_t, Index> Of; // key -> subset index
 };
 
-SolvedSubset ChooseSolvedSubset(const Points3& points, const Points3& normals, const std::vector<std::int64_t>& keys,
-  const std::vector<LoopEntry>& loopHere, const PlacedLoop& loop, Index n, const MeshlessParameterizationOptions& options,
+SolvedSubset ChooseSolvedSubset(const Points3& points, const Points3& normals,
+  const std::vector<std::int64_t>& keys, const std::vector<LoopEntry>& loopHere,
+  const PlacedLoop& loop, Index n, const MeshlessParameterizationOptions& options,
   const ProcessGroup& group)
 {
   const Index local = static_cast<Index>(points.size());
@@ -434,11 +442,12 @@ SolvedSubset ChooseSolvedSubset(const Points3& points, const Points3& normals, c
   if (simplified)
   {
     const Index stride = std::max<Index>(1,
-      static_cast<Index>(static_cast<double>(loopLength) / (4.0 * std::sqrt(static_cast<double>(options.SimplifiedPointCount)))));
+      static_cast<Index>(static_cast<double>(loopLength) /
+        (4.0 * std::sqrt(static_cast<double>(options.SimplifiedPointCount)))));
     for (Index k = 0; k < loopLength; ++k)
     {
-      subset.LoopSolved[static_cast<std::size_t>(k)] =
-        k % stride == 0 || std::find(loop.Corners.begin(), loop.Corners.end(), k) != loop.Corners.end();
+      subset.LoopSolved[static_cast<std::size_t>(k)] = k % stride == 0 ||
+        std::find(loop.Corners.begin(), loop.Corners.end(), k) != loop.Corners.end();
     }
   }
   IndexList boundaryHere;
@@ -464,7 +473,8 @@ SolvedSubset ChooseSolvedSubset(const Points3& points, const Points3& normals, c
   {
     subsetKeys.push_back(keys[i]);
     const Vector3 m = normals.empty() ? Vector3::Zero() : normals[i];
-    subsetData.insert(subsetData.end(), { points[i].x(), points[i].y(), points[i].z(), m.x(), m.y(), m.z() });
+    subsetData.insert(
+      subsetData.end(), { points[i].x(), points[i].y(), points[i].z(), m.x(), m.y(), m.z() });
   }
   subset.Records = GatherByKey(group, subsetKeys, subsetData, 6);
   const Index m = static_cast<Index>(subset.Records.Size());
@@ -518,9 +528,10 @@ void CheckAnchored(const NeighborGraph& graph, const std::vector<Index>& unknown
 // This process's points: the solved ones take their parameter, the loop's their place on the
 // rectangle, the rest are embedded by barycentric coordinates in the nearest triangle of the
 // subset's mesh; the subset's triangles among this process's points go to result.Triangles.
-Points2 EmbedHere(const Points3& points, const std::vector<std::int64_t>& keys, const std::vector<LoopEntry>& loopHere,
-  const PlacedLoop& loop, const SolvedSubset& subset, const Points2& subsetUV,
-  const std::vector<std::array<Index, 3>>& subsetTriangles, Index n, MeshlessParameterizationResult& result)
+Points2 EmbedHere(const Points3& points, const std::vector<std::int64_t>& keys,
+  const std::vector<LoopEntry>& loopHere, const PlacedLoop& loop, const SolvedSubset& subset,
+  const Points2& subsetUV, const std::vector<std::array<Index, 3>>& subsetTriangles, Index n,
+  MeshlessParameterizationResult& result)
 {
   const std::size_t local = points.size();
   Points2 uv(local, Vector2::Zero());
@@ -579,7 +590,8 @@ Points2 EmbedHere(const Points3& points, const std::vector<std::int64_t>& keys, 
 // subset (its choice is distributed too); only the embedding of the other points is local.
 MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const Points3& normals,
   const std::vector<std::int64_t>& keys, const std::vector<LoopEntry>& loopHere, Index loopLength,
-  const MeshlessParameterizationOptions& options, const ProcessGroup& group, const ProgressFunction& progress)
+  const MeshlessParameterizationOptions& options, const ProcessGroup& group,
+  const ProgressFunction& progress)
 {
   const Index local = static_cast<Index>(points.size());
   const Index n = static_cast<Index>(group.Sum(static_cast<double>(local)));
@@ -587,22 +599,26 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   CheckMeshlessInput(points, normals, loopHere, loopLength, n, options);
   MeshlessParameterizationResult result;
   const bool anyNormals = group.Sum(normals.empty() ? 0.0 : 1.0) > 0.0;
-  const PlacedLoop loop = PlaceLoop(points, normals, keys, loopHere, loopLength, options, group, anyNormals, result);
+  const PlacedLoop loop =
+    PlaceLoop(points, normals, keys, loopHere, loopLength, options, group, anyNormals, result);
   report(0.05);
   result.Simplified.assign(static_cast<std::size_t>(local), 0);
   if (options.BoundaryOnly)
   {
     const auto& b = options.Bounds;
-    result.UV.assign(static_cast<std::size_t>(local), Vector2(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])));
+    result.UV.assign(
+      static_cast<std::size_t>(local), Vector2(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])));
     for (const LoopEntry& e : loopHere)
     {
-      result.UV[static_cast<std::size_t>(e.Point)] = loop.Rectangle.UV[static_cast<std::size_t>(loop.Place.at(keys[e.Point]))];
+      result.UV[static_cast<std::size_t>(e.Point)] =
+        loop.Rectangle.UV[static_cast<std::size_t>(loop.Place.at(keys[e.Point]))];
     }
     report(1.0);
     return result;
   }
 
-  SolvedSubset subset = ChooseSolvedSubset(points, normals, keys, loopHere, loop, n, options, group);
+  SolvedSubset subset =
+    ChooseSolvedSubset(points, normals, keys, loopHere, loop, n, options, group);
   for (Index i : subset.Chosen)
   {
     result.Simplified[i] = 1;
@@ -640,10 +656,11 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   // tangent planes for the local Delaunay rings: the given normals, else estimated
   if (!anyNormals)
   {
-    subset.Normals = EstimateNormals(
-      subset.Points, options.NumberOfNeighbors, NeighborGraph::KNearest(subset.Points, options.NumberOfNeighbors));
+    subset.Normals = EstimateNormals(subset.Points, options.NumberOfNeighbors,
+      NeighborGraph::KNearest(subset.Points, options.NumberOfNeighbors));
   }
-  const NeighborGraph graph = LocalDelaunayGraph(subset.Points, subset.Normals, options.NumberOfNeighbors);
+  const NeighborGraph graph =
+    LocalDelaunayGraph(subset.Points, subset.Normals, options.NumberOfNeighbors);
   CheckAnchored(graph, unknown);
   report(0.3);
 
@@ -651,7 +668,8 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   std::iota(identity.begin(), identity.end(), 0);
   if (options.Weights == MeshlessWeights::MeanValue)
   {
-    SolveConvexWeights(MeanValueRingWeights(subset.Points, subset.Normals, options.NumberOfNeighbors), identity,
+    SolveConvexWeights(
+      MeanValueRingWeights(subset.Points, subset.Normals, options.NumberOfNeighbors), identity,
       unknown, unknowns, options.Bounds, subsetUV);
   }
   else
@@ -661,8 +679,8 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   std::vector<std::array<Index, 3>> subsetTriangles;
   if (options.SolveOverTriangulation)
   {
-    subsetTriangles =
-      SolveOverTriangulation(subset.Points, subset.Normals, anyNormals, unknown, options.Bounds, subsetUV, result);
+    subsetTriangles = SolveOverTriangulation(
+      subset.Points, subset.Normals, anyNormals, unknown, options.Bounds, subsetUV, result);
   }
   report(0.7);
   result.UV = EmbedHere(points, keys, loopHere, loop, subset, subsetUV, subsetTriangles, n, result);
@@ -671,7 +689,8 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
 }
 
 MeshlessParameterizationResult ParameterizeSerial(const Points3& points, const Points3& normals,
-  const IndexList& boundary, const MeshlessParameterizationOptions& options, const ProgressFunction& progress)
+  const IndexList& boundary, const MeshlessParameterizationOptions& options,
+  const ProgressFunction& progress)
 {
   std::vector<std::int64_t> keys = options.PointKeys;
   if (keys.empty())
@@ -688,15 +707,16 @@ MeshlessParameterizationResult ParameterizeSerial(const Points3& points, const P
   {
     loop.push_back({ boundary[k], static_cast<Index>(k) });
   }
-  return ParameterizeDistinct(points, normals, keys, loop, static_cast<Index>(boundary.size()), options,
-    ProcessGroup::Single(), progress);
+  return ParameterizeDistinct(points, normals, keys, loop, static_cast<Index>(boundary.size()),
+    options, ProcessGroup::Single(), progress);
 }
 
 // The result of the distinct positions given to every point: each copy takes its first's
 // parameters, triangles and corners refer to the first points. `first`: the first point at each
 // point's position; `compact`: a first point's index among the distinct ones.
-MeshlessParameterizationResult ToEveryCopy(const MeshlessParameterizationResult& merged, const std::vector<Index>& first,
-  const std::vector<Index>& compact, const IndexList& boundary, const IndexList& distinctBoundary)
+MeshlessParameterizationResult ToEveryCopy(const MeshlessParameterizationResult& merged,
+  const std::vector<Index>& first, const std::vector<Index>& compact, const IndexList& boundary,
+  const IndexList& distinctBoundary)
 {
   const std::size_t n = first.size();
   MeshlessParameterizationResult result = merged; // (the counts and reports as they are)
@@ -708,16 +728,19 @@ MeshlessParameterizationResult ToEveryCopy(const MeshlessParameterizationResult&
     const Index c = compact[first[i]];
     result.UV[i] = merged.UV[c];
     result.Simplified[i] = first[i] == static_cast<Index>(i) ? merged.Simplified[c] : 0;
-    firstOf[static_cast<std::size_t>(c)] = firstOf[static_cast<std::size_t>(c)] < 0 ? first[i] : firstOf[static_cast<std::size_t>(c)];
+    firstOf[static_cast<std::size_t>(c)] =
+      firstOf[static_cast<std::size_t>(c)] < 0 ? first[i] : firstOf[static_cast<std::size_t>(c)];
   }
   for (auto& t : result.Triangles)
   {
-    t = { firstOf[static_cast<std::size_t>(t[0])], firstOf[static_cast<std::size_t>(t[1])], firstOf[static_cast<std::size_t>(t[2])] };
+    t = { firstOf[static_cast<std::size_t>(t[0])], firstOf[static_cast<std::size_t>(t[1])],
+      firstOf[static_cast<std::size_t>(t[2])] };
   }
   for (int k = 0; k < 4; ++k)
   {
     const Index b = distinctBoundary[merged.Corners[k]];
-    const auto at = std::find_if(boundary.begin(), boundary.end(), [&](Index i) { return compact[first[i]] == b; });
+    const auto at = std::find_if(
+      boundary.begin(), boundary.end(), [&](Index i) { return compact[first[i]] == b; });
     result.Corners[k] = at - boundary.begin();
   }
   return result;
@@ -799,10 +822,12 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
         throw Error("a corner is not a position in the boundary loop");
       }
       const Index c = compact[first[boundary[corner]]];
-      corner = std::find(distinctBoundary.begin(), distinctBoundary.end(), c) - distinctBoundary.begin();
+      corner =
+        std::find(distinctBoundary.begin(), distinctBoundary.end(), c) - distinctBoundary.begin();
     }
   }
-  return ToEveryCopy(ParameterizeSerial(distinct, distinctNormals, distinctBoundary, distinctOptions, progress),
+  return ToEveryCopy(
+    ParameterizeSerial(distinct, distinctNormals, distinctBoundary, distinctOptions, progress),
     first, compact, boundary, distinctBoundary);
 }
 
@@ -831,7 +856,8 @@ std::unordered_map<std::int64_t, std::int64_t> StandIns(
     const double* d = where.Row(k);
     return std::array<double, 3>{ d[0], d[1], d[2] };
   };
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return at(x) < at(y); });
+  std::stable_sort(
+    order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return at(x) < at(y); });
   for (std::size_t k = 1; k < order.size(); ++k)
   {
     if (at(order[k]) == at(order[k - 1]))
@@ -869,8 +895,9 @@ std::vector<std::int64_t> LoopKeys(const std::vector<std::int64_t>& keys,
 } // namespace
 
 MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const Points3& normals,
-  const std::vector<std::int64_t>& keys, const std::vector<std::pair<Index, Index>>& boundary, Index loopLength,
-  const MeshlessParameterizationOptions& options, const ProcessGroup& group, const ProgressFunction& progress)
+  const std::vector<std::int64_t>& keys, const std::vector<std::pair<Index, Index>>& boundary,
+  Index loopLength, const MeshlessParameterizationOptions& options, const ProcessGroup& group,
+  const ProgressFunction& progress)
 {
   if (keys.size() != points.size())
   {
@@ -945,8 +972,8 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
       corner = distinctPosition.at(standInOf(loopKeys[static_cast<std::size_t>(corner)]));
     }
   }
-  const MeshlessParameterizationResult merged = ParameterizeDistinct(distinct, distinctNormals, distinctKeys, loop,
-    static_cast<Index>(distinctLoop.size()), distinctOptions, group, progress);
+  const MeshlessParameterizationResult merged = ParameterizeDistinct(distinct, distinctNormals,
+    distinctKeys, loop, static_cast<Index>(distinctLoop.size()), distinctOptions, group, progress);
   // the others take their stand-ins' parameters (from the process that has it); they are not
   // in the solved subset, their stand-ins are
   std::vector<double> values;
@@ -982,7 +1009,8 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
   {
     const std::int64_t key = distinctLoop[static_cast<std::size_t>(corner)];
     corner = static_cast<Index>(std::find_if(loopKeys.begin(), loopKeys.end(),
-                                  [&](std::int64_t k) { return standInOf(k) == key; }) - loopKeys.begin());
+                                  [&](std::int64_t k) { return standInOf(k) == key; }) -
+      loopKeys.begin());
   }
   return result;
 }

@@ -60,9 +60,9 @@ struct MeshlessParameterizationOptions
 struct MeshlessParameterizationResult
 {
   Points2 UV;
-  std::vector<char> Simplified;  // 1 for the points of the solved subset
-  std::array<Index, 4> Corners;  // as used, positions in the boundary loop
-  bool LoopReversed = false;     // the loop was clockwise seen from the normals
+  std::vector<char> Simplified; // 1 for the points of the solved subset
+  std::array<Index, 4> Corners; // as used, positions in the boundary loop
+  bool LoopReversed = false;    // the loop was clockwise seen from the normals
   Index SolvedPointCount = 0;
   /// With SolveOverTriangulation: the solved points' triangles (indices of `points` on this
   /// process; empty when the solve over them was not possible, see TriangulationReport), the
@@ -91,11 +91,11 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
 /// process, the other points are embedded where they are, so the result is the serial one for
 /// the points in key order. `keys` number the points across the processes (distinct),
 /// `boundary` holds this process's loop points as (index, position in the loop), `loopLength`
-/// the whole loop's. Corners, when given, are loop positions. Coincident points, on one process or on
-/// several, are one position as serially: the first at each (by key) stands in for the others.
+/// the whole loop's. Corners, when given, are loop positions. Coincident points, on one process or
+/// on several, are one position as serially: the first at each (by key) stands in for the others.
 MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const Points3& normals,
-  const std::vector<std::int64_t>& keys, const std::vector<std::pair<Index, Index>>& boundary, Index loopLength,
-  const MeshlessParameterizationOptions& options, const ProcessGroup& group,
+  const std::vector<std::int64_t>& keys, const std::vector<std::pair<Index, Index>>& boundary,
+  Index loopLength, const MeshlessParameterizationOptions& options, const ProcessGroup& group,
   const ProgressFunction& progress = nullptr);
 
 } // namespace pointdetail

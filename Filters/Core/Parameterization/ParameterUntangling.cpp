@@ -29,7 +29,8 @@ double TurnOf(const Points2& uv, const std::array<Index, 3>& t)
 }
 
 // the faces turning against the majority (`sign` the majority's)
-std::vector<std::size_t> Folded(const Points2& uv, const std::vector<std::array<Index, 3>>& triangles, double sign)
+std::vector<std::size_t> Folded(
+  const Points2& uv, const std::vector<std::array<Index, 3>>& triangles, double sign)
 {
   std::vector<std::size_t> folded;
   for (std::size_t f = 0; f < triangles.size(); ++f)
@@ -45,8 +46,9 @@ std::vector<std::size_t> Folded(const Points2& uv, const std::vector<std::array<
 // Tutte steps around the folded triangles until none is left (or the passes run out)
 template <typename Neighbours, typename FoldedTriangles>
 void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
-  const std::vector<char>& fixed, int maximumPasses, UntanglingReport& report, FoldedTriangles foldedTriangles,
-  const std::array<double, 4>& bounds = { 0.0, 1.0, 0.0, 1.0 }, int patience = 1 << 30)
+  const std::vector<char>& fixed, int maximumPasses, UntanglingReport& report,
+  FoldedTriangles foldedTriangles, const std::array<double, 4>& bounds = { 0.0, 1.0, 0.0, 1.0 },
+  int patience = 1 << 30)
 {
   // a sliding vertex stays on the side of the rectangle it lies on, short of its corners
   const double tolerance = 1e-9 * std::max(bounds[1] - bounds[0], bounds[3] - bounds[2]);
@@ -59,7 +61,8 @@ void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
       const double margin = 1e-6 * (bounds[2 * other + 1] - bounds[2 * other]);
       if (std::abs(at[c] - lo) < tolerance || std::abs(at[c] - hi) < tolerance)
       {
-        kept[other] = std::clamp(to[other], bounds[2 * other] + margin, bounds[2 * other + 1] - margin);
+        kept[other] =
+          std::clamp(to[other], bounds[2 * other] + margin, bounds[2 * other + 1] - margin);
         return kept;
       }
     }
@@ -76,7 +79,8 @@ void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
   // (a coarse sampling can trade folds for others pass after pass: `patience` passes without a
   // gain end it)
   int sinceBest = 0;
-  for (; report.Passes < maximumPasses && !folded.empty() && sinceBest < patience; ++report.Passes, ++sinceBest)
+  for (; report.Passes < maximumPasses && !folded.empty() && sinceBest < patience;
+       ++report.Passes, ++sinceBest)
   {
     // the free vertices of the folded faces and two rings around them
     for (Index v : region)
@@ -147,8 +151,8 @@ void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
 // The parameters of the free points (fixed 0) that make each the average of its mesh
 // neighbours with weights 1 / length (symmetric: one sparse SPD solve), the others where they
 // are. False when the system cannot be solved (a free part that reaches no fixed point).
-bool TutteEmbedding(Points2& uv, const Points3& points, const std::vector<std::vector<Index>>& neighbours,
-  const std::vector<char>& fixed)
+bool TutteEmbedding(Points2& uv, const Points3& points,
+  const std::vector<std::vector<Index>>& neighbours, const std::vector<char>& fixed)
 {
   const std::size_t n = uv.size();
   std::vector<Index> unknown(n, -1);
@@ -216,7 +220,8 @@ bool TutteEmbedding(Points2& uv, const Points3& points, const std::vector<std::v
   return true;
 }
 
-std::vector<std::array<Index, 3>> Faces(const std::vector<std::array<Index, 3>>& triangles, const std::vector<std::size_t>& which)
+std::vector<std::array<Index, 3>> Faces(
+  const std::vector<std::array<Index, 3>>& triangles, const std::vector<std::size_t>& which)
 {
   std::vector<std::array<Index, 3>> faces;
   for (std::size_t f : which)
@@ -230,8 +235,8 @@ std::vector<std::array<Index, 3>> Faces(const std::vector<std::array<Index, 3>>&
 namespace
 {
 UntanglingReport UntangleOverMeshInOrder(Points2& uv, const Points3& points,
-  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, const std::array<double, 4>& bounds,
-  int maximumPasses)
+  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed,
+  const std::array<double, 4>& bounds, int maximumPasses)
 {
   const std::size_t n = uv.size();
   if (points.size() != n || fixed.size() != n)
@@ -311,8 +316,12 @@ UntanglingReport UntangleOverMeshInOrder(Points2& uv, const Points3& points,
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
   }
-  Untangle(uv, points, [&](Index v) -> const std::vector<Index>& { return neighbours[v]; }, fixedVertices, maximumPasses, report,
-    [&](const Points2& current, const std::vector<Index>&) { return Faces(triangles, Folded(current, triangles, sign)); },
+  Untangle(
+    uv, points, [&](Index v) -> const std::vector<Index>& { return neighbours[v]; }, fixedVertices,
+    maximumPasses, report,
+    [&](const Points2& current, const std::vector<Index>&) {
+      return Faces(triangles, Folded(current, triangles, sign));
+    },
     bounds);
   if (report.After > 0)
   {
@@ -322,9 +331,8 @@ UntanglingReport UntangleOverMeshInOrder(Points2& uv, const Points3& points,
     // without area count as folded here.)
     Points2 tutte = uv;
     auto spoilt = [&](const Points2& at) {
-      return std::count_if(triangles.begin(), triangles.end(), [&](const std::array<Index, 3>& t) {
-        return !(sign * TurnOf(at, t) > 1e-14);
-      });
+      return std::count_if(triangles.begin(), triangles.end(),
+        [&](const std::array<Index, 3>& t) { return !(sign * TurnOf(at, t) > 1e-14); });
     };
     if (TutteEmbedding(tutte, points, neighbours, fixedVertices) && spoilt(tutte) < spoilt(uv))
     {
@@ -357,7 +365,8 @@ double LongestCheckedEdge(const KdTree3& tree, const Points3& points, int neighb
       reach.push_back(std::sqrt(found[k].SquaredDistance));
     }
   }
-  std::nth_element(reach.begin(), reach.begin() + static_cast<std::ptrdiff_t>(reach.size() / 2), reach.end());
+  std::nth_element(
+    reach.begin(), reach.begin() + static_cast<std::ptrdiff_t>(reach.size() / 2), reach.end());
   return reach.empty() ? 0.0 : 8.0 * reach[reach.size() / 2];
 }
 
@@ -368,7 +377,8 @@ double LongestCheckedEdge(const KdTree3& tree, const Points3& points, int neighb
 class WindowedFolds
 {
 public:
-  WindowedFolds(const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge)
+  WindowedFolds(
+    const Points3& points, const Points3& normals, const Points2& uv, double maximumEdge)
     : Points(points)
     , Normals(normals)
     , MaximumEdge(maximumEdge)
@@ -383,14 +393,16 @@ public:
     }
     this->Cells = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(n) / 1000.0)));
     this->Size = ((this->High - this->Low) / this->Cells).cwiseMax(Vector2::Constant(1e-300));
-    this->Pad = 6.0 * std::sqrt(std::max((this->High - this->Low).prod(), 1e-300) / static_cast<double>(n));
+    this->Pad =
+      6.0 * std::sqrt(std::max((this->High - this->Low).prod(), 1e-300) / static_cast<double>(n));
     this->FoldsOfCell.resize(static_cast<std::size_t>(this->Cells * this->Cells));
     this->PointsOfCell.resize(this->FoldsOfCell.size());
   }
 
   /// The folded triangles at `current`, after the points `moved` (all of them the first time),
   /// in a fixed order; counts the triangles checked in `checked` the first time.
-  std::vector<std::array<Index, 3>> Folded(const Points2& current, const std::vector<Index>& moved, Index& checked)
+  std::vector<std::array<Index, 3>> Folded(
+    const Points2& current, const std::vector<Index>& moved, Index& checked)
   {
     if (!this->Searched || !moved.empty())
     {
@@ -404,7 +416,8 @@ public:
       {
         for (int x = 0; x < this->Cells; x += block)
         {
-          checked += this->Search(current, x, std::min(this->Cells, x + block) - 1, y, std::min(this->Cells, y + block) - 1);
+          checked += this->Search(current, x, std::min(this->Cells, x + block) - 1, y,
+            std::min(this->Cells, y + block) - 1);
         }
       }
     }
@@ -431,8 +444,10 @@ public:
 private:
   std::array<int, 2> CellOf(const Vector2& p) const
   {
-    const int x = std::clamp(static_cast<int>((p.x() - this->Low.x()) / this->Size.x()), 0, this->Cells - 1);
-    const int y = std::clamp(static_cast<int>((p.y() - this->Low.y()) / this->Size.y()), 0, this->Cells - 1);
+    const int x =
+      std::clamp(static_cast<int>((p.x() - this->Low.x()) / this->Size.x()), 0, this->Cells - 1);
+    const int y =
+      std::clamp(static_cast<int>((p.y() - this->Low.y()) / this->Size.y()), 0, this->Cells - 1);
     return { x, y };
   }
 
@@ -491,8 +506,9 @@ private:
     const Vector2& hi = this->High;
     const Vector2& size = this->Size;
     const int cells = this->Cells;
-    const std::array<double, 4> window{ lo.x() + x0 * size.x(), x1 + 1 == cells ? hi.x() + 1.0 : lo.x() + (x1 + 1) * size.x(),
-      lo.y() + y0 * size.y(), y1 + 1 == cells ? hi.y() + 1.0 : lo.y() + (y1 + 1) * size.y() };
+    const std::array<double, 4> window{ lo.x() + x0 * size.x(),
+      x1 + 1 == cells ? hi.x() + 1.0 : lo.x() + (x1 + 1) * size.x(), lo.y() + y0 * size.y(),
+      y1 + 1 == cells ? hi.y() + 1.0 : lo.y() + (y1 + 1) * size.y() };
     const double pad = this->Pad;
     const auto from = this->CellOf(Vector2(window[0] - pad, window[2] - pad));
     const auto to = this->CellOf(Vector2(window[1] + pad, window[3] + pad));
@@ -506,7 +522,8 @@ private:
         for (Index i : this->PointsOfCell[static_cast<std::size_t>(x + y * cells)])
         {
           const Vector2& p = current[static_cast<std::size_t>(i)];
-          if (p.x() >= window[0] - pad && p.x() < window[1] + pad && p.y() >= window[2] - pad && p.y() < window[3] + pad)
+          if (p.x() >= window[0] - pad && p.x() < window[1] + pad && p.y() >= window[2] - pad &&
+            p.y() < window[3] + pad)
           {
             near.push_back(i);
             nearPoints.push_back(this->Points[static_cast<std::size_t>(i)]);
@@ -528,13 +545,15 @@ private:
     {
       return checked;
     }
-    for (auto t : FlippedTriangles(nearPoints, nearNormals, nearUV, this->MaximumEdge, &checked, &window))
+    for (auto t :
+      FlippedTriangles(nearPoints, nearNormals, nearUV, this->MaximumEdge, &checked, &window))
     {
       for (Index& v : t)
       {
         v = near[static_cast<std::size_t>(v)];
       }
-      this->FoldsOfCell[this->CellIndex((current[t[0]] + current[t[1]] + current[t[2]]) / 3.0)].push_back(t);
+      this->FoldsOfCell[this->CellIndex((current[t[0]] + current[t[1]] + current[t[2]]) / 3.0)]
+        .push_back(t);
     }
     return checked;
   }
@@ -550,9 +569,9 @@ private:
   std::vector<std::vector<Index>> PointsOfCell; // where they are now
 };
 
-UntanglingReport UntangleOverPointsInOrder(Points2& uv, const Points3& points, const Points3& normals,
-  const std::vector<char>& fixed, int neighbours, double maximumEdge, const std::array<double, 4>& bounds,
-  int maximumPasses)
+UntanglingReport UntangleOverPointsInOrder(Points2& uv, const Points3& points,
+  const Points3& normals, const std::vector<char>& fixed, int neighbours, double maximumEdge,
+  const std::array<double, 4>& bounds, int maximumPasses)
 {
   const std::size_t n = uv.size();
   if (points.size() != n || normals.size() != n || fixed.size() != n)
@@ -616,7 +635,8 @@ std::vector<Index> PositionOrder(const Points3& points)
 {
   std::vector<Index> order(points.size());
   std::iota(order.begin(), order.end(), Index(0));
-  std::sort(order.begin(), order.end(), [&](Index a, Index b) { return LowerByPosition(points, a, b); });
+  std::sort(
+    order.begin(), order.end(), [&](Index a, Index b) { return LowerByPosition(points, a, b); });
   return order;
 }
 
@@ -644,16 +664,18 @@ void Restore(std::vector<T>& values, const std::vector<T>& ordered, const std::v
 } // namespace
 
 UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
-  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, const std::array<double, 4>& bounds,
-  int maximumPasses)
+  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed,
+  const std::array<double, 4>& bounds, int maximumPasses)
 {
   const bool valid = points.size() == uv.size() && fixed.size() == uv.size() &&
     std::all_of(faces.begin(), faces.end(), [&](const std::array<Index, 3>& f) {
-      return std::all_of(f.begin(), f.end(), [&](Index v) { return v >= 0 && v < static_cast<Index>(uv.size()); });
+      return std::all_of(
+        f.begin(), f.end(), [&](Index v) { return v >= 0 && v < static_cast<Index>(uv.size()); });
     });
   if (!valid)
   {
-    return UntangleOverMeshInOrder(uv, points, faces, fixed, bounds, maximumPasses); // (which says what is wrong)
+    return UntangleOverMeshInOrder(
+      uv, points, faces, fixed, bounds, maximumPasses); // (which says what is wrong)
   }
   const std::vector<Index> order = PositionOrder(points);
   std::vector<Index> rank(order.size());
@@ -669,24 +691,25 @@ UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
       rank[static_cast<std::size_t>(f[2])] });
   }
   Points2 ordered = InOrder(uv, order);
-  const UntanglingReport report =
-    UntangleOverMeshInOrder(ordered, InOrder(points, order), ranked, InOrder(fixed, order), bounds, maximumPasses);
+  const UntanglingReport report = UntangleOverMeshInOrder(
+    ordered, InOrder(points, order), ranked, InOrder(fixed, order), bounds, maximumPasses);
   Restore(uv, ordered, order);
   return report;
 }
 
 UntanglingReport UntangleOverPoints(Points2& uv, const Points3& points, const Points3& normals,
-  const std::vector<char>& fixed, int neighbours, double maximumEdge, const std::array<double, 4>& bounds,
-  int maximumPasses)
+  const std::vector<char>& fixed, int neighbours, double maximumEdge,
+  const std::array<double, 4>& bounds, int maximumPasses)
 {
   if (points.size() != uv.size() || normals.size() != uv.size() || fixed.size() != uv.size())
   {
-    return UntangleOverPointsInOrder(uv, points, normals, fixed, neighbours, maximumEdge, bounds, maximumPasses);
+    return UntangleOverPointsInOrder(
+      uv, points, normals, fixed, neighbours, maximumEdge, bounds, maximumPasses);
   }
   const std::vector<Index> order = PositionOrder(points);
   Points2 ordered = InOrder(uv, order);
-  const UntanglingReport report = UntangleOverPointsInOrder(ordered, InOrder(points, order), InOrder(normals, order),
-    InOrder(fixed, order), neighbours, maximumEdge, bounds, maximumPasses);
+  const UntanglingReport report = UntangleOverPointsInOrder(ordered, InOrder(points, order),
+    InOrder(normals, order), InOrder(fixed, order), neighbours, maximumEdge, bounds, maximumPasses);
   Restore(uv, ordered, order);
   return report;
 }

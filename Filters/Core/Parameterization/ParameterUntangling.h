@@ -44,8 +44,8 @@ UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
 /// (those with an edge longer than `maximumEdge` in 3D, across the rectangle's corners, and
 /// those too thin to have an orientation are not; see CountFoldOvers), the Tutte steps over
 /// the `neighbours` nearest points in 3D. `maximumEdge` 0: eight times the median distance to
-/// those neighbours (over a sample). `fixed`: 0 a free point, 1 a fixed one (the corners), 2 one that
-/// slides along the side of the rectangle `bounds` it lies on (the boundary loop: a loop that
+/// those neighbours (over a sample). `fixed`: 0 a free point, 1 a fixed one (the corners), 2 one
+/// that slides along the side of the rectangle `bounds` it lies on (the boundary loop: a loop that
 /// zigzags in 3D folds the triangles along it, which only its own points can undo).
 UntanglingReport UntangleOverPoints(Points2& uv, const Points3& points, const Points3& normals,
   const std::vector<char>& fixed, int neighbours, double maximumEdge,

@@ -36,8 +36,8 @@ struct Grid
 // this process's points sorted by cell, then by position (and key among coincident points):
 // the order of the points within a cell, which breaks the ties below, is the geometry's;
 // returns the cells they occupy, in order
-std::vector<std::int64_t> SortByCell(const Points3& points, const std::vector<std::int64_t>& keys, const Grid& grid,
-  std::vector<std::pair<std::uint64_t, Index>>& keyed)
+std::vector<std::int64_t> SortByCell(const Points3& points, const std::vector<std::int64_t>& keys,
+  const Grid& grid, std::vector<std::pair<std::uint64_t, Index>>& keyed)
 {
   keyed.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -117,7 +117,8 @@ double MeanSpacing(const Points3& points, const ProcessGroup& group)
   const std::vector<double> allPoints = group.Gather(candidatePoints);
   std::vector<std::size_t> order(allKeys.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return allKeys[a] < allKeys[b]; });
+  std::sort(order.begin(), order.end(),
+    [&](std::size_t a, std::size_t b) { return allKeys[a] < allKeys[b]; });
   order.resize(std::min(samples, order.size()));
 
   // the two nearest squared distances to each sample among this process's points, then over all
@@ -128,7 +129,8 @@ double MeanSpacing(const Points3& points, const ProcessGroup& group)
     std::vector<KdTree3::Neighbor> found;
     for (std::size_t s = 0; s < order.size(); ++s)
     {
-      const Vector3 p(allPoints[3 * order[s]], allPoints[3 * order[s] + 1], allPoints[3 * order[s] + 2]);
+      const Vector3 p(
+        allPoints[3 * order[s]], allPoints[3 * order[s] + 1], allPoints[3 * order[s] + 2]);
       tree.KNearest(p, 2, found);
       for (std::size_t k = 0; k < found.size() && k < 2; ++k)
       {
@@ -203,7 +205,8 @@ std::unordered_map<std::int64_t, Vector3> CellCentroids(const Points3& points,
     for (std::size_t c = 0; c < allCells.size(); ++c)
     {
       auto [at, fresh] = total.try_emplace(allCells[c], Eigen::Vector4d::Zero());
-      at->second += Eigen::Vector4d(allSums[4 * c], allSums[4 * c + 1], allSums[4 * c + 2], allSums[4 * c + 3]);
+      at->second +=
+        Eigen::Vector4d(allSums[4 * c], allSums[4 * c + 1], allSums[4 * c + 2], allSums[4 * c + 3]);
     }
     for (std::size_t c = 0; c < cells.size(); ++c)
     {
@@ -262,12 +265,13 @@ IndexList NearestToCentroids(const Points3& points, const std::vector<std::int64
       bestPoint.insert(bestPoint.end(), { points[b].x(), points[b].y(), points[b].z() });
     }
     const std::vector<double> allPoints = group.Gather(bestPoint);
-    using Candidate = std::tuple<double, double, double, double, std::int64_t>; // distance, x, y, z, key
+    using Candidate =
+      std::tuple<double, double, double, double, std::int64_t>; // distance, x, y, z, key
     std::unordered_map<std::int64_t, Candidate> winner;
     for (std::size_t c = 0; c < allCells.size(); ++c)
     {
-      const Candidate candidate{ allDistances[c], allPoints[3 * c], allPoints[3 * c + 1], allPoints[3 * c + 2],
-        allKeys[c] };
+      const Candidate candidate{ allDistances[c], allPoints[3 * c], allPoints[3 * c + 1],
+        allPoints[3 * c + 2], allKeys[c] };
       auto [at, fresh] = winner.try_emplace(allCells[c], candidate);
       if (!fresh && candidate < at->second)
       {
@@ -287,15 +291,16 @@ IndexList NearestToCentroids(const Points3& points, const std::vector<std::int64
 
 } // namespace
 
-IndexList SimplifyPoints(const Points3& points, Index targetCount, const IndexList& keep, double* cellSize)
+IndexList SimplifyPoints(
+  const Points3& points, Index targetCount, const IndexList& keep, double* cellSize)
 {
   std::vector<std::int64_t> keys(points.size());
   std::iota(keys.begin(), keys.end(), 0);
   return SimplifyPoints(points, keys, targetCount, keep, ProcessGroup::Single(), cellSize);
 }
 
-IndexList SimplifyPoints(const Points3& points, const std::vector<std::int64_t>& keys, Index targetCount,
-  const IndexList& keep, const ProcessGroup& group, double* cellSize)
+IndexList SimplifyPoints(const Points3& points, const std::vector<std::int64_t>& keys,
+  Index targetCount, const IndexList& keep, const ProcessGroup& group, double* cellSize)
 {
   const Index local = static_cast<Index>(points.size());
   const Index n = static_cast<Index>(group.Sum(static_cast<double>(local)));
@@ -323,7 +328,8 @@ IndexList SimplifyPoints(const Points3& points, const std::vector<std::int64_t>&
   // points per cell ~ (h / spacing)^2 on a surface; one counting pass corrects the estimate
   const Index kept = static_cast<Index>(group.Sum(static_cast<double>(keep.size())));
   const Index interiorTarget = std::max<Index>(1, targetCount - kept);
-  double cell = spacing > 0.0 ? spacing * std::sqrt(static_cast<double>(n) / interiorTarget) : extent;
+  double cell =
+    spacing > 0.0 ? spacing * std::sqrt(static_cast<double>(n) / interiorTarget) : extent;
   cell = std::max(cell, extent / 2.0e6);
   std::vector<std::pair<std::uint64_t, Index>> keyed;
   std::vector<std::int64_t> cells;
@@ -344,7 +350,8 @@ IndexList SimplifyPoints(const Points3& points, const std::vector<std::int64_t>&
     *cellSize = grid.Cell;
   }
 
-  const std::unordered_map<std::int64_t, Vector3> centroid = CellCentroids(points, keyed, cells, group);
+  const std::unordered_map<std::int64_t, Vector3> centroid =
+    CellCentroids(points, keyed, cells, group);
   IndexList chosen = NearestToCentroids(points, keys, keyed, cells, centroid, group);
   chosen.insert(chosen.end(), keep.begin(), keep.end());
   std::sort(chosen.begin(), chosen.end());

@@ -25,7 +25,7 @@ IndexList SimplifyPoints(
 /// (distinct; the order of the points in one process's set), `keep` and the result are this
 /// process's indices. Every process gets the subset the serial call would choose for all the
 /// points in key order.
-IndexList SimplifyPoints(const Points3& points, const std::vector<std::int64_t>& keys, Index targetCount,
-  const IndexList& keep, const ProcessGroup& group, double* cellSize = nullptr);
+IndexList SimplifyPoints(const Points3& points, const std::vector<std::int64_t>& keys,
+  Index targetCount, const IndexList& keep, const ProcessGroup& group, double* cellSize = nullptr);
 
 } // namespace pointdetail

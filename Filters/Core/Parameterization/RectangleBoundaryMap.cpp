@@ -97,8 +97,8 @@ std::array<Index, 4> ChooseCorners(const Points3& loop, const Vector3& normal)
   return best;
 }
 
-RectangleBoundary MapBoundaryToRectangle(const Points3& loop, const std::array<Index, 4>& corners,
-  const std::array<double, 4>& bounds)
+RectangleBoundary MapBoundaryToRectangle(
+  const Points3& loop, const std::array<Index, 4>& corners, const std::array<double, 4>& bounds)
 {
   const Index n = static_cast<Index>(loop.size());
   for (int k = 0; k < 4; ++k)

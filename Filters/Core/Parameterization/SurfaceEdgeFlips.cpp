@@ -20,8 +20,8 @@ constexpr double Pi = 3.14159265358979323846;
 class Flipper
 {
 public:
-  Flipper(const Points3& points, const Points3& normals, std::vector<std::array<Index, 3>>& triangles,
-    const std::vector<char>& fixed)
+  Flipper(const Points3& points, const Points3& normals,
+    std::vector<std::array<Index, 3>>& triangles, const std::vector<char>& fixed)
     : Points(points)
     , Normals(normals)
     , Triangles(triangles)
@@ -29,9 +29,12 @@ public:
     , Across(triangles.size(), { -1, -1, -1 })
     , Degree(points.size(), 0)
   {
-    std::unordered_map<std::uint64_t, std::pair<Index, int>> directed; // (a, b) -> (triangle, corner)
+    std::unordered_map<std::uint64_t, std::pair<Index, int>>
+      directed; // (a, b) -> (triangle, corner)
     directed.reserve(3 * triangles.size());
-    auto key = [](Index a, Index b) { return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b); };
+    auto key = [](Index a, Index b) {
+      return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
+    };
     for (std::size_t t = 0; t < triangles.size(); ++t)
     {
       for (int i = 0; i < 3; ++i)
@@ -39,7 +42,8 @@ public:
         const Index a = triangles[t][(i + 1) % 3], b = triangles[t][(i + 2) % 3];
         if (!directed.emplace(key(a, b), std::make_pair(static_cast<Index>(t), i)).second)
         {
-          throw Error("the triangles to flip are not a manifold wound alike (an edge runs twice the same way)");
+          throw Error("the triangles to flip are not a manifold wound alike (an edge runs twice "
+                      "the same way)");
         }
       }
     }
@@ -49,7 +53,8 @@ public:
       {
         const Index a = triangles[t][(i + 1) % 3], b = triangles[t][(i + 2) % 3];
         const auto other = directed.find(key(b, a));
-        this->Across[t][static_cast<std::size_t>(i)] = other == directed.end() ? -1 : other->second.first;
+        this->Across[t][static_cast<std::size_t>(i)] =
+          other == directed.end() ? -1 : other->second.first;
         if (other == directed.end() || a < b)
         {
           this->Edges.insert(EdgeKey(a, b));
@@ -106,7 +111,8 @@ private:
   double Angle(Index at, Index b, Index c) const
   {
     const Vector3& p = this->Points[static_cast<std::size_t>(at)];
-    const Vector3 e = this->Points[static_cast<std::size_t>(b)] - p, f = this->Points[static_cast<std::size_t>(c)] - p;
+    const Vector3 e = this->Points[static_cast<std::size_t>(b)] - p,
+                  f = this->Points[static_cast<std::size_t>(c)] - p;
     return std::atan2(e.cross(f).norm(), e.dot(f));
   }
 
@@ -121,8 +127,10 @@ private:
     const auto& tt = this->Triangles[static_cast<std::size_t>(t)];
     const Index c = tt[static_cast<std::size_t>(i)], a = tt[(i + 1) % 3], b = tt[(i + 2) % 3];
     const Index d = this->Opposite(u, t);
-    if (c == d || this->Edges.count(EdgeKey(c, d)) || (this->Fixed[static_cast<std::size_t>(c)] && this->Fixed[static_cast<std::size_t>(d)]) ||
-      this->Degree[static_cast<std::size_t>(a)] <= 3 || this->Degree[static_cast<std::size_t>(b)] <= 3)
+    if (c == d || this->Edges.count(EdgeKey(c, d)) ||
+      (this->Fixed[static_cast<std::size_t>(c)] && this->Fixed[static_cast<std::size_t>(d)]) ||
+      this->Degree[static_cast<std::size_t>(a)] <= 3 ||
+      this->Degree[static_cast<std::size_t>(b)] <= 3)
     {
       return false;
     }

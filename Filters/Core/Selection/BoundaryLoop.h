@@ -31,7 +31,8 @@ struct LoopResult
 
 /// Orders the rim into the boundary loop in the planar map that suits the patch first (see
 /// MapsByFit), in the other when the loop fails in that one, drops the patch points outside the
-/// loop, and mends the loop in the local tangent planes (RepairBoundaryLoop). Throws the first map's Error when the patch is not disk-like in either.
+/// loop, and mends the loop in the local tangent planes (RepairBoundaryLoop). Throws the first
+/// map's Error when the patch is not disk-like in either.
 LoopResult BuildBoundaryLoop(const LoopInput& in);
 
 } // namespace pointdetail::patch

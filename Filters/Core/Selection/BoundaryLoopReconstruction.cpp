@@ -52,22 +52,26 @@ std::vector<LocalIndex> Spread(const Graph& graph, const std::vector<char>& inPa
 // The patch points within `steps` graph steps of the rim along the loop, ascending: the rim
 // points joined to the loop through rim points (not the few inside the patch that irregular
 // sampling marks), then `steps` graph steps from them.
-std::vector<LocalIndex> RimBand(const Graph& graph, const Rim& rim, const std::vector<char>& inPatch,
-  const std::vector<LocalIndex>& loop, int steps)
+std::vector<LocalIndex> RimBand(const Graph& graph, const Rim& rim,
+  const std::vector<char>& inPatch, const std::vector<LocalIndex>& loop, int steps)
 {
   const std::vector<LocalIndex> joined = Spread(
-    graph, inPatch, loop, [&](LocalIndex w) { return rim.IsRim[static_cast<std::size_t>(w)] != 0; }, -1);
-  std::vector<LocalIndex> band = Spread(graph, inPatch, joined, [](LocalIndex) { return true; }, steps);
+    graph, inPatch, loop, [&](LocalIndex w) { return rim.IsRim[static_cast<std::size_t>(w)] != 0; },
+    -1);
+  std::vector<LocalIndex> band = Spread(
+    graph, inPatch, joined, [](LocalIndex) { return true; }, steps);
   std::sort(band.begin(), band.end());
   return band;
 }
 
 // Points whose neighbours all left the patch with the rim points outside the loop would be
 // cut off from it: they leave too.
-void KeepJoinedToLoop(const Graph& graph, const std::vector<LocalIndex>& loop, std::vector<char>& inPatch)
+void KeepJoinedToLoop(
+  const Graph& graph, const std::vector<LocalIndex>& loop, std::vector<char>& inPatch)
 {
   std::vector<char> joined(inPatch.size(), 0);
-  for (const LocalIndex v : Spread(graph, inPatch, loop, [](LocalIndex) { return true; }, -1))
+  for (const LocalIndex v : Spread(
+         graph, inPatch, loop, [](LocalIndex) { return true; }, -1))
   {
     joined[static_cast<std::size_t>(v)] = 1;
   }
@@ -80,8 +84,8 @@ void KeepJoinedToLoop(const Graph& graph, const std::vector<LocalIndex>& loop, s
 // A reconstructed triangle longer than LongestReconstructedEdge spacings: where the band's edges
 // are concave the front closes gaps with such triangles, which would take the loop across
 // unselected surface.
-bool BridgesAGap(const Neighbourhood& hood, const std::vector<LocalIndex>& band, const Points3& bandPoints,
-  const std::array<Index, 3>& f)
+bool BridgesAGap(const Neighbourhood& hood, const std::vector<LocalIndex>& band,
+  const Points3& bandPoints, const std::array<Index, 3>& f)
 {
   double spacing = 0.0, longest = 0.0;
   for (std::size_t k = 0; k < 3; ++k)
@@ -124,9 +128,11 @@ private:
 } // namespace
 
 bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, const Rim& rim,
-  const Points3& normals, const std::vector<LocalIndex>& keep, LoopResult& boundary, const ProcessGroup& group)
+  const Points3& normals, const std::vector<LocalIndex>& keep, LoopResult& boundary,
+  const ProcessGroup& group)
 {
-  const std::vector<LocalIndex> band = RimBand(graph, rim, boundary.InPatch, boundary.Loop, ReconstructedBandSteps);
+  const std::vector<LocalIndex> band =
+    RimBand(graph, rim, boundary.InPatch, boundary.Loop, ReconstructedBandSteps);
   Points3 bandPoints, bandNormals;
   std::vector<char> onRim;
   for (const LocalIndex v : band)
@@ -136,8 +142,9 @@ bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, cons
     onRim.push_back(rim.IsRim[static_cast<std::size_t>(v)]);
   }
   std::vector<std::array<Index, 3>> faces = ReconstructSurface(bandPoints, group);
-  faces.erase(std::remove_if(faces.begin(), faces.end(),
-                [&](const std::array<Index, 3>& f) { return BridgesAGap(hood, band, bandPoints, f); }),
+  faces.erase(
+    std::remove_if(faces.begin(), faces.end(),
+      [&](const std::array<Index, 3>& f) { return BridgesAGap(hood, band, bandPoints, f); }),
     faces.end());
   if (faces.empty())
   {
@@ -184,7 +191,8 @@ bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, cons
   }
   RepairBoundaryLoop(hood, normals, loop, inPatch, false);
   KeepJoinedToLoop(graph, loop, inPatch);
-  if (std::any_of(keep.begin(), keep.end(), [&](LocalIndex v) { return !inPatch[static_cast<std::size_t>(v)]; }))
+  if (std::any_of(keep.begin(), keep.end(),
+        [&](LocalIndex v) { return !inPatch[static_cast<std::size_t>(v)]; }))
   {
     return false;
   }

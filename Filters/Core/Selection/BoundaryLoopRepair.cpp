@@ -229,8 +229,8 @@ bool Repair::NotchIsEmpty(LocalIndex p, LocalIndex v, LocalIndex q) const
 {
   const Vector3& n = this->N(v);
   const Vector3 centre = (this->P(p) + this->P(q) + this->P(v)) / 3.0;
-  const double reach = std::max({ (this->P(p) - centre).norm(), (this->P(q) - centre).norm(),
-    (this->P(v) - centre).norm() });
+  const double reach = std::max(
+    { (this->P(p) - centre).norm(), (this->P(q) - centre).norm(), (this->P(v) - centre).norm() });
   std::vector<KdTree3::Neighbor> near;
   this->Hood.Tree.Radius(centre, reach, near);
   const Vector3 vp = Flat(this->P(p) - this->P(v), n);

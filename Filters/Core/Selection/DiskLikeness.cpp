@@ -95,11 +95,12 @@ void CheckRimGoesAround(const std::vector<LocalIndex>& loop, const Points2& tang
   }
   if (loop.size() < 3 || widest > MaximumRimGap)
   {
-    throw RimNotClosed(Message("the patch is not disk-like: its rim does not go all the way around the "
-                        "seed (no rim point in a sector of ",
-      std::lround(widest * 180.0 / Pi),
-      " degrees); the selection may wrap around a thin part of the surface: reduce the radius or "
-      "move the seed"));
+    throw RimNotClosed(
+      Message("the patch is not disk-like: its rim does not go all the way around the "
+              "seed (no rim point in a sector of ",
+        std::lround(widest * 180.0 / Pi),
+        " degrees); the selection may wrap around a thin part of the surface: reduce the radius or "
+        "move the seed"));
   }
 }
 
@@ -168,7 +169,8 @@ bool GoesRound(const Neighbourhood& hood, const std::vector<LocalIndex>& group)
 }
 // whether no patch point lies near the middle of the ring (a hole), rather than interior points
 // of a sparse, stretched sampling that only look like an edge from where they are
-bool EmptyInside(const Neighbourhood& hood, const std::vector<char>& inPatch, const std::vector<LocalIndex>& group)
+bool EmptyInside(
+  const Neighbourhood& hood, const std::vector<char>& inPatch, const std::vector<LocalIndex>& group)
 {
   Vector3 centre = Vector3::Zero();
   for (LocalIndex v : group)
@@ -220,8 +222,9 @@ bool WiderThanAGap(const Neighbourhood& hood, const std::vector<LocalIndex>& gro
   return radius > 2.5 * spacing;
 }
 
-void CheckNoInteriorBoundary(const Neighbourhood& hood, const Graph& graph, const std::vector<char>& inPatch,
-  const std::vector<char>& isRim, const std::vector<LocalIndex>& loop)
+void CheckNoInteriorBoundary(const Neighbourhood& hood, const Graph& graph,
+  const std::vector<char>& inPatch, const std::vector<char>& isRim,
+  const std::vector<LocalIndex>& loop)
 {
   // the loop and what lies within two steps of it: the outer rim, several points deep
   const std::size_t n = graph.Size();
@@ -276,7 +279,8 @@ void CheckNoInteriorBoundary(const Neighbourhood& hood, const Graph& graph, cons
       WiderThanAGap(hood, group))
     {
       throw Error("the patch is not disk-like: it has a hole (" + std::to_string(group.size()) +
-        " points on an edge of the surface inside it, away from its boundary): choose a patch around "
+        " points on an edge of the surface inside it, away from its boundary): choose a patch "
+        "around "
         "the hole or fill it first");
     }
   }

@@ -42,7 +42,8 @@ bool WiderThanAGap(const Neighbourhood& hood, const std::vector<LocalIndex>& gro
 /// a right angle, and no patch point in its middle), an interior boundary the parameterization
 /// onto a rectangle cannot take. Rim points that do not go round an empty middle (sampling
 /// noise, a sparse stretched sampling) pass.
-void CheckNoInteriorBoundary(const Neighbourhood& hood, const Graph& graph, const std::vector<char>& inPatch,
-  const std::vector<char>& isRim, const std::vector<LocalIndex>& loop);
+void CheckNoInteriorBoundary(const Neighbourhood& hood, const Graph& graph,
+  const std::vector<char>& inPatch, const std::vector<char>& isRim,
+  const std::vector<LocalIndex>& loop);
 
 } // namespace pointdetail::patch

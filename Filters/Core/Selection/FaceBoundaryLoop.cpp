@@ -62,7 +62,8 @@ public:
   std::vector<std::size_t> Of(const Edge& edge) const
   {
     std::vector<std::size_t> faces;
-    auto at = std::lower_bound(this->Uses.begin(), this->Uses.end(), std::make_pair(edge, std::size_t(0)));
+    auto at =
+      std::lower_bound(this->Uses.begin(), this->Uses.end(), std::make_pair(edge, std::size_t(0)));
     for (; at != this->Uses.end() && at->first == edge; ++at)
     {
       faces.push_back(at->second);
@@ -87,8 +88,8 @@ Index LowestCorner(const Points3& points, Index current, const Face& face, Index
 // At a vertex where the boundary touches itself, the fans of faces round it (faces at the
 // vertex joined through their edges at it) are joined only there: marks all but the largest
 // in `drop` (a tie goes to the fan with the lowest point by position).
-void DropSmallerFans(const std::vector<Face>& faces, const EdgeUses& uses, Index vertex, const Points3& points,
-  std::vector<char>& drop)
+void DropSmallerFans(const std::vector<Face>& faces, const EdgeUses& uses, Index vertex,
+  const Points3& points, std::vector<char>& drop)
 {
   std::vector<std::size_t> around;
   for (std::size_t f = 0; f < faces.size(); ++f)
@@ -143,7 +144,9 @@ void DropSmallerFans(const std::vector<Face>& faces, const EdgeUses& uses, Index
   for (int f = 1; f < fans; ++f)
   {
     const auto a = static_cast<std::size_t>(f), b = static_cast<std::size_t>(largest);
-    largest = size[a] > size[b] || (size[a] == size[b] && LowerByPosition(points, low[a], low[b])) ? f : largest;
+    largest = size[a] > size[b] || (size[a] == size[b] && LowerByPosition(points, low[a], low[b]))
+      ? f
+      : largest;
   }
   for (std::size_t k = 0; k < around.size(); ++k)
   {
@@ -154,8 +157,8 @@ void DropSmallerFans(const std::vector<Face>& faces, const EdgeUses& uses, Index
 // Of the faces not dropped, the part joined by edges that holds `seed` (the largest when no
 // face holds it; a tie goes to the part with the lowest point by position). Empty when every
 // face is dropped.
-std::vector<Face> PartOfSeed(const std::vector<Face>& faces, const EdgeUses& uses, const std::vector<char>& drop,
-  Index seed, const Points3& points)
+std::vector<Face> PartOfSeed(const std::vector<Face>& faces, const EdgeUses& uses,
+  const std::vector<char>& drop, Index seed, const Points3& points)
 {
   std::vector<std::size_t> part(faces.size());
   std::iota(part.begin(), part.end(), 0);
@@ -197,7 +200,8 @@ std::vector<Face> PartOfSeed(const std::vector<Face>& faces, const EdgeUses& use
     }
     kept = std::max_element(sizes.begin(), sizes.end(), [&](const auto& x, const auto& y) {
       return x.second.first < y.second.first ||
-        (x.second.first == y.second.first && LowerByPosition(points, y.second.second, x.second.second));
+        (x.second.first == y.second.first &&
+          LowerByPosition(points, y.second.second, x.second.second));
     })->first;
   }
   std::vector<Face> remaining;
@@ -260,8 +264,8 @@ bool Unpinch(std::vector<Face>& faces, Index seed, const Points3& points)
 }
 } // namespace
 
-FaceBoundary FaceBoundaryLoop(const Points3& points, const Points3& normals, std::vector<Face> faces,
-  const std::vector<char>& preferred, Index seed)
+FaceBoundary FaceBoundaryLoop(const Points3& points, const Points3& normals,
+  std::vector<Face> faces, const std::vector<char>& preferred, Index seed)
 {
   FaceBoundary result;
   if (faces.empty() || !Unpinch(faces, seed, points))
@@ -280,7 +284,8 @@ FaceBoundary FaceBoundaryLoop(const Points3& points, const Points3& normals, std
     }
     const Face& f = faces[uses.FaceAt(first)];
     const Vector3 turn = (points[f[1]] - points[f[0]]).cross(points[f[2]] - points[f[0]]);
-    const double facing = turn.dot(normals[f[0]] + normals[f[1]] + normals[f[2]]) >= 0.0 ? 1.0 : -1.0;
+    const double facing =
+      turn.dot(normals[f[0]] + normals[f[1]] + normals[f[2]]) >= 0.0 ? 1.0 : -1.0;
     const int k = static_cast<int>(std::find(f.begin(), f.end(), edge.first) - f.begin());
     const bool forward = f[(k + 1) % 3] == edge.second;
     along[edge] = facing * (forward ? 1.0 : -1.0);
@@ -313,10 +318,14 @@ FaceBoundary FaceBoundaryLoop(const Points3& points, const Points3& normals, std
       previous = at;
       at = step;
     }
-    const std::size_t count = static_cast<std::size_t>(std::count_if(cycle.begin(), cycle.end(),
-      [&](Index v) { return static_cast<std::size_t>(v) < preferred.size() && preferred[static_cast<std::size_t>(v)]; }));
+    const std::size_t count =
+      static_cast<std::size_t>(std::count_if(cycle.begin(), cycle.end(), [&](Index v) {
+        return static_cast<std::size_t>(v) < preferred.size() &&
+          preferred[static_cast<std::size_t>(v)];
+      }));
     const auto lowestOf = [&](const IndexList& c) {
-      return *std::min_element(c.begin(), c.end(), [&](Index a, Index b) { return LowerByPosition(points, a, b); });
+      return *std::min_element(
+        c.begin(), c.end(), [&](Index a, Index b) { return LowerByPosition(points, a, b); });
     };
     if (count > bestPreferred || (count == bestPreferred && cycle.size() > best.size()) ||
       (count == bestPreferred && cycle.size() == best.size() && !best.empty() &&
@@ -357,7 +366,8 @@ FaceBoundary FaceBoundaryLoop(const Points3& points, const Points3& normals, std
   return result;
 }
 
-Index UseFaceBoundary(PatchSelection& patch, const Points3& points, const std::vector<std::array<Index, 3>>& faces)
+Index UseFaceBoundary(
+  PatchSelection& patch, const Points3& points, const std::vector<std::array<Index, 3>>& faces)
 {
   const std::size_t n = patch.PatchIds.size();
   // coincident points (a mesh with a point per face corner) are one vertex of the faces: the
@@ -366,8 +376,8 @@ Index UseFaceBoundary(PatchSelection& patch, const Points3& points, const std::v
   std::vector<std::array<Index, 3>> joined;
   for (const auto& f : faces)
   {
-    const std::array<Index, 3> j{ vertex[static_cast<std::size_t>(f[0])], vertex[static_cast<std::size_t>(f[1])],
-      vertex[static_cast<std::size_t>(f[2])] };
+    const std::array<Index, 3> j{ vertex[static_cast<std::size_t>(f[0])],
+      vertex[static_cast<std::size_t>(f[1])], vertex[static_cast<std::size_t>(f[2])] };
     if (j[0] != j[1] && j[1] != j[2] && j[2] != j[0])
     {
       joined.push_back(j);
@@ -379,9 +389,12 @@ Index UseFaceBoundary(PatchSelection& patch, const Points3& points, const std::v
     onLoop[static_cast<std::size_t>(vertex[static_cast<std::size_t>(b)])] = 1;
   }
   const auto seedAt = std::find(patch.PatchIds.begin(), patch.PatchIds.end(), patch.SeedId);
-  const Index seed = seedAt == patch.PatchIds.end() ? -1 : vertex[static_cast<std::size_t>(seedAt - patch.PatchIds.begin())];
-  if (std::none_of(joined.begin(), joined.end(),
-        [&](const std::array<Index, 3>& f) { return std::find(f.begin(), f.end(), seed) != f.end(); }))
+  const Index seed = seedAt == patch.PatchIds.end()
+    ? -1
+    : vertex[static_cast<std::size_t>(seedAt - patch.PatchIds.begin())];
+  if (std::none_of(joined.begin(), joined.end(), [&](const std::array<Index, 3>& f) {
+        return std::find(f.begin(), f.end(), seed) != f.end();
+      }))
   {
     return Unchanged; // (a seed in no face: the points' own patch)
   }
@@ -447,8 +460,8 @@ Index UseFaceBoundary(PatchSelection& patch, const Points3& points, const std::v
   kept.Faces.clear();
   for (const auto& f : boundary.Faces)
   {
-    std::array<Index, 3> g{ position[static_cast<std::size_t>(f[0])], position[static_cast<std::size_t>(f[1])],
-      position[static_cast<std::size_t>(f[2])] };
+    std::array<Index, 3> g{ position[static_cast<std::size_t>(f[0])],
+      position[static_cast<std::size_t>(f[1])], position[static_cast<std::size_t>(f[2])] };
     std::rotate(g.begin(), std::min_element(g.begin(), g.end()), g.end());
     kept.Faces.push_back(g);
   }

@@ -19,9 +19,9 @@ namespace pointdetail
 
 struct FaceBoundary
 {
-  IndexList Loop;                            // empty: none found
-  std::vector<std::array<Index, 3>> Faces;   // those the loop bounds
-  bool Closed = false;                       // the seed's part has no boundary at all
+  IndexList Loop;                          // empty: none found
+  std::vector<std::array<Index, 3>> Faces; // those the loop bounds
+  bool Closed = false;                     // the seed's part has no boundary at all
 };
 
 /// The outer boundary of `faces` (triples of positions in the patch): the edges one face uses,
@@ -43,6 +43,7 @@ constexpr Index ClosedPart = -2; ///< the seed's part of the mesh is closed with
 /// (FaceBoundaryLoop, preferring the patch's own loop): the points in none of those faces
 /// leave the patch, and BoundaryLoop becomes that boundary. Returns how many points left the
 /// patch, Unchanged or ClosedPart.
-Index UseFaceBoundary(PatchSelection& patch, const Points3& points, const std::vector<std::array<Index, 3>>& faces);
+Index UseFaceBoundary(
+  PatchSelection& patch, const Points3& points, const std::vector<std::array<Index, 3>>& faces);
 
 } // namespace pointdetail

@@ -83,19 +83,21 @@ bool ReachesBeyond(const Graph& graph, const std::vector<char>& inDisk, LocalInd
 }
 } // namespace
 
-bool IsRimComeRound(const Graph& graph, const std::vector<char>& inDisk, const std::vector<LocalIndex>& hole)
+bool IsRimComeRound(
+  const Graph& graph, const std::vector<char>& inDisk, const std::vector<LocalIndex>& hole)
 {
-  const auto beyond =
-    std::count_if(hole.begin(), hole.end(), [&](LocalIndex v) { return ReachesBeyond(graph, inDisk, v); });
+  const auto beyond = std::count_if(
+    hole.begin(), hole.end(), [&](LocalIndex v) { return ReachesBeyond(graph, inDisk, v); });
   return 2 * static_cast<std::size_t>(beyond) > hole.size();
 }
 
-bool IsReconstructionGap(const Graph& graph, const std::vector<char>& inDisk, const std::vector<char>& isRim,
-  const std::vector<LocalIndex>& hole)
+bool IsReconstructionGap(const Graph& graph, const std::vector<char>& inDisk,
+  const std::vector<char>& isRim, const std::vector<LocalIndex>& hole)
 {
   // points whose neighbours do not go all round, or reach beyond the disk
-  const auto seen = std::count_if(hole.begin(), hole.end(),
-    [&](LocalIndex v) { return isRim[static_cast<std::size_t>(v)] != 0 || ReachesBeyond(graph, inDisk, v); });
+  const auto seen = std::count_if(hole.begin(), hole.end(), [&](LocalIndex v) {
+    return isRim[static_cast<std::size_t>(v)] != 0 || ReachesBeyond(graph, inDisk, v);
+  });
   return 2 * static_cast<std::size_t>(seen) <= hole.size();
 }
 

@@ -28,12 +28,13 @@ std::vector<std::vector<LocalIndex>> WideHoles(const Neighbourhood& hood,
 /// Whether the wide `hole` is the geodesic disk's rim come round again: most of its points have
 /// a graph neighbour outside the disk `inDisk` (the disk wrapped around a tube, a finger, and
 /// its faces are a band). A hole of the surface inside the disk has the disk all round it.
-bool IsRimComeRound(const Graph& graph, const std::vector<char>& inDisk, const std::vector<LocalIndex>& hole);
+bool IsRimComeRound(
+  const Graph& graph, const std::vector<char>& inDisk, const std::vector<LocalIndex>& hole);
 
 /// Whether the wide `hole` is a gap of the reconstruction: most of its points have their
 /// neighbours all round (not `isRim`, the rim detection's mark of a patch point on an edge of
 /// the sampled surface or beside unselected points) and none outside the geodesic disk `inDisk`.
-bool IsReconstructionGap(const Graph& graph, const std::vector<char>& inDisk, const std::vector<char>& isRim,
-  const std::vector<LocalIndex>& hole);
+bool IsReconstructionGap(const Graph& graph, const std::vector<char>& inDisk,
+  const std::vector<char>& isRim, const std::vector<LocalIndex>& hole);
 
 } // namespace pointdetail::patch

@@ -8,9 +8,9 @@
 #include "ErrorMessage.h"
 #include "FaceBoundaryLoop.h"
 #include "FaceHoles.h"
+#include "GeodesicDistance.h"
 #include "LoopContainment.h"
 #include "LoopNotches.h"
-#include "GeodesicDistance.h"
 #include "Parallel.h"
 #include "PatchGraph.h"
 #include "PatchMembership.h"
@@ -67,7 +67,8 @@ Index NearestPoint(const Points3& points, const Vector3& q)
       const double d2 = (points[i] - q).squaredNorm();
       if (d2 <= std::get<0>(local))
       {
-        local = std::min(local, Candidate{ d2, points[i].x(), points[i].y(), points[i].z(), static_cast<Index>(i) });
+        local = std::min(local,
+          Candidate{ d2, points[i].x(), points[i].y(), points[i].z(), static_cast<Index>(i) });
       }
     }
     std::lock_guard<std::mutex> lock(mutex);
@@ -132,15 +133,16 @@ PatchSelection MakeSelection(const patch::Neighbourhood& hood, const patch::Loop
   {
     result.BoundaryLoop.push_back(position[static_cast<std::size_t>(v)]);
   }
-  StartAtLowestPoint(result.BoundaryLoop,
-    [&](Index b) { return hood.Points[static_cast<std::size_t>(members[static_cast<std::size_t>(b)].second)]; });
+  StartAtLowestPoint(result.BoundaryLoop, [&](Index b) {
+    return hood.Points[static_cast<std::size_t>(members[static_cast<std::size_t>(b)].second)];
+  });
   return result;
 }
 
 // Makes `patch` follow the mesh's `faces` (point indices) among its points (UseFaceBoundary);
 // throws when the seed's part is closed within the patch. Returns whether the faces gave a loop.
-bool FollowFacesOnce(
-  PatchSelection& patch, const Points3& points, const std::vector<std::array<Index, 3>>& meshFaces, bool reconstructed)
+bool FollowFacesOnce(PatchSelection& patch, const Points3& points,
+  const std::vector<std::array<Index, 3>>& meshFaces, bool reconstructed)
 {
   std::vector<Index> position(points.size(), -1);
   Points3 patchPoints;
@@ -152,8 +154,8 @@ bool FollowFacesOnce(
   std::vector<std::array<Index, 3>> faces;
   for (const auto& t : meshFaces)
   {
-    std::array<Index, 3> f{ position[static_cast<std::size_t>(t[0])], position[static_cast<std::size_t>(t[1])],
-      position[static_cast<std::size_t>(t[2])] };
+    std::array<Index, 3> f{ position[static_cast<std::size_t>(t[0])],
+      position[static_cast<std::size_t>(t[1])], position[static_cast<std::size_t>(t[2])] };
     if (f[0] >= 0 && f[1] >= 0 && f[2] >= 0)
     {
       std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
@@ -169,15 +171,17 @@ bool FollowFacesOnce(
     {
       return false; // (the rim tells a closed part from a blob the reconstruction closed)
     }
-    throw Error("the patch is not disk-like: the seed lies on a closed part of the mesh that the radius covers whole "
-                "(a separate piece of the model, like a tooth, an eye); reduce the radius or move the seed");
+    throw Error(
+      "the patch is not disk-like: the seed lies on a closed part of the mesh that the radius "
+      "covers whole "
+      "(a separate piece of the model, like a tooth, an eye); reduce the radius or move the seed");
   }
   return outcome != Unchanged && !patch.BoundaryLoop.empty();
 }
 
 // FollowFacesOnce, then once more without the notches of the rim (see LoopNotches)
-bool FollowFaces(
-  PatchSelection& patch, const Points3& points, const std::vector<std::array<Index, 3>>& meshFaces, bool reconstructed)
+bool FollowFaces(PatchSelection& patch, const Points3& points,
+  const std::vector<std::array<Index, 3>>& meshFaces, bool reconstructed)
 {
   const PatchSelection before = patch;
   if (!FollowFacesOnce(patch, points, meshFaces, reconstructed))
@@ -204,8 +208,8 @@ bool FollowFaces(
   std::vector<std::array<Index, 3>> kept;
   for (const auto& t : meshFaces)
   {
-    std::array<Index, 3> f{ vertexOf[static_cast<std::size_t>(t[0])], vertexOf[static_cast<std::size_t>(t[1])],
-      vertexOf[static_cast<std::size_t>(t[2])] };
+    std::array<Index, 3> f{ vertexOf[static_cast<std::size_t>(t[0])],
+      vertexOf[static_cast<std::size_t>(t[1])], vertexOf[static_cast<std::size_t>(t[2])] };
     std::sort(f.begin(), f.end());
     if (f[0] < 0 || !std::binary_search(cut.begin(), cut.end(), f))
     {
@@ -217,8 +221,8 @@ bool FollowFaces(
 }
 
 // The graph of the mesh's edges alone in `graph`, when every active point has one
-bool EdgesAtEveryPoint(const patch::Neighbourhood& hood, const std::vector<std::array<Index, 3>>& faces,
-  std::size_t inputCount, patch::Graph& graph)
+bool EdgesAtEveryPoint(const patch::Neighbourhood& hood,
+  const std::vector<std::array<Index, 3>>& faces, std::size_t inputCount, patch::Graph& graph)
 {
   graph.Offsets.assign(hood.ActiveCount + 1, 0);
   graph.Targets.clear();
@@ -235,7 +239,8 @@ bool EdgesAtEveryPoint(const patch::Neighbourhood& hood, const std::vector<std::
 
 // The faces of the surface reconstructed through the neighbourhood's points (their input
 // indices), or none when the options leave the cloud to its rim (see ReconstructSurface).
-std::vector<std::array<Index, 3>> ReconstructedFaces(const patch::Neighbourhood& hood, const PatchSelectionOptions& options)
+std::vector<std::array<Index, 3>> ReconstructedFaces(
+  const patch::Neighbourhood& hood, const PatchSelectionOptions& options)
 {
   std::vector<std::array<Index, 3>> faces;
   if (!options.ReconstructSurface || !options.Faces.empty() || !options.Marked.empty() ||
@@ -260,7 +265,9 @@ std::vector<std::vector<LocalIndex>> WideHoles(
   const patch::Neighbourhood& hood, const PatchSelection& patch, std::size_t inputCount)
 {
   const std::vector<LocalIndex> local = patch::LocalOfInput(hood, inputCount);
-  auto at = [&](Index position) { return local[static_cast<std::size_t>(patch.PatchIds[static_cast<std::size_t>(position)])]; };
+  auto at = [&](Index position) {
+    return local[static_cast<std::size_t>(patch.PatchIds[static_cast<std::size_t>(position)])];
+  };
   std::vector<std::array<LocalIndex, 3>> faces;
   for (const auto& f : patch.Faces)
   {
@@ -276,28 +283,32 @@ std::vector<std::vector<LocalIndex>> WideHoles(
 
 // Whether the faces of the surface reconstructed through the cloud that `patch` follows have a
 // wide hole that is no gap of the reconstruction
-bool KeepsAHole(const patch::Neighbourhood& hood, const patch::Graph& graph, const std::vector<char>& inDisk,
-  const Points3& patchNormals, const std::vector<std::vector<LocalIndex>>& holes)
+bool KeepsAHole(const patch::Neighbourhood& hood, const patch::Graph& graph,
+  const std::vector<char>& inDisk, const Points3& patchNormals,
+  const std::vector<std::vector<LocalIndex>>& holes)
 {
   if (holes.empty())
   {
     return false;
   }
   const patch::Rim rim = patch::DetectRim(hood, graph, inDisk, patchNormals);
-  return std::any_of(holes.begin(), holes.end(),
-    [&](const std::vector<LocalIndex>& hole) { return !patch::IsReconstructionGap(graph, inDisk, rim.IsRim, hole); });
+  return std::any_of(holes.begin(), holes.end(), [&](const std::vector<LocalIndex>& hole) {
+    return !patch::IsReconstructionGap(graph, inDisk, rim.IsRim, hole);
+  });
 }
 
 // Rejects a mesh patch whose faces are a band: the disk wrapped around a thin part, its rim come
 // round again as a second boundary (which the parameterization would close as a hole of the scan)
-void CheckNoBand(const patch::Graph& graph, const std::vector<char>& inDisk, const std::vector<std::vector<LocalIndex>>& holes)
+void CheckNoBand(const patch::Graph& graph, const std::vector<char>& inDisk,
+  const std::vector<std::vector<LocalIndex>>& holes)
 {
   for (const auto& hole : holes)
   {
     if (patch::IsRimComeRound(graph, inDisk, hole))
     {
-      throw Error(patch::Message("the patch is not disk-like: it wraps around a thin part of the surface and meets "
-                                 "itself (its rim comes round again as a second boundary of ",
+      throw Error(patch::Message(
+        "the patch is not disk-like: it wraps around a thin part of the surface and meets "
+        "itself (its rim comes round again as a second boundary of ",
         hole.size(), " points: a band, no disk); reduce the radius or move the seed"));
     }
   }
@@ -315,8 +326,9 @@ struct RimInput
   const patch::Graph& Graph;
 };
 
-PatchSelection SelectByRim(const RimInput& in, std::vector<char> inPatch, Points3 patchNormals, Index seedId,
-  patch::LocalIndex seed, patch::ShortestPaths fromSeed, double margin, const ProgressFunction& report)
+PatchSelection SelectByRim(const RimInput& in, std::vector<char> inPatch, Points3 patchNormals,
+  Index seedId, patch::LocalIndex seed, patch::ShortestPaths fromSeed, double margin,
+  const ProgressFunction& report)
 {
   using namespace patch;
   const Points3& points = in.Points;
@@ -351,7 +363,8 @@ PatchSelection SelectByRim(const RimInput& in, std::vector<char> inPatch, Points
   OrientLikeSeed(points, normals, seedId, seed, patchNormals);
   report(0.75);
 
-  LoopResult boundary = BuildBoundaryLoop({ hood, inPatch, patchNormals, rim.Points, *polar, centre });
+  LoopResult boundary =
+    BuildBoundaryLoop({ hood, inPatch, patchNormals, rim.Points, *polar, centre });
   const bool rimReconstructed = options.ReconstructBoundary &&
     ReconstructBoundaryLoop(hood, graph, rim, patchNormals, { seed, centre }, boundary,
       options.Group ? *options.Group : ProcessGroup::Single());
@@ -366,7 +379,8 @@ PatchSelection SelectByRim(const RimInput& in, std::vector<char> inPatch, Points
   result.BoundaryReconstructed = rimReconstructed;
   if (!options.Faces.empty())
   {
-    FollowFaces(result, points, options.Faces, false); // (the rim's loop where the faces are no disk)
+    FollowFaces(
+      result, points, options.Faces, false); // (the rim's loop where the faces are no disk)
   }
   report(1.0);
   return result;
@@ -399,9 +413,8 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
   else
   {
     seedId = options.SeedId >= 0 ? options.SeedId : NearestPoint(points, options.SeedPoint);
-    hood =
-      GatherDiskNeighbourhood(points, k, points[static_cast<std::size_t>(seedId)], options.Radius,
-        options.PartOfLargerCloud, &margin);
+    hood = GatherDiskNeighbourhood(points, k, points[static_cast<std::size_t>(seedId)],
+      options.Radius, options.PartOfLargerCloud, &margin);
   }
   if (options.MarginOut)
   {
@@ -410,12 +423,14 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
   report(0.4);
   const std::vector<std::array<Index, 3>> reconstructedFaces = ReconstructedFaces(hood, options);
   const bool reconstructed = !reconstructedFaces.empty();
-  const std::vector<std::array<Index, 3>>& meshFaces = reconstructed ? reconstructedFaces : options.Faces;
+  const std::vector<std::array<Index, 3>>& meshFaces =
+    reconstructed ? reconstructedFaces : options.Faces;
   report(0.45);
   // a mesh's geodesics walk its edges alone, where every point has some: nearest neighbours
   // reach across a thin part (a blade, a finger) that the faces go round
   Graph graph;
-  const bool alongEdges = !options.Faces.empty() && !markedMode && EdgesAtEveryPoint(hood, options.Faces, points.size(), graph);
+  const bool alongEdges = !options.Faces.empty() && !markedMode &&
+    EdgesAtEveryPoint(hood, options.Faces, points.size(), graph);
   if (!alongEdges)
   {
     graph = BuildGraph(hood);
@@ -479,12 +494,13 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
       // decision to the rim, seen by the neighbours alone
       PatchSelectionOptions byRim = options;
       byRim.ReconstructSurface = false;
-      return SelectGeodesicPatch(points, normals, byRim, [&](double fraction) { report(0.5 + 0.5 * fraction); });
+      return SelectGeodesicPatch(
+        points, normals, byRim, [&](double fraction) { report(0.5 + 0.5 * fraction); });
     }
   }
 
-  return SelectByRim({ points, normals, options, hood, graph }, std::move(inPatch), std::move(patchNormals), seedId,
-    seed, std::move(fromSeed), margin, report);
+  return SelectByRim({ points, normals, options, hood, graph }, std::move(inPatch),
+    std::move(patchNormals), seedId, seed, std::move(fromSeed), margin, report);
 }
 
 } // namespace pointdetail

@@ -91,9 +91,10 @@ struct PatchSelection
   /// How far beyond the ball of the radius around the seed (or the marked points' bounding
   /// box) the neighbour lists reached.
   double NeighbourhoodMargin = 0.0;
-  /// On a mesh (or a reconstructed cloud), after UseFaceBoundary: the faces the patch keeps (positions of the first of
-  /// coincident points, each face starting at its smallest, sorted), and for every position the
-  /// position of the first point at its place. Empty otherwise (every face among the points).
+  /// On a mesh (or a reconstructed cloud), after UseFaceBoundary: the faces the patch keeps
+  /// (positions of the first of coincident points, each face starting at its smallest, sorted), and
+  /// for every position the position of the first point at its place. Empty otherwise (every face
+  /// among the points).
   std::vector<std::array<Index, 3>> Faces;
   IndexList FaceVertex;
   /// The loop is the reconstructed rim's (ReconstructBoundary), not the polar one.

@@ -68,7 +68,8 @@ Index CutReflexSpikes(const Neighbourhood& hood, const Points3& patchNormals, Lo
   return cut;
 }
 
-Index DropPointsOutsideLoop(const Neighbourhood& hood, const Points3& patchNormals, LoopResult& boundary)
+Index DropPointsOutsideLoop(
+  const Neighbourhood& hood, const Points3& patchNormals, LoopResult& boundary)
 {
   const std::size_t n = boundary.Loop.size();
   if (n < 3)
@@ -94,7 +95,8 @@ Index DropPointsOutsideLoop(const Neighbourhood& hood, const Points3& patchNorma
     for (int j = 0; j < hood.K; ++j)
     {
       const LocalIndex t = hood.Neighbor(i, j);
-      if (t < 0 || static_cast<std::size_t>(t) >= active || !boundary.InPatch[static_cast<std::size_t>(t)])
+      if (t < 0 || static_cast<std::size_t>(t) >= active ||
+        !boundary.InPatch[static_cast<std::size_t>(t)])
       {
         continue;
       }
@@ -132,9 +134,12 @@ Index DropPointsOutsideLoop(const Neighbourhood& hood, const Points3& patchNorma
         const double distance = (p - (a + std::clamp(t, 0.0, 1.0) * ab)).norm();
         if (distance <= nearest)
         {
-          const Vector3 normal = patchNormals[ia] + patchNormals[ib] + patchNormals[static_cast<std::size_t>(c)];
-          const bool out = t > 0.0 && t < 1.0 && ab.cross(p - a).dot(normal) < 0.0; // (inside is to the left)
-          beyond = distance < nearest ? out : beyond && out; // (equally near edges must both say so)
+          const Vector3 normal =
+            patchNormals[ia] + patchNormals[ib] + patchNormals[static_cast<std::size_t>(c)];
+          const bool out =
+            t > 0.0 && t < 1.0 && ab.cross(p - a).dot(normal) < 0.0; // (inside is to the left)
+          beyond =
+            distance < nearest ? out : beyond && out; // (equally near edges must both say so)
           nearest = distance;
         }
       }

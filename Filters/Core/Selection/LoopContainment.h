@@ -28,6 +28,7 @@ Index CutReflexSpikes(const Neighbourhood& hood, const Points3& patchNormals, Lo
 /// on the outer side of the loop edge nearest to them, among the edges at the loop points near
 /// them, seen along their normals (`patchNormals`), with their foot strictly inside that edge.
 /// Returns how many were dropped.
-Index DropPointsOutsideLoop(const Neighbourhood& hood, const Points3& patchNormals, LoopResult& boundary);
+Index DropPointsOutsideLoop(
+  const Neighbourhood& hood, const Points3& patchNormals, LoopResult& boundary);
 
 } // namespace pointdetail::patch

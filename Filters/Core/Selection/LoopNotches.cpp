@@ -21,7 +21,8 @@ std::vector<std::array<Index, 3>> NotchFaces(const PatchSelection& patch)
   std::unordered_map<Index, Index> loopAt; // face vertex -> position on the loop
   for (std::size_t k = 0; k < loopLength; ++k)
   {
-    loopAt[patch.FaceVertex[static_cast<std::size_t>(patch.BoundaryLoop[k])]] = static_cast<Index>(k);
+    loopAt[patch.FaceVertex[static_cast<std::size_t>(patch.BoundaryLoop[k])]] =
+      static_cast<Index>(k);
   }
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> edges;
   for (std::size_t f = 0; f < faces.size(); ++f)
@@ -41,7 +42,8 @@ std::vector<std::array<Index, 3>> NotchFaces(const PatchSelection& patch)
     {
       continue;
     }
-    const Index gap = (a->second - b->second + static_cast<Index>(loopLength)) % static_cast<Index>(loopLength);
+    const Index gap =
+      (a->second - b->second + static_cast<Index>(loopLength)) % static_cast<Index>(loopLength);
     if (gap != 1 && gap != static_cast<Index>(loopLength) - 1)
     {
       chords.push_back(key);
@@ -102,7 +104,8 @@ std::vector<std::array<Index, 3>> NotchFaces(const PatchSelection& patch)
       continue;
     }
     const bool deep = std::any_of(side[small].begin(), side[small].end(), [&](std::size_t f) {
-      return std::any_of(faces[f].begin(), faces[f].end(), [&](Index v) { return !loopAt.count(v); });
+      return std::any_of(
+        faces[f].begin(), faces[f].end(), [&](Index v) { return !loopAt.count(v); });
     });
     if (deep && side[small].size() <= limit)
     {

@@ -16,7 +16,8 @@ namespace
 auto NearerTo(const Neighbourhood& hood, std::size_t i)
 {
   return [&hood, i](LocalIndex a, LocalIndex b) {
-    return NearerByPosition(hood.Points[i], hood.Points[static_cast<std::size_t>(a)], hood.Points[static_cast<std::size_t>(b)]);
+    return NearerByPosition(hood.Points[i], hood.Points[static_cast<std::size_t>(a)],
+      hood.Points[static_cast<std::size_t>(b)]);
   };
 }
 } // namespace
@@ -98,15 +99,15 @@ Graph BuildGraph(const Neighbourhood& hood)
   ParallelFor(0, active, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
-      std::sort(graph.Targets.begin() + graph.Offsets[i] + own[i], graph.Targets.begin() + graph.Offsets[i + 1],
-        NearerTo(hood, i));
+      std::sort(graph.Targets.begin() + graph.Offsets[i] + own[i],
+        graph.Targets.begin() + graph.Offsets[i + 1], NearerTo(hood, i));
     }
   });
   return graph;
 }
 
-void AddMeshEdges(Graph& graph, const Neighbourhood& hood, const std::vector<std::array<Index, 3>>& faces,
-  std::size_t inputCount)
+void AddMeshEdges(Graph& graph, const Neighbourhood& hood,
+  const std::vector<std::array<Index, 3>>& faces, std::size_t inputCount)
 {
   const std::size_t active = hood.ActiveCount;
   const std::vector<LocalIndex> localOf = LocalOfInput(hood, inputCount);
@@ -117,7 +118,8 @@ void AddMeshEdges(Graph& graph, const Neighbourhood& hood, const std::vector<std
     {
       const LocalIndex a = localOf[static_cast<std::size_t>(f[c])];
       const LocalIndex b = localOf[static_cast<std::size_t>(f[(c + 1) % 3])];
-      if (a >= 0 && b >= 0 && a != b && static_cast<std::size_t>(a) < active && static_cast<std::size_t>(b) < active)
+      if (a >= 0 && b >= 0 && a != b && static_cast<std::size_t>(a) < active &&
+        static_cast<std::size_t>(b) < active)
       {
         extra[static_cast<std::size_t>(a)].push_back(b);
         extra[static_cast<std::size_t>(b)].push_back(a);

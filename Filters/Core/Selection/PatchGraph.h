@@ -31,7 +31,7 @@ Graph BuildGraph(const Neighbourhood& hood);
 /// points in the input) between active points not yet joined, after each row's own: a
 /// geodesic on a mesh then also walks its edges, which the nearest neighbours of an anisotropic
 /// mesh (long thin faces) leave out, so that the patch holds the faces a disk of that radius has.
-void AddMeshEdges(Graph& graph, const Neighbourhood& hood, const std::vector<std::array<Index, 3>>& faces,
-  std::size_t inputCount);
+void AddMeshEdges(Graph& graph, const Neighbourhood& hood,
+  const std::vector<std::array<Index, 3>>& faces, std::size_t inputCount);
 
 } // namespace pointdetail::patch

@@ -148,7 +148,8 @@ void SortByPosition(const Points3& points, IndexList::iterator begin, IndexList:
   for (auto it = begin; it != end; ++it)
   {
     const Vector3 c = (points[static_cast<std::size_t>(*it)] - lo).cwiseProduct(scale);
-    const std::uint64_t code = spread(static_cast<std::uint64_t>(c.x())) | spread(static_cast<std::uint64_t>(c.y())) << 1 |
+    const std::uint64_t code = spread(static_cast<std::uint64_t>(c.x())) |
+      spread(static_cast<std::uint64_t>(c.y())) << 1 |
       spread(static_cast<std::uint64_t>(c.z())) << 2;
     keyed.emplace_back(code, *it);
   }
@@ -196,8 +197,10 @@ bool GatherNeighbourhood(const Points3& points, int k, Active isActive, Inside i
   // each kind in an order of position, a Z-order curve over the region's box (then x, y, z, then
   // index for coincident points): every tie the selection breaks by local index is then broken
   // by where the points are, not by how they are numbered, and neighbours stay close in memory
-  SortByPosition(points, result.Ids.begin(), result.Ids.begin() + static_cast<std::ptrdiff_t>(result.ActiveCount));
-  SortByPosition(points, result.Ids.begin() + static_cast<std::ptrdiff_t>(result.ActiveCount), result.Ids.end());
+  SortByPosition(points, result.Ids.begin(),
+    result.Ids.begin() + static_cast<std::ptrdiff_t>(result.ActiveCount));
+  SortByPosition(
+    points, result.Ids.begin() + static_cast<std::ptrdiff_t>(result.ActiveCount), result.Ids.end());
   const bool wholeCloud = !partOfLargerCloud && result.Ids.size() == n;
   result.Points.resize(result.Ids.size());
   for (std::size_t i = 0; i < result.Ids.size(); ++i)
@@ -224,8 +227,8 @@ double GrownMargin(double margin, const Neighbourhood& hood)
 
 } // namespace
 
-Neighbourhood GatherDiskNeighbourhood(
-  const Points3& points, int k, const Vector3& seed, double radius, bool partOfLargerCloud, double* marginUsed)
+Neighbourhood GatherDiskNeighbourhood(const Points3& points, int k, const Vector3& seed,
+  double radius, bool partOfLargerCloud, double* marginUsed)
 {
   Neighbourhood hood;
   double margin = 0.25 * radius;
@@ -243,8 +246,8 @@ Neighbourhood GatherDiskNeighbourhood(
   return hood;
 }
 
-Neighbourhood GatherMarkedNeighbourhood(
-  const Points3& points, int k, const std::vector<char>& marked, bool partOfLargerCloud, double* marginUsed)
+Neighbourhood GatherMarkedNeighbourhood(const Points3& points, int k,
+  const std::vector<char>& marked, bool partOfLargerCloud, double* marginUsed)
 {
   const std::size_t n = points.size();
   Vector3 lo = Vector3::Constant(std::numeric_limits<double>::infinity());
@@ -299,7 +302,8 @@ std::vector<LocalIndex> LocalOfInput(const Neighbourhood& hood, std::size_t inpu
     }
     for (std::int64_t m = hood.MemberOffsets[i]; m < hood.MemberOffsets[i + 1]; ++m)
     {
-      localOf[static_cast<std::size_t>(hood.Members[static_cast<std::size_t>(m)])] = static_cast<LocalIndex>(i);
+      localOf[static_cast<std::size_t>(hood.Members[static_cast<std::size_t>(m)])] =
+        static_cast<LocalIndex>(i);
     }
   }
   return localOf;

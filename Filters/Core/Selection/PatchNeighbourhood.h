@@ -50,13 +50,13 @@ std::vector<LocalIndex> LocalOfInput(const Neighbourhood& hood, std::size_t inpu
 /// than the chord). With `partOfLargerCloud`, `points` are a region of a larger cloud (gathered
 /// from several processes): a region holding them all is not taken for the whole cloud.
 /// `marginUsed` receives how far beyond the ball the neighbour lists reached.
-Neighbourhood GatherDiskNeighbourhood(const Points3& points, int k, const Vector3& seed, double radius,
-  bool partOfLargerCloud = false, double* marginUsed = nullptr);
+Neighbourhood GatherDiskNeighbourhood(const Points3& points, int k, const Vector3& seed,
+  double radius, bool partOfLargerCloud = false, double* marginUsed = nullptr);
 
 /// The neighbourhood of the marked points (one flag per input point), which are the active
 /// ones. Throws Error when fewer than MinimumPatchPoints are marked.
 /// `partOfLargerCloud` and `marginUsed` (beyond the marked points' bounding box) as above.
-Neighbourhood GatherMarkedNeighbourhood(const Points3& points, int k, const std::vector<char>& marked,
-  bool partOfLargerCloud = false, double* marginUsed = nullptr);
+Neighbourhood GatherMarkedNeighbourhood(const Points3& points, int k,
+  const std::vector<char>& marked, bool partOfLargerCloud = false, double* marginUsed = nullptr);
 
 } // namespace pointdetail::patch

@@ -48,7 +48,8 @@ void CheckInput(const Points3& points, const Points3& normals, const PatchSelect
     {
       if (v < 0 || v >= static_cast<Index>(n))
       {
-        throw Error(Message("a face uses the point ", v, ", which the input does not have (", n, " points)"));
+        throw Error(
+          Message("a face uses the point ", v, ", which the input does not have (", n, " points)"));
       }
     }
   }

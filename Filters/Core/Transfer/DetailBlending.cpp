@@ -9,16 +9,17 @@
 namespace pointdetail
 {
 
-DetailBlendResult BlendDetail(const BlendingFunction& blend, const Points2& targetUV, const Points3& targetDetail,
-  const Points3& targetNormal, const Points2& sourceUV, const Points3& sourceDetail, const Points3& sourceNormal,
-  double sourceScale)
+DetailBlendResult BlendDetail(const BlendingFunction& blend, const Points2& targetUV,
+  const Points3& targetDetail, const Points3& targetNormal, const Points2& sourceUV,
+  const Points3& sourceDetail, const Points3& sourceNormal, double sourceScale)
 {
   const std::size_t n = targetUV.size();
   const bool withNormals = !targetNormal.empty() || !sourceNormal.empty();
   if (targetDetail.size() != n || sourceDetail.size() != sourceUV.size() ||
     (withNormals && (targetNormal.size() != n || sourceNormal.size() != sourceUV.size())))
   {
-    throw Error("blending detail needs one detail (and detail normal, if any) per parameter on both sides");
+    throw Error(
+      "blending detail needs one detail (and detail normal, if any) per parameter on both sides");
   }
   const ParameterDomainInterpolator interpolator(sourceUV);
   DetailBlendResult result;

@@ -24,8 +24,8 @@ struct DetailBlendResult
 
 /// `targetNormal` and `sourceNormal` (detail normals) may both be empty; if not, they are one per
 /// point of their side. Throws Error when the sizes disagree or the source has no points.
-DetailBlendResult BlendDetail(const BlendingFunction& blend, const Points2& targetUV, const Points3& targetDetail,
-  const Points3& targetNormal, const Points2& sourceUV, const Points3& sourceDetail, const Points3& sourceNormal,
-  double sourceScale);
+DetailBlendResult BlendDetail(const BlendingFunction& blend, const Points2& targetUV,
+  const Points3& targetDetail, const Points3& targetNormal, const Points2& sourceUV,
+  const Points3& sourceDetail, const Points3& sourceNormal, double sourceScale);
 
 } // namespace pointdetail

@@ -31,8 +31,8 @@ SourceDetail DetailOf(const Points3& points, const Points2& uv, const Multilevel
 } // namespace
 
 DetailMixResult MixDetails(const Points3& target, const Points2& targetUV, const Points3& first,
-  const Points2& firstUV, const Points3& second, const Points2& secondUV, const DetailMixOptions& options,
-  const ProgressFunction& progress)
+  const Points2& firstUV, const Points3& second, const Points2& secondUV,
+  const DetailMixOptions& options, const ProgressFunction& progress)
 {
   CheckTransferPatch("target", target, targetUV);
   CheckTransferPatch("first source", first, firstUV);
@@ -41,10 +41,11 @@ DetailMixResult MixDetails(const Points3& target, const Points2& targetUV, const
   {
     throw Error("the mixing weight must lie in [0, 1]");
   }
-  if (!(options.FirstScale >= 0.0) || !(options.SecondScale >= 0.0) || !std::isfinite(options.FirstScale) ||
-    !std::isfinite(options.SecondScale))
+  if (!(options.FirstScale >= 0.0) || !(options.SecondScale >= 0.0) ||
+    !std::isfinite(options.FirstScale) || !std::isfinite(options.SecondScale))
   {
-    throw Error("the detail scales must be positive (or 0 to choose them from the base surfaces' sizes)");
+    throw Error(
+      "the detail scales must be positive (or 0 to choose them from the base surfaces' sizes)");
   }
   const MultilevelFitOptions fit = TransferFitOptions(options.Levels, options.InitialSpans);
   DetailMixResult result;
@@ -61,9 +62,10 @@ DetailMixResult MixDetails(const Points3& target, const Points2& targetUV, const
   {
     progress(0.7);
   }
-  result.FirstScale = options.FirstScale > 0.0 ? options.FirstScale : AutomaticDetailScale(result.TargetBase, a.Base);
-  result.SecondScale =
-    options.SecondScale > 0.0 ? options.SecondScale : AutomaticDetailScale(result.TargetBase, b.Base);
+  result.FirstScale =
+    options.FirstScale > 0.0 ? options.FirstScale : AutomaticDetailScale(result.TargetBase, a.Base);
+  result.SecondScale = options.SecondScale > 0.0 ? options.SecondScale
+                                                 : AutomaticDetailScale(result.TargetBase, b.Base);
 
   const std::size_t n = target.size();
   result.FirstDetail.resize(n);
@@ -74,9 +76,12 @@ DetailMixResult MixDetails(const Points3& target, const Points2& targetUV, const
   ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
-      result.FirstDetail[i] = result.FirstScale * readFirst.Interpolate(a.Detail.Detail, result.UV[i]);
-      result.SecondDetail[i] = result.SecondScale * readSecond.Interpolate(b.Detail.Detail, result.UV[i]);
-      result.Detail[i] = options.Weight * result.FirstDetail[i] + (1.0 - options.Weight) * result.SecondDetail[i];
+      result.FirstDetail[i] =
+        result.FirstScale * readFirst.Interpolate(a.Detail.Detail, result.UV[i]);
+      result.SecondDetail[i] =
+        result.SecondScale * readSecond.Interpolate(b.Detail.Detail, result.UV[i]);
+      result.Detail[i] =
+        options.Weight * result.FirstDetail[i] + (1.0 - options.Weight) * result.SecondDetail[i];
     }
   });
   const Points3 noNormals;

@@ -23,9 +23,9 @@ struct DetailMixOptions
 {
   int Levels = 4;
   int InitialSpans = 2;
-  double Weight = 0.5;       // alpha, of the first source
-  double FirstScale = 0.0;   // w_1; 0 chooses it from the base surfaces' sizes
-  double SecondScale = 0.0;  // w_2
+  double Weight = 0.5;      // alpha, of the first source
+  double FirstScale = 0.0;  // w_1; 0 chooses it from the base surfaces' sizes
+  double SecondScale = 0.0; // w_2
 };
 
 struct DetailMixResult
@@ -43,7 +43,7 @@ struct DetailMixResult
 };
 
 DetailMixResult MixDetails(const Points3& target, const Points2& targetUV, const Points3& first,
-  const Points2& firstUV, const Points3& second, const Points2& secondUV, const DetailMixOptions& options,
-  const ProgressFunction& progress = nullptr);
+  const Points2& firstUV, const Points3& second, const Points2& secondUV,
+  const DetailMixOptions& options, const ProgressFunction& progress = nullptr);
 
 } // namespace pointdetail

@@ -15,10 +15,9 @@
 namespace pointdetail
 {
 
-
-DetailTransferResult TransferDetail(const Points3& source, const Points2& sourceUV, const Points3& sourceNormals,
-  const Points3& target, const Points2& targetUV, const DetailTransferOptions& options,
-  const ProgressFunction& progress)
+DetailTransferResult TransferDetail(const Points3& source, const Points2& sourceUV,
+  const Points3& sourceNormals, const Points3& target, const Points2& targetUV,
+  const DetailTransferOptions& options, const ProgressFunction& progress)
 {
   CheckTransferPatch("source", source, sourceUV);
   CheckTransferPatch("target", target, targetUV);
@@ -29,7 +28,8 @@ DetailTransferResult TransferDetail(const Points3& source, const Points2& source
   }
   if (!(options.Scale >= 0.0) || !std::isfinite(options.Scale))
   {
-    throw Error("the detail scale must be positive (or 0 to choose it from the base surfaces' sizes)");
+    throw Error(
+      "the detail scale must be positive (or 0 to choose it from the base surfaces' sizes)");
   }
   const MultilevelFitOptions fit = TransferFitOptions(options.Levels, options.InitialSpans);
   auto step = [&](double begin, double end) -> ProgressFunction {
@@ -59,7 +59,8 @@ DetailTransferResult TransferDetail(const Points3& source, const Points2& source
     {
       if (k < 0 || static_cast<std::size_t>(k) >= result.UV.size())
       {
-        throw Error("source feature point " + std::to_string(k) + " is not a point of the source patch");
+        throw Error(
+          "source feature point " + std::to_string(k) + " is not a point of the source patch");
       }
       sourceFeatures.push_back(result.UV[static_cast<std::size_t>(k)]);
     }
@@ -75,7 +76,8 @@ DetailTransferResult TransferDetail(const Points3& source, const Points2& source
       }
     });
   }
-  result.Scale = options.Scale > 0.0 ? options.Scale : AutomaticDetailScale(result.TargetBase, result.SourceBase);
+  result.Scale = options.Scale > 0.0 ? options.Scale
+                                     : AutomaticDetailScale(result.TargetBase, result.SourceBase);
 
   // the detail to place: the source's, scaled, blended across the belt into the target's own
   const std::size_t n = source.size();

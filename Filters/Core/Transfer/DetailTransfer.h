@@ -32,12 +32,12 @@ namespace pointdetail
 
 struct DetailTransferOptions
 {
-  int Levels = 4;       // of both base surfaces
-  int InitialSpans = 2; // of their coarsest level
-  double Scale = 0.0;   // w; 0 chooses sqrt(area N~ / area M~)
+  int Levels = 4;                       // of both base surfaces
+  int InitialSpans = 2;                 // of their coarsest level
+  double Scale = 0.0;                   // w; 0 chooses sqrt(area N~ / area M~)
   std::optional<BlendingFunction> Belt; // none: the source's detail everywhere
-  Points2 SourceFeatures; // parameters of feature points on the source ...
-  Points2 TargetFeatures; // ... and of their partners on the target (same count)
+  Points2 SourceFeatures;               // parameters of feature points on the source ...
+  Points2 TargetFeatures;               // ... and of their partners on the target (same count)
   /// Or the source features as source points: their foot points on M~, where their detail
   /// lies, are the parameters (used when not empty, instead of SourceFeatures).
   IndexList SourceFeaturePoints;
@@ -61,8 +61,8 @@ struct DetailTransferResult
 
 /// Transfers the detail of `source` (parameters `sourceUV`, optional normals) onto the target
 /// (points and parameters). Throws Error on bad input.
-DetailTransferResult TransferDetail(const Points3& source, const Points2& sourceUV, const Points3& sourceNormals,
-  const Points3& target, const Points2& targetUV, const DetailTransferOptions& options,
-  const ProgressFunction& progress = nullptr);
+DetailTransferResult TransferDetail(const Points3& source, const Points2& sourceUV,
+  const Points3& sourceNormals, const Points3& target, const Points2& targetUV,
+  const DetailTransferOptions& options, const ProgressFunction& progress = nullptr);
 
 } // namespace pointdetail

@@ -19,7 +19,8 @@ double Bubble(const Vector2& x, Vector2* gradient)
   const double u = x.x(), v = x.y();
   if (gradient)
   {
-    *gradient = Vector2(16.0 * (1.0 - 2.0 * u) * v * (1.0 - v), 16.0 * u * (1.0 - u) * (1.0 - 2.0 * v));
+    *gradient =
+      Vector2(16.0 * (1.0 - 2.0 * u) * v * (1.0 - v), 16.0 * u * (1.0 - u) * (1.0 - 2.0 * v));
   }
   return 16.0 * u * (1.0 - u) * v * (1.0 - v);
 }
@@ -35,8 +36,8 @@ ParameterWarp::ParameterWarp(const Points2& source, const Points2& target)
 {
   if (source.size() != target.size())
   {
-    throw Error("the feature pairs do not match: " + std::to_string(source.size()) + " source features but " +
-      std::to_string(target.size()) + " target features");
+    throw Error("the feature pairs do not match: " + std::to_string(source.size()) +
+      " source features but " + std::to_string(target.size()) + " target features");
   }
   const std::size_t n = source.size();
   for (std::size_t i = 0; i < n; ++i)
@@ -44,7 +45,8 @@ ParameterWarp::ParameterWarp(const Points2& source, const Points2& target)
     if (!Inside(source[i]) || !Inside(target[i]))
     {
       throw Error("feature pair " + std::to_string(i) +
-        " lies on or outside the border of the parameter domain (features must be inside the patch)");
+        " lies on or outside the border of the parameter domain (features must be inside the "
+        "patch)");
     }
   }
   for (std::size_t i = 0; i < n; ++i)
@@ -80,7 +82,8 @@ ParameterWarp::ParameterWarp(const Points2& source, const Points2& target)
   }
   if (bestWeights.size() != n)
   {
-    throw Error("the feature pairs cannot be met by one smooth warp (the interpolation is singular)");
+    throw Error(
+      "the feature pairs cannot be met by one smooth warp (the interpolation is singular)");
   }
   this->Weights = bestWeights;
   this->Width = bestWidth;
@@ -88,7 +91,8 @@ ParameterWarp::ParameterWarp(const Points2& source, const Points2& target)
   if (!(this->Smallest > 0.0))
   {
     throw Error("the feature pairs fold the parameter domain over (the warp's Jacobian falls to " +
-      std::to_string(this->Smallest) + "): pairs that cross each other or move too far cannot be met "
+      std::to_string(this->Smallest) +
+      "): pairs that cross each other or move too far cannot be met "
       "one-to-one; drop or move some");
   }
 }

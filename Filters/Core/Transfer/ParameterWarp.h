@@ -4,8 +4,9 @@
 // w(x) = x + b(x) psi(x), with the bubble b(u,v) = 16 u (1 - u) v (1 - v), which vanishes on
 // the square's border (the boundary stays where the parameterization put it), and psi a
 // Gaussian radial basis interpolant, solved so that w(source_i) = target_i exactly (of a few
-// widths of the Gaussians, the one whose warp stays farthest from folding over). The warp must stay one-to-one: its Jacobian determinant is checked on a
-// dense grid and at every feature, and a warp that folds the domain over is refused.
+// widths of the Gaussians, the one whose warp stays farthest from folding over). The warp must stay
+// one-to-one: its Jacobian determinant is checked on a dense grid and at every feature, and a warp
+// that folds the domain over is refused.
 #pragma once
 
 #include "Types.h"
@@ -38,7 +39,7 @@ private:
 
   Points2 Centers;
   std::vector<Vector2> Weights; // per centre, for the two components
-  double Width = 0.25; // of the Gaussians
+  double Width = 0.25;          // of the Gaussians
   double Smallest = 1.0;
 };
 

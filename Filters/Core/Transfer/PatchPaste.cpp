@@ -46,8 +46,8 @@ double MedianSpacing(const Points2& points, const KdTree<2>& tree)
 }
 
 // whether the projections around q surround it (no angular gap wider than `gap`)
-bool Surrounded(const Vector2& q, const Points2& projections, const KdTree<2>& tree, double radius, double gap,
-  std::vector<KdTree<2>::Neighbor>& found, std::vector<double>& angles)
+bool Surrounded(const Vector2& q, const Points2& projections, const KdTree<2>& tree, double radius,
+  double gap, std::vector<KdTree<2>::Neighbor>& found, std::vector<double>& angles)
 {
   tree.Radius(q, radius, found);
   if (found.size() < 3)
@@ -81,8 +81,8 @@ bool Surrounded(const Vector2& q, const Points2& projections, const KdTree<2>& t
 // part, a fold curling under the patch) pass the projection test too; they are told apart by
 // their base surface normal, which turns away from the plane's.
 std::size_t Cover(const ReferencePlane& plane, const BSplineLattice& lattice, const Points3& host,
-  const Points2& hostUV, const IndexList& candidates, const Points3& patch, const PatchPasteOptions& options,
-  PatchPasteResult& result)
+  const Points2& hostUV, const IndexList& candidates, const Points3& patch,
+  const PatchPasteOptions& options, PatchPasteResult& result)
 {
   Points2 projections(patch.size());
   for (std::size_t i = 0; i < patch.size(); ++i)
@@ -96,14 +96,16 @@ std::size_t Cover(const ReferencePlane& plane, const BSplineLattice& lattice, co
     throw Error("the patch's points coincide in its reference plane: it has no extent to paste");
   }
   const double radius = options.CoverageRadius * result.PatchSpacing;
-  std::vector<double> facing(candidates.size(), 0.0); // base normal . plane normal, for the surrounded
+  std::vector<double> facing(
+    candidates.size(), 0.0); // base normal . plane normal, for the surrounded
   ParallelFor(0, candidates.size(), [&](std::size_t begin, std::size_t end) {
     std::vector<KdTree<2>::Neighbor> found;
     std::vector<double> angles;
     for (std::size_t k = begin; k < end; ++k)
     {
       const auto i = static_cast<std::size_t>(candidates[k]);
-      if (Surrounded(plane.Project(host[i]), projections, tree, radius, options.CoverageGap, found, angles))
+      if (Surrounded(
+            plane.Project(host[i]), projections, tree, radius, options.CoverageGap, found, angles))
       {
         facing[k] = lattice.Sample(hostUV[i].x(), hostUV[i].y()).Normal().dot(plane.Normal);
       }
@@ -142,22 +144,24 @@ IndexList CoveredIds(const std::vector<char>& covered)
 }
 } // namespace
 
-PatchPasteResult PastePatch(const BSplineLattice& hostLattice, const Points3& host, const Points2& hostUV,
-  const Points3& patch, const Points3& patchNormals, const PatchPasteOptions& options,
-  const ProgressFunction& progress)
+PatchPasteResult PastePatch(const BSplineLattice& hostLattice, const Points3& host,
+  const Points2& hostUV, const Points3& patch, const Points3& patchNormals,
+  const PatchPasteOptions& options, const ProgressFunction& progress)
 {
   if (!hostLattice.IsValid())
   {
-    throw Error("the host's base surface lattice is invalid (empty domain or non-finite control points)");
+    throw Error(
+      "the host's base surface lattice is invalid (empty domain or non-finite control points)");
   }
   if (host.size() != hostUV.size())
   {
-    throw Error("the host has " + std::to_string(host.size()) + " points but " + std::to_string(hostUV.size()) +
-      " parameters");
+    throw Error("the host has " + std::to_string(host.size()) + " points but " +
+      std::to_string(hostUV.size()) + " parameters");
   }
   if (patch.size() < 3)
   {
-    throw Error("the patch to paste has " + std::to_string(patch.size()) + " points; it needs at least three");
+    throw Error("the patch to paste has " + std::to_string(patch.size()) +
+      " points; it needs at least three");
   }
   if (!patchNormals.empty() && patchNormals.size() != patch.size())
   {
@@ -209,7 +213,8 @@ PatchPasteResult PastePatch(const BSplineLattice& hostLattice, const Points3& ho
   result.Plane = FitReferencePlane(host, candidates);
   for (int pass = 0; pass < 2; ++pass)
   {
-    result.CoveredCount = Cover(result.Plane, hostLattice, host, hostUV, candidates, patch, options, result);
+    result.CoveredCount =
+      Cover(result.Plane, hostLattice, host, hostUV, candidates, patch, options, result);
     if (result.CoveredCount < 3)
     {
       throw Error("the patch covers " + std::to_string(result.CoveredCount) +

@@ -42,14 +42,14 @@ struct PatchPasteResult
   DetailExtractionResult Detail; // of every patch point, over the host's base surface
   std::vector<char> Covered;     // per host point: under the pasted patch (X_s)
   std::size_t CoveredCount = 0;
-  ReferencePlane Plane;          // H
-  double PatchSpacing = 0.0;     // median distance of a patch projection to its nearest
+  ReferencePlane Plane;      // H
+  double PatchSpacing = 0.0; // median distance of a patch projection to its nearest
 };
 
 /// Pastes `patch` (with `patchNormals`, or empty) onto the host `host` with parameters `hostUV`
 /// and base surface `hostLattice`.
-PatchPasteResult PastePatch(const BSplineLattice& hostLattice, const Points3& host, const Points2& hostUV,
-  const Points3& patch, const Points3& patchNormals, const PatchPasteOptions& options,
-  const ProgressFunction& progress = nullptr);
+PatchPasteResult PastePatch(const BSplineLattice& hostLattice, const Points3& host,
+  const Points2& hostUV, const Points3& patch, const Points3& patchNormals,
+  const PatchPasteOptions& options, const ProgressFunction& progress = nullptr);
 
 } // namespace pointdetail

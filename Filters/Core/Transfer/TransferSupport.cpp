@@ -17,8 +17,8 @@ void CheckTransferPatch(const char* which, const Points3& points, const Points2&
   }
   if (uv.size() != points.size())
   {
-    throw Error(std::string("the ") + which + " patch has " + std::to_string(points.size()) + " points but " +
-      std::to_string(uv.size()) + " parameters");
+    throw Error(std::string("the ") + which + " patch has " + std::to_string(points.size()) +
+      " points but " + std::to_string(uv.size()) + " parameters");
   }
   for (const auto& q : uv)
   {

@@ -105,7 +105,8 @@ TEST(BSplineLattice, ReproducesAffineMaps)
   {
     for (int i = 0; i < lattice.SizeU(); ++i)
     {
-      lattice(i, j) = origin + (i - 1) * lattice.SpanWidthU() * a + (j - 1) * lattice.SpanWidthV() * b;
+      lattice(i, j) =
+        origin + (i - 1) * lattice.SpanWidthU() * a + (j - 1) * lattice.SpanWidthV() * b;
     }
   }
   for (double u = 0.0; u <= 2.0; u += 0.1)

@@ -43,8 +43,10 @@ TEST(BlendingFunction, DiskBlendsByDistance)
 
 TEST(BlendingFunction, RejectsRegionsWithoutABelt)
 {
-  EXPECT_THROW(BlendingFunction::Rectangle({ 0.3, 0.6, 0.3, 0.6 }, { 0.3, 0.8, 0.2, 0.9 }), std::exception);
-  EXPECT_THROW(BlendingFunction::Rectangle({ 0.6, 0.3, 0.3, 0.6 }, { 0.1, 0.8, 0.2, 0.9 }), std::exception);
+  EXPECT_THROW(
+    BlendingFunction::Rectangle({ 0.3, 0.6, 0.3, 0.6 }, { 0.3, 0.8, 0.2, 0.9 }), std::exception);
+  EXPECT_THROW(
+    BlendingFunction::Rectangle({ 0.6, 0.3, 0.3, 0.6 }, { 0.1, 0.8, 0.2, 0.9 }), std::exception);
   EXPECT_THROW(BlendingFunction::Disk(Vector2(0.5, 0.5), 0.3, 0.3), std::exception);
   EXPECT_THROW(BlendingFunction::Disk(Vector2(0.5, std::nan("")), 0.1, 0.3), std::exception);
 }

@@ -7,7 +7,8 @@ using namespace pointdetail;
 
 TEST(MultilevelBSplineFit, ResidualFallsWithEveryLevel)
 {
-  const auto patch = synthetic::MakeBumpyGrid(60, { { 0.3, 0.4, 0.2, 0.05 }, { 0.7, 0.6, 0.1, -0.03 } });
+  const auto patch =
+    synthetic::MakeBumpyGrid(60, { { 0.3, 0.4, 0.2, 0.05 }, { 0.7, 0.6, 0.1, -0.03 } });
   MultilevelFitOptions options;
   options.NumberOfLevels = 6;
   options.InitialSpansU = options.InitialSpansV = 1;
@@ -22,7 +23,8 @@ TEST(MultilevelBSplineFit, ResidualFallsWithEveryLevel)
   double sum2 = 0.0;
   for (std::size_t i = 0; i < patch.Points.size(); ++i)
   {
-    sum2 += (fit.Lattice.Evaluate(patch.UV[i].x(), patch.UV[i].y()) - patch.Points[i]).squaredNorm();
+    sum2 +=
+      (fit.Lattice.Evaluate(patch.UV[i].x(), patch.UV[i].y()) - patch.Points[i]).squaredNorm();
   }
   EXPECT_NEAR(std::sqrt(sum2 / patch.Points.size()), fit.LevelResiduals.back(), 1e-12);
 }
@@ -91,7 +93,9 @@ TEST(MultilevelBSplineFit, RejectsBadInput)
   EXPECT_THROW(FitMultilevelBSpline({}, {}, {}, options), std::exception);
   EXPECT_THROW(FitMultilevelBSpline({ Vector2(0, 0) }, {}, {}, options), std::exception);
   options.NumberOfLevels = 0;
-  EXPECT_THROW(FitMultilevelBSpline({ Vector2(0, 0) }, { Vector3(0, 0, 0) }, {}, options), std::exception);
+  EXPECT_THROW(
+    FitMultilevelBSpline({ Vector2(0, 0) }, { Vector3(0, 0, 0) }, {}, options), std::exception);
   options.NumberOfLevels = 16;
-  EXPECT_THROW(FitMultilevelBSpline({ Vector2(0, 0) }, { Vector3(0, 0, 0) }, {}, options), std::exception);
+  EXPECT_THROW(
+    FitMultilevelBSpline({ Vector2(0, 0) }, { Vector3(0, 0, 0) }, {}, options), std::exception);
 }

@@ -31,7 +31,8 @@ TEST(DetailCoordinates, RoundTripIsExact)
       const auto fit = Fit(patch, levels);
       DetailExtractionOptions options;
       options.ProjectToBaseSurface = project;
-      const auto detail = ExtractDetail(fit.Lattice, patch.UV, patch.Points, patch.Normals, options);
+      const auto detail =
+        ExtractDetail(fit.Lattice, patch.UV, patch.Points, patch.Normals, options);
       DetailMapping mapping(detail.UV, detail.Detail, detail.NormalCoefficients);
       Points3 mapped, normals;
       mapping.Map(fit.Lattice, 1.0, mapped, &normals);
@@ -40,7 +41,9 @@ TEST(DetailCoordinates, RoundTripIsExact)
         ASSERT_LT((mapped[i] - patch.Points[i]).norm(), 1e-12) << "levels " << levels;
         ASSERT_LT((normals[i] - patch.Normals[i]).norm(), 1e-10);
         // the detail really is the affine coordinates of the contract
-        EXPECT_LT((ReconstructPoint(fit.Lattice, detail.UV[i], detail.Detail[i]) - patch.Points[i]).norm(), 1e-12);
+        EXPECT_LT(
+          (ReconstructPoint(fit.Lattice, detail.UV[i], detail.Detail[i]) - patch.Points[i]).norm(),
+          1e-12);
       }
     }
   }
@@ -94,9 +97,12 @@ TEST(DetailCoordinates, BumpsKeepTheirHeightWhenTheBaseIsBent)
       // surface's own departure from the cylinder at that point
       const Vector3 base = bent.Evaluate(detail.UV[i].x(), detail.UV[i].y());
       const double baseHeight = bend.Height(base);
-      const double original = patch.Points[i].z() - fit.Lattice.Evaluate(detail.UV[i].x(), detail.UV[i].y()).z();
-      worstDistance = std::max(worstDistance, std::abs(bend.Height(mapped[i]) - baseHeight - original));
-      const Vector3 ffd = patch.Points[i] + (base - fit.Lattice.Evaluate(detail.UV[i].x(), detail.UV[i].y()));
+      const double original =
+        patch.Points[i].z() - fit.Lattice.Evaluate(detail.UV[i].x(), detail.UV[i].y()).z();
+      worstDistance =
+        std::max(worstDistance, std::abs(bend.Height(mapped[i]) - baseHeight - original));
+      const Vector3 ffd =
+        patch.Points[i] + (base - fit.Lattice.Evaluate(detail.UV[i].x(), detail.UV[i].y()));
       worstFFD = std::max(worstFFD, std::abs(bend.Height(ffd) - baseHeight - original));
     }
     for (const auto& bump : Bumps)
@@ -109,10 +115,12 @@ TEST(DetailCoordinates, BumpsKeepTheirHeightWhenTheBaseIsBent)
         {
           const Vector2& q = detail.UV[i];
           before = std::max(before, p.z() - fit.Lattice.Evaluate(q.x(), q.y()).z());
-          after = std::max(after, bend.Height(mapped[i]) - bend.Height(bent.Evaluate(q.x(), q.y())));
+          after =
+            std::max(after, bend.Height(mapped[i]) - bend.Height(bent.Evaluate(q.x(), q.y())));
         }
       }
-      EXPECT_NEAR(after, before, 0.02 * bump.Height) << "levels " << levels << " bump at " << bump.X << "," << bump.Y;
+      EXPECT_NEAR(after, before, 0.02 * bump.Height)
+        << "levels " << levels << " bump at " << bump.X << "," << bump.Y;
     }
     EXPECT_LT(worstDistance, 0.1 * 0.02) << "levels " << levels;
     EXPECT_GT(worstFFD, 2.0 * worstDistance) << "levels " << levels;
@@ -128,7 +136,8 @@ TEST(DetailCoordinates, BumpsKeepTheirHeightWhenTheBaseIsBent)
     for (std::size_t i = 0; i < mapped.size(); ++i)
     {
       worstPlain = std::max(worstPlain,
-        (ReconstructPoint(bent, plainDetail.UV[i], plainDetail.Detail[i]) - bend(patch.Points[i])).norm());
+        (ReconstructPoint(bent, plainDetail.UV[i], plainDetail.Detail[i]) - bend(patch.Points[i]))
+          .norm());
     }
     std::cout << "levels " << levels << ": distance to the exact bend " << worstAbsolute / 0.02
               << " bump heights (without foot points " << worstPlain / 0.02 << ")\n";

@@ -28,7 +28,8 @@ struct Scene
     options.NumberOfLevels = 3;
     options.InitialSpansU = options.InitialSpansV = 4;
     this->Lattice = FitMultilevelBSpline(this->Patch.UV, this->Patch.Points, {}, options).Lattice;
-    this->Detail = ExtractDetail(this->Lattice, this->Patch.UV, this->Patch.Points, this->Patch.Normals, {});
+    this->Detail =
+      ExtractDetail(this->Lattice, this->Patch.UV, this->Patch.Points, this->Patch.Normals, {});
   }
 };
 
@@ -81,16 +82,20 @@ TEST(DetailResampling, AMagnifiedRegionIsFilledToTheOriginalDensity)
   const Scene scene;
   const BSplineLattice magnified = Magnified(scene.Lattice);
   const auto& d = scene.Detail;
-  const auto result = ResampleDetail(scene.Lattice, magnified, d.UV, d.Detail, d.NormalCoefficients, {});
+  const auto result =
+    ResampleDetail(scene.Lattice, magnified, d.UV, d.Detail, d.NormalCoefficients, {});
   EXPECT_GT(result.Inserted, 0u);
 
   auto core = [](const Vector3& p) { return (p.head<2>() - Vector2(0.5, 0.5)).norm() < 0.18; };
-  const double original = NearestSpacingRange(scene.Patch.Points, [](const Vector3&) { return true; }).first;
+  const double original =
+    NearestSpacingRange(scene.Patch.Points, [](const Vector3&) { return true; }).first;
   // without resampling the magnified core has holes twice the spacing
   const double stretched = NearestSpacingRange(Mapped(magnified, d.UV, d.Detail), core).first;
   EXPECT_GT(stretched, 1.8 * original);
-  const double resampled = NearestSpacingRange(Mapped(magnified, result.UV, result.Detail), core).first;
-  EXPECT_LE(resampled, 1.5 * original) << "before resampling " << stretched / original << " spacings";
+  const double resampled =
+    NearestSpacingRange(Mapped(magnified, result.UV, result.Detail), core).first;
+  EXPECT_LE(resampled, 1.5 * original)
+    << "before resampling " << stretched / original << " spacings";
 }
 
 // the samples inserted do not depend on the order of the input (nor on CGAL's shuffling):
@@ -128,7 +133,8 @@ TEST(DetailResampling, OutsideTheRegionNothingChangesAndUndoIsExact)
   const Scene scene;
   const BSplineLattice magnified = Magnified(scene.Lattice);
   const auto& d = scene.Detail;
-  const auto result = ResampleDetail(scene.Lattice, magnified, d.UV, d.Detail, d.NormalCoefficients, {});
+  const auto result =
+    ResampleDetail(scene.Lattice, magnified, d.UV, d.Detail, d.NormalCoefficients, {});
   const Points3 after = Mapped(magnified, result.UV, result.Detail);
   const Points3 back = Mapped(scene.Lattice, result.UV, result.Detail);
   std::vector<char> present(d.UV.size(), 0);
@@ -154,9 +160,12 @@ TEST(DetailResampling, OutsideTheRegionNothingChangesAndUndoIsExact)
   }
   for (std::size_t k = 0; k < result.InputIds.size(); ++k)
   {
-    if (result.InputIds[k] >= 0 && (result.UV[k] - Vector2(0.5, 0.5)).norm() > 0.4 + 2 * std::sqrt(2.0) / 16)
+    if (result.InputIds[k] >= 0 &&
+      (result.UV[k] - Vector2(0.5, 0.5)).norm() > 0.4 + 2 * std::sqrt(2.0) / 16)
     {
-      ASSERT_LT((after[k] - scene.Patch.Points[static_cast<std::size_t>(result.InputIds[k])]).norm(), 1e-12);
+      ASSERT_LT(
+        (after[k] - scene.Patch.Points[static_cast<std::size_t>(result.InputIds[k])]).norm(),
+        1e-12);
     }
   }
   // inserted points are combinations of nearby input points, weights summing to one, and
@@ -188,15 +197,18 @@ TEST(DetailResampling, ACompressedRingIsThinned)
   const Scene scene;
   const BSplineLattice magnified = Magnified(scene.Lattice);
   const auto& d = scene.Detail;
-  const auto result = ResampleDetail(scene.Lattice, magnified, d.UV, d.Detail, d.NormalCoefficients, {});
+  const auto result =
+    ResampleDetail(scene.Lattice, magnified, d.UV, d.Detail, d.NormalCoefficients, {});
   EXPECT_GT(result.Thinned, 0u);
   auto ring = [](const Vector3& p) {
     const double r = (p.head<2>() - Vector2(0.5, 0.5)).norm();
     return r > 0.3 && r < 0.36;
   };
-  const double closest = NearestSpacingRange(scene.Patch.Points, [](const Vector3&) { return true; }).second;
+  const double closest =
+    NearestSpacingRange(scene.Patch.Points, [](const Vector3&) { return true; }).second;
   const double piled = NearestSpacingRange(Mapped(magnified, d.UV, d.Detail), ring).second;
-  const double thinned = NearestSpacingRange(Mapped(magnified, result.UV, result.Detail), ring).second;
+  const double thinned =
+    NearestSpacingRange(Mapped(magnified, result.UV, result.Detail), ring).second;
   EXPECT_LT(piled, 0.6 * closest);
   // no two samples closer than the thinning ratio (0.6) of the original spacing
   EXPECT_GT(thinned, 0.6 * closest) << "before thinning " << piled / closest << " spacings";
@@ -206,7 +218,8 @@ TEST(DetailResampling, WithoutAnEditNothingHappens)
 {
   const Scene scene;
   const auto& d = scene.Detail;
-  const auto result = ResampleDetail(scene.Lattice, scene.Lattice, d.UV, d.Detail, d.NormalCoefficients, {});
+  const auto result =
+    ResampleDetail(scene.Lattice, scene.Lattice, d.UV, d.Detail, d.NormalCoefficients, {});
   EXPECT_EQ(result.DeformedPoints, 0u);
   EXPECT_EQ(result.Inserted, 0u);
   EXPECT_EQ(result.Thinned, 0u);
@@ -217,9 +230,11 @@ TEST(DetailResampling, LatticesOfDifferentShapesAreAnError)
 {
   const Scene scene;
   const auto& d = scene.Detail;
-  EXPECT_THROW(ResampleDetail(scene.Lattice, scene.Lattice.Refined(), d.UV, d.Detail, {}, {}), std::exception);
+  EXPECT_THROW(
+    ResampleDetail(scene.Lattice, scene.Lattice.Refined(), d.UV, d.Detail, {}, {}), std::exception);
   EXPECT_THROW(ResampleDetail(scene.Lattice, scene.Lattice, d.UV, {}, {}, {}), std::exception);
   Points2 uv = d.UV;
   uv[7] = Vector2(std::nan(""), 0.5);
-  EXPECT_THROW(ResampleDetail(scene.Lattice, Magnified(scene.Lattice), uv, d.Detail, {}, {}), std::exception);
+  EXPECT_THROW(
+    ResampleDetail(scene.Lattice, Magnified(scene.Lattice), uv, d.Detail, {}, {}), std::exception);
 }

@@ -12,7 +12,8 @@ namespace
 {
 BSplineLattice WavyLattice(int spans)
 {
-  return synthetic::GraphLattice(spans, [](double u, double v) { return 0.1 * std::sin(3 * u) * std::cos(2 * v); });
+  return synthetic::GraphLattice(
+    spans, [](double u, double v) { return 0.1 * std::sin(3 * u) * std::cos(2 * v); });
 }
 } // namespace
 
@@ -44,7 +45,8 @@ TEST(DirectFFD, MeetsEveryConstraintWithTheMinimumNormChange)
       basis(static_cast<Index>(c), indices[i]) += weights[i];
     }
     moves.row(static_cast<Index>(c)) =
-      (constraints[c].Target - lattice.Evaluate(constraints[c].UV.x(), constraints[c].UV.y())).transpose();
+      (constraints[c].Target - lattice.Evaluate(constraints[c].UV.x(), constraints[c].UV.y()))
+        .transpose();
   }
   const Eigen::MatrixX3d expected = basis.completeOrthogonalDecomposition().solve(moves);
   for (Index p = 0; p < n; ++p)
@@ -60,11 +62,14 @@ TEST(DirectFFD, RejectsBadConstraints)
 {
   const BSplineLattice lattice = WavyLattice(4);
   EXPECT_THROW(ApplyDirectFFD(lattice, {}), std::exception);
-  EXPECT_THROW(ApplyDirectFFD(lattice, { { Vector2(1.5, 0.5), Vector3(0, 0, 0) } }), std::exception);
-  EXPECT_THROW(ApplyDirectFFD(lattice, { { Vector2(0.5, 0.5), Vector3(0, std::nan(""), 0) } }), std::exception);
+  EXPECT_THROW(
+    ApplyDirectFFD(lattice, { { Vector2(1.5, 0.5), Vector3(0, 0, 0) } }), std::exception);
+  EXPECT_THROW(ApplyDirectFFD(lattice, { { Vector2(0.5, 0.5), Vector3(0, std::nan(""), 0) } }),
+    std::exception);
   try
   {
-    ApplyDirectFFD(lattice, { { Vector2(0.5, 0.5), Vector3(0, 0, 1) }, { Vector2(0.5, 0.5), Vector3(0, 0, 2) } });
+    ApplyDirectFFD(lattice,
+      { { Vector2(0.5, 0.5), Vector3(0, 0, 1) }, { Vector2(0.5, 0.5), Vector3(0, 0, 2) } });
     FAIL() << "one point sent to two places must be rejected";
   }
   catch (const std::exception& e)
@@ -73,6 +78,7 @@ TEST(DirectFFD, RejectsBadConstraints)
   }
   // the same point twice with the same target is consistent
   const Vector3 target(0.5, 0.5, 0.3);
-  const auto twice = ApplyDirectFFD(lattice, { { Vector2(0.5, 0.5), target }, { Vector2(0.5, 0.5), target } });
+  const auto twice =
+    ApplyDirectFFD(lattice, { { Vector2(0.5, 0.5), target }, { Vector2(0.5, 0.5), target } });
   EXPECT_LT((twice.Evaluate(0.5, 0.5) - target).norm(), 1e-9);
 }

@@ -28,7 +28,8 @@ TEST_P(HandleStretchAtLevel, TheHandleMovesAsAskedTheDetailRidesAndNothingOutsid
   const Vector3 move(0.0, 0.0, 0.2);
   const BSplineLattice stretched = StretchAtHandle(fit.Lattice, options, move);
   // the handle moved by the vector (the inner region translates rigidly)
-  EXPECT_LT((stretched.Evaluate(0.5, 0.5) - fit.Lattice.Evaluate(0.5, 0.5) - move).norm(), 1e-3 * move.norm());
+  EXPECT_LT((stretched.Evaluate(0.5, 0.5) - fit.Lattice.Evaluate(0.5, 0.5) - move).norm(),
+    1e-3 * move.norm());
   DetailMapping mapping(detail.UV, detail.Detail, detail.NormalCoefficients);
   Points3 before, after;
   mapping.Map(fit.Lattice, 1.0, before, nullptr);
@@ -44,7 +45,8 @@ TEST_P(HandleStretchAtLevel, TheHandleMovesAsAskedTheDetailRidesAndNothingOutsid
     // outside the radius plus the B-spline support (2 spans of the level edited, each way;
     // the base lattice has 16 x 16 spans) nothing moves
     const double span = (1 << options.Coarsening) / 16.0;
-    if ((patch.Points[i].head<2>() - Vector2(0.5, 0.5)).norm() > options.Radius + 2.0 * std::sqrt(2.0) * span)
+    if ((patch.Points[i].head<2>() - Vector2(0.5, 0.5)).norm() >
+      options.Radius + 2.0 * std::sqrt(2.0) * span)
     {
       ASSERT_LT((after[i] - before[i]).norm(), 1e-12);
     }

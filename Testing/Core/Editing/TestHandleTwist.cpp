@@ -13,7 +13,8 @@ using namespace pointdetail;
 namespace
 {
 // the top of the bump nearest to `near` among mapped points
-Vector3 TopNear(const Points3& points, const synthetic::GridPatch& patch, const Vector2& near, double radius)
+Vector3 TopNear(
+  const Points3& points, const synthetic::GridPatch& patch, const Vector2& near, double radius)
 {
   Vector3 best = Vector3::Constant(-1e300);
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -34,8 +35,8 @@ class HandleTwistAtLevel : public ::testing::TestWithParam<int>
 TEST_P(HandleTwistAtLevel, TurnsALineOfBumpsAtTheHandleAndNothingOutside)
 {
   // a line of bumps along x through the handle (0.5, 0.5)
-  const std::vector<synthetic::Bump> bumps = { { 0.44, 0.5, 0.025, 0.01 }, { 0.5, 0.5, 0.025, 0.01 },
-    { 0.56, 0.5, 0.025, 0.01 } };
+  const std::vector<synthetic::Bump> bumps = { { 0.44, 0.5, 0.025, 0.01 },
+    { 0.5, 0.5, 0.025, 0.01 }, { 0.56, 0.5, 0.025, 0.01 } };
   const auto patch = synthetic::MakeBumpyGrid(120, bumps, 0.0);
   MultilevelFitOptions fitOptions;
   fitOptions.NumberOfLevels = 4; // 32 x 32 spans

@@ -70,7 +70,8 @@ TEST(HierarchicalEdit, TheLevelForAWidthMatchesItsSpacing)
 
 TEST(HierarchicalEdit, ACoarseHandleDragsTheSurfaceUnderItExactly)
 {
-  const BSplineLattice plane = synthetic::GraphLattice(16, [](double x, double y) { return 0.1 * x * y; });
+  const BSplineLattice plane =
+    synthetic::GraphLattice(16, [](double x, double y) { return 0.1 * x * y; });
   for (int level = 0; level <= 3; ++level)
   {
     const auto count = CoarseHandleCount(plane, level);
@@ -87,7 +88,10 @@ TEST(HierarchicalEdit, ACoarseHandleDragsTheSurfaceUnderItExactly)
     {
       const double u = knot.x() + reach + 1e-9;
       EXPECT_LT((moved.Evaluate(u, knot.y()) - plane.Evaluate(u, knot.y())).norm(), 1e-12) << level;
-      EXPECT_GT((moved.Evaluate(u - 0.5 * reach, knot.y()) - plane.Evaluate(u - 0.5 * reach, knot.y())).norm(), 1e-4);
+      EXPECT_GT(
+        (moved.Evaluate(u - 0.5 * reach, knot.y()) - plane.Evaluate(u - 0.5 * reach, knot.y()))
+          .norm(),
+        1e-4);
     }
   }
   EXPECT_THROW(MoveCoarseHandle(plane, 5, 0, 0, Vector3::Zero()), std::exception);

@@ -34,7 +34,8 @@ TEST(StrokeSculpt, RaisesTheStrokeAndNothingBeyondItsSupport)
   const BSplineLattice sculpted = SculptAlongStroke(flat, stroke, lift, options);
   // as large as asked along the stroke, away from its ramped ends
   EXPECT_NEAR(sculpted.Evaluate(0.5, 0.5).z(), 0.05, 0.05 * 0.05);
-  EXPECT_NEAR(sculpted.Evaluate(0.4, 0.5).z(), 0.05, 0.1 * 0.05); // the ends' ramp reaches in a little
+  EXPECT_NEAR(
+    sculpted.Evaluate(0.4, 0.5).z(), 0.05, 0.1 * 0.05); // the ends' ramp reaches in a little
   // a coarse span is 1/8 and a cubic B-spline reaches 2 spans from its control point, so
   // nothing moves 3 coarse spans away from the stroke
   for (double u = 0.0; u <= 1.0; u += 0.05)
@@ -52,7 +53,8 @@ TEST(StrokeSculpt, RaisesTheStrokeAndNothingBeyondItsSupport)
 
 TEST(StrokeSculpt, TheDetailKeepsItsHeightOverTheSculptedBase)
 {
-  const std::vector<synthetic::Bump> bumps = { { 0.45, 0.55, 0.06, 0.01 }, { 0.7, 0.06, 0.05, 0.01 } };
+  const std::vector<synthetic::Bump> bumps = { { 0.45, 0.55, 0.06, 0.01 },
+    { 0.7, 0.06, 0.05, 0.01 } };
   const auto patch = synthetic::MakeBumpyGrid(80, bumps);
   MultilevelFitOptions fitOptions;
   fitOptions.NumberOfLevels = 4;
@@ -61,8 +63,9 @@ TEST(StrokeSculpt, TheDetailKeepsItsHeightOverTheSculptedBase)
   const auto detail = ExtractDetail(fit.Lattice, patch.UV, patch.Points, patch.Normals, {});
   StrokeOptions options;
   options.Coarsening = 1;
-  const BSplineLattice sculpted = SculptAlongStroke(
-    fit.Lattice, { Vector2(0.2, 0.5), Vector2(0.8, 0.5) }, { Vector3(0, 0, 0.08), Vector3(0, 0, 0.08) }, options);
+  const BSplineLattice sculpted =
+    SculptAlongStroke(fit.Lattice, { Vector2(0.2, 0.5), Vector2(0.8, 0.5) },
+      { Vector3(0, 0, 0.08), Vector3(0, 0, 0.08) }, options);
   DetailMapping mapping(detail.UV, detail.Detail, detail.NormalCoefficients);
   Points3 before, after;
   mapping.Map(fit.Lattice, 1.0, before, nullptr);
@@ -94,12 +97,16 @@ TEST(StrokeSculpt, RejectsBadStrokes)
 {
   const BSplineLattice flat = synthetic::PlaneLattice(16);
   StrokeOptions options;
-  EXPECT_THROW(SculptAlongStroke(flat, { Vector2(0.5, 0.5) }, { Vector3(0, 0, 1) }, options), std::exception);
-  EXPECT_THROW(SculptAlongStroke(flat, { Vector2(0.5, 0.5), Vector2(0.5, 0.5) }, { Vector3(0, 0, 1), Vector3(0, 0, 1) }, options),
+  EXPECT_THROW(
+    SculptAlongStroke(flat, { Vector2(0.5, 0.5) }, { Vector3(0, 0, 1) }, options), std::exception);
+  EXPECT_THROW(SculptAlongStroke(flat, { Vector2(0.5, 0.5), Vector2(0.5, 0.5) },
+                 { Vector3(0, 0, 1), Vector3(0, 0, 1) }, options),
     std::exception); // zero length
-  EXPECT_THROW(SculptAlongStroke(flat, { Vector2(0.5, 0.5), Vector2(1.5, 0.5) }, { Vector3(0, 0, 1), Vector3(0, 0, 1) }, options),
-    std::exception); // off the domain
+  EXPECT_THROW(SculptAlongStroke(flat, { Vector2(0.5, 0.5), Vector2(1.5, 0.5) },
+                 { Vector3(0, 0, 1), Vector3(0, 0, 1) }, options),
+    std::exception);      // off the domain
   options.Coarsening = 5; // 16 spans cannot be halved 5 times
-  EXPECT_THROW(SculptAlongStroke(flat, { Vector2(0.2, 0.5), Vector2(0.8, 0.5) }, { Vector3(0, 0, 1), Vector3(0, 0, 1) }, options),
+  EXPECT_THROW(SculptAlongStroke(flat, { Vector2(0.2, 0.5), Vector2(0.8, 0.5) },
+                 { Vector3(0, 0, 1), Vector3(0, 0, 1) }, options),
     std::exception);
 }

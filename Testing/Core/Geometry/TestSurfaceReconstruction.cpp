@@ -110,7 +110,8 @@ TEST(SurfaceReconstruction, SphereCapIsAConsistentlyWoundDiskThroughItsPoints)
   {
     normals[i] = points[i].normalized();
   }
-  const FaceBoundary rim = FaceBoundaryLoop(points, normals, faces, std::vector<char>(points.size(), 0), -1);
+  const FaceBoundary rim =
+    FaceBoundaryLoop(points, normals, faces, std::vector<char>(points.size(), 0), -1);
   ASSERT_FALSE(rim.Closed);
   EXPECT_EQ(static_cast<int>(rim.Loop.size()), boundary);
   EXPECT_GT(boundary, 60);
@@ -154,12 +155,15 @@ TEST(SurfaceReconstruction, TiesOfARegularGridGoByPosition)
   std::vector<std::vector<double>> ballast;
   for (int run = 0; run < 6; ++run)
   {
-    ballast.emplace_back(static_cast<std::size_t>(1000 * (run + 1)), 1.0); // (moves what the allocator hands out)
+    ballast.emplace_back(
+      static_cast<std::size_t>(1000 * (run + 1)), 1.0); // (moves what the allocator hands out)
     const Faces got = ReconstructShuffled(grid, static_cast<unsigned>(run));
     Faces differ;
-    std::set_symmetric_difference(got.begin(), got.end(), expected.begin(), expected.end(), std::back_inserter(differ));
-    EXPECT_TRUE(differ.empty()) << "run " << run << ": " << differ.size() << " of " << expected.size()
-                                << " faces differ, the first " << differ.front()[0] << " " << differ.front()[1] << " "
+    std::set_symmetric_difference(
+      got.begin(), got.end(), expected.begin(), expected.end(), std::back_inserter(differ));
+    EXPECT_TRUE(differ.empty()) << "run " << run << ": " << differ.size() << " of "
+                                << expected.size() << " faces differ, the first "
+                                << differ.front()[0] << " " << differ.front()[1] << " "
                                 << differ.front()[2];
   }
 }
@@ -204,9 +208,10 @@ TEST(SurfaceReconstruction, SelectionLoopFollowsTheReconstructedRim)
   double longest = 0.0;
   for (std::size_t a = 0; a < loop.size(); ++a)
   {
-    const Vector3& p = points[static_cast<std::size_t>(reconstructed.PatchIds[static_cast<std::size_t>(loop[a])])];
-    const Vector3& q =
-      points[static_cast<std::size_t>(reconstructed.PatchIds[static_cast<std::size_t>(loop[(a + 1) % loop.size()])])];
+    const Vector3& p =
+      points[static_cast<std::size_t>(reconstructed.PatchIds[static_cast<std::size_t>(loop[a])])];
+    const Vector3& q = points[static_cast<std::size_t>(
+      reconstructed.PatchIds[static_cast<std::size_t>(loop[(a + 1) % loop.size()])])];
     longest = std::max(longest, (p - q).norm());
   }
   EXPECT_LT(longest, 3.0 * reconstructed.MeanSpacing);
@@ -216,7 +221,8 @@ TEST(SurfaceReconstruction, SelectionLoopFollowsTheReconstructedRim)
   std::vector<Vector2> polygon;
   for (Index b : loop)
   {
-    const Vector3& p = points[static_cast<std::size_t>(reconstructed.PatchIds[static_cast<std::size_t>(b)])];
+    const Vector3& p =
+      points[static_cast<std::size_t>(reconstructed.PatchIds[static_cast<std::size_t>(b)])];
     polygon.emplace_back(p.x(), p.y());
   }
   for (std::size_t a = 0; a < polygon.size(); ++a)
@@ -245,7 +251,8 @@ TEST(SurfaceReconstruction, SelectionLoopFollowsTheReconstructedRim)
       const Vector2 v = polygon[(a + 1) % polygon.size()] - Vector2(p.x(), p.y());
       winding += std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));
     }
-    EXPECT_NEAR(winding, 2.0 * M_PI, 1e-6) << "patch point " << reconstructed.PatchIds[i] << " outside the loop";
+    EXPECT_NEAR(winding, 2.0 * M_PI, 1e-6)
+      << "patch point " << reconstructed.PatchIds[i] << " outside the loop";
   }
 
   Points3 plane;
@@ -297,7 +304,8 @@ TEST(SurfaceReconstruction, RandomSamplingsGiveAManifoldWithoutHandles)
       undirected += !twin || edge.first < edge.second ? 1 : 0;
       if (!twin)
       {
-        EXPECT_TRUE(next.emplace(edge.first, edge.second).second) << "a pinch at point " << edge.first;
+        EXPECT_TRUE(next.emplace(edge.first, edge.second).second)
+          << "a pinch at point " << edge.first;
       }
     }
     std::size_t cycles = 0;
@@ -333,7 +341,8 @@ TEST(SurfaceReconstruction, RandomSamplingsGiveAManifoldWithoutHandles)
     {
       parts += find(v) == v ? 1 : 0;
     }
-    const auto euler = static_cast<long>(part.size()) - static_cast<long>(undirected) + static_cast<long>(faces.size());
+    const auto euler = static_cast<long>(part.size()) - static_cast<long>(undirected) +
+      static_cast<long>(faces.size());
     EXPECT_EQ(euler, 2 * static_cast<long>(parts) - static_cast<long>(cycles))
       << "handles: " << parts << " parts, " << cycles << " boundary cycles";
     EXPECT_LE(parts, 3u);

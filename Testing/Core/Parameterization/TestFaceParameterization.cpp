@@ -41,7 +41,9 @@ Mesh WavyDisk(int rings, int sectors, std::uint32_t seed)
       mesh.Points.emplace_back(x, y, height(x, y));
     }
   }
-  auto at = [&](int r, int s) { return r == 0 ? Index(0) : static_cast<Index>(1 + (r - 1) * sectors + (s % sectors)); };
+  auto at = [&](int r, int s) {
+    return r == 0 ? Index(0) : static_cast<Index>(1 + (r - 1) * sectors + (s % sectors));
+  };
   for (int s = 0; s < sectors; ++s)
   {
     mesh.Faces.push_back({ at(0, 0), at(1, s), at(1, s + 1) });
@@ -95,7 +97,8 @@ TEST(FaceParameterization, ADiskOfUnevenTrianglesFoldsNowhere)
     const Mesh mesh = WavyDisk(12, 40, seed);
     std::vector<char> fixed;
     Points2 uv = LoopOnSquare(mesh, fixed);
-    const FaceParameterizationReport report = ParameterizeOverFaces(mesh.Points, mesh.Faces, fixed, uv);
+    const FaceParameterizationReport report =
+      ParameterizeOverFaces(mesh.Points, mesh.Faces, fixed, uv);
     ASSERT_TRUE(report.Solved) << report.Why;
     EXPECT_EQ(report.Holes, 0);
     EXPECT_EQ(report.Unknowns, static_cast<Index>(mesh.Points.size() - mesh.Loop.size()));
@@ -147,7 +150,8 @@ TEST(FaceParameterization, CoincidentPointsAreOneVertex)
   }
   std::vector<char> fixed;
   Points2 uv = LoopOnSquare(mesh, fixed);
-  const FaceParameterizationReport report = ParameterizeOverFaces(mesh.Points, mesh.Faces, fixed, uv);
+  const FaceParameterizationReport report =
+    ParameterizeOverFaces(mesh.Points, mesh.Faces, fixed, uv);
   ASSERT_TRUE(report.Solved) << report.Why;
   EXPECT_EQ(FoldedOrFlat(uv, mesh.Faces), 0);
   for (std::size_t i = original; i < mesh.Points.size(); ++i)
@@ -192,7 +196,8 @@ TEST(FaceParameterization, FacesThatAreNoDiskBoundedByTheLoopAreNotSolved)
   faces = mesh.Faces;
   Points3 points = mesh.Points;
   const Index n = static_cast<Index>(points.size());
-  for (const Vector3& p : { Vector3(5, 0, 0), Vector3(6, 0, 0), Vector3(5, 1, 0), Vector3(6, 1, 0) })
+  for (const Vector3& p :
+    { Vector3(5, 0, 0), Vector3(6, 0, 0), Vector3(5, 1, 0), Vector3(6, 1, 0) })
   {
     points.push_back(p);
   }

@@ -27,13 +27,16 @@ TEST(FoldOverCount, TrianglesOfTheParametersAgainstTheFacesAreCountedAwayFromThe
 {
   GridMesh grid = MakeGridMesh(12);
   // two interior points exchange their parameters: the triangles between them turn over
-  std::swap(grid.UV[static_cast<std::size_t>(5 * 12 + 5)], grid.UV[static_cast<std::size_t>(5 * 12 + 6)]);
-  const FoldOverReport inside = CountFoldsAgainstFaces(grid.Points, grid.Triangles, grid.Border, grid.UV);
+  std::swap(
+    grid.UV[static_cast<std::size_t>(5 * 12 + 5)], grid.UV[static_cast<std::size_t>(5 * 12 + 6)]);
+  const FoldOverReport inside =
+    CountFoldsAgainstFaces(grid.Points, grid.Triangles, grid.Border, grid.UV);
   EXPECT_GT(inside.Flipped, 0);
   // along the loop, the side of the rectangle joins loop points that are no neighbours: two
   // loop points exchanged there are no fold of the map
   GridMesh border = MakeGridMesh(12);
   std::swap(border.UV[3], border.UV[4]);
-  const FoldOverReport alongLoop = CountFoldsAgainstFaces(border.Points, border.Triangles, border.Border, border.UV);
+  const FoldOverReport alongLoop =
+    CountFoldsAgainstFaces(border.Points, border.Triangles, border.Border, border.UV);
   EXPECT_EQ(alongLoop.Flipped, 0);
 }

@@ -72,7 +72,9 @@ TEST(LocalRetriangulation, BringsAMisplacedPointBackAmongItsNeighbours)
   {
     const double x = coordinate(random), y = coordinate(random);
     points.emplace_back(x, y, height(x, y));
-    normals.push_back(Vector3(-0.3 * std::cos(3 * x) * std::cos(2 * y), 0.2 * std::sin(3 * x) * std::sin(2 * y), 1.0).normalized());
+    normals.push_back(Vector3(
+      -0.3 * std::cos(3 * x) * std::cos(2 * y), 0.2 * std::sin(3 * x) * std::sin(2 * y), 1.0)
+                        .normalized());
     first.emplace_back(x, y);
     fixed.push_back(0);
   }
@@ -86,7 +88,8 @@ TEST(LocalRetriangulation, BringsAMisplacedPointBackAmongItsNeighbours)
   Triangles triangles = TriangulatedParameters(first);
   const auto boundary = Boundary(triangles);
   const auto vertices = Vertices(triangles);
-  const LocalRetriangulationReport report = RetriangulateInvertedRegions(points, normals, triangles, fixed);
+  const LocalRetriangulationReport report =
+    RetriangulateInvertedRegions(points, normals, triangles, fixed);
   EXPECT_GT(report.InvertedBefore, 0);
   EXPECT_GE(report.Regions, 1);
   EXPECT_EQ(report.InvertedAfter, 0);
@@ -102,7 +105,9 @@ TEST(LocalRetriangulation, BringsAMisplacedPointBackAmongItsNeighbours)
   {
     EXPECT_LE(count, 2);
   }
-  EXPECT_EQ(static_cast<long>(vertices.size()) - static_cast<long>(uses.size()) + static_cast<long>(triangles.size()), 1);
+  EXPECT_EQ(static_cast<long>(vertices.size()) - static_cast<long>(uses.size()) +
+      static_cast<long>(triangles.size()),
+    1);
 }
 
 TEST(LocalRetriangulation, LeavesARightTriangulationAlone)
@@ -130,5 +135,6 @@ TEST(LocalRetriangulation, RefusesMismatchedInput)
 {
   Points3 points{ Vector3::Zero(), Vector3::UnitX(), Vector3::UnitY() };
   Triangles triangles{ { 0, 1, 2 } };
-  EXPECT_THROW(RetriangulateInvertedRegions(points, {}, triangles, std::vector<char>(3, 0)), std::exception);
+  EXPECT_THROW(
+    RetriangulateInvertedRegions(points, {}, triangles, std::vector<char>(3, 0)), std::exception);
 }

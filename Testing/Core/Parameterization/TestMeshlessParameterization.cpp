@@ -1,6 +1,6 @@
+#include "DelaunayTriangulation2.h"
 #include "FoldOverCount.h"
 #include "MeshlessParameterization.h"
-#include "DelaunayTriangulation2.h"
 #include "PointSimplification.h"
 #include "SyntheticPatches.h"
 
@@ -24,7 +24,8 @@ void ExpectBoundaryOnTheRectangle(const synthetic::DiskPatch& patch, const Point
   {
     onBoundary[i] = 1;
     const Vector2& q = uv[i];
-    const double toSide = std::min({ std::abs(q.x()), std::abs(q.x() - 1), std::abs(q.y()), std::abs(q.y() - 1) });
+    const double toSide =
+      std::min({ std::abs(q.x()), std::abs(q.x() - 1), std::abs(q.y()), std::abs(q.y() - 1) });
     EXPECT_LT(toSide, 1e-14);
     EXPECT_GE(q.minCoeff(), -1e-14);
     EXPECT_LE(q.maxCoeff(), 1 + 1e-14);
@@ -43,7 +44,8 @@ void ExpectBoundaryOnTheRectangle(const synthetic::DiskPatch& patch, const Point
 
 TEST(MeshlessParameterization, PlanarDiskWithoutFoldOvers)
 {
-  const auto patch = synthetic::MakeDisk(60, 160, synthetic::BumpyPlane({ { 0.4, 0.5, 0.15, 0.05 } }));
+  const auto patch =
+    synthetic::MakeDisk(60, 160, synthetic::BumpyPlane({ { 0.4, 0.5, 0.15, 0.05 } }));
   MeshlessParameterizationOptions options;
   const auto result = ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options);
   ExpectBoundaryOnTheRectangle(patch, result.UV);
@@ -79,7 +81,7 @@ TEST(MeshlessParameterization, HybridSchemeMatchesTheFullSolve)
     worst = std::max(worst, (full.UV[i] - hybrid.UV[i]).norm());
     sum += (full.UV[i] - hybrid.UV[i]).norm();
   }
-  EXPECT_LT(worst, 0.04);  // near the corners, where the map is most distorted
+  EXPECT_LT(worst, 0.04); // near the corners, where the map is most distorted
   EXPECT_LT(sum / patch.Points.size(), 0.01);
   const auto fullReport = CountFoldOvers(patch.Points, patch.Normals, full.UV, 4.0 / 150);
   EXPECT_EQ(fullReport.Flipped, 0);
@@ -102,9 +104,11 @@ TEST(MeshlessParameterization, GivenCornersAreUsed)
   EXPECT_EQ(result.UV[patch.Boundary[50]], Vector2(1, 1));
   EXPECT_EQ(result.UV[patch.Boundary[70]], Vector2(0, 1));
   options.Corners = { 10, 10, 50, 70 };
-  EXPECT_THROW(ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options), std::exception);
+  EXPECT_THROW(
+    ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options), std::exception);
   options.Corners = { 10, -1, 50, 70 };
-  EXPECT_THROW(ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options), std::exception);
+  EXPECT_THROW(
+    ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options), std::exception);
 }
 
 TEST(MeshlessParameterization, RejectsBadInput)
@@ -112,7 +116,8 @@ TEST(MeshlessParameterization, RejectsBadInput)
   const auto patch = synthetic::MakeDisk(20, 40, synthetic::BumpyPlane({}));
   MeshlessParameterizationOptions options;
   EXPECT_THROW(ParameterizeMeshless({}, {}, {}, options), std::exception);
-  EXPECT_THROW(ParameterizeMeshless(patch.Points, patch.Normals, { 0, 1, 2 }, options), std::exception);
+  EXPECT_THROW(
+    ParameterizeMeshless(patch.Points, patch.Normals, { 0, 1, 2 }, options), std::exception);
   IndexList twice = patch.Boundary;
   twice[5] = twice[4];
   EXPECT_THROW(ParameterizeMeshless(patch.Points, patch.Normals, twice, options), std::exception);
@@ -219,7 +224,8 @@ TEST(MeshlessParameterization, AHybridSchemeWithADenseLoopKeepsTheRimUnfolded)
   EXPECT_LT(hybrid.SolvedPointCount, 2200);
   const auto report = CountFoldOvers(patch.Points, patch.Normals, hybrid.UV, 8.0 / n);
   EXPECT_GT(report.Triangles, 190000);
-  EXPECT_LE(report.Flipped * 5000, report.Triangles) << report.Flipped << " of " << report.Triangles;
+  EXPECT_LE(report.Flipped * 5000, report.Triangles)
+    << report.Flipped << " of " << report.Triangles;
 }
 
 namespace

@@ -33,7 +33,8 @@ TEST(MeshUntangling, FoldedFacesAreUnfoldedAndTheBorderStays)
   mesh.UV[7 + 3 * 12] -= Vector2(0.15, 0.0);
   ASSERT_GT(CountUVOrientationFlips(mesh.UV, mesh.Triangles).Flipped, 0);
   const Points2 before = mesh.UV;
-  const UntanglingReport report = UntangleOverMesh(mesh.UV, mesh.Points, mesh.Triangles, mesh.Border);
+  const UntanglingReport report =
+    UntangleOverMesh(mesh.UV, mesh.Points, mesh.Triangles, mesh.Border);
   EXPECT_GT(report.Before, 0);
   EXPECT_EQ(report.After, 0);
   EXPECT_EQ(CountUVOrientationFlips(mesh.UV, mesh.Triangles).Flipped, 0);
@@ -46,7 +47,8 @@ TEST(MeshUntangling, AnUnfoldedMeshIsLeftAlone)
 {
   GridMesh mesh = MakeGridMesh(8);
   const Points2 before = mesh.UV;
-  const UntanglingReport report = UntangleOverMesh(mesh.UV, mesh.Points, mesh.Triangles, mesh.Border);
+  const UntanglingReport report =
+    UntangleOverMesh(mesh.UV, mesh.Points, mesh.Triangles, mesh.Border);
   EXPECT_EQ(report.Before, 0);
   EXPECT_EQ(report.Passes, 0);
   EXPECT_EQ(mesh.UV, before);
@@ -166,7 +168,8 @@ TEST(PointCloudUntangling, TheWindowsFindTheFoldsOfTheWholeTriangulation)
     for (int i = 0; i < n; ++i)
     {
       const bool border = i == 0 || j == 0 || i == n - 1 || j == n - 1;
-      const double u = i * h + (border ? 0.0 : jitter(random) * h), v = j * h + (border ? 0.0 : jitter(random) * h);
+      const double u = i * h + (border ? 0.0 : jitter(random) * h),
+                   v = j * h + (border ? 0.0 : jitter(random) * h);
       points.emplace_back(u, v, 0.0);
       uv.emplace_back(u, v);
       fixed.push_back(border ? 1 : 0);
@@ -180,7 +183,8 @@ TEST(PointCloudUntangling, TheWindowsFindTheFoldsOfTheWholeTriangulation)
   const FoldOverReport whole = CountFoldOvers(points, normals, uv, 4 * h);
   ASSERT_GT(whole.Flipped, 4);
   const UntanglingReport report = UntangleOverPoints(uv, points, normals, fixed, 8, 4 * h);
-  EXPECT_LE(std::abs(report.Before - whole.Flipped), 1) << report.Before << " against " << whole.Flipped;
+  EXPECT_LE(std::abs(report.Before - whole.Flipped), 1)
+    << report.Before << " against " << whole.Flipped;
   EXPECT_EQ(report.Triangles, whole.Triangles);
   EXPECT_EQ(report.After, 0);
   EXPECT_EQ(CountFoldOvers(points, normals, uv, 4 * h).Flipped, 0);

@@ -117,7 +117,8 @@ TEST(SurfaceEdgeFlips, InThePlaneTheyEndAtTheDelaunayTriangulation)
   ASSERT_NE(EdgesOf(triangles), delaunay) << "the warp should change the triangulation";
   const auto boundary = BoundaryOf(triangles);
   const std::vector<char> free(sample.Points.size(), 0);
-  const SurfaceEdgeFlipReport report = FlipTowardSurface(sample.Points, sample.Normals, triangles, free);
+  const SurfaceEdgeFlipReport report =
+    FlipTowardSurface(sample.Points, sample.Normals, triangles, free);
   EXPECT_GT(report.Flips, 0);
   EXPECT_EQ(report.InvertedAfter, 0);
   EXPECT_EQ(EdgesOf(triangles), delaunay);
@@ -147,7 +148,8 @@ TEST(SurfaceEdgeFlips, TurnTrianglesThatFaceAwayBack)
   }
   first[p] = sample.Flat[q] + 0.6 * (sample.Flat[q] - sample.Flat[p]);
   Triangles triangles = TriangulatedParameters(first);
-  const SurfaceEdgeFlipReport report = FlipTowardSurface(sample.Points, sample.Normals, triangles, sample.OnSquare);
+  const SurfaceEdgeFlipReport report =
+    FlipTowardSurface(sample.Points, sample.Normals, triangles, sample.OnSquare);
   EXPECT_GT(report.InvertedBefore, 0);
   EXPECT_EQ(report.InvertedAfter, 0);
 }
@@ -161,10 +163,11 @@ TEST(SurfaceEdgeFlips, NeverJoinTwoLoopPointsAcrossTheDisk)
   const auto boundary = BoundaryOf(triangles);
   for (const auto& [a, b] : EdgesOf(triangles))
   {
-    if (sample.OnSquare[static_cast<std::size_t>(a)] && sample.OnSquare[static_cast<std::size_t>(b)] &&
-      !boundary.count({ a, b }))
+    if (sample.OnSquare[static_cast<std::size_t>(a)] &&
+      sample.OnSquare[static_cast<std::size_t>(b)] && !boundary.count({ a, b }))
     {
-      EXPECT_TRUE(before.count({ a, b })) << "a new chord between loop points " << a << " and " << b;
+      EXPECT_TRUE(before.count({ a, b }))
+        << "a new chord between loop points " << a << " and " << b;
     }
   }
 }
@@ -202,7 +205,8 @@ TEST(SurfaceEdgeFlips, GoByPositionsNotNumbers)
     const std::vector<char> free(n, 0);
     FlipTowardSurface(s->Points, s->Normals, original, free);
     FlipTowardSurface(points, normals, shuffled, free);
-    std::set<std::pair<Vector3, Vector3>, bool (*)(const std::pair<Vector3, Vector3>&, const std::pair<Vector3, Vector3>&)>
+    std::set<std::pair<Vector3, Vector3>,
+      bool (*)(const std::pair<Vector3, Vector3>&, const std::pair<Vector3, Vector3>&)>
       a([](const auto& x, const auto& y) {
         return LexicographicallyBefore(x.first, y.first) ||
           (x.first == y.first && LexicographicallyBefore(x.second, y.second));
@@ -210,12 +214,14 @@ TEST(SurfaceEdgeFlips, GoByPositionsNotNumbers)
     auto b = a;
     for (const auto& [u, v] : EdgesOf(original))
     {
-      const Vector3 &p = s->Points[static_cast<std::size_t>(u)], &q = s->Points[static_cast<std::size_t>(v)];
+      const Vector3 &p = s->Points[static_cast<std::size_t>(u)],
+                    &q = s->Points[static_cast<std::size_t>(v)];
       a.emplace(LexicographicallyBefore(p, q) ? p : q, LexicographicallyBefore(p, q) ? q : p);
     }
     for (const auto& [u, v] : EdgesOf(shuffled))
     {
-      const Vector3 &p = points[static_cast<std::size_t>(u)], &q = points[static_cast<std::size_t>(v)];
+      const Vector3 &p = points[static_cast<std::size_t>(u)],
+                    &q = points[static_cast<std::size_t>(v)];
       b.emplace(LexicographicallyBefore(p, q) ? p : q, LexicographicallyBefore(p, q) ? q : p);
     }
     EXPECT_TRUE(a == b) << (s == &grid ? "grid" : "random");

@@ -22,9 +22,9 @@ constexpr double Pi = 3.14159265358979323846;
 struct RingDisk
 {
   Neighbourhood Hood;
-  Points3 Normals;              // per active point
-  std::vector<char> InPatch;    // per active point
-  std::vector<LocalIndex> Rim;  // the patch's outermost ring, counter-clockwise from +z
+  Points3 Normals;             // per active point
+  std::vector<char> InPatch;   // per active point
+  std::vector<LocalIndex> Rim; // the patch's outermost ring, counter-clockwise from +z
 };
 
 RingDisk MakeRingDisk(int rings)

@@ -54,7 +54,8 @@ Index AddGridsSharingACorner(int n, int m, Points3& points, Faces& faces)
 
 // the loop's steps are edges that one face uses, and it turns counter-clockwise seen from +z
 // (the signed area of the polygon it makes in the plane)
-void ExpectBoundaryLoop(const IndexList& loop, const Points3& points, const Faces& faces, double turn)
+void ExpectBoundaryLoop(
+  const IndexList& loop, const Points3& points, const Faces& faces, double turn)
 {
   std::map<std::pair<Index, Index>, int> uses;
   for (const auto& f : faces)
@@ -109,7 +110,8 @@ TEST(FaceBoundaryLoop, PartsTouchingAtAVertexKeepTheSeedsPart)
   const FaceBoundary small = FaceBoundaryLoop(points, normals, faces, {}, 30);
   ASSERT_FALSE(small.Loop.empty());
   EXPECT_LT(small.Faces.size(), 8u);
-  EXPECT_TRUE(std::none_of(small.Loop.begin(), small.Loop.end(), [](Index v) { return v < 25 && v != 24; }));
+  EXPECT_TRUE(
+    std::none_of(small.Loop.begin(), small.Loop.end(), [](Index v) { return v < 25 && v != 24; }));
 }
 
 // Two grids of one size sharing a corner, the seed on it: which one stays goes by position, so
@@ -127,7 +129,8 @@ TEST(FaceBoundaryLoop, EqualPartsTouchingAtTheSeedKeepTheOneLowestByPosition)
     {
       for (const Index v : f)
       {
-        lowest = where[static_cast<std::size_t>(v)].x() + where[static_cast<std::size_t>(v)].y() < lowest.x() + lowest.y()
+        lowest = where[static_cast<std::size_t>(v)].x() + where[static_cast<std::size_t>(v)].y() <
+            lowest.x() + lowest.y()
           ? where[static_cast<std::size_t>(v)]
           : lowest;
       }
@@ -156,8 +159,9 @@ TEST(FaceBoundaryLoop, AHoleInsideStaysInsideTheOuterLoop)
   AddGrid(7, Vector3::Zero(), points, faces);
   // the cell of the middle (3, 3)-(4, 4) has no faces
   const Index a = 3 + 3 * 7;
-  faces.erase(std::remove_if(faces.begin(), faces.end(),
-                [&](const std::array<Index, 3>& f) { return f[0] == a && (f[1] == a + 1 || f[1] == a + 8); }),
+  faces.erase(
+    std::remove_if(faces.begin(), faces.end(),
+      [&](const std::array<Index, 3>& f) { return f[0] == a && (f[1] == a + 1 || f[1] == a + 8); }),
     faces.end());
   ASSERT_EQ(faces.size(), 70u);
   const Points3 normals(points.size(), Vector3::UnitZ());
@@ -186,7 +190,8 @@ TEST(FaceBoundaryLoop, ANonManifoldEdgeOrAClosedPartGivesNoLoop)
 
   const Points3 corners{ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
   const Faces tetrahedron{ { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 2, 0, 3 } };
-  const FaceBoundary closed = FaceBoundaryLoop(corners, Points3(4, Vector3::UnitZ()), tetrahedron, {}, 0);
+  const FaceBoundary closed =
+    FaceBoundaryLoop(corners, Points3(4, Vector3::UnitZ()), tetrahedron, {}, 0);
   EXPECT_TRUE(closed.Closed);
   EXPECT_TRUE(closed.Loop.empty());
 }
@@ -232,7 +237,8 @@ TEST(FaceBoundaryLoop, APatchWithAPointPerFaceCornerFollowsItsFaces)
     EXPECT_TRUE(places.insert({ p.x(), p.y(), p.z() }).second);
     for (Index i = 0; i < b; ++i)
     {
-      EXPECT_NE(points[static_cast<std::size_t>(i)], p) << "loop point " << b << " is not the first at its place";
+      EXPECT_NE(points[static_cast<std::size_t>(i)], p)
+        << "loop point " << b << " is not the first at its place";
     }
   }
   EXPECT_EQ(patch.FaceVertex.size(), patch.PatchIds.size());

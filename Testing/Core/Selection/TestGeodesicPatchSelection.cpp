@@ -634,10 +634,12 @@ TEST(GeodesicPatchSelection, AMeshPatchFollowsItsFacesWhereTheNeighboursSeeNoSur
   for (std::size_t k = 0; k < patch.BoundaryLoop.size(); ++k)
   {
     const Index a = patch.FaceVertex[static_cast<std::size_t>(patch.BoundaryLoop[k])];
-    const Index b = patch.FaceVertex[static_cast<std::size_t>(patch.BoundaryLoop[(k + 1) % patch.BoundaryLoop.size()])];
-    const bool edge = std::any_of(patch.Faces.begin(), patch.Faces.end(), [&](const std::array<Index, 3>& f) {
-      return std::count(f.begin(), f.end(), a) + std::count(f.begin(), f.end(), b) == 2;
-    });
+    const Index b = patch.FaceVertex[static_cast<std::size_t>(
+      patch.BoundaryLoop[(k + 1) % patch.BoundaryLoop.size()])];
+    const bool edge =
+      std::any_of(patch.Faces.begin(), patch.Faces.end(), [&](const std::array<Index, 3>& f) {
+        return std::count(f.begin(), f.end(), a) + std::count(f.begin(), f.end(), b) == 2;
+      });
     EXPECT_TRUE(edge) << "loop step " << k;
   }
 }
@@ -675,7 +677,8 @@ TEST(GeodesicPatchSelection, ACloudFollowsTheSurfaceThroughItsPointsNotItsNeighb
       {
         const double shift = sheet == 0 ? 0.0 : 0.5 * h;
         const double x = i * h + shift, y = j * h + shift;
-        points.emplace_back(x, y, sheet == 0 ? 0.05 * std::sin(3.0 * x) : -1.2 * h + 0.05 * std::sin(3.0 * x));
+        points.emplace_back(
+          x, y, sheet == 0 ? 0.05 * std::sin(3.0 * x) : -1.2 * h + 0.05 * std::sin(3.0 * x));
       }
     }
   }

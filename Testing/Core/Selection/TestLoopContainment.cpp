@@ -52,7 +52,9 @@ Planar MakePlanar()
     LocalIndex best = -1;
     for (std::size_t i = 0; i < active; ++i)
     {
-      if (best < 0 || (planar.Hood.Points[i] - target).norm() < (planar.Hood.Points[static_cast<std::size_t>(best)] - target).norm())
+      if (best < 0 ||
+        (planar.Hood.Points[i] - target).norm() <
+          (planar.Hood.Points[static_cast<std::size_t>(best)] - target).norm())
       {
         best = static_cast<LocalIndex>(i);
       }
@@ -72,7 +74,8 @@ Planar MakePlanar()
     {
       const Vector3& u = planar.Hood.Points[static_cast<std::size_t>(loop[a])];
       const Vector3& v = planar.Hood.Points[static_cast<std::size_t>(loop[b])];
-      if ((u.y() > p.y()) != (v.y() > p.y()) && p.x() < (v.x() - u.x()) * (p.y() - u.y()) / (v.y() - u.y()) + u.x())
+      if ((u.y() > p.y()) != (v.y() > p.y()) &&
+        p.x() < (v.x() - u.x()) * (p.y() - u.y()) / (v.y() - u.y()) + u.x())
       {
         inside = !inside;
       }
@@ -94,7 +97,9 @@ Planar MakePlanar()
     if (!planar.Boundary.InPatch[i])
     {
       const Vector3 spot = 0.5 * (a + b) + outward / (3.0 * n);
-      if (stray < 0 || (planar.Hood.Points[i] - spot).norm() < (planar.Hood.Points[static_cast<std::size_t>(stray)] - spot).norm())
+      if (stray < 0 ||
+        (planar.Hood.Points[i] - spot).norm() <
+          (planar.Hood.Points[static_cast<std::size_t>(stray)] - spot).norm())
       {
         stray = static_cast<LocalIndex>(i);
       }
@@ -147,7 +152,9 @@ TEST(LoopContainment, CutsASpikeIntoThePatchAndNothingElse)
   // the loop point whose neighbours on the loop are nearest each other moved a spacing into
   // the patch: the loop spikes inwards there
   auto& loop = planar.Boundary.Loop;
-  const auto at = [&](std::size_t k) { return planar.Hood.Points[static_cast<std::size_t>(loop[k % loop.size()])]; };
+  const auto at = [&](std::size_t k) {
+    return planar.Hood.Points[static_cast<std::size_t>(loop[k % loop.size()])];
+  };
   std::size_t chosen = 1;
   for (std::size_t k = 1; k <= loop.size(); ++k)
   {

@@ -57,7 +57,8 @@ TEST(LoopNotches, ANotchBehindAChordIsFound)
   ASSERT_EQ(notches.size(), 3u);
   for (const auto& f : notches)
   {
-    EXPECT_NE(std::find(f.begin(), f.end(), Index(18)), f.end()) << "a face of the notch holds its inner point";
+    EXPECT_NE(std::find(f.begin(), f.end(), Index(18)), f.end())
+      << "a face of the notch holds its inner point";
   }
 }
 

@@ -36,16 +36,23 @@ TEST(DetailMixing, TheWeightSharesOutTheTwoDetails)
   for (double alpha : { 0.0, 0.25, 1.0 })
   {
     options.Weight = alpha;
-    const auto mixed = MixDetails(target.Points, target.UV, a.Points, a.UV, b.Points, b.UV, options);
+    const auto mixed =
+      MixDetails(target.Points, target.UV, a.Points, a.UV, b.Points, b.UV, options);
     ASSERT_EQ(mixed.Points.size(), target.Points.size());
     // each bump at its place, at its share of the height (the coarse base takes a little of it)
-    EXPECT_NEAR(HeightNear(mixed, Vector2(First.X, First.Y)), alpha * First.Height, 0.15 * First.Height) << alpha;
-    EXPECT_NEAR(HeightNear(mixed, Vector2(Second.X, Second.Y)), (1 - alpha) * Second.Height, 0.15 * Second.Height)
+    EXPECT_NEAR(
+      HeightNear(mixed, Vector2(First.X, First.Y)), alpha * First.Height, 0.15 * First.Height)
+      << alpha;
+    EXPECT_NEAR(HeightNear(mixed, Vector2(Second.X, Second.Y)), (1 - alpha) * Second.Height,
+      0.15 * Second.Height)
       << alpha;
     // the detail placed is the weighted sum, exactly
     for (std::size_t i = 0; i < mixed.Points.size(); ++i)
     {
-      ASSERT_LT((mixed.Detail[i] - (alpha * mixed.FirstDetail[i] + (1 - alpha) * mixed.SecondDetail[i])).norm(), 1e-15);
+      ASSERT_LT(
+        (mixed.Detail[i] - (alpha * mixed.FirstDetail[i] + (1 - alpha) * mixed.SecondDetail[i]))
+          .norm(),
+        1e-15);
     }
   }
 }

@@ -55,7 +55,8 @@ void ExpectBumpsKeptAndInPlace(const DetailTransferResult& result)
     double best = -1.0;
     for (std::size_t i = 0; i < result.Points.size(); ++i)
     {
-      if ((result.UV[i] - Vector2(bump.X, bump.Y)).norm() < bump.Radius && result.SourceDetail[i].z() > best)
+      if ((result.UV[i] - Vector2(bump.X, bump.Y)).norm() < bump.Radius &&
+        result.SourceDetail[i].z() > best)
       {
         best = result.SourceDetail[i].z();
         top = i;
@@ -78,8 +79,10 @@ DetailTransferOptions Coarse()
 TEST(DetailTransfer, BumpsOnAPlaneKeepTheirHeightsOnASphereCap)
 {
   const auto source = synthetic::MakeBumpyGrid(100, Bumps);
-  const auto [cap, capUV] = Surface(80, [](double x, double y) { return synthetic::SphereCap(1.5)(x, y).first; });
-  const auto result = TransferDetail(source.Points, source.UV, source.Normals, cap, capUV, Coarse());
+  const auto [cap, capUV] =
+    Surface(80, [](double x, double y) { return synthetic::SphereCap(1.5)(x, y).first; });
+  const auto result =
+    TransferDetail(source.Points, source.UV, source.Normals, cap, capUV, Coarse());
   ExpectBumpsKeptAndInPlace(result);
 }
 
@@ -87,15 +90,18 @@ TEST(DetailTransfer, BumpsOnAPlaneKeepTheirHeightsOnACylinder)
 {
   const auto source = synthetic::MakeBumpyGrid(100, Bumps);
   const synthetic::CylinderBend roll{ 0.8 };
-  const auto [tube, tubeUV] = Surface(80, [&](double x, double y) { return roll(Vector3(x, y, 0.0)); });
-  const auto result = TransferDetail(source.Points, source.UV, source.Normals, tube, tubeUV, Coarse());
+  const auto [tube, tubeUV] =
+    Surface(80, [&](double x, double y) { return roll(Vector3(x, y, 0.0)); });
+  const auto result =
+    TransferDetail(source.Points, source.UV, source.Normals, tube, tubeUV, Coarse());
   ExpectBumpsKeptAndInPlace(result);
 }
 
 TEST(DetailTransfer, TheScaleFollowsTheSizesOfTheBaseSurfaces)
 {
   const auto source = synthetic::MakeBumpyGrid(60, Bumps);
-  const auto [big, bigUV] = Surface(60, [](double x, double y) { return Vector3(3 * x, 3 * y, 0.0); });
+  const auto [big, bigUV] =
+    Surface(60, [](double x, double y) { return Vector3(3 * x, 3 * y, 0.0); });
   DetailTransferOptions options = Coarse();
   options.Scale = 0.0;
   const auto result = TransferDetail(source.Points, source.UV, {}, big, bigUV, options);
@@ -106,7 +112,9 @@ TEST(DetailTransfer, OnlyTheFineBandMovesWhenTheBaseKeepsTheWaves)
 {
   // the source: large waves plus small bumps; the target: a plane
   const std::vector<synthetic::Bump> small = { { 0.5, 0.5, 0.03, 0.004 } };
-  auto waves = [](double x, double y) { return 0.05 * std::sin(2 * M_PI * x) * std::sin(2 * M_PI * y); };
+  auto waves = [](double x, double y) {
+    return 0.05 * std::sin(2 * M_PI * x) * std::sin(2 * M_PI * y);
+  };
   const auto grid = synthetic::MakeBumpyGrid(120, small, 0.3, 4);
   Points3 source = grid.Points;
   for (std::size_t i = 0; i < source.size(); ++i)
@@ -130,7 +138,8 @@ TEST(DetailTransfer, OnlyTheFineBandMovesWhenTheBaseKeepsTheWaves)
     {
       bump = std::max(bump, height);
     }
-    if ((fine.UV[i] - Vector2(0.5, 0.5)).norm() > 0.1 && fine.UV[i].minCoeff() > 0.1 && fine.UV[i].maxCoeff() < 0.9)
+    if ((fine.UV[i] - Vector2(0.5, 0.5)).norm() > 0.1 && fine.UV[i].minCoeff() > 0.1 &&
+      fine.UV[i].maxCoeff() < 0.9)
     {
       wave = std::max(wave, std::abs(height));
     }
@@ -155,12 +164,14 @@ TEST(DetailTransfer, FeaturesLandOnTheirPartners)
   DetailTransferOptions options = Coarse();
   options.SourceFeatures = { Vector2(0.3, 0.3), Vector2(0.7, 0.6) };
   options.TargetFeatures = { Vector2(0.45, 0.4), Vector2(0.7, 0.6) };
-  const auto result = TransferDetail(source.Points, source.UV, source.Normals, plane, planeUV, options);
+  const auto result =
+    TransferDetail(source.Points, source.UV, source.Normals, plane, planeUV, options);
   EXPECT_GT(result.SmallestWarpJacobian, 0.0);
   std::size_t top = 0;
   for (std::size_t i = 0; i < result.Points.size(); ++i)
   {
-    if ((source.UV[i] - Vector2(0.3, 0.3)).norm() < 0.06 && result.Points[i].z() > result.Points[top].z())
+    if ((source.UV[i] - Vector2(0.3, 0.3)).norm() < 0.06 &&
+      result.Points[i].z() > result.Points[top].z())
     {
       top = i;
     }
@@ -209,11 +220,14 @@ TEST(ParameterWarp, PairsCoincideAndTheWarpIsOneToOne)
 TEST(ParameterWarp, ImpossibleOrBadPairsAreRefused)
 {
   // two pairs that cross each other over a long way fold the domain
-  EXPECT_THROW(ParameterWarp({ Vector2(0.3, 0.5), Vector2(0.7, 0.5) }, { Vector2(0.7, 0.5), Vector2(0.3, 0.5) }),
+  EXPECT_THROW(ParameterWarp({ Vector2(0.3, 0.5), Vector2(0.7, 0.5) },
+                 { Vector2(0.7, 0.5), Vector2(0.3, 0.5) }),
     std::exception);
-  EXPECT_THROW(ParameterWarp({ Vector2(0.3, 0.5) }, {}), std::exception);                       // counts
-  EXPECT_THROW(ParameterWarp({ Vector2(1.3, 0.5) }, { Vector2(0.5, 0.5) }), std::exception);    // outside
-  EXPECT_THROW(ParameterWarp({ Vector2(0.3, 0.5), Vector2(0.3, 0.5) }, { Vector2(0.4, 0.5), Vector2(0.2, 0.5) }),
+  EXPECT_THROW(ParameterWarp({ Vector2(0.3, 0.5) }, {}), std::exception); // counts
+  EXPECT_THROW(
+    ParameterWarp({ Vector2(1.3, 0.5) }, { Vector2(0.5, 0.5) }), std::exception); // outside
+  EXPECT_THROW(ParameterWarp({ Vector2(0.3, 0.5), Vector2(0.3, 0.5) },
+                 { Vector2(0.4, 0.5), Vector2(0.2, 0.5) }),
     std::exception); // one source feature sent two ways
 }
 
@@ -223,10 +237,14 @@ TEST(DetailTransfer, ABeltRemovesTheSeam)
   // the transferred region's left side u = 0.3; the target: a plane, no detail of its own
   const double amplitude = 0.005;
   const auto [source, sourceUV] = Surface(
-    100, [&](double x, double y) { return Vector3(x, y, amplitude * std::cos(2 * M_PI * (x - 0.3) / 0.2)); },
+    100,
+    [&](double x, double y) {
+      return Vector3(x, y, amplitude * std::cos(2 * M_PI * (x - 0.3) / 0.2));
+    },
     0.0); // a regular grid: the row below has every sample
 
-  const auto [target, targetUV] = Surface(100, [](double x, double y) { return Vector3(x, y, 0.0); });
+  const auto [target, targetUV] =
+    Surface(100, [](double x, double y) { return Vector3(x, y, 0.0); });
   auto jump = [&](const std::array<double, 4>& effective, const std::array<double, 4>& filter) {
     DetailTransferOptions options;
     options.Levels = 2;
@@ -238,7 +256,8 @@ TEST(DetailTransfer, ABeltRemovesTheSeam)
     std::vector<std::pair<double, double>> row; // (u, height)
     for (std::size_t i = 0; i < result.UV.size(); ++i)
     {
-      if (std::abs(result.UV[i].y() - 0.505) < 0.004 && result.UV[i].x() > 0.15 && result.UV[i].x() < 0.45)
+      if (std::abs(result.UV[i].y() - 0.505) < 0.004 && result.UV[i].x() > 0.15 &&
+        result.UV[i].x() < 0.45)
       {
         row.emplace_back(result.UV[i].x(), result.Points[i].z());
       }
@@ -252,13 +271,15 @@ TEST(DetailTransfer, ABeltRemovesTheSeam)
     return largest;
   };
   const double withBelt = jump({ 0.3, 0.7, 0.3, 0.7 }, { 0.2, 0.8, 0.2, 0.8 });
-  const double withoutBelt = jump({ 0.3, 0.7, 0.3, 0.7 }, { 0.3 - 1e-9, 0.7 + 1e-9, 0.3 - 1e-9, 0.7 + 1e-9 });
+  const double withoutBelt =
+    jump({ 0.3, 0.7, 0.3, 0.7 }, { 0.3 - 1e-9, 0.7 + 1e-9, 0.3 - 1e-9, 0.7 + 1e-9 });
   // without a belt the crest starts at once (a jump of about the amplitude); with one the
   // change between samples is bounded by the waves' own slope plus amplitude times the belt's
   // slope (1.5 / 0.1 per unit of u), over the sample spacing
   const double spacing = 1.0 / 99;
   EXPECT_GT(withoutBelt, 0.7 * amplitude);
-  EXPECT_LT(withBelt, spacing * (2 * M_PI / 0.2 * amplitude + 1.5 / 0.1 * amplitude)) << withoutBelt;
+  EXPECT_LT(withBelt, spacing * (2 * M_PI / 0.2 * amplitude + 1.5 / 0.1 * amplitude))
+    << withoutBelt;
   EXPECT_LT(withBelt, 0.6 * withoutBelt);
 }
 
@@ -267,14 +288,20 @@ TEST(DetailTransfer, BadInputIsRefused)
   const auto source = synthetic::MakeBumpyGrid(20, Bumps);
   Points2 outside = source.UV;
   outside[3] = Vector2(1.5, 0.5);
-  EXPECT_THROW(TransferDetail(source.Points, outside, {}, source.Points, source.UV, {}), std::exception);
-  EXPECT_THROW(TransferDetail(source.Points, source.UV, {}, { Vector3::Zero() }, { Vector2::Zero() }, {}), std::exception);
-  EXPECT_THROW(TransferDetail(source.Points, source.UV, { Vector3::UnitZ() }, source.Points, source.UV, {}),
+  EXPECT_THROW(
+    TransferDetail(source.Points, outside, {}, source.Points, source.UV, {}), std::exception);
+  EXPECT_THROW(
+    TransferDetail(source.Points, source.UV, {}, { Vector3::Zero() }, { Vector2::Zero() }, {}),
+    std::exception);
+  EXPECT_THROW(
+    TransferDetail(source.Points, source.UV, { Vector3::UnitZ() }, source.Points, source.UV, {}),
     std::exception);
   DetailTransferOptions options;
   options.SourceFeatures = { Vector2(0.5, 0.5) };
-  EXPECT_THROW(TransferDetail(source.Points, source.UV, {}, source.Points, source.UV, options), std::exception);
+  EXPECT_THROW(TransferDetail(source.Points, source.UV, {}, source.Points, source.UV, options),
+    std::exception);
   options.SourceFeatures.clear();
   options.Scale = -1.0;
-  EXPECT_THROW(TransferDetail(source.Points, source.UV, {}, source.Points, source.UV, options), std::exception);
+  EXPECT_THROW(TransferDetail(source.Points, source.UV, {}, source.Points, source.UV, options),
+    std::exception);
 }

@@ -26,7 +26,8 @@ struct Host
     options.NumberOfLevels = 3;
     options.InitialSpansU = options.InitialSpansV = 4;
     this->Lattice = FitMultilevelBSpline(this->Patch.UV, this->Patch.Points, {}, options).Lattice;
-    this->Detail = ExtractDetail(this->Lattice, this->Patch.UV, this->Patch.Points, this->Patch.Normals, {});
+    this->Detail =
+      ExtractDetail(this->Lattice, this->Patch.UV, this->Patch.Points, this->Patch.Normals, {});
   }
 };
 
@@ -73,7 +74,8 @@ TEST(PatchPaste, CoversTheRegionUnderThePatchAndNothingElse)
 {
   const Host host;
   const auto disk = DiskWithABump();
-  const auto pasted = PastePatch(host.Lattice, host.Patch.Points, host.Patch.UV, disk.Points, disk.Normals, {});
+  const auto pasted =
+    PastePatch(host.Lattice, host.Patch.Points, host.Patch.UV, disk.Points, disk.Normals, {});
   const double h = 1.0 / 99;
   for (std::size_t i = 0; i < host.Patch.Points.size(); ++i)
   {
@@ -101,10 +103,12 @@ TEST(PatchPaste, ThePatchFollowsABentHostKeepingItsDetailWithoutASeam)
 {
   const Host host;
   const auto disk = DiskWithABump();
-  const auto pasted = PastePatch(host.Lattice, host.Patch.Points, host.Patch.UV, disk.Points, disk.Normals, {});
+  const auto pasted =
+    PastePatch(host.Lattice, host.Patch.Points, host.Patch.UV, disk.Points, disk.Normals, {});
   const BSplineLattice bent = Bent(host.Lattice);
 
-  DetailMapping patchMapping(pasted.Detail.UV, pasted.Detail.Detail, pasted.Detail.NormalCoefficients);
+  DetailMapping patchMapping(
+    pasted.Detail.UV, pasted.Detail.Detail, pasted.Detail.NormalCoefficients);
   Points3 patchAfter;
   patchMapping.Map(bent, 1.0, patchAfter, nullptr);
   DetailMapping hostMapping(host.Detail.UV, host.Detail.Detail, host.Detail.NormalCoefficients);
@@ -142,8 +146,10 @@ TEST(PatchPaste, ThePatchFollowsABentHostKeepingItsDetailWithoutASeam)
   {
     for (int k = 0; k < 360; ++k)
     {
-      const Vector2 uv = Vector2(0.5, 0.5) + r * Vector2(std::cos(k * M_PI / 180), std::sin(k * M_PI / 180));
-      widest = std::max(widest, std::sqrt(tree.Nearest(bent.Evaluate(uv.x(), uv.y())).SquaredDistance));
+      const Vector2 uv =
+        Vector2(0.5, 0.5) + r * Vector2(std::cos(k * M_PI / 180), std::sin(k * M_PI / 180));
+      widest =
+        std::max(widest, std::sqrt(tree.Nearest(bent.Evaluate(uv.x(), uv.y())).SquaredDistance));
     }
   }
   EXPECT_LT(widest, spacing) << "the widest hole at the seam";
@@ -219,16 +225,23 @@ TEST(PatchPaste, APatchAwayFromTheHostOrDegenerateIsAnError)
   {
     p += Vector3(5.0, 0.0, 0.0);
   }
-  EXPECT_THROW(PastePatch(host.Lattice, host.Patch.Points, host.Patch.UV, far, {}, {}), std::exception);
+  EXPECT_THROW(
+    PastePatch(host.Lattice, host.Patch.Points, host.Patch.UV, far, {}, {}), std::exception);
   // beside the host, within the search but not over it
   Points3 beside = disk.Points;
   for (auto& p : beside)
   {
     p += Vector3(0.0, 0.0, 0.0) + Vector3(0.66, 0.0, 0.0);
   }
-  EXPECT_THROW(PastePatch(host.Lattice, host.Patch.Points, host.Patch.UV, beside, {}, {}), std::exception);
-  const Points3 line = { Vector3(0.5, 0.5, 0), Vector3(0.5, 0.5, 0), Vector3(0.5, 0.5, 0), Vector3(0.5, 0.5, 0) };
-  EXPECT_THROW(PastePatch(host.Lattice, host.Patch.Points, host.Patch.UV, line, {}, {}), std::exception);
-  EXPECT_THROW(PastePatch(host.Lattice, host.Patch.Points, {}, disk.Points, {}, {}), std::exception);
-  EXPECT_THROW(PastePatch(host.Lattice, host.Patch.Points, host.Patch.UV, { disk.Points[0] }, {}, {}), std::exception);
+  EXPECT_THROW(
+    PastePatch(host.Lattice, host.Patch.Points, host.Patch.UV, beside, {}, {}), std::exception);
+  const Points3 line = { Vector3(0.5, 0.5, 0), Vector3(0.5, 0.5, 0), Vector3(0.5, 0.5, 0),
+    Vector3(0.5, 0.5, 0) };
+  EXPECT_THROW(
+    PastePatch(host.Lattice, host.Patch.Points, host.Patch.UV, line, {}, {}), std::exception);
+  EXPECT_THROW(
+    PastePatch(host.Lattice, host.Patch.Points, {}, disk.Points, {}, {}), std::exception);
+  EXPECT_THROW(
+    PastePatch(host.Lattice, host.Patch.Points, host.Patch.UV, { disk.Points[0] }, {}, {}),
+    std::exception);
 }
