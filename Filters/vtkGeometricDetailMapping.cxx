@@ -33,6 +33,31 @@ struct vtkGeometricDetailMapping::Cache
   // the output arrays, kept so that an incremental update writes only the points it moved
   vtkSmartPointer<vtkPoints> OutputPoints;
   vtkSmartPointer<vtkDataArray> OutputNormals;
+
+  // Points and Normals into the output arrays: made anew, or only the points `moved` in place
+  // (copying a million points and normals per edit would cost more than the edit)
+  void WriteOutputArrays(const std::vector<pointdetail::Index>* moved)
+  {
+    if (!moved)
+    {
+      this->OutputPoints = vtkPointDetailData::MakePoints(this->Points);
+      this->OutputNormals =
+        vtkPointDetailData::MakeFloatArray(vtkPointDetailData::NormalsName, this->Normals);
+      return;
+    }
+    double* points = vtkDoubleArray::SafeDownCast(this->OutputPoints->GetData())->GetPointer(0);
+    float* normals = vtkFloatArray::SafeDownCast(this->OutputNormals)->GetPointer(0);
+    for (pointdetail::Index i : *moved)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        points[3 * i + c] = this->Points[i][c];
+        normals[3 * i + c] = static_cast<float>(this->Normals[i][c]);
+      }
+    }
+    this->OutputPoints->Modified();
+    this->OutputNormals->Modified();
+  }
 };
 
 vtkStandardNewMacro(vtkGeometricDetailMapping);
@@ -142,27 +167,7 @@ int vtkGeometricDetailMapping::RequestData(
     return 0;
   }
 
-  if (incremental)
-  {
-    // in place: copying a million points and normals per edit would cost more than the edit
-    double* points = vtkDoubleArray::SafeDownCast(cache.OutputPoints->GetData())->GetPointer(0);
-    float* normals = vtkFloatArray::SafeDownCast(cache.OutputNormals)->GetPointer(0);
-    for (pointdetail::Index i : moved)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        points[3 * i + c] = cache.Points[i][c];
-        normals[3 * i + c] = static_cast<float>(cache.Normals[i][c]);
-      }
-    }
-    cache.OutputPoints->Modified();
-    cache.OutputNormals->Modified();
-  }
-  else
-  {
-    cache.OutputPoints = MakePoints(cache.Points);
-    cache.OutputNormals = MakeFloatArray(NormalsName, cache.Normals);
-  }
+  cache.WriteOutputArrays(incremental ? &moved : nullptr);
   output->ShallowCopy(input);
   output->SetPoints(cache.OutputPoints);
   output->GetPointData()->SetNormals(cache.OutputNormals);

@@ -652,6 +652,27 @@ pointdetail::Index LoopPosition(const std::vector<double>& loopValues, double va
     std::lower_bound(loopValues.begin(), loopValues.end(), value) - loopValues.begin());
 }
 
+// this process's loop points (its own index) with their positions in the whole loop
+std::vector<std::pair<pointdetail::Index, pointdetail::Index>> LoopPositionsHere(
+  const DistributedPiece& piece, const std::vector<double>& loopValues)
+{
+  std::vector<std::pair<pointdetail::Index, pointdetail::Index>> boundary;
+  for (const auto& [point, value] : piece.LoopHere)
+  {
+    boundary.emplace_back(
+      piece.OwnIndex[static_cast<std::size_t>(point)], LoopPosition(loopValues, value));
+  }
+  return boundary;
+}
+
+// whether the patch split over `group` has faces (its own, or those across processes)
+bool AnyFaces(const vtkPointDetailParallel::ControllerGroup& group, vtkPolyData* input)
+{
+  vtkDataArray* across = input->GetFieldData()->GetArray(vtkPointDetailData::FaceCornerIdsName);
+  const bool here = input->GetNumberOfPolys() > 0 || (across && across->GetNumberOfTuples() > 0);
+  return group.Sum(here ? 1.0 : 0.0) > 0.0;
+}
+
 // The core's options from the filter's settings, given corners as positions in the whole loop
 // (its BoundaryIndex values, in order); false with the message when one is no point of it.
 bool SplitPatchOptions(vtkMeshlessParameterization* self, const std::vector<double>& loopValues,
@@ -875,12 +896,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
                   << ": the boundary loop is not a simple ordered loop");
     return 0;
   }
-  std::vector<std::pair<pointdetail::Index, pointdetail::Index>> boundary;
-  for (const auto& [point, value] : piece.LoopHere)
-  {
-    boundary.emplace_back(
-      piece.OwnIndex[static_cast<std::size_t>(point)], LoopPosition(loopValues, value));
-  }
+  const auto boundary = LoopPositionsHere(piece, loopValues);
   pointdetail::MeshlessParameterizationOptions options;
   if (!SplitPatchOptions(this, loopValues, options, error))
   {
@@ -888,47 +904,39 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     return 0;
   }
   pointdetail::MeshlessParameterizationResult result;
-  vtkDataArray* across = input->GetFieldData()->GetArray(vtkPointDetailData::FaceCornerIdsName);
-  const bool faces =
-    group.Sum(
-      input->GetNumberOfPolys() > 0 || (across && across->GetNumberOfTuples() > 0) ? 1.0 : 0.0) >
-    0.0;
+  const bool faces = AnyFaces(group, input);
   options.SolveOverTriangulation =
     options.SolveOverTriangulation && !(faces && this->SolveOverMeshFaces);
   std::string meshlessError; // a meshless solve that failed on a mesh, whose faces may stand in
-  for (bool retry = true; retry;)
-  {
-    retry = false;
+  const auto solve = [&] {
+    // the same on every process until the embedding; an error is everyone's
+    result = pointdetail::ParameterizeMeshless(piece.OwnPoints, piece.OwnNormals, piece.OwnKeys,
+      boundary, static_cast<pointdetail::Index>(loopValues.size()), options, group,
+      MakeProgress(this, 0.0, 1.0));
+  };
+  const bool solved = CallCore(this, [&] {
     try
     {
-      // the same on every process until the embedding; an error is everyone's
-      result = pointdetail::ParameterizeMeshless(piece.OwnPoints, piece.OwnNormals, piece.OwnKeys,
-        boundary, static_cast<pointdetail::Index>(loopValues.size()), options, group,
-        MakeProgress(this, 0.0, 1.0));
+      solve();
     }
-    catch (const pointdetail::Cancelled&)
+    catch (const pointdetail::Error& e)
     {
-      return 0;
-    }
-    catch (const std::exception& e)
-    {
-      if (faces && this->SolveOverMeshFaces && !options.BoundaryOnly)
+      if (!(faces && this->SolveOverMeshFaces))
       {
-        meshlessError = e.what(); // (as serially: the faces decide)
-        options.BoundaryOnly = true;
-        retry = true;
-        continue;
+        throw;
       }
-      vtkErrorMacro(<< e.what());
-      return 0;
+      meshlessError = e.what(); // (as serially: the faces decide)
+      options.BoundaryOnly = true;
+      solve();
     }
+  });
+  if (!solved)
+  {
+    return 0;
   }
   std::array<double, 4> cornerValue;
-  for (int k = 0; k < 4; ++k)
-  {
-    cornerValue[static_cast<std::size_t>(k)] =
-      loopValues[static_cast<std::size_t>(result.Corners[static_cast<std::size_t>(k)])];
-  }
+  std::transform(result.Corners.begin(), result.Corners.end(), cornerValue.begin(),
+    [&](pointdetail::Index c) { return loopValues[static_cast<std::size_t>(c)]; });
   pointdetail::MeshlessParameterizationResult all;
   if (!ShareWithCopies(group, controller, piece, result, all, error))
   {

@@ -59,6 +59,44 @@ bool ParameterRange(vtkMultiProcessController* controller, const pointdetail::Po
   bounds = { b[0], -b[1], b[2], -b[3] };
   return bounds[1] > bounds[0] && bounds[3] > bounds[2];
 }
+
+// The points fitted (`subset`; empty: all of them): this process's own, not its copies of
+// other processes' points, and with `simplifiedOnly` only those marked in Simplified;
+// `noneHere` when this process fits none. False when the subset is asked for and no process
+// marks a point.
+bool FittedPoints(vtkPolyData* input, const std::vector<char>& copied, bool simplifiedOnly,
+  vtkMultiProcessController* controller, pointdetail::IndexList& subset, bool& noneHere)
+{
+  const bool copies = std::find(copied.begin(), copied.end(), 1) != copied.end();
+  if (!simplifiedOnly)
+  {
+    for (std::size_t i = 0; copies && i < copied.size(); ++i)
+    {
+      if (!copied[i])
+      {
+        subset.push_back(static_cast<pointdetail::Index>(i));
+      }
+    }
+    noneHere = copies && subset.empty();
+    return true;
+  }
+  vtkDataArray* mask = input->GetPointData()->GetArray(vtkPointDetailData::SimplifiedName);
+  for (vtkIdType i = 0; mask && i < mask->GetNumberOfTuples(); ++i)
+  {
+    if (mask->GetComponent(i, 0) != 0 && !(copies && copied[static_cast<std::size_t>(i)]))
+    {
+      subset.push_back(i);
+    }
+  }
+  noneHere = mask && subset.empty();
+  // over all processes (an empty piece has no mask; every process sums)
+  std::vector<double> marked{ static_cast<double>(subset.size()), mask ? 1.0 : 0.0 };
+  if (auto sum = vtkPointDetailParallel::Summation(controller))
+  {
+    sum(marked);
+  }
+  return !(marked[1] > 0.0 && marked[0] == 0.0);
+}
 } // namespace
 
 int vtkMultilevelBSplineSurface::RequestData(
@@ -88,43 +126,13 @@ int vtkMultilevelBSplineSurface::RequestData(
   // the copies of points another process owns are fitted there, not twice
   const std::vector<char> copied =
     vtkPointDetailParallel::CopiedPoints(distributed ? input : nullptr);
-  const bool copies = std::find(copied.begin(), copied.end(), 1) != copied.end();
   pointdetail::IndexList subset;
   bool noneMarkedHere = false; // (an empty subset would mean all the points)
-  if (copies && !this->FitOnSimplifiedSubset)
+  if (!FittedPoints(input, copied, this->FitOnSimplifiedSubset, controller, subset, noneMarkedHere))
   {
-    for (std::size_t i = 0; i < copied.size(); ++i)
-    {
-      if (!copied[i])
-      {
-        subset.push_back(static_cast<pointdetail::Index>(i));
-      }
-    }
-    noneMarkedHere = subset.empty();
-  }
-  if (this->FitOnSimplifiedSubset)
-  {
-    vtkDataArray* mask = input->GetPointData()->GetArray(SimplifiedName);
-    for (vtkIdType i = 0; mask && i < mask->GetNumberOfTuples(); ++i)
-    {
-      if (mask->GetComponent(i, 0) != 0 && !(copies && copied[static_cast<std::size_t>(i)]))
-      {
-        subset.push_back(i);
-      }
-    }
-    noneMarkedHere = mask && subset.empty();
-    // over all processes (an empty piece has no mask; every process sums)
-    std::vector<double> marked{ static_cast<double>(subset.size()), mask ? 1.0 : 0.0 };
-    if (auto sum = vtkPointDetailParallel::Summation(controller))
-    {
-      sum(marked);
-    }
-    if (marked[1] > 0.0 && marked[0] == 0.0)
-    {
-      vtkErrorMacro(<< "FitOnSimplifiedSubset is on but no point is marked in \"" << SimplifiedName
-                    << "\"");
-      return 0;
-    }
+    vtkErrorMacro(<< "FitOnSimplifiedSubset is on but no point is marked in \""
+                  << vtkPointDetailData::SimplifiedName << "\"");
+    return 0;
   }
 
   pointdetail::MultilevelFitOptions options;

@@ -31,3 +31,7 @@ endif()
 
 # the README's promises about the installed tool, package and plugin (setup.sh installs first)
 add_test(NAME install.promises COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Install/test-installed.sh")
+
+# the house's function sizes (at most 150 lines, a VTK filter's at most 120): see .clang-tidy
+add_test(NAME style.function_size
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Style/check_function_size.py" "${PROJECT_SOURCE_DIR}")

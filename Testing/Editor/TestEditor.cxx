@@ -201,9 +201,7 @@ void EditorTest::EditsAScanThroughItsWidgets()
   // the patch: radius typed into its box, then "Pick seed" and a click on the model's front
   auto* radius = window.findChild<QDoubleSpinBox*>("radius");
   QVERIFY(radius);
-  radius->selectAll();
-  QTest::keyClicks(radius, QString::number(0.4));
-  QTest::keyClick(radius, Qt::Key_Return);
+  Type(radius, 0.4);
   QCOMPARE(radius->value(), 0.4);
   QTest::mouseClick(window.findChild<QToolButton*>("pickSeed"), Qt::LeftButton);
   const std::array<double, 3> target = FrontPoint(window);
@@ -226,13 +224,7 @@ void EditorTest::EditsAScanThroughItsWidgets()
     *std::min_element(handles.begin(), handles.end(), [&](const QPoint& a, const QPoint& b) {
       return (a - middle).manhattanLength() < (b - middle).manhattanLength();
     });
-  SendMove(window.View(), grab);
-  QTest::mousePress(window.View(), Qt::LeftButton, Qt::NoModifier, grab);
-  for (int step = 1; step <= 10; ++step)
-  {
-    SendMove(window.View(), grab + QPoint(4 * step, -3 * step));
-  }
-  QTest::mouseRelease(window.View(), Qt::LeftButton, Qt::NoModifier, grab + QPoint(40, -30));
+  Drag(window.View(), grab, QPoint(40, -30), 10);
   QVERIFY2(window.Document().CanUndo(), "the drag did not edit the lattice");
   const auto dragged = PointsOf(window.Document().EditedPatch());
   QVERIFY(LargestDifference(dragged, original) > 1e-3 * diagonal);
@@ -260,12 +252,7 @@ void EditorTest::EditsAScanThroughItsWidgets()
   // a sculpting stroke across the patch, through the seed
   QTest::mouseClick(window.findChild<QToolButton*>("sculpt"), Qt::LeftButton);
   const QPoint from = window.ScreenPosition(target) - QPoint(40, 0);
-  QTest::mousePress(window.View(), Qt::LeftButton, Qt::NoModifier, from);
-  for (int step = 1; step <= 16; ++step)
-  {
-    SendMove(window.View(), from + QPoint(5 * step, 0));
-  }
-  QTest::mouseRelease(window.View(), Qt::LeftButton, Qt::NoModifier, from + QPoint(80, 0));
+  Drag(window.View(), from, QPoint(80, 0), 16);
   const auto sculpted = PointsOf(window.Document().EditedPatch());
   QVERIFY2(
     LargestDifference(sculpted, dragged) > 1e-3 * diagonal, "the stroke did not bend the surface");
@@ -276,10 +263,7 @@ void EditorTest::EditsAScanThroughItsWidgets()
   QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier); // the stroke again
 
   // a twist at the handle dragged last, by the angle typed into its box
-  auto* angle = window.findChild<QDoubleSpinBox*>("twistAngle");
-  angle->selectAll();
-  QTest::keyClicks(angle, "45");
-  QTest::keyClick(angle, Qt::Key_Return);
+  Type(window.findChild<QDoubleSpinBox*>("twistAngle"), 45);
   QTest::mouseClick(window.findChild<QPushButton*>("twist"), Qt::LeftButton);
   const auto twisted = PointsOf(window.Document().EditedPatch());
   QVERIFY2(
@@ -294,13 +278,7 @@ void EditorTest::EditsAScanThroughItsWidgets()
   QTest::mouseClick(window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(target));
   QCOMPARE(window.Document().SurfaceHandlePositions().size(), std::size_t(1));
   const QPoint on = window.SurfaceHandleScreenPositions().front();
-  SendMove(window.View(), on);
-  QTest::mousePress(window.View(), Qt::LeftButton, Qt::NoModifier, on);
-  for (int step = 1; step <= 6; ++step)
-  {
-    SendMove(window.View(), on + QPoint(0, -5 * step));
-  }
-  QTest::mouseRelease(window.View(), Qt::LeftButton, Qt::NoModifier, on + QPoint(0, -30));
+  Drag(window.View(), on, QPoint(0, -30), 6);
   const auto pulled = PointsOf(window.Document().EditedPatch());
   QVERIFY2(LargestDifference(pulled, sculpted) > 1e-3 * diagonal,
     "the surface handle did not move the surface");
@@ -330,9 +308,7 @@ void EditorTest::EditsAScanThroughItsWidgets()
     1e-12 * diagonal);
 
   // a new patch (the radius changed) is cut from the edited model: the edits stay
-  radius->selectAll();
-  QTest::keyClicks(radius, QString::number(0.3));
-  QTest::keyClick(radius, Qt::Key_Return);
+  Type(radius, 0.3);
   QVERIFY(window.Document().HasPatch() && !window.Document().HasBaseSurface());
   QVERIFY(LargestDifference(PointsOf(back), PointsOf(window.Document().EditedModel())) <
     1e-12 * diagonal);

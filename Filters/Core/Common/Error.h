@@ -20,7 +20,6 @@ public:
   }
 };
 
-/// Thrown through an algorithm when its progress callback asks it to stop.
 /// A patch that is not disk-like because its rim, as the neighbour graph sees it, does not close
 /// round it: a wider neighbourhood may see it close (a sparse or stretched sampling).
 class RimNotClosed : public Error
@@ -29,6 +28,8 @@ public:
   using Error::Error;
 };
 
+/// Thrown through an algorithm when its progress callback asks it to stop (no Error: nothing
+/// went wrong).
 class Cancelled : public std::runtime_error
 {
 public:
