@@ -169,7 +169,7 @@ void WriteFaceSolve(vtkPolyData* output, const pointdetail::FaceParameterization
 // `points`, `normals`, `uv` and `fixedHere` (as UntangleOverPoints takes them) are this process's
 // own points; `localKeys` all its points, whose parameters `localUV` receives.
 bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, vtkPolyData* input,
-  int neighbours, const std::vector<std::int64_t>& keys, const pointdetail::Points3& points,
+  int neighbors, const std::vector<std::int64_t>& keys, const pointdetail::Points3& points,
   const pointdetail::Points3& normals, const pointdetail::Points2& uv,
   const std::vector<char>& fixedHere, bool faces, const std::array<double, 4>& bounds,
   const std::vector<std::int64_t>& localKeys, pointdetail::Points2& localUV, bool solveOverFaces,
@@ -262,7 +262,7 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
   else
   {
     untangled = pointdetail::UntangleOverPoints(
-      wholeUV, wholePoints, wholeNormals, wholeFixed, neighbours, 0.0, bounds);
+      wholeUV, wholePoints, wholeNormals, wholeFixed, neighbors, 0.0, bounds);
   }
   localUV.resize(localKeys.size());
   for (std::size_t i = 0; i < localKeys.size(); ++i)

@@ -208,7 +208,7 @@ void WriteReconstructedFaces(const pointdetail::PatchSelection& patch,
 // The patch points `here` of the input, rows `rows` of `patch`, with the patch's arrays.
 void WritePatch(vtkPolyData* input, vtkPolyData* output, const pointdetail::IndexList& here,
   const pointdetail::PatchSelection& patch, const std::vector<std::size_t>& rows,
-  const std::vector<vtkIdType>& originalIds, vtkIdType seedId, int neighbours,
+  const std::vector<vtkIdType>& originalIds, vtkIdType seedId, int neighbors,
   const std::vector<std::int64_t>* keys = nullptr)
 {
   using namespace vtkPointDetailData;
@@ -259,7 +259,7 @@ void WritePatch(vtkPolyData* input, vtkPolyData* output, const pointdetail::Inde
   output->GetFieldData()->AddArray(seed);
   vtkNew<vtkIntArray> used;
   used->SetName("NumberOfNeighborsUsed");
-  used->InsertNextValue(neighbours);
+  used->InsertNextValue(neighbors);
   output->GetFieldData()->AddArray(used);
   vtkNew<vtkIntArray> reconstructed;
   reconstructed->SetName("BoundaryReconstructed");
@@ -387,7 +387,7 @@ std::vector<std::int64_t> PointNumbers(const vtkPointDetailParallel::ControllerG
 struct PatchRegion
 {
   bool Marked = false;
-  pointdetail::Vector3 Centre = pointdetail::Vector3::Zero(), Lo = Centre, Hi = Centre;
+  pointdetail::Vector3 Center = pointdetail::Vector3::Zero(), Lo = Center, Hi = Center;
   double Radius = 0.0;
   double Margin = 0.0;
   std::int64_t SeedKey = -1;
@@ -396,7 +396,7 @@ struct PatchRegion
   {
     return this->Marked ? ((p - this->Lo).array() >= -this->Margin).all() &&
         ((this->Hi - p).array() >= -this->Margin).all()
-                        : (p - this->Centre).norm() <= this->Radius + this->Margin;
+                        : (p - this->Center).norm() <= this->Radius + this->Margin;
   }
 };
 
@@ -452,7 +452,7 @@ bool FindRegion(const vtkPointDetailParallel::ControllerGroup& group,
     }
   }
   region.SeedKey = allKeys[best];
-  region.Centre = pointdetail::Vector3(all[4 * best + 1], all[4 * best + 2], all[4 * best + 3]);
+  region.Center = pointdetail::Vector3(all[4 * best + 1], all[4 * best + 2], all[4 * best + 3]);
   region.Margin = 0.5 * radius;
   return true;
 }

@@ -77,16 +77,16 @@ vtkSmartPointer<vtkPolyData> JudgedFaces(vtkPolyData* mesh, vtkPolyData* patch, 
   const auto up = std::count_if(turns.begin(), turns.end(), [](double t) { return t > 0; });
   const auto down = std::count_if(turns.begin(), turns.end(), [](double t) { return t < 0; });
   const double against = up >= down ? -1.0 : 1.0;
-  vtkNew<vtkUnsignedCharArray> colours;
-  colours->SetName("Folded");
-  colours->SetNumberOfComponents(3);
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetName("Folded");
+  colors->SetNumberOfComponents(3);
   folded = 0;
   for (const double t : turns)
   {
     const bool bad = t * against > 0;
     folded += bad ? 1 : 0;
-    colours->InsertNextTypedTuple(bad ? std::array<unsigned char, 3>{ 220, 40, 30 }.data()
-                                      : std::array<unsigned char, 3>{ 205, 205, 205 }.data());
+    colors->InsertNextTypedTuple(bad ? std::array<unsigned char, 3>{ 220, 40, 30 }.data()
+                                     : std::array<unsigned char, 3>{ 205, 205, 205 }.data());
   }
   vtkNew<vtkPoints> points;
   points->SetNumberOfPoints(patch->GetNumberOfPoints());
@@ -98,7 +98,7 @@ vtkSmartPointer<vtkPolyData> JudgedFaces(vtkPolyData* mesh, vtkPolyData* patch, 
   auto judged = vtkSmartPointer<vtkPolyData>::New();
   judged->SetPoints(points);
   judged->SetPolys(faces);
-  judged->GetCellData()->SetScalars(colours);
+  judged->GetCellData()->SetScalars(colors);
   return judged;
 }
 

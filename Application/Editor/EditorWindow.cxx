@@ -447,7 +447,7 @@ std::vector<QPoint> EditorWindow::HandleScreenPositions() const
   return screen;
 }
 
-void EditorWindow::PaintAt(const std::array<double, 3>& centre)
+void EditorWindow::PaintAt(const std::array<double, 3>& center)
 {
   vtkStaticPointLocator* locator = this->Target.Locator();
   vtkPolyData* drawn = this->Target.Drawn();
@@ -456,7 +456,7 @@ void EditorWindow::PaintAt(const std::array<double, 3>& centre)
   const double gap = this->PaintedIds.empty()
     ? 0.0
     : std::hypot(
-        centre[0] - this->LastDab[0], centre[1] - this->LastDab[1], centre[2] - this->LastDab[2]);
+        center[0] - this->LastDab[0], center[1] - this->LastDab[1], center[2] - this->LastDab[2]);
   const int dabs = gap < 10.0 * radius ? 1 + static_cast<int>(2.0 * gap / radius) : 1;
   vtkNew<vtkIdList> brushed;
   for (int d = 1; d <= dabs; ++d)
@@ -465,7 +465,7 @@ void EditorWindow::PaintAt(const std::array<double, 3>& centre)
     double at[3];
     for (int c = 0; c < 3; ++c)
     {
-      at[c] = dabs == 1 ? centre[c] : this->LastDab[c] + t * (centre[c] - this->LastDab[c]);
+      at[c] = dabs == 1 ? center[c] : this->LastDab[c] + t * (center[c] - this->LastDab[c]);
     }
     locator->FindPointsWithinRadius(radius, at, brushed);
     for (vtkIdType k = 0; k < brushed->GetNumberOfIds(); ++k)
@@ -478,7 +478,7 @@ void EditorWindow::PaintAt(const std::array<double, 3>& centre)
       }
     }
   }
-  this->LastDab = centre;
+  this->LastDab = center;
   vtkNew<vtkPoints> shown;
   vtkNew<vtkCellArray> verts;
   for (vtkIdType i : this->PaintedIds)

@@ -129,7 +129,7 @@ private:
   bool Painting = false;
   vtkNew<vtkActor> PaintActor;
   vtkNew<vtkPolyDataMapper> PaintMapper;
-  void PaintAt(const std::array<double, 3>& centre);
+  void PaintAt(const std::array<double, 3>& center);
   std::array<double, 3> LastDab{ { 0, 0, 0 } };
   vtkNew<vtkCallbackCommand> HandleCallback;
   std::vector<vtkSmartPointer<vtkHandleWidget>> Handles;        // of the lattice level

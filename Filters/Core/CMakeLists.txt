@@ -56,7 +56,7 @@ pointdetail_core_stage(Selection BELOW Geometry SOURCES
   LoopNotches.cpp
   PatchGraph.cpp
   PatchMembership.cpp
-  PatchNeighbourhood.cpp
+  PatchNeighborhood.cpp
   PatchNormals.cpp
   PatchPlanarMap.cpp
   PatchSelectionInput.cpp

@@ -81,7 +81,7 @@ struct ImageSummary
 {
   int Width = 0;
   int Height = 0;
-  double CentreCovered = 0; // fraction of the middle third (each way) that is not background
+  double CenterCovered = 0; // fraction of the middle third (each way) that is not background
   double Covered = 0;       // the same over the whole image
   int Bluish = 0;           // pixels clearly more blue than red, and the reverse
   int Reddish = 0;
@@ -103,7 +103,7 @@ ImageSummary Summarize(const std::string& path)
   summary.Width = dimensions[0];
   summary.Height = dimensions[1];
   const int components = image->GetNumberOfScalarComponents();
-  long centre = 0, centreCovered = 0, covered = 0;
+  long center = 0, centerCovered = 0, covered = 0;
   for (int y = 0; y < dimensions[1]; ++y)
   {
     for (int x = 0; x < dimensions[0]; ++x)
@@ -111,16 +111,16 @@ ImageSummary Summarize(const std::string& path)
       const auto* pixel = static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0));
       const int r = pixel[0], g = components > 1 ? pixel[1] : r, b = components > 2 ? pixel[2] : r;
       const bool foreground = (255 - r) + (255 - g) + (255 - b) > 30; // white background
-      const bool inCentre = 3 * x >= dimensions[0] && 3 * x < 2 * dimensions[0] &&
+      const bool inCenter = 3 * x >= dimensions[0] && 3 * x < 2 * dimensions[0] &&
         3 * y >= dimensions[1] && 3 * y < 2 * dimensions[1];
-      centre += inCentre ? 1 : 0;
-      centreCovered += inCentre && foreground ? 1 : 0;
+      center += inCenter ? 1 : 0;
+      centerCovered += inCenter && foreground ? 1 : 0;
       covered += foreground ? 1 : 0;
       summary.Bluish += foreground && b > r + 40 ? 1 : 0;
       summary.Reddish += foreground && r > b + 40 ? 1 : 0;
     }
   }
-  summary.CentreCovered = centre > 0 ? double(centreCovered) / centre : 0;
+  summary.CenterCovered = center > 0 ? double(centerCovered) / center : 0;
   summary.Covered = double(covered) / (double(dimensions[0]) * dimensions[1]);
   return summary;
 }
@@ -370,7 +370,7 @@ TEST_F(OffscreenRenderingTest, RealMeshAsSurface)
   const ImageSummary image = Summarize(path);
   EXPECT_EQ(image.Width, 320);
   EXPECT_EQ(image.Height, 240);
-  EXPECT_GT(image.CentreCovered, 0.5);
+  EXPECT_GT(image.CenterCovered, 0.5);
   EXPECT_LT(image.Covered, 0.9) << "the camera should fit the model, not fill the frame";
 }
 
@@ -392,11 +392,11 @@ TEST_F(OffscreenRenderingTest, PointCloudAsSplatsAndAsPoints)
     const ImageSummary image = Summarize(path);
     EXPECT_EQ(image.Width, 200);
     EXPECT_EQ(image.Height, 150);
-    EXPECT_GT(image.CentreCovered, 0.4);
+    EXPECT_GT(image.CenterCovered, 0.4);
   }
 }
 
-TEST_F(OffscreenRenderingTest, ColouredByScalars)
+TEST_F(OffscreenRenderingTest, ColoredByScalars)
 {
   this->StartDisplay();
   auto cloud = MakeSphereCloud(3000);
@@ -468,7 +468,7 @@ TEST_F(OffscreenRenderingTest, SeveralItemsWireframeAndTranslucency)
   {
     const std::string path = this->Path("several.png");
     ASSERT_TRUE(render::RenderToPNG(items, path, 160, 120, error)) << error;
-    EXPECT_GT(Summarize(path).CentreCovered, 0.4);
+    EXPECT_GT(Summarize(path).CenterCovered, 0.4);
   }
 }
 

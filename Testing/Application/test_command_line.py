@@ -81,8 +81,8 @@ def test_editing_commands_chain_and_the_detail_follows(tmp_path):
     detail_of_spot(tmp_path, 4)
     patch = points(read(tmp_path / "patch.vtp"))
     diagonal = np.linalg.norm(patch.max(axis=0) - patch.min(axis=0))
-    centre = patch[np.argmin(np.linalg.norm(patch - patch.mean(axis=0), axis=1))]
-    handle = ",".join(str(x) for x in centre)
+    center = patch[np.argmin(np.linalg.norm(patch - patch.mean(axis=0), axis=1))]
+    handle = ",".join(str(x) for x in center)
     radius = str(0.15 * diagonal)
     run("twist", "--lattice", str(tmp_path / "lattice.vtp"), "--output", str(tmp_path / "twisted.vtp"),
         "--handle", handle, "--angle", "30", "--radius", radius, "--level", "1", "--quiet")
@@ -91,8 +91,8 @@ def test_editing_commands_chain_and_the_detail_follows(tmp_path):
     run("stretch", "--lattice", str(tmp_path / "twisted.vtp"), "--output", str(tmp_path / "stretched.vtp"),
         "--handle", handle, "--move", "0,0,%g" % (0.05 * diagonal), "--radius", radius, "--quiet")
     stroke = tmp_path / "stroke.xyz"
-    far = patch[np.argmax(np.linalg.norm(patch - centre, axis=1))]
-    stroke.write_text("".join("%r %r %r\n" % tuple(centre + t * (far - centre)) for t in (0.1, 0.25, 0.4)))
+    far = patch[np.argmax(np.linalg.norm(patch - center, axis=1))]
+    stroke.write_text("".join("%r %r %r\n" % tuple(center + t * (far - center)) for t in (0.1, 0.25, 0.4)))
     run("sculpt", "--lattice", str(tmp_path / "stretched.vtp"), "--stroke", str(stroke),
         "--output", str(tmp_path / "sculpted.vtp"), "--strength", str(0.02 * diagonal),
         "--width", str(0.1 * diagonal), "--quiet")

@@ -35,7 +35,7 @@ TEST(BaseSurfaceTwist, TheDetailTurnsWithTheBase)
   mapping->Update();
   const Points3 result = GetPoints(mapping->GetOutput());
   // where each bump went: the centroid of its upper half, and its height
-  Vector3 centre[2] = { Vector3::Zero(), Vector3::Zero() };
+  Vector3 center[2] = { Vector3::Zero(), Vector3::Zero() };
   double count[2] = { 0, 0 }, before[2] = { 0, 0 }, after[2] = { 0, 0 };
   for (std::size_t i = 0; i < result.size(); ++i)
   {
@@ -47,13 +47,13 @@ TEST(BaseSurfaceTwist, TheDetailTurnsWithTheBase)
         after[b] = std::max(after[b], result[i].z());
         if (patch.Points[i].z() > 0.5 * bumps[b].Height)
         {
-          centre[b] += result[i];
+          center[b] += result[i];
           count[b] += 1;
         }
       }
     }
   }
-  const Vector2 direction = (centre[1] / count[1] - centre[0] / count[0]).head<2>().normalized();
+  const Vector2 direction = (center[1] / count[1] - center[0] / count[0]).head<2>().normalized();
   EXPECT_GT(std::abs(direction.y()), std::cos(5 * M_PI / 180)); // along x before, along y now
   for (int b = 0; b < 2; ++b)
   {

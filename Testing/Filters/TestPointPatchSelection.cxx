@@ -53,7 +53,7 @@ std::vector<vtkIdType> FirstAtSamePosition(const Points3& points)
 }
 
 // Mean distance of a point to its k nearest neighbours (other positions), over the cloud.
-double MeanNeighbourSpacing(const Points3& points, int k = 10)
+double MeanNeighborSpacing(const Points3& points, int k = 10)
 {
   const std::vector<vtkIdType> first = FirstAtSamePosition(points);
   Points3 distinct;
@@ -265,7 +265,7 @@ TEST(PointPatchSelection, SyntheticCloud)
   auto [ok, message] = UpdateCapturingErrors(select);
   ASSERT_TRUE(ok) << message;
   vtkPolyData* output = select->GetOutput();
-  CheckPatchOutput(input, output, MeanNeighbourSpacing(grid.Points));
+  CheckPatchOutput(input, output, MeanNeighborSpacing(grid.Points));
 
   // input arrays travel with their points; the cloud's vertex cells are renumbered
   vtkDataArray* copied = output->GetPointData()->GetArray("Weight");
@@ -293,7 +293,7 @@ TEST(PointPatchSelection, SyntheticCloud)
 
   // the patch is the disk: the bump lengthens geodesics a little over the flat distance
   const double h = 1.0 / 59;
-  const Vector3 centre(0.5, 0.5, 0.0);
+  const Vector3 center(0.5, 0.5, 0.0);
   std::size_t inside = 0;
   std::size_t expected = 0;
   std::set<vtkIdType> ids;
@@ -304,7 +304,7 @@ TEST(PointPatchSelection, SyntheticCloud)
   for (std::size_t i = 0; i < grid.Points.size(); ++i)
   {
     const Vector3 flat(grid.Points[i].x(), grid.Points[i].y(), 0.0);
-    const double d = (flat - centre).norm();
+    const double d = (flat - center).norm();
     if (d < 0.9 * 0.3 - h)
     {
       ++expected;
@@ -362,7 +362,7 @@ TEST(PointPatchSelection, GivenNormalsAreKeptAndOriented)
   auto [ok, message] = UpdateCapturingErrors(select);
   ASSERT_TRUE(ok) << message;
   vtkPolyData* output = select->GetOutput();
-  CheckPatchOutput(input, output, MeanNeighbourSpacing(points));
+  CheckPatchOutput(input, output, MeanNeighborSpacing(points));
   const vtkIdType seed =
     vtkIdTypeArray::SafeDownCast(output->GetFieldData()->GetArray("SeedId"))->GetValue(0);
   const double seedSign =
@@ -400,7 +400,7 @@ TEST(PointPatchSelection, MarkedPoints)
   auto [ok, message] = UpdateCapturingErrors(select);
   ASSERT_TRUE(ok) << message;
   vtkPolyData* output = select->GetOutput();
-  CheckPatchOutput(input, output, MeanNeighbourSpacing(grid.Points));
+  CheckPatchOutput(input, output, MeanNeighborSpacing(grid.Points));
   EXPECT_GT(
     output->GetNumberOfPoints(), static_cast<vtkIdType>(0.95 * static_cast<double>(marked)));
   vtkDataArray* copied = output->GetPointData()->GetArray("Brush");
@@ -460,7 +460,7 @@ TEST(PointPatchSelection, RealScans)
     auto [ok, message] = UpdateCapturingErrors(select);
     ASSERT_TRUE(ok) << message;
     vtkPolyData* output = select->GetOutput();
-    CheckPatchOutput(input, output, MeanNeighbourSpacing(points));
+    CheckPatchOutput(input, output, MeanNeighborSpacing(points));
 
     // roughly the geodesic disk: inside the Euclidean ball, and holding (nearly) all points
     // that are well inside along the mesh's edges (which overestimate geodesics a little)
@@ -605,7 +605,7 @@ TEST(PointPatchSelection, BadInputFailsWithAClearError)
   EXPECT_GT(select->GetOutput()->GetNumberOfPoints(), 10);
 }
 
-TEST(PointPatchSelection, AWiderNeighbourhoodClosesTheRimOfAStretchedSampling)
+TEST(PointPatchSelection, AWiderNeighborhoodClosesTheRimOfAStretchedSampling)
 {
   // ogre.obj is meshed adaptively: around this seed its 10 nearest neighbours do not see the rim
   // of its bare points close; 16 do (as a mesh, its faces give the rim)

@@ -56,7 +56,7 @@ struct DetailedPatch
   Points3 Points;
   Points2 UV;
   Points3 Detail;
-  Vector3 Centre; // the base surface at the middle of the domain
+  Vector3 Center; // the base surface at the middle of the domain
   Vector3 Normal; // and its normal there
   Vector2 Middle;
 
@@ -88,7 +88,7 @@ struct DetailedPatch
     const auto& b = this->Lattice.Bounds();
     this->Middle = Vector2(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]));
     const SurfaceSample at = this->Lattice.Sample(this->Middle.x(), this->Middle.y());
-    this->Centre = at.Position;
+    this->Center = at.Position;
     this->Normal = at.Normal();
   }
 };
@@ -176,7 +176,7 @@ TEST_P(RealScanEditing, EveryOperatorKeepsTheDetailWithoutFoldOvers)
   DetailedPatch patch(GetParam());
   ASSERT_TRUE(patch.Model) << "missing " << SharedDataPath(GetParam().File);
   const double d = patch.Diagonal;
-  const Vector3 lift = patch.Centre + 0.03 * d * patch.Normal;
+  const Vector3 lift = patch.Center + 0.03 * d * patch.Normal;
 
   // direct FFD: the middle of the patch lifted along its normal
   const Points2 where = { patch.Middle };
@@ -204,7 +204,7 @@ TEST_P(RealScanEditing, EveryOperatorKeepsTheDetailWithoutFoldOvers)
   // twist: 45 degrees about the normal at the middle
   vtkNew<vtkBaseSurfaceTwist> twist;
   twist->SetInputConnection(patch.Fit->GetOutputPort(0));
-  twist->SetHandlePoint(patch.Centre.data());
+  twist->SetHandlePoint(patch.Center.data());
   twist->SetAngle(45);
   twist->SetRadius(0.1 * d);
   ExpectKept(Check(patch, twist), "twist", patch, GetParam().KnownEditFolds);
@@ -212,7 +212,7 @@ TEST_P(RealScanEditing, EveryOperatorKeepsTheDetailWithoutFoldOvers)
   // stretch: the middle pulled out along the normal
   vtkNew<vtkBaseSurfaceStretch> stretch;
   stretch->SetInputConnection(patch.Fit->GetOutputPort(0));
-  stretch->SetHandlePoint(patch.Centre.data());
+  stretch->SetHandlePoint(patch.Center.data());
   const Vector3 move = 0.04 * d * patch.Normal;
   stretch->SetMove(move.data());
   stretch->SetRadius(0.1 * d);
@@ -252,7 +252,7 @@ TEST_P(RealScanEditing, EveryOperatorKeepsTheDetailWithoutFoldOvers)
   Points3 piecePoints;
   for (const auto& p : patch.Points)
   {
-    if ((p - patch.Centre).norm() < 0.05 * d)
+    if ((p - patch.Center).norm() < 0.05 * d)
     {
       piecePoints.push_back(p + 0.002 * d * patch.Normal);
     }

@@ -148,14 +148,14 @@ class Stages:
         self.extraction.Update()
         patch, base = self.extraction.GetOutput(), self.fit.GetOutput(1)
         size = patch.GetLength()
-        centre = nearest(patch, [(0.5, 0.5)])[0]
-        handle = patch.GetPoint(centre)
-        normal = np.array(patch.GetPointData().GetNormals().GetTuple3(centre))
+        center = nearest(patch, [(0.5, 0.5)])[0]
+        handle = patch.GetPoint(center)
+        normal = np.array(patch.GetPointData().GetNormals().GetTuple3(center))
 
         # the edits of the base surface
         self.ffd = w(pointdetail.vtkBaseSurfaceDirectFFD())
         self.ffd.SetInputConnection(self.fit.GetOutputPort(0))
-        self.ffd.SetConstraintsData(subset(base, [centre], 0.05 * size))
+        self.ffd.SetConstraintsData(subset(base, [center], 0.05 * size))
         self.sculpt = w(pointdetail.vtkBaseSurfaceSculpt())
         self.sculpt.SetInputConnection(self.fit.GetOutputPort(0))
         self.sculpt.SetStrokeData(subset(base, nearest(base, [(0.3, 0.5), (0.5, 0.5), (0.7, 0.5)])))

@@ -121,13 +121,13 @@ std::string NonManifoldReason(const TriangleMesh& mesh)
 
 std::vector<double> EdgeGeodesics(const TriangleMesh& mesh, Index seed)
 {
-  std::vector<std::vector<Index>> neighbours(mesh.Points.size());
+  std::vector<std::vector<Index>> neighbors(mesh.Points.size());
   for (const auto& f : mesh.Faces)
   {
     for (int c = 0; c < 3; ++c)
     {
-      neighbours[static_cast<std::size_t>(f[c])].push_back(f[(c + 1) % 3]);
-      neighbours[static_cast<std::size_t>(f[(c + 1) % 3])].push_back(f[c]);
+      neighbors[static_cast<std::size_t>(f[c])].push_back(f[(c + 1) % 3]);
+      neighbors[static_cast<std::size_t>(f[(c + 1) % 3])].push_back(f[c]);
     }
   }
   std::vector<double> distance(mesh.Points.size(), std::numeric_limits<double>::infinity());
@@ -143,7 +143,7 @@ std::vector<double> EdgeGeodesics(const TriangleMesh& mesh, Index seed)
     {
       continue;
     }
-    for (const Index j : neighbours[static_cast<std::size_t>(i)])
+    for (const Index j : neighbors[static_cast<std::size_t>(i)])
     {
       const double through = d +
         (mesh.Points[static_cast<std::size_t>(i)] - mesh.Points[static_cast<std::size_t>(j)])

@@ -35,12 +35,12 @@ void Check(const BSplineLattice& lattice, const StretchOptions& options)
 
 // one step, the falloff measured from `centre`
 BSplineLattice Translate(const BSplineLattice& lattice, const StretchOptions& options,
-  const Vector3& centre, const Vector3& move)
+  const Vector3& center, const Vector3& move)
 {
   const double inner = (1.0 - options.Falloff) * options.Radius;
   auto follow = [&](const Vector3& x) -> Vector3 {
     const double weight =
-      1.0 - SmoothStep(((x - centre).norm() - inner) / (options.Falloff * options.Radius));
+      1.0 - SmoothStep(((x - center).norm() - inner) / (options.Falloff * options.Radius));
     return weight > 0.0 ? Vector3(weight * move) : Vector3::Zero();
   };
   BSplineLattice result = EditAtLevel(lattice, options.Coarsening, follow);

@@ -28,8 +28,8 @@ Vector3 ToVector(const Kernel::Point_3& p)
 }
 
 // The centre of the circle through a, b, c, or nothing when they are (nearly) on one line.
-bool Circumcentre(
-  const Vector3& a, const Vector3& b, const Vector3& c, Vector3& centre, Vector3& normal)
+bool Circumcenter(
+  const Vector3& a, const Vector3& b, const Vector3& c, Vector3& center, Vector3& normal)
 {
   const Vector3 u = b - a;
   const Vector3 v = c - a;
@@ -39,7 +39,7 @@ bool Circumcentre(
   {
     return false;
   }
-  centre = a + (v.squaredNorm() * w.cross(u) + u.squaredNorm() * v.cross(w)) / (2.0 * w2);
+  center = a + (v.squaredNorm() * w.cross(u) + u.squaredNorm() * v.cross(w)) / (2.0 * w2);
   normal = w / std::sqrt(w2);
   return true;
 }
@@ -66,8 +66,8 @@ DelaunayFacets::DelaunayFacets(const Points3& points)
   // each tetrahedron's circumcentre, from its corners in the order of their numbers: the
   // triangulation's own order of a cell's corners follows its insertion history, and the
   // radii must not differ in their last bits with it (the front breaks ties by them)
-  std::vector<Vector3> centres;
-  centres.reserve(triangulation.number_of_finite_cells());
+  std::vector<Vector3> centers;
+  centers.reserve(triangulation.number_of_finite_cells());
   for (auto cell = triangulation.finite_cells_begin(); cell != triangulation.finite_cells_end();
        ++cell)
   {
@@ -78,11 +78,11 @@ DelaunayFacets::DelaunayFacets(const Points3& points)
     }
     std::sort(corners.begin(), corners.end(),
       [](const auto& p, const auto& q) { return p.first < q.first; });
-    cell->info() = centres.size();
-    centres.push_back(ToVector(CGAL::circumcenter(
+    cell->info() = centers.size();
+    centers.push_back(ToVector(CGAL::circumcenter(
       corners[0].second, corners[1].second, corners[2].second, corners[3].second)));
   }
-  auto centreOf = [&](Triangulation3::Cell_handle cell) { return centres[cell->info()]; };
+  auto centerOf = [&](Triangulation3::Cell_handle cell) { return centers[cell->info()]; };
   FacetList.reserve(triangulation.number_of_finite_facets());
   for (auto facet = triangulation.finite_facets_begin(); facet != triangulation.finite_facets_end();
        ++facet)
@@ -101,8 +101,8 @@ DelaunayFacets::DelaunayFacets(const Points3& points)
     const Vector3& a = points[static_cast<std::size_t>(corners[0])];
     const Vector3& b = points[static_cast<std::size_t>(corners[1])];
     const Vector3& c = points[static_cast<std::size_t>(corners[2])];
-    Vector3 centre, normal;
-    if (!Circumcentre(a, b, c, centre, normal))
+    Vector3 center, normal;
+    if (!Circumcenter(a, b, c, center, normal))
     {
       continue;
     }
@@ -116,8 +116,8 @@ DelaunayFacets::DelaunayFacets(const Points3& points)
     const bool outerFinite = !triangulation.is_infinite(other);
     if (innerFinite && outerFinite)
     {
-      const double t1 = (centreOf(cell) - centre).dot(normal);
-      const double t2 = (centreOf(other) - centre).dot(normal);
+      const double t1 = (centerOf(cell) - center).dot(normal);
+      const double t2 = (centerOf(other) - center).dot(normal);
       low = std::min(t1, t2);
       high = std::max(t1, t2);
     }
@@ -126,13 +126,13 @@ DelaunayFacets::DelaunayFacets(const Points3& points)
       const auto inside = innerFinite ? cell : other;
       const int apexIndex = innerFinite ? opposite : other->index(cell);
       const Vector3 apex = ToVector(inside->vertex(apexIndex)->point());
-      const Vector3 outward = (apex - centre).dot(normal) > 0.0 ? Vector3(-normal) : normal;
-      const double t = (centreOf(inside) - centre).dot(outward);
+      const Vector3 outward = (apex - center).dot(normal) > 0.0 ? Vector3(-normal) : normal;
+      const double t = (centerOf(inside) - center).dot(outward);
       low = t;
       high = std::numeric_limits<double>::infinity();
     }
     const double nearest = low > 0.0 ? low : (high < 0.0 ? high : 0.0);
-    const double radius = std::sqrt((a - centre).squaredNorm() + nearest * nearest);
+    const double radius = std::sqrt((a - center).squaredNorm() + nearest * nearest);
     FacetList.push_back({ corners, radius });
   }
   // at each edge its facets, grouped by the edge's smaller corner (the facets' own order, the

@@ -172,12 +172,12 @@ Index CloseHoles(const std::vector<IndexList>& loops, const std::vector<char>& o
     {
       continue;
     }
-    Vector3 centre = Vector3::Zero();
+    Vector3 center = Vector3::Zero();
     for (const Index v : cycle)
     {
-      centre += where[static_cast<std::size_t>(v)];
+      center += where[static_cast<std::size_t>(v)];
     }
-    where.push_back(centre / static_cast<double>(cycle.size()));
+    where.push_back(center / static_cast<double>(cycle.size()));
     const Index middle = static_cast<Index>(where.size()) - 1;
     for (std::size_t k = 0; k < cycle.size(); ++k)
     {

@@ -44,8 +44,8 @@ std::vector<std::size_t> Folded(
 }
 
 // Tutte steps around the folded triangles until none is left (or the passes run out)
-template <typename Neighbours, typename FoldedTriangles>
-void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
+template <typename Neighbors, typename FoldedTriangles>
+void Untangle(Points2& uv, const Points3& points, Neighbors neighbors,
   const std::vector<char>& fixed, int maximumPasses, UntanglingReport& report,
   FoldedTriangles foldedTriangles, const std::array<double, 4>& bounds = { 0.0, 1.0, 0.0, 1.0 },
   int patience = 1 << 30)
@@ -104,7 +104,7 @@ void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
       const std::size_t end = region.size();
       for (std::size_t r = 0; r < end; ++r)
       {
-        for (Index w : neighbours(region[r]))
+        for (Index w : neighbors(region[r]))
         {
           if (!inRegion[w])
           {
@@ -122,7 +122,7 @@ void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
       }
       Vector2 sum = Vector2::Zero();
       double total = 0.0;
-      for (Index w : neighbours(v))
+      for (Index w : neighbors(v))
       {
         const double distance = (points[w] - points[v]).norm();
         if (distance > 0.0) // a duplicated vertex is no direction
@@ -152,14 +152,14 @@ void Untangle(Points2& uv, const Points3& points, Neighbours neighbours,
 // neighbours with weights 1 / length (symmetric: one sparse SPD solve), the others where they
 // are. False when the system cannot be solved (a free part that reaches no fixed point).
 bool TutteEmbedding(Points2& uv, const Points3& points,
-  const std::vector<std::vector<Index>>& neighbours, const std::vector<char>& fixed)
+  const std::vector<std::vector<Index>>& neighbors, const std::vector<char>& fixed)
 {
   const std::size_t n = uv.size();
   std::vector<Index> unknown(n, -1);
   Index count = 0;
   for (std::size_t i = 0; i < n; ++i)
   {
-    if (fixed[i] == 0 && !neighbours[i].empty())
+    if (fixed[i] == 0 && !neighbors[i].empty())
     {
       unknown[i] = count++;
     }
@@ -178,7 +178,7 @@ bool TutteEmbedding(Points2& uv, const Points3& points,
       continue;
     }
     double diagonal = 0.0;
-    for (Index j : neighbours[i])
+    for (Index j : neighbors[i])
     {
       const double length = (points[static_cast<std::size_t>(j)] - points[i]).norm();
       const double w = length > 0.0 ? 1.0 / length : 0.0;
@@ -302,22 +302,22 @@ UntanglingReport UntangleOverMeshInOrder(Points2& uv, const Points3& points,
   }
   const std::vector<char>& fixedVertices = held;
   // the mesh's neighbours of every point
-  std::vector<std::vector<Index>> neighbours(n);
+  std::vector<std::vector<Index>> neighbors(n);
   for (const auto& t : triangles)
   {
     for (int k = 0; k < 3; ++k)
     {
-      neighbours[t[k]].push_back(t[(k + 1) % 3]);
-      neighbours[t[k]].push_back(t[(k + 2) % 3]);
+      neighbors[t[k]].push_back(t[(k + 1) % 3]);
+      neighbors[t[k]].push_back(t[(k + 2) % 3]);
     }
   }
-  for (auto& list : neighbours)
+  for (auto& list : neighbors)
   {
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
   }
   Untangle(
-    uv, points, [&](Index v) -> const std::vector<Index>& { return neighbours[v]; }, fixedVertices,
+    uv, points, [&](Index v) -> const std::vector<Index>& { return neighbors[v]; }, fixedVertices,
     maximumPasses, report,
     [&](const Points2& current, const std::vector<Index>&) {
       return Faces(triangles, Folded(current, triangles, sign));
@@ -334,7 +334,7 @@ UntanglingReport UntangleOverMeshInOrder(Points2& uv, const Points3& points,
       return std::count_if(triangles.begin(), triangles.end(),
         [&](const std::array<Index, 3>& t) { return !(sign * TurnOf(at, t) > 1e-14); });
     };
-    if (TutteEmbedding(tutte, points, neighbours, fixedVertices) && spoilt(tutte) < spoilt(uv))
+    if (TutteEmbedding(tutte, points, neighbors, fixedVertices) && spoilt(tutte) < spoilt(uv))
     {
       const Index left = static_cast<Index>(Folded(tutte, triangles, sign).size());
       if (left <= report.After)
@@ -351,7 +351,7 @@ UntanglingReport UntangleOverMeshInOrder(Points2& uv, const Points3& points,
 // Eight typical neighbour distances (the median, over a sample, of the distance to the
 // `neighbours` nearest): the longest edge of a triangle worth checking (the triangles across
 // the rectangle's corners join far points).
-double LongestCheckedEdge(const KdTree3& tree, const Points3& points, int neighbours)
+double LongestCheckedEdge(const KdTree3& tree, const Points3& points, int neighbors)
 {
   const std::size_t n = points.size();
   std::vector<KdTree3::Neighbor> found;
@@ -359,7 +359,7 @@ double LongestCheckedEdge(const KdTree3& tree, const Points3& points, int neighb
   const std::size_t step = std::max<std::size_t>(1, n / 256);
   for (std::size_t i = 0; i < n; i += step)
   {
-    tree.KNearest(points[i], static_cast<std::size_t>(neighbours) + 1, found);
+    tree.KNearest(points[i], static_cast<std::size_t>(neighbors) + 1, found);
     for (std::size_t k = 1; k < found.size(); ++k)
     {
       reach.push_back(std::sqrt(found[k].SquaredDistance));
@@ -570,7 +570,7 @@ private:
 };
 
 UntanglingReport UntangleOverPointsInOrder(Points2& uv, const Points3& points,
-  const Points3& normals, const std::vector<char>& fixed, int neighbours, double maximumEdge,
+  const Points3& normals, const std::vector<char>& fixed, int neighbors, double maximumEdge,
   const std::array<double, 4>& bounds, int maximumPasses)
 {
   const std::size_t n = uv.size();
@@ -594,7 +594,7 @@ UntanglingReport UntangleOverPointsInOrder(Points2& uv, const Points3& points,
   };
   if (!(maximumEdge > 0.0))
   {
-    maximumEdge = LongestCheckedEdge(tree(), points, neighbours);
+    maximumEdge = LongestCheckedEdge(tree(), points, neighbors);
   }
   WindowedFolds windows(points, normals, uv, maximumEdge);
   auto folded = [&](const Points2& current, const std::vector<Index>& moved) {
@@ -613,7 +613,7 @@ UntanglingReport UntangleOverPointsInOrder(Points2& uv, const Points3& points,
     if (!listed[v])
     {
       listed[v] = 1;
-      nearestTree.KNearest(points[v], static_cast<std::size_t>(neighbours) + 1, found);
+      nearestTree.KNearest(points[v], static_cast<std::size_t>(neighbors) + 1, found);
       for (const auto& f : found)
       {
         if (f.Index != v)
@@ -698,18 +698,18 @@ UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
 }
 
 UntanglingReport UntangleOverPoints(Points2& uv, const Points3& points, const Points3& normals,
-  const std::vector<char>& fixed, int neighbours, double maximumEdge,
+  const std::vector<char>& fixed, int neighbors, double maximumEdge,
   const std::array<double, 4>& bounds, int maximumPasses)
 {
   if (points.size() != uv.size() || normals.size() != uv.size() || fixed.size() != uv.size())
   {
     return UntangleOverPointsInOrder(
-      uv, points, normals, fixed, neighbours, maximumEdge, bounds, maximumPasses);
+      uv, points, normals, fixed, neighbors, maximumEdge, bounds, maximumPasses);
   }
   const std::vector<Index> order = PositionOrder(points);
   Points2 ordered = InOrder(uv, order);
   const UntanglingReport report = UntangleOverPointsInOrder(ordered, InOrder(points, order),
-    InOrder(normals, order), InOrder(fixed, order), neighbours, maximumEdge, bounds, maximumPasses);
+    InOrder(normals, order), InOrder(fixed, order), neighbors, maximumEdge, bounds, maximumPasses);
   Restore(uv, ordered, order);
   return report;
 }

@@ -48,7 +48,7 @@ UntanglingReport UntangleOverMesh(Points2& uv, const Points3& points,
 /// that slides along the side of the rectangle `bounds` it lies on (the boundary loop: a loop that
 /// zigzags in 3D folds the triangles along it, which only its own points can undo).
 UntanglingReport UntangleOverPoints(Points2& uv, const Points3& points, const Points3& normals,
-  const std::vector<char>& fixed, int neighbours, double maximumEdge,
+  const std::vector<char>& fixed, int neighbors, double maximumEdge,
   const std::array<double, 4>& bounds = { 0.0, 1.0, 0.0, 1.0 }, int maximumPasses = 30);
 
 } // namespace pointdetail

@@ -35,7 +35,7 @@ std::vector<LocalIndex> Candidates(const LoopInput& in, const Points2& tangent)
   std::vector<LocalIndex> candidates;
   for (const LocalIndex v : in.RimPoints)
   {
-    if (v != in.Centre && tangent[static_cast<std::size_t>(v)].squaredNorm() > 0)
+    if (v != in.Center && tangent[static_cast<std::size_t>(v)].squaredNorm() > 0)
     {
       candidates.push_back(v);
     }
@@ -47,7 +47,7 @@ std::vector<LocalIndex> Candidates(const LoopInput& in, const Points2& tangent)
 // along the rim, so that nearly every bin holds a point of the rim (the steps are split
 // later).
 std::vector<LocalIndex> OutermostPerBin(
-  const Neighbourhood& hood, const Points2& tangent, const std::vector<LocalIndex>& candidates)
+  const Neighborhood& hood, const Points2& tangent, const std::vector<LocalIndex>& candidates)
 {
   std::vector<double> candidateSpacing;
   std::vector<double> candidateRadius;
@@ -91,7 +91,7 @@ std::vector<LocalIndex> OutermostPerBin(
 // Splits the steps of the loop where one bin held several rim points (the rim runs nearly
 // radially, or bulges out); the result starts at the smallest angle again, so that the angles
 // ascend along it.
-std::vector<LocalIndex> Refine(const Neighbourhood& hood, const Points2& tangent,
+std::vector<LocalIndex> Refine(const Neighborhood& hood, const Points2& tangent,
   const std::vector<char>& inPatch, const std::vector<LocalIndex>& candidates,
   const std::vector<LocalIndex>& loop)
 {
@@ -119,7 +119,7 @@ std::vector<LocalIndex> Refine(const Neighbourhood& hood, const Points2& tangent
 
 // Drops the patch points outside the loop (farther from the centre than the loop at their
 // angle), so that the loop bounds the patch.
-void DropPointsOutside(const Neighbourhood& hood, const Points2& tangent, LocalIndex centre,
+void DropPointsOutside(const Neighborhood& hood, const Points2& tangent, LocalIndex center,
   const std::vector<LocalIndex>& loop, std::vector<char>& inPatch)
 {
   const std::size_t active = hood.ActiveCount;
@@ -139,7 +139,7 @@ void DropPointsOutside(const Neighbourhood& hood, const Points2& tangent, LocalI
     [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
       {
-        if (!inPatch[i] || onLoop[i] || static_cast<LocalIndex>(i) == centre)
+        if (!inPatch[i] || onLoop[i] || static_cast<LocalIndex>(i) == center)
         {
           continue;
         }
@@ -167,7 +167,7 @@ void DropPointsOutside(const Neighbourhood& hood, const Points2& tangent, LocalI
 
 // Makes the loop counter-clockwise seen from the normals: its vector area along their sum. The
 // first point stays first.
-void OrientCounterClockwise(const Neighbourhood& hood, const Points3& normals,
+void OrientCounterClockwise(const Neighborhood& hood, const Points3& normals,
   const std::vector<char>& inPatch, std::vector<LocalIndex>& loop)
 {
   Vector3 centroid = Vector3::Zero();
@@ -200,13 +200,13 @@ void OrientCounterClockwise(const Neighbourhood& hood, const Points3& normals,
 LoopResult BuildLoopInMap(const LoopInput& in, PolarMap map)
 {
   LoopResult result;
-  result.Tangent = MapAroundCentre(in.Hood, in.InPatch, in.Normals, in.Polar, in.Centre, map);
+  result.Tangent = MapAroundCenter(in.Hood, in.InPatch, in.Normals, in.Polar, in.Center, map);
   result.InPatch = in.InPatch;
   const std::vector<LocalIndex> candidates = Candidates(in, result.Tangent);
   std::vector<LocalIndex> loop = OutermostPerBin(in.Hood, result.Tangent, candidates);
   CheckRimGoesAround(loop, result.Tangent);
   loop = Refine(in.Hood, result.Tangent, result.InPatch, candidates, loop);
-  DropPointsOutside(in.Hood, result.Tangent, in.Centre, loop, result.InPatch);
+  DropPointsOutside(in.Hood, result.Tangent, in.Center, loop, result.InPatch);
   OrientCounterClockwise(in.Hood, in.Normals, result.InPatch, loop);
   // the map is one plane for the whole patch: mend the loop where the surface's own tangent
   // planes order the rim differently (it needs to know the inside, so after orienting)

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "GeodesicDistance.h"
-#include "PatchNeighbourhood.h"
+#include "PatchNeighborhood.h"
 #include "Types.h"
 
 #include <vector>
@@ -14,12 +14,12 @@ namespace pointdetail::patch
 /// Everything the boundary loop is built from.
 struct LoopInput
 {
-  const Neighbourhood& Hood;
+  const Neighborhood& Hood;
   const std::vector<char>& InPatch;
   const Points3& Normals; // of the patch points, oriented
   const std::vector<LocalIndex>& RimPoints;
   const ShortestPaths& Polar; // the shortest paths from the centre
-  LocalIndex Centre;
+  LocalIndex Center;
 };
 
 struct LoopResult

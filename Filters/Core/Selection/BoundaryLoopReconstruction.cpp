@@ -84,7 +84,7 @@ void KeepJoinedToLoop(
 // A reconstructed triangle longer than LongestReconstructedEdge spacings: where the band's edges
 // are concave the front closes gaps with such triangles, which would take the loop across
 // unselected surface.
-bool BridgesAGap(const Neighbourhood& hood, const std::vector<LocalIndex>& band,
+bool BridgesAGap(const Neighborhood& hood, const std::vector<LocalIndex>& band,
   const Points3& bandPoints, const std::array<Index, 3>& f)
 {
   double spacing = 0.0, longest = 0.0;
@@ -102,7 +102,7 @@ bool BridgesAGap(const Neighbourhood& hood, const std::vector<LocalIndex>& band,
 class LoopProximity
 {
 public:
-  LoopProximity(const Neighbourhood& hood, const std::vector<LocalIndex>& loop)
+  LoopProximity(const Neighborhood& hood, const std::vector<LocalIndex>& loop)
     : Hood(hood)
   {
     Points3 points;
@@ -121,13 +121,13 @@ public:
   }
 
 private:
-  const Neighbourhood& Hood;
+  const Neighborhood& Hood;
   KdTree3 Tree;
 };
 
 } // namespace
 
-bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, const Rim& rim,
+bool ReconstructBoundaryLoop(const Neighborhood& hood, const Graph& graph, const Rim& rim,
   const Points3& normals, const std::vector<LocalIndex>& keep, LoopResult& boundary,
   const ProcessGroup& group)
 {

@@ -48,7 +48,7 @@ constexpr std::size_t SmallestLoop = 6;
 /// leave the patch. Over several processes (each with the whole region, as the
 /// selection has it) the first process's reconstruction is every process's: the front breaks
 /// ties in an order of memory addresses.
-bool ReconstructBoundaryLoop(const Neighbourhood& hood, const Graph& graph, const Rim& rim,
+bool ReconstructBoundaryLoop(const Neighborhood& hood, const Graph& graph, const Rim& rim,
   const Points3& normals, const std::vector<LocalIndex>& keep, LoopResult& boundary,
   const ProcessGroup& group = ProcessGroup::Single());
 

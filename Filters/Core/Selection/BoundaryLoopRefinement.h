@@ -2,7 +2,7 @@
 // rim points it passes by.
 #pragma once
 
-#include "PatchNeighbourhood.h"
+#include "PatchNeighborhood.h"
 #include "Types.h"
 
 #include <utility>
@@ -19,7 +19,7 @@ namespace pointdetail::patch
 /// follows a rim that runs nearly radially, and does not dive inwards to a hole's rim).
 struct LoopRefinement
 {
-  const Neighbourhood& Hood;
+  const Neighborhood& Hood;
   const Points2& Tangent; // the planar map, centred on the polar centre
   const std::vector<char>& InPatch;
   std::vector<std::pair<double, LocalIndex>> ByAngle; // rim candidates, ascending angle

@@ -34,7 +34,7 @@ Vector3 Flat(const Vector3& d, const Vector3& n)
 class Repair
 {
 public:
-  Repair(const Neighbourhood& hood, const Points3& normals, std::vector<LocalIndex>& loop,
+  Repair(const Neighborhood& hood, const Points3& normals, std::vector<LocalIndex>& loop,
     std::vector<char>& inPatch)
     : Hood(hood)
     , Normals(normals)
@@ -81,7 +81,7 @@ private:
   bool RepairStep(std::size_t position);
   bool NotchIsEmpty(LocalIndex p, LocalIndex v, LocalIndex q) const;
 
-  const Neighbourhood& Hood;
+  const Neighborhood& Hood;
   const Points3& Normals;
   std::vector<LocalIndex>& Loop;
   std::vector<char>& InPatch;
@@ -228,11 +228,11 @@ void Repair::RemoveZigzags()
 bool Repair::NotchIsEmpty(LocalIndex p, LocalIndex v, LocalIndex q) const
 {
   const Vector3& n = this->N(v);
-  const Vector3 centre = (this->P(p) + this->P(q) + this->P(v)) / 3.0;
+  const Vector3 center = (this->P(p) + this->P(q) + this->P(v)) / 3.0;
   const double reach = std::max(
-    { (this->P(p) - centre).norm(), (this->P(q) - centre).norm(), (this->P(v) - centre).norm() });
+    { (this->P(p) - center).norm(), (this->P(q) - center).norm(), (this->P(v) - center).norm() });
   std::vector<KdTree3::Neighbor> near;
-  this->Hood.Tree.Radius(centre, reach, near);
+  this->Hood.Tree.Radius(center, reach, near);
   const Vector3 vp = Flat(this->P(p) - this->P(v), n);
   const Vector3 vq = Flat(this->P(q) - this->P(v), n);
   const Vector3 pq = Flat(this->P(q) - this->P(p), n);
@@ -406,7 +406,7 @@ void Repair::TakeInPointsOutside()
 
 } // namespace
 
-LoopRepairReport RepairBoundaryLoop(const Neighbourhood& hood, const Points3& normals,
+LoopRepairReport RepairBoundaryLoop(const Neighborhood& hood, const Points3& normals,
   std::vector<LocalIndex>& loop, std::vector<char>& inPatch, bool fillDips)
 {
   if (loop.size() < 6)

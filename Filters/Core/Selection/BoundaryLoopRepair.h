@@ -8,7 +8,7 @@
 // and mended step by step where the surface is, in its local tangent planes.
 #pragma once
 
-#include "PatchNeighbourhood.h"
+#include "PatchNeighborhood.h"
 #include "Types.h"
 
 #include <vector>
@@ -51,7 +51,7 @@ struct LoopRepairReport
 /// A loop of fewer than 6 points is left alone. Without `fillDips`, step 2 is skipped: a loop
 /// that is the boundary of a surface's triangles (BoundaryLoopReconstruction) dips only where
 /// the surface does, and a point demoted there is left outside the loop.
-LoopRepairReport RepairBoundaryLoop(const Neighbourhood& hood, const Points3& normals,
+LoopRepairReport RepairBoundaryLoop(const Neighborhood& hood, const Points3& normals,
   std::vector<LocalIndex>& loop, std::vector<char>& inPatch, bool fillDips = true);
 
 } // namespace pointdetail::patch

@@ -23,7 +23,7 @@ constexpr double MaximumRimGap = 0.5 * Pi;
 } // namespace
 
 void CheckSpansAPlane(
-  const Neighbourhood& hood, const std::vector<char>& inPatch, std::size_t inputCount)
+  const Neighborhood& hood, const std::vector<char>& inPatch, std::size_t inputCount)
 {
   Vector3 mean = Vector3::Zero();
   double count = 0.0;
@@ -104,7 +104,7 @@ void CheckRimGoesAround(const std::vector<LocalIndex>& loop, const Points2& tang
   }
 }
 
-void CheckBoundaryStaysOnSurface(const Neighbourhood& hood, const std::vector<LocalIndex>& loop)
+void CheckBoundaryStaysOnSurface(const Neighborhood& hood, const std::vector<LocalIndex>& loop)
 {
   for (std::size_t a = 0; a < loop.size(); ++a)
   {
@@ -137,18 +137,18 @@ void CheckBoundaryStaysOnSurface(const Neighbourhood& hood, const std::vector<Lo
 namespace
 {
 // whether the points go round their centroid in their own plane (no angular gap over 90 degrees)
-bool GoesRound(const Neighbourhood& hood, const std::vector<LocalIndex>& group)
+bool GoesRound(const Neighborhood& hood, const std::vector<LocalIndex>& group)
 {
-  Vector3 centre = Vector3::Zero();
+  Vector3 center = Vector3::Zero();
   for (LocalIndex v : group)
   {
-    centre += hood.Points[static_cast<std::size_t>(v)];
+    center += hood.Points[static_cast<std::size_t>(v)];
   }
-  centre /= static_cast<double>(group.size());
+  center /= static_cast<double>(group.size());
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   for (LocalIndex v : group)
   {
-    const Vector3 d = hood.Points[static_cast<std::size_t>(v)] - centre;
+    const Vector3 d = hood.Points[static_cast<std::size_t>(v)] - center;
     covariance += d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
@@ -156,7 +156,7 @@ bool GoesRound(const Neighbourhood& hood, const std::vector<LocalIndex>& group)
   std::vector<double> angles;
   for (LocalIndex v : group)
   {
-    const Vector3 d = hood.Points[static_cast<std::size_t>(v)] - centre;
+    const Vector3 d = hood.Points[static_cast<std::size_t>(v)] - center;
     angles.push_back(std::atan2(d.dot(b), d.dot(a)));
   }
   std::sort(angles.begin(), angles.end());
@@ -170,22 +170,22 @@ bool GoesRound(const Neighbourhood& hood, const std::vector<LocalIndex>& group)
 // whether no patch point lies near the middle of the ring (a hole), rather than interior points
 // of a sparse, stretched sampling that only look like an edge from where they are
 bool EmptyInside(
-  const Neighbourhood& hood, const std::vector<char>& inPatch, const std::vector<LocalIndex>& group)
+  const Neighborhood& hood, const std::vector<char>& inPatch, const std::vector<LocalIndex>& group)
 {
-  Vector3 centre = Vector3::Zero();
+  Vector3 center = Vector3::Zero();
   for (LocalIndex v : group)
   {
-    centre += hood.Points[static_cast<std::size_t>(v)];
+    center += hood.Points[static_cast<std::size_t>(v)];
   }
-  centre /= static_cast<double>(group.size());
+  center /= static_cast<double>(group.size());
   double radius = 0.0;
   for (LocalIndex v : group)
   {
-    radius += (hood.Points[static_cast<std::size_t>(v)] - centre).norm();
+    radius += (hood.Points[static_cast<std::size_t>(v)] - center).norm();
   }
   radius /= static_cast<double>(group.size());
   std::vector<KdTree3::Neighbor> found;
-  hood.Tree.Radius(centre, 0.5 * radius, found);
+  hood.Tree.Radius(center, 0.5 * radius, found);
   for (const auto& f : found)
   {
     const auto i = static_cast<std::size_t>(f.Index);
@@ -202,27 +202,27 @@ bool EmptyInside(
 // hole of the surface is wider than 2.5 of them
 } // namespace
 
-bool WiderThanAGap(const Neighbourhood& hood, const std::vector<LocalIndex>& group)
+bool WiderThanAGap(const Neighborhood& hood, const std::vector<LocalIndex>& group)
 {
-  Vector3 centre = Vector3::Zero();
+  Vector3 center = Vector3::Zero();
   double spacing = 0.0;
   for (LocalIndex v : group)
   {
-    centre += hood.Points[static_cast<std::size_t>(v)];
+    center += hood.Points[static_cast<std::size_t>(v)];
     spacing += hood.Spacing[static_cast<std::size_t>(v)];
   }
-  centre /= static_cast<double>(group.size());
+  center /= static_cast<double>(group.size());
   spacing /= static_cast<double>(group.size());
   double radius = 0.0;
   for (LocalIndex v : group)
   {
-    radius += (hood.Points[static_cast<std::size_t>(v)] - centre).norm();
+    radius += (hood.Points[static_cast<std::size_t>(v)] - center).norm();
   }
   radius /= static_cast<double>(group.size());
   return radius > 2.5 * spacing;
 }
 
-void CheckNoInteriorBoundary(const Neighbourhood& hood, const Graph& graph,
+void CheckNoInteriorBoundary(const Neighborhood& hood, const Graph& graph,
   const std::vector<char>& inPatch, const std::vector<char>& isRim,
   const std::vector<LocalIndex>& loop)
 {

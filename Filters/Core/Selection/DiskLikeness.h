@@ -4,7 +4,7 @@
 #pragma once
 
 #include "PatchGraph.h"
-#include "PatchNeighbourhood.h"
+#include "PatchNeighborhood.h"
 #include "Types.h"
 
 #include <cstddef>
@@ -16,7 +16,7 @@ namespace pointdetail::patch
 /// Rejects patches whose points coincide or lie on one line: they have no tangent plane.
 /// inputCount, when not 0, is the number of input points the patch stands for.
 void CheckSpansAPlane(
-  const Neighbourhood& hood, const std::vector<char>& inPatch, std::size_t inputCount);
+  const Neighborhood& hood, const std::vector<char>& inPatch, std::size_t inputCount);
 
 /// Rejects a patch without rim points: it covers a closed surface. `radius` is the geodesic
 /// disk's, unused for a marked patch.
@@ -31,18 +31,18 @@ void CheckRimGoesAround(const std::vector<LocalIndex>& loop, const Points2& tang
 /// star-shaped around the centre), but not empty space, which is a disk that wrapped around a
 /// thin part and met itself or a rim across a gap in the sampling: such a step must stay near
 /// the sampled surface all along. And no step may be much longer than the spacing.
-void CheckBoundaryStaysOnSurface(const Neighbourhood& hood, const std::vector<LocalIndex>& loop);
+void CheckBoundaryStaysOnSurface(const Neighborhood& hood, const std::vector<LocalIndex>& loop);
 
 /// Whether the points of `group` ring a hole wider than the gaps a uniformly random sampling
 /// leaves (their mean distance from their centre above 2.5 spacings).
-bool WiderThanAGap(const Neighbourhood& hood, const std::vector<LocalIndex>& group);
+bool WiderThanAGap(const Neighborhood& hood, const std::vector<LocalIndex>& group);
 
 /// Rejects a patch with a hole: rim points (on an edge of the sampled surface) that gather, away
 /// from the boundary loop, into a ring of their own (going round their centre, no gap wider than
 /// a right angle, and no patch point in its middle), an interior boundary the parameterization
 /// onto a rectangle cannot take. Rim points that do not go round an empty middle (sampling
 /// noise, a sparse stretched sampling) pass.
-void CheckNoInteriorBoundary(const Neighbourhood& hood, const Graph& graph,
+void CheckNoInteriorBoundary(const Neighborhood& hood, const Graph& graph,
   const std::vector<char>& inPatch, const std::vector<char>& isRim,
   const std::vector<LocalIndex>& loop);
 

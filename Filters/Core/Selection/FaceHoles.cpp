@@ -9,7 +9,7 @@
 namespace pointdetail::patch
 {
 
-std::vector<std::vector<LocalIndex>> WideHoles(const Neighbourhood& hood,
+std::vector<std::vector<LocalIndex>> WideHoles(const Neighborhood& hood,
   const std::vector<std::array<LocalIndex, 3>>& faces, const std::vector<LocalIndex>& loop)
 {
   std::vector<std::vector<LocalIndex>> holes;

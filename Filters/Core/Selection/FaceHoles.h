@@ -11,7 +11,7 @@
 #pragma once
 
 #include "PatchGraph.h"
-#include "PatchNeighbourhood.h"
+#include "PatchNeighborhood.h"
 #include "Types.h"
 
 #include <array>
@@ -22,7 +22,7 @@ namespace pointdetail::patch
 
 /// The boundary cycles of `faces` (triangles of the neighbourhood's local points) besides
 /// `loop` that are wider than a gap of a random sampling (WiderThanAGap), each in no order.
-std::vector<std::vector<LocalIndex>> WideHoles(const Neighbourhood& hood,
+std::vector<std::vector<LocalIndex>> WideHoles(const Neighborhood& hood,
   const std::vector<std::array<LocalIndex, 3>>& faces, const std::vector<LocalIndex>& loop);
 
 /// Whether the wide `hole` is the geodesic disk's rim come round again: most of its points have

@@ -7,7 +7,7 @@
 namespace pointdetail::patch
 {
 
-ShortestPaths ComputeShortestPaths(const Graph& graph, const Neighbourhood& hood,
+ShortestPaths ComputeShortestPaths(const Graph& graph, const Neighborhood& hood,
   const std::vector<LocalIndex>& sources, double limit, const std::vector<char>& allowed)
 {
   const std::size_t count = graph.Size();

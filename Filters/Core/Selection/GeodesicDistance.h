@@ -3,7 +3,7 @@
 #pragma once
 
 #include "PatchGraph.h"
-#include "PatchNeighbourhood.h"
+#include "PatchNeighborhood.h"
 
 #include <limits>
 #include <vector>
@@ -27,7 +27,7 @@ struct ShortestPaths
 /// reach: this removes most of the metrication error of a k-nearest graph (8% on a regular grid
 /// with k = 10) while every segment stays a few spacings long, short enough to follow the
 /// surface.
-ShortestPaths ComputeShortestPaths(const Graph& graph, const Neighbourhood& hood,
+ShortestPaths ComputeShortestPaths(const Graph& graph, const Neighborhood& hood,
   const std::vector<LocalIndex>& sources, double limit, const std::vector<char>& allowed);
 
 } // namespace pointdetail::patch

@@ -14,7 +14,7 @@
 #include "Parallel.h"
 #include "PatchGraph.h"
 #include "PatchMembership.h"
-#include "PatchNeighbourhood.h"
+#include "PatchNeighborhood.h"
 #include "PatchNormals.h"
 #include "PatchSelectionInput.h"
 #include "RimDetection.h"
@@ -80,7 +80,7 @@ Index NearestPoint(const Points3& points, const Vector3& q)
 
 // The patch in input order. Merged coincident points all come back (of a marked patch, those
 // that are marked), with the values of the local point they were merged into.
-PatchSelection MakeSelection(const patch::Neighbourhood& hood, const patch::LoopResult& boundary,
+PatchSelection MakeSelection(const patch::Neighborhood& hood, const patch::LoopResult& boundary,
   const Points3& patchNormals, const patch::ShortestPaths& fromSeed,
   const std::vector<char>& marked)
 {
@@ -221,7 +221,7 @@ bool FollowFaces(PatchSelection& patch, const Points3& points,
 }
 
 // The graph of the mesh's edges alone in `graph`, when every active point has one
-bool EdgesAtEveryPoint(const patch::Neighbourhood& hood,
+bool EdgesAtEveryPoint(const patch::Neighborhood& hood,
   const std::vector<std::array<Index, 3>>& faces, std::size_t inputCount, patch::Graph& graph)
 {
   graph.Offsets.assign(hood.ActiveCount + 1, 0);
@@ -240,7 +240,7 @@ bool EdgesAtEveryPoint(const patch::Neighbourhood& hood,
 // The faces of the surface reconstructed through the neighbourhood's points (their input
 // indices), or none when the options leave the cloud to its rim (see ReconstructSurface).
 std::vector<std::array<Index, 3>> ReconstructedFaces(
-  const patch::Neighbourhood& hood, const PatchSelectionOptions& options)
+  const patch::Neighborhood& hood, const PatchSelectionOptions& options)
 {
   std::vector<std::array<Index, 3>> faces;
   if (!options.ReconstructSurface || !options.Faces.empty() || !options.Marked.empty() ||
@@ -262,7 +262,7 @@ std::vector<std::array<Index, 3>> ReconstructedFaces(
 // The faces `patch` follows and its loop in the neighbourhood's local points, and their wide
 // holes (see FaceHoles)
 std::vector<std::vector<LocalIndex>> WideHoles(
-  const patch::Neighbourhood& hood, const PatchSelection& patch, std::size_t inputCount)
+  const patch::Neighborhood& hood, const PatchSelection& patch, std::size_t inputCount)
 {
   const std::vector<LocalIndex> local = patch::LocalOfInput(hood, inputCount);
   auto at = [&](Index position) {
@@ -283,7 +283,7 @@ std::vector<std::vector<LocalIndex>> WideHoles(
 
 // Whether the faces of the surface reconstructed through the cloud that `patch` follows have a
 // wide hole that is no gap of the reconstruction
-bool KeepsAHole(const patch::Neighbourhood& hood, const patch::Graph& graph,
+bool KeepsAHole(const patch::Neighborhood& hood, const patch::Graph& graph,
   const std::vector<char>& inDisk, const Points3& patchNormals,
   const std::vector<std::vector<LocalIndex>>& holes)
 {
@@ -322,7 +322,7 @@ struct RimInput
   const Points3& Points;
   const Points3& Normals;
   const PatchSelectionOptions& Options;
-  const patch::Neighbourhood& Hood;
+  const patch::Neighborhood& Hood;
   const patch::Graph& Graph;
 };
 
@@ -334,7 +334,7 @@ PatchSelection SelectByRim(const RimInput& in, std::vector<char> inPatch, Points
   const Points3& points = in.Points;
   const Points3& normals = in.Normals;
   const PatchSelectionOptions& options = in.Options;
-  const Neighbourhood& hood = in.Hood;
+  const Neighborhood& hood = in.Hood;
   const Graph& graph = in.Graph;
   const bool markedMode = !options.Marked.empty();
   const Rim rim = DetectRim(hood, graph, inPatch, patchNormals);
@@ -349,24 +349,24 @@ PatchSelection SelectByRim(const RimInput& in, std::vector<char> inPatch, Points
     seedId = hood.Ids[static_cast<std::size_t>(seed)];
     fromSeed = ComputeShortestPaths(graph, hood, { seed }, Infinity, inPatch);
   }
-  LocalIndex centre = seed;
+  LocalIndex center = seed;
   const ShortestPaths* polar = &fromSeed;
-  ShortestPaths fromCentre;
+  ShortestPaths fromCenter;
   if (rim.IsRim[static_cast<std::size_t>(seed)])
   {
-    centre = FarthestFromRim(graph, hood, rim.Points, inPatch);
-    fromCentre = ComputeShortestPaths(graph, hood, { centre }, Infinity, inPatch);
-    polar = &fromCentre;
+    center = FarthestFromRim(graph, hood, rim.Points, inPatch);
+    fromCenter = ComputeShortestPaths(graph, hood, { center }, Infinity, inPatch);
+    polar = &fromCenter;
   }
 
-  OrientConsistently(graph, inPatch, *polar, centre, patchNormals);
+  OrientConsistently(graph, inPatch, *polar, center, patchNormals);
   OrientLikeSeed(points, normals, seedId, seed, patchNormals);
   report(0.75);
 
   LoopResult boundary =
-    BuildBoundaryLoop({ hood, inPatch, patchNormals, rim.Points, *polar, centre });
+    BuildBoundaryLoop({ hood, inPatch, patchNormals, rim.Points, *polar, center });
   const bool rimReconstructed = options.ReconstructBoundary &&
-    ReconstructBoundaryLoop(hood, graph, rim, patchNormals, { seed, centre }, boundary,
+    ReconstructBoundaryLoop(hood, graph, rim, patchNormals, { seed, center }, boundary,
       options.Group ? *options.Group : ProcessGroup::Single());
   CutReflexSpikes(hood, patchNormals, boundary);
   DropPointsOutsideLoop(hood, patchNormals, boundary);
@@ -375,7 +375,7 @@ PatchSelection SelectByRim(const RimInput& in, std::vector<char> inPatch, Points
 
   PatchSelection result = MakeSelection(hood, boundary, patchNormals, fromSeed, options.Marked);
   result.SeedId = seedId;
-  result.NeighbourhoodMargin = margin;
+  result.NeighborhoodMargin = margin;
   result.BoundaryReconstructed = rimReconstructed;
   if (!options.Faces.empty())
   {
@@ -404,16 +404,16 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
   report(0.0);
 
   Index seedId = -1;
-  Neighbourhood hood;
+  Neighborhood hood;
   double margin = 0.0;
   if (markedMode)
   {
-    hood = GatherMarkedNeighbourhood(points, k, options.Marked, options.PartOfLargerCloud, &margin);
+    hood = GatherMarkedNeighborhood(points, k, options.Marked, options.PartOfLargerCloud, &margin);
   }
   else
   {
     seedId = options.SeedId >= 0 ? options.SeedId : NearestPoint(points, options.SeedPoint);
-    hood = GatherDiskNeighbourhood(points, k, points[static_cast<std::size_t>(seedId)],
+    hood = GatherDiskNeighborhood(points, k, points[static_cast<std::size_t>(seedId)],
       options.Radius, options.PartOfLargerCloud, &margin);
   }
   if (options.MarginOut)
@@ -472,7 +472,7 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
     faces.Tangent.assign(inPatch.size(), Vector2::Zero());
     PatchSelection result = MakeSelection(hood, faces, faceNormals, fromSeed, options.Marked);
     result.SeedId = seedId;
-    result.NeighbourhoodMargin = margin;
+    result.NeighborhoodMargin = margin;
     result.SurfaceReconstructed = reconstructed;
     if (FollowFaces(result, points, meshFaces, reconstructed))
     {

@@ -90,7 +90,7 @@ struct PatchSelection
   double MeanSpacing = 0.0;
   /// How far beyond the ball of the radius around the seed (or the marked points' bounding
   /// box) the neighbour lists reached.
-  double NeighbourhoodMargin = 0.0;
+  double NeighborhoodMargin = 0.0;
   /// On a mesh (or a reconstructed cloud), after UseFaceBoundary: the faces the patch keeps
   /// (positions of the first of coincident points, each face starting at its smallest, sorted), and
   /// for every position the position of the first point at its place. Empty otherwise (every face

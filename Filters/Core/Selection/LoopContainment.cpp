@@ -12,7 +12,7 @@
 namespace pointdetail::patch
 {
 
-Index CutReflexSpikes(const Neighbourhood& hood, const Points3& patchNormals, LoopResult& boundary)
+Index CutReflexSpikes(const Neighborhood& hood, const Points3& patchNormals, LoopResult& boundary)
 {
   auto& loop = boundary.Loop;
   // the interior angle of a spike at position k, or 0 for none
@@ -69,7 +69,7 @@ Index CutReflexSpikes(const Neighbourhood& hood, const Points3& patchNormals, Lo
 }
 
 Index DropPointsOutsideLoop(
-  const Neighbourhood& hood, const Points3& patchNormals, LoopResult& boundary)
+  const Neighborhood& hood, const Points3& patchNormals, LoopResult& boundary)
 {
   const std::size_t n = boundary.Loop.size();
   if (n < 3)

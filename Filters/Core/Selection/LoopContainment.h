@@ -6,7 +6,7 @@
 #pragma once
 
 #include "BoundaryLoop.h"
-#include "PatchNeighbourhood.h"
+#include "PatchNeighborhood.h"
 #include "PatchPlanarMap.h"
 #include "Types.h"
 
@@ -22,13 +22,13 @@ constexpr double ReflexSpikeAngle = 1.2 * Pi;
 /// (2.5 spacings at most): the rectangle's straight
 /// side would open the spike flat and fold the faces in its wedge. The point stays in the patch,
 /// inside the loop. Returns how many left the loop.
-Index CutReflexSpikes(const Neighbourhood& hood, const Points3& patchNormals, LoopResult& boundary);
+Index CutReflexSpikes(const Neighborhood& hood, const Points3& patchNormals, LoopResult& boundary);
 
 /// Drops from `boundary.InPatch` the patch points (not on the loop) that lie beyond the loop:
 /// on the outer side of the loop edge nearest to them, among the edges at the loop points near
 /// them, seen along their normals (`patchNormals`), with their foot strictly inside that edge.
 /// Returns how many were dropped.
 Index DropPointsOutsideLoop(
-  const Neighbourhood& hood, const Points3& patchNormals, LoopResult& boundary);
+  const Neighborhood& hood, const Points3& patchNormals, LoopResult& boundary);
 
 } // namespace pointdetail::patch

@@ -13,7 +13,7 @@ namespace pointdetail::patch
 namespace
 {
 // orders local points nearest to point i first, equals by position
-auto NearerTo(const Neighbourhood& hood, std::size_t i)
+auto NearerTo(const Neighborhood& hood, std::size_t i)
 {
   return [&hood, i](LocalIndex a, LocalIndex b) {
     return NearerByPosition(hood.Points[i], hood.Points[static_cast<std::size_t>(a)],
@@ -22,7 +22,7 @@ auto NearerTo(const Neighbourhood& hood, std::size_t i)
 }
 } // namespace
 
-Graph BuildGraph(const Neighbourhood& hood)
+Graph BuildGraph(const Neighborhood& hood)
 {
   const std::size_t active = hood.ActiveCount;
   const std::size_t kk = static_cast<std::size_t>(hood.K);
@@ -106,7 +106,7 @@ Graph BuildGraph(const Neighbourhood& hood)
   return graph;
 }
 
-void AddMeshEdges(Graph& graph, const Neighbourhood& hood,
+void AddMeshEdges(Graph& graph, const Neighborhood& hood,
   const std::vector<std::array<Index, 3>>& faces, std::size_t inputCount)
 {
   const std::size_t active = hood.ActiveCount;

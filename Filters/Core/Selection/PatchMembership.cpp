@@ -8,7 +8,7 @@
 namespace pointdetail::patch
 {
 
-GeodesicDisk SelectGeodesicDisk(const Neighbourhood& hood, const Graph& graph,
+GeodesicDisk SelectGeodesicDisk(const Neighborhood& hood, const Graph& graph,
   const Vector3& seedPoint, Index seedId, double radius)
 {
   const std::size_t active = hood.ActiveCount;
@@ -55,7 +55,7 @@ GeodesicDisk SelectGeodesicDisk(const Neighbourhood& hood, const Graph& graph,
     "); a patch needs at least ", MinimumPatchPoints, ": increase the radius"));
 }
 
-std::vector<char> SelectMarkedPatch(const Neighbourhood& hood, const Graph& graph, int k)
+std::vector<char> SelectMarkedPatch(const Neighborhood& hood, const Graph& graph, int k)
 {
   const std::size_t active = hood.ActiveCount;
   const ShortestPaths reach = ComputeShortestPaths(graph, hood, { 0 }, Infinity, {});

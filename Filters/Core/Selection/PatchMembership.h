@@ -4,7 +4,7 @@
 
 #include "GeodesicDistance.h"
 #include "PatchGraph.h"
-#include "PatchNeighbourhood.h"
+#include "PatchNeighborhood.h"
 #include "Types.h"
 
 #include <vector>
@@ -21,11 +21,11 @@ struct GeodesicDisk
 
 /// The points within geodesic distance `radius` of the seed (input point `seedId` at
 /// `seedPoint`). Throws Error when fewer than MinimumPatchPoints are, saying why.
-GeodesicDisk SelectGeodesicDisk(const Neighbourhood& hood, const Graph& graph,
+GeodesicDisk SelectGeodesicDisk(const Neighborhood& hood, const Graph& graph,
   const Vector3& seedPoint, Index seedId, double radius);
 
 /// All the active points, which are the marked ones. Throws Error when they are not connected
 /// in the graph (k is only for the message).
-std::vector<char> SelectMarkedPatch(const Neighbourhood& hood, const Graph& graph, int k);
+std::vector<char> SelectMarkedPatch(const Neighborhood& hood, const Graph& graph, int k);
 
 } // namespace pointdetail::patch

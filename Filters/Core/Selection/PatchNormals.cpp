@@ -23,7 +23,7 @@ namespace
 // shortest-path tree before the slower, more careful orientation runs.
 constexpr double TolerableDisagreement = 0.005;
 
-Vector3 EstimateNormal(const Neighbourhood& hood, std::size_t i)
+Vector3 EstimateNormal(const Neighborhood& hood, std::size_t i)
 {
   Vector3 mean = hood.Points[i];
   int count = 1;
@@ -90,12 +90,12 @@ bool MostlyAgree(const Graph& graph, const std::vector<char>& inPatch, const Poi
 // Prim's algorithm from the centre with the cost 1 - |cos| of the angle between neighbours'
 // normals, each vertex flipped to agree with its parent as it joins the tree.
 void OrientAlongMaximumAgreement(
-  const Graph& graph, const std::vector<char>& inPatch, LocalIndex centre, Points3& normals)
+  const Graph& graph, const std::vector<char>& inPatch, LocalIndex center, Points3& normals)
 {
   std::vector<char> done(graph.Size(), 0);
   using Item = std::pair<double, std::pair<LocalIndex, LocalIndex>>; // cost, (vertex, parent)
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  queue.push({ 0.0, { centre, -1 } });
+  queue.push({ 0.0, { center, -1 } });
   while (!queue.empty())
   {
     const auto [cost, edge] = queue.top();
@@ -149,7 +149,7 @@ std::pair<Vector3, double> CentroidAndSpread(const Points3& points)
 } // namespace
 
 Points3 UnorientedNormals(
-  const Neighbourhood& hood, const std::vector<char>& inPatch, const Points3& normals)
+  const Neighborhood& hood, const std::vector<char>& inPatch, const Points3& normals)
 {
   const std::size_t active = hood.ActiveCount;
   Points3 patchNormals(active, Vector3::Zero());
@@ -176,7 +176,7 @@ Points3 UnorientedNormals(
 }
 
 void OrientConsistently(const Graph& graph, const std::vector<char>& inPatch,
-  const ShortestPaths& tree, LocalIndex centre, Points3& patchNormals)
+  const ShortestPaths& tree, LocalIndex center, Points3& patchNormals)
 {
   for (const LocalIndex v : tree.Order)
   {
@@ -193,7 +193,7 @@ void OrientConsistently(const Graph& graph, const std::vector<char>& inPatch,
   }
   if (!MostlyAgree(graph, inPatch, patchNormals))
   {
-    OrientAlongMaximumAgreement(graph, inPatch, centre, patchNormals);
+    OrientAlongMaximumAgreement(graph, inPatch, center, patchNormals);
   }
 }
 

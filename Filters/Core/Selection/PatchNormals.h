@@ -4,7 +4,7 @@
 
 #include "GeodesicDistance.h"
 #include "PatchGraph.h"
-#include "PatchNeighbourhood.h"
+#include "PatchNeighborhood.h"
 #include "Types.h"
 
 #include <vector>
@@ -17,7 +17,7 @@ namespace pointdetail::patch
 /// principal component analysis of the point and its k nearest neighbours (zero when they span
 /// no plane).
 Points3 UnorientedNormals(
-  const Neighbourhood& hood, const std::vector<char>& inPatch, const Points3& normals);
+  const Neighborhood& hood, const std::vector<char>& inPatch, const Points3& normals);
 
 /// Orients the normals of the patch like their parents' along `tree`, the shortest paths from
 /// `centre` (cheap, and consistent with the frames the exponential map carries down that tree).
@@ -25,7 +25,7 @@ Points3 UnorientedNormals(
 /// sampling), they are oriented again along a maximum-agreement spanning tree (Hoppe et al.
 /// 1992), which takes the most reliable edges first. Zero normals take their parent's.
 void OrientConsistently(const Graph& graph, const std::vector<char>& inPatch,
-  const ShortestPaths& tree, LocalIndex centre, Points3& patchNormals);
+  const ShortestPaths& tree, LocalIndex center, Points3& patchNormals);
 
 /// Flips all the normals when the seed's (local point `seed`, input point `seedId`) disagrees
 /// with the given normal of the seed; when there is none, with the direction away from the

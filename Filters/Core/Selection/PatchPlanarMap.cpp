@@ -11,8 +11,8 @@ namespace pointdetail::patch
 namespace
 {
 
-Points2 ProjectOntoMeanPlane(const Neighbourhood& hood, const std::vector<char>& inPatch,
-  const Points3& patchNormals, LocalIndex centre)
+Points2 ProjectOntoMeanPlane(const Neighborhood& hood, const std::vector<char>& inPatch,
+  const Points3& patchNormals, LocalIndex center)
 {
   const std::size_t active = hood.ActiveCount;
   Points2 tangent(active, Vector2::Zero());
@@ -26,12 +26,12 @@ Points2 ProjectOntoMeanPlane(const Neighbourhood& hood, const std::vector<char>&
   }
   if (!(meanNormal.norm() > 0))
   {
-    meanNormal = patchNormals[static_cast<std::size_t>(centre)];
+    meanNormal = patchNormals[static_cast<std::size_t>(center)];
   }
   meanNormal.normalize();
   const Vector3 e1 = AnyPerpendicular(meanNormal);
   const Vector3 e2 = meanNormal.cross(e1);
-  const Vector3 origin = hood.Points[static_cast<std::size_t>(centre)];
+  const Vector3 origin = hood.Points[static_cast<std::size_t>(center)];
   ParallelFor(0, active, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
@@ -44,14 +44,14 @@ Points2 ProjectOntoMeanPlane(const Neighbourhood& hood, const std::vector<char>&
 
 // Each step down the tree is measured in the parent's tangent plane, and the parent's frame
 // turned onto the child's normal.
-Points2 DiscreteExponentialMap(const Neighbourhood& hood, const Points3& patchNormals,
-  const ShortestPaths& polar, LocalIndex centre)
+Points2 DiscreteExponentialMap(const Neighborhood& hood, const Points3& patchNormals,
+  const ShortestPaths& polar, LocalIndex center)
 {
   const std::size_t active = hood.ActiveCount;
   Points2 tangent(active, Vector2::Zero());
   std::vector<Vector3> axis(active, Vector3::Zero());
-  axis[static_cast<std::size_t>(centre)] =
-    AnyPerpendicular(patchNormals[static_cast<std::size_t>(centre)]);
+  axis[static_cast<std::size_t>(center)] =
+    AnyPerpendicular(patchNormals[static_cast<std::size_t>(center)]);
   for (const LocalIndex v : polar.Order)
   {
     const std::size_t vi = static_cast<std::size_t>(v);
@@ -79,14 +79,14 @@ Points2 DiscreteExponentialMap(const Neighbourhood& hood, const Points3& patchNo
 
 } // namespace
 
-Points2 MapAroundCentre(const Neighbourhood& hood, const std::vector<char>& inPatch,
-  const Points3& patchNormals, const ShortestPaths& polar, LocalIndex centre, PolarMap map)
+Points2 MapAroundCenter(const Neighborhood& hood, const std::vector<char>& inPatch,
+  const Points3& patchNormals, const ShortestPaths& polar, LocalIndex center, PolarMap map)
 {
   if (map == PolarMap::Projection)
   {
-    return ProjectOntoMeanPlane(hood, inPatch, patchNormals, centre);
+    return ProjectOntoMeanPlane(hood, inPatch, patchNormals, center);
   }
-  return DiscreteExponentialMap(hood, patchNormals, polar, centre);
+  return DiscreteExponentialMap(hood, patchNormals, polar, center);
 }
 
 std::array<PolarMap, 2> MapsByFit(const std::vector<char>& inPatch, const Points3& patchNormals)

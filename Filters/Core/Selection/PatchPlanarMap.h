@@ -3,7 +3,7 @@
 #pragma once
 
 #include "GeodesicDistance.h"
-#include "PatchNeighbourhood.h"
+#include "PatchNeighborhood.h"
 #include "Types.h"
 
 #include <array>
@@ -35,8 +35,8 @@ inline double Cross(const Vector2& a, const Vector2& b)
 /// projection's plane is normal to the mean of the patch normals; the exponential map carries
 /// tangent coordinates and frames down `polar`, the shortest paths from the centre, so it is
 /// zero for the points they do not reach.
-Points2 MapAroundCentre(const Neighbourhood& hood, const std::vector<char>& inPatch,
-  const Points3& patchNormals, const ShortestPaths& polar, LocalIndex centre, PolarMap map);
+Points2 MapAroundCenter(const Neighborhood& hood, const std::vector<char>& inPatch,
+  const Points3& patchNormals, const ShortestPaths& polar, LocalIndex center, PolarMap map);
 
 /// The maps in the order to try them: the projection first when the patch is a height field
 /// over its mean plane (all but a few noisy normals within 75 degrees of their mean), else the

@@ -25,13 +25,12 @@ double PseudoAngle(double x, double y)
 
 // True when the given neighbours, seen in the tangent plane (t1, t2) of point i, leave an empty
 // sector wider than a right angle.
-template <typename Neighbours>
-bool LeavesRightAngleGap(const Neighbourhood& hood, std::size_t i, const Vector3& t1,
-  const Vector3& t2, Neighbours forEachNeighbour,
-  std::vector<std::pair<double, Vector2>>& directions)
+template <typename Neighbors>
+bool LeavesRightAngleGap(const Neighborhood& hood, std::size_t i, const Vector3& t1,
+  const Vector3& t2, Neighbors forEachNeighbor, std::vector<std::pair<double, Vector2>>& directions)
 {
   directions.clear();
-  forEachNeighbour([&](LocalIndex t) {
+  forEachNeighbor([&](LocalIndex t) {
     const Vector3 d = hood.Points[static_cast<std::size_t>(t)] - hood.Points[i];
     const Vector2 flat(d.dot(t1), d.dot(t2));
     if (flat.x() != 0.0 || flat.y() != 0.0)
@@ -60,7 +59,7 @@ bool LeavesRightAngleGap(const Neighbourhood& hood, std::size_t i, const Vector3
 }
 
 // True when point i sits on an edge of the sampled surface (see DetectRim).
-bool HasAngularGap(const Neighbourhood& hood, const Graph& graph, std::size_t i,
+bool HasAngularGap(const Neighborhood& hood, const Graph& graph, std::size_t i,
   const Vector3& normal, std::vector<std::pair<double, Vector2>>& directions)
 {
   const std::size_t active = hood.ActiveCount;
@@ -105,7 +104,7 @@ bool HasAngularGap(const Neighbourhood& hood, const Graph& graph, std::size_t i,
 
 } // namespace
 
-Rim DetectRim(const Neighbourhood& hood, const Graph& graph, const std::vector<char>& inPatch,
+Rim DetectRim(const Neighborhood& hood, const Graph& graph, const std::vector<char>& inPatch,
   const Points3& patchNormals)
 {
   const std::size_t active = hood.ActiveCount;
@@ -148,7 +147,7 @@ Rim DetectRim(const Neighbourhood& hood, const Graph& graph, const std::vector<c
   return rim;
 }
 
-LocalIndex FarthestFromRim(const Graph& graph, const Neighbourhood& hood,
+LocalIndex FarthestFromRim(const Graph& graph, const Neighborhood& hood,
   const std::vector<LocalIndex>& rimPoints, const std::vector<char>& inPatch)
 {
   const ShortestPaths fromRim = ComputeShortestPaths(graph, hood, rimPoints, Infinity, inPatch);

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "PatchGraph.h"
-#include "PatchNeighbourhood.h"
+#include "PatchNeighborhood.h"
 #include "Types.h"
 
 #include <vector>
@@ -23,13 +23,13 @@ struct Rim
 /// samplings a few interior points in a thousand show such a sector among their neighbours, none
 /// among their neighbours' neighbours; an edge point shows it in both, so both are asked. A
 /// point without a normal (all its neighbours coincide) is on the rim only by the first rule.
-Rim DetectRim(const Neighbourhood& hood, const Graph& graph, const std::vector<char>& inPatch,
+Rim DetectRim(const Neighborhood& hood, const Graph& graph, const std::vector<char>& inPatch,
   const Points3& patchNormals);
 
 /// The patch point farthest from the rim along the graph within the patch: the polar centre
 /// when the seed lies on the rim, and the seed of a marked patch. Throws Error when every patch
 /// point lies on the rim.
-LocalIndex FarthestFromRim(const Graph& graph, const Neighbourhood& hood,
+LocalIndex FarthestFromRim(const Graph& graph, const Neighborhood& hood,
   const std::vector<LocalIndex>& rimPoints, const std::vector<char>& inPatch);
 
 } // namespace pointdetail::patch

@@ -169,20 +169,20 @@ PatchPasteResult PastePatch(const BSplineLattice& hostLattice, const Points3& ho
       std::to_string(patchNormals.size()) + " normals");
   }
   // the host points around the patch: the spatial search
-  Vector3 centre = Vector3::Zero();
+  Vector3 center = Vector3::Zero();
   for (const auto& p : patch)
   {
     if (!p.allFinite())
     {
       throw Error("the patch has a NaN or infinite point");
     }
-    centre += p;
+    center += p;
   }
-  centre /= static_cast<double>(patch.size());
+  center /= static_cast<double>(patch.size());
   double reach = 0.0;
   for (const auto& p : patch)
   {
-    reach = std::max(reach, (p - centre).norm());
+    reach = std::max(reach, (p - center).norm());
   }
   // one pass over the host (a tree over all of it would cost more than the whole paste)
   const double search = options.SearchRadiusFactor * reach;
@@ -190,7 +190,7 @@ PatchPasteResult PastePatch(const BSplineLattice& hostLattice, const Points3& ho
   ParallelFor(0, host.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
-      near[i] = (host[i] - centre).squaredNorm() <= search * search;
+      near[i] = (host[i] - center).squaredNorm() <= search * search;
     }
   });
   IndexList candidates;

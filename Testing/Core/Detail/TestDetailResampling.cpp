@@ -38,12 +38,12 @@ struct Scene
 BSplineLattice Magnified(const BSplineLattice& lattice)
 {
   BSplineLattice result = lattice;
-  const Vector2 centre(0.5, 0.5);
+  const Vector2 center(0.5, 0.5);
   for (auto& c : result.Points())
   {
-    const Vector2 d = c.head<2>() - centre;
+    const Vector2 d = c.head<2>() - center;
     const double w = 1.0 - SmoothStep((d.norm() - 0.1) / 0.3);
-    c.head<2>() = centre + (1.0 + w) * d;
+    c.head<2>() = center + (1.0 + w) * d;
   }
   return result;
 }

@@ -57,7 +57,7 @@ std::set<Index> Vertices(const Triangles& triangles)
 
 } // namespace
 
-TEST(LocalRetriangulation, BringsAMisplacedPointBackAmongItsNeighbours)
+TEST(LocalRetriangulation, BringsAMisplacedPointBackAmongItsNeighbors)
 {
   // a wavy sheet over a random sampling of the unit square; one point's first parameter lies
   // past its nearest neighbour, so the triangulation of the parameters turns its triangles over

@@ -87,7 +87,7 @@ TEST(PointCloudUntangling, SwappedParametersAreUnfoldedAndTheBorderStays)
 
 // the loop's points slide along the rectangle's sides: one pushed past its neighbour on the
 // side (a loop that zigzags) folds the triangles along the side, and sliding undoes it
-TEST(PointCloudUntangling, ALoopPointPastItsNeighbourSlidesBack)
+TEST(PointCloudUntangling, ALoopPointPastItsNeighborSlidesBack)
 {
   GridMesh grid = MakeGridMesh(20);
   const Points3 normals(grid.Points.size(), Vector3(0, 0, 1));

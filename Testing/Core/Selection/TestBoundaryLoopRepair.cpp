@@ -1,7 +1,7 @@
 // Stage 1, patch selection: the local repair of the boundary loop, on a planted zigzag and a
 // planted patch point outside the loop.
 #include "BoundaryLoopRepair.h"
-#include "PatchNeighbourhood.h"
+#include "PatchNeighborhood.h"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@ constexpr double Pi = 3.14159265358979323846;
 // ring unselected surface around the patch.
 struct RingDisk
 {
-  Neighbourhood Hood;
+  Neighborhood Hood;
   Points3 Normals;             // per active point
   std::vector<char> InPatch;   // per active point
   std::vector<LocalIndex> Rim; // the patch's outermost ring, counter-clockwise from +z
@@ -42,7 +42,7 @@ RingDisk MakeRingDisk(int rings)
     }
   }
   RingDisk disk;
-  disk.Hood = GatherDiskNeighbourhood(points, 8, Vector3::Zero(), rings + 2.0);
+  disk.Hood = GatherDiskNeighborhood(points, 8, Vector3::Zero(), rings + 2.0);
   const std::size_t active = disk.Hood.ActiveCount;
   disk.Normals.assign(active, Vector3::UnitZ());
   disk.InPatch.assign(active, 0);
@@ -66,8 +66,7 @@ RingDisk MakeRingDisk(int rings)
 }
 
 // Even-odd test of q against the loop (in the xy plane), or on it.
-bool InsideOrOnLoop(
-  const Neighbourhood& hood, const std::vector<LocalIndex>& loop, const Vector3& q)
+bool InsideOrOnLoop(const Neighborhood& hood, const std::vector<LocalIndex>& loop, const Vector3& q)
 {
   bool inside = false;
   for (std::size_t a = 0, b = loop.size() - 1; a < loop.size(); b = a++)

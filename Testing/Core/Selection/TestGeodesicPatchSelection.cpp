@@ -587,7 +587,7 @@ TEST(GeodesicPatchSelection, APatchWithAHoleIsRefused)
   EXPECT_EQ(FailureOf(points, {}, options), "");
 }
 
-TEST(GeodesicPatchSelection, AMeshPatchFollowsItsFacesWhereTheNeighboursSeeNoSurface)
+TEST(GeodesicPatchSelection, AMeshPatchFollowsItsFacesWhereTheNeighborsSeeNoSurface)
 {
   // a grid ten times denser along y than along x, triangulated: the 10 nearest neighbours of
   // every point lie in its own column, so the points alone are a bundle of lines; the faces
@@ -662,7 +662,7 @@ TEST(GeodesicPatchSelection, TheGapsOfARandomSamplingAreNoHoles)
   EXPECT_EQ(FailureOf(points, {}, options), "");
 }
 
-TEST(GeodesicPatchSelection, ACloudFollowsTheSurfaceThroughItsPointsNotItsNeighbours)
+TEST(GeodesicPatchSelection, ACloudFollowsTheSurfaceThroughItsPointsNotItsNeighbors)
 {
   // two sheets 1.2 spacings apart, the lower one shifted by half a spacing (a thin plate, the
   // two sides of a fold): the 10 nearest neighbours of a point reach the other sheet, the

@@ -18,7 +18,7 @@ namespace
 // `stray` put just beyond a loop edge
 struct Planar
 {
-  Neighbourhood Hood;
+  Neighborhood Hood;
   Points3 Normals;
   LoopResult Boundary;
   LocalIndex Stray = -1;
@@ -38,8 +38,8 @@ Planar MakePlanar()
       points.emplace_back((i + jitter(random)) / n, (j + jitter(random)) / n, 0.0);
     }
   }
-  const Vector3 centre(0.5, 0.5, 0.0);
-  planar.Hood = GatherDiskNeighbourhood(points, 10, centre, 0.6);
+  const Vector3 center(0.5, 0.5, 0.0);
+  planar.Hood = GatherDiskNeighborhood(points, 10, center, 0.6);
   const std::size_t active = planar.Hood.ActiveCount;
   planar.Normals.assign(active, Vector3::UnitZ());
   planar.Boundary.InPatch.assign(active, 0);
@@ -48,7 +48,7 @@ Planar MakePlanar()
   for (int d = 0; d < directions; ++d)
   {
     const double angle = 2 * M_PI * d / directions;
-    const Vector3 target = centre + 0.42 * Vector3(std::cos(angle), std::sin(angle), 0.0);
+    const Vector3 target = center + 0.42 * Vector3(std::cos(angle), std::sin(angle), 0.0);
     LocalIndex best = -1;
     for (std::size_t i = 0; i < active; ++i)
     {
@@ -161,9 +161,9 @@ TEST(LoopContainment, CutsASpikeIntoThePatchAndNothingElse)
     chosen = (at(k - 1) - at(k + 1)).norm() < (at(chosen - 1) - at(chosen + 1)).norm() ? k : chosen;
   }
   const LocalIndex spike = loop[chosen % loop.size()];
-  const Vector3 centre(0.5, 0.5, 0.0);
+  const Vector3 center(0.5, 0.5, 0.0);
   Vector3& p = planar.Hood.Points[static_cast<std::size_t>(spike)];
-  p += 1.0 / 40 * (centre - p).normalized();
+  p += 1.0 / 40 * (center - p).normalized();
   const std::size_t before = loop.size();
   EXPECT_EQ(CutReflexSpikes(planar.Hood, planar.Normals, planar.Boundary), 1);
   EXPECT_EQ(loop.size(), before - 1);

@@ -17,7 +17,7 @@ namespace
 PatchSelection Fan(int extra)
 {
   PatchSelection patch;
-  const Index ring = 16, centre = 16, p = 17, q = 18;
+  const Index ring = 16, center = 16, p = 17, q = 18;
   for (Index v = 0; v < ring + 1 + extra; ++v)
   {
     patch.PatchIds.push_back(v);
@@ -25,7 +25,7 @@ PatchSelection Fan(int extra)
   }
   for (Index k = 0; k < ring; ++k)
   {
-    patch.Faces.push_back({ centre, k, (k + 1) % ring });
+    patch.Faces.push_back({ center, k, (k + 1) % ring });
   }
   patch.BoundaryLoop.push_back(0);
   if (extra == 1)

@@ -20,7 +20,7 @@ namespace pointdetail::patch
 /// Indices into the points near the patch; 32 bits halve the memory of the neighbour lists.
 using LocalIndex = std::int32_t;
 
-struct Neighbourhood
+struct Neighborhood
 {
   IndexList Ids; // local -> input index (the first of coincident points); active ones first
   Points3 Points;
@@ -43,20 +43,20 @@ struct Neighbourhood
 
 /// The local point each of `inputCount` input points is (or was merged into), -1 for those
 /// outside the neighbourhood.
-std::vector<LocalIndex> LocalOfInput(const Neighbourhood& hood, std::size_t inputCount);
+std::vector<LocalIndex> LocalOfInput(const Neighborhood& hood, std::size_t inputCount);
 
 /// The neighbourhood of a geodesic disk of `radius` around `seed`: the active points are those
 /// within the Euclidean ball of the radius, which holds the disk (a graph path is never shorter
 /// than the chord). With `partOfLargerCloud`, `points` are a region of a larger cloud (gathered
 /// from several processes): a region holding them all is not taken for the whole cloud.
 /// `marginUsed` receives how far beyond the ball the neighbour lists reached.
-Neighbourhood GatherDiskNeighbourhood(const Points3& points, int k, const Vector3& seed,
+Neighborhood GatherDiskNeighborhood(const Points3& points, int k, const Vector3& seed,
   double radius, bool partOfLargerCloud = false, double* marginUsed = nullptr);
 
 /// The neighbourhood of the marked points (one flag per input point), which are the active
 /// ones. Throws Error when fewer than MinimumPatchPoints are marked.
 /// `partOfLargerCloud` and `marginUsed` (beyond the marked points' bounding box) as above.
-Neighbourhood GatherMarkedNeighbourhood(const Points3& points, int k,
-  const std::vector<char>& marked, bool partOfLargerCloud = false, double* marginUsed = nullptr);
+Neighborhood GatherMarkedNeighborhood(const Points3& points, int k, const std::vector<char>& marked,
+  bool partOfLargerCloud = false, double* marginUsed = nullptr);
 
 } // namespace pointdetail::patch

@@ -1,4 +1,4 @@
-#include "PatchNeighbourhood.h"
+#include "PatchNeighborhood.h"
 
 #include "Error.h"
 #include "ErrorMessage.h"
@@ -23,7 +23,7 @@ namespace
 // The neighbour lists of the active points, their spacing and reach; false when a list may
 // reach beyond the region (its K-th neighbour farther than the point's clearance).
 template <typename Clearance>
-bool FindNeighbours(Neighbourhood& hood, Clearance clearance, bool wholeCloud, bool& coincident)
+bool FindNeighbors(Neighborhood& hood, Clearance clearance, bool wholeCloud, bool& coincident)
 {
   const std::size_t active = hood.ActiveCount;
   const std::size_t kk = static_cast<std::size_t>(hood.K);
@@ -67,7 +67,7 @@ bool FindNeighbours(Neighbourhood& hood, Clearance clearance, bool wholeCloud, b
 }
 
 // Keeps one local point per position: the lowest local index, so an active one when any is.
-void MergeCoincident(Neighbourhood& hood)
+void MergeCoincident(Neighborhood& hood)
 {
   const std::size_t count = hood.Points.size();
   std::vector<LocalIndex> first(count, 0);
@@ -167,8 +167,8 @@ void SortByPosition(const Points3& points, IndexList::iterator begin, IndexList:
 // exact when every active point's K-th neighbour is within clearance(p) (its distance to the
 // region's border); returns false otherwise, so that the caller grows the region.
 template <typename Active, typename Inside, typename Clearance>
-bool GatherNeighbourhood(const Points3& points, int k, Active isActive, Inside inRegion,
-  Clearance clearance, bool partOfLargerCloud, Neighbourhood& result)
+bool GatherNeighborhood(const Points3& points, int k, Active isActive, Inside inRegion,
+  Clearance clearance, bool partOfLargerCloud, Neighborhood& result)
 {
   const std::size_t n = points.size();
   std::vector<char> kind(n, 0); // 0 outside, 1 region, 2 active
@@ -178,7 +178,7 @@ bool GatherNeighbourhood(const Points3& points, int k, Active isActive, Inside i
       kind[i] = isActive(i) ? 2 : (inRegion(points[i]) ? 1 : 0);
     }
   });
-  result = Neighbourhood();
+  result = Neighborhood();
   result.K = k;
   for (const int wanted : { 2, 1 })
   {
@@ -209,30 +209,30 @@ bool GatherNeighbourhood(const Points3& points, int k, Active isActive, Inside i
   }
   result.Tree.Build(result.Points);
   bool coincident = false;
-  const bool exact = FindNeighbours(result, clearance, wholeCloud, coincident);
+  const bool exact = FindNeighbors(result, clearance, wholeCloud, coincident);
   if (!coincident)
   {
     return exact;
   }
   MergeCoincident(result);
-  return FindNeighbours(result, clearance, wholeCloud, coincident);
+  return FindNeighbors(result, clearance, wholeCloud, coincident);
 }
 
 // The margin after a region turned out too small: at least doubled, and wide enough for the
 // longest neighbour list seen.
-double GrownMargin(double margin, const Neighbourhood& hood)
+double GrownMargin(double margin, const Neighborhood& hood)
 {
   return std::max(2.0 * margin, 1.5 * *std::max_element(hood.Reach.begin(), hood.Reach.end()));
 }
 
 } // namespace
 
-Neighbourhood GatherDiskNeighbourhood(const Points3& points, int k, const Vector3& seed,
+Neighborhood GatherDiskNeighborhood(const Points3& points, int k, const Vector3& seed,
   double radius, bool partOfLargerCloud, double* marginUsed)
 {
-  Neighbourhood hood;
+  Neighborhood hood;
   double margin = 0.25 * radius;
-  while (!GatherNeighbourhood(
+  while (!GatherNeighborhood(
     points, k, [&](std::size_t i) { return (points[i] - seed).norm() <= radius; },
     [&](const Vector3& p) { return (p - seed).norm() <= radius + margin; },
     [&](const Vector3& p) { return radius + margin - (p - seed).norm(); }, partOfLargerCloud, hood))
@@ -246,8 +246,8 @@ Neighbourhood GatherDiskNeighbourhood(const Points3& points, int k, const Vector
   return hood;
 }
 
-Neighbourhood GatherMarkedNeighbourhood(const Points3& points, int k,
-  const std::vector<char>& marked, bool partOfLargerCloud, double* marginUsed)
+Neighborhood GatherMarkedNeighborhood(const Points3& points, int k, const std::vector<char>& marked,
+  bool partOfLargerCloud, double* marginUsed)
 {
   const std::size_t n = points.size();
   Vector3 lo = Vector3::Constant(std::numeric_limits<double>::infinity());
@@ -272,9 +272,9 @@ Neighbourhood GatherMarkedNeighbourhood(const Points3& points, int k,
       Message("only ", count, " points are marked; a patch needs at least ", MinimumPatchPoints));
   }
   // the bounding box of the marked points, with room for their neighbour lists
-  Neighbourhood hood;
+  Neighborhood hood;
   double margin = std::max(0.05 * (hi - lo).norm(), 1e-9 * (1.0 + lo.cwiseAbs().maxCoeff()));
-  while (!GatherNeighbourhood(
+  while (!GatherNeighborhood(
     points, k, [&](std::size_t i) { return marked[i] != 0; },
     [&](const Vector3& p) {
       return ((p - lo).array() >= -margin).all() && ((hi - p).array() >= -margin).all();
@@ -290,7 +290,7 @@ Neighbourhood GatherMarkedNeighbourhood(const Points3& points, int k,
   return hood;
 }
 
-std::vector<LocalIndex> LocalOfInput(const Neighbourhood& hood, std::size_t inputCount)
+std::vector<LocalIndex> LocalOfInput(const Neighborhood& hood, std::size_t inputCount)
 {
   std::vector<LocalIndex> localOf(inputCount, -1);
   for (std::size_t i = 0; i < hood.Ids.size(); ++i)
