@@ -16,6 +16,7 @@ set(classes
   vtkMultilevelBSplineSurface
   vtkPatchPaste
   vtkPointDetailAlgorithm
+  vtkPointDetailArrays
   vtkPointDetailXMLDataParser
   vtkPointDetailXMLPPolyDataReader
   vtkPointDetailXMLPolyDataReader

@@ -138,7 +138,7 @@ void WriteResampledArrays(const pointdetail::DetailResamplingResult& result, vtk
   }
   vtkSmartPointer<vtkIdTypeArray> inputIds = MakeIdArray("InputIds", count);
   vtkNew<vtkUnsignedCharArray> inserted;
-  inserted->SetName("Inserted");
+  inserted->SetName(vtkPointDetailData::InsertedName);
   inserted->SetNumberOfValues(count);
   vtkDataArray* originalIds =
     outPd->GetArray(OriginalIdsName); // the model's ids: none for a new sample
@@ -226,8 +226,8 @@ int vtkDetailResample::RequestData(
   outPd->SetNormals(MakeFloatArray(NormalsName, normals));
   AddVertexCells(output);
   vtkFieldData* fd = output->GetFieldData();
-  AddCount(fd, "InsertedPoints", result.Inserted);
-  AddCount(fd, "ThinnedPoints", result.Thinned);
+  AddCount(fd, vtkPointDetailData::InsertedPointsName, result.Inserted);
+  AddCount(fd, vtkPointDetailData::ThinnedPointsName, result.Thinned);
   AddCount(fd, "DeformedRegionPoints", result.DeformedPoints);
   this->UpdateProgress(1.0);
   return 1;

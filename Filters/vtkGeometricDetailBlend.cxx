@@ -122,7 +122,7 @@ int vtkGeometricDetailBlend::RequestData(
     pd->AddArray(MakeArray(DetailNormalName, blended.Normal));
   }
   vtkNew<vtkDoubleArray> weights;
-  weights->SetName("BlendWeight");
+  weights->SetName(BlendWeightName);
   weights->SetNumberOfValues(n);
   for (vtkIdType i = 0; i < n; ++i)
   {

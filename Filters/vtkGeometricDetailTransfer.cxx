@@ -151,7 +151,7 @@ int vtkGeometricDetailTransfer::RequestData(
   pd->AddArray(MakeArray("SourceDetail", result.SourceDetail));
   pd->AddArray(MakeArray("TargetDetail", result.TargetDetail));
   vtkNew<vtkDoubleArray> weight;
-  weight->SetName("BlendWeight");
+  weight->SetName(vtkPointDetailData::BlendWeightName);
   weight->SetNumberOfValues(static_cast<vtkIdType>(result.BlendWeight.size()));
   for (std::size_t i = 0; i < result.BlendWeight.size(); ++i)
   {

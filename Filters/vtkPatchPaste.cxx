@@ -100,7 +100,7 @@ int vtkPatchPaste::RequestData(
   plane->InsertNextTuple6(o.x(), o.y(), o.z(), n.x(), n.y(), n.z());
   output->GetFieldData()->AddArray(plane);
   vtkNew<vtkIdTypeArray> covered;
-  covered->SetName("CoveredHostPoints");
+  covered->SetName(vtkPointDetailData::CoveredHostPointsName);
   covered->InsertNextValue(static_cast<vtkIdType>(result.CoveredCount));
   output->GetFieldData()->AddArray(covered);
   vtkNew<vtkDoubleArray> spacing;

@@ -9,6 +9,7 @@
 #include "BlendingFunction.h"
 #include "Progress.h"
 #include "Types.h"
+#include "vtkPointDetailArrays.h"
 
 #include <vtkSmartPointer.h>
 
@@ -29,28 +30,26 @@ class vtkPolyData;
 namespace vtkPointDetailData
 {
 
-// arrays on point data
-constexpr const char* UVName = "UV";
-constexpr const char* ParameterUVName = "ParameterUV";
-constexpr const char* DetailName = "Detail";
-constexpr const char* DetailNormalName = "DetailNormal";
-constexpr const char* BoundaryIndexName = "BoundaryIndex";
-constexpr const char* OriginalIdsName = "OriginalIds";
-constexpr const char* SimplifiedName = "Simplified";
-constexpr const char* NormalsName = "Normals";
-// field data of a lattice
-constexpr const char* LatticeDimensionsName = "LatticeDimensions";
-constexpr const char* ParameterBoundsName = "ParameterBounds";
-// field data of a patch split over processes whose faces (those of the surface reconstructed
-// through a point cloud) join points of several processes: the OriginalIds of their corners, 3
-// per face, each face on one process
-constexpr const char* FaceCornerIdsName = "FaceCornerIds";
-// field data of a point cloud's patch: 1 when its polygons are a surface reconstructed through
-// its points (which the parameterization's fold count then checks against)
-constexpr const char* SurfaceReconstructedName = "SurfaceReconstructed";
-// field data of a point set read from a file: the file's number of points, against which a
-// pipeline split over processes checks that its pieces add up
-constexpr const char* FilePointCountName = "FilePointCount";
+// the data contract's array names (vtkPointDetailArrays), short to write here
+inline const char* const UVName = vtkPointDetailArrays::UVName();
+inline const char* const ParameterUVName = vtkPointDetailArrays::ParameterUVName();
+inline const char* const DetailName = vtkPointDetailArrays::DetailName();
+inline const char* const DetailNormalName = vtkPointDetailArrays::DetailNormalName();
+inline const char* const BoundaryIndexName = vtkPointDetailArrays::BoundaryIndexName();
+inline const char* const OriginalIdsName = vtkPointDetailArrays::OriginalIdsName();
+inline const char* const SimplifiedName = vtkPointDetailArrays::SimplifiedName();
+inline const char* const NormalsName = vtkPointDetailArrays::NormalsName();
+inline const char* const LatticeDimensionsName = vtkPointDetailArrays::LatticeDimensionsName();
+inline const char* const ParameterBoundsName = vtkPointDetailArrays::ParameterBoundsName();
+inline const char* const FaceCornerIdsName = vtkPointDetailArrays::FaceCornerIdsName();
+inline const char* const SurfaceReconstructedName =
+  vtkPointDetailArrays::SurfaceReconstructedName();
+inline const char* const FilePointCountName = vtkPointDetailArrays::FilePointCountName();
+inline const char* const BlendWeightName = vtkPointDetailArrays::BlendWeightName();
+inline const char* const InsertedName = vtkPointDetailArrays::InsertedName();
+inline const char* const InsertedPointsName = vtkPointDetailArrays::InsertedPointsName();
+inline const char* const ThinnedPointsName = vtkPointDetailArrays::ThinnedPointsName();
+inline const char* const CoveredHostPointsName = vtkPointDetailArrays::CoveredHostPointsName();
 
 /// Copies the points into `points`; false with a message when there are none or one is NaN
 /// or infinite.

@@ -19,6 +19,7 @@
 #include "vtkMeshlessParameterization.h"
 #include "vtkMultilevelBSplineSurface.h"
 #include "vtkPatchPaste.h"
+#include "vtkPointDetailArrays.h"
 #include "vtkPointPatchSelection.h"
 
 #include <vtkDataArray.h>
@@ -69,7 +70,7 @@ vtkSmartPointer<vtkPolyData> WithDisplacement(vtkPolyData* patch, vtkPolyData* m
 // the base surface point at the middle of the parameter domain
 Vec MiddleOfTheSurface(vtkPolyData* baseAtPoints, vtkPolyData* parameterized)
 {
-  vtkDataArray* uv = parameterized->GetPointData()->GetArray("UV");
+  vtkDataArray* uv = parameterized->GetPointData()->GetArray(vtkPointDetailArrays::UVName());
   vtkIdType best = 0;
   double bestDistance = 1e300;
   for (vtkIdType i = 0; i < uv->GetNumberOfTuples(); ++i)
@@ -91,7 +92,7 @@ vtkSmartPointer<vtkPolyData> PointsAtParameters(
 {
   vtkNew<vtkPoints> points;
   vtkNew<vtkDoubleArray> parameters;
-  parameters->SetName("UV");
+  parameters->SetName(vtkPointDetailArrays::UVName());
   parameters->SetNumberOfComponents(2);
   for (std::size_t k = 0; k < positions.size(); ++k)
   {
@@ -154,7 +155,7 @@ void WriteImages(const ImageWriter& png, vtkPolyData* model, vtkPolyData* patch,
   render::RenderItem resampled{ resample };
   resampled.Style = render::Representation::Points;
   resampled.PointSize = 6.0;
-  resampled.ScalarArray = "Inserted";
+  resampled.ScalarArray = vtkPointDetailArrays::InsertedName();
   resampled.Map = render::ColorMap::CoolToWarm;
   resampled.ScalarRange = std::array<double, 2>{ 0.0, 1.0 };
   png("resample.png", { resampled }, side);
@@ -276,9 +277,14 @@ int RunGallery(const Arguments& arguments)
   vtkFieldData* fd = resample->GetOutput()->GetFieldData();
   std::cout << "PointDetail gallery on " << inputPath << ": patch of " << patch->GetNumberOfPoints()
             << " points; resampling after the stretch inserted "
-            << fd->GetArray("InsertedPoints")->GetTuple1(0) << " and thinned "
-            << fd->GetArray("ThinnedPoints")->GetTuple1(0) << "; the pasted piece covers "
-            << paste->GetOutput(0)->GetFieldData()->GetArray("CoveredHostPoints")->GetTuple1(0)
+            << fd->GetArray(vtkPointDetailArrays::InsertedPointsName())->GetTuple1(0)
+            << " and thinned "
+            << fd->GetArray(vtkPointDetailArrays::ThinnedPointsName())->GetTuple1(0)
+            << "; the pasted piece covers "
+            << paste->GetOutput(0)
+                 ->GetFieldData()
+                 ->GetArray(vtkPointDetailArrays::CoveredHostPointsName())
+                 ->GetTuple1(0)
             << " host points\n\n"
             << reporter.Table() << "\nimages in " << out.string() << "\n";
   return 0;

@@ -12,6 +12,7 @@
 #include "XDisplay.h"
 
 #include "vtkMeshlessParameterization.h"
+#include "vtkPointDetailArrays.h"
 #include "vtkPointPatchSelection.h"
 
 #include <vtkCellArray.h>
@@ -40,8 +41,8 @@ namespace
 // turn against the others in UV; `folded` receives how many do.
 vtkSmartPointer<vtkPolyData> JudgedFaces(vtkPolyData* mesh, vtkPolyData* patch, vtkIdType& folded)
 {
-  vtkDataArray* ids = patch->GetPointData()->GetArray("OriginalIds");
-  vtkDataArray* uv = patch->GetPointData()->GetArray("UV");
+  vtkDataArray* ids = patch->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName());
+  vtkDataArray* uv = patch->GetPointData()->GetArray(vtkPointDetailArrays::UVName());
   std::vector<vtkIdType> position(static_cast<std::size_t>(mesh->GetNumberOfPoints()), -1);
   for (vtkIdType i = 0; i < patch->GetNumberOfPoints(); ++i)
   {

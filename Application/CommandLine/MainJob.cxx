@@ -13,6 +13,7 @@
 #include "vtkGeometricDetailMapping.h"
 #include "vtkMeshlessParameterization.h"
 #include "vtkMultilevelBSplineSurface.h"
+#include "vtkPointDetailArrays.h"
 #include "vtkPointPatchSelection.h"
 
 #include <vtkDataArray.h>
@@ -50,7 +51,8 @@ vtkSmartPointer<vtkPolyData> EditLattice(
 {
   auto edited = vtkSmartPointer<vtkPolyData>::New();
   edited->DeepCopy(lattice);
-  vtkDataArray* dims = edited->GetFieldData()->GetArray("LatticeDimensions");
+  vtkDataArray* dims =
+    edited->GetFieldData()->GetArray(vtkPointDetailArrays::LatticeDimensionsName());
   const int nu = static_cast<int>(dims->GetComponent(0, 0));
   const int nv = static_cast<int>(dims->GetComponent(0, 1));
   vtkPoints* points = edited->GetPoints();
@@ -156,7 +158,7 @@ void RenderResults(const Results& r, const ImageWriter& png)
   png("1-model-and-patch.png", { whole, patchItem }, view);
   render::RenderItem uvItem{ r.Parameterized };
   uvItem.Style = render::Representation::Splats;
-  uvItem.ScalarArray = "UV";
+  uvItem.ScalarArray = vtkPointDetailArrays::UVName();
   uvItem.ScalarComponent = 0;
   uvItem.Map = render::ColorMap::Viridis;
   png("2-parameterization-u.png", { uvItem }, view);
@@ -168,7 +170,7 @@ void RenderResults(const Results& r, const ImageWriter& png)
   png("3-base-surface.png", { baseItem, net }, view);
   render::RenderItem detailItem{ r.Detail };
   detailItem.Style = render::Representation::Splats;
-  detailItem.ScalarArray = "Detail";
+  detailItem.ScalarArray = vtkPointDetailArrays::DetailName();
   detailItem.ScalarComponent = 2;
   png("4-detail-height.png", { detailItem }, view);
   render::RenderItem editedItem{ r.EditedModel };
@@ -187,14 +189,14 @@ void RenderResults(const Results& r, const ImageWriter& png)
   oblique.ViewDirection = std::array<double, 3>{ 0.35, -0.55, -0.75 };
   render::RenderItem transferred{ r.Transferred };
   transferred.Style = render::Representation::Splats;
-  transferred.ScalarArray = "Detail";
+  transferred.ScalarArray = vtkPointDetailArrays::DetailName();
   transferred.ScalarComponent = 2;
   png("6-transferred.png", { transferred }, oblique);
   render::RenderView top;
   top.ViewDirection = std::array<double, 3>{ 0, 0, -1 };
   render::RenderItem weight{ r.Transferred };
   weight.Style = render::Representation::Splats;
-  weight.ScalarArray = "BlendWeight";
+  weight.ScalarArray = vtkPointDetailArrays::BlendWeightName();
   weight.Map = render::ColorMap::Viridis;
   png("7-blend-weight.png", { weight }, top);
 }

@@ -1,6 +1,7 @@
 #include "ModelHelpers.h"
 
 #include "CommandSupport.h"
+#include "vtkPointDetailArrays.h"
 
 #include <vtkDataArray.h>
 #include <vtkPointData.h>
@@ -108,7 +109,7 @@ vtkSmartPointer<vtkPolyData> ReplacePatch(vtkPolyData* model, vtkPolyData* patch
 {
   auto result = vtkSmartPointer<vtkPolyData>::New();
   result->DeepCopy(model);
-  vtkDataArray* ids = patch->GetPointData()->GetArray("OriginalIds");
+  vtkDataArray* ids = patch->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName());
   if (!ids)
   {
     throw CommandError("the patch has no OriginalIds");

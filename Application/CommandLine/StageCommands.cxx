@@ -11,6 +11,7 @@
 #include "vtkGeometricDetailTransfer.h"
 #include "vtkMeshlessParameterization.h"
 #include "vtkMultilevelBSplineSurface.h"
+#include "vtkPointDetailArrays.h"
 #include "vtkPointPatchSelection.h"
 
 #include <vtkDataArray.h>
@@ -87,7 +88,7 @@ int RunSelect(const Arguments& arguments)
   };
   std::cerr << "patch of " << selection->GetOutput()->GetNumberOfPoints() << " points written to "
             << output
-            << (flag("SurfaceReconstructed")
+            << (flag(vtkPointDetailArrays::SurfaceReconstructedName())
                    ? " (following the faces of the surface reconstructed through the points)"
                    : flag("BoundaryReconstructed")
                    ? " (its loop: the boundary of the reconstructed rim)"

@@ -12,6 +12,7 @@
 
 #include "vtkGeometricDetailTransfer.h"
 #include "vtkMeshlessParameterization.h"
+#include "vtkPointDetailArrays.h"
 #include "vtkPointPatchSelection.h"
 
 #include <vtkCellArray.h>
@@ -42,7 +43,7 @@ Vec Point(const CommandLineArguments& args, const std::string& name)
 vtkSmartPointer<vtkPolyData> Remainder(vtkPolyData* model, vtkPolyData* patch)
 {
   std::vector<char> inPatch(static_cast<std::size_t>(model->GetNumberOfPoints()), 0);
-  vtkDataArray* ids = patch->GetPointData()->GetArray("OriginalIds");
+  vtkDataArray* ids = patch->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName());
   if (!ids)
   {
     throw CommandError("the patch has no OriginalIds");
@@ -155,7 +156,7 @@ int RunTransplant(const Arguments& arguments)
     render::RenderItem alone{ transfer->GetOutput(0) };
     alone.Style = render::Representation::Splats;
     png("transplanted-region.png", { alone }, view);
-    alone.ScalarArray = "BlendWeight";
+    alone.ScalarArray = vtkPointDetailArrays::BlendWeightName();
     alone.Map = render::ColorMap::Viridis;
     png("blend-weight.png", { alone }, view);
   }

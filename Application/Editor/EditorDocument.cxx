@@ -14,6 +14,7 @@
 #include "vtkMeshlessParameterization.h"
 #include "vtkMultilevelBSplineSurface.h"
 #include "vtkPatchPaste.h"
+#include "vtkPointDetailArrays.h"
 #include "vtkPointDetailData.h"
 #include "vtkPointPatchSelection.h"
 
@@ -380,8 +381,9 @@ void EditorDocument::OrderRim()
 {
   // once per patch: the boundary is drawn at every step of a drag
   this->RimOrder.clear();
-  vtkDataArray* order =
-    this->PatchReady ? this->Patch()->GetPointData()->GetArray("BoundaryIndex") : nullptr;
+  vtkDataArray* order = this->PatchReady
+    ? this->Patch()->GetPointData()->GetArray(vtkPointDetailArrays::BoundaryIndexName())
+    : nullptr;
   std::vector<std::pair<double, vtkIdType>> rim;
   for (vtkIdType i = 0; order && i < order->GetNumberOfTuples(); ++i)
   {
@@ -442,8 +444,9 @@ void EditorDocument::UpdateEditedModel()
   auto* to = vtkDoubleArray::SafeDownCast(this->Edited->GetPoints()->GetData());
   vtkPolyData* patch = this->BaseReady ? this->EditedPatch() : nullptr;
   auto* from = patch ? vtkDoubleArray::SafeDownCast(patch->GetPoints()->GetData()) : nullptr;
-  auto* ids =
-    patch ? vtkIdTypeArray::SafeDownCast(patch->GetPointData()->GetArray("OriginalIds")) : nullptr;
+  auto* ids = patch ? vtkIdTypeArray::SafeDownCast(
+                        patch->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName()))
+                    : nullptr;
   if (to && from && ids)
   {
     double* out = to->GetPointer(0);
@@ -456,7 +459,7 @@ void EditorDocument::UpdateEditedModel()
   }
   else if (patch)
   {
-    vtkDataArray* anyIds = patch->GetPointData()->GetArray("OriginalIds");
+    vtkDataArray* anyIds = patch->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName());
     for (vtkIdType i = 0; anyIds && i < patch->GetNumberOfPoints(); ++i)
     {
       this->Edited->GetPoints()->SetPoint(
@@ -509,7 +512,7 @@ bool EditorDocument::AddSurfaceHandle(const std::array<double, 3>& near, std::st
     return false;
   }
   vtkPolyData* patch = this->EditedPatch();
-  vtkDataArray* uv = patch->GetPointData()->GetArray("UV");
+  vtkDataArray* uv = patch->GetPointData()->GetArray(vtkPointDetailArrays::UVName());
   const vtkIdType best = NearestPoint(patch, near);
   const double nearest =
     best < 0 ? 0.0 : (PointOf(patch, best) - Vector3(near[0], near[1], near[2])).norm();
@@ -729,11 +732,11 @@ vtkSmartPointer<vtkPolyData> EditorDocument::Recompose(
   vtkPolyData* model = this->Edited;
   const vtkIdType n = model->GetNumberOfPoints();
   vtkDataArray* normals = model->GetPointData()->GetNormals();
-  vtkDataArray* addedNormals = added->GetPointData()->GetArray("Normals");
+  vtkDataArray* addedNormals = added->GetPointData()->GetArray(vtkPointDetailArrays::NormalsName());
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkDoubleArray> outNormals;
-  outNormals->SetName("Normals");
+  outNormals->SetName(vtkPointDetailArrays::NormalsName());
   outNormals->SetNumberOfComponents(3);
   newIds.assign(static_cast<std::size_t>(n), -1);
   for (vtkIdType i = 0; i < n; ++i)
@@ -748,7 +751,7 @@ vtkSmartPointer<vtkPolyData> EditorDocument::Recompose(
     }
   }
   vtkNew<vtkIdTypeArray> addedIds;
-  addedIds->SetName("OriginalIds");
+  addedIds->SetName(vtkPointDetailArrays::OriginalIdsName());
   for (vtkIdType i = 0; i < added->GetNumberOfPoints(); ++i)
   {
     addedIds->InsertNextValue(points->InsertNextPoint(added->GetPoint(i)));
@@ -853,7 +856,7 @@ bool EditorDocument::Paste(const EditorDocument& source, const std::array<double
   // where it goes: the edited surface at the host point nearest `at`, the base surface's normal
   // turned to the side of the host's
   const vtkIdType spot = NearestPoint(host, at);
-  vtkDataArray* uv = host->GetPointData()->GetArray("UV");
+  vtkDataArray* uv = host->GetPointData()->GetArray(vtkPointDetailArrays::UVName());
   const SurfaceSample base =
     this->Current.Sample(uv->GetComponent(spot, 0), uv->GetComponent(spot, 1));
   Vector3 toNormal = base.Normal();
@@ -870,7 +873,7 @@ bool EditorDocument::Paste(const EditorDocument& source, const std::array<double
   vtkNew<vtkPoints> placedPoints;
   placedPoints->SetDataTypeToDouble();
   vtkNew<vtkDoubleArray> placedNormals;
-  placedNormals->SetName("Normals");
+  placedNormals->SetName(vtkPointDetailArrays::NormalsName());
   placedNormals->SetNumberOfComponents(3);
   for (vtkIdType i = 0; i < piece->GetNumberOfPoints(); ++i)
   {
@@ -906,9 +909,12 @@ bool EditorDocument::Paste(const EditorDocument& source, const std::array<double
   pasted->DeepCopy(paste->GetOutput(0));
   auto rest = vtkSmartPointer<vtkPolyData>::New();
   rest->DeepCopy(paste->GetOutput(1));
-  auto* restIds = vtkIdTypeArray::SafeDownCast(rest->GetPointData()->GetArray("OriginalIds"));
-  auto* hostIds = vtkIdTypeArray::SafeDownCast(host->GetPointData()->GetArray("OriginalIds"));
-  vtkDataArray* rimIndex = rest->GetPointData()->GetArray("BoundaryIndex");
+  auto* restIds = vtkIdTypeArray::SafeDownCast(
+    rest->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName()));
+  auto* hostIds = vtkIdTypeArray::SafeDownCast(
+    host->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName()));
+  vtkDataArray* rimIndex =
+    rest->GetPointData()->GetArray(vtkPointDetailArrays::BoundaryIndexName());
   if (!restIds || !hostIds || !rimIndex)
   {
     error = "the patch lost its OriginalIds or BoundaryIndex";
@@ -923,7 +929,7 @@ bool EditorDocument::Paste(const EditorDocument& source, const std::array<double
   {
     dropped[static_cast<std::size_t>(restIds->GetValue(i))] = 0;
   }
-  pasted->GetPointData()->RemoveArray("OriginalIds");
+  pasted->GetPointData()->RemoveArray(vtkPointDetailArrays::OriginalIdsName());
   std::vector<vtkIdType> newIds;
   auto model = this->Recompose(pasted, dropped, newIds);
   for (vtkIdType i = 0; i < restIds->GetNumberOfTuples(); ++i)
@@ -931,10 +937,10 @@ bool EditorDocument::Paste(const EditorDocument& source, const std::array<double
     restIds->SetValue(i, newIds[static_cast<std::size_t>(restIds->GetValue(i))]);
   }
   vtkSmartPointer<vtkDataArray> pastedRim = vtk::TakeSmartPointer(rimIndex->NewInstance());
-  pastedRim->SetName("BoundaryIndex");
+  pastedRim->SetName(vtkPointDetailArrays::BoundaryIndexName());
   pastedRim->SetNumberOfTuples(pasted->GetNumberOfPoints());
   pastedRim->Fill(-1);
-  pasted->GetPointData()->RemoveArray("BoundaryIndex");
+  pasted->GetPointData()->RemoveArray(vtkPointDetailArrays::BoundaryIndexName());
   pasted->GetPointData()->AddArray(pastedRim);
   vtkNew<vtkAppendPolyData> append; // the arrays both have: UV, Detail, DetailNormal, ids, rim
   append->AddInputData(rest);
@@ -1007,12 +1013,13 @@ bool EditorDocument::Transfer(const EditorDocument& source,
   // on the target's base surface, the source's rim their rim
   auto moved = vtkSmartPointer<vtkPolyData>::New();
   moved->DeepCopy(transfer->GetOutput(0));
-  if (vtkDataArray* rim = sourceUV->GetPointData()->GetArray("BoundaryIndex"))
+  if (vtkDataArray* rim =
+        sourceUV->GetPointData()->GetArray(vtkPointDetailArrays::BoundaryIndexName()))
   {
     moved->GetPointData()->AddArray(rim);
   }
   std::vector<char> dropped(static_cast<std::size_t>(this->Edited->GetNumberOfPoints()), 0);
-  vtkDataArray* ids = target->GetPointData()->GetArray("OriginalIds");
+  vtkDataArray* ids = target->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName());
   for (vtkIdType i = 0; ids && i < ids->GetNumberOfTuples(); ++i)
   {
     dropped[static_cast<std::size_t>(ids->GetTuple1(i))] = 1;

@@ -1,6 +1,7 @@
 #include "ModelView.h"
 
 #include "EditorDocument.h"
+#include "vtkPointDetailArrays.h"
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
@@ -86,9 +87,12 @@ void ModelView::Update(const EditorDocument& document, Show show)
   if (byDetail)
   {
     this->PatchMapper->SetScalarModeToUsePointFieldData();
-    this->PatchMapper->ColorByArrayComponent("Detail", 2);
+    this->PatchMapper->ColorByArrayComponent(vtkPointDetailArrays::DetailName(), 2);
     double range[2];
-    document.EditedPatch()->GetPointData()->GetArray("Detail")->GetRange(range, 2);
+    document.EditedPatch()
+      ->GetPointData()
+      ->GetArray(vtkPointDetailArrays::DetailName())
+      ->GetRange(range, 2);
     const double extent = std::max(std::abs(range[0]), std::abs(range[1]));
     this->PatchMapper->SetScalarRange(-extent, extent);
   }

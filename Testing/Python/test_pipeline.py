@@ -110,6 +110,27 @@ def test_round_trip_and_bending(bumpy_plane):
         assert abs(after[near].max() - before[near].max()) < 0.02 * before[near].max()
 
 
+def test_the_array_names_are_the_data_contracts(bumpy_plane):
+    """The names Python reads (pointdetail.vtkPointDetailArrays) are those the stages write."""
+    data, _ = bumpy_plane
+    pipeline = Pipeline(data, (0.5, 0.5, 0.0), 0.45, simplified=1500, levels=2)
+    pipeline.mapping.Update()
+    names = pointdetail.vtkPointDetailArrays
+    patch = pipeline.selection.GetOutput().GetPointData()
+    for name in (names.BoundaryIndexName(), names.OriginalIdsName(), names.NormalsName()):
+        assert patch.GetArray(name) is not None, name
+    parameterized = pipeline.parameterization.GetOutput().GetPointData()
+    assert parameterized.GetArray(names.UVName()) is not None
+    assert parameterized.GetArray(names.SimplifiedName()) is not None
+    lattice = pipeline.fit.GetOutput(0).GetFieldData()
+    assert lattice.GetArray(names.LatticeDimensionsName()) is not None
+    assert lattice.GetArray(names.ParameterBoundsName()) is not None
+    detail = pipeline.extraction.GetOutput().GetPointData()
+    for name in (names.DetailName(), names.ParameterUVName(), names.DetailNormalName()):
+        assert detail.GetArray(name) is not None, name
+    assert names.UVName() == "UV" and names.DetailName() == "Detail"  # (scripts spell them so)
+
+
 def test_bad_input_fails_cleanly():
     errors = []
 

@@ -1,0 +1,5 @@
+#include "vtkPointDetailArrays.h"
+
+#include <vtkObjectFactory.h>
+
+vtkStandardNewMacro(vtkPointDetailArrays);
