@@ -1,7 +1,8 @@
 // PointDetail filters: the translation between VTK data and the core's plain arrays, shared by
 // all the stage filters (private to the module).
 //
-// Also defines the data contract between stages: array names and the lattice polydata.
+// Also the lattice polydata of the data contract between stages; its array names are
+// vtkPointDetailArrays' (public, for the application and Python too).
 #ifndef vtkPointDetailData_h
 #define vtkPointDetailData_h
 

@@ -23,9 +23,13 @@ SIGNATURE_END = re.compile(r"\)\s*(const)?\s*(override|final|noexcept)?\s*(->\s*
 
 
 def sources(root):
-    listed = subprocess.run(["git", "-C", root, "ls-files", "*.h", "*.cpp", "*.cxx"], capture_output=True, text=True)
-    if listed.returncode == 0 and listed.stdout.strip():
-        return listed.stdout.split()
+    try:
+        listed = subprocess.run(["git", "-C", root, "ls-files", "*.h", "*.cpp", "*.cxx"], capture_output=True,
+                                text=True)
+        if listed.returncode == 0 and listed.stdout.strip():
+            return listed.stdout.split()
+    except OSError:
+        pass  # no git
     found = []  # (not a git checkout: walk the tree)
     for folder, _, files in os.walk(root):
         if "/build" in folder or "/." in folder:

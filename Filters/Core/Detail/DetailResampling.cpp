@@ -289,10 +289,28 @@ std::vector<char> Thin(
 bool Crowded(const DelaunayTriangulation2& mesh, DelaunayTriangulation2::Face_handle hint,
   const std::vector<Node>& nodes, const Vector2& uv, const Vector3& p, double clearance)
 {
-  const auto nearest = mesh.nearest_vertex(DelaunayKernel::Point_2(uv.x(), uv.y()), hint);
+  const DelaunayKernel::Point_2 at(uv.x(), uv.y());
+  auto nearest = mesh.nearest_vertex(at, hint);
   if (nearest == nullptr)
   {
     return false;
+  }
+  // A midpoint is as near to both ends of its edge: which one the walk from `hint` returns
+  // depends on the walk (CGAL's point location is randomized), so equally near neighbours are
+  // decided by position, and the rings checked below are the same run after run.
+  const double nearestDistance = CGAL::squared_distance(nearest->point(), at);
+  auto tied = mesh.incident_vertices(nearest);
+  const auto firstTied = tied;
+  if (tied != nullptr)
+  {
+    do
+    {
+      if (!mesh.is_infinite(tied) && CGAL::squared_distance(tied->point(), at) == nearestDistance &&
+        tied->point() < nearest->point())
+      {
+        nearest = tied;
+      }
+    } while (++tied != firstTied);
   }
   auto close = [&](DelaunayTriangulation2::Vertex_handle v) {
     return !mesh.is_infinite(v) &&
