@@ -1,6 +1,7 @@
 #include "ModelHelpers.h"
 
 #include "CommandSupport.h"
+#include "PatchWriteBack.h"
 #include "vtkPointDetailArrays.h"
 
 #include <vtkDataArray.h>
@@ -109,15 +110,10 @@ vtkSmartPointer<vtkPolyData> ReplacePatch(vtkPolyData* model, vtkPolyData* patch
 {
   auto result = vtkSmartPointer<vtkPolyData>::New();
   result->DeepCopy(model);
-  vtkDataArray* ids = patch->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName());
-  if (!ids)
+  std::string error;
+  if (!io::WritePatchBack(patch, result->GetPoints(), error))
   {
-    throw CommandError("the patch has no OriginalIds");
-  }
-  for (vtkIdType i = 0; i < patch->GetNumberOfPoints(); ++i)
-  {
-    result->GetPoints()->SetPoint(
-      static_cast<vtkIdType>(ids->GetComponent(i, 0)), patch->GetPoint(i));
+    throw CommandError(error);
   }
   result->GetPointData()->SetNormals(nullptr); // stale for the moved points
   return result;

@@ -2,6 +2,7 @@
 
 #include "DirectFFD.h"
 #include "HierarchicalEdit.h"
+#include "PatchWriteBack.h"
 #include "PointSetIO.h"
 #include "ReferencePlane.h"
 #include "VtkMessageCapture.h"
@@ -441,30 +442,11 @@ void EditorDocument::UpdateEditedModel()
     points->DeepCopy(this->Loaded->GetPoints());
     this->Edited->SetPoints(points);
   }
-  auto* to = vtkDoubleArray::SafeDownCast(this->Edited->GetPoints()->GetData());
   vtkPolyData* patch = this->BaseReady ? this->EditedPatch() : nullptr;
-  auto* from = patch ? vtkDoubleArray::SafeDownCast(patch->GetPoints()->GetData()) : nullptr;
-  auto* ids = patch ? vtkIdTypeArray::SafeDownCast(
-                        patch->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName()))
-                    : nullptr;
-  if (to && from && ids)
+  std::string error; // (the patch was cut from this model: its ids are the model's)
+  if (patch)
   {
-    double* out = to->GetPointer(0);
-    const double* in = from->GetPointer(0);
-    const vtkIdType* id = ids->GetPointer(0);
-    for (vtkIdType i = 0; i < patch->GetNumberOfPoints(); ++i)
-    {
-      std::copy(in + 3 * i, in + 3 * i + 3, out + 3 * id[i]);
-    }
-  }
-  else if (patch)
-  {
-    vtkDataArray* anyIds = patch->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName());
-    for (vtkIdType i = 0; anyIds && i < patch->GetNumberOfPoints(); ++i)
-    {
-      this->Edited->GetPoints()->SetPoint(
-        static_cast<vtkIdType>(anyIds->GetTuple1(i)), patch->GetPoint(i));
-    }
+    io::WritePatchBack(patch, this->Edited->GetPoints(), error);
   }
   else
   {

@@ -42,6 +42,9 @@ add_library(PointDetailSupport STATIC
   TextFileWriting.h
   FileNames.cxx
   FileNames.h
+  # an edited patch back into its model
+  PatchWriteBack.cxx
+  PatchWriteBack.h
   # offscreen rendering
   OffscreenRendering.cxx
   OffscreenRendering.h
