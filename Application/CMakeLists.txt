@@ -1,4 +1,7 @@
-# Command-line tool and editor, on the shared support library (files, offscreen rendering).
+# Command-line tool and editor, on the shared support library (files, offscreen rendering, VTK
+# message capture), which the tests use too.
 add_subdirectory(Support)
-add_subdirectory(CommandLine)
-add_subdirectory(Editor)
+if(POINTDETAIL_BUILD_APPLICATIONS)
+  add_subdirectory(CommandLine)
+  add_subdirectory(Editor)
+endif()

@@ -3,11 +3,14 @@
 # tests drive too.
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 add_library(PointDetailEditor STATIC
+  EditHistory.h
   EditorDocument.cxx
   EditorDocument.h
   EditorWindow.cxx
   EditorWindow.h
   EditorWindowTwoModels.cxx
+  ModelRecomposition.cxx
+  ModelRecomposition.h
   ModelView.cxx
   ModelView.h
   TwoModelPanel.cxx

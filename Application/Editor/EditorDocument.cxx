@@ -2,9 +2,10 @@
 
 #include "DirectFFD.h"
 #include "HierarchicalEdit.h"
+#include "ModelRecomposition.h"
+#include "PastePlacement.h"
 #include "PatchWriteBack.h"
 #include "PointSetIO.h"
-#include "ReferencePlane.h"
 #include "VtkMessageCapture.h"
 #include "vtkBaseSurfaceSculpt.h"
 #include "vtkBaseSurfaceStretch.h"
@@ -18,8 +19,6 @@
 #include "vtkPointDetailArrays.h"
 #include "vtkPointDetailData.h"
 #include "vtkPointPatchSelection.h"
-
-#include <Eigen/Geometry>
 
 #include <vtkAppendPolyData.h>
 #include <vtkCallbackCommand.h>
@@ -87,6 +86,51 @@ Vector3 PointOf(vtkPolyData* points, vtkIdType i)
   points->GetPoint(i, p);
   return Vector3(p[0], p[1], p[2]);
 }
+
+Vector3 TupleOf(vtkDataArray* array, vtkIdType i)
+{
+  return Vector3(array->GetComponent(i, 0), array->GetComponent(i, 1), array->GetComponent(i, 2));
+}
+
+// `piece` (with its normals, if any) moved by PlacePatch from its rim (the points `rim`) onto
+// `target` (a point and its normal)
+vtkSmartPointer<vtkPolyData> Placed(vtkPolyData* piece, const std::vector<vtkIdType>& rim,
+  const std::pair<Vector3, Vector3>& target, double degrees, double scale)
+{
+  Points3 loop;
+  for (vtkIdType i : rim)
+  {
+    loop.push_back(PointOf(piece, i));
+  }
+  Vector3 facing = Vector3::Zero();
+  vtkDataArray* normals = piece->GetPointData()->GetNormals();
+  for (vtkIdType i = 0; normals && i < piece->GetNumberOfPoints(); ++i)
+  {
+    facing += TupleOf(normals, i);
+  }
+  const PastePlacement placement =
+    PlacePatch(loop, facing, target.first, target.second, degrees, scale);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> placedNormals;
+  placedNormals->SetName(vtkPointDetailArrays::NormalsName());
+  placedNormals->SetNumberOfComponents(3);
+  for (vtkIdType i = 0; i < piece->GetNumberOfPoints(); ++i)
+  {
+    points->InsertNextPoint(placement.Point(PointOf(piece, i)).data());
+    if (normals)
+    {
+      placedNormals->InsertNextTuple(placement.Normal(TupleOf(normals, i)).data());
+    }
+  }
+  auto placed = vtkSmartPointer<vtkPolyData>::New();
+  placed->SetPoints(points);
+  if (normals)
+  {
+    placed->GetPointData()->SetNormals(placedNormals);
+  }
+  return placed;
+}
 } // namespace
 
 // Updates `algorithm` with its error messages (vtkErrorMacro) caught into `error` instead of
@@ -113,12 +157,8 @@ bool EditorDocument::Run(
     }
   });
   const unsigned long tag = algorithm->AddObserver(vtkCommand::ProgressEvent, progress);
-  io::detail::VtkMessages messages;
-  bool ok = false;
-  {
-    const io::detail::MessageScope scope(algorithm, messages);
-    ok = algorithm->GetExecutive()->Update() != 0;
-  }
+  const io::VtkMessageCapture messages(algorithm);
+  const bool ok = algorithm->GetExecutive()->Update() != 0 && !messages.Failed(algorithm);
   algorithm->RemoveObserver(tag);
   algorithm->SetAbortExecute(0);
   if (watch.Cancelled)
@@ -127,9 +167,9 @@ bool EditorDocument::Run(
     algorithm->Modified(); // run again next time
     return false;
   }
-  if (!ok || io::detail::Failed(messages, algorithm))
+  if (!ok)
   {
-    error = io::detail::Describe(messages, std::string(algorithm->GetClassName()) + " failed");
+    error = messages.Describe(std::string(algorithm->GetClassName()) + " failed");
     return false;
   }
   return true;
@@ -177,38 +217,30 @@ void EditorDocument::Restore(const State& state)
   this->SurfaceHandles = state.SurfaceHandles;
 }
 
-EditorDocument::Step EditorDocument::Inverse(const Step& step) const
-{
-  if (std::holds_alternative<BSplineLattice>(step))
-  {
-    return this->Current;
-  }
-  return this->Capture();
-}
-
-void EditorDocument::Apply(const Step& step)
+EditorDocument::Step EditorDocument::Apply(const Step& step)
 {
   if (const auto* lattice = std::get_if<BSplineLattice>(&step))
   {
+    Step reverse = this->Current;
     this->SetLattice(*lattice);
+    return reverse;
   }
-  else
-  {
-    this->Restore(*std::get<std::shared_ptr<const State>>(step));
-  }
+  Step reverse = this->Capture();
+  this->Restore(*std::get<std::shared_ptr<const State>>(step));
+  return reverse;
 }
 
 bool EditorDocument::PatchEdited() const
 {
   // lattice edits are of the current patch only: another patch, a paste or a transfer records
   // the state first
-  return !this->UndoStack.empty() && std::holds_alternative<BSplineLattice>(this->UndoStack.back());
+  const Step* latest = this->History.Latest();
+  return latest && std::holds_alternative<BSplineLattice>(*latest);
 }
 
 void EditorDocument::RecordState()
 {
-  this->UndoStack.emplace_back(this->Capture());
-  this->RedoStack.clear();
+  this->History.Record(this->Capture());
 }
 
 void EditorDocument::SetPatch(
@@ -254,15 +286,14 @@ void EditorDocument::SetModel(vtkPolyData* model, const std::string& path)
   this->Unsaved = false;
   this->Edited = nullptr;
   this->SetPatch(nullptr, nullptr, nullptr);
-  this->UndoStack.clear();
-  this->RedoStack.clear();
+  this->History.Clear();
 }
 
 void EditorDocument::KeepEdits()
 {
   // the model the next patch is cut from is the edited one: edits made on earlier patches stay,
   // and stay undoable (the state goes into the history)
-  this->RedoStack.clear(); // its lattice edits were of this patch
+  this->History.ForgetRedo(); // its lattice edits were of this patch
   if (this->PatchEdited() && this->Edited)
   {
     this->RecordState();
@@ -348,7 +379,7 @@ bool EditorDocument::BuildBaseSurface(int levels, std::string& error)
   {
     return false;
   }
-  this->RedoStack.clear();
+  this->History.ForgetRedo();
   if (this->PatchEdited())
   {
     this->RecordState(); // the edits of the previous base surface stay undoable
@@ -576,8 +607,7 @@ void EditorDocument::EndDrag()
 
 void EditorDocument::Record(const BSplineLattice& before)
 {
-  this->UndoStack.emplace_back(before);
-  this->RedoStack.clear();
+  this->History.Record(before);
   this->Unsaved = true;
 }
 
@@ -640,26 +670,12 @@ bool EditorDocument::Sculpt(const std::vector<std::array<double, 3>>& stroke, do
 
 void EditorDocument::Undo()
 {
-  if (this->UndoStack.empty())
-  {
-    return;
-  }
-  const Step previous = this->UndoStack.back();
-  this->UndoStack.pop_back();
-  this->RedoStack.push_back(this->Inverse(previous));
-  this->Apply(previous);
+  this->History.Undo([this](const Step& step) { return this->Apply(step); });
 }
 
 void EditorDocument::Redo()
 {
-  if (this->RedoStack.empty())
-  {
-    return;
-  }
-  const Step next = this->RedoStack.back();
-  this->RedoStack.pop_back();
-  this->UndoStack.push_back(this->Inverse(next));
-  this->Apply(next);
+  this->History.Redo([this](const Step& step) { return this->Apply(step); });
 }
 
 void EditorDocument::SetLattice(const BSplineLattice& lattice)
@@ -708,78 +724,6 @@ vtkSmartPointer<vtkPolyData> EditorDocument::Parameterized(
   return result;
 }
 
-vtkSmartPointer<vtkPolyData> EditorDocument::Recompose(
-  vtkPolyData* added, const std::vector<char>& dropped, std::vector<vtkIdType>& newIds) const
-{
-  vtkPolyData* model = this->Edited;
-  const vtkIdType n = model->GetNumberOfPoints();
-  vtkDataArray* normals = model->GetPointData()->GetNormals();
-  vtkDataArray* addedNormals = added->GetPointData()->GetArray(vtkPointDetailArrays::NormalsName());
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkDoubleArray> outNormals;
-  outNormals->SetName(vtkPointDetailArrays::NormalsName());
-  outNormals->SetNumberOfComponents(3);
-  newIds.assign(static_cast<std::size_t>(n), -1);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    if (!dropped[static_cast<std::size_t>(i)])
-    {
-      newIds[static_cast<std::size_t>(i)] = points->InsertNextPoint(model->GetPoint(i));
-      if (normals && addedNormals)
-      {
-        outNormals->InsertNextTuple(normals->GetTuple(i));
-      }
-    }
-  }
-  vtkNew<vtkIdTypeArray> addedIds;
-  addedIds->SetName(vtkPointDetailArrays::OriginalIdsName());
-  for (vtkIdType i = 0; i < added->GetNumberOfPoints(); ++i)
-  {
-    addedIds->InsertNextValue(points->InsertNextPoint(added->GetPoint(i)));
-    if (normals && addedNormals)
-    {
-      outNormals->InsertNextTuple(addedNormals->GetTuple(i));
-    }
-  }
-  added->GetPointData()->AddArray(addedIds);
-  auto result = vtkSmartPointer<vtkPolyData>::New();
-  result->SetPoints(points);
-  if (normals && addedNormals)
-  {
-    result->GetPointData()->SetNormals(outNormals);
-  }
-  vtkNew<vtkCellArray> verts;
-  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
-  {
-    verts->InsertNextCell(1, &i);
-  }
-  result->SetVerts(verts);
-  // the faces of the points that stay (a mesh stays a mesh away from the change)
-  vtkNew<vtkCellArray> polys;
-  vtkNew<vtkIdList> face;
-  for (vtkIdType c = 0; model->GetPolys() && c < model->GetPolys()->GetNumberOfCells(); ++c)
-  {
-    model->GetPolys()->GetCellAtId(c, face);
-    bool kept = true;
-    for (vtkIdType k = 0; k < face->GetNumberOfIds() && kept; ++k)
-    {
-      const vtkIdType to = newIds[static_cast<std::size_t>(face->GetId(k))];
-      kept = to >= 0;
-      face->SetId(k, to);
-    }
-    if (kept)
-    {
-      polys->InsertNextCell(face);
-    }
-  }
-  if (polys->GetNumberOfCells() > 0)
-  {
-    result->SetPolys(polys);
-  }
-  return result;
-}
-
 void EditorDocument::ReplaceModel(
   vtkPolyData* model, vtkPolyData* patch, const BSplineLattice& lattice)
 {
@@ -803,77 +747,17 @@ bool EditorDocument::Paste(const EditorDocument& source, const std::array<double
     error = "select the patch to paste first (on the source model)";
     return false;
   }
-  if (!(scale > 0.0))
-  {
-    error = "the paste's scale must be positive";
-    return false;
-  }
   vtkPolyData* host = this->EditedPatch();
   vtkPolyData* piece = source.BaseReady ? source.EditedPatch() : source.Patch();
-  // where the piece comes from: the plane of its rim, where it met the rest of its model, the
-  // normal on the side its points face
-  Points3 rim;
-  for (vtkIdType i : source.RimOrder)
-  {
-    rim.push_back(PointOf(piece, i));
-  }
-  ReferencePlane plane;
+  vtkSmartPointer<vtkPolyData> placed;
   try
   {
-    plane = FitReferencePlane(rim);
+    placed = Placed(piece, source.RimOrder, this->PasteTarget(at), degrees, scale);
   }
-  catch (const std::exception&)
+  catch (const std::exception& e)
   {
-    error = "the patch to paste has a degenerate rim (all on a line)";
+    error = e.what();
     return false;
-  }
-  Vector3 facing = Vector3::Zero();
-  vtkDataArray* normals = piece->GetPointData()->GetNormals();
-  for (vtkIdType i = 0; normals && i < piece->GetNumberOfPoints(); ++i)
-  {
-    facing += Vector3(
-      normals->GetComponent(i, 0), normals->GetComponent(i, 1), normals->GetComponent(i, 2));
-  }
-  const Vector3 fromNormal = facing.dot(plane.Normal) < 0.0 ? Vector3(-plane.Normal) : plane.Normal;
-  // where it goes: the edited surface at the host point nearest `at`, the base surface's normal
-  // turned to the side of the host's
-  const vtkIdType spot = NearestPoint(host, at);
-  vtkDataArray* uv = host->GetPointData()->GetArray(vtkPointDetailArrays::UVName());
-  const SurfaceSample base =
-    this->Current.Sample(uv->GetComponent(spot, 0), uv->GetComponent(spot, 1));
-  Vector3 toNormal = base.Normal();
-  if (vtkDataArray* hostNormals = host->GetPointData()->GetNormals())
-  {
-    const Vector3 h(hostNormals->GetComponent(spot, 0), hostNormals->GetComponent(spot, 1),
-      hostNormals->GetComponent(spot, 2));
-    toNormal = h.dot(toNormal) < 0.0 ? Vector3(-toNormal) : toNormal;
-  }
-  const Eigen::Matrix3d turn = (Eigen::AngleAxisd(degrees * M_PI / 180.0, toNormal) *
-    Eigen::Quaterniond::FromTwoVectors(fromNormal, toNormal))
-                                 .toRotationMatrix();
-  const Vector3 to = PointOf(host, spot);
-  vtkNew<vtkPoints> placedPoints;
-  placedPoints->SetDataTypeToDouble();
-  vtkNew<vtkDoubleArray> placedNormals;
-  placedNormals->SetName(vtkPointDetailArrays::NormalsName());
-  placedNormals->SetNumberOfComponents(3);
-  for (vtkIdType i = 0; i < piece->GetNumberOfPoints(); ++i)
-  {
-    const Vector3 p = to + scale * (turn * (PointOf(piece, i) - plane.Origin));
-    placedPoints->InsertNextPoint(p.data());
-    if (normals)
-    {
-      const Vector3 n = turn *
-        Vector3(
-          normals->GetComponent(i, 0), normals->GetComponent(i, 1), normals->GetComponent(i, 2));
-      placedNormals->InsertNextTuple(n.data());
-    }
-  }
-  vtkNew<vtkPolyData> placed;
-  placed->SetPoints(placedPoints);
-  if (normals)
-  {
-    placed->GetPointData()->SetNormals(placedNormals);
   }
   auto hostCopy = vtkSmartPointer<vtkPolyData>::New();
   hostCopy->DeepCopy(host); // the mapping's output changes with the next edit
@@ -885,12 +769,37 @@ bool EditorDocument::Paste(const EditorDocument& source, const std::array<double
   {
     return false;
   }
+  return this->TakePaste(paste->GetOutput(0), paste->GetOutput(1), error);
+}
+
+std::pair<Vector3, Vector3> EditorDocument::PasteTarget(const std::array<double, 3>& at) const
+{
+  // the edited surface at the host point nearest `at`, the base surface's normal turned to the
+  // side of the host's
+  vtkPolyData* host = this->EditedPatch();
+  const vtkIdType spot = NearestPoint(host, at);
+  vtkDataArray* uv = host->GetPointData()->GetArray(vtkPointDetailArrays::UVName());
+  Vector3 normal =
+    this->Current.Sample(uv->GetComponent(spot, 0), uv->GetComponent(spot, 1)).Normal();
+  if (vtkDataArray* hostNormals = host->GetPointData()->GetNormals())
+  {
+    if (TupleOf(hostNormals, spot).dot(normal) < 0.0)
+    {
+      normal = -normal;
+    }
+  }
+  return { PointOf(host, spot), normal };
+}
+
+bool EditorDocument::TakePaste(vtkPolyData* pastedPiece, vtkPolyData* hostRest, std::string& error)
+{
   // the model: the covered host points leave, the pasted ones join; the patch: the rest of the
   // host (its rim the patch's rim) and the pasted piece, both over the current base surface
+  vtkPolyData* host = this->EditedPatch();
   auto pasted = vtkSmartPointer<vtkPolyData>::New();
-  pasted->DeepCopy(paste->GetOutput(0));
+  pasted->DeepCopy(pastedPiece);
   auto rest = vtkSmartPointer<vtkPolyData>::New();
-  rest->DeepCopy(paste->GetOutput(1));
+  rest->DeepCopy(hostRest);
   auto* restIds = vtkIdTypeArray::SafeDownCast(
     rest->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName()));
   auto* hostIds = vtkIdTypeArray::SafeDownCast(
@@ -913,7 +822,7 @@ bool EditorDocument::Paste(const EditorDocument& source, const std::array<double
   }
   pasted->GetPointData()->RemoveArray(vtkPointDetailArrays::OriginalIdsName());
   std::vector<vtkIdType> newIds;
-  auto model = this->Recompose(pasted, dropped, newIds);
+  auto model = RecomposeModel(this->Edited, pasted, dropped, newIds);
   for (vtkIdType i = 0; i < restIds->GetNumberOfTuples(); ++i)
   {
     restIds->SetValue(i, newIds[static_cast<std::size_t>(restIds->GetValue(i))]);
@@ -1007,7 +916,7 @@ bool EditorDocument::Transfer(const EditorDocument& source,
     dropped[static_cast<std::size_t>(ids->GetTuple1(i))] = 1;
   }
   std::vector<vtkIdType> newIds;
-  this->ReplaceModel(this->Recompose(moved, dropped, newIds), moved, lattice);
+  this->ReplaceModel(RecomposeModel(this->Edited, moved, dropped, newIds), moved, lattice);
   return true;
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "BSplineLattice.h"
+#include "EditHistory.h"
 
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -15,6 +16,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -124,8 +126,8 @@ public:
   void DragSurfaceHandle(int k, const std::array<double, 3>& position);
   void ClearSurfaceHandles() { this->SurfaceHandles.clear(); }
 
-  bool CanUndo() const { return !this->UndoStack.empty(); }
-  bool CanRedo() const { return !this->RedoStack.empty(); }
+  bool CanUndo() const { return this->History.CanUndo(); }
+  bool CanRedo() const { return this->History.CanRedo(); }
   void Undo();
   void Redo();
   bool Modified() const { return this->Unsaved; }
@@ -140,8 +142,8 @@ private:
   using Step = std::variant<BSplineLattice, std::shared_ptr<const State>>;
   std::shared_ptr<const State> Capture() const;
   void Restore(const State& state);
-  Step Inverse(const Step& step) const;
-  void Apply(const Step& step);
+  /// Applies `step`, returning the step that reverses it.
+  Step Apply(const Step& step);
   /// Before the model or the patch changes: the state goes into the history, so that the edits
   /// made so far stay undoable.
   void RecordState();
@@ -154,11 +156,11 @@ private:
   void KeepEdits();
   void OrderRim();
   bool Run(vtkAlgorithm* algorithm, const std::string& stage, std::string& error) const;
-  /// The edited model without the `dropped` points (a flag per model point) and with the points
-  /// of `added` appended, its OriginalIds set to their ids there; `newIds` gives each model point
-  /// its id in the result (-1 when dropped). Faces of kept points stay; normals are carried.
-  vtkSmartPointer<vtkPolyData> Recompose(
-    vtkPolyData* added, const std::vector<char>& dropped, std::vector<vtkIdType>& newIds) const;
+  /// Where a paste at `at` lands: the host point nearest it and the surface's normal there.
+  std::pair<Vector3, Vector3> PasteTarget(const std::array<double, 3>& at) const;
+  /// The paste's outputs (the placed piece over the base surface, the host points it left) made
+  /// the patch, in a model without the covered points; one undoable edit.
+  bool TakePaste(vtkPolyData* pastedPiece, vtkPolyData* hostRest, std::string& error);
   /// After a paste or a transfer: the new model, and its patch (with its detail) on `lattice`;
   /// one undoable edit.
   void ReplaceModel(vtkPolyData* model, vtkPolyData* patch, const BSplineLattice& lattice);
@@ -186,8 +188,7 @@ private:
   BSplineLattice DragStart;
   std::vector<Vector2> SurfaceHandles; // their parameters
   std::vector<vtkIdType> RimOrder;     // the patch points of the boundary loop, in its order
-  std::vector<Step> UndoStack;
-  std::vector<Step> RedoStack;
+  EditHistory<Step> History;
   bool PatchReady = false;
   bool BaseReady = false;
   bool Unsaved = false;

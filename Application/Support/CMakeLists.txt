@@ -29,8 +29,6 @@ add_library(PointDetailSupport STATIC
   PointSetChecks.h
   # VTK's readers and writers, and the arrays they take
   VtkReaderWriter.h
-  VtkMessageCapture.cxx
-  VtkMessageCapture.h
   PointArrays.cxx
   PointArrays.h
   # text and files
@@ -50,6 +48,13 @@ add_library(PointDetailSupport STATIC
   OffscreenRendering.h
   XDisplay.cxx
   XDisplay.h)
+# what VTK's objects say, caught: for the support, the editor and the tests alike (the filter
+# tests link it alone)
+add_library(PointDetailVtkMessages STATIC VtkMessageCapture.cxx VtkMessageCapture.h)
+set_target_properties(PointDetailVtkMessages PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(PointDetailVtkMessages PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(PointDetailVtkMessages PUBLIC VTK::CommonCore PRIVATE VTK::CommonExecutionModel)
+
 # static, but linked into the editor's and the Python-side shared objects later
 set_target_properties(PointDetailSupport PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(PointDetailSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -58,7 +63,7 @@ target_include_directories(PointDetailSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR
 find_package(X11 REQUIRED)
 target_link_libraries(PointDetailSupport
   PUBLIC
-    VTK::CommonCore VTK::CommonDataModel
+    VTK::CommonCore VTK::CommonDataModel PointDetailVtkMessages
   PRIVATE
     PointDetail::Filters
     VTK::CommonExecutionModel VTK::FiltersCore VTK::IOCore VTK::IOPLY VTK::IOGeometry VTK::IOXML

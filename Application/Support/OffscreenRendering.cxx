@@ -1,15 +1,15 @@
 // PointDetail application support: PNG screenshots of point sets and meshes.
 #include "OffscreenRendering.h"
+
+#include "VtkMessageCapture.h"
 #include "XDisplay.h"
 
 #include "PointSetIO.h"
 
 #include <vtkActor.h>
-#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellData.h>
 #include <vtkColorTransferFunction.h>
-#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -28,58 +28,13 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <initializer_list>
 
 namespace pointdetail::render
 {
 namespace
 {
-
-// ---------------------------------------------------------------------------------------------
-// VTK's errors into a string (as in PointSetIO.cxx); warnings are dropped, not printed
-
-void CollectVtkMessage(vtkObject*, unsigned long, void* clientData, void* callData)
-{
-  auto* messages = static_cast<std::string*>(clientData);
-  const char* text = static_cast<const char*>(callData);
-  if (!messages || !text)
-  {
-    return;
-  }
-  std::string message(text);
-  const auto start = message.find("): ");
-  if (start != std::string::npos)
-  {
-    message = message.substr(start + 3);
-  }
-  while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
-  {
-    message.pop_back();
-  }
-  if (!message.empty())
-  {
-    *messages += (messages->empty() ? "" : "; ") + message;
-  }
-}
-
-vtkSmartPointer<vtkCallbackCommand> CatchMessages(
-  std::initializer_list<vtkObject*> objects, std::string& messages)
-{
-  auto callback = vtkSmartPointer<vtkCallbackCommand>::New();
-  callback->SetCallback(CollectVtkMessage);
-  callback->SetClientData(&messages);
-  auto ignore = vtkSmartPointer<vtkCallbackCommand>::New(); // no client data: drops the text
-  ignore->SetCallback(CollectVtkMessage);
-  for (vtkObject* object : objects)
-  {
-    object->AddObserver(vtkCommand::ErrorEvent, callback);
-    object->AddObserver(vtkCommand::WarningEvent, ignore);
-  }
-  return callback;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Rendering pieces
@@ -441,8 +396,8 @@ bool RenderToPNG(const std::vector<RenderItem>& items, const std::string& path, 
     return false;
   }
   vtkNew<vtkRenderer> renderer;
-  std::string messages;
-  auto catcher = CatchMessages({ window.Get(), renderer.Get() }, messages);
+  vtkNew<vtkWindowToImageFilter> grab;
+  const io::VtkMessageCapture messages({ window.Get(), renderer.Get(), grab.Get() });
   renderer->SetBackground(view.Background[0], view.Background[1], view.Background[2]);
   renderer->UseFXAAOn();
   if (translucent)
@@ -467,49 +422,42 @@ bool RenderToPNG(const std::vector<RenderItem>& items, const std::string& path, 
   }
   window->Render();
 
-  vtkNew<vtkWindowToImageFilter> capture;
-  auto captureCatcher = CatchMessages({ capture.Get() }, messages);
-  capture->SetInput(window);
-  capture->SetInputBufferTypeToRGB();
-  capture->ReadFrontBufferOff();
-  capture->Update();
-  vtkImageData* image = capture->GetOutput();
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* image = grab->GetOutput();
   int dimensions[3];
   image->GetDimensions(dimensions);
-  if (!messages.empty() || dimensions[0] != width || dimensions[1] != height)
+  if (!messages.Errors().empty() || dimensions[0] != width || dimensions[1] != height)
   {
     error = failed +
-      (messages.empty() ? "the image read from the window is " + std::to_string(dimensions[0]) +
-            " x " + std::to_string(dimensions[1]) + " pixels"
-                        : messages);
+      messages.Describe("the image read from the window is " + std::to_string(dimensions[0]) +
+        " x " + std::to_string(dimensions[1]) + " pixels");
     return false;
   }
 
   return io::ReplaceFileSafely(
     path,
     [&](const std::string& temporaryPath, std::string& writeError) {
-      std::string writeMessages;
       vtkNew<vtkPNGWriter> writer;
-      auto writerCatcher = CatchMessages({ writer.Get() }, writeMessages);
+      vtkNew<vtkPNGReader> reader; // libpng does not always report a short write: read it back
+      const io::VtkMessageCapture fileMessages({ writer.Get(), reader.Get() });
       writer->SetInputData(image);
       writer->SetFileName(temporaryPath.c_str());
       writer->Write();
-      // libpng does not always report a short write: read the header back
-      vtkNew<vtkPNGReader> reader;
-      auto readerCatcher = CatchMessages({ reader.Get() }, writeMessages);
       int written[3] = { 0, 0, 0 };
-      if (writeMessages.empty() && writer->GetErrorCode() == 0 &&
+      if (fileMessages.Errors().empty() && writer->GetErrorCode() == 0 &&
         reader->CanReadFile(temporaryPath.c_str()))
       {
         reader->SetFileName(temporaryPath.c_str());
         reader->Update();
         reader->GetOutput()->GetDimensions(written);
       }
-      if (!writeMessages.empty() || written[0] != width || written[1] != height)
+      if (!fileMessages.Errors().empty() || written[0] != width || written[1] != height)
       {
-        writeError = "cannot write '" + path + "'" +
-          (writeMessages.empty() ? std::string(": the file written is incomplete")
-                                 : ": " + writeMessages);
+        writeError =
+          "cannot write '" + path + "': " + fileMessages.Describe("the file written is incomplete");
         return false;
       }
       return true;

@@ -1,26 +1,25 @@
 // PointDetail application support: catching what VTK says (see VtkMessageCapture.h).
 #include "VtkMessageCapture.h"
 
-#include "TextParsing.h"
-
 #include <vtkAlgorithm.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
 
+#include <cctype>
 #include <string_view>
 
-namespace pointdetail::io::detail
+namespace pointdetail::io
 {
 namespace
 {
 
 void CollectVtkMessage(vtkObject*, unsigned long event, void* clientData, void* callData)
 {
-  auto* messages = static_cast<VtkMessages*>(clientData);
+  auto* messages = static_cast<VtkMessageCapture::Collected*>(clientData);
   const char* text = static_cast<const char*>(callData);
   if (!messages || !text)
   {
-    return;
+    return; // (a capture that ended: an object may keep the command longer)
   }
   // VTK prefixes "ERROR: In file, line N\nvtkClass (0x...): "; keep what follows
   std::string_view message(text);
@@ -29,11 +28,14 @@ void CollectVtkMessage(vtkObject*, unsigned long event, void* clientData, void* 
   {
     message = message.substr(start + 3);
   }
-  message = Trim(message);
+  while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
+  {
+    message.remove_suffix(1);
+  }
   // the executive's "Algorithm X returned failure for request: <dump>" says nothing more
   if (message.find("returned failure for request") != std::string_view::npos)
   {
-    messages->Failed = true;
+    messages->RequestFailed = true;
     return;
   }
   std::string& list = event == vtkCommand::ErrorEvent ? messages->Errors : messages->Warnings;
@@ -45,45 +47,55 @@ void CollectVtkMessage(vtkObject*, unsigned long event, void* clientData, void* 
 
 } // namespace
 
-vtkSmartPointer<vtkCallbackCommand> CatchMessages(vtkAlgorithm* algorithm, VtkMessages& messages)
+VtkMessageCapture::VtkMessageCapture(std::initializer_list<vtkObject*> objects)
+  : Callback(vtkSmartPointer<vtkCallbackCommand>::New())
 {
-  auto callback = vtkSmartPointer<vtkCallbackCommand>::New();
-  callback->SetCallback(CollectVtkMessage);
-  callback->SetClientData(&messages);
-  for (vtkObject* object :
-    { static_cast<vtkObject*>(algorithm), static_cast<vtkObject*>(algorithm->GetExecutive()) })
+  this->Callback->SetCallback(CollectVtkMessage);
+  this->Callback->SetClientData(&this->Messages);
+  for (vtkObject* object : objects)
   {
-    object->AddObserver(vtkCommand::ErrorEvent, callback);
-    object->AddObserver(vtkCommand::WarningEvent, callback);
-  }
-  return callback;
-}
-
-MessageScope::MessageScope(vtkAlgorithm* algorithm, VtkMessages& messages)
-  : Algorithm(algorithm)
-  , Callback(CatchMessages(algorithm, messages))
-{
-}
-
-MessageScope::~MessageScope()
-{
-  this->Algorithm->RemoveObserver(this->Callback);
-  if (vtkExecutive* executive = this->Algorithm->GetExecutive())
-  {
-    executive->RemoveObserver(this->Callback);
+    this->Observe(object);
   }
 }
 
-bool Failed(const VtkMessages& messages, vtkAlgorithm* algorithm)
+VtkMessageCapture::VtkMessageCapture(vtkAlgorithm* algorithm)
+  : VtkMessageCapture({ algorithm, algorithm->GetExecutive() })
 {
-  return messages.Failed || !messages.Errors.empty() || algorithm->GetErrorCode() != 0;
 }
 
-std::string Describe(const VtkMessages& messages, const std::string& fallback)
+void VtkMessageCapture::Observe(vtkObject* object)
 {
-  return !messages.Errors.empty() ? messages.Errors
-    : !messages.Warnings.empty()  ? messages.Warnings
-                                  : fallback;
+  if (object)
+  {
+    this->Observed.emplace_back(object,
+      std::vector<unsigned long>{ object->AddObserver(vtkCommand::ErrorEvent, this->Callback),
+        object->AddObserver(vtkCommand::WarningEvent, this->Callback) });
+  }
 }
 
-} // namespace pointdetail::io::detail
+VtkMessageCapture::~VtkMessageCapture()
+{
+  this->Callback->SetClientData(nullptr);
+  for (const auto& [object, tags] : this->Observed)
+  {
+    for (unsigned long tag : tags)
+    {
+      object->RemoveObserver(tag);
+    }
+  }
+}
+
+bool VtkMessageCapture::Failed(vtkAlgorithm* algorithm) const
+{
+  return this->Messages.RequestFailed || !this->Messages.Errors.empty() ||
+    algorithm->GetErrorCode() != 0;
+}
+
+std::string VtkMessageCapture::Describe(const std::string& fallback) const
+{
+  return !this->Messages.Errors.empty() ? this->Messages.Errors
+    : !this->Messages.Warnings.empty()  ? this->Messages.Warnings
+                                        : fallback;
+}
+
+} // namespace pointdetail::io

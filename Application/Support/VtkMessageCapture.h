@@ -1,50 +1,63 @@
-// PointDetail application support: catching what VTK's algorithms say (errors and warnings)
-// instead of letting it go to VTK's output window, to report it as our own message. Used by the
-// point set files (PointSetIO.h) and the editor's document.
+// PointDetail application support: what VTK's objects say (errors and warnings) caught while a
+// capture lives, instead of going to VTK's output window, to be reported as our own message.
+// The one capture of the application: the point set files, the offscreen rendering, the editor's
+// document and the tests use it.
 #pragma once
 
 #include <vtkCallbackCommand.h>
 #include <vtkSmartPointer.h>
 
+#include <initializer_list>
 #include <string>
+#include <utility>
+#include <vector>
 
 class vtkAlgorithm;
+class vtkObject;
 
-namespace pointdetail::io::detail
+namespace pointdetail::io
 {
 
-// What VTK said while an algorithm ran.
-struct VtkMessages
-{
-  std::string Errors;
-  std::string Warnings;
-  bool Failed = false; // the executive saw a request fail
-};
-
-// From now on, collects the errors and warnings of `algorithm` and of its executive into
-// `messages`, which must outlive the algorithm's run (the algorithm keeps the callback).
-vtkSmartPointer<vtkCallbackCommand> CatchMessages(vtkAlgorithm* algorithm, VtkMessages& messages);
-
-// The same for an algorithm that outlives the catching (a pipeline stage run again and again):
-// the observers go when the scope ends.
-class MessageScope
+class VtkMessageCapture
 {
 public:
-  MessageScope(vtkAlgorithm* algorithm, VtkMessages& messages);
-  ~MessageScope();
-  MessageScope(const MessageScope&) = delete;
-  MessageScope& operator=(const MessageScope&) = delete;
+  /// Catches what `objects` say from now until the capture ends.
+  VtkMessageCapture(std::initializer_list<vtkObject*> objects);
+  /// Catches what `algorithm` and its executive say (the executive reports a failed request).
+  explicit VtkMessageCapture(vtkAlgorithm* algorithm);
+  ~VtkMessageCapture();
+  VtkMessageCapture(const VtkMessageCapture&) = delete;
+  VtkMessageCapture& operator=(const VtkMessageCapture&) = delete;
+
+  /// The error messages, without VTK's "ERROR: In file, line N" prefix, joined by "; ".
+  const std::string& Errors() const { return this->Messages.Errors; }
+  const std::string& Warnings() const { return this->Messages.Warnings; }
+  /// An executive said a request failed (its message, a dump of the request, is not kept).
+  bool RequestFailed() const { return this->Messages.RequestFailed; }
+
+  /// A request failed, or `algorithm` said an error or set its error code. Warnings alone do not
+  /// fail (vtkPLYReader warns "Could not open PLY file" and then fails its request), but they
+  /// explain a failure.
+  bool Failed(vtkAlgorithm* algorithm) const;
+  /// The errors, else the warnings, else `fallback`.
+  std::string Describe(const std::string& fallback) const;
+
+  /// The command that collects, for observers set another way (an XML reader's parser errors).
+  vtkCommand* Command() const { return this->Callback; }
+
+  struct Collected
+  {
+    std::string Errors;
+    std::string Warnings;
+    bool RequestFailed = false;
+  };
 
 private:
-  vtkAlgorithm* Algorithm;
+  void Observe(vtkObject* object);
+
+  Collected Messages;
   vtkSmartPointer<vtkCallbackCommand> Callback;
+  std::vector<std::pair<vtkSmartPointer<vtkObject>, std::vector<unsigned long>>> Observed;
 };
 
-// Warnings alone do not fail a read or write (vtkPLYReader warns "Could not open PLY file" and
-// then fails its request), but they explain a failure.
-bool Failed(const VtkMessages& messages, vtkAlgorithm* algorithm);
-
-// The errors, else the warnings, else `fallback`.
-std::string Describe(const VtkMessages& messages, const std::string& fallback);
-
-} // namespace pointdetail::io::detail
+} // namespace pointdetail::io

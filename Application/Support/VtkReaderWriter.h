@@ -22,20 +22,19 @@ namespace pointdetail::io::detail
 template <typename Reader>
 vtkSmartPointer<vtkPolyData> RunVtkReader(const std::string& path, std::string& error)
 {
-  VtkMessages messages;
   vtkNew<Reader> reader;
-  auto catcher = CatchMessages(reader, messages);
+  const VtkMessageCapture messages(reader);
   if constexpr (std::is_base_of_v<vtkXMLReader, Reader>)
   {
     // the XML parser reports syntax errors itself, not through the reader
-    reader->SetParserErrorObserver(catcher);
-    reader->SetReaderErrorObserver(catcher);
+    reader->SetParserErrorObserver(messages.Command());
+    reader->SetReaderErrorObserver(messages.Command());
   }
   reader->SetFileName(path.c_str());
   reader->Update();
-  if (Failed(messages, reader))
+  if (messages.Failed(reader))
   {
-    error = path + ": " + Describe(messages, "the reader failed");
+    error = path + ": " + messages.Describe("the reader failed");
     return nullptr;
   }
   auto output = vtkSmartPointer<vtkPolyData>::New();
@@ -48,12 +47,11 @@ vtkSmartPointer<vtkPolyData> RunVtkReader(const std::string& path, std::string& 
 template <typename Writer>
 bool RunVtkWriter(Writer* writer, vtkPolyData* data, const std::string& path, std::string& error)
 {
-  VtkMessages messages;
-  auto catcher = CatchMessages(writer, messages);
+  const VtkMessageCapture messages(writer);
   writer->SetInputData(data);
-  if (writer->Write() != 1 || Failed(messages, writer))
+  if (writer->Write() != 1 || messages.Failed(writer))
   {
-    error = "cannot write '" + path + "': " + Describe(messages, SystemError());
+    error = "cannot write '" + path + "': " + messages.Describe(SystemError());
     return false;
   }
   return true;

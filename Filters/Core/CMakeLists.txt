@@ -96,6 +96,7 @@ pointdetail_core_stage(Transfer BELOW Detail SOURCES
   DetailMixing.cpp
   DetailTransfer.cpp
   ParameterWarp.cpp
+  PastePlacement.cpp
   PatchPaste.cpp
   TransferSupport.cpp)
 

@@ -2,7 +2,8 @@
 add_executable(PointDetailApplicationTests
   TestPatchWriteBack.cxx
   TestPointSetIO.cxx
-  TestOffscreenRendering.cxx)
+  TestOffscreenRendering.cxx
+  TestVtkMessageCapture.cxx)
 target_link_libraries(PointDetailApplicationTests PRIVATE
   PointDetailSupport PointDetailTestingCommon GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOGeometry

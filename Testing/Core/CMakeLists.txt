@@ -27,6 +27,7 @@ add_executable(PointDetailCoreTests
   Transfer/TestDetailBlending.cpp
   Transfer/TestDetailMixing.cpp
   Transfer/TestDetailTransfer.cpp
+  Transfer/TestPastePlacement.cpp
   Transfer/TestPatchPaste.cpp)
 target_link_libraries(PointDetailCoreTests PRIVATE PointDetail::Core PointDetailTestingCommon GTest::gtest_main)
 gtest_discover_tests(PointDetailCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

@@ -18,7 +18,7 @@ add_executable(PointDetailFilterTests
   TestRealScans.cxx
   TestReproducibility.cxx)
 target_link_libraries(PointDetailFilterTests PRIVATE
-  PointDetail::Filters PointDetailTestingCommon GTest::gtest_main
+  PointDetail::Filters PointDetailTestingCommon PointDetailVtkMessages GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore VTK::IOGeometry
   PointDetail::Core)
 gtest_discover_tests(PointDetailFilterTests TEST_PREFIX "filters." DISCOVERY_TIMEOUT 60

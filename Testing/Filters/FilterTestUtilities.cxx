@@ -117,24 +117,11 @@ vtkSmartPointer<vtkPolyData> ReadSharedModel(const std::string& file)
   return result;
 }
 
-void ErrorObserver::Execute(vtkObject*, unsigned long event, void* data)
-{
-  if (event == vtkCommand::ErrorEvent)
-  {
-    this->Messages += static_cast<const char*>(data);
-    this->Messages += "\n";
-  }
-}
-
 std::pair<bool, std::string> UpdateCapturingErrors(vtkAlgorithm* algorithm)
 {
-  vtkNew<ErrorObserver> observer;
-  const unsigned long a = algorithm->AddObserver(vtkCommand::ErrorEvent, observer);
-  const unsigned long b = algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
-  const int ok = algorithm->GetExecutive()->Update();
-  algorithm->RemoveObserver(a);
-  algorithm->GetExecutive()->RemoveObserver(b);
-  return { ok != 0 && !observer->HasError(), observer->Messages };
+  const io::VtkMessageCapture messages(algorithm);
+  const bool ok = algorithm->GetExecutive()->Update() != 0 && !messages.Failed(algorithm);
+  return { ok, messages.Errors() };
 }
 
 } // namespace pointdetail::testing_vtk

@@ -2,12 +2,12 @@
 #pragma once
 
 #include "SyntheticPatches.h"
+#include "VtkMessageCapture.h"
 
 #include "vtkGeometricDetailExtraction.h"
 #include "vtkMultilevelBSplineSurface.h"
 
 #include <vtkAlgorithm.h>
-#include <vtkCommand.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -46,17 +46,8 @@ struct FittedDetail
   }
 };
 
-/// Collects the error messages an algorithm emits during an update, instead of printing them.
-class ErrorObserver : public vtkCommand
-{
-public:
-  static ErrorObserver* New() { return new ErrorObserver; }
-  void Execute(vtkObject*, unsigned long event, void* data) override;
-  bool HasError() const { return !this->Messages.empty(); }
-  std::string Messages;
-};
-
-/// Updates the algorithm with its errors captured; returns (succeeded, messages).
+/// Updates the algorithm with its errors captured (io::VtkMessageCapture); returns (succeeded,
+/// its error messages).
 std::pair<bool, std::string> UpdateCapturingErrors(vtkAlgorithm* algorithm);
 
 } // namespace pointdetail::testing_vtk

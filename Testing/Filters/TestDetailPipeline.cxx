@@ -7,6 +7,7 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkDataArray.h>
+#include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -90,12 +91,13 @@ TEST(DetailPipeline, AStageItsUserStopsFailsWithoutAnError)
     }
   });
   const unsigned long observer = fit->AddObserver(vtkCommand::ProgressEvent, stop);
-  vtkNew<ErrorObserver> own; // the filter's own errors (its executive reports the failure)
-  fit->AddObserver(vtkCommand::ErrorEvent, own);
-  const auto [stopped, messages] = UpdateCapturingErrors(fit);
-  EXPECT_FALSE(stopped);
-  EXPECT_EQ(own->Messages, "");
-  EXPECT_NE(messages.find("returned failure"), std::string::npos) << messages;
+  {
+    // the filter says nothing of its own; its executive reports the failed request
+    const io::VtkMessageCapture messages(fit);
+    EXPECT_EQ(fit->GetExecutive()->Update(), 0);
+    EXPECT_EQ(messages.Errors(), "");
+    EXPECT_TRUE(messages.RequestFailed());
+  }
   EXPECT_EQ(fit->GetOutput(0)->GetNumberOfPoints(), 0);
 
   fit->RemoveObserver(observer);

@@ -1,0 +1,20 @@
+// PointDetail editor: a model after a paste or a transfer changed which points it has.
+#pragma once
+
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <vector>
+
+namespace pointdetail::editor
+{
+
+/// `model` without its `dropped` points (a flag per model point) and with the points of `added`
+/// appended; `added` gets an OriginalIds array of their ids in the result, and `newIds` gives
+/// each model point its id there (-1 when dropped). The faces of the points that stay stay (a
+/// mesh stays a mesh away from the change); normals are carried when both have them. Every
+/// point is a vertex cell.
+vtkSmartPointer<vtkPolyData> RecomposeModel(vtkPolyData* model, vtkPolyData* added,
+  const std::vector<char>& dropped, std::vector<vtkIdType>& newIds);
+
+} // namespace pointdetail::editor
