@@ -9,10 +9,15 @@ add_library(PointDetailEditor STATIC
   EditorWindow.cxx
   EditorWindow.h
   EditorWindowTwoModels.cxx
+  HandleWidgets.cxx
+  HandleWidgets.h
   ModelRecomposition.cxx
   ModelRecomposition.h
   ModelView.cxx
   ModelView.h
+  PanelControls.h
+  ToolPanel.cxx
+  ToolPanel.h
   TwoModelPanel.cxx
   TwoModelPanel.h)
 set_target_properties(PointDetailEditor PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)

@@ -1,5 +1,6 @@
 #include "EditorWindow.h"
 
+#include "ToolPanel.h"
 #include "TwoModelPanel.h"
 
 #include <QAction>
@@ -31,11 +32,9 @@
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkHandleWidget.h>
 #include <vtkIdList.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
-#include <vtkPointHandleRepresentation3D.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -90,10 +89,12 @@ EditorWindow::EditorWindow(QWidget* parent)
   });
   this->Window->GetInteractor()->AddObserver(
     vtkCommand::LeftButtonReleaseEvent, this->ReleaseCallback, 10.0);
-  this->HandleCallback->SetClientData(this);
-  this->HandleCallback->SetCallback([](vtkObject* caller, unsigned long event, void* self, void*) {
-    static_cast<EditorWindow*>(self)->OnHandleMoved(caller, event);
-  });
+  this->Handles =
+    std::make_unique<HandleWidgets>(this->Window->GetInteractor(), this->Target.Renderer());
+  this->Handles->Dragged = [this](HandleWidgets::Kind kind, int k, HandleWidgets::Phase phase,
+                             const HandleWidgets::Position& p) {
+    this->OnHandleDragged(kind, k, phase, p);
+  };
 
   this->BuildPanel();
   this->BuildTwoModelPanel();
@@ -120,154 +121,52 @@ EditorWindow::EditorWindow(QWidget* parent)
   this->resize(1000, 700);
 }
 
-EditorWindow::~EditorWindow()
-{
-  this->ClearHandles();
-}
+EditorWindow::~EditorWindow() = default;
 
 void EditorWindow::BuildPanel()
 {
-  auto* panel = new QWidget(this);
-  auto* form = new QFormLayout(panel);
-  this->PickSeed = new QToolButton(panel);
-  this->PickSeed->setObjectName("pickSeed");
-  this->PickSeed->setText("Pick seed");
-  this->PickSeed->setCheckable(true);
-  this->PickSeed->setToolTip("Click on the model to put the patch's centre there");
-  form->addRow("Patch", this->PickSeed);
-  this->Radius = new QDoubleSpinBox(panel);
-  this->Radius->setObjectName("radius");
-  this->Radius->setDecimals(4);
-  this->Radius->setRange(0.0001, 1e6);
-  this->Radius->setToolTip("Geodesic radius of the patch; the patch updates as it changes");
-  form->addRow("Radius", this->Radius);
-  this->PaintTool = new QToolButton(panel);
-  this->PaintTool->setObjectName("paint");
-  this->PaintTool->setText("Paint patch");
-  this->PaintTool->setCheckable(true);
-  this->PaintTool->setToolTip("Drag over the model to paint the patch with a brush");
-  form->addRow("Or", this->PaintTool);
-  this->Brush = new QDoubleSpinBox(panel);
-  this->Brush->setObjectName("brush");
-  this->Brush->setDecimals(3);
-  this->Brush->setRange(0.001, 0.5);
-  this->Brush->setValue(0.05);
-  this->Brush->setSingleStep(0.01);
-  this->Brush->setToolTip("Radius of the brush, as a fraction of the model's size");
-  form->addRow("Brush", this->Brush);
-  this->Levels = new QSpinBox(panel);
-  this->Levels->setObjectName("levels");
-  this->Levels->setRange(1, 8);
-  this->Levels->setValue(4);
-  this->Levels->setToolTip("Levels of the base surface: the detail is what is finer");
-  form->addRow("Levels", this->Levels);
-  this->Build = new QPushButton("Build base surface", panel);
-  this->Build->setObjectName("build");
-  form->addRow(this->Build);
-  this->SurfaceHandleTool = new QToolButton(panel);
-  this->SurfaceHandleTool->setObjectName("surfaceHandle");
-  this->SurfaceHandleTool->setText("Add surface handle");
-  this->SurfaceHandleTool->setCheckable(true);
-  this->SurfaceHandleTool->setToolTip(
-    "Click the patch: a handle there drags the surface exactly through "
-    "it (direct FFD), the other surface handles pinned");
-  form->addRow("FFD", this->SurfaceHandleTool);
-  this->HandleLevel = new QSpinBox(panel);
-  this->HandleLevel->setObjectName("handleLevel");
-  this->HandleLevel->setRange(0, 8);
-  this->HandleLevel->setValue(2);
-  this->HandleLevel->setToolTip(
-    "The hierarchy level of the handles: higher is coarser, for wide edits");
-  form->addRow("Handle level", this->HandleLevel);
-  this->SculptTool = new QToolButton(panel);
-  this->SculptTool->setObjectName("sculpt");
-  this->SculptTool->setText("Sculpt stroke");
-  this->SculptTool->setCheckable(true);
-  this->SculptTool->setToolTip("Drag across the model: the base surface bends along the stroke");
-  form->addRow("Sculpt", this->SculptTool);
-  this->Strength = new QDoubleSpinBox(panel);
-  this->Strength->setObjectName("strength");
-  this->Strength->setDecimals(4);
-  this->Strength->setRange(-1.0, 1.0);
-  this->Strength->setValue(0.03);
-  this->Strength->setSingleStep(0.01);
-  this->Strength->setToolTip(
-    "How far the stroke pushes along the normal, as a fraction of the patch's size");
-  form->addRow("Strength", this->Strength);
-  this->Width = new QDoubleSpinBox(panel);
-  this->Width->setObjectName("width");
-  this->Width->setDecimals(3);
-  this->Width->setRange(0.01, 1.0);
-  this->Width->setValue(0.2);
-  this->Width->setSingleStep(0.05);
-  this->Width->setToolTip(
-    "Width of the bent swath, as a fraction of the patch's size (chooses the level)");
-  form->addRow("Width", this->Width);
-  this->TwistAngle = new QDoubleSpinBox(panel);
-  this->TwistAngle->setObjectName("twistAngle");
-  this->TwistAngle->setRange(-360.0, 360.0);
-  this->TwistAngle->setValue(30.0);
-  this->TwistAngle->setSuffix(" deg");
-  form->addRow("Twist angle", this->TwistAngle);
-  this->StretchMode = new QCheckBox("Dragging a handle stretches", panel);
-  this->StretchMode->setObjectName("stretch");
-  this->StretchMode->setToolTip(
-    "A dragged handle pulls the surface at its place, the region of the radius "
-    "below following smoothly (vtkBaseSurfaceStretch), instead of moving its control point");
-  form->addRow("Stretch", this->StretchMode);
-  this->TwistRadius = new QDoubleSpinBox(panel);
-  this->TwistRadius->setObjectName("twistRadius");
-  this->TwistRadius->setDecimals(3);
-  this->TwistRadius->setRange(0.01, 2.0);
-  this->TwistRadius->setValue(0.3);
-  this->TwistRadius->setToolTip(
-    "Radius of the region that turns or stretches, as a fraction of the patch's size");
-  form->addRow("Region radius", this->TwistRadius);
-  this->TwistButton = new QPushButton("Twist at the last handle", panel);
-  this->TwistButton->setObjectName("twist");
-  this->TwistButton->setToolTip(
-    "Turn the surface about its normal at the handle dragged last (or the middle)");
-  form->addRow(this->TwistButton);
-  connect(this->TwistButton, &QPushButton::clicked, this, [this] {
-    if (!this->Doc.HasBaseSurface())
-    {
-      return;
-    }
-    const int level = std::min(this->HandleLevel->value(), this->Doc.HandleLevels() - 1);
-    const auto positions = this->Doc.HandlePositions(level);
-    const int k = this->LastHandle >= 0 && this->LastHandle < static_cast<int>(positions.size())
-      ? this->LastHandle
-      : static_cast<int>(positions.size() / 2);
-    const double size = std::sqrt(this->Doc.Patch()->GetLength2());
-    std::string error;
-    if (!this->Doc.Twist(positions[static_cast<std::size_t>(k)], this->TwistAngle->value(),
-          this->TwistRadius->value() * size, error))
-    {
-      this->statusBar()->showMessage(QString::fromStdString(error), 8000);
-      return;
-    }
-    this->ShowHandles();
-    this->Refresh();
-  });
-  this->Coloring = new QComboBox(panel);
-  this->Coloring->setObjectName("coloring");
-  this->Coloring->addItems({ "Edited", "Original", "Base surface", "Detail height t" });
-  this->Coloring->setToolTip("What the patch shows: the edited points, the original ones, the base "
-                             "surface alone, or the edited points coloured by their detail height");
-  form->addRow("Show", this->Coloring);
+  this->Tools = new ToolPanel(this);
   auto* dock = new QDockWidget("Tools", this);
   dock->setObjectName("tools");
-  dock->setWidget(panel);
+  dock->setWidget(this->Tools);
   this->addDockWidget(Qt::LeftDockWidgetArea, dock);
 
   // (the tools that take the mouse exclude each other: BuildTwoModelPanel, which has more)
-  connect(this->Radius, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+  connect(this->Tools->Radius, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
     [this] { this->Reselect(); });
-  connect(this->Build, &QPushButton::clicked, this, [this] { this->BuildBaseSurface(); });
-  connect(this->HandleLevel, qOverload<int>(&QSpinBox::valueChanged), this,
+  connect(this->Tools->Build, &QPushButton::clicked, this, [this] { this->BuildBaseSurface(); });
+  connect(this->Tools->HandleLevel, qOverload<int>(&QSpinBox::valueChanged), this,
     [this] { this->ShowHandles(); });
-  connect(this->Coloring, qOverload<int>(&QComboBox::currentIndexChanged), this,
+  connect(this->Tools->Coloring, qOverload<int>(&QComboBox::currentIndexChanged), this,
     [this] { this->Refresh(); });
+  connect(this->Tools->TwistButton, &QPushButton::clicked, this, [this] { this->Twist(); });
+}
+
+void EditorWindow::Twist()
+{
+  if (!this->Doc.HasBaseSurface())
+  {
+    return;
+  }
+  const auto positions = this->Doc.HandlePositions(this->ShownLevel());
+  const int k = this->LastHandle >= 0 && this->LastHandle < static_cast<int>(positions.size())
+    ? this->LastHandle
+    : static_cast<int>(positions.size() / 2);
+  const double size = std::sqrt(this->Doc.Patch()->GetLength2());
+  std::string error;
+  if (!this->Doc.Twist(positions[static_cast<std::size_t>(k)], this->Tools->TwistAngle->value(),
+        this->Tools->TwistRadius->value() * size, error))
+  {
+    this->statusBar()->showMessage(QString::fromStdString(error), 8000);
+    return;
+  }
+  this->ShowHandles();
+  this->Refresh();
+}
+
+int EditorWindow::ShownLevel() const
+{
+  return std::min(this->Tools->HandleLevel->value(), this->Doc.HandleLevels() - 1);
 }
 
 void EditorWindow::BuildMenus()
@@ -312,7 +211,7 @@ void EditorWindow::BuildMenus()
   QMenu* edit = this->menuBar()->addMenu("&Edit");
   this->UndoAction = edit->addAction("&Undo", this, [this] {
     this->Doc.Undo();
-    this->HandleLevel->setMaximum(
+    this->Tools->HandleLevel->setMaximum(
       std::max(0, this->Doc.HandleLevels() - 1)); // a restored base surface
     this->ShowHandles();
     this->Refresh();
@@ -320,7 +219,7 @@ void EditorWindow::BuildMenus()
   this->UndoAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
   this->RedoAction = edit->addAction("&Redo", this, [this] {
     this->Doc.Redo();
-    this->HandleLevel->setMaximum(std::max(0, this->Doc.HandleLevels() - 1));
+    this->Tools->HandleLevel->setMaximum(std::max(0, this->Doc.HandleLevels() - 1));
     this->ShowHandles();
     this->Refresh();
   });
@@ -351,13 +250,13 @@ bool EditorWindow::OpenFile(const QString& path, bool quiet)
     this->Fail("Cannot open " + path, error, quiet);
     return false;
   }
-  this->ClearHandles();
+  this->Handles->Clear();
   this->HasSeed = false;
   const double diagonal = std::sqrt(this->Doc.Model()->GetLength2());
   {
-    const QSignalBlocker block(this->Radius);
-    this->Radius->setValue(0.2 * diagonal);
-    this->Radius->setSingleStep(0.01 * diagonal);
+    const QSignalBlocker block(this->Tools->Radius);
+    this->Tools->Radius->setValue(0.2 * diagonal);
+    this->Tools->Radius->setSingleStep(0.01 * diagonal);
   }
   this->setWindowTitle("PointDetail editor - " + QFileInfo(path).fileName());
   this->Refresh();
@@ -438,11 +337,9 @@ std::vector<QPoint> EditorWindow::SurfaceHandleScreenPositions() const
 std::vector<QPoint> EditorWindow::HandleScreenPositions() const
 {
   std::vector<QPoint> screen;
-  for (const auto& handle : this->Handles)
+  for (const auto& p : this->Handles->LatticePositions())
   {
-    double p[3];
-    static_cast<vtkPointHandleRepresentation3D*>(handle->GetRepresentation())->GetWorldPosition(p);
-    screen.push_back(this->ScreenPosition({ p[0], p[1], p[2] }));
+    screen.push_back(this->ScreenPosition(p));
   }
   return screen;
 }
@@ -451,7 +348,7 @@ void EditorWindow::PaintAt(const std::array<double, 3>& center)
 {
   vtkStaticPointLocator* locator = this->Target.Locator();
   vtkPolyData* drawn = this->Target.Drawn();
-  const double radius = this->Brush->value() * drawn->GetLength();
+  const double radius = this->Tools->Brush->value() * drawn->GetLength();
   // dabs along the way from the last one, so that a fast stroke paints no dotted line
   const double gap = this->PaintedIds.empty()
     ? 0.0
@@ -513,13 +410,13 @@ void EditorWindow::OnLeftButton()
     this->ClickCallback->SetAbortFlag(1); // no camera turn for this click
     return;
   }
-  if (this->SurfaceHandleTool->isChecked() && this->Doc.HasBaseSurface())
+  if (this->Tools->SurfaceHandleTool->isChecked() && this->Doc.HasBaseSurface())
   {
     std::array<double, 3> p;
     std::string error;
     if (this->PickOnModel(p) && this->Doc.AddSurfaceHandle(p, error))
     {
-      this->SurfaceHandleTool->setChecked(false);
+      this->Tools->SurfaceHandleTool->setChecked(false);
       this->ShowHandles();
     }
     else if (!error.empty())
@@ -529,7 +426,7 @@ void EditorWindow::OnLeftButton()
     this->ClickCallback->SetAbortFlag(1);
     return;
   }
-  if (this->PaintTool->isChecked() && this->Doc.Model())
+  if (this->Tools->PaintTool->isChecked() && this->Doc.Model())
   {
     this->Painted.assign(static_cast<std::size_t>(this->Doc.Model()->GetNumberOfPoints()), 0);
     this->PaintedIds.clear();
@@ -542,7 +439,7 @@ void EditorWindow::OnLeftButton()
     this->ClickCallback->SetAbortFlag(1);
     return;
   }
-  if (this->SculptTool->isChecked() && this->Doc.HasBaseSurface())
+  if (this->Tools->SculptTool->isChecked() && this->Doc.HasBaseSurface())
   {
     this->Stroke.clear();
     std::array<double, 3> p;
@@ -554,14 +451,15 @@ void EditorWindow::OnLeftButton()
     this->ClickCallback->SetAbortFlag(1);
     return;
   }
-  if (!this->PickSeed->isChecked() || !this->Doc.Model())
+  if (!this->Tools->PickSeed->isChecked() || !this->Doc.Model())
   {
     return;
   }
   if (this->PickOnModel(this->Seed))
   {
     this->HasSeed = true;
-    this->PickSeed->setChecked(false); // one click, one seed: the next drags handles or turns
+    this->Tools->PickSeed->setChecked(
+      false); // one click, one seed: the next drags handles or turns
     this->Reselect();
   }
   this->ClickCallback->SetAbortFlag(1); // no camera turn for this click
@@ -597,9 +495,9 @@ void EditorWindow::OnLeftButtonUp()
   {
     this->Painting = false;
     this->ReleaseCallback->SetAbortFlag(1);
-    this->PaintTool->setChecked(false);
+    this->Tools->PaintTool->setChecked(false);
     this->PaintActor->VisibilityOff();
-    this->ClearHandles();
+    this->Handles->Clear();
     std::string error;
     this->SetBusy(true);
     const bool ok = this->Doc.SelectPainted(this->Painted, error);
@@ -624,8 +522,8 @@ void EditorWindow::OnLeftButtonUp()
   }
   const double size = std::sqrt(this->Doc.Patch()->GetLength2());
   std::string error;
-  if (!this->Doc.Sculpt(
-        this->Stroke, this->Strength->value() * size, this->Width->value() * size, error))
+  if (!this->Doc.Sculpt(this->Stroke, this->Tools->Strength->value() * size,
+        this->Tools->Width->value() * size, error))
   {
     this->statusBar()->showMessage(QString::fromStdString(error), 8000);
     return;
@@ -640,10 +538,10 @@ void EditorWindow::Reselect()
   {
     return;
   }
-  this->ClearHandles();
+  this->Handles->Clear();
   std::string error;
   this->SetBusy(true);
-  const bool ok = this->Doc.SelectPatch(this->Seed, this->Radius->value(), error);
+  const bool ok = this->Doc.SelectPatch(this->Seed, this->Tools->Radius->value(), error);
   this->SetBusy(false);
   if (!ok)
   {
@@ -655,134 +553,68 @@ void EditorWindow::Reselect()
 void EditorWindow::BuildBaseSurface()
 {
   std::string error;
-  this->ClearHandles();
+  this->Handles->Clear();
   this->SetBusy(true);
-  const bool ok = this->Doc.BuildBaseSurface(this->Levels->value(), error);
+  const bool ok = this->Doc.BuildBaseSurface(this->Tools->Levels->value(), error);
   this->SetBusy(false);
   if (!ok)
   {
     this->Fail("Cannot build the base surface", error, error == "cancelled");
     return;
   }
-  this->HandleLevel->setMaximum(std::max(0, this->Doc.HandleLevels() - 1));
+  this->Tools->HandleLevel->setMaximum(std::max(0, this->Doc.HandleLevels() - 1));
   this->ShowHandles();
   this->Refresh();
 }
 
-void EditorWindow::ClearHandles()
-{
-  for (auto* list : { &this->Handles, &this->SurfaceHandles })
-  {
-    for (auto& handle : *list)
-    {
-      handle->Off();
-      handle->SetInteractor(nullptr);
-    }
-    list->clear();
-  }
-}
-
-vtkSmartPointer<vtkHandleWidget> EditorWindow::MakeHandle(
-  const std::array<double, 3>& at, double r, double g, double b, float priority)
-{
-  vtkNew<vtkPointHandleRepresentation3D> representation;
-  representation->SetHandleSize(12);
-  representation->AllOff();
-  representation->SetWorldPosition(const_cast<double*>(at.data()));
-  representation->GetProperty()->SetColor(r, g, b);
-  representation->GetSelectedProperty()->SetColor(0.9, 0.1, 0.1);
-  auto handle = vtkSmartPointer<vtkHandleWidget>::New();
-  handle->SetPriority(priority); // where two handles overlap, the higher takes the drag
-  handle->SetInteractor(this->Window->GetInteractor());
-  handle->SetDefaultRenderer(this->Target.Renderer()); // not the source's, beside it
-  handle->SetRepresentation(representation);
-  handle->AddObserver(vtkCommand::StartInteractionEvent, this->HandleCallback);
-  handle->AddObserver(vtkCommand::InteractionEvent, this->HandleCallback);
-  handle->AddObserver(vtkCommand::EndInteractionEvent, this->HandleCallback);
-  handle->On();
-  return handle;
-}
-
 void EditorWindow::ShowHandles()
 {
-  this->ClearHandles();
   if (!this->Doc.HasBaseSurface())
   {
+    this->Handles->Clear();
     return;
   }
-  const int level = std::min(this->HandleLevel->value(), this->Doc.HandleLevels() - 1);
-  for (const auto& p : this->Doc.HandlePositions(level))
-  {
-    this->Handles.push_back(this->MakeHandle(p, 0.1, 0.2, 0.8, 0.5f));
-  }
-  for (const auto& p : this->Doc.SurfaceHandlePositions())
-  {
-    this->SurfaceHandles.push_back(this->MakeHandle(p, 0.8, 0.1, 0.6, 0.6f));
-  }
+  this->Handles->Show(
+    this->Doc.HandlePositions(this->ShownLevel()), this->Doc.SurfaceHandlePositions());
   this->Window->Render();
 }
 
-void EditorWindow::OnHandleMoved(vtkObject* caller, unsigned long event)
+void EditorWindow::OnHandleDragged(
+  HandleWidgets::Kind kind, int k, HandleWidgets::Phase phase, const HandleWidgets::Position& p)
 {
-  auto indexIn = [caller](const std::vector<vtkSmartPointer<vtkHandleWidget>>& list) {
-    const auto found = std::find_if(list.begin(), list.end(),
-      [caller](const vtkSmartPointer<vtkHandleWidget>& h) { return h.GetPointer() == caller; });
-    return found == list.end() ? -1 : static_cast<int>(found - list.begin());
-  };
-  const int k = indexIn(this->Handles);
-  const int s = indexIn(this->SurfaceHandles);
-  if (k < 0 && s < 0)
-  {
-    return;
-  }
-  const int level = std::min(this->HandleLevel->value(), this->Doc.HandleLevels() - 1);
-  vtkHandleWidget* moved = k >= 0 ? this->Handles[static_cast<std::size_t>(k)]
-                                  : this->SurfaceHandles[static_cast<std::size_t>(s)];
-  double p[3];
-  static_cast<vtkPointHandleRepresentation3D*>(moved->GetRepresentation())->GetWorldPosition(p);
-  const bool stretching = k >= 0 && this->StretchMode->isChecked();
-  if (event == vtkCommand::StartInteractionEvent)
+  const bool lattice = kind == HandleWidgets::Kind::Lattice;
+  if (phase == HandleWidgets::Phase::Begin)
   {
     this->Doc.BeginDrag();
-    if (k >= 0)
+    if (lattice)
     {
       this->LastHandle = k;
     }
-    this->DragFrom = { p[0], p[1], p[2] };
+    this->DragFrom = p;
     return;
   }
-  if (stretching)
+  const int level = this->ShownLevel();
+  if (lattice && this->Tools->StretchMode->isChecked())
   {
     std::string error;
-    const double radius = this->TwistRadius->value() * std::sqrt(this->Doc.Patch()->GetLength2());
-    if (!this->Doc.DragStretch(this->DragFrom, { p[0], p[1], p[2] }, radius, error))
+    const double radius =
+      this->Tools->TwistRadius->value() * std::sqrt(this->Doc.Patch()->GetLength2());
+    if (!this->Doc.DragStretch(this->DragFrom, p, radius, error))
     {
       this->statusBar()->showMessage(QString::fromStdString(error), 5000);
     }
   }
-  else if (k >= 0)
+  else if (lattice)
   {
-    this->Doc.DragHandle(level, k, { p[0], p[1], p[2] });
+    this->Doc.DragHandle(level, k, p);
   }
   else
   {
-    this->Doc.DragSurfaceHandle(s, { p[0], p[1], p[2] });
+    this->Doc.DragSurfaceHandle(k, p);
   }
   // the other handles sit on the surface, which moved under some of them
-  auto follow = [moved](const std::vector<vtkSmartPointer<vtkHandleWidget>>& list,
-                  const std::vector<std::array<double, 3>>& positions) {
-    for (std::size_t h = 0; h < list.size() && h < positions.size(); ++h)
-    {
-      if (list[h].GetPointer() != moved)
-      {
-        static_cast<vtkPointHandleRepresentation3D*>(list[h]->GetRepresentation())
-          ->SetWorldPosition(const_cast<double*>(positions[h].data()));
-      }
-    }
-  };
-  follow(this->Handles, this->Doc.HandlePositions(level));
-  follow(this->SurfaceHandles, this->Doc.SurfaceHandlePositions());
-  if (event == vtkCommand::EndInteractionEvent)
+  this->Handles->Follow(this->Doc.HandlePositions(level), this->Doc.SurfaceHandlePositions());
+  if (phase == HandleWidgets::Phase::End)
   {
     this->Doc.EndDrag();
   }
@@ -791,7 +623,7 @@ void EditorWindow::OnHandleMoved(vtkObject* caller, unsigned long event)
 
 void EditorWindow::Refresh()
 {
-  const auto show = static_cast<ModelView::Show>(this->Coloring->currentIndex());
+  const auto show = static_cast<ModelView::Show>(this->Tools->Coloring->currentIndex());
   this->Target.Update(this->Doc, show);
   this->Target.SetMarks(this->TargetPairs);
   this->SourceView.Update(this->Source, ModelView::Show::Edited);

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "EditorDocument.h"
+#include "HandleWidgets.h"
 #include "ModelView.h"
 
 #include <QMainWindow>
@@ -16,22 +17,17 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <memory>
 #include <vector>
 
 class QAction;
-class QCheckBox;
-class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
-class QSpinBox;
-class QToolButton;
 class QVTKOpenGLNativeWidget;
 class vtkActor;
 class vtkCallbackCommand;
 class vtkGenericOpenGLRenderWindow;
-class vtkHandleWidget;
 class vtkObject;
 class vtkPolyDataMapper;
 class vtkRenderer;
@@ -40,6 +36,7 @@ class vtkRenderWindowInteractor;
 namespace pointdetail::editor
 {
 
+class ToolPanel;
 class TwoModelPanel;
 
 class EditorWindow : public QMainWindow
@@ -100,8 +97,12 @@ private:
   void Reselect();
   void BuildBaseSurface();
   void ShowHandles();
-  void ClearHandles();
-  void OnHandleMoved(vtkObject* caller, unsigned long event);
+  /// The lattice level whose handles are shown.
+  int ShownLevel() const;
+  void OnHandleDragged(
+    HandleWidgets::Kind kind, int k, HandleWidgets::Phase phase, const HandleWidgets::Position& p);
+  /// Twists the base surface at the handle dragged last.
+  void Twist();
   void Refresh();
   void UpdateStatus();
   void Fail(const QString& what, const std::string& error, bool quiet);
@@ -117,7 +118,6 @@ private:
   TwoModelPanel* Pair = nullptr;
   std::vector<std::array<double, 3>> SourcePairs;
   std::vector<std::array<double, 3>> TargetPairs;
-  QCheckBox* StretchMode = nullptr;
   std::array<double, 3> DragFrom{ { 0, 0, 0 } }; // where a stretching handle began
   vtkNew<vtkCallbackCommand> ClickCallback;
   vtkNew<vtkCallbackCommand> MoveCallback;
@@ -131,32 +131,14 @@ private:
   vtkNew<vtkPolyDataMapper> PaintMapper;
   void PaintAt(const std::array<double, 3>& center);
   std::array<double, 3> LastDab{ { 0, 0, 0 } };
-  vtkNew<vtkCallbackCommand> HandleCallback;
-  std::vector<vtkSmartPointer<vtkHandleWidget>> Handles;        // of the lattice level
-  std::vector<vtkSmartPointer<vtkHandleWidget>> SurfaceHandles; // picked on the surface (FFD)
-  vtkSmartPointer<vtkHandleWidget> MakeHandle(
-    const std::array<double, 3>& at, double r, double g, double b, float priority);
+  std::unique_ptr<HandleWidgets> Handles;
   std::array<double, 3> Seed{ { 0, 0, 0 } };
   bool HasSeed = false;
   std::array<double, 3> SourceSeed{ { 0, 0, 0 } };
   bool HasSourceSeed = false;
 
-  QToolButton* PickSeed = nullptr;
-  QToolButton* SculptTool = nullptr;
-  QToolButton* PaintTool = nullptr;
-  QToolButton* SurfaceHandleTool = nullptr;
-  QDoubleSpinBox* Brush = nullptr;
-  QDoubleSpinBox* Strength = nullptr;
-  QDoubleSpinBox* Width = nullptr;
-  QDoubleSpinBox* TwistAngle = nullptr;
-  QDoubleSpinBox* TwistRadius = nullptr;
-  QPushButton* TwistButton = nullptr;
+  ToolPanel* Tools = nullptr;
   int LastHandle = -1; // the handle dragged last: where a twist turns
-  QDoubleSpinBox* Radius = nullptr;
-  QSpinBox* Levels = nullptr;
-  QPushButton* Build = nullptr;
-  QSpinBox* HandleLevel = nullptr;
-  QComboBox* Coloring = nullptr;
   QLabel* Status = nullptr;
   QProgressBar* ProgressBar = nullptr;
   QPushButton* Cancel = nullptr;

@@ -2,6 +2,7 @@
 // second viewport beside the edited one, its patch, paste, feature pairs and transfer.
 #include "EditorWindow.h"
 
+#include "ToolPanel.h"
 #include "TwoModelPanel.h"
 
 #include <QDockWidget>
@@ -65,8 +66,8 @@ void EditorWindow::BuildTwoModelPanel()
   connect(this->Pair->TransferButton, &QPushButton::clicked, this, [this] { this->Transfer(); });
   // these tools take the mouse too: one at a time with the main panel's
   const std::vector<QToolButton*> tools = { this->Pair->PickSourceSeed, this->Pair->PasteTool,
-    this->Pair->FeatureTool, this->PickSeed, this->PaintTool, this->SculptTool,
-    this->SurfaceHandleTool };
+    this->Pair->FeatureTool, this->Tools->PickSeed, this->Tools->PaintTool, this->Tools->SculptTool,
+    this->Tools->SurfaceHandleTool };
   for (QToolButton* tool : tools)
   {
     connect(tool, &QToolButton::toggled, this, [tool, tools](bool on) {
@@ -150,7 +151,7 @@ bool EditorWindow::OnTwoModelClick()
       return true;
     }
     this->Pair->PasteTool->setChecked(false);
-    this->ClearHandles();
+    this->Handles->Clear();
     std::string error;
     this->SetBusy(true);
     const bool ok = this->Doc.Paste(
@@ -199,7 +200,7 @@ void EditorWindow::Transfer()
     this->statusBar()->showMessage("finish the open feature pair first (click its target)", 8000);
     return;
   }
-  this->ClearHandles();
+  this->Handles->Clear();
   std::string error;
   this->SetBusy(true);
   const bool ok = this->Doc.Transfer(this->Source, this->SourcePairs, this->TargetPairs,
@@ -214,7 +215,7 @@ void EditorWindow::Transfer()
   this->SourcePairs.clear();
   this->TargetPairs.clear();
   this->Pair->FeatureCount->setText("no pairs");
-  this->HandleLevel->setMaximum(std::max(0, this->Doc.HandleLevels() - 1));
+  this->Tools->HandleLevel->setMaximum(std::max(0, this->Doc.HandleLevels() - 1));
   this->ShowHandles();
   this->Refresh();
 }
