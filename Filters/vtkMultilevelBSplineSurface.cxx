@@ -55,8 +55,9 @@ bool ParameterRange(vtkMultiProcessController* controller, const pointdetail::Po
     b[2] = std::min(b[2], p.y());
     b[3] = std::min(b[3], -p.y());
   }
-  vtkPointDetailParallel::Minimum(controller, b, 4);
-  bounds = { b[0], -b[1], b[2], -b[3] };
+  std::vector<double> smallest(b, b + 4);
+  vtkPointDetailParallel::ControllerGroup(controller).Minimum(smallest);
+  bounds = { smallest[0], -smallest[1], smallest[2], -smallest[3] };
   return bounds[1] > bounds[0] && bounds[3] > bounds[2];
 }
 
@@ -91,10 +92,7 @@ bool FittedPoints(vtkPolyData* input, const std::vector<char>& copied, bool simp
   noneHere = mask && subset.empty();
   // over all processes (an empty piece has no mask; every process sums)
   std::vector<double> marked{ static_cast<double>(subset.size()), mask ? 1.0 : 0.0 };
-  if (auto sum = vtkPointDetailParallel::Summation(controller))
-  {
-    sum(marked);
-  }
+  vtkPointDetailParallel::ControllerGroup(controller).Sum(marked);
   return !(marked[1] > 0.0 && marked[0] == 0.0);
 }
 } // namespace
@@ -139,7 +137,8 @@ int vtkMultilevelBSplineSurface::RequestData(
   options.NumberOfLevels = this->NumberOfLevels;
   options.InitialSpansU = this->InitialLatticeSize[0];
   options.InitialSpansV = this->InitialLatticeSize[1];
-  options.Sum = vtkPointDetailParallel::Summation(controller);
+  const vtkPointDetailParallel::ControllerGroup processes(controller);
+  options.Processes = &processes;
   if (this->AutomaticBounds)
   {
     if (!ParameterRange(controller, uv, options.Bounds))

@@ -254,25 +254,6 @@ bool AllAgree(vtkMultiProcessController* controller, bool ok)
   return all == 1;
 }
 
-pointdetail::SumAcrossProcesses Summation(vtkMultiProcessController* controller)
-{
-  if (!IsDistributed(controller))
-  {
-    return nullptr;
-  }
-  return [group = ControllerGroup(controller)](std::vector<double>& sums) { group.Sum(sums); };
-}
-
-void Minimum(vtkMultiProcessController* controller, double* values, int count)
-{
-  if (!IsDistributed(controller))
-  {
-    return;
-  }
-  std::vector<double> mine(values, values + count);
-  controller->AllReduce(mine.data(), values, count, vtkCommunicator::MIN_OP);
-}
-
 int ControllerGroup::Size() const
 {
   return this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
@@ -296,7 +277,13 @@ void ControllerGroup::Sum(std::vector<double>& values) const
 
 void ControllerGroup::Minimum(std::vector<double>& values) const
 {
-  vtkPointDetailParallel::Minimum(this->Controller, values.data(), static_cast<int>(values.size()));
+  if (this->Size() > 1)
+  {
+    std::vector<double> smallest(values.size());
+    this->Controller->AllReduce(values.data(), smallest.data(),
+      static_cast<vtkIdType>(values.size()), vtkCommunicator::MIN_OP);
+    values.swap(smallest);
+  }
 }
 
 namespace

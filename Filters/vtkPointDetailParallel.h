@@ -3,7 +3,6 @@
 // over the points, so each process sums its own piece and the controller adds them up.
 #pragma once
 
-#include "MultilevelBSplineFit.h" // SumAcrossProcesses
 #include "ProcessGroup.h"
 
 #include <vtkSmartPointer.h>
@@ -53,12 +52,6 @@ class ControllerGroup;
 /// fine); false with a message naming both counts when a piece was lost. Collective.
 bool PiecesHoldTheFile(
   const ControllerGroup& group, vtkPolyData* local, double total, std::string& error);
-
-/// The all-reduce of partial sums for the core; empty when not distributed.
-pointdetail::SumAcrossProcesses Summation(vtkMultiProcessController* controller);
-
-/// The smallest of each value over the processes, in place.
-void Minimum(vtkMultiProcessController* controller, double* values, int count);
 
 /// The processes of a controller as the core sees them.
 class ControllerGroup : public pointdetail::ProcessGroup

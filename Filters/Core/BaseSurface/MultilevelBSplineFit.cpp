@@ -32,16 +32,8 @@ struct Accumulator
 
 // The affine least-squares fit of the points, as a lattice: control point (i,j) of a uniform
 // cubic B-spline sits at parameter (umin + i hu, vmin + j hv) for a linear function.
-void Add(std::vector<double>& sums, const SumAcrossProcesses& sum)
-{
-  if (sum)
-  {
-    sum(sums);
-  }
-}
-
 BSplineLattice FitAffine(const Points2& uv, const Points3& xyz, double n, int spansU, int spansV,
-  const std::array<double, 4>& bounds, const SumAcrossProcesses& sum)
+  const std::array<double, 4>& bounds, const ProcessGroup& processes)
 {
   std::vector<double> first(5, 0.0); // sums of u, v, x, y, z
   for (std::size_t c = 0; c < uv.size(); ++c)
@@ -55,7 +47,7 @@ BSplineLattice FitAffine(const Points2& uv, const Points3& xyz, double n, int sp
       first[2 + k] += xyz[c][k];
     }
   }
-  Add(first, sum);
+  processes.Sum(first);
   const Vector2 meanUV = Vector2(first[0], first[1]) / n;
   const Vector3 meanXYZ = Vector3(first[2], first[3], first[4]) / n;
   // the centred second moments (a second pass: as exact as the serial fit)
@@ -67,7 +59,7 @@ BSplineLattice FitAffine(const Points2& uv, const Points3& xyz, double n, int sp
     Eigen::Map<Eigen::Matrix<double, 2, 3>>(second.data() + 4) +=
       du * (xyz[c] - meanXYZ).transpose();
   }
-  Add(second, sum);
+  processes.Sum(second);
   const Eigen::Matrix2d gram = Eigen::Map<const Eigen::Matrix2d>(second.data());
   const Eigen::Matrix<double, 2, 3> moments =
     Eigen::Map<const Eigen::Matrix<double, 2, 3>>(second.data() + 4);
@@ -96,7 +88,7 @@ BSplineLattice FitAffine(const Points2& uv, const Points3& xyz, double n, int sp
 } // namespace
 
 BSplineLattice ApproximateLevel(const Points2& uv, const Points3& values, int spansU, int spansV,
-  const std::array<double, 4>& bounds, const SumAcrossProcesses& sum)
+  const std::array<double, 4>& bounds, const ProcessGroup& processes)
 {
   BSplineLattice lattice(spansU, spansV, bounds);
   const std::size_t size = lattice.Size();
@@ -142,7 +134,7 @@ BSplineLattice ApproximateLevel(const Points2& uv, const Points3& values, int sp
       total.Omega[i] += local.Omega[i];
     }
   });
-  if (sum)
+  if (processes.Size() > 1)
   {
     std::vector<double> sums(4 * size);
     for (std::size_t i = 0; i < size; ++i)
@@ -150,7 +142,7 @@ BSplineLattice ApproximateLevel(const Points2& uv, const Points3& values, int sp
       std::copy(total.Delta[i].data(), total.Delta[i].data() + 3, sums.data() + 3 * i);
       sums[3 * size + i] = total.Omega[i];
     }
-    sum(sums);
+    processes.Sum(sums);
     for (std::size_t i = 0; i < size; ++i)
     {
       total.Delta[i] = Vector3(sums[3 * i], sums[3 * i + 1], sums[3 * i + 2]);
@@ -198,7 +190,8 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
   // the points to fit, with parameters clamped into the domain
   const std::size_t n = subset.empty() ? uvAll.size() : subset.size();
   std::vector<double> count{ static_cast<double>(n) };
-  Add(count, options.Sum);
+  const ProcessGroup& processes = options.Processes ? *options.Processes : ProcessGroup::Single();
+  processes.Sum(count);
   const double total = count[0]; // over all processes
   if (total == 0.0)
   {
@@ -223,7 +216,7 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
   // coarse bases are not pulled towards the origin where the data is sparse.
   MultilevelFitResult result;
   result.Lattice =
-    FitAffine(uv, residual, total, options.InitialSpansU, options.InitialSpansV, b, options.Sum);
+    FitAffine(uv, residual, total, options.InitialSpansU, options.InitialSpansV, b, processes);
   ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c)
     {
@@ -234,7 +227,7 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
   int spansV = options.InitialSpansV;
   for (int level = 0; level < options.NumberOfLevels; ++level)
   {
-    BSplineLattice levelLattice = ApproximateLevel(uv, residual, spansU, spansV, b, options.Sum);
+    BSplineLattice levelLattice = ApproximateLevel(uv, residual, spansU, spansV, b, processes);
     double sum2 = 0.0;
     std::mutex sumMutex;
     ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
@@ -248,7 +241,7 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
       sum2 += local;
     });
     std::vector<double> squares{ sum2 };
-    Add(squares, options.Sum);
+    processes.Sum(squares);
     result.LevelResiduals.push_back(std::sqrt(squares[0] / total));
 
     if (level > 0)

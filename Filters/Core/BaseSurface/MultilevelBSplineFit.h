@@ -7,19 +7,15 @@
 #pragma once
 
 #include "BSplineLattice.h"
+#include "ProcessGroup.h"
 #include "Progress.h"
 #include "Types.h"
 
 #include <array>
-#include <functional>
 #include <vector>
 
 namespace pointdetail
 {
-
-/// Adds, in place, the partial sums that each process computed over its own points (an
-/// all-reduce); every process passes the same number of values and gets the totals.
-using SumAcrossProcesses = std::function<void(std::vector<double>& sums)>;
 
 struct MultilevelFitOptions
 {
@@ -30,9 +26,9 @@ struct MultilevelFitOptions
   bool KeepLevels = false; // also return the cumulative surface of each level
   /// Points split over processes: the fit is made of sums over the points (the affine start's
   /// moments, each level's delta and omega per control point, the residuals), so each process
-  /// sums its own and this adds them up; every process then holds the same lattice. Empty: all
-  /// the points are here. A process may hold none of them.
-  SumAcrossProcesses Sum;
+  /// sums its own and the group adds them up; every process then holds the same lattice. Null:
+  /// all the points are here. A process may hold none of them.
+  const ProcessGroup* Processes = nullptr;
 };
 
 struct MultilevelFitResult
@@ -55,6 +51,6 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uv, const Points3& xyz,
 /// its 16 control points, blended over all points by the delta/omega sums of the paper.
 /// Exposed for tests; `values` are the residuals to fit at the parameters `uv`.
 BSplineLattice ApproximateLevel(const Points2& uv, const Points3& values, int spansU, int spansV,
-  const std::array<double, 4>& bounds, const SumAcrossProcesses& sum = nullptr);
+  const std::array<double, 4>& bounds, const ProcessGroup& processes = ProcessGroup::Single());
 
 } // namespace pointdetail
