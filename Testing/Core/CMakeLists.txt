@@ -2,6 +2,7 @@ add_executable(PointDetailCoreTests
   BaseSurface/TestBSplineLattice.cpp
   BaseSurface/TestBlendingFunction.cpp
   BaseSurface/TestMultilevelBSplineFit.cpp
+  Common/TestParallel.cpp
   Common/TestSlabPartition.cpp
   Detail/TestDetailCoordinates.cpp
   Detail/TestDetailResampling.cpp

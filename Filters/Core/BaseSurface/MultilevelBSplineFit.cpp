@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 
 namespace pointdetail
 {
@@ -93,9 +92,7 @@ BSplineLattice ApproximateLevel(const Points2& uv, const Points3& values, int sp
   BSplineLattice lattice(spansU, spansV, bounds);
   const std::size_t size = lattice.Size();
   const int nu = lattice.SizeU();
-  Accumulator total(size);
-  std::mutex totalMutex;
-  ParallelFor(0, uv.size(), [&](std::size_t begin, std::size_t end) {
+  auto accumulate = [&](std::size_t begin, std::size_t end) {
     Accumulator local(size);
     for (std::size_t c = begin; c < end; ++c)
     {
@@ -127,13 +124,17 @@ BSplineLattice ApproximateLevel(const Points2& uv, const Points3& values, int sp
         }
       }
     }
-    std::lock_guard<std::mutex> lock(totalMutex);
+    return local;
+  };
+  auto add = [size](Accumulator& total, const Accumulator& part) {
     for (std::size_t i = 0; i < size; ++i)
     {
-      total.Delta[i] += local.Delta[i];
-      total.Omega[i] += local.Omega[i];
+      total.Delta[i] += part.Delta[i];
+      total.Omega[i] += part.Omega[i];
     }
-  });
+  };
+  // (an accumulator per chunk: a few chunks only, the finest lattices are large)
+  Accumulator total = ParallelReduce(0, uv.size(), Accumulator(size), accumulate, add, 4096, 16);
   if (processes.Size() > 1)
   {
     std::vector<double> sums(4 * size);
@@ -228,18 +229,18 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
   for (int level = 0; level < options.NumberOfLevels; ++level)
   {
     BSplineLattice levelLattice = ApproximateLevel(uv, residual, spansU, spansV, b, processes);
-    double sum2 = 0.0;
-    std::mutex sumMutex;
-    ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
-      double local = 0.0;
-      for (std::size_t c = begin; c < end; ++c)
-      {
-        residual[c] -= levelLattice.Evaluate(uv[c].x(), uv[c].y());
-        local += residual[c].squaredNorm();
-      }
-      std::lock_guard<std::mutex> lock(sumMutex);
-      sum2 += local;
-    });
+    const double sum2 = ParallelReduce(
+      std::size_t(0), n, 0.0,
+      [&](std::size_t begin, std::size_t end) {
+        double local = 0.0;
+        for (std::size_t c = begin; c < end; ++c)
+        {
+          residual[c] -= levelLattice.Evaluate(uv[c].x(), uv[c].y());
+          local += residual[c].squaredNorm();
+        }
+        return local;
+      },
+      [](double& total, double part) { total += part; });
     std::vector<double> squares{ sum2 };
     processes.Sum(squares);
     result.LevelResiduals.push_back(std::sqrt(squares[0] / total));

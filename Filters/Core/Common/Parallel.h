@@ -76,4 +76,41 @@ void ParallelFor(std::size_t first, std::size_t last, Body&& body, std::size_t g
   }
 }
 
+/// Reduces [first, last): body(begin, end) gives the result of a chunk, combine(total, part)
+/// adds a chunk's result into the total. The chunks are fixed by the range alone (at most
+/// `maxChunks` of at least `grainSize`), never by the number of threads, and are combined in
+/// their order: a floating-point sum comes out the same, bit for bit, run after run and on any
+/// machine. A chunk result is held per chunk until the end: keep `maxChunks` small when it is
+/// large.
+template <typename T, typename Body, typename Combine>
+T ParallelReduce(std::size_t first, std::size_t last, T identity, Body&& body, Combine&& combine,
+  std::size_t grainSize = 4096, std::size_t maxChunks = 64)
+{
+  if (last <= first)
+  {
+    return identity;
+  }
+  const std::size_t count = last - first;
+  const std::size_t chunks =
+    std::max<std::size_t>(1, std::min(maxChunks, count / std::max<std::size_t>(1, grainSize)));
+  const std::size_t size = (count + chunks - 1) / chunks;
+  std::vector<T> parts(chunks, identity);
+  ParallelFor(
+    0, chunks,
+    [&](std::size_t begin, std::size_t end) {
+      for (std::size_t c = begin; c < end; ++c)
+      {
+        const std::size_t b = first + c * size;
+        parts[c] = b < last ? body(b, std::min(last, b + size)) : identity;
+      }
+    },
+    1);
+  T total = std::move(identity);
+  for (const T& part : parts)
+  {
+    combine(total, part);
+  }
+  return total;
+}
+
 } // namespace pointdetail

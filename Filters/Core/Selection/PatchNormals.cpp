@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
-#include <mutex>
 #include <queue>
 #include <utility>
 
@@ -126,21 +125,22 @@ void OrientAlongMaximumAgreement(
 // The centroid of the points and their root-mean-square distance from it.
 std::pair<Vector3, double> CentroidAndSpread(const Points3& points)
 {
-  Vector3 sum = Vector3::Zero();
-  double squares = 0.0;
-  std::mutex mutex;
-  ParallelFor(0, points.size(), [&](std::size_t begin, std::size_t end) {
-    Vector3 local = Vector3::Zero();
-    double localSquares = 0.0;
-    for (std::size_t i = begin; i < end; ++i)
-    {
-      local += points[i];
-      localSquares += points[i].squaredNorm();
-    }
-    std::lock_guard<std::mutex> lock(mutex);
-    sum += local;
-    squares += localSquares;
-  });
+  using Sums = std::pair<Vector3, double>; // of the points, of their squared norms
+  const auto [sum, squares] = ParallelReduce(
+    std::size_t(0), points.size(), Sums(Vector3::Zero(), 0.0),
+    [&](std::size_t begin, std::size_t end) {
+      Sums local(Vector3::Zero(), 0.0);
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        local.first += points[i];
+        local.second += points[i].squaredNorm();
+      }
+      return local;
+    },
+    [](Sums& total, const Sums& part) {
+      total.first += part.first;
+      total.second += part.second;
+    });
   const double count = static_cast<double>(points.size());
   const Vector3 centroid = sum / count;
   return { centroid, std::sqrt(std::max(0.0, squares / count - centroid.squaredNorm())) };
