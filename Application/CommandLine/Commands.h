@@ -1,43 +1,42 @@
-// PointDetail command line: the subcommands. Each takes its arguments (after the subcommand's
-// name) and returns the process exit code; errors are reported by throwing (see main.cxx).
+// PointDetail command line: the subcommands. Each declares its options on its CLI11 subcommand
+// and returns what runs it once they are parsed; errors are reported by throwing (see
+// main.cxx).
 #pragma once
 
-#include <string>
+#include "CommandOptions.h"
+
 #include <vector>
 
 namespace pointdetail::cli
 {
 
-using Arguments = std::vector<std::string>;
-
 struct Command
 {
   const char* Name;
   const char* Summary;
-  const char* Usage; // the options, one per line
-  int (*Run)(const Arguments&);
+  Runner (*Declare)(CLI::App& command);
 };
 
 /// Every subcommand, in the order `pointdetail --help` lists them.
 const std::vector<Command>& AllCommands();
 
-int RunMainJob(const Arguments& arguments);
-int RunGallery(const Arguments& arguments);
-int RunLoops(const Arguments& arguments);
-int RunTransplant(const Arguments& arguments);
-int RunSelect(const Arguments& arguments);
-int RunParameterize(const Arguments& arguments);
-int RunFit(const Arguments& arguments);
-int RunExtract(const Arguments& arguments);
-int RunMap(const Arguments& arguments);
-int RunBlend(const Arguments& arguments);
-int RunTransfer(const Arguments& arguments);
-int RunMix(const Arguments& arguments);
-int RunDirectFFD(const Arguments& arguments);
-int RunSculpt(const Arguments& arguments);
-int RunTwist(const Arguments& arguments);
-int RunStretch(const Arguments& arguments);
-int RunPaste(const Arguments& arguments);
-int RunResample(const Arguments& arguments);
+Runner DeclareMainJob(CLI::App& command);
+Runner DeclareGallery(CLI::App& command);
+Runner DeclareLoops(CLI::App& command);
+Runner DeclareTransplant(CLI::App& command);
+Runner DeclareSelect(CLI::App& command);
+Runner DeclareParameterize(CLI::App& command);
+Runner DeclareFit(CLI::App& command);
+Runner DeclareExtract(CLI::App& command);
+Runner DeclareMap(CLI::App& command);
+Runner DeclareBlend(CLI::App& command);
+Runner DeclareTransfer(CLI::App& command);
+Runner DeclareMix(CLI::App& command);
+Runner DeclareDirectFFD(CLI::App& command);
+Runner DeclareSculpt(CLI::App& command);
+Runner DeclareTwist(CLI::App& command);
+Runner DeclareStretch(CLI::App& command);
+Runner DeclarePaste(CLI::App& command);
+Runner DeclareResample(CLI::App& command);
 
 } // namespace pointdetail::cli

@@ -1,6 +1,6 @@
 // The subcommands that edit a base surface lattice, or paste or resample a detailed patch, on
-// files.
-#include "CommandLineArguments.h"
+// files. Their defaults are the filters' own (read from a new filter).
+#include "CommandOptions.h"
 #include "CommandSupport.h"
 #include "Commands.h"
 #include "StageReporter.h"
@@ -15,145 +15,255 @@
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 
+#include <memory>
+
 namespace pointdetail::cli
 {
 
-int RunDirectFFD(const Arguments& arguments)
+namespace
 {
-  const CommandLineArguments args(arguments, { "lattice", "constraints", "output" }, { "quiet" });
-  const auto lattice = ReadInput(args.Required("lattice"));
-  const auto constraints = ReadInput(args.Required("constraints"));
-  const std::string output = args.Required("output");
-  vtkNew<vtkBaseSurfaceDirectFFD> ffd;
-  ffd->SetInputData(lattice);
-  ffd->SetConstraintsData(constraints);
-  StageReporter reporter(args.Has("quiet"));
-  RunStage(reporter, "direct FFD", ffd, lattice);
-  WriteOutput(ffd->GetOutput(), output);
-  return 0;
-}
+// the lattice edited, where it goes, and the handle an edit acts at
+struct LatticeEdit
+{
+  std::string Lattice, Output;
+  bool Quiet = false;
 
-int RunSculpt(const Arguments& arguments)
-{
-  const CommandLineArguments args(arguments,
-    { "lattice", "stroke", "output", "strength", "width", "level", "end-falloff" }, { "quiet" });
-  const auto lattice = ReadInput(args.Required("lattice"));
-  const auto stroke = ReadInput(args.Required("stroke"));
-  const std::string output = args.Required("output");
-  vtkNew<vtkBaseSurfaceSculpt> sculpt;
-  sculpt->SetInputData(lattice);
-  sculpt->SetStrokeData(stroke);
-  sculpt->SetStrength(args.Number("strength", sculpt->GetStrength()));
-  sculpt->SetWidth(args.Number("width", sculpt->GetWidth()));
-  sculpt->SetLevel(args.Integer("level", sculpt->GetLevel()));
-  sculpt->SetEndFalloff(args.Number("end-falloff", sculpt->GetEndFalloff()));
-  StageReporter reporter(args.Has("quiet"));
-  RunStage(reporter, "sculpt", sculpt, lattice);
-  WriteOutput(sculpt->GetOutput(), output);
-  return 0;
-}
-
-int RunTwist(const Arguments& arguments)
-{
-  const CommandLineArguments args(arguments,
-    { "lattice", "output", "handle", "angle", "radius", "falloff", "axis", "level" }, { "quiet" });
-  const auto lattice = ReadInput(args.Required("lattice"));
-  const std::string output = args.Required("output");
-  vtkNew<vtkBaseSurfaceTwist> twist;
-  twist->SetInputData(lattice);
-  const auto handle = args.Numbers("handle", 3);
-  twist->SetHandlePoint(handle[0], handle[1], handle[2]);
-  twist->SetAngle(args.Number("angle", 0.0));
-  twist->SetRadius(args.Number("radius", twist->GetRadius()));
-  twist->SetFalloff(args.Number("falloff", twist->GetFalloff()));
-  twist->SetLevel(args.Integer("level", twist->GetLevel()));
-  if (args.Has("axis"))
+  void Declare(CLI::App& command)
   {
-    const auto axis = args.Numbers("axis", 3);
-    twist->SetAxis(axis[0], axis[1], axis[2]);
+    AddFile(command, "--lattice", this->Lattice, "the base surface's control lattice");
+    AddFile(command, "--output", this->Output, "the edited lattice");
   }
-  StageReporter reporter(args.Has("quiet"));
-  RunStage(reporter, "twist", twist, lattice);
-  WriteOutput(twist->GetOutput(), output);
-  return 0;
+  // runs `edit` (its input set here) and writes its output
+  void Run(const char* stage, vtkPolyDataAlgorithm* edit) const
+  {
+    const auto lattice = ReadInput(this->Lattice);
+    edit->SetInputData(lattice);
+    RunStageAndWrite(stage, edit, lattice, this->Quiet, this->Output);
+  }
+};
+
+// a handle edit's region: its radius, the falloff within it, the level acted on
+template <typename Filter>
+void DeclareRegion(CLI::App& command, double& radius, double& falloff, int& level, Filter* filter)
+{
+  radius = filter->GetRadius();
+  falloff = filter->GetFalloff();
+  level = filter->GetLevel();
+  AddNumber(command, "--radius", radius, "radius of the region that follows the handle", "R");
+  AddNumber(command, "--falloff", falloff,
+    "where within the radius the edit starts to fade (a fraction of it)", "F");
+  AddInteger(command, "--level", level,
+    "halvings of the lattice to act on (-1: from the falloff band)", "L");
+}
+} // namespace
+
+Runner DeclareDirectFFD(CLI::App& command)
+{
+  struct Options
+  {
+    LatticeEdit Edit;
+    std::string Constraints;
+  };
+  auto o = std::make_shared<Options>();
+  o->Edit.Declare(command);
+  AddFile(command, "--constraints", o->Constraints,
+    "points = targets; point array UV = the surface points to move; optional point array "
+    "Pinned (non-zero: the surface point stays)");
+  AddQuiet(command, o->Edit.Quiet);
+  return [o] {
+    vtkNew<vtkBaseSurfaceDirectFFD> ffd;
+    ffd->SetConstraintsData(ReadInput(o->Constraints));
+    o->Edit.Run("direct FFD", ffd);
+    return 0;
+  };
 }
 
-int RunStretch(const Arguments& arguments)
+Runner DeclareSculpt(CLI::App& command)
 {
-  const CommandLineArguments args(arguments,
-    { "lattice", "output", "handle", "move", "path", "radius", "falloff", "level" }, { "quiet" });
-  const auto lattice = ReadInput(args.Required("lattice"));
-  const std::string output = args.Required("output");
-  vtkNew<vtkBaseSurfaceStretch> stretch;
-  stretch->SetInputData(lattice);
-  const auto handle = args.Numbers("handle", 3);
-  stretch->SetHandlePoint(handle[0], handle[1], handle[2]);
-  if (args.Has("path"))
+  struct Options
   {
-    stretch->SetPathData(ReadInput(args.String("path")));
-  }
-  else
-  {
-    const auto move = args.Numbers("move", 3);
-    stretch->SetMove(move[0], move[1], move[2]);
-  }
-  stretch->SetRadius(args.Number("radius", stretch->GetRadius()));
-  stretch->SetFalloff(args.Number("falloff", stretch->GetFalloff()));
-  stretch->SetLevel(args.Integer("level", stretch->GetLevel()));
-  StageReporter reporter(args.Has("quiet"));
-  RunStage(reporter, "stretch", stretch, lattice);
-  WriteOutput(stretch->GetOutput(), output);
-  return 0;
+    vtkNew<vtkBaseSurfaceSculpt> Sculpt;
+    LatticeEdit Edit;
+    std::string Stroke;
+    double Strength = Sculpt->GetStrength(), Width = Sculpt->GetWidth();
+    double EndFalloff = Sculpt->GetEndFalloff();
+    int Level = Sculpt->GetLevel();
+  };
+  auto o = std::make_shared<Options>();
+  o->Edit.Declare(command);
+  AddFile(command, "--stroke", o->Stroke, "the stroke: points in order");
+  AddNumber(command, "--strength", o->Strength,
+    "push along the normal (or a Displacement point array on the stroke)", "S");
+  AddNumber(command, "--width", o->Width, "width of the bent swath; chooses the level", "W");
+  AddInteger(
+    command, "--level", o->Level, "halvings of the lattice to act on (-1: from --width)", "L");
+  AddNumber(command, "--end-falloff", o->EndFalloff,
+    "fraction of the stroke over which each end ramps up", "F");
+  AddQuiet(command, o->Edit.Quiet);
+  return [o] {
+    vtkBaseSurfaceSculpt* sculpt = o->Sculpt;
+    sculpt->SetStrokeData(ReadInput(o->Stroke));
+    sculpt->SetStrength(o->Strength);
+    sculpt->SetWidth(o->Width);
+    sculpt->SetLevel(o->Level);
+    sculpt->SetEndFalloff(o->EndFalloff);
+    o->Edit.Run("sculpt", sculpt);
+    return 0;
+  };
 }
 
-int RunPaste(const Arguments& arguments)
+Runner DeclareTwist(CLI::App& command)
 {
-  const CommandLineArguments args(arguments,
-    { "patch", "host", "lattice", "output", "host-output", "search-radius", "coverage-radius",
-      "coverage-gap", "coverage-angle" },
-    { "quiet" });
-  const auto patch = ReadInput(args.Required("patch"));
-  const auto host = ReadInput(args.Required("host"));
-  const auto lattice = ReadInput(args.Required("lattice"));
-  const std::string output = args.Required("output");
-  vtkNew<vtkPatchPaste> paste;
-  paste->SetInputData(patch);
-  paste->SetHostData(host);
-  paste->SetLatticeData(lattice);
-  paste->SetSearchRadiusFactor(args.Number("search-radius", paste->GetSearchRadiusFactor()));
-  paste->SetCoverageRadius(args.Number("coverage-radius", paste->GetCoverageRadius()));
-  paste->SetCoverageGap(args.Number("coverage-gap", paste->GetCoverageGap()));
-  paste->SetCoverageAngle(args.Number("coverage-angle", paste->GetCoverageAngle()));
-  StageReporter reporter(args.Has("quiet"));
-  RunStage(reporter, "paste", paste, patch);
-  WriteOutput(paste->GetOutput(0), output);
-  if (args.Has("host-output"))
+  struct Options
   {
-    WriteOutput(paste->GetOutput(1), args.String("host-output"));
-  }
-  return 0;
+    vtkNew<vtkBaseSurfaceTwist> Twist;
+    LatticeEdit Edit;
+    std::vector<double> Handle, Axis;
+    double Angle = Twist->GetAngle(), Radius = 0.0, Falloff = 0.0;
+    int Level = 0;
+  };
+  auto o = std::make_shared<Options>();
+  o->Edit.Declare(command);
+  AddNumbers(command, "--handle", o->Handle, "X,Y,Z", "the handle point", 3)->required();
+  AddNumber(command, "--angle", o->Angle, "the turn at the handle", "DEGREES");
+  DeclareRegion(command, o->Radius, o->Falloff, o->Level, o->Twist.GetPointer());
+  AddNumbers(command, "--axis", o->Axis, "X,Y,Z",
+    "the axis turned about (default: the base surface's normal at the handle)", 3);
+  AddQuiet(command, o->Edit.Quiet);
+  return [o] {
+    vtkBaseSurfaceTwist* twist = o->Twist;
+    twist->SetHandlePoint(o->Handle[0], o->Handle[1], o->Handle[2]);
+    twist->SetAngle(o->Angle);
+    twist->SetRadius(o->Radius);
+    twist->SetFalloff(o->Falloff);
+    twist->SetLevel(o->Level);
+    if (!o->Axis.empty())
+    {
+      twist->SetAxis(o->Axis[0], o->Axis[1], o->Axis[2]);
+    }
+    o->Edit.Run("twist", twist);
+    return 0;
+  };
 }
 
-int RunResample(const Arguments& arguments)
+Runner DeclareStretch(CLI::App& command)
 {
-  const CommandLineArguments args(arguments,
-    { "input", "original", "deformed", "output", "insertion-ratio", "thinning-ratio", "passes" },
-    { "quiet" });
-  const auto input = ReadInput(args.Required("input"));
-  const auto original = ReadInput(args.Required("original"));
-  const auto deformed = ReadInput(args.Required("deformed"));
-  const std::string output = args.Required("output");
-  vtkNew<vtkDetailResample> resample;
-  resample->SetInputData(input);
-  resample->SetOriginalLatticeData(original);
-  resample->SetDeformedLatticeData(deformed);
-  resample->SetInsertionRatio(args.Number("insertion-ratio", resample->GetInsertionRatio()));
-  resample->SetThinningRatio(args.Number("thinning-ratio", resample->GetThinningRatio()));
-  resample->SetMaximumPasses(args.Integer("passes", resample->GetMaximumPasses()));
-  StageReporter reporter(args.Has("quiet"));
-  RunStage(reporter, "resample", resample, input);
-  WriteOutput(resample->GetOutput(), output);
-  return 0;
+  struct Options
+  {
+    vtkNew<vtkBaseSurfaceStretch> Stretch;
+    LatticeEdit Edit;
+    std::vector<double> Handle, Move;
+    std::string Path;
+    double Radius = 0.0, Falloff = 0.0;
+    int Level = 0;
+  };
+  auto o = std::make_shared<Options>();
+  o->Edit.Declare(command);
+  AddNumbers(command, "--handle", o->Handle, "X,Y,Z", "the handle point", 3)->required();
+  auto* move = AddNumbers(command, "--move", o->Move, "DX,DY,DZ", "where the handle moves by", 3);
+  AddOptionalFile(command, "--path", o->Path, "or the path it moves along: points in order")
+    ->excludes(move);
+  DeclareRegion(command, o->Radius, o->Falloff, o->Level, o->Stretch.GetPointer());
+  AddQuiet(command, o->Edit.Quiet);
+  return [o] {
+    if (o->Move.empty() && o->Path.empty())
+    {
+      throw UsageError("--move or --path is required");
+    }
+    vtkBaseSurfaceStretch* stretch = o->Stretch;
+    stretch->SetHandlePoint(o->Handle[0], o->Handle[1], o->Handle[2]);
+    if (!o->Path.empty())
+    {
+      stretch->SetPathData(ReadInput(o->Path));
+    }
+    else
+    {
+      stretch->SetMove(o->Move[0], o->Move[1], o->Move[2]);
+    }
+    stretch->SetRadius(o->Radius);
+    stretch->SetFalloff(o->Falloff);
+    stretch->SetLevel(o->Level);
+    o->Edit.Run("stretch", stretch);
+    return 0;
+  };
+}
+
+Runner DeclarePaste(CLI::App& command)
+{
+  struct Options
+  {
+    vtkNew<vtkPatchPaste> Paste;
+    std::string Patch, Host, Lattice, Output, HostOutput;
+    double SearchRadius = Paste->GetSearchRadiusFactor();
+    double CoverageRadius = Paste->GetCoverageRadius();
+    double CoverageGap = Paste->GetCoverageGap(), CoverageAngle = Paste->GetCoverageAngle();
+    bool Quiet = false;
+  };
+  auto o = std::make_shared<Options>();
+  AddFile(command, "--patch", o->Patch, "the patch to paste, where it lands");
+  AddFile(command, "--host", o->Host, "the host patch with UV");
+  AddFile(command, "--lattice", o->Lattice, "the host's base surface");
+  AddFile(command, "--output", o->Output, "the pasted patch, with its detail over the host's base");
+  AddOptionalFile(
+    command, "--host-output", o->HostOutput, "the host without the points the patch covers");
+  AddNumber(command, "--search-radius", o->SearchRadius,
+    "host points searched within this multiple of the patch's radius", "F");
+  AddNumber(command, "--coverage-radius", o->CoverageRadius,
+    "patch spacings around a host point looked at", "F");
+  AddNumber(command, "--coverage-gap", o->CoverageGap,
+    "widest angular gap that still counts as covered", "DEGREES");
+  AddNumber(command, "--coverage-angle", o->CoverageAngle,
+    "largest angle of a covered point's base normal to the patch's plane", "DEGREES");
+  AddQuiet(command, o->Quiet);
+  return [o] {
+    const auto patch = ReadInput(o->Patch);
+    vtkPatchPaste* paste = o->Paste;
+    paste->SetInputData(patch);
+    paste->SetHostData(ReadInput(o->Host));
+    paste->SetLatticeData(ReadInput(o->Lattice));
+    paste->SetSearchRadiusFactor(o->SearchRadius);
+    paste->SetCoverageRadius(o->CoverageRadius);
+    paste->SetCoverageGap(o->CoverageGap);
+    paste->SetCoverageAngle(o->CoverageAngle);
+    RunStageAndWrite("paste", paste, patch, o->Quiet, o->Output, o->HostOutput);
+    return 0;
+  };
+}
+
+Runner DeclareResample(CLI::App& command)
+{
+  struct Options
+  {
+    vtkNew<vtkDetailResample> Resample;
+    std::string Input, Original, Deformed, Output;
+    double InsertionRatio = Resample->GetInsertionRatio();
+    double ThinningRatio = Resample->GetThinningRatio();
+    int Passes = Resample->GetMaximumPasses();
+    bool Quiet = false;
+  };
+  auto o = std::make_shared<Options>();
+  AddFile(command, "--input", o->Input, "the patch with UV and Detail");
+  AddFile(command, "--original", o->Original, "the lattice the detail was extracted on");
+  AddFile(command, "--deformed", o->Deformed, "the edited lattice");
+  AddFile(command, "--output", o->Output, "the resampled detailed patch on the edited lattice");
+  AddNumber(command, "--insertion-ratio", o->InsertionRatio,
+    "split edges longer than this times the original local length", "R");
+  AddNumber(command, "--thinning-ratio", o->ThinningRatio,
+    "thin points closer than this times their original spacing", "R");
+  AddInteger(command, "--passes", o->Passes, "refinement passes");
+  AddQuiet(command, o->Quiet);
+  return [o] {
+    const auto input = ReadInput(o->Input);
+    vtkDetailResample* resample = o->Resample;
+    resample->SetInputData(input);
+    resample->SetOriginalLatticeData(ReadInput(o->Original));
+    resample->SetDeformedLatticeData(ReadInput(o->Deformed));
+    resample->SetInsertionRatio(o->InsertionRatio);
+    resample->SetThinningRatio(o->ThinningRatio);
+    resample->SetMaximumPasses(o->Passes);
+    RunStageAndWrite("resample", resample, input, o->Quiet, o->Output);
+    return 0;
+  };
 }
 
 } // namespace pointdetail::cli

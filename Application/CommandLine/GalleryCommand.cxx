@@ -1,10 +1,10 @@
 // `pointdetail gallery`: every editing operator on a patch of one model, rendered to PNG (the
 // pictures of the README's editing section).
-#include "CommandLineArguments.h"
 #include "CommandSupport.h"
 #include "Commands.h"
 #include "ImageWriter.h"
 #include "ModelHelpers.h"
+#include "ModelJobOptions.h"
 #include "OffscreenRendering.h"
 #include "StageReporter.h"
 #include "XDisplay.h"
@@ -33,6 +33,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 namespace pointdetail::cli
 {
@@ -166,28 +167,21 @@ void WriteImages(const ImageWriter& png, vtkPolyData* model, vtkPolyData* patch,
   piece.Color = { 0.9, 0.45, 0.2 };
   png("paste.png", { host, piece }, front);
 }
-} // namespace
 
-int RunGallery(const Arguments& arguments)
+int RunGallery(const ModelJobOptions& o)
 {
-  const CommandLineArguments args(
-    arguments, { "input", "output", "seed", "radius", "image-size" }, { "quiet" });
-  const int imageSize = ImageSizeOption(args, 600);
-  const std::string inputPath = args.Has("input") ? args.String("input") : DefaultModel();
-  const std::filesystem::path out = args.String("output", "pointdetail-gallery");
+  const std::string inputPath = o.InputPath();
+  const std::filesystem::path out = o.Output;
   std::filesystem::create_directories(out);
-  StageReporter reporter(args.Has("quiet"));
+  StageReporter reporter(o.Quiet);
   const auto model = ReadInput(inputPath);
   const double diagonal = Diagonal(model);
 
   vtkNew<vtkPointPatchSelection> selection;
   selection->SetInputData(model);
-  const Vec seed = args.Has("seed") ? [&] {
-    const auto s = args.Numbers("seed", 3);
-    return Vec{ s[0], s[1], s[2] };
-  }() : DefaultSeed(model);
+  const Vec seed = o.SeedOn(model);
   selection->SetSeedPoint(seed.data());
-  selection->SetRadius(args.Number("radius", 0.25 * diagonal));
+  selection->SetRadius(o.RadiusOn(model));
   RunStage(reporter, "select patch", selection, model);
   vtkPolyData* patch = selection->GetOutput();
   const double size = Diagonal(patch);
@@ -271,7 +265,7 @@ int RunGallery(const Arguments& arguments)
   RunStage(reporter, "paste, then twist", pastedOnTwist, patch);
   RunStage(reporter, "host, then twist", hostOnTwist, patch);
 
-  WriteImages(ImageWriter{ out, imageSize }, model, patch, normal, edits, resample->GetOutput(),
+  WriteImages(ImageWriter{ out, o.ImageSize }, model, patch, normal, edits, resample->GetOutput(),
     hostOnTwist->GetOutput(), pastedOnTwist->GetOutput());
 
   vtkFieldData* fd = resample->GetOutput()->GetFieldData();
@@ -288,6 +282,16 @@ int RunGallery(const Arguments& arguments)
             << " host points\n\n"
             << reporter.Table() << "\nimages in " << out.string() << "\n";
   return 0;
+}
+
+} // namespace
+
+Runner DeclareGallery(CLI::App& command)
+{
+  auto o = std::make_shared<ModelJobOptions>();
+  o->Output = "pointdetail-gallery";
+  o->Declare(command, "the model");
+  return [o] { return RunGallery(*o); };
 }
 
 } // namespace pointdetail::cli

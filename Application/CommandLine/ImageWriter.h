@@ -2,7 +2,6 @@
 // at one size; a failure is a CommandError naming the image.
 #pragma once
 
-#include "CommandLineArguments.h"
 #include "CommandSupport.h"
 #include "OffscreenRendering.h"
 
@@ -29,17 +28,5 @@ struct ImageWriter
     }
   }
 };
-
-/// The --image-size option (width and height in pixels), `fallback` when absent; a UsageError
-/// outside 16 to 8192.
-inline int ImageSizeOption(const CommandLineArguments& args, int fallback)
-{
-  const int size = args.Integer("image-size", fallback);
-  if (size < 16 || size > 8192)
-  {
-    throw UsageError("--image-size must be between 16 and 8192 pixels");
-  }
-  return size;
-}
 
 } // namespace pointdetail::cli

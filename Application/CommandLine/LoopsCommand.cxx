@@ -2,11 +2,11 @@
 // polar loop and with the loop of the reconstructed rim, each judged by the mesh's own faces
 // (which the pipeline never sees) and rendered to PNG, folded faces in red (the pictures of the
 // README's note on the boundary loop).
-#include "CommandLineArguments.h"
 #include "CommandSupport.h"
 #include "Commands.h"
 #include "ImageWriter.h"
 #include "ModelHelpers.h"
+#include "ModelJobOptions.h"
 #include "OffscreenRendering.h"
 #include "StageReporter.h"
 #include "XDisplay.h"
@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -103,34 +104,26 @@ vtkSmartPointer<vtkPolyData> JudgedFaces(vtkPolyData* mesh, vtkPolyData* patch, 
   return judged;
 }
 
-} // namespace
-
-int RunLoops(const Arguments& arguments)
+int RunLoops(const ModelJobOptions& o)
 {
-  const CommandLineArguments args(
-    arguments, { "input", "output", "seed", "radius", "image-size" }, { "quiet" });
-  const int imageSize = ImageSizeOption(args, 600);
-  const auto mesh = ReadInput(args.Has("input") ? args.String("input") : DefaultModel());
+  const auto mesh = ReadInput(o.InputPath());
   if (mesh->GetNumberOfPolys() == 0)
   {
     throw CommandError("the input has no faces to judge the parameterization by: give a mesh");
   }
-  const std::filesystem::path out = args.String("output", "pointdetail-loops");
+  const std::filesystem::path out = o.Output;
   std::filesystem::create_directories(out);
-  StageReporter reporter(args.Has("quiet"));
+  StageReporter reporter(o.Quiet);
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(mesh->GetPoints());
-  const auto seed = args.Has("seed") ? args.Numbers("seed", 3) : [&] {
-    const auto s = DefaultSeed(mesh);
-    return std::vector<double>(s.begin(), s.end());
-  }();
+  const auto seed = o.SeedOn(mesh);
 
   std::string error;
   if (!render::EnsureDisplay(error))
   {
     throw CommandError("cannot render the PNG images: " + error);
   }
-  const ImageWriter png{ out, imageSize };
+  const ImageWriter png{ out, o.ImageSize };
   // the rim's polar loop, the reconstructed rim's, and (the default) the faces of the surface
   // reconstructed through the points
   const std::pair<const char*, bool> modes[] = { { "polar", false }, { "reconstructed", true },
@@ -140,7 +133,7 @@ int RunLoops(const Arguments& arguments)
     vtkNew<vtkPointPatchSelection> selection;
     selection->SetInputData(cloud);
     selection->SetSeedPoint(seed[0], seed[1], seed[2]);
-    selection->SetRadius(args.Number("radius", 0.12 * Diagonal(mesh)));
+    selection->SetRadius(o.RadiusOn(mesh));
     selection->SetReconstructBoundary(reconstruct);
     selection->SetReconstructSurface(std::string(name) == "surface");
     RunStage(reporter, std::string("select, ") + name + " loop", selection, cloud);
@@ -160,6 +153,17 @@ int RunLoops(const Arguments& arguments)
     png(std::string("loop-") + name + ".png", { item }, {});
   }
   return 0;
+}
+
+} // namespace
+
+Runner DeclareLoops(CLI::App& command)
+{
+  auto o = std::make_shared<ModelJobOptions>();
+  o->Output = "pointdetail-loops";
+  o->RadiusFraction = 0.12;
+  o->Declare(command, "the mesh");
+  return [o] { return RunLoops(*o); };
 }
 
 } // namespace pointdetail::cli

@@ -1,9 +1,9 @@
 // `pointdetail run`: the whole pipeline on one model, with results, renderings and timings.
-#include "CommandLineArguments.h"
 #include "CommandSupport.h"
 #include "Commands.h"
 #include "ImageWriter.h"
 #include "ModelHelpers.h"
+#include "ModelJobOptions.h"
 #include "OffscreenRendering.h"
 #include "StageReporter.h"
 #include "XDisplay.h"
@@ -30,6 +30,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 namespace pointdetail::cli
 {
@@ -201,18 +202,20 @@ void RenderResults(const Results& r, const ImageWriter& png)
   png("7-blend-weight.png", { weight }, top);
 }
 
-} // namespace
-
-int RunMainJob(const Arguments& arguments)
+struct MainJobOptions
 {
-  const CommandLineArguments args(arguments,
-    { "input", "output", "seed", "radius", "levels", "simplified", "image-size" },
-    { "no-render", "quiet" });
-  const int imageSize = ImageSizeOption(args, 800);
-  const std::string inputPath = args.Has("input") ? args.String("input") : DefaultModel();
-  const std::filesystem::path out = args.String("output", "pointdetail-run");
+  ModelJobOptions Job;
+  int Levels = 4;
+  int Simplified = -1; // a fifth of the patch, at most 20000
+  bool NoRender = false;
+};
+
+int RunMainJob(const MainJobOptions& o)
+{
+  const std::string inputPath = o.Job.InputPath();
+  const std::filesystem::path out = o.Job.Output;
   std::filesystem::create_directories(out);
-  StageReporter reporter(args.Has("quiet"));
+  StageReporter reporter(o.Job.Quiet);
   const Stage run{ reporter };
   auto path = [&](const char* name) { return (out / name).string(); };
 
@@ -224,12 +227,9 @@ int RunMainJob(const Arguments& arguments)
   // 1. the patch
   vtkNew<vtkPointPatchSelection> selection;
   selection->SetInputData(model);
-  const auto seed = args.Has("seed") ? [&] {
-    const auto s = args.Numbers("seed", 3);
-    return std::array<double, 3>{ s[0], s[1], s[2] };
-  }() : DefaultSeed(model);
+  const auto seed = o.Job.SeedOn(model);
   selection->SetSeedPoint(seed[0], seed[1], seed[2]);
-  selection->SetRadius(args.Number("radius", 0.25 * Diagonal(model)));
+  selection->SetRadius(o.Job.RadiusOn(model));
   run("select patch", selection, model->GetNumberOfPoints());
   vtkPolyData* patch = selection->GetOutput();
   const vtkIdType n = patch->GetNumberOfPoints();
@@ -239,13 +239,13 @@ int RunMainJob(const Arguments& arguments)
   parameterization->SetInputConnection(selection->GetOutputPort());
   const vtkIdType defaultSubset = n >= 5000 ? std::min<vtkIdType>(20000, n / 5) : 0;
   parameterization->SetSimplifiedPointCount(
-    args.Integer("simplified", static_cast<int>(defaultSubset)));
+    o.Simplified >= 0 ? o.Simplified : static_cast<int>(defaultSubset));
   run("parameterize", parameterization, n);
 
   // 3. base surface, 4. detail
   vtkNew<vtkMultilevelBSplineSurface> fit;
   fit->SetInputConnection(parameterization->GetOutputPort());
-  fit->SetNumberOfLevels(args.Integer("levels", 4));
+  fit->SetNumberOfLevels(o.Levels);
   run("fit base surface", fit, n);
   vtkNew<vtkGeometricDetailExtraction> extraction;
   extraction->SetInputConnection(parameterization->GetOutputPort());
@@ -307,10 +307,10 @@ int RunMainJob(const Arguments& arguments)
   start = Clock::now();
   WriteResults(results, out);
   reporter.Record("write results", SecondsSince(start), -1);
-  if (!args.Has("no-render"))
+  if (!o.NoRender)
   {
     start = Clock::now();
-    RenderResults(results, ImageWriter{ out, imageSize });
+    RenderResults(results, ImageWriter{ out, o.Job.ImageSize });
     reporter.Record("render PNG images", SecondsSince(start), -1);
   }
 
@@ -321,6 +321,25 @@ int RunMainJob(const Arguments& arguments)
             << " levels; transfer target: " << targetCount << " points\n\n"
             << table << "\nresults in " << out.string() << "\n";
   return 0;
+}
+
+} // namespace
+
+Runner DeclareMainJob(CLI::App& command)
+{
+  auto o = std::make_shared<MainJobOptions>();
+  o->Job.Output = "pointdetail-run";
+  o->Job.ImageSize = 800;
+  o->Job.Declare(command, "the model");
+  AddInteger(command, "--levels", o->Levels, "levels of the base surface");
+  command
+    .add_option("--simplified", o->Simplified,
+      "points solved by the hybrid parameterization, the rest embedded (default: a fifth of "
+      "the patch, at most 20000; 0: all)")
+    ->type_name("N")
+    ->check(CLI::NonNegativeNumber.description(""));
+  command.add_flag("--no-render", o->NoRender, "skip the PNG renderings");
+  return [o] { return RunMainJob(*o); };
 }
 
 } // namespace pointdetail::cli

@@ -110,4 +110,16 @@ void RunStage(
   }
 }
 
+void RunStageAndWrite(const std::string& stage, vtkAlgorithm* algorithm, vtkPolyData* input,
+  bool quiet, const std::string& output, const std::string& second)
+{
+  StageReporter reporter(quiet);
+  RunStage(reporter, stage, algorithm, input);
+  WriteOutput(vtkPolyData::SafeDownCast(algorithm->GetOutputDataObject(0)), output);
+  if (!second.empty())
+  {
+    WriteOutput(vtkPolyData::SafeDownCast(algorithm->GetOutputDataObject(1)), second);
+  }
+}
+
 } // namespace pointdetail::cli

@@ -41,4 +41,9 @@ private:
 void RunStage(
   StageReporter& reporter, const std::string& stage, vtkAlgorithm* algorithm, vtkPolyData* input);
 
+/// A stage command's run: the stage on `input`, its progress on stderr unless `quiet`, then its
+/// output port 0 written to `output` and, when `second` is not empty, port 1 to `second`.
+void RunStageAndWrite(const std::string& stage, vtkAlgorithm* algorithm, vtkPolyData* input,
+  bool quiet, const std::string& output, const std::string& second = "");
+
 } // namespace pointdetail::cli

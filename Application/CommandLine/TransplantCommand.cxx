@@ -1,7 +1,6 @@
 // `pointdetail transplant`: a patch of one model (the donor) replaces a region of another, its
 // detail on the region's base surface with a blend at the rim; results and renderings. The
 // README's transfer pictures are its output.
-#include "CommandLineArguments.h"
 #include "CommandSupport.h"
 #include "Commands.h"
 #include "ImageWriter.h"
@@ -25,6 +24,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 namespace pointdetail::cli
 {
@@ -33,10 +33,25 @@ namespace
 {
 using Vec = std::array<double, 3>;
 
-Vec Point(const CommandLineArguments& args, const std::string& name)
+struct TransplantOptions
 {
-  const auto p = args.Numbers(name, 3);
+  std::string Model, Donor, Output = "pointdetail-transplant";
+  std::vector<double> Seed, DonorSeed;
+  double Radius = 0.0, DonorRadius = 0.0; // 0: 0.2 of the model's diagonal
+  int Levels = 3;
+  double Belt = 0.15;
+  int ImageSize = 500;
+  bool NoRender = false, Quiet = false;
+};
+
+Vec Point(const std::vector<double>& p)
+{
   return { p[0], p[1], p[2] };
+}
+
+double RadiusOn(vtkPolyData* model, double radius)
+{
+  return radius > 0.0 ? radius : 0.2 * Diagonal(model);
 }
 
 // the model's points outside the patch (by OriginalIds), as a point cloud
@@ -71,25 +86,19 @@ vtkSmartPointer<vtkPolyData> Remainder(vtkPolyData* model, vtkPolyData* patch)
   result->SetVerts(verts);
   return result;
 }
-} // namespace
 
-int RunTransplant(const Arguments& arguments)
+int RunTransplant(const TransplantOptions& o)
 {
-  const CommandLineArguments args(arguments,
-    { "model", "seed", "radius", "donor", "donor-seed", "donor-radius", "output", "levels", "belt",
-      "image-size" },
-    { "no-render", "quiet" });
-  const int imageSize = ImageSizeOption(args, 500);
-  const double belt = args.Number("belt", 0.15);
+  const double belt = o.Belt;
   if (!(belt > 0.0 && belt < 0.5))
   {
     throw UsageError("--belt must be a width in the parameter domain between 0 and 0.5");
   }
-  const std::filesystem::path out = args.String("output", "pointdetail-transplant");
+  const std::filesystem::path out = o.Output;
   std::filesystem::create_directories(out);
-  StageReporter reporter(args.Has("quiet"));
-  const auto model = ReadInput(args.Required("model"));
-  const auto donor = ReadInput(args.Required("donor"));
+  StageReporter reporter(o.Quiet);
+  const auto model = ReadInput(o.Model);
+  const auto donor = ReadInput(o.Donor);
 
   auto parameterizedPatch = [&](vtkPolyData* from, const Vec& seed, double radius,
                               const std::string& name) {
@@ -107,15 +116,14 @@ int RunTransplant(const Arguments& arguments)
     result->ShallowCopy(parameterization->GetOutput());
     return result;
   };
-  const auto region = parameterizedPatch(
-    model, Point(args, "seed"), args.Number("radius", 0.2 * Diagonal(model)), "region");
-  const auto piece = parameterizedPatch(
-    donor, Point(args, "donor-seed"), args.Number("donor-radius", 0.2 * Diagonal(donor)), "donor");
+  const auto region = parameterizedPatch(model, Point(o.Seed), RadiusOn(model, o.Radius), "region");
+  const auto piece =
+    parameterizedPatch(donor, Point(o.DonorSeed), RadiusOn(donor, o.DonorRadius), "donor");
 
   vtkNew<vtkGeometricDetailTransfer> transfer;
   transfer->SetInputData(piece);
   transfer->SetTargetData(region);
-  transfer->SetNumberOfLevels(args.Integer("levels", 3));
+  transfer->SetNumberOfLevels(o.Levels);
   transfer->UseBeltOn();
   transfer->SetEffectiveRegion(belt, 1 - belt, belt, 1 - belt);
   transfer->SetFilterRegion(0.02, 0.98, 0.02, 0.98);
@@ -124,7 +132,7 @@ int RunTransplant(const Arguments& arguments)
   WriteOutput(transfer->GetOutput(0), (out / "transplanted-region.vtp").string());
   WriteOutput(rest, (out / "model-without-region.ply").string());
 
-  if (!args.Has("no-render"))
+  if (!o.NoRender)
   {
     std::string error;
     if (!render::EnsureDisplay(error))
@@ -138,7 +146,7 @@ int RunTransplant(const Arguments& arguments)
     const Vec donorNormal = MeanNormal(piece);
     render::RenderView donorView;
     donorView.ViewDirection = Vec{ -donorNormal[0], -donorNormal[1], -donorNormal[2] };
-    const ImageWriter png{ out, imageSize };
+    const ImageWriter png{ out, o.ImageSize };
     render::RenderItem restItem{ rest };
     restItem.Style = render::Representation::Splats;
     render::RenderItem regionItem{ region };
@@ -167,6 +175,37 @@ int RunTransplant(const Arguments& arguments)
             << ")\n\n"
             << reporter.Table() << "\nresults in " << out.string() << "\n";
   return 0;
+}
+
+} // namespace
+
+Runner DeclareTransplant(CLI::App& command)
+{
+  auto o = std::make_shared<TransplantOptions>();
+  AddFile(command, "--model", o->Model, "the model whose region is replaced");
+  AddNumbers(command, "--seed", o->Seed, "X,Y,Z", "the region's centre", 3)->required();
+  command
+    .add_option(
+      "--radius", o->Radius, "geodesic radius of the region (default: 0.2 of the model's diagonal)")
+    ->type_name("R")
+    ->check(CLI::PositiveNumber.description(""));
+  AddFile(command, "--donor", o->Donor, "the model the replacing patch comes from");
+  AddNumbers(command, "--donor-seed", o->DonorSeed, "X,Y,Z", "the patch's centre", 3)->required();
+  command
+    .add_option("--donor-radius", o->DonorRadius,
+      "geodesic radius of the patch (default: 0.2 of the donor's diagonal)")
+    ->type_name("R")
+    ->check(CLI::PositiveNumber.description(""));
+  command.add_option("--output", o->Output, "the folder results and renderings go to")
+    ->type_name("DIR")
+    ->capture_default_str();
+  AddInteger(command, "--levels", o->Levels, "levels of the base surfaces: finer detail moves");
+  AddNumber(command, "--belt", o->Belt,
+    "width of the blending belt in the parameter domain, between 0 and 0.5", "B");
+  AddImageSize(command, o->ImageSize);
+  command.add_flag("--no-render", o->NoRender, "skip the PNG renderings");
+  AddQuiet(command, o->Quiet);
+  return [o] { return RunTransplant(*o); };
 }
 
 } // namespace pointdetail::cli

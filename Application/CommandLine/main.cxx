@@ -2,82 +2,140 @@
 //
 //   pointdetail run                 the whole pipeline on the default model
 //   pointdetail <stage> --help      one stage on files (select, parameterize, fit, ...)
-#include "CommandLineArguments.h"
-#include "CommandSupport.h"
 #include "Commands.h"
 #include "ConciseOutputWindow.h"
 
-#include <vtkLogger.h>
-#include <vtkObject.h>
+#include "Parallel.h"
 
-#include <cstring>
+#include <vtkLogger.h>
+#include <vtkSMPTools.h>
+
 #include <iostream>
+#include <map>
 
 namespace
 {
 
-void PrintHelp()
+const char* const Files =
+  "Files: PLY, OBJ, OFF, XYZ and VTP, chosen by extension. Progress goes to stderr.";
+
+// The subcommand the command line named, or null.
+const CLI::App* Chosen(const CLI::App& tool)
 {
-  std::cout
-    << "pointdetail: multiresolution, detail-preserving editing of point-sampled geometry\n\n"
-       "usage: pointdetail <command> [options]\n"
-       "       pointdetail <command> --help\n\ncommands:\n";
-  for (const auto& command : pointdetail::cli::AllCommands())
+  for (const CLI::App* command : tool.get_subcommands({}))
   {
-    std::cout << "  " << command.Name << std::string(14 - std::strlen(command.Name), ' ')
-              << command.Summary << "\n";
+    if (command->parsed())
+    {
+      return command;
+    }
   }
-  std::cout
-    << "\nFiles: PLY, OBJ, OFF, XYZ and VTP, chosen by extension. Progress goes to stderr.\n";
+  return nullptr;
+}
+
+// The first word of the command line that is no option (nor --threads' value): the command.
+std::string FirstWord(int argc, char* argv[])
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string word = argv[i];
+    if (word == "--threads")
+    {
+      ++i;
+    }
+    else if (word.empty() || word[0] != '-')
+    {
+      return word;
+    }
+  }
+  return {};
+}
+
+int UsageFailure(const CLI::App& tool, const std::string& message)
+{
+  const CLI::App* command = Chosen(tool);
+  const std::string name = command ? "pointdetail " + command->get_name() : "pointdetail";
+  std::cerr << name << ": " << message << "\n(see " << name << " --help)\n";
+  return 2;
 }
 
 } // namespace
 
 int main(int argc, char* argv[])
 {
+  using namespace pointdetail::cli;
   // VTK's own log lines would drown the stage progress; its errors still reach stderr
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_WARNING);
-  pointdetail::cli::ConciseOutputWindow::Install();
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
-    !std::strcmp(argv[1], "help"))
+  ConciseOutputWindow::Install();
+
+  CLI::App tool("pointdetail: multiresolution, detail-preserving editing of point-sampled geometry",
+    "pointdetail");
+  tool.set_version_flag("--version", "pointdetail " POINTDETAIL_VERSION);
+  int threads = 0;
+  tool
+    .add_option("--threads", threads,
+      "threads the stages run on (default: one per core); also after the command")
+    ->type_name("N")
+    ->check(CLI::Range(1, 4096).description(""));
+  tool.fallthrough(); // --threads after the command's name too
+  std::map<const CLI::App*, Runner> runners;
+  for (const Command& command : AllCommands())
   {
-    PrintHelp();
-    return argc < 2 ? 2 : 0;
+    CLI::App* sub = tool.add_subcommand(command.Name, command.Summary);
+    sub->footer(std::string(Files) +
+      "\n--threads N, before or after the command: the threads the " +
+      "stages run on (default: one per core).");
+    runners[sub] = command.Declare(*sub);
   }
-  const std::string name = argv[1];
-  for (const auto& command : pointdetail::cli::AllCommands())
+  tool.footer(
+    std::string(Files) + "\npointdetail <command> --help lists the options of a command.");
+  if (argc < 2)
   {
-    if (name != command.Name)
-    {
-      continue;
-    }
-    pointdetail::cli::Arguments arguments(argv + 2, argv + argc);
-    for (const auto& a : arguments)
-    {
-      if (a == "--help" || a == "-h")
-      {
-        std::cout << "usage: pointdetail " << command.Name << " [options]\n\n"
-                  << command.Summary << "\n\noptions:\n"
-                  << command.Usage;
-        return 0;
-      }
-    }
-    try
-    {
-      return command.Run(arguments);
-    }
-    catch (const pointdetail::cli::UsageError& e)
-    {
-      std::cerr << "pointdetail " << command.Name << ": " << e.what() << "\n(see pointdetail "
-                << command.Name << " --help)\n";
-      return 2;
-    }
-    catch (const std::exception& e)
-    {
-      std::cerr << "pointdetail " << command.Name << ": error: " << e.what() << "\n";
-      return 1;
-    }
+    std::cout << tool.help();
+    return 2;
   }
-  std::cerr << "pointdetail: unknown command '" << name << "' (see pointdetail --help)\n";
-  return 2;
+  try
+  {
+    tool.parse(argc, argv);
+  }
+  catch (const CLI::CallForHelp& e)
+  {
+    return tool.exit(e);
+  }
+  catch (const CLI::CallForVersion& e)
+  {
+    return tool.exit(e);
+  }
+  catch (const CLI::ExtrasError& e)
+  {
+    const std::string word = FirstWord(argc, argv);
+    return UsageFailure(tool,
+      Chosen(tool) || word.empty() ? std::string(e.what()) : "unknown command '" + word + "'");
+  }
+  catch (const CLI::ParseError& e)
+  {
+    return UsageFailure(tool, e.what());
+  }
+  const CLI::App* command = Chosen(tool);
+  if (!command)
+  {
+    return UsageFailure(tool, "which command? (see the list in pointdetail --help)");
+  }
+  if (threads > 0)
+  {
+    pointdetail::SetThreadCount(static_cast<std::size_t>(threads));
+    vtkSMPTools::Initialize(threads);
+  }
+  try
+  {
+    return runners.at(command)();
+  }
+  catch (const UsageError& e)
+  {
+    return UsageFailure(tool, e.what());
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "pointdetail " << command->get_name() << ": error: " << e.what() << "\n";
+    return 1;
+  }
 }

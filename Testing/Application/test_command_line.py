@@ -236,9 +236,76 @@ def test_loops_renders_both_loops_judged_by_the_faces(tmp_path):
     # the rendering commands check their image size alike
     for command in ("loops", "gallery", "run"):
         result = run(command, "--output", str(tmp_path / "x"), "--image-size", "8", expect=2)
-        assert "--image-size must be between 16 and 8192" in result.stderr, command
+        assert "--image-size" in result.stderr and "16 to 8192" in result.stderr, command
     # a point cloud has no faces to judge by
     cloud = tmp_path / "bunny.xyz"
     np.savetxt(cloud, bunny)
     result = run("loops", "--input", str(cloud), "--output", str(tmp_path), "--quiet", expect=1)
     assert "no faces" in result.stderr
+
+
+def test_help_comes_from_the_declared_options():
+    listing = run("--help").stdout
+    commands = [line.split()[0] for line in listing.split("Subcommands:")[1].splitlines()
+                if line.startswith("  ")]
+    assert "run" in commands and "resample" in commands and len(commands) >= 18, listing
+    for command in commands:
+        text = run(command, "--help").stdout
+        assert "--quiet" in text, command  # every command takes it, and says so
+        assert "Usage: pointdetail " + command in text, command
+    twist = run("twist", "--help").stdout
+    assert "--angle DEGREES=0" in twist and "--falloff F=0.7" in twist, twist
+    assert "REQUIRED" in twist.split("--handle")[1].splitlines()[0], twist
+    assert run("--version").stdout.startswith("pointdetail ")
+    result = run("map", "--input", "x.vtp", "--lattice", "l.vtp", "--output", "o.vtp", "--frobnicate", "1",
+                 expect=2)
+    assert "--frobnicate" in result.stderr and "pointdetail map --help" in result.stderr
+    result = run("map", "--input", "x.vtp", "--lattice", "l.vtp", "--output", "o.vtp", "--scale", "nan",
+                 expect=2)
+    assert "--scale" in result.stderr and "finite" in result.stderr
+
+
+def _write_height_field(path, n):
+    """n random points of a wavy height field over [0,1]^2, with their UV"""
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    uv = np.random.default_rng(7).random((n, 2))
+    xyz = np.column_stack([uv, 0.1 * np.sin(7 * uv[:, 0]) * np.cos(5 * uv[:, 1])])
+    data = vtkPolyData()
+    coordinates = vtkPoints()
+    coordinates.SetData(numpy_to_vtk(xyz, deep=True))
+    data.SetPoints(coordinates)
+    array = numpy_to_vtk(uv, deep=True)
+    array.SetName("UV")
+    data.GetPointData().AddArray(array)
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(str(path))
+    writer.SetInputData(data)
+    assert writer.Write() == 1
+
+
+def test_the_thread_count_changes_nothing_but_the_time(tmp_path):
+    # --threads before or after the command; the results are the same bit for bit on one thread
+    # as on several: a patch, its UV, and a base surface fitted to 100k points (enough for the
+    # fit's sums to be split over threads)
+    model = os.path.join(DATA, "spot.obj")
+    field = tmp_path / "field.vtp"
+    _write_height_field(field, 100000)
+    outputs = {}
+    for threads, where in ((1, "before"), (3, "after")):
+        patch, uv, lattice, fitted = (tmp_path / ("%s-%d.vtp" % (name, threads))
+                                      for name in ("patch", "uv", "lattice", "fitted"))
+        for command in (["select", "--input", model, "--output", str(patch), "--seed", "0,0,0", "--radius", "0.4"],
+                        ["parameterize", "--input", str(patch), "--output", str(uv)],
+                        ["fit", "--input", str(uv), "--lattice", str(lattice), "--levels", "4"],
+                        ["fit", "--input", str(field), "--lattice", str(fitted), "--levels", "6"]):
+            option = ["--threads", str(threads)]
+            run(*(option + command if where == "before" else command + option), "--quiet")
+        outputs[threads] = (points(read(uv)), vtk_to_numpy(read(uv).GetPointData().GetArray("UV")),
+                            points(read(lattice)), points(read(fitted)))
+    for one, several in zip(outputs[1], outputs[3]):
+        assert np.array_equal(one, several), np.abs(one - several).max()
+    result = run("--threads", "0", "select", expect=2)
+    assert "--threads" in result.stderr
