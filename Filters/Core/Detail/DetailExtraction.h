@@ -15,30 +15,12 @@
 #pragma once
 
 #include "BSplineLattice.h"
+#include "DetailExtractionResult.h"
 #include "Progress.h"
 #include "Types.h"
 
 namespace pointdetail
 {
-
-struct DetailExtractionOptions
-{
-  /// Move each point's parameter to its foot point on the base surface (see above).
-  bool ProjectToBaseSurface = true;
-  /// How far, in spans, the foot point may leave the parameter domain. The base surface is
-  /// continued by its border polynomials, so rim points outside it still get a normal offset.
-  double DomainMargin = 0.5;
-  int MaximumIterations = 12;
-};
-
-struct DetailExtractionResult
-{
-  Points2 UV;                           // the parameter the detail refers to
-  Points3 Detail;                       // (r, s, t)
-  Points3 NormalCoefficients;           // [f_u f_v n]^T n_p, to carry the point's normal (if given)
-  std::size_t DegenerateFrames = 0;     // points where f_u, f_v, n were not independent
-  double MaximumTangentialOffset = 0.0; // largest |r f_u + s f_v| after projection
-};
 
 /// Detail of every point `xyz` with parameter `uv` over `lattice`. `normals` may be empty;
 /// otherwise the result carries each point's normal so that mapping can transform it.

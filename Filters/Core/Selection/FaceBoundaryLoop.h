@@ -8,7 +8,7 @@
 // rectangle cannot fold a face (Tutte).
 #pragma once
 
-#include "GeodesicPatchSelection.h"
+#include "PatchSelection.h"
 #include "Types.h"
 
 #include <array>

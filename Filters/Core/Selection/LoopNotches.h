@@ -8,7 +8,7 @@
 // the notch off makes the chord part of the loop.
 #pragma once
 
-#include "GeodesicPatchSelection.h"
+#include "PatchSelection.h"
 
 #include <array>
 #include <vector>

@@ -1,7 +1,7 @@
 // PointDetail core, patch selection: what SelectGeodesicPatch requires of its input.
 #pragma once
 
-#include "GeodesicPatchSelection.h"
+#include "PatchSelection.h"
 
 #include <cstddef>
 

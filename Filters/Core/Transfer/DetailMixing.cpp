@@ -3,6 +3,7 @@
 #include "DetailExtraction.h"
 #include "DetailMapping.h"
 #include "Error.h"
+#include "MultilevelBSplineFit.h"
 #include "Parallel.h"
 #include "ParameterDomainInterpolator.h"
 #include "TransferSupport.h"

@@ -1,5 +1,6 @@
 #include "PatchPaste.h"
 
+#include "DetailExtraction.h"
 #include "Error.h"
 #include "KdTree.h"
 #include "Parallel.h"

@@ -13,7 +13,7 @@
 #pragma once
 
 #include "BSplineLattice.h"
-#include "DetailExtraction.h"
+#include "DetailExtractionResult.h"
 #include "Progress.h"
 #include "ReferencePlane.h"
 #include "Types.h"

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "BSplineLattice.h"
-#include "MultilevelBSplineFit.h"
+#include "MultilevelFitOptions.h"
 #include "Types.h"
 
 namespace pointdetail

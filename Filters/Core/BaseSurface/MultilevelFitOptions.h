@@ -1,0 +1,37 @@
+// PointDetail core: what the multilevel B-spline fit is asked and what it delivers (the
+// lattice, the residual of each level). The algorithm is MultilevelBSplineFit.h.
+#pragma once
+
+#include "BSplineLattice.h"
+#include "ProcessGroup.h"
+
+#include <array>
+#include <vector>
+
+namespace pointdetail
+{
+
+struct MultilevelFitOptions
+{
+  int NumberOfLevels = 5;
+  int InitialSpansU = 2; // spans of the coarsest lattice; level k has 2^k times as many
+  int InitialSpansV = 2;
+  std::array<double, 4> Bounds{ 0.0, 1.0, 0.0, 1.0 }; // parameter domain
+  bool KeepLevels = false; // also return the cumulative surface of each level
+  /// Points split over processes: the fit is made of sums over the points (the affine start's
+  /// moments, each level's delta and omega per control point, the residuals), so each process
+  /// sums its own and the group adds them up; every process then holds the same lattice. Null:
+  /// all the points are here. A process may hold none of them.
+  const ProcessGroup* Processes = nullptr;
+};
+
+struct MultilevelFitResult
+{
+  BSplineLattice Lattice;
+  /// Root-mean-square distance between the points and the surface after each level.
+  std::vector<double> LevelResiduals;
+  /// With KeepLevels: the sum of levels 0..k, refined to the finest lattice, for every k.
+  std::vector<BSplineLattice> CumulativeLevels;
+};
+
+} // namespace pointdetail
