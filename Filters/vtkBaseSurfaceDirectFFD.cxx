@@ -50,15 +50,17 @@ int vtkBaseSurfaceDirectFFD::RequestData(
   if (!constraintInput || constraintInput->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro(<< "no constraints: input 1 needs points (the targets) with a point array \""
-                  << UVName << "\"");
+                  << vtkPointDetailArrays::UVName() << "\"");
     return 0;
   }
   std::vector<char> pinned;
   const vtkIdType count = constraintInput->GetNumberOfPoints();
   if (!ReadPoints(constraintInput, targets, error) ||
-    !ReadVectors(constraintInput->GetPointData(), UVName, count, uv, error) ||
-    (constraintInput->GetPointData()->GetArray("Pinned") &&
-      !ReadMask(constraintInput->GetPointData(), "Pinned", count, pinned, error)))
+    !ReadVectors(
+      constraintInput->GetPointData(), vtkPointDetailArrays::UVName(), count, uv, error) ||
+    (constraintInput->GetPointData()->GetArray(vtkPointDetailArrays::PinnedName()) &&
+      !ReadMask(
+        constraintInput->GetPointData(), vtkPointDetailArrays::PinnedName(), count, pinned, error)))
   {
     vtkErrorMacro(<< "constraints: " << error);
     return 0;
@@ -88,7 +90,7 @@ int vtkBaseSurfaceDirectFFD::RequestData(
   output->ShallowCopy(latticeInput);
   UpdateLatticePoints(deformed, output);
   vtkNew<vtkDoubleArray> residual;
-  residual->SetName("MaximumConstraintError");
+  residual->SetName(vtkPointDetailArrays::MaximumConstraintErrorName());
   residual->InsertNextValue(worst);
   output->GetFieldData()->AddArray(residual);
   return 1;

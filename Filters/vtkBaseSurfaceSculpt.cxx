@@ -57,8 +57,10 @@ int vtkBaseSurfaceSculpt::RequestData(
   const vtkIdType count = strokeInput->GetNumberOfPoints();
   vtkPointData* pd = strokeInput->GetPointData();
   if (!ReadPoints(strokeInput, points, error) ||
-    (pd->GetArray(UVName) && !ReadVectors(pd, UVName, count, uv, error)) ||
-    (pd->GetArray("Displacement") && !ReadVectors(pd, "Displacement", count, vectors, error)))
+    (pd->GetArray(vtkPointDetailArrays::UVName()) &&
+      !ReadVectors(pd, vtkPointDetailArrays::UVName(), count, uv, error)) ||
+    (pd->GetArray(vtkPointDetailArrays::DisplacementName()) &&
+      !ReadVectors(pd, vtkPointDetailArrays::DisplacementName(), count, vectors, error)))
   {
     vtkErrorMacro(<< "stroke: " << error);
     return 0;
@@ -102,7 +104,7 @@ int vtkBaseSurfaceSculpt::RequestData(
   output->ShallowCopy(latticeInput);
   UpdateLatticePoints(sculpted, output);
   vtkNew<vtkIntArray> used;
-  used->SetName("SculptLevel");
+  used->SetName(vtkPointDetailArrays::SculptLevelName());
   used->InsertNextValue(level);
   output->GetFieldData()->AddArray(used);
   return 1;

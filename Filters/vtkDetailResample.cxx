@@ -56,7 +56,7 @@ void AddCount(vtkFieldData* fd, const char* name, std::size_t value)
 // weighs most in it). `rows`: the whole row of each of its input points.
 void ToInputRowsHere(vtkPolyData* output, const std::vector<std::int64_t>& rows)
 {
-  vtkDataArray* inputIds = output->GetPointData()->GetArray("InputIds");
+  vtkDataArray* inputIds = output->GetPointData()->GetArray(vtkPointDetailArrays::InputIdsName());
   std::unordered_map<std::int64_t, vtkIdType> here;
   for (std::size_t i = 0; i < rows.size(); ++i)
   {
@@ -130,20 +130,21 @@ void WriteResampledArrays(const pointdetail::DetailResamplingResult& result, vtk
 {
   using namespace vtkPointDetailData;
   const auto count = static_cast<vtkIdType>(result.UV.size());
-  outPd->AddArray(MakeArray(UVName, result.UV));
-  outPd->AddArray(MakeArray(DetailName, result.Detail));
+  outPd->AddArray(MakeArray(vtkPointDetailArrays::UVName(), result.UV));
+  outPd->AddArray(MakeArray(vtkPointDetailArrays::DetailName(), result.Detail));
   if (!result.NormalCoefficients.empty())
   {
-    outPd->AddArray(MakeArray(DetailNormalName, result.NormalCoefficients));
+    outPd->AddArray(MakeArray(vtkPointDetailArrays::DetailNormalName(), result.NormalCoefficients));
   }
-  vtkSmartPointer<vtkIdTypeArray> inputIds = MakeIdArray("InputIds", count);
+  vtkSmartPointer<vtkIdTypeArray> inputIds =
+    MakeIdArray(vtkPointDetailArrays::InputIdsName(), count);
   vtkNew<vtkUnsignedCharArray> inserted;
-  inserted->SetName(vtkPointDetailData::InsertedName);
+  inserted->SetName(vtkPointDetailArrays::InsertedName());
   inserted->SetNumberOfValues(count);
-  vtkDataArray* originalIds =
-    outPd->GetArray(OriginalIdsName); // the model's ids: none for a new sample
+  vtkDataArray* originalIds = outPd->GetArray(
+    vtkPointDetailArrays::OriginalIdsName()); // the model's ids: none for a new sample
   vtkDataArray* boundaryIndex =
-    outPd->GetArray(BoundaryIndexName); // a new sample is never on the loop
+    outPd->GetArray(vtkPointDetailArrays::BoundaryIndexName()); // a new sample is never on the loop
   for (vtkIdType k = 0; k < count; ++k)
   {
     const pointdetail::Index id = result.InputIds[static_cast<std::size_t>(k)];
@@ -190,10 +191,10 @@ int vtkDetailResample::RequestData(
   pointdetail::Points2 uv;
   pointdetail::Points3 detail, coefficients;
   pointdetail::BSplineLattice original, deformed;
-  if (!ReadVectors(inPd, UVName, n, uv, error) ||
-    !ReadVectors(inPd, DetailName, n, detail, error) ||
-    (inPd->GetArray(DetailNormalName) &&
-      !ReadVectors(inPd, DetailNormalName, n, coefficients, error)) ||
+  if (!ReadVectors(inPd, vtkPointDetailArrays::UVName(), n, uv, error) ||
+    !ReadVectors(inPd, vtkPointDetailArrays::DetailName(), n, detail, error) ||
+    (inPd->GetArray(vtkPointDetailArrays::DetailNormalName()) &&
+      !ReadVectors(inPd, vtkPointDetailArrays::DetailNormalName(), n, coefficients, error)) ||
     !ReadLattice(originalInput, original, error) || !ReadLattice(deformedInput, deformed, error))
   {
     vtkErrorMacro(<< error);
@@ -223,11 +224,11 @@ int vtkDetailResample::RequestData(
   pointdetail::DetailMapping mapping(result.UV, result.Detail, result.NormalCoefficients);
   mapping.Map(deformed, 1.0, points, &normals);
   output->SetPoints(MakePoints(points));
-  outPd->SetNormals(MakeFloatArray(NormalsName, normals));
+  outPd->SetNormals(MakeFloatArray(vtkPointDetailArrays::NormalsName(), normals));
   AddVertexCells(output);
   vtkFieldData* fd = output->GetFieldData();
-  AddCount(fd, vtkPointDetailData::InsertedPointsName, result.Inserted);
-  AddCount(fd, vtkPointDetailData::ThinnedPointsName, result.Thinned);
+  AddCount(fd, vtkPointDetailArrays::InsertedPointsName(), result.Inserted);
+  AddCount(fd, vtkPointDetailArrays::ThinnedPointsName(), result.Thinned);
   AddCount(fd, "DeformedRegionPoints", result.DeformedPoints);
   this->UpdateProgress(1.0);
   return 1;

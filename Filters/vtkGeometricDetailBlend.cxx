@@ -56,8 +56,9 @@ int vtkGeometricDetailBlend::RequestData(
   const vtkIdType n = target ? target->GetNumberOfPoints() : 0;
   const vtkIdType m = source ? source->GetNumberOfPoints() : 0;
   // normals are carried only when both sides carry them
-  const bool withNormals = n > 0 && m > 0 && target->GetPointData()->GetArray(DetailNormalName) &&
-    source->GetPointData()->GetArray(DetailNormalName);
+  const bool withNormals = n > 0 && m > 0 &&
+    target->GetPointData()->GetArray(vtkPointDetailArrays::DetailNormalName()) &&
+    source->GetPointData()->GetArray(vtkPointDetailArrays::DetailNormalName());
   auto read = [&]() {
     if (n == 0)
     {
@@ -69,22 +70,26 @@ int vtkGeometricDetailBlend::RequestData(
       error = "the detail to blend in (input 1) has no points";
       return false;
     }
-    if (!ReadVectors(target->GetPointData(), UVName, n, targetUV, error) ||
-      !ReadVectors(target->GetPointData(), DetailName, n, targetDetail, error))
+    if (!ReadVectors(target->GetPointData(), vtkPointDetailArrays::UVName(), n, targetUV, error) ||
+      !ReadVectors(
+        target->GetPointData(), vtkPointDetailArrays::DetailName(), n, targetDetail, error))
     {
       error = "target: " + error;
       return false;
     }
-    if (!ReadVectors(source->GetPointData(), UVName, m, sourceUV, error) ||
-      !ReadVectors(source->GetPointData(), DetailName, m, sourceDetail, error))
+    if (!ReadVectors(source->GetPointData(), vtkPointDetailArrays::UVName(), m, sourceUV, error) ||
+      !ReadVectors(
+        source->GetPointData(), vtkPointDetailArrays::DetailName(), m, sourceDetail, error))
     {
       error = "detail to blend in: " + error;
       return false;
     }
     return ReadLattice(latticeInput, lattice, error) &&
       (!withNormals ||
-        (ReadVectors(target->GetPointData(), DetailNormalName, n, targetNormal, error) &&
-          ReadVectors(source->GetPointData(), DetailNormalName, m, sourceNormal, error)));
+        (ReadVectors(target->GetPointData(), vtkPointDetailArrays::DetailNormalName(), n,
+           targetNormal, error) &&
+          ReadVectors(source->GetPointData(), vtkPointDetailArrays::DetailNormalName(), m,
+            sourceNormal, error)));
   };
   // split over processes, one that cannot read fails them all
   const bool ok = read();
@@ -111,25 +116,25 @@ int vtkGeometricDetailBlend::RequestData(
   output->ShallowCopy(target);
   WritePoints(output, points);
   vtkPointData* pd = output->GetPointData();
-  vtkDataArray* original = target->GetPointData()->GetArray(DetailName);
+  vtkDataArray* original = target->GetPointData()->GetArray(vtkPointDetailArrays::DetailName());
   vtkSmartPointer<vtkDataArray> kept = vtkSmartPointer<vtkDataArray>::Take(original->NewInstance());
   kept->DeepCopy(original);
-  kept->SetName("TargetDetail");
+  kept->SetName(vtkPointDetailArrays::TargetDetailName());
   pd->AddArray(kept);
-  pd->AddArray(MakeArray(DetailName, blended.Detail));
+  pd->AddArray(MakeArray(vtkPointDetailArrays::DetailName(), blended.Detail));
   if (withNormals)
   {
-    pd->AddArray(MakeArray(DetailNormalName, blended.Normal));
+    pd->AddArray(MakeArray(vtkPointDetailArrays::DetailNormalName(), blended.Normal));
   }
   vtkNew<vtkDoubleArray> weights;
-  weights->SetName(BlendWeightName);
+  weights->SetName(vtkPointDetailArrays::BlendWeightName());
   weights->SetNumberOfValues(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
     weights->SetValue(i, blended.Weight[static_cast<std::size_t>(i)]);
   }
   pd->AddArray(weights);
-  pd->SetNormals(MakeFloatArray(NormalsName, normals));
+  pd->SetNormals(MakeFloatArray(vtkPointDetailArrays::NormalsName(), normals));
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -48,7 +48,8 @@ int vtkGeometricDetailExtraction::RequestData(
   pointdetail::Points2 uv;
   pointdetail::BSplineLattice lattice;
   const bool read = ReadPoints(input, points, error) &&
-    ReadVectors(input->GetPointData(), UVName, input->GetNumberOfPoints(), uv, error) &&
+    ReadVectors(input->GetPointData(), vtkPointDetailArrays::UVName(), input->GetNumberOfPoints(),
+      uv, error) &&
     ReadNormals(input, normals, error) && ReadLattice(latticeInput, lattice, error);
   // split over processes, one that cannot read fails them all (the next collective step
   // would wait for it)
@@ -78,17 +79,17 @@ int vtkGeometricDetailExtraction::RequestData(
 
   output->ShallowCopy(input);
   vtkPointData* pd = output->GetPointData();
-  vtkDataArray* parameterUV = input->GetPointData()->GetArray(UVName);
+  vtkDataArray* parameterUV = input->GetPointData()->GetArray(vtkPointDetailArrays::UVName());
   vtkSmartPointer<vtkDataArray> kept =
     vtkSmartPointer<vtkDataArray>::Take(parameterUV->NewInstance());
   kept->DeepCopy(parameterUV);
-  kept->SetName(ParameterUVName);
+  kept->SetName(vtkPointDetailArrays::ParameterUVName());
   pd->AddArray(kept);
-  pd->AddArray(MakeArray(UVName, result.UV));
-  pd->AddArray(MakeArray(DetailName, result.Detail));
+  pd->AddArray(MakeArray(vtkPointDetailArrays::UVName(), result.UV));
+  pd->AddArray(MakeArray(vtkPointDetailArrays::DetailName(), result.Detail));
   if (!result.NormalCoefficients.empty())
   {
-    pd->AddArray(MakeArray(DetailNormalName, result.NormalCoefficients));
+    pd->AddArray(MakeArray(vtkPointDetailArrays::DetailNormalName(), result.NormalCoefficients));
   }
   vtkNew<vtkDoubleArray> tangential;
   tangential->SetName("MaximumTangentialOffset");

@@ -42,7 +42,7 @@ struct vtkGeometricDetailMapping::Cache
     {
       this->OutputPoints = vtkPointDetailData::MakePoints(this->Points);
       this->OutputNormals =
-        vtkPointDetailData::MakeFloatArray(vtkPointDetailData::NormalsName, this->Normals);
+        vtkPointDetailData::MakeFloatArray(vtkPointDetailArrays::NormalsName(), this->Normals);
       return;
     }
     double* points = vtkDoubleArray::SafeDownCast(this->OutputPoints->GetData())->GetPointer(0);
@@ -113,10 +113,12 @@ int vtkGeometricDetailMapping::RequestData(
     }
     auto cache = std::make_unique<Cache>();
     const vtkIdType n = input->GetNumberOfPoints();
-    if (!ReadVectors(input->GetPointData(), UVName, n, cache->UV, error) ||
-      !ReadVectors(input->GetPointData(), DetailName, n, cache->Detail, error) ||
-      (input->GetPointData()->GetArray(DetailNormalName) &&
-        !ReadVectors(input->GetPointData(), DetailNormalName, n, cache->NormalCoefficients, error)))
+    if (!ReadVectors(input->GetPointData(), vtkPointDetailArrays::UVName(), n, cache->UV, error) ||
+      !ReadVectors(
+        input->GetPointData(), vtkPointDetailArrays::DetailName(), n, cache->Detail, error) ||
+      (input->GetPointData()->GetArray(vtkPointDetailArrays::DetailNormalName()) &&
+        !ReadVectors(input->GetPointData(), vtkPointDetailArrays::DetailNormalName(), n,
+          cache->NormalCoefficients, error)))
     {
       this->Cached.reset();
       return false;
@@ -172,7 +174,7 @@ int vtkGeometricDetailMapping::RequestData(
   output->SetPoints(cache.OutputPoints);
   output->GetPointData()->SetNormals(cache.OutputNormals);
   vtkNew<vtkIdTypeArray> count;
-  count->SetName("UpdatedPointCount");
+  count->SetName(vtkPointDetailArrays::UpdatedPointCountName());
   count->InsertNextValue(static_cast<vtkIdType>(updated));
   output->GetFieldData()->AddArray(count);
   this->UpdateProgress(1.0);

@@ -50,7 +50,8 @@ int vtkGeometricDetailMix::RequestData(
       return 0;
     }
     if (!ReadPoints(input, points[k], error) ||
-      !ReadVectors(input->GetPointData(), UVName, input->GetNumberOfPoints(), uv[k], error))
+      !ReadVectors(input->GetPointData(), vtkPointDetailArrays::UVName(),
+        input->GetNumberOfPoints(), uv[k], error))
     {
       vtkErrorMacro(<< names[k] << ": " << error);
       return 0;
@@ -76,15 +77,17 @@ int vtkGeometricDetailMix::RequestData(
   output->ShallowCopy(vtkPolyData::GetData(inputVector[0]));
   output->SetPoints(MakePoints(result.Points));
   vtkPointData* pd = output->GetPointData();
-  pd->AddArray(MakeArray(UVName, result.UV));
-  pd->AddArray(MakeArray(DetailName, result.Detail));
-  pd->RemoveArray(DetailNormalName); // the target's own: its detail gave way to the mix
-  pd->AddArray(MakeArray("FirstDetail", result.FirstDetail));
-  pd->AddArray(MakeArray("SecondDetail", result.SecondDetail));
-  pd->SetNormals(MakeFloatArray(NormalsName, result.Normals));
+  pd->AddArray(MakeArray(vtkPointDetailArrays::UVName(), result.UV));
+  pd->AddArray(MakeArray(vtkPointDetailArrays::DetailName(), result.Detail));
+  pd->RemoveArray(
+    vtkPointDetailArrays::DetailNormalName()); // the target's own: its detail gave way to the mix
+  pd->AddArray(MakeArray(vtkPointDetailArrays::FirstDetailName(), result.FirstDetail));
+  pd->AddArray(MakeArray(vtkPointDetailArrays::SecondDetailName(), result.SecondDetail));
+  pd->SetNormals(MakeFloatArray(vtkPointDetailArrays::NormalsName(), result.Normals));
   for (const auto& [name, value] :
-    { std::pair<const char*, double>{ "FirstDetailScale", result.FirstScale },
-      { "SecondDetailScale", result.SecondScale } })
+    { std::pair<const char*, double>{
+        vtkPointDetailArrays::FirstDetailScaleName(), result.FirstScale },
+      { vtkPointDetailArrays::SecondDetailScaleName(), result.SecondScale } })
   {
     vtkNew<vtkDoubleArray> field;
     field->SetName(name);

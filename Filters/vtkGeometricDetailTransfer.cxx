@@ -96,15 +96,15 @@ int vtkGeometricDetailTransfer::RequestData(
     return 0;
   }
   if (!ReadPoints(sourceInput, source, error) || !ReadNormals(sourceInput, sourceNormals, error) ||
-    !ReadVectors(
-      sourceInput->GetPointData(), UVName, sourceInput->GetNumberOfPoints(), sourceUV, error))
+    !ReadVectors(sourceInput->GetPointData(), vtkPointDetailArrays::UVName(),
+      sourceInput->GetNumberOfPoints(), sourceUV, error))
   {
     vtkErrorMacro(<< "source: " << error);
     return 0;
   }
   if (!ReadPoints(targetInput, target, error) ||
-    !ReadVectors(
-      targetInput->GetPointData(), UVName, targetInput->GetNumberOfPoints(), targetUV, error))
+    !ReadVectors(targetInput->GetPointData(), vtkPointDetailArrays::UVName(),
+      targetInput->GetNumberOfPoints(), targetUV, error))
   {
     vtkErrorMacro(<< "target: " << error);
     return 0;
@@ -146,21 +146,22 @@ int vtkGeometricDetailTransfer::RequestData(
   output->SetPoints(MakePoints(result.Points));
   AddVertexCells(output);
   vtkPointData* pd = output->GetPointData();
-  pd->AddArray(MakeArray(UVName, result.UV));
-  pd->AddArray(MakeArray(DetailName, result.Detail));
-  pd->AddArray(MakeArray("SourceDetail", result.SourceDetail));
-  pd->AddArray(MakeArray("TargetDetail", result.TargetDetail));
+  pd->AddArray(MakeArray(vtkPointDetailArrays::UVName(), result.UV));
+  pd->AddArray(MakeArray(vtkPointDetailArrays::DetailName(), result.Detail));
+  pd->AddArray(MakeArray(vtkPointDetailArrays::SourceDetailName(), result.SourceDetail));
+  pd->AddArray(MakeArray(vtkPointDetailArrays::TargetDetailName(), result.TargetDetail));
   vtkNew<vtkDoubleArray> weight;
-  weight->SetName(vtkPointDetailData::BlendWeightName);
+  weight->SetName(vtkPointDetailArrays::BlendWeightName());
   weight->SetNumberOfValues(static_cast<vtkIdType>(result.BlendWeight.size()));
   for (std::size_t i = 0; i < result.BlendWeight.size(); ++i)
   {
     weight->SetValue(static_cast<vtkIdType>(i), result.BlendWeight[i]);
   }
   pd->AddArray(weight);
-  pd->SetNormals(MakeFloatArray(NormalsName, result.Normals));
-  for (const auto& [name, value] : { std::pair<const char*, double>{ "DetailScale", result.Scale },
-         { "SmallestWarpJacobian", result.SmallestWarpJacobian } })
+  pd->SetNormals(MakeFloatArray(vtkPointDetailArrays::NormalsName(), result.Normals));
+  for (const auto& [name, value] :
+    { std::pair<const char*, double>{ vtkPointDetailArrays::DetailScaleName(), result.Scale },
+      { vtkPointDetailArrays::SmallestWarpJacobianName(), result.SmallestWarpJacobian } })
   {
     vtkNew<vtkDoubleArray> field;
     field->SetName(name);

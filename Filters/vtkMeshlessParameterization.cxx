@@ -47,9 +47,9 @@ void WriteParameterization(vtkPolyData* input, vtkPolyData* output,
   using namespace vtkPointDetailData;
   output->ShallowCopy(input);
   vtkPointData* pd = output->GetPointData();
-  pd->AddArray(MakeArray(UVName, result.UV));
+  pd->AddArray(MakeArray(vtkPointDetailArrays::UVName(), result.UV));
   vtkNew<vtkUnsignedCharArray> simplified;
-  simplified->SetName(SimplifiedName);
+  simplified->SetName(vtkPointDetailArrays::SimplifiedName());
   simplified->SetNumberOfValues(static_cast<vtkIdType>(result.Simplified.size()));
   for (std::size_t i = 0; i < result.Simplified.size(); ++i)
   {
@@ -59,14 +59,14 @@ void WriteParameterization(vtkPolyData* input, vtkPolyData* output,
   pd->AddArray(simplified);
   vtkFieldData* fd = output->GetFieldData();
   vtkNew<vtkIdTypeArray> corners;
-  corners->SetName("Corners");
+  corners->SetName(vtkPointDetailArrays::CornersName());
   for (vtkIdType c : cornerIds)
   {
     corners->InsertNextValue(c);
   }
   fd->AddArray(corners);
   vtkNew<vtkIdTypeArray> solved;
-  solved->SetName("SolvedPointCount");
+  solved->SetName(vtkPointDetailArrays::SolvedPointCountName());
   solved->InsertNextValue(result.SolvedPointCount);
   fd->AddArray(solved);
 }
@@ -121,8 +121,9 @@ void WarnTriangulationFolds(vtkObject* self, const pointdetail::UntanglingReport
 void WriteFoldedCounts(vtkPolyData* output, const pointdetail::UntanglingReport& untangled)
 {
   for (const auto& [name, value] :
-    { std::pair<const char*, pointdetail::Index>{ "FoldedFacesBefore", untangled.Before },
-      { "FoldedFacesAfter", untangled.After } })
+    { std::pair<const char*, pointdetail::Index>{
+        vtkPointDetailArrays::FoldedFacesBeforeName(), untangled.Before },
+      { vtkPointDetailArrays::FoldedFacesAfterName(), untangled.After } })
   {
     vtkNew<vtkIdTypeArray> faces;
     faces->SetName(name);
@@ -149,7 +150,7 @@ void WriteTriangulationSolve(
   vtkPolyData* output, const pointdetail::MeshlessParameterizationResult& result)
 {
   vtkNew<vtkIntArray> solved;
-  solved->SetName("SolvedOverTriangulation");
+  solved->SetName(vtkPointDetailArrays::SolvedOverTriangulationName());
   solved->InsertNextValue(result.SolvedOverTriangulation ? 1 : 0);
   output->GetFieldData()->AddArray(solved);
 }
@@ -157,7 +158,7 @@ void WriteTriangulationSolve(
 void WriteFaceSolve(vtkPolyData* output, const pointdetail::FaceParameterizationReport& overFaces)
 {
   vtkNew<vtkIntArray> solved;
-  solved->SetName("SolvedOverFaces");
+  solved->SetName(vtkPointDetailArrays::SolvedOverFacesName());
   solved->InsertNextValue(overFaces.Solved ? 1 : 0);
   output->GetFieldData()->AddArray(solved);
 }
@@ -190,8 +191,9 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
   {
     if (whole.Keys[k] == whole.Keys[k - 1]) // the same on every process: all stop
     {
-      error = std::string("two points of the patch have ") + OriginalIdsName + " " +
-        std::to_string(whole.Keys[k]) + ": the ids must be distinct across the processes";
+      error = std::string("two points of the patch have ") +
+        vtkPointDetailArrays::OriginalIdsName() + " " + std::to_string(whole.Keys[k]) +
+        ": the ids must be distinct across the processes";
       return false;
     }
   }
@@ -211,8 +213,9 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
   if (faces)
   {
     // every process's faces, by the numbers of their points (each face is on one process)
-    vtkDataArray* ids =
-      input->GetNumberOfPoints() > 0 ? input->GetPointData()->GetArray(OriginalIdsName) : nullptr;
+    vtkDataArray* ids = input->GetNumberOfPoints() > 0
+      ? input->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName())
+      : nullptr;
     ids = ids || input->GetNumberOfPoints() == 0 ? ids : input->GetPointData()->GetGlobalIds();
     std::vector<std::int64_t> corners;
     for (const auto& t : FaceTriangles(input))
@@ -224,8 +227,8 @@ bool UntangleDistributed(const vtkPointDetailParallel::ControllerGroup& group, v
     }
     // (the faces joining points of several processes, of a surface reconstructed through a
     // point cloud, by the numbers of their corners)
-    if (auto* across =
-          vtkIdTypeArray::SafeDownCast(input->GetFieldData()->GetArray(FaceCornerIdsName)))
+    if (auto* across = vtkIdTypeArray::SafeDownCast(
+          input->GetFieldData()->GetArray(vtkPointDetailArrays::FaceCornerIdsName())))
     {
       for (vtkIdType k = 0; k < across->GetNumberOfValues(); ++k)
       {
@@ -313,7 +316,7 @@ pointdetail::MeshlessParameterizationResult SolveMeshless(vtkMeshlessParameteriz
 bool IsReconstructed(vtkPolyData* input)
 {
   vtkDataArray* flag =
-    input->GetFieldData()->GetArray(vtkPointDetailData::SurfaceReconstructedName);
+    input->GetFieldData()->GetArray(vtkPointDetailArrays::SurfaceReconstructedName());
   return flag && flag->GetNumberOfTuples() > 0 && flag->GetTuple1(0) != 0;
 }
 
@@ -409,11 +412,12 @@ void SolveOverFacesAndUntangle(vtkMeshlessParameterization* self, vtkPolyData* i
 bool ReadLoop(
   vtkPolyData* input, std::vector<std::pair<double, pointdetail::Index>>& loop, std::string& error)
 {
-  using vtkPointDetailData::BoundaryIndexName;
-  vtkDataArray* boundaryIndex = input->GetPointData()->GetArray(BoundaryIndexName);
+  vtkDataArray* boundaryIndex =
+    input->GetPointData()->GetArray(vtkPointDetailArrays::BoundaryIndexName());
   if (!boundaryIndex || boundaryIndex->GetNumberOfComponents() != 1)
   {
-    error = std::string("the input has no point array \"") + BoundaryIndexName +
+    error = std::string("the input has no point array \"") +
+      vtkPointDetailArrays::BoundaryIndexName() +
       "\" (the ordered boundary loop); select the patch with vtkPointPatchSelection";
     return false;
   }
@@ -431,8 +435,8 @@ bool ReadLoop(
     if (loop[k].first == loop[k - 1].first)
     {
       std::ostringstream message;
-      message << "two points have the same " << BoundaryIndexName << " " << loop[k].first
-              << ": the boundary loop is not a simple ordered loop";
+      message << "two points have the same " << vtkPointDetailArrays::BoundaryIndexName() << " "
+              << loop[k].first << ": the boundary loop is not a simple ordered loop";
       error = message.str();
       return false;
     }
@@ -446,7 +450,7 @@ bool ReadLoop(
 std::vector<std::int64_t> PointNumbering(vtkPolyData* input)
 {
   std::vector<std::int64_t> keys;
-  if (vtkDataArray* ids = input->GetPointData()->GetArray(vtkPointDetailData::OriginalIdsName))
+  if (vtkDataArray* ids = input->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName()))
   {
     for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
     {
@@ -486,9 +490,10 @@ bool ReadDistributedPiece(vtkPolyData* input, DistributedPiece& piece, std::stri
     return true;
   }
   pointdetail::Points3 points, normals;
-  vtkDataArray* ids = input->GetPointData()->GetArray(OriginalIdsName);
+  vtkDataArray* ids = input->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName());
   ids = ids ? ids : input->GetPointData()->GetGlobalIds();
-  vtkDataArray* boundaryIndex = input->GetPointData()->GetArray(BoundaryIndexName);
+  vtkDataArray* boundaryIndex =
+    input->GetPointData()->GetArray(vtkPointDetailArrays::BoundaryIndexName());
   if (!ReadPoints(input, points, error) || !ReadNormals(input, normals, error))
   {
     return false;
@@ -501,8 +506,8 @@ bool ReadDistributedPiece(vtkPolyData* input, DistributedPiece& piece, std::stri
   if (!ids || !boundaryIndex)
   {
     error = std::string("a patch split over processes needs the point arrays \"") +
-      OriginalIdsName + "\" (or global ids) and \"" + BoundaryIndexName +
-      "\" (select it with vtkPointPatchSelection)";
+      vtkPointDetailArrays::OriginalIdsName() + "\" (or global ids) and \"" +
+      vtkPointDetailArrays::BoundaryIndexName() + "\" (select it with vtkPointPatchSelection)";
     return false;
   }
   piece.OwnIndex.assign(static_cast<std::size_t>(n), -1);
@@ -512,7 +517,8 @@ bool ReadDistributedPiece(vtkPolyData* input, DistributedPiece& piece, std::stri
     if (piece.Keys.back() < 0)
     {
       error = std::string("a patch split over processes needs distinct, non-negative \"") +
-        OriginalIdsName + "\" (resampled samples have -1): select the patch again";
+        vtkPointDetailArrays::OriginalIdsName() +
+        "\" (resampled samples have -1): select the patch again";
       return false;
     }
     if (piece.Copied[static_cast<std::size_t>(i)])
@@ -668,7 +674,7 @@ std::vector<std::pair<pointdetail::Index, pointdetail::Index>> LoopPositionsHere
 // whether the patch split over `group` has faces (its own, or those across processes)
 bool AnyFaces(const vtkPointDetailParallel::ControllerGroup& group, vtkPolyData* input)
 {
-  vtkDataArray* across = input->GetFieldData()->GetArray(vtkPointDetailData::FaceCornerIdsName);
+  vtkDataArray* across = input->GetFieldData()->GetArray(vtkPointDetailArrays::FaceCornerIdsName());
   const bool here = input->GetNumberOfPolys() > 0 || (across && across->GetNumberOfTuples() > 0);
   return group.Sum(here ? 1.0 : 0.0) > 0.0;
 }
@@ -847,11 +853,11 @@ int vtkMeshlessParameterization::RequestData(
   if (this->ComputeFoldOvers)
   {
     vtkNew<vtkIdTypeArray> count;
-    count->SetName("FoldOverCount");
+    count->SetName(vtkPointDetailArrays::FoldOverCountName());
     count->InsertNextValue(folds.Flipped);
     fd->AddArray(count);
     vtkNew<vtkIdTypeArray> triangles;
-    triangles->SetName("FoldOverTriangles");
+    triangles->SetName(vtkPointDetailArrays::FoldOverTrianglesName());
     triangles->InsertNextValue(folds.Triangles);
     fd->AddArray(triangles);
   }
@@ -892,7 +898,7 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   const std::vector<double> loopValues = LoopValues(group, piece);
   if (std::adjacent_find(loopValues.begin(), loopValues.end()) != loopValues.end())
   {
-    vtkErrorMacro(<< "two points have the same " << BoundaryIndexName
+    vtkErrorMacro(<< "two points have the same " << vtkPointDetailArrays::BoundaryIndexName()
                   << ": the boundary loop is not a simple ordered loop");
     return 0;
   }

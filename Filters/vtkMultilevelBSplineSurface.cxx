@@ -24,7 +24,7 @@ vtkStandardNewMacro(vtkMultilevelBSplineSurface);
 vtkMultilevelBSplineSurface::vtkMultilevelBSplineSurface()
 {
   this->SetNumberOfOutputPorts(2);
-  this->SetUVArrayName(vtkPointDetailData::UVName);
+  this->SetUVArrayName(vtkPointDetailArrays::UVName());
 }
 
 vtkMultilevelBSplineSurface::~vtkMultilevelBSplineSurface()
@@ -81,7 +81,7 @@ bool FittedPoints(vtkPolyData* input, const std::vector<char>& copied, bool simp
     noneHere = copies && subset.empty();
     return true;
   }
-  vtkDataArray* mask = input->GetPointData()->GetArray(vtkPointDetailData::SimplifiedName);
+  vtkDataArray* mask = input->GetPointData()->GetArray(vtkPointDetailArrays::SimplifiedName());
   for (vtkIdType i = 0; mask && i < mask->GetNumberOfTuples(); ++i)
   {
     if (mask->GetComponent(i, 0) != 0 && !(copies && copied[static_cast<std::size_t>(i)]))
@@ -129,7 +129,7 @@ int vtkMultilevelBSplineSurface::RequestData(
   if (!FittedPoints(input, copied, this->FitOnSimplifiedSubset, controller, subset, noneMarkedHere))
   {
     vtkErrorMacro(<< "FitOnSimplifiedSubset is on but no point is marked in \""
-                  << vtkPointDetailData::SimplifiedName << "\"");
+                  << vtkPointDetailArrays::SimplifiedName() << "\"");
     return 0;
   }
 
@@ -178,7 +178,7 @@ int vtkMultilevelBSplineSurface::RequestData(
 
   WriteLattice(fit.Lattice, lattice);
   vtkNew<vtkDoubleArray> residuals;
-  residuals->SetName("LevelResiduals");
+  residuals->SetName(vtkPointDetailArrays::LevelResidualsName());
   for (double r : fit.LevelResiduals)
   {
     residuals->InsertNextValue(r);
@@ -187,7 +187,8 @@ int vtkMultilevelBSplineSurface::RequestData(
 
   surface->ShallowCopy(input);
   WritePoints(surface, base);
-  vtkSmartPointer<vtkDataArray> normalArray = MakeFloatArray(NormalsName, normals);
+  vtkSmartPointer<vtkDataArray> normalArray =
+    MakeFloatArray(vtkPointDetailArrays::NormalsName(), normals);
   surface->GetPointData()->SetNormals(normalArray);
   this->UpdateProgress(1.0);
   return 1;

@@ -56,8 +56,8 @@ int vtkPatchPaste::RequestData(
   pointdetail::BSplineLattice lattice;
   if (!ReadPoints(patchInput, patch, error) || !ReadNormals(patchInput, normals, error) ||
     !ReadPoints(hostInput, host, error) ||
-    !ReadVectors(
-      hostInput->GetPointData(), UVName, hostInput->GetNumberOfPoints(), hostUV, error) ||
+    !ReadVectors(hostInput->GetPointData(), vtkPointDetailArrays::UVName(),
+      hostInput->GetNumberOfPoints(), hostUV, error) ||
     !ReadLattice(latticeInput, lattice, error))
   {
     vtkErrorMacro(<< error);
@@ -82,15 +82,17 @@ int vtkPatchPaste::RequestData(
 
   output->ShallowCopy(patchInput);
   vtkPointData* pd = output->GetPointData();
-  pd->AddArray(MakeArray(UVName, result.Detail.UV));
-  pd->AddArray(MakeArray(DetailName, result.Detail.Detail));
+  pd->AddArray(MakeArray(vtkPointDetailArrays::UVName(), result.Detail.UV));
+  pd->AddArray(MakeArray(vtkPointDetailArrays::DetailName(), result.Detail.Detail));
   if (!result.Detail.NormalCoefficients.empty())
   {
-    pd->AddArray(MakeArray(DetailNormalName, result.Detail.NormalCoefficients));
+    pd->AddArray(
+      MakeArray(vtkPointDetailArrays::DetailNormalName(), result.Detail.NormalCoefficients));
   }
   else
   {
-    pd->RemoveArray(DetailNormalName); // one over another surface would be wrong here
+    pd->RemoveArray(
+      vtkPointDetailArrays::DetailNormalName()); // one over another surface would be wrong here
   }
   vtkNew<vtkDoubleArray> plane;
   plane->SetName("ReferencePlane");
@@ -100,7 +102,7 @@ int vtkPatchPaste::RequestData(
   plane->InsertNextTuple6(o.x(), o.y(), o.z(), n.x(), n.y(), n.z());
   output->GetFieldData()->AddArray(plane);
   vtkNew<vtkIdTypeArray> covered;
-  covered->SetName(vtkPointDetailData::CoveredHostPointsName);
+  covered->SetName(vtkPointDetailArrays::CoveredHostPointsName());
   covered->InsertNextValue(static_cast<vtkIdType>(result.CoveredCount));
   output->GetFieldData()->AddArray(covered);
   vtkNew<vtkDoubleArray> spacing;

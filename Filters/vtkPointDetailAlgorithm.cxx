@@ -43,7 +43,7 @@ pointdetail::IndexList RowsOfPoints(
   pointdetail::IndexList rows(static_cast<std::size_t>(n), -1);
   const std::vector<char> copied = vtkPointDetailParallel::CopiedPoints(points);
   auto numbersOf = [](vtkPolyData* data) {
-    vtkDataArray* numbers = data->GetPointData()->GetArray(vtkPointDetailData::OriginalIdsName);
+    vtkDataArray* numbers = data->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName());
     return numbers ? numbers : data->GetPointData()->GetGlobalIds();
   };
   vtkDataArray* local = n > 0 ? numbersOf(points) : nullptr;

@@ -18,9 +18,17 @@
  * were reconstructed through its points); FilePointCount of a point set read from a file (its
  * number of points, against which pieces split over processes are checked).
  *
- * Outputs of single stages: BlendWeight (point data of a blend or transfer: 0 the target's
- * detail, 1 the source's), Inserted (point data of a resampling: 1 for a new sample),
- * InsertedPoints and ThinnedPoints (its field data), CoveredHostPoints (field data of a paste).
+ * Arrays of single stages, each documented in its filter's header: of the selection
+ * (GeodesicDistance per point; SeedId, NumberOfNeighborsUsed, BoundaryReconstructed), of the
+ * parameterization (Corners, SolvedPointCount, SolvedOverFaces, SolvedOverTriangulation,
+ * FoldOverCount, FoldOverTriangles, FoldedFacesBefore, FoldedFacesAfter), of the fit
+ * (LevelResiduals), of the mapping (UpdatedPointCount), of the edits (EditLevel of a
+ * hierarchical edit, SculptLevel, MaximumConstraintError of a direct FFD; the inputs Pinned of
+ * FFD constraints and Displacement of a sculpting stroke), of the blend and the transfer
+ * (BlendWeight per point, 0 the target's detail and 1 the source's; TargetDetail, SourceDetail,
+ * DetailScale, SmallestWarpJacobian), of the mixing (FirstDetail, SecondDetail, FirstDetailScale,
+ * SecondDetailScale), of the resampling (Inserted per point, 1 for a new sample, and InputIds;
+ * InsertedPoints, ThinnedPoints) and of the paste (CoveredHostPoints).
  */
 #ifndef vtkPointDetailArrays_h
 #define vtkPointDetailArrays_h
@@ -50,11 +58,42 @@ public:
   static const char* FaceCornerIdsName() { return "FaceCornerIds"; }
   static const char* SurfaceReconstructedName() { return "SurfaceReconstructed"; }
   static const char* FilePointCountName() { return "FilePointCount"; }
-  // outputs of single stages: the blend's weight per point (vtkGeometricDetailBlend,
-  // vtkGeometricDetailTransfer), the resampling's new samples and their counts
-  // (vtkDetailResample), the host points a pasted patch covers (vtkPatchPaste)
+  // vtkPointPatchSelection
+  static const char* GeodesicDistanceName() { return "GeodesicDistance"; }
+  static const char* SeedIdName() { return "SeedId"; }
+  static const char* NumberOfNeighborsUsedName() { return "NumberOfNeighborsUsed"; }
+  static const char* BoundaryReconstructedName() { return "BoundaryReconstructed"; }
+  // vtkMeshlessParameterization
+  static const char* CornersName() { return "Corners"; }
+  static const char* SolvedPointCountName() { return "SolvedPointCount"; }
+  static const char* SolvedOverFacesName() { return "SolvedOverFaces"; }
+  static const char* SolvedOverTriangulationName() { return "SolvedOverTriangulation"; }
+  static const char* FoldOverCountName() { return "FoldOverCount"; }
+  static const char* FoldOverTrianglesName() { return "FoldOverTriangles"; }
+  static const char* FoldedFacesBeforeName() { return "FoldedFacesBefore"; }
+  static const char* FoldedFacesAfterName() { return "FoldedFacesAfter"; }
+  // vtkMultilevelBSplineSurface, vtkGeometricDetailMapping
+  static const char* LevelResidualsName() { return "LevelResiduals"; }
+  static const char* UpdatedPointCountName() { return "UpdatedPointCount"; }
+  // the edits of the base surface (their inputs Pinned and Displacement)
+  static const char* EditLevelName() { return "EditLevel"; }
+  static const char* SculptLevelName() { return "SculptLevel"; }
+  static const char* MaximumConstraintErrorName() { return "MaximumConstraintError"; }
+  static const char* PinnedName() { return "Pinned"; }
+  static const char* DisplacementName() { return "Displacement"; }
+  // vtkGeometricDetailBlend, vtkGeometricDetailTransfer, vtkGeometricDetailMix
   static const char* BlendWeightName() { return "BlendWeight"; }
+  static const char* TargetDetailName() { return "TargetDetail"; }
+  static const char* SourceDetailName() { return "SourceDetail"; }
+  static const char* DetailScaleName() { return "DetailScale"; }
+  static const char* SmallestWarpJacobianName() { return "SmallestWarpJacobian"; }
+  static const char* FirstDetailName() { return "FirstDetail"; }
+  static const char* SecondDetailName() { return "SecondDetail"; }
+  static const char* FirstDetailScaleName() { return "FirstDetailScale"; }
+  static const char* SecondDetailScaleName() { return "SecondDetailScale"; }
+  // vtkDetailResample, vtkPatchPaste
   static const char* InsertedName() { return "Inserted"; }
+  static const char* InputIdsName() { return "InputIds"; }
   static const char* InsertedPointsName() { return "InsertedPoints"; }
   static const char* ThinnedPointsName() { return "ThinnedPoints"; }
   static const char* CoveredHostPointsName() { return "CoveredHostPoints"; }

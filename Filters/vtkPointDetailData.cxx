@@ -137,13 +137,13 @@ bool ReadNormals(vtkPointSet* input, pointdetail::Points3& normals, std::string&
   vtkDataArray* array = pd->GetNormals();
   if (!array)
   {
-    array = pd->GetArray(NormalsName);
+    array = pd->GetArray(vtkPointDetailArrays::NormalsName());
   }
   if (!array || array->GetNumberOfComponents() != 3)
   {
     return true;
   }
-  if (!ReadVectors(pd, array->GetName() ? array->GetName() : NormalsName,
+  if (!ReadVectors(pd, array->GetName() ? array->GetName() : vtkPointDetailArrays::NormalsName(),
         input->GetNumberOfPoints(), normals, error))
   {
     return false;
@@ -326,7 +326,7 @@ void RecordFilePointCount(vtkDataObject* output, vtkIdType count)
     return;
   }
   vtkNew<vtkIdTypeArray> record;
-  record->SetName(FilePointCountName);
+  record->SetName(vtkPointDetailArrays::FilePointCountName());
   record->InsertNextValue(count);
   output->GetFieldData()->AddArray(record);
 }
@@ -334,8 +334,8 @@ void RecordFilePointCount(vtkDataObject* output, vtkIdType count)
 bool ReadLattice(vtkPolyData* input, pointdetail::BSplineLattice& lattice, std::string& error)
 {
   vtkFieldData* fd = input ? input->GetFieldData() : nullptr;
-  vtkDataArray* dims = fd ? fd->GetArray(LatticeDimensionsName) : nullptr;
-  vtkDataArray* bounds = fd ? fd->GetArray(ParameterBoundsName) : nullptr;
+  vtkDataArray* dims = fd ? fd->GetArray(vtkPointDetailArrays::LatticeDimensionsName()) : nullptr;
+  vtkDataArray* bounds = fd ? fd->GetArray(vtkPointDetailArrays::ParameterBoundsName()) : nullptr;
   if (!dims || !bounds || dims->GetNumberOfValues() != 2 || bounds->GetNumberOfValues() != 4)
   {
     error = "the lattice input is not a base surface lattice: it needs field data "
@@ -404,11 +404,11 @@ void WriteLattice(const pointdetail::BSplineLattice& lattice, vtkPolyData* outpu
   output->SetPolys(quads);
 
   vtkNew<vtkIntArray> dims;
-  dims->SetName(LatticeDimensionsName);
+  dims->SetName(vtkPointDetailArrays::LatticeDimensionsName());
   dims->SetNumberOfComponents(2);
   dims->InsertNextTuple2(nu, nv);
   vtkNew<vtkDoubleArray> bounds;
-  bounds->SetName(ParameterBoundsName);
+  bounds->SetName(vtkPointDetailArrays::ParameterBoundsName());
   bounds->SetNumberOfComponents(4);
   const auto& b = lattice.Bounds();
   bounds->InsertNextTuple4(b[0], b[1], b[2], b[3]);
@@ -475,7 +475,7 @@ void WriteEditedLattice(vtkPolyData* input, const pointdetail::BSplineLattice& e
   uv->InsertNextTuple2(handle.x(), handle.y());
   output->GetFieldData()->AddArray(uv);
   vtkNew<vtkIntArray> used;
-  used->SetName("EditLevel");
+  used->SetName(vtkPointDetailArrays::EditLevelName());
   used->InsertNextValue(level);
   output->GetFieldData()->AddArray(used);
 }

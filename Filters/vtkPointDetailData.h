@@ -31,27 +31,6 @@ class vtkPolyData;
 namespace vtkPointDetailData
 {
 
-// the data contract's array names (vtkPointDetailArrays), short to write here
-inline const char* const UVName = vtkPointDetailArrays::UVName();
-inline const char* const ParameterUVName = vtkPointDetailArrays::ParameterUVName();
-inline const char* const DetailName = vtkPointDetailArrays::DetailName();
-inline const char* const DetailNormalName = vtkPointDetailArrays::DetailNormalName();
-inline const char* const BoundaryIndexName = vtkPointDetailArrays::BoundaryIndexName();
-inline const char* const OriginalIdsName = vtkPointDetailArrays::OriginalIdsName();
-inline const char* const SimplifiedName = vtkPointDetailArrays::SimplifiedName();
-inline const char* const NormalsName = vtkPointDetailArrays::NormalsName();
-inline const char* const LatticeDimensionsName = vtkPointDetailArrays::LatticeDimensionsName();
-inline const char* const ParameterBoundsName = vtkPointDetailArrays::ParameterBoundsName();
-inline const char* const FaceCornerIdsName = vtkPointDetailArrays::FaceCornerIdsName();
-inline const char* const SurfaceReconstructedName =
-  vtkPointDetailArrays::SurfaceReconstructedName();
-inline const char* const FilePointCountName = vtkPointDetailArrays::FilePointCountName();
-inline const char* const BlendWeightName = vtkPointDetailArrays::BlendWeightName();
-inline const char* const InsertedName = vtkPointDetailArrays::InsertedName();
-inline const char* const InsertedPointsName = vtkPointDetailArrays::InsertedPointsName();
-inline const char* const ThinnedPointsName = vtkPointDetailArrays::ThinnedPointsName();
-inline const char* const CoveredHostPointsName = vtkPointDetailArrays::CoveredHostPointsName();
-
 /// Copies the points into `points`; false with a message when there are none or one is NaN
 /// or infinite.
 bool ReadPoints(vtkPointSet* input, pointdetail::Points3& points, std::string& error);

@@ -77,7 +77,7 @@ namespace
 // the number a point goes by across processes: OriginalIds, else global ids (null: none)
 vtkDataArray* PointNumbers(vtkPolyData* points)
 {
-  vtkDataArray* ids = points->GetPointData()->GetArray(vtkPointDetailData::OriginalIdsName);
+  vtkDataArray* ids = points->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName());
   return ids ? ids : points->GetPointData()->GetGlobalIds();
 }
 
@@ -226,7 +226,7 @@ bool PiecesHoldTheFile(
   const ControllerGroup& group, vtkPolyData* local, double total, std::string& error)
 {
   vtkDataArray* record = local && local->GetNumberOfPoints() > 0
-    ? local->GetFieldData()->GetArray(vtkPointDetailData::FilePointCountName)
+    ? local->GetFieldData()->GetArray(vtkPointDetailArrays::FilePointCountName())
     : nullptr;
   std::vector<double> recorded{ record && record->GetNumberOfTuples() > 0 ? -record->GetTuple1(0)
                                                                           : 0.0 };
@@ -237,7 +237,8 @@ bool PiecesHoldTheFile(
   }
   error = "the pieces hold " + std::to_string(static_cast<std::int64_t>(total)) + " of the " +
     std::to_string(static_cast<std::int64_t>(-recorded[0])) + " points the file has (field data " +
-    vtkPointDetailData::FilePointCountName + "): a process lost its piece on the way (ParaView's " +
+    vtkPointDetailArrays::FilePointCountName() +
+    "): a process lost its piece on the way (ParaView's " +
     "RedistributeDataSet does on an expat that defers reparsing; use PointSetRedistribution)";
   return false;
 }

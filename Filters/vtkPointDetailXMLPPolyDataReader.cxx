@@ -31,7 +31,7 @@ int vtkPointDetailXMLPPolyDataReader::RequestData(
   // a piece file's count is not the whole's: the check must not see it
   if (vtkPolyData* output = vtkPolyData::GetData(outputVector, 0))
   {
-    output->GetFieldData()->RemoveArray(vtkPointDetailData::FilePointCountName);
+    output->GetFieldData()->RemoveArray(vtkPointDetailArrays::FilePointCountName());
   }
   return read && !this->ReadError;
 }

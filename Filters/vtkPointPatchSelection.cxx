@@ -170,7 +170,7 @@ void WriteReconstructedFaces(const pointdetail::PatchSelection& patch,
   }
   vtkNew<vtkCellArray> polys;
   vtkNew<vtkIdTypeArray> across;
-  across->SetName(vtkPointDetailData::FaceCornerIdsName);
+  across->SetName(vtkPointDetailArrays::FaceCornerIdsName());
   across->SetNumberOfComponents(3);
   for (const auto& f : patch.Faces)
   {
@@ -228,13 +228,13 @@ void WritePatch(vtkPolyData* input, vtkPolyData* output, const pointdetail::Inde
   }
   const vtkIdType count = static_cast<vtkIdType>(rows.size());
   vtkNew<vtkIdTypeArray> ids;
-  ids->SetName(OriginalIdsName);
+  ids->SetName(vtkPointDetailArrays::OriginalIdsName());
   ids->SetNumberOfTuples(count);
   vtkNew<vtkIntArray> boundaryIndex;
-  boundaryIndex->SetName(BoundaryIndexName);
+  boundaryIndex->SetName(vtkPointDetailArrays::BoundaryIndexName());
   boundaryIndex->SetNumberOfTuples(count);
   vtkNew<vtkDoubleArray> distance;
-  distance->SetName("GeodesicDistance");
+  distance->SetName(vtkPointDetailArrays::GeodesicDistanceName());
   distance->SetNumberOfTuples(count);
   pointdetail::Points3 normals(rows.size());
   for (vtkIdType i = 0; i < count; ++i)
@@ -249,24 +249,24 @@ void WritePatch(vtkPolyData* input, vtkPolyData* output, const pointdetail::Inde
   pd->AddArray(ids);
   pd->AddArray(boundaryIndex);
   pd->AddArray(distance);
-  pd->SetNormals(MakeFloatArray(NormalsName, normals));
+  pd->SetNormals(MakeFloatArray(vtkPointDetailArrays::NormalsName(), normals));
   output->GetFieldData()->PassData(input->GetFieldData());
   output->GetFieldData()->RemoveArray(
-    vtkPointDetailData::FilePointCountName); // a patch is not the file
+    vtkPointDetailArrays::FilePointCountName()); // a patch is not the file
   vtkNew<vtkIdTypeArray> seed;
-  seed->SetName("SeedId");
+  seed->SetName(vtkPointDetailArrays::SeedIdName());
   seed->InsertNextValue(seedId);
   output->GetFieldData()->AddArray(seed);
   vtkNew<vtkIntArray> used;
-  used->SetName("NumberOfNeighborsUsed");
+  used->SetName(vtkPointDetailArrays::NumberOfNeighborsUsedName());
   used->InsertNextValue(neighbors);
   output->GetFieldData()->AddArray(used);
   vtkNew<vtkIntArray> reconstructed;
-  reconstructed->SetName("BoundaryReconstructed");
+  reconstructed->SetName(vtkPointDetailArrays::BoundaryReconstructedName());
   reconstructed->InsertNextValue(patch.BoundaryReconstructed ? 1 : 0);
   output->GetFieldData()->AddArray(reconstructed);
   vtkNew<vtkIntArray> surface;
-  surface->SetName(vtkPointDetailData::SurfaceReconstructedName);
+  surface->SetName(vtkPointDetailArrays::SurfaceReconstructedName());
   surface->InsertNextValue(patch.SurfaceReconstructed ? 1 : 0);
   output->GetFieldData()->AddArray(surface);
   if (patch.SurfaceReconstructed)

@@ -113,7 +113,7 @@ int Select(SelectOptions& o)
             << o.Output
             << (flag(vtkPointDetailArrays::SurfaceReconstructedName())
                    ? " (following the faces of the surface reconstructed through the points)"
-                   : flag("BoundaryReconstructed")
+                   : flag(vtkPointDetailArrays::BoundaryReconstructedName())
                    ? " (its loop: the boundary of the reconstructed rim)"
                    : "")
             << "\n";

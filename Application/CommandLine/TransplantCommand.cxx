@@ -171,7 +171,10 @@ int RunTransplant(const TransplantOptions& o)
   std::cout << "PointDetail transplant: " << piece->GetNumberOfPoints()
             << " donor points onto a region of " << region->GetNumberOfPoints()
             << " points (detail scale "
-            << transfer->GetOutput(0)->GetFieldData()->GetArray("DetailScale")->GetTuple1(0)
+            << transfer->GetOutput(0)
+                 ->GetFieldData()
+                 ->GetArray(vtkPointDetailArrays::DetailScaleName())
+                 ->GetTuple1(0)
             << ")\n\n"
             << reporter.Table() << "\nresults in " << out.string() << "\n";
   return 0;

@@ -128,6 +128,14 @@ def test_the_array_names_are_the_data_contracts(bumpy_plane):
     detail = pipeline.extraction.GetOutput().GetPointData()
     for name in (names.DetailName(), names.ParameterUVName(), names.DetailNormalName()):
         assert detail.GetArray(name) is not None, name
+    # the single stages' own
+    assert patch.GetArray(names.GeodesicDistanceName()) is not None
+    selected = pipeline.selection.GetOutput().GetFieldData()
+    for name in (names.SeedIdName(), names.NumberOfNeighborsUsedName()):
+        assert selected.GetArray(name) is not None, name
+    solved = pipeline.parameterization.GetOutput().GetFieldData()
+    assert solved.GetArray(names.SolvedPointCountName()) is not None
+    assert lattice.GetArray(names.LevelResidualsName()) is not None
     assert names.UVName() == "UV" and names.DetailName() == "Detail"  # (scripts spell them so)
 
 
