@@ -131,20 +131,15 @@ void WriteImages(const ImageWriter& png, vtkPolyData* model, vtkPolyData* patch,
   render::RenderView side;
   side.ViewDirection = SideDirection(normal);
   side.ViewUp = normal; // what is pulled out goes up
-  render::RenderItem whole{ model };
-  whole.Style = render::Representation::Splats;
-  render::RenderItem patchOnModel{ patch };
-  patchOnModel.Style = render::Representation::Splats;
-  patchOnModel.Color = { 0.9, 0.45, 0.2 };
+  render::RenderItem whole = render::Splats(model);
+  render::RenderItem patchOnModel = render::Splats(patch, render::PatchColor);
   png("model-and-patch.png", { whole, patchOnModel }, front);
-  render::RenderItem original{ patch };
-  original.Style = render::Representation::Splats;
+  render::RenderItem original = render::Splats(patch);
   png("original-front.png", { original }, front);
   png("original-side.png", { original }, side);
   for (const Edit& edit : edits)
   {
-    render::RenderItem item{ edit.Edited };
-    item.Style = render::Representation::Splats;
+    render::RenderItem item = render::Splats(edit.Edited);
     item.ScalarArray = "Moved";
     item.Map = render::ColorMap::Viridis;
     render::RenderItem net{ vtkPolyData::SafeDownCast(edit.Lattice->GetOutputDataObject(0)) };
@@ -160,11 +155,8 @@ void WriteImages(const ImageWriter& png, vtkPolyData* model, vtkPolyData* patch,
   resampled.Map = render::ColorMap::CoolToWarm;
   resampled.ScalarRange = std::array<double, 2>{ 0.0, 1.0 };
   png("resample.png", { resampled }, side);
-  render::RenderItem host{ hostOnTwist };
-  host.Style = render::Representation::Splats;
-  render::RenderItem piece{ pasted };
-  piece.Style = render::Representation::Splats;
-  piece.Color = { 0.9, 0.45, 0.2 };
+  render::RenderItem host = render::Splats(hostOnTwist);
+  render::RenderItem piece = render::Splats(pasted, render::PatchColor);
   png("paste.png", { host, piece }, front);
 }
 

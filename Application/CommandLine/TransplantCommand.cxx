@@ -147,22 +147,15 @@ int RunTransplant(const TransplantOptions& o)
     render::RenderView donorView;
     donorView.ViewDirection = Vec{ -donorNormal[0], -donorNormal[1], -donorNormal[2] };
     const ImageWriter png{ out, o.ImageSize };
-    render::RenderItem restItem{ rest };
-    restItem.Style = render::Representation::Splats;
-    render::RenderItem regionItem{ region };
-    regionItem.Style = render::Representation::Splats;
-    regionItem.Color = { 0.9, 0.45, 0.2 };
+    render::RenderItem restItem = render::Splats(rest);
+    render::RenderItem regionItem = render::Splats(region, render::PatchColor);
     png("region-before.png", { restItem, regionItem }, view);
-    render::RenderItem donorItem{ piece };
-    donorItem.Style = render::Representation::Splats;
-    donorItem.Color = { 0.3, 0.55, 0.9 };
+    render::RenderItem donorItem = render::Splats(piece, render::OtherPatchColor);
     png("donor-patch.png", { donorItem }, donorView);
-    render::RenderItem transplanted{ transfer->GetOutput(0) };
-    transplanted.Style = render::Representation::Splats;
-    transplanted.Color = { 0.3, 0.55, 0.9 };
+    render::RenderItem transplanted =
+      render::Splats(transfer->GetOutput(0), render::OtherPatchColor);
     png("transplanted.png", { restItem, transplanted }, view);
-    render::RenderItem alone{ transfer->GetOutput(0) };
-    alone.Style = render::Representation::Splats;
+    render::RenderItem alone = render::Splats(transfer->GetOutput(0));
     png("transplanted-region.png", { alone }, view);
     alone.ScalarArray = vtkPointDetailArrays::BlendWeightName();
     alone.Map = render::ColorMap::Viridis;

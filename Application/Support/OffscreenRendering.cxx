@@ -465,4 +465,12 @@ bool RenderToPNG(const std::vector<RenderItem>& items, const std::string& path, 
     error);
 }
 
+RenderItem Splats(vtkPolyData* data, const std::array<double, 3>& color)
+{
+  RenderItem item{ data };
+  item.Style = Representation::Splats;
+  item.Color = color;
+  return item;
+}
+
 } // namespace pointdetail::render

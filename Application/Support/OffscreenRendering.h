@@ -54,6 +54,12 @@ struct RenderItem
   std::optional<std::array<double, 2>> ScalarRange;
 };
 
+/// The points of `data` as splats, of one colour.
+RenderItem Splats(vtkPolyData* data, const std::array<double, 3>& color = { { 0.75, 0.75, 0.75 } });
+/// The colours the renderings mark a patch with: on its model, and coming from another.
+constexpr std::array<double, 3> PatchColor{ { 0.9, 0.45, 0.2 } };
+constexpr std::array<double, 3> OtherPatchColor{ { 0.3, 0.55, 0.9 } };
+
 /// Camera and background. The camera always fits the whole scene.
 struct RenderView
 {
