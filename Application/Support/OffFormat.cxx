@@ -336,24 +336,9 @@ bool WriteOff(
       out += normals ? "NOFF\n" : "OFF\n";
       out += std::to_string(data->GetNumberOfPoints()) + " " +
         std::to_string(numberOfPolys + static_cast<vtkIdType>(strips.size())) + " 0\n";
-      double p[3], n[3];
       for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
       {
-        data->GetPoint(i, p);
-        AppendNumber(out, p[0], false);
-        out += ' ';
-        AppendNumber(out, p[1], false);
-        out += ' ';
-        AppendNumber(out, p[2], false);
-        if (normals)
-        {
-          normals->GetTuple(i, n);
-          for (double v : n)
-          {
-            out += ' ';
-            AppendNumber(out, v, normalsAreFloat);
-          }
-        }
+        AppendPointAndNormal(out, data, i, normals, normalsAreFloat);
         if (colors)
         {
           for (int c = 0; c < colors->GetNumberOfComponents(); ++c)

@@ -3,6 +3,9 @@
 
 #include "TextParsing.h"
 
+#include <vtkDataArray.h>
+#include <vtkPointSet.h>
+
 #include <charconv>
 #include <cstdio>
 
@@ -64,6 +67,28 @@ bool WriteTextFile(const std::string& temporaryPath, const std::string& path,
     ok = false;
   }
   return ok;
+}
+
+void AppendPointAndNormal(
+  std::string& out, vtkPointSet* data, vtkIdType i, vtkDataArray* normals, bool normalsAreFloat)
+{
+  double p[3];
+  data->GetPoint(i, p);
+  AppendNumber(out, p[0], false);
+  out += ' ';
+  AppendNumber(out, p[1], false);
+  out += ' ';
+  AppendNumber(out, p[2], false);
+  if (normals)
+  {
+    double n[3];
+    normals->GetTuple(i, n);
+    for (double v : n)
+    {
+      out += ' ';
+      AppendNumber(out, v, normalsAreFloat);
+    }
+  }
 }
 
 } // namespace pointdetail::io::detail

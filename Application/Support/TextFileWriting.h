@@ -3,8 +3,13 @@
 // Private to the point set files (PointSetIO.h): not part of the public API.
 #pragma once
 
+#include <vtkType.h>
+
 #include <functional>
 #include <string>
+
+class vtkDataArray;
+class vtkPointSet;
 
 namespace pointdetail::io::detail
 {
@@ -14,6 +19,11 @@ namespace pointdetail::io::detail
 // printed as double: they are read back as double, and a float's shortest text can be off by
 // half a float step (3e-5 at 1000).
 void AppendNumber(std::string& out, double value, bool asFloat);
+
+// Point i of `data` as "x y z", then its normal's "nx ny nz" when `normals` is given (its values
+// as float when `normalsAreFloat`), without the line's end: an OFF or XYZ vertex line.
+void AppendPointAndNormal(
+  std::string& out, vtkPointSet* data, vtkIdType i, vtkDataArray* normals, bool normalsAreFloat);
 
 // Writes the text `produce` appends to its buffer into the new file `temporaryPath`; messages name
 // `path`, the file the caller means. `produce` calls `flush` now and then, which writes the

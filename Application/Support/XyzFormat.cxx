@@ -87,24 +87,9 @@ bool WriteXyz(
   return WriteTextFile(
     temporaryPath, path,
     [&](std::string& out, const std::function<bool()>& flush) {
-      double p[3], n[3];
       for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
       {
-        data->GetPoint(i, p);
-        AppendNumber(out, p[0], false);
-        out += ' ';
-        AppendNumber(out, p[1], false);
-        out += ' ';
-        AppendNumber(out, p[2], false);
-        if (normals)
-        {
-          normals->GetTuple(i, n);
-          for (double v : n)
-          {
-            out += ' ';
-            AppendNumber(out, v, normalsAreFloat);
-          }
-        }
+        AppendPointAndNormal(out, data, i, normals, normalsAreFloat);
         out += '\n';
         if (!flush())
         {

@@ -2,6 +2,7 @@
 #include "DetailExtraction.h"
 #include "DetailMapping.h"
 #include "DetailResampling.h"
+#include "DetailedPatch.h"
 #include "KdTree.h"
 #include "MultilevelBSplineFit.h"
 #include "SyntheticPatches.h"
@@ -16,20 +17,11 @@ using namespace pointdetail;
 
 namespace
 {
-struct Scene
+struct Scene : synthetic::DetailedPatch
 {
-  synthetic::GridPatch Patch = synthetic::MakeBumpyGrid(80, { { 0.5, 0.5, 0.05, 0.01 } }, 0.2);
-  BSplineLattice Lattice;
-  DetailExtractionResult Detail;
-
   Scene()
+    : DetailedPatch(synthetic::MakeBumpyGrid(80, { { 0.5, 0.5, 0.05, 0.01 } }, 0.2))
   {
-    MultilevelFitOptions options;
-    options.NumberOfLevels = 3;
-    options.InitialSpansU = options.InitialSpansV = 4;
-    this->Lattice = FitMultilevelBSpline(this->Patch.UV, this->Patch.Points, {}, options).Lattice;
-    this->Detail =
-      ExtractDetail(this->Lattice, this->Patch.UV, this->Patch.Points, this->Patch.Normals, {});
   }
 };
 

@@ -1,5 +1,6 @@
 #include "DetailExtraction.h"
 #include "DetailMapping.h"
+#include "DetailedPatch.h"
 #include "KdTree.h"
 #include "MultilevelBSplineFit.h"
 #include "PatchPaste.h"
@@ -14,20 +15,11 @@ using namespace pointdetail;
 namespace
 {
 // the flat host over [0,1]^2 (spacing 1/99) and its base surface
-struct Host
+struct Host : synthetic::DetailedPatch
 {
-  synthetic::GridPatch Patch = synthetic::MakeBumpyGrid(100, {}, 0.3);
-  BSplineLattice Lattice;
-  DetailExtractionResult Detail;
-
   Host()
+    : DetailedPatch(synthetic::MakeBumpyGrid(100, {}, 0.3))
   {
-    MultilevelFitOptions options;
-    options.NumberOfLevels = 3;
-    options.InitialSpansU = options.InitialSpansV = 4;
-    this->Lattice = FitMultilevelBSpline(this->Patch.UV, this->Patch.Points, {}, options).Lattice;
-    this->Detail =
-      ExtractDetail(this->Lattice, this->Patch.UV, this->Patch.Points, this->Patch.Normals, {});
   }
 };
 
