@@ -4,8 +4,11 @@
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 add_library(PointDetailEditor STATIC
   EditHistory.h
+  DocumentPoints.h
   EditorDocument.cxx
   EditorDocument.h
+  EditorDocumentEdits.cxx
+  EditorDocumentTwoModels.cxx
   EditorWindow.cxx
   EditorWindow.h
   EditorWindowTwoModels.cxx
