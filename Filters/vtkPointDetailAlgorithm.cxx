@@ -145,12 +145,20 @@ void SharedOutByOwner(
   output->GetFieldData()->ShallowCopy(whole->GetFieldData());
 }
 
+// Where this process's points are in the whole gathered from every process: its first row
+// there, its number of rows, and the whole row of each of its points (RowsOfPoints).
+struct PieceRows
+{
+  vtkIdType First = 0;
+  vtkIdType Own = 0;
+  pointdetail::IndexList Rows;
+};
+
 // `points` gathered from every process, each point tagged with its process so that each takes
-// its own back (a copy of another process's point is not gathered: its owner's stands for it).
-// With `firstRow`: this process's first row in the whole, its number of rows, and the whole row
-// of each of its points (RowsOfPoints).
-vtkSmartPointer<vtkDataObject> GatheredWithRows(vtkMultiProcessController* controller,
-  vtkPolyData* points, vtkIdType& firstRow, vtkIdType& ownRows, pointdetail::IndexList& rows)
+// its own back (a copy of another process's point is not gathered: its owner's stands for it);
+// with `rows`, where this process's points are in it.
+vtkSmartPointer<vtkDataObject> GatheredWithRows(
+  vtkMultiProcessController* controller, vtkPolyData* points, PieceRows* rows)
 {
   const int rank = controller->GetLocalProcessId();
   auto tagged = vtkSmartPointer<vtkPolyData>::New();
@@ -165,24 +173,20 @@ vtkSmartPointer<vtkDataObject> GatheredWithRows(vtkMultiProcessController* contr
   owner->Fill(rank);
   tagged->GetPointData()->AddArray(owner);
   const vtkSmartPointer<vtkPolyData> whole = vtkPointDetailParallel::Gathered(controller, tagged);
+  if (!rows)
+  {
+    return whole;
+  }
   // the pieces follow one another in rank order: this process's rows are those tagged with it
   vtkDataArray* tags = whole->GetPointData()->GetArray(OwnerName);
   for (vtkIdType i = 0; tags && i < tags->GetNumberOfTuples(); ++i)
   {
     const long from = std::lround(tags->GetTuple1(i));
-    firstRow += from < rank;
-    ownRows += from == rank;
+    rows->First += from < rank;
+    rows->Own += from == rank;
   }
-  rows = RowsOfPoints(points, whole, firstRow, ownRows);
+  rows->Rows = RowsOfPoints(points, whole, rows->First, rows->Own);
   return whole;
-}
-
-vtkSmartPointer<vtkDataObject> GatheredWithRows(
-  vtkMultiProcessController* controller, vtkPolyData* points)
-{
-  vtkIdType firstRow = 0, ownRows = 0;
-  pointdetail::IndexList rows;
-  return GatheredWithRows(controller, points, firstRow, ownRows, rows);
 }
 
 // The rows `rows` of `whole` (this process's points of an input, its copies of others' too)
@@ -253,10 +257,7 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request,
   const int ports = this->GetNumberOfInputPorts();
   std::vector<vtkSmartPointer<vtkInformationVector>> wholeInputs(static_cast<std::size_t>(ports));
   std::vector<vtkInformationVector*> raw(static_cast<std::size_t>(ports));
-  std::vector<vtkIdType> firstRow(static_cast<std::size_t>(ports), 0); // this process's rows
-  std::vector<vtkIdType> ownRows(static_cast<std::size_t>(ports), 0);
-  std::vector<pointdetail::IndexList> wholeRows(
-    static_cast<std::size_t>(ports)); // of each point here
+  std::vector<PieceRows> pieceRows(static_cast<std::size_t>(ports)); // this process's points
   for (int p = 0; p < ports; ++p)
   {
     auto& vector = wholeInputs[static_cast<std::size_t>(p)];
@@ -270,11 +271,9 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request,
       auto* points = vtkPolyData::SafeDownCast(local);
       if (gather)
       {
-        // (the rows of a port's first connection: the filters have one each)
-        whole = c == 0
-          ? GatheredWithRows(controller, points, firstRow[static_cast<std::size_t>(p)],
-              ownRows[static_cast<std::size_t>(p)], wholeRows[static_cast<std::size_t>(p)])
-          : GatheredWithRows(controller, points);
+        // (the rows of a port's first connection only: the filters have one each)
+        whole = GatheredWithRows(
+          controller, points, c == 0 ? &pieceRows[static_cast<std::size_t>(p)] : nullptr);
       }
       else if (share && (points || !local))
       {
@@ -296,9 +295,9 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request,
   }
   // every process's points found in the whole (a copy whose owner no process has is not)
   bool found = true;
-  for (const auto& list : wholeRows)
+  for (const auto& rows : pieceRows)
   {
-    found = found && std::find(list.begin(), list.end(), -1) == list.end();
+    found = found && std::find(rows.Rows.begin(), rows.Rows.end(), -1) == rows.Rows.end();
   }
   if (!vtkPointDetailParallel::AllAgree(controller, found))
   {
@@ -308,8 +307,13 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request,
   this->Whole = true;
   const int ok = this->RequestData(request, raw.data(), wholeOutputs);
   this->Whole = false;
-  this->WholeFirstRow = firstRow;
-  this->WholeRows = wholeRows;
+  this->WholeFirstRow.clear();
+  this->WholeRows.clear();
+  for (const PieceRows& rows : pieceRows)
+  {
+    this->WholeFirstRow.push_back(rows.First);
+    this->WholeRows.push_back(rows.Rows);
+  }
   for (int o = 0; ok && o < this->GetNumberOfOutputPorts(); ++o)
   {
     vtkPolyData* whole = vtkPolyData::GetData(wholeOutputs, o);
@@ -326,7 +330,7 @@ int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request,
     }
     else
     {
-      SharedOutAsInput(whole, wholeRows[static_cast<std::size_t>(rows)],
+      SharedOutAsInput(whole, pieceRows[static_cast<std::size_t>(rows)].Rows,
         vtkPolyData::GetData(inputVector[rows], 0), output);
     }
     output->GetPointData()->RemoveArray(OwnerName);
