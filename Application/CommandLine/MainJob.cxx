@@ -101,10 +101,7 @@ struct Stage
 
   void operator()(const std::string& name, vtkAlgorithm* algorithm, vtkIdType points) const
   {
-    if (!this->Reporter.Run(name, algorithm, points))
-    {
-      throw CommandError("the " + name + " stage failed (see the error above)");
-    }
+    this->Reporter.Run(name, algorithm, points);
   }
 };
 

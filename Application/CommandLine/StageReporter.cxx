@@ -1,6 +1,7 @@
 #include "StageReporter.h"
 
 #include "CommandSupport.h"
+#include "VtkMessageCapture.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
@@ -44,7 +45,7 @@ StageReporter::StageReporter(bool quiet)
 {
 }
 
-bool StageReporter::Run(const std::string& stage, vtkAlgorithm* algorithm, long long points)
+void StageReporter::Run(const std::string& stage, vtkAlgorithm* algorithm, long long points)
 {
   ProgressState state{ stage };
   vtkNew<vtkCallbackCommand> callback;
@@ -57,15 +58,29 @@ bool StageReporter::Run(const std::string& stage, vtkAlgorithm* algorithm, long 
     tag = algorithm->AddObserver(vtkCommand::ProgressEvent, callback);
   }
   const auto start = std::chrono::steady_clock::now();
-  const int ok = algorithm->GetExecutive()->Update();
+  bool ok = false;
+  std::string warnings, failure;
+  {
+    const io::VtkMessageCapture messages(algorithm);
+    ok = algorithm->GetExecutive()->Update() != 0 && !messages.Failed(algorithm);
+    warnings = messages.Warnings();
+    failure = messages.Describe("it said nothing more");
+  }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!this->Quiet)
   {
     algorithm->RemoveObserver(tag);
   }
+  if (!ok)
+  {
+    throw CommandError("the " + stage + " stage failed: " + failure);
+  }
+  if (!warnings.empty())
+  {
+    std::cerr << stage << ": warning: " << warnings << "\n";
+  }
   this->Record(stage, seconds, points);
-  return ok != 0;
 }
 
 void StageReporter::Record(const std::string& stage, double seconds, long long points)
@@ -104,10 +119,7 @@ std::string StageReporter::Table() const
 void RunStage(
   StageReporter& reporter, const std::string& stage, vtkAlgorithm* algorithm, vtkPolyData* input)
 {
-  if (!reporter.Run(stage, algorithm, input->GetNumberOfPoints()))
-  {
-    throw CommandError("the " + stage + " stage failed (see the error above)");
-  }
+  reporter.Run(stage, algorithm, input->GetNumberOfPoints());
 }
 
 void RunStageAndWrite(const std::string& stage, vtkAlgorithm* algorithm, vtkPolyData* input,

@@ -16,9 +16,10 @@ class StageReporter
 public:
   explicit StageReporter(bool quiet = false);
 
-  /// Updates `algorithm`, showing its progress events as "stage: 42%" on stderr. Returns false
-  /// when the update failed (the filter has printed why).
-  bool Run(const std::string& stage, vtkAlgorithm* algorithm, long long points);
+  /// Updates `algorithm`, showing its progress events as "stage: 42%" on stderr; what it warns
+  /// of, a line each. Throws CommandError saying what the algorithm said when it fails (said
+  /// once: VTK's own report and the executive's are not printed).
+  void Run(const std::string& stage, vtkAlgorithm* algorithm, long long points);
 
   /// Times a step that is not a VTK algorithm (reading, writing, rendering).
   void Record(const std::string& stage, double seconds, long long points);

@@ -309,3 +309,14 @@ def test_the_thread_count_changes_nothing_but_the_time(tmp_path):
         assert np.array_equal(one, several), np.abs(one - several).max()
     result = run("--threads", "0", "select", expect=2)
     assert "--threads" in result.stderr
+
+
+def test_a_failing_stage_says_why_once(tmp_path):
+    # the filter's own message, on one line: not VTK's log line with an address, nor the
+    # executive's dump of the request
+    result = run("fit", "--input", os.path.join(DATA, "spot.obj"), "--lattice", str(tmp_path / "l.vtp"),
+                 "--quiet", expect=1)
+    lines = [line for line in result.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1, result.stderr
+    assert lines[0].startswith("pointdetail fit: error: ") and '"UV"' in lines[0], result.stderr
+    assert "0x" not in result.stderr and "REQUEST_DATA" not in result.stderr
