@@ -1,9 +1,12 @@
 #include "vtkBaseSurfaceSculpt.h"
 
 #include "DetailExtraction.h"
+#include "Error.h"
 #include "StrokeSculpt.h"
 #include "vtkPointDetailData.h"
 #include "vtkPointDetailParallel.h"
+
+#include <Eigen/Geometry>
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -76,9 +79,24 @@ int vtkBaseSurfaceSculpt::RequestData(
   const bool computed = CallCore(this, [&] {
     if (uv.empty())
     {
+      // a stroke drawn away from the patch would bend its nearest border: refuse it
+      double nearest = std::numeric_limits<double>::infinity();
       for (const auto& p : points)
       {
         uv.push_back(pointdetail::NearestParameter(lattice, p));
+        nearest = std::min(nearest, (lattice.Evaluate(uv.back().x(), uv.back().y()) - p).norm());
+      }
+      Eigen::AlignedBox3d box; // (of the control net: without a width, a tenth of its size)
+      for (const auto& c : lattice.Points())
+      {
+        box.extend(c);
+      }
+      const double reach = this->Width > 0.0 ? this->Width : 0.1 * box.diagonal().norm();
+      if (!(nearest <= reach))
+      {
+        throw pointdetail::Error("the stroke is not on the patch: its nearest point is " +
+          std::to_string(nearest) + " from the base surface, more than the width " +
+          std::to_string(reach));
       }
     }
     if (vectors.empty())

@@ -444,6 +444,12 @@ bool FindHandle(const pointdetail::BSplineLattice& lattice, const double handle[
     error = "the handle point is not finite";
     return false;
   }
+  if (!(radius > 0.0 && std::isfinite(radius)))
+  {
+    error = "the radius of the edited region must be positive and finite (it is " +
+      std::to_string(radius) + ")";
+    return false;
+  }
   uv = pointdetail::NearestParameter(lattice, p);
   const double distance = (lattice.Evaluate(uv.x(), uv.y()) - p).norm();
   if (!(distance <= radius))

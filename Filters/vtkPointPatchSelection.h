@@ -91,8 +91,9 @@ public:
 
   ///@{
   /**
-   * Where the patch is centred: the input point nearest to this position is the seed.
-   * Default (0, 0, 0). Unused with a SelectionArrayName.
+   * Where the patch is centred: the input point nearest to this position is the seed (an
+   * error when that is farther than the Radius: the seed is not on the model). Default
+   * (0, 0, 0). Unused with a SelectionArrayName.
    */
   vtkSetVector3Macro(SeedPoint, double);
   vtkGetVector3Macro(SeedPoint, double);

@@ -1,7 +1,11 @@
 #include "CommandOptions.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
+#include <sstream>
+#include <utility>
 
 namespace pointdetail::cli
 {
@@ -20,7 +24,61 @@ const CLI::Validator Finite(
     return std::string();
   },
   "", "finite");
+
+const CLI::Validator VtpFile(
+  [](std::string& path) {
+    const auto dot = path.rfind('.');
+    std::string extension = dot == std::string::npos ? "" : path.substr(dot);
+    for (char& c : extension)
+    {
+      c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    if (extension != ".vtp")
+    {
+      return "'" + path +
+        "': this file carries arrays (UV, Detail, a lattice) that only VTP holds; write a .vtp";
+    }
+    return std::string();
+  },
+  "", "vtp");
+
+std::string Number(double value)
+{
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+// a check of the number a value holds: `accept` takes it, or `refusal` says why not
+CLI::Validator NumberCheck(std::function<bool(double)> accept, std::string refusal)
+{
+  return CLI::Validator(
+    [accept = std::move(accept), refusal = std::move(refusal)](std::string& text) {
+      const double value = std::strtod(text.c_str(), nullptr);
+      return accept(value) ? std::string() : "'" + text + "' " + refusal;
+    },
+    "", "number");
+}
 } // namespace
+
+CLI::Option* AddDataFile(CLI::App& command, const std::string& name, std::string& path,
+  const std::string& help, bool required)
+{
+  CLI::Option* option = AddOptionalFile(command, name, path, help + " (VTP)")->check(VtpFile);
+  return required ? option->required() : option;
+}
+
+CLI::Option* Bounded(CLI::Option* option, double low, double high)
+{
+  option->description(option->get_description() + " (" + Number(low) + " to " + Number(high) + ")");
+  return option->check(
+    NumberCheck([low, high](double value) { return value >= low && value <= high; },
+      "is not between " + Number(low) + " and " + Number(high)));
+}
+
+CLI::Option* NotNegative(CLI::Option* option)
+{
+  return option->check(NumberCheck([](double value) { return value >= 0.0; }, "is negative"));
+}
 
 CLI::Option* AddFile(
   CLI::App& command, const std::string& name, std::string& path, const std::string& help)
@@ -66,9 +124,9 @@ CLI::Option* AddQuiet(CLI::App& command, bool& quiet)
 
 CLI::Option* AddImageSize(CLI::App& command, int& size)
 {
-  return AddInteger(
-    command, "--image-size", size, "width and height of the images in pixels, 16 to 8192")
-    ->check(CLI::Range(16, 8192).description(""));
+  return Bounded(
+    AddInteger(command, "--image-size", size, "width and height of the images in pixels"), 16,
+    8192);
 }
 
 } // namespace pointdetail::cli

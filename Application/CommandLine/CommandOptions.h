@@ -41,6 +41,14 @@ CLI::Option* AddInteger(CLI::App& command, const std::string& name, int& value,
 /// `most` when `most` is larger.
 CLI::Option* AddNumbers(CLI::App& command, const std::string& name, std::vector<double>& values,
   const std::string& typeName, const std::string& help, int count, int most = 0);
+/// A file that carries the arrays the next stage reads (UV, Detail, a lattice's): VTP, the one
+/// format of the tool that holds them.
+CLI::Option* AddDataFile(CLI::App& command, const std::string& name, std::string& path,
+  const std::string& help, bool required = true);
+/// The option's value must lie in [low, high] (the help says so).
+CLI::Option* Bounded(CLI::Option* option, double low, double high);
+/// The option's value must not be negative.
+CLI::Option* NotNegative(CLI::Option* option);
 /// --quiet: no progress on stderr (every subcommand has it).
 CLI::Option* AddQuiet(CLI::App& command, bool& quiet);
 /// --image-size N: width and height of renderings in pixels, 16 to 8192.

@@ -31,7 +31,7 @@ struct LatticeEdit
   void Declare(CLI::App& command)
   {
     AddFile(command, "--lattice", this->Lattice, "the base surface's control lattice");
-    AddFile(command, "--output", this->Output, "the edited lattice");
+    AddDataFile(command, "--output", this->Output, "the edited lattice");
   }
   // runs `edit` (its input set here) and writes its output
   void Run(const char* stage, vtkPolyDataAlgorithm* edit) const
@@ -119,18 +119,22 @@ Runner DeclareTwist(CLI::App& command)
     vtkNew<vtkBaseSurfaceTwist> Twist;
     LatticeEdit Edit;
     std::vector<double> Handle, Axis;
-    double Angle = Twist->GetAngle(), Radius = 0.0, Falloff = 0.0;
+    double Angle = 0.0, Radius = 0.0, Falloff = 0.0;
     int Level = 0;
   };
   auto o = std::make_shared<Options>();
   o->Edit.Declare(command);
   AddNumbers(command, "--handle", o->Handle, "X,Y,Z", "the handle point", 3)->required();
-  AddNumber(command, "--angle", o->Angle, "the turn at the handle", "DEGREES");
+  AddNumber(command, "--angle", o->Angle, "the turn at the handle", "DEGREES")->required();
   DeclareRegion(command, o->Radius, o->Falloff, o->Level, o->Twist.GetPointer());
   AddNumbers(command, "--axis", o->Axis, "X,Y,Z",
     "the axis turned about (default: the base surface's normal at the handle)", 3);
   AddQuiet(command, o->Edit.Quiet);
   return [o] {
+    if (o->Angle == 0.0)
+    {
+      throw UsageError("--angle 0 turns nothing");
+    }
     vtkBaseSurfaceTwist* twist = o->Twist;
     twist->SetHandlePoint(o->Handle[0], o->Handle[1], o->Handle[2]);
     twist->SetAngle(o->Angle);
@@ -203,9 +207,10 @@ Runner DeclarePaste(CLI::App& command)
   AddFile(command, "--patch", o->Patch, "the patch to paste, where it lands");
   AddFile(command, "--host", o->Host, "the host patch with UV");
   AddFile(command, "--lattice", o->Lattice, "the host's base surface");
-  AddFile(command, "--output", o->Output, "the pasted patch, with its detail over the host's base");
-  AddOptionalFile(
-    command, "--host-output", o->HostOutput, "the host without the points the patch covers");
+  AddDataFile(
+    command, "--output", o->Output, "the pasted patch, with its detail over the host's base");
+  AddDataFile(
+    command, "--host-output", o->HostOutput, "the host without the points the patch covers", false);
   AddNumber(command, "--search-radius", o->SearchRadius,
     "host points searched within this multiple of the patch's radius", "F");
   AddNumber(command, "--coverage-radius", o->CoverageRadius,
@@ -245,12 +250,12 @@ Runner DeclareResample(CLI::App& command)
   AddFile(command, "--input", o->Input, "the patch with UV and Detail");
   AddFile(command, "--original", o->Original, "the lattice the detail was extracted on");
   AddFile(command, "--deformed", o->Deformed, "the edited lattice");
-  AddFile(command, "--output", o->Output, "the resampled detailed patch on the edited lattice");
+  AddDataFile(command, "--output", o->Output, "the resampled detailed patch on the edited lattice");
   AddNumber(command, "--insertion-ratio", o->InsertionRatio,
     "split edges longer than this times the original local length", "R");
   AddNumber(command, "--thinning-ratio", o->ThinningRatio,
     "thin points closer than this times their original spacing", "R");
-  AddInteger(command, "--passes", o->Passes, "refinement passes");
+  Bounded(AddInteger(command, "--passes", o->Passes, "refinement passes"), 1, 32);
   AddQuiet(command, o->Quiet);
   return [o] {
     const auto input = ReadInput(o->Input);

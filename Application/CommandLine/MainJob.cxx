@@ -318,13 +318,12 @@ Runner DeclareMainJob(CLI::App& command)
   o->Job.Output = "pointdetail-run";
   o->Job.ImageSize = 800;
   o->Job.Declare(command, "the model");
-  AddInteger(command, "--levels", o->Levels, "levels of the base surface");
-  command
-    .add_option("--simplified", o->Simplified,
-      "points solved by the hybrid parameterization, the rest embedded (default: a fifth of "
-      "the patch, at most 20000; 0: all)")
-    ->type_name("N")
-    ->check(CLI::NonNegativeNumber.description(""));
+  Bounded(AddInteger(command, "--levels", o->Levels, "levels of the base surface"), 1, 16);
+  NotNegative(command
+                .add_option("--simplified", o->Simplified,
+                  "points solved by the hybrid parameterization, the rest embedded (default: a "
+                  "fifth of the patch, at most 20000; 0: all)")
+                ->type_name("N"));
   command.add_flag("--no-render", o->NoRender, "skip the PNG renderings");
   return [o] { return RunMainJob(*o); };
 }

@@ -125,10 +125,12 @@ Runner DeclareSelect(CLI::App& command)
 {
   auto o = std::make_shared<SelectOptions>();
   AddFile(command, "--input", o->Input, "the model (points, or a mesh)");
-  AddFile(command, "--output", o->Output, "the patch");
+  AddDataFile(command, "--output", o->Output, "the patch");
   AddNumbers(command, "--seed", o->Seed, "X,Y,Z", "the model point nearest this is the seed", 3);
   AddNumber(command, "--radius", o->Radius, "geodesic radius of the patch", "R");
-  AddInteger(command, "--neighbors", o->Neighbors, "size of the k-nearest-neighbour graph", "K");
+  Bounded(
+    AddInteger(command, "--neighbors", o->Neighbors, "size of the k-nearest-neighbour graph", "K"),
+    3, 100);
   command.add_flag("--no-widen", o->NoWiden,
     "fail rather than try wider neighbourhoods when the rim does not close");
   command.add_flag("--rim-only", o->RimOnly,
@@ -159,10 +161,10 @@ Runner DeclareParameterize(CLI::App& command)
   };
   auto o = std::make_shared<Options>();
   AddFile(command, "--input", o->Input, "the patch (BoundaryIndex from the selection)");
-  AddFile(command, "--output", o->Output, "the patch with UV");
-  AddInteger(command, "--neighbors", o->Neighbors, "neighbourhood size", "K");
-  AddInteger(command, "--simplified", o->Simplified,
-    "solve only about N points and embed the rest (0: solve all)");
+  AddDataFile(command, "--output", o->Output, "the patch with UV");
+  Bounded(AddInteger(command, "--neighbors", o->Neighbors, "neighbourhood size", "K"), 3, 64);
+  NotNegative(AddInteger(command, "--simplified", o->Simplified,
+    "solve only about N points and embed the rest (0: solve all)"));
   AddNumbers(command, "--bounds", o->Bounds, "U0,U1,V0,V1", "the rectangle (default 0,1,0,1)", 4);
   AddNumbers(command, "--corners", o->Corners, "A,B,C,D",
     "BoundaryIndex of the rim points on the corners (default: chosen)", 4);
@@ -204,9 +206,9 @@ Runner DeclareFit(CLI::App& command)
   };
   auto o = std::make_shared<Options>();
   AddFile(command, "--input", o->Input, "the patch with UV");
-  AddFile(command, "--lattice", o->Lattice, "the base surface's control lattice");
+  AddDataFile(command, "--lattice", o->Lattice, "the base surface's control lattice");
   AddOptionalFile(command, "--base", o->Base, "the base surface at every point");
-  AddInteger(command, "--levels", o->Levels, "number of levels");
+  Bounded(AddInteger(command, "--levels", o->Levels, "number of levels"), 1, 16);
   AddNumbers(command, "--initial-size", o->InitialSize, "M[,N]",
     "spans of the coarsest lattice in u and v (default 2)", 1, 2);
   command.add_flag("--simplified-subset", o->SimplifiedSubset,
@@ -240,7 +242,7 @@ Runner DeclareExtract(CLI::App& command)
   auto o = std::make_shared<Options>();
   AddFile(command, "--input", o->Input, "the patch with UV");
   AddFile(command, "--lattice", o->Lattice, "its base surface");
-  AddFile(command, "--output", o->Output, "the patch with Detail (u,v,r,s,t)");
+  AddDataFile(command, "--output", o->Output, "the patch with Detail (u,v,r,s,t)");
   command.add_flag("--no-projection", o->NoProjection,
     "keep each point's own (u,v) instead of its foot point on the base surface");
   AddNumber(command, "--margin", o->Margin,
@@ -328,9 +330,11 @@ Runner DeclareTransfer(CLI::App& command)
   auto o = std::make_shared<Options>();
   AddFile(command, "--source", o->Source, "the source patch with UV");
   AddFile(command, "--target", o->Target, "the target patch with UV");
-  AddFile(command, "--output", o->Output, "the target with the source's detail");
-  AddOptionalFile(command, "--lattice", o->Lattice, "the target's base surface");
-  AddInteger(command, "--levels", o->Levels, "levels of both base surfaces: finer detail moves");
+  AddDataFile(command, "--output", o->Output, "the target with the source's detail");
+  AddDataFile(command, "--lattice", o->Lattice, "the target's base surface", false);
+  Bounded(
+    AddInteger(command, "--levels", o->Levels, "levels of both base surfaces: finer detail moves"),
+    1, 12);
   AddNumber(command, "--scale", o->Scale, "detail scale (0: from the base surfaces' sizes)", "W");
   auto* sourceFeatures = AddOptionalFile(
     command, "--source-features", o->SourceFeatures, "feature points on the source, in order");
@@ -381,8 +385,9 @@ Runner DeclareMix(CLI::App& command)
   AddFile(command, "--first", o->First, "the first source patch with UV");
   AddFile(command, "--second", o->Second, "the second source patch with UV");
   AddFile(command, "--output", o->Output, "the target with the mixed detail");
-  AddNumber(command, "--weight", o->Weight, "share of the first source's detail", "A");
-  AddInteger(command, "--levels", o->Levels, "levels of the base surfaces");
+  Bounded(
+    AddNumber(command, "--weight", o->Weight, "share of the first source's detail", "A"), 0, 1);
+  Bounded(AddInteger(command, "--levels", o->Levels, "levels of the base surfaces"), 1, 12);
   AddNumber(command, "--first-scale", o->FirstScale,
     "the first source's detail scale (0: from the sizes)", "W1");
   AddNumber(command, "--second-scale", o->SecondScale,

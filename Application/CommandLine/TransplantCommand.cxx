@@ -195,7 +195,9 @@ Runner DeclareTransplant(CLI::App& command)
   command.add_option("--output", o->Output, "the folder results and renderings go to")
     ->type_name("DIR")
     ->capture_default_str();
-  AddInteger(command, "--levels", o->Levels, "levels of the base surfaces: finer detail moves");
+  Bounded(
+    AddInteger(command, "--levels", o->Levels, "levels of the base surfaces: finer detail moves"),
+    1, 12);
   AddNumber(command, "--belt", o->Belt,
     "width of the blending belt in the parameter domain, between 0 and 0.5", "B");
   AddImageSize(command, o->ImageSize);

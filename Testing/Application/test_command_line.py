@@ -236,7 +236,7 @@ def test_loops_renders_both_loops_judged_by_the_faces(tmp_path):
     # the rendering commands check their image size alike
     for command in ("loops", "gallery", "run"):
         result = run(command, "--output", str(tmp_path / "x"), "--image-size", "8", expect=2)
-        assert "--image-size" in result.stderr and "16 to 8192" in result.stderr, command
+        assert "--image-size" in result.stderr and "between 16 and 8192" in result.stderr, command
     # a point cloud has no faces to judge by
     cloud = tmp_path / "bunny.xyz"
     np.savetxt(cloud, bunny)
@@ -320,3 +320,43 @@ def test_a_failing_stage_says_why_once(tmp_path):
     assert len(lines) == 1, result.stderr
     assert lines[0].startswith("pointdetail fit: error: ") and '"UV"' in lines[0], result.stderr
     assert "0x" not in result.stderr and "REQUEST_DATA" not in result.stderr
+
+
+def test_the_command_line_refuses_what_it_cannot_do(tmp_path):
+    detail_of_spot(tmp_path, 3)
+    spot = os.path.join(DATA, "spot.obj")
+    uv, lattice = str(tmp_path / "uv.vtp"), str(tmp_path / "lattice.vtp")
+    out = str(tmp_path / "out.vtp")
+    # a seed far off the model
+    result = run("select", "--input", spot, "--output", out, "--seed", "10,10,10", "--radius", "0.4",
+                 "--quiet", expect=1)
+    assert "put the seed on the model" in result.stderr, result.stderr
+    # values out of range, and formats that cannot hold the arrays the next stage reads
+    refused = [
+        (["parameterize", "--input", uv, "--output", out, "--simplified", "-5"], "--simplified"),
+        (["fit", "--input", uv, "--lattice", out, "--levels", "0"], "--levels"),
+        (["transfer", "--source", uv, "--target", uv, "--output", out, "--levels", "0"], "--levels"),
+        (["mix", "--target", uv, "--first", uv, "--second", uv, "--output", out, "--weight", "1.5"],
+         "--weight"),
+        (["fit", "--input", uv, "--lattice", str(tmp_path / "l.ply")], "VTP"),
+        (["extract", "--input", uv, "--lattice", lattice, "--output", str(tmp_path / "d.ply")], "VTP"),
+        (["twist", "--lattice", lattice, "--output", out, "--handle", "0,0,0"], "--angle"),
+        (["twist", "--lattice", lattice, "--output", out, "--handle", "0,0,0", "--angle", "0"], "--angle"),
+        (["stretch", "--lattice", lattice, "--output", out, "--handle", "0,0,0", "--move", "0,0,1",
+          "--path", lattice], "--path"),
+    ]
+    for arguments, named in refused:
+        result = run(*arguments, "--quiet", expect=2)
+        assert named in result.stderr, (arguments, result.stderr)
+        assert not os.path.exists(out), arguments
+    # edits that would do nothing, or not where asked
+    centre = ",".join(repr(float(c)) for c in points(read(uv)).mean(axis=0))
+    result = run("twist", "--lattice", lattice, "--output", out, "--handle", centre, "--angle", "30",
+                 "--radius", "0", "--quiet", expect=1)
+    assert "radius" in result.stderr and "positive" in result.stderr, result.stderr
+    stroke = tmp_path / "stroke.xyz"
+    stroke.write_text("10 10 10\n10.5 10 10\n")
+    result = run("sculpt", "--lattice", lattice, "--stroke", str(stroke), "--output", out, "--quiet",
+                 expect=1)
+    assert "not on the patch" in result.stderr, result.stderr
+    assert not os.path.exists(out)

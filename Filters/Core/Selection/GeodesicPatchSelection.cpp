@@ -413,6 +413,14 @@ PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals
   else
   {
     seedId = options.SeedId >= 0 ? options.SeedId : NearestPoint(points, options.SeedPoint);
+    const double off = (points[static_cast<std::size_t>(seedId)] - options.SeedPoint).norm();
+    if (options.SeedId < 0 && off > options.Radius)
+    {
+      // (the nearest point would make a patch of a spot the user did not point at)
+      throw Error(patch::Message("the seed point is ", off,
+        " from the nearest point of the model, farther than the radius ", options.Radius,
+        ": put the seed on the model"));
+    }
     hood = GatherDiskNeighborhood(points, k, points[static_cast<std::size_t>(seedId)],
       options.Radius, options.PartOfLargerCloud, &margin);
   }

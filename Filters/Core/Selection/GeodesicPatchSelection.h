@@ -45,9 +45,10 @@ namespace pointdetail
 /// likewise (ReconstructSurface), and is selected by its rim where they give no disk.
 ///
 /// Throws Error when the input is unusable (fewer than 10 points, non-finite values, a radius
-/// that is not positive and finite, fewer than 3 neighbours, coincident or collinear points, a
-/// marked set that is empty or not connected) or when the patch is not disk-like (it covers a
-/// closed component, its rim does not go round the seed, or its boundary jumps across a gap).
+/// that is not positive and finite, a seed point farther from the model than the radius, fewer
+/// than 3 neighbours, coincident or collinear points, a marked set that is empty or not connected)
+/// or when the patch is not disk-like (it covers a closed component, its rim does not go round the
+/// seed, or its boundary jumps across a gap).
 PatchSelection SelectGeodesicPatch(const Points3& points, const Points3& normals,
   const PatchSelectionOptions& options, const ProgressFunction& progress = nullptr);
 

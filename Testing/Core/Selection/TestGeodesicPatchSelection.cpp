@@ -515,10 +515,17 @@ TEST(GeodesicPatchSelection, BadInputFailsWithAClearError)
   options.Radius = 0.3;
   EXPECT_EQ(FailureOf(grid, {}, options), "");
 
-  // a radius below the spacing leaves the seed alone
+  // a radius below the spacing leaves the seed alone (a seed on a point of the grid)
   options.Radius = 0.01;
+  options.SeedPoint = grid[210];
   const std::string alone = FailureOf(grid, {}, options);
   EXPECT_TRUE(Contains(alone, "increase the radius")) << alone;
+  // a seed farther from the model than the radius is not taken to its nearest point
+  options.SeedPoint = Vector3(0.5, 0.5, 0.2);
+  options.Radius = 0.15;
+  const std::string off = FailureOf(grid, {}, options);
+  EXPECT_TRUE(Contains(off, "put the seed on the model")) << off;
+  options.SeedPoint = Vector3(0.5, 0.5, 0);
   options.Radius = 0.3;
 
   Points3 nan = grid;
