@@ -12,6 +12,11 @@
  * the file's pieces, so that a pipeline split over processes can tell when the pieces it holds
  * do not add up to the file (vtkPointPatchSelection checks it).
  *
+ * A header that declares more points, cells or values than a file of its size could hold (even
+ * compressed at zlib's best, 1032:1), or a negative count, is refused with an error before
+ * anything is allocated: VTK's own reader tries to allocate what a damaged header says (36
+ * billion values abort the process).
+ *
  * @sa vtkPointDetailXMLPPolyDataReader vtkPointDetailXMLDataParser
  */
 #ifndef vtkPointDetailXMLPolyDataReader_h
@@ -32,6 +37,7 @@ protected:
   ~vtkPointDetailXMLPolyDataReader() override = default;
 
   void CreateXMLParser() override;
+  int ReadPrimaryElement(vtkXMLDataElement* ePrimary) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

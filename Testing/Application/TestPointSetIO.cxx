@@ -978,3 +978,32 @@ TEST_F(PointSetIOTest, ReplaceFileSafely)
   EXPECT_FALSE(io::WritePointSet(MakePointCloud(3), this->Path("dir.xyz"), error));
   EXPECT_TRUE(std::filesystem::is_directory(this->Path("dir.xyz")));
 }
+
+TEST_F(PointSetIOTest, VtpWhoseHeaderDeclaresMoreThanTheFileHolds)
+{
+  // VTK's reader allocates what the header declares: 36 billion points abort the process
+  std::string error;
+  auto cloud = WithPipelineArrays(MakePointCloud(50));
+  vtkNew<vtkDoubleArray> residuals; // field data: its NumberOfTuples in the header
+  residuals->SetName("LevelResiduals");
+  residuals->InsertNextValue(0.5);
+  residuals->InsertNextValue(0.25);
+  cloud->GetFieldData()->AddArray(residuals);
+  ASSERT_TRUE(io::WritePointSet(cloud, this->Path("ok.vtp"), error)) << error;
+  const std::string good = ReadText(this->Path("ok.vtp"));
+  ASSERT_NE(io::ReadPointSet(this->Path("ok.vtp"), error), nullptr) << error;
+  const auto lying = [&good](const std::string& attribute, const std::string& value) {
+    const auto at = good.find(attribute + "=\"");
+    EXPECT_NE(at, std::string::npos) << attribute;
+    const auto end = good.find('"', at + attribute.size() + 2);
+    return good.substr(0, at) + attribute + "=\"" + value + good.substr(end);
+  };
+  EXPECT_TRUE(FailsWith(this->Directory, "points.vtp", lying("NumberOfPoints", "36000000000"),
+    "declares NumberOfPoints=\"36000000000\""));
+  EXPECT_TRUE(
+    FailsWith(this->Directory, "negative.vtp", lying("NumberOfPoints", "-7"), "a negative count"));
+  EXPECT_TRUE(FailsWith(this->Directory, "tuples.vtp", lying("NumberOfTuples", "999999999999"),
+    "declares NumberOfTuples"));
+  // a header that stays within what the file can hold is VTK's to judge, as before
+  EXPECT_TRUE(FailsWith(this->Directory, "few.vtp", lying("NumberOfPoints", "60"), ""));
+}

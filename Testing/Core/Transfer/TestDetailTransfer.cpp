@@ -79,8 +79,11 @@ DetailTransferOptions Coarse()
 TEST(DetailTransfer, BumpsOnAPlaneKeepTheirHeightsOnASphereCap)
 {
   const auto source = synthetic::MakeBumpyGrid(100, Bumps);
-  const auto [cap, capUV] =
+  const auto capSampled =
     Surface(80, [](double x, double y) { return synthetic::SphereCap(1.5)(x, y).first; });
+  const Points3& cap =
+    capSampled.first; // (not a structured binding: C++17 lambdas cannot capture one)
+  const Points2& capUV = capSampled.second;
   const auto result =
     TransferDetail(source.Points, source.UV, source.Normals, cap, capUV, Coarse());
   ExpectBumpsKeptAndInPlace(result);
@@ -90,8 +93,10 @@ TEST(DetailTransfer, BumpsOnAPlaneKeepTheirHeightsOnACylinder)
 {
   const auto source = synthetic::MakeBumpyGrid(100, Bumps);
   const synthetic::CylinderBend roll{ 0.8 };
-  const auto [tube, tubeUV] =
+  const auto tubeSampled =
     Surface(80, [&](double x, double y) { return roll(Vector3(x, y, 0.0)); });
+  const Points3& tube = tubeSampled.first;
+  const Points2& tubeUV = tubeSampled.second;
   const auto result =
     TransferDetail(source.Points, source.UV, source.Normals, tube, tubeUV, Coarse());
   ExpectBumpsKeptAndInPlace(result);
@@ -100,8 +105,10 @@ TEST(DetailTransfer, BumpsOnAPlaneKeepTheirHeightsOnACylinder)
 TEST(DetailTransfer, TheScaleFollowsTheSizesOfTheBaseSurfaces)
 {
   const auto source = synthetic::MakeBumpyGrid(60, Bumps);
-  const auto [big, bigUV] =
+  const auto bigSampled =
     Surface(60, [](double x, double y) { return Vector3(3 * x, 3 * y, 0.0); });
+  const Points3& big = bigSampled.first;
+  const Points2& bigUV = bigSampled.second;
   DetailTransferOptions options = Coarse();
   options.Scale = 0.0;
   const auto result = TransferDetail(source.Points, source.UV, {}, big, bigUV, options);
@@ -121,7 +128,9 @@ TEST(DetailTransfer, OnlyTheFineBandMovesWhenTheBaseKeepsTheWaves)
   {
     source[i].z() += waves(grid.UV[i].x(), grid.UV[i].y());
   }
-  const auto [plane, planeUV] = Surface(60, [](double x, double y) { return Vector3(x, y, 0.0); });
+  const auto planeSampled = Surface(60, [](double x, double y) { return Vector3(x, y, 0.0); });
+  const Points3& plane = planeSampled.first;
+  const Points2& planeUV = planeSampled.second;
   auto transferred = [&](int levels) {
     DetailTransferOptions options;
     options.Levels = levels;
@@ -160,7 +169,9 @@ TEST(DetailTransfer, FeaturesLandOnTheirPartners)
 {
   // the source's bump at (0.3, 0.3) is a feature whose partner on the target is (0.45, 0.4)
   const auto source = synthetic::MakeBumpyGrid(100, Bumps);
-  const auto [plane, planeUV] = Surface(60, [](double x, double y) { return Vector3(x, y, 0.0); });
+  const auto planeSampled = Surface(60, [](double x, double y) { return Vector3(x, y, 0.0); });
+  const Points3& plane = planeSampled.first;
+  const Points2& planeUV = planeSampled.second;
   DetailTransferOptions options = Coarse();
   options.SourceFeatures = { Vector2(0.3, 0.3), Vector2(0.7, 0.6) };
   options.TargetFeatures = { Vector2(0.45, 0.4), Vector2(0.7, 0.6) };
@@ -236,15 +247,18 @@ TEST(DetailTransfer, ABeltRemovesTheSeam)
   // the source's detail: waves of wavelength 0.2 (finer than the 4-span base), at a crest on
   // the transferred region's left side u = 0.3; the target: a plane, no detail of its own
   const double amplitude = 0.005;
-  const auto [source, sourceUV] = Surface(
+  const auto sourceSampled = Surface(
     100,
     [&](double x, double y) {
       return Vector3(x, y, amplitude * std::cos(2 * M_PI * (x - 0.3) / 0.2));
     },
-    0.0); // a regular grid: the row below has every sample
+    0.0);
+  const Points3& source = sourceSampled.first;
+  const Points2& sourceUV = sourceSampled.second; // a regular grid: the row below has every sample
 
-  const auto [target, targetUV] =
-    Surface(100, [](double x, double y) { return Vector3(x, y, 0.0); });
+  const auto targetSampled = Surface(100, [](double x, double y) { return Vector3(x, y, 0.0); });
+  const Points3& target = targetSampled.first;
+  const Points2& targetUV = targetSampled.second;
   auto jump = [&](const std::array<double, 4>& effective, const std::array<double, 4>& filter) {
     DetailTransferOptions options;
     options.Levels = 2;
