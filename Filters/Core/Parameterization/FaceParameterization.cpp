@@ -290,6 +290,15 @@ bool SolveMeanValueSystem(const Points3& where, const std::vector<std::array<Ind
     why = "the system over the faces has no finite solution (faces not joined to the loop)";
     return false;
   }
+  // (an iterative solver that stopped short, or a factorisation of a singular system)
+  const double residual =
+    (matrix * solution - rhs).norm() / std::max(rhs.norm(), std::numeric_limits<double>::min());
+  if (!(residual <= 1e-6))
+  {
+    why = "the system over the faces was not solved (relative residual " +
+      std::to_string(residual) + ")";
+    return false;
+  }
   return true;
 }
 

@@ -22,7 +22,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <sstream>
+#include <string>
 #include <unordered_map>
 
 namespace pointdetail
@@ -66,14 +69,16 @@ namespace
 {
 
 // Solves matrix x = rhs for the unknowns and stores them in `uv`: a direct factorisation up to
-// 300k unknowns, beyond that (too much fill for little memory) a preconditioned iterative
-// solver started at the centre of the rectangle.
+// DirectSolverLimit unknowns, beyond that (too much fill for little memory) a preconditioned
+// iterative solver started at the centre of the rectangle. Throws when the result does not
+// satisfy the system (an iterative solver that stopped short, a singular factorisation).
 template <typename Direct, typename Iterative>
 void SolveInto(const SparseMatrix& matrix, const Eigen::MatrixX2d& rhs, const IndexList& subset,
-  const std::vector<Index>& unknown, const std::array<double, 4>& b, Points2& uv)
+  const std::vector<Index>& unknown, const MeshlessParameterizationOptions& options, Points2& uv)
 {
   Eigen::MatrixX2d solution;
-  if (matrix.rows() <= 300000)
+  std::string how = "its factorisation";
+  if (matrix.rows() <= options.DirectSolverLimit)
   {
     Direct solver;
     solver.compute(matrix);
@@ -87,16 +92,29 @@ void SolveInto(const SparseMatrix& matrix, const Eigen::MatrixX2d& rhs, const In
   {
     Iterative solver;
     solver.setTolerance(1e-10);
-    solver.setMaxIterations(5000);
+    solver.setMaxIterations(options.MaximumIterations);
     solver.compute(matrix);
+    const auto& b = options.Bounds;
     Eigen::MatrixX2d guess(matrix.rows(), 2);
     guess.col(0).setConstant(0.5 * (b[0] + b[1]));
     guess.col(1).setConstant(0.5 * (b[2] + b[3]));
     solution = solver.solveWithGuess(rhs, guess);
+    how = "the iterative solver after " + std::to_string(solver.iterations()) + " of at most " +
+      std::to_string(options.MaximumIterations) + " iterations";
   }
   if (!solution.allFinite())
   {
     throw Error("the parameterization system has no finite solution");
+  }
+  const double residual =
+    (matrix * solution - rhs).norm() / std::max(rhs.norm(), std::numeric_limits<double>::min());
+  if (!(residual <= 1e-6))
+  {
+    std::ostringstream message;
+    message << "the parameterization system was not solved: " << how
+            << " leaves a relative residual of " << residual << " (of " << matrix.rows()
+            << " unknowns)";
+    throw Error(message.str());
   }
   for (std::size_t k = 0; k < subset.size(); ++k)
   {
@@ -110,7 +128,8 @@ void SolveInto(const SparseMatrix& matrix, const Eigen::MatrixX2d& rhs, const In
 // Solves sum_j w_ij (u_i - u_j) = 0, w_ij = 1 / |p_i - p_j| over the graph's edges (symmetric),
 // for the unknown points of the subset; the others (the boundary) are fixed in `uv`.
 void SolveConvexCombinations(const NeighborGraph& graph, const IndexList& subset,
-  const std::vector<Index>& unknown, Index unknowns, const std::array<double, 4>& b, Points2& uv)
+  const std::vector<Index>& unknown, Index unknowns, const MeshlessParameterizationOptions& options,
+  Points2& uv)
 {
   const Index m = static_cast<Index>(subset.size());
   const double longest =
@@ -150,13 +169,14 @@ void SolveConvexCombinations(const NeighborGraph& graph, const IndexList& subset
 
   SolveInto<Eigen::SimplicialLDLT<SparseMatrix>,
     Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
-      Eigen::IncompleteCholesky<double>>>(matrix, rhs, subset, unknown, b, uv);
+      Eigen::IncompleteCholesky<double>>>(matrix, rhs, subset, unknown, options, uv);
 }
 
 // Solves u_i = sum_j lambda_ij u_j (one row of convex weights per point, not symmetric) for the
 // unknown points of the subset.
 void SolveConvexWeights(const ConvexWeights& weights, const IndexList& subset,
-  const std::vector<Index>& unknown, Index unknowns, const std::array<double, 4>& b, Points2& uv)
+  const std::vector<Index>& unknown, Index unknowns, const MeshlessParameterizationOptions& options,
+  Points2& uv)
 {
   const Index m = static_cast<Index>(subset.size());
   std::vector<Eigen::Triplet<double>> entries;
@@ -188,7 +208,7 @@ void SolveConvexWeights(const ConvexWeights& weights, const IndexList& subset,
   matrix.makeCompressed();
   SolveInto<Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>,
     Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double>>>(
-    matrix, rhs, subset, unknown, b, uv);
+    matrix, rhs, subset, unknown, options, uv);
 }
 
 // One boundary point: its index here and its position in the loop.
@@ -670,11 +690,11 @@ MeshlessParameterizationResult ParameterizeDistinct(const Points3& points, const
   {
     SolveConvexWeights(
       MeanValueRingWeights(subset.Points, subset.Normals, options.NumberOfNeighbors), identity,
-      unknown, unknowns, options.Bounds, subsetUV);
+      unknown, unknowns, options, subsetUV);
   }
   else
   {
-    SolveConvexCombinations(graph, identity, unknown, unknowns, options.Bounds, subsetUV);
+    SolveConvexCombinations(graph, identity, unknown, unknowns, options, subsetUV);
   }
   std::vector<std::array<Index, 3>> subsetTriangles;
   if (options.SolveOverTriangulation)

@@ -55,6 +55,12 @@ struct MeshlessParameterizationOptions
   /// triangles. False keeps the meshless solve's parameters (its rings are only in practice a
   /// planar graph: they fold a few triangles of most scans).
   bool SolveOverTriangulation = true;
+  /// Systems of more unknowns than this are solved iteratively (preconditioned conjugate
+  /// gradients or BiCGSTAB, at most MaximumIterations steps), smaller ones by a sparse
+  /// factorisation. Either way the solution must satisfy the system to a relative residual of
+  /// 1e-6, else the parameterization fails saying so.
+  Index DirectSolverLimit = 300000;
+  int MaximumIterations = 5000;
 };
 
 struct MeshlessParameterizationResult

@@ -1,4 +1,5 @@
 #include "DelaunayTriangulation2.h"
+#include "Error.h"
 #include "FoldOverCount.h"
 #include "MeshlessParameterization.h"
 #include "PointSimplification.h"
@@ -53,6 +54,39 @@ TEST(MeshlessParameterization, PlanarDiskWithoutFoldOvers)
   const auto report = CountFoldOvers(patch.Points, patch.Normals, result.UV, 4.0 / 60);
   EXPECT_GT(report.Triangles, static_cast<Index>(patch.Points.size()));
   EXPECT_EQ(report.Flipped, 0);
+}
+
+TEST(MeshlessParameterization, TheIterativeSolverGivesTheDirectSolutionOrSaysItStoppedShort)
+{
+  const auto patch =
+    synthetic::MakeDisk(40, 120, synthetic::BumpyPlane({ { 0.4, 0.5, 0.15, 0.05 } }));
+  for (const auto weights : { MeshlessWeights::MeanValue, MeshlessWeights::ReciprocalDistance })
+  {
+    MeshlessParameterizationOptions options;
+    options.Weights = weights;
+    options.SolveOverTriangulation = false; // the meshless system alone
+    const auto direct = ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options);
+    options.DirectSolverLimit = 0; // every system iteratively (CG, or BiCGSTAB for mean values)
+    const auto iterative =
+      ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options);
+    double largest = 0.0;
+    for (std::size_t i = 0; i < direct.UV.size(); ++i)
+    {
+      largest = std::max(largest, (direct.UV[i] - iterative.UV[i]).norm());
+    }
+    EXPECT_LT(largest, 1e-6);
+    // one iteration does not solve it: an error, not a parameterization that is merely finite
+    options.MaximumIterations = 1;
+    try
+    {
+      ParameterizeMeshless(patch.Points, patch.Normals, patch.Boundary, options);
+      ADD_FAILURE() << "one iteration was accepted";
+    }
+    catch (const Error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("was not solved"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(MeshlessParameterization, ClockwiseLoopIsReoriented)
