@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -14,8 +15,16 @@
 namespace pointdetail
 {
 
-/// Number of threads ParallelFor uses: hardware concurrency unless set with SetThreadCount.
+/// Number of threads ParallelFor uses: SetThreadCount's, else DefaultThreadCount of this
+/// process's environment and machine.
 std::size_t GetThreadCount();
+
+/// VTK_SMP_MAX_THREADS when it is set (as vtkSMPTools honours it), else the machine's cores
+/// (`hardware`) shared among the MPI processes on it (OMPI_COMM_WORLD_LOCAL_SIZE,
+/// MPI_LOCALNRANKS, MV2_COMM_WORLD_LOCAL_SIZE or SLURM_NTASKS_PER_NODE), at least one.
+/// `environment` gives a variable's value, or null.
+std::size_t DefaultThreadCount(
+  const std::function<const char*(const char*)>& environment, std::size_t hardware);
 
 /// 0 restores the default (hardware concurrency).
 void SetThreadCount(std::size_t count);

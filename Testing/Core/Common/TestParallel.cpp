@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <string>
 #include <vector>
 
 using namespace pointdetail;
@@ -100,4 +102,27 @@ TEST(ParallelReduce, SmallAndEmptyRanges)
   EXPECT_EQ(Sum({}, 10, 8), 0.0);
   EXPECT_EQ(Sum({ 2.5 }, 10, 8), 2.5);
   EXPECT_EQ(Sum({ 1.0, 2.0, 3.0 }, 1, 8), 6.0); // more chunks than terms asked: one per term
+}
+
+TEST(ThreadCount, HonoursVtkSmpMaxThreadsAndSharesTheCoresAmongTheRanksOfAMachine)
+{
+  auto count = [](std::map<std::string, std::string> variables, std::size_t cores) {
+    return DefaultThreadCount(
+      [&variables](const char* name) {
+        const auto found = variables.find(name);
+        return found == variables.end() ? nullptr : found->second.c_str();
+      },
+      cores);
+  };
+  EXPECT_EQ(count({}, 8), 8u);
+  EXPECT_EQ(count({}, 0), 1u); // (a machine that does not say)
+  EXPECT_EQ(count({ { "VTK_SMP_MAX_THREADS", "3" } }, 8), 3u);
+  EXPECT_EQ(
+    count({ { "VTK_SMP_MAX_THREADS", "3" }, { "OMPI_COMM_WORLD_LOCAL_SIZE", "4" } }, 8), 3u);
+  EXPECT_EQ(count({ { "OMPI_COMM_WORLD_LOCAL_SIZE", "4" } }, 8), 2u);
+  EXPECT_EQ(count({ { "MPI_LOCALNRANKS", "3" } }, 8), 2u);
+  EXPECT_EQ(count({ { "OMPI_COMM_WORLD_LOCAL_SIZE", "16" } }, 8), 1u);
+  // what is no positive whole number is not taken
+  EXPECT_EQ(count({ { "VTK_SMP_MAX_THREADS", "lots" }, { "MPI_LOCALNRANKS", "-2" } }, 8), 8u);
+  EXPECT_EQ(count({ { "VTK_SMP_MAX_THREADS", "0" } }, 8), 8u);
 }
