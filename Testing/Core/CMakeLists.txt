@@ -29,6 +29,7 @@ add_executable(PointDetailCoreTests
   Transfer/TestDetailMixing.cpp
   Transfer/TestDetailTransfer.cpp
   Transfer/TestPastePlacement.cpp
+  Transfer/TestParameterWarp.cpp
   Transfer/TestPatchPaste.cpp)
 target_link_libraries(PointDetailCoreTests PRIVATE PointDetail::Core PointDetailTestingCommon GTest::gtest_main)
 gtest_discover_tests(PointDetailCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

@@ -33,6 +33,26 @@ TEST(BlendingFunction, IsOneInsideZeroOutsideAndC1)
   EXPECT_NEAR(f(Vector2(0.2, 0.45)), 0.5, 1e-12); // h(1/2) = 1/2
 }
 
+TEST(BlendingFunction, ARectangleOfUnequalSidesBlendsEachSideByItsOwnBounds)
+{
+  // effective [0.2, 0.8] x [0.45, 0.55], filter [0.1, 0.9] x [0.3, 0.7]: every bound different
+  const auto w = BlendingFunction::Rectangle({ 0.2, 0.8, 0.45, 0.55 }, { 0.1, 0.9, 0.3, 0.7 });
+  EXPECT_EQ(w(Vector2(0.5, 0.5)), 1.0);
+  EXPECT_EQ(w(Vector2(0.5, 0.46)), 1.0);
+  EXPECT_EQ(w(Vector2(0.5, 0.25)), 0.0); // below the filter in v, above it in u
+  EXPECT_EQ(w(Vector2(0.5, 0.75)), 0.0);
+  EXPECT_EQ(w(Vector2(0.05, 0.5)), 0.0);
+  EXPECT_EQ(w(Vector2(0.95, 0.5)), 0.0);
+  // across each side's own belt, the profile in its own coordinate: the middle of the belt
+  // halfway
+  for (const auto& [at, side] :
+    { std::pair{ Vector2(0.15, 0.5), "umin" }, std::pair{ Vector2(0.85, 0.5), "umax" },
+      std::pair{ Vector2(0.5, 0.375), "vmin" }, std::pair{ Vector2(0.5, 0.625), "vmax" } })
+  {
+    EXPECT_NEAR(w(at), 0.5, 1e-12) << side;
+  }
+}
+
 TEST(BlendingFunction, DiskBlendsByDistance)
 {
   const auto f = BlendingFunction::Disk(Vector2(0.5, 0.5), 0.1, 0.3);

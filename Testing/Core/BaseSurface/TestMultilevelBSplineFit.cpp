@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 using namespace pointdetail;
 
 TEST(MultilevelBSplineFit, ResidualFallsWithEveryLevel)
@@ -85,6 +88,66 @@ TEST(MultilevelBSplineFit, FitsASubsetAndKeepsLevels)
   {
     EXPECT_EQ(fit.CumulativeLevels.back().Points()[c], fit.Lattice.Points()[c]);
   }
+}
+
+TEST(MultilevelBSplineFit, ASubsetIsFittedAsIfItWereAllThePoints)
+{
+  // the points left out are far off the surface: fitting the subset must not see them
+  auto patch = synthetic::MakeBumpyGrid(40, { { 0.5, 0.5, 0.3, 0.1 } });
+  IndexList subset;
+  Points2 subsetUV;
+  Points3 subsetPoints;
+  for (Index i = 0; i < static_cast<Index>(patch.Points.size()); ++i)
+  {
+    if (i % 3 == 0)
+    {
+      subset.push_back(i);
+      subsetUV.push_back(patch.UV[static_cast<std::size_t>(i)]);
+      subsetPoints.push_back(patch.Points[static_cast<std::size_t>(i)]);
+    }
+    else
+    {
+      patch.Points[static_cast<std::size_t>(i)].z() += 5.0;
+    }
+  }
+  MultilevelFitOptions options;
+  options.NumberOfLevels = 4;
+  const auto ofSubset = FitMultilevelBSpline(patch.UV, patch.Points, subset, options);
+  const auto alone = FitMultilevelBSpline(subsetUV, subsetPoints, {}, options);
+  ASSERT_TRUE(ofSubset.Lattice.SameShape(alone.Lattice));
+  for (std::size_t c = 0; c < alone.Lattice.Size(); ++c)
+  {
+    EXPECT_LT((ofSubset.Lattice.Points()[c] - alone.Lattice.Points()[c]).norm(), 1e-9) << c;
+  }
+}
+
+TEST(MultilevelBSplineFit, FitsADomainOfUnequalSides)
+{
+  // u over [-1, 3], v over [10, 10.5]: a smooth function of both is approximated everywhere
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> u(-1.0, 3.0), v(10.0, 10.5);
+  auto height = [](double a, double b) { return std::sin(a) * std::cos(6.0 * (b - 10.0)); };
+  Points2 uv;
+  Points3 xyz;
+  for (int i = 0; i < 6000; ++i)
+  {
+    uv.emplace_back(u(random), v(random));
+    xyz.emplace_back(uv.back().x(), uv.back().y(), height(uv.back().x(), uv.back().y()));
+  }
+  MultilevelFitOptions options;
+  options.NumberOfLevels = 5;
+  options.Bounds = { -1.0, 3.0, 10.0, 10.5 };
+  const auto fit = FitMultilevelBSpline(uv, xyz, {}, options);
+  double largest = 0.0, squares = 0.0;
+  for (std::size_t i = 0; i < uv.size(); ++i)
+  {
+    const double off = (fit.Lattice.Evaluate(uv[i].x(), uv[i].y()) - xyz[i]).norm();
+    largest = std::max(largest, off);
+    squares += off * off;
+  }
+  // (the heights span [-1, 1]; a v clamped into the u range would be off by about 1)
+  EXPECT_LT(std::sqrt(squares / static_cast<double>(uv.size())), 0.005);
+  EXPECT_LT(largest, 0.05);
 }
 
 TEST(MultilevelBSplineFit, RejectsBadInput)

@@ -184,3 +184,29 @@ TEST(DetailCoordinates, DetailScaleScalesTheOffsetFromTheBase)
     EXPECT_LT(((twice[i] - base[i]) - 2.0 * (patch.Points[i] - base[i])).norm(), 1e-12);
   }
 }
+
+TEST(DetailCoordinates, TheFootPointIsFoundFromAPoorStartOnACurvedBase)
+{
+  // a base with a bump 0.3 high and 0.3 wide, as a lattice whose control net follows it; points
+  // put 0.02 above known foot points (u, v), and the projection started 0.05 away: Newton's
+  // method with its curvature terms must return (u, v) itself, where the offset is normal
+  const auto lattice = synthetic::GraphLattice(16, synthetic::Bump{ 0.5, 0.5, 0.3, 0.3 });
+  double worst = 0.0, worstTangential = 0.0;
+  for (double u = 0.3; u <= 0.7 + 1e-9; u += 0.05)
+  {
+    for (double v = 0.3; v <= 0.7 + 1e-9; v += 0.05)
+    {
+      const SurfaceSample foot = lattice.Sample(u, v);
+      const Vector3 p = foot.Position + 0.02 * foot.Normal();
+      SurfaceSample at;
+      const Vector2 found =
+        ProjectOntoSurface(lattice, p, Vector2(u + 0.05, v - 0.05), 0.5, 12, &at);
+      worst = std::max(worst, (found - Vector2(u, v)).norm());
+      const Vector3 d = p - at.Position;
+      worstTangential = std::max(worstTangential,
+        std::hypot(d.dot(at.Du.normalized()), d.dot(at.Dv.normalized())) / d.norm());
+    }
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worstTangential, 1e-9);
+}

@@ -57,8 +57,9 @@ TEST_P(HandleTwistAtLevel, TurnsALineOfBumpsAtTheHandleAndNothingOutside)
   const Vector3 left = TopNear(after, patch, Vector2(0.44, 0.5), 0.02);
   const Vector3 right = TopNear(after, patch, Vector2(0.56, 0.5), 0.02);
   const Vector2 direction = (right - left).head<2>().normalized();
-  // the line along x now runs along y, at the handle
-  EXPECT_NEAR(std::abs(direction.y()), 1.0, 1 - std::cos(5 * M_PI / 180)) << direction.transpose();
+  // the line along x now runs along y, at the handle: turned right-handedly about the base's
+  // normal (+z, that of u x v), +x to +y
+  EXPECT_NEAR(direction.y(), 1.0, 1 - std::cos(5 * M_PI / 180)) << direction.transpose();
   // bumps keep their height over the (flat) base
   EXPECT_NEAR(left.z(), TopNear(before, patch, Vector2(0.44, 0.5), 0.02).z(), 0.02 * 0.01);
   // outside the region (radius plus two spans of B-spline support at the level edited) nothing

@@ -57,6 +57,30 @@ TEST(DetailMixing, TheWeightSharesOutTheTwoDetails)
   }
 }
 
+TEST(DetailMixing, TheMixedDetailSitsOnTheTargetsBase)
+{
+  // the target 2 above the sources: its points carry the mixed heights over its own base
+  const auto a = synthetic::MakeBumpyGrid(90, { First }, 0.3, 1);
+  const auto b = synthetic::MakeBumpyGrid(70, { Second }, 0.3, 2);
+  auto target = synthetic::MakeBumpyGrid(80, {}, 0.3, 3);
+  for (auto& p : target.Points)
+  {
+    p.z() += 2.0;
+  }
+  DetailMixOptions options;
+  options.Levels = 1;
+  options.FirstScale = options.SecondScale = 1.0;
+  options.Weight = 0.4;
+  const auto mixed = MixDetails(target.Points, target.UV, a.Points, a.UV, b.Points, b.UV, options);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < mixed.Points.size(); ++i)
+  {
+    // (a flat base: its normal is +z, the height t goes straight up)
+    worst = std::max(worst, std::abs(mixed.Points[i].z() - (2.0 + mixed.Detail[i].z())));
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
 TEST(DetailMixing, BadInputIsRefused)
 {
   const auto a = synthetic::MakeBumpyGrid(20, { First });

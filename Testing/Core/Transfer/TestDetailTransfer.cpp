@@ -1,7 +1,6 @@
 #include "DelaunayTriangulation2.h"
 #include "DetailExtraction.h"
 #include "DetailTransfer.h"
-#include "ParameterWarp.h"
 #include "SyntheticPatches.h"
 
 #include <gtest/gtest.h>
@@ -188,58 +187,6 @@ TEST(DetailTransfer, FeaturesLandOnTheirPartners)
     }
   }
   EXPECT_LT((result.UV[top] - Vector2(0.45, 0.4)).norm(), 0.015);
-}
-
-TEST(ParameterWarp, PairsCoincideAndTheWarpIsOneToOne)
-{
-  std::mt19937 random(5);
-  std::uniform_real_distribution<double> where(0.15, 0.85), shift(-0.06, 0.06);
-  Points2 from, to;
-  for (int k = 0; k < 6; ++k)
-  {
-    from.emplace_back(where(random), where(random));
-    to.push_back(from.back() + Vector2(shift(random), shift(random)));
-  }
-  const ParameterWarp warp(from, to);
-  for (std::size_t k = 0; k < from.size(); ++k)
-  {
-    EXPECT_LT((warp(from[k]) - to[k]).norm(), 1e-9);
-  }
-  EXPECT_GT(warp.SmallestJacobian(), 0.0);
-  // the border stays, and a fine grid's triangles keep their orientation
-  EXPECT_LT((warp(Vector2(0.0, 0.37)) - Vector2(0.0, 0.37)).norm(), 1e-15);
-  EXPECT_LT((warp(Vector2(0.81, 1.0)) - Vector2(0.81, 1.0)).norm(), 1e-15);
-  // and so is what lies outside (foot points may leave the square by a little)
-  for (const Vector2 outside : { Vector2(1.03, 0.5), Vector2(0.4, -0.02), Vector2(-0.1, 1.1) })
-  {
-    EXPECT_EQ(warp(outside), outside);
-  }
-  const int n = 120;
-  auto cross = [](const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); };
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      const Vector2 a = warp(Vector2(double(i) / n, double(j) / n));
-      const Vector2 b = warp(Vector2(double(i + 1) / n, double(j) / n));
-      const Vector2 c = warp(Vector2(double(i) / n, double(j + 1) / n));
-      ASSERT_GT(cross(b - a, c - a), 0.0) << i << " " << j;
-    }
-  }
-}
-
-TEST(ParameterWarp, ImpossibleOrBadPairsAreRefused)
-{
-  // two pairs that cross each other over a long way fold the domain
-  EXPECT_THROW(ParameterWarp({ Vector2(0.3, 0.5), Vector2(0.7, 0.5) },
-                 { Vector2(0.7, 0.5), Vector2(0.3, 0.5) }),
-    std::exception);
-  EXPECT_THROW(ParameterWarp({ Vector2(0.3, 0.5) }, {}), std::exception); // counts
-  EXPECT_THROW(
-    ParameterWarp({ Vector2(1.3, 0.5) }, { Vector2(0.5, 0.5) }), std::exception); // outside
-  EXPECT_THROW(ParameterWarp({ Vector2(0.3, 0.5), Vector2(0.3, 0.5) },
-                 { Vector2(0.4, 0.5), Vector2(0.2, 0.5) }),
-    std::exception); // one source feature sent two ways
 }
 
 TEST(DetailTransfer, ABeltRemovesTheSeam)
