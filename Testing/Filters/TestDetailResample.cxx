@@ -105,7 +105,7 @@ TEST(DetailResample, AStretchIsResampledAndUndoneExactly)
   const double inserted = fd->GetArray("InsertedPoints")->GetTuple1(0);
   const double thinned = fd->GetArray("ThinnedPoints")->GetTuple1(0);
   EXPECT_GT(inserted, 0);
-  EXPECT_GE(thinned, 0); // nothing is compressed: thinning is checked in the core's tests
+  EXPECT_EQ(thinned, 0); // nothing is compressed (thinning is checked in the core's tests)
   EXPECT_EQ(out->GetNumberOfPoints(),
     input->GetNumberOfPoints() + static_cast<vtkIdType>(inserted - thinned));
   // the flanks, stretched one way only, open holes between rows of samples (which still have

@@ -165,8 +165,10 @@ TEST(GeometricDetailBlendFilter, TakesTheSourceInsideAndTheTargetOutside)
     }
     EXPECT_GE(f, 0.0);
     EXPECT_LE(f, 1.0);
-    // the blend is a convex combination of the two details
-    EXPECT_LT((blended[i] - own[i]).norm(), 1.0);
+    // the blend is a convex combination of the two details: it leaves the target's own by at
+    // most its weight times their difference (the details are under 0.06, the bump's 0.05 and
+    // what the bases leave)
+    EXPECT_LE((blended[i] - own[i]).norm(), f * 0.12) << i;
   }
   // the source's big bump arrived: its detail top is most of its 0.05 height
   EXPECT_GT(topInside, 0.03);

@@ -76,6 +76,7 @@ TEST(DetailCoordinates, BumpsKeepTheirHeightWhenTheBaseIsBent)
 {
   const auto patch = synthetic::MakeBumpyGrid(80, Bumps, 0.3);
   const synthetic::CylinderBend bend{ 0.6 };
+  std::vector<double> toBend; // per level: the worst distance to the exact bend, in bump heights
   for (int levels = 2; levels <= 6; ++levels)
   {
     const auto fit = Fit(patch, levels);
@@ -129,21 +130,15 @@ TEST(DetailCoordinates, BumpsKeepTheirHeightWhenTheBaseIsBent)
     {
       worstAbsolute = std::max(worstAbsolute, (mapped[i] - bend(patch.Points[i])).norm());
     }
-    DetailExtractionOptions plain;
-    plain.ProjectToBaseSurface = false;
-    const auto plainDetail = ExtractDetail(fit.Lattice, patch.UV, patch.Points, {}, plain);
-    double worstPlain = 0.0;
-    for (std::size_t i = 0; i < mapped.size(); ++i)
-    {
-      worstPlain = std::max(worstPlain,
-        (ReconstructPoint(bent, plainDetail.UV[i], plainDetail.Detail[i]) - bend(patch.Points[i]))
-          .norm());
-    }
-    std::cout << "levels " << levels << ": distance to the exact bend " << worstAbsolute / 0.02
-              << " bump heights (without foot points " << worstPlain / 0.02 << ")\n";
-    std::cout << "levels " << levels << ": worst height error " << worstDistance / 0.02
-              << " bump heights (classic FFD " << worstFFD / 0.02 << ")\n";
+    toBend.push_back(worstAbsolute / 0.02);
   }
+  // where the points end up converges to the exact bend as the base surface does (by about 4
+  // a level here, from 3.3 bump heights at 2 levels to 0.016 at 6)
+  for (std::size_t k = 1; k < toBend.size(); ++k)
+  {
+    EXPECT_LT(toBend[k], toBend[k - 1] / 3.0) << "levels " << k + 2;
+  }
+  EXPECT_LT(toBend.back(), 0.02);
 }
 
 TEST(DetailCoordinates, IncrementalUpdateEqualsFullMapping)
