@@ -76,6 +76,16 @@ vtk_module_build(
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/pointdetail"
   VERSION "${PROJECT_VERSION}")
 
+# find_package(PointDetail) for projects built on it (Testing/Install/downstream is one)
+include(CMakePackageConfigHelpers)
+set(_pointdetail_cmake_dir "${CMAKE_INSTALL_LIBDIR}/cmake/pointdetail")
+configure_package_config_file(Filters/PointDetailConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/PointDetailConfig.cmake" INSTALL_DESTINATION "${_pointdetail_cmake_dir}")
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/PointDetailConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/PointDetailConfig.cmake"
+  "${CMAKE_CURRENT_BINARY_DIR}/PointDetailConfigVersion.cmake" DESTINATION "${_pointdetail_cmake_dir}")
+
 if(POINTDETAIL_WITH_PARAVIEW)
   # beside ParaView's own plugins; the Python package and the profile script point at it
   set(POINTDETAIL_PARAVIEW_LIBRARY_DIR "${ParaView_PREFIX_PATH}/${CMAKE_INSTALL_LIBDIR}")

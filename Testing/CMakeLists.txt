@@ -31,6 +31,11 @@ endif()
 
 # the README's promises about the installed tool, package and plugin (setup.sh installs first)
 add_test(NAME install.promises COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Install/test-installed.sh")
+# a project built on the installed package (find_package(PointDetail), PointDetail::Filters)
+add_test(NAME install.downstream
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Install/test-downstream.sh"
+    "${CMAKE_INSTALL_FULL_LIBDIR}/cmake/pointdetail")
+set_tests_properties(install.downstream PROPERTIES TIMEOUT 600)
 
 # the house's function sizes (at most 150 lines, a VTK filter's at most 120): see .clang-tidy
 add_test(NAME style.function_size
