@@ -12,6 +12,7 @@
 #include "vtkPointDetailData.h"
 
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
@@ -69,6 +70,14 @@ TEST(DetailResample, AStretchIsResampledAndUndoneExactly)
     ids->InsertNextValue(1000 + i);
   }
   input->GetPointData()->AddArray(ids);
+  // a point array of the user's, linear in (u, v): an inserted sample must carry its value there
+  vtkNew<vtkDoubleArray> temperature;
+  temperature->SetName("Temperature");
+  for (const auto& q : patch.UV)
+  {
+    temperature->InsertNextValue(2.0 * q.x() + 3.0 * q.y());
+  }
+  input->GetPointData()->AddArray(temperature);
   // loop positions along the grid's middle row, through the stretched region (the array as a
   // selection writes it): samples inserted beside them must not take interpolated positions
   vtkNew<vtkIntArray> boundaryIndex;
@@ -138,6 +147,20 @@ TEST(DetailResample, AStretchIsResampledAndUndoneExactly)
       ASSERT_LT(
         (back[static_cast<std::size_t>(k)] - patch.Points[static_cast<std::size_t>(id)]).norm(),
         1e-12);
+    }
+    // every point array carried: a kept point's own value, and at an inserted sample the
+    // user's linear one interpolated at its UV (to 1e-4: UV is that of the foot points, the
+    // temperature that of the parameters before the projection, up to 1e-6 apart here; an
+    // endpoint's value instead would be off by some 0.01)
+    vtkDataArray* uv = out->GetPointData()->GetArray("UV");
+    const double value = out->GetPointData()->GetArray("Temperature")->GetTuple1(k);
+    if (id >= 0)
+    {
+      ASSERT_EQ(value, temperature->GetValue(id));
+    }
+    else
+    {
+      ASSERT_NEAR(value, 2.0 * uv->GetComponent(k, 0) + 3.0 * uv->GetComponent(k, 1), 1e-4);
     }
   }
 }
