@@ -21,6 +21,7 @@
 #include <vector>
 
 class vtkAlgorithm;
+class vtkPolyDataAlgorithm;
 class vtkPointPatchSelection;
 class vtkMeshlessParameterization;
 class vtkMultilevelBSplineSurface;
@@ -156,6 +157,10 @@ private:
   void KeepEdits();
   void OrderRim();
   bool Run(vtkAlgorithm* algorithm, const std::string& stage, std::string& error) const;
+  /// Runs an edit of the lattice (its input set) and takes its output as the current lattice;
+  /// with `record`, one undoable edit.
+  bool TakeEdit(
+    vtkPolyDataAlgorithm* edit, const std::string& stage, bool record, std::string& error);
   /// Where a paste at `at` lands: the host point nearest it and the surface's normal there.
   std::pair<Vector3, Vector3> PasteTarget(const std::array<double, 3>& at) const;
   /// The paste's outputs (the placed piece over the base surface, the host points it left) made

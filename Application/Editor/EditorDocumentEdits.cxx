@@ -157,16 +157,7 @@ bool EditorDocument::Twist(
   twist->SetHandlePoint(at.data());
   twist->SetAngle(degrees);
   twist->SetRadius(radius);
-  BSplineLattice twisted;
-  if (!this->Run(twist, "twisting", error) ||
-    !vtkPointDetailData::ReadLattice(twist->GetOutput(), twisted, error))
-  {
-    return false;
-  }
-  const BSplineLattice before = this->Current;
-  this->SetLattice(twisted);
-  this->Record(before);
-  return true;
+  return this->TakeEdit(twist, "twisting", true, error);
 }
 
 bool EditorDocument::Sculpt(const std::vector<std::array<double, 3>>& stroke, double strength,
@@ -189,16 +180,7 @@ bool EditorDocument::Sculpt(const std::vector<std::array<double, 3>>& stroke, do
   sculpt->SetStrokeData(polyline);
   sculpt->SetStrength(strength);
   sculpt->SetWidth(width);
-  BSplineLattice sculpted;
-  if (!this->Run(sculpt, "sculpting", error) ||
-    !vtkPointDetailData::ReadLattice(sculpt->GetOutput(), sculpted, error))
-  {
-    return false;
-  }
-  const BSplineLattice before = this->Current;
-  this->SetLattice(sculpted);
-  this->Record(before);
-  return true;
+  return this->TakeEdit(sculpt, "sculpting", true, error);
 }
 
 bool EditorDocument::DragStretch(const std::array<double, 3>& from, const std::array<double, 3>& to,
@@ -214,13 +196,26 @@ bool EditorDocument::DragStretch(const std::array<double, 3>& from, const std::a
   stretch->SetHandlePoint(from.data());
   stretch->SetMove(to[0] - from[0], to[1] - from[1], to[2] - from[2]);
   stretch->SetRadius(radius);
-  BSplineLattice stretched;
-  if (!this->Run(stretch, "stretching", error) ||
-    !vtkPointDetailData::ReadLattice(stretch->GetOutput(), stretched, error))
+  return this->TakeEdit(stretch, "stretching", false, error); // (EndDrag records the drag)
+}
+
+bool EditorDocument::TakeEdit(
+  vtkPolyDataAlgorithm* edit, const std::string& stage, bool record, std::string& error)
+{
+  BSplineLattice edited;
+  if (!this->Run(edit, stage, error) ||
+    !vtkPointDetailData::ReadLattice(edit->GetOutput(), edited, error))
   {
     return false;
   }
-  this->SetLattice(stretched);
+  if (!record)
+  {
+    this->SetLattice(edited); // (a drag's step: no copy of the lattice it leaves)
+    return true;
+  }
+  const BSplineLattice before = this->Current;
+  this->SetLattice(edited);
+  this->Record(before);
   return true;
 }
 
