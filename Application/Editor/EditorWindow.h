@@ -62,6 +62,8 @@ public:
   QVTKOpenGLNativeWidget* View() const { return this->Widget; }
   vtkRenderer* Renderer() const;
   vtkRenderer* SourceRenderer() const;
+  /// What the edited model's view draws (the Show selector chooses).
+  const ModelView& TargetView() const { return this->Target; }
   /// The feature pairs clicked so far (source points, target points).
   const std::vector<std::array<double, 3>>& SourceFeatures() const { return this->SourcePairs; }
   const std::vector<std::array<double, 3>>& TargetFeatures() const { return this->TargetPairs; }

@@ -124,6 +124,18 @@ vtkPolyData* ModelView::Drawn() const
     : nullptr;
 }
 
+vtkPolyData* ModelView::DrawnPatch() const
+{
+  return this->PatchActor->GetVisibility()
+    ? vtkPolyData::SafeDownCast(this->PatchMapper->GetInput())
+    : nullptr;
+}
+
+bool ModelView::ColoursByDetailHeight() const
+{
+  return this->DrawnPatch() && this->PatchMapper->GetScalarVisibility();
+}
+
 vtkStaticPointLocator* ModelView::Locator() const
 {
   vtkPolyData* drawn = this->Drawn();

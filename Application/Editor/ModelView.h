@@ -44,6 +44,10 @@ public:
   void SetMarks(const std::vector<std::array<double, 3>>& marks);
   /// The model as drawn (null before a model is shown).
   vtkPolyData* Drawn() const;
+  /// The patch as drawn over it (null when there is none), and whether its points are coloured
+  /// by their detail height.
+  vtkPolyData* DrawnPatch() const;
+  bool ColoursByDetailHeight() const;
   /// The model point drawn nearest to the visible surface at display pixel (x, y) (the depth
   /// buffer: a point behind the model's front is never picked); false on the background.
   bool Pick(int x, int y, std::array<double, 3>& point) const;

@@ -13,10 +13,12 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QImage>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
@@ -168,6 +170,70 @@ void OpenSpotPatch(EditorWindow& window, double radius)
   QVERIFY(window.Document().HasBaseSurface());
 }
 
+// opens nefertiti and selects a patch of more than 10,000 points at its front (a long base
+// surface fit)
+void OpenLargePatch(EditorWindow& window)
+{
+  QVERIFY(window.OpenFile(
+    QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/nefertiti.obj", true));
+  const double diagonal = std::sqrt(window.Document().Model()->GetLength2());
+  Type(window.findChild<QDoubleSpinBox*>("radius"), 0.3 * diagonal);
+  QTest::mouseClick(window.findChild<QToolButton*>("pickSeed"), Qt::LeftButton);
+  QTest::mouseClick(
+    window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(FrontPoint(window)));
+  QVERIFY(window.Document().HasPatch());
+  QVERIFY(window.Document().Patch()->GetNumberOfPoints() > 10000);
+}
+
+// Answers the next message box (a modal question) with `button` while it lives, keeping the
+// question's text: closing a window with unsaved edits asks, and waits for the answer.
+class MessageBoxAnswer
+{
+public:
+  explicit MessageBoxAnswer(QMessageBox::StandardButton button)
+  {
+    QObject::connect(&this->Poll, &QTimer::timeout, [this, button] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
+      {
+        this->Question = box->text();
+        this->Poll.stop();
+        box->button(button)->click();
+      }
+    });
+    this->Poll.start(10);
+  }
+  /// The question answered; empty when none was asked.
+  const QString& Asked() const { return this->Question; }
+
+private:
+  QTimer Poll;
+  QString Question;
+};
+
+// the share of pixels that differ clearly between two screenshots of the same size
+double Changed(const QString& first, const QString& second)
+{
+  const QImage a(first);
+  const QImage b(second);
+  if (a.isNull() || a.size() != b.size())
+  {
+    return 0.0;
+  }
+  long long changed = 0;
+  for (int y = 0; y < a.height(); ++y)
+  {
+    for (int x = 0; x < a.width(); ++x)
+    {
+      const QColor p(a.pixel(x, y));
+      const QColor q(b.pixel(x, y));
+      changed += std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) +
+          std::abs(p.blue() - q.blue()) >
+        90;
+    }
+  }
+  return static_cast<double>(changed) / (a.width() * a.height());
+}
+
 } // namespace
 
 class EditorTest : public QObject
@@ -182,6 +248,9 @@ private slots:
   void AHandleStretchesTheSurface();
   void TheWindowAnswersDuringALongStage();
   void PastesAndTransfersFromASecondModel();
+  void AsksBeforeClosingWithUnsavedEdits();
+  void TheShowSelectorChoosesWhatThePatchShows();
+  void TheCancelButtonStopsALongStage();
 };
 
 void EditorTest::EditsAScanThroughItsWidgets()
@@ -321,15 +390,7 @@ void EditorTest::TheWindowAnswersDuringALongStage()
   EditorWindow window;
   window.show();
   QVERIFY(QTest::qWaitForWindowExposed(&window));
-  QVERIFY(window.OpenFile(
-    QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/nefertiti.obj", true));
-  const double diagonal = std::sqrt(window.Document().Model()->GetLength2());
-  Type(window.findChild<QDoubleSpinBox*>("radius"), 0.3 * diagonal);
-  QTest::mouseClick(window.findChild<QToolButton*>("pickSeed"), Qt::LeftButton);
-  QTest::mouseClick(
-    window.View(), Qt::LeftButton, Qt::NoModifier, window.ScreenPosition(FrontPoint(window)));
-  QVERIFY(window.Document().HasPatch());
-  QVERIFY(window.Document().Patch()->GetNumberOfPoints() > 10000);
+  OpenLargePatch(window);
   int ticks = 0;
   bool progressShown = false;
   QTimer timer;
@@ -593,6 +654,121 @@ void EditorTest::ALongStageCanBeCancelled()
   QVERIFY(!document.HasBaseSurface());
   document.Progress = nullptr;
   QVERIFY2(document.BuildBaseSurface(4, error), error.c_str()); // and runs again afterwards
+}
+
+// closing (or opening another model) with unsaved edits asks first; Cancel keeps the window and
+// its edits, Close closes; with nothing unsaved nothing is asked
+void EditorTest::AsksBeforeClosingWithUnsavedEdits()
+{
+  EditorWindow window;
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  OpenSpotPatch(window, 0.3);
+  QVERIFY(!window.Document().Modified()); // a base surface is not an edit
+  Type(window.findChild<QDoubleSpinBox*>("twistAngle"), 30);
+  QTest::mouseClick(window.findChild<QPushButton*>("twist"), Qt::LeftButton);
+  QVERIFY(window.Document().Modified());
+  const auto twisted = PointsOf(window.Document().EditedModel());
+  {
+    const MessageBoxAnswer cancel(QMessageBox::Cancel);
+    QVERIFY2(!window.close(), "the window closed with unsaved edits");
+    QVERIFY2(cancel.Asked().contains("unsaved edits"), qPrintable(cancel.Asked()));
+  }
+  QVERIFY(window.isVisible());
+  QVERIFY(LargestDifference(PointsOf(window.Document().EditedModel()), twisted) == 0.0);
+  {
+    const MessageBoxAnswer cancel(QMessageBox::Cancel);
+    const QString other =
+      QString::fromLocal8Bit(std::getenv("POINTDETAIL_SHARED_DATA_DIR")) + "/homer.obj";
+    QVERIFY2(!window.OpenFile(other), "another model replaced unsaved edits");
+    QVERIFY2(cancel.Asked().contains("unsaved edits"), qPrintable(cancel.Asked()));
+  }
+  QVERIFY(LargestDifference(PointsOf(window.Document().EditedModel()), twisted) == 0.0);
+  {
+    const MessageBoxAnswer close(QMessageBox::Close);
+    QVERIFY(window.close());
+    QVERIFY(close.Asked().contains("unsaved edits"));
+  }
+  QVERIFY(!window.isVisible());
+
+  // saved: closing asks nothing (an answer of Cancel, were a question asked, would keep it open)
+  window.show();
+  QTemporaryDir folder;
+  QVERIFY(window.SaveTo(folder.path() + "/twisted.vtp", true));
+  const MessageBoxAnswer cancel(QMessageBox::Cancel);
+  QVERIFY(window.close());
+  QVERIFY2(cancel.Asked().isEmpty(), qPrintable(cancel.Asked()));
+}
+
+// the Show selector: the edited points, the original ones, the base surface, or the edited
+// points coloured by their detail height
+void EditorTest::TheShowSelectorChoosesWhatThePatchShows()
+{
+  const QString shots = QString::fromLocal8Bit(std::getenv("POINTDETAIL_SCREENSHOT_DIR"));
+  EditorWindow window;
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  OpenSpotPatch(window, 0.4);
+  Type(window.findChild<QDoubleSpinBox*>("twistAngle"), 40);
+  QTest::mouseClick(window.findChild<QPushButton*>("twist"), Qt::LeftButton);
+  const pointdetail::editor::EditorDocument& document = window.Document();
+  const pointdetail::editor::ModelView& view = window.TargetView();
+  auto* show = window.findChild<QComboBox*>("coloring");
+  QVERIFY(show && show->count() == 4);
+
+  show->setCurrentIndex(1); // original
+  QCOMPARE(view.Drawn(), document.Model());
+  QCOMPARE(view.DrawnPatch(), document.Patch());
+  QVERIFY(!view.ColoursByDetailHeight());
+  show->setCurrentIndex(2); // base surface
+  QCOMPARE(view.Drawn(), document.EditedModel());
+  QCOMPARE(view.DrawnPatch(), document.BaseSurface());
+  QVERIFY(!view.ColoursByDetailHeight());
+  show->setCurrentIndex(0); // edited
+  QCOMPARE(view.DrawnPatch(), document.EditedPatch());
+  QVERIFY(!view.ColoursByDetailHeight());
+  QVERIFY(window.Screenshot(shots + "/13-show-edited.png"));
+  show->setCurrentIndex(3); // detail height
+  QCOMPARE(view.DrawnPatch(), document.EditedPatch());
+  QVERIFY(view.ColoursByDetailHeight());
+  QVERIFY(window.Screenshot(shots + "/14-show-detail-height.png"));
+  // and the colours are on the screen, in place of the patch's own colour
+  const double changed =
+    Changed(shots + "/13-show-edited.png", shots + "/14-show-detail-height.png");
+  QVERIFY2(changed > 0.005,
+    qPrintable(QString("coloured by detail height, %1 of the pixels changed").arg(changed)));
+}
+
+// the status bar's Cancel button, clicked during the base surface of a 20k-point patch, stops
+// it: no base surface, the panel usable again, and the stage runs to its end when asked again
+void EditorTest::TheCancelButtonStopsALongStage()
+{
+  EditorWindow window;
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  OpenLargePatch(window);
+  auto* cancel = window.findChild<QPushButton*>("cancel");
+  QVERIFY(cancel && !cancel->isVisible());
+  bool clicked = false;
+  QTimer timer;
+  connect(&timer, &QTimer::timeout, [&] {
+    if (!clicked && cancel->isVisible())
+    {
+      clicked = true;
+      QTest::mouseClick(cancel, Qt::LeftButton);
+    }
+  });
+  timer.start(5);
+  QTest::mouseClick(window.findChild<QPushButton*>("build"), Qt::LeftButton);
+  timer.stop();
+  QVERIFY2(clicked, "the Cancel button never showed during the stage");
+  QVERIFY(!window.Document().HasBaseSurface());
+  QVERIFY2(window.statusBar()->currentMessage().contains("cancelled"),
+    qPrintable(window.statusBar()->currentMessage()));
+  QVERIFY(!cancel->isVisible());
+  QVERIFY(window.findChild<QDockWidget*>("tools")->isEnabled());
+  QTest::mouseClick(window.findChild<QPushButton*>("build"), Qt::LeftButton);
+  QVERIFY(window.Document().HasBaseSurface());
 }
 
 int main(int argc, char* argv[])
