@@ -539,6 +539,18 @@ bool ReadDistributedPiece(vtkPolyData* input, DistributedPiece& piece, std::stri
   return true;
 }
 
+// Whether a number is held by two points (not as a copy), on every process alike: the points
+// are matched across processes by number, and two would be merged.
+bool RepeatedNumber(const vtkPointDetailParallel::ControllerGroup& group,
+  const DistributedPiece& piece, std::int64_t& number)
+{
+  std::vector<std::int64_t> keys = group.Gather(piece.OwnKeys);
+  std::sort(keys.begin(), keys.end());
+  const auto twice = std::adjacent_find(keys.begin(), keys.end());
+  number = twice == keys.end() ? 0 : *twice;
+  return twice != keys.end();
+}
+
 // The result for every point of the piece: its own points' from `result`, the copies' from
 // their owners (parameters and subset flags); false on every process when one misses an owner.
 bool ShareWithCopies(const vtkPointDetailParallel::ControllerGroup& group,
@@ -895,6 +907,13 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
     return 0;
   }
   const vtkPointDetailParallel::ControllerGroup group(controller);
+  std::int64_t twice = 0;
+  if (RepeatedNumber(group, piece, twice))
+  {
+    vtkErrorMacro(<< "two points have the same " << vtkPointDetailArrays::OriginalIdsName() << " ("
+                  << twice << "): a patch split over processes needs distinct numbers");
+    return 0;
+  }
   const std::vector<double> loopValues = LoopValues(group, piece);
   if (std::adjacent_find(loopValues.begin(), loopValues.end()) != loopValues.end())
   {

@@ -7,6 +7,7 @@
 #include <vtkCellData.h>
 #include <vtkCommunicator.h>
 #include <vtkDataObject.h>
+#include <vtkDemandDrivenPipeline.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
@@ -247,6 +248,34 @@ vtkPointDetailAlgorithm::~vtkPointDetailAlgorithm()
 vtkMultiProcessController* vtkPointDetailAlgorithm::DistributedController() const
 {
   return vtkPointDetailParallel::IsDistributed(this->Controller) ? this->Controller : nullptr;
+}
+
+vtkTypeBool vtkPointDetailAlgorithm::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
+  {
+    // a parallel reader's piece that could not be read (vtkPointDetailXMLPPolyDataReader):
+    // refused on every process together, before any of them waits in a collective step
+    bool unread = false;
+    for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
+    {
+      for (int c = 0; c < inputVector[port]->GetNumberOfInformationObjects(); ++c)
+      {
+        vtkDataObject* input = vtkDataObject::GetData(inputVector[port], c);
+        unread = unread ||
+          (input && input->GetFieldData() &&
+            input->GetFieldData()->GetArray(vtkPointDetailArrays::PieceNotReadName()));
+      }
+    }
+    if (!vtkPointDetailParallel::AllAgree(this->DistributedController(), !unread))
+    {
+      vtkErrorMacro(<< (unread ? "this process could not read its piece of the input"
+                               : "another process could not read its piece of the input"));
+      return 0;
+    }
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
 }
 
 int vtkPointDetailAlgorithm::RequestWhole(vtkInformation* request,

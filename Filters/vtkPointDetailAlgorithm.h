@@ -12,6 +12,9 @@
  * Controller: by default the global controller; with none, or one process, everything is here.
  * Set it to null to run serially on data every process holds whole.
  *
+ * An input marked `PieceNotRead` (a process's piece a parallel reader could not read, see
+ * vtkPointDetailXMLPPolyDataReader) fails the update, on every process when split.
+ *
  * @sa vtkMultiProcessController
  */
 #ifndef vtkPointDetailAlgorithm_h
@@ -39,6 +42,11 @@ public:
   virtual void SetController(vtkMultiProcessController* controller);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
+
+  /// Refuses, on every process together, an input a reader marked `PieceNotRead`; then
+  /// vtkPolyDataAlgorithm's.
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
 
 protected:
   vtkPointDetailAlgorithm();

@@ -58,6 +58,9 @@ public:
   static const char* FaceCornerIdsName() { return "FaceCornerIds"; }
   static const char* SurfaceReconstructedName() { return "SurfaceReconstructed"; }
   static const char* FilePointCountName() { return "FilePointCount"; }
+  /// Field data of a parallel reader's output on a process that could not read one of its
+  /// pieces (the piece's number): the PointDetail filters then fail on every process.
+  static const char* PieceNotReadName() { return "PieceNotRead"; }
   // vtkPointPatchSelection
   static const char* GeodesicDistanceName() { return "GeodesicDistance"; }
   static const char* SeedIdName() { return "SeedId"; }

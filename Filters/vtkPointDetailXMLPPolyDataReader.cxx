@@ -4,9 +4,14 @@
 #include "vtkPointDetailXMLDataParser.h"
 #include "vtkPointDetailXMLPolyDataReader.h"
 
+#include <vtkAbstractArray.h>
 #include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
+
+#include <string>
 
 vtkStandardNewMacro(vtkPointDetailXMLPPolyDataReader);
 
@@ -24,12 +29,79 @@ vtkXMLDataReader* vtkPointDetailXMLPPolyDataReader::CreatePieceReader()
   return vtkPointDetailXMLPolyDataReader::New();
 }
 
+int vtkPointDetailXMLPPolyDataReader::CanReadPiece(int index)
+{
+  const int readable = this->Superclass::CanReadPiece(index);
+  if (!readable && this->UnreadPiece < 0)
+  {
+    this->UnreadPiece = index;
+  }
+  return readable;
+}
+
+bool vtkPointDetailXMLPPolyDataReader::CopyFits(
+  vtkAbstractArray* inArray, vtkAbstractArray* outArray, vtkIdType tuples)
+{
+  if (!inArray || !outArray ||
+    (inArray->GetDataType() == outArray->GetDataType() &&
+      inArray->GetNumberOfComponents() == outArray->GetNumberOfComponents() &&
+      inArray->GetNumberOfTuples() >= tuples))
+  {
+    return true; // (VTK skips a missing array)
+  }
+  vtkErrorMacro(<< "piece " << this->Piece << " of " << this->FileName << ": its array '"
+                << (inArray->GetName() ? inArray->GetName() : "") << "' has "
+                << inArray->GetNumberOfComponents() << " components of "
+                << inArray->GetDataTypeAsString() << ", the summary file declares "
+                << outArray->GetNumberOfComponents() << " of " << outArray->GetDataTypeAsString());
+  if (this->UnreadPiece < 0)
+  {
+    this->UnreadPiece = this->Piece;
+  }
+  return false;
+}
+
+void vtkPointDetailXMLPPolyDataReader::CopyArrayForPoints(
+  vtkAbstractArray* inArray, vtkAbstractArray* outArray)
+{
+  const vtkIdType tuples = this->GetNumberOfPointsInPiece(this->Piece);
+  if (this->CopyFits(inArray, outArray, tuples) &&
+    (!outArray || outArray->GetNumberOfTuples() >= this->StartPoint + tuples))
+  {
+    this->Superclass::CopyArrayForPoints(inArray, outArray);
+  }
+}
+
+void vtkPointDetailXMLPPolyDataReader::CopyArrayForCells(
+  vtkAbstractArray* inArray, vtkAbstractArray* outArray)
+{
+  if (this->CopyFits(inArray, outArray, this->GetNumberOfCellsInPiece(this->Piece)))
+  {
+    this->Superclass::CopyArrayForCells(inArray, outArray);
+  }
+}
+
 int vtkPointDetailXMLPPolyDataReader::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  this->UnreadPiece = -1;
   const int read = this->Superclass::RequestData(request, inputVector, outputVector);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (output && (this->UnreadPiece >= 0 || this->DataError))
+  {
+    // (a piece whose file is missing cannot be read; one whose data is broken sets DataError)
+    vtkErrorMacro(<< "cannot read " << (this->UnreadPiece >= 0 ? "piece " : "its pieces ")
+                  << (this->UnreadPiece >= 0 ? std::to_string(this->UnreadPiece) : "") << " of "
+                  << this->FileName << " (see the error above): this process's output is empty");
+    output->Initialize();
+    vtkNew<vtkIntArray> mark;
+    mark->SetName(vtkPointDetailArrays::PieceNotReadName());
+    mark->InsertNextValue(this->UnreadPiece);
+    output->GetFieldData()->AddArray(mark);
+    return 1; // (see the class comment)
+  }
   // a piece file's count is not the whole's: the check must not see it
-  if (vtkPolyData* output = vtkPolyData::GetData(outputVector, 0))
+  if (output)
   {
     output->GetFieldData()->RemoveArray(vtkPointDetailArrays::FilePointCountName());
   }

@@ -11,6 +11,12 @@
  * Unlike vtkPointDetailXMLPolyDataReader it records no `FilePointCount`: a process reads only
  * its own pieces' files and cannot tell the total.
  *
+ * A piece that cannot be read (a missing or broken file) is an error, where VTK's reader leaves
+ * the piece out and says nothing more: the output is then empty, with field data `PieceNotRead`
+ * (the piece's number), and the update still succeeds, so that the PointDetail filters
+ * downstream run on every process and fail there together (vtkPointDetailAlgorithm), instead
+ * of computing without the piece, or waiting for a process whose pipeline stopped.
+ *
  * @sa vtkPointDetailXMLPolyDataReader vtkPointDetailXMLDataParser
  */
 #ifndef vtkPointDetailXMLPPolyDataReader_h
@@ -31,11 +37,19 @@ protected:
   ~vtkPointDetailXMLPPolyDataReader() override = default;
 
   void CreateXMLParser() override;
+  int CanReadPiece(int index) override;
+  // VTK copies a piece's array into the whole's by the summary file's layout: an array whose
+  // type or components differ from what the summary declares would be written past the end
+  void CopyArrayForPoints(vtkAbstractArray* inArray, vtkAbstractArray* outArray) override;
+  void CopyArrayForCells(vtkAbstractArray* inArray, vtkAbstractArray* outArray) override;
   vtkXMLDataReader* CreatePieceReader() override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
 private:
+  int UnreadPiece = -1; // the first of this process's pieces that could not be read
+  bool CopyFits(vtkAbstractArray* inArray, vtkAbstractArray* outArray, vtkIdType tuples);
+
   vtkPointDetailXMLPPolyDataReader(const vtkPointDetailXMLPPolyDataReader&) = delete;
   void operator=(const vtkPointDetailXMLPPolyDataReader&) = delete;
 };

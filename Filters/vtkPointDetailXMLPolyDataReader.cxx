@@ -2,6 +2,7 @@
 
 #include "vtkPointDetailData.h"
 #include "vtkPointDetailXMLDataParser.h"
+#include "vtkPointDetailXMLFileCheck.h"
 
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
@@ -10,75 +11,45 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 #include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
 
-#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 
 vtkStandardNewMacro(vtkPointDetailXMLPolyDataReader);
 
-namespace
-{
-// zlib's deflate, the best compression a VTK XML file can have, shrinks data at most this much
-constexpr double BestCompression = 1032.0;
-
-double Attribute(vtkXMLDataElement* element, const char* name, double fallback)
-{
-  const char* text = element->GetAttribute(name);
-  return text ? std::strtod(text, nullptr) : fallback;
-}
-
-// The first count `element` or an element in it declares that is negative, or more values than
-// `capacity` (the bytes a file could hold, uncompressed), as a message; empty when none.
-std::string DeclaredTooMuch(vtkXMLDataElement* element, double capacity)
-{
-  // (the values each unit of a count stands for: a point's three coordinates, a cell's offset)
-  const std::pair<const char*, double> counts[] = { { "NumberOfPoints", 3.0 },
-    { "NumberOfVerts", 1.0 }, { "NumberOfLines", 1.0 }, { "NumberOfStrips", 1.0 },
-    { "NumberOfPolys", 1.0 }, { "NumberOfCells", 1.0 },
-    { "NumberOfTuples", Attribute(element, "NumberOfComponents", 1.0) } };
-  for (const auto& [name, values] : counts)
-  {
-    const double count = Attribute(element, name, 0.0);
-    if (count < 0.0 || count * values > capacity)
-    {
-      std::ostringstream message;
-      message << "the file's header declares " << name << "=\"" << element->GetAttribute(name)
-              << "\" in <" << element->GetName() << ">, "
-              << (count < 0.0 ? "a negative count" : "more than a file of its size can hold")
-              << ": the file is damaged";
-      return message.str();
-    }
-  }
-  for (int i = 0; i < element->GetNumberOfNestedElements(); ++i)
-  {
-    const std::string message = DeclaredTooMuch(element->GetNestedElement(i), capacity);
-    if (!message.empty())
-    {
-      return message;
-    }
-  }
-  return {};
-}
-} // namespace
-
 int vtkPointDetailXMLPolyDataReader::ReadPrimaryElement(vtkXMLDataElement* ePrimary)
 {
-  double bytes = static_cast<double>(this->InputString.size());
-  if (!this->ReadFromInputString && this->FileName)
+  std::istringstream text;
+  std::ifstream file;
+  std::istream* bytesOf = &text;
+  double bytes = 0.0;
+  if (this->ReadFromInputString)
+  {
+    text.str(this->InputString);
+    bytes = static_cast<double>(this->InputString.size());
+  }
+  else if (this->FileName)
   {
     std::error_code failed;
     const auto size = std::filesystem::file_size(this->FileName, failed);
     bytes = failed ? 0.0 : static_cast<double>(size);
+    file.open(this->FileName, std::ios::binary);
+    bytesOf = &file;
   }
   vtkXMLDataElement* root = ePrimary->GetParent();
   const bool compressed = root && root->GetAttribute("compressor");
-  const std::string tooMuch =
-    DeclaredTooMuch(ePrimary, bytes * (compressed ? BestCompression : 1.0));
-  if (!tooMuch.empty())
+  std::string damaged = vtkPointDetailXMLFileCheck::DeclaredCounts(ePrimary, bytes, compressed);
+  if (damaged.empty())
   {
-    vtkErrorMacro(<< tooMuch);
+    damaged = vtkPointDetailXMLFileCheck::CompressedBlocks(
+      *bytesOf, bytes, root, this->XMLParser->GetAppendedDataPosition());
+  }
+  if (!damaged.empty())
+  {
+    vtkErrorMacro(<< damaged);
     return 0;
   }
   return this->Superclass::ReadPrimaryElement(ePrimary);

@@ -16,6 +16,7 @@ target_compile_definitions(PointDetailTestingCommon INTERFACE
 add_subdirectory(Core)
 add_subdirectory(Filters)
 add_subdirectory(Python)
+add_subdirectory(Fuzz) # the readers' fuzz targets; here, their regression corpus replayed
 if(POINTDETAIL_BUILD_APPLICATIONS)
   add_subdirectory(Application)
   add_subdirectory(Editor)

@@ -3,6 +3,7 @@
 
 #include "TextParsing.h"
 
+#include <cctype>
 #include <string_view>
 
 namespace pointdetail::io::detail
@@ -55,14 +56,21 @@ bool CheckObjFile(const std::string& contents, const std::string& path, long lon
   {
     const std::size_t lineNumber = cursor.LineNumber;
     std::string_view line = Trim(rawLine);
-    // a trailing backslash continues the statement on the next line
-    if (!line.empty() && line.back() == '\\')
+    // A backslash of its own at the end of a face, line or point statement continues it on the
+    // next line, as vtkOBJReader reads it; elsewhere a line is a statement (a backslash joined
+    // to an index is no continuation, and the reader refuses it, as this check does).
+    const auto continues = [](std::string_view text) {
+      return text.size() >= 2 && text.back() == '\\' &&
+        std::isspace(static_cast<unsigned char>(text[text.size() - 2]));
+    };
+    const std::string_view first = line.substr(0, line.find_first_of(" \t"));
+    if ((first == "f" || first == "l" || first == "p") && continues(line))
     {
       joined.assign(line.substr(0, line.size() - 1));
       while (NextLine(cursor, rawLine))
       {
         const std::string_view next = Trim(rawLine);
-        if (!next.empty() && next.back() == '\\')
+        if (continues(next))
         {
           joined.append(" ").append(next.substr(0, next.size() - 1));
           continue;
@@ -120,6 +128,7 @@ bool CheckObjFile(const std::string& contents, const std::string& path, long lon
           " vertices, found " + std::to_string(values);
         return false;
       }
+      int form = -1; // which of texture coordinate and normal the face's corners give
       for (std::size_t t = 1; t < tokens.size(); ++t)
       {
         long long parts[3];
@@ -128,6 +137,15 @@ bool CheckObjFile(const std::string& contents, const std::string& path, long lon
           error = where + Quote(tokens[t]) + " is not a valid vertex reference";
           return false;
         }
+        // (vtkOBJReader reads a face whose corners differ past the ends of its lists)
+        const int corner = (parts[1] != 0 ? 1 : 0) | (parts[2] != 0 ? 2 : 0);
+        if (keyword == "f" && form >= 0 && corner != form)
+        {
+          error = where + "the corners of a face must all give a texture coordinate or none, " +
+            "and a normal or none";
+          return false;
+        }
+        form = corner;
         for (int k = 0; k < 3; ++k)
         {
           if (parts[k] < 0 && -parts[k] > counts[k])

@@ -3,6 +3,7 @@
 
 #include "TextParsing.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -181,6 +182,11 @@ bool ParsePlyHeader(LineCursor& cursor, const std::string& path, PlyEncoding& en
     }
     if (tokens[0] == "format")
     {
+      if (encoding != PlyEncoding::None)
+      {
+        error = where + "a second 'format' line";
+        return false;
+      }
       if (tokens.size() != 3 || tokens[2] != "1.0")
       {
         error = where + "expected 'format <ascii|binary_little_endian|binary_big_endian> 1.0'";
@@ -213,6 +219,15 @@ bool ParsePlyHeader(LineCursor& cursor, const std::string& path, PlyEncoding& en
         return false;
       }
       element.Name = std::string(tokens[1]);
+      // (vtkPLY finds an element and a property by name: a second one of a name is misread)
+      for (const PlyElement& earlier : elements)
+      {
+        if (earlier.Name == element.Name)
+        {
+          error = where + "a second element " + Quote(element.Name);
+          return false;
+        }
+      }
       elements.push_back(element);
     }
     else if (tokens[0] == "property")
@@ -252,6 +267,15 @@ bool ParsePlyHeader(LineCursor& cursor, const std::string& path, PlyEncoding& en
         error = where + "the face indices must have an integer type";
         return false;
       }
+      for (const PlyProperty& earlier : element.Properties)
+      {
+        if (earlier.Name == property.Name)
+        {
+          error = where + "a second property " + Quote(property.Name) + " in element " +
+            Quote(element.Name);
+          return false;
+        }
+      }
       element.Properties.push_back(property);
     }
     else if (tokens[0] == "end_header")
@@ -287,20 +311,30 @@ bool PlyCounts(const std::vector<PlyElement>& elements, const std::string& path,
   {
     if (element.Name == "vertex")
     {
-      int coordinates = 0;
+      // each of x, y and z (vtkPLYReader reads a missing one through a null pointer); the
+      // header has no property twice
+      int seen = 0;
       for (const PlyProperty& property : element.Properties)
       {
-        coordinates += property.IsCoordinate ? 1 : 0;
+        seen |= property.IsCoordinate ? 1 << (property.Name[0] - 'x') : 0;
       }
-      if (coordinates != 3)
+      if (seen != 7)
       {
-        error = path + ": the PLY vertices need the properties x, y and z";
+        error = path + ": the PLY vertices need the properties x, y and z, each once";
         return false;
       }
       vertexCount = element.Count;
     }
     else if (element.Name == "face")
     {
+      // vtkPLYReader reads faces without their indices (and crashes) when the list is missing
+      const bool indexed = std::any_of(element.Properties.begin(), element.Properties.end(),
+        [](const PlyProperty& property) { return property.IsFaceIndices; });
+      if (!indexed)
+      {
+        error = path + ": the PLY faces need a list property 'vertex_indices' (or 'vertex_index')";
+        return false;
+      }
       faceCount = element.Count;
     }
   }

@@ -6,7 +6,7 @@ if(NOT POINTDETAIL_PVBATCH OR NOT MPIEXEC_EXECUTABLE)
   message(STATUS "PointDetail: no pvbatch or mpiexec, the distributed tests are left out")
   return()
 endif()
-foreach(_script pipeline editing redistribution)
+foreach(_script pipeline editing redistribution refusals)
   foreach(_ranks 1 2 4)
     add_test(NAME parallel.${_script}.ranks${_ranks}
       COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${_ranks}

@@ -165,3 +165,120 @@ def test_vtk_own_reader_fails_on_appended_files_where_expat_defers(mesh, tmp_pat
     data, errors = read(vtkXMLPolyDataReader, path)
     deferring = pointdetail.vtkPointDetailXMLDataParser.CanDisableReparseDeferral()
     assert (data.GetNumberOfPoints() == 0) == deferring
+
+
+def read_saying(reader_type, path):
+    """The reader's output and the error messages it said."""
+    from vtkmodules.util.misc import calldata_type
+    from vtkmodules.util.vtkConstants import VTK_STRING
+    messages = []
+
+    @calldata_type(VTK_STRING)
+    def said(caller, event, message):
+        messages.append(message)
+
+    reader = reader_type()
+    reader.AddObserver(vtkCommand.ErrorEvent, said)
+    reader.SetFileName(str(path))
+    reader.Update()
+    return reader.GetOutput(), " ".join(messages)
+
+
+def write_vtp(data, path, mode):
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(str(path))
+    writer.SetInputData(data)
+    XML_MODES[mode](writer)
+    assert writer.Write() == 1
+    return path.read_bytes()
+
+
+# a compressed array's block header: [blocks, block size, last block size, stored sizes...];
+# VTK allocates a block of the declared size before it reads a byte of it
+# (the word of the header to change, and what it says; the value is 2^31 in 32-bit headers)
+LYING_BLOCK_HEADERS = {
+    "a block of two gigabytes": (1, "more than compression can give"),
+    "two billion blocks": (0, "blocks, more than the file holds"),
+    "a block stored in two gigabytes": (3, "beyond the end of the file"),
+}
+
+
+@pytest.mark.parametrize("lie", LYING_BLOCK_HEADERS)
+def test_a_compressed_block_header_that_lies_is_refused_appended(mesh, lie, tmp_path):
+    import struct
+    contents = bytearray(write_vtp(mesh, tmp_path / "mesh.vtp", "appended raw"))
+    word = 8 if b'header_type="UInt64"' in contents else 4
+    data = contents.index(b"_", contents.index(b"<AppendedData")) + 1
+    element = re.search(rb'<DataArray[^>]*Name="Points"[^>]*>', bytes(contents)).group(0)
+    header = data + int(re.search(rb'offset="(\d+)"', element).group(1))
+    which, message = LYING_BLOCK_HEADERS[lie]
+    value = 1 << (40 if word == 8 else 31)
+    assert struct.unpack_from("<Q" if word == 8 else "<I", contents, header)[0] > 1  # several blocks
+    struct.pack_into("<Q" if word == 8 else "<I", contents, header + which * word, value)
+    (tmp_path / "lying.vtp").write_bytes(bytes(contents))
+    read_back, said = read_saying(pointdetail.vtkPointDetailXMLPolyDataReader, tmp_path / "lying.vtp")
+    assert read_back.GetNumberOfPoints() == 0
+    assert message in said and "'Points'" in said, said
+
+
+def test_a_compressed_block_header_that_lies_is_refused_inline(mesh, tmp_path):
+    import base64
+    import struct
+    contents = write_vtp(mesh, tmp_path / "mesh.vtp", "inline binary").decode("ascii")
+    word = 8 if 'header_type="UInt64"' in contents else 4
+    element = re.search(r'<DataArray[^>]*Name="Points"[^>]*>\s*', contents)
+    start = element.end()
+    blocks = struct.unpack_from("<Q" if word == 8 else "<I", base64.b64decode(contents[start:start + 4 * word]))[0]
+    length = 4 * -(-(3 + blocks) * word // 3)  # the header's own base64, padded
+    header = bytearray(base64.b64decode(contents[start:start + length]))
+    struct.pack_into("<Q" if word == 8 else "<I", header, word, 1 << (40 if word == 8 else 31))  # block size
+    lying = contents[:start] + base64.b64encode(bytes(header)).decode("ascii") + contents[start + length:]
+    (tmp_path / "lying.vtp").write_text(lying)
+    read_back, said = read_saying(pointdetail.vtkPointDetailXMLPolyDataReader, tmp_path / "lying.vtp")
+    assert read_back.GetNumberOfPoints() == 0
+    assert "more than compression can give" in said, said
+    # and the file as written reads
+    read_back, said = read_saying(pointdetail.vtkPointDetailXMLPolyDataReader, tmp_path / "mesh.vtp")
+    assert read_back.GetNumberOfPoints() == mesh.GetNumberOfPoints() and not said
+
+
+def write_pieces(mesh, folder, pieces=2):
+    writer = vtkXMLPPolyDataWriter()
+    writer.SetFileName(str(folder / "mesh.pvtp"))
+    writer.SetInputData(mesh)
+    writer.SetNumberOfPieces(pieces)
+    writer.SetStartPiece(0)
+    writer.SetEndPiece(pieces - 1)
+    writer.SetDataModeToAscii()
+    assert writer.Write() == 1
+    return folder / "mesh.pvtp"
+
+
+def test_a_piece_unlike_its_summary_is_refused_not_copied_past_the_end(mesh, tmp_path):
+    # VTK copies the piece's 3-component normals as the summary's 6: past the end of the output
+    summary = write_pieces(mesh, tmp_path)
+    text = summary.read_text()
+    lying = re.sub(r'(<PDataArray[^>]*Name="Normals"[^>]*NumberOfComponents=")3"', r'\g<1>6"', text)
+    assert lying != text
+    summary.write_text(lying)
+    read_back, said = read_saying(pointdetail.vtkPointDetailXMLPPolyDataReader, summary)
+    assert "the summary file declares 6" in said, said
+    assert read_back.GetNumberOfPoints() == 0
+    assert read_back.GetFieldData().GetArray("PieceNotRead") is not None
+
+
+def test_a_piece_that_cannot_be_read_marks_the_output(mesh, tmp_path):
+    # VTK's reader leaves such a piece out and says nothing more: a run would go on without it
+    summary = write_pieces(mesh, tmp_path)
+    (tmp_path / "mesh" / "mesh_1.vtp").unlink() if (tmp_path / "mesh").is_dir() else (tmp_path / "mesh_1.vtp").unlink()
+    read_back, said = read_saying(pointdetail.vtkPointDetailXMLPPolyDataReader, summary)
+    assert "cannot read piece 1" in said, said
+    assert read_back.GetNumberOfPoints() == 0
+    assert read_back.GetFieldData().GetArray("PieceNotRead").GetValue(0) == 1
+    # a PointDetail filter refuses such an input instead of running on nothing
+    select = pointdetail.vtkPointPatchSelection()
+    select.SetController(None)
+    select.SetInputData(read_back)
+    select.GlobalWarningDisplayOff()
+    select.Update()
+    assert select.GetOutput().GetNumberOfPoints() == 0
