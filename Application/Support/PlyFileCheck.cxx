@@ -176,7 +176,12 @@ bool ParsePlyHeader(LineCursor& cursor, const std::string& path, PlyEncoding& en
   {
     Split(line, tokens);
     const std::string where = AtLine(path, cursor.LineNumber);
-    if (tokens.empty() || tokens[0] == "comment" || tokens[0] == "obj_info")
+    if (tokens.empty())
+    {
+      error = where + "an empty line in the PLY header"; // (vtkPLY frees what it never had)
+      return false;
+    }
+    if (tokens[0] == "comment" || tokens[0] == "obj_info")
     {
       continue;
     }
@@ -307,8 +312,18 @@ bool PlyCounts(const std::vector<PlyElement>& elements, const std::string& path,
 {
   vertexCount = -1;
   faceCount = 0;
+  const std::string* unknown = nullptr; // the first element other than vertex and face
   for (const PlyElement& element : elements)
   {
+    const bool known = element.Name == "vertex" || element.Name == "face";
+    if (known && unknown)
+    {
+      // (vtkPLYReader then reads the vertices or faces from the other element's data)
+      error = path + ": the PLY element " + Quote(*unknown) + " comes before the " + element.Name +
+        " element; other elements must follow the vertices and faces";
+      return false;
+    }
+    unknown = known || unknown ? unknown : &element.Name;
     if (element.Name == "vertex")
     {
       // each of x, y and z (vtkPLYReader reads a missing one through a null pointer); the
@@ -497,6 +512,9 @@ bool CheckPlyBinaryBody(const std::string& contents, std::size_t position, bool 
 
 } // namespace
 
+// (vtkPLY's buffer is 4096 bytes, with room kept for its end)
+constexpr std::size_t MaximumPlyLine = 4000;
+
 bool CheckPlyFile(const std::string& contents, const std::string& path, long long& vertexCount,
   long long& faceCount, std::string& error)
 {
@@ -513,6 +531,35 @@ bool CheckPlyFile(const std::string& contents, const std::string& path, long lon
     !PlyCounts(elements, path, vertexCount, faceCount, error))
   {
     return false;
+  }
+  const auto& vertex = *std::find_if(elements.begin(), elements.end(),
+    [](const PlyElement& element) { return element.Name == "vertex"; });
+  const bool listed = std::any_of(vertex.Properties.begin(), vertex.Properties.end(),
+    [](const PlyProperty& property) { return property.IsList; });
+  if (encoding == PlyEncoding::Ascii && listed)
+  {
+    // (vtkPLY reads such a list past the end of what it stores the vertex in)
+    error = path + ": a list property in the vertices of an ASCII PLY file is not read";
+    return false;
+  }
+  // vtkPLY splits words at spaces and tabs only, and reads a line into a buffer of 4096 bytes:
+  // another control character (a vertical tab) or a longer line would join or split words
+  // there that this check reads otherwise
+  const std::size_t text = encoding == PlyEncoding::Ascii ? contents.size() : cursor.Position;
+  std::size_t lineStart = 0;
+  for (std::size_t at = 0; at < text; ++at)
+  {
+    const auto c = static_cast<unsigned char>(contents[at]);
+    const bool control = (c < 32 && c != '\t' && c != '\n' && c != '\r') || c == 127;
+    if (control || at - lineStart >= MaximumPlyLine)
+    {
+      error = path + ": " +
+        (control ? "a control character (code " + std::to_string(c) + ")"
+                 : "a line longer than " + std::to_string(MaximumPlyLine) + " bytes") +
+        " in the PLY " + (at < cursor.Position ? "header" : "text");
+      return false;
+    }
+    lineStart = c == '\n' ? at + 1 : lineStart;
   }
   return encoding == PlyEncoding::Ascii
     ? CheckPlyAsciiBody(cursor, path, elements, vertexCount, error)
