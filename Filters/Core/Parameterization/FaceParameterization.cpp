@@ -209,7 +209,7 @@ bool IsDiskOnceClosed(const std::vector<std::array<Index, 3>>& closed, std::size
 // `unknown[v]`), the loop's parameters `uv` on the right; false with `why` when it cannot be.
 bool SolveMeanValueSystem(const Points3& where, const std::vector<std::array<Index, 3>>& closed,
   const std::vector<Index>& unknown, const IndexList& inner, const Points2& uv,
-  Eigen::MatrixX2d& solution, std::string& why)
+  const FaceParameterizationOptions& options, Eigen::MatrixX2d& solution, std::string& why)
 {
   // mean value weights: w_ij = (tan(a/2) + tan(b/2)) / |p_i - p_j|, a and b the angles at i
   // of the two faces on the edge ij, each face giving its half
@@ -258,7 +258,7 @@ bool SolveMeanValueSystem(const Points3& where, const std::vector<std::array<Ind
   Eigen::SparseMatrix<double> matrix(
     static_cast<Eigen::Index>(inner.size()), static_cast<Eigen::Index>(inner.size()));
   matrix.setFromTriplets(entries.begin(), entries.end());
-  if (inner.size() <= 300000)
+  if (static_cast<Index>(inner.size()) <= options.DirectSolverLimit)
   {
     Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> solver;
     solver.compute(matrix);
@@ -273,7 +273,7 @@ bool SolveMeanValueSystem(const Points3& where, const std::vector<std::array<Ind
   {
     Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::IncompleteLUT<double>> solver;
     solver.setTolerance(1e-12);
-    solver.setMaxIterations(10000);
+    solver.setMaxIterations(options.MaximumIterations);
     solver.compute(matrix);
     Eigen::MatrixX2d guess(matrix.rows(), 2);
     for (std::size_t k = 0; k < inner.size(); ++k)
@@ -305,7 +305,8 @@ bool SolveMeanValueSystem(const Points3& where, const std::vector<std::array<Ind
 } // namespace
 
 FaceParameterizationReport ParameterizeOverFaces(const Points3& points,
-  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, Points2& uv)
+  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, Points2& uv,
+  const FaceParameterizationOptions& options)
 {
   FaceParameterizationReport report;
   const std::vector<Index> first = FirstAtSamePosition(points);
@@ -406,7 +407,7 @@ FaceParameterizationReport ParameterizeOverFaces(const Points3& points,
     return report;
   }
   Eigen::MatrixX2d solution;
-  if (!SolveMeanValueSystem(where, closed, unknown, inner, uv, solution, report.Why))
+  if (!SolveMeanValueSystem(where, closed, unknown, inner, uv, options, solution, report.Why))
   {
     return report;
   }

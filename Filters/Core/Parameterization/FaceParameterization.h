@@ -26,6 +26,15 @@ struct FaceParameterizationReport
   Index Unknowns = 0;
 };
 
+struct FaceParameterizationOptions
+{
+  /// Systems of more unknowns are solved iteratively (BiCGSTAB, at most MaximumIterations
+  /// steps), smaller ones by a sparse factorisation; either way the solution must satisfy the
+  /// system to a relative residual of 1e-6, else the patch is not solved.
+  Index DirectSolverLimit = 300000;
+  int MaximumIterations = 10000;
+};
+
 /// `faces`: triangles over `points` (coincident points are one vertex: the first of them);
 /// `fixed`: non-zero for the boundary loop's points, whose entries of `uv` are kept (on the
 /// rectangle). Every other vertex of the faces gets its mean value embedding in `uv`, and
@@ -34,6 +43,7 @@ struct FaceParameterizationReport
 /// touches itself, loop points off the faces' boundary or on a hole's, a handle, pieces apart
 /// from the loop's); `uv` may then hold the loop's values copied to coincident points.
 FaceParameterizationReport ParameterizeOverFaces(const Points3& points,
-  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, Points2& uv);
+  const std::vector<std::array<Index, 3>>& faces, const std::vector<char>& fixed, Points2& uv,
+  const FaceParameterizationOptions& options = {});
 
 } // namespace pointdetail

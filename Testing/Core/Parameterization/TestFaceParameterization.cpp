@@ -90,6 +90,34 @@ Index FoldedOrFlat(const Points2& uv, const std::vector<std::array<Index, 3>>& f
 
 } // namespace
 
+// the iterative solve (BiCGSTAB) gives the factorisation's parameters; stopped after one step it
+// is refused, not taken for a solution
+TEST(FaceParameterization, TheIterativeSolveIsTheDirectOneOrRefused)
+{
+  const Mesh mesh = WavyDisk(12, 40, 4u);
+  std::vector<char> fixed;
+  Points2 direct = LoopOnSquare(mesh, fixed);
+  ASSERT_TRUE(ParameterizeOverFaces(mesh.Points, mesh.Faces, fixed, direct).Solved);
+  FaceParameterizationOptions iterative;
+  iterative.DirectSolverLimit = 0;
+  Points2 uv = LoopOnSquare(mesh, fixed);
+  const FaceParameterizationReport solved =
+    ParameterizeOverFaces(mesh.Points, mesh.Faces, fixed, uv, iterative);
+  ASSERT_TRUE(solved.Solved) << solved.Why;
+  double largest = 0.0;
+  for (std::size_t i = 0; i < uv.size(); ++i)
+  {
+    largest = std::max(largest, (uv[i] - direct[i]).norm());
+  }
+  EXPECT_LT(largest, 1e-6);
+  iterative.MaximumIterations = 1;
+  uv = LoopOnSquare(mesh, fixed);
+  const FaceParameterizationReport stopped =
+    ParameterizeOverFaces(mesh.Points, mesh.Faces, fixed, uv, iterative);
+  EXPECT_FALSE(stopped.Solved);
+  EXPECT_NE(stopped.Why.find("not solved (relative residual"), std::string::npos) << stopped.Why;
+}
+
 TEST(FaceParameterization, ADiskOfUnevenTrianglesFoldsNowhere)
 {
   for (std::uint32_t seed : { 1u, 2u, 3u })
