@@ -9,9 +9,11 @@
 
 #include <vtkLogger.h>
 #include <vtkSMPTools.h>
+#include <vtkVersion.h>
 
 #include <iostream>
 #include <map>
+#include <string>
 
 namespace
 {
@@ -58,6 +60,21 @@ int UsageFailure(const CLI::App& tool, const std::string& message)
   return 2;
 }
 
+std::string Threads(std::size_t count)
+{
+  return std::to_string(count) + (count == 1 ? " thread" : " threads");
+}
+
+// The version, and what a bug report needs besides: the VTK, its SMP backend and the threads.
+void PrintVersion()
+{
+  std::cout << "pointdetail " POINTDETAIL_VERSION "\n"
+            << "VTK " << vtkVersion::GetVTKVersion() << ", SMP backend "
+            << vtkSMPTools::GetBackend() << " on "
+            << Threads(static_cast<std::size_t>(vtkSMPTools::GetEstimatedNumberOfThreads()))
+            << "; the stages on " << Threads(pointdetail::GetThreadCount()) << "\n";
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -69,7 +86,10 @@ int main(int argc, char* argv[])
 
   CLI::App tool("pointdetail: multiresolution, detail-preserving editing of point-sampled geometry",
     "pointdetail");
-  tool.set_version_flag("--version", "pointdetail " POINTDETAIL_VERSION);
+  tool.set_version_flag(""); // (ours below: after --threads has been applied)
+  bool version = false;
+  tool.add_flag("--version", version,
+    "print the version, the VTK it runs on and the threads the stages take, and exit");
   int threads = 0;
   tool
     .add_option("--threads", threads,
@@ -101,10 +121,6 @@ int main(int argc, char* argv[])
   {
     return tool.exit(e);
   }
-  catch (const CLI::CallForVersion& e)
-  {
-    return tool.exit(e);
-  }
   catch (const CLI::ExtrasError& e)
   {
     const std::string word = FirstWord(argc, argv);
@@ -115,15 +131,20 @@ int main(int argc, char* argv[])
   {
     return UsageFailure(tool, e.what());
   }
-  const CLI::App* command = Chosen(tool);
-  if (!command)
-  {
-    return UsageFailure(tool, "which command? (see the list in pointdetail --help)");
-  }
   if (threads > 0)
   {
     pointdetail::SetThreadCount(static_cast<std::size_t>(threads));
     vtkSMPTools::Initialize(threads);
+  }
+  if (version)
+  {
+    PrintVersion();
+    return 0;
+  }
+  const CLI::App* command = Chosen(tool);
+  if (!command)
+  {
+    return UsageFailure(tool, "which command? (see the list in pointdetail --help)");
   }
   try
   {

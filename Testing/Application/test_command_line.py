@@ -13,8 +13,9 @@ TOOL = os.environ["POINTDETAIL_TOOL"]
 DATA = os.environ["POINTDETAIL_SHARED_DATA_DIR"]
 
 
-def run(*arguments, expect=0):
-    result = subprocess.run([TOOL, *arguments], capture_output=True, text=True, timeout=600)
+def run(*arguments, expect=0, environment=None):
+    result = subprocess.run([TOOL, *arguments], capture_output=True, text=True, timeout=600,
+                            env=None if environment is None else dict(os.environ, **environment))
     assert result.returncode == expect, (arguments, result.returncode, result.stdout, result.stderr)
     return result
 
@@ -309,6 +310,28 @@ def test_the_thread_count_changes_nothing_but_the_time(tmp_path):
         assert np.array_equal(one, several), np.abs(one - several).max()
     result = run("--threads", "0", "select", expect=2)
     assert "--threads" in result.stderr
+
+
+def test_the_threads_the_stages_take():
+    # --threads, else VTK_SMP_MAX_THREADS, else the machine's cores shared among the MPI ranks on it
+    def stages(*arguments, **environment):
+        clean = {k: v for k, v in os.environ.items() if k not in ("VTK_SMP_MAX_THREADS", "OMPI_COMM_WORLD_LOCAL_SIZE")}
+        clean.update(environment)
+        result = subprocess.run([TOOL, *arguments, "--version"], capture_output=True, text=True, env=clean, timeout=60)
+        assert result.returncode == 0, result.stderr
+        line = result.stdout.splitlines()[1]
+        assert line.startswith("VTK "), result.stdout
+        return int(line.split("the stages on ")[1].split()[0]), line
+
+    cores = os.cpu_count()
+    assert stages()[0] == cores
+    assert stages("--threads", "3")[0] == 3
+    assert stages(VTK_SMP_MAX_THREADS="2")[0] == 2
+    assert stages("--threads", "3", VTK_SMP_MAX_THREADS="2")[0] == 3  # the option first
+    assert stages(OMPI_COMM_WORLD_LOCAL_SIZE="2")[0] == max(1, cores // 2)
+    threads, line = stages("--threads", "3")
+    if "Sequential" not in line:  # (VTK's own threads follow the option where it has threads)
+        assert "on 3 threads" in line, line
 
 
 def test_a_failing_stage_says_why_once(tmp_path):
