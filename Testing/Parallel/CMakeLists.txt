@@ -1,13 +1,19 @@
 # The filters with their input split over MPI ranks: `mpirun -np N pvbatch --symmetric` runs a
-# script on every rank, which compares the distributed result with the serial one (1, 2 and 4
+# script on every rank, which compares the distributed result with the serial one (2 and 4
 # ranks; oversubscribed on a small machine). OpenMPI refuses root without --allow-run-as-root.
 find_program(POINTDETAIL_PVBATCH pvbatch)
 if(NOT POINTDETAIL_PVBATCH OR NOT MPIEXEC_EXECUTABLE)
   message(STATUS "PointDetail: no pvbatch or mpiexec, the distributed tests are left out")
   return()
 endif()
+# (not on one rank: the filters then run serially, and the comparison with the serial run would
+# compare them with themselves; the refusals also on one rank: a broken piece file there too)
 foreach(_script pipeline editing redistribution refusals)
-  foreach(_ranks 1 2 4)
+  set(_counts 2 4)
+  if(_script STREQUAL "refusals")
+    set(_counts 1 2 4)
+  endif()
+  foreach(_ranks IN LISTS _counts)
     add_test(NAME parallel.${_script}.ranks${_ranks}
       COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${_ranks}
         "${POINTDETAIL_PVBATCH}" --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/distributed_${_script}.py")
@@ -18,7 +24,7 @@ foreach(_script pipeline editing redistribution refusals)
 endforeach()
 
 # meshes split by their cells (points on the borders on two ranks) through paraview.simple
-foreach(_ranks 1 2 4)
+foreach(_ranks 2 4)
   add_test(NAME parallel.mesh.ranks${_ranks}
     COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${_ranks}
       "${POINTDETAIL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/distributed_mesh.py" "${POINTDETAIL_PLUGIN_BUILD_FILE}"

@@ -1,8 +1,10 @@
 """ParaView's client driving the pipeline on a pvserver of several MPI ranks: the plugin loaded
 on both sides, a cloud read on the server (PointDetailXMLPolyDataReader: an appended file) and spread over the
 ranks (PointSetRedistribution), the
-stages applied through their proxies, the result fetched and compared with the serial one
-computed here by the Python module (points matched through OriginalIds, 1e-9).
+stages applied through their proxies, the results fetched and compared with the serial ones
+computed here by the Python module (points matched through OriginalIds, 1e-9): the parameters,
+the lattice, and the detail mapped back at half its height (which depends on both; mapped at
+its full height onto the lattice it was extracted over, any lattice gives back the input).
 Run as: pvpython client_server.py PORT PLUGIN RANKS (with `mpirun -np RANKS pvserver` listening)."""
 
 import math
@@ -57,17 +59,29 @@ fit = MultilevelBSplineSurface(Input=parameterization)
 fit.NumberOfLevels = 5
 extraction = GeometricDetailExtraction(Input=parameterization, Lattice=servermanager.OutputPort(fit, 0))
 mapping = GeometricDetailMapping(Input=extraction, Lattice=servermanager.OutputPort(fit, 0))
+mapping.DetailScale = 0.5
 result = servermanager.Fetch(mapping)
+parameters = servermanager.Fetch(parameterization)
+server_lattice = servermanager.Fetch(fit, 0, idx=0)
 
 # here, serially, with the module
 s = run("vtkPointPatchSelection", cloud, False, SeedPoint=(0.55, 0.5, 0.0), Radius=0.35).GetOutput()
 p = run("vtkMeshlessParameterization", s, False, SimplifiedPointCount=800).GetOutput()
 lattice = run("vtkMultilevelBSplineSurface", p, False, NumberOfLevels=5).GetOutput(0)
 e = run("vtkGeometricDetailExtraction", [p, lattice], False).GetOutput()
-expected = run("vtkGeometricDetailMapping", [e, lattice], False).GetOutput()
+expected = run("vtkGeometricDetailMapping", [e, lattice], False, DetailScale=0.5).GetOutput()
+
+uv, want_uv = by_id(parameters, "UV"), by_id(p, "UV")
+assert len(uv) == len(want_uv) and max(math.dist(q, want_uv[k]) for k, q in uv.items()) < 1e-9, \
+    "the server's parameters differ from the serial ones"
+assert server_lattice.GetNumberOfPoints() == lattice.GetNumberOfPoints() > 0, "the lattices' sizes differ"
+worst_control = max(math.dist(server_lattice.GetPoint(i), lattice.GetPoint(i)) for i in range(lattice.GetNumberOfPoints()))
+assert worst_control < 1e-9, "the server's lattice differs from the serial one by %g" % worst_control
 
 got, want = by_id(result), by_id(expected)
 assert len(got) == len(want) == result.GetNumberOfPoints() > 2000, "%d points from the server, %d here" % (len(got), len(want))
 worst = max(math.dist(q, want[k]) for k, q in got.items())
 assert worst < 1e-9, "the server's result differs from the serial one by %g" % worst
+moved = max(math.dist(q, cloud.GetPoint(k)) for k, q in got.items())
+assert moved > 1e-3, "the detail at half its height left the points where they were"
 print("client-server on %d ranks: %d points (pieces %s), largest difference %.2g" % (ranks, len(got), pieces, worst))
