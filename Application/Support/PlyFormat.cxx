@@ -70,6 +70,17 @@ vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path, std::string& error
   {
     return nullptr;
   }
+  const std::size_t header = contents.find("end_header");
+  const bool ascii = contents.find("\nformat ascii") < header;
+  if (ascii && contents.back() != '\n')
+  {
+    // vtkPLY asserts on a last line without its newline: it reads the text given one
+    contents += '\n';
+    return RunVtkReader<vtkPLYReader>(path, error, [&contents](vtkPLYReader* reader) {
+      reader->ReadFromInputStringOn();
+      reader->SetInputString(contents);
+    });
+  }
   contents = std::string(); // the reader reads the file again
   return RunVtkReader<vtkPLYReader>(path, error);
 }

@@ -11,6 +11,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkXMLReader.h>
 
+#include <functional>
 #include <string>
 #include <type_traits>
 
@@ -19,8 +20,10 @@ namespace pointdetail::io::detail
 
 // Reads `path` with a new `Reader` (vtkPLYReader, vtkOBJReader, vtkXMLPolyDataReader...). Returns
 // a copy of its output, or nullptr with `error` set ("path: what the reader said").
+// `configure`, when given, is called with the reader before it runs (to read from a string).
 template <typename Reader>
-vtkSmartPointer<vtkPolyData> RunVtkReader(const std::string& path, std::string& error)
+vtkSmartPointer<vtkPolyData> RunVtkReader(const std::string& path, std::string& error,
+  const std::function<void(Reader*)>& configure = nullptr)
 {
   vtkNew<Reader> reader;
   const VtkMessageCapture messages(reader);
@@ -31,6 +34,10 @@ vtkSmartPointer<vtkPolyData> RunVtkReader(const std::string& path, std::string& 
     reader->SetReaderErrorObserver(messages.Command());
   }
   reader->SetFileName(path.c_str());
+  if (configure)
+  {
+    configure(reader);
+  }
   reader->Update();
   if (messages.Failed(reader))
   {

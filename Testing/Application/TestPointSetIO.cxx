@@ -740,6 +740,42 @@ TEST_F(PointSetIOTest, MalformedXyz)
   EXPECT_EQ(ok->GetPointData()->GetNormals(), nullptr);
 }
 
+// what vtkPLY misreads into a crash is refused with the reason (found by fuzzing: see
+// Testing/Fuzz/regressions/ply); an ASCII file without its last newline is read whole
+TEST_F(PointSetIOTest, PlyHeadersVtkWouldMisread)
+{
+  const std::string& d = this->Directory;
+  const std::string vertex =
+    "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string face = "element face 1\nproperty list uchar int vertex_indices\n";
+  const std::string body = "0 0 0\n1 0 0\n0 1 2\n";
+  const auto ply = [](const std::string& header, const std::string& rest) {
+    return "ply\nformat ascii 1.0\n" + header + "end_header\n" + rest;
+  };
+  EXPECT_TRUE(
+    FailsWith(d, "a.ply", ply(vertex + "element face 1\nproperty uchar red\n", body + "7\n"),
+      "need a list property 'vertex_indices'"));
+  EXPECT_TRUE(FailsWith(d, "a.ply",
+    ply("element junk 1\nproperty uchar q\n" + vertex, "5\n" + body), "comes before the vertex"));
+  EXPECT_TRUE(FailsWith(d, "a.ply", ply(vertex + "\n", body), "an empty line in the PLY header"));
+  EXPECT_TRUE(FailsWith(d, "a.ply",
+    "ply\nformat ascii 1.0\nformat ascii 1.0\n" + vertex + "end_header\n" + body,
+    "a second 'format' line"));
+  EXPECT_TRUE(FailsWith(
+    d, "a.ply", ply(vertex + "property\vfloat w\n", body), "control character (code 11)"));
+  EXPECT_TRUE(FailsWith(d, "a.ply", ply(vertex + "property list uchar int l\n", body),
+    "a list property in the vertices"));
+  EXPECT_TRUE(FailsWith(d, "a.ply", ply(vertex + "comment " + std::string(5000, 'c') + "\n", body),
+    "a line longer than 4000 bytes"));
+  WriteText(this->Path("last.ply"), ply(vertex + face, body + "3 0 1 2"));
+  std::string error;
+  const auto read = io::ReadPointSet(this->Path("last.ply"), error);
+  ASSERT_NE(read, nullptr) << error;
+  EXPECT_EQ(read->GetNumberOfPoints(), 3);
+  EXPECT_EQ(read->GetNumberOfPolys(), 1);
+  EXPECT_EQ(read->GetPoint(2)[2], 2.0);
+}
+
 TEST_F(PointSetIOTest, MalformedAndTruncatedPly)
 {
   const std::string& d = this->Directory;
