@@ -5,6 +5,9 @@ part of ctest (an hour on two cores).
 
 usage: Testing/Mutants/run_mutants.py [--work DIR] [--only NAME ...] [--jobs N]
 
+A mutant may name its own build targets and tests (the readers' guard the fuzz replays, the
+editor's its widget test); by default the core and filter test programs and their tests.
+
 The copy and its build stay in DIR (default: /var/tmp/pointdetail-mutants), so a second run
 rebuilds only what a mutant touches. The report (also DIR/report.txt) lists, per mutant, the
 tests that caught it; the exit status is 1 when one went through."""
@@ -39,14 +42,14 @@ def copy_tree(destination):
             shutil.copy2(source, target)
 
 
-def build(build_dir, jobs):
-    result = subprocess.run(["cmake", "--build", build_dir, "-j", str(jobs), "--target", *TARGETS],
+def build(build_dir, jobs, targets=TARGETS):
+    result = subprocess.run(["cmake", "--build", build_dir, "-j", str(jobs), "--target", *targets],
                             capture_output=True, text=True)
     return result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
 
 
-def failing_tests(build_dir, jobs):
-    result = subprocess.run(["ctest", "-j", str(jobs), "-R", TESTS, "--timeout", "600"], cwd=build_dir,
+def failing_tests(build_dir, jobs, tests=TESTS):
+    result = subprocess.run(["ctest", "-j", str(jobs), "-R", tests, "--timeout", "600"], cwd=build_dir,
                             capture_output=True, text=True)
     failed = re.findall(r"^\s*\d+ - (\S+) \(", result.stdout, re.M)
     ran = re.search(r"tests passed, (\d+) tests failed out of (\d+)", result.stdout)
@@ -67,19 +70,20 @@ def main():
                         "-DPOINTDETAIL_BUILD_BENCHMARKS=OFF",
                         "-DPOINTDETAIL_SHARED_DATA_DIR=" + os.path.join(SOURCE, "..", "shared", "data")],
                        check=True, capture_output=True)
-    ok, log = build(build_dir, options.jobs)
+    chosen = [m for m in MUTANTS if not options.only or m["name"] in options.only]
+    targets = sorted({t for m in chosen for t in m.get("targets", TARGETS)})
+    tests = "|".join(sorted({m.get("tests", TESTS) for m in chosen}))
+    ok, log = build(build_dir, options.jobs, targets)
     if not ok:
         sys.exit("the unmutated tree does not build:\n" + log)
-    failed, count = failing_tests(build_dir, options.jobs)
+    failed, count = failing_tests(build_dir, options.jobs, tests)
     if failed or count == 0:
         sys.exit("the unmutated tree does not pass its tests: %s" % failed)
     print("unmutated: %d tests pass" % count, flush=True)
 
     lines = []
     escaped = 0
-    for mutant in MUTANTS:
-        if options.only and mutant["name"] not in options.only:
-            continue
+    for mutant in chosen:
         path = os.path.join(tree, mutant["file"])
         original = open(path).read()
         if original.count(mutant["old"]) != 1:
@@ -88,8 +92,9 @@ def main():
         try:
             with open(path, "w") as out:
                 out.write(original.replace(mutant["old"], mutant["new"]))
-            ok, _ = build(build_dir, options.jobs)
-            failed = failing_tests(build_dir, options.jobs)[0] if ok else ["(does not build)"]
+            ok, _ = build(build_dir, options.jobs, mutant.get("targets", TARGETS))
+            failed = (failing_tests(build_dir, options.jobs, mutant.get("tests", TESTS))[0] if ok
+                      else ["(does not build)"])
         finally:
             with open(path, "w") as out:
                 out.write(original)
@@ -99,7 +104,7 @@ def main():
         line = "%-28s %-8s %s  (%s)" % (mutant["name"], "%.0f s" % (time.time() - start), verdict, mutant["why"])
         print(line, flush=True)
         lines.append(line)
-    build(build_dir, options.jobs)  # (the copy's build back to the unmutated tree)
+    build(build_dir, options.jobs, targets)  # (the copy's build back to the unmutated tree)
     summary = "%d of %d mutants caught" % (len(lines) - escaped, len(lines))
     print(summary)
     with open(os.path.join(options.work, "report.txt"), "w") as report:
