@@ -70,6 +70,8 @@ def main():
                         "-DPOINTDETAIL_BUILD_BENCHMARKS=OFF",
                         "-DPOINTDETAIL_SHARED_DATA_DIR=" + os.path.join(SOURCE, "..", "shared", "data")],
                        check=True, capture_output=True)
+    else:  # (the copy may have new files and targets)
+        subprocess.run(["cmake", build_dir], check=True, capture_output=True)
     chosen = [m for m in MUTANTS if not options.only or m["name"] in options.only]
     targets = sorted({t for m in chosen for t in m.get("targets", TARGETS)})
     tests = "|".join(sorted({m.get("tests", TESTS) for m in chosen}))
