@@ -24,7 +24,9 @@ if(POINTDETAIL_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "POINTDETAIL_BUILD_FUZZERS needs clang (CXX=clang++): libFuzzer is clang's")
   endif()
-  # every library the targets link is instrumented for coverage and checked by the sanitizers
+  # our libraries are instrumented for coverage and checked by the sanitizers; VTK's (Debian's
+  # ParaView build) are not: inside them the sanitizers see what they intercept (allocations,
+  # memcpy) and the fuzzer finds its way by what our checks let through
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

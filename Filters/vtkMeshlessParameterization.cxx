@@ -910,8 +910,9 @@ int vtkMeshlessParameterization::ParameterizeDistributed(vtkPolyData* input, vtk
   std::int64_t twice = 0;
   if (RepeatedNumber(group, piece, twice))
   {
-    vtkErrorMacro(<< "two points have the same " << vtkPointDetailArrays::OriginalIdsName() << " ("
-                  << twice << "): a patch split over processes needs distinct numbers");
+    vtkErrorMacro(<< "two points have the same " << vtkPointDetailArrays::OriginalIdsName()
+                  << " (or global id) " << twice
+                  << ": a patch split over processes needs distinct numbers");
     return 0;
   }
   const std::vector<double> loopValues = LoopValues(group, piece);

@@ -73,12 +73,13 @@ std::string DeclaredTooMuch(vtkXMLDataElement* element, double capacity, double 
       const char* type = element->GetAttribute("type");
       return Damaged(element, std::string("has the unknown type \"") + (type ? type : "") + "\"");
     }
+    const double perByte = Is(element->GetAttribute("type"), "Bit") ? 8.0 : 1.0;
     if (!(components >= 1.0) ||
-      Attribute(element, "NumberOfTuples", tuples) * components > capacity)
+      Attribute(element, "NumberOfTuples", tuples) * components > perByte * capacity)
     {
       return Damaged(element,
-        "declares " + std::to_string(components) + " components, " +
-          (components >= 1.0 ? "more than a file of its size can hold" : "fewer than one"));
+        components >= 1.0 ? "declares more values than a file of its size can hold"
+                          : "declares fewer than one component");
     }
   }
   if (Is(name, "Piece"))
@@ -130,11 +131,13 @@ int Base64Value(int c)
   return c == '+' ? 62 : c == '/' ? 63 : -1;
 }
 
-// How the binary data of the file is laid out: its header words and their encoding.
+// How the binary data of the file is laid out: its header words and their encoding, and how
+// much its compressor can shrink a block at most.
 struct Layout
 {
   int WordSize = 4; // header_type UInt32 (the default) or UInt64
   bool BigEndian = false;
+  double Ratio = 1.0;
 };
 
 // `count` bytes from the current position of `file`: raw, or decoded from base64 (whitespace
@@ -219,7 +222,8 @@ std::string CheckBlockHeader(std::istream& file, std::streamoff position, bool b
   const std::uint64_t blocks = Word(&words[0], layout);
   const std::uint64_t blockSize = Word(&words[ws], layout);
   const std::uint64_t lastSize = Word(&words[2 * ws], layout);
-  if (blockSize == 0 || lastSize > blockSize) // (VTK divides by the block size)
+  // (VTK divides by the block size; with no blocks it takes a last one of lastSize bytes)
+  if (blockSize == 0 || lastSize > blockSize || (blocks == 0 && lastSize != 0))
   {
     return which + " declares blocks of " + std::to_string(blockSize) + " bytes, the last of " +
       std::to_string(lastSize) + ": the file is damaged";
@@ -242,11 +246,12 @@ std::string CheckBlockHeader(std::istream& file, std::streamoff position, bool b
     const double uncompressed =
       static_cast<double>(b + 1 == blocks && lastSize != 0 ? lastSize : blockSize);
     stored += size;
-    // (the slack lets a tiny block of zeros compress as well as zlib does it)
-    if (stored > bytes || uncompressed > vtkPointDetailXMLFileCheck::BestCompression * (size + 1))
+    // (the slack lets a tiny block of zeros compress as well as its compressor does it)
+    if (stored > bytes || uncompressed > layout.Ratio * (size + 1))
     {
       std::ostringstream message;
-      message << which << " declares a block of " << uncompressed << " bytes stored in " << size
+      message << which << " declares a block of " << static_cast<std::uint64_t>(uncompressed)
+              << " bytes stored in " << static_cast<std::uint64_t>(size)
               << (stored > bytes ? ", beyond the end of the file"
                                  : ", more than compression can give")
               << ": the file is damaged";
@@ -338,9 +343,23 @@ struct ArrayWalk
 namespace vtkPointDetailXMLFileCheck
 {
 
-std::string DeclaredCounts(vtkXMLDataElement* primary, double bytes, bool compressed)
+double MostCompression(const char* compressor)
 {
-  return DeclaredTooMuch(primary, bytes * (compressed ? BestCompression : 1.0), 0.0);
+  // (the largest ratio each of VTK's compressors reaches, on a block of zeros)
+  if (!compressor)
+  {
+    return 1.0;
+  }
+  if (std::strcmp(compressor, "vtkLZ4DataCompressor") == 0)
+  {
+    return 256.0;
+  }
+  return std::strcmp(compressor, "vtkLZMADataCompressor") == 0 ? 8000.0 : 1032.0; // zlib's
+}
+
+std::string DeclaredCounts(vtkXMLDataElement* primary, double bytes, const char* compressor)
+{
+  return DeclaredTooMuch(primary, bytes * MostCompression(compressor), 0.0);
 }
 
 std::string CompressedBlocks(
@@ -353,6 +372,7 @@ std::string CompressedBlocks(
   Layout words;
   words.WordSize = Is(root->GetAttribute("header_type"), "UInt64") ? 8 : 4;
   words.BigEndian = Is(root->GetAttribute("byte_order"), "BigEndian");
+  words.Ratio = MostCompression(root->GetAttribute("compressor"));
   vtkXMLDataElement* appended = Nested(root, "AppendedData");
   const bool base64 = !appended || !Is(appended->GetAttribute("encoding"), "raw");
   const ArrayWalk walk{ file, bytes, words, appended ? appendedPosition : -1, base64 };

@@ -22,13 +22,15 @@ class vtkXMLDataElement;
 
 namespace vtkPointDetailXMLFileCheck
 {
-/// zlib's deflate, the best compression a VTK XML file can have, shrinks data at most this much
-constexpr double BestCompression = 1032.0;
+/// How much `compressor` (the file's attribute: vtkZLibDataCompressor, vtkLZ4DataCompressor,
+/// vtkLZMADataCompressor; null when uncompressed) shrinks data at most.
+double MostCompression(const char* compressor);
 
 /// The first count `primary` (the file's <PolyData>) or an element in it declares that is
-/// negative or stands for more values than a file of `bytes` could hold (times BestCompression
-/// when `compressed`), as a message; empty when there is none.
-std::string DeclaredCounts(vtkXMLDataElement* primary, double bytes, bool compressed);
+/// negative or stands for more values than a file of `bytes` could hold (compressed by
+/// `compressor`), or an array of an unknown type or without components, as a message; empty
+/// when there is none.
+std::string DeclaredCounts(vtkXMLDataElement* primary, double bytes, const char* compressor);
 
 /// The first compressed array (format "binary" or "appended", of the file whose root element is
 /// `root`, read from `file` of `bytes`) whose block header is damaged, as a message: a header or

@@ -40,20 +40,35 @@ int vtkPointDetailXMLPPolyDataReader::CanReadPiece(int index)
 }
 
 bool vtkPointDetailXMLPPolyDataReader::CopyFits(
-  vtkAbstractArray* inArray, vtkAbstractArray* outArray, vtkIdType tuples)
+  vtkAbstractArray* inArray, vtkAbstractArray* outArray, vtkIdType tuples, vtkIdType start)
 {
-  if (!inArray || !outArray ||
-    (inArray->GetDataType() == outArray->GetDataType() &&
-      inArray->GetNumberOfComponents() == outArray->GetNumberOfComponents() &&
-      inArray->GetNumberOfTuples() >= tuples))
+  if (!inArray || !outArray)
   {
     return true; // (VTK skips a missing array)
   }
-  vtkErrorMacro(<< "piece " << this->Piece << " of " << this->FileName << ": its array '"
-                << (inArray->GetName() ? inArray->GetName() : "") << "' has "
-                << inArray->GetNumberOfComponents() << " components of "
-                << inArray->GetDataTypeAsString() << ", the summary file declares "
-                << outArray->GetNumberOfComponents() << " of " << outArray->GetDataTypeAsString());
+  const bool alike = inArray->GetDataType() == outArray->GetDataType() &&
+    inArray->GetNumberOfComponents() == outArray->GetNumberOfComponents();
+  if (alike && inArray->GetNumberOfTuples() >= tuples &&
+    outArray->GetNumberOfTuples() >= start + tuples)
+  {
+    return true;
+  }
+  if (alike)
+  {
+    vtkErrorMacro(<< "piece " << this->Piece << " of " << this->FileName << ": its array '"
+                  << (inArray->GetName() ? inArray->GetName() : "") << "' has "
+                  << inArray->GetNumberOfTuples() << " tuples, not the " << tuples
+                  << " the pieces declare");
+  }
+  else
+  {
+    vtkErrorMacro(<< "piece " << this->Piece << " of " << this->FileName << ": its array '"
+                  << (inArray->GetName() ? inArray->GetName() : "") << "' has "
+                  << inArray->GetNumberOfComponents() << " components of "
+                  << inArray->GetDataTypeAsString() << ", the summary file declares "
+                  << outArray->GetNumberOfComponents() << " of "
+                  << outArray->GetDataTypeAsString());
+  }
   if (this->UnreadPiece < 0)
   {
     this->UnreadPiece = this->Piece;
@@ -65,8 +80,7 @@ void vtkPointDetailXMLPPolyDataReader::CopyArrayForPoints(
   vtkAbstractArray* inArray, vtkAbstractArray* outArray)
 {
   const vtkIdType tuples = this->GetNumberOfPointsInPiece(this->Piece);
-  if (this->CopyFits(inArray, outArray, tuples) &&
-    (!outArray || outArray->GetNumberOfTuples() >= this->StartPoint + tuples))
+  if (this->CopyFits(inArray, outArray, tuples, this->StartPoint))
   {
     this->Superclass::CopyArrayForPoints(inArray, outArray);
   }
@@ -75,24 +89,41 @@ void vtkPointDetailXMLPPolyDataReader::CopyArrayForPoints(
 void vtkPointDetailXMLPPolyDataReader::CopyArrayForCells(
   vtkAbstractArray* inArray, vtkAbstractArray* outArray)
 {
-  if (this->CopyFits(inArray, outArray, this->GetNumberOfCellsInPiece(this->Piece)))
+  if (this->CopyFits(inArray, outArray, this->GetNumberOfCellsInPiece(this->Piece), 0))
   {
     this->Superclass::CopyArrayForCells(inArray, outArray);
   }
+}
+
+int vtkPointDetailXMLPPolyDataReader::RequestInformation(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // a summary file this process alone cannot read (see the class comment): its output marked
+  this->InformationFailed =
+    !this->Superclass::RequestInformation(request, inputVector, outputVector);
+  return 1;
 }
 
 int vtkPointDetailXMLPPolyDataReader::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   this->UnreadPiece = -1;
-  const int read = this->Superclass::RequestData(request, inputVector, outputVector);
+  const int read =
+    this->InformationFailed ? 0 : this->Superclass::RequestData(request, inputVector, outputVector);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (output && (this->UnreadPiece >= 0 || this->DataError))
+  if (output && (this->UnreadPiece >= 0 || this->DataError || this->InformationFailed))
   {
-    // (a piece whose file is missing cannot be read; one whose data is broken sets DataError)
-    vtkErrorMacro(<< "cannot read " << (this->UnreadPiece >= 0 ? "piece " : "its pieces ")
-                  << (this->UnreadPiece >= 0 ? std::to_string(this->UnreadPiece) : "") << " of "
-                  << this->FileName << " (see the error above): this process's output is empty");
+    // (a piece whose file is missing cannot be read; one whose data is broken sets DataError,
+    // and the piece being read is the broken one)
+    if (this->UnreadPiece < 0)
+    {
+      this->UnreadPiece = this->InformationFailed ? -1 : this->Piece;
+    }
+    const std::string what = this->InformationFailed
+      ? std::string("the summary file ")
+      : "piece " + std::to_string(this->UnreadPiece) + " of ";
+    vtkErrorMacro(<< "cannot read " << what << this->FileName
+                  << " (see the error above): this process's output is empty");
     output->Initialize();
     vtkNew<vtkIntArray> mark;
     mark->SetName(vtkPointDetailArrays::PieceNotReadName());

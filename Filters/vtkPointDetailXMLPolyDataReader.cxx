@@ -24,25 +24,29 @@ int vtkPointDetailXMLPolyDataReader::ReadPrimaryElement(vtkXMLDataElement* ePrim
 {
   std::istringstream text;
   std::ifstream file;
-  std::istream* bytesOf = &text;
+  std::istream* bytesOf = nullptr; // (none for a stream of unknown size: VTK's SetStream)
   double bytes = 0.0;
+  std::error_code failed;
   if (this->ReadFromInputString)
   {
     text.str(this->InputString);
     bytes = static_cast<double>(this->InputString.size());
+    bytesOf = &text;
   }
-  else if (this->FileName)
+  else if (this->FileName && std::filesystem::is_regular_file(this->FileName, failed))
   {
-    std::error_code failed;
-    const auto size = std::filesystem::file_size(this->FileName, failed);
-    bytes = failed ? 0.0 : static_cast<double>(size);
+    bytes = static_cast<double>(std::filesystem::file_size(this->FileName, failed));
     file.open(this->FileName, std::ios::binary);
-    bytesOf = &file;
+    bytesOf = failed ? nullptr : &file;
   }
   vtkXMLDataElement* root = ePrimary->GetParent();
-  const bool compressed = root && root->GetAttribute("compressor");
-  std::string damaged = vtkPointDetailXMLFileCheck::DeclaredCounts(ePrimary, bytes, compressed);
-  if (damaged.empty())
+  const char* compressor = root ? root->GetAttribute("compressor") : nullptr;
+  std::string damaged;
+  if (bytesOf)
+  {
+    damaged = vtkPointDetailXMLFileCheck::DeclaredCounts(ePrimary, bytes, compressor);
+  }
+  if (bytesOf && damaged.empty())
   {
     damaged = vtkPointDetailXMLFileCheck::CompressedBlocks(
       *bytesOf, bytes, root, this->XMLParser->GetAppendedDataPosition());
@@ -53,6 +57,20 @@ int vtkPointDetailXMLPolyDataReader::ReadPrimaryElement(vtkXMLDataElement* ePrim
     return 0;
   }
   return this->Superclass::ReadPrimaryElement(ePrimary);
+}
+
+int vtkPointDetailXMLPolyDataReader::OpenStream()
+{
+  // a FIFO or a device (a piece file a summary names: /dev/stdin) would be read forever
+  std::error_code failed;
+  if (!this->ReadFromInputString && !this->Stream && this->FileName &&
+    std::filesystem::exists(this->FileName, failed) &&
+    !std::filesystem::is_regular_file(this->FileName, failed))
+  {
+    vtkErrorMacro(<< this->FileName << " is not a regular file");
+    return 0;
+  }
+  return this->Superclass::OpenStream();
 }
 
 void vtkPointDetailXMLPolyDataReader::CreateXMLParser()

@@ -13,9 +13,11 @@
  * do not add up to the file (vtkPointPatchSelection checks it).
  *
  * A header that declares more points, cells or values than a file of its size could hold (even
- * compressed at zlib's best, 1032:1), or a negative count, is refused with an error before
- * anything is allocated: VTK's own reader tries to allocate what a damaged header says (36
- * billion values abort the process).
+ * compressed at its compressor's best: zlib 1032:1), or a negative count, an array of a type
+ * VTK does not know, or a compressed block larger than its stored size can give, is refused
+ * with an error before anything is allocated (vtkPointDetailXMLFileCheck): VTK's own reader
+ * allocates what a damaged header says (36 billion values abort the process; a 4 GB block
+ * in a 4 KB file takes all the memory). A FIFO or a device is refused too (read forever).
  *
  * @sa vtkPointDetailXMLPPolyDataReader vtkPointDetailXMLDataParser
  */
@@ -38,6 +40,7 @@ protected:
 
   void CreateXMLParser() override;
   int ReadPrimaryElement(vtkXMLDataElement* ePrimary) override;
+  int OpenStream() override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

@@ -516,7 +516,7 @@ bool CheckPlyBinaryBody(const std::string& contents, std::size_t position, bool 
 constexpr std::size_t MaximumPlyLine = 4000;
 
 bool CheckPlyFile(const std::string& contents, const std::string& path, long long& vertexCount,
-  long long& faceCount, std::string& error)
+  long long& faceCount, std::string& error, bool* ascii)
 {
   LineCursor cursor{ contents };
   std::string_view line;
@@ -545,6 +545,10 @@ bool CheckPlyFile(const std::string& contents, const std::string& path, long lon
   // vtkPLY splits words at spaces and tabs only, and reads a line into a buffer of 4096 bytes:
   // another control character (a vertical tab) or a longer line would join or split words
   // there that this check reads otherwise
+  if (ascii)
+  {
+    *ascii = encoding == PlyEncoding::Ascii;
+  }
   const std::size_t text = encoding == PlyEncoding::Ascii ? contents.size() : cursor.Position;
   std::size_t lineStart = 0;
   for (std::size_t at = 0; at < text; ++at)

@@ -13,8 +13,9 @@ namespace pointdetail::io::detail
 // Checks the PLY file held in `contents` (the file vtkPLYReader will read): a known header, the
 // vertices' x, y and z, finite coordinates, face indices in range, and a body (ASCII or binary)
 // exactly as long as the header says. On success `vertexCount` and `faceCount` are the header's
-// counts; else false with `error` set ("path:line: ...").
+// counts, and `ascii` (when given) whether the body is text; else false with `error` set
+// ("path:line: ...").
 bool CheckPlyFile(const std::string& contents, const std::string& path, long long& vertexCount,
-  long long& faceCount, std::string& error);
+  long long& faceCount, std::string& error, bool* ascii = nullptr);
 
 } // namespace pointdetail::io::detail

@@ -65,13 +65,12 @@ vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path, std::string& error
 {
   std::string contents;
   long long vertices = 0, faces = 0;
+  bool ascii = false;
   if (!ReadWholeFile(path, contents, error) ||
-    !CheckPlyFile(contents, path, vertices, faces, error))
+    !CheckPlyFile(contents, path, vertices, faces, error, &ascii))
   {
     return nullptr;
   }
-  const std::size_t header = contents.find("end_header");
-  const bool ascii = contents.find("\nformat ascii") < header;
   if (ascii && contents.back() != '\n')
   {
     // vtkPLY asserts on a last line without its newline: it reads the text given one

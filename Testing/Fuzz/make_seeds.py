@@ -120,8 +120,8 @@ def lattice_polydata():
 
 
 def vtp_seeds(corpus, data, stem):
-    """The writer's variants: ascii; inline binary plain, zlib and lz4; appended raw, raw zlib and
-    base64 zlib."""
+    """The writer's variants: ascii; inline binary plain, zlib, lz4 and lzma; appended raw, raw
+    zlib (also with 64-bit headers, big endian) and base64 zlib."""
     writer = vtkXMLPolyDataWriter()
     writer.SetInputData(data)
     writer.WriteToOutputStringOn()
@@ -131,11 +131,17 @@ def vtp_seeds(corpus, data, stem):
                 ("binary-lz4", writer.SetDataModeToBinary, writer.SetCompressorTypeToLZ4, False),
                 ("appended", writer.SetDataModeToAppended, None, False),
                 ("zlib", writer.SetDataModeToAppended, writer.SetCompressorTypeToZLib, False),
-                ("appended-base64-zlib", writer.SetDataModeToAppended, writer.SetCompressorTypeToZLib, True)]
+                ("appended-base64-zlib", writer.SetDataModeToAppended, writer.SetCompressorTypeToZLib, True),
+                ("binary-lzma", writer.SetDataModeToBinary, writer.SetCompressorTypeToLZMA, False),
+                ("appended-zlib-uint64-big-endian", writer.SetDataModeToAppended, writer.SetCompressorTypeToZLib,
+                 False)]
     for name, mode, compressor, encoded in variants:
         mode()
         (compressor or writer.SetCompressorTypeToNone)()
         writer.SetEncodeAppendedData(encoded)
+        wide = name.endswith("uint64-big-endian")
+        writer.SetHeaderTypeToUInt64() if wide else writer.SetHeaderTypeToUInt32()
+        writer.SetByteOrderToBigEndian() if wide else writer.SetByteOrderToLittleEndian()
         writer.Write()
         text = writer.GetOutputString()  # str for ascii, bytes for the binary modes
         write(corpus, "%s-%s.vtp" % (stem, name), text if isinstance(text, bytes) else text.encode())

@@ -5,7 +5,7 @@ one of them through does not guard what it claims to."""
 
 READERS = dict(targets=["FuzzPlyFile", "FuzzObjFile", "FuzzVtpFile", "FuzzStageInputs",
                         "FuzzParallelSummaryFile", "PointDetailFiltersPython"],
-               tests=r"^(fuzz\.replay|python\.pipeline)")
+               tests=r"^(fuzz\.replay\.(ply|obj|vtp|stage|pvtp)|python\.pipeline)$")
 DISTRIBUTED = dict(targets=["PointDetailFiltersPython"], tests=r"^(parallel\.refusals|python\.pipeline)")
 EDITOR = dict(targets=["PointDetailEditorTests"], tests=r"^editor\.widgets$")
 

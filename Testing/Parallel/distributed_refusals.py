@@ -100,9 +100,9 @@ if rank == ranks - 1:
 controller.Barrier()
 
 
-def selection_of_file():
+def selection_of_file(name="cloud.pvtp"):
     reader = pointdetail.vtkPointDetailXMLPPolyDataReader()
-    reader.SetFileName(os.path.join(folder, "cloud.pvtp"))
+    reader.SetFileName(os.path.join(folder, name))
     reader_errors = Errors(reader)
     select = pointdetail.vtkPointPatchSelection()
     select.SetInputConnection(reader.GetOutputPort())
@@ -129,5 +129,13 @@ selected, reader_errors, errors = selection_of_file()
 check(not reader_errors.messages and not errors.messages, "rank %d: the whole file gave %r" % (rank, reader_errors.messages + errors.messages))
 check(total(selected.GetNumberOfPoints()) == patch.GetNumberOfPoints(),
       "the whole file: %d points selected over the ranks, %d serially" % (total(selected.GetNumberOfPoints()), patch.GetNumberOfPoints()))
+
+# the summary file missing on the last rank alone: that rank's reader fails (VTK's would stop
+# its pipeline there and leave the others waiting), the selection fails on every rank
+selected, reader_errors, errors = selection_of_file("cloud.pvtp" if rank < ranks - 1 else "missing.pvtp")
+check(total(selected.GetNumberOfPoints()) == 0, "a missing summary file: the selection gave points")
+check(reader_errors.said("cannot read the summary file") == mine_bad,
+      "rank %d: the reader said %r" % (rank, reader_errors.messages))
+check(errors.said(expected), "rank %d: the selection said %r, not %r" % (rank, errors.messages, expected))
 
 finish("refusals")

@@ -86,6 +86,14 @@ XML_MODES = {
     "appended base64": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOn()),
     "appended base64, uncompressed": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOn(),
                                                 w.SetCompressorTypeToNone()),
+    # the compressors, header words and byte orders the readers' checks must read alike
+    "inline binary, LZ4": lambda w: (w.SetDataModeToBinary(), w.SetCompressorTypeToLZ4()),
+    "appended raw, LZMA, large blocks": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOff(),
+                                                   w.SetCompressorTypeToLZMA(), w.SetBlockSize(1 << 20)),
+    "inline binary, 64-bit headers, big endian": lambda w: (w.SetDataModeToBinary(), w.SetHeaderTypeToUInt64(),
+                                                            w.SetByteOrderToBigEndian()),
+    "appended raw, 64-bit headers, big endian": lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOff(),
+                                                           w.SetHeaderTypeToUInt64(), w.SetByteOrderToBigEndian()),
 }
 
 

@@ -195,11 +195,13 @@ def write_vtp(data, path, mode):
 
 # a compressed array's block header: [blocks, block size, last block size, stored sizes...];
 # VTK allocates a block of the declared size before it reads a byte of it
-# (the word of the header to change, and what it says; the value is 2^31 in 32-bit headers)
+# (the word of the header to change, its new value (2^31 or 2^40 in 64-bit headers, when
+# None), and what the refusal says)
 LYING_BLOCK_HEADERS = {
-    "a block of two gigabytes": (1, "more than compression can give"),
-    "two billion blocks": (0, "blocks, more than the file holds"),
-    "a block stored in two gigabytes": (3, "beyond the end of the file"),
+    "a block of two gigabytes": (1, None, "more than compression can give"),
+    "two billion blocks": (0, None, "blocks, more than the file holds"),
+    "a block stored in two gigabytes": (3, None, "beyond the end of the file"),
+    "no blocks, a last one of 40 bytes": (0, "no blocks", "declares blocks of"),
 }
 
 
@@ -211,8 +213,11 @@ def test_a_compressed_block_header_that_lies_is_refused_appended(mesh, lie, tmp_
     data = contents.index(b"_", contents.index(b"<AppendedData")) + 1
     element = re.search(rb'<DataArray[^>]*Name="Points"[^>]*>', bytes(contents)).group(0)
     header = data + int(re.search(rb'offset="(\d+)"', element).group(1))
-    which, message = LYING_BLOCK_HEADERS[lie]
-    value = 1 << (40 if word == 8 else 31)
+    which, value, message = LYING_BLOCK_HEADERS[lie]
+    if value == "no blocks":  # (VTK then reads a last block it has no stored size for)
+        struct.pack_into("<Q" if word == 8 else "<I", contents, header + 2 * word, 40)
+        value = 0
+    value = 1 << (40 if word == 8 else 31) if value is None else value
     assert struct.unpack_from("<Q" if word == 8 else "<I", contents, header)[0] > 1  # several blocks
     struct.pack_into("<Q" if word == 8 else "<I", contents, header + which * word, value)
     (tmp_path / "lying.vtp").write_bytes(bytes(contents))
