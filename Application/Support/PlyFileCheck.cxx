@@ -315,6 +315,12 @@ bool PlyCounts(const std::vector<PlyElement>& elements, const std::string& path,
   const std::string* unknown = nullptr; // the first element other than vertex and face
   for (const PlyElement& element : elements)
   {
+    if (element.Properties.empty() && element.Count > 0)
+    {
+      // (vtkPLY reads each of its nothing: 80 trillion of them keep it busy for days)
+      error = path + ": the PLY element " + Quote(element.Name) + " has no properties";
+      return false;
+    }
     const bool known = element.Name == "vertex" || element.Name == "face";
     if (known && unknown)
     {

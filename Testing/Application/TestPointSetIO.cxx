@@ -767,6 +767,8 @@ TEST_F(PointSetIOTest, PlyHeadersVtkWouldMisread)
     "a list property in the vertices"));
   EXPECT_TRUE(FailsWith(d, "a.ply", ply(vertex + "comment " + std::string(5000, 'c') + "\n", body),
     "a line longer than 4000 bytes"));
+  EXPECT_TRUE(FailsWith(d, "a.ply", ply(vertex + "element nothing 80000000000000\n", body),
+    "'nothing' has no properties"));
   WriteText(this->Path("last.ply"), ply(vertex + face, body + "3 0 1 2"));
   std::string error;
   const auto read = io::ReadPointSet(this->Path("last.ply"), error);
