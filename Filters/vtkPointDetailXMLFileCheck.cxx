@@ -68,6 +68,13 @@ std::string DeclaredTooMuch(vtkXMLDataElement* element, double capacity, double 
   if (Is(name, "DataArray") || Is(name, "Array"))
   {
     const double components = Attribute(element, "NumberOfComponents", 1.0);
+    const char* format = element->GetAttribute("format");
+    if (!Is(format, "ascii") && !Is(format, "binary") && !Is(format, "appended"))
+    {
+      // (VTK reads an array of another format as inline binary: any bytes there)
+      return Damaged(
+        element, std::string("has the unknown format \"") + (format ? format : "") + "\"");
+    }
     if (!KnownWordType(element->GetAttribute("type")))
     {
       const char* type = element->GetAttribute("type");

@@ -4,6 +4,7 @@
 #include "vtkPointDetailXMLDataParser.h"
 #include "vtkPointDetailXMLFileCheck.h"
 
+#include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
@@ -13,8 +14,10 @@
 #include <vtkXMLDataElement.h>
 #include <vtkXMLDataParser.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -41,6 +44,8 @@ int vtkPointDetailXMLPolyDataReader::ReadPrimaryElement(vtkXMLDataElement* ePrim
   }
   vtkXMLDataElement* root = ePrimary->GetParent();
   const char* compressor = root ? root->GetAttribute("compressor") : nullptr;
+  this->ValueCapacity = bytesOf ? bytes * vtkPointDetailXMLFileCheck::MostCompression(compressor)
+                                : std::numeric_limits<double>::infinity();
   std::string damaged;
   if (bytesOf)
   {
@@ -71,6 +76,58 @@ int vtkPointDetailXMLPolyDataReader::OpenStream()
     return 0;
   }
   return this->Superclass::OpenStream();
+}
+
+int vtkPointDetailXMLPolyDataReader::ReadArrayValues(vtkXMLDataElement* da, vtkIdType arrayIndex,
+  vtkAbstractArray* array, vtkIdType startIndex, vtkIdType numValues, FieldType type)
+{
+  if (!this->Superclass::ReadArrayValues(da, arrayIndex, array, startIndex, numValues, type))
+  {
+    return 0;
+  }
+  // VTK sizes a cell array's connectivity by its last offset and takes the connectivity as
+  // point numbers unchecked: a damaged value is an allocation of its size, or a read anywhere
+  auto* values = vtkDataArray::SafeDownCast(array);
+  vtkXMLDataElement* cells = da->GetParent();
+  const char* name = da->GetAttribute("Name");
+  const bool isCells = cells &&
+    (std::strcmp(cells->GetName(), "Verts") == 0 || std::strcmp(cells->GetName(), "Lines") == 0 ||
+      std::strcmp(cells->GetName(), "Strips") == 0 || std::strcmp(cells->GetName(), "Polys") == 0);
+  if (!values || !name || !isCells || numValues <= 0)
+  {
+    return 1;
+  }
+  if (std::strcmp(name, "offsets") == 0)
+  {
+    double previous = 0.0;
+    for (vtkIdType k = arrayIndex; k < arrayIndex + numValues; ++k)
+    {
+      const double offset = values->GetComponent(k, 0);
+      if (!(offset >= previous) || offset > this->ValueCapacity)
+      {
+        vtkErrorMacro(<< "the offsets of the <" << cells->GetName() << "> are "
+                      << (offset > this->ValueCapacity ? "more than a file of its size can hold"
+                                                       : "not in order")
+                      << ": the file is damaged");
+        return 0;
+      }
+      previous = offset;
+    }
+  }
+  else if (std::strcmp(name, "connectivity") == 0)
+  {
+    double range[2];
+    values->GetRange(range, 0);
+    const auto points = static_cast<double>(this->GetNumberOfPointsInPiece(this->Piece));
+    if (range[0] < 0.0 || range[1] >= points)
+    {
+      vtkErrorMacro(<< "the <" << cells->GetName() << "> refer to point "
+                    << static_cast<long long>(range[0] < 0.0 ? range[0] : range[1]) << " of "
+                    << static_cast<long long>(points) << ": the file is damaged");
+      return 0;
+    }
+  }
+  return 1;
 }
 
 void vtkPointDetailXMLPolyDataReader::CreateXMLParser()

@@ -41,10 +41,14 @@ protected:
   void CreateXMLParser() override;
   int ReadPrimaryElement(vtkXMLDataElement* ePrimary) override;
   int OpenStream() override;
+  int ReadArrayValues(vtkXMLDataElement* da, vtkIdType arrayIndex, vtkAbstractArray* array,
+    vtkIdType startIndex, vtkIdType numValues, FieldType type = OTHER) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
 private:
+  double ValueCapacity = 0.0; // the values a file of its size can hold (infinite: unknown)
+
   vtkPointDetailXMLPolyDataReader(const vtkPointDetailXMLPolyDataReader&) = delete;
   void operator=(const vtkPointDetailXMLPolyDataReader&) = delete;
 };
