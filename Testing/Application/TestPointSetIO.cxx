@@ -924,6 +924,18 @@ TEST_F(PointSetIOTest, MalformedObjAndVtp)
     "a.obj:4: '1/a' is not a valid vertex reference"));
   EXPECT_TRUE(FailsWith(d, "a.obj", "v 0 0\n", "a.obj:1: wrong number of values for 'v'"));
   EXPECT_TRUE(FailsWith(d, "a.obj", "# nothing\n", "contains no points"));
+  // a backslash continues a face, line or point statement only, as vtkOBJReader reads it: the
+  // face after another statement's backslash line is a face, its texture index checked
+  EXPECT_TRUE(FailsWith(d, "a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a \\\nf 1/1 2/1 3/1\n",
+    "a.obj:5: texture coordinate index 1 out of range"));
+  EXPECT_TRUE(FailsWith(d, "a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2 3//1\n",
+    "the corners of a face must all give"));
+  std::string joined;
+  WriteText(
+    this->Path("joined.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 \\\n 3\nf 2 4 3\n");
+  const auto faces = io::ReadPointSet(this->Path("joined.obj"), joined);
+  ASSERT_NE(faces, nullptr) << joined;
+  EXPECT_EQ(faces->GetNumberOfPolys(), 2);
 
   auto mesh = MakeTriangleMesh(5);
   std::string error;

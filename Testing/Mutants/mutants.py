@@ -4,8 +4,8 @@ given, are what to rebuild and run instead of the core and filter tests. A test 
 one of them through does not guard what it claims to."""
 
 READERS = dict(targets=["FuzzPlyFile", "FuzzObjFile", "FuzzVtpFile", "FuzzStageInputs",
-                        "FuzzParallelSummaryFile", "PointDetailFiltersPython"],
-               tests=r"^(fuzz\.replay\.(ply|obj|vtp|stage|pvtp)|python\.pipeline)$")
+                        "FuzzParallelSummaryFile", "PointDetailFiltersPython", "PointDetailApplicationTests"],
+               tests=r"^(fuzz\.replay\.(ply|obj|vtp|stage|pvtp)|python\.pipeline|application\.PointSetIOTest\..*)$")
 DISTRIBUTED = dict(targets=["PointDetailFiltersPython"], tests=r"^(parallel\.refusals|python\.pipeline)")
 EDITOR = dict(targets=["PointDetailEditorTests"], tests=r"^editor\.widgets$")
 
