@@ -249,16 +249,15 @@ std::string CheckBlockHeader(std::istream& file, std::streamoff position, bool b
   double stored = 0.0;
   for (std::uint64_t b = 0; b < blocks; ++b)
   {
-    const double size = static_cast<double>(Word(&words[(3 + b) * ws], layout));
-    const double uncompressed =
-      static_cast<double>(b + 1 == blocks && lastSize != 0 ? lastSize : blockSize);
-    stored += size;
+    const std::uint64_t size = Word(&words[(3 + b) * ws], layout);
+    const std::uint64_t uncompressed = b + 1 == blocks && lastSize != 0 ? lastSize : blockSize;
+    stored += static_cast<double>(size);
     // (the slack lets a tiny block of zeros compress as well as its compressor does it)
-    if (stored > bytes || uncompressed > layout.Ratio * (size + 1))
+    if (stored > bytes ||
+      static_cast<double>(uncompressed) > layout.Ratio * (static_cast<double>(size) + 1.0))
     {
       std::ostringstream message;
-      message << which << " declares a block of " << static_cast<std::uint64_t>(uncompressed)
-              << " bytes stored in " << static_cast<std::uint64_t>(size)
+      message << which << " declares a block of " << uncompressed << " bytes stored in " << size
               << (stored > bytes ? ", beyond the end of the file"
                                  : ", more than compression can give")
               << ": the file is damaged";

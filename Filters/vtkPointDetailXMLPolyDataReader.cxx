@@ -122,7 +122,7 @@ int vtkPointDetailXMLPolyDataReader::ReadArrayValues(vtkXMLDataElement* da, vtkI
     if (range[0] < 0.0 || range[1] >= points)
     {
       vtkErrorMacro(<< "the <" << cells->GetName() << "> refer to point "
-                    << static_cast<long long>(range[0] < 0.0 ? range[0] : range[1]) << " of "
+                    << (range[0] < 0.0 ? range[0] : range[1]) << " of "
                     << static_cast<long long>(points) << ": the file is damaged");
       return 0;
     }
