@@ -11,6 +11,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
+#include <sstream>
 #include <string>
 
 vtkStandardNewMacro(vtkPointDetailXMLPPolyDataReader);
@@ -53,22 +54,20 @@ bool vtkPointDetailXMLPPolyDataReader::CopyFits(
   {
     return true;
   }
+  std::ostringstream unlike;
   if (alike)
   {
-    vtkErrorMacro(<< "piece " << this->Piece << " of " << this->FileName << ": its array '"
-                  << (inArray->GetName() ? inArray->GetName() : "") << "' has "
-                  << inArray->GetNumberOfTuples() << " tuples, not the " << tuples
-                  << " the pieces declare");
+    unlike << inArray->GetNumberOfTuples() << " tuples, not the " << tuples
+           << " the pieces declare";
   }
   else
   {
-    vtkErrorMacro(<< "piece " << this->Piece << " of " << this->FileName << ": its array '"
-                  << (inArray->GetName() ? inArray->GetName() : "") << "' has "
-                  << inArray->GetNumberOfComponents() << " components of "
-                  << inArray->GetDataTypeAsString() << ", the summary file declares "
-                  << outArray->GetNumberOfComponents() << " of "
-                  << outArray->GetDataTypeAsString());
+    unlike << inArray->GetNumberOfComponents() << " components of "
+           << inArray->GetDataTypeAsString() << ", the summary file declares "
+           << outArray->GetNumberOfComponents() << " of " << outArray->GetDataTypeAsString();
   }
+  vtkErrorMacro(<< "piece " << this->Piece << " of " << this->FileName << ": its array '"
+                << (inArray->GetName() ? inArray->GetName() : "") << "' has " << unlike.str());
   if (this->UnreadPiece < 0)
   {
     this->UnreadPiece = this->Piece;

@@ -1,15 +1,14 @@
 // The fuzz targets without libFuzzer: runs LLVMFuzzerTestOneInput once on each file named on
 // the command line (a directory stands for the files in it), so that ctest replays the
 // regression corpus with the ordinary build, and a crash found by fuzzing can be debugged.
+#include "WholeFileReading.h"
+
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <set>
 #include <string>
 #include <system_error>
-#include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
 
@@ -60,12 +59,11 @@ int main(int argc, char** argv)
   const std::set<std::filesystem::path> files = InputFiles(argc, argv, ok);
   for (const std::filesystem::path& file : files)
   {
-    std::ifstream stream(file, std::ios::binary);
-    const std::vector<char> bytes(
-      (std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
-    if (!stream.good() && !stream.eof())
+    std::string bytes;
+    std::string error;
+    if (!pointdetail::io::detail::ReadWholeFile(file.string(), bytes, error))
     {
-      std::fprintf(stderr, "%s: cannot read\n", file.c_str());
+      std::fprintf(stderr, "%s\n", error.c_str());
       ok = false;
       continue;
     }

@@ -284,6 +284,40 @@ def test_a_piece_that_cannot_be_read_marks_the_output(mesh, tmp_path):
     select = pointdetail.vtkPointPatchSelection()
     select.SetController(None)
     select.SetInputData(read_back)
-    select.GlobalWarningDisplayOff()
+    refusals = []  # (an observer: GlobalWarningDisplayOff would silence every later test too)
+    select.AddObserver(vtkCommand.ErrorEvent, lambda caller, event: refusals.append(event))
     select.Update()
+    assert refusals
     assert select.GetOutput().GetNumberOfPoints() == 0
+
+
+def test_a_fifo_is_refused_not_read_forever(tmp_path):
+    # a piece file a summary names may be a FIFO (or /dev/stdin): reading it would never end
+    import os
+    fifo = tmp_path / "piece.vtp"
+    os.mkfifo(fifo)
+    data, said = read_saying(pointdetail.vtkPointDetailXMLPolyDataReader, fifo)
+    assert "is not a regular file" in said, said
+    assert data.GetNumberOfPoints() == 0
+
+
+def test_lzma_compresses_past_zlib_and_reads(tmp_path):
+    # a large LZMA block of zeros shrinks more than zlib's best (1032:1): the bound is LZMA's own
+    count = 1 << 21
+    data = vtkPolyData()
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(np.zeros((count, 3)), deep=True))
+    data.SetPoints(points)
+    data.GetPointData().AddArray(named_array(np.zeros(count), "Zeros"))
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(str(tmp_path / "zeros.vtp"))
+    writer.SetInputData(data)
+    writer.SetDataModeToAppended()
+    writer.EncodeAppendedDataOff()
+    writer.SetCompressorTypeToLZMA()
+    writer.SetBlockSize(1 << 22)
+    assert writer.Write() == 1
+    stored = (tmp_path / "zeros.vtp").stat().st_size
+    assert count * 8 > 1032 * stored  # (what the test is about: beyond zlib's ratio)
+    read_back, said = read_saying(pointdetail.vtkPointDetailXMLPolyDataReader, tmp_path / "zeros.vtp")
+    assert read_back.GetNumberOfPoints() == count and not said, said
