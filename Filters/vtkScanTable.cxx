@@ -1,5 +1,7 @@
 #include "vtkScanTable.h"
 
+#include "Parallel.h"
+
 #include <vtkAOSDataArrayTemplate.h>
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
@@ -11,6 +13,7 @@
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <numeric>
@@ -38,15 +41,30 @@ void CopyBytes(void* to, const void* from, std::size_t size)
   }
 }
 
+// `array` takes over `block`, `count` values a ScanBuffer released: no copy (a 20M-point scan's
+// gigabyte is not written twice)
+template <typename T>
+void Adopt(vtkAOSDataArrayTemplate<T>* array, void* block, std::size_t count)
+{
+  if (count == 0 || !block)
+  {
+    std::free(block);
+    array->SetNumberOfTuples(0);
+    return;
+  }
+  array->SetArray(static_cast<T*>(block), static_cast<vtkIdType>(count), 0,
+    vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+}
+
 template <typename T>
 vtkSmartPointer<vtkDataArray> ArrayOf(PointColumn& column, vtkIdType n)
 {
   auto array = vtkSmartPointer<vtkAOSDataArrayTemplate<T>>::New();
   array->SetName(column.Name.c_str());
   array->SetNumberOfComponents(column.Components);
-  array->SetNumberOfTuples(n);
-  CopyBytes(array->GetPointer(0), column.Bytes.data(), column.Bytes.size());
-  std::vector<std::uint8_t>().swap(column.Bytes);
+  const std::size_t count =
+    static_cast<std::size_t>(n) * static_cast<std::size_t>(column.Components);
+  Adopt(array.Get(), column.Bytes.Release(), count);
   return array;
 }
 
@@ -54,10 +72,16 @@ vtkSmartPointer<vtkCellArray> VertexCells(vtkIdType n)
 {
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   const auto fill = [n](auto offsets, auto connectivity) {
-    offsets->SetNumberOfValues(n + 1);
-    connectivity->SetNumberOfValues(n);
-    std::iota(offsets->GetPointer(0), offsets->GetPointer(0) + n + 1, 0);
-    std::iota(connectivity->GetPointer(0), connectivity->GetPointer(0) + n, 0);
+    using Index = typename std::remove_pointer_t<decltype(offsets)>::ValueType;
+    const std::size_t count = static_cast<std::size_t>(n);
+    scan::ScanBuffer<Index> starts(count + 1), indices(count);
+    ParallelFor(0, count + 1, [&](std::size_t begin, std::size_t end) {
+      std::iota(starts.begin() + begin, starts.begin() + end, static_cast<Index>(begin));
+      std::iota(
+        indices.begin() + begin, indices.begin() + std::min(end, count), static_cast<Index>(begin));
+    });
+    Adopt(offsets, starts.Release(), count + 1);
+    Adopt(connectivity, indices.Release(), count);
   };
   // 32-bit indices where they reach: half the memory of a vertex cell a point
   if (n < std::numeric_limits<std::int32_t>::max())
@@ -123,9 +147,7 @@ vtkSmartPointer<vtkPolyData> PolyDataFromScanTable(PointTable& table)
   const vtkIdType n = static_cast<vtkIdType>(table.Size());
   auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
   coordinates->SetNumberOfComponents(3);
-  coordinates->SetNumberOfTuples(n);
-  CopyBytes(coordinates->GetPointer(0), table.Positions.data(), sizeof(double) * 3 * table.Size());
-  Points3().swap(table.Positions);
+  Adopt(coordinates.Get(), table.Positions.Release(), 3 * static_cast<std::size_t>(n));
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetData(coordinates);
 

@@ -5,6 +5,7 @@
 #include "Error.h"
 #include "LasHeaderFields.h"
 #include "LasPointLayout.h"
+#include "Parallel.h"
 
 #include <algorithm>
 #include <array>
@@ -164,6 +165,36 @@ std::uint64_t BitMask(int width)
   return (std::uint64_t(1) << width) - 1;
 }
 
+// `count` tuples of `size` bytes, `stride` bytes apart, into a row: a copy of a known size for
+// the fields' sizes (a call of memcpy a value would cost more than the value)
+template <std::size_t Size>
+void CopyTuplesOf(const std::uint8_t* in, std::size_t stride, std::uint8_t* out, std::size_t count)
+{
+  for (std::size_t i = 0; i < count; ++i)
+    std::memcpy(out + i * Size, in + i * stride, Size);
+}
+
+void CopyTuples(const std::uint8_t* in, std::size_t stride, std::uint8_t* out, std::size_t size,
+  std::size_t count)
+{
+  switch (size)
+  {
+    case 1:
+      return CopyTuplesOf<1>(in, stride, out, count);
+    case 2:
+      return CopyTuplesOf<2>(in, stride, out, count);
+    case 4:
+      return CopyTuplesOf<4>(in, stride, out, count);
+    case 6:
+      return CopyTuplesOf<6>(in, stride, out, count);
+    case 8:
+      return CopyTuplesOf<8>(in, stride, out, count);
+    default:
+      for (std::size_t i = 0; i < count; ++i)
+        std::memcpy(out + i * size, in + i * stride, size);
+  }
+}
+
 void DecodeBlock(const LasPointLayout& layout, const LasHeader& h, const std::uint8_t* records,
   std::size_t first, std::size_t count, PointTable& table)
 {
@@ -193,15 +224,15 @@ void DecodeBlock(const LasPointLayout& layout, const LasHeader& h, const std::ui
       }
       continue;
     }
+    if (detail::HostIsLittleEndian)
+    {
+      CopyTuples(records + field.Offset, length, out, size, count);
+      continue;
+    }
     const std::size_t valueSize = ValueSize(field.Type);
     for (std::size_t i = 0; i < count; ++i)
     {
       const std::uint8_t* in = records + i * length + field.Offset;
-      if (detail::HostIsLittleEndian)
-      {
-        std::memcpy(out + i * size, in, size);
-        continue;
-      }
       for (int c = 0; c < field.Components; ++c)
       {
         for (std::size_t b = 0; b < valueSize; ++b)
@@ -226,7 +257,7 @@ void AddEightBitColors(PointTable& table)
   const std::uint16_t* in = wide->Values<std::uint16_t>();
   const bool eightBitValues =
     std::all_of(in, in + values, [](std::uint16_t v) { return v <= 255; });
-  PointColumn& colors = table.AddColumn("Colors", ValueType::UInt8, 3);
+  PointColumn& colors = table.AddColumnToFill("Colors", ValueType::UInt8, 3);
   in = table.Find("Colors16")->Values<std::uint16_t>(); // AddColumn may have moved the columns
   std::uint8_t* out = colors.Values<std::uint8_t>();
   for (std::size_t k = 0; k < values; ++k)
@@ -271,7 +302,7 @@ PointTable ReadLas(const std::string& path, const ProgressFunction& progress)
   table.Positions.resize(n);
   for (const LasField& field : layout.Fields)
   {
-    table.AddColumn(field.Name, field.Type, field.Components);
+    table.AddColumnToFill(field.Name, field.Type, field.Components);
   }
   const std::size_t blockPoints = std::max<std::size_t>(1, BlockBytes / h.RecordLength);
   std::vector<std::uint8_t> block(std::min(n, blockPoints) * h.RecordLength);
@@ -280,7 +311,14 @@ PointTable ReadLas(const std::string& path, const ProgressFunction& progress)
     const std::size_t count = std::min(blockPoints, n - first);
     file.ReadAt(h.PointOffset + first * h.RecordLength, block.data(), count * h.RecordLength,
       "the point records");
-    DecodeBlock(layout, h, block.data(), first, count, table);
+    // the block split among the threads (the fresh memory of the columns is the cost)
+    ParallelFor(
+      0, count,
+      [&](std::size_t begin, std::size_t end) {
+        DecodeBlock(
+          layout, h, block.data() + begin * h.RecordLength, first + begin, end - begin, table);
+      },
+      std::size_t(1) << 15);
     if (progress)
     {
       progress(static_cast<double>(first + count) / static_cast<double>(n));

@@ -3,6 +3,7 @@
 #include "BinaryFile.h"
 #include "ByteOrder.h"
 #include "Error.h"
+#include "Parallel.h"
 #include "TextLines.h"
 
 #include <algorithm>
@@ -378,13 +379,56 @@ void ReadFaces(const PlyElement& element, PlyEncoding encoding, ByteStream* byte
   }
 }
 
+// The value of type T at `in`, in the file's byte order
+template <typename T>
+T Load(const std::uint8_t* in, bool swap)
+{
+  T value;
+  std::memcpy(&value, in, sizeof(T));
+  return swap ? detail::Swapped(value) : value;
+}
+
+// Property `target` of `count` records (`stride` bytes apart) in type T, the first being point
+// `first`: typed loops for a coordinate and a column of the file's own type (the whole of a
+// scanner's export), the general conversion for the rest.
+template <typename T>
+void DecodeProperty(const PropertyTarget& target, const std::uint8_t* in, std::size_t stride,
+  std::size_t first, std::size_t count, bool swap, PointTable& table)
+{
+  if (target.Axis >= 0)
+  {
+    double* out = table.Positions[first].data() + target.Axis;
+    for (std::size_t i = 0; i < count; ++i)
+      out[3 * i] = static_cast<double>(Load<T>(in + i * stride, swap));
+    return;
+  }
+  PointColumn* column = target.Column;
+  if (!column)
+  {
+    return;
+  }
+  if (column->Type == ValueTypeOf<T>() && target.Scale == 1.0)
+  {
+    const std::size_t components = static_cast<std::size_t>(column->Components);
+    T* out = column->Values<T>() + first * components + static_cast<std::size_t>(target.Component);
+    for (std::size_t i = 0; i < count; ++i)
+      out[components * i] = Load<T>(in + i * stride, swap);
+    return;
+  }
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    column->SetValue(first + i, target.Component,
+      target.Scale * static_cast<double>(Load<T>(in + i * stride, swap)));
+  }
+}
+
 void ReadBinaryVertices(const PlyElement& vertex, const std::vector<PropertyTarget>& targets,
   ByteStream& bytes, PointTable& table, const ProgressFunction& progress)
 {
   const std::size_t stride = vertex.Stride();
   const std::size_t n = table.Size();
   const std::size_t block =
-    std::max<std::size_t>(1, (std::size_t(4) << 20) / std::max<std::size_t>(stride, 1));
+    std::max<std::size_t>(1, (std::size_t(32) << 20) / std::max<std::size_t>(stride, 1));
   std::vector<std::size_t> offsets;
   std::size_t at = 0;
   for (const PlyProperty& p : vertex.Properties)
@@ -397,28 +441,20 @@ void ReadBinaryVertices(const PlyElement& vertex, const std::vector<PropertyTarg
   {
     const std::size_t count = std::min(block, n - first);
     const std::uint8_t* records = bytes.Take(count * stride, "the vertices");
-    // property after property over the block (a column's values written in a row)
-    for (std::size_t k = 0; k < targets.size(); ++k)
-    {
-      const ValueType type = vertex.Properties[k].Type;
-      const std::size_t size = ValueSize(type);
-      PointColumn* column = targets[k].Column;
-      const bool direct = column && !swap && column->Type == type && column->Components == 1 &&
-        targets[k].Scale == 1.0;
-      for (std::size_t i = 0; i < count; ++i)
-      {
-        const std::uint8_t* in = records + i * stride + offsets[k];
-        if (direct)
+    // property after property over the block (a column's values written in a row), the block
+    // split among the threads (the fresh memory a gigabyte of values faults in is the cost)
+    ParallelFor(
+      0, count,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = 0; k < targets.size(); ++k)
         {
-          std::memcpy(column->Bytes.data() + (first + i) * size, in, size);
-          continue;
+          DispatchValueType(vertex.Properties[k].Type, [&](auto value) {
+            DecodeProperty<decltype(value)>(targets[k], records + begin * stride + offsets[k],
+              stride, first + begin, end - begin, swap, table);
+          });
         }
-        std::uint8_t native[8];
-        for (std::size_t b = 0; b < size; ++b)
-          native[b] = in[swap ? size - 1 - b : b];
-        StoreValue(targets[k], first + i, LoadValue(native, type), table);
-      }
-    }
+      },
+      std::size_t(1) << 16);
     if (progress)
     {
       progress(0.9 * static_cast<double>(first + count) / static_cast<double>(n));
@@ -438,19 +474,30 @@ PointTable ReadPly(const std::string& path, const ProgressFunction& progress)
   {
     throw Error("'" + path + "' has no vertex element");
   }
-  // before anything is allocated: the vertices must fit in the file
+  // before anything is allocated: every element must fit in the file (a record of a binary
+  // file takes at least its fixed values and its lists' counts; an ascii one, a line)
   const std::uint64_t data = file.Size() - std::min(file.Size(), h.DataOffset);
-  const double need = static_cast<double>(vertex->Count) *
-    (h.Encoding == PlyEncoding::Ascii
-        ? 2.0
-        : static_cast<double>(std::max<std::size_t>(1, vertex->Stride())));
+  double need = 0.0;
+  for (const PlyElement& element : h.Elements)
+  {
+    if (element.Count > 0 && element.Properties.empty())
+    {
+      throw Error("'" + path + "': element '" + element.Name + "' has no properties");
+    }
+    std::size_t least = 0;
+    for (const PlyProperty& p : element.Properties)
+      least += ValueSize(p.List ? p.CountType : p.Type);
+    need += static_cast<double>(element.Count) *
+      (h.Encoding == PlyEncoding::Ascii ? 2.0 : static_cast<double>(least));
+  }
   if (need > static_cast<double>(data))
   {
-    throw Error("'" + path + "' is truncated: it declares " + std::to_string(vertex->Count) +
-      " vertices, more than its " + std::to_string(data) + " bytes of data can hold");
+    throw Error("'" + path + "' is truncated: its elements (" + std::to_string(vertex->Count) +
+      " vertices, ...) need at least " + std::to_string(static_cast<std::uint64_t>(need)) +
+      " bytes of data, and it has " + std::to_string(data));
   }
   PointTable table;
-  table.Positions.assign(static_cast<std::size_t>(vertex->Count), Vector3::Zero());
+  table.Positions.resize(static_cast<std::size_t>(vertex->Count)); // (every vertex has x, y, z)
   const std::vector<PropertyTarget> targets = VertexTargets(*vertex, table, lines);
   ByteStream bytes(file, h.DataOffset, h.Encoding == PlyEncoding::Big);
   std::vector<std::string_view> f;

@@ -62,6 +62,13 @@ void PointColumn::SetValue(std::size_t point, int component, double value)
 
 PointColumn& PointTable::AddColumn(const std::string& name, ValueType type, int components)
 {
+  PointColumn& column = this->AddColumnToFill(name, type, components);
+  std::fill(column.Bytes.begin(), column.Bytes.end(), std::uint8_t(0));
+  return column;
+}
+
+PointColumn& PointTable::AddColumnToFill(const std::string& name, ValueType type, int components)
+{
   PointColumn* column = this->Find(name);
   if (!column)
   {
@@ -70,7 +77,8 @@ PointColumn& PointTable::AddColumn(const std::string& name, ValueType type, int 
   column->Name = name;
   column->Type = type;
   column->Components = components;
-  column->Bytes.assign(this->Size() * column->TupleSize(), 0);
+  column->Bytes.clear();
+  column->Bytes.resize(this->Size() * column->TupleSize());
   return *column;
 }
 

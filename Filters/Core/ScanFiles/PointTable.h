@@ -6,6 +6,7 @@
 // data back as it was read (a LAS file's header and variable-length records).
 #pragma once
 
+#include "ScanBuffer.h"
 #include "Types.h"
 
 #include <cstdint>
@@ -56,7 +57,7 @@ struct PointColumn
   std::string Name;
   ValueType Type = ValueType::Float64;
   int Components = 1;
-  std::vector<std::uint8_t> Bytes;
+  ScanBuffer<std::uint8_t> Bytes;
 
   std::size_t TupleSize() const
   {
@@ -84,7 +85,7 @@ struct PointColumn
 /// A point cloud read from, or to be written to, a scan file.
 struct PointTable
 {
-  Points3 Positions;
+  ScanBuffer<Vector3> Positions;
   std::deque<PointColumn> Columns; // (a deque: adding a column moves no other)
   /// What a format keeps of its file to write it back alike, by name (raw bytes).
   std::map<std::string, std::vector<std::uint8_t>> Metadata;
@@ -97,6 +98,9 @@ struct PointTable
 
   /// Adds a column of Size() points (zeros); replaces one of the same name.
   PointColumn& AddColumn(const std::string& name, ValueType type, int components = 1);
+  /// As AddColumn, for a reader that writes every value: the values are left uninitialized (the
+  /// zeros of a gigabyte of columns cost as much as their values).
+  PointColumn& AddColumnToFill(const std::string& name, ValueType type, int components = 1);
   /// The column called `name`, or nullptr.
   const PointColumn* Find(const std::string& name) const;
   PointColumn* Find(const std::string& name);

@@ -146,7 +146,8 @@ PointTable ReadPtx(const std::string& path, const ProgressFunction& progress)
   std::copy(scanOf.begin(), scanOf.end(), scans.Values<std::uint16_t>());
   if (anyColors)
   {
-    table.AddColumn("Colors", ValueType::UInt8, 3).Bytes = std::move(colors);
+    PointColumn& rgb = table.AddColumn("Colors", ValueType::UInt8, 3);
+    std::copy(colors.begin(), colors.end(), rgb.Values<std::uint8_t>());
   }
   auto& kept = table.Metadata["PTXScanHeaders"];
   kept.resize(headers.size() * 8);

@@ -148,6 +148,20 @@ TEST(PlyFile, BrokenFilesAreRefusedNamingTheFile)
                     "y\nproperty float z\nend\n")
               .find("not a line of a PLY header"),
     std::string::npos);
+  // a binary element that reads no bytes would be walked forever, and faces beyond the file's
+  // bytes would be allocated for: both are refused before any record is read
+  const std::string vertex = "element vertex 1\nproperty float x\nproperty float y\nproperty "
+                             "float z\n";
+  EXPECT_NE(refusal("ply\nformat binary_little_endian 1.0\n" + vertex +
+              "element nothing 80000000000000\nend_header\n" + std::string(12, '\0'))
+              .find("element 'nothing' has no properties"),
+    std::string::npos);
+  EXPECT_NE(refusal("ply\nformat binary_little_endian 1.0\n" + vertex +
+              "element face 80000000000000\nproperty list uchar int vertex_indices\n"
+              "end_header\n" +
+              std::string(13, '\0'))
+              .find("truncated"),
+    std::string::npos);
 }
 
 } // namespace
