@@ -87,11 +87,7 @@ void CarrySourceArrays(vtkPointData* source, vtkIdType count, vtkPointData* outp
     const char* name = array->GetName();
     if (name && std::strcmp(name, vtkPointDetailArrays::OriginalIdsName()) == 0)
     {
-      vtkSmartPointer<vtkAbstractArray> ids =
-        vtkSmartPointer<vtkAbstractArray>::Take(array->NewInstance());
-      ids->DeepCopy(array);
-      ids->SetName(vtkPointDetailArrays::SourceOriginalIdsName());
-      output->AddArray(ids);
+      output->AddArray(vtkPointDetailData::AsSourceOriginalIds(array));
     }
     else if (!vtkPointDetailArrays::IsStageArray(name))
     {

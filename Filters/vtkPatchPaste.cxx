@@ -82,6 +82,13 @@ int vtkPatchPaste::RequestData(
 
   output->ShallowCopy(patchInput);
   vtkPointData* pd = output->GetPointData();
+  if (vtkAbstractArray* ids = pd->GetAbstractArray(vtkPointDetailArrays::OriginalIdsName()))
+  {
+    // the pasted points' ids are their source's, not the host's: kept under another name, so
+    // that a write-back cannot put them onto unrelated host points
+    pd->AddArray(AsSourceOriginalIds(ids));
+    pd->RemoveArray(vtkPointDetailArrays::OriginalIdsName());
+  }
   pd->AddArray(MakeArray(vtkPointDetailArrays::UVName(), result.Detail.UV));
   pd->AddArray(MakeArray(vtkPointDetailArrays::DetailName(), result.Detail.Detail));
   if (!result.Detail.NormalCoefficients.empty())
@@ -120,6 +127,7 @@ int vtkPatchPaste::RequestData(
     }
   }
   ExtractPoints(hostInput, kept, hostOutput);
+  hostOutput->GetFieldData()->PassData(hostInput->GetFieldData()); // (a scan's header)
   return 1;
 }
 

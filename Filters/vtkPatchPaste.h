@@ -24,9 +24,11 @@
  *
  * Output port 0: Y with point arrays `UV`, `Detail`, `DetailNormal` (with normals) ready for
  * vtkGeometricDetailMapping, and field data `ReferencePlane` (origin and normal of H),
- * `CoveredHostPoints` and `PatchSpacing`.
- * Output port 1: the host without the points Y covers (all arrays kept), so that the two
- * outputs mapped onto one lattice make the pasted surface without overlap or gap.
+ * `CoveredHostPoints` and `PatchSpacing`. Y's own arrays (a scan's Colors, Intensity, ...) ride
+ * with its points; its `OriginalIds`, ids in the model it was cut from, become
+ * `SourceOriginalIds`.
+ * Output port 1: the host without the points Y covers (all arrays and field data kept), so that
+ * the two outputs mapped onto one lattice make the pasted surface without overlap or gap.
  *
  * @sa vtkGeometricDetailMapping vtkGeometricDetailExtraction vtkGeometricDetailBlend
  */

@@ -320,6 +320,14 @@ vtkIdType ExtractPoints(vtkPolyData* input, const pointdetail::IndexList& ids, v
   return outputCell;
 }
 
+vtkSmartPointer<vtkAbstractArray> AsSourceOriginalIds(vtkAbstractArray* ids)
+{
+  auto copy = vtkSmartPointer<vtkAbstractArray>::Take(ids->NewInstance());
+  copy->DeepCopy(ids);
+  copy->SetName(vtkPointDetailArrays::SourceOriginalIdsName());
+  return copy;
+}
+
 std::vector<std::array<pointdetail::Index, 3>> FaceTriangles(vtkPolyData* data)
 {
   std::vector<std::array<pointdetail::Index, 3>> triangles;

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+class vtkAbstractArray;
 class vtkAlgorithm;
 class vtkDetailBeltAlgorithm;
 class vtkDataArray;
@@ -64,6 +65,10 @@ bool ReadMask(vtkDataSetAttributes* data, const char* name, vtkIdType count,
 /// and the cells (verts, lines, polys, strips) whose points are all among them, renumbered,
 /// with their cell data. Returns the number of cells kept.
 vtkIdType ExtractPoints(vtkPolyData* input, const pointdetail::IndexList& ids, vtkPolyData* output);
+
+/// A copy of `ids` (a patch's OriginalIds) named SourceOriginalIds: the ids of points that came
+/// from another model, which nothing may take for ids in the model they go to.
+vtkSmartPointer<vtkAbstractArray> AsSourceOriginalIds(vtkAbstractArray* ids);
 
 /// The polygons of `data` as triangles (fans of each polygon).
 std::vector<std::array<pointdetail::Index, 3>> FaceTriangles(vtkPolyData* data);

@@ -5,6 +5,7 @@
 #include "ModelHelpers.h"
 #include "ModelJobOptions.h"
 #include "OffscreenRendering.h"
+#include "PointSetIO.h"
 #include "StageReporter.h"
 #include "XDisplay.h"
 
@@ -24,6 +25,7 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -121,7 +123,23 @@ struct Results
   std::array<double, 3> Normal; // the patch's mean normal
 };
 
-void WriteResults(const Results& r, const std::filesystem::path& out)
+// `inputPath`'s format when the edited model is to be written in it too: a scan's (its fields
+// and header, every untouched point's record as it was) or VTP's (every array); "" otherwise
+std::string OwnFormatExtension(const std::string& inputPath)
+{
+  const io::FileFormat format = io::FormatFromPath(inputPath);
+  if (format != io::FileFormat::Scan && format != io::FileFormat::XYZ &&
+    format != io::FileFormat::VTP)
+  {
+    return "";
+  }
+  std::string extension = std::filesystem::path(inputPath).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+void WriteResults(const Results& r, const std::filesystem::path& out, const std::string& inputPath)
 {
   auto path = [&](const char* name) { return (out / name).string(); };
   WriteOutput(r.Patch, path("patch.vtp"));
@@ -132,6 +150,10 @@ void WriteResults(const Results& r, const std::filesystem::path& out)
   WriteOutput(r.EditedLattice, path("edited-lattice.vtp"));
   WriteOutput(r.EditedPatch, path("edited-patch.vtp"));
   WriteOutput(r.EditedModel, path("edited-model.ply"));
+  if (const std::string extension = OwnFormatExtension(inputPath); !extension.empty())
+  {
+    WriteOutput(r.EditedModel, (out / ("edited-model" + extension)).string());
+  }
   WriteOutput(r.Transferred, path("transferred.vtp"));
   WriteOutput(r.Transferred, path("transferred.ply"));
 }
@@ -292,7 +314,7 @@ int RunMainJob(const MainJobOptions& o)
     fit->GetOutput(1), extraction->GetOutput(), edited, mapping->GetOutput(), editedModel,
     blend->GetOutput(), normal };
   start = Clock::now();
-  WriteResults(results, out);
+  WriteResults(results, out, inputPath);
   reporter.Record("write results", SecondsSince(start), -1);
   if (!o.NoRender)
   {

@@ -12,6 +12,7 @@
 #include "vtkGeometricDetailTransfer.h"
 #include "vtkMeshlessParameterization.h"
 #include "vtkPointDetailArrays.h"
+#include "vtkPointDetailData.h"
 #include "vtkPointPatchSelection.h"
 
 #include <vtkCellArray.h>
@@ -54,10 +55,12 @@ double RadiusOn(vtkPolyData* model, double radius)
   return radius > 0.0 ? radius : 0.2 * Diagonal(model);
 }
 
-// the model's points outside the patch (by OriginalIds), as a point cloud
+// the model's points outside the patch (by OriginalIds) with their arrays, the faces among them
+// and the model's field data (a scan's fields and header)
 vtkSmartPointer<vtkPolyData> Remainder(vtkPolyData* model, vtkPolyData* patch)
 {
-  std::vector<char> inPatch(static_cast<std::size_t>(model->GetNumberOfPoints()), 0);
+  const vtkIdType n = model->GetNumberOfPoints();
+  std::vector<char> inPatch(static_cast<std::size_t>(n), 0);
   vtkDataArray* ids = patch->GetPointData()->GetArray(vtkPointDetailArrays::OriginalIdsName());
   if (!ids)
   {
@@ -65,25 +68,24 @@ vtkSmartPointer<vtkPolyData> Remainder(vtkPolyData* model, vtkPolyData* patch)
   }
   for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
   {
-    inPatch[static_cast<std::size_t>(ids->GetTuple1(i))] = 1;
+    const double id = ids->GetTuple1(i);
+    if (!(id >= 0 && id < static_cast<double>(n)))
+    {
+      throw CommandError("the patch's OriginalIds name a point the model does not have");
+    }
+    inPatch[static_cast<std::size_t>(id)] = 1;
   }
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (vtkIdType i = 0; i < model->GetNumberOfPoints(); ++i)
+  IndexList kept;
+  for (vtkIdType i = 0; i < n; ++i)
   {
     if (!inPatch[static_cast<std::size_t>(i)])
     {
-      points->InsertNextPoint(model->GetPoint(i));
+      kept.push_back(static_cast<Index>(i));
     }
   }
   auto result = vtkSmartPointer<vtkPolyData>::New();
-  result->SetPoints(points);
-  vtkNew<vtkCellArray> verts;
-  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
-  {
-    verts->InsertNextCell(1, &i);
-  }
-  result->SetVerts(verts);
+  vtkPointDetailData::ExtractPoints(model, kept, result);
+  result->GetFieldData()->PassData(model->GetFieldData());
   return result;
 }
 

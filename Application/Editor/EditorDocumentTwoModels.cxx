@@ -41,8 +41,8 @@ vtkSmartPointer<vtkPolyData> PointSet(const std::vector<std::array<double, 3>>& 
   return set;
 }
 
-// `piece` (with its normals, if any) moved by PlacePatch from its rim (the points `rim`) onto
-// `target` (a point and its normal)
+// `piece` (with its normals, if any, and its own arrays) moved by PlacePatch from its rim (the
+// points `rim`) onto `target` (a point and its normal)
 vtkSmartPointer<vtkPolyData> Placed(vtkPolyData* piece, const std::vector<vtkIdType>& rim,
   const std::pair<Vector3, Vector3>& target, double degrees, double scale)
 {
@@ -74,6 +74,17 @@ vtkSmartPointer<vtkPolyData> Placed(vtkPolyData* piece, const std::vector<vtkIdT
   }
   auto placed = vtkSmartPointer<vtkPolyData>::New();
   placed->SetPoints(points);
+  vtkPointData* carried = piece->GetPointData();
+  for (int a = 0; a < carried->GetNumberOfArrays(); ++a)
+  {
+    // the piece's own arrays (its colours, intensities, classes) ride with its points
+    vtkAbstractArray* array = carried->GetAbstractArray(a);
+    if (array && array->GetNumberOfTuples() == piece->GetNumberOfPoints() &&
+      !vtkPointDetailArrays::IsStageArray(array->GetName()))
+    {
+      placed->GetPointData()->AddArray(array);
+    }
+  }
   if (normals)
   {
     placed->GetPointData()->SetNormals(placedNormals);

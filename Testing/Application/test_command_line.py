@@ -211,6 +211,34 @@ def test_select_reads_a_scan_with_its_fields(tmp_path):
     assert np.abs(vtk_to_numpy(selected.GetPoints().GetData()) - vtk_to_numpy(scan.GetPoints().GetData())[ids]).max() == 0
 
 
+def las_records(path):
+    """a LAS file's header and variable-length records, and its point records as rows of bytes"""
+    data = open(path, "rb").read()
+    offset = int.from_bytes(data[96:100], "little")
+    length = int.from_bytes(data[105:107], "little")
+    count = int.from_bytes(data[107:111], "little")
+    records = np.frombuffer(data[offset:offset + count * length], dtype=np.uint8).reshape(count, length)
+    return data[:offset], records
+
+
+def test_the_main_job_writes_an_edited_scan_back_record_for_record(tmp_path):
+    # the bunny's LAS through the whole job: the edited model comes back as a LAS whose
+    # untouched points' records are the input's to the byte, and whose moved points differ in
+    # their X, Y, Z (the record's first 12 bytes) only
+    las = os.path.join(DATA, "scans", "bunny.las")
+    run("run", "--input", las, "--output", str(tmp_path), "--no-render", "--quiet")
+    head, before = las_records(las)
+    head_after, after = las_records(tmp_path / "edited-model.las")
+    assert after.shape == before.shape
+    assert head_after[227:] == head[227:], "the variable-length records changed"
+    assert head_after[131:179] == head[131:179], "the scale and offset changed"
+    moved = np.any(after[:, :12] != before[:, :12], axis=1)
+    patch = read(tmp_path / "patch.vtp").GetNumberOfPoints()
+    assert 0.5 * patch < moved.sum() <= patch, (moved.sum(), patch)
+    assert np.array_equal(after[:, 12:], before[:, 12:]), "a field other than X, Y, Z changed"
+    assert np.array_equal(after[~moved], before[~moved])
+
+
 def test_select_on_a_point_cloud_takes_the_reconstructed_rims_loop(tmp_path):
     # the bunny's vertices as a bare point cloud, a patch over the base of its ears (where the
     # surface reconstructed through the points gives no disk): the loop is the boundary of the

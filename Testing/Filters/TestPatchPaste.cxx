@@ -12,6 +12,7 @@
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 
@@ -56,8 +57,27 @@ TEST(PatchPaste, ThePastedPatchRidesOnAStretchOfTheHost)
   stale->SetNumberOfTuples(piece->GetNumberOfPoints());
   stale->Fill(1.0);
   piece->GetPointData()->AddArray(stale);
+  // and its own fields and its ids in the model it was cut from
+  vtkNew<vtkDoubleArray> intensity;
+  intensity->SetName("Intensity");
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("OriginalIds");
+  for (vtkIdType i = 0; i < piece->GetNumberOfPoints(); ++i)
+  {
+    intensity->InsertNextValue(0.5 * static_cast<double>(i));
+    ids->InsertNextValue(1000 + i);
+  }
+  piece->GetPointData()->AddArray(intensity);
+  piece->GetPointData()->AddArray(ids);
+  vtkNew<vtkDoubleArray> header;
+  header->SetName("LASHeader");
+  header->InsertNextValue(7.0);
+  hostDetail->Update();
+  vtkNew<vtkPolyData> hostWithHeader;
+  hostWithHeader->ShallowCopy(hostDetail->GetOutput());
+  hostWithHeader->GetFieldData()->AddArray(header);
   paste->SetInputData(piece);
-  paste->SetHostConnection(hostDetail->GetOutputPort());
+  paste->SetHostData(hostWithHeader);
   paste->SetLatticeConnection(fit->GetOutputPort(0));
   vtkNew<vtkBaseSurfaceStretch> stretch;
   stretch->SetInputConnection(fit->GetOutputPort(0));
@@ -82,6 +102,16 @@ TEST(PatchPaste, ThePastedPatchRidesOnAStretchOfTheHost)
     paste->GetOutput(1)->GetNumberOfPoints(), static_cast<vtkIdType>(host.Points.size()) - covered);
   ASSERT_NE(pasted->GetPointData()->GetArray("Detail"), nullptr);
   EXPECT_EQ(pasted->GetPointData()->GetArray("DetailNormal"), nullptr);
+  // the pasted points keep their fields; their ids are their source's, under another name; the
+  // host keeps its header
+  vtkDataArray* pastedIntensity = pasted->GetPointData()->GetArray("Intensity");
+  ASSERT_NE(pastedIntensity, nullptr);
+  EXPECT_EQ(pastedIntensity->GetComponent(7, 0), 3.5);
+  EXPECT_EQ(pasted->GetPointData()->GetArray("OriginalIds"), nullptr);
+  vtkDataArray* sourceIds = pasted->GetPointData()->GetArray("SourceOriginalIds");
+  ASSERT_NE(sourceIds, nullptr);
+  EXPECT_EQ(sourceIds->GetComponent(7, 0), 1007.0);
+  EXPECT_NE(paste->GetOutput(1)->GetFieldData()->GetArray("LASHeader"), nullptr);
 
   // the bump's top went up with the handle, its height kept (the normal there stays z)
   const Points3 after = GetPoints(patchMapping->GetOutput());
