@@ -11,6 +11,7 @@
 #include <vtkPoints.h>
 #include <vtkTypeInt32Array.h>
 #include <vtkTypeInt64Array.h>
+#include <vtkTypeTraits.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <cstdlib>
@@ -59,7 +60,11 @@ void Adopt(vtkAOSDataArrayTemplate<T>* array, void* block, std::size_t count)
 template <typename T>
 vtkSmartPointer<vtkDataArray> ArrayOf(PointColumn& column, vtkIdType n)
 {
-  auto array = vtkSmartPointer<vtkAOSDataArrayTemplate<T>>::New();
+  // the concrete class of the type (a vtkUnsignedCharArray, a vtkFloatArray...), which is what
+  // a SafeDownCast of the caller's looks for
+  auto array =
+    vtkSmartPointer<vtkAOSDataArrayTemplate<T>>::Take(vtkAOSDataArrayTemplate<T>::SafeDownCast(
+      vtkDataArray::CreateDataArray(vtkTypeTraits<T>::VTK_TYPE_ID)));
   array->SetName(column.Name.c_str());
   array->SetNumberOfComponents(column.Components);
   const std::size_t count =

@@ -2,7 +2,8 @@
 // cloud with the kept spatial index (and without, for comparison), a LAS read against the time
 // its bytes take, and a 50M-point LAS end to end (read, select a 200k patch, parameterize, fit,
 // extract, edit, map, write) with each stage's time and the peak memory per cloud point; a
-// binary PLY read in bulk and by VTK's reader.
+// binary PLY read in bulk and by VTK's reader; each read also in five fresh processes (the
+// program runs itself with `--read-once FILE`), as a user's first read, with its peak memory.
 //
 //   build/bin/PointDetailScanBenchmarks                          # all of it (the 50M run: ~3 min)
 //   build/bin/PointDetailScanBenchmarks --benchmark_filter=Select
@@ -31,6 +32,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -131,6 +133,45 @@ double SecondsToReadBytes(const std::string& path)
   return seconds;
 }
 
+// `--read-once PATH`: this program reads the scan PATH and prints the seconds and its peak
+// memory in megabytes (a fresh process, as a user's first read)
+int ReadOnce(const char* path)
+{
+  const auto start = std::chrono::steady_clock::now();
+  vtkSmartPointer<vtkPolyData> cloud = ReadScan(path);
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%.6f %.3f %lld\n", seconds, PeakMegabytes(),
+    static_cast<long long>(cloud->GetNumberOfPoints()));
+  return cloud->GetNumberOfPoints() > 0 ? 0 : 1;
+}
+
+// The median seconds and the peak bytes a point of five fresh processes reading `path`
+void ReportFreshProcesses(benchmark::State& state, const std::string& path)
+{
+  std::vector<double> seconds;
+  double peak = 0.0, points = 1.0;
+  for (int k = 0; k < 5; ++k)
+  {
+    const std::string command = "'" + std::filesystem::read_symlink("/proc/self/exe").string() +
+      "' --read-once '" + path + "'";
+    std::FILE* child = popen(command.c_str(), "r");
+    double s = 0.0, megabytes = 0.0;
+    long long n = 0;
+    if (!child || std::fscanf(child, "%lf %lf %lld", &s, &megabytes, &n) != 3 || pclose(child) != 0)
+    {
+      state.SkipWithError("the fresh process did not read the file");
+      return;
+    }
+    seconds.push_back(s);
+    peak = std::max(peak, megabytes);
+    points = static_cast<double>(n);
+  }
+  std::sort(seconds.begin(), seconds.end());
+  state.counters["fresh process s"] = seconds[2];
+  state.counters["fresh peak B/point"] = peak * 1048576.0 / points;
+}
+
 void ReportAgainstBytes(benchmark::State& state, const std::string& path, double raw, double total)
 {
   state.counters["file MB"] = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
@@ -185,6 +226,7 @@ void ReadLasFile(benchmark::State& state)
     total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   ReportAgainstBytes(state, path, raw, total);
+  ReportFreshProcesses(state, path);
 }
 
 // A binary PLY of `n` float points (x y z only, as a scanner's export): 12 bytes a point
@@ -243,6 +285,10 @@ void ReadPlyFile(benchmark::State& state)
     total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   ReportAgainstBytes(state, path, raw, total);
+  if (!vtk)
+  {
+    ReportFreshProcesses(state, path);
+  }
 }
 
 // A 50M-point LAS end to end, once, each stage timed
@@ -343,6 +389,10 @@ BENCHMARK(LasPipeline)->Arg(50000000)->Unit(benchmark::kSecond)->Iterations(1)->
 
 int main(int argc, char** argv)
 {
+  if (argc == 3 && std::string(argv[1]) == "--read-once")
+  {
+    return ReadOnce(argv[2]);
+  }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
