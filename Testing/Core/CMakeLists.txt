@@ -26,6 +26,7 @@ add_executable(PointDetailCoreTests
   ScanFiles/TestPcdFile.cpp
   ScanFiles/TestPlyFile.cpp
   ScanFiles/TestPtxFile.cpp
+  ScanFiles/TestScanBuffer.cpp
   ScanFiles/TestScanFixtures.cpp
   ScanFiles/TestTextColumnsFile.cpp
   Selection/TestBoundaryLoopRepair.cpp
