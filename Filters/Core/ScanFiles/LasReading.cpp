@@ -6,6 +6,7 @@
 #include "LasHeaderFields.h"
 #include "LasPointLayout.h"
 #include "Parallel.h"
+#include "StridedCopy.h"
 
 #include <algorithm>
 #include <array>
@@ -165,36 +166,6 @@ std::uint64_t BitMask(int width)
   return (std::uint64_t(1) << width) - 1;
 }
 
-// `count` tuples of `size` bytes, `stride` bytes apart, into a row: a copy of a known size for
-// the fields' sizes (a call of memcpy a value would cost more than the value)
-template <std::size_t Size>
-void CopyTuplesOf(const std::uint8_t* in, std::size_t stride, std::uint8_t* out, std::size_t count)
-{
-  for (std::size_t i = 0; i < count; ++i)
-    std::memcpy(out + i * Size, in + i * stride, Size);
-}
-
-void CopyTuples(const std::uint8_t* in, std::size_t stride, std::uint8_t* out, std::size_t size,
-  std::size_t count)
-{
-  switch (size)
-  {
-    case 1:
-      return CopyTuplesOf<1>(in, stride, out, count);
-    case 2:
-      return CopyTuplesOf<2>(in, stride, out, count);
-    case 4:
-      return CopyTuplesOf<4>(in, stride, out, count);
-    case 6:
-      return CopyTuplesOf<6>(in, stride, out, count);
-    case 8:
-      return CopyTuplesOf<8>(in, stride, out, count);
-    default:
-      for (std::size_t i = 0; i < count; ++i)
-        std::memcpy(out + i * size, in + i * stride, size);
-  }
-}
-
 void DecodeBlock(const LasPointLayout& layout, const LasHeader& h, const std::uint8_t* records,
   std::size_t first, std::size_t count, PointTable& table)
 {
@@ -226,7 +197,7 @@ void DecodeBlock(const LasPointLayout& layout, const LasHeader& h, const std::ui
     }
     if (detail::HostIsLittleEndian)
     {
-      CopyTuples(records + field.Offset, length, out, size, count);
+      CopyStrided(records + field.Offset, length, out, size, size, count);
       continue;
     }
     const std::size_t valueSize = ValueSize(field.Type);

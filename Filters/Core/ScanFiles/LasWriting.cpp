@@ -5,6 +5,8 @@
 #include "Error.h"
 #include "LasHeaderFields.h"
 #include "LasPointLayout.h"
+#include "Parallel.h"
+#include "StridedCopy.h"
 
 #include <algorithm>
 #include <array>
@@ -12,6 +14,7 @@
 #include <cstring>
 #include <ctime>
 #include <limits>
+#include <mutex>
 
 namespace pointdetail::scan
 {
@@ -232,6 +235,17 @@ void EncodeField(const LasField& field, const PointColumn* column, std::size_t f
   if (field.BitWidth > 0)
   {
     const std::uint64_t mask = (std::uint64_t(1) << field.BitWidth) - 1;
+    if (column && column->Type == ValueType::UInt8 && column->Components == 1)
+    {
+      // (the reader's type for a bit field: no conversion)
+      const std::uint8_t* in = column->Values<std::uint8_t>() + first;
+      for (std::size_t i = 0; i < count; ++i)
+      {
+        records[i * length + field.Offset] |=
+          static_cast<std::uint8_t>(std::min<std::uint64_t>(in[i], mask) << field.BitShift);
+      }
+      return;
+    }
     for (std::size_t i = 0; i < count; ++i)
     {
       const double value = column ? column->Value(first + i) : fallback;
@@ -243,15 +257,16 @@ void EncodeField(const LasField& field, const PointColumn* column, std::size_t f
     return;
   }
   const bool same = column && column->Type == field.Type && column->Components == field.Components;
+  if (same && detail::HostIsLittleEndian)
+  {
+    const std::size_t size = column->TupleSize();
+    CopyStrided(
+      column->Bytes.data() + first * size, size, records + field.Offset, length, size, count);
+    return;
+  }
   for (std::size_t i = 0; i < count; ++i)
   {
     std::uint8_t* out = records + i * length + field.Offset;
-    if (same && detail::HostIsLittleEndian)
-    {
-      std::memcpy(out, column->Bytes.data() + (first + i) * column->TupleSize(),
-        valueSize * field.Components);
-      continue;
-    }
     for (int c = 0; c < field.Components; ++c)
     {
       const double value =
@@ -277,6 +292,15 @@ void EncodeColors(const LasField& field, const PointTable& table, bool eightBitV
   {
     wide = nullptr;
   }
+  const std::uint8_t* bytes = narrow && narrow->Type == ValueType::UInt8 // (the readers' type)
+    ? narrow->Values<std::uint8_t>()
+    : nullptr;
+  const auto narrowValue = [&](std::size_t p, int c) {
+    return bytes
+      ? static_cast<double>(
+          bytes[p * static_cast<std::size_t>(narrow->Components) + static_cast<std::size_t>(c)])
+      : narrow->Value(p, c);
+  };
   for (std::size_t i = 0; i < count; ++i)
   {
     const std::size_t p = first + i;
@@ -288,14 +312,14 @@ void EncodeColors(const LasField& field, const PointTable& table, bool eightBitV
       for (int c = 0; c < 3 && narrow && fromWide; ++c)
       {
         const int eight = eightBitValues ? rgb[c] : rgb[c] >> 8;
-        fromWide = c >= narrow->Components || std::lround(narrow->Value(p, c)) == eight;
+        fromWide = c >= narrow->Components || std::lround(narrowValue(p, c)) == eight;
       }
     }
     if (!fromWide && narrow)
     {
       for (int c = 0; c < 3 && c < narrow->Components; ++c)
       {
-        const double eight = std::clamp(std::round(narrow->Value(p, c)), 0.0, 255.0);
+        const double eight = std::clamp(std::round(narrowValue(p, c)), 0.0, 255.0);
         rgb[c] = static_cast<std::uint16_t>(eightBitValues ? eight : eight * 257.0);
       }
     }
@@ -369,6 +393,66 @@ void CompleteHeader(LasPlan& plan, const PointTable& table,
     }
   }
 }
+// What the header counts of the records written: the points by return, the stored bounds.
+struct RecordTally
+{
+  std::array<std::uint64_t, 15> ByReturn{};
+  Vector3 Low = Vector3::Constant(std::numeric_limits<double>::infinity());
+  Vector3 High = -Vector3::Constant(std::numeric_limits<double>::infinity());
+
+  void Merge(const RecordTally& other)
+  {
+    for (std::size_t r = 0; r < this->ByReturn.size(); ++r)
+      this->ByReturn[r] += other.ByReturn[r];
+    this->Low = this->Low.cwiseMin(other.Low);
+    this->High = this->High.cwiseMax(other.High);
+  }
+};
+
+// The records of points `first` to `first + count` into `records`, tallied in `tally`.
+void EncodeRecords(const LasPlan& plan, const PointTable& table,
+  const std::vector<const PointColumn*>& sources, bool eightBitValues, std::size_t first,
+  std::size_t count, std::uint8_t* records, RecordTally& tally)
+{
+  const LasPointLayout& layout = plan.Layout;
+  const std::size_t length = layout.RecordLength;
+  std::fill(records, records + count * length, std::uint8_t(0));
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const Vector3& p = table.Positions[first + i];
+    for (int c = 0; c < 3; ++c)
+    {
+      const std::int32_t q =
+        static_cast<std::int32_t>(std::llround((p[c] - plan.Offset[c]) / plan.Scale[c]));
+      StoreLittle<std::int32_t>(&records[i * length + 4 * c], q);
+      const double stored = q * plan.Scale[c] + plan.Offset[c];
+      tally.Low[c] = std::min(tally.Low[c], stored);
+      tally.High[c] = std::max(tally.High[c], stored);
+    }
+  }
+  for (std::size_t f = 0; f < layout.Fields.size(); ++f)
+  {
+    if (layout.Fields[f].Name == "Colors16")
+    {
+      EncodeColors(layout.Fields[f], table, eightBitValues, first, count, records, length);
+    }
+    else
+    {
+      EncodeField(layout.Fields[f], sources[f], first, count, records, length);
+    }
+  }
+  const LasField& returnField = *std::find_if(layout.Fields.begin(), layout.Fields.end(),
+    [](const LasField& f) { return f.Name == "ReturnNumber"; });
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const int r = (records[i * length + returnField.Offset] >> returnField.BitShift) &
+      ((1 << returnField.BitWidth) - 1);
+    if (r >= 1 && r <= 15)
+    {
+      ++tally.ByReturn[r - 1];
+    }
+  }
+}
 } // namespace
 
 void WriteLas(const PointTable& table, const std::string& path, const LasWriteOptions& options,
@@ -390,55 +474,34 @@ void WriteLas(const PointTable& table, const std::string& path, const LasWriteOp
   file.Write(plan.Vlrs.data(), plan.Vlrs.size());
   const std::size_t blockPoints = std::max<std::size_t>(1, BlockBytes / length);
   std::vector<std::uint8_t> block(std::min(n, blockPoints) * length);
-  std::array<std::uint64_t, 15> byReturn{};
-  Vector3 low = Vector3::Constant(0.0), high = Vector3::Constant(0.0);
+  RecordTally tally;
+  std::mutex merging;
   for (std::size_t first = 0; first < n; first += blockPoints)
   {
     const std::size_t count = std::min(blockPoints, n - first);
-    std::fill(block.begin(), block.begin() + count * length, 0);
-    for (std::size_t i = 0; i < count; ++i)
-    {
-      const Vector3& p = table.Positions[first + i];
-      for (int c = 0; c < 3; ++c)
-      {
-        const std::int32_t q =
-          static_cast<std::int32_t>(std::llround((p[c] - plan.Offset[c]) / plan.Scale[c]));
-        StoreLittle<std::int32_t>(&block[i * length + 4 * c], q);
-        const double stored = q * plan.Scale[c] + plan.Offset[c];
-        low[c] = first + i == 0 ? stored : std::min(low[c], stored);
-        high[c] = first + i == 0 ? stored : std::max(high[c], stored);
-      }
-    }
-    for (std::size_t f = 0; f < layout.Fields.size(); ++f)
-    {
-      if (layout.Fields[f].Name == "Colors16")
-      {
-        EncodeColors(layout.Fields[f], table, eightBitValues, first, count, block.data(), length);
-      }
-      else
-      {
-        EncodeField(layout.Fields[f], sources[f], first, count, block.data(), length);
-      }
-    }
-    const LasField& returnField = *std::find_if(layout.Fields.begin(), layout.Fields.end(),
-      [](const LasField& f) { return f.Name == "ReturnNumber"; });
-    for (std::size_t i = 0; i < count; ++i)
-    {
-      const int r = (block[i * length + returnField.Offset] >> returnField.BitShift) &
-        ((1 << returnField.BitWidth) - 1);
-      if (r >= 1 && r <= 15)
-      {
-        ++byReturn[r - 1];
-      }
-    }
+    // the block's records split among the threads, each tallying its own
+    ParallelFor(
+      0, count,
+      [&](std::size_t begin, std::size_t end) {
+        RecordTally mine;
+        EncodeRecords(plan, table, sources, eightBitValues, first + begin, end - begin,
+          block.data() + begin * length, mine);
+        const std::lock_guard<std::mutex> lock(merging);
+        tally.Merge(mine);
+      },
+      std::size_t(1) << 15);
     file.Write(block.data(), count * length);
     if (progress)
     {
       progress(static_cast<double>(first + count) / static_cast<double>(n));
     }
   }
+  if (n == 0)
+  {
+    tally.Low = tally.High = Vector3::Zero();
+  }
   file.Write(plan.Evlrs.data(), plan.Evlrs.size());
-  CompleteHeader(plan, table, byReturn, low, high);
+  CompleteHeader(plan, table, tally.ByReturn, tally.Low, tally.High);
   file.WriteAt(0, plan.Header.data(), plan.Header.size());
   file.Commit();
 }
