@@ -47,16 +47,17 @@ vtkSmartPointer<vtkPolyData> Row(int n)
 TEST(ModelRecomposition, TheModelsArraysRideOnAndAddedPointsGetValues)
 {
   auto model = Row(10);
-  vtkNew<vtkPolyData> added; // two points where 3 and 7 were, dropped
+  vtkNew<vtkPolyData> added; // two points where 3 and 7 were, dropped, and one between 4 and 5
   vtkNew<vtkPoints> addedPoints;
   addedPoints->InsertNextPoint(3.0, 0.0, 0.0);
   addedPoints->InsertNextPoint(7.25, 0.0, 0.0);
+  addedPoints->InsertNextPoint(4.6, 0.0, 0.0);
   added->SetPoints(addedPoints);
   std::vector<char> dropped(10, 0);
   dropped[3] = dropped[7] = 1;
   std::vector<vtkIdType> newIds;
   auto result = RecomposeModel(model, added, dropped, newIds);
-  ASSERT_EQ(result->GetNumberOfPoints(), 10);
+  ASSERT_EQ(result->GetNumberOfPoints(), 11);
   auto* intensity = vtkDoubleArray::SafeDownCast(result->GetPointData()->GetArray("Intensity"));
   auto* classes =
     vtkUnsignedCharArray::SafeDownCast(result->GetPointData()->GetArray("Classification"));
@@ -77,6 +78,10 @@ TEST(ModelRecomposition, TheModelsArraysRideOnAndAddedPointsGetValues)
   EXPECT_NEAR(intensity->GetValue(9), (60.0 * w6 + 80.0 * w8) / (w6 + w8), 1e-12);
   EXPECT_EQ(classes->GetValue(8), 2);
   EXPECT_EQ(classes->GetValue(9), 6);
+  // at 4.6, nearest the kept 5: its class (6), not a mean of 2 and 6; its intensity from 4 and 5
+  EXPECT_EQ(classes->GetValue(10), 6);
+  const double w4 = 1.0 / 0.6, w5 = 1.0 / 0.4;
+  EXPECT_NEAR(intensity->GetValue(10), (40.0 * w4 + 50.0 * w5) / (w4 + w5), 1e-5); // (4.6 in float)
   EXPECT_NE(result->GetFieldData()->GetArray("LASHeader"), nullptr) << "the header was dropped";
 }
 
