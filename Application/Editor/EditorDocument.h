@@ -41,7 +41,8 @@ public:
   /// which then fails with "cancelled".
   std::function<bool(const std::string& stage, double fraction)> Progress;
 
-  /// Reads a model (PLY, OBJ, OFF, XYZ, VTP); normals are estimated by the selection later.
+  /// Reads a model (PLY, OBJ, OFF, XYZ, VTP, or a scan: LAS, E57, PCD, PTS, PTX, CSV...; every
+  /// field of the file rides to Save); normals are estimated by the selection later.
   bool Open(const std::string& path, std::string& error);
   /// Takes a model already in memory (as Open does after reading), named `path`.
   void SetModel(vtkPolyData* model, const std::string& path);
