@@ -5,7 +5,6 @@
 #include "ModelHelpers.h"
 #include "ModelJobOptions.h"
 #include "OffscreenRendering.h"
-#include "PointSetIO.h"
 #include "StageReporter.h"
 #include "XDisplay.h"
 
@@ -25,7 +24,6 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -122,22 +120,6 @@ struct Results
   vtkPolyData* Transferred;
   std::array<double, 3> Normal; // the patch's mean normal
 };
-
-// `inputPath`'s format when the edited model is to be written in it too: a scan's (its fields
-// and header, every untouched point's record as it was) or VTP's (every array); "" otherwise
-std::string OwnFormatExtension(const std::string& inputPath)
-{
-  const io::FileFormat format = io::FormatFromPath(inputPath);
-  if (format != io::FileFormat::Scan && format != io::FileFormat::XYZ &&
-    format != io::FileFormat::VTP)
-  {
-    return "";
-  }
-  std::string extension = std::filesystem::path(inputPath).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
 
 void WriteResults(const Results& r, const std::filesystem::path& out, const std::string& inputPath)
 {

@@ -2,6 +2,7 @@
 
 #include "CommandSupport.h"
 #include "PatchWriteBack.h"
+#include "PointSetIO.h"
 #include "vtkPointDetailArrays.h"
 
 #include <vtkDataArray.h>
@@ -10,6 +11,7 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -106,6 +108,20 @@ std::array<double, 3> SideDirection(const std::array<double, 3>& normal)
 }
 
 // The model with the patch's points replaced by `patch` (matched by OriginalIds).
+std::string OwnFormatExtension(const std::string& inputPath)
+{
+  const io::FileFormat format = io::FormatFromPath(inputPath);
+  if (format != io::FileFormat::Scan && format != io::FileFormat::XYZ &&
+    format != io::FileFormat::VTP)
+  {
+    return "";
+  }
+  std::string extension = std::filesystem::path(inputPath).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
 vtkSmartPointer<vtkPolyData> ReplacePatch(vtkPolyData* model, vtkPolyData* patch)
 {
   auto result = vtkSmartPointer<vtkPolyData>::New();

@@ -25,6 +25,11 @@ std::array<double, 3> MeanNormal(vtkPolyData* data);
 /// A direction across `normal` (unit), to look at a patch from the side.
 std::array<double, 3> SideDirection(const std::array<double, 3>& normal);
 
+/// The extension (".las", ".vtp"...) of `inputPath` when a model read from it is also to be
+/// written in its own format: a scan's (its fields and header, every untouched point's record as
+/// it was) or VTP's (every array); "" for the formats PLY already stands for.
+std::string OwnFormatExtension(const std::string& inputPath);
+
 /// The model with the patch's points replaced by `patch` (matched by OriginalIds).
 vtkSmartPointer<vtkPolyData> ReplacePatch(vtkPolyData* model, vtkPolyData* patch);
 

@@ -133,6 +133,10 @@ int RunTransplant(const TransplantOptions& o)
   const auto rest = Remainder(model, region);
   WriteOutput(transfer->GetOutput(0), (out / "transplanted-region.vtp").string());
   WriteOutput(rest, (out / "model-without-region.ply").string());
+  if (const std::string extension = OwnFormatExtension(o.Model); !extension.empty())
+  {
+    WriteOutput(rest, (out / ("model-without-region" + extension)).string()); // (every field)
+  }
 
   if (!o.NoRender)
   {

@@ -239,6 +239,27 @@ def test_the_main_job_writes_an_edited_scan_back_record_for_record(tmp_path):
     assert np.array_equal(after[~moved], before[~moved])
 
 
+def test_transplant_on_a_scan_keeps_the_rest_of_it_record_for_record(tmp_path):
+    # the model without the region, from the bunny's LAS: the scan's own records, in order,
+    # less the region's
+    las = os.path.join(DATA, "scans", "bunny.las")
+    seed = "-0.0275,0.1002,0.0435"
+    run("transplant", "--model", las, "--seed", seed, "--radius", "0.02", "--donor", las,
+        "--donor-seed", seed, "--donor-radius", "0.02", "--output", str(tmp_path), "--no-render", "--quiet")
+    head, scan = las_records(las)
+    head_rest, rest = las_records(tmp_path / "model-without-region.las")
+    assert head_rest[227:] == head[227:]
+    assert 0 < len(rest) < len(scan)
+    region = len(scan) - len(rest)
+    assert region > 100
+    k = 0  # each of the rest's records is the scan's next one left
+    for record in rest:
+        while k < len(scan) and not np.array_equal(scan[k], record):
+            k += 1
+        assert k < len(scan), "a record of the rest is not the scan's"
+        k += 1
+
+
 def test_select_on_a_point_cloud_takes_the_reconstructed_rims_loop(tmp_path):
     # the bunny's vertices as a bare point cloud, a patch over the base of its ears (where the
     # surface reconstructed through the points gives no disk): the loop is the boundary of the
