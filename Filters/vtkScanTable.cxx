@@ -42,7 +42,7 @@ void CopyBytes(void* to, const void* from, std::size_t size)
   }
 }
 
-// `array` takes over `block`, `count` values a ScanBuffer released: no copy (a 20M-point scan's
+// `array` takes over `block`, `count` values a LargeBuffer released: no copy (a 20M-point scan's
 // gigabyte is not written twice)
 template <typename T>
 void Adopt(vtkAOSDataArrayTemplate<T>* array, void* block, std::size_t count)
@@ -79,7 +79,7 @@ vtkSmartPointer<vtkCellArray> VertexCells(vtkIdType n)
   const auto fill = [n](auto offsets, auto connectivity) {
     using Index = typename std::remove_pointer_t<decltype(offsets)>::ValueType;
     const std::size_t count = static_cast<std::size_t>(n);
-    scan::ScanBuffer<Index> starts(count + 1), indices(count);
+    LargeBuffer<Index> starts(count + 1), indices(count);
     ParallelFor(0, count + 1, [&](std::size_t begin, std::size_t end) {
       std::iota(starts.begin() + begin, starts.begin() + end, static_cast<Index>(begin));
       std::iota(

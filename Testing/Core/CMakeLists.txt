@@ -2,6 +2,7 @@ add_executable(PointDetailCoreTests
   BaseSurface/TestBSplineLattice.cpp
   BaseSurface/TestBlendingFunction.cpp
   BaseSurface/TestMultilevelBSplineFit.cpp
+  Common/TestLargeBuffer.cpp
   Common/TestParallel.cpp
   Common/TestSlabPartition.cpp
   Detail/TestDetailCoordinates.cpp
@@ -26,7 +27,6 @@ add_executable(PointDetailCoreTests
   ScanFiles/TestPcdFile.cpp
   ScanFiles/TestPlyFile.cpp
   ScanFiles/TestPtxFile.cpp
-  ScanFiles/TestScanBuffer.cpp
   ScanFiles/TestScanFixtures.cpp
   ScanFiles/TestTextColumnsFile.cpp
   Selection/TestBoundaryLoopRepair.cpp

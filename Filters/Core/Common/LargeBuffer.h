@@ -1,11 +1,13 @@
-// PointDetail core: the storage of a point table's positions and columns.
+// PointDetail core: storage for values by the million (a scan's positions and columns, a point
+// grid's keys and order).
 //
-// A scan of 20M points holds a gigabyte of values. Three things make reading it slow that a
-// std::vector cannot avoid: growing it writes zeros the reader overwrites at once, its memory
+// A scan of 20M points holds a gigabyte of values. Three things make filling it slow that a
+// std::vector cannot avoid: growing it writes zeros the filler overwrites at once, its memory
 // cannot be handed to another owner (the VTK arrays had to copy every value), and a big block
-// faults a page of 4 KiB at a time. A ScanBuffer leaves new elements uninitialized, lets its
-// block go (Release: the caller frees it with std::free, as VTK's VTK_DATA_ARRAY_FREE does), and
-// asks the kernel for huge pages for a big block.
+// faults a page of 4 KiB at a time (on this kind of machine, clearing fresh pages is most of the
+// cost). A LargeBuffer leaves new elements uninitialized, lets its block go (Release: the caller
+// frees it with std::free, as VTK's VTK_DATA_ARRAY_FREE does), and asks the kernel for huge
+// pages for a big block.
 #pragma once
 
 #include <algorithm>
@@ -22,35 +24,35 @@
 #include <sys/mman.h>
 #endif
 
-namespace pointdetail::scan
+namespace pointdetail
 {
 
 /// A contiguous array of `T` that grows without initializing.
 template <typename T>
-class ScanBuffer
+class LargeBuffer
 {
   // (plain values: the buffer moves them with memcpy and never destroys them)
-  static_assert(std::is_trivially_destructible_v<T>, "a ScanBuffer holds plain values");
+  static_assert(std::is_trivially_destructible_v<T>, "a LargeBuffer holds plain values");
 
 public:
-  ScanBuffer() = default;
-  explicit ScanBuffer(std::size_t size) { this->resize(size); }
+  LargeBuffer() = default;
+  explicit LargeBuffer(std::size_t size) { this->resize(size); }
   template <typename Iterator, typename = decltype(*std::declval<Iterator>())>
-  ScanBuffer(Iterator first, Iterator last)
+  LargeBuffer(Iterator first, Iterator last)
   {
     this->assign(first, last);
   }
-  ScanBuffer(std::initializer_list<T> values) { this->assign(values.begin(), values.end()); }
-  ScanBuffer(const ScanBuffer& other) { this->assign(other.begin(), other.end()); }
-  ScanBuffer(ScanBuffer&& other) noexcept { this->swap(other); }
-  ScanBuffer& operator=(ScanBuffer other) noexcept
+  LargeBuffer(std::initializer_list<T> values) { this->assign(values.begin(), values.end()); }
+  LargeBuffer(const LargeBuffer& other) { this->assign(other.begin(), other.end()); }
+  LargeBuffer(LargeBuffer&& other) noexcept { this->swap(other); }
+  LargeBuffer& operator=(LargeBuffer other) noexcept
   {
     this->swap(other);
     return *this;
   }
-  ~ScanBuffer() { std::free(this->Data); }
+  ~LargeBuffer() { std::free(this->Data); }
 
-  void swap(ScanBuffer& other) noexcept
+  void swap(LargeBuffer& other) noexcept
   {
     std::swap(this->Data, other.Data);
     std::swap(this->Size, other.Size);
@@ -184,4 +186,4 @@ private:
   std::size_t Capacity = 0;
 };
 
-} // namespace pointdetail::scan
+} // namespace pointdetail

@@ -1,6 +1,7 @@
 #include "PointGrid.h"
 
 #include "Error.h"
+#include "Parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,11 +16,11 @@ namespace
 constexpr double PointsPerCell = 16.0;
 
 // Sorts `order` by `keys` (stable: equal keys keep ascending indices), 11 bits a pass.
-void RadixSort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& order, int bits)
+void RadixSort(LargeBuffer<std::uint64_t>& keys, LargeBuffer<std::uint32_t>& order, int bits)
 {
   const std::size_t n = keys.size();
-  std::vector<std::uint64_t> keysOut(n);
-  std::vector<std::uint32_t> orderOut(n);
+  LargeBuffer<std::uint64_t> keysOut(n);
+  LargeBuffer<std::uint32_t> orderOut(n);
   for (int shift = 0; shift < bits; shift += 11)
   {
     std::vector<std::size_t> counts(2049, 0);
@@ -56,13 +57,15 @@ std::uint64_t PointGrid::KeyOf(const Vector3& p) const
 
 void PointGrid::Sort(const Positions& position)
 {
-  std::vector<std::uint64_t> keys(this->Count);
-  std::vector<std::uint32_t> order(this->Count);
-  for (std::size_t i = 0; i < this->Count; ++i)
-  {
-    keys[i] = this->KeyOf(position(i));
-    order[i] = static_cast<std::uint32_t>(i);
-  }
+  LargeBuffer<std::uint64_t> keys(this->Count);
+  LargeBuffer<std::uint32_t> order(this->Count);
+  ParallelFor(0, this->Count, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      keys[i] = this->KeyOf(position(i));
+      order[i] = static_cast<std::uint32_t>(i);
+    }
+  });
   const double cells = static_cast<double>(this->Dims[0]) * static_cast<double>(this->Dims[1]) *
     static_cast<double>(this->Dims[2]);
   RadixSort(keys, order, static_cast<int>(std::ceil(std::log2(std::max(cells, 2.0)))));

@@ -6,6 +6,7 @@
 // positions stay where the caller has them and are read through an accessor.
 #pragma once
 
+#include "LargeBuffer.h"
 #include "Types.h"
 
 #include <cstdint>
@@ -48,7 +49,7 @@ private:
   std::int64_t Dims[3] = { 1, 1, 1 };
   std::vector<std::uint64_t> Keys;   ///< the non-empty cells, ascending
   std::vector<std::uint64_t> Starts; ///< Order's range of cell Keys[k]: Starts[k] to Starts[k+1]
-  std::vector<std::uint32_t> Order;  ///< the point indices, by cell, ascending within one
+  LargeBuffer<std::uint32_t> Order;  ///< the point indices, by cell, ascending within one
 };
 
 } // namespace pointdetail

@@ -6,7 +6,7 @@
 // data back as it was read (a LAS file's header and variable-length records).
 #pragma once
 
-#include "ScanBuffer.h"
+#include "LargeBuffer.h"
 #include "Types.h"
 
 #include <cstdint>
@@ -57,7 +57,7 @@ struct PointColumn
   std::string Name;
   ValueType Type = ValueType::Float64;
   int Components = 1;
-  ScanBuffer<std::uint8_t> Bytes;
+  LargeBuffer<std::uint8_t> Bytes;
 
   std::size_t TupleSize() const
   {
@@ -85,7 +85,7 @@ struct PointColumn
 /// A point cloud read from, or to be written to, a scan file.
 struct PointTable
 {
-  ScanBuffer<Vector3> Positions;
+  LargeBuffer<Vector3> Positions;
   std::deque<PointColumn> Columns; // (a deque: adding a column moves no other)
   /// What a format keeps of its file to write it back alike, by name (raw bytes).
   std::map<std::string, std::vector<std::uint8_t>> Metadata;

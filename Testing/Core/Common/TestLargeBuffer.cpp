@@ -1,6 +1,6 @@
-// ScanBuffer, the storage of a point table: it keeps what it holds as it grows (by appends or by
-// a resize), copies are independent, and Release hands the block over whole.
-#include "ScanBuffer.h"
+// LargeBuffer, the storage of a point table and a point grid: it keeps what it holds as it grows
+// (by appends or by a resize), copies are independent, and Release hands the block over whole.
+#include "LargeBuffer.h"
 
 #include "Types.h"
 
@@ -9,14 +9,14 @@
 #include <cstdlib>
 #include <numeric>
 
-namespace pointdetail::scan
+namespace pointdetail
 {
 namespace
 {
 
-TEST(ScanBuffer, KeepsItsValuesAsItGrows)
+TEST(LargeBuffer, KeepsItsValuesAsItGrows)
 {
-  ScanBuffer<std::uint32_t> values;
+  LargeBuffer<std::uint32_t> values;
   for (std::uint32_t i = 0; i < 100000; ++i)
   {
     values.push_back(i);
@@ -32,10 +32,10 @@ TEST(ScanBuffer, KeepsItsValuesAsItGrows)
   EXPECT_EQ(values.back(), 9u);
 }
 
-TEST(ScanBuffer, CopiesAreIndependentAndAppendsKeepPositions)
+TEST(LargeBuffer, CopiesAreIndependentAndAppendsKeepPositions)
 {
-  ScanBuffer<Vector3> positions{ Vector3(1, 2, 3), Vector3(4, 5, 6) };
-  ScanBuffer<Vector3> copy = positions;
+  LargeBuffer<Vector3> positions{ Vector3(1, 2, 3), Vector3(4, 5, 6) };
+  LargeBuffer<Vector3> copy = positions;
   copy[0] = Vector3(-1, -1, -1);
   copy.emplace_back(7, 8, 9);
   EXPECT_EQ(positions.size(), 2u);
@@ -49,9 +49,9 @@ TEST(ScanBuffer, CopiesAreIndependentAndAppendsKeepPositions)
   EXPECT_EQ(copy[4], Vector3(0, 1, 0));
 }
 
-TEST(ScanBuffer, ReleaseHandsTheBlockOver)
+TEST(LargeBuffer, ReleaseHandsTheBlockOver)
 {
-  ScanBuffer<double> values(5000000);
+  LargeBuffer<double> values(5000000);
   std::iota(values.begin(), values.end(), 0.0);
   const double* data = values.data();
   double* block = values.Release();
@@ -63,4 +63,4 @@ TEST(ScanBuffer, ReleaseHandsTheBlockOver)
 }
 
 } // namespace
-} // namespace pointdetail::scan
+} // namespace pointdetail
