@@ -14,6 +14,7 @@
 #include <vtkTypeTraits.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
@@ -65,10 +66,23 @@ vtkSmartPointer<vtkDataArray> ArrayOf(PointColumn& column, vtkIdType n)
   auto array =
     vtkSmartPointer<vtkAOSDataArrayTemplate<T>>::Take(vtkAOSDataArrayTemplate<T>::SafeDownCast(
       vtkDataArray::CreateDataArray(vtkTypeTraits<T>::VTK_TYPE_ID)));
+  if (!array)
+  {
+    array = vtkSmartPointer<vtkAOSDataArrayTemplate<T>>::New();
+  }
   array->SetName(column.Name.c_str());
   array->SetNumberOfComponents(column.Components);
   const std::size_t count =
     static_cast<std::size_t>(n) * static_cast<std::size_t>(column.Components);
+  if (column.Bytes.size() != count * sizeof(T))
+  {
+    // (a column short of the table, which no reader makes: what it has, the rest zeros)
+    array->SetNumberOfTuples(n);
+    array->Fill(0);
+    CopyBytes(
+      array->GetPointer(0), column.Bytes.data(), std::min(column.Bytes.size(), count * sizeof(T)));
+    return array;
+  }
   Adopt(array.Get(), column.Bytes.Release(), count);
   return array;
 }

@@ -107,7 +107,6 @@ std::array<double, 3> SideDirection(const std::array<double, 3>& normal)
     normal[0] * up[1] - normal[1] * up[0] };
 }
 
-// The model with the patch's points replaced by `patch` (matched by OriginalIds).
 std::string OwnFormatExtension(const std::string& inputPath)
 {
   const io::FileFormat format = io::FormatFromPath(inputPath);
@@ -122,6 +121,7 @@ std::string OwnFormatExtension(const std::string& inputPath)
   return extension;
 }
 
+// The model with the patch's points replaced by `patch` (matched by OriginalIds).
 vtkSmartPointer<vtkPolyData> ReplacePatch(vtkPolyData* model, vtkPolyData* patch)
 {
   auto result = vtkSmartPointer<vtkPolyData>::New();

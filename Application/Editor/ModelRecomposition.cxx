@@ -3,6 +3,7 @@
 #include "PointGrid.h"
 #include "vtkPointDetailArrays.h"
 
+#include <vtkAbstractArray.h>
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
@@ -14,7 +15,10 @@
 #include <vtkPoints.h>
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
 #include <memory>
+#include <tuple>
 
 namespace pointdetail::editor
 {
@@ -50,6 +54,11 @@ struct KeptNeighbours
       if (nearest >= 0 && reach > 0.0)
       {
         grid.Within(q, reach, position, near);
+        // summed in the order of their positions: the same mean for the points in any order
+        std::sort(near.begin(), near.end(), [&](Index a, Index b) {
+          const Vector3 pa = position(a), pb = position(b);
+          return std::tie(pa.x(), pa.y(), pa.z()) < std::tie(pb.x(), pb.y(), pb.z());
+        });
         for (Index k : near)
           weights.emplace_back(k, 1.0 / std::max((position(k) - q).norm(), 1e-12 * reach));
       }
@@ -61,74 +70,100 @@ struct KeptNeighbours
   }
 };
 
-// The model's own arrays (not the pipeline's stages) over `result`: a kept point keeps its
-// value, an added point takes the one `added` gives it under the same name, or else the nearest
-// kept point's for a class and the kept points' weighted mean for a measure.
+// The value of component `c` of added point `j` from the kept points of `out`: the nearest's
+// for a class, the weighted mean for a measure (rounded and clamped for an integer type).
+double ValueFromKept(
+  vtkDataArray* out, bool isClass, const KeptNeighbours& neighbours, std::size_t j, int c)
+{
+  const vtkIdType nearest = neighbours.Nearest[j];
+  if (isClass || nearest < 0)
+  {
+    return nearest >= 0 ? out->GetComponent(nearest, c) : 0.0;
+  }
+  double value = 0.0, weight = 0.0;
+  for (const auto& [k, w] : neighbours.Weights[j])
+  {
+    value += w * out->GetComponent(k, c);
+    weight += w;
+  }
+  value = weight > 0.0 ? value / weight : 0.0;
+  const int type = out->GetDataType();
+  if (type != VTK_FLOAT && type != VTK_DOUBLE)
+  {
+    value = std::clamp(std::round(value), out->GetDataTypeMin(), out->GetDataTypeMax());
+  }
+  return value;
+}
+
+// One of the model's arrays over `result`: a kept point keeps its value, an added point takes
+// the one `added` gives it under the same name, or else one from the kept points near it.
+vtkSmartPointer<vtkAbstractArray> CarriedArray(vtkAbstractArray* array, vtkPolyData* added,
+  const std::vector<vtkIdType>& newIds, vtkIdType total,
+  const std::function<const KeptNeighbours&()>& neighbours)
+{
+  const vtkIdType kept = total - added->GetNumberOfPoints();
+  auto out = vtk::TakeSmartPointer(array->NewInstance());
+  out->SetName(array->GetName());
+  out->SetNumberOfComponents(array->GetNumberOfComponents());
+  out->SetNumberOfTuples(total);
+  for (std::size_t i = 0; i < newIds.size(); ++i)
+  {
+    if (newIds[i] >= 0)
+      out->SetTuple(newIds[i], static_cast<vtkIdType>(i), array);
+  }
+  vtkAbstractArray* given = added->GetPointData()->GetAbstractArray(array->GetName());
+  if (given && given->GetDataType() == array->GetDataType() &&
+    given->GetNumberOfComponents() == array->GetNumberOfComponents() &&
+    given->GetNumberOfTuples() == added->GetNumberOfPoints())
+  {
+    for (vtkIdType j = 0; j < added->GetNumberOfPoints(); ++j)
+      out->SetTuple(kept + j, j, given);
+    return out;
+  }
+  auto* values = vtkDataArray::SafeDownCast(out);
+  const bool isClass = vtkPointDetailArrays::IsClassArray(out);
+  for (vtkIdType j = 0; j < added->GetNumberOfPoints(); ++j)
+  {
+    const std::size_t at = static_cast<std::size_t>(j);
+    if (!values) // (strings and the like: the nearest's)
+    {
+      const vtkIdType nearest = neighbours().Nearest[at];
+      if (nearest >= 0)
+        out->SetTuple(kept + j, nearest, out);
+      continue;
+    }
+    for (int c = 0; c < values->GetNumberOfComponents(); ++c)
+      values->SetComponent(kept + j, c, ValueFromKept(values, isClass, neighbours(), at, c));
+  }
+  return out;
+}
+
+// The model's own arrays (not the pipeline's stages) and field data over `result`.
 void CarryModelArrays(
   vtkPolyData* model, vtkPolyData* added, const std::vector<vtkIdType>& newIds, vtkPolyData* result)
 {
   const vtkIdType total = result->GetNumberOfPoints();
-  const vtkIdType kept = total - added->GetNumberOfPoints();
+  std::unique_ptr<KeptNeighbours> found; // (found once, when an array needs them)
+  const auto neighbours = [&]() -> const KeptNeighbours& {
+    if (!found)
+      found = std::make_unique<KeptNeighbours>(
+        result->GetPoints(), total - added->GetNumberOfPoints(), added);
+    return *found;
+  };
   vtkPointData* in = model->GetPointData();
-  std::unique_ptr<KeptNeighbours> neighbours; // (found once, when an array needs them)
   for (int a = 0; a < in->GetNumberOfArrays(); ++a)
   {
-    vtkDataArray* array = in->GetArray(a);
-    const char* name = array ? array->GetName() : nullptr;
+    vtkAbstractArray* array = in->GetAbstractArray(a);
     if (!array || array->GetNumberOfTuples() != model->GetNumberOfPoints() ||
-      vtkPointDetailArrays::IsStageArray(name))
+      vtkPointDetailArrays::IsStageArray(array->GetName()))
     {
       continue;
     }
-    auto out = vtk::TakeSmartPointer(array->NewInstance());
-    out->SetName(name);
-    out->SetNumberOfComponents(array->GetNumberOfComponents());
-    out->SetNumberOfTuples(total);
-    for (vtkIdType i = 0; i < model->GetNumberOfPoints(); ++i)
-    {
-      if (newIds[static_cast<std::size_t>(i)] >= 0)
-        out->SetTuple(newIds[static_cast<std::size_t>(i)], i, array);
-    }
-    vtkDataArray* given = added->GetPointData()->GetArray(name);
-    if (given && given->GetNumberOfComponents() == array->GetNumberOfComponents() &&
-      given->GetNumberOfTuples() == added->GetNumberOfPoints())
-    {
-      for (vtkIdType j = 0; j < added->GetNumberOfPoints(); ++j)
-        out->SetTuple(kept + j, j, given);
-    }
-    else
-    {
-      if (!neighbours)
-        neighbours = std::make_unique<KeptNeighbours>(result->GetPoints(), kept, added);
-      const bool isClass = vtkPointDetailArrays::IsClassArray(out);
-      for (vtkIdType j = 0; j < added->GetNumberOfPoints(); ++j)
-      {
-        const vtkIdType nearest = neighbours->Nearest[static_cast<std::size_t>(j)];
-        const auto& weights = neighbours->Weights[static_cast<std::size_t>(j)];
-        for (int c = 0; c < out->GetNumberOfComponents(); ++c)
-        {
-          double value = 0.0, weight = 0.0;
-          if (isClass)
-          {
-            value = nearest >= 0 ? out->GetComponent(nearest, c) : 0.0;
-            weight = 1.0;
-          }
-          else
-          {
-            for (const auto& [k, w] : weights)
-            {
-              value += w * out->GetComponent(k, c);
-              weight += w;
-            }
-          }
-          out->SetComponent(kept + j, c, weight > 0.0 ? value / weight : 0.0);
-        }
-      }
-    }
+    vtkSmartPointer<vtkAbstractArray> out = CarriedArray(array, added, newIds, total, neighbours);
     result->GetPointData()->AddArray(out);
     if (array == in->GetScalars())
     {
-      result->GetPointData()->SetScalars(out);
+      result->GetPointData()->SetScalars(vtkDataArray::SafeDownCast(out));
     }
   }
   result->GetFieldData()->PassData(model->GetFieldData()); // (a scan's header rides on)

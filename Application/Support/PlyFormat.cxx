@@ -61,15 +61,26 @@ vtkSmartPointer<vtkPolyData> PlyWriterInput(vtkPolyData* data, vtkUnsignedCharAr
 }
 
 // A binary PLY point cloud (checked) in bulk: a scanner's export of tens of millions of points
-// in a tenth of the time vtkPLYReader takes, every vertex property kept. The colours get the
-// names vtkPLYReader gives them (RGB, RGBA), which the rest of the application knows.
-vtkSmartPointer<vtkPolyData> ReadBinaryPlyCloud(const std::string& path, std::string& error)
+// in a tenth of the time vtkPLYReader takes, every vertex property kept. The colours and the
+// texture coordinates get the names vtkPLYReader gives them (RGB, RGBA, TCoords), which the rest
+// of the application knows. Null (and no message) for what the bulk reader does not take, as a
+// vertex property that is a list: vtkPLYReader's then.
+vtkSmartPointer<vtkPolyData> ReadBinaryPlyCloud(const std::string& path)
 {
+  std::string error;
   vtkSmartPointer<vtkPolyData> data = ReadScanFile(path, error);
-  vtkDataArray* colors = data ? data->GetPointData()->GetArray("Colors") : nullptr;
-  if (colors)
+  if (!data)
+  {
+    return nullptr;
+  }
+  vtkPointData* arrays = data->GetPointData();
+  if (vtkDataArray* colors = arrays->GetArray("Colors"))
   {
     colors->SetName(colors->GetNumberOfComponents() == 4 ? "RGBA" : "RGB");
+  }
+  if (vtkDataArray* tcoords = arrays->GetArray("TextureCoordinates"))
+  {
+    tcoords->SetName("TCoords");
   }
   return data;
 }
@@ -98,7 +109,10 @@ vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path, std::string& error
   contents = std::string(); // the reader reads the file again
   if (!ascii && faces == 0)
   {
-    return ReadBinaryPlyCloud(path, error);
+    if (auto cloud = ReadBinaryPlyCloud(path))
+    {
+      return cloud;
+    }
   }
   return RunVtkReader<vtkPLYReader>(path, error);
 }

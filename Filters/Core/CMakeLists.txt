@@ -17,6 +17,7 @@ endfunction()
 
 # types, errors, progress, threads and process groups
 pointdetail_core_stage(Common SOURCES
+  LargeBuffer.cpp
   Parallel.cpp
   ProcessGroup.cpp
   SlabPartition.cpp)

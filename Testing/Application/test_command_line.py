@@ -212,13 +212,19 @@ def test_select_reads_a_scan_with_its_fields(tmp_path):
 
 
 def las_records(path):
-    """a LAS file's header and variable-length records, and its point records as rows of bytes"""
+    """a LAS file's header, its variable-length records and its point records as rows of bytes"""
     data = open(path, "rb").read()
+    header_size = int.from_bytes(data[94:96], "little")
     offset = int.from_bytes(data[96:100], "little")
     length = int.from_bytes(data[105:107], "little")
-    count = int.from_bytes(data[107:111], "little")
+    count = int.from_bytes(data[107:111], "little") or int.from_bytes(data[247:255], "little")
     records = np.frombuffer(data[offset:offset + count * length], dtype=np.uint8).reshape(count, length)
-    return data[:offset], records
+    return data[:header_size], data[header_size:offset], records
+
+
+def same_layout(header, other):
+    """the same version, point format, record length, scale and offset"""
+    return header[24:26] == other[24:26] and header[104:107] == other[104:107] and header[131:179] == other[131:179]
 
 
 def test_the_main_job_writes_an_edited_scan_back_record_for_record(tmp_path):
@@ -227,11 +233,11 @@ def test_the_main_job_writes_an_edited_scan_back_record_for_record(tmp_path):
     # their X, Y, Z (the record's first 12 bytes) only
     las = os.path.join(DATA, "scans", "bunny.las")
     run("run", "--input", las, "--output", str(tmp_path), "--no-render", "--quiet")
-    head, before = las_records(las)
-    head_after, after = las_records(tmp_path / "edited-model.las")
+    head, vlrs, before = las_records(las)
+    head_after, vlrs_after, after = las_records(tmp_path / "edited-model.las")
     assert after.shape == before.shape
-    assert head_after[227:] == head[227:], "the variable-length records changed"
-    assert head_after[131:179] == head[131:179], "the scale and offset changed"
+    assert vlrs_after == vlrs, "the variable-length records changed"
+    assert same_layout(head_after, head), "the version, point format, scale or offset changed"
     moved = np.any(after[:, :12] != before[:, :12], axis=1)
     patch = read(tmp_path / "patch.vtp").GetNumberOfPoints()
     assert 0.5 * patch < moved.sum() <= patch, (moved.sum(), patch)
@@ -246,9 +252,9 @@ def test_transplant_on_a_scan_keeps_the_rest_of_it_record_for_record(tmp_path):
     seed = "-0.0275,0.1002,0.0435"
     run("transplant", "--model", las, "--seed", seed, "--radius", "0.02", "--donor", las,
         "--donor-seed", seed, "--donor-radius", "0.02", "--output", str(tmp_path), "--no-render", "--quiet")
-    head, scan = las_records(las)
-    head_rest, rest = las_records(tmp_path / "model-without-region.las")
-    assert head_rest[227:] == head[227:]
+    head, vlrs, scan = las_records(las)
+    head_rest, vlrs_rest, rest = las_records(tmp_path / "model-without-region.las")
+    assert vlrs_rest == vlrs and same_layout(head_rest, head)
     assert 0 < len(rest) < len(scan)
     region = len(scan) - len(rest)
     assert region > 100

@@ -30,11 +30,20 @@ std::string ScanPath()
   return std::string(data ? data : "") + "/scans/bunny.las";
 }
 
-// A LAS file's bytes before the points (header and VLRs) and its point records.
+// A LAS file's header, its variable-length records and its point records.
 struct LasRecords
 {
-  std::string Head;
+  std::string Header;
+  std::string Vlrs;
   std::vector<std::string> Records;
+
+  // the same version, point format, record length, scale and offset
+  bool SameLayout(const LasRecords& other) const
+  {
+    return this->Header.substr(24, 2) == other.Header.substr(24, 2) &&
+      this->Header.substr(104, 3) == other.Header.substr(104, 3) &&
+      this->Header.substr(131, 48) == other.Header.substr(131, 48);
+  }
 };
 
 LasRecords ReadRecords(const std::string& path)
@@ -42,16 +51,18 @@ LasRecords ReadRecords(const std::string& path)
   std::ifstream in(path, std::ios::binary);
   const std::string bytes{ std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>() };
   LasRecords las;
-  if (bytes.size() < 227)
+  if (bytes.size() < 227) // (LAS 1.2's header)
   {
     return las;
   }
   std::uint32_t offset = 0, count = 0;
-  std::uint16_t length = 0;
+  std::uint16_t headerSize = 0, length = 0;
+  std::memcpy(&headerSize, bytes.data() + 94, 2);
   std::memcpy(&offset, bytes.data() + 96, 4);
   std::memcpy(&length, bytes.data() + 105, 2);
-  std::memcpy(&count, bytes.data() + 107, 4);
-  las.Head = bytes.substr(0, offset);
+  std::memcpy(&count, bytes.data() + 107, 4); // (the legacy count: the bunny is LAS 1.2)
+  las.Header = bytes.substr(0, headerSize);
+  las.Vlrs = bytes.substr(headerSize, offset - headerSize);
   for (std::uint32_t i = 0; i < count && offset + (i + 1) * length <= bytes.size(); ++i)
   {
     las.Records.push_back(bytes.substr(offset + i * length, length));
@@ -93,7 +104,8 @@ TEST_F(EditorScans, AnEditSavedAsLasKeepsEveryUntouchedRecord)
 
   const LasRecords before = ReadRecords(ScanPath()), after = ReadRecords(saved);
   ASSERT_EQ(after.Records.size(), before.Records.size());
-  EXPECT_EQ(after.Head.substr(227), before.Head.substr(227)) << "the VLRs changed";
+  EXPECT_EQ(after.Vlrs, before.Vlrs) << "the VLRs changed";
+  EXPECT_TRUE(after.SameLayout(before)) << "the version, format, scale or offset changed";
   // the moved points are patch points, and there are some
   std::set<vtkIdType> inPatch;
   vtkDataArray* ids = document.Patch()->GetPointData()->GetArray("OriginalIds");
@@ -133,7 +145,8 @@ TEST_F(EditorScans, APastedScanKeepsItsFieldsAndHeader)
   const LasRecords scan = ReadRecords(ScanPath()), pasted = ReadRecords(saved);
   ASSERT_EQ(
     pasted.Records.size(), static_cast<std::size_t>(host.EditedModel()->GetNumberOfPoints()));
-  EXPECT_EQ(pasted.Head.substr(227), scan.Head.substr(227)) << "the VLRs changed";
+  EXPECT_EQ(pasted.Vlrs, scan.Vlrs) << "the VLRs changed";
+  EXPECT_TRUE(pasted.SameLayout(scan)) << "the version, format, scale or offset changed";
   // the same record length: the same point format; every point's fields a scan point's
   std::set<std::string> fields;
   for (const std::string& record : scan.Records)

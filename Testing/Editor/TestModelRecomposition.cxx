@@ -13,6 +13,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkUnsignedShortArray.h>
 
 namespace
 {
@@ -23,7 +24,7 @@ using pointdetail::editor::RecomposeModel;
 vtkSmartPointer<vtkPolyData> Row(int n)
 {
   vtkNew<vtkPoints> points;
-  vtkNew<vtkDoubleArray> intensity;
+  vtkNew<vtkUnsignedShortArray> intensity; // (as a LAS has it: a measure of an integer type)
   intensity->SetName("Intensity");
   vtkNew<vtkUnsignedCharArray> classes;
   classes->SetName("Classification");
@@ -58,7 +59,8 @@ TEST(ModelRecomposition, TheModelsArraysRideOnAndAddedPointsGetValues)
   std::vector<vtkIdType> newIds;
   auto result = RecomposeModel(model, added, dropped, newIds);
   ASSERT_EQ(result->GetNumberOfPoints(), 11);
-  auto* intensity = vtkDoubleArray::SafeDownCast(result->GetPointData()->GetArray("Intensity"));
+  auto* intensity =
+    vtkUnsignedShortArray::SafeDownCast(result->GetPointData()->GetArray("Intensity"));
   auto* classes =
     vtkUnsignedCharArray::SafeDownCast(result->GetPointData()->GetArray("Classification"));
   ASSERT_NE(intensity, nullptr);
@@ -73,15 +75,15 @@ TEST(ModelRecomposition, TheModelsArraysRideOnAndAddedPointsGetValues)
   }
   // at 3, between the kept 2 and 4: their mean; at 7.25, nearest the kept 8 (class 6), its
   // intensity from 6 and 8 weighted by inverse distance
-  EXPECT_NEAR(intensity->GetValue(8), 30.0, 1e-12);
+  EXPECT_EQ(intensity->GetValue(8), 30);
   const double w6 = 1.0 / 1.25, w8 = 1.0 / 0.75;
-  EXPECT_NEAR(intensity->GetValue(9), (60.0 * w6 + 80.0 * w8) / (w6 + w8), 1e-12);
+  EXPECT_NEAR(intensity->GetValue(9), (60.0 * w6 + 80.0 * w8) / (w6 + w8), 0.5);
   EXPECT_EQ(classes->GetValue(8), 2);
   EXPECT_EQ(classes->GetValue(9), 6);
   // at 4.6, nearest the kept 5: its class (6), not a mean of 2 and 6; its intensity from 4 and 5
   EXPECT_EQ(classes->GetValue(10), 6);
-  const double w4 = 1.0 / 0.6, w5 = 1.0 / 0.4;
-  EXPECT_NEAR(intensity->GetValue(10), (40.0 * w4 + 50.0 * w5) / (w4 + w5), 1e-5); // (4.6 in float)
+  // (40 / 0.6 + 50 / 0.4) / (1 / 0.6 + 1 / 0.4) = 46 (a hair under, 4.6 being a float): rounded
+  EXPECT_EQ(intensity->GetValue(10), 46);
   EXPECT_NE(result->GetFieldData()->GetArray("LASHeader"), nullptr) << "the header was dropped";
 }
 
@@ -92,15 +94,15 @@ TEST(ModelRecomposition, AddedPointsKeepTheValuesTheyBring)
   vtkNew<vtkPoints> addedPoints;
   addedPoints->InsertNextPoint(2.0, 1.0, 0.0);
   added->SetPoints(addedPoints);
-  vtkNew<vtkDoubleArray> own;
+  vtkNew<vtkUnsignedShortArray> own;
   own->SetName("Intensity");
-  own->InsertNextValue(-5.0);
+  own->InsertNextValue(5000);
   added->GetPointData()->AddArray(own);
   std::vector<vtkIdType> newIds;
   auto result = RecomposeModel(model, added, std::vector<char>(6, 0), newIds);
   auto* intensity = result->GetPointData()->GetArray("Intensity");
   ASSERT_NE(intensity, nullptr);
-  EXPECT_EQ(intensity->GetComponent(6, 0), -5.0);
+  EXPECT_EQ(intensity->GetComponent(6, 0), 5000.0);
   // and it is told its id in the result
   auto* ids = vtkIdTypeArray::SafeDownCast(added->GetPointData()->GetArray("OriginalIds"));
   ASSERT_NE(ids, nullptr);

@@ -16,22 +16,31 @@
 #include <cstring>
 #include <initializer_list>
 #include <iterator>
+#include <limits>
 #include <new>
+#include <stdexcept>
 #include <type_traits>
 #include <utility>
-
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
 
 namespace pointdetail
 {
 
-/// A contiguous array of `T` that grows without initializing.
+namespace detail
+{
+/// A block of at least `bytes` (at least `count` elements of `size` bytes: throws bad_alloc when
+/// that overflows), to be freed with std::free; a big one on huge pages where the kernel gives
+/// them on request (Linux's "madvise" mode): 2 MiB a fault instead of 4 KiB.
+void* AllocateLarge(std::size_t count, std::size_t size);
+/// `block` (of AllocateLarge or malloc) cut down to `bytes`, or `block` itself when it cannot be.
+void* ShrinkLarge(void* block, std::size_t bytes);
+} // namespace detail
+
+/// A contiguous array of `T` that grows without initializing. (`T` is a plain value: the buffer
+/// moves it with memcpy and never destroys it. Eigen's fixed-size vectors qualify in practice,
+/// though their copy constructor is not trivial in the standard's sense.)
 template <typename T>
 class LargeBuffer
 {
-  // (plain values: the buffer moves them with memcpy and never destroys them)
   static_assert(std::is_trivially_destructible_v<T>, "a LargeBuffer holds plain values");
 
 public:
@@ -74,67 +83,95 @@ public:
   const T& front() const { return this->Data[0]; }
   const T& back() const { return this->Data[this->Size - 1]; }
 
-  /// Sets the size; the elements past the old size are uninitialized.
+  /// Sets the size; the elements past the old size are uninitialized. (Growing doubles the room,
+  /// so that a reader growing a row at a time stays linear.)
   void resize(std::size_t size)
   {
-    this->Reserve(size);
+    this->Grow(size);
     this->Size = size;
   }
   /// Sets the size; the elements past the old size are `value`.
   void resize(std::size_t size, const T& value)
   {
+    const T copy = value; // (it may be one of this buffer's own)
     const std::size_t old = this->Size;
     this->resize(size);
-    std::fill(this->Data + std::min(old, size), this->Data + size, value);
+    std::fill(this->Data + std::min(old, size), this->Data + size, copy);
   }
   void assign(std::size_t size, const T& value)
   {
+    const T copy = value;
     this->Size = 0;
-    this->resize(size, value);
+    this->resize(size, copy);
   }
   template <typename Iterator>
   void assign(Iterator first, Iterator last)
   {
-    this->Size = 0;
-    this->insert(this->end(), first, last);
+    LargeBuffer values; // (the range may be this buffer's own)
+    values.insert(values.end(), first, last);
+    this->swap(values);
   }
-  /// Appends [first, last) (only at the end).
+  /// Appends [first, last): `at` must be end() (a LargeBuffer only grows at its end).
   template <typename Iterator>
   void insert(T* at, Iterator first, Iterator last)
   {
-    const std::size_t offset = static_cast<std::size_t>(at - this->Data);
+    if (at != this->end())
+    {
+      throw std::invalid_argument("a LargeBuffer inserts at its end only");
+    }
     const std::size_t count = static_cast<std::size_t>(std::distance(first, last));
-    this->Grow(this->Size + count);
-    std::copy(first, last, this->Data + offset);
-    this->Size += count;
+    if (this->Size + count <= this->Capacity)
+    {
+      std::copy(first, last, this->Data + this->Size);
+      this->Size += count;
+      return;
+    }
+    // into a new block before the old one goes (the range may lie in it)
+    LargeBuffer grown;
+    grown.Reserve(std::max(this->Size + count, 2 * this->Capacity));
+    if (this->Size > 0)
+    {
+      std::memcpy(static_cast<void*>(grown.Data), this->Data, this->Size * sizeof(T));
+    }
+    std::copy(first, last, grown.Data + this->Size);
+    grown.Size = this->Size + count;
+    this->swap(grown);
   }
   template <typename... Arguments>
   T& emplace_back(Arguments&&... arguments)
   {
+    const T value(std::forward<Arguments>(arguments)...); // (before growing: they may be ours)
     this->Grow(this->Size + 1);
-    T* at = new (this->Data + this->Size) T(std::forward<Arguments>(arguments)...);
+    T* at = new (this->Data + this->Size) T(value);
     ++this->Size;
     return *at;
   }
   void push_back(const T& value) { this->emplace_back(value); }
   void clear() { this->Size = 0; }
 
-  /// Gives up the block (to be freed with std::free) and leaves the buffer empty.
+  /// Gives up the block, cut down to the elements held (to be freed with std::free), and leaves
+  /// the buffer empty.
   T* Release()
   {
     T* block = this->Data;
+    if (block && this->Capacity > this->Size)
+    {
+      block = static_cast<T*>(detail::ShrinkLarge(block, this->Size * sizeof(T)));
+    }
     this->Data = nullptr;
     this->Size = this->Capacity = 0;
     return block;
   }
 
 private:
-  // room for `size` elements, doubling (appends stay linear)
+  // room for `size` elements, doubling
   void Grow(std::size_t size)
   {
     if (size > this->Capacity)
     {
-      this->Reserve(std::max(size, 2 * this->Capacity));
+      const std::size_t doubled =
+        this->Capacity > std::numeric_limits<std::size_t>::max() / 2 ? size : 2 * this->Capacity;
+      this->Reserve(std::max(size, doubled));
     }
   }
 
@@ -144,7 +181,7 @@ private:
     {
       return;
     }
-    T* block = static_cast<T*>(Allocate(capacity * sizeof(T)));
+    T* block = static_cast<T*>(detail::AllocateLarge(capacity, sizeof(T)));
     if (this->Size > 0)
     {
       std::memcpy(static_cast<void*>(block), this->Data, this->Size * sizeof(T));
@@ -152,33 +189,6 @@ private:
     std::free(this->Data);
     this->Data = block;
     this->Capacity = capacity;
-  }
-
-  // A block of at least `bytes`, freed with std::free; a big one on huge pages where the kernel
-  // gives them on request (Linux's "madvise" mode): 2 MiB a fault instead of 4 KiB.
-  static void* Allocate(std::size_t bytes)
-  {
-    constexpr std::size_t HugePage = std::size_t(2) << 20;
-    void* block = nullptr;
-    if (bytes >= 4 * HugePage)
-    {
-      block = std::aligned_alloc(HugePage, (bytes + HugePage - 1) / HugePage * HugePage);
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-      if (block)
-      {
-        madvise(block, bytes, MADV_HUGEPAGE);
-      }
-#endif
-    }
-    else
-    {
-      block = std::malloc(std::max<std::size_t>(bytes, 1));
-    }
-    if (!block)
-    {
-      throw std::bad_alloc();
-    }
-    return block;
   }
 
   T* Data = nullptr;

@@ -19,7 +19,8 @@ namespace pointdetail
 class PointGrid
 {
 public:
-  /// Reads the position of point i.
+  /// Reads the position of point i (called from several threads at once while the grid is
+  /// built).
   using Positions = std::function<Vector3(std::size_t)>;
 
   /// Builds the grid over points 0 to count - 1 (all finite), with cells sized for about 16

@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 #include <numeric>
+#include <stdexcept>
 
 namespace pointdetail
 {
@@ -47,6 +48,25 @@ TEST(LargeBuffer, CopiesAreIndependentAndAppendsKeepPositions)
   copy.insert(copy.end(), std::begin(more), std::end(more));
   EXPECT_EQ(copy.size(), 5u);
   EXPECT_EQ(copy[4], Vector3(0, 1, 0));
+}
+
+TEST(LargeBuffer, AppendsOfItsOwnValuesAreSafe)
+{
+  // at full room, the values appended are read before the old block goes
+  LargeBuffer<std::uint64_t> values{ 1, 2 };
+  for (int k = 0; k < 20; ++k)
+  {
+    values.push_back(values[0]);
+    values.insert(values.end(), values.begin(), values.begin() + 1);
+  }
+  ASSERT_EQ(values.size(), 42u);
+  EXPECT_EQ(values[1], 2u);
+  for (std::size_t i = 2; i < values.size(); ++i)
+    ASSERT_EQ(values[i], 1u) << i;
+  values.assign(values.begin() + 1, values.begin() + 3);
+  ASSERT_EQ(values.size(), 2u);
+  EXPECT_EQ(values[0], 2u);
+  EXPECT_THROW(values.insert(values.begin(), values.begin(), values.end()), std::invalid_argument);
 }
 
 TEST(LargeBuffer, ReleaseHandsTheBlockOver)
