@@ -12,9 +12,13 @@
  * - .xyz, .txt, .asc, .csv: columns of text, named by a header line or by Columns;
  * - .ply: Stanford PLY, ascii or binary, read in bulk: every vertex property (under its name
  *   when it is none of x y z, normals, colours, texture coordinates) and the faces;
+ * - .obj: Wavefront OBJ, the vertices (with their colours when each has one), normals, texture
+ *   coordinates and faces;
+ * - .off: Geomview OFF and its ST, C and N variants, the faces;
  * - .vtp: VTK XML polydata, every array (vtkPointDetailXMLPolyDataReader).
  *
- * Output: a vtkPolyData with double points and one vertex cell a point, and the file's
+ * Output: a vtkPolyData with double points and one vertex cell a point (a mesh's faces
+ * instead, for PLY, OBJ and OFF), and the file's
  * attributes as named point arrays: `Colors` (uint8 RGB or RGBA, the active scalars),
  * `Intensity`, `Normals` (the active normals), `Classification`, `GPSTime`, `ReturnNumber`,
  * and every other field under its own name and type (LAS: NumberOfReturns, ScanAngleRank,

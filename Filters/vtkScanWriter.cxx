@@ -25,8 +25,10 @@ bool vtkScanWriter::CanWriteFile(const char* fileName)
 {
   const auto format = fileName ? pointdetail::scan::ScanFormatFromPath(fileName)
                                : pointdetail::scan::ScanFormat::Unknown;
-  return format != pointdetail::scan::ScanFormat::Unknown &&
-    format != pointdetail::scan::ScanFormat::Laz;
+  using pointdetail::scan::ScanFormat;
+  // (PLY, OBJ and OFF are read here, written by the point set files)
+  return format != ScanFormat::Unknown && format != ScanFormat::Laz && format != ScanFormat::Ply &&
+    format != ScanFormat::Obj && format != ScanFormat::Off;
 }
 
 int vtkScanWriter::FillInputPortInformation(int, vtkInformation* info)

@@ -113,6 +113,8 @@ pointdetail_core_stage(ScanFiles BELOW Common SOURCES
   LasPointLayout.cpp
   LasReading.cpp
   LasWriting.cpp
+  ObjFile.cpp
+  OffFile.cpp
   PcdReading.cpp
   PcdWriting.cpp
   PlyFile.cpp

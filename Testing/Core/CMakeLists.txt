@@ -24,6 +24,8 @@ add_executable(PointDetailCoreTests
   Parameterization/TestSurfaceEdgeFlips.cpp
   ScanFiles/TestE57File.cpp
   ScanFiles/TestLasFile.cpp
+  ScanFiles/TestObjFile.cpp
+  ScanFiles/TestOffFile.cpp
   ScanFiles/TestPcdFile.cpp
   ScanFiles/TestPlyFile.cpp
   ScanFiles/TestPtxFile.cpp

@@ -21,7 +21,9 @@ set(_pointdetail_fuzz_targets
   "FuzzPtsFile pts FuzzPointSetFile.cxx .pts"
   "FuzzPtxFile ptx FuzzPointSetFile.cxx .ptx"
   "FuzzCsvFile csv FuzzPointSetFile.cxx .csv"
-  "FuzzPlyBulkFile plybulk FuzzScanFile.cxx .ply")
+  "FuzzPlyBulkFile plybulk FuzzScanFile.cxx .ply"
+  "FuzzObjBulkFile objbulk FuzzScanFile.cxx .obj"
+  "FuzzOffBulkFile offbulk FuzzScanFile.cxx .off")
 
 foreach(_entry IN LISTS _pointdetail_fuzz_targets)
   separate_arguments(_fields UNIX_COMMAND "${_entry}")

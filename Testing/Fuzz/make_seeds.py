@@ -246,10 +246,12 @@ def scan_text_seeds():
 
 if __name__ == "__main__":
     ply_seeds()
-    for name in sorted(os.listdir(os.path.join(HERE, "seeds", "ply"))):
-        with open(os.path.join(HERE, "seeds", "ply", name), "rb") as file:
-            write("plybulk", name, file.read())  # (vtkScanReader's PLY corpus starts alike)
     text_seeds()
+    # vtkScanReader's PLY, OBJ and OFF corpora start as the point set files' do
+    for corpus in ("ply", "obj", "off"):
+        for name in sorted(os.listdir(os.path.join(HERE, "seeds", corpus))):
+            with open(os.path.join(HERE, "seeds", corpus, name), "rb") as file:
+                write(corpus + "bulk", name, file.read())
     vtp_seeds("vtp", square_polydata(), "square")
     vtp_seeds("stage", lattice_polydata(), "lattice")
     pvtp_seeds()

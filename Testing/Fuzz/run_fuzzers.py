@@ -42,6 +42,8 @@ TARGETS = {
     "ptx": "FuzzPtxFile",
     "csv": "FuzzCsvFile",
     "plybulk": "FuzzPlyBulkFile",
+    "objbulk": "FuzzObjBulkFile",
+    "offbulk": "FuzzOffBulkFile",
 }
 
 

@@ -175,4 +175,9 @@ MUTANTS = [
          new="  if (const std::string extension = std::string(); !extension.empty())",
          why="the main job writes an edited scan as PLY only",
          targets=["pointdetail", "PointDetailFiltersPython"], tests=r"^application\.command_line$"),
+    dict(name="obj-negative-index-one-off",
+         file="Filters/Core/ScanFiles/ObjFile.cpp",
+         old="  const std::int64_t at = index > 0 ? index - 1 : n + index;",
+         new="  const std::int64_t at = index > 0 ? index - 1 : n + index - 1;",
+         why="an OBJ face's negative index counted back one too far"),
 ]

@@ -174,3 +174,33 @@ def test_a_damaged_e57_page_is_refused(tmp_path):
     path.write_bytes(bytes(data))
     ok, message, _ = failing_read(str(path))
     assert ok == 0 and "checksum of page 1" in message and "damaged.e57" in message
+
+
+def test_obj_and_off_meshes_read_as_vtk_reads_them(tmp_path):
+    # spot.obj by this reader and by VTK's: the same vertices and faces; then the same mesh as
+    # an OFF file written here, read back alike
+    from vtkmodules.vtkIOGeometry import vtkOBJReader
+    path = shared_data("spot.obj")
+    mine = read(path)
+    theirs = vtkOBJReader()
+    theirs.SetFileName(path)
+    theirs.Update()
+    vtk_mesh = theirs.GetOutput()
+    assert mine.GetNumberOfPolys() == vtk_mesh.GetNumberOfPolys() > 1000
+    assert mine.GetPointData().GetTCoords() is not None  # (spot has texture coordinates)
+    # (VTK's reader splits vertices whose corners differ: compare faces' corner positions)
+    def corners(mesh):
+        points = points_of(mesh)
+        cells = vtk_to_numpy(mesh.GetPolys().GetConnectivityArray())
+        return points[cells]
+    assert np.abs(corners(mine) - corners(vtk_mesh)).max() < 1e-6
+    points = points_of(mine)
+    faces = vtk_to_numpy(mine.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    off = tmp_path / "spot.off"
+    with open(off, "w") as out:
+        out.write("OFF\n%d %d 0\n" % (len(points), len(faces)))
+        out.writelines("%.17g %.17g %.17g\n" % tuple(p) for p in points)
+        out.writelines("3 %d %d %d\n" % tuple(f) for f in faces)
+    again = read(str(off))
+    assert np.array_equal(points_of(again), points)
+    assert np.array_equal(vtk_to_numpy(again.GetPolys().GetConnectivityArray()).reshape(-1, 3), faces)

@@ -2,6 +2,8 @@
 
 #include "E57File.h"
 #include "Error.h"
+#include "ObjFile.h"
+#include "OffFile.h"
 #include "PlyFile.h"
 #include "PtxFile.h"
 #include "TextColumnsFile.h"
@@ -30,12 +32,15 @@ ScanFormat ScanFormatFromPath(const std::string& path)
     : extension == ".ptx"                                               ? ScanFormat::Ptx
     : extension == ".xyz" || extension == ".txt" || extension == ".asc" ? ScanFormat::Xyz
     : extension == ".csv"                                               ? ScanFormat::Csv
+    : extension == ".obj"                                               ? ScanFormat::Obj
+    : extension == ".off"                                               ? ScanFormat::Off
                                                                         : ScanFormat::Unknown;
 }
 
 std::vector<std::string> ScanExtensions()
 {
-  return { ".las", ".e57", ".pcd", ".ply", ".pts", ".ptx", ".xyz", ".txt", ".asc", ".csv" };
+  return { ".las", ".e57", ".pcd", ".ply", ".pts", ".ptx", ".xyz", ".txt", ".asc", ".csv", ".obj",
+    ".off" };
 }
 
 namespace
@@ -73,6 +78,10 @@ PointTable ReadScan(
     case ScanFormat::Xyz:
     case ScanFormat::Csv:
       return ReadTextColumns(path, { options.Columns, false }, progress);
+    case ScanFormat::Obj:
+      return ReadObj(path, progress);
+    case ScanFormat::Off:
+      return ReadOff(path, progress);
     case ScanFormat::Unknown:
       break;
   }
@@ -94,8 +103,10 @@ void WriteScan(const PointTable& table, const std::string& path, const ScanWrite
     case ScanFormat::Pcd:
       return WritePcd(table, path, options.Pcd, progress);
     case ScanFormat::Ply:
+    case ScanFormat::Obj:
+    case ScanFormat::Off:
       throw Error("cannot write '" + path +
-        "': PLY is written by the point set files (io::WritePointSet), not here");
+        "': PLY, OBJ and OFF are written by the point set files (io::WritePointSet), not here");
     case ScanFormat::Pts:
       return WriteTextColumns(table, path, TextLayout::Pts, progress);
     case ScanFormat::Ptx:
@@ -108,7 +119,7 @@ void WriteScan(const PointTable& table, const std::string& path, const ScanWrite
       break;
   }
   throw Error("cannot write '" + path + "': its extension is not one of a scan format " +
-    KnownExtensions() + " (PLY is read here, written by the point set files)");
+    KnownExtensions() + " (PLY, OBJ and OFF are read here, written by the point set files)");
 }
 
 } // namespace pointdetail::scan

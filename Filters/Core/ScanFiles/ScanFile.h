@@ -23,13 +23,16 @@ enum class ScanFormat
   Pts, ///< Leica PTS (.pts)
   Ptx, ///< Leica PTX (.ptx)
   Xyz, ///< text columns (.xyz, .txt, .asc)
-  Csv  ///< comma-separated columns with a header (.csv)
+  Csv, ///< comma-separated columns with a header (.csv)
+  Obj, ///< Wavefront OBJ (.obj), read only here
+  Off  ///< Geomview OFF (.off), read only here
 };
 
 /// The format of `path` from its extension (case-insensitive).
 ScanFormat ScanFormatFromPath(const std::string& path);
 
-/// The extensions of the formats read here (all but .ply also written), lower case with the dot.
+/// The extensions of the formats read here (all but .ply, .obj and .off also written), lower
+/// case with the dot.
 std::vector<std::string> ScanExtensions();
 
 struct ScanReadOptions

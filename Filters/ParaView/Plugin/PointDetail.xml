@@ -56,7 +56,7 @@
         </Documentation>
       </StringVectorProperty>
       <Hints>
-        <ReaderFactory extensions="las laz e57 pcd pts ptx xyz txt asc csv" file_description="Point cloud scans (PointDetail)"/>
+        <ReaderFactory extensions="las laz e57 pcd pts ptx xyz txt asc csv off" file_description="Point cloud scans and OFF meshes (PointDetail)"/>
       </Hints>
     </SourceProxy>
 
