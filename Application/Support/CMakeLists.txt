@@ -65,7 +65,7 @@ target_link_libraries(PointDetailSupport
   PUBLIC
     VTK::CommonCore VTK::CommonDataModel PointDetailVtkMessages
   PRIVATE
-    PointDetail::Filters
+    PointDetail::Filters PointDetail::Core
     VTK::CommonExecutionModel VTK::FiltersCore VTK::IOCore VTK::IOPLY VTK::IOGeometry VTK::IOXML
     VTK::IOImage VTK::RenderingCore X11::X11
   # executables that render must link these themselves (TOOLCHAIN.md); public so they do

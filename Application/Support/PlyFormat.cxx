@@ -1,6 +1,7 @@
 // PointDetail application support: PLY files (see PlyFormat.h).
 #include "PlyFormat.h"
 
+#include "PlyFile.h"
 #include "PlyFileCheck.h"
 #include "PointArrays.h"
 #include "ScanFormat.h"
@@ -14,6 +15,8 @@
 #include <vtkPLYWriter.h>
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
+
+#include <exception>
 
 namespace pointdetail::io::detail
 {
@@ -60,7 +63,7 @@ vtkSmartPointer<vtkPolyData> PlyWriterInput(vtkPolyData* data, vtkUnsignedCharAr
   return copy;
 }
 
-// A binary PLY point cloud (checked) in bulk: a scanner's export of tens of millions of points
+// A binary PLY point cloud in bulk: a scanner's export of tens of millions of points
 // in a tenth of the time vtkPLYReader takes, every vertex property kept. The colours and the
 // texture coordinates get the names vtkPLYReader gives them (RGB, RGBA, TCoords), which the rest
 // of the application knows. Null (and no message) for what the bulk reader does not take, as a
@@ -89,6 +92,24 @@ vtkSmartPointer<vtkPolyData> ReadBinaryPlyCloud(const std::string& path)
 
 vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path, std::string& error)
 {
+  // a binary point cloud, a scanner's export: read once, in bulk; a file the bulk reader does not
+  // take goes the checked way below, for the check's message or vtkPLYReader
+  scan::PlyLayout layout;
+  try
+  {
+    layout = scan::ReadPlyLayout(path);
+  }
+  catch (const std::exception&)
+  {
+    layout = scan::PlyLayout(); // (its message is the check's)
+  }
+  if (layout.Binary && layout.Faces == 0)
+  {
+    if (auto cloud = ReadBinaryPlyCloud(path))
+    {
+      return cloud;
+    }
+  }
   std::string contents;
   long long vertices = 0, faces = 0;
   bool ascii = false;
@@ -107,13 +128,6 @@ vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path, std::string& error
     });
   }
   contents = std::string(); // the reader reads the file again
-  if (!ascii && faces == 0)
-  {
-    if (auto cloud = ReadBinaryPlyCloud(path))
-    {
-      return cloud;
-    }
-  }
   return RunVtkReader<vtkPLYReader>(path, error);
 }
 

@@ -1,5 +1,5 @@
-// Fuzz target: a file read by vtkScanReader directly (POINTDETAIL_FUZZ_EXTENSION: ".ply", whose
-// bulk reader the point set files do not use).
+// Fuzz target: a file read by vtkScanReader directly (POINTDETAIL_FUZZ_EXTENSION: ".ply", ".obj"
+// or ".off", whose core readers the point set files use for binary PLY clouds only).
 //
 // Whatever the bytes, the reader gives points or fails its update with an error; it must not
 // crash, hang or ask for more memory than the file could describe.

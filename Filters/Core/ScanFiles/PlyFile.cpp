@@ -463,6 +463,23 @@ void ReadBinaryVertices(const PlyElement& vertex, const std::vector<PropertyTarg
 }
 } // namespace
 
+PlyLayout ReadPlyLayout(const std::string& path)
+{
+  InputFile file(path);
+  LineReader lines(file);
+  const PlyHeader h = ParseHeader(lines);
+  PlyLayout layout;
+  layout.Binary = h.Encoding != PlyEncoding::Ascii;
+  for (const PlyElement& element : h.Elements)
+  {
+    if (element.Name == "vertex")
+      layout.Vertices += element.Count;
+    else if (element.Name == "face")
+      layout.Faces += element.Count;
+  }
+  return layout;
+}
+
 PointTable ReadPly(const std::string& path, const ProgressFunction& progress)
 {
   InputFile file(path);

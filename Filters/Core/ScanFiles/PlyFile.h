@@ -11,10 +11,22 @@
 #include "PointTable.h"
 #include "Progress.h"
 
+#include <cstdint>
 #include <string>
 
 namespace pointdetail::scan
 {
+
+/// What a PLY file's header declares.
+struct PlyLayout
+{
+  bool Binary = false;
+  std::uint64_t Vertices = 0;
+  std::uint64_t Faces = 0;
+};
+
+/// Reads the header of the PLY file at `path` only. Throws Error as ReadPly for a malformed one.
+PlyLayout ReadPlyLayout(const std::string& path);
 
 /// Reads a PLY file. Throws Error naming the file (and the header line) when it is malformed or
 /// truncated, or a face uses a vertex the file does not have.

@@ -106,6 +106,10 @@ TEST(PlyFile, EveryEncodingReadsEveryProperty)
   {
     SCOPED_TRACE(name);
     ExpectTheSquare(ReadPly(folder.File(name)));
+    const PlyLayout layout = ReadPlyLayout(folder.File(name));
+    EXPECT_EQ(layout.Binary, std::string(name) != "ascii.ply");
+    EXPECT_EQ(layout.Vertices, 4u);
+    EXPECT_EQ(layout.Faces, ReadPly(folder.File(name)).FaceOffsets.size() - 1);
   }
 }
 
