@@ -67,6 +67,17 @@ CLI::Option* AddDataFile(CLI::App& command, const std::string& name, std::string
   return required ? option->required() : option;
 }
 
+void AddModelWriteBack(CLI::App& command, std::string& model, std::string& output)
+{
+  CLI::Option* in = AddOptionalFile(
+    command, "--model", model, "the model the patch was cut from (its OriginalIds)");
+  CLI::Option* out = AddOptionalFile(command, "--model-output", output,
+    "the model with the result in the patch's place; in the model's own format it keeps every "
+    "untouched point's record");
+  in->needs(out);
+  out->needs(in);
+}
+
 CLI::Option* Bounded(CLI::Option* option, double low, double high)
 {
   option->description(option->get_description() + " (" + Number(low) + " to " + Number(high) + ")");

@@ -45,6 +45,9 @@ CLI::Option* AddNumbers(CLI::App& command, const std::string& name, std::vector<
 /// format of the tool that holds them.
 CLI::Option* AddDataFile(CLI::App& command, const std::string& name, std::string& path,
   const std::string& help, bool required = true);
+/// --model FILE and --model-output FILE, given together or not at all: the model a patch was cut
+/// from, and where to write it with the stage's result in the patch's place.
+void AddModelWriteBack(CLI::App& command, std::string& model, std::string& output);
 /// The option's value must lie in [low, high] (the help says so).
 CLI::Option* Bounded(CLI::Option* option, double low, double high);
 /// The option's value must not be negative.

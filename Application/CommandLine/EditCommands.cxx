@@ -3,6 +3,7 @@
 #include "CommandOptions.h"
 #include "CommandSupport.h"
 #include "Commands.h"
+#include "PatchWriteBack.h"
 #include "StageReporter.h"
 
 #include "vtkBaseSurfaceDirectFFD.h"
@@ -240,7 +241,7 @@ Runner DeclareResample(CLI::App& command)
   struct Options
   {
     vtkNew<vtkDetailResample> Resample;
-    std::string Input, Original, Deformed, Output;
+    std::string Input, Original, Deformed, Output, Model, ModelOutput;
     double InsertionRatio = Resample->GetInsertionRatio();
     double ThinningRatio = Resample->GetThinningRatio();
     int Passes = Resample->GetMaximumPasses();
@@ -256,6 +257,7 @@ Runner DeclareResample(CLI::App& command)
   AddNumber(command, "--thinning-ratio", o->ThinningRatio,
     "thin points closer than this times their original spacing", "R");
   Bounded(AddInteger(command, "--passes", o->Passes, "refinement passes"), 1, 32);
+  AddModelWriteBack(command, o->Model, o->ModelOutput);
   AddQuiet(command, o->Quiet);
   return [o] {
     const auto input = ReadInput(o->Input);
@@ -267,6 +269,16 @@ Runner DeclareResample(CLI::App& command)
     resample->SetThinningRatio(o->ThinningRatio);
     resample->SetMaximumPasses(o->Passes);
     RunStageAndWrite("resample", resample, input, o->Quiet, o->Output);
+    if (!o->Model.empty())
+    {
+      // the thinned points leave the model, the inserted ones join it with interpolated fields
+      std::string error;
+      const auto model =
+        io::WriteResampledPatchBack(ReadInput(o->Model), input, resample->GetOutput(), error);
+      if (!model)
+        throw CommandError(error);
+      WriteOutput(model, o->ModelOutput);
+    }
     return 0;
   };
 }

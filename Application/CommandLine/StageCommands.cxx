@@ -3,6 +3,7 @@
 #include "CommandOptions.h"
 #include "CommandSupport.h"
 #include "Commands.h"
+#include "ModelHelpers.h"
 #include "StageReporter.h"
 
 #include "vtkGeometricDetailBlend.h"
@@ -267,7 +268,7 @@ Runner DeclareMap(CLI::App& command)
 {
   struct Options
   {
-    std::string Input, Lattice, Output;
+    std::string Input, Lattice, Output, Model, ModelOutput;
     double Scale = 1.0;
     bool Quiet = false;
   };
@@ -276,6 +277,7 @@ Runner DeclareMap(CLI::App& command)
   AddFile(command, "--lattice", o->Lattice, "the (deformed or other) base surface");
   AddFile(command, "--output", o->Output, "the detailed points on it");
   AddNumber(command, "--scale", o->Scale, "detail scale", "W");
+  AddModelWriteBack(command, o->Model, o->ModelOutput);
   AddQuiet(command, o->Quiet);
   return [o] {
     const auto input = ReadInput(o->Input);
@@ -285,6 +287,10 @@ Runner DeclareMap(CLI::App& command)
     mapping->SetLatticeData(lattice);
     mapping->SetDetailScale(o->Scale);
     RunStageAndWrite("map", mapping, input, o->Quiet, o->Output);
+    if (!o->Model.empty())
+    {
+      WriteOutput(ReplacePatch(ReadInput(o->Model), mapping->GetOutput()), o->ModelOutput);
+    }
     return 0;
   };
 }

@@ -4,6 +4,7 @@
 //   pointdetail <stage> --help      one stage on files (select, parameterize, fit, ...)
 #include "Commands.h"
 #include "ConciseOutputWindow.h"
+#include "PointSetIO.h"
 
 #include "Parallel.h"
 
@@ -19,7 +20,8 @@ namespace
 {
 
 const char* const Files =
-  "Files: PLY, OBJ, OFF, XYZ and VTP, chosen by extension. Progress goes to stderr.";
+  "Files, chosen by extension: PLY, OBJ, OFF, XYZ, VTP, and the scanners' LAS, E57, PTS, PTX, PCD\n"
+  "and text columns (TXT, ASC, CSV; a header line names them). Progress goes to stderr.";
 
 // The subcommand the command line named, or null.
 const CLI::App* Chosen(const CLI::App& tool)
@@ -34,13 +36,14 @@ const CLI::App* Chosen(const CLI::App& tool)
   return nullptr;
 }
 
-// The first word of the command line that is no option (nor --threads' value): the command.
+// The first word of the command line that is no option (nor --threads' or --columns' value): the
+// command.
 std::string FirstWord(int argc, char* argv[])
 {
   for (int i = 1; i < argc; ++i)
   {
     const std::string word = argv[i];
-    if (word == "--threads")
+    if (word == "--threads" || word == "--columns")
     {
       ++i;
     }
@@ -96,14 +99,21 @@ int main(int argc, char* argv[])
       "threads the stages run on (default: one per core); also after the command")
     ->type_name("N")
     ->check(CLI::Range(1, 4096).description(""));
-  tool.fallthrough(); // --threads after the command's name too
+  std::string columns;
+  tool
+    .add_option("--columns", columns,
+      "the names of a text file's columns (x,y,z,_,intensity,r,g,b,nx,ny,nz...; _ skips one) "
+      "where it has no header line; also after the command")
+    ->type_name("NAMES");
+  tool.fallthrough(); // --threads and --columns after the command's name too
   std::map<const CLI::App*, Runner> runners;
   for (const Command& command : AllCommands())
   {
     CLI::App* sub = tool.add_subcommand(command.Name, command.Summary);
     sub->footer(std::string(Files) +
       "\n--threads N, before or after the command: the threads the " +
-      "stages run on (default: one per core).");
+      "stages run on (default: one per core).\n--columns NAMES, likewise: the columns of text " +
+      "files without a header line.");
     runners[sub] = command.Declare(*sub);
   }
   tool.footer(
@@ -136,6 +146,7 @@ int main(int argc, char* argv[])
     pointdetail::SetThreadCount(static_cast<std::size_t>(threads));
     vtkSMPTools::Initialize(threads);
   }
+  pointdetail::io::SetTextColumns(columns);
   if (version)
   {
     PrintVersion();

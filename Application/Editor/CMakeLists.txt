@@ -14,8 +14,6 @@ add_library(PointDetailEditor STATIC
   EditorWindowTwoModels.cxx
   HandleWidgets.cxx
   HandleWidgets.h
-  ModelRecomposition.cxx
-  ModelRecomposition.h
   ModelView.cxx
   ModelView.h
   PanelControls.h

@@ -205,7 +205,7 @@ bool EditorDocument::TakePaste(vtkPolyData* pastedPiece, vtkPolyData* hostRest, 
   }
   pasted->GetPointData()->RemoveArray(vtkPointDetailArrays::OriginalIdsName());
   std::vector<vtkIdType> newIds;
-  auto model = RecomposeModel(this->Edited, pasted, dropped, newIds);
+  auto model = io::RecomposeModel(this->Edited, pasted, dropped, newIds);
   for (vtkIdType i = 0; i < restIds->GetNumberOfTuples(); ++i)
   {
     restIds->SetValue(i, newIds[static_cast<std::size_t>(restIds->GetValue(i))]);
@@ -299,7 +299,7 @@ bool EditorDocument::Transfer(const EditorDocument& source,
     dropped[static_cast<std::size_t>(ids->GetTuple1(i))] = 1;
   }
   std::vector<vtkIdType> newIds;
-  this->ReplaceModel(RecomposeModel(this->Edited, moved, dropped, newIds), moved, lattice);
+  this->ReplaceModel(io::RecomposeModel(this->Edited, moved, dropped, newIds), moved, lattice);
   return true;
 }
 

@@ -40,9 +40,11 @@ add_library(PointDetailSupport STATIC
   TextFileWriting.h
   FileNames.cxx
   FileNames.h
-  # an edited patch back into its model
+  # an edited patch back into its model, a model whose points changed recomposed
   PatchWriteBack.cxx
   PatchWriteBack.h
+  ModelRecomposition.cxx
+  ModelRecomposition.h
   # offscreen rendering
   OffscreenRendering.cxx
   OffscreenRendering.h

@@ -3,6 +3,8 @@
 // the editor alike.
 #pragma once
 
+#include <vtkSmartPointer.h>
+
 #include <string>
 
 class vtkPoints;
@@ -16,5 +18,14 @@ namespace pointdetail::io
 /// false with a message when the patch has no OriginalIds or names a point the model lacks
 /// (then `model` is unchanged).
 bool WritePatchBack(vtkPolyData* patch, vtkPoints* model, std::string& error);
+
+/// `model` with a resampled patch written back (RecomposeModel): the points of `patch` (the
+/// resampling's input) that `resampled` kept move to their places there and keep their records
+/// (normals taken from `resampled` when both have them), those it thinned out leave, and its
+/// inserted samples (OriginalIds -1) are appended with the arrays the resampling interpolated
+/// for them (the model's others from the kept points near them). Null with a message when an id
+/// is not one of the model's or `resampled` keeps a point `patch` does not have.
+vtkSmartPointer<vtkPolyData> WriteResampledPatchBack(
+  vtkPolyData* model, vtkPolyData* patch, vtkPolyData* resampled, std::string& error);
 
 } // namespace pointdetail::io

@@ -103,6 +103,11 @@ void AddVertexCellsIfNone(vtkPolyData* data)
   data->SetVerts(verts);
 }
 
+void SetTextColumns(const std::string& columns)
+{
+  detail::TextColumns() = columns;
+}
+
 vtkSmartPointer<vtkPolyData> ReadPointSet(const std::string& path, std::string& error)
 {
   error.clear();

@@ -46,6 +46,11 @@ std::vector<std::string> SupportedExtensions();
 /// (VTK's reader alone splits such vertices); such a vertex takes the first corner's values.
 vtkSmartPointer<vtkPolyData> ReadPointSet(const std::string& path, std::string& error);
 
+/// The names of a text file's columns for the reads that follow (vtkScanReader's Columns, as
+/// "x,y,z,_,intensity,r,g,b"; the command line's --columns); "" (the default) takes them from
+/// the file's header line, else from its number of values a line.
+void SetTextColumns(const std::string& columns);
+
 /// Writes `data` in the format of the extension of `path`. Returns false and sets `error` on
 /// failure (no data, no points, non-finite coordinates, unknown extension, I/O error).
 ///

@@ -16,11 +16,21 @@ bool IsScanFile(const std::string& path)
     path.compare(path.size() - 4, 4, ".vtp") != 0 && path.compare(path.size() - 4, 4, ".VTP") != 0;
 }
 
+std::string& TextColumns()
+{
+  static std::string columns;
+  return columns;
+}
+
 vtkSmartPointer<vtkPolyData> ReadScanFile(const std::string& path, std::string& error)
 {
   vtkNew<vtkScanReader> reader;
   const VtkMessageCapture messages(reader);
   reader->SetFileName(path.c_str());
+  if (!TextColumns().empty())
+  {
+    reader->SetColumns(TextColumns().c_str());
+  }
   reader->Update();
   if (messages.Failed(reader))
   {

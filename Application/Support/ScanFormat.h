@@ -14,6 +14,9 @@ namespace pointdetail::io::detail
 /// True when the extension of `path` is one of vtkScanReader's scanner formats.
 bool IsScanFile(const std::string& path);
 
+/// The columns SetTextColumns named ("" unless it was called).
+std::string& TextColumns();
+
 /// Reads a scan: double points, every field a named point array. Returns nullptr with `error`
 /// set (naming the file, and the line of a text file) when it cannot be read.
 vtkSmartPointer<vtkPolyData> ReadScanFile(const std::string& path, std::string& error);

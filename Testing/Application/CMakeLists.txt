@@ -1,5 +1,6 @@
 # Application support tests: point set files and offscreen rendering (which starts its own Xvfb).
 add_executable(PointDetailApplicationTests
+  TestModelRecomposition.cxx
   TestPatchWriteBack.cxx
   TestPointSetIO.cxx
   TestOffscreenRendering.cxx

@@ -266,6 +266,111 @@ def test_transplant_on_a_scan_keeps_the_rest_of_it_record_for_record(tmp_path):
         k += 1
 
 
+def detail_of_bunny_scan(tmp_path):
+    """select, parameterize, fit and extract on the bunny's LAS, and a stretch that opens one side
+    of the patch and piles the other up: the LAS's path; patch.vtp, lattice.vtp, detail.vtp and
+    stretched.vtp"""
+    las = os.path.join(DATA, "scans", "bunny.las")
+    seed = "-0.0275,0.1002,0.0435"
+    run("select", "--input", las, "--output", str(tmp_path / "patch.vtp"), "--seed", seed,
+        "--radius", "0.025", "--quiet")
+    run("parameterize", "--input", str(tmp_path / "patch.vtp"), "--output", str(tmp_path / "uv.vtp"), "--quiet")
+    run("fit", "--input", str(tmp_path / "uv.vtp"), "--lattice", str(tmp_path / "lattice.vtp"),
+        "--levels", "4", "--quiet")
+    run("extract", "--input", str(tmp_path / "uv.vtp"), "--lattice", str(tmp_path / "lattice.vtp"),
+        "--output", str(tmp_path / "detail.vtp"), "--quiet")
+    run("stretch", "--lattice", str(tmp_path / "lattice.vtp"), "--output", str(tmp_path / "stretched.vtp"),
+        "--handle", seed, "--move", "0,-0.015,0", "--radius", "0.02", "--quiet")
+    return las
+
+
+def test_map_writes_the_edited_patch_back_into_the_scan(tmp_path):
+    # map --model: the scan with the mapped patch in place, record for record
+    las = detail_of_bunny_scan(tmp_path)
+    run("map", "--input", str(tmp_path / "detail.vtp"), "--lattice", str(tmp_path / "stretched.vtp"),
+        "--output", str(tmp_path / "mapped.vtp"), "--model", las, "--model-output",
+        str(tmp_path / "edited.las"), "--quiet")
+    head, vlrs, before = las_records(las)
+    head_after, vlrs_after, after = las_records(tmp_path / "edited.las")
+    assert after.shape == before.shape and vlrs_after == vlrs and same_layout(head_after, head)
+    moved = np.any(after[:, :12] != before[:, :12], axis=1)
+    ids = vtk_to_numpy(read(tmp_path / "patch.vtp").GetPointData().GetArray("OriginalIds"))
+    assert not moved[np.setdiff1d(np.arange(len(before)), ids)].any(), "a point off the patch moved"
+    assert moved[ids].sum() > 0.5 * len(ids)
+    assert np.array_equal(after[:, 12:], before[:, 12:]), "a field other than X, Y, Z changed"
+    # only one of --model and --model-output: refused before anything runs
+    result = run("map", "--input", str(tmp_path / "detail.vtp"), "--lattice", str(tmp_path / "stretched.vtp"),
+                 "--output", str(tmp_path / "mapped.vtp"), "--model", las, expect=2)
+    assert "--model-output" in result.stderr
+
+
+def test_resample_writes_the_resampled_patch_back_into_the_scan(tmp_path):
+    # resample --model: the scan less the thinned points, plus the inserted samples with their
+    # fields interpolated (the class the nearest's); every other record the scan's, in order
+    las = detail_of_bunny_scan(tmp_path)
+    run("resample", "--input", str(tmp_path / "detail.vtp"), "--original", str(tmp_path / "lattice.vtp"),
+        "--deformed", str(tmp_path / "stretched.vtp"), "--output", str(tmp_path / "resampled.vtp"),
+        "--thinning-ratio", "0.8", "--model", las, "--model-output", str(tmp_path / "resampled.las"), "--quiet")
+    resampled = read(tmp_path / "resampled.vtp")
+    inserted = int(resampled.GetFieldData().GetArray("InsertedPoints").GetValue(0))
+    thinned = int(resampled.GetFieldData().GetArray("ThinnedPoints").GetValue(0))
+    assert inserted > 10 and thinned > 10, (inserted, thinned)
+    head, vlrs, before = las_records(las)
+    head_after, vlrs_after, after = las_records(tmp_path / "resampled.las")
+    assert vlrs_after == vlrs and same_layout(head_after, head)
+    assert len(after) == len(before) - thinned + inserted
+    kept_ids = vtk_to_numpy(resampled.GetPointData().GetArray("OriginalIds"))
+    patch_ids = vtk_to_numpy(read(tmp_path / "patch.vtp").GetPointData().GetArray("OriginalIds"))
+    gone = np.setdiff1d(patch_ids, kept_ids[kept_ids >= 0])
+    assert len(gone) == thinned
+    stay = np.setdiff1d(np.arange(len(before)), gone)
+    kept = after[:len(stay)]
+    assert np.array_equal(kept[:, 12:], before[stay, 12:]), "a kept point's field other than X, Y, Z changed"
+    off_patch = ~np.isin(stay, patch_ids)
+    assert np.array_equal(kept[off_patch], before[stay[off_patch]]), "a record off the patch changed"
+    # the kept patch points are where the resampling put them (to the file's scale)
+    scale = np.frombuffer(head[131:155], dtype="<f8")
+    # the inserted samples: the class and the intensity among those of the scan's points near them
+    scan = pointdetail.vtkScanReader()
+    scan.SetFileName(str(tmp_path / "resampled.las"))
+    scan.Update()
+    out = scan.GetOutput()
+    xyz = points(out)
+    classes = vtk_to_numpy(out.GetPointData().GetArray("Classification"))
+    intensity = vtk_to_numpy(out.GetPointData().GetArray("Intensity")).astype(float)
+    at = np.searchsorted(stay, kept_ids[kept_ids >= 0])
+    assert np.all(np.abs(xyz[at] - points(resampled)[kept_ids >= 0]) <= 0.51 * scale)
+    row = np.argsort(patch_ids)  # the patch's row of each kept point
+    row = row[np.searchsorted(patch_ids[row], kept_ids[kept_ids >= 0])]
+    assert np.linalg.norm(xyz[at] - points(read(tmp_path / "patch.vtp"))[row], axis=1).max() > 0.005, "nothing moved"
+    for k in range(len(stay), len(after)):
+        near = np.argsort(np.linalg.norm(xyz[:len(stay)] - xyz[k], axis=1))[:12]
+        assert classes[k] in classes[near], k
+        assert intensity[near].min() <= intensity[k] <= intensity[near].max(), k
+
+
+def test_text_columns_named_on_the_command_line(tmp_path):
+    # a text file without a header line: --columns names its columns, before or after the command
+    grid = np.array([(x, y, 0.01 * np.sin(x + y), 10 * x + y, 200, 100, 50)
+                     for x in range(20) for y in range(20)], dtype=float)
+    cloud = tmp_path / "cloud.txt"
+    cloud.write_text("".join("%g %g %g %d %d %d %d\n" % tuple(row) for row in grid))
+    for before in (True, False):
+        columns = ["--columns", "x,y,z,intensity,r,g,b"]
+        arguments = ["select", "--input", str(cloud), "--output", str(tmp_path / "patch.vtp"),
+                     "--seed", "10,10,0", "--radius", "4", "--quiet"]
+        run(*(columns + arguments if before else arguments + columns))
+        patch = read(tmp_path / "patch.vtp")
+        ids = vtk_to_numpy(patch.GetPointData().GetArray("OriginalIds"))
+        assert len(ids) > 30
+        assert np.array_equal(vtk_to_numpy(patch.GetPointData().GetArray("Intensity")), grid[ids, 3])
+        assert np.array_equal(vtk_to_numpy(patch.GetPointData().GetArray("Colors")), grid[ids, 4:7])
+    # without them, seven values a line are x y z intensity r g b too; a wrong count is refused
+    result = run("select", "--input", str(cloud), "--output", str(tmp_path / "patch.vtp"),
+                 "--seed", "10,10,0", "--radius", "4", "--columns", "x,y,z,intensity", "--quiet", expect=1)
+    assert "cloud.txt:1" in result.stderr and "4 values" in result.stderr
+
+
 def test_select_on_a_point_cloud_takes_the_reconstructed_rims_loop(tmp_path):
     # the bunny's vertices as a bare point cloud, a patch over the base of its ears (where the
     # surface reconstructed through the points gives no disk): the loop is the boundary of the

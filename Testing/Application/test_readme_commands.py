@@ -66,7 +66,7 @@ class Command:
             return [m.group(1) for m in re.finditer(r"(?<![<>&\d])>\s*([^\s<>|;&]+)", self.text.split("\n")[0])], []
         if self.name in RENDERING:
             return [], [self.options.get("output", RENDERING[self.name])]
-        files = [self.options[k] for k in ("output", "host-output", "base") if k in self.options]
+        files = [self.options[k] for k in ("output", "host-output", "base", "model-output") if k in self.options]
         if self.name in ("fit", "transfer") and "lattice" in self.options:
             files.append(self.options["lattice"])
         return files, []

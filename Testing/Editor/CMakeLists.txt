@@ -12,8 +12,7 @@ set_tests_properties(editor.widgets PROPERTIES ENVIRONMENT
   "POINTDETAIL_SHARED_DATA_DIR=${POINTDETAIL_SHARED_DATA_DIR};POINTDETAIL_SCREENSHOT_DIR=${_shots};DISPLAY=;QT_QPA_PLATFORM=xcb")
 
 # the parts of the editor without a window
-add_executable(PointDetailEditorPartsTests TestEditHistory.cxx TestEditorScans.cxx
-  TestModelRecomposition.cxx)
+add_executable(PointDetailEditorPartsTests TestEditHistory.cxx TestEditorScans.cxx)
 target_link_libraries(PointDetailEditorPartsTests PRIVATE PointDetailEditor GTest::gtest_main)
 gtest_discover_tests(PointDetailEditorPartsTests TEST_PREFIX "editor." DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "POINTDETAIL_SHARED_DATA_DIR=${POINTDETAIL_SHARED_DATA_DIR}")

@@ -17,7 +17,7 @@
 
 namespace
 {
-using pointdetail::editor::RecomposeModel;
+using pointdetail::io::RecomposeModel;
 
 // points 0..n-1 on the x axis, with an Intensity (10 x), a Classification (2 left of 5, 6 from
 // 5 on) and a header in the field data

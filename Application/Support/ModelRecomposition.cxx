@@ -20,7 +20,7 @@
 #include <memory>
 #include <tuple>
 
-namespace pointdetail::editor
+namespace pointdetail::io
 {
 
 namespace
@@ -242,4 +242,4 @@ vtkSmartPointer<vtkPolyData> RecomposeModel(vtkPolyData* model, vtkPolyData* add
   return result;
 }
 
-} // namespace pointdetail::editor
+} // namespace pointdetail::io

@@ -1,4 +1,5 @@
-// PointDetail editor: a model after a paste or a transfer changed which points it has.
+// PointDetail application support: a model after a paste, a transfer or a resampling changed
+// which points it has; for the command line and the editor alike.
 #pragma once
 
 #include <vtkPolyData.h>
@@ -6,7 +7,7 @@
 
 #include <vector>
 
-namespace pointdetail::editor
+namespace pointdetail::io
 {
 
 /// `model` without its `dropped` points (a flag per model point) and with the points of `added`
@@ -20,4 +21,4 @@ namespace pointdetail::editor
 vtkSmartPointer<vtkPolyData> RecomposeModel(vtkPolyData* model, vtkPolyData* added,
   const std::vector<char>& dropped, std::vector<vtkIdType>& newIds);
 
-} // namespace pointdetail::editor
+} // namespace pointdetail::io
