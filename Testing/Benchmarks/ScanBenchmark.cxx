@@ -3,12 +3,16 @@
 // its bytes take, and a 50M-point LAS end to end (read, select a 200k patch, parameterize, fit,
 // extract, edit, map, write) with each stage's time and the peak memory per cloud point; a
 // binary PLY read in bulk and by VTK's reader; each read also in five fresh processes (the
-// program runs itself with `--read-once FILE`), as a user's first read, with its peak memory.
+// program runs itself with `--read-once FILE`), as a user's first read, with its peak memory,
+// and against a fresh block of the output's size written once (`--touch-once BYTES`: the memory
+// the kernel must hand a first read, its floor).
 //
 //   build/bin/PointDetailScanBenchmarks                          # all of it (the 50M run: ~3 min)
 //   build/bin/PointDetailScanBenchmarks --benchmark_filter=Select
 //
 // The LAS files go to $TMPDIR (1.7 GB for 50M points) and are removed at the end.
+#include "LargeBuffer.h"
+#include "Parallel.h"
 #include "ScanFile.h"
 #include "vtkGeometricDetailExtraction.h"
 #include "vtkGeometricDetailMapping.h"
@@ -36,6 +40,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -141,35 +147,80 @@ int ReadOnce(const char* path)
   vtkSmartPointer<vtkPolyData> cloud = ReadScan(path);
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%.6f %.3f %lld\n", seconds, PeakMegabytes(),
-    static_cast<long long>(cloud->GetNumberOfPoints()));
+  std::printf("%.6f %.3f %lld %lld\n", seconds, PeakMegabytes(),
+    static_cast<long long>(cloud->GetNumberOfPoints()),
+    static_cast<long long>(cloud->GetActualMemorySize()) * 1024);
   return cloud->GetNumberOfPoints() > 0 ? 0 : 1;
 }
 
-// The median seconds and the peak bytes a point of five fresh processes reading `path`
-void ReportFreshProcesses(benchmark::State& state, const std::string& path)
+// `--touch-once BYTES`: the seconds a fresh block of BYTES takes to be written once on every
+// thread (as the readers write their output: uninitialized, huge pages), in a fresh process: the
+// floor under a first read, what the kernel takes to clear the pages the output needs
+int TouchOnce(long long bytes)
+{
+  const auto start = std::chrono::steady_clock::now();
+  LargeBuffer<std::uint8_t> block(static_cast<std::size_t>(bytes));
+  ParallelFor(
+    0, block.size(),
+    [&](std::size_t begin, std::size_t end) { std::memset(block.data() + begin, 1, end - begin); },
+    std::size_t(1) << 22);
+  benchmark::ClobberMemory();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::size_t sum = 0; // (read back: the writes are not dead)
+  for (std::size_t i = 0; i < block.size(); i += 4096)
+    sum += block[i];
+  std::printf("%.6f %zu\n", seconds, sum);
+  return 0;
+}
+
+// The median of five fresh processes' runs of this program with `arguments`, each printing
+// its figures on one line (read by `scan`, false when it does not match)
+template <typename Scan>
+std::vector<double> FreshRuns(const std::string& arguments, Scan&& scan)
 {
   std::vector<double> seconds;
-  double peak = 0.0, points = 1.0;
   for (int k = 0; k < 5; ++k)
   {
-    const std::string command = "'" + std::filesystem::read_symlink("/proc/self/exe").string() +
-      "' --read-once '" + path + "'";
+    const std::string command =
+      "'" + std::filesystem::read_symlink("/proc/self/exe").string() + "' " + arguments;
     std::FILE* child = popen(command.c_str(), "r");
-    double s = 0.0, megabytes = 0.0;
-    long long n = 0;
-    if (!child || std::fscanf(child, "%lf %lf %lld", &s, &megabytes, &n) != 3 || pclose(child) != 0)
-    {
-      state.SkipWithError("the fresh process did not read the file");
-      return;
-    }
+    double s = 0.0;
+    const bool read = child && scan(child, s);
+    if (!child || pclose(child) != 0 || !read)
+      return {};
     seconds.push_back(s);
-    peak = std::max(peak, megabytes);
-    points = static_cast<double>(n);
   }
   std::sort(seconds.begin(), seconds.end());
-  state.counters["fresh process s"] = seconds[2];
+  return seconds;
+}
+
+// The median seconds and the peak bytes a point of five fresh processes reading `path`, and
+// the median of five writing a fresh block of the output's size once (the floor)
+void ReportFreshProcesses(benchmark::State& state, const std::string& path)
+{
+  double peak = 0.0, points = 1.0;
+  long long output = 0;
+  const auto reads = FreshRuns("--read-once '" + path + "'", [&](std::FILE* child, double& s) {
+    double megabytes = 0.0;
+    long long n = 0;
+    if (std::fscanf(child, "%lf %lf %lld %lld", &s, &megabytes, &n, &output) != 4)
+      return false;
+    peak = std::max(peak, megabytes);
+    points = static_cast<double>(n);
+    return true;
+  });
+  const auto touches = FreshRuns("--touch-once " + std::to_string(output),
+    [](std::FILE* child, double& s) { return std::fscanf(child, "%lf", &s) == 1; });
+  if (reads.empty() || touches.empty())
+  {
+    state.SkipWithError("the fresh process did not read the file");
+    return;
+  }
+  state.counters["fresh process s"] = reads[2];
   state.counters["fresh peak B/point"] = peak * 1048576.0 / points;
+  state.counters["fresh output MB"] = static_cast<double>(output) / 1e6;
+  state.counters["fresh output touched s"] = touches[2];
 }
 
 void ReportAgainstBytes(benchmark::State& state, const std::string& path, double raw, double total)
@@ -392,6 +443,10 @@ int main(int argc, char** argv)
   if (argc == 3 && std::string(argv[1]) == "--read-once")
   {
     return ReadOnce(argv[2]);
+  }
+  if (argc == 3 && std::string(argv[1]) == "--touch-once")
+  {
+    return TouchOnce(std::atoll(argv[2]));
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

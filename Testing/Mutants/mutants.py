@@ -192,4 +192,9 @@ MUTANTS = [
          new="",
          why="the points a resampling kept are written back where they were before the edit",
          targets=["pointdetail", "PointDetailFiltersPython"], tests=r"^application\.command_line$"),
+    dict(name="ply-piece-drops-its-last-vertex",
+         file="Filters/Core/ScanFiles/PlyFile.cpp",
+         old="const std::size_t first = p * piece, count = std::min(piece, n - first);",
+         new="const std::size_t first = p * piece, count = std::min(piece, n - first) - (p == 1);",
+         why="a binary PLY's second piece of vertices loses its last one"),
 ]

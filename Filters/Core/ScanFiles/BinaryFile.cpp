@@ -67,6 +67,30 @@ void InputFile::ReadAt(std::uint64_t offset, void* into, std::size_t size, const
   }
 }
 
+void InputFile::ReadAtConcurrently(
+  std::uint64_t offset, void* into, std::size_t size, const char* what)
+{
+  if (offset > this->FileSize || size > this->FileSize - offset)
+  {
+    this->ReadAt(offset, nullptr, size, what); // throws the truncation message
+  }
+  auto* at = static_cast<std::uint8_t*>(into);
+  while (size > 0)
+  {
+    const ssize_t read = ::pread(::fileno(this->Stream), at, size, static_cast<off_t>(offset));
+    if (read < 0 && errno == EINTR)
+      continue;
+    if (read <= 0)
+    {
+      throw Error("cannot read '" + this->FilePath + "': " +
+        (read == 0 ? std::string("it ended early (was it cut while being read?)") : Reason()));
+    }
+    at += read;
+    offset += static_cast<std::uint64_t>(read);
+    size -= static_cast<std::size_t>(read);
+  }
+}
+
 std::vector<std::uint8_t> InputFile::BytesAt(
   std::uint64_t offset, std::size_t size, const char* what)
 {

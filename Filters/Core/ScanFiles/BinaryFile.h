@@ -28,6 +28,9 @@ public:
   /// Reads `size` bytes at `offset` into `into`; throws "'path' is truncated: `what` ..." when
   /// the file ends before.
   void ReadAt(std::uint64_t offset, void* into, std::size_t size, const char* what);
+  /// As ReadAt, from several threads at once (each its own part of the file: pread, which does
+  /// not move the stream ReadAt reads through).
+  void ReadAtConcurrently(std::uint64_t offset, void* into, std::size_t size, const char* what);
   /// The `size` bytes at `offset`.
   std::vector<std::uint8_t> BytesAt(std::uint64_t offset, std::size_t size, const char* what);
 

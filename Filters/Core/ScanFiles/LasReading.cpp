@@ -275,26 +275,26 @@ PointTable ReadLas(const std::string& path, const ProgressFunction& progress)
   {
     table.AddColumnToFill(field.Name, field.Type, field.Components);
   }
-  const std::size_t blockPoints = std::max<std::size_t>(1, BlockBytes / h.RecordLength);
-  std::vector<std::uint8_t> block(std::min(n, blockPoints) * h.RecordLength);
-  for (std::size_t first = 0; first < n; first += blockPoints)
-  {
-    const std::size_t count = std::min(blockPoints, n - first);
-    file.ReadAt(h.PointOffset + first * h.RecordLength, block.data(), count * h.RecordLength,
-      "the point records");
-    // the block split among the threads (the fresh memory of the columns is the cost)
-    ParallelFor(
-      0, count,
-      [&](std::size_t begin, std::size_t end) {
-        DecodeBlock(
-          layout, h, block.data() + begin * h.RecordLength, first + begin, end - begin, table);
-      },
-      std::size_t(1) << 15);
-    if (progress)
-    {
-      progress(static_cast<double>(first + count) / static_cast<double>(n));
-    }
-  }
+  // Pieces of about a megabyte, each thread reading and decoding pieces of its own: a piece
+  // stays in the cache from its copy out of the page cache to its decode (a block of many
+  // megabytes made both go to memory and took twice as long).
+  const std::size_t piece = std::max<std::size_t>(1, PieceBytes / h.RecordLength);
+  const std::size_t pieces = (n + piece - 1) / piece;
+  ParallelFor(
+    0, pieces,
+    [&](std::size_t begin, std::size_t end) {
+      std::vector<std::uint8_t> records(std::min(n, piece) * h.RecordLength);
+      for (std::size_t p = begin; p < end; ++p)
+      {
+        const std::size_t first = p * piece, count = std::min(piece, n - first);
+        file.ReadAtConcurrently(h.PointOffset + first * h.RecordLength, records.data(),
+          count * h.RecordLength, "the point records");
+        DecodeBlock(layout, h, records.data(), first, count, table);
+        if (progress && begin == 0) // (the calling thread's share, the first)
+          progress(static_cast<double>(p + 1 - begin) / static_cast<double>(end - begin));
+      }
+    },
+    1);
   AddEightBitColors(table);
   return table;
 }

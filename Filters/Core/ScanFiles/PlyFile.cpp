@@ -156,7 +156,7 @@ class ByteStream
 {
 public:
   ByteStream(InputFile& file, std::uint64_t offset, bool big)
-    : File(file)
+    : File_(file)
     , Next(offset)
     , Big(big)
   {
@@ -175,15 +175,15 @@ public:
       this->End -= this->Begin;
       this->Begin = 0;
       const std::size_t want = std::max<std::size_t>(size, std::size_t(8) << 20);
-      const std::uint64_t left = this->File.Size() - std::min(this->File.Size(), this->Next);
+      const std::uint64_t left = this->File_.Size() - std::min(this->File_.Size(), this->Next);
       const std::size_t read = static_cast<std::size_t>(std::min<std::uint64_t>(want, left));
       this->Buffer.resize(this->End + read);
-      this->File.ReadAt(this->Next, this->Buffer.data() + this->End, read, what);
+      this->File_.ReadAt(this->Next, this->Buffer.data() + this->End, read, what);
       this->End += read;
       this->Next += read;
       if (this->End < size)
       {
-        throw Error("'" + this->File.Path() + "' is truncated: " + what + " runs past its end");
+        throw Error("'" + this->File_.Path() + "' is truncated: " + what + " runs past its end");
       }
     }
     const std::uint8_t* at = this->Buffer.data() + this->Begin;
@@ -203,8 +203,29 @@ public:
 
   bool Swapped() const { return this->Big == detail::HostIsLittleEndian; }
 
+  InputFile& File() { return this->File_; }
+  // the file offset of the next byte Take gives
+  std::uint64_t Position() const { return this->Next - (this->End - this->Begin); }
+
+  // passes over `size` bytes (read by the caller itself); throws when the file ends first
+  void Skip(std::uint64_t size, const char* what)
+  {
+    if (size <= this->End - this->Begin)
+    {
+      this->Begin += static_cast<std::size_t>(size);
+      return;
+    }
+    const std::uint64_t to = this->Position() + size;
+    if (to > this->File_.Size() || to < size)
+    {
+      throw Error("'" + this->File_.Path() + "' is truncated: " + what + " runs past its end");
+    }
+    this->Begin = this->End = 0;
+    this->Next = to;
+  }
+
 private:
-  InputFile& File;
+  InputFile& File_;
   std::vector<std::uint8_t> Buffer;
   std::size_t Begin = 0, End = 0;
   std::uint64_t Next;
@@ -427,8 +448,6 @@ void ReadBinaryVertices(const PlyElement& vertex, const std::vector<PropertyTarg
 {
   const std::size_t stride = vertex.Stride();
   const std::size_t n = table.Size();
-  const std::size_t block =
-    std::max<std::size_t>(1, (std::size_t(32) << 20) / std::max<std::size_t>(stride, 1));
   std::vector<std::size_t> offsets;
   std::size_t at = 0;
   for (const PlyProperty& p : vertex.Properties)
@@ -437,29 +456,36 @@ void ReadBinaryVertices(const PlyElement& vertex, const std::vector<PropertyTarg
     at += ValueSize(p.Type);
   }
   const bool swap = bytes.Swapped();
-  for (std::size_t first = 0; first < n; first += block)
-  {
-    const std::size_t count = std::min(block, n - first);
-    const std::uint8_t* records = bytes.Take(count * stride, "the vertices");
-    // property after property over the block (a column's values written in a row), the block
-    // split among the threads (the fresh memory a gigabyte of values faults in is the cost)
-    ParallelFor(
-      0, count,
-      [&](std::size_t begin, std::size_t end) {
+  const std::uint64_t start = bytes.Position();
+  bytes.Skip(static_cast<std::uint64_t>(n) * stride, "the vertices");
+  // Pieces of about a megabyte, each thread reading and decoding pieces of its own: a piece
+  // stays in the cache from its copy out of the page cache to its decode, property after
+  // property (a column's values written in a row); a block of many megabytes made both go to
+  // memory and took four times as long.
+  const std::size_t piece =
+    std::max<std::size_t>(1, (std::size_t(1) << 20) / std::max<std::size_t>(stride, 1));
+  const std::size_t pieces = (n + piece - 1) / piece;
+  ParallelFor(
+    0, pieces,
+    [&](std::size_t begin, std::size_t end) {
+      std::vector<std::uint8_t> records(piece * stride);
+      for (std::size_t p = begin; p < end; ++p)
+      {
+        const std::size_t first = p * piece, count = std::min(piece, n - first);
+        bytes.File().ReadAtConcurrently(
+          start + first * stride, records.data(), count * stride, "the vertices");
         for (std::size_t k = 0; k < targets.size(); ++k)
         {
           DispatchValueType(vertex.Properties[k].Type, [&](auto value) {
-            DecodeProperty<decltype(value)>(targets[k], records + begin * stride + offsets[k],
-              stride, first + begin, end - begin, swap, table);
+            DecodeProperty<decltype(value)>(
+              targets[k], records.data() + offsets[k], stride, first, count, swap, table);
           });
         }
-      },
-      std::size_t(1) << 16);
-    if (progress)
-    {
-      progress(0.9 * static_cast<double>(first + count) / static_cast<double>(n));
-    }
-  }
+        if (progress && begin == 0) // (the calling thread's share, the first)
+          progress(0.9 * static_cast<double>(p + 1 - begin) / static_cast<double>(end - begin));
+      }
+    },
+    1);
 }
 } // namespace
 

@@ -73,6 +73,26 @@ TEST(LasFile, EveryPointFormatRoundTrips)
   }
 }
 
+TEST(LasFile, AFileOfManyPiecesIsReadWhole)
+{
+  // 100,000 records of 34 bytes: the reader's pieces of a megabyte, split over the threads, the
+  // last one short
+  TemporaryFolder folder;
+  const PointTable table = SyntheticScan(100000);
+  LasWriteOptions options;
+  options.PointFormat = 3;
+  options.Resolution = 0.001;
+  WriteLas(table, folder.File("many.las"), options);
+  const PointTable back = ReadLas(folder.File("many.las"));
+  ASSERT_EQ(back.Size(), table.Size());
+  int wrong = 0;
+  for (std::size_t i = 0; i < table.Size(); ++i)
+    wrong += (back.Positions[i] - table.Positions[i]).cwiseAbs().maxCoeff() > 0.0005 + 1e-9;
+  EXPECT_EQ(wrong, 0);
+  for (const char* name : { "Intensity", "GPSTime", "Colors", "Classification" })
+    ExpectSameColumn(table, back, name);
+}
+
 TEST(LasFile, AnEditChangesOnlyTheCoordinatesOfTheRecordsItMoves)
 {
   TemporaryFolder folder;

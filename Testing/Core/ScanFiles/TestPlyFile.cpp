@@ -113,6 +113,47 @@ TEST(PlyFile, EveryEncodingReadsEveryProperty)
   }
 }
 
+TEST(PlyFile, AFileOfManyPiecesIsReadWholeAndThenItsFaces)
+{
+  // 300,000 vertices of 14 bytes: the readers' pieces of a megabyte, split over the threads,
+  // the last one short; the faces after them read on from where the vertices end
+  const int n = 300000;
+  TemporaryFolder folder;
+  for (bool big : { false, true })
+  {
+    SCOPED_TRACE(big ? "big endian" : "little endian");
+    std::string data = std::string("ply\nformat ") +
+      (big ? "binary_big_endian" : "binary_little_endian") + " 1.0\nelement vertex " +
+      std::to_string(n) +
+      "\nproperty float x\nproperty float y\nproperty float z\nproperty ushort intensity\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    for (int i = 0; i < n; ++i)
+    {
+      Put<float>(data, static_cast<float>(i), big);
+      Put<float>(data, 0.5f * static_cast<float>(i), big);
+      Put<float>(data, -static_cast<float>(i), big);
+      Put<std::uint16_t>(data, static_cast<std::uint16_t>(i * 7), big);
+    }
+    Put<std::uint8_t>(data, 3, big);
+    for (int v : { n - 1, 0, n / 2 })
+      Put<std::int32_t>(data, v, big);
+    testing::WriteText(folder.File("many.ply"), data);
+    const PointTable table = ReadPly(folder.File("many.ply"));
+    ASSERT_EQ(table.Size(), static_cast<std::size_t>(n));
+    const PointColumn* intensity = table.Find("intensity");
+    ASSERT_TRUE(intensity);
+    int wrong = 0;
+    for (int i = 0; i < n; ++i)
+    {
+      const double x = static_cast<double>(i);
+      wrong += table.Positions[static_cast<std::size_t>(i)] != Vector3(x, 0.5 * x, -x) ||
+        intensity->Value(static_cast<std::size_t>(i)) != static_cast<std::uint16_t>(i * 7);
+    }
+    EXPECT_EQ(wrong, 0);
+    EXPECT_EQ(table.FaceIndices, (std::vector<std::int64_t>{ n - 1, 0, n / 2 }));
+  }
+}
+
 TEST(PlyFile, BrokenFilesAreRefusedNamingTheFile)
 {
   TemporaryFolder folder;
