@@ -177,10 +177,9 @@ vtkSmartPointer<vtkPolyData> PolyDataFromScanTable(PointTable& table)
     // a mesh's faces (PLY): its polygons, no vertex cells
     auto offsets = vtkSmartPointer<vtkTypeInt64Array>::New();
     auto connectivity = vtkSmartPointer<vtkTypeInt64Array>::New();
-    offsets->SetNumberOfValues(static_cast<vtkIdType>(table.FaceOffsets.size()));
-    connectivity->SetNumberOfValues(static_cast<vtkIdType>(table.FaceIndices.size()));
-    std::copy(table.FaceOffsets.begin(), table.FaceOffsets.end(), offsets->GetPointer(0));
-    std::copy(table.FaceIndices.begin(), table.FaceIndices.end(), connectivity->GetPointer(0));
+    const std::size_t faces = table.FaceOffsets.size(), corners = table.FaceIndices.size();
+    Adopt(offsets.Get(), table.FaceOffsets.Release(), faces);
+    Adopt(connectivity.Get(), table.FaceIndices.Release(), corners);
     auto polys = vtkSmartPointer<vtkCellArray>::New();
     polys->SetData(offsets, connectivity);
     data->SetPolys(polys);

@@ -63,12 +63,12 @@ vtkSmartPointer<vtkPolyData> PlyWriterInput(vtkPolyData* data, vtkUnsignedCharAr
   return copy;
 }
 
-// A binary PLY point cloud in bulk: a scanner's export of tens of millions of points
-// in a tenth of the time vtkPLYReader takes, every vertex property kept. The colours and the
+// A binary PLY in bulk: a scanner's export of tens of millions of points in a tenth of the time
+// vtkPLYReader takes (a mesh's faces in a quarter), every vertex property kept. The colours and the
 // texture coordinates get the names vtkPLYReader gives them (RGB, RGBA, TCoords), which the rest
 // of the application knows. Null (and no message) for what the bulk reader does not take, as a
 // vertex property that is a list: vtkPLYReader's then.
-vtkSmartPointer<vtkPolyData> ReadBinaryPlyCloud(const std::string& path)
+vtkSmartPointer<vtkPolyData> ReadBinaryPlyInBulk(const std::string& path)
 {
   std::string error;
   vtkSmartPointer<vtkPolyData> data = ReadScanFile(path, error);
@@ -92,8 +92,9 @@ vtkSmartPointer<vtkPolyData> ReadBinaryPlyCloud(const std::string& path)
 
 vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path, std::string& error)
 {
-  // a binary point cloud, a scanner's export: read once, in bulk; a file the bulk reader does not
-  // take goes the checked way below, for the check's message or vtkPLYReader
+  // a binary point cloud, a scanner's export, or a binary mesh whose faces are their corners
+  // alone: read once, in bulk; a file the bulk reader does not take goes the checked way below,
+  // for the check's message or vtkPLYReader (which keeps the faces' own properties)
   scan::PlyLayout layout;
   try
   {
@@ -103,9 +104,9 @@ vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path, std::string& error
   {
     layout = scan::PlyLayout(); // (its message is the check's)
   }
-  if (layout.Binary && layout.Faces == 0)
+  if (layout.Binary && (layout.Faces == 0 || layout.FacesHoldIndicesOnly))
   {
-    if (auto cloud = ReadBinaryPlyCloud(path))
+    if (auto cloud = ReadBinaryPlyInBulk(path))
     {
       return cloud;
     }

@@ -38,10 +38,11 @@ std::vector<std::string> SupportedExtensions();
 ///
 /// Normals come back as the point normals ("Normals", float), colours as uchar point scalars
 /// ("RGB" or "RGBA"). A point cloud without cells gets one vertex cell per point, so that it
-/// renders. OBJ, OFF, XYZ, the scanners' points and a binary PLY point cloud's (read in bulk,
-/// every vertex property a named point array) come in double precision, a PLY mesh's and an
-/// ascii PLY's points in float (vtkPLYReader); a scan keeps every field of its file as a named
-/// point array (see vtkScanReader). An OBJ file
+/// renders. OBJ, OFF, XYZ, the scanners' points and a binary PLY's (read in bulk, every vertex
+/// property a named point array, a mesh's faces when they hold their corners alone) come in
+/// double precision; an ascii PLY's, and a binary PLY's whose faces carry properties of their
+/// own, in float (vtkPLYReader, which keeps those as cell data). A scan keeps every field of its
+/// file as a named point array (see vtkScanReader). An OBJ file
 /// keeps its vertices even where its faces give corners texture or normal indices of their own
 /// (VTK's reader alone splits such vertices); such a vertex takes the first corner's values.
 vtkSmartPointer<vtkPolyData> ReadPointSet(const std::string& path, std::string& error);

@@ -562,6 +562,39 @@ TEST_F(PointSetIOTest, FormatFromPath)
   EXPECT_EQ(io::SupportedExtensions().size(), 13u);
 }
 
+// A binary PLY mesh whose faces are their corners alone is read in bulk (double points, the
+// faces as they were); one whose faces carry colours of their own goes to vtkPLYReader, which
+// keeps them as cell data
+TEST_F(PointSetIOTest, BinaryPlyMeshesInBulkUnlessTheirFacesHoldMore)
+{
+  std::string error;
+  auto mesh = MakeTriangleMesh(5);
+  ASSERT_TRUE(io::WritePointSet(mesh, this->Path("mesh.ply"), error)) << error;
+  auto read = io::ReadPointSet(this->Path("mesh.ply"), error);
+  ASSERT_NE(read, nullptr) << error;
+  EXPECT_EQ(read->GetPoints()->GetDataType(), VTK_DOUBLE) << "not read in bulk";
+  ExpectSamePoints(mesh, read, 0.0);
+  ExpectSamePolygons(mesh, read);
+
+  std::string data = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                     "property float y\nproperty float z\nelement face 1\n"
+                     "property list uchar int vertex_indices\nproperty uchar red\n"
+                     "property uchar green\nproperty uchar blue\nend_header\n";
+  const float corners[9] = { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
+  data.append(reinterpret_cast<const char*>(corners), sizeof(corners));
+  const int face[3] = { 0, 1, 2 };
+  data += '\x03';
+  data.append(reinterpret_cast<const char*>(face), sizeof(face));
+  data += std::string("\x0a\x14\x1e", 3);
+  WriteText(this->Path("coloured.ply"), data);
+  read = io::ReadPointSet(this->Path("coloured.ply"), error);
+  ASSERT_NE(read, nullptr) << error;
+  ASSERT_EQ(read->GetNumberOfPolys(), 1);
+  vtkDataArray* colours = read->GetCellData()->GetScalars();
+  ASSERT_NE(colours, nullptr) << "the face's colour was lost";
+  EXPECT_EQ(colours->GetComponent(0, 1), 20);
+}
+
 TEST_F(PointSetIOTest, RealModelThroughPlyAndOff)
 {
   const std::string source = SharedDataPath("spot.obj");

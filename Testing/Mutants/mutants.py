@@ -197,4 +197,10 @@ MUTANTS = [
          old="const std::size_t first = p * piece, count = std::min(piece, n - first);",
          new="const std::size_t first = p * piece, count = std::min(piece, n - first) - (p == 1);",
          why="a binary PLY's second piece of vertices loses its last one"),
+    dict(name="ply-faces-with-colours-read-in-bulk",
+         file="Filters/Core/ScanFiles/PlyFile.cpp",
+         old="layout.FacesHoldIndicesOnly = layout.FacesHoldIndicesOnly && element.Properties.size() == 1 &&",
+         new="layout.FacesHoldIndicesOnly = layout.FacesHoldIndicesOnly &&",
+         why="a PLY mesh whose faces carry colours is read in bulk, which drops them",
+         targets=["PointDetailApplicationTests"], tests=r"^application\.PointSetIOTest\."),
 ]

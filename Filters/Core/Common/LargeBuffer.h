@@ -147,6 +147,8 @@ public:
     return *at;
   }
   void push_back(const T& value) { this->emplace_back(value); }
+  /// Room for `capacity` values without growing again (uninitialized, as always).
+  void reserve(std::size_t capacity) { this->Reserve(capacity); }
   void clear() { this->Size = 0; }
 
   /// Gives up the block, cut down to the elements held (to be freed with std::free), and leaves

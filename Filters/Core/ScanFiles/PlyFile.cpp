@@ -332,6 +332,60 @@ void StoreValue(const PropertyTarget& target, std::size_t i, double value, Point
   }
 }
 
+// The value of type T at `in`, in the file's byte order
+template <typename T>
+T Load(const std::uint8_t* in, bool swap)
+{
+  T value;
+  std::memcpy(&value, in, sizeof(T));
+  return swap ? detail::Swapped(value) : value;
+}
+
+// A binary face element whose one property is its vertex index list (as most writers write
+// it): each face's count and indices decoded in a typed loop, not value by value.
+void ReadBinaryFaceLists(
+  const PlyElement& element, ByteStream& bytes, PointTable& table, const std::string& path)
+{
+  const PlyProperty& list = element.Properties.front();
+  const std::size_t countSize = ValueSize(list.CountType), indexSize = ValueSize(list.Type);
+  const bool swap = bytes.Swapped();
+  const std::int64_t n = static_cast<std::int64_t>(table.Size());
+  DispatchValueType(list.CountType, [&](auto countValue) {
+    DispatchValueType(list.Type, [&](auto indexValue) {
+      using Count = decltype(countValue);
+      using IndexType = decltype(indexValue);
+      for (std::uint64_t e = 0; e < element.Count; ++e)
+      {
+        const double count =
+          static_cast<double>(Load<Count>(bytes.Take(countSize, "a face"), swap));
+        if (!(count >= 0.0) || count > 1e6)
+        {
+          throw Error("'" + path + "': a list of element '" + element.Name + "' holds " +
+            std::to_string(count) + " values");
+        }
+        const std::size_t corners = static_cast<std::size_t>(count);
+        const std::uint8_t* at = bytes.Take(corners * indexSize, "a face");
+        table.FaceOffsets.push_back(static_cast<std::int64_t>(table.FaceIndices.size()));
+        for (std::size_t k = 0; k < corners; ++k)
+        {
+          const double value = static_cast<double>(Load<IndexType>(at + k * indexSize, swap));
+          if (!(value >= 0.0 && value < static_cast<double>(n)))
+          {
+            throw Error("'" + path + "': face " + std::to_string(e) + " uses the vertex " +
+              std::to_string(value) + ", which the file does not have (" + std::to_string(n) +
+              " vertices)");
+          }
+          table.FaceIndices.push_back(static_cast<std::int64_t>(value));
+        }
+      }
+    });
+  });
+  if (!table.FaceOffsets.empty())
+  {
+    table.FaceOffsets.push_back(static_cast<std::int64_t>(table.FaceIndices.size()));
+  }
+}
+
 void ReadFaces(const PlyElement& element, PlyEncoding encoding, ByteStream* bytes,
   LineReader* lines, std::vector<std::string_view>& f, PointTable& table, const std::string& path)
 {
@@ -341,6 +395,17 @@ void ReadFaces(const PlyElement& element, PlyEncoding encoding, ByteStream* byte
     });
   const bool faces = element.Name == "face" && index != element.Properties.end();
   const std::int64_t n = static_cast<std::int64_t>(table.Size());
+  if (faces)
+  {
+    // (most meshes are triangles: room for them at once)
+    table.FaceOffsets.reserve(table.FaceOffsets.size() + element.Count + 1);
+    table.FaceIndices.reserve(table.FaceIndices.size() + 3 * element.Count);
+  }
+  if (faces && encoding != PlyEncoding::Ascii && element.Properties.size() == 1)
+  {
+    ReadBinaryFaceLists(element, *bytes, table, path);
+    return;
+  }
   std::string_view line;
   for (std::uint64_t e = 0; e < element.Count; ++e)
   {
@@ -398,15 +463,6 @@ void ReadFaces(const PlyElement& element, PlyEncoding encoding, ByteStream* byte
   {
     table.FaceOffsets.push_back(static_cast<std::int64_t>(table.FaceIndices.size()));
   }
-}
-
-// The value of type T at `in`, in the file's byte order
-template <typename T>
-T Load(const std::uint8_t* in, bool swap)
-{
-  T value;
-  std::memcpy(&value, in, sizeof(T));
-  return swap ? detail::Swapped(value) : value;
 }
 
 // Property `target` of `count` records (`stride` bytes apart) in type T, the first being point
@@ -501,7 +557,11 @@ PlyLayout ReadPlyLayout(const std::string& path)
     if (element.Name == "vertex")
       layout.Vertices += element.Count;
     else if (element.Name == "face")
+    {
       layout.Faces += element.Count;
+      layout.FacesHoldIndicesOnly = layout.FacesHoldIndicesOnly && element.Properties.size() == 1 &&
+        element.Properties.front().List;
+    }
   }
   return layout;
 }

@@ -23,6 +23,8 @@ struct PlyLayout
   bool Binary = false;
   std::uint64_t Vertices = 0;
   std::uint64_t Faces = 0;
+  /// Whether the faces hold their vertex index lists alone (no colours or flags of their own).
+  bool FacesHoldIndicesOnly = true;
 };
 
 /// Reads the header of the PLY file at `path` only. Throws Error as ReadPly for a malformed one.

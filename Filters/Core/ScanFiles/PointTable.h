@@ -91,8 +91,8 @@ struct PointTable
   std::map<std::string, std::vector<std::uint8_t>> Metadata;
   /// A mesh's faces (PLY): face f's point indices are FaceIndices[FaceOffsets[f]] to
   /// FaceIndices[FaceOffsets[f + 1]]; empty for a point cloud.
-  std::vector<std::int64_t> FaceOffsets;
-  std::vector<std::int64_t> FaceIndices;
+  LargeBuffer<std::int64_t> FaceOffsets;
+  LargeBuffer<std::int64_t> FaceIndices;
 
   std::size_t Size() const { return this->Positions.size(); }
 

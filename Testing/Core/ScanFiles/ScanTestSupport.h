@@ -38,6 +38,13 @@ public:
   std::string Path;
 };
 
+/// A table's buffer (its faces) as a vector, to compare and print.
+template <typename T>
+std::vector<T> AsVector(const LargeBuffer<T>& values)
+{
+  return std::vector<T>(values.begin(), values.end());
+}
+
 inline std::vector<std::uint8_t> FileBytes(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);

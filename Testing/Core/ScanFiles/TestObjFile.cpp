@@ -24,8 +24,8 @@ TEST(ObjFile, ReadsTheVerticesTheCornersAttributesAndTheFaces)
   const PointTable square = ReadObj(folder.File("square.obj"));
   ASSERT_EQ(square.Size(), 4u);
   EXPECT_EQ(square.Positions[3], Vector3(0, 1, 0));
-  ASSERT_EQ(square.FaceOffsets, (std::vector<std::int64_t>{ 0, 3, 6 }));
-  EXPECT_EQ(square.FaceIndices, (std::vector<std::int64_t>{ 0, 1, 2, 0, 2, 3 }));
+  ASSERT_EQ(testing::AsVector(square.FaceOffsets), (std::vector<std::int64_t>{ 0, 3, 6 }));
+  EXPECT_EQ(testing::AsVector(square.FaceIndices), (std::vector<std::int64_t>{ 0, 1, 2, 0, 2, 3 }));
   const PointColumn* normals = square.Find("Normals");
   const PointColumn* texture = square.Find("TextureCoordinates");
   ASSERT_TRUE(normals && texture);

@@ -35,8 +35,8 @@ TEST(OffFile, ReadsTheVerticesTheirAttributesAndTheFaces)
   EXPECT_EQ(colors->Value(1, 0), 0.0);
   EXPECT_EQ(texture->Value(2, 0), 1.0);
   EXPECT_EQ(texture->Value(3, 1), 1.0);
-  ASSERT_EQ(square.FaceOffsets, (std::vector<std::int64_t>{ 0, 3, 6 }));
-  EXPECT_EQ(square.FaceIndices, (std::vector<std::int64_t>{ 0, 1, 2, 0, 2, 3 }));
+  ASSERT_EQ(testing::AsVector(square.FaceOffsets), (std::vector<std::int64_t>{ 0, 3, 6 }));
+  EXPECT_EQ(testing::AsVector(square.FaceIndices), (std::vector<std::int64_t>{ 0, 1, 2, 0, 2, 3 }));
 
   testing::WriteText(folder.File("points.off"), "COFF 2 0 0\n0 0 0 10 20 30\n1 2 3 40 50 60\n");
   const PointTable points = ReadOff(folder.File("points.off"));

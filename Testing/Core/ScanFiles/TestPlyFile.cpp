@@ -92,8 +92,8 @@ void ExpectTheSquare(const PointTable& table)
   EXPECT_EQ(table.Find("intensity")->Value(2), 1002);
   ASSERT_TRUE(table.Find("quality"));
   EXPECT_EQ(table.Find("quality")->Value(3), 0.75);
-  ASSERT_EQ(table.FaceOffsets, (std::vector<std::int64_t>{ 0, 3, 6 }));
-  EXPECT_EQ(table.FaceIndices, (std::vector<std::int64_t>{ 0, 1, 2, 0, 2, 3 }));
+  ASSERT_EQ(testing::AsVector(table.FaceOffsets), (std::vector<std::int64_t>{ 0, 3, 6 }));
+  EXPECT_EQ(testing::AsVector(table.FaceIndices), (std::vector<std::int64_t>{ 0, 1, 2, 0, 2, 3 }));
 }
 
 TEST(PlyFile, EveryEncodingReadsEveryProperty)
@@ -150,7 +150,7 @@ TEST(PlyFile, AFileOfManyPiecesIsReadWholeAndThenItsFaces)
         intensity->Value(static_cast<std::size_t>(i)) != static_cast<std::uint16_t>(i * 7);
     }
     EXPECT_EQ(wrong, 0);
-    EXPECT_EQ(table.FaceIndices, (std::vector<std::int64_t>{ n - 1, 0, n / 2 }));
+    EXPECT_EQ(testing::AsVector(table.FaceIndices), (std::vector<std::int64_t>{ n - 1, 0, n / 2 }));
   }
 }
 
