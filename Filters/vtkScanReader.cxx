@@ -2,6 +2,7 @@
 
 #include "Error.h"
 #include "ScanFile.h"
+#include "vtkPointDetailData.h"
 #include "vtkPointDetailXMLPolyDataReader.h"
 #include "vtkScanTable.h"
 
@@ -9,6 +10,7 @@
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 
 #include <algorithm>
 #include <cctype>
@@ -27,6 +29,24 @@ bool IsVtp(const std::string& path)
   std::transform(extension.begin(), extension.end(), extension.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return extension == ".vtp";
+}
+
+// Whether a piece after the first reads a part of `path` of its own (a header that cannot be
+// read: every piece tries, and fails alike).
+bool ReadsInPieces(const std::string& path)
+{
+  if (IsVtp(path))
+  {
+    return false;
+  }
+  try
+  {
+    return pointdetail::scan::ScanReadsInPieces(path);
+  }
+  catch (const std::exception&)
+  {
+    return true;
+  }
 }
 } // namespace
 
@@ -48,16 +68,37 @@ bool vtkScanReader::CanReadFile(const char* fileName)
       IsVtp(fileName));
 }
 
+int vtkScanReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  outputVector->GetInformationObject(0)->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
+
 int vtkScanReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(outInfo);
   if (!this->FileName || !*this->FileName)
   {
     vtkErrorMacro("no FileName to read");
     return 0;
   }
   const std::string path = this->FileName;
+  pointdetail::scan::ScanPiece piece;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
+  {
+    piece.Count = static_cast<std::size_t>(
+      std::max(1, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())));
+    piece.Index = static_cast<std::size_t>(
+      std::clamp(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()), 0,
+        static_cast<int>(piece.Count) - 1));
+  }
+  if (piece.Index > 0 && !ReadsInPieces(path))
+  {
+    return 1; // (piece 0 reads the whole file)
+  }
   if (IsVtp(path))
   {
     auto reader = vtkSmartPointer<vtkPointDetailXMLPolyDataReader>::New();
@@ -75,9 +116,13 @@ int vtkScanReader::RequestData(
   {
     pointdetail::scan::ScanReadOptions options;
     options.Columns = this->Columns ? this->Columns : "";
+    options.Piece = piece;
     pointdetail::scan::PointTable table = pointdetail::scan::ReadScan(
       path, options, [this](double fraction) { this->UpdateProgress(0.9 * fraction); });
+    const vtkIdType filePoints = static_cast<vtkIdType>(
+      table.FilePoints > 0 ? table.FilePoints : static_cast<std::uint64_t>(table.Size()));
     output->ShallowCopy(pointdetail::vtk::PolyDataFromScanTable(table));
+    vtkPointDetailData::RecordFilePointCount(output, filePoints);
   }
   catch (const pointdetail::Error& error)
   {

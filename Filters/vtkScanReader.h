@@ -28,6 +28,13 @@
  * (`LASHeader`, `LASVariableLengthRecords`, `LASExtendedVariableLengthRecords`, `PCDFields`,
  * `PCDViewpoint`, `PTXScanHeaders`, `E57ScanPoses`, `E57ScanNames`), which vtkScanWriter uses.
  *
+ * Field data `FilePointCount` holds the number of points the file has.
+ *
+ * Split over processes (an update of piece k of N, as each rank of a pvbatch run asks), a LAS
+ * file and a binary PLY point cloud are read a piece per process: run k of N runs of about equal
+ * length of the file's points, in the file's order, each process reading its records alone. The
+ * other formats are read whole by piece 0 and give the other pieces no points.
+ *
  * A missing, malformed or truncated file fails the update with an error that names the file
  * (and the line of a text file) and what is wrong.
  *
@@ -71,6 +78,8 @@ protected:
   vtkScanReader();
   ~vtkScanReader() override;
 
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

@@ -18,7 +18,7 @@ foreach(_script pipeline editing redistribution refusals)
       COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${_ranks}
         "${POINTDETAIL_PVBATCH}" --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/distributed_${_script}.py")
     set_tests_properties(parallel.${_script}.ranks${_ranks} PROPERTIES
-      ENVIRONMENT "PYTHONPATH=${POINTDETAIL_PYTHON_BUILD_PACKAGE}/..;LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
+      ENVIRONMENT "PYTHONPATH=${POINTDETAIL_PYTHON_BUILD_PACKAGE}/..;LD_LIBRARY_PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY};POINTDETAIL_SHARED_DATA_DIR=${POINTDETAIL_SHARED_DATA_DIR}"
       TIMEOUT 300)
   endforeach()
 endforeach()

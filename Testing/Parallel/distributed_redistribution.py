@@ -1,7 +1,8 @@
 # PointSetRedistribution over MPI ranks (pvbatch --symmetric): a bare cloud held whole by the
 # first rank, or split otherwise, or stored in another order, comes out in the same slabs by
 # position, every point once; a mesh's cells each on one rank with their points; a piece lost
-# on the way (the reader's FilePointCount more than the pieces hold) fails the update.
+# on the way (the reader's FilePointCount more than the pieces hold) fails the update; a LAS
+# read a piece per rank spreads as the file read whole by the first.
 # Run as: mpirun -np N pvbatch --symmetric distributed_redistribution.py
 import os
 import sys
@@ -132,5 +133,36 @@ selection.SetRadius(0.2)
 selection.Update()
 check(ranks == 1 or (selection_errors and selection.GetOutput().GetNumberOfPoints() == 0),
       "the selection took half the file's points without an error")
+
+# a LAS read a piece per rank (each its run of the records, as ParaView asks a reader that
+# handles pieces) and spread by position: the same slab on this rank, with the same fields, as
+# the file read whole by the first rank and spread
+las = os.path.join(os.environ["POINTDETAIL_SHARED_DATA_DIR"], "scans", "bunny.las")
+
+
+def scan_piece(piece, pieces):
+    reader = pointdetail.vtkScanReader()
+    reader.SetFileName(las)
+    reader.UpdatePiece(piece, pieces, 0)
+    return reader.GetOutput()
+
+
+def rows(data):
+    """This rank's points with their intensity, in the order of their positions."""
+    intensity = data.GetPointData().GetArray("Intensity")
+    return sorted(data.GetPoint(i) + (intensity.GetValue(i),) for i in range(data.GetNumberOfPoints()))
+
+
+file_points = scan_piece(0, 1).GetNumberOfPoints()
+piece = scan_piece(rank, ranks)
+check(total(piece.GetNumberOfPoints()) == file_points and
+      (ranks == 1 or piece.GetNumberOfPoints() < file_points / ranks + 1),
+      "rank %d read %d of the scan's %d points" % (rank, piece.GetNumberOfPoints(), file_points))
+by_pieces, errors = redistribute(piece)
+check(not errors, "the scan read in pieces: the update failed")
+by_first, errors = redistribute(scan_piece(0, 1) if rank == 0 else vtkPolyData())
+check(not errors and rows(by_pieces) == rows(by_first),
+      "the scan read in pieces: rank %d holds %d points, read whole by the first %d" % (
+          rank, by_pieces.GetNumberOfPoints(), by_first.GetNumberOfPoints()))
 
 finish("redistribution")

@@ -10,6 +10,8 @@ import scan_fixtures
 from conftest import array_of, points_of, shared_data
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkIOPLY import vtkPLYWriter
 
 
 def scan_file(name):
@@ -204,3 +206,48 @@ def test_obj_and_off_meshes_read_as_vtk_reads_them(tmp_path):
     again = read(str(off))
     assert np.array_equal(points_of(again), points)
     assert np.array_equal(vtk_to_numpy(again.GetPolys().GetConnectivityArray()).reshape(-1, 3), faces)
+
+
+def read_piece(path, piece, pieces):
+    reader = pointdetail.vtkScanReader()
+    reader.SetFileName(str(path))
+    reader.UpdatePiece(piece, pieces, 0)
+    return reader.GetOutput()
+
+
+@pytest.mark.parametrize("pieces", [2, 3, 7])
+def test_a_las_and_a_binary_ply_cloud_are_read_a_piece_per_process(tmp_path, pieces):
+    # piece k of N: the k-th of N runs of the file's points, in order, with every field; the runs
+    # together are the file, and each records how many points the file has
+    las = scan_file("bunny.las")
+    whole = read(las)
+    ply = tmp_path / "bunny.ply"
+    bare = vtkPolyData()  # (the bunny's points as a binary PLY, by VTK's writer)
+    bare.SetPoints(whole.GetPoints())
+    writer = vtkPLYWriter()
+    writer.SetInputData(bare)
+    writer.SetFileName(str(ply))
+    writer.SetFileTypeToBinary()
+    assert writer.Write() == 1
+    for path, fields in ((las, ("Intensity", "Classification", "Colors")), (ply, ())):
+        parts = [read_piece(path, k, pieces) for k in range(pieces)]
+        sizes = [p.GetNumberOfPoints() for p in parts]
+        n = whole.GetNumberOfPoints()
+        assert sum(sizes) == n and max(sizes) - min(sizes) <= 1, (path, sizes)
+        assert all(p.GetFieldData().GetArray("FilePointCount").GetValue(0) == n for p in parts)
+        assert all(p.GetNumberOfVerts() == p.GetNumberOfPoints() for p in parts)
+        assert np.array_equal(np.concatenate([points_of(p) for p in parts]), points_of(read(str(path))))
+        for name in fields:
+            assert np.array_equal(np.concatenate([array_of(p, name) for p in parts]), array_of(whole, name)), name
+
+
+def test_the_other_formats_are_read_whole_by_the_first_piece(tmp_path):
+    # an E57 (or a text file, a mesh) has no records of one size: piece 0 reads it all
+    e57 = tmp_path / "bunny.e57"
+    writer = pointdetail.vtkScanWriter()
+    writer.SetInputData(read(scan_file("bunny.las")))
+    writer.SetFileName(str(e57))
+    assert writer.Write() == 1
+    first, second = read_piece(e57, 0, 2), read_piece(e57, 1, 2)
+    assert first.GetNumberOfPoints() == read(str(e57)).GetNumberOfPoints() > 0
+    assert second.GetNumberOfPoints() == 0

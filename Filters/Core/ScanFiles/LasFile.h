@@ -24,9 +24,11 @@
 namespace pointdetail::scan
 {
 
-/// Reads a LAS file. Throws Error naming the file for anything malformed or truncated, and for
-/// LAZ (compressed LAS) with how to convert it.
-PointTable ReadLas(const std::string& path, const ProgressFunction& progress = {});
+/// Reads a LAS file, or `piece` of its points (their records alone; the header and VLRs whole).
+/// Throws Error naming the file for anything malformed or truncated, and for LAZ (compressed
+/// LAS) with how to convert it.
+PointTable ReadLas(
+  const std::string& path, const ProgressFunction& progress = {}, const ScanPiece& piece = {});
 
 struct LasWriteOptions
 {

@@ -17,7 +17,7 @@ constexpr std::size_t VlrHeaderSize = 54, EvlrHeaderSize = 60;
 /// Records are encoded a block of this many bytes at a time.
 constexpr std::size_t BlockBytes = std::size_t(8) << 20;
 /// The point records a reading thread takes at a time: about a megabyte, which stays in the cache.
-constexpr std::size_t PieceBytes = std::size_t(1) << 20;
+constexpr std::size_t ChunkBytes = std::size_t(1) << 20;
 
 constexpr std::size_t StandardHeaderSize(int minor)
 {

@@ -245,7 +245,8 @@ std::string LazRefusal(const std::string& path)
     "first, e.g. with `laszip -i in.laz -o out.las` (LAStools) or `pdal translate in.laz out.las`";
 }
 
-PointTable ReadLas(const std::string& path, const ProgressFunction& progress)
+PointTable ReadLas(
+  const std::string& path, const ProgressFunction& progress, const ScanPiece& piece)
 {
   InputFile file(path);
   PointTable table;
@@ -269,25 +270,27 @@ PointTable ReadLas(const std::string& path, const ProgressFunction& progress)
     table.Metadata["LASExtendedVariableLengthRecords"] = ReadEvlrs(file, h);
   }
 
-  const std::size_t n = static_cast<std::size_t>(h.PointCount);
+  const std::size_t start = piece.First(static_cast<std::size_t>(h.PointCount));
+  const std::size_t n = piece.End(static_cast<std::size_t>(h.PointCount)) - start;
+  table.FilePoints = h.PointCount;
   table.Positions.resize(n);
   for (const LasField& field : layout.Fields)
   {
     table.AddColumnToFill(field.Name, field.Type, field.Components);
   }
-  // Pieces of about a megabyte, each thread reading and decoding pieces of its own: a piece
+  // Chunks of about a megabyte, each thread reading and decoding chunks of its own: a chunk
   // stays in the cache from its copy out of the page cache to its decode (a block of many
   // megabytes made both go to memory and took twice as long).
-  const std::size_t piece = std::max<std::size_t>(1, PieceBytes / h.RecordLength);
-  const std::size_t pieces = (n + piece - 1) / piece;
+  const std::size_t chunk = std::max<std::size_t>(1, ChunkBytes / h.RecordLength);
+  const std::size_t chunks = (n + chunk - 1) / chunk;
   ParallelFor(
-    0, pieces,
+    0, chunks,
     [&](std::size_t begin, std::size_t end) {
-      std::vector<std::uint8_t> records(std::min(n, piece) * h.RecordLength);
+      std::vector<std::uint8_t> records(std::min(n, chunk) * h.RecordLength);
       for (std::size_t p = begin; p < end; ++p)
       {
-        const std::size_t first = p * piece, count = std::min(piece, n - first);
-        file.ReadAtConcurrently(h.PointOffset + first * h.RecordLength, records.data(),
+        const std::size_t first = p * chunk, count = std::min(chunk, n - first);
+        file.ReadAtConcurrently(h.PointOffset + (start + first) * h.RecordLength, records.data(),
           count * h.RecordLength, "the point records");
         DecodeBlock(layout, h, records.data(), first, count, table);
         if (progress && begin == 0) // (the calling thread's share, the first)

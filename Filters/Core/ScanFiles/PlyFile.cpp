@@ -499,8 +499,10 @@ void DecodeProperty(const PropertyTarget& target, const std::uint8_t* in, std::s
   }
 }
 
+// The vertices from `start` on (the table's, of the file's `total`).
 void ReadBinaryVertices(const PlyElement& vertex, const std::vector<PropertyTarget>& targets,
-  ByteStream& bytes, PointTable& table, const ProgressFunction& progress)
+  ByteStream& bytes, std::size_t start, std::size_t total, PointTable& table,
+  const ProgressFunction& progress)
 {
   const std::size_t stride = vertex.Stride();
   const std::size_t n = table.Size();
@@ -512,24 +514,24 @@ void ReadBinaryVertices(const PlyElement& vertex, const std::vector<PropertyTarg
     at += ValueSize(p.Type);
   }
   const bool swap = bytes.Swapped();
-  const std::uint64_t start = bytes.Position();
-  bytes.Skip(static_cast<std::uint64_t>(n) * stride, "the vertices");
-  // Pieces of about a megabyte, each thread reading and decoding pieces of its own: a piece
+  const std::uint64_t from = bytes.Position() + static_cast<std::uint64_t>(start) * stride;
+  bytes.Skip(static_cast<std::uint64_t>(total) * stride, "the vertices");
+  // Chunks of about a megabyte, each thread reading and decoding chunks of its own: a chunk
   // stays in the cache from its copy out of the page cache to its decode, property after
   // property (a column's values written in a row); a block of many megabytes made both go to
   // memory and took four times as long.
-  const std::size_t piece =
+  const std::size_t chunk =
     std::max<std::size_t>(1, (std::size_t(1) << 20) / std::max<std::size_t>(stride, 1));
-  const std::size_t pieces = (n + piece - 1) / piece;
+  const std::size_t chunks = (n + chunk - 1) / chunk;
   ParallelFor(
-    0, pieces,
+    0, chunks,
     [&](std::size_t begin, std::size_t end) {
-      std::vector<std::uint8_t> records(piece * stride);
+      std::vector<std::uint8_t> records(chunk * stride);
       for (std::size_t p = begin; p < end; ++p)
       {
-        const std::size_t first = p * piece, count = std::min(piece, n - first);
+        const std::size_t first = p * chunk, count = std::min(chunk, n - first);
         bytes.File().ReadAtConcurrently(
-          start + first * stride, records.data(), count * stride, "the vertices");
+          from + first * stride, records.data(), count * stride, "the vertices");
         for (std::size_t k = 0; k < targets.size(); ++k)
         {
           DispatchValueType(vertex.Properties[k].Type, [&](auto value) {
@@ -566,7 +568,8 @@ PlyLayout ReadPlyLayout(const std::string& path)
   return layout;
 }
 
-PointTable ReadPly(const std::string& path, const ProgressFunction& progress)
+PointTable ReadPly(
+  const std::string& path, const ProgressFunction& progress, const ScanPiece& piece)
 {
   InputFile file(path);
   LineReader lines(file);
@@ -599,8 +602,16 @@ PointTable ReadPly(const std::string& path, const ProgressFunction& progress)
       " vertices, ...) need at least " + std::to_string(static_cast<std::uint64_t>(need)) +
       " bytes of data, and it has " + std::to_string(data));
   }
+  // a binary cloud's piece: a run of its vertices (a mesh's faces need them all)
+  const bool cloud = h.Encoding != PlyEncoding::Ascii &&
+    std::none_of(h.Elements.begin(), h.Elements.end(),
+      [](const PlyElement& e) { return e.Name == "face" && e.Count > 0; });
+  const ScanPiece part = cloud ? piece : ScanPiece();
+  const std::size_t total = static_cast<std::size_t>(vertex->Count);
+  const std::size_t start = part.First(total);
   PointTable table;
-  table.Positions.resize(static_cast<std::size_t>(vertex->Count)); // (every vertex has x, y, z)
+  table.FilePoints = total;
+  table.Positions.resize(part.End(total) - start); // (every vertex has x, y, z)
   const std::vector<PropertyTarget> targets = VertexTargets(*vertex, table, lines);
   ByteStream bytes(file, h.DataOffset, h.Encoding == PlyEncoding::Big);
   std::vector<std::string_view> f;
@@ -618,7 +629,7 @@ PointTable ReadPly(const std::string& path, const ProgressFunction& progress)
     }
     if (h.Encoding != PlyEncoding::Ascii)
     {
-      ReadBinaryVertices(element, targets, bytes, table, progress);
+      ReadBinaryVertices(element, targets, bytes, start, total, table, progress);
       continue;
     }
     std::string_view line;

@@ -30,8 +30,16 @@ struct PlyLayout
 /// Reads the header of the PLY file at `path` only. Throws Error as ReadPly for a malformed one.
 PlyLayout ReadPlyLayout(const std::string& path);
 
-/// Reads a PLY file. Throws Error naming the file (and the header line) when it is malformed or
-/// truncated, or a face uses a vertex the file does not have.
-PointTable ReadPly(const std::string& path, const ProgressFunction& progress = {});
+/// Reads a PLY file, or `piece` of its vertices where it is a binary point cloud (no faces; a
+/// mesh or an ascii file is read whole). Throws Error naming the file (and the header line) when
+/// it is malformed or truncated, or a face uses a vertex the file does not have.
+PointTable ReadPly(
+  const std::string& path, const ProgressFunction& progress = {}, const ScanPiece& piece = {});
+
+/// Whether ReadPly reads `layout`'s file in pieces: a binary point cloud.
+inline bool PlyReadsInPieces(const PlyLayout& layout)
+{
+  return layout.Binary && layout.Faces == 0;
+}
 
 } // namespace pointdetail::scan

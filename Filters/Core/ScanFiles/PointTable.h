@@ -82,6 +82,26 @@ struct PointColumn
   void SetValue(std::size_t point, int component, double value);
 };
 
+/// A part of a file's points to read (one process's share): run `Index` of `Count` runs of about
+/// equal length, in the file's order.
+struct ScanPiece
+{
+  std::size_t Index = 0;
+  std::size_t Count = 1;
+
+  /// The first of the `n` points this piece holds.
+  std::size_t First(std::size_t n) const
+  {
+    return static_cast<std::size_t>(static_cast<unsigned __int128>(n) * this->Index / this->Count);
+  }
+  /// One past its last.
+  std::size_t End(std::size_t n) const
+  {
+    return static_cast<std::size_t>(
+      static_cast<unsigned __int128>(n) * (this->Index + 1) / this->Count);
+  }
+};
+
 /// A point cloud read from, or to be written to, a scan file.
 struct PointTable
 {
@@ -93,6 +113,9 @@ struct PointTable
   /// FaceIndices[FaceOffsets[f + 1]]; empty for a point cloud.
   LargeBuffer<std::int64_t> FaceOffsets;
   LargeBuffer<std::int64_t> FaceIndices;
+
+  /// The points of the file a piece of it was read from (0 when it was read whole: Size()).
+  std::uint64_t FilePoints = 0;
 
   std::size_t Size() const { return this->Positions.size(); }
 

@@ -62,7 +62,7 @@ PointTable ReadScan(
   switch (ScanFormatFromPath(path))
   {
     case ScanFormat::Las:
-      return ReadLas(path, progress);
+      return ReadLas(path, progress, options.Piece);
     case ScanFormat::Laz:
       throw Error(LazRefusal(path));
     case ScanFormat::E57:
@@ -70,7 +70,7 @@ PointTable ReadScan(
     case ScanFormat::Pcd:
       return ReadPcd(path, progress);
     case ScanFormat::Ply:
-      return ReadPly(path, progress);
+      return ReadPly(path, progress, options.Piece);
     case ScanFormat::Pts:
       return ReadTextColumns(path, { options.Columns, true }, progress);
     case ScanFormat::Ptx:
@@ -86,6 +86,13 @@ PointTable ReadScan(
       break;
   }
   throw Error("'" + path + "' has no extension of a scan format " + KnownExtensions());
+}
+
+bool ScanReadsInPieces(const std::string& path)
+{
+  const ScanFormat format = ScanFormatFromPath(path);
+  return format == ScanFormat::Las ||
+    (format == ScanFormat::Ply && PlyReadsInPieces(ReadPlyLayout(path)));
 }
 
 void WriteScan(const PointTable& table, const std::string& path, const ScanWriteOptions& options,

@@ -39,6 +39,9 @@ struct ScanReadOptions
 {
   /// The columns of a text file (see TextColumnsFile.h); empty: from the file.
   std::string Columns;
+  /// The part of the points to read where the file's records have one size (ScanReadsInPieces:
+  /// LAS, a binary PLY point cloud); the other formats are read whole whatever it says.
+  ScanPiece Piece;
 };
 
 struct ScanWriteOptions
@@ -51,6 +54,10 @@ struct ScanWriteOptions
 /// or truncated, or its extension is not one of ScanExtensions().
 PointTable ReadScan(const std::string& path, const ScanReadOptions& options = {},
   const ProgressFunction& progress = {});
+
+/// Whether ReadScan reads a piece of `path` alone (LAS, a binary PLY point cloud), not the
+/// whole file. Throws Error as ReadScan for a PLY whose header is malformed.
+bool ScanReadsInPieces(const std::string& path);
 
 /// Writes `table` in the format of the extension of `path`. Throws Error naming the file.
 void WriteScan(const PointTable& table, const std::string& path,

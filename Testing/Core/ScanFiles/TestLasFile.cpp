@@ -73,9 +73,9 @@ TEST(LasFile, EveryPointFormatRoundTrips)
   }
 }
 
-TEST(LasFile, AFileOfManyPiecesIsReadWhole)
+TEST(LasFile, AFileOfManyChunksIsReadWhole)
 {
-  // 100,000 records of 34 bytes: the reader's pieces of a megabyte, split over the threads, the
+  // 100,000 records of 34 bytes: the reader's chunks of a megabyte, split over the threads, the
   // last one short
   TemporaryFolder folder;
   const PointTable table = SyntheticScan(100000);

@@ -106,6 +106,7 @@ TEST(PlyFile, EveryEncodingReadsEveryProperty)
   {
     SCOPED_TRACE(name);
     ExpectTheSquare(ReadPly(folder.File(name)));
+    ExpectTheSquare(ReadPly(folder.File(name), {}, ScanPiece{ 1, 2 })); // (a mesh: whole)
     const PlyLayout layout = ReadPlyLayout(folder.File(name));
     EXPECT_EQ(layout.Binary, std::string(name) != "ascii.ply");
     EXPECT_EQ(layout.Vertices, 4u);
@@ -113,9 +114,9 @@ TEST(PlyFile, EveryEncodingReadsEveryProperty)
   }
 }
 
-TEST(PlyFile, AFileOfManyPiecesIsReadWholeAndThenItsFaces)
+TEST(PlyFile, AFileOfManyChunksIsReadWholeAndThenItsFaces)
 {
-  // 300,000 vertices of 14 bytes: the readers' pieces of a megabyte, split over the threads,
+  // 300,000 vertices of 14 bytes: the readers' chunks of a megabyte, split over the threads,
   // the last one short; the faces after them read on from where the vertices end
   const int n = 300000;
   TemporaryFolder folder;
@@ -140,6 +141,8 @@ TEST(PlyFile, AFileOfManyPiecesIsReadWholeAndThenItsFaces)
     testing::WriteText(folder.File("many.ply"), data);
     const PointTable table = ReadPly(folder.File("many.ply"));
     ASSERT_EQ(table.Size(), static_cast<std::size_t>(n));
+    // a piece of a cloud with faces after it is still the mesh's: read whole
+    EXPECT_EQ(ReadPly(folder.File("many.ply"), {}, ScanPiece{ 2, 3 }).Size(), table.Size());
     const PointColumn* intensity = table.Find("intensity");
     ASSERT_TRUE(intensity);
     int wrong = 0;
