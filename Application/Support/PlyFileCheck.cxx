@@ -1,6 +1,8 @@
 // PointDetail application support: the check of a PLY file (see PlyFileCheck.h).
 #include "PlyFileCheck.h"
 
+#include "ByteOrder.h"
+#include "PlyFile.h"
 #include "TextParsing.h"
 
 #include <algorithm>
@@ -16,133 +18,30 @@ namespace pointdetail::io::detail
 namespace
 {
 
-enum class PlyType
-{
-  Int8,
-  UInt8,
-  Int16,
-  UInt16,
-  Int32,
-  UInt32,
-  Float32,
-  Float64
-};
+using scan::ValueType;
 
-bool PlyTypeFromName(std::string_view name, PlyType& type)
+bool PlyTypeIsInteger(ValueType type)
 {
-  static const std::pair<const char*, PlyType> names[] = { { "char", PlyType::Int8 },
-    { "int8", PlyType::Int8 }, { "uchar", PlyType::UInt8 }, { "uint8", PlyType::UInt8 },
-    { "short", PlyType::Int16 }, { "int16", PlyType::Int16 }, { "ushort", PlyType::UInt16 },
-    { "uint16", PlyType::UInt16 }, { "int", PlyType::Int32 }, { "int32", PlyType::Int32 },
-    { "uint", PlyType::UInt32 }, { "uint32", PlyType::UInt32 }, { "float", PlyType::Float32 },
-    { "float32", PlyType::Float32 }, { "double", PlyType::Float64 },
-    { "float64", PlyType::Float64 } };
-  for (const auto& [typeName, value] : names)
-  {
-    if (name == typeName)
-    {
-      type = value;
-      return true;
-    }
-  }
-  return false;
+  return type != ValueType::Float32 && type != ValueType::Float64;
 }
 
-std::size_t PlyTypeSize(PlyType type)
+double ReadPlyBinaryValue(const unsigned char* bytes, ValueType type, bool bigEndian)
 {
-  switch (type)
-  {
-    case PlyType::Int8:
-    case PlyType::UInt8:
-      return 1;
-    case PlyType::Int16:
-    case PlyType::UInt16:
-      return 2;
-    case PlyType::Int32:
-    case PlyType::UInt32:
-    case PlyType::Float32:
-      return 4;
-    case PlyType::Float64:
-      return 8;
-  }
-  return 0;
-}
-
-bool PlyTypeIsInteger(PlyType type)
-{
-  return type != PlyType::Float32 && type != PlyType::Float64;
-}
-
-double ReadPlyBinaryValue(const unsigned char* bytes, PlyType type, bool bigEndian)
-{
-  unsigned char buffer[8];
-  const std::size_t size = PlyTypeSize(type);
-  static const bool hostIsBig = [] {
-    const std::uint16_t probe = 1;
-    unsigned char first;
-    std::memcpy(&first, &probe, 1);
-    return first == 0;
-  }();
+  const std::size_t size = scan::ValueSize(type);
+  std::uint8_t native[8];
   for (std::size_t i = 0; i < size; ++i)
   {
-    buffer[i] = bigEndian != hostIsBig ? bytes[size - 1 - i] : bytes[i];
+    native[i] = bigEndian == scan::detail::HostIsLittleEndian ? bytes[size - 1 - i] : bytes[i];
   }
-  switch (type)
-  {
-    case PlyType::Int8:
-    {
-      std::int8_t v;
-      std::memcpy(&v, buffer, 1);
-      return v;
-    }
-    case PlyType::UInt8:
-      return buffer[0];
-    case PlyType::Int16:
-    {
-      std::int16_t v;
-      std::memcpy(&v, buffer, 2);
-      return v;
-    }
-    case PlyType::UInt16:
-    {
-      std::uint16_t v;
-      std::memcpy(&v, buffer, 2);
-      return v;
-    }
-    case PlyType::Int32:
-    {
-      std::int32_t v;
-      std::memcpy(&v, buffer, 4);
-      return v;
-    }
-    case PlyType::UInt32:
-    {
-      std::uint32_t v;
-      std::memcpy(&v, buffer, 4);
-      return v;
-    }
-    case PlyType::Float32:
-    {
-      float v;
-      std::memcpy(&v, buffer, 4);
-      return v;
-    }
-    case PlyType::Float64:
-    {
-      double v;
-      std::memcpy(&v, buffer, 8);
-      return v;
-    }
-  }
-  return 0;
+  return scan::LoadValue(native, type);
 }
 
 struct PlyProperty
 {
   std::string Name;
   bool IsList = false;
-  PlyType CountType = PlyType::UInt8;
-  PlyType ValueType = PlyType::Float32;
+  ValueType CountType = ValueType::UInt8;
+  ValueType Type = ValueType::Float32;
   // what the walk checks: a finite coordinate, or face indices in range
   bool IsCoordinate = false;
   bool IsFaceIndices = false;
@@ -248,13 +147,13 @@ bool ParsePlyHeader(LineCursor& cursor, const std::string& path, PlyEncoding& en
       {
         property.IsList = true;
         property.Name = std::string(tokens[4]);
-        ok = PlyTypeFromName(tokens[2], property.CountType) &&
-          PlyTypeFromName(tokens[3], property.ValueType) && PlyTypeIsInteger(property.CountType);
+        ok = scan::PlyValueType(tokens[2], property.CountType) &&
+          scan::PlyValueType(tokens[3], property.Type) && PlyTypeIsInteger(property.CountType);
       }
       else if (tokens.size() == 3)
       {
         property.Name = std::string(tokens[2]);
-        ok = PlyTypeFromName(tokens[1], property.ValueType);
+        ok = scan::PlyValueType(tokens[1], property.Type);
       }
       if (!ok)
       {
@@ -267,7 +166,7 @@ bool ParsePlyHeader(LineCursor& cursor, const std::string& path, PlyEncoding& en
         (property.Name == "x" || property.Name == "y" || property.Name == "z");
       property.IsFaceIndices = element.Name == "face" && property.IsList &&
         (property.Name == "vertex_indices" || property.Name == "vertex_index");
-      if (property.IsFaceIndices && !PlyTypeIsInteger(property.ValueType))
+      if (property.IsFaceIndices && !PlyTypeIsInteger(property.Type))
       {
         error = where + "the face indices must have an integer type";
         return false;
@@ -408,7 +307,7 @@ bool CheckPlyAsciiBody(LineCursor& cursor, const std::string& path,
               std::to_string(tokens.size()) + ")";
             return false;
           }
-          const bool isInteger = PlyTypeIsInteger(property.ValueType);
+          const bool isInteger = PlyTypeIsInteger(property.Type);
           double value = 0;
           long long index = 0;
           if (isInteger ? !ParseInteger(tokens[t], index) : !ParseNumber(tokens[t], value))
@@ -467,7 +366,7 @@ bool CheckPlyBinaryBody(const std::string& contents, std::size_t position, bool 
         double listSize = 1;
         if (property.IsList)
         {
-          const std::size_t countSize = PlyTypeSize(property.CountType);
+          const std::size_t countSize = scan::ValueSize(property.CountType);
           if (size - position < countSize)
           {
             return truncated();
@@ -481,7 +380,7 @@ bool CheckPlyBinaryBody(const std::string& contents, std::size_t position, bool 
             return false;
           }
         }
-        const std::size_t valueSize = PlyTypeSize(property.ValueType);
+        const std::size_t valueSize = scan::ValueSize(property.Type);
         // listSize is below 2^32, so this does not overflow
         const double needed = listSize * static_cast<double>(valueSize);
         if (static_cast<double>(size - position) < needed)
@@ -493,7 +392,7 @@ bool CheckPlyBinaryBody(const std::string& contents, std::size_t position, bool 
           for (long long k = 0; k < static_cast<long long>(listSize); ++k)
           {
             const double value =
-              ReadPlyBinaryValue(bytes + position + k * valueSize, property.ValueType, bigEndian);
+              ReadPlyBinaryValue(bytes + position + k * valueSize, property.Type, bigEndian);
             if (property.IsCoordinate && !std::isfinite(value))
             {
               error = path + ": vertex " + std::to_string(item) + " has a coordinate that is " +

@@ -50,26 +50,6 @@ enum class PlyEncoding
   Big
 };
 
-bool PlyType(const std::string& name, ValueType& type)
-{
-  static const std::pair<const char*, ValueType> types[] = { { "char", ValueType::Int8 },
-    { "int8", ValueType::Int8 }, { "uchar", ValueType::UInt8 }, { "uint8", ValueType::UInt8 },
-    { "short", ValueType::Int16 }, { "int16", ValueType::Int16 }, { "ushort", ValueType::UInt16 },
-    { "uint16", ValueType::UInt16 }, { "int", ValueType::Int32 }, { "int32", ValueType::Int32 },
-    { "uint", ValueType::UInt32 }, { "uint32", ValueType::UInt32 }, { "float", ValueType::Float32 },
-    { "float32", ValueType::Float32 }, { "double", ValueType::Float64 },
-    { "float64", ValueType::Float64 } };
-  for (const auto& [spelling, t] : types)
-  {
-    if (name == spelling)
-    {
-      type = t;
-      return true;
-    }
-  }
-  return false;
-}
-
 struct PlyHeader
 {
   PlyEncoding Encoding = PlyEncoding::Ascii;
@@ -133,8 +113,8 @@ PlyHeader ParseHeader(LineReader& lines)
     {
       PlyProperty p;
       const bool list = f.size() == 5 && f[1] == "list";
-      if ((list && PlyType(std::string(f[2]), p.CountType) && PlyType(std::string(f[3]), p.Type)) ||
-        (f.size() == 3 && PlyType(std::string(f[1]), p.Type)))
+      if ((list && PlyValueType(f[2], p.CountType) && PlyValueType(f[3], p.Type)) ||
+        (f.size() == 3 && PlyValueType(f[1], p.Type)))
       {
         p.List = list;
         p.Name = std::string(f.back());
@@ -546,6 +526,26 @@ void ReadBinaryVertices(const PlyElement& vertex, const std::vector<PropertyTarg
     1);
 }
 } // namespace
+
+bool PlyValueType(std::string_view name, ValueType& type)
+{
+  static const std::pair<const char*, ValueType> types[] = { { "char", ValueType::Int8 },
+    { "int8", ValueType::Int8 }, { "uchar", ValueType::UInt8 }, { "uint8", ValueType::UInt8 },
+    { "short", ValueType::Int16 }, { "int16", ValueType::Int16 }, { "ushort", ValueType::UInt16 },
+    { "uint16", ValueType::UInt16 }, { "int", ValueType::Int32 }, { "int32", ValueType::Int32 },
+    { "uint", ValueType::UInt32 }, { "uint32", ValueType::UInt32 }, { "float", ValueType::Float32 },
+    { "float32", ValueType::Float32 }, { "double", ValueType::Float64 },
+    { "float64", ValueType::Float64 } };
+  for (const auto& [spelling, t] : types)
+  {
+    if (name == spelling)
+    {
+      type = t;
+      return true;
+    }
+  }
+  return false;
+}
 
 PlyLayout ReadPlyLayout(const std::string& path)
 {

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace pointdetail::scan
 {
@@ -26,6 +27,10 @@ struct PlyLayout
   /// Whether the faces hold their vertex index lists alone (no colours or flags of their own).
   bool FacesHoldIndicesOnly = true;
 };
+
+/// The value type a PLY header names ("uchar", "float32", ...); false for a name PLY does not
+/// have.
+bool PlyValueType(std::string_view name, ValueType& type);
 
 /// Reads the header of the PLY file at `path` only. Throws Error as ReadPly for a malformed one.
 PlyLayout ReadPlyLayout(const std::string& path);
