@@ -136,7 +136,7 @@ class ByteStream
 {
 public:
   ByteStream(InputFile& file, std::uint64_t offset, bool big)
-    : File_(file)
+    : File(file)
     , Next(offset)
     , Big(big)
   {
@@ -155,15 +155,15 @@ public:
       this->End -= this->Begin;
       this->Begin = 0;
       const std::size_t want = std::max<std::size_t>(size, std::size_t(8) << 20);
-      const std::uint64_t left = this->File_.Size() - std::min(this->File_.Size(), this->Next);
+      const std::uint64_t left = this->File.Size() - std::min(this->File.Size(), this->Next);
       const std::size_t read = static_cast<std::size_t>(std::min<std::uint64_t>(want, left));
       this->Buffer.resize(this->End + read);
-      this->File_.ReadAt(this->Next, this->Buffer.data() + this->End, read, what);
+      this->File.ReadAt(this->Next, this->Buffer.data() + this->End, read, what);
       this->End += read;
       this->Next += read;
       if (this->End < size)
       {
-        throw Error("'" + this->File_.Path() + "' is truncated: " + what + " runs past its end");
+        throw Error("'" + this->File.Path() + "' is truncated: " + what + " runs past its end");
       }
     }
     const std::uint8_t* at = this->Buffer.data() + this->Begin;
@@ -183,7 +183,7 @@ public:
 
   bool Swapped() const { return this->Big == detail::HostIsLittleEndian; }
 
-  InputFile& File() { return this->File_; }
+  InputFile& Source() { return this->File; }
   // the file offset of the next byte Take gives
   std::uint64_t Position() const { return this->Next - (this->End - this->Begin); }
 
@@ -196,16 +196,16 @@ public:
       return;
     }
     const std::uint64_t to = this->Position() + size;
-    if (to > this->File_.Size() || to < size)
+    if (to > this->File.Size() || to < size)
     {
-      throw Error("'" + this->File_.Path() + "' is truncated: " + what + " runs past its end");
+      throw Error("'" + this->File.Path() + "' is truncated: " + what + " runs past its end");
     }
     this->Begin = this->End = 0;
     this->Next = to;
   }
 
 private:
-  InputFile& File_;
+  InputFile& File;
   std::vector<std::uint8_t> Buffer;
   std::size_t Begin = 0, End = 0;
   std::uint64_t Next;
@@ -312,6 +312,26 @@ void StoreValue(const PropertyTarget& target, std::size_t i, double value, Point
   }
 }
 
+void CheckListLength(double count, const PlyElement& element, const std::string& path)
+{
+  if (!(count >= 0.0) || count > 1e6)
+  {
+    throw Error("'" + path + "': a list of element '" + element.Name + "' holds " +
+      std::to_string(count) + " values");
+  }
+}
+
+// Face `face`'s corner `value` must be one of the `n` vertices.
+void CheckFaceCorner(double value, std::uint64_t face, std::int64_t n, const std::string& path)
+{
+  if (!(value >= 0.0 && value < static_cast<double>(n)))
+  {
+    throw Error("'" + path + "': face " + std::to_string(face) + " uses the vertex " +
+      std::to_string(value) + ", which the file does not have (" + std::to_string(n) +
+      " vertices)");
+  }
+}
+
 // The value of type T at `in`, in the file's byte order
 template <typename T>
 T Load(const std::uint8_t* in, bool swap)
@@ -338,23 +358,14 @@ void ReadBinaryFaceLists(
       {
         const double count =
           static_cast<double>(Load<Count>(bytes.Take(countSize, "a face"), swap));
-        if (!(count >= 0.0) || count > 1e6)
-        {
-          throw Error("'" + path + "': a list of element '" + element.Name + "' holds " +
-            std::to_string(count) + " values");
-        }
+        CheckListLength(count, element, path);
         const std::size_t corners = static_cast<std::size_t>(count);
         const std::uint8_t* at = bytes.Take(corners * indexSize, "a face");
         table.FaceOffsets.push_back(static_cast<std::int64_t>(table.FaceIndices.size()));
         for (std::size_t k = 0; k < corners; ++k)
         {
           const double value = static_cast<double>(Load<IndexType>(at + k * indexSize, swap));
-          if (!(value >= 0.0 && value < static_cast<double>(n)))
-          {
-            throw Error("'" + path + "': face " + std::to_string(e) + " uses the vertex " +
-              std::to_string(value) + ", which the file does not have (" + std::to_string(n) +
-              " vertices)");
-          }
+          CheckFaceCorner(value, e, n, path);
           table.FaceIndices.push_back(static_cast<std::int64_t>(value));
         }
       }
@@ -413,11 +424,7 @@ void ReadFaces(const PlyElement& element, PlyEncoding encoding, ByteStream* byte
     for (const PlyProperty& p : element.Properties)
     {
       const double count = p.List ? next(p.CountType) : 1.0;
-      if (!(count >= 0.0) || count > 1e6)
-      {
-        throw Error("'" + path + "': a list of element '" + element.Name + "' holds " +
-          std::to_string(count) + " values");
-      }
+      CheckListLength(count, element, path);
       const bool indices = faces && &p == &*index;
       if (indices)
       {
@@ -428,12 +435,7 @@ void ReadFaces(const PlyElement& element, PlyEncoding encoding, ByteStream* byte
         const double value = next(p.Type);
         if (indices)
         {
-          if (!(value >= 0.0 && value < static_cast<double>(n)))
-          {
-            throw Error("'" + path + "': face " + std::to_string(e) + " uses the vertex " +
-              std::to_string(value) + ", which the file does not have (" + std::to_string(n) +
-              " vertices)");
-          }
+          CheckFaceCorner(value, e, n, path);
           table.FaceIndices.push_back(static_cast<std::int64_t>(value));
         }
       }
@@ -510,7 +512,7 @@ void ReadBinaryVertices(const PlyElement& vertex, const std::vector<PropertyTarg
       for (std::size_t p = begin; p < end; ++p)
       {
         const std::size_t first = p * chunk, count = std::min(chunk, n - first);
-        bytes.File().ReadAtConcurrently(
+        bytes.Source().ReadAtConcurrently(
           from + first * stride, records.data(), count * stride, "the vertices");
         for (std::size_t k = 0; k < targets.size(); ++k)
         {
