@@ -11,7 +11,14 @@
  * then carries more of the shape); more levels follow the points more closely.
  *
  * The fit starts from the least-squares affine map of (u,v) to the points, which a cubic
- * B-spline reproduces exactly: a planar patch gives a planar base surface.
+ * B-spline reproduces exactly: a planar patch gives a planar base surface. FitMethod says how
+ * each level is fitted: by default (Automatic) as the least-squares fit at its resolution, the
+ * best its lattice can represent, so that a coarse level stands on the surface and the levels'
+ * frequency bands separate (MBA's local averages make a coarse level a smoothed copy of the data
+ * that sinks into its curvature: 0.012 inside a unit sphere at 3 levels); beyond a finest lattice
+ * of 16,384 spans (128 x 128), where the solve of the finest level's normal equations costs more
+ * than the paper's approximation of every level, by that approximation (Approximation, also to
+ * be chosen).
  *
  * Input: a vtkPolyData (points, with or without cells) with a 2-component point array `UV` (from
  * vtkMeshlessParameterization). With FitOnSimplifiedSubset, only the points whose `Simplified`
@@ -28,9 +35,9 @@
  * the base surface's unit `Normals`; all input arrays are passed.
  *
  * Split over processes (vtkPointDetailAlgorithm): the fit is made of sums over the points (the
- * affine start's moments, each level's delta and omega per control point, the residuals), which
- * are added across processes: every process outputs the serial lattice, and output 1 for its
- * own points.
+ * affine start's moments, each level's span moments or delta and omega per control point, the
+ * residuals), which are added across processes: every process outputs the serial lattice, and
+ * output 1 for its own points.
  *
  * @sa vtkMeshlessParameterization vtkGeometricDetailExtraction vtkGeometricDetailMapping
  */
@@ -55,6 +62,23 @@ public:
    */
   vtkSetClampMacro(NumberOfLevels, int, 1, 16);
   vtkGetMacro(NumberOfLevels, int);
+  ///@}
+
+  ///@{
+  /**
+   * How each level is fitted (pointdetail::LevelFit): Automatic (0, the default),
+   * LeastSquares (1) or Approximation (2, the paper's MBA).
+   */
+  enum FitMethods
+  {
+    AUTOMATIC = 0,
+    LEAST_SQUARES = 1,
+    APPROXIMATION = 2
+  };
+  vtkSetClampMacro(FitMethod, int, AUTOMATIC, APPROXIMATION);
+  vtkGetMacro(FitMethod, int);
+  void SetFitMethodToLeastSquares() { this->SetFitMethod(LEAST_SQUARES); }
+  void SetFitMethodToApproximation() { this->SetFitMethod(APPROXIMATION); }
   ///@}
 
   ///@{
@@ -105,6 +129,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfLevels = 5;
+  int FitMethod = AUTOMATIC;
   int InitialLatticeSize[2] = { 2, 2 };
   bool FitOnSimplifiedSubset = false;
   double ParameterBounds[4] = { 0.0, 1.0, 0.0, 1.0 };

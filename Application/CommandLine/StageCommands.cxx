@@ -204,6 +204,7 @@ Runner DeclareFit(CLI::App& command)
     vtkNew<vtkMultilevelBSplineSurface> Fit;
     std::string Input, Lattice, Base;
     int Levels = Fit->GetNumberOfLevels();
+    std::string Method = "automatic";
     std::vector<double> InitialSize;
     bool SimplifiedSubset = false, Quiet = false;
   };
@@ -212,6 +213,13 @@ Runner DeclareFit(CLI::App& command)
   AddDataFile(command, "--lattice", o->Lattice, "the base surface's control lattice");
   AddOptionalFile(command, "--base", o->Base, "the base surface at every point");
   Bounded(AddInteger(command, "--levels", o->Levels, "number of levels"), 1, 16);
+  command
+    .add_option("--method", o->Method,
+      "each level: the least-squares fit at its resolution (least-squares; automatic up to a "
+      "finest lattice of 16,384 spans) or the paper's local approximation (approximation)")
+    ->type_name("M")
+    ->check(CLI::IsMember({ "automatic", "least-squares", "approximation" }))
+    ->capture_default_str();
   AddNumbers(command, "--initial-size", o->InitialSize, "M[,N]",
     "spans of the coarsest lattice in u and v (default 2)", 1, 2);
   command.add_flag("--simplified-subset", o->SimplifiedSubset,
@@ -222,6 +230,9 @@ Runner DeclareFit(CLI::App& command)
     vtkMultilevelBSplineSurface* fit = o->Fit;
     fit->SetInputData(input);
     fit->SetNumberOfLevels(o->Levels);
+    fit->SetFitMethod(o->Method == "least-squares" ? vtkMultilevelBSplineSurface::LEAST_SQUARES
+        : o->Method == "approximation"             ? vtkMultilevelBSplineSurface::APPROXIMATION
+                                                   : vtkMultilevelBSplineSurface::AUTOMATIC);
     if (!o->InitialSize.empty())
     {
       fit->SetInitialLatticeSize(

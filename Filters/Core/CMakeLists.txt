@@ -40,8 +40,10 @@ pointdetail_core_stage(Geometry BELOW Common SOURCES
 pointdetail_core_stage(BaseSurface BELOW Geometry SOURCES
   BSplineLattice.cpp
   BlendingFunction.cpp
+  LeastSquaresLevel.cpp
   MultilevelBSplineFit.cpp
-  ParameterDomainInterpolator.cpp)
+  ParameterDomainInterpolator.cpp
+  SpanMoments.cpp)
 
 # stage 1: the disk-like patch around a seed and its boundary loop
 pointdetail_core_stage(Selection BELOW Geometry SOURCES

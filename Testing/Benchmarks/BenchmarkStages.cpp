@@ -185,6 +185,25 @@ void FitSimplifiedSubset(benchmark::State& state)
   FitEightLevels(state, true);
 }
 
+// Six levels from 2 x 2 spans (the filter's default lattice) at every point, each level the
+// least-squares fit (range 1: 0) or the paper's approximation (1), as issue measurements are made
+void FitSixLevels(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  MultilevelFitOptions options;
+  options.NumberOfLevels = 6;
+  options.Method = state.range(1) == 0 ? LevelFit::LeastSquares : LevelFit::Approximation;
+  double rms = 0.0;
+  for (auto _ : state)
+  {
+    const auto fit = FitMultilevelBSpline(f.Parameters.UV, f.Patch.Points, {}, options);
+    rms = fit.LevelResiduals.back();
+    benchmark::DoNotOptimize(fit);
+  }
+  Counters(state, f.Patch.Points.size());
+  state.counters["rms"] = rms;
+}
+
 void Extract(benchmark::State& state)
 {
   const Fixture& f = Get(state.range(0));
@@ -438,6 +457,7 @@ BENCHMARK(ParameterizeEveryPoint)
   ->Iterations(1);
 BENCHMARK(FitAllPoints)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(FitSimplifiedSubset)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(FitSixLevels)->Args({ 1000000, 0 })->Args({ 1000000, 1 })->Unit(benchmark::kMillisecond);
 BENCHMARK(Extract)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(MapAll)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(MapAfterLocalEdit)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);

@@ -1,6 +1,7 @@
 add_executable(PointDetailCoreTests
   BaseSurface/TestBSplineLattice.cpp
   BaseSurface/TestBlendingFunction.cpp
+  BaseSurface/TestLeastSquaresLevel.cpp
   BaseSurface/TestMultilevelBSplineFit.cpp
   Common/TestLargeBuffer.cpp
   Common/TestParallel.cpp

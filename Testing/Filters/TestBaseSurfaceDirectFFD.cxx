@@ -70,14 +70,15 @@ TEST(BaseSurfaceDirectFFD, MovesTheBaseSurfaceThroughTheTargets)
   EXPECT_LT(
     ffd->GetOutput()->GetFieldData()->GetArray("MaximumConstraintError")->GetComponent(0, 0),
     1e-9 * diagonal);
-  // the detail rides on the edit: the bump top rises with the base
+  // the detail rides on the edit: the bump's top rose with the base to the target (to a tenth
+  // of the bump's height, which the base of 8 spans mostly holds; unedited, the top is at 0.02)
   const Points3 mapped = GetPoints(mapping->GetOutput());
   double top = -1.0;
   for (const auto& p : mapped)
   {
     top = std::max(top, p.z());
   }
-  EXPECT_GT(top, 0.3);
+  EXPECT_NEAR(top, 0.3, 0.1 * 0.02);
 }
 
 TEST(BaseSurfaceDirectFFD, BadConstraintsFailWithAClearError)

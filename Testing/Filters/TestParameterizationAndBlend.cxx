@@ -170,8 +170,17 @@ TEST(GeometricDetailBlendFilter, TakesTheSourceInsideAndTheTargetOutside)
     // what the bases leave)
     EXPECT_LE((blended[i] - own[i]).norm(), f * 0.12) << i;
   }
-  // the source's big bump arrived: its detail top is most of its 0.05 height
-  EXPECT_GT(topInside, 0.03);
+  // the source's big bump arrived: inside, the detail is the source's (the part of its 0.05
+  // bump that the source's base of 4 spans does not hold)
+  const Points3 sourceOwn = GetVectors(sourceDetail->GetOutput(), "Detail");
+  double sourceTop = 0.0;
+  for (std::size_t i = 0; i < sourceOwn.size(); ++i)
+  {
+    if ((source.UV[i] - Vector2(0.5, 0.5)).norm() < 0.25)
+      sourceTop = std::max(sourceTop, sourceOwn[i].z());
+  }
+  EXPECT_NEAR(topInside, sourceTop, 0.05 * sourceTop);
+  EXPECT_GT(sourceTop, 0.25 * 0.05);
 
   // SourceDetailScale scales what is blended in, nothing else
   blend->SetSourceDetailScale(2.0);

@@ -39,7 +39,9 @@ struct Scan
   double SeedFraction;
   double RadiusFraction;
   // faces an edit may turn against the edited base surface on a low-poly scan whose base
-  // curves more tightly than its detail is high (see the README's known limitations)
+  // curves more tightly than its detail is high (see the README's known limitations; the
+  // least-squares levels follow the shape more closely than MBA's averages, and the twist turns
+  // one of nefertiti's faces, where MBA's base turned none)
   Index KnownEditFolds = 0;
 };
 
@@ -286,7 +288,7 @@ TEST_P(RealScanEditing, EveryOperatorKeepsTheDetailWithoutFoldOvers)
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealScanEditing,
-  ::testing::Values(Scan{ "stanford-bunny.obj", 0.3, 0.15 }, Scan{ "nefertiti.obj", 0.5, 0.15 },
+  ::testing::Values(Scan{ "stanford-bunny.obj", 0.3, 0.15 }, Scan{ "nefertiti.obj", 0.5, 0.15, 1 },
     Scan{ "ogre.obj", 0.6, 0.12 }, Scan{ "homer.obj", 0.8, 0.12, 1 },
     Scan{ "spot.obj", 0.8, 0.15 }),
   [](const ::testing::TestParamInfo<Scan>& info) {

@@ -210,4 +210,16 @@ MUTANTS = [
          why="every rank reads the whole LAS instead of its piece",
          targets=["PointDetailFilters", "PointDetailFiltersPython"],
          tests=r"^(python\.pipeline|parallel\.redistribution\..*)$"),
+    # issue 17: faithful levels
+    dict(name="span-moments-carried-to-the-wrong-half",
+         file="Filters/Core/BaseSurface/SpanMoments.cpp",
+         old="const auto carry = std::array{ Carry(0), Carry(1) };",
+         new="const auto carry = std::array{ Carry(1), Carry(0) };",
+         why="a coarser level's span moments put each child span in the other half"),
+    dict(name="stretch-handle-short-of-its-move",
+         file="Filters/Core/Editing/HandleStretch.cpp",
+         old="  if (got.squaredNorm() > 0.0)",
+         new="  if (options.Coarsening > 0 && got.squaredNorm() > 0.0)",
+         why="a stretch at the finest level leaves the handle short of its move where a supporting control point stands off the surface",
+         targets=["PointDetailEditorTests"], tests=r"^editor\.widgets$"),
 ]

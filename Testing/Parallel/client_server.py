@@ -56,7 +56,7 @@ selection.Radius = 0.35
 parameterization = MeshlessParameterization(Input=selection)
 parameterization.SimplifiedPointCount = 800
 fit = MultilevelBSplineSurface(Input=parameterization)
-fit.NumberOfLevels = 5
+fit.NumberOfLevels = 3  # (8 spans: the ripple of the patch stays detail)
 extraction = GeometricDetailExtraction(Input=parameterization, Lattice=servermanager.OutputPort(fit, 0))
 mapping = GeometricDetailMapping(Input=extraction, Lattice=servermanager.OutputPort(fit, 0))
 mapping.DetailScale = 0.5
@@ -67,7 +67,7 @@ server_lattice = servermanager.Fetch(fit, 0, idx=0)
 # here, serially, with the module
 s = run("vtkPointPatchSelection", cloud, False, SeedPoint=(0.55, 0.5, 0.0), Radius=0.35).GetOutput()
 p = run("vtkMeshlessParameterization", s, False, SimplifiedPointCount=800).GetOutput()
-lattice = run("vtkMultilevelBSplineSurface", p, False, NumberOfLevels=5).GetOutput(0)
+lattice = run("vtkMultilevelBSplineSurface", p, False, NumberOfLevels=3).GetOutput(0)
 e = run("vtkGeometricDetailExtraction", [p, lattice], False).GetOutput()
 expected = run("vtkGeometricDetailMapping", [e, lattice], False, DetailScale=0.5).GetOutput()
 

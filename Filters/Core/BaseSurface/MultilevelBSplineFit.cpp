@@ -2,7 +2,9 @@
 
 #include "CubicBSpline.h"
 #include "Error.h"
+#include "LeastSquaresLevel.h"
 #include "Parallel.h"
+#include "SpanMoments.h"
 
 #include <Eigen/Dense>
 
@@ -82,6 +84,86 @@ BSplineLattice FitAffine(const Points2& uv, const Points3& xyz, double n, int sp
     }
   }
   return lattice;
+}
+
+// An orthonormal frame of the affine lattice `affine`: its slope along u, the part of its slope
+// along v across that, and their normal (the identity where the slopes do not span a plane).
+Eigen::Matrix3d AffineFrame(const BSplineLattice& affine)
+{
+  const Vector3 du = affine(1, 0) - affine(0, 0), dv = affine(0, 1) - affine(0, 0);
+  const Vector3 normal = du.cross(dv);
+  if (!(normal.norm() > 1e-12 * du.norm() * dv.norm()) || du.norm() == 0.0)
+  {
+    return Eigen::Matrix3d::Identity();
+  }
+  Eigen::Matrix3d frame;
+  frame.col(0) = du.normalized();
+  frame.col(2) = normal.normalized();
+  frame.col(1) = frame.col(2).cross(frame.col(0));
+  return frame;
+}
+
+bool UsesLeastSquares(const MultilevelFitOptions& options)
+{
+  if (options.Method != LevelFit::Automatic)
+  {
+    return options.Method == LevelFit::LeastSquares;
+  }
+  const double finest = static_cast<double>(options.InitialSpansU) *
+    static_cast<double>(options.InitialSpansV) * std::pow(4.0, options.NumberOfLevels - 1);
+  return finest <= 16384.0;
+}
+
+// Every level the least-squares fit at its resolution of what is not affine (`residual`),
+// started from the coarser levels' surface; added to `result.Lattice`, the affine start.
+void FitLevelsByLeastSquares(const Points2& uv, const Points3& residual, double total,
+  const MultilevelFitOptions& options, const ProgressFunction& progress,
+  MultilevelFitResult& result)
+{
+  const ProcessGroup& processes = options.Processes ? *options.Processes : ProcessGroup::Single();
+  const int finer = 1 << (options.NumberOfLevels - 1);
+  // The levels are solved in the affine start's frame (its two slopes and their normal): a
+  // planar patch's residuals then have no normal coordinate at all, which the solve of a level
+  // whose border control points few points reach would otherwise mix in from the rounding of the
+  // other two (a plane stays a plane to 1e-12, not 1e-9).
+  const Eigen::Matrix3d frame = AffineFrame(result.Lattice);
+  Points3 local(residual.size());
+  ParallelFor(0, residual.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c)
+      local[c] = frame.transpose() * residual[c];
+  });
+  // the points summed once over the finest spans, then carried up level by level
+  std::vector<SpanMoments> moments;
+  moments.emplace_back(uv, local, options.InitialSpansU * finer, options.InitialSpansV * finer,
+    options.Bounds, processes);
+  local = Points3();
+  while (static_cast<int>(moments.size()) < options.NumberOfLevels)
+    moments.push_back(moments.back().Coarsened());
+  std::reverse(moments.begin(), moments.end());
+  BSplineLattice affine = result.Lattice;
+  BSplineLattice levels(options.InitialSpansU, options.InitialSpansV, options.Bounds);
+  for (int level = 0; level < options.NumberOfLevels; ++level)
+  {
+    if (level > 0)
+    {
+      affine = affine.Refined();
+      levels = levels.Refined();
+    }
+    double squares = 0.0;
+    levels = FitLevelLeastSquares(moments[static_cast<std::size_t>(level)], levels, squares);
+    result.LevelResiduals.push_back(std::sqrt(squares / total));
+    result.Lattice = affine;
+    for (std::size_t k = 0; k < affine.Size(); ++k)
+      result.Lattice.Points()[k] += frame * levels.Points()[k];
+    if (options.KeepLevels)
+    {
+      for (auto& coarser : result.CumulativeLevels)
+        coarser = coarser.Refined();
+      result.CumulativeLevels.push_back(result.Lattice);
+    }
+    if (progress)
+      progress(static_cast<double>(level + 1) / options.NumberOfLevels);
+  }
 }
 
 } // namespace
@@ -212,6 +294,25 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
     residual[c] = xyzAll[source];
   }
 
+  if (UsesLeastSquares(options))
+  {
+    // (the points in an order of their geometry: a least-squares level amplifies the rounding
+    // of its sums where few points hold a control point, and in this order every sum, from the
+    // affine start's on, is the same whatever order the points came in)
+    const int finer = 1 << (options.NumberOfLevels - 1);
+    const std::vector<std::size_t> order = SpanMoments::GeometricOrder(
+      uv, residual, options.InitialSpansU * finer, options.InitialSpansV * finer, b);
+    Points2 sortedUV(n);
+    Points3 sortedXYZ(n);
+    for (std::size_t c = 0; c < n; ++c)
+    {
+      sortedUV[c] = uv[order[c]];
+      sortedXYZ[c] = residual[order[c]];
+    }
+    uv.swap(sortedUV);
+    residual.swap(sortedXYZ);
+  }
+
   // Start from the least-squares affine map a + b u + c v, which a cubic B-spline reproduces
   // exactly: the levels then fit only what is not affine, a plane stays exactly a plane, and
   // coarse bases are not pulled towards the origin where the data is sparse.
@@ -224,6 +325,11 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
       residual[c] -= result.Lattice.Evaluate(uv[c].x(), uv[c].y());
     }
   });
+  if (UsesLeastSquares(options))
+  {
+    FitLevelsByLeastSquares(uv, residual, total, options, progress, result);
+    return result;
+  }
   int spansU = options.InitialSpansU;
   int spansV = options.InitialSpansV;
   for (int level = 0; level < options.NumberOfLevels; ++level)

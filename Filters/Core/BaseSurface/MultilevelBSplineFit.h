@@ -3,7 +3,9 @@
 //
 // Level 0 fits the points on the coarsest lattice; each further level doubles the spans and
 // fits what the previous levels left. The levels are summed into one lattice by refinement,
-// so the base surface is a single bicubic lattice whatever the number of levels.
+// so the base surface is a single bicubic lattice whatever the number of levels. A level is
+// the least-squares fit at its resolution (LeastSquaresLevel.h) or the paper's local
+// approximation (MultilevelFitOptions::Method).
 #pragma once
 
 #include "BSplineLattice.h"

@@ -11,9 +11,24 @@
 namespace pointdetail
 {
 
+/// How each level is fitted.
+enum class LevelFit
+{
+  /// LeastSquares up to a finest lattice of 16,384 spans (128 x 128), MBA beyond, where the
+  /// solve of the finest level's normal equations (about 0.6 s at 128 x 128, and growing faster
+  /// than the spans) costs more than MBA's passes over a million points
+  Automatic,
+  /// each level the best approximation at its resolution (LeastSquaresLevel.h)
+  LeastSquares,
+  /// the paper's B-spline approximation: a local weighted average per level, one pass over the
+  /// points a level; a coarse level is a smoothed, shrunken copy of the data
+  Approximation
+};
+
 struct MultilevelFitOptions
 {
   int NumberOfLevels = 5;
+  LevelFit Method = LevelFit::Automatic;
   int InitialSpansU = 2; // spans of the coarsest lattice; level k has 2^k times as many
   int InitialSpansV = 2;
   std::array<double, 4> Bounds{ 0.0, 1.0, 0.0, 1.0 }; // parameter domain

@@ -44,11 +44,13 @@ BSplineLattice Translate(const BSplineLattice& lattice, const StretchOptions& op
     return weight > 0.0 ? Vector3(weight * move) : Vector3::Zero();
   };
   BSplineLattice result = EditAtLevel(lattice, options.Coarsening, follow);
-  // on a coarse level the blur of the B-splines leaves the handle short of the full move: scale
-  // the change so that the handle moves exactly as asked
+  // the blur of the B-splines on a coarse level, or a supporting control point that stands off
+  // the surface beyond the inner radius (as a least-squares base's do past the points' border),
+  // leaves the handle short of the full move: scale the change so that the handle moves exactly
+  // as asked
   const Vector3 got = result.Evaluate(options.Handle.x(), options.Handle.y()) -
     lattice.Evaluate(options.Handle.x(), options.Handle.y());
-  if (options.Coarsening > 0 && got.squaredNorm() > 0.0)
+  if (got.squaredNorm() > 0.0)
   {
     const double scale = move.dot(got) / got.squaredNorm();
     for (std::size_t c = 0; c < result.Size(); ++c)

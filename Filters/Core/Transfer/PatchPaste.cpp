@@ -83,7 +83,7 @@ bool Surrounded(const Vector2& q, const Points2& projections, const KdTree<2>& t
 // their base surface normal, which turns away from the plane's.
 std::size_t Cover(const ReferencePlane& plane, const BSplineLattice& lattice, const Points3& host,
   const Points2& hostUV, const IndexList& candidates, const Points3& patch,
-  const PatchPasteOptions& options, PatchPasteResult& result)
+  const Vector3& patchCenter, const PatchPasteOptions& options, PatchPasteResult& result)
 {
   Points2 projections(patch.size());
   for (std::size_t i = 0; i < patch.size(); ++i)
@@ -99,6 +99,7 @@ std::size_t Cover(const ReferencePlane& plane, const BSplineLattice& lattice, co
   const double radius = options.CoverageRadius * result.PatchSpacing;
   std::vector<double> facing(
     candidates.size(), 0.0); // base normal . plane normal, for the surrounded
+  std::vector<double> away(candidates.size(), std::numeric_limits<double>::infinity());
   ParallelFor(0, candidates.size(), [&](std::size_t begin, std::size_t end) {
     std::vector<KdTree<2>::Neighbor> found;
     std::vector<double> angles;
@@ -109,14 +110,19 @@ std::size_t Cover(const ReferencePlane& plane, const BSplineLattice& lattice, co
             plane.Project(host[i]), projections, tree, radius, options.CoverageGap, found, angles))
       {
         facing[k] = lattice.Sample(hostUV[i].x(), hostUV[i].y()).Normal().dot(plane.Normal);
+        away[k] = std::abs((host[i] - patchCenter).dot(plane.Normal));
       }
     }
   });
-  // the plane's normal has no sign of its own: take the side most surrounded points face
+  // The plane's normal has no sign of its own: take the side the surrounded points nearest the
+  // patch face, along the normal (the sheet the patch lies on; where a thin part's two sides are
+  // both surrounded, as many points face each way, and their sum alone was a toss of rounding).
+  const double nearest = *std::min_element(away.begin(), away.end());
   double sum = 0.0;
-  for (double f : facing)
+  for (std::size_t k = 0; k < candidates.size(); ++k)
   {
-    sum += f;
+    if (away[k] <= nearest + 2.0 * result.PatchSpacing)
+      sum += facing[k];
   }
   const double side = sum < 0.0 ? -1.0 : 1.0;
   const double least = std::cos(options.CoverageAngle);
@@ -215,7 +221,7 @@ PatchPasteResult PastePatch(const BSplineLattice& hostLattice, const Points3& ho
   for (int pass = 0; pass < 2; ++pass)
   {
     result.CoveredCount =
-      Cover(result.Plane, hostLattice, host, hostUV, candidates, patch, options, result);
+      Cover(result.Plane, hostLattice, host, hostUV, candidates, patch, center, options, result);
     if (result.CoveredCount < 3)
     {
       throw Error("the patch covers " + std::to_string(result.CoveredCount) +

@@ -149,6 +149,14 @@
         <IntRangeDomain name="range" min="1" max="12"/>
         <Documentation>Levels of the hierarchy: fewer give a smoother base surface.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="FitMethod" command="SetFitMethod" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="Least Squares"/>
+          <Entry value="2" text="Approximation (MBA)"/>
+        </EnumerationDomain>
+        <Documentation>How each level is fitted: the least-squares fit at its resolution (Automatic, up to a finest lattice of 16,384 spans, 128 x 128) or the paper's local approximation, whose coarse levels sink into the surface's curvature.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="InitialLatticeSize" command="SetInitialLatticeSize" number_of_elements="2" default_values="2 2">
         <IntRangeDomain name="range" min="1 1" max="64 64"/>
         <Documentation>Spans of the coarsest lattice along u and v.</Documentation>

@@ -49,11 +49,20 @@ TEST(MultilevelBSplineFit, ReproducesAPlaneExactly)
   }
   MultilevelFitOptions options;
   options.NumberOfLevels = 5;
-  const auto fit = FitMultilevelBSpline(uv, xyz, {}, options);
-  for (const auto& p : fit.Lattice.Points())
+  // every control point on the plane, by either kind of level (the least-squares levels solve
+  // for border control points that few points reach, which lifts the rounding of the points'
+  // coordinates to a few 1e-12)
+  for (LevelFit method : { LevelFit::LeastSquares, LevelFit::Approximation })
   {
-    EXPECT_LT(std::abs((p - origin).dot(normal)), 1e-12);
+    options.Method = method;
+    const auto fit = FitMultilevelBSpline(uv, xyz, {}, options);
+    for (const auto& p : fit.Lattice.Points())
+    {
+      EXPECT_LT(
+        std::abs((p - origin).dot(normal)), method == LevelFit::LeastSquares ? 1e-11 : 1e-12);
+    }
   }
+  options.Method = LevelFit::Automatic;
   // an affine parameterization is reproduced exactly, not only the plane
   Points3 affine;
   for (const auto& q : uv)

@@ -119,7 +119,7 @@ TEST(DetailTransfer, OnlyTheFineBandMovesWhenTheBaseKeepsTheWaves)
   // the source: large waves plus small bumps; the target: a plane
   const std::vector<synthetic::Bump> small = { { 0.5, 0.5, 0.03, 0.004 } };
   auto waves = [](double x, double y) {
-    return 0.05 * std::sin(2 * M_PI * x) * std::sin(2 * M_PI * y);
+    return 0.05 * std::sin(4 * M_PI * x) * std::sin(4 * M_PI * y);
   };
   const auto grid = synthetic::MakeBumpyGrid(120, small, 0.3, 4);
   Points3 source = grid.Points;
@@ -136,15 +136,18 @@ TEST(DetailTransfer, OnlyTheFineBandMovesWhenTheBaseKeepsTheWaves)
     options.Scale = 1.0;
     return TransferDetail(source, grid.UV, {}, plane, planeUV, options);
   };
-  // fine band only: the base (3 levels, 8 spans) keeps the waves, the bump moves
-  const auto fine = transferred(3);
-  double wave = 0.0, bump = 0.0;
+  // fine band only: the base (4 levels, 16 spans, 8 a wave) keeps the waves, the bump moves:
+  // on the plane it stands as high as its detail over the source's base (the part of it the
+  // base, the best surface of 16 spans, does not hold: most of it)
+  const auto fine = transferred(4);
+  double wave = 0.0, bump = 0.0, bumpDetail = 0.0;
   for (std::size_t i = 0; i < fine.Points.size(); ++i)
   {
     const double height = fine.Points[i].z();
     if ((fine.UV[i] - Vector2(0.5, 0.5)).norm() < 0.005)
     {
       bump = std::max(bump, height);
+      bumpDetail = std::max(bumpDetail, fine.SourceDetail[i].z());
     }
     if ((fine.UV[i] - Vector2(0.5, 0.5)).norm() > 0.1 && fine.UV[i].minCoeff() > 0.1 &&
       fine.UV[i].maxCoeff() < 0.9)
@@ -152,9 +155,10 @@ TEST(DetailTransfer, OnlyTheFineBandMovesWhenTheBaseKeepsTheWaves)
       wave = std::max(wave, std::abs(height));
     }
   }
-  EXPECT_NEAR(bump, 0.004, 0.1 * 0.004);
+  EXPECT_NEAR(bump, bumpDetail, 0.05 * bumpDetail);
+  EXPECT_GT(bumpDetail, 0.6 * 0.004);
   EXPECT_LT(wave, 0.05 * 0.1); // less than a tenth of the waves came along
-  // all bands: one level (2 spans) cannot hold the waves, so they move too
+  // all bands: one level (2 spans, a wave each) cannot hold the waves, so they move too
   const auto all = transferred(1);
   double allWave = 0.0;
   for (std::size_t i = 0; i < all.Points.size(); ++i)
