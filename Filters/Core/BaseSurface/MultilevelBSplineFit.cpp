@@ -103,7 +103,9 @@ Eigen::Matrix3d AffineFrame(const BSplineLattice& affine)
   return frame;
 }
 
-bool UsesLeastSquares(const MultilevelFitOptions& options)
+// Whether the levels are least-squares fits (see LevelFit::Automatic) of `total` points (over
+// every process: each decides alike).
+bool UsesLeastSquares(const MultilevelFitOptions& options, double total)
 {
   if (options.Method != LevelFit::Automatic)
   {
@@ -111,7 +113,7 @@ bool UsesLeastSquares(const MultilevelFitOptions& options)
   }
   const double finest = static_cast<double>(options.InitialSpansU) *
     static_cast<double>(options.InitialSpansV) * std::pow(4.0, options.NumberOfLevels - 1);
-  return finest <= 16384.0;
+  return finest <= 16384.0 && finest <= total;
 }
 
 // Every level the least-squares fit at its resolution of what is not affine (`residual`),
@@ -294,7 +296,7 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
     residual[c] = xyzAll[source];
   }
 
-  if (UsesLeastSquares(options))
+  if (UsesLeastSquares(options, total))
   {
     // (the points in an order of their geometry: a least-squares level amplifies the rounding
     // of its sums where few points hold a control point, and in this order every sum, from the
@@ -325,7 +327,7 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
       residual[c] -= result.Lattice.Evaluate(uv[c].x(), uv[c].y());
     }
   });
-  if (UsesLeastSquares(options))
+  if (UsesLeastSquares(options, total))
   {
     FitLevelsByLeastSquares(uv, residual, total, options, progress, result);
     return result;

@@ -14,9 +14,9 @@ namespace pointdetail
 /// How each level is fitted.
 enum class LevelFit
 {
-  /// LeastSquares up to a finest lattice of 16,384 spans (128 x 128), MBA beyond, where the
-  /// solve of the finest level's normal equations (about 0.6 s at 128 x 128, and growing faster
-  /// than the spans) costs more than MBA's passes over a million points
+  /// LeastSquares up to a finest lattice of 16,384 spans (128 x 128) with at least a point a
+  /// span, MBA beyond: there the solve of the finest level's normal equations (about 0.6 s at
+  /// 128 x 128, and growing faster than the spans) costs more than MBA's passes over the points
   Automatic,
   /// each level the best approximation at its resolution (LeastSquaresLevel.h)
   LeastSquares,

@@ -155,7 +155,7 @@
           <Entry value="1" text="Least Squares"/>
           <Entry value="2" text="Approximation (MBA)"/>
         </EnumerationDomain>
-        <Documentation>How each level is fitted: the least-squares fit at its resolution (Automatic, up to a finest lattice of 16,384 spans, 128 x 128) or the paper's local approximation, whose coarse levels sink into the surface's curvature.</Documentation>
+        <Documentation>How each level is fitted: the least-squares fit at its resolution (Automatic, up to a finest lattice of 16,384 spans, 128 x 128, and a point a span) or the paper's local approximation, whose coarse levels sink into the surface's curvature.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="InitialLatticeSize" command="SetInitialLatticeSize" number_of_elements="2" default_values="2 2">
         <IntRangeDomain name="range" min="1 1" max="64 64"/>

@@ -126,6 +126,15 @@ TEST(LeastSquaresLevel, CoarseLevelsStandOnTheSurfaceTheyApproximate)
   EXPECT_GT(sunken, 2.5 * faithful) << "the approximation was expected to sink";
   options.Method = LevelFit::Automatic; // (a small lattice: the least-squares levels)
   EXPECT_EQ(p99(FitMultilevelBSpline(uv, xyz, {}, options)), faithful);
+  // more spans than points (7 levels, 128 x 128 spans, a tenth of the points): the approximation
+  IndexList tenth;
+  for (Index c = 0; c < static_cast<Index>(uv.size()); c += 10)
+    tenth.push_back(c);
+  options.NumberOfLevels = 7;
+  const auto automatic = FitMultilevelBSpline(uv, xyz, tenth, options);
+  options.Method = LevelFit::Approximation;
+  EXPECT_EQ(
+    automatic.Lattice.Points(), FitMultilevelBSpline(uv, xyz, tenth, options).Lattice.Points());
 }
 
 TEST(LeastSquaresLevel, TheSamePointsInAnotherOrderGiveTheSameSurface)
