@@ -15,8 +15,8 @@
  * each level is fitted: by default (Automatic) as the least-squares fit at its resolution, the
  * best its lattice can represent, so that a coarse level stands on the surface and the levels'
  * frequency bands separate (MBA's local averages make a coarse level a smoothed copy of the data
- * that sinks into its curvature: 0.012 inside a unit sphere at 3 levels); beyond a finest lattice
- * of 16,384 spans (128 x 128), or of more spans than points, where the solve of the finest
+ * that sinks into its curvature: 0.008 off a unit sphere's cap at 3 levels, p99); beyond a finest
+ * lattice of 16,384 spans (128 x 128), or of more spans than points, where the solve of the finest
  * level's normal equations costs more than the paper's approximation of every level, by that
  * approximation (Approximation, also to be chosen).
  *

@@ -65,8 +65,8 @@ struct NormalEquations
 
   double Diagonal(std::size_t row) const { return this->A[row * Slots + 3 + Band * 3]; }
 
-  // y = (A + ridge I) x
-  void Multiply(const std::vector<Vector3>& x, double ridge, std::vector<Vector3>& y) const
+  // y = A x
+  void Multiply(const std::vector<Vector3>& x, std::vector<Vector3>& y) const
   {
     ParallelFor(0, static_cast<std::size_t>(this->SizeV), [&](std::size_t begin, std::size_t end) {
       for (int j = static_cast<int>(begin); j < static_cast<int>(end); ++j)
@@ -74,7 +74,7 @@ struct NormalEquations
         {
           const std::size_t row = static_cast<std::size_t>(i + j * this->SizeU);
           const double* a = this->A.data() + row * Slots;
-          Vector3 sum = ridge * x[row];
+          Vector3 sum = Vector3::Zero();
           for (int dj = -3; dj <= 3; ++dj)
           {
             if (j + dj < 0 || j + dj >= this->SizeV)
@@ -221,7 +221,7 @@ BSplineLattice FitLevelLeastSquares(
   }
   // sum |f_G - x|^2 = sum |x|^2 - 2 G.B + G.A G
   std::vector<Vector3> product(g.size());
-  equations.Multiply(g, 0.0, product);
+  equations.Multiply(g, product);
   double squares = moments.SquaredNormSum();
   for (std::size_t k = 0; k < g.size(); ++k)
     squares += g[k].dot(product[k]) - 2.0 * g[k].dot(equations.B[k]);

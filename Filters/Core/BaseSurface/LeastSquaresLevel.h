@@ -1,6 +1,6 @@
 // PointDetail core: one level of a multilevel B-spline fit as the best approximation at its
 // resolution: the cubic B-spline lattice that fits the points in the least-squares sense,
-// assembled from the points' span moments (SpanMoments) and solved by conjugate gradients.
+// assembled from the points' span moments (SpanMoments) and solved by a sparse LDL^T.
 //
 // MBA's level (Lee, Wolberg & Shin) is a local weighted average of the points' residuals, so a
 // coarse level is a smoothed, shrunken copy of the data; this one is what the level can best
