@@ -78,6 +78,21 @@ def test_stages_chain_on_files_and_round_trip(tmp_path):
     assert np.abs(mapped - patch).max() < 1e-9 * diagonal
 
 
+def test_fit_method_chooses_how_each_level_is_fitted(tmp_path):
+    # the default (least-squares levels) and the paper's approximation give other lattices; the
+    # same method again, the same lattice; a method the tool does not know is refused
+    detail_of_spot(tmp_path, 4)
+    uv = str(tmp_path / "uv.vtp")
+    for method in ("approximation", "least-squares"):
+        run("fit", "--input", uv, "--lattice", str(tmp_path / (method + ".vtp")), "--levels", "4",
+            "--method", method, "--quiet")
+    default = points(read(tmp_path / "lattice.vtp"))
+    assert np.array_equal(points(read(tmp_path / "least-squares.vtp")), default)
+    assert np.abs(points(read(tmp_path / "approximation.vtp")) - default).max() > 1e-4
+    result = run("fit", "--input", uv, "--lattice", str(tmp_path / "x.vtp"), "--method", "mba", expect=2)
+    assert "--method" in result.stderr
+
+
 def test_editing_commands_chain_and_the_detail_follows(tmp_path):
     detail_of_spot(tmp_path, 4)
     patch = points(read(tmp_path / "patch.vtp"))

@@ -1,5 +1,6 @@
 // The fit / extract / map stages through their VTK interface.
 #include "FilterTestUtilities.h"
+#include "MultilevelBSplineFit.h"
 
 #include "vtkGeometricDetailExtraction.h"
 #include "vtkGeometricDetailMapping.h"
@@ -70,6 +71,42 @@ TEST(DetailPipeline, FitExtractMapRoundTrip)
   {
     ASSERT_LT((normals[i] - patch.Normals[i]).norm(), 1e-5); // float normals
   }
+}
+
+// FitMethod reaches the fit: the lattice is the core's fit by the method asked, the
+// least-squares levels by default
+TEST(DetailPipeline, TheFitMethodChoosesHowEachLevelIsFitted)
+{
+  const auto patch = synthetic::MakeBumpyGrid(40, Bumps);
+  auto input = MakePolyData(patch.Points, &patch.UV, &patch.Normals);
+  vtkNew<vtkMultilevelBSplineSurface> fit;
+  fit->SetInputData(input);
+  fit->SetNumberOfLevels(3);
+  EXPECT_EQ(fit->GetFitMethod(), vtkMultilevelBSplineSurface::AUTOMATIC);
+  MultilevelFitOptions options;
+  options.NumberOfLevels = 3;
+  for (auto [method, core] :
+    { std::pair{ vtkMultilevelBSplineSurface::AUTOMATIC, LevelFit::LeastSquares },
+      std::pair{ vtkMultilevelBSplineSurface::LEAST_SQUARES, LevelFit::LeastSquares },
+      std::pair{ vtkMultilevelBSplineSurface::APPROXIMATION, LevelFit::Approximation } })
+  {
+    fit->SetFitMethod(method);
+    fit->Update();
+    options.Method = core;
+    const auto expected = FitMultilevelBSpline(patch.UV, patch.Points, {}, options).Lattice;
+    const Points3 got = GetPoints(fit->GetOutput(0));
+    ASSERT_EQ(got.size(), expected.Size());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < got.size(); ++k)
+      worst = std::max(worst, (got[k] - expected.Points()[k]).norm());
+    EXPECT_LT(worst, 1e-12) << "method " << method;
+  }
+  // (and the two kinds of level differ here: the comparison above can tell them apart)
+  options.Method = LevelFit::LeastSquares;
+  const auto least = FitMultilevelBSpline(patch.UV, patch.Points, {}, options).Lattice;
+  options.Method = LevelFit::Approximation;
+  const auto mba = FitMultilevelBSpline(patch.UV, patch.Points, {}, options).Lattice;
+  EXPECT_GT((least.Points()[least.Size() / 2] - mba.Points()[mba.Size() / 2]).norm(), 1e-4);
 }
 
 // A user stops a long stage from a progress observer (AbortExecute, as a Cancel button does):

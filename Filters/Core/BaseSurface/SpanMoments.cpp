@@ -1,5 +1,6 @@
 #include "SpanMoments.h"
 
+#include "BSplineLattice.h"
 #include "Parallel.h"
 
 #include <algorithm>
@@ -12,22 +13,20 @@ namespace pointdetail
 
 namespace
 {
-// Each point's span of a lattice of spansU x spansV over `bounds`, and its local coordinates
-// there, as BSplineLattice::Locate finds them.
+// Each point's span of a lattice of spansU x spansV over `bounds` (BSplineLattice::Locate),
+// and its local coordinates there.
 void LocateAll(const Points2& uv, int spansU, int spansV, const std::array<double, 4>& bounds,
   std::vector<std::uint32_t>& spanOf, std::vector<Vector2>& local)
 {
-  const double hu = (bounds[1] - bounds[0]) / spansU, hv = (bounds[3] - bounds[2]) / spansV;
+  const BSplineLattice lattice(spansU, spansV, bounds);
   spanOf.resize(uv.size());
   local.resize(uv.size());
   ParallelFor(0, uv.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c)
     {
-      const double x = (uv[c].x() - bounds[0]) / hu, y = (uv[c].y() - bounds[2]) / hv;
-      const double fx = std::clamp(std::floor(x), 0.0, static_cast<double>(spansU - 1));
-      const double fy = std::clamp(std::floor(y), 0.0, static_cast<double>(spansV - 1));
-      spanOf[c] = static_cast<std::uint32_t>(fx + fy * spansU);
-      local[c] = Vector2(x - fx, y - fy);
+      const LatticeSpan span = lattice.Locate(uv[c].x(), uv[c].y());
+      spanOf[c] = static_cast<std::uint32_t>(span.I + span.J * spansU);
+      local[c] = Vector2(span.S, span.T);
     }
   });
 }

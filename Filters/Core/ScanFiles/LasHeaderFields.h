@@ -16,8 +16,6 @@ constexpr std::size_t HeaderSize12 = 227, HeaderSize13 = 235, HeaderSize14 = 375
 constexpr std::size_t VlrHeaderSize = 54, EvlrHeaderSize = 60;
 /// Records are encoded a block of this many bytes at a time.
 constexpr std::size_t BlockBytes = std::size_t(8) << 20;
-/// The point records a reading thread takes at a time: about a megabyte, which stays in the cache.
-constexpr std::size_t ChunkBytes = std::size_t(1) << 20;
 
 constexpr std::size_t StandardHeaderSize(int minor)
 {

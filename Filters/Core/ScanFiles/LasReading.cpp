@@ -278,26 +278,12 @@ PointTable ReadLas(
   {
     table.AddColumnToFill(field.Name, field.Type, field.Components);
   }
-  // Chunks of about a megabyte, each thread reading and decoding chunks of its own: a chunk
-  // stays in the cache from its copy out of the page cache to its decode (a block of many
-  // megabytes made both go to memory and took twice as long).
-  const std::size_t chunk = std::max<std::size_t>(1, ChunkBytes / h.RecordLength);
-  const std::size_t chunks = (n + chunk - 1) / chunk;
-  ParallelFor(
-    0, chunks,
-    [&](std::size_t begin, std::size_t end) {
-      std::vector<std::uint8_t> records(std::min(n, chunk) * h.RecordLength);
-      for (std::size_t p = begin; p < end; ++p)
-      {
-        const std::size_t first = p * chunk, count = std::min(chunk, n - first);
-        file.ReadAtConcurrently(h.PointOffset + (start + first) * h.RecordLength, records.data(),
-          count * h.RecordLength, "the point records");
-        DecodeBlock(layout, h, records.data(), first, count, table);
-        if (progress && begin == 0) // (the calling thread's share, the first)
-          progress(static_cast<double>(p + 1 - begin) / static_cast<double>(end - begin));
-      }
+  ReadRecordsInChunks(
+    file, h.PointOffset + start * h.RecordLength, n, h.RecordLength, "the point records",
+    [&](const std::uint8_t* records, std::size_t first, std::size_t count) {
+      DecodeBlock(layout, h, records, first, count, table);
     },
-    1);
+    progress);
   AddEightBitColors(table);
   return table;
 }

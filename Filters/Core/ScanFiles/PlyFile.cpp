@@ -131,6 +131,25 @@ PlyHeader ParseHeader(LineReader& lines)
   lines.Fail("the header ends without 'end_header'");
 }
 
+// What the header declares, as ReadPlyLayout tells it
+PlyLayout LayoutOf(const PlyHeader& h)
+{
+  PlyLayout layout;
+  layout.Binary = h.Encoding != PlyEncoding::Ascii;
+  for (const PlyElement& element : h.Elements)
+  {
+    if (element.Name == "vertex")
+      layout.Vertices += element.Count;
+    else if (element.Name == "face")
+    {
+      layout.Faces += element.Count;
+      layout.FacesHoldIndicesOnly = layout.FacesHoldIndicesOnly && element.Properties.size() == 1 &&
+        element.Properties.front().List;
+    }
+  }
+  return layout;
+}
+
 // Reads the binary data sequentially, a block at a time.
 class ByteStream
 {
@@ -498,34 +517,21 @@ void ReadBinaryVertices(const PlyElement& vertex, const std::vector<PropertyTarg
   const bool swap = bytes.Swapped();
   const std::uint64_t from = bytes.Position() + static_cast<std::uint64_t>(start) * stride;
   bytes.Skip(static_cast<std::uint64_t>(total) * stride, "the vertices");
-  // Chunks of about a megabyte, each thread reading and decoding chunks of its own: a chunk
-  // stays in the cache from its copy out of the page cache to its decode, property after
-  // property (a column's values written in a row); a block of many megabytes made both go to
-  // memory and took four times as long.
-  const std::size_t chunk =
-    std::max<std::size_t>(1, (std::size_t(1) << 20) / std::max<std::size_t>(stride, 1));
-  const std::size_t chunks = (n + chunk - 1) / chunk;
-  ParallelFor(
-    0, chunks,
-    [&](std::size_t begin, std::size_t end) {
-      std::vector<std::uint8_t> records(chunk * stride);
-      for (std::size_t p = begin; p < end; ++p)
+  ReadRecordsInChunks(
+    bytes.Source(), from, n, stride, "the vertices",
+    [&](const std::uint8_t* records, std::size_t first, std::size_t count) {
+      for (std::size_t k = 0; k < targets.size(); ++k)
       {
-        const std::size_t first = p * chunk, count = std::min(chunk, n - first);
-        bytes.Source().ReadAtConcurrently(
-          from + first * stride, records.data(), count * stride, "the vertices");
-        for (std::size_t k = 0; k < targets.size(); ++k)
-        {
-          DispatchValueType(vertex.Properties[k].Type, [&](auto value) {
-            DecodeProperty<decltype(value)>(
-              targets[k], records.data() + offsets[k], stride, first, count, swap, table);
-          });
-        }
-        if (progress && begin == 0) // (the calling thread's share, the first)
-          progress(0.9 * static_cast<double>(p + 1 - begin) / static_cast<double>(end - begin));
+        DispatchValueType(vertex.Properties[k].Type, [&](auto value) {
+          DecodeProperty<decltype(value)>(
+            targets[k], records + offsets[k], stride, first, count, swap, table);
+        });
       }
     },
-    1);
+    [&progress](double fraction) {
+      if (progress)
+        progress(0.9 * fraction);
+    });
 }
 } // namespace
 
@@ -553,21 +559,7 @@ PlyLayout ReadPlyLayout(const std::string& path)
 {
   InputFile file(path);
   LineReader lines(file);
-  const PlyHeader h = ParseHeader(lines);
-  PlyLayout layout;
-  layout.Binary = h.Encoding != PlyEncoding::Ascii;
-  for (const PlyElement& element : h.Elements)
-  {
-    if (element.Name == "vertex")
-      layout.Vertices += element.Count;
-    else if (element.Name == "face")
-    {
-      layout.Faces += element.Count;
-      layout.FacesHoldIndicesOnly = layout.FacesHoldIndicesOnly && element.Properties.size() == 1 &&
-        element.Properties.front().List;
-    }
-  }
-  return layout;
+  return LayoutOf(ParseHeader(lines));
 }
 
 PointTable ReadPly(
@@ -605,10 +597,7 @@ PointTable ReadPly(
       " bytes of data, and it has " + std::to_string(data));
   }
   // a binary cloud's piece: a run of its vertices (a mesh's faces need them all)
-  const bool cloud = h.Encoding != PlyEncoding::Ascii &&
-    std::none_of(h.Elements.begin(), h.Elements.end(),
-      [](const PlyElement& e) { return e.Name == "face" && e.Count > 0; });
-  const ScanPiece part = cloud ? piece : ScanPiece();
+  const ScanPiece part = PlyReadsInPieces(LayoutOf(h)) ? piece : ScanPiece();
   const std::size_t total = static_cast<std::size_t>(vertex->Count);
   const std::size_t start = part.First(total);
   PointTable table;

@@ -114,7 +114,8 @@ struct PointTable
   LargeBuffer<std::int64_t> FaceOffsets;
   LargeBuffer<std::int64_t> FaceIndices;
 
-  /// The points of the file a piece of it was read from (0 when it was read whole: Size()).
+  /// The points of the file the table was read from, which a piece of it holds only some of
+  /// (LAS and PLY say; 0 from the other readers, which read the whole file: Size()).
   std::uint64_t FilePoints = 0;
 
   std::size_t Size() const { return this->Positions.size(); }
