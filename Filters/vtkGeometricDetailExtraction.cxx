@@ -77,6 +77,15 @@ int vtkGeometricDetailExtraction::RequestData(
                        "is only approximate");
   }
 
+  if (result.TangentialPoints > 0)
+  {
+    vtkWarningMacro(<< result.TangentialPoints << " points keep a tangential part of their detail "
+                    << "(up to " << result.MaximumTangentialOffset
+                    << "): their foot point lies more than DomainMargin (" << this->DomainMargin
+                    << ") spans outside the base surface's domain; raise DomainMargin, or fit "
+                       "the base with least-squares levels, which do not shrink inside the points");
+  }
+
   output->ShallowCopy(input);
   vtkPointData* pd = output->GetPointData();
   vtkDataArray* parameterUV = input->GetPointData()->GetArray(vtkPointDetailArrays::UVName());
@@ -95,6 +104,10 @@ int vtkGeometricDetailExtraction::RequestData(
   tangential->SetName("MaximumTangentialOffset");
   tangential->InsertNextValue(result.MaximumTangentialOffset);
   output->GetFieldData()->AddArray(tangential);
+  vtkNew<vtkIdTypeArray> tangentialPoints;
+  tangentialPoints->SetName("TangentialPoints");
+  tangentialPoints->InsertNextValue(static_cast<vtkIdType>(result.TangentialPoints));
+  output->GetFieldData()->AddArray(tangentialPoints);
   vtkNew<vtkIdTypeArray> degenerate;
   degenerate->SetName("DegenerateFrames");
   degenerate->InsertNextValue(static_cast<vtkIdType>(result.DegenerateFrames));

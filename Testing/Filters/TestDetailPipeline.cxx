@@ -5,6 +5,7 @@
 #include "vtkGeometricDetailExtraction.h"
 #include "vtkGeometricDetailMapping.h"
 #include "vtkMultilevelBSplineSurface.h"
+#include "vtkPointDetailData.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkDataArray.h>
@@ -111,6 +112,33 @@ TEST(DetailPipeline, TheFitMethodChoosesHowEachLevelIsFitted)
 
 // A user stops a long stage from a progress observer (AbortExecute, as a Cancel button does):
 // the update fails without an error message (the user asked for it), and the next update runs.
+// A point whose foot point lies a span and a half past the domain's edge: reached within the
+// default margin; held at half a span, it keeps a tangential part, which the filter counts in
+// `TangentialPoints` and warns about.
+TEST(DetailPipeline, AFootPointBeyondTheMarginIsCountedAndWarned)
+{
+  auto lattice = vtkSmartPointer<vtkPolyData>::New();
+  vtkPointDetailData::WriteLattice(synthetic::PlaneLattice(4), lattice);
+  const Points2 start = { Vector2(0.5, 0.5), Vector2(0.99, 0.5) };
+  auto points = MakePolyData({ Vector3(0.5, 0.5, 0.02), Vector3(1.375, 0.5, 0.01) }, &start);
+  for (const double margin : { 2.0, 0.5 })
+  {
+    vtkNew<vtkGeometricDetailExtraction> extraction;
+    extraction->SetInputData(points);
+    extraction->SetLatticeData(lattice);
+    extraction->SetDomainMargin(margin);
+    const io::VtkMessageCapture messages(extraction);
+    extraction->Update();
+    const vtkIdType held = margin < 1.0 ? 1 : 0;
+    EXPECT_EQ(
+      extraction->GetOutput()->GetFieldData()->GetArray("TangentialPoints")->GetTuple1(0), held)
+      << "margin " << margin;
+    EXPECT_EQ(
+      messages.Warnings().find("1 points keep a tangential part") != std::string::npos, held == 1)
+      << messages.Warnings();
+  }
+}
+
 TEST(DetailPipeline, AStageItsUserStopsFailsWithoutAnError)
 {
   const auto patch = synthetic::MakeBumpyGrid(40, Bumps);

@@ -27,6 +27,7 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
 
 using namespace pointdetail;
 using namespace pointdetail::testing_vtk;
@@ -62,7 +63,9 @@ struct DetailedPatch
   Vector3 Normal; // and its normal there
   Vector2 Middle;
 
-  explicit DetailedPatch(const Scan& scan)
+  // a patch of `scan` about its point at `SeedFraction` (or at `seed`), fitted with `levels`
+  explicit DetailedPatch(
+    const Scan& scan, std::optional<Vector3> seed = std::nullopt, int levels = 4)
   {
     this->Model = ReadSharedModel(scan.File);
     if (!this->Model)
@@ -70,15 +73,22 @@ struct DetailedPatch
       return;
     }
     this->Diagonal = std::sqrt(this->Model->GetLength2());
-    const auto seed =
+    const auto seedId =
       static_cast<vtkIdType>(scan.SeedFraction * (this->Model->GetNumberOfPoints() - 1));
     this->Selection->SetInputData(this->Model);
-    this->Selection->SetSeedPoint(this->Model->GetPoint(seed));
+    if (seed)
+    {
+      this->Selection->SetSeedPoint(seed->data());
+    }
+    else
+    {
+      this->Selection->SetSeedPoint(this->Model->GetPoint(seedId));
+    }
     this->Selection->SetRadius(scan.RadiusFraction * this->Diagonal);
     this->Parameterization->SetInputConnection(this->Selection->GetOutputPort());
     this->Parameterization->SetSimplifiedPointCount(2000);
     this->Fit->SetInputConnection(this->Parameterization->GetOutputPort());
-    this->Fit->SetNumberOfLevels(4);
+    this->Fit->SetNumberOfLevels(levels);
     this->Extraction->SetInputConnection(this->Parameterization->GetOutputPort());
     this->Extraction->SetLatticeConnection(this->Fit->GetOutputPort(0));
     this->Extraction->Update();
@@ -285,6 +295,62 @@ TEST_P(RealScanEditing, EveryOperatorKeepsTheDetailWithoutFoldOvers)
   }
   EXPECT_NEAR(std::sqrt(after), std::sqrt(before), 0.02 * std::sqrt(before))
     << "the pasted piece's detail";
+}
+
+// Every point's detail is a height over its foot point (r = s = 0), so that a base surface
+// scaled twice its size carries every point at the same height: a tangential part would be
+// scaled with the base's frame and move the point off its foot point.
+void ExpectEveryDetailAHeight(DetailedPatch& patch, const char* what)
+{
+  double tangential = 0.0, tallest = 0.0;
+  for (std::size_t i = 0; i < patch.Detail.size(); ++i)
+  {
+    const SurfaceSample at = patch.Lattice.Sample(patch.UV[i].x(), patch.UV[i].y());
+    tangential =
+      std::max(tangential, (patch.Detail[i].x() * at.Du + patch.Detail[i].y() * at.Dv).norm());
+    tallest = std::max(tallest, std::abs(patch.Detail[i].z()));
+  }
+  EXPECT_LT(tangential, 1e-9 * patch.Diagonal) << what << ": a point kept tangential detail";
+
+  BSplineLattice scaled = patch.Lattice;
+  for (auto& c : scaled.Points())
+  {
+    c = patch.Center + 2.0 * (c - patch.Center);
+  }
+  auto scaledData = vtkSmartPointer<vtkPolyData>::New();
+  vtkPointDetailData::WriteLattice(scaled, scaledData);
+  vtkNew<vtkGeometricDetailMapping> mapping;
+  mapping->SetInputConnection(patch.Extraction->GetOutputPort());
+  mapping->SetLatticeData(scaledData);
+  const auto [ok, message] = UpdateCapturingErrors(mapping);
+  ASSERT_TRUE(ok) << message;
+  const auto again = ExtractDetail(scaled, patch.UV, GetPoints(mapping->GetOutput()), {}, {});
+  double worst = 0.0;
+  for (std::size_t i = 0; i < patch.Detail.size(); ++i)
+  {
+    worst = std::max(worst, std::abs(again.Detail[i].z() - patch.Detail[i].z()));
+  }
+  EXPECT_LT(worst, 1e-6 * tallest) << what << ": a height changed when the base was scaled";
+  std::cout << what << ": tangential " << tangential / patch.Diagonal
+            << " diagonals, heights over the doubled base off by " << worst / tallest
+            << " of the tallest\n";
+}
+
+TEST_P(RealScanEditing, EveryDetailIsAHeightThatScalingTheBaseKeeps)
+{
+  DetailedPatch patch(GetParam());
+  ASSERT_TRUE(patch.Model) << "missing " << SharedDataPath(GetParam().File);
+  ExpectEveryDetailAHeight(patch, GetParam().File);
+}
+
+// the patch where Gauss-Newton's steps left a point beyond a centre of curvature of the coarse
+// base short of its foot point (1.7e-4 of the parameter off at 12 iterations)
+TEST(RealScanDetail, AFarPointOverACoarseCurvedBaseReachesItsFootPoint)
+{
+  DetailedPatch patch(Scan{ "nefertiti.obj", 0.0, 0.25 }, Vector3(4.95434, -178.217, 1.38828), 3);
+  ASSERT_TRUE(patch.Model) << "missing " << SharedDataPath("nefertiti.obj");
+  ASSERT_GT(patch.Points.size(), 8000u);
+  ExpectEveryDetailAHeight(patch, "nefertiti's front at 3 levels");
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealScanEditing,

@@ -4,6 +4,7 @@
 #include "Parallel.h"
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <atomic>
@@ -52,43 +53,57 @@ Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, cons
     }
     else
     {
-      // not a minimum nearby (or parallel tangents): damped Gauss-Newton
+      // a saddle of the distance (the point lies beyond a centre of curvature, common for far
+      // detail points over a curved coarse base) or parallel tangents: Newton's step with the
+      // curvatures' absolute values goes down along the negative curvature as well, where
+      // Gauss-Newton's step zigzags across it for dozens of halved steps
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen;
+      eigen.computeDirect(hessian);
+      const double floor = 1e-6 * (du2 + dv2) + 1e-300;
+      const Eigen::Vector2d magnitude = eigen.eigenvalues().cwiseAbs().cwiseMax(floor);
+      step = eigen.eigenvectors() *
+        (eigen.eigenvectors().transpose() * gradient).cwiseQuotient(magnitude);
+    }
+    // a step from x, halved until it reduces the distance (or, at the minimum, the gradient)
+    auto descend = [&](Vector2 trialStep, int halvings) {
+      for (int halving = 0; halving < halvings && trialStep.allFinite();
+           ++halving, trialStep *= 0.5)
+      {
+        const Vector2 candidate = clampToDomain(x + trialStep);
+        const SurfaceSample2 trial = lattice.SampleWithCurvature(candidate.x(), candidate.y());
+        const double trialError = (p - trial.Position).squaredNorm();
+        // at the minimum the distance is flat to rounding, and a step judged by it alone stops
+        // some 1e-9 of the parameter short, where a lattice different in its last bits (summed
+        // in another order over other processes) stops elsewhere: there the step must shrink
+        // the gradient instead, and Newton's method goes on to the last bit
+        const Vector3 td = p - trial.Position;
+        const double noise = 1e-13 * std::sqrt(error) * p.norm(); // the rounding of |p - f|^2
+        const bool flatter = trialError <= error + noise &&
+          Vector2(trial.Du.dot(td), trial.Dv.dot(td)).squaredNorm() <
+            0.25 * gradient.squaredNorm(); // (Newton's, not noise)
+        if (trialError <= error || flatter)
+        {
+          const bool moved = candidate != x;
+          x = candidate;
+          sample = trial;
+          error = trialError;
+          return moved; // not moved: held at the domain's edge
+        }
+      }
+      return false;
+    };
+    // within 1e-12 of the normal a step that helps neither is rounding: halving it is not worth
+    // ten more samples
+    const bool nearlyNormal = gradient.squaredNorm() <= 1e-24 * error * (du2 + dv2);
+    bool improved = descend(step, nearlyNormal ? 1 : 10);
+    if (!improved && !nearlyNormal)
+    {
+      // Newton's step can be far too long where a curvature nearly vanishes; Gauss-Newton's is
+      // always downhill, and halved far enough it helps unless x is the minimum
       Eigen::Matrix2d normal;
       normal << du2, sample.Du.dot(sample.Dv), sample.Du.dot(sample.Dv), dv2;
       normal.diagonal().array() += 1e-6 * (du2 + dv2) + 1e-300;
-      step = normal.ldlt().solve(gradient);
-    }
-    // within 1e-12 of the normal a step that helps neither is rounding: halving it is not worth
-    // ten more samples
-    const int halvings = gradient.squaredNorm() <= 1e-24 * error * (du2 + dv2) ? 1 : 10;
-    bool improved = false;
-    for (int halving = 0; halving < halvings && !improved && step.allFinite();
-         ++halving, step *= 0.5)
-    {
-      const Vector2 candidate = clampToDomain(x + step);
-      const SurfaceSample2 trial = lattice.SampleWithCurvature(candidate.x(), candidate.y());
-      const double trialError = (p - trial.Position).squaredNorm();
-      // at the minimum the distance is flat to rounding, and a step judged by it alone stops
-      // some 1e-9 of the parameter short, where a lattice different in its last bits (summed
-      // in another order over other processes) stops elsewhere: there the step must shrink
-      // the gradient instead, and Newton's method goes on to the last bit
-      const Vector3 td = p - trial.Position;
-      const double noise = 1e-13 * std::sqrt(error) * p.norm(); // the rounding of |p - f|^2
-      const bool flatter = trialError <= error + noise &&
-        Vector2(trial.Du.dot(td), trial.Dv.dot(td)).squaredNorm() <
-          0.25 * gradient.squaredNorm(); // (Newton's, not noise)
-      if (trialError <= error || flatter)
-      {
-        const bool moved = candidate != x;
-        x = candidate;
-        sample = trial;
-        error = trialError;
-        improved = moved;
-        if (!moved)
-        {
-          break; // held at the domain's edge
-        }
-      }
+      improved = descend(normal.ldlt().solve(gradient), 40);
     }
     if (!improved)
     {
@@ -124,6 +139,20 @@ Vector2 NearestParameter(const BSplineLattice& lattice, const Vector3& p)
   return ProjectOntoSurface(lattice, p, best, 0.0, 20);
 }
 
+namespace
+{
+// the diagonal of the control points' bounding box
+double ControlPointExtent(const BSplineLattice& lattice)
+{
+  Eigen::AlignedBox3d box;
+  for (const auto& c : lattice.Points())
+  {
+    box.extend(c);
+  }
+  return box.isEmpty() ? 0.0 : box.diagonal().norm();
+}
+} // namespace
+
 DetailExtractionResult ExtractDetail(const BSplineLattice& lattice, const Points2& uv,
   const Points3& xyz, const Points3& normals, const DetailExtractionOptions& options,
   const ProgressFunction& progress)
@@ -149,11 +178,13 @@ DetailExtractionResult ExtractDetail(const BSplineLattice& lattice, const Points
     result.NormalCoefficients.resize(n);
   }
   std::atomic<std::size_t> degenerate{ 0 };
+  std::atomic<std::size_t> tangentialPoints{ 0 };
+  const double tangentialTolerance = 1e-9 * ControlPointExtent(lattice);
   double maximumTangential = 0.0;
   std::mutex maximumMutex;
   ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
     double localTangential = 0.0;
-    std::size_t localDegenerate = 0;
+    std::size_t localDegenerate = 0, localTangentialPoints = 0;
     for (std::size_t i = begin; i < end; ++i)
     {
       Vector2 x = uv[i];
@@ -198,10 +229,12 @@ DetailExtractionResult ExtractDetail(const BSplineLattice& lattice, const Points
         const Vector3& m = normals[i];
         result.NormalCoefficients[i] = Vector3(sample.Du.dot(m), sample.Dv.dot(m), n.dot(m));
       }
-      localTangential =
-        std::max(localTangential, (detail.x() * sample.Du + detail.y() * sample.Dv).norm());
+      const double tangential = (detail.x() * sample.Du + detail.y() * sample.Dv).norm();
+      localTangential = std::max(localTangential, tangential);
+      localTangentialPoints += tangential > tangentialTolerance ? 1 : 0;
     }
     degenerate += localDegenerate;
+    tangentialPoints += localTangentialPoints;
     {
       std::lock_guard<std::mutex> lock(maximumMutex);
       maximumTangential = std::max(maximumTangential, localTangential);
@@ -213,6 +246,7 @@ DetailExtractionResult ExtractDetail(const BSplineLattice& lattice, const Points
   }
   result.DegenerateFrames = degenerate;
   result.MaximumTangentialOffset = maximumTangential;
+  result.TangentialPoints = options.ProjectToBaseSurface ? tangentialPoints.load() : 0;
   return result;
 }
 

@@ -16,8 +16,12 @@ struct DetailExtractionOptions
   bool ProjectToBaseSurface = true;
   /// How far, in spans, the foot point may leave the parameter domain. The base surface is
   /// continued by its border polynomials, so rim points outside it still get a normal offset.
-  double DomainMargin = 0.5;
-  int MaximumIterations = 12;
+  /// Two spans hold the foot point of every point of a least-squares base over 57 patches of
+  /// CGAL's sample meshes; half a span left 0.7% of them short on MBA's shrunken 2-level base.
+  double DomainMargin = 2.0;
+  /// Newton steps per point; most converge in three or four, a point far off a coarse curved
+  /// base travels for twenty.
+  int MaximumIterations = 40;
 };
 
 struct DetailExtractionResult
@@ -27,6 +31,9 @@ struct DetailExtractionResult
   Points3 NormalCoefficients;           // [f_u f_v n]^T n_p, to carry the point's normal (if given)
   std::size_t DegenerateFrames = 0;     // points where f_u, f_v, n were not independent
   double MaximumTangentialOffset = 0.0; // largest |r f_u + s f_v| after projection
+  // points whose foot point was not reached (held at the domain's margin): their offset keeps a
+  // tangential part beyond 1e-9 of the base surface's size
+  std::size_t TangentialPoints = 0;
 };
 
 } // namespace pointdetail

@@ -194,7 +194,7 @@
         <BooleanDomain name="bool"/>
         <Documentation>Refer each point's detail to its foot point on the base surface.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="DomainMargin" command="SetDomainMargin" number_of_elements="1" default_values="0.5">
+      <DoubleVectorProperty name="DomainMargin" command="SetDomainMargin" number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0" max="4"/>
         <Documentation>How far (in spans) a foot point may leave the parameter domain.</Documentation>
       </DoubleVectorProperty>

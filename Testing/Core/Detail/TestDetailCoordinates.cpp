@@ -52,21 +52,49 @@ TEST(DetailCoordinates, RoundTripIsExact)
 TEST(DetailCoordinates, FootPointMakesTheDetailAHeight)
 {
   const auto patch = synthetic::MakeBumpyGrid(50, Bumps);
-  const auto fit = Fit(patch, 2);
-  const auto detail = ExtractDetail(fit.Lattice, patch.UV, patch.Points, {}, {});
-  std::size_t interior = 0;
-  for (std::size_t i = 0; i < patch.Points.size(); ++i)
+  for (int levels : { 1, 2, 4 })
   {
-    const Vector2& q = detail.UV[i];
-    if (q.x() > 0.0 && q.x() < 1.0 && q.y() > 0.0 && q.y() < 1.0)
+    const auto fit = Fit(patch, levels);
+    const auto detail = ExtractDetail(fit.Lattice, patch.UV, patch.Points, {}, {});
+    std::size_t outside = 0;
+    for (std::size_t i = 0; i < patch.Points.size(); ++i)
     {
-      ++interior;
+      // every point, the rim's too, whose foot points leave the domain
+      const Vector2& q = detail.UV[i];
+      outside += q.x() < 0.0 || q.x() > 1.0 || q.y() < 0.0 || q.y() > 1.0 ? 1 : 0;
       const SurfaceSample s = fit.Lattice.Sample(q.x(), q.y());
       const Vector3 tangential = detail.Detail[i].x() * s.Du + detail.Detail[i].y() * s.Dv;
-      EXPECT_LT(tangential.norm(), 1e-9);
+      ASSERT_LT(tangential.norm(), 1e-9) << "levels " << levels << ", point " << i;
+    }
+    EXPECT_EQ(detail.TangentialPoints, 0u);
+    EXPECT_LT(detail.MaximumTangentialOffset, 1e-9);
+    if (levels == 1)
+    {
+      EXPECT_GT(outside, 0u) << "no foot point left the domain: the test tests nothing there";
     }
   }
-  EXPECT_GT(interior, patch.Points.size() / 2);
+}
+
+// A point whose foot point lies a span and a half beyond the domain's edge: the default margin
+// reaches it; held at half a span it keeps a tangential part, and the result counts it.
+TEST(DetailCoordinates, AFootPointBeyondTheMarginIsCounted)
+{
+  const BSplineLattice plane = synthetic::PlaneLattice(4); // spans of 0.25
+  const Points3 far = { Vector3(1.375, 0.5, 0.01) };
+  const Points2 start = { Vector2(0.99, 0.5) };
+  const auto reached = ExtractDetail(plane, start, far, {}, {});
+  EXPECT_EQ(reached.TangentialPoints, 0u);
+  EXPECT_NEAR(reached.UV[0].x(), 1.375, 1e-9);
+  EXPECT_NEAR(reached.Detail[0].z(), 0.01, 1e-9);
+
+  DetailExtractionOptions halfASpan;
+  halfASpan.DomainMargin = 0.5;
+  const auto held = ExtractDetail(plane, start, far, {}, halfASpan);
+  EXPECT_EQ(held.TangentialPoints, 1u);
+  EXPECT_NEAR(held.UV[0].x(), 1.125, 1e-12);
+  EXPECT_GT(held.MaximumTangentialOffset, 0.2);
+  EXPECT_LT((ReconstructPoint(plane, held.UV[0], held.Detail[0]) - far[0]).norm(), 1e-12)
+    << "the point is still reproduced";
 }
 
 // A plane with bumps whose lattice is bent around a cylinder: every bump keeps its height along
