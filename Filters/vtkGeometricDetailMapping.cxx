@@ -1,6 +1,7 @@
 #include "vtkGeometricDetailMapping.h"
 
 #include "DetailMapping.h"
+#include "VectorView.h"
 #include "vtkPointDetailData.h"
 #include "vtkPointDetailParallel.h"
 
@@ -17,46 +18,74 @@
 #include <vtkPolyData.h>
 
 // What an incremental update needs from the previous one: the inputs it came from (by
-// modification time), the lattice it mapped onto, and its result.
+// modification time) and views of their arrays, the lattice it mapped onto, and the output
+// arrays it wrote, which the next edit rewrites in place where its points moved.
 struct vtkGeometricDetailMapping::Cache
 {
   vtkMTimeType PointsTime = 0;
   vtkPolyData* PointsInput = nullptr;
-  double Scale = 0.0;
-  pointdetail::Points2 UV;
-  pointdetail::Points3 Detail;
-  pointdetail::Points3 NormalCoefficients;
-  pointdetail::BSplineLattice Lattice;
-  pointdetail::Points3 Points;
-  pointdetail::Points3 Normals;
+  // the input's arrays are read where they are (when they hold doubles; else a converted copy)
+  // and kept alive here while the views read them
+  vtkSmartPointer<vtkPointData> InputArrays;
+  pointdetail::Points2 UVCopy;
+  pointdetail::Points3 DetailCopy;
+  pointdetail::Points3 NormalCoefficientCopy;
+  pointdetail::PointsView2 UV;
+  pointdetail::PointsView3 Detail;
+  pointdetail::PointsView3 NormalCoefficients;
   std::unique_ptr<pointdetail::DetailMapping> Mapping;
-  // the output arrays, kept so that an incremental update writes only the points it moved
-  vtkSmartPointer<vtkPoints> OutputPoints;
-  vtkSmartPointer<vtkDataArray> OutputNormals;
 
-  // Points and Normals into the output arrays: made anew, or only the points `moved` in place
-  // (copying a million points and normals per edit would cost more than the edit)
-  void WriteOutputArrays(const std::vector<pointdetail::Index>* moved)
+  bool Mapped = false; // the output arrays hold the mapping onto Lattice with Scale
+  double Scale = 0.0;
+  pointdetail::BSplineLattice Lattice;
+  vtkSmartPointer<vtkPoints> OutputPoints;
+  vtkSmartPointer<vtkFloatArray> OutputNormals;
+
+  // views of input 0's arrays, checked; false with a message
+  bool Read(vtkPolyData* input, std::string& error)
   {
-    if (!moved)
+    using namespace vtkPointDetailData;
+    const vtkIdType n = input->GetNumberOfPoints();
+    vtkPointData* pd = input->GetPointData();
+    if (!ViewVectors(pd, vtkPointDetailArrays::UVName(), n, this->UV, this->UVCopy, error) ||
+      !ViewVectors(
+        pd, vtkPointDetailArrays::DetailName(), n, this->Detail, this->DetailCopy, error) ||
+      (pd->GetArray(vtkPointDetailArrays::DetailNormalName()) &&
+        !ViewVectors(pd, vtkPointDetailArrays::DetailNormalName(), n, this->NormalCoefficients,
+          this->NormalCoefficientCopy, error)))
     {
-      this->OutputPoints = vtkPointDetailData::MakePoints(this->Points);
-      this->OutputNormals =
-        vtkPointDetailData::MakeFloatArray(vtkPointDetailArrays::NormalsName(), this->Normals);
-      return;
+      return false;
     }
-    double* points = vtkDoubleArray::SafeDownCast(this->OutputPoints->GetData())->GetPointer(0);
-    float* normals = vtkFloatArray::SafeDownCast(this->OutputNormals)->GetPointer(0);
-    for (pointdetail::Index i : *moved)
+    this->InputArrays = vtkSmartPointer<vtkPointData>::New();
+    this->InputArrays->ShallowCopy(pd);
+    this->PointsInput = input;
+    this->PointsTime = input->GetMTime();
+    this->Mapping = std::make_unique<pointdetail::DetailMapping>(
+      this->UV, this->Detail, this->NormalCoefficients);
+    return true;
+  }
+
+  // the output arrays' buffers, made anew when `fresh`
+  pointdetail::MappingOutput Output(bool fresh)
+  {
+    if (fresh)
     {
-      for (int c = 0; c < 3; ++c)
-      {
-        points[3 * i + c] = this->Points[i][c];
-        normals[3 * i + c] = static_cast<float>(this->Normals[i][c]);
-      }
+      const auto n = static_cast<vtkIdType>(this->UV.size());
+      this->OutputPoints = vtkSmartPointer<vtkPoints>::New();
+      this->OutputPoints->SetDataTypeToDouble();
+      this->OutputPoints->SetNumberOfPoints(n);
+      this->OutputNormals = vtkSmartPointer<vtkFloatArray>::New();
+      this->OutputNormals->SetName(vtkPointDetailArrays::NormalsName());
+      this->OutputNormals->SetNumberOfComponents(3);
+      this->OutputNormals->SetNumberOfTuples(n);
     }
-    this->OutputPoints->Modified();
-    this->OutputNormals->Modified();
+    else
+    {
+      this->OutputPoints->Modified();
+      this->OutputNormals->Modified();
+    }
+    return { vtkDoubleArray::SafeDownCast(this->OutputPoints->GetData())->GetPointer(0), nullptr,
+      this->OutputNormals->GetPointer(0) };
   }
 };
 
@@ -112,19 +141,11 @@ int vtkGeometricDetailMapping::RequestData(
       return true;
     }
     auto cache = std::make_unique<Cache>();
-    const vtkIdType n = input->GetNumberOfPoints();
-    if (!ReadVectors(input->GetPointData(), vtkPointDetailArrays::UVName(), n, cache->UV, error) ||
-      !ReadVectors(
-        input->GetPointData(), vtkPointDetailArrays::DetailName(), n, cache->Detail, error) ||
-      (input->GetPointData()->GetArray(vtkPointDetailArrays::DetailNormalName()) &&
-        !ReadVectors(input->GetPointData(), vtkPointDetailArrays::DetailNormalName(), n,
-          cache->NormalCoefficients, error)))
+    if (!cache->Read(input, error))
     {
       this->Cached.reset();
       return false;
     }
-    cache->PointsInput = input;
-    cache->PointsTime = input->GetMTime();
     this->Cached = std::move(cache);
     return true;
   };
@@ -139,29 +160,23 @@ int vtkGeometricDetailMapping::RequestData(
   Cache& cache = *this->Cached;
 
   std::size_t updated = 0;
-  std::vector<pointdetail::Index> moved;
-  bool incremental = false;
   const bool computed = CallCore(this, [&] {
-    if (!cache.Mapping)
-    {
-      cache.Mapping = std::make_unique<pointdetail::DetailMapping>(
-        cache.UV, cache.Detail, cache.NormalCoefficients);
-    }
-    incremental = this->IncrementalUpdate && samePoints && cache.Scale == this->DetailScale &&
-      cache.Lattice.SameShape(lattice) && cache.Points.size() == cache.UV.size() &&
-      cache.OutputPoints;
+    const bool incremental = this->IncrementalUpdate && samePoints && cache.Mapped &&
+      cache.Scale == this->DetailScale && cache.Lattice.SameShape(lattice);
+    cache.Mapped = false;
+    const pointdetail::MappingOutput out = cache.Output(!incremental);
     if (incremental)
     {
-      updated = cache.Mapping->Update(
-        cache.Lattice, lattice, this->DetailScale, cache.Points, &cache.Normals, &moved);
+      updated = cache.Mapping->Update(cache.Lattice, lattice, this->DetailScale, out);
     }
     else
     {
-      cache.Mapping->Map(lattice, this->DetailScale, cache.Points, &cache.Normals);
-      updated = cache.Points.size();
+      cache.Mapping->Map(lattice, this->DetailScale, out);
+      updated = cache.UV.size();
     }
     cache.Lattice = lattice;
     cache.Scale = this->DetailScale;
+    cache.Mapped = true;
   });
   if (!computed)
   {
@@ -169,7 +184,6 @@ int vtkGeometricDetailMapping::RequestData(
     return 0;
   }
 
-  cache.WriteOutputArrays(incremental ? &moved : nullptr);
   output->ShallowCopy(input);
   output->SetPoints(cache.OutputPoints);
   output->GetPointData()->SetNormals(cache.OutputNormals);

@@ -6,6 +6,7 @@
 #include "DetailExtraction.h"
 #include "Error.h"
 #include "HierarchicalEdit.h"
+#include "Parallel.h"
 #include "vtkDetailBeltAlgorithm.h"
 
 #include <vtkAlgorithm.h>
@@ -23,6 +24,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <atomic>
 #include <cmath>
 
 namespace vtkPointDetailData
@@ -54,28 +56,46 @@ bool ReadPoints(vtkPointSet* input, pointdetail::Points3& points, std::string& e
 
 namespace
 {
-template <int Components, typename Vectors>
-bool ReadVectorsImpl(vtkDataSetAttributes* data, const char* name, vtkIdType count, Vectors& values,
-  std::string& error)
+// the array `name` of `components` components and `count` tuples, else null with a message
+vtkDataArray* CheckedArray(
+  vtkDataSetAttributes* data, const char* name, vtkIdType count, int components, std::string& error)
 {
   vtkDataArray* array = data ? data->GetArray(name) : nullptr;
   if (!array)
   {
     error = std::string("the input has no point array \"") + name + "\"";
-    return false;
+    return nullptr;
   }
-  if (array->GetNumberOfComponents() != Components)
+  if (array->GetNumberOfComponents() != components)
   {
     error = std::string("the point array \"") + name + "\" has " +
       std::to_string(array->GetNumberOfComponents()) + " components, " +
-      std::to_string(Components) + " expected";
-    return false;
+      std::to_string(components) + " expected";
+    return nullptr;
   }
   if (array->GetNumberOfTuples() != count)
   {
     error = std::string("the point array \"") + name + "\" has " +
       std::to_string(array->GetNumberOfTuples()) + " values for " + std::to_string(count) +
       " points";
+    return nullptr;
+  }
+  return array;
+}
+
+std::string NonFiniteMessage(const char* name, vtkIdType point)
+{
+  return std::string("the point array \"") + name + "\" has a NaN or infinite value at point " +
+    std::to_string(point);
+}
+
+template <int Components, typename Vectors>
+bool ReadVectorsImpl(vtkDataSetAttributes* data, const char* name, vtkIdType count, Vectors& values,
+  std::string& error)
+{
+  vtkDataArray* array = CheckedArray(data, name, count, Components, error);
+  if (!array)
+  {
     return false;
   }
   values.resize(static_cast<std::size_t>(count));
@@ -87,13 +107,61 @@ bool ReadVectorsImpl(vtkDataSetAttributes* data, const char* name, vtkIdType cou
     {
       if (!std::isfinite(t[c]))
       {
-        error = std::string("the point array \"") + name +
-          "\" has a NaN or infinite value at point " + std::to_string(i);
+        error = NonFiniteMessage(name, i);
         return false;
       }
       values[static_cast<std::size_t>(i)][c] = t[c];
     }
   }
+  return true;
+}
+
+template <int N>
+bool ViewVectorsImpl(vtkDataSetAttributes* data, const char* name, vtkIdType count,
+  pointdetail::VectorView<N>& view, std::vector<Eigen::Matrix<double, N, 1>>& copy,
+  std::string& error)
+{
+  auto* doubles = vtkDoubleArray::SafeDownCast(CheckedArray(data, name, count, N, error));
+  if (!doubles)
+  {
+    if (!error.empty() || !ReadVectorsImpl<N>(data, name, count, copy, error))
+    {
+      return false;
+    }
+    view = pointdetail::VectorView<N>(copy);
+    return true;
+  }
+  const double* values = doubles->GetPointer(0);
+  const std::size_t n = static_cast<std::size_t>(count) * N;
+  // (a sum is finite only if every value is; the loop that finds the culprit runs only then)
+  std::atomic<bool> finite{ true };
+  pointdetail::ParallelFor(
+    0, n,
+    [&](std::size_t begin, std::size_t end) {
+      double sum = 0.0;
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        sum += values[k] * 0.0;
+      }
+      if (!std::isfinite(sum))
+      {
+        finite = false;
+      }
+    },
+    1 << 16);
+  if (!finite)
+  {
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      if (!std::isfinite(values[k]))
+      {
+        error = NonFiniteMessage(name, static_cast<vtkIdType>(k / N));
+        return false;
+      }
+    }
+  }
+  copy.clear();
+  view = pointdetail::VectorView<N>(values, static_cast<std::size_t>(count));
   return true;
 }
 
@@ -128,6 +196,18 @@ bool ReadVectors(vtkDataSetAttributes* data, const char* name, vtkIdType count,
   pointdetail::Points3& values, std::string& error)
 {
   return ReadVectorsImpl<3>(data, name, count, values, error);
+}
+
+bool ViewVectors(vtkDataSetAttributes* data, const char* name, vtkIdType count,
+  pointdetail::PointsView2& view, pointdetail::Points2& copy, std::string& error)
+{
+  return ViewVectorsImpl<2>(data, name, count, view, copy, error);
+}
+
+bool ViewVectors(vtkDataSetAttributes* data, const char* name, vtkIdType count,
+  pointdetail::PointsView3& view, pointdetail::Points3& copy, std::string& error)
+{
+  return ViewVectorsImpl<3>(data, name, count, view, copy, error);
 }
 
 bool ReadNormals(vtkPointSet* input, pointdetail::Points3& normals, std::string& error)

@@ -10,6 +10,7 @@
 #include "BlendingFunction.h"
 #include "Progress.h"
 #include "Types.h"
+#include "VectorView.h"
 #include "vtkPointDetailArrays.h"
 
 #include <vtkSmartPointer.h>
@@ -42,6 +43,14 @@ bool ReadVectors(vtkDataSetAttributes* data, const char* name, vtkIdType count,
   pointdetail::Points2& values, std::string& error);
 bool ReadVectors(vtkDataSetAttributes* data, const char* name, vtkIdType count,
   pointdetail::Points3& values, std::string& error);
+
+/// A view of the point-data array `name`, checked as ReadVectors checks it: of the array's own
+/// values when it holds doubles (no copy: the array must outlive the view), else of a converted
+/// copy kept in `copy`.
+bool ViewVectors(vtkDataSetAttributes* data, const char* name, vtkIdType count,
+  pointdetail::PointsView2& view, pointdetail::Points2& copy, std::string& error);
+bool ViewVectors(vtkDataSetAttributes* data, const char* name, vtkIdType count,
+  pointdetail::PointsView3& view, pointdetail::Points3& copy, std::string& error);
 
 /// The point normals of a data set ("Normals" or the active normals), empty if none.
 bool ReadNormals(vtkPointSet* input, pointdetail::Points3& normals, std::string& error);

@@ -12,7 +12,9 @@ function(pointdetail_core_stage stage)
     target_link_libraries(PointDetailCore${stage} PUBLIC PointDetailCore${lower})
   endforeach()
   target_link_libraries(PointDetailCore${stage} PUBLIC Eigen3::Eigen CGAL::CGAL Threads::Threads)
-  target_compile_options(PointDetailCore${stage} PRIVATE -Wall -Wextra)
+  # no errno from sqrt and friends (the core reads none): a square root is then one instruction,
+  # and a loop of them vectorizes (the detail mapping's normals); results are the same to the bit
+  target_compile_options(PointDetailCore${stage} PRIVATE -Wall -Wextra -fno-math-errno)
 endfunction()
 
 # types, errors, progress, threads and process groups
@@ -136,6 +138,27 @@ foreach(stage IN LISTS stages)
   list(APPEND objects "$<TARGET_OBJECTS:PointDetailCore${stage}>")
   list(APPEND folders "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${stage}>")
 endforeach()
+# CGAL asks every file that sees it to be compiled with -frounding-math (its interval arithmetic
+# switches the rounding mode), which keeps GCC from vectorizing square roots and from folding
+# constants. The hot loops below never see CGAL, so they are compiled without it, and without
+# trapping math (no code here reads the floating-point exception flags), under which GCC turns a
+# choice between two values into a blend and vectorizes the loop; the values are IEEE's either
+# way. A CGAL include in one of them fails the configuration rather than its predicates.
+set(_without_rounding_math
+  BaseSurface/BSplineLattice.cpp
+  BaseSurface/LeastSquaresLevel.cpp
+  BaseSurface/MultilevelBSplineFit.cpp
+  BaseSurface/SpanMoments.cpp
+  Detail/DetailExtraction.cpp
+  Detail/DetailMapping.cpp)
+foreach(source IN LISTS _without_rounding_math)
+  file(READ "${CMAKE_CURRENT_SOURCE_DIR}/${source}" _text)
+  if(_text MATCHES "#include [<\"](CGAL/|DelaunayTriangulation2)")
+    message(FATAL_ERROR "${source} includes CGAL: it must be compiled with -frounding-math")
+  endif()
+  set_property(SOURCE "${source}" APPEND PROPERTY COMPILE_OPTIONS -fno-rounding-math -fno-trapping-math)
+endforeach()
+
 add_library(PointDetailCore SHARED ${objects})
 add_library(PointDetail::Core ALIAS PointDetailCore)
 set_target_properties(PointDetailCore PROPERTIES VERSION "${PROJECT_VERSION}" SOVERSION "${PROJECT_VERSION_MAJOR}")

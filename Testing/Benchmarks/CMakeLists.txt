@@ -10,6 +10,19 @@ add_executable(PointDetailScanBenchmarks ScanBenchmark.cxx)
 target_link_libraries(PointDetailScanBenchmarks PRIVATE PointDetail::Filters PointDetail::Core
   benchmark::benchmark VTK::CommonCore VTK::CommonDataModel VTK::IOPLY)
 
+# the detail mapping through its filter against the core alone and the bytes it moves
+# (build/bin/PointDetailFilterBenchmarks)
+add_executable(PointDetailFilterBenchmarks FilterBenchmark.cxx)
+target_link_libraries(PointDetailFilterBenchmarks PRIVATE PointDetail::Filters PointDetail::Core
+  PointDetailTestingCommon benchmark::benchmark VTK::CommonCore VTK::CommonDataModel)
+
+# a drag step against CGAL's as-rigid-as-possible deformation (Surface_mesh_deformation, header
+# only: CGAL is a dependency already) on the same model (build/bin/PointDetailDeformationComparison)
+add_executable(PointDetailDeformationComparison DeformationComparison.cxx)
+target_link_libraries(PointDetailDeformationComparison PRIVATE PointDetail::Core
+  PointDetailTestingCommon benchmark::benchmark CGAL::CGAL Eigen3::Eigen)
+target_compile_definitions(PointDetailDeformationComparison PRIVATE CGAL_EIGEN3_ENABLED)
+
 add_executable(PointDetailMemoryReport MemoryReport.cxx)
 target_link_libraries(PointDetailMemoryReport PRIVATE PointDetail::Filters PointDetail::Core
   PointDetailTestingCommon VTK::CommonCore VTK::CommonDataModel)

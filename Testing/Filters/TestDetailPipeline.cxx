@@ -290,4 +290,35 @@ TEST(DetailPipeline, BadInputFailsWithAClearError)
   std::tie(ok, message) = UpdateCapturingErrors(map);
   EXPECT_FALSE(ok);
   EXPECT_NE(message.find("Detail"), std::string::npos) << message;
+
+  // the mapping reads a double Detail where it is: a NaN in it is still refused, naming it
+  Points3 detail(patch.Points.size(), Vector3(0.0, 0.0, 0.01));
+  detail[7].z() = std::numeric_limits<double>::quiet_NaN();
+  auto withDetail = MakePolyData(patch.Points, &patch.UV);
+  withDetail->GetPointData()->AddArray(
+    vtkPointDetailData::MakeArray(vtkPointDetailArrays::DetailName(), detail));
+  map->SetInputData(withDetail);
+  std::tie(ok, message) = UpdateCapturingErrors(map);
+  EXPECT_FALSE(ok);
+  EXPECT_NE(message.find("\"Detail\" has a NaN or infinite value at point 7"), std::string::npos)
+    << message;
+
+  // a float Detail is read as a converted copy and gives the same points as doubles
+  detail[7].z() = 0.01;
+  withDetail->GetPointData()->AddArray(
+    vtkPointDetailData::MakeArray(vtkPointDetailArrays::DetailName(), detail));
+  map->SetInputData(withDetail);
+  ASSERT_TRUE(UpdateCapturingErrors(map).first);
+  const Points3 fromDoubles = GetPoints(map->GetOutput());
+  auto withFloats = MakePolyData(patch.Points, &patch.UV);
+  withFloats->GetPointData()->AddArray(
+    vtkPointDetailData::MakeFloatArray(vtkPointDetailArrays::DetailName(), detail));
+  map->SetInputData(withFloats);
+  ASSERT_TRUE(UpdateCapturingErrors(map).first);
+  const Points3 fromFloats = GetPoints(map->GetOutput());
+  ASSERT_EQ(fromFloats.size(), fromDoubles.size());
+  for (std::size_t i = 0; i < fromDoubles.size(); ++i)
+  {
+    EXPECT_LT((fromFloats[i] - fromDoubles[i]).norm(), 1e-9);
+  }
 }

@@ -94,9 +94,12 @@ def compare(name):
         worst = np.abs(points - serial[1]).max()
         assert worst < 1e-9 * scale, "%s, %d ranks: points differ by %g" % (name, ranks, worst)
         # (the foot points are found to the last bit: a lattice summed in another order over the
-        # ranks moves them by rounding only)
-        worst = np.abs(detail - serial[2]).max()
-        assert worst < 1e-12 * scale, "%s, %d ranks: detail differs by %g" % (name, ranks, worst)
+        # ranks moves them by rounding only; the height t is a length, r and s are in the units
+        # of the unit square's parameters)
+        worst = np.abs(detail[:, 2] - serial[2][:, 2]).max()
+        assert worst < 1e-12 * scale, "%s, %d ranks: heights differ by %g" % (name, ranks, worst)
+        worst = np.abs(detail[:, :2] - serial[2][:, :2]).max()
+        assert worst < 1e-12, "%s, %d ranks: r, s differ by %g" % (name, ranks, worst)
     return serial
 
 

@@ -21,6 +21,8 @@ BSplineLattice::BSplineLattice(
   : NumberOfSpansU(spansU)
   , NumberOfSpansV(spansV)
   , ParameterBounds(bounds)
+  , SpansPerUnitU(spansU / (bounds[1] - bounds[0]))
+  , SpansPerUnitV(spansV / (bounds[3] - bounds[2]))
 {
   if (spansU < 1 || spansV < 1)
   {
@@ -39,16 +41,6 @@ double BSplineLattice::SpanWidthV() const
   return (this->ParameterBounds[3] - this->ParameterBounds[2]) / this->NumberOfSpansV;
 }
 
-LatticeSpan BSplineLattice::Locate(double u, double v) const
-{
-  const double x = (u - this->ParameterBounds[0]) / this->SpanWidthU();
-  const double y = (v - this->ParameterBounds[2]) / this->SpanWidthV();
-  // clamp in floating point first: a huge x must not overflow the int conversion
-  const double fx = std::clamp(std::floor(x), 0.0, static_cast<double>(this->NumberOfSpansU - 1));
-  const double fy = std::clamp(std::floor(y), 0.0, static_cast<double>(this->NumberOfSpansV - 1));
-  return LatticeSpan{ static_cast<int>(fx), static_cast<int>(fy), x - fx, y - fy };
-}
-
 Vector3 BSplineLattice::Evaluate(double u, double v) const
 {
   const LatticeSpan span = this->Locate(u, v);
@@ -64,31 +56,6 @@ Vector3 BSplineLattice::Evaluate(double u, double v) const
     f += bv[l] * rowSum;
   }
   return f;
-}
-
-SurfaceSample BSplineLattice::Sample(double u, double v) const
-{
-  const LatticeSpan span = this->Locate(u, v);
-  double bu[4], bv[4], du[4], dv[4];
-  CubicBSpline::Values(span.S, bu);
-  CubicBSpline::Values(span.T, bv);
-  CubicBSpline::Derivatives(span.S, du);
-  CubicBSpline::Derivatives(span.T, dv);
-  // contract along u first: 4 rows of value and u-derivative sums, then along v
-  SurfaceSample sample{ Vector3::Zero(), Vector3::Zero(), Vector3::Zero() };
-  const int nu = this->SizeU();
-  for (int l = 0; l < 4; ++l)
-  {
-    const Vector3* row = &this->ControlPoints[span.I + (span.J + l) * nu];
-    const Vector3 value = bu[0] * row[0] + bu[1] * row[1] + bu[2] * row[2] + bu[3] * row[3];
-    const Vector3 slope = du[0] * row[0] + du[1] * row[1] + du[2] * row[2] + du[3] * row[3];
-    sample.Position += bv[l] * value;
-    sample.Du += bv[l] * slope;
-    sample.Dv += dv[l] * value;
-  }
-  sample.Du /= this->SpanWidthU();
-  sample.Dv /= this->SpanWidthV();
-  return sample;
 }
 
 SurfaceSample2 BSplineLattice::SampleWithCurvature(double u, double v) const
@@ -118,13 +85,13 @@ SurfaceSample2 BSplineLattice::SampleWithCurvature(double u, double v) const
     sample.Duv += dv[l] * slope;
     sample.Dvv += ddv[l] * value;
   }
-  const double hu = this->SpanWidthU();
-  const double hv = this->SpanWidthV();
-  sample.Du /= hu;
-  sample.Dv /= hv;
-  sample.Duu /= hu * hu;
-  sample.Duv /= hu * hv;
-  sample.Dvv /= hv * hv;
+  const double ku = this->SpansPerUnitU;
+  const double kv = this->SpansPerUnitV;
+  sample.Du *= ku;
+  sample.Dv *= kv;
+  sample.Duu *= ku * ku;
+  sample.Duv *= ku * kv;
+  sample.Dvv *= kv * kv;
   return sample;
 }
 

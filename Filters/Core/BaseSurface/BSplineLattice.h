@@ -7,8 +7,10 @@
 // editing operator work on the lattice alone.
 #pragma once
 
+#include "CubicBSpline.h"
 #include "Types.h"
 
+#include <algorithm>
 #include <array>
 
 namespace pointdetail
@@ -97,7 +99,57 @@ private:
   int NumberOfSpansU = 0;
   int NumberOfSpansV = 0;
   std::array<double, 4> ParameterBounds{ 0.0, 1.0, 0.0, 1.0 };
+  // the inverse span widths: a sample multiplies by them (divisions would dominate its cost)
+  double SpansPerUnitU = 0.0;
+  double SpansPerUnitV = 0.0;
   std::vector<Vector3> ControlPoints;
 };
+
+// inline: the mapping and the foot-point search sample a million points per frame
+
+inline LatticeSpan BSplineLattice::Locate(double u, double v) const
+{
+  const double x = (u - this->ParameterBounds[0]) * this->SpansPerUnitU;
+  const double y = (v - this->ParameterBounds[2]) * this->SpansPerUnitV;
+  // clamped in floating point first (a huge x must not overflow the int conversion), the
+  // truncation is the floor: x's span, the border span outside the domain (floor itself is a
+  // library call without SSE4.1)
+  const int i = static_cast<int>(std::clamp(x, 0.0, this->NumberOfSpansU - 1.0));
+  const int j = static_cast<int>(std::clamp(y, 0.0, this->NumberOfSpansV - 1.0));
+  return LatticeSpan{ i, j, x - i, y - j };
+}
+
+inline SurfaceSample BSplineLattice::Sample(double u, double v) const
+{
+  const LatticeSpan span = this->Locate(u, v);
+  double bu[4], bv[4], du[4], dv[4];
+  CubicBSpline::Values(span.S, bu);
+  CubicBSpline::Values(span.T, bv);
+  CubicBSpline::Derivatives(span.S, du);
+  CubicBSpline::Derivatives(span.T, dv);
+  // contract along u first: 4 rows of value and u-derivative sums, then along v; on plain
+  // doubles, which compile to half the instructions of the same sums on Vector3 temporaries (the
+  // mapping samples a million points per frame)
+  double p[3] = { 0, 0, 0 }, fu[3] = { 0, 0, 0 }, fv[3] = { 0, 0, 0 };
+  const double* points = this->ControlPoints.data()->data();
+  const int nu = this->SizeU();
+  for (int l = 0; l < 4; ++l)
+  {
+    const double* row = points + 3 * (span.I + (span.J + l) * nu);
+    for (int c = 0; c < 3; ++c)
+    {
+      const double value =
+        bu[0] * row[c] + bu[1] * row[3 + c] + bu[2] * row[6 + c] + bu[3] * row[9 + c];
+      const double slope =
+        du[0] * row[c] + du[1] * row[3 + c] + du[2] * row[6 + c] + du[3] * row[9 + c];
+      p[c] += bv[l] * value;
+      fu[c] += bv[l] * slope;
+      fv[c] += dv[l] * value;
+    }
+  }
+  return SurfaceSample{ Vector3(p[0], p[1], p[2]),
+    Vector3(fu[0], fu[1], fu[2]) * this->SpansPerUnitU,
+    Vector3(fv[0], fv[1], fv[2]) * this->SpansPerUnitV };
+}
 
 } // namespace pointdetail

@@ -12,13 +12,15 @@ namespace CubicBSpline
 
 inline void Values(double t, double b[4])
 {
+  // (times a sixth: a division by 6 is not rounded like it, so the compiler keeps four of them)
+  const double sixth = 1.0 / 6.0;
   const double t2 = t * t;
   const double t3 = t2 * t;
   const double u = 1.0 - t;
-  b[0] = u * u * u / 6.0;
-  b[1] = (3.0 * t3 - 6.0 * t2 + 4.0) / 6.0;
-  b[2] = (-3.0 * t3 + 3.0 * t2 + 3.0 * t + 1.0) / 6.0;
-  b[3] = t3 / 6.0;
+  b[0] = u * u * u * sixth;
+  b[1] = (3.0 * t3 - 6.0 * t2 + 4.0) * sixth;
+  b[2] = (-3.0 * t3 + 3.0 * t2 + 3.0 * t + 1.0) * sixth;
+  b[3] = t3 * sixth;
 }
 
 inline void Derivatives(double t, double d[4])

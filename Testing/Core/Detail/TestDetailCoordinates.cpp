@@ -233,3 +233,31 @@ TEST(DetailCoordinates, TheFootPointIsFoundFromAPoorStartOnACurvedBase)
   EXPECT_LT(worst, 1e-9);
   EXPECT_LT(worstTangential, 1e-9);
 }
+
+// The parameterization's (u, v) can lie far from the foot point on a coarse curved base: points
+// 0.2 above the bump of the test above (beyond its centres of curvature in places, where the
+// nearest point may be another than the one they were put over), each started 0.25 away, all
+// reach a foot point, where their offset is normal; twelve steps left 8 of them short.
+TEST(DetailCoordinates, EveryFootPointIsReachedFromAFarStart)
+{
+  const auto lattice = synthetic::GraphLattice(16, synthetic::Bump{ 0.5, 0.5, 0.3, 0.3 });
+  Points2 start;
+  Points3 points;
+  for (double u = 0.3; u <= 0.7 + 1e-9; u += 0.02)
+  {
+    for (double v = 0.3; v <= 0.7 + 1e-9; v += 0.02)
+    {
+      const SurfaceSample at = lattice.Sample(u, v);
+      points.push_back(at.Position + 0.2 * at.Normal());
+      start.emplace_back(u < 0.5 ? u + 0.25 : u - 0.25, v < 0.5 ? v + 0.25 : v - 0.25);
+    }
+  }
+  const auto detail = ExtractDetail(lattice, start, points, {}, {});
+  EXPECT_EQ(detail.TangentialPoints, 0u);
+  EXPECT_LT(detail.MaximumTangentialOffset, 1e-9);
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    EXPECT_LT(
+      (ReconstructPoint(lattice, detail.UV[i], detail.Detail[i]) - points[i]).norm(), 1e-12);
+  }
+}
