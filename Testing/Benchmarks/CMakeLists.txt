@@ -23,6 +23,18 @@ target_link_libraries(PointDetailDeformationComparison PRIVATE PointDetail::Core
   PointDetailTestingCommon benchmark::benchmark CGAL::CGAL Eigen3::Eigen)
 target_compile_definitions(PointDetailDeformationComparison PRIVATE CGAL_EIGEN3_ENABLED)
 
+# the fit against ITK's multilevel B-spline filter, when ITK 5 is installed (an optional peer:
+# apt install libinsighttoolkit5-dev; build/bin/PointDetailFitComparison)
+find_package(ITK 5 QUIET COMPONENTS ITKCommon ITKImageGrid)
+if(ITK_FOUND)
+  add_executable(PointDetailFitComparison FitComparison.cxx)
+  target_include_directories(PointDetailFitComparison SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
+  target_link_libraries(PointDetailFitComparison PRIVATE PointDetail::Core PointDetailTestingCommon
+    benchmark::benchmark ${ITK_LIBRARIES})
+else()
+  message(STATUS "ITK 5 not found: PointDetailFitComparison is not built")
+endif()
+
 add_executable(PointDetailMemoryReport MemoryReport.cxx)
 target_link_libraries(PointDetailMemoryReport PRIVATE PointDetail::Filters PointDetail::Core
   PointDetailTestingCommon VTK::CommonCore VTK::CommonDataModel)

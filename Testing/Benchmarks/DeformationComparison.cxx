@@ -5,7 +5,7 @@
 //   points it moves mapped again (DetailMapping::Update);
 // - CGAL: Surface_mesh_deformation with that region as its ROI and the vertices within 0.02 of the
 //   handle as its control, 5 iterations a step (the factorization made once, before timing).
-// Both report the time a step takes per point it moves ("ns/moved point").
+// Both report the time a step takes per point it moves ("time/moved point").
 //   build/bin/PointDetailDeformationComparison
 #include "DetailExtraction.h"
 #include "DetailMapping.h"

@@ -41,23 +41,6 @@ double BSplineLattice::SpanWidthV() const
   return (this->ParameterBounds[3] - this->ParameterBounds[2]) / this->NumberOfSpansV;
 }
 
-Vector3 BSplineLattice::Evaluate(double u, double v) const
-{
-  const LatticeSpan span = this->Locate(u, v);
-  double bu[4], bv[4];
-  CubicBSpline::Values(span.S, bu);
-  CubicBSpline::Values(span.T, bv);
-  Vector3 f = Vector3::Zero();
-  const int nu = this->SizeU();
-  for (int l = 0; l < 4; ++l)
-  {
-    const Vector3* row = &this->ControlPoints[span.I + (span.J + l) * nu];
-    const Vector3 rowSum = bu[0] * row[0] + bu[1] * row[1] + bu[2] * row[2] + bu[3] * row[3];
-    f += bv[l] * rowSum;
-  }
-  return f;
-}
-
 SurfaceSample2 BSplineLattice::SampleWithCurvature(double u, double v) const
 {
   const LatticeSpan span = this->Locate(u, v);

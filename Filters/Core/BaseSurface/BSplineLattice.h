@@ -119,6 +119,27 @@ inline LatticeSpan BSplineLattice::Locate(double u, double v) const
   return LatticeSpan{ i, j, x - i, y - j };
 }
 
+inline Vector3 BSplineLattice::Evaluate(double u, double v) const
+{
+  const LatticeSpan span = this->Locate(u, v);
+  double bu[4], bv[4];
+  CubicBSpline::Values(span.S, bu);
+  CubicBSpline::Values(span.T, bv);
+  double f[3] = { 0, 0, 0 };
+  const double* points = this->ControlPoints.data()->data();
+  const int nu = this->SizeU();
+  for (int l = 0; l < 4; ++l)
+  {
+    const double* row = points + 3 * (span.I + (span.J + l) * nu);
+    for (int c = 0; c < 3; ++c)
+    {
+      f[c] += bv[l] *
+        (bu[0] * row[c] + bu[1] * row[3 + c] + bu[2] * row[6 + c] + bu[3] * row[9 + c]);
+    }
+  }
+  return Vector3(f[0], f[1], f[2]);
+}
+
 inline SurfaceSample BSplineLattice::Sample(double u, double v) const
 {
   const LatticeSpan span = this->Locate(u, v);

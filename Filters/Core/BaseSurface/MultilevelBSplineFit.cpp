@@ -116,9 +116,10 @@ bool UsesLeastSquares(const MultilevelFitOptions& options, double total)
   return finest <= 16384.0 && finest <= total;
 }
 
-// Every level the least-squares fit at its resolution of what is not affine (`residual`),
+// Every level the least-squares fit at its resolution of what is not affine (`residual`, turned
+// into the affine frame in place),
 // started from the coarser levels' surface; added to `result.Lattice`, the affine start.
-void FitLevelsByLeastSquares(const Points2& uv, const Points3& residual, double total,
+void FitLevelsByLeastSquares(const Points2& uv, Points3& residual, double total,
   const MultilevelFitOptions& options, const ProgressFunction& progress,
   MultilevelFitResult& result)
 {
@@ -129,16 +130,14 @@ void FitLevelsByLeastSquares(const Points2& uv, const Points3& residual, double 
   // whose border control points few points reach would otherwise mix in from the rounding of the
   // other two (a plane stays a plane to 1e-12, not 1e-9).
   const Eigen::Matrix3d frame = AffineFrame(result.Lattice);
-  Points3 local(residual.size());
   ParallelFor(0, residual.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c)
-      local[c] = frame.transpose() * residual[c];
+      residual[c] = frame.transpose() * residual[c];
   });
   // the points summed once over the finest spans, then carried up level by level
   std::vector<SpanMoments> moments;
-  moments.emplace_back(uv, local, options.InitialSpansU * finer, options.InitialSpansV * finer,
+  moments.emplace_back(uv, residual, options.InitialSpansU * finer, options.InitialSpansV * finer,
     options.Bounds, processes);
-  local = Points3();
   while (static_cast<int>(moments.size()) < options.NumberOfLevels)
     moments.push_back(moments.back().Coarsened());
   std::reverse(moments.begin(), moments.end());

@@ -96,10 +96,12 @@ Vector2 ProjectOntoSurface(const BSplineLattice& lattice, const Vector3& p, cons
     // ten more samples
     const bool nearlyNormal = gradient.squaredNorm() <= 1e-24 * error * (du2 + dv2);
     bool improved = descend(step, nearlyNormal ? 1 : 10);
-    if (!improved && !nearlyNormal)
+    if (!improved && gradient.squaredNorm() > 1e-16 * error * (du2 + dv2))
     {
       // Newton's step can be far too long where a curvature nearly vanishes; Gauss-Newton's is
-      // always downhill, and halved far enough it helps unless x is the minimum
+      // always downhill, and halved far enough it helps unless x is the minimum (within 1e-8 of
+      // the normal a failed step is rounding, as above, and forty samples would double the
+      // extraction's time)
       Eigen::Matrix2d normal;
       normal << du2, sample.Du.dot(sample.Dv), sample.Du.dot(sample.Dv), dv2;
       normal.diagonal().array() += 1e-6 * (du2 + dv2) + 1e-300;

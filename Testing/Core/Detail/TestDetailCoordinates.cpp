@@ -190,6 +190,21 @@ TEST(DetailCoordinates, IncrementalUpdateEqualsFullMapping)
     EXPECT_EQ(points[i], full[i]);
     EXPECT_EQ(normals[i], fullNormals[i]);
   }
+
+  // an edit that moves every control point (the whole base bent): every point moves, in
+  // storage order, to where a full mapping puts it
+  BSplineLattice bent = edited;
+  for (auto& c : bent.Points())
+  {
+    c.z() += 0.1 * c.x() * c.x();
+  }
+  EXPECT_EQ(mapping.Update(edited, bent, 1.0, points, &normals), patch.Points.size());
+  mapping.Map(bent, 1.0, full, &fullNormals);
+  for (std::size_t i = 0; i < full.size(); ++i)
+  {
+    ASSERT_EQ(points[i], full[i]) << "point " << i;
+    ASSERT_EQ(normals[i], fullNormals[i]) << "point " << i;
+  }
 }
 
 TEST(DetailCoordinates, DetailScaleScalesTheOffsetFromTheBase)
