@@ -97,7 +97,7 @@ void MapColumns(BlockColumns& b, std::size_t count, double scale)
       const double length = std::sqrt(carried2 > tiny ? carried2 : tiny);
       const double q = 1.0 / (area * length);
       inverseArea = length * q;
-      inverseCarried = (carried2 > 0.0) & (area2 > 0.0) ? area * q : 0.0;
+      inverseCarried = ((carried2 > 0.0) & (area2 > 0.0)) ? area * q : 0.0;
     }
     else
     {
