@@ -271,7 +271,7 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
     throw Error("the parameter bounds are empty or not finite");
   }
 
-  // the points to fit, with parameters clamped into the domain
+  // how many points there are to fit, over all processes
   const std::size_t n = subset.empty() ? uvAll.size() : subset.size();
   std::vector<double> count{ static_cast<double>(n) };
   const ProcessGroup& processes = options.Processes ? *options.Processes : ProcessGroup::Single();
@@ -281,38 +281,38 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
   {
     throw Error("no points to fit");
   }
-  Points2 uv(n);
-  Points3 residual(n);
-  for (std::size_t c = 0; c < n; ++c)
+  for (Index source : subset)
   {
-    const std::size_t source = subset.empty() ? c : static_cast<std::size_t>(subset[c]);
-    if (source >= uvAll.size())
+    if (source < 0 || static_cast<std::size_t>(source) >= uvAll.size())
     {
       throw Error("a fitting subset index is out of range");
     }
-    uv[c] =
-      Vector2(std::clamp(uvAll[source].x(), b[0], b[1]), std::clamp(uvAll[source].y(), b[2], b[3]));
-    residual[c] = xyzAll[source];
   }
-
+  // (the points in an order of their geometry for the least-squares levels: a least-squares
+  // level amplifies the rounding of its sums where few points hold a control point, and in this
+  // order every sum, from the affine start's on, is the same whatever order the points came in)
+  std::vector<std::size_t> order;
   if (UsesLeastSquares(options, total))
   {
-    // (the points in an order of their geometry: a least-squares level amplifies the rounding
-    // of its sums where few points hold a control point, and in this order every sum, from the
-    // affine start's on, is the same whatever order the points came in)
     const int finer = 1 << (options.NumberOfLevels - 1);
-    const std::vector<std::size_t> order = SpanMoments::GeometricOrder(
-      uv, residual, options.InitialSpansU * finer, options.InitialSpansV * finer, b);
-    Points2 sortedUV(n);
-    Points3 sortedXYZ(n);
-    for (std::size_t c = 0; c < n; ++c)
-    {
-      sortedUV[c] = uv[order[c]];
-      sortedXYZ[c] = residual[order[c]];
-    }
-    uv.swap(sortedUV);
-    residual.swap(sortedXYZ);
+    order = SpanMoments::GeometricOrder(
+      uvAll, xyzAll, subset, options.InitialSpansU * finer, options.InitialSpansV * finer, b);
   }
+  // the points to fit, in that order, with parameters clamped into the domain (one copy: in fresh
+  // pages a copy of a million points costs a tenth of the fit)
+  Points2 uv(n);
+  Points3 residual(n);
+  ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c)
+    {
+      const std::size_t k = order.empty() ? c : order[c];
+      const std::size_t source = subset.empty() ? k : static_cast<std::size_t>(subset[k]);
+      uv[c] = Vector2(
+        std::clamp(uvAll[source].x(), b[0], b[1]), std::clamp(uvAll[source].y(), b[2], b[3]));
+      residual[c] = xyzAll[source];
+    }
+  });
+  order = std::vector<std::size_t>();
 
   // Start from the least-squares affine map a + b u + c v, which a cubic B-spline reproduces
   // exactly: the levels then fit only what is not affine, a plane stays exactly a plane, and

@@ -13,24 +13,6 @@ namespace pointdetail
 
 namespace
 {
-// Each point's span of a lattice of spansU x spansV over `bounds` (BSplineLattice::Locate),
-// and its local coordinates there.
-void LocateAll(const Points2& uv, int spansU, int spansV, const std::array<double, 4>& bounds,
-  std::vector<std::uint32_t>& spanOf, std::vector<Vector2>& local)
-{
-  const BSplineLattice lattice(spansU, spansV, bounds);
-  spanOf.resize(uv.size());
-  local.resize(uv.size());
-  ParallelFor(0, uv.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t c = begin; c < end; ++c)
-    {
-      const LatticeSpan span = lattice.Locate(uv[c].x(), uv[c].y());
-      spanOf[c] = static_cast<std::uint32_t>(span.I + span.J * spansU);
-      local[c] = Vector2(span.S, span.T);
-    }
-  });
-}
-
 // The points by span (a counting sort: each span's in their order); `first[s]` is where span
 // s's start.
 std::vector<std::size_t> BySpan(
@@ -49,11 +31,24 @@ std::vector<std::size_t> BySpan(
 } // namespace
 
 std::vector<std::size_t> SpanMoments::GeometricOrder(const Points2& uv, const Points3& values,
-  int spansU, int spansV, const std::array<double, 4>& bounds)
+  const IndexList& subset, int spansU, int spansV, const std::array<double, 4>& bounds)
 {
-  std::vector<std::uint32_t> spanOf;
-  std::vector<Vector2> local;
-  LocateAll(uv, spansU, spansV, bounds, spanOf, local);
+  // (read through `subset` where they lie: a copy of a million points in the subset's order
+  // costs the fit more than its sums, in fresh pages)
+  const std::size_t n = subset.empty() ? uv.size() : subset.size();
+  auto point = [&](std::size_t c) {
+    return subset.empty() ? c : static_cast<std::size_t>(subset[c]);
+  };
+  const BSplineLattice lattice(spansU, spansV, bounds);
+  std::vector<std::uint32_t> spanOf(n);
+  ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c)
+    {
+      const Vector2& q = uv[point(c)];
+      const LatticeSpan span = lattice.Locate(q.x(), q.y());
+      spanOf[c] = static_cast<std::uint32_t>(span.I + span.J * spansU);
+    }
+  });
   const std::size_t spans = static_cast<std::size_t>(spansU) * static_cast<std::size_t>(spansV);
   std::vector<std::size_t> first;
   std::vector<std::size_t> order = BySpan(spanOf, spans, first);
@@ -62,8 +57,9 @@ std::vector<std::size_t> SpanMoments::GeometricOrder(const Points2& uv, const Po
       std::sort(order.begin() + static_cast<std::ptrdiff_t>(first[s]),
         order.begin() + static_cast<std::ptrdiff_t>(first[s + 1]),
         [&](std::size_t a, std::size_t b) {
-          return std::tie(uv[a].x(), uv[a].y(), values[a].x(), values[a].y(), values[a].z()) <
-            std::tie(uv[b].x(), uv[b].y(), values[b].x(), values[b].y(), values[b].z());
+          const std::size_t i = point(a), j = point(b);
+          return std::tie(uv[i].x(), uv[i].y(), values[i].x(), values[i].y(), values[i].z()) <
+            std::tie(uv[j].x(), uv[j].y(), values[j].x(), values[j].y(), values[j].z());
         });
   });
   return order;
@@ -76,11 +72,33 @@ SpanMoments::SpanMoments(const Points2& uv, const Points3& values, int spansU, i
 {
   const std::size_t spans = static_cast<std::size_t>(spansU) * static_cast<std::size_t>(spansV);
   const std::size_t n = uv.size();
-  std::vector<std::uint32_t> spanOf;
-  std::vector<Vector2> local;
-  LocateAll(uv, spansU, spansV, bounds, spanOf, local);
+  const BSplineLattice lattice(spansU, spansV, bounds);
   std::vector<std::size_t> first;
-  const std::vector<std::size_t> order = BySpan(spanOf, spans, first);
+  std::vector<std::size_t> order; // empty: the points come span by span
+  {
+    std::vector<std::uint32_t> spanOf(n);
+    ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t c = begin; c < end; ++c)
+      {
+        const LatticeSpan span = lattice.Locate(uv[c].x(), uv[c].y());
+        spanOf[c] = static_cast<std::uint32_t>(span.I + span.J * spansU);
+      }
+    });
+    if (std::is_sorted(spanOf.begin(), spanOf.end()))
+    {
+      // (the fit's points come in their geometric order: no order to keep, and the local
+      // coordinates are found again below rather than kept, 24 MB of fresh pages a million)
+      first.assign(spans + 1, 0);
+      for (std::uint32_t s : spanOf)
+        ++first[s + 1];
+      for (std::size_t s = 0; s < spans; ++s)
+        first[s + 1] += first[s];
+    }
+    else
+    {
+      order = BySpan(spanOf, spans, first);
+    }
+  }
 
   this->Count.assign(spans, 0.0);
   this->PowerTotals.assign(spans * Powers, 0.0);
@@ -93,12 +111,13 @@ SpanMoments::SpanMoments(const Points2& uv, const Points3& values, int spansU, i
       Vector3* sums = this->ValueTotals.data() + s * ValuePowers;
       for (std::size_t k = first[s]; k < first[s + 1]; ++k)
       {
-        const std::size_t c = order[k];
+        const std::size_t c = order.empty() ? k : order[k];
+        const LatticeSpan at = lattice.Locate(uv[c].x(), uv[c].y());
         ps[0] = pt[0] = 1.0;
         for (int p = 1; p <= Degree; ++p)
         {
-          ps[p] = ps[p - 1] * local[c].x();
-          pt[p] = pt[p - 1] * local[c].y();
+          ps[p] = ps[p - 1] * at.S;
+          pt[p] = pt[p - 1] * at.T;
         }
         for (int q = 0; q <= Degree; ++q)
           for (int p = 0; p <= Degree; ++p)

@@ -26,11 +26,12 @@ public:
   static constexpr int Powers = (Degree + 1) * (Degree + 1);
   static constexpr int ValuePowers = (ValueDegree + 1) * (ValueDegree + 1);
 
-  /// The points' order by the span of spansU x spansV they fall in, then by parameters and by
-  /// `values`: an order of the points' geometry alone, in which sums come out the same whatever
-  /// order the points came in.
+  /// The order of the points `subset` names (all when it is empty) by the span of spansU x
+  /// spansV they fall in, then by parameters and by `values`: an order of the points' geometry
+  /// alone, in which sums come out the same whatever order the points came in. Entry k of the
+  /// result is a position in `subset` (or a point).
   static std::vector<std::size_t> GeometricOrder(const Points2& uv, const Points3& values,
-    int spansU, int spansV, const std::array<double, 4>& bounds);
+    const IndexList& subset, int spansU, int spansV, const std::array<double, 4>& bounds);
 
   /// Sums the points `values` at parameters `uv` (inside `bounds`) over a lattice of spansU x
   /// spansV spans, each span's points in their order; split over `processes`, every process then
