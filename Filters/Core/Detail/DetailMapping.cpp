@@ -3,8 +3,6 @@
 #include "Error.h"
 #include "Parallel.h"
 
-#include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 
@@ -38,10 +36,7 @@ MappingOutput OutputOf(std::size_t n, Points3& points, Points3* normals)
   return { points.empty() ? nullptr : points.data()->data(),
     normals && !normals->empty() ? normals->data()->data() : nullptr, nullptr };
 }
-} // namespace
 
-namespace
-{
 // The points of one block in columns (structure of arrays), so that the per-point arithmetic
 // after the lattice samples (a cross product, two square roots and divisions, the normal's
 // covector) runs two points to an instruction: it costs three times the samples otherwise.
