@@ -15,14 +15,38 @@ namespace
 {
 // The points by span (a counting sort: each span's in their order); `first[s]` is where span
 // s's start.
-std::vector<std::size_t> BySpan(
-  const std::vector<std::uint32_t>& spanOf, std::size_t spans, std::vector<std::size_t>& first)
+// Each point's span (of `subset`'s points when it is not empty) on `lattice`.
+std::vector<std::uint32_t> SpansOf(
+  const Points2& uv, const IndexList& subset, const BSplineLattice& lattice)
 {
-  first.assign(spans + 1, 0);
+  const std::size_t n = subset.empty() ? uv.size() : subset.size();
+  std::vector<std::uint32_t> spanOf(n);
+  ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c)
+    {
+      const Vector2& q = uv[subset.empty() ? c : static_cast<std::size_t>(subset[c])];
+      const LatticeSpan span = lattice.Locate(q.x(), q.y());
+      spanOf[c] = static_cast<std::uint32_t>(span.I + span.J * lattice.SpansU());
+    }
+  });
+  return spanOf;
+}
+
+// Where each span's points start in an order by span: first[s] .. first[s + 1].
+std::vector<std::size_t> SpanStarts(const std::vector<std::uint32_t>& spanOf, std::size_t spans)
+{
+  std::vector<std::size_t> first(spans + 1, 0);
   for (std::uint32_t s : spanOf)
     ++first[s + 1];
   for (std::size_t s = 0; s < spans; ++s)
     first[s + 1] += first[s];
+  return first;
+}
+
+std::vector<std::size_t> BySpan(
+  const std::vector<std::uint32_t>& spanOf, std::size_t spans, std::vector<std::size_t>& first)
+{
+  first = SpanStarts(spanOf, spans);
   std::vector<std::size_t> order(spanOf.size()), next(first.begin(), first.end() - 1);
   for (std::size_t c = 0; c < spanOf.size(); ++c)
     order[next[spanOf[c]]++] = c;
@@ -35,20 +59,11 @@ std::vector<std::size_t> SpanMoments::GeometricOrder(const Points2& uv, const Po
 {
   // (read through `subset` where they lie: a copy of a million points in the subset's order
   // costs the fit more than its sums, in fresh pages)
-  const std::size_t n = subset.empty() ? uv.size() : subset.size();
   auto point = [&](std::size_t c) {
     return subset.empty() ? c : static_cast<std::size_t>(subset[c]);
   };
-  const BSplineLattice lattice(spansU, spansV, bounds);
-  std::vector<std::uint32_t> spanOf(n);
-  ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t c = begin; c < end; ++c)
-    {
-      const Vector2& q = uv[point(c)];
-      const LatticeSpan span = lattice.Locate(q.x(), q.y());
-      spanOf[c] = static_cast<std::uint32_t>(span.I + span.J * spansU);
-    }
-  });
+  const std::vector<std::uint32_t> spanOf =
+    SpansOf(uv, subset, BSplineLattice(spansU, spansV, bounds));
   const std::size_t spans = static_cast<std::size_t>(spansU) * static_cast<std::size_t>(spansV);
   std::vector<std::size_t> first;
   std::vector<std::size_t> order = BySpan(spanOf, spans, first);
@@ -76,23 +91,12 @@ SpanMoments::SpanMoments(const Points2& uv, const Points3& values, int spansU, i
   std::vector<std::size_t> first;
   std::vector<std::size_t> order; // empty: the points come span by span
   {
-    std::vector<std::uint32_t> spanOf(n);
-    ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t c = begin; c < end; ++c)
-      {
-        const LatticeSpan span = lattice.Locate(uv[c].x(), uv[c].y());
-        spanOf[c] = static_cast<std::uint32_t>(span.I + span.J * spansU);
-      }
-    });
+    const std::vector<std::uint32_t> spanOf = SpansOf(uv, {}, lattice);
     if (std::is_sorted(spanOf.begin(), spanOf.end()))
     {
       // (the fit's points come in their geometric order: no order to keep, and the local
       // coordinates are found again below rather than kept, 24 MB of fresh pages a million)
-      first.assign(spans + 1, 0);
-      for (std::uint32_t s : spanOf)
-        ++first[s + 1];
-      for (std::size_t s = 0; s < spans; ++s)
-        first[s + 1] += first[s];
+      first = SpanStarts(spanOf, spans);
     }
     else
     {
