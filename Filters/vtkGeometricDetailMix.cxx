@@ -17,6 +17,7 @@ vtkGeometricDetailMix::vtkGeometricDetailMix()
 {
   this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(2);
+  this->Smoothing = pointdetail::DefaultTransferSmoothing;
 }
 
 int vtkGeometricDetailMix::FillInputPortInformation(int, vtkInformation* info)
@@ -60,6 +61,7 @@ int vtkGeometricDetailMix::RequestData(
   pointdetail::DetailMixOptions options;
   options.Levels = this->NumberOfLevels;
   options.InitialSpans = this->InitialLatticeSize;
+  options.Smoothing = this->Smoothing;
   options.Weight = this->Weight;
   options.FirstScale = this->FirstDetailScale;
   options.SecondScale = this->SecondDetailScale;
@@ -103,6 +105,7 @@ void vtkGeometricDetailMix::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfLevels: " << this->NumberOfLevels << "\n";
   os << indent << "InitialLatticeSize: " << this->InitialLatticeSize << "\n";
+  os << indent << "Smoothing: " << this->Smoothing << "\n";
   os << indent << "Weight: " << this->Weight << "\n";
   os << indent << "FirstDetailScale: " << this->FirstDetailScale << "\n";
   os << indent << "SecondDetailScale: " << this->SecondDetailScale << "\n";

@@ -58,6 +58,18 @@ public:
 
   ///@{
   /**
+   * Smoothing of the three base surfaces (vtkMultilevelBSplineSurface::Smoothing), >= 0, alike so
+   * that a patch's detail moved onto itself gives it back. Default 0.02
+   * (pointdetail::DefaultTransferSmoothing): at 3 levels a bump of a sixth of a span moves with
+   * 0.87 of its height (0.71 at Smoothing 0, where the source's base keeps its local mean) and a
+   * wave of 8 spans stays in the bases but for 0.5%.
+   */
+  vtkSetClampMacro(Smoothing, double, 0.0, 1e6);
+  vtkGetMacro(Smoothing, double);
+  ///@}
+
+  ///@{
+  /**
    * The share of the first source's detail, in [0, 1]. Default 0.5.
    */
   vtkSetClampMacro(Weight, double, 0.0, 1.0);
@@ -83,6 +95,7 @@ protected:
 
   int NumberOfLevels = 4;
   int InitialLatticeSize = 2;
+  double Smoothing; // pointdetail::DefaultTransferSmoothing
   double Weight = 0.5;
   double FirstDetailScale = 0.0;
   double SecondDetailScale = 0.0;

@@ -22,6 +22,7 @@ vtkGeometricDetailTransfer::vtkGeometricDetailTransfer()
 {
   this->SetNumberOfInputPorts(4);
   this->SetNumberOfOutputPorts(2);
+  this->Smoothing = pointdetail::DefaultTransferSmoothing;
 }
 
 int vtkGeometricDetailTransfer::FillInputPortInformation(int port, vtkInformation* info)
@@ -157,6 +158,7 @@ int vtkGeometricDetailTransfer::RequestData(
 
   options.Levels = this->NumberOfLevels;
   options.InitialSpans = this->InitialLatticeSize;
+  options.Smoothing = this->Smoothing;
   options.Scale = this->DetailScale;
   pointdetail::DetailTransferResult result;
   const bool computed = CallCore(this, [&] {
@@ -208,6 +210,7 @@ void vtkGeometricDetailTransfer::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfLevels: " << this->NumberOfLevels << "\n";
   os << indent << "InitialLatticeSize: " << this->InitialLatticeSize << "\n";
+  os << indent << "Smoothing: " << this->Smoothing << "\n";
   os << indent << "DetailScale: " << this->DetailScale << "\n";
   os << indent << "FeatureTolerance: " << this->FeatureTolerance << "\n";
   os << indent << "UseBelt: " << this->UseBelt << "\n";

@@ -13,7 +13,9 @@
  *     q = N~(u,v) + w (r N~_u + s N~_v + t n~),
  *
  * w = DetailScale, or with DetailScale 0 (the default) sqrt(area N~ / area M~), the ratio of
- * the base surfaces' sizes. The result resamples the target with the source's samples.
+ * the base surfaces' sizes. Both bases are least-squares fits smoothed alike (Smoothing): each a
+ * low-pass of its patch at its levels, so that a bump narrower than a span moves whole. The
+ * result resamples the target with the source's samples.
  *
  * Feature pairs (input ports 2 and 3, the same number of points, paired in order) warp where
  * the detail lands so that each source feature lands on its target feature's (u, v), smoothly
@@ -81,6 +83,18 @@ public:
 
   ///@{
   /**
+   * Smoothing of both base surfaces (vtkMultilevelBSplineSurface::Smoothing), >= 0, alike so
+   * that a patch's detail moved onto itself gives it back. Default 0.02
+   * (pointdetail::DefaultTransferSmoothing): at 3 levels a bump of a sixth of a span moves with
+   * 0.87 of its height (0.71 at Smoothing 0, where the source's base keeps its local mean) and a
+   * wave of 8 spans stays in the bases but for 0.5%.
+   */
+  vtkSetClampMacro(Smoothing, double, 0.0, 1e6);
+  vtkGetMacro(Smoothing, double);
+  ///@}
+
+  ///@{
+  /**
    * w; 0 (the default) chooses sqrt(area N~ / area M~).
    */
   vtkSetClampMacro(DetailScale, double, 0.0, 1e6);
@@ -114,6 +128,7 @@ protected:
 
   int NumberOfLevels = 4;
   int InitialLatticeSize = 2;
+  double Smoothing; // pointdetail::DefaultTransferSmoothing
   double DetailScale = 0.0;
   double FeatureTolerance = 0.05;
   bool UseBelt = false;

@@ -136,6 +136,7 @@ int vtkMultilevelBSplineSurface::RequestData(
   pointdetail::MultilevelFitOptions options;
   options.NumberOfLevels = this->NumberOfLevels;
   options.Method = static_cast<pointdetail::LevelFit>(this->FitMethod);
+  options.Smoothing = this->Smoothing;
   options.InitialSpansU = this->InitialLatticeSize[0];
   options.InitialSpansV = this->InitialLatticeSize[1];
   const vtkPointDetailParallel::ControllerGroup processes(controller);
@@ -200,6 +201,7 @@ void vtkMultilevelBSplineSurface::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfLevels: " << this->NumberOfLevels << "\n";
   os << indent << "FitMethod: " << this->FitMethod << "\n";
+  os << indent << "Smoothing: " << this->Smoothing << "\n";
   os << indent << "InitialLatticeSize: " << this->InitialLatticeSize[0] << " "
      << this->InitialLatticeSize[1] << "\n";
   os << indent << "FitOnSimplifiedSubset: " << this->FitOnSimplifiedSubset << "\n";

@@ -83,6 +83,21 @@ public:
 
   ///@{
   /**
+   * Smoothing of least-squares levels, >= 0: the weight of the surface's third-derivative
+   * energy against the points, in units of the level's spans and its points a span
+   * (pointdetail::FitLevelLeastSquares). A wave of L spans is damped about by
+   * 1 / (1 + Smoothing (2 pi / L)^6), a quadratic not at all. Default 0: each level is the best
+   * approximation at its resolution. A few hundredths (0.02, the transfer's default) make each
+   * level a low-pass of the points: a feature narrower than a span then stays in the detail whole
+   * instead of leaving its local mean in the base. The MBA levels (FitMethod Approximation, or
+   * Automatic beyond its least-squares range) ignore it.
+   */
+  vtkSetClampMacro(Smoothing, double, 0.0, 1e6);
+  vtkGetMacro(Smoothing, double);
+  ///@}
+
+  ///@{
+  /**
    * Number of spans of the coarsest lattice along u and v, at least 1 each; every further level
    * doubles them. Default (2, 2).
    */
@@ -130,6 +145,7 @@ protected:
 
   int NumberOfLevels = 5;
   int FitMethod = AUTOMATIC;
+  double Smoothing = 0.0;
   int InitialLatticeSize[2] = { 2, 2 };
   bool FitOnSimplifiedSubset = false;
   double ParameterBounds[4] = { 0.0, 1.0, 0.0, 1.0 };

@@ -204,6 +204,7 @@ Runner DeclareFit(CLI::App& command)
     vtkNew<vtkMultilevelBSplineSurface> Fit;
     std::string Input, Lattice, Base;
     int Levels = Fit->GetNumberOfLevels();
+    double Smoothing = Fit->GetSmoothing();
     std::string Method = "automatic";
     std::vector<double> InitialSize;
     bool SimplifiedSubset = false, Quiet = false;
@@ -220,6 +221,11 @@ Runner DeclareFit(CLI::App& command)
     ->type_name("M")
     ->check(CLI::IsMember({ "automatic", "least-squares", "approximation" }))
     ->capture_default_str();
+  Bounded(AddNumber(command, "--smoothing", o->Smoothing,
+            "of least-squares levels: 0 the best approximation at each level, a few hundredths a "
+            "low-pass that leaves a feature narrower than a span in the detail whole",
+            "S"),
+    0, 1e6);
   AddNumbers(command, "--initial-size", o->InitialSize, "M[,N]",
     "spans of the coarsest lattice in u and v (default 2)", 1, 2);
   command.add_flag("--simplified-subset", o->SimplifiedSubset,
@@ -230,6 +236,7 @@ Runner DeclareFit(CLI::App& command)
     vtkMultilevelBSplineSurface* fit = o->Fit;
     fit->SetInputData(input);
     fit->SetNumberOfLevels(o->Levels);
+    fit->SetSmoothing(o->Smoothing);
     fit->SetFitMethod(o->Method == "least-squares" ? vtkMultilevelBSplineSurface::LEAST_SQUARES
         : o->Method == "approximation"             ? vtkMultilevelBSplineSurface::APPROXIMATION
                                                    : vtkMultilevelBSplineSurface::AUTOMATIC);
@@ -342,6 +349,7 @@ Runner DeclareTransfer(CLI::App& command)
     vtkNew<vtkGeometricDetailTransfer> Transfer;
     std::string Source, Target, Output, Lattice, SourceFeatures, TargetFeatures;
     int Levels = Transfer->GetNumberOfLevels();
+    double Smoothing = Transfer->GetSmoothing();
     double Scale = Transfer->GetDetailScale();
     BeltOptions Regions;
     bool Belt = false, Quiet = false;
@@ -354,6 +362,9 @@ Runner DeclareTransfer(CLI::App& command)
   Bounded(
     AddInteger(command, "--levels", o->Levels, "levels of both base surfaces: finer detail moves"),
     1, 12);
+  Bounded(AddNumber(command, "--smoothing", o->Smoothing,
+            "of both base surfaces: a bump narrower than a span then moves whole", "S"),
+    0, 1e6);
   AddNumber(command, "--scale", o->Scale, "detail scale (0: from the base surfaces' sizes)", "W");
   auto* sourceFeatures = AddOptionalFile(
     command, "--source-features", o->SourceFeatures, "feature points on the source, in order");
@@ -372,6 +383,7 @@ Runner DeclareTransfer(CLI::App& command)
     transfer->SetInputData(source);
     transfer->SetTargetData(target);
     transfer->SetNumberOfLevels(o->Levels);
+    transfer->SetSmoothing(o->Smoothing);
     transfer->SetDetailScale(o->Scale);
     if (!o->SourceFeatures.empty())
     {
@@ -396,6 +408,7 @@ Runner DeclareMix(CLI::App& command)
     std::string Target, First, Second, Output;
     double Weight = Mix->GetWeight();
     int Levels = Mix->GetNumberOfLevels();
+    double Smoothing = Mix->GetSmoothing();
     double FirstScale = Mix->GetFirstDetailScale(), SecondScale = Mix->GetSecondDetailScale();
     bool Quiet = false;
   };
@@ -407,6 +420,9 @@ Runner DeclareMix(CLI::App& command)
   Bounded(
     AddNumber(command, "--weight", o->Weight, "share of the first source's detail", "A"), 0, 1);
   Bounded(AddInteger(command, "--levels", o->Levels, "levels of the base surfaces"), 1, 12);
+  Bounded(AddNumber(command, "--smoothing", o->Smoothing,
+            "of the three base surfaces: a bump narrower than a span then moves whole", "S"),
+    0, 1e6);
   AddNumber(command, "--first-scale", o->FirstScale,
     "the first source's detail scale (0: from the sizes)", "W1");
   AddNumber(command, "--second-scale", o->SecondScale,
@@ -422,6 +438,7 @@ Runner DeclareMix(CLI::App& command)
     mix->SetSecondSourceData(second);
     mix->SetWeight(o->Weight);
     mix->SetNumberOfLevels(o->Levels);
+    mix->SetSmoothing(o->Smoothing);
     mix->SetFirstDetailScale(o->FirstScale);
     mix->SetSecondDetailScale(o->SecondScale);
     RunStageAndWrite("mix", mix, target, o->Quiet, o->Output);

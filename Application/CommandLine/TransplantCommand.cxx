@@ -40,6 +40,7 @@ struct TransplantOptions
   std::vector<double> Seed, DonorSeed;
   double Radius = 0.0, DonorRadius = 0.0; // 0: 0.2 of the model's diagonal
   int Levels = 3;
+  double Smoothing = vtkNew<vtkGeometricDetailTransfer>()->GetSmoothing();
   double Belt = 0.15;
   int ImageSize = 500;
   bool NoRender = false, Quiet = false;
@@ -126,6 +127,7 @@ int RunTransplant(const TransplantOptions& o)
   transfer->SetInputData(piece);
   transfer->SetTargetData(region);
   transfer->SetNumberOfLevels(o.Levels);
+  transfer->SetSmoothing(o.Smoothing);
   transfer->UseBeltOn();
   transfer->SetEffectiveRegion(belt, 1 - belt, belt, 1 - belt);
   transfer->SetFilterRegion(0.02, 0.98, 0.02, 0.98);
@@ -204,6 +206,9 @@ Runner DeclareTransplant(CLI::App& command)
   Bounded(
     AddInteger(command, "--levels", o->Levels, "levels of the base surfaces: finer detail moves"),
     1, 12);
+  Bounded(AddNumber(command, "--smoothing", o->Smoothing,
+            "of both base surfaces: a bump narrower than a span then moves whole", "S"),
+    0, 1e6);
   AddNumber(command, "--belt", o->Belt,
     "width of the blending belt in the parameter domain, between 0 and 0.5", "B");
   AddImageSize(command, o->ImageSize);

@@ -91,6 +91,21 @@ def test_fit_method_chooses_how_each_level_is_fitted(tmp_path):
     assert np.abs(points(read(tmp_path / "approximation.vtp")) - default).max() > 1e-4
     result = run("fit", "--input", uv, "--lattice", str(tmp_path / "x.vtp"), "--method", "mba", expect=2)
     assert "--method" in result.stderr
+    # smoothing: another lattice, and the transfer takes it too; a negative one is refused
+    run("fit", "--input", uv, "--lattice", str(tmp_path / "smooth.vtp"), "--levels", "4",
+        "--smoothing", "0.1", "--quiet")
+    assert np.abs(points(read(tmp_path / "smooth.vtp")) - default).max() > 1e-5
+    for smoothing in ("0", "0.5"):
+        run("transfer", "--source", uv, "--target", uv, "--output", str(tmp_path / ("t" + smoothing + ".vtp")),
+            "--levels", "4", "--smoothing", smoothing, "--quiet")
+    plain, smoothed = read(tmp_path / "t0.vtp"), read(tmp_path / "t0.5.vtp")
+    # (onto itself the patch comes back either way; its detail is another band)
+    assert np.abs(points(plain) - points(smoothed)).max() < 1e-9
+    detail = [vtk_to_numpy(t.GetPointData().GetArray("Detail")) for t in (plain, smoothed)]
+    assert np.abs(detail[0] - detail[1]).max() > 1e-5
+    result = run("transfer", "--source", uv, "--target", uv, "--output", str(tmp_path / "x.vtp"),
+                 "--smoothing", "-1", expect=2)
+    assert "--smoothing" in result.stderr
 
 
 def test_editing_commands_chain_and_the_detail_follows(tmp_path):

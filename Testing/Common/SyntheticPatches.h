@@ -202,4 +202,28 @@ inline auto SphereCap(double radius)
   };
 }
 
+/// A square piece of the unit sphere: a cube's face of half-width tan(angle) projected onto it,
+/// n x n points evenly in its parameters (cell centres of the unit square).
+struct SpherePiece
+{
+  Points2 UV;
+  Points3 Points;
+};
+
+inline SpherePiece CubeFaceOnTheSphere(int n, double angle)
+{
+  SpherePiece piece;
+  const double a = std::tan(angle);
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double u = (i + 0.5) / n, v = (j + 0.5) / n;
+      piece.UV.emplace_back(u, v);
+      piece.Points.push_back(Vector3(a * (2 * u - 1), a * (2 * v - 1), 1.0).normalized());
+    }
+  }
+  return piece;
+}
+
 } // namespace pointdetail::synthetic

@@ -161,10 +161,59 @@ NormalEquations Assemble(const SpanMoments& moments, int sizeU, int sizeV)
     [](NormalEquations& total, const NormalEquations& part) { total.Add(part); }, 8, 4);
 }
 
-// (A + ridge) G = B + ridge G0, ridge = relative diag(A) + floor I, solved directly (a sparse
+// The third-derivative energy of the lattice's surface, E = sum over spans of
+//   int int rho^3 f_sss^2 + 3 rho f_sst^2 + 3 / rho f_stt^2 + 1 / rho^3 f_ttt^2 ds dt
+// (rho the span's height over its width: the energy in the parameters' own lengths, scaled to
+// the span), as the band of its matrix: E = G^T K G. Polynomials up to degree 2 cost nothing.
+std::vector<double> ThirdDerivativeEnergy(int spansU, int spansV, double rho)
+{
+  const BasisPolynomials basis;
+  // gram[a][i][k] = int_0^1 B_i^(a)(s) B_k^(a)(s) ds
+  double gram[4][4][4] = {};
+  for (int a = 0; a < 4; ++a)
+    for (int i = 0; i < 4; ++i)
+      for (int k = 0; k < 4; ++k)
+        for (int p = a; p < DV; ++p)
+          for (int q = a; q < DV; ++q)
+          {
+            double fp = 1.0, fq = 1.0; // d^a/ds^a s^p = p!/(p-a)! s^(p-a)
+            for (int r = 0; r < a; ++r)
+            {
+              fp *= p - r;
+              fq *= q - r;
+            }
+            gram[a][i][k] +=
+              basis.Single[i][p] * basis.Single[k][q] * fp * fq / (p + q - 2 * a + 1);
+          }
+  const double weights[4] = { rho * rho * rho, 3.0 * rho, 3.0 / rho, 1.0 / (rho * rho * rho) };
+  double block[4][4][4][4] = {}; // [k][l][o][n]: control point (k, l) with (o, n)
+  for (int term = 0; term < 4; ++term)
+    for (int k = 0; k < 4; ++k)
+      for (int l = 0; l < 4; ++l)
+        for (int o = 0; o < 4; ++o)
+          for (int n = 0; n < 4; ++n)
+            block[k][l][o][n] += weights[term] * gram[3 - term][k][o] * gram[term][l][n];
+  const int sizeU = spansU + 3;
+  std::vector<double> band(static_cast<std::size_t>(sizeU) * (spansV + 3) * Slots, 0.0);
+  for (int j = 0; j < spansV; ++j)
+    for (int i = 0; i < spansU; ++i)
+      for (int l = 0; l < 4; ++l)
+        for (int k = 0; k < 4; ++k)
+        {
+          double* a = band.data() + static_cast<std::size_t>((i + k) + (j + l) * sizeU) * Slots;
+          for (int n = 0; n < 4; ++n)
+            for (int o = 0; o < 4; ++o)
+              a[(o - k + 3) + Band * (n - l + 3)] += block[k][l][o][n];
+        }
+  return band;
+}
+
+// (A + weight K + ridge) G = B + ridge G0, K the third-derivative energy (ThirdDerivativeEnergy),
+// ridge = relative diag(A) + floor I, solved directly (a sparse
 // LDL^T: the matrix couples control points up to 3 apart, and a control point that few points
 // reach makes it too ill-conditioned for conjugate gradients to settle in a few steps)
-void Solve(const NormalEquations& equations, double relative, double floor, std::vector<Vector3>& g)
+void Solve(const NormalEquations& equations, const std::vector<double>& energy, double weight,
+  double relative, double floor, std::vector<Vector3>& g)
 {
   const Eigen::Index size = static_cast<Eigen::Index>(g.size());
   std::vector<Eigen::Triplet<double>> entries;
@@ -182,7 +231,10 @@ void Solve(const NormalEquations& equations, double relative, double floor, std:
           if ((dj == 0 && di < 0) || i + di < 0 || i + di >= equations.SizeU ||
             j + dj >= equations.SizeV)
             continue;
-          const double value = a[(di + 3) + Band * (dj + 3)] + (di == 0 && dj == 0 ? ridge : 0.0);
+          const int slot = (di + 3) + Band * (dj + 3);
+          const double value = a[slot] +
+            (weight > 0.0 ? weight * energy[row * Slots + slot] : 0.0) +
+            (di == 0 && dj == 0 ? ridge : 0.0);
           if (value != 0.0)
             entries.emplace_back(static_cast<Eigen::Index>(row + di + dj * equations.SizeU),
               static_cast<Eigen::Index>(row), value);
@@ -202,12 +254,16 @@ void Solve(const NormalEquations& equations, double relative, double floor, std:
 }
 } // namespace
 
-BSplineLattice FitLevelLeastSquares(
-  const SpanMoments& moments, const BSplineLattice& prior, double& residualSquares)
+BSplineLattice FitLevelLeastSquares(const SpanMoments& moments, const BSplineLattice& prior,
+  double& residualSquares, double smoothing)
 {
   if (prior.SpansU() != moments.SpansU() || prior.SpansV() != moments.SpansV())
   {
     throw Error("the prior lattice and the span moments differ in their spans");
+  }
+  if (!(smoothing >= 0.0) || !std::isfinite(smoothing))
+  {
+    throw Error("the smoothing of a least-squares level must be a finite number >= 0");
   }
   NormalEquations equations = Assemble(moments, prior.SizeU(), prior.SizeV());
   double largest = 0.0;
@@ -217,7 +273,17 @@ BSplineLattice FitLevelLeastSquares(
   std::vector<Vector3>& g = level.Points();
   if (largest > 0.0)
   {
-    Solve(equations, RidgeOfDiagonal, RidgeOfLargest * largest, g);
+    // the energy's weight: `smoothing` times the points a span
+    double points = 0.0;
+    for (int j = 0; j < moments.SpansV(); ++j)
+      for (int i = 0; i < moments.SpansU(); ++i)
+        points += moments.PowerSums(i, j)[0];
+    const double weight = smoothing * points / (moments.SpansU() * moments.SpansV());
+    const std::vector<double> energy = weight > 0.0
+      ? ThirdDerivativeEnergy(
+          moments.SpansU(), moments.SpansV(), prior.SpanWidthV() / prior.SpanWidthU())
+      : std::vector<double>();
+    Solve(equations, energy, weight, RidgeOfDiagonal, RidgeOfLargest * largest, g);
   }
   // sum |f_G - x|^2 = sum |x|^2 - 2 G.B + G.A G
   std::vector<Vector3> product(g.size());

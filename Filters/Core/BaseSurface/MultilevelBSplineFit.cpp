@@ -151,7 +151,8 @@ void FitLevelsByLeastSquares(const Points2& uv, Points3& residual, double total,
       levels = levels.Refined();
     }
     double squares = 0.0;
-    levels = FitLevelLeastSquares(moments[static_cast<std::size_t>(level)], levels, squares);
+    levels = FitLevelLeastSquares(
+      moments[static_cast<std::size_t>(level)], levels, squares, options.Smoothing);
     result.LevelResiduals.push_back(std::sqrt(squares / total));
     result.Lattice = affine;
     for (std::size_t k = 0; k < affine.Size(); ++k)

@@ -29,6 +29,9 @@ struct MultilevelFitOptions
 {
   int NumberOfLevels = 5;
   LevelFit Method = LevelFit::Automatic;
+  /// Of least-squares levels: the weight of the surface's third-derivative energy against the
+  /// points (LeastSquaresLevel.h), relative to the level's span and its points a span.
+  double Smoothing = 0.0;
   int InitialSpansU = 2; // spans of the coarsest lattice; level k has 2^k times as many
   int InitialSpansV = 2;
   std::array<double, 4> Bounds{ 0.0, 1.0, 0.0, 1.0 }; // parameter domain

@@ -48,7 +48,8 @@ DetailMixResult MixDetails(const Points3& target, const Points2& targetUV, const
     throw Error(
       "the detail scales must be positive (or 0 to choose them from the base surfaces' sizes)");
   }
-  const MultilevelFitOptions fit = TransferFitOptions(options.Levels, options.InitialSpans);
+  const MultilevelFitOptions fit =
+    TransferFitOptions(options.Levels, options.InitialSpans, options.Smoothing);
   DetailMixResult result;
   result.TargetBase = FitMultilevelBSpline(targetUV, target, {}, fit).Lattice;
   const DetailExtractionResult own = ExtractDetail(result.TargetBase, targetUV, target, {}, {});

@@ -14,6 +14,7 @@
 
 #include "BSplineLattice.h"
 #include "Progress.h"
+#include "TransferSupport.h"
 #include "Types.h"
 
 namespace pointdetail
@@ -23,9 +24,10 @@ struct DetailMixOptions
 {
   int Levels = 4;
   int InitialSpans = 2;
-  double Weight = 0.5;      // alpha, of the first source
-  double FirstScale = 0.0;  // w_1; 0 chooses it from the base surfaces' sizes
-  double SecondScale = 0.0; // w_2
+  double Smoothing = DefaultTransferSmoothing; // of the three bases (TransferSupport.h)
+  double Weight = 0.5;                         // alpha, of the first source
+  double FirstScale = 0.0;                     // w_1; 0 chooses it from the base surfaces' sizes
+  double SecondScale = 0.0;                    // w_2
 };
 
 struct DetailMixResult

@@ -31,7 +31,8 @@ DetailTransferResult TransferDetail(const Points3& source, const Points2& source
     throw Error(
       "the detail scale must be positive (or 0 to choose it from the base surfaces' sizes)");
   }
-  const MultilevelFitOptions fit = TransferFitOptions(options.Levels, options.InitialSpans);
+  const MultilevelFitOptions fit =
+    TransferFitOptions(options.Levels, options.InitialSpans, options.Smoothing);
   auto step = [&](double begin, double end) -> ProgressFunction {
     if (!progress)
     {

@@ -22,6 +22,7 @@
 #include "BSplineLattice.h"
 #include "BlendingFunction.h"
 #include "Progress.h"
+#include "TransferSupport.h"
 #include "Types.h"
 
 #include <optional>
@@ -32,12 +33,13 @@ namespace pointdetail
 
 struct DetailTransferOptions
 {
-  int Levels = 4;                       // of both base surfaces
-  int InitialSpans = 2;                 // of their coarsest level
-  double Scale = 0.0;                   // w; 0 chooses sqrt(area N~ / area M~)
-  std::optional<BlendingFunction> Belt; // none: the source's detail everywhere
-  Points2 SourceFeatures;               // parameters of feature points on the source ...
-  Points2 TargetFeatures;               // ... and of their partners on the target (same count)
+  int Levels = 4;                              // of both base surfaces
+  int InitialSpans = 2;                        // of their coarsest level
+  double Smoothing = DefaultTransferSmoothing; // of both (TransferSupport.h)
+  double Scale = 0.0;                          // w; 0 chooses sqrt(area N~ / area M~)
+  std::optional<BlendingFunction> Belt;        // none: the source's detail everywhere
+  Points2 SourceFeatures;                      // parameters of feature points on the source ...
+  Points2 TargetFeatures; // ... and of their partners on the target (same count)
   /// Or the source features as source points: their foot points on M~, where their detail
   /// lies, are the parameters (used when not empty, instead of SourceFeatures).
   IndexList SourceFeaturePoints;

@@ -30,14 +30,19 @@ void CheckTransferPatch(const char* which, const Points3& points, const Points2&
   }
 }
 
-MultilevelFitOptions TransferFitOptions(int levels, int initialSpans)
+MultilevelFitOptions TransferFitOptions(int levels, int initialSpans, double smoothing)
 {
   if (levels < 1 || levels > 12 || initialSpans < 1)
   {
     throw Error("a transfer needs 1 to 12 levels of base surface and at least one initial span");
   }
+  if (!(smoothing >= 0.0) || !std::isfinite(smoothing))
+  {
+    throw Error("the smoothing of the base surfaces must be a finite number >= 0");
+  }
   MultilevelFitOptions fit;
   fit.NumberOfLevels = levels;
+  fit.Smoothing = smoothing;
   fit.InitialSpansU = fit.InitialSpansV = initialSpans;
   return fit;
 }

@@ -13,8 +13,17 @@ namespace pointdetail
 /// unit square. `which` names it in the message ("source", "target").
 void CheckTransferPatch(const char* which, const Points3& points, const Points2& uv);
 
-/// The fit of a base surface of `levels` levels (1 to 12) from `initialSpans` spans.
-MultilevelFitOptions TransferFitOptions(int levels, int initialSpans);
+/// The smoothing of the base surfaces of a transfer or a mix by default
+/// (MultilevelFitOptions::Smoothing): each base then holds only what is coarser than its
+/// levels, so that a feature narrower than a span moves whole with the detail instead of
+/// leaving its local mean behind in the source's base (at 3 levels, a bump of a sixth of a span
+/// keeps 0.87 of its height instead of 0.71), while a wave of 8 spans stays in the base but for
+/// 0.5%. Source and target are smoothed alike: a patch's detail moved onto itself gives it back.
+constexpr double DefaultTransferSmoothing = 0.02;
+
+/// The fit of a base surface of `levels` levels (1 to 12) from `initialSpans` spans, its
+/// least-squares levels smoothed by `smoothing` (>= 0).
+MultilevelFitOptions TransferFitOptions(int levels, int initialSpans, double smoothing);
 
 /// The area of a base surface, by the midpoint rule on a 64 x 64 grid of its domain.
 double SurfaceArea(const BSplineLattice& lattice);

@@ -161,6 +161,10 @@
         <IntRangeDomain name="range" min="1 1" max="64 64"/>
         <Documentation>Spans of the coarsest lattice along u and v.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="Smoothing" command="SetSmoothing" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Of the least-squares levels: the weight of the surface's third-derivative energy, in units of a level's spans. 0 = each level the best approximation at its resolution; a few hundredths (0.02, the transfer's default) make each level a low-pass, so that a feature narrower than a span stays in the detail whole.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="FitOnSimplifiedSubset" command="SetFitOnSimplifiedSubset" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Fit only the points marked in the Simplified array.</Documentation>
@@ -568,6 +572,10 @@
         <IntRangeDomain name="range" min="1" max="64"/>
         <Documentation>Spans of the coarsest level.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="Smoothing" command="SetSmoothing" number_of_elements="1" default_values="0.02" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Smoothing of both base surfaces (see the base surface's Smoothing): a bump narrower than a span moves with nearly its full height instead of leaving its local mean in the source's base.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="DetailScale" command="SetDetailScale" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>w; 0 = sqrt(area of the target's base / area of the source's).</Documentation>
@@ -635,6 +643,10 @@
         <IntRangeDomain name="range" min="1" max="64"/>
         <Documentation>Spans of the coarsest level.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="Smoothing" command="SetSmoothing" number_of_elements="1" default_values="0.02" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Smoothing of the three base surfaces (see the base surface's Smoothing): a bump narrower than a span moves with nearly its full height instead of leaving its local mean in its source's base.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="Weight" command="SetWeight" number_of_elements="1" default_values="0.5">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>The share of the first source's detail.</Documentation>

@@ -5,6 +5,7 @@
 #include "LeastSquaresLevel.h"
 #include "MultilevelBSplineFit.h"
 #include "SpanMoments.h"
+#include "SyntheticPatches.h"
 
 #include <gtest/gtest.h>
 
@@ -20,8 +21,49 @@ namespace
 {
 // The level's fit solved densely: (W^T W + R) G = W^T x + R prior, W the basis weights of each
 // point, R the level's ridge (RidgeOfDiagonal of each diagonal, RidgeOfLargest of the largest)
-Eigen::MatrixXd DenseFit(
-  const Points2& uv, const Points3& values, const BSplineLattice& prior, double& residualSquares)
+// The third-derivative energy E = G^T K G of the lattice, by 4-point Gauss quadrature on each
+// span in its local coordinates (s, t): rho^3 f_sss^2 + 3 rho f_sst^2 + 3 / rho f_stt^2 +
+// f_ttt^2 / rho^3, rho the span's height over its width
+Eigen::MatrixXd DenseThirdDerivativeEnergy(const BSplineLattice& lattice)
+{
+  const double nodes[4] = { 0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
+    0.9305681557970263 };
+  const double weights[4] = { 0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
+    0.1739274225687269 };
+  const double third[4] = { -1.0, 3.0, -3.0, 1.0 };
+  const double rho = lattice.SpanWidthV() / lattice.SpanWidthU();
+  const double termWeights[4] = { rho * rho * rho, 3.0 * rho, 3.0 / rho, 1.0 / (rho * rho * rho) };
+  const Eigen::Index m = static_cast<Eigen::Index>(lattice.Size());
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(m, m);
+  for (int j = 0; j < lattice.SpansV(); ++j)
+    for (int i = 0; i < lattice.SpansU(); ++i)
+      for (int qs = 0; qs < 4; ++qs)
+        for (int qt = 0; qt < 4; ++qt)
+        {
+          // the basis' derivatives of order 0 to 3 along s and along t at the node
+          double ds[4][4], dt[4][4];
+          CubicBSpline::Values(nodes[qs], ds[0]);
+          CubicBSpline::Derivatives(nodes[qs], ds[1]);
+          CubicBSpline::SecondDerivatives(nodes[qs], ds[2]);
+          CubicBSpline::Values(nodes[qt], dt[0]);
+          CubicBSpline::Derivatives(nodes[qt], dt[1]);
+          CubicBSpline::SecondDerivatives(nodes[qt], dt[2]);
+          for (int c = 0; c < 4; ++c)
+            ds[3][c] = dt[3][c] = third[c];
+          for (int term = 0; term < 4; ++term) // d^(3 - term)/ds d^term/dt
+          {
+            Eigen::VectorXd d = Eigen::VectorXd::Zero(m);
+            for (int l = 0; l < 4; ++l)
+              for (int c = 0; c < 4; ++c)
+                d((i + c) + (j + l) * lattice.SizeU()) = ds[3 - term][c] * dt[term][l];
+            k += weights[qs] * weights[qt] * termWeights[term] * d * d.transpose();
+          }
+        }
+  return k;
+}
+
+Eigen::MatrixXd DenseFit(const Points2& uv, const Points3& values, const BSplineLattice& prior,
+  double& residualSquares, double smoothing = 0.0)
 {
   const Eigen::Index m = static_cast<Eigen::Index>(prior.Size());
   Eigen::MatrixXd w = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(uv.size()), m);
@@ -44,7 +86,11 @@ Eigen::MatrixXd DenseFit(
   const Eigen::MatrixXd a = w.transpose() * w;
   const Eigen::VectorXd ridge =
     (RidgeOfDiagonal * a.diagonal()).array() + RidgeOfLargest * a.diagonal().maxCoeff();
-  const Eigen::MatrixXd g = (a + Eigen::MatrixXd(ridge.asDiagonal()))
+  const double perSpan = static_cast<double>(uv.size()) / (prior.SpansU() * prior.SpansV());
+  const Eigen::MatrixXd energy = smoothing > 0.0
+    ? Eigen::MatrixXd(smoothing * perSpan * DenseThirdDerivativeEnergy(prior))
+    : Eigen::MatrixXd::Zero(m, m);
+  const Eigen::MatrixXd g = (a + energy + Eigen::MatrixXd(ridge.asDiagonal()))
                               .ldlt()
                               .solve(w.transpose() * x + ridge.asDiagonal() * g0);
   residualSquares = (w * g - x).squaredNorm();
@@ -79,15 +125,19 @@ TEST(LeastSquaresLevel, IsTheLeastSquaresFitAtEveryLevelTheMomentsReach)
     BSplineLattice prior(moments.SpansU(), moments.SpansV(), bounds);
     for (std::size_t k = 0; k < prior.Size(); ++k)
       prior.Points()[k] = Vector3(std::cos(0.7 * k), 0.1 * k, -0.5);
-    double squares = 0.0, expectedSquares = 0.0;
-    const BSplineLattice fit = FitLevelLeastSquares(moments, prior, squares);
-    const Eigen::MatrixXd expected = DenseFit(uv, values, prior, expectedSquares);
-    double worst = 0.0;
-    for (std::size_t k = 0; k < fit.Size(); ++k)
-      worst = std::max(
-        worst, (fit.Points()[k] - expected.row(static_cast<Eigen::Index>(k)).transpose()).norm());
-    EXPECT_LT(worst, 1e-7 * expected.cwiseAbs().maxCoeff());
-    EXPECT_NEAR(squares, expectedSquares, 1e-9 * (1.0 + expectedSquares));
+    for (const double smoothing : { 0.0, 0.3 }) // (spans twice as high as wide at every level)
+    {
+      SCOPED_TRACE("smoothing " + std::to_string(smoothing));
+      double squares = 0.0, expectedSquares = 0.0;
+      const BSplineLattice fit = FitLevelLeastSquares(moments, prior, squares, smoothing);
+      const Eigen::MatrixXd expected = DenseFit(uv, values, prior, expectedSquares, smoothing);
+      double worst = 0.0;
+      for (std::size_t k = 0; k < fit.Size(); ++k)
+        worst = std::max(
+          worst, (fit.Points()[k] - expected.row(static_cast<Eigen::Index>(k)).transpose()).norm());
+      EXPECT_LT(worst, 1e-7 * expected.cwiseAbs().maxCoeff());
+      EXPECT_NEAR(squares, expectedSquares, 1e-9 * (1.0 + expectedSquares));
+    }
     if (level < 2)
       moments = moments.Coarsened();
   }
@@ -98,17 +148,9 @@ TEST(LeastSquaresLevel, CoarseLevelsStandOnTheSurfaceTheyApproximate)
   // a square piece of the unit sphere (a cube's face projected, half-width 0.48), 36,100 points
   // evenly in its parameters; three levels from 2 x 2 spans: the least-squares levels stand on
   // the sphere, the paper's approximation stands inside it
-  Points2 uv;
-  Points3 xyz;
-  const int n = 190;
-  const double a = std::tan(0.48);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i)
-    {
-      const double u = (i + 0.5) / n, v = (j + 0.5) / n;
-      uv.emplace_back(u, v);
-      xyz.push_back(Vector3(a * (2 * u - 1), a * (2 * v - 1), 1.0).normalized());
-    }
+  const auto piece = synthetic::CubeFaceOnTheSphere(190, 0.48);
+  const Points2& uv = piece.UV;
+  const Points3& xyz = piece.Points;
   const auto p99 = [&](const MultilevelFitResult& fit) {
     std::vector<double> off;
     for (std::size_t c = 0; c < uv.size(); ++c)
@@ -124,6 +166,12 @@ TEST(LeastSquaresLevel, CoarseLevelsStandOnTheSurfaceTheyApproximate)
   const double sunken = p99(FitMultilevelBSpline(uv, xyz, {}, options));
   EXPECT_LT(faithful, 0.002);
   EXPECT_GT(sunken, 2.5 * faithful) << "the approximation was expected to sink";
+  options.Method = LevelFit::LeastSquares;
+  options.Smoothing = 0.02; // (a transfer's bases: DefaultTransferSmoothing)
+  const double smoothed = p99(FitMultilevelBSpline(uv, xyz, {}, options));
+  EXPECT_LT(smoothed, 0.002);
+  EXPECT_GT(smoothed, faithful); // (the smoothing did act)
+  options.Smoothing = 0.0;
   options.Method = LevelFit::Automatic; // (a small lattice: the least-squares levels)
   EXPECT_EQ(p99(FitMultilevelBSpline(uv, xyz, {}, options)), faithful);
   // more spans than points (7 levels, 128 x 128 spans, a tenth of the points): the approximation
@@ -163,4 +211,54 @@ TEST(LeastSquaresLevel, TheSamePointsInAnotherOrderGiveTheSameSurface)
   for (std::size_t k = 0; k < forward.Lattice.Size(); ++k)
     worst = std::max(worst, (forward.Lattice.Points()[k] - backward.Lattice.Points()[k]).norm());
   EXPECT_LT(worst, 1e-12);
+}
+
+TEST(LeastSquaresLevel, SmoothingLeavesAQuadraticAloneAndDampsWavesAsItSays)
+{
+  // a quadratic surface, and the same plus waves along u (the finest lattice has 16 x 16 spans):
+  // smoothed, the levels keep the quadratic to rounding, and a wave of L spans by about
+  // 1 / (1 + smoothing (2 pi / L)^6), as LeastSquaresLevel.h says
+  Points2 uv;
+  Points3 quadratic;
+  const int n = 160;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+    {
+      const double u = (i + 0.5) / n, v = (j + 0.5) / n;
+      uv.emplace_back(u, v);
+      const double z = 0.3 * u * u - 0.2 * u * v + 0.5 * v * v - 0.1 * u;
+      quadratic.emplace_back(u, v, z);
+    }
+  MultilevelFitOptions options;
+  options.NumberOfLevels = 4;
+  options.Method = LevelFit::LeastSquares;
+  options.Smoothing = 1.0;
+  const auto fit = FitMultilevelBSpline(uv, quadratic, {}, options);
+  double worst = 0.0;
+  for (std::size_t c = 0; c < uv.size(); ++c)
+    worst = std::max(worst, (fit.Lattice.Evaluate(uv[c].x(), uv[c].y()) - quadratic[c]).norm());
+  EXPECT_LT(worst, 1e-10);
+  auto waveLeft = [&](double spans, double smoothing) {
+    Points3 waved = quadratic;
+    for (std::size_t c = 0; c < uv.size(); ++c)
+      waved[c].z() += 0.01 * std::sin(2 * M_PI * 16 / spans * uv[c].x());
+    options.Smoothing = smoothing;
+    const auto smoothed = FitMultilevelBSpline(uv, waved, {}, options);
+    double largest = 0.0; // (away from the border, where the energy's natural ends bend it)
+    for (std::size_t c = 0; c < uv.size(); ++c)
+      if (uv[c].minCoeff() > 0.2 && uv[c].maxCoeff() < 0.8)
+        largest = std::max(largest,
+          std::abs(smoothed.Lattice.Evaluate(uv[c].x(), uv[c].y()).z() - quadratic[c].z()));
+    return largest / 0.01;
+  };
+  auto said = [](double spans, double smoothing) {
+    return 1.0 / (1.0 + smoothing * std::pow(2 * M_PI / spans, 6));
+  };
+  EXPECT_NEAR(waveLeft(4.0, 0.0), 1.0, 0.03); // (16 spans hold a 4-span wave)
+  for (const auto& [spans, smoothing] : std::vector<std::pair<double, double>>{
+         { 8.0, 1.0 }, { 6.0, 1.0 }, { 4.0, 0.1 }, { 4.0, 0.02 } })
+    EXPECT_NEAR(waveLeft(spans, smoothing), said(spans, smoothing), 0.05)
+      << "a wave of " << spans << " spans smoothed by " << smoothing;
+  options.Smoothing = -1.0;
+  EXPECT_THROW(FitMultilevelBSpline(uv, quadratic, {}, options), std::exception);
 }

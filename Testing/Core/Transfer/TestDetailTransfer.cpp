@@ -248,6 +248,57 @@ TEST(DetailTransfer, ABeltRemovesTheSeam)
   EXPECT_LT(withBelt, 0.6 * withoutBelt);
 }
 
+TEST(DetailTransfer, NarrowBumpsKeepTheirHeightsOverASphereAtThreeLevels)
+{
+  // a dozen bumps of height 0.02 and radius 0.05 (a sixth of a span of the 3-level bases) on a
+  // plane, onto a piece of the unit sphere (a cube's face projected, half-width 0.48): over the
+  // sphere each source point stands as high as it stood over the plane. The source's base, the
+  // best approximation at 8 x 8 spans, would keep a bump's local mean (0.29 of its height) and
+  // leave it behind; smoothed, both bases are low-passes and the bumps move nearly whole.
+  std::vector<synthetic::Bump> narrow;
+  std::mt19937 random(1);
+  std::uniform_real_distribution<double> centre(0.15, 0.85);
+  while (narrow.size() < 12)
+  {
+    const double x = centre(random), y = centre(random);
+    narrow.push_back({ x, y, 0.05, 0.02 });
+  }
+  const auto source = synthetic::MakeBumpyGrid(200, narrow, 0.3, 3);
+  const auto sphere = synthetic::CubeFaceOnTheSphere(190, 0.48);
+  auto worstHeights = [&](double smoothing) {
+    DetailTransferOptions options;
+    options.Levels = 3;
+    options.Scale = 1.0;
+    options.Smoothing = smoothing;
+    const auto result =
+      TransferDetail(source.Points, source.UV, {}, sphere.Points, sphere.UV, options);
+    std::vector<double> off;
+    for (std::size_t c = 0; c < result.Points.size(); ++c)
+      off.push_back(std::abs(result.Points[c].norm() - 1.0 - source.Points[c].z()) / 0.02);
+    std::sort(off.begin(), off.end());
+    return off[off.size() * 99 / 100];
+  };
+  EXPECT_LT(worstHeights(DefaultTransferSmoothing), 0.15);
+  EXPECT_GT(worstHeights(0.0), 0.2)
+    << "the best approximation was expected to keep the bumps' means";
+}
+
+TEST(DetailTransfer, APatchsDetailMovedOntoItselfGivesItBack)
+{
+  // the bases smoothed alike: the detail's band is the same on both, so nothing is lost or added
+  const auto source = synthetic::MakeBumpyGrid(80, Bumps);
+  DetailTransferOptions options;
+  options.Levels = 3;
+  ASSERT_GT(options.Smoothing, 0.0);
+  const auto result =
+    TransferDetail(source.Points, source.UV, {}, source.Points, source.UV, options);
+  EXPECT_NEAR(result.Scale, 1.0, 1e-12);
+  double worst = 0.0;
+  for (std::size_t c = 0; c < source.Points.size(); ++c)
+    worst = std::max(worst, (result.Points[c] - source.Points[c]).norm());
+  EXPECT_LT(worst, 1e-9);
+}
+
 TEST(DetailTransfer, BadInputIsRefused)
 {
   const auto source = synthetic::MakeBumpyGrid(20, Bumps);
@@ -267,6 +318,10 @@ TEST(DetailTransfer, BadInputIsRefused)
     std::exception);
   options.SourceFeatures.clear();
   options.Scale = -1.0;
+  EXPECT_THROW(TransferDetail(source.Points, source.UV, {}, source.Points, source.UV, options),
+    std::exception);
+  options.Scale = 0.0;
+  options.Smoothing = -0.1;
   EXPECT_THROW(TransferDetail(source.Points, source.UV, {}, source.Points, source.UV, options),
     std::exception);
 }
