@@ -5,6 +5,7 @@ add_executable(PointDetailCoreTests
   BaseSurface/TestMultilevelBSplineFit.cpp
   Common/TestLargeBuffer.cpp
   Common/TestParallel.cpp
+  Common/TestRadixSort.cpp
   Common/TestSlabPartition.cpp
   Detail/TestDetailCoordinates.cpp
   Detail/TestDetailResampling.cpp

@@ -107,14 +107,16 @@ for name, keep in (("interleaved", interleaved), ("uneven", uneven)):
     check(solved is not None and solved.GetValue(0) == 1, name + ": not solved over the reconstructed faces")
 
 # the polar loop over eight neighbours (the reconstructed rim's leaves nothing folded here) and
-# the meshless solve alone (solved over the points' own triangles nothing folds): a fold-over for
-# the distributed untangling to undo; then the solve over the triangles, alike on every rank
+# the meshless solve alone over five neighbours each (solved over the points' own triangles, or
+# over eight neighbours, nothing folds): a fold-over for the distributed untangling to undo; then
+# the solve over the triangles, alike on every rank
 patch = select(whole, distributed=False, ReconstructBoundary=False, ReconstructSurface=False, NumberOfNeighbors=8)
 check(patch.GetNumberOfPoints() > 2000, "the selection gave %d points" % patch.GetNumberOfPoints())
 for name, keep in (("interleaved", interleaved), ("uneven", uneven)):
     for over_triangles in (False, True):
-        serial = by_id(parameterize(patch, False, SolveOverTriangulation=over_triangles).GetOutput(), "UV")
-        result = parameterize(split(patch, keep), True, SolveOverTriangulation=over_triangles)
+        serial = by_id(parameterize(patch, False, SolveOverTriangulation=over_triangles,
+                                    NumberOfNeighbors=5).GetOutput(), "UV")
+        result = parameterize(split(patch, keep), True, SolveOverTriangulation=over_triangles, NumberOfNeighbors=5)
         mine_uv = by_id(result.GetOutput(), "UV")
         worst = max((math.dist(uv, serial[k]) for k, uv in mine_uv.items()), default=0.0)
         check(worst < 1e-9, "%s parameterization (over its triangles: %s): UV differ from the serial ones by %g"
@@ -126,7 +128,7 @@ for name, keep in (("interleaved", interleaved), ("uneven", uneven)):
             check(fd.GetArray("FoldedFacesBefore").GetValue(0) > 0 and fd.GetArray("FoldedFacesAfter").GetValue(0) == 0,
                   name + ": the patch was meant to have fold-overs to undo, and none left")
     # the fit on the simplified subset (its mask absent from an empty piece)
-    serial_fit = run("vtkMultilevelBSplineSurface", parameterize(patch, distributed=False).GetOutput(), False,
+    serial_fit = run("vtkMultilevelBSplineSurface", parameterize(patch, distributed=False, NumberOfNeighbors=5).GetOutput(), False,
                      FitOnSimplifiedSubset=True, NumberOfLevels=4).GetOutput(0)
     split_fit = run("vtkMultilevelBSplineSurface", result.GetOutput(), True, FitOnSimplifiedSubset=True,
                     NumberOfLevels=4).GetOutput(0)

@@ -1,30 +1,66 @@
 #include "CoincidentPoints.h"
 
-#include <algorithm>
+#include "RadixSort.h"
+
+#include <cstdint>
+#include <cstring>
+#include <utility>
 
 namespace pointdetail
 {
 
+namespace
+{
+// a well mixed 64-bit number of a position (-0 and 0 alike): equal positions get equal numbers
+std::uint64_t PositionHash(const Vector3& p)
+{
+  std::uint64_t z = 0x9e3779b97f4a7c15ULL;
+  for (int c = 0; c < 3; ++c)
+  {
+    std::uint64_t bits = 0;
+    const double x = p[c] == 0.0 ? 0.0 : p[c];
+    std::memcpy(&bits, &x, sizeof bits);
+    z = (z ^ bits) + 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+  }
+  return z;
+}
+} // namespace
+
 std::vector<Index> FirstAtSamePosition(const Points3& points)
 {
-  std::vector<Index> order(points.size());
-  for (std::size_t i = 0; i < order.size(); ++i)
+  // the points by their positions' hash, each run of equal hashes in index order (the sort is
+  // stable): within a run, the first point at a position is the first of the run there
+  std::vector<std::pair<std::uint64_t, Index>> hashed(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
   {
-    order[i] = static_cast<Index>(i);
+    hashed[i] = { PositionHash(points[i]), static_cast<Index>(i) };
   }
-  auto less = [&](Index a, Index b) {
-    const Vector3& p = points[a];
-    const Vector3& q = points[b];
-    return p.x() != q.x()
-      ? p.x() < q.x()
-      : (p.y() != q.y() ? p.y() < q.y() : (p.z() != q.z() ? p.z() < q.z() : a < b));
-  };
-  std::sort(order.begin(), order.end(), less);
+  RadixSortByKey(hashed);
   std::vector<Index> first(points.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
+  for (std::size_t begin = 0; begin < hashed.size();)
   {
-    first[order[k]] =
-      (k > 0 && points[order[k]] == points[order[k - 1]]) ? first[order[k - 1]] : order[k];
+    std::size_t end = begin + 1;
+    while (end < hashed.size() && hashed[end].first == hashed[begin].first)
+    {
+      ++end;
+    }
+    for (std::size_t k = begin; k < end; ++k)
+    {
+      const Index i = hashed[k].second;
+      first[i] = i;
+      for (std::size_t j = begin; j < k; ++j) // (a run is one point but for copies or collisions)
+      {
+        if (points[hashed[j].second] == points[i])
+        {
+          first[i] = first[hashed[j].second];
+          break;
+        }
+      }
+    }
+    begin = end;
   }
   return first;
 }

@@ -99,6 +99,11 @@ ConvexEmbedding::ConvexEmbedding(
       thin = thin || !(lengths > 0.0) || e.dot(f) < -0.985 * lengths;
     }
     this->Thin.push_back(thin);
+    const Vector3 centre = (subsetPoints[t[0]] + subsetPoints[t[1]] + subsetPoints[t[2]]) / 3.0;
+    double radius = 0.0;
+    for (int k = 0; k < 3; ++k)
+      radius = std::max(radius, (subsetPoints[t[k]] - centre).norm());
+    this->Spheres.emplace_back(centre.x(), centre.y(), centre.z(), radius * (1.0 + 1e-12));
   }
   if (this->Triangles.empty())
   {
@@ -131,22 +136,46 @@ ConvexEmbedding::ConvexEmbedding(
 
 Vector2 ConvexEmbedding::Embed(const Vector3& p) const
 {
-  // the nearest triangle is almost always around one of the nearest subset points
   std::vector<KdTree3::Neighbor> nearest;
+  return this->Embed(p, nearest);
+}
+
+Vector2 ConvexEmbedding::Embed(const Vector3& p, std::vector<KdTree3::Neighbor>& nearest) const
+{
+  // the nearest triangle is almost always around one of the nearest subset points; each
+  // triangle around them is tried once (in the order first met: the same result as trying
+  // every one, equally near ones included)
   this->Tree.KNearest(p, 3, nearest);
+  constexpr std::size_t Most = 96;
+  std::array<Index, Most> tried;
   double best = std::numeric_limits<double>::infinity();
   Vector2 result = this->UV[nearest.front().Index];
   for (int pass = 0; pass < 2 && best == std::numeric_limits<double>::infinity(); ++pass)
+  {
+    std::size_t count = 0;
     for (const auto& vertex : nearest)
     {
       for (Index e = this->VertexTriangleOffsets[vertex.Index];
            e < this->VertexTriangleOffsets[vertex.Index + 1]; ++e)
       {
-        if (pass == 0 && this->Thin[this->VertexTriangles[e]])
+        const Index triangle = this->VertexTriangles[e];
+        if ((pass == 0 && this->Thin[triangle]) ||
+          std::find(tried.begin(), tried.begin() + count, triangle) != tried.begin() + count)
         {
           continue;
         }
-        const auto& t = this->Triangles[this->VertexTriangles[e]];
+        if (count < Most)
+        {
+          tried[count++] = triangle;
+        }
+        // (a triangle whose bounding sphere lies farther than the best cannot be nearer)
+        const Eigen::Vector4d& sphere = this->Spheres[triangle];
+        const double beyond = (p - sphere.head<3>()).norm() - sphere[3];
+        if (beyond > 0.0 && beyond * beyond > best * (1.0 + 1e-9))
+        {
+          continue;
+        }
+        const auto& t = this->Triangles[triangle];
         const Vector3 w =
           ClosestBarycentric(p, this->Points[t[0]], this->Points[t[1]], this->Points[t[2]]);
         const Vector3 q =
@@ -159,6 +188,7 @@ Vector2 ConvexEmbedding::Embed(const Vector3& p) const
         }
       }
     }
+  }
   return result;
 }
 

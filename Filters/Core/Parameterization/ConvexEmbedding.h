@@ -28,6 +28,8 @@ public:
 
   /// The parameter of a point near the subset's surface.
   Vector2 Embed(const Vector3& p) const;
+  /// The same with the caller's buffer for the nearest subset points (no allocation a point).
+  Vector2 Embed(const Vector3& p, std::vector<KdTree3::Neighbor>& nearest) const;
 
   std::size_t NumberOfTriangles() const { return this->Triangles.size(); }
 
@@ -36,6 +38,8 @@ private:
   const Points2& UV;
   std::vector<std::array<Index, 3>> Triangles;
   std::vector<char> Thin; // nearly collinear in 3D
+  std::vector<Eigen::Vector4d, Eigen::aligned_allocator<Eigen::Vector4d>>
+    Spheres; // bounding each triangle: centre, radius
   // triangles around each subset point, in compressed rows
   std::vector<Index> VertexTriangleOffsets;
   std::vector<Index> VertexTriangles;

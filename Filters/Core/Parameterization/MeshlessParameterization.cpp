@@ -12,6 +12,7 @@
 #include "NormalEstimation.h"
 #include "Parallel.h"
 #include "PointSimplification.h"
+#include "RadixSort.h"
 #include "RectangleBoundaryMap.h"
 #include "SurfaceEdgeFlips.h"
 
@@ -557,6 +558,39 @@ void CheckAnchored(const NeighborGraph& graph, const std::vector<Index>& unknown
   }
 }
 
+// The points not `placed`, sorted by the cell of a 128^3 grid over their box they lie in.
+std::vector<std::pair<std::uint64_t, Index>> GridOrder(
+  const Points3& points, const std::vector<char>& placed)
+{
+  Vector3 lo = Vector3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  for (const Vector3& p : points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double extent = (hi - lo).maxCoeff();
+  const double perCell = extent > 0.0 ? 1024.0 / extent : 0.0;
+  std::vector<std::pair<std::uint64_t, Index>> order;
+  order.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    if (!placed[i])
+    {
+      const Vector3 c = (points[i] - lo) * perCell;
+      std::uint64_t key = 0; // (Morton's order: the bits of the three cells interleaved)
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const auto cell = static_cast<std::uint64_t>(std::clamp(c[axis], 0.0, 1023.0));
+        for (int bit = 0; bit < 10; ++bit)
+          key |= ((cell >> bit) & 1) << (3 * bit + axis);
+      }
+      order.emplace_back(key, static_cast<Index>(i));
+    }
+  }
+  RadixSortByKey(order);
+  return order;
+}
+
 // This process's points: the solved ones take their parameter, the loop's their place on the
 // rectangle, the rest are embedded by barycentric coordinates in the nearest triangle of the
 // subset's mesh; the subset's triangles among this process's points go to result.Triangles.
@@ -604,13 +638,15 @@ Points2 EmbedHere(const Points3& points, const std::vector<std::int64_t>& keys,
     const ConvexEmbedding embedding = subsetTriangles.empty()
       ? ConvexEmbedding(subset.Points, subsetUV)
       : ConvexEmbedding(subset.Points, subsetUV, subsetTriangles);
-    ParallelFor(0, local, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i)
+    // in the order of a grid over the points (the subset's parts each point reads stay in the
+    // cache for the next ones, which lie near it: twice as fast as the points' own order)
+    const std::vector<std::pair<std::uint64_t, Index>> order = GridOrder(points, placed);
+    ParallelFor(0, order.size(), [&](std::size_t begin, std::size_t end) {
+      std::vector<KdTree3::Neighbor> nearest;
+      for (std::size_t k = begin; k < end; ++k)
       {
-        if (!placed[i])
-        {
-          uv[i] = embedding.Embed(points[i]);
-        }
+        const Index i = order[k].second;
+        uv[i] = embedding.Embed(points[i], nearest);
       }
     });
   }
@@ -788,8 +824,19 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
   // neighbours at distance zero with no direction between them: parameterize the distinct
   // positions and give every copy its original's parameter.
   const std::vector<Index> first = FirstAtSamePosition(points);
+  std::size_t copies = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    copies += first[i] != static_cast<Index>(i);
+  }
+  if (copies == 0)
+  {
+    return ParameterizeSerial(points, normals, boundary, options, progress);
+  }
   std::vector<Index> compact(points.size(), -1);
   Points3 distinct, distinctNormals;
+  distinct.reserve(points.size() - copies);
+  distinctNormals.reserve(normals.empty() ? 0 : points.size() - copies);
   for (std::size_t i = 0; i < points.size(); ++i)
   {
     if (first[i] == static_cast<Index>(i))
@@ -801,10 +848,6 @@ MeshlessParameterizationResult ParameterizeMeshless(const Points3& points, const
         distinctNormals.push_back(normals[i]);
       }
     }
-  }
-  if (distinct.size() == points.size())
-  {
-    return ParameterizeSerial(points, normals, boundary, options, progress);
   }
   if (!normals.empty() && normals.size() != points.size())
   {

@@ -1,14 +1,13 @@
 #include "PointSimplification.h"
 
-#include "KdTree.h"
 #include "PositionOrder.h"
+#include "RadixSort.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
-#include <map>
 #include <numeric>
 #include <tuple>
 #include <unordered_map>
@@ -19,40 +18,59 @@ namespace pointdetail
 namespace
 {
 
+// A uniform grid over the points' box: a cell's key is its number, x fastest, below the count
+// of cells (so that sorting by it takes few passes).
 struct Grid
 {
   Vector3 Origin;
   double Cell;
+  std::array<std::uint64_t, 3> Cells; // along each axis
+
+  Grid(const Vector3& lo, const Vector3& hi, double cell)
+    : Origin(lo)
+    , Cell(cell)
+  {
+    for (int c = 0; c < 3; ++c)
+      this->Cells[c] = this->Index(hi[c] - lo[c]) + 1;
+  }
 
   std::uint64_t Key(const Vector3& p) const
   {
-    // 21 bits per axis: enough for 2 million cells along each axis
-    const Vector3 c = (p - this->Origin) / this->Cell;
-    auto axis = [](double x) { return static_cast<std::uint64_t>(std::clamp(x, 0.0, 2097151.0)); };
-    return (axis(c.x()) << 42) | (axis(c.y()) << 21) | axis(c.z());
+    return this->Index(p.x() - this->Origin.x()) +
+      this->Cells[0] *
+      (this->Index(p.y() - this->Origin.y()) +
+        this->Cells[1] * this->Index(p.z() - this->Origin.z()));
+  }
+
+  /// The number of cells, or 0 when they are too many to count in a bitmap.
+  std::uint64_t CountableCells() const
+  {
+    const double total = static_cast<double>(this->Cells[0]) * static_cast<double>(this->Cells[1]) *
+      static_cast<double>(this->Cells[2]);
+    return total <= static_cast<double>(std::uint64_t(1) << 28)
+      ? this->Cells[0] * this->Cells[1] * this->Cells[2]
+      : 0;
+  }
+
+private:
+  // 21 bits per axis: enough for 2 million cells along each axis
+  std::uint64_t Index(double offset) const
+  {
+    return static_cast<std::uint64_t>(std::clamp(offset / this->Cell, 0.0, 2097151.0));
   }
 };
 
-// this process's points sorted by cell, then by position (and key among coincident points):
-// the order of the points within a cell, which breaks the ties below, is the geometry's;
-// returns the cells they occupy, in order
-std::vector<std::int64_t> SortByCell(const Points3& points, const std::vector<std::int64_t>& keys,
-  const Grid& grid, std::vector<std::pair<std::uint64_t, Index>>& keyed)
+// this process's points sorted by cell (in their order within one: nothing below depends on
+// it); returns the cells they occupy, in order
+std::vector<std::int64_t> SortByCell(
+  const Points3& points, const Grid& grid, std::vector<std::pair<std::uint64_t, Index>>& keyed)
 {
   keyed.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
   {
     keyed[i] = { grid.Key(points[i]), static_cast<Index>(i) };
   }
-  std::sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
-    if (a.first != b.first)
-    {
-      return a.first < b.first;
-    }
-    const Vector3& p = points[a.second];
-    const Vector3& q = points[b.second];
-    return p != q ? LexicographicallyBefore(p, q) : keys[a.second] < keys[b.second];
-  });
+  RadixSortByKey(keyed);
   std::vector<std::int64_t> cells;
   for (std::size_t i = 0; i < keyed.size(); ++i)
   {
@@ -75,146 +93,81 @@ std::size_t DistinctCells(const std::vector<std::int64_t>& local, const ProcessG
   return static_cast<std::size_t>(std::unique(all.begin(), all.end()) - all.begin());
 }
 
-// a well mixed 64-bit number of a point's position: the points sampled are those of the
-// smallest, however the points are numbered and whichever process holds them
-std::uint64_t Mix(const Vector3& p)
+// The number of cells of `grid` the points occupy, over every process.
+std::size_t OccupiedCells(const Points3& points, const Grid& grid, const ProcessGroup& group)
 {
-  std::uint64_t z = 0x9e3779b97f4a7c15ULL;
-  for (int c = 0; c < 3; ++c)
+  const std::uint64_t countable = grid.CountableCells();
+  if (group.Size() == 1 && countable > 0)
   {
-    std::uint64_t bits = 0;
-    const double x = p[c] == 0.0 ? 0.0 : p[c]; // (-0 and 0 alike)
-    std::memcpy(&bits, &x, sizeof bits);
-    z = (z ^ bits) + 0x9e3779b97f4a7c15ULL;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    z ^= z >> 31;
+    std::vector<bool> occupied(countable, false);
+    std::size_t count = 0;
+    for (const Vector3& p : points)
+    {
+      const std::uint64_t key = grid.Key(p);
+      count += !occupied[key];
+      occupied[key] = true;
+    }
+    return count;
   }
-  return z;
-}
-
-// mean distance to the nearest neighbour, from a sample of 256 points
-double MeanSpacing(const Points3& points, const ProcessGroup& group)
-{
-  constexpr std::size_t samples = 256;
-  // this process's candidates: (mixed position, x, y, z) of its 256 smallest mixed positions
-  std::vector<std::pair<std::uint64_t, Index>> mixed(points.size());
+  std::vector<std::pair<std::uint64_t, char>> keyed(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
   {
-    mixed[i] = { Mix(points[i]), static_cast<Index>(i) };
+    keyed[i] = { grid.Key(points[i]), 0 };
   }
-  const std::size_t mine = std::min(samples, mixed.size());
-  std::partial_sort(mixed.begin(), mixed.begin() + static_cast<std::ptrdiff_t>(mine), mixed.end());
-  std::vector<std::int64_t> candidateKeys;
-  std::vector<double> candidatePoints;
-  for (std::size_t c = 0; c < mine; ++c)
+  RadixSortByKey(keyed);
+  std::vector<std::int64_t> cells;
+  for (std::size_t i = 0; i < keyed.size(); ++i)
   {
-    candidateKeys.push_back(static_cast<std::int64_t>(mixed[c].first >> 1)); // fits a signed key
-    const Vector3& p = points[mixed[c].second];
-    candidatePoints.insert(candidatePoints.end(), { p.x(), p.y(), p.z() });
-  }
-  const std::vector<std::int64_t> allKeys = group.Gather(candidateKeys);
-  const std::vector<double> allPoints = group.Gather(candidatePoints);
-  std::vector<std::size_t> order(allKeys.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-    [&](std::size_t a, std::size_t b) { return allKeys[a] < allKeys[b]; });
-  order.resize(std::min(samples, order.size()));
-
-  // the two nearest squared distances to each sample among this process's points, then over all
-  std::vector<double> nearest(2 * order.size(), std::numeric_limits<double>::infinity());
-  if (!points.empty())
-  {
-    const KdTree3 tree(points);
-    std::vector<KdTree3::Neighbor> found;
-    for (std::size_t s = 0; s < order.size(); ++s)
+    if (i == 0 || keyed[i].first != keyed[i - 1].first)
     {
-      const Vector3 p(
-        allPoints[3 * order[s]], allPoints[3 * order[s] + 1], allPoints[3 * order[s] + 2]);
-      tree.KNearest(p, 2, found);
-      for (std::size_t k = 0; k < found.size() && k < 2; ++k)
-      {
-        nearest[2 * s + k] = found[k].SquaredDistance;
-      }
+      cells.push_back(static_cast<std::int64_t>(keyed[i].first));
     }
   }
-  const std::vector<double> everyone = group.Gather(nearest);
-  double sum = 0.0;
-  int count = 0;
-  for (std::size_t s = 0; s < order.size(); ++s)
-  {
-    double first = std::numeric_limits<double>::infinity(), second = first;
-    for (std::size_t r = 0; r < everyone.size() / nearest.size(); ++r)
-    {
-      for (int k = 0; k < 2; ++k)
-      {
-        const double d = everyone[r * nearest.size() + 2 * s + static_cast<std::size_t>(k)];
-        if (d < first)
-        {
-          second = first;
-          first = d;
-        }
-        else if (d < second)
-        {
-          second = d;
-        }
-      }
-    }
-    // the first is the sample itself
-    if (std::isfinite(second) && second > 0.0)
-    {
-      sum += std::sqrt(second);
-      ++count;
-    }
-  }
-  return count > 0 ? sum / count : 0.0;
+  return DistinctCells(cells, group);
 }
 
 // Each cell's centroid (`keyed`: this process's points sorted by cell, `cells` their distinct
-// cells in that order): this process's sums, then everyone's (a cell can span processes).
+// cells in that order): this process's sums, then everyone's (a cell can span processes). The
+// sums are of the points in fixed point (2^-36 of the box's extent from its low corner), exact:
+// the same whatever the order of the points in a cell and whichever process holds them.
 std::unordered_map<std::int64_t, Vector3> CellCentroids(const Points3& points,
   const std::vector<std::pair<std::uint64_t, Index>>& keyed, const std::vector<std::int64_t>& cells,
-  const ProcessGroup& group)
+  const Grid& grid, double extent, const ProcessGroup& group)
 {
-  std::vector<double> sums; // x, y, z, count per local cell
+  const double scale = extent > 0.0 ? std::ldexp(1.0, 36) / extent : 1.0;
+  std::vector<std::int64_t> sums; // x, y, z, count per local cell
   for (std::size_t begin = 0; begin < keyed.size();)
   {
     std::size_t end = begin;
-    Vector3 sum = Vector3::Zero();
+    std::int64_t sum[3] = { 0, 0, 0 };
     while (end < keyed.size() && keyed[end].first == keyed[begin].first)
     {
-      sum += points[keyed[end].second];
+      const Vector3 offset = points[keyed[end].second] - grid.Origin;
+      for (int c = 0; c < 3; ++c)
+        sum[c] += std::llround(offset[c] * scale);
       ++end;
     }
-    sums.insert(sums.end(), { sum.x(), sum.y(), sum.z(), static_cast<double>(end - begin) });
+    sums.insert(sums.end(), { sum[0], sum[1], sum[2], static_cast<std::int64_t>(end - begin) });
     begin = end;
   }
+  std::unordered_map<std::int64_t, std::array<std::int64_t, 4>> total;
+  const std::vector<std::int64_t> allCells = group.Size() == 1 ? cells : group.Gather(cells);
+  const std::vector<std::int64_t> allSums = group.Size() == 1 ? sums : group.Gather(sums);
+  for (std::size_t c = 0; c < allCells.size(); ++c)
+  {
+    auto [at, fresh] = total.try_emplace(allCells[c], std::array<std::int64_t, 4>{});
+    for (std::size_t k = 0; k < 4; ++k)
+      at->second[k] += allSums[4 * c + k];
+  }
   std::unordered_map<std::int64_t, Vector3> centroid;
-  if (group.Size() == 1)
+  for (const std::int64_t cell : cells)
   {
-    for (std::size_t c = 0; c < cells.size(); ++c)
-    {
-      centroid[cells[c]] = Vector3(sums[4 * c], sums[4 * c + 1], sums[4 * c + 2]) / sums[4 * c + 3];
-    }
+    const auto& t = total.at(cell);
+    const double count = static_cast<double>(t[3]);
+    centroid[cell] = grid.Origin +
+      Vector3(static_cast<double>(t[0]), static_cast<double>(t[1]), static_cast<double>(t[2])) /
+        (count * scale);
   }
-  else
-  {
-    const std::vector<std::int64_t> allCells = group.Gather(cells);
-    const std::vector<double> allSums = group.Gather(sums);
-    std::map<std::int64_t, Eigen::Vector4d> total;
-    for (std::size_t c = 0; c < allCells.size(); ++c)
-    {
-      auto [at, fresh] = total.try_emplace(allCells[c], Eigen::Vector4d::Zero());
-      at->second +=
-        Eigen::Vector4d(allSums[4 * c], allSums[4 * c + 1], allSums[4 * c + 2], allSums[4 * c + 3]);
-    }
-    for (std::size_t c = 0; c < cells.size(); ++c)
-    {
-      const Eigen::Vector4d& t = total[cells[c]];
-      centroid[cells[c]] = t.head<3>() / t[3];
-    }
-  }
-
   return centroid;
 }
 
@@ -236,11 +189,15 @@ IndexList NearestToCentroids(const Points3& points, const std::vector<std::int64
     double nearest = (points[best] - middle).squaredNorm();
     while (end < keyed.size() && keyed[end].first == keyed[begin].first)
     {
-      const double d = (points[keyed[end].second] - middle).squaredNorm();
-      if (d < nearest)
+      const Index i = keyed[end].second;
+      const double d = (points[i] - middle).squaredNorm();
+      const bool before = points[i] != points[best]
+        ? LexicographicallyBefore(points[i], points[best])
+        : keys[i] < keys[best];
+      if (d < nearest || (d == nearest && before))
       {
         nearest = d;
-        best = keyed[end].second;
+        best = i;
       }
       ++end;
     }
@@ -323,35 +280,39 @@ IndexList SimplifyPoints(const Points3& points, const std::vector<std::int64_t>&
   group.Minimum(box);
   const Vector3 lo(box[0], box[1], box[2]);
   const Vector3 hi(-box[3], -box[4], -box[5]);
-  const double spacing = MeanSpacing(points, group);
-  const double extent = (hi - lo).maxCoeff();
-  // points per cell ~ (h / spacing)^2 on a surface; one counting pass corrects the estimate
+  // a cell from the box's two longest sides, as for a flat patch filling them, then made
+  // larger or smaller until the cells the points occupy are the target's count to 10% (points
+  // on a surface: the count goes as the inverse square of the cell; coming from larger cells,
+  // the estimate is never the saturated count of cells finer than the spacing)
+  std::array<double, 3> sides{ hi.x() - lo.x(), hi.y() - lo.y(), hi.z() - lo.z() };
+  std::sort(sides.begin(), sides.end());
+  const double extent = sides[2];
   const Index kept = static_cast<Index>(group.Sum(static_cast<double>(keep.size())));
   const Index interiorTarget = std::max<Index>(1, targetCount - kept);
+  const double smallest = extent > 0.0 ? extent / 2.0e6 : 1.0; // (21 bits a cell's axis)
   double cell =
-    spacing > 0.0 ? spacing * std::sqrt(static_cast<double>(n) / interiorTarget) : extent;
-  cell = std::max(cell, extent / 2.0e6);
-  std::vector<std::pair<std::uint64_t, Index>> keyed;
-  std::vector<std::int64_t> cells;
-  Grid grid{ lo, cell };
-  for (int pass = 0; pass < 3; ++pass)
+    std::max(std::sqrt(std::max(sides[2] * sides[1], sides[2] * sides[2] * 1e-6) / interiorTarget),
+      smallest);
+  Grid grid(lo, hi, cell);
+  for (int pass = 0; pass < 8; ++pass)
   {
-    grid.Cell = cell;
-    cells = SortByCell(points, keys, grid, keyed);
-    const double ratio = static_cast<double>(DistinctCells(cells, group)) / interiorTarget;
-    if (std::abs(ratio - 1.0) < 0.1 || pass == 2)
+    grid = Grid(lo, hi, cell);
+    const double ratio = static_cast<double>(OccupiedCells(points, grid, group)) / interiorTarget;
+    if (std::abs(ratio - 1.0) < 0.1 || pass == 7)
     {
       break;
     }
-    cell = std::max(cell * std::sqrt(ratio), extent / 2.0e6);
+    cell = std::max(cell * std::sqrt(ratio), smallest);
   }
+  std::vector<std::pair<std::uint64_t, Index>> keyed;
+  const std::vector<std::int64_t> cells = SortByCell(points, grid, keyed);
   if (cellSize)
   {
     *cellSize = grid.Cell;
   }
 
   const std::unordered_map<std::int64_t, Vector3> centroid =
-    CellCentroids(points, keyed, cells, group);
+    CellCentroids(points, keyed, cells, grid, extent, group);
   IndexList chosen = NearestToCentroids(points, keys, keyed, cells, centroid, group);
   chosen.insert(chosen.end(), keep.begin(), keep.end());
   std::sort(chosen.begin(), chosen.end());

@@ -1,3 +1,4 @@
+#include "CoincidentPoints.h"
 #include "DelaunayTriangulation2.h"
 #include "Error.h"
 #include "FoldOverCount.h"
@@ -183,6 +184,71 @@ TEST(PointSimplification, HitsTheTargetAndKeepsTheBoundary)
   {
     EXPECT_TRUE(std::binary_search(kept.begin(), kept.end(), b));
   }
+}
+
+TEST(PointSimplification, ChoosesByPositionAndFindsTheCellOnAThinStrip)
+{
+  // a strip 50 times as long as wide, bent (its box is no flat square), 60,000 random points:
+  // the subset hits the target; the same points reversed give the same subset's positions
+  std::mt19937 random(8);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Points3 strip;
+  for (int k = 0; k < 60000; ++k)
+  {
+    const double s = 5.0 * unit(random), w = 0.1 * unit(random);
+    strip.emplace_back(std::cos(s), std::sin(s), w);
+  }
+  auto positions = [](const Points3& points, const IndexList& kept) {
+    std::vector<std::array<double, 3>> where;
+    for (Index i : kept)
+      where.push_back({ points[i].x(), points[i].y(), points[i].z() });
+    std::sort(where.begin(), where.end());
+    return where;
+  };
+  const IndexList kept = SimplifyPoints(strip, 2000, {});
+  EXPECT_GT(kept.size(), 1800u);
+  EXPECT_LT(kept.size(), 2200u);
+  Points3 reversed(strip.rbegin(), strip.rend());
+  EXPECT_EQ(positions(strip, kept), positions(reversed, SimplifyPoints(reversed, 2000, {})));
+  // a regular grid of whole numbers over a box of 256 (the centroids' fixed point is then
+  // exact): a cell's centroid often lies exactly halfway between points, and the lower by
+  // position stays, whichever came first
+  Points3 grid;
+  for (int j = 0; j <= 256; ++j)
+    for (int i = 0; i <= 256; ++i)
+      grid.emplace_back(i, j, 0.0);
+  Points3 gridReversed(grid.rbegin(), grid.rend());
+  EXPECT_EQ(positions(grid, SimplifyPoints(grid, 2000, {})),
+    positions(gridReversed, SimplifyPoints(gridReversed, 2000, {})));
+}
+
+TEST(CoincidentPoints, EachCopyNamesTheFirstPointAtItsPosition)
+{
+  // 5,000 points at 2,000 positions, shuffled, and -0 beside 0: checked against a search of
+  // every earlier point
+  std::mt19937 random(4);
+  Points3 points;
+  for (int k = 0; k < 5000; ++k)
+  {
+    const int d = k < 2000 ? k : static_cast<int>(random() % 2000);
+    points.emplace_back(0.001 * (d % 13), 0.01 * (d / 13), d % 5);
+  }
+  std::shuffle(points.begin(), points.end(), random);
+  points.emplace_back(-0.0, 5.0, 5.0);
+  points.emplace_back(0.0, 5.0, 5.0);
+  const std::vector<Index> first = FirstAtSamePosition(points);
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    Index expected = static_cast<Index>(i);
+    for (std::size_t j = 0; j < i; ++j)
+      if (points[j] == points[i])
+      {
+        expected = static_cast<Index>(j);
+        break;
+      }
+    ASSERT_EQ(first[i], expected) << "point " << i;
+  }
+  EXPECT_EQ(first.back(), static_cast<Index>(points.size() - 2));
 }
 
 TEST(MeshlessParameterization, CoincidentPointsShareTheirParameter)
