@@ -4,9 +4,12 @@
 // order for cache locality); queries are const and may run concurrently.
 #pragma once
 
+#include "Parallel.h"
+
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <numeric>
@@ -28,7 +31,7 @@ public:
   {
     std::int64_t Index;
     double SquaredDistance;
-    Point Where = Point::Zero(); // (ties between equal distances go by position)
+    std::int64_t Slot = -1; // where in the tree (ties between equal distances go by its position)
   };
 
   KdTree() = default;
@@ -53,12 +56,32 @@ public:
     {
       return;
     }
-    this->Nodes.reserve(2 * this->Ids.size() / LeafSize + 2);
-    this->BuildNode(points, 0, static_cast<std::int64_t>(this->Ids.size()));
-    this->Sorted.resize(this->Ids.size());
-    for (std::size_t i = 0; i < this->Ids.size(); ++i)
+    // the points and their ids side by side while the splits reorder them (no indirection)
+    std::vector<Entry> entries(this->Ids.size());
+    for (std::size_t i = 0; i < entries.size(); ++i)
     {
-      this->Sorted[i] = points[static_cast<std::size_t>(this->Ids[i])];
+      entries[i] = { points[static_cast<std::size_t>(this->Ids[i])], this->Ids[i] };
+    }
+    const std::int64_t n = static_cast<std::int64_t>(entries.size());
+    this->Nodes.assign(static_cast<std::size_t>(NodeCount(n)), Node{ 0, 0 });
+    // the top levels here, then the subtrees below them over the threads: each subtree's nodes
+    // have their places already (NodeCount), so the tree is the same however it is built
+    std::vector<std::array<std::int64_t, 3>> below;              // begin, end, node
+    this->BuildTop(entries, 0, n, 0, n >= 65536 ? 3 : 0, below); // (threads for large trees)
+    ParallelFor(
+      0, below.size(),
+      [&](std::size_t first, std::size_t last) {
+        for (std::size_t b = first; b < last; ++b)
+        {
+          this->BuildNode(entries, below[b][0], below[b][1], below[b][2]);
+        }
+      },
+      1);
+    this->Sorted.resize(entries.size());
+    for (std::size_t i = 0; i < entries.size(); ++i)
+    {
+      this->Sorted[i] = entries[i].Where;
+      this->Ids[i] = entries[i].Id;
     }
   }
 
@@ -108,10 +131,12 @@ private:
   {
     return std::lexicographical_compare(a.data(), a.data() + Dim, b.data(), b.data() + Dim);
   }
-  static bool Nearer(const Neighbor& a, const Neighbor& b)
+  bool Nearer(const Neighbor& a, const Neighbor& b) const
   {
-    return a.SquaredDistance != b.SquaredDistance ? a.SquaredDistance < b.SquaredDistance
-                                                  : Before(a.Where, b.Where);
+    return a.SquaredDistance != b.SquaredDistance
+      ? a.SquaredDistance < b.SquaredDistance
+      : Before(this->Sorted[static_cast<std::size_t>(a.Slot)],
+          this->Sorted[static_cast<std::size_t>(b.Slot)]);
   }
 
   struct Node
@@ -124,40 +149,76 @@ private:
     double Split = 0.0;
   };
 
-  std::int64_t BuildNode(const std::vector<Point>& points, std::int64_t begin, std::int64_t end)
+  struct Entry
   {
-    const std::int64_t index = static_cast<std::int64_t>(this->Nodes.size());
-    this->Nodes.push_back(Node{ begin, end });
+    Point Where;
+    std::int64_t Id;
+  };
+
+  // the nodes of a subtree over n points: a leaf, or one and its halves'
+  static std::int64_t NodeCount(std::int64_t n)
+  {
+    return n <= LeafSize ? 1 : 1 + NodeCount(n / 2) + NodeCount(n - n / 2);
+  }
+
+  // Splits node `index` over [begin, end) at its median along the box's longest axis, its
+  // children at index + 1 and after the left subtree's nodes; false for a leaf.
+  bool Split(std::vector<Entry>& entries, std::int64_t begin, std::int64_t end, std::int64_t index)
+  {
+    Node& node = this->Nodes[static_cast<std::size_t>(index)];
+    node.Begin = begin;
+    node.End = end;
     if (end - begin <= LeafSize)
     {
-      return index;
+      return false;
     }
     Point lo = Point::Constant(std::numeric_limits<double>::infinity());
     Point hi = -lo;
     for (std::int64_t i = begin; i < end; ++i)
     {
-      const Point& p = points[static_cast<std::size_t>(this->Ids[static_cast<std::size_t>(i)])];
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
+      lo = lo.cwiseMin(entries[static_cast<std::size_t>(i)].Where);
+      hi = hi.cwiseMax(entries[static_cast<std::size_t>(i)].Where);
     }
     int axis = 0;
     (hi - lo).maxCoeff(&axis);
     const std::int64_t mid = begin + (end - begin) / 2;
-    std::nth_element(this->Ids.begin() + begin, this->Ids.begin() + mid, this->Ids.begin() + end,
-      [&](std::int64_t a, std::int64_t b) {
-        return points[static_cast<std::size_t>(a)][axis] <
-          points[static_cast<std::size_t>(b)][axis];
-      });
-    const double split =
-      points[static_cast<std::size_t>(this->Ids[static_cast<std::size_t>(mid)])][axis];
-    const std::int64_t left = this->BuildNode(points, begin, mid);
-    const std::int64_t right = this->BuildNode(points, mid, end);
-    Node& node = this->Nodes[static_cast<std::size_t>(index)];
-    node.Left = left;
-    node.Right = right;
+    std::nth_element(entries.begin() + begin, entries.begin() + mid, entries.begin() + end,
+      [axis](const Entry& a, const Entry& b) { return a.Where[axis] < b.Where[axis]; });
     node.Axis = axis;
-    node.Split = split;
-    return index;
+    node.Split = entries[static_cast<std::size_t>(mid)].Where[axis];
+    node.Left = index + 1;
+    node.Right = index + 1 + NodeCount(mid - begin);
+    return true;
+  }
+
+  void BuildNode(
+    std::vector<Entry>& entries, std::int64_t begin, std::int64_t end, std::int64_t index)
+  {
+    if (this->Split(entries, begin, end, index))
+    {
+      const std::int64_t mid = begin + (end - begin) / 2;
+      const Node& node = this->Nodes[static_cast<std::size_t>(index)];
+      this->BuildNode(entries, begin, mid, node.Left);
+      this->BuildNode(entries, mid, end, node.Right);
+    }
+  }
+
+  // The first `levels` levels, leaving the subtrees below them in `below`.
+  void BuildTop(std::vector<Entry>& entries, std::int64_t begin, std::int64_t end,
+    std::int64_t index, int levels, std::vector<std::array<std::int64_t, 3>>& below)
+  {
+    if (levels == 0)
+    {
+      below.push_back({ begin, end, index });
+      return;
+    }
+    if (this->Split(entries, begin, end, index))
+    {
+      const std::int64_t mid = begin + (end - begin) / 2;
+      const Node& node = this->Nodes[static_cast<std::size_t>(index)];
+      this->BuildTop(entries, begin, mid, node.Left, levels - 1, below);
+      this->BuildTop(entries, mid, end, node.Right, levels - 1, below);
+    }
   }
 
   void SearchKNearest(std::int64_t nodeIndex, const Point& q, std::size_t k,
@@ -170,16 +231,26 @@ private:
       {
         const Point& p = this->Sorted[static_cast<std::size_t>(i)];
         const double d2 = (p - q).squaredNorm();
-        if (result.size() < k || d2 < worst || (d2 == worst && Before(p, result.back().Where)))
+        if (result.size() < k || d2 < worst ||
+          (d2 == worst && Before(p, this->Sorted[static_cast<std::size_t>(result.back().Slot)])))
         {
-          // insertion into the sorted result; k is small
-          Neighbor n{ this->Ids[static_cast<std::size_t>(i)], d2, p };
-          auto at = std::upper_bound(result.begin(), result.end(), n, Nearer);
-          if (result.size() == k)
+          // insertion into the sorted result (after its equals; k is small): the farthest
+          // gives way when it is full
+          const Neighbor n{ this->Ids[static_cast<std::size_t>(i)], d2, i };
+          std::size_t at = result.size();
+          if (at < k)
           {
-            result.pop_back();
+            result.push_back(n);
           }
-          result.insert(at, n);
+          else
+          {
+            --at;
+          }
+          for (; at > 0 && Nearer(n, result[at - 1]); --at)
+          {
+            result[at] = result[at - 1];
+          }
+          result[at] = n;
           if (result.size() == k)
           {
             worst = result.back().SquaredDistance;
@@ -207,9 +278,11 @@ private:
       {
         const Point& p = this->Sorted[static_cast<std::size_t>(i)];
         const double d2 = (p - q).squaredNorm();
-        if (d2 < best.SquaredDistance || (d2 == best.SquaredDistance && Before(p, best.Where)))
+        if (d2 < best.SquaredDistance ||
+          (d2 == best.SquaredDistance &&
+            Before(p, this->Sorted[static_cast<std::size_t>(best.Slot)])))
         {
-          best = Neighbor{ this->Ids[static_cast<std::size_t>(i)], d2, p };
+          best = Neighbor{ this->Ids[static_cast<std::size_t>(i)], d2, i };
         }
       }
       return;
@@ -233,7 +306,7 @@ private:
         const double d2 = (this->Sorted[static_cast<std::size_t>(i)] - q).squaredNorm();
         if (d2 <= r2)
         {
-          result.push_back(Neighbor{ this->Ids[static_cast<std::size_t>(i)], d2 });
+          result.push_back(Neighbor{ this->Ids[static_cast<std::size_t>(i)], d2, i });
         }
       }
       return;
