@@ -31,59 +31,79 @@ struct Accumulator
   }
 };
 
-// The affine least-squares fit of the points, as a lattice: control point (i,j) of a uniform
-// cubic B-spline sits at parameter (umin + i hu, vmin + j hv) for a linear function.
-BSplineLattice FitAffine(const Points2& uv, const Points3& xyz, double n, int spansU, int spansV,
-  const std::array<double, 4>& bounds, const ProcessGroup& processes)
+// The affine least-squares fit of the points, x ~ Mean + Slopes^T (u - MeanUV).
+struct AffineFit
 {
-  std::vector<double> first(5, 0.0); // sums of u, v, x, y, z
-  for (std::size_t c = 0; c < uv.size(); ++c)
+  Vector2 MeanUV = Vector2::Zero();
+  Vector3 Mean = Vector3::Zero();
+  Eigen::Matrix<double, 2, 3> Slopes = Eigen::Matrix<double, 2, 3>::Zero(); // rows: d/du, d/dv
+
+  Vector3 operator()(const Vector2& uv) const
   {
-    for (int k = 0; k < 2; ++k)
-    {
-      first[k] += uv[c][k];
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      first[2 + k] += xyz[c][k];
-    }
+    return this->Mean + this->Slopes.transpose() * (uv - this->MeanUV);
   }
+
+  // as a lattice: control point (i,j) of a uniform cubic B-spline sits at parameter
+  // (umin + (i - 1) hu, vmin + (j - 1) hv) for a linear function
+  BSplineLattice Lattice(int spansU, int spansV, const std::array<double, 4>& bounds) const
+  {
+    BSplineLattice lattice(spansU, spansV, bounds);
+    for (int j = 0; j < lattice.SizeV(); ++j)
+      for (int i = 0; i < lattice.SizeU(); ++i)
+        lattice(i, j) = (*this)(Vector2(
+          bounds[0] + (i - 1) * lattice.SpanWidthU(), bounds[2] + (j - 1) * lattice.SpanWidthV()));
+    return lattice;
+  }
+};
+
+// Sums over the points in chunks fixed by their count (ParallelReduce): the same to the bit
+// on any number of threads.
+template <int Size, typename Term>
+std::vector<double> PointSums(std::size_t n, Term term)
+{
+  using Sums = Eigen::Matrix<double, Size, 1>;
+  const Sums total = ParallelReduce(
+    std::size_t(0), n, Sums(Sums::Zero()),
+    [&](std::size_t begin, std::size_t end) {
+      Sums part = Sums::Zero();
+      for (std::size_t c = begin; c < end; ++c)
+        part += term(c);
+      return part;
+    },
+    [](Sums& sum, const Sums& part) { sum += part; }, 65536, 16);
+  return std::vector<double>(total.data(), total.data() + Size);
+}
+
+AffineFit FitAffine(const Points2& uv, const Points3& xyz, double n, const ProcessGroup& processes)
+{
+  AffineFit fit;
+  std::vector<double> first = PointSums<5>(uv.size(), [&](std::size_t c) {
+    return (Eigen::Matrix<double, 5, 1>() << uv[c], xyz[c]).finished();
+  }); // sums of u, v, x, y, z
   processes.Sum(first);
-  const Vector2 meanUV = Vector2(first[0], first[1]) / n;
-  const Vector3 meanXYZ = Vector3(first[2], first[3], first[4]) / n;
-  // the centred second moments (a second pass: as exact as the serial fit)
-  std::vector<double> second(10, 0.0); // gram (2 x 2), moments (2 x 3), column-major
-  for (std::size_t c = 0; c < uv.size(); ++c)
-  {
-    const Vector2 du = uv[c] - meanUV;
-    Eigen::Map<Eigen::Matrix2d>(second.data()) += du * du.transpose();
-    Eigen::Map<Eigen::Matrix<double, 2, 3>>(second.data() + 4) +=
-      du * (xyz[c] - meanXYZ).transpose();
-  }
+  fit.MeanUV = Vector2(first[0], first[1]) / n;
+  fit.Mean = Vector3(first[2], first[3], first[4]) / n;
+  // the centred second moments (a second pass: as exact as the serial fit): gram (2 x 2),
+  // moments (2 x 3), column-major
+  std::vector<double> second = PointSums<10>(uv.size(), [&](std::size_t c) {
+    const Vector2 du = uv[c] - fit.MeanUV;
+    Eigen::Matrix<double, 10, 1> terms;
+    Eigen::Map<Eigen::Matrix2d>(terms.data()) = du * du.transpose();
+    Eigen::Map<Eigen::Matrix<double, 2, 3>>(terms.data() + 4) =
+      du * (xyz[c] - fit.Mean).transpose();
+    return terms;
+  });
   processes.Sum(second);
   const Eigen::Matrix2d gram = Eigen::Map<const Eigen::Matrix2d>(second.data());
   const Eigen::Matrix<double, 2, 3> moments =
     Eigen::Map<const Eigen::Matrix<double, 2, 3>>(second.data() + 4);
-  // slopes (rows: d/du, d/dv); a degenerate parameter spread gives the constant fit
-  Eigen::Matrix<double, 2, 3> slopes = Eigen::Matrix<double, 2, 3>::Zero();
+  // a degenerate parameter spread gives the constant fit
   const double scale = gram.trace();
   if (scale > 0.0 && std::abs(gram.determinant()) > 1e-12 * scale * scale)
   {
-    slopes = gram.ldlt().solve(moments);
+    fit.Slopes = gram.ldlt().solve(moments);
   }
-  BSplineLattice lattice(spansU, spansV, bounds);
-  const double hu = lattice.SpanWidthU();
-  const double hv = lattice.SpanWidthV();
-  for (int j = 0; j < lattice.SizeV(); ++j)
-  {
-    for (int i = 0; i < lattice.SizeU(); ++i)
-    {
-      const Vector2 at(
-        bounds[0] + (i - 1) * hu - meanUV.x(), bounds[2] + (j - 1) * hv - meanUV.y());
-      lattice(i, j) = meanXYZ + slopes.transpose() * at;
-    }
-  }
-  return lattice;
+  return fit;
 }
 
 // An orthonormal frame of the affine lattice `affine`: its slope along u, the part of its slope
@@ -117,9 +137,9 @@ bool UsesLeastSquares(const MultilevelFitOptions& options, double total)
 }
 
 // Every level the least-squares fit at its resolution of what is not affine (`residual`, turned
-// into the affine frame in place),
+// into the affine frame: AffineFrame's transpose applied),
 // started from the coarser levels' surface; added to `result.Lattice`, the affine start.
-void FitLevelsByLeastSquares(const Points2& uv, Points3& residual, double total,
+void FitLevelsByLeastSquares(const Points2& uv, const Points3& residual, double total,
   const MultilevelFitOptions& options, const ProgressFunction& progress,
   MultilevelFitResult& result)
 {
@@ -130,10 +150,6 @@ void FitLevelsByLeastSquares(const Points2& uv, Points3& residual, double total,
   // whose border control points few points reach would otherwise mix in from the rounding of the
   // other two (a plane stays a plane to 1e-12, not 1e-9).
   const Eigen::Matrix3d frame = AffineFrame(result.Lattice);
-  ParallelFor(0, residual.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t c = begin; c < end; ++c)
-      residual[c] = frame.transpose() * residual[c];
-  });
   // the points summed once over the finest spans, then carried up level by level
   std::vector<SpanMoments> moments;
   moments.emplace_back(uv, residual, options.InitialSpansU * finer, options.InitialSpansV * finer,
@@ -319,15 +335,20 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
   // exactly: the levels then fit only what is not affine, a plane stays exactly a plane, and
   // coarse bases are not pulled towards the origin where the data is sparse.
   MultilevelFitResult result;
-  result.Lattice =
-    FitAffine(uv, residual, total, options.InitialSpansU, options.InitialSpansV, b, processes);
+  const AffineFit affine = FitAffine(uv, residual, total, processes);
+  result.Lattice = affine.Lattice(options.InitialSpansU, options.InitialSpansV, b);
+  // what is not affine, for the least-squares levels in the affine start's frame
+  const bool leastSquares = UsesLeastSquares(options, total);
+  const Eigen::Matrix3d turn = leastSquares
+    ? Eigen::Matrix3d(AffineFrame(result.Lattice).transpose())
+    : Eigen::Matrix3d(Eigen::Matrix3d::Identity());
   ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c)
     {
-      residual[c] -= result.Lattice.Evaluate(uv[c].x(), uv[c].y());
+      residual[c] = turn * (residual[c] - affine(uv[c]));
     }
   });
-  if (UsesLeastSquares(options, total))
+  if (leastSquares)
   {
     FitLevelsByLeastSquares(uv, residual, total, options, progress, result);
     return result;
