@@ -8,6 +8,7 @@
 #include "GeodesicPatchSelection.h"
 #include "HandleStretch.h"
 #include "HandleTwist.h"
+#include "KdTree.h"
 #include "MeshlessParameterization.h"
 #include "MultilevelBSplineFit.h"
 #include "PatchPaste.h"
@@ -99,6 +100,35 @@ void SelectPatch(benchmark::State& state)
   state.counters["patch points"] = static_cast<double>(patch.PatchIds.size());
   state.counters["loop points"] = static_cast<double>(patch.BoundaryLoop.size());
   state.counters["reconstructed"] = patch.BoundaryReconstructed ? 1.0 : 0.0;
+}
+
+// The k-d tree every stage searches: built over the disk's points, and the 11 nearest of
+// every tenth of them (the selection's neighbour lists, in the points' order).
+void KdTreeBuild(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  for (auto _ : state)
+  {
+    KdTree3 tree(f.Patch.Points);
+    benchmark::DoNotOptimize(tree.Size());
+  }
+  Counters(state, f.Patch.Points.size());
+}
+
+void KdTreeNearest(benchmark::State& state)
+{
+  const Fixture& f = Get(state.range(0));
+  const KdTree3 tree(f.Patch.Points);
+  std::vector<KdTree3::Neighbor> found;
+  for (auto _ : state)
+  {
+    for (std::size_t i = 0; i < f.Patch.Points.size(); i += 10)
+    {
+      tree.KNearest(f.Patch.Points[i], 11, found);
+      benchmark::DoNotOptimize(found.data());
+    }
+  }
+  Counters(state, f.Patch.Points.size() / 10);
 }
 
 // A disk of radius (second argument) hundredths round the middle, following the surface
@@ -426,6 +456,8 @@ BENCHMARK(StretchAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecon
 BENCHMARK(TwistAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(SculptAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(DirectFFDAndMap)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(KdTreeBuild)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(KdTreeNearest)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(SelectPatch)
   ->Args({ 100000, 0 })
   ->Args({ 100000, 1 })
