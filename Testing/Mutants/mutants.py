@@ -306,4 +306,10 @@ MUTANTS = [
          new="if (d < nearest)",
          why="of two points as near a cell's centroid, the first to come stays, not the lower by position",
          targets=["PointDetailCoreTests"], tests=r"^core\.PointSimplification\."),
+    dict(name="kd-tree-last-threaded-subtree-unbuilt",
+         file="Filters/Core/Geometry/KdTree.h",
+         old="0, below.size(),",
+         new="0, below.size() - 1,",
+         why="the last of the subtrees built over the threads is left empty",
+         targets=["PointDetailCoreTests"], tests=r"^core\.KdTree\."),
 ]

@@ -136,20 +136,15 @@ bool UsesLeastSquares(const MultilevelFitOptions& options, double total)
   return finest <= 16384.0 && finest <= total;
 }
 
-// Every level the least-squares fit at its resolution of what is not affine (`residual`, turned
-// into the affine frame: AffineFrame's transpose applied),
-// started from the coarser levels' surface; added to `result.Lattice`, the affine start.
-void FitLevelsByLeastSquares(const Points2& uv, const Points3& residual, double total,
-  const MultilevelFitOptions& options, const ProgressFunction& progress,
-  MultilevelFitResult& result)
+// Every level the least-squares fit at its resolution of what is not affine (`residual`, in the
+// affine start's `frame`: frame^T (x - affine)), started from the coarser levels' surface;
+// added to `result.Lattice`, the affine start.
+void FitLevelsByLeastSquares(const Points2& uv, const Points3& residual,
+  const Eigen::Matrix3d& frame, double total, const MultilevelFitOptions& options,
+  const ProgressFunction& progress, MultilevelFitResult& result)
 {
   const ProcessGroup& processes = options.Processes ? *options.Processes : ProcessGroup::Single();
   const int finer = 1 << (options.NumberOfLevels - 1);
-  // The levels are solved in the affine start's frame (its two slopes and their normal): a
-  // planar patch's residuals then have no normal coordinate at all, which the solve of a level
-  // whose border control points few points reach would otherwise mix in from the rounding of the
-  // other two (a plane stays a plane to 1e-12, not 1e-9).
-  const Eigen::Matrix3d frame = AffineFrame(result.Lattice);
   // the points summed once over the finest spans, then carried up level by level
   std::vector<SpanMoments> moments;
   moments.emplace_back(uv, residual, options.InitialSpansU * finer, options.InitialSpansV * finer,
@@ -273,6 +268,11 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
   {
     throw Error("the initial lattice needs at least one span along u and v");
   }
+  if (!(options.Smoothing >= 0.0) || !std::isfinite(options.Smoothing))
+  {
+    // (checked whichever way the levels are fitted: MBA's levels ignore it)
+    throw Error("the smoothing of the base surface must be a finite number >= 0");
+  }
   if (options.NumberOfLevels > 16 ||
     (static_cast<double>(options.InitialSpansU) * std::pow(2.0, options.NumberOfLevels - 1)) *
         (static_cast<double>(options.InitialSpansV) * std::pow(2.0, options.NumberOfLevels - 1)) >
@@ -308,8 +308,9 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
   // (the points in an order of their geometry for the least-squares levels: a least-squares
   // level amplifies the rounding of its sums where few points hold a control point, and in this
   // order every sum, from the affine start's on, is the same whatever order the points came in)
+  const bool leastSquares = UsesLeastSquares(options, total);
   std::vector<std::size_t> order;
-  if (UsesLeastSquares(options, total))
+  if (leastSquares)
   {
     const int finer = 1 << (options.NumberOfLevels - 1);
     order = SpanMoments::GeometricOrder(
@@ -337,20 +338,21 @@ MultilevelFitResult FitMultilevelBSpline(const Points2& uvAll, const Points3& xy
   MultilevelFitResult result;
   const AffineFit affine = FitAffine(uv, residual, total, processes);
   result.Lattice = affine.Lattice(options.InitialSpansU, options.InitialSpansV, b);
-  // what is not affine, for the least-squares levels in the affine start's frame
-  const bool leastSquares = UsesLeastSquares(options, total);
-  const Eigen::Matrix3d turn = leastSquares
-    ? Eigen::Matrix3d(AffineFrame(result.Lattice).transpose())
-    : Eigen::Matrix3d(Eigen::Matrix3d::Identity());
+  // What is not affine. The least-squares levels are solved in the affine start's frame (its two
+  // slopes and their normal): a planar patch's residuals then have no normal coordinate at all,
+  // which the solve of a level whose border control points few points reach would otherwise mix
+  // in from the rounding of the other two (a plane stays a plane to 1e-12, not 1e-9).
+  const Eigen::Matrix3d frame =
+    leastSquares ? AffineFrame(result.Lattice) : Eigen::Matrix3d(Eigen::Matrix3d::Identity());
   ParallelFor(0, n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c)
     {
-      residual[c] = turn * (residual[c] - affine(uv[c]));
+      residual[c] = frame.transpose() * (residual[c] - affine(uv[c]));
     }
   });
   if (leastSquares)
   {
-    FitLevelsByLeastSquares(uv, residual, total, options, progress, result);
+    FitLevelsByLeastSquares(uv, residual, frame, total, options, progress, result);
     return result;
   }
   int spansU = options.InitialSpansU;

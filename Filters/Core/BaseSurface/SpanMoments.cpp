@@ -13,8 +13,6 @@ namespace pointdetail
 
 namespace
 {
-// The points by span (a counting sort: each span's in their order); `first[s]` is where span
-// s's start.
 // Each point's span (of `subset`'s points when it is not empty) on `lattice`.
 std::vector<std::uint32_t> SpansOf(
   const Points2& uv, const IndexList& subset, const BSplineLattice& lattice)
@@ -43,6 +41,7 @@ std::vector<std::size_t> SpanStarts(const std::vector<std::uint32_t>& spanOf, st
   return first;
 }
 
+// The points by span (a counting sort: each span's in their order); `first` gets SpanStarts.
 std::vector<std::size_t> BySpan(
   const std::vector<std::uint32_t>& spanOf, std::size_t spans, std::vector<std::size_t>& first)
 {

@@ -35,6 +35,22 @@ inline bool NearerByPosition(const Vector3& from, const Vector3& a, const Vector
   return da != db ? da < db : LexicographicallyBefore(a, b);
 }
 
+/// Morton's key of a cell (x, y, z below 2^21): the bits of the three interleaved, x lowest. Cells
+/// in the order of their keys follow a Z-order curve, which keeps neighbours close.
+inline std::uint64_t MortonKey(std::uint64_t x, std::uint64_t y, std::uint64_t z)
+{
+  auto spread = [](std::uint64_t v) { // 21 bits to every third of 63
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffull;
+    v = (v | v << 16) & 0x1f0000ff0000ffull;
+    v = (v | v << 8) & 0x100f00f00f00f00full;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+    v = (v | v << 2) & 0x1249249249249249ull;
+    return v;
+  };
+  return spread(x) | spread(y) << 1 | spread(z) << 2;
+}
+
 /// The key of the undirected edge between two point indices (below 2^32).
 inline std::uint64_t EdgeKey(Index a, Index b)
 {

@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <cstring>
-#include <utility>
 
 namespace pointdetail
 {
@@ -33,29 +32,31 @@ std::vector<Index> FirstAtSamePosition(const Points3& points)
 {
   // the points by their positions' hash, each run of equal hashes in index order (the sort is
   // stable): within a run, the first point at a position is the first of the run there
-  std::vector<std::pair<std::uint64_t, Index>> hashed(points.size());
+  std::vector<std::uint64_t> hash(points.size());
+  std::vector<Index> order(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
   {
-    hashed[i] = { PositionHash(points[i]), static_cast<Index>(i) };
+    hash[i] = PositionHash(points[i]);
+    order[i] = static_cast<Index>(i);
   }
-  RadixSortByKey(hashed);
+  RadixSortByKey(hash, order);
   std::vector<Index> first(points.size());
-  for (std::size_t begin = 0; begin < hashed.size();)
+  for (std::size_t begin = 0; begin < hash.size();)
   {
     std::size_t end = begin + 1;
-    while (end < hashed.size() && hashed[end].first == hashed[begin].first)
+    while (end < hash.size() && hash[end] == hash[begin])
     {
       ++end;
     }
     for (std::size_t k = begin; k < end; ++k)
     {
-      const Index i = hashed[k].second;
+      const Index i = order[k];
       first[i] = i;
       for (std::size_t j = begin; j < k; ++j) // (a run is one point but for copies or collisions)
       {
-        if (points[hashed[j].second] == points[i])
+        if (points[order[j]] == points[i])
         {
-          first[i] = first[hashed[j].second];
+          first[i] = first[order[j]];
           break;
         }
       }

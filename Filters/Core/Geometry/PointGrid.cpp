@@ -2,6 +2,7 @@
 
 #include "Error.h"
 #include "Parallel.h"
+#include "RadixSort.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,33 +16,6 @@ namespace
 {
 constexpr double PointsPerCell = 16.0;
 
-// Sorts `order` by `keys` (stable: equal keys keep ascending indices), 11 bits a pass.
-void RadixSort(LargeBuffer<std::uint64_t>& keys, LargeBuffer<std::uint32_t>& order, int bits)
-{
-  const std::size_t n = keys.size();
-  LargeBuffer<std::uint64_t> keysOut(n);
-  LargeBuffer<std::uint32_t> orderOut(n);
-  for (int shift = 0; shift < bits; shift += 11)
-  {
-    std::vector<std::size_t> counts(2049, 0);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      ++counts[((keys[i] >> shift) & 2047) + 1];
-    }
-    for (std::size_t d = 1; d < counts.size(); ++d)
-    {
-      counts[d] += counts[d - 1];
-    }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const std::size_t at = counts[(keys[i] >> shift) & 2047]++;
-      keysOut[at] = keys[i];
-      orderOut[at] = order[i];
-    }
-    keys.swap(keysOut);
-    order.swap(orderOut);
-  }
-}
 } // namespace
 
 std::uint64_t PointGrid::KeyOf(const Vector3& p) const
@@ -66,9 +40,7 @@ void PointGrid::Sort(const Positions& position)
       order[i] = static_cast<std::uint32_t>(i);
     }
   });
-  const double cells = static_cast<double>(this->Dims[0]) * static_cast<double>(this->Dims[1]) *
-    static_cast<double>(this->Dims[2]);
-  RadixSort(keys, order, static_cast<int>(std::ceil(std::log2(std::max(cells, 2.0)))));
+  RadixSortByKey(keys, order); // (equal keys keep ascending indices)
   this->Keys.clear();
   this->Starts.clear();
   for (std::size_t i = 0; i < this->Count; ++i)

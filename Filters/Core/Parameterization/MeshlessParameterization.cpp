@@ -12,6 +12,7 @@
 #include "NormalEstimation.h"
 #include "Parallel.h"
 #include "PointSimplification.h"
+#include "PositionOrder.h"
 #include "RadixSort.h"
 #include "RectangleBoundaryMap.h"
 #include "SurfaceEdgeFlips.h"
@@ -558,9 +559,8 @@ void CheckAnchored(const NeighborGraph& graph, const std::vector<Index>& unknown
   }
 }
 
-// The points not `placed`, sorted by the cell of a 128^3 grid over their box they lie in.
-std::vector<std::pair<std::uint64_t, Index>> GridOrder(
-  const Points3& points, const std::vector<char>& placed)
+// The points not `placed`, in Morton's order of the cells of a 1024^3 grid over their box.
+IndexList GridOrder(const Points3& points, const std::vector<char>& placed)
 {
   Vector3 lo = Vector3::Constant(std::numeric_limits<double>::max()), hi = -lo;
   for (const Vector3& p : points)
@@ -570,24 +570,21 @@ std::vector<std::pair<std::uint64_t, Index>> GridOrder(
   }
   const double extent = (hi - lo).maxCoeff();
   const double perCell = extent > 0.0 ? 1024.0 / extent : 0.0;
-  std::vector<std::pair<std::uint64_t, Index>> order;
-  order.reserve(points.size());
+  std::vector<std::uint64_t> keys;
+  IndexList order;
   for (std::size_t i = 0; i < points.size(); ++i)
   {
     if (!placed[i])
     {
       const Vector3 c = (points[i] - lo) * perCell;
-      std::uint64_t key = 0; // (Morton's order: the bits of the three cells interleaved)
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        const auto cell = static_cast<std::uint64_t>(std::clamp(c[axis], 0.0, 1023.0));
-        for (int bit = 0; bit < 10; ++bit)
-          key |= ((cell >> bit) & 1) << (3 * bit + axis);
-      }
-      order.emplace_back(key, static_cast<Index>(i));
+      auto cell = [&](int axis) {
+        return static_cast<std::uint64_t>(std::clamp(c[axis], 0.0, 1023.0));
+      };
+      keys.push_back(MortonKey(cell(0), cell(1), cell(2)));
+      order.push_back(static_cast<Index>(i));
     }
   }
-  RadixSortByKey(order);
+  RadixSortByKey(keys, order);
   return order;
 }
 
@@ -640,12 +637,12 @@ Points2 EmbedHere(const Points3& points, const std::vector<std::int64_t>& keys,
       : ConvexEmbedding(subset.Points, subsetUV, subsetTriangles);
     // in the order of a grid over the points (the subset's parts each point reads stay in the
     // cache for the next ones, which lie near it: twice as fast as the points' own order)
-    const std::vector<std::pair<std::uint64_t, Index>> order = GridOrder(points, placed);
+    const IndexList order = GridOrder(points, placed);
     ParallelFor(0, order.size(), [&](std::size_t begin, std::size_t end) {
       std::vector<KdTree3::Neighbor> nearest;
       for (std::size_t k = begin; k < end; ++k)
       {
-        const Index i = order[k].second;
+        const Index i = order[k];
         uv[i] = embedding.Embed(points[i], nearest);
       }
     });

@@ -60,23 +60,30 @@ private:
   }
 };
 
-// this process's points sorted by cell (in their order within one: nothing below depends on
-// it); returns the cells they occupy, in order
-std::vector<std::int64_t> SortByCell(
-  const Points3& points, const Grid& grid, std::vector<std::pair<std::uint64_t, Index>>& keyed)
+// This process's points sorted by cell (in their order within one: nothing below depends on it).
+struct ByCell
 {
-  keyed.resize(points.size());
+  std::vector<std::uint64_t> Cell;
+  IndexList Point;
+};
+
+// Sorts this process's points by cell into `sorted`; returns the cells they occupy, in order.
+std::vector<std::int64_t> SortByCell(const Points3& points, const Grid& grid, ByCell& sorted)
+{
+  sorted.Cell.resize(points.size());
+  sorted.Point.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
   {
-    keyed[i] = { grid.Key(points[i]), static_cast<Index>(i) };
+    sorted.Cell[i] = grid.Key(points[i]);
+    sorted.Point[i] = static_cast<Index>(i);
   }
-  RadixSortByKey(keyed);
+  RadixSortByKey(sorted.Cell, sorted.Point);
   std::vector<std::int64_t> cells;
-  for (std::size_t i = 0; i < keyed.size(); ++i)
+  for (std::size_t i = 0; i < sorted.Cell.size(); ++i)
   {
-    if (i == 0 || keyed[i].first != keyed[i - 1].first)
+    if (i == 0 || sorted.Cell[i] != sorted.Cell[i - 1])
     {
-      cells.push_back(static_cast<std::int64_t>(keyed[i].first));
+      cells.push_back(static_cast<std::int64_t>(sorted.Cell[i]));
     }
   }
   return cells;
@@ -109,40 +116,33 @@ std::size_t OccupiedCells(const Points3& points, const Grid& grid, const Process
     }
     return count;
   }
-  std::vector<std::pair<std::uint64_t, char>> keyed(points.size());
+  std::vector<std::int64_t> cells(points.size()); // (processes, or too many cells for a bitmap)
   for (std::size_t i = 0; i < points.size(); ++i)
   {
-    keyed[i] = { grid.Key(points[i]), 0 };
+    cells[i] = static_cast<std::int64_t>(grid.Key(points[i]));
   }
-  RadixSortByKey(keyed);
-  std::vector<std::int64_t> cells;
-  for (std::size_t i = 0; i < keyed.size(); ++i)
-  {
-    if (i == 0 || keyed[i].first != keyed[i - 1].first)
-    {
-      cells.push_back(static_cast<std::int64_t>(keyed[i].first));
-    }
-  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   return DistinctCells(cells, group);
 }
 
-// Each cell's centroid (`keyed`: this process's points sorted by cell, `cells` their distinct
+// Each cell's centroid (`sorted`: this process's points by cell, `cells` their distinct
 // cells in that order): this process's sums, then everyone's (a cell can span processes). The
 // sums are of the points in fixed point (2^-36 of the box's extent from its low corner), exact:
 // the same whatever the order of the points in a cell and whichever process holds them.
-std::unordered_map<std::int64_t, Vector3> CellCentroids(const Points3& points,
-  const std::vector<std::pair<std::uint64_t, Index>>& keyed, const std::vector<std::int64_t>& cells,
-  const Grid& grid, double extent, const ProcessGroup& group)
+std::unordered_map<std::int64_t, Vector3> CellCentroids(const Points3& points, const ByCell& sorted,
+  const std::vector<std::int64_t>& cells, const Grid& grid, double extent,
+  const ProcessGroup& group)
 {
   const double scale = extent > 0.0 ? std::ldexp(1.0, 36) / extent : 1.0;
   std::vector<std::int64_t> sums; // x, y, z, count per local cell
-  for (std::size_t begin = 0; begin < keyed.size();)
+  for (std::size_t begin = 0; begin < sorted.Cell.size();)
   {
     std::size_t end = begin;
     std::int64_t sum[3] = { 0, 0, 0 };
-    while (end < keyed.size() && keyed[end].first == keyed[begin].first)
+    while (end < sorted.Cell.size() && sorted.Cell[end] == sorted.Cell[begin])
     {
-      const Vector3 offset = points[keyed[end].second] - grid.Origin;
+      const Vector3 offset = points[sorted.Point[end]] - grid.Origin;
       for (int c = 0; c < 3; ++c)
         sum[c] += std::llround(offset[c] * scale);
       ++end;
@@ -175,21 +175,21 @@ std::unordered_map<std::int64_t, Vector3> CellCentroids(const Points3& points,
 // lowest by position among equals, then the smallest key), this process's best, then the best
 // of all.
 IndexList NearestToCentroids(const Points3& points, const std::vector<std::int64_t>& keys,
-  const std::vector<std::pair<std::uint64_t, Index>>& keyed, const std::vector<std::int64_t>& cells,
+  const ByCell& sorted, const std::vector<std::int64_t>& cells,
   const std::unordered_map<std::int64_t, Vector3>& centroid, const ProcessGroup& group)
 {
   std::vector<double> bestDistance;
   std::vector<std::int64_t> bestKey;
   std::vector<Index> bestIndex;
-  for (std::size_t begin = 0, c = 0; begin < keyed.size(); ++c)
+  for (std::size_t begin = 0, c = 0; begin < sorted.Cell.size(); ++c)
   {
     const Vector3& middle = centroid.at(cells[c]);
     std::size_t end = begin;
-    Index best = keyed[begin].second;
+    Index best = sorted.Point[begin];
     double nearest = (points[best] - middle).squaredNorm();
-    while (end < keyed.size() && keyed[end].first == keyed[begin].first)
+    while (end < sorted.Cell.size() && sorted.Cell[end] == sorted.Cell[begin])
     {
-      const Index i = keyed[end].second;
+      const Index i = sorted.Point[end];
       const double d = (points[i] - middle).squaredNorm();
       const bool before = points[i] != points[best]
         ? LexicographicallyBefore(points[i], points[best])
@@ -304,16 +304,16 @@ IndexList SimplifyPoints(const Points3& points, const std::vector<std::int64_t>&
     }
     cell = std::max(cell * std::sqrt(ratio), smallest);
   }
-  std::vector<std::pair<std::uint64_t, Index>> keyed;
-  const std::vector<std::int64_t> cells = SortByCell(points, grid, keyed);
+  ByCell sorted;
+  const std::vector<std::int64_t> cells = SortByCell(points, grid, sorted);
   if (cellSize)
   {
     *cellSize = grid.Cell;
   }
 
   const std::unordered_map<std::int64_t, Vector3> centroid =
-    CellCentroids(points, keyed, cells, grid, extent, group);
-  IndexList chosen = NearestToCentroids(points, keys, keyed, cells, centroid, group);
+    CellCentroids(points, sorted, cells, grid, extent, group);
+  IndexList chosen = NearestToCentroids(points, keys, sorted, cells, centroid, group);
   chosen.insert(chosen.end(), keep.begin(), keep.end());
   std::sort(chosen.begin(), chosen.end());
   chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());

@@ -134,23 +134,13 @@ void SortByPosition(const Points3& points, IndexList::iterator begin, IndexList:
     hi = hi.cwiseMax(points[static_cast<std::size_t>(*it)]);
   }
   const Vector3 scale = (hi - lo).cwiseMax(Vector3::Constant(1e-300)).cwiseInverse() * 2097151.0;
-  auto spread = [](std::uint64_t v) { // 21 bits to every third of 63
-    v &= 0x1fffff;
-    v = (v | v << 32) & 0x1f00000000ffffull;
-    v = (v | v << 16) & 0x1f0000ff0000ffull;
-    v = (v | v << 8) & 0x100f00f00f00f00full;
-    v = (v | v << 4) & 0x10c30c30c30c30c3ull;
-    v = (v | v << 2) & 0x1249249249249249ull;
-    return v;
-  };
   std::vector<std::pair<std::uint64_t, Index>> keyed;
   keyed.reserve(static_cast<std::size_t>(end - begin));
   for (auto it = begin; it != end; ++it)
   {
     const Vector3 c = (points[static_cast<std::size_t>(*it)] - lo).cwiseProduct(scale);
-    const std::uint64_t code = spread(static_cast<std::uint64_t>(c.x())) |
-      spread(static_cast<std::uint64_t>(c.y())) << 1 |
-      spread(static_cast<std::uint64_t>(c.z())) << 2;
+    const std::uint64_t code = MortonKey(static_cast<std::uint64_t>(c.x()),
+      static_cast<std::uint64_t>(c.y()), static_cast<std::uint64_t>(c.z()));
     keyed.emplace_back(code, *it);
   }
   std::sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {

@@ -36,10 +36,6 @@ MultilevelFitOptions TransferFitOptions(int levels, int initialSpans, double smo
   {
     throw Error("a transfer needs 1 to 12 levels of base surface and at least one initial span");
   }
-  if (!(smoothing >= 0.0) || !std::isfinite(smoothing))
-  {
-    throw Error("the smoothing of the base surfaces must be a finite number >= 0");
-  }
   MultilevelFitOptions fit;
   fit.NumberOfLevels = levels;
   fit.Smoothing = smoothing;

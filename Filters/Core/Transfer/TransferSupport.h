@@ -22,7 +22,7 @@ void CheckTransferPatch(const char* which, const Points3& points, const Points2&
 constexpr double DefaultTransferSmoothing = 0.02;
 
 /// The fit of a base surface of `levels` levels (1 to 12) from `initialSpans` spans, its
-/// least-squares levels smoothed by `smoothing` (>= 0).
+/// least-squares levels smoothed by `smoothing` (the fit refuses one below 0).
 MultilevelFitOptions TransferFitOptions(int levels, int initialSpans, double smoothing);
 
 /// The area of a base surface, by the midpoint rule on a 64 x 64 grid of its domain.

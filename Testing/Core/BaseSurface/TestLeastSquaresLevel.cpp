@@ -261,4 +261,8 @@ TEST(LeastSquaresLevel, SmoothingLeavesAQuadraticAloneAndDampsWavesAsItSays)
       << "a wave of " << spans << " spans smoothed by " << smoothing;
   options.Smoothing = -1.0;
   EXPECT_THROW(FitMultilevelBSpline(uv, quadratic, {}, options), std::exception);
+  options.Method = LevelFit::Approximation; // (refused though MBA's levels would ignore it)
+  EXPECT_THROW(FitMultilevelBSpline(uv, quadratic, {}, options), std::exception);
+  options.Smoothing = std::nan("");
+  EXPECT_THROW(FitMultilevelBSpline(uv, quadratic, {}, options), std::exception);
 }

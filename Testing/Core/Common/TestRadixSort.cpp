@@ -13,13 +13,23 @@ namespace
 {
 using Items = std::vector<std::pair<std::uint64_t, int>>;
 
-void ExpectSortedLikeStableSort(Items items)
+void ExpectSortedLikeStableSort(const Items& items)
 {
   Items expected = items;
   std::stable_sort(expected.begin(), expected.end(),
     [](const auto& a, const auto& b) { return a.first < b.first; });
-  RadixSortByKey(items);
-  EXPECT_EQ(items, expected);
+  std::vector<std::uint64_t> keys;
+  std::vector<int> values;
+  for (const auto& [key, value] : items)
+  {
+    keys.push_back(key);
+    values.push_back(value);
+  }
+  RadixSortByKey(keys, values);
+  Items sorted;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    sorted.emplace_back(keys[i], values[i]);
+  EXPECT_EQ(sorted, expected);
 }
 } // namespace
 

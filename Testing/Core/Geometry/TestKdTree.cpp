@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numeric>
 #include <random>
 
 using namespace pointdetail;
@@ -38,6 +40,45 @@ TEST(KdTree, KNearestMatchesBruteForce)
     std::vector<KdTree3::Neighbor> inside;
     tree.Radius(query, std::sqrt(0.5 * (all[20] + all[21])), inside);
     EXPECT_EQ(inside.size(), 21u);
+  }
+}
+
+TEST(KdTree, ALargeTreeBuiltOverThreadsFindsTheNearestWithTiesByPosition)
+{
+  // 100,000 points (the top levels are built over the threads) on a whole-number grid, so that
+  // many are equally near a query: the k nearest by brute force, equally near ones by position,
+  // and the same from the points in the reverse order
+  Points3 points;
+  for (int j = 0; j < 250; ++j)
+    for (int i = 0; i < 400; ++i)
+      points.emplace_back(i, j, (i * 7 + j * 3) % 2);
+  Points3 reversed(points.rbegin(), points.rend());
+  const KdTree3 tree(points), other(reversed);
+  std::mt19937 random(2);
+  std::uniform_real_distribution<double> x(0.0, 400.0), y(0.0, 250.0);
+  std::vector<KdTree3::Neighbor> found, again;
+  for (int q = 0; q < 200; ++q)
+  {
+    // (every other query on a grid point or halfway between two: exact ties)
+    const Vector3 query = q % 2 ? Vector3(std::floor(x(random)) + 0.5, std::floor(y(random)), 0.5)
+                                : Vector3(x(random), y(random), 0.5);
+    std::vector<Index> all(points.size());
+    std::iota(all.begin(), all.end(), 0);
+    std::sort(all.begin(), all.end(), [&](Index a, Index b) {
+      const double da = (points[a] - query).squaredNorm(), db = (points[b] - query).squaredNorm();
+      return da != db ? da < db
+                      : std::lexicographical_compare(points[a].data(), points[a].data() + 3,
+                          points[b].data(), points[b].data() + 3);
+    });
+    tree.KNearest(query, 11, found);
+    other.KNearest(query, 11, again);
+    ASSERT_EQ(found.size(), 11u);
+    ASSERT_EQ(again.size(), 11u);
+    for (std::size_t k = 0; k < 11; ++k)
+    {
+      EXPECT_EQ(found[k].Index, all[k]) << "query " << q << ", neighbour " << k;
+      EXPECT_EQ(reversed[again[k].Index], points[found[k].Index]);
+    }
   }
 }
 
